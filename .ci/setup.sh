@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# fishbone set-up: installs the Debian packages it needs (as root), builds with CMake, then
+#   bash .ci/setup.sh example   runs the bundled example (no input files needed)
+#   bash .ci/setup.sh test      builds and runs the whole test suite
+#   bash .ci/setup.sh asan      the same under AddressSanitizer + UndefinedBehaviorSanitizer
+set -euo pipefail
+mode=${1:-test}
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$here"
+
+packages=(g++ cmake ninja-build ccache pkg-config libopenmesh-dev libeigen3-dev tao-pegtl-dev
+          libfmt-dev catch2 libcli11-dev libstb-dev libedit-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "fishbone: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq "${missing[@]}"
+fi
+
+jobs=$(nproc)
+case "$mode" in
+  example|test)
+    cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+    cmake --build build -j "$jobs"
+    ;;
+  asan)
+    cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFISHBONE_SANITIZE=ON \
+      -DFISHBONE_BUILD_BENCH=OFF
+    cmake --build build-asan -j "$jobs"
+    ;;
+  *) echo "usage: bash .ci/setup.sh example|test|asan" >&2; exit 2 ;;
+esac
+
+case "$mode" in
+  example)
+    bash examples/run-example.sh build/cli/fishbone out
+    ;;
+  test)
+    ctest --test-dir build --output-on-failure -j "$jobs"
+    ;;
+  asan)
+    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      ctest --test-dir build-asan --output-on-failure -j "$jobs"
+    ;;
+esac

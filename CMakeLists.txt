@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.25)
+project(fishbone VERSION 0.1.0 LANGUAGES CXX)
+
+# fishbone: feature resampling and editing of triangle meshes (Botsch & Kobbelt 2001).
+# Targets, dependencies one way:  fishbone_geom   fishbone_lang
+#                                         \         /
+#                                       fishbone_stdlib
+#                                              |
+#                                        fishbone (cli/)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FISHBONE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FISHBONE_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(FISHBONE_BUILD_BENCH "Build the benchmarks in bench/" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+find_package(OpenMesh REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(pegtl REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_library(EDIT_LIBRARY edit)
+find_path(EDIT_INCLUDE_DIR editline/readline.h)
+
+# Shared compile settings: warnings on, no fast-math, no contraction (results must not depend on
+# whether the compiler fuses a*b+c), see DESIGN.md "Numerics and reproducibility".
+add_library(fishbone_options INTERFACE)
+target_compile_options(fishbone_options INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
+  -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough
+  -ffp-contract=off -fno-fast-math)
+target_compile_definitions(fishbone_options INTERFACE _USE_MATH_DEFINES
+  FISHBONE_VERSION="${PROJECT_VERSION}")
+target_include_directories(fishbone_options INTERFACE ${PROJECT_SOURCE_DIR})
+if(FISHBONE_SANITIZE)
+  target_compile_options(fishbone_options INTERFACE -fsanitize=address,undefined
+    -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(fishbone_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(geom)
+add_subdirectory(lang)
+add_subdirectory(stdlib)
+add_subdirectory(cli)
+
+if(FISHBONE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FISHBONE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,2 @@
+// Placeholder translation unit until the builtin tables land.
+namespace fishbone::stdlib {}

@@ -1,3 +1,9 @@
-// The fishbone command (thin client over stdlib). Subcommands are added as they land.
-#include <cstdio>
-int main() { std::puts("fishbone " FISHBONE_VERSION); return 0; }
+// The fishbone command: a thin client over stdlib (see cli/app.h).
+#include <iostream>
+
+#include "cli/app.h"
+
+int main(int argc, char** argv) {
+  fishbone::cli::Console console{std::cout, std::cerr};
+  return fishbone::cli::run(argc, argv, console);
+}

@@ -1,0 +1,129 @@
+// Mesh IO speed: fishbone's exact readers/writers against OpenMesh's own IO, per format and
+// direction, on a generated torus of ~N faces (argv[1], default 1000000). Both read the same
+// file (the one fishbone wrote); each writes its own. fishbone's read includes validation and
+// building the Mesh; OpenMesh's read includes building its mesh. Prints figures, asserts nothing.
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <OpenMesh/Core/System/omstream.hh>
+
+#include <unistd.h>
+
+#include <ctime>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "geom/io.h"
+
+namespace fs = std::filesystem;
+using fishbone::geom::Mesh;
+using fishbone::geom::Vec3;
+using OpenMeshTriMesh = OpenMesh::TriMesh_ArrayKernelT<>;  // float points: what its IO keeps
+
+namespace {
+
+// A torus grid with irrational-looking double coordinates, 2 * n * m faces.
+Mesh make_torus(long faces) {
+  const int m = std::max(3, static_cast<int>(std::lround(std::sqrt(static_cast<double>(faces) / 8))));
+  const int n = std::max(3, static_cast<int>(faces / (2 * m)));
+  Mesh mesh;
+  mesh.reserve(static_cast<std::size_t>(n) * m, 3 * static_cast<std::size_t>(n) * m,
+               2 * static_cast<std::size_t>(n) * m);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) {
+      const double u = 2 * M_PI * i / n, v = 2 * M_PI * j / m;
+      const double r = 1.7 + 0.6 * std::cos(v);
+      mesh.add_vertex(Vec3(r * std::cos(u) + 0.1234567, r * std::sin(u) - 3.3333333, 0.6 * std::sin(v)));
+    }
+  auto id = [&](int i, int j) { return Mesh::VertexHandle(((i + n) % n) * m + (j + m) % m); };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) {
+      mesh.add_face(id(i, j), id(i + 1, j), id(i + 1, j + 1));
+      mesh.add_face(id(i, j), id(i + 1, j + 1), id(i, j + 1));
+    }
+  return mesh;
+}
+
+OpenMeshTriMesh to_openmesh(const Mesh& mesh) {
+  OpenMeshTriMesh out;
+  for (auto v : mesh.vertices()) {
+    const Vec3& p = mesh.point(v);
+    out.add_vertex(OpenMeshTriMesh::Point(static_cast<float>(p[0]), static_cast<float>(p[1]),
+                                          static_cast<float>(p[2])));
+  }
+  for (auto f : mesh.faces()) {
+    std::vector<OpenMeshTriMesh::VertexHandle> corners;
+    for (auto v : mesh.fv_range(f)) corners.emplace_back(v.idx());
+    out.add_face(corners);
+  }
+  return out;
+}
+
+// CPU time of this process (user + system), best of `repeats` runs: the machine is shared, so
+// wall-clock time would measure the neighbours.
+double seconds(const std::function<void()>& work, int repeats) {
+  double best = 0;
+  for (int run = 0; run < repeats; ++run) {
+    timespec start{}, stop{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &start);
+    work();
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &stop);
+    const double elapsed = static_cast<double>(stop.tv_sec - start.tv_sec) +
+                           1e-9 * static_cast<double>(stop.tv_nsec - start.tv_nsec);
+    best = run == 0 ? elapsed : std::min(best, elapsed);
+  }
+  return best;
+}
+
+struct Case {
+  const char* label;
+  const char* extension;
+  bool binary;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const long faces = argc > 1 ? std::atol(argv[1]) : 1000000;
+  const int repeats = faces <= 300000 ? 3 : 1;
+  omlog().disable();  // OpenMesh's writers log every file they write
+  const fs::path folder =
+      fs::temp_directory_path() / ("fishbone-bench-io-" + std::to_string(::getpid()));
+  fs::create_directories(folder);
+  const Mesh mesh = make_torus(faces);
+  const OpenMeshTriMesh om_mesh = to_openmesh(mesh);
+  std::printf("torus: %zu vertices, %zu faces; CPU seconds, best of %d\n\n", mesh.n_vertices(),
+              mesh.n_faces(), repeats);
+  std::printf("%-11s %-6s %10s %10s %8s %10s\n", "format", "dir", "fishbone", "OpenMesh", "ratio",
+              "size MB");
+  const Case cases[] = {{"obj", ".obj", false},       {"off", ".off", false},
+                        {"ply binary", ".ply", true}, {"ply ascii", ".ply", false},
+                        {"stl binary", ".stl", true}, {"stl ascii", ".stl", false}};
+  for (const Case& c : cases) {
+    const fs::path ours = folder / (std::string("fishbone") + c.extension);
+    const fs::path theirs = folder / (std::string("openmesh") + c.extension);
+    OpenMesh::IO::Options options;
+    if (c.binary) options += OpenMesh::IO::Options::Binary;
+    const double write_ours = seconds([&] { fishbone::geom::write_mesh(mesh, ours, {"bench", c.binary}); }, repeats);
+    const double write_theirs = seconds([&] { OpenMesh::IO::write_mesh(om_mesh, theirs.string(), options); }, repeats);
+    std::size_t read_faces = 0, om_faces = 0;
+    const double read_ours =
+        seconds([&] { read_faces = fishbone::geom::read_mesh(ours).mesh.n_faces(); }, repeats);
+    const double read_theirs = seconds([&] {
+      OpenMeshTriMesh loaded;
+      OpenMesh::IO::Options read_options = options;
+      OpenMesh::IO::read_mesh(loaded, ours.string(), read_options);
+      om_faces = loaded.n_faces();
+    }, repeats);
+    const double megabytes = static_cast<double>(fs::file_size(ours)) / 1e6;
+    std::printf("%-11s %-6s %9.3fs %9.3fs %8.2f %10.1f\n", c.label, "write", write_ours,
+                write_theirs, write_ours / write_theirs, megabytes);
+    std::printf("%-11s %-6s %9.3fs %9.3fs %8.2f %10s   (faces read: %zu / %zu)\n", c.label,
+                "read", read_ours, read_theirs, read_ours / read_theirs, "", read_faces, om_faces);
+  }
+  fs::remove_all(folder);
+  return 0;
+}

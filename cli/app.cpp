@@ -1,0 +1,63 @@
+#include "cli/app.h"
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <ostream>
+
+#include "geom/errors.h"
+
+namespace fishbone::cli {
+namespace {
+
+constexpr const char* description =
+    "fishbone: resample and edit the feature regions of triangle meshes on a grid aligned to the\n"
+    "feature (Botsch & Kobbelt 2001), driven by declarative .fish scripts.";
+
+int report_error(Console& console, const std::string& message) {
+  console.err << "fishbone: error: " << message << '\n';
+  return exit_error;
+}
+
+}  // namespace
+
+int run(int argc, const char* const* argv, Console& console) {
+  CLI::App app{description, "fishbone"};
+  app.set_version_flag("--version", std::string("fishbone ") + FISHBONE_VERSION);
+  app.require_subcommand(1);
+  app.fallthrough(false);
+
+  std::vector<Subcommand> subcommands = {
+      add_metrics_command(app),
+      add_render_command(app),
+      add_generate_command(app),
+  };
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& success) {  // --help, --version
+    return app.exit(success, console.out, console.err);
+  } catch (const CLI::ParseError& error) {
+    app.exit(error, console.out, console.err);
+    return exit_usage;
+  }
+
+  try {
+    for (const auto& subcommand : subcommands)
+      if (subcommand.app->parsed()) return subcommand.action(console);
+    return exit_usage;
+  } catch (const InputError& error) {
+    return report_error(console, error.message);
+  } catch (const geom::MeshFileError& error) {
+    return report_error(console, error.what());
+  } catch (const geom::GeometryError& error) {
+    return report_error(console, error.what());
+  } catch (const std::invalid_argument& error) {
+    return report_error(console, error.what());
+  } catch (const std::bad_alloc&) {
+    return report_error(console, "out of memory");
+  } catch (const std::exception& error) {
+    return report_error(console, std::string("internal error: ") + error.what());
+  }
+}
+
+}  // namespace fishbone::cli

@@ -1,0 +1,58 @@
+#pragma once
+// A bounding-volume hierarchy over the faces of a mesh, for the one query that needs the whole
+// mesh: the first seed of a cut (DESIGN.md, "the first seed comes from a spatial index or the
+// user's pick, every later seed from the previous rib"). Built once, in O(F log F); a query
+// visits the boxes near the query point that the plane straddles, so its cost depends on the
+// local density, not on the mesh size.
+//
+// The locator stores face handles and boxes, not the mesh: queries take the mesh it was built
+// from (checked by face count). It is immutable after construction and may be shared (the
+// interpreter can keep one per mesh and pass it to every cut).
+
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "geom/mesh.h"
+#include "geom/plane_cut.h"
+
+namespace fishbone::geom {
+
+class FaceLocator {
+ public:
+  // Indexes every (non-deleted) face of `mesh`. An empty mesh gives an empty locator.
+  explicit FaceLocator(const Mesh& mesh);
+
+  struct Hit {
+    FaceHandle face;
+    Vec3 nearest{0, 0, 0};  // nearest point of the face's crossing segment
+    double distance = 0;    // |nearest - point|
+  };
+
+  // Among the faces the plane crosses (sign rule, geom/plane_cut.h), the one whose crossing
+  // segment comes nearest to `point`, if that distance is <= max_distance. Ties go to the lower
+  // face index. Throws std::invalid_argument if `mesh` has another face count than the mesh the
+  // locator was built from.
+  std::optional<Hit> nearest_crossing(
+      const Mesh& mesh, const Plane& plane, const Vec3& point,
+      double max_distance = std::numeric_limits<double>::infinity()) const;
+
+  std::size_t face_count() const { return face_count_; }
+
+ private:
+  struct Node {
+    Vec3 min{0, 0, 0};
+    Vec3 max{0, 0, 0};
+    int first = 0;   // leaf: first index into faces_; inner: index of the left child
+    int count = 0;   // leaf: number of faces (> 0); inner: minus the index of the right child
+  };
+  // Fills nodes_[at] with the subtree of faces_[first, first + count).
+  void build(const Mesh& mesh, const std::vector<Vec3>& centroids, int at, int first, int count);
+
+  std::vector<Node> nodes_;
+  std::vector<FaceHandle> faces_;
+  std::size_t face_count_ = 0;
+};
+
+}  // namespace fishbone::geom

@@ -1,0 +1,271 @@
+#include "geom/grid.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "geom/errors.h"
+#include "geom/rib_range.h"
+
+namespace fishbone::geom {
+
+namespace {
+
+// splitmix64's finaliser: a fixed, well-mixing step, so the digest is the same everywhere.
+std::uint64_t mix(std::uint64_t h, std::uint64_t value) {
+  std::uint64_t z = h ^ (value + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2));
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+void check_counts(const Ribs& ribs, std::size_t samples, std::size_t min_samples,
+                  const char* what) {
+  const std::size_t n = ribs.ribs.size();
+  if (n < 2) throw std::invalid_argument(fmt::format("{}: needs at least 2 ribs, got {}", what, n));
+  if (samples < min_samples)
+    throw std::invalid_argument(
+        fmt::format("{}: needs at least {} samples per rib, got {}", what, min_samples, samples));
+}
+
+void check_trajectory(const Ribs& ribs, std::span<const double> u, const char* name,
+                      const char* what) {
+  const std::size_t n = ribs.ribs.size();
+  if (u.size() != n)
+    throw std::invalid_argument(fmt::format(
+        "{}: trajectory {} has {} values, one per rib is needed ({} ribs)", what, name, u.size(),
+        n));
+  for (std::size_t i = 0; i < n; ++i)
+    if (!std::isfinite(u[i]))
+      throw std::invalid_argument(
+          fmt::format("{}: trajectory {} is not finite on rib {}", what, name, i));
+}
+
+std::string end_reason(const Rib& rib, double u) {
+  const bool low = u < rib.u_min();
+  const RibEnd end = low ? rib.start : rib.end;
+  if (end == RibEnd::boundary) return "the rib ends at a boundary of the mesh there";
+  return fmt::format("the rib ends at its reach there; cut the ribs with reach >= {:.4g}",
+                     std::abs(u) * 1.05);
+}
+
+void check_on_rib(const Rib& rib, std::size_t i, double u, const char* name) {
+  if (rib.contains(u)) return;
+  throw GeometryError(fmt::format(
+      "trajectory {} runs off rib {} at u = {:.6g}: the rib covers u in [{:.6g}, {:.6g}] ({})",
+      name, i, u, rib.u_min(), rib.u_max(), end_reason(rib, u)));
+}
+
+// b - a must keep one sign: columns run from a to b, and the patch is oriented once.
+void check_span(const Ribs& ribs, std::span<const double> a, std::span<const double> b) {
+  const std::size_t n = ribs.ribs.size();
+  const bool increasing = b[0] > a[0];
+  for (std::size_t i = 0; i < n; ++i) {
+    const Rib& rib = ribs.ribs[i];
+    if (b[i] == a[i])
+      throw GeometryError(fmt::format(
+          "trajectories a and b coincide on rib {} (u = {:.6g}): a grid needs a strip of "
+          "positive width on every rib",
+          i, a[i]));
+    if ((b[i] > a[i]) != increasing)
+      throw GeometryError(fmt::format(
+          "trajectories a and b cross between ribs {} and {} (b - a is {:.4g} on rib {} and "
+          "{:.4g} on rib {}): a must lie on the same side of b on every rib",
+          i - 1, i, b[i - 1] - a[i - 1], i - 1, b[i] - a[i], i));
+    if (rib.closed && std::abs(b[i] - a[i]) > rib.length() * (1 + 1e-12))
+      throw GeometryError(fmt::format(
+          "trajectories a and b are {:.6g} apart on rib {}, more than its perimeter {:.6g}: "
+          "use a ring grid for the whole closed rib",
+          std::abs(b[i] - a[i]), i, rib.length()));
+  }
+}
+
+// Points of rib i in [lo, hi]: both ends and the rib points between.
+template <typename Visit>
+void for_each_point_in(const Rib& rib, double lo, double hi, Visit visit) {
+  visit(rib.position_at(lo));
+  for (const RibStep& step : rib_points_between(rib, lo, hi)) visit(rib.points[step.point].position);
+  visit(rib.position_at(hi));
+}
+
+// The most negative signed distance of rib `moving`'s points in its range to `plane` (oriented
+// so that positive is forward along the feature); sign = -1 tests "in front" instead.
+double deepest(const Rib& rib, double lo, double hi, const Plane& plane, double sign) {
+  double worst = 0;
+  for_each_point_in(rib, lo, hi, [&](const Vec3& p) {
+    worst = std::min(worst, sign * plane.signed_distance(p));
+  });
+  return worst;
+}
+
+void check_overlaps(const Ribs& ribs, std::span<const double> lo, std::span<const double> hi,
+                    std::span<const double> a, std::span<const double> b) {
+  const auto pairs = grid_overlaps(ribs, lo, hi);
+  if (pairs.empty()) return;
+  const auto [i, k] = pairs.front();
+  double width = 0;
+  for (std::size_t r = 0; r < ribs.ribs.size(); ++r)
+    width = std::max({width, std::abs(a[r]), b.empty() ? 0.0 : std::abs(b[r])});
+  throw GeometryError(fmt::format(
+      "ribs {} and {} overlap within the grid (u in [{:.4g}, {:.4g}] on rib {}; {} overlapping "
+      "pair{} in all): consecutive ribs must not cross inside the grid; untangle the ribs "
+      "(untangle(ribs, width = {:.3g}))",
+      i, k, std::min(lo[k], hi[k]), std::max(lo[k], hi[k]), k, pairs.size(),
+      pairs.size() == 1 ? "" : "s", width));
+}
+
+// Area-weighted vote: do the quads (i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1) turn against
+// the source's face normals?
+bool against_normals(const Mesh& mesh, const Ribs& ribs, const Grid& grid) {
+  double vote = 0;
+  for (std::size_t i = 0; i + 1 < grid.rib_count; ++i)
+    for (std::size_t j = 0; j + 1 < grid.sample_count; ++j) {
+      const Vec3 d1 = grid.at(i + 1, j + 1).position - grid.at(i, j).position;
+      const Vec3 d2 = grid.at(i, j + 1).position - grid.at(i + 1, j).position;
+      const Rib& rib = ribs.ribs[i];
+      const Vec3 normal = face_normal(mesh, rib.faces[rib.segment_at(grid.at(i, j).u)]);
+      vote += OpenMesh::dot(OpenMesh::cross(d1, d2), normal);
+    }
+  return vote < 0;
+}
+
+GridSample sample_at(const Mesh& mesh, const Rib& rib, double u) {
+  return GridSample{u, rib.position_at(u), surface_point_at(mesh, rib, u)};
+}
+
+// Everything but the samples and the orientation.
+Grid grid_frame(const Mesh& mesh, const Ribs& ribs, std::size_t samples, bool ring) {
+  Grid grid;
+  grid.rib_count = ribs.ribs.size();
+  grid.sample_count = samples;
+  grid.ring = ring;
+  grid.samples.reserve(grid.rib_count * samples);
+  for (std::size_t i = 0; i < grid.rib_count; ++i) {
+    const Rib& rib = ribs.ribs[i];
+    grid.planes.push_back(rib.plane);
+    grid.stations.push_back(rib.station);
+    grid.t.push_back(i < ribs.stations.size()
+                         ? ribs.stations[i].t
+                         : static_cast<double>(i) / static_cast<double>(grid.rib_count - 1));
+  }
+  grid.first_rib = ribs.ribs.front();
+  grid.last_rib = ribs.ribs.back();
+  grid.reach = ribs.reach;
+  grid.source = identify(mesh);
+  return grid;
+}
+
+}  // namespace
+
+MeshIdentity identify(const Mesh& mesh) {
+  MeshIdentity identity;
+  std::uint64_t h = 0x6a09e667f3bcc909ULL;
+  for (const VertexHandle v : mesh.vertices()) {
+    ++identity.vertices;
+    const Vec3& p = mesh.point(v);
+    for (int axis = 0; axis < 3; ++axis) h = mix(h, std::bit_cast<std::uint64_t>(p[axis]));
+  }
+  for (const FaceHandle f : mesh.faces()) {
+    ++identity.faces;
+    for (const VertexHandle v : mesh.fv_range(f)) h = mix(h, static_cast<std::uint64_t>(v.idx()));
+  }
+  identity.digest = h;
+  return identity;
+}
+
+std::vector<double> Grid::column(std::size_t j) const {
+  std::vector<double> u;
+  u.reserve(rib_count);
+  for (std::size_t i = 0; i < rib_count; ++i) u.push_back(at(i, j).u);
+  return u;
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> grid_overlaps(const Ribs& ribs,
+                                                               std::span<const double> lo,
+                                                               std::span<const double> hi) {
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for (std::size_t i = 0; i + 1 < ribs.ribs.size(); ++i) {
+    const Rib& first = ribs.ribs[i];
+    const Rib& second = ribs.ribs[i + 1];
+    // Forward is from station i to station i + 1: each plane is oriented that way.
+    const Vec3 forward = second.station - first.station;
+    Plane behind = first.plane, ahead = second.plane;
+    if (OpenMesh::dot(behind.normal, forward) < 0) behind.normal = -behind.normal;
+    if (OpenMesh::dot(ahead.normal, forward) < 0) ahead.normal = -ahead.normal;
+    const double l1 = std::min(lo[i + 1], hi[i + 1]), h1 = std::max(lo[i + 1], hi[i + 1]);
+    const double l0 = std::min(lo[i], hi[i]), h0 = std::max(lo[i], hi[i]);
+    if (deepest(second, l1, h1, behind, 1.0) < 0 || deepest(first, l0, h0, ahead, -1.0) < 0)
+      pairs.emplace_back(i, i + 1);
+  }
+  return pairs;
+}
+
+Grid make_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> a,
+               std::span<const double> b, const GridOptions& options) {
+  check_counts(ribs, options.samples, 2, "grid");
+  check_trajectory(ribs, a, "a", "grid");
+  check_trajectory(ribs, b, "b", "grid");
+  for (std::size_t i = 0; i < ribs.ribs.size(); ++i) {
+    check_on_rib(ribs.ribs[i], i, a[i], "a");
+    check_on_rib(ribs.ribs[i], i, b[i], "b");
+  }
+  check_span(ribs, a, b);
+  check_overlaps(ribs, a, b, a, b);
+
+  Grid grid = grid_frame(mesh, ribs, options.samples, false);
+  const std::size_t m = options.samples;
+  const double last = static_cast<double>(m - 1);
+  for (std::size_t i = 0; i < grid.rib_count; ++i) {
+    const Rib& rib = ribs.ribs[i];
+    for (std::size_t j = 0; j < m; ++j) {
+      // Exactly a and b at the ends; (1 - s) a + s b between, equal steps in arc length.
+      const double s = static_cast<double>(j) / last;
+      const double u = j == 0 ? a[i] : j == m - 1 ? b[i] : (1.0 - s) * a[i] + s * b[i];
+      grid.samples.push_back(sample_at(mesh, rib, u));
+    }
+  }
+  grid.flip = against_normals(mesh, ribs, grid);
+  return grid;
+}
+
+Grid make_ring_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> start,
+                    const GridOptions& options) {
+  check_counts(ribs, options.samples, 4, "ring grid");
+  check_trajectory(ribs, start, "start", "ring grid");
+  std::vector<double> end(start.begin(), start.end());
+  for (std::size_t i = 0; i < ribs.ribs.size(); ++i) {
+    const Rib& rib = ribs.ribs[i];
+    if (!rib.closed)
+      throw GeometryError(fmt::format(
+          "rib {} is open (it runs over u in [{:.6g}, {:.6g}] and ends at {}): a ring grid needs "
+          "closed ribs; increase reach to more than half the rib's perimeter",
+          i, rib.u_min(), rib.u_max(),
+          rib.start == RibEnd::boundary || rib.end == RibEnd::boundary ? "a boundary of the mesh"
+                                                                       : "its reach"));
+    end[i] = start[i] + rib.length();
+  }
+  check_overlaps(ribs, start, end, start, {});
+
+  Grid grid = grid_frame(mesh, ribs, options.samples, true);
+  const std::size_t m = options.samples;
+  const double last = static_cast<double>(m - 1);
+  for (std::size_t i = 0; i < grid.rib_count; ++i) {
+    const Rib& rib = ribs.ribs[i];
+    for (std::size_t j = 0; j + 1 < m; ++j) {
+      const double u = start[i] + rib.length() * (static_cast<double>(j) / last);
+      grid.samples.push_back(sample_at(mesh, rib, u));
+    }
+    // Column m - 1 is column 0 one turn later: the same point, bit for bit.
+    GridSample wrap = grid.samples[grid.index(i, 0)];
+    wrap.u = end[i];
+    grid.samples.push_back(wrap);
+  }
+  grid.flip = against_normals(mesh, ribs, grid);
+  return grid;
+}
+
+}  // namespace fishbone::geom

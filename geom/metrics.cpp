@@ -1,0 +1,613 @@
+#include "geom/metrics.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <stdexcept>
+
+#include "geom/errors.h"
+
+namespace fishbone::geom {
+
+namespace {
+
+constexpr double degrees_per_radian = 180.0 / std::numbers::pi;
+
+bool is_zero(const Vec3& v) { return v[0] == 0 && v[1] == 0 && v[2] == 0; }
+
+// Unit angle between two vectors by atan2(|a x b|, a . b): accurate near 0 and pi, where acos of
+// the dot product loses half the digits.
+double angle_between(const Vec3& a, const Vec3& b) {
+  return std::atan2(OpenMesh::cross(a, b).norm(), OpenMesh::dot(a, b));
+}
+
+// ---- face sets ----------------------------------------------------------------------------
+
+// F as a sorted list of distinct, live faces: every later sum runs in index order, so the
+// result does not depend on how the caller listed the faces.
+std::vector<FaceHandle> canonical_faces(const Mesh& mesh, std::span<const FaceHandle> faces) {
+  std::vector<FaceHandle> sorted;
+  sorted.reserve(faces.size());
+  for (FaceHandle face : faces) {
+    if (!face.is_valid() || static_cast<std::size_t>(face.idx()) >= mesh.n_faces())
+      throw GeometryError(fmt::format("face {} is not a face of the mesh (it has {} faces)",
+                                      face.idx(), mesh.n_faces()));
+    if (mesh.status(face).deleted())
+      throw GeometryError(fmt::format("face {} is deleted and cannot be measured", face.idx()));
+    sorted.push_back(face);
+  }
+  std::sort(sorted.begin(), sorted.end());
+  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  return sorted;
+}
+
+std::vector<FaceHandle> live_faces(const Mesh& mesh) {
+  std::vector<FaceHandle> faces;
+  faces.reserve(mesh.n_faces());
+  for (FaceHandle face : mesh.faces()) faces.push_back(face);
+  return faces;
+}
+
+std::vector<char> membership(const Mesh& mesh, const std::vector<FaceHandle>& faces) {
+  std::vector<char> member(mesh.n_faces(), 0);
+  for (FaceHandle face : faces) member[static_cast<std::size_t>(face.idx())] = 1;
+  return member;
+}
+
+// ---- normal jumps -------------------------------------------------------------------------
+
+// Unit normal per face index (zero for deleted and degenerate faces), computed once so that the
+// jump of an edge is the same bits whichever of its faces asks.
+std::vector<Vec3> face_normals(const Mesh& mesh) {
+  std::vector<Vec3> normals(mesh.n_faces(), Vec3(0, 0, 0));
+  for (FaceHandle face : mesh.faces())
+    normals[static_cast<std::size_t>(face.idx())] = face_normal(mesh, face);
+  return normals;
+}
+
+// The jump is signed by the edge direction: for halfedge a->b in face 1 and b->a in face 2,
+// n1 x n2 points along +(b - a) exactly when the edge is convex (face 2 folds away below
+// face 1's plane). Both normals are orthogonal to the edge, so (n1 x n2) . e is +-|n1 x n2|
+// with the rounding of the perpendicular part projected away.
+double jump_from_normals(const Mesh& mesh, EdgeHandle edge, const Vec3& n1, const Vec3& n2) {
+  if (is_zero(n1) || is_zero(n2)) return 0;
+  const HalfedgeHandle h = mesh.halfedge_handle(edge, 0);
+  const Vec3 direction = mesh.point(mesh.to_vertex_handle(h)) - mesh.point(mesh.from_vertex_handle(h));
+  const double length = direction.norm();
+  if (length == 0) return 0;
+  const double sine = OpenMesh::dot(OpenMesh::cross(n1, n2), direction) / length;
+  return std::atan2(sine, OpenMesh::dot(n1, n2));
+}
+
+// The two faces of an edge in the canonical order: face of halfedge 0 first.
+std::array<FaceHandle, 2> edge_faces(const Mesh& mesh, EdgeHandle edge) {
+  return {mesh.face_handle(mesh.halfedge_handle(edge, 0)),
+          mesh.face_handle(mesh.halfedge_handle(edge, 1))};
+}
+
+double jump_with(const Mesh& mesh, const std::vector<Vec3>& normals, EdgeHandle edge) {
+  const auto [first, second] = edge_faces(mesh, edge);
+  if (!first.is_valid() || !second.is_valid()) return 0;
+  return jump_from_normals(mesh, edge, normals[static_cast<std::size_t>(first.idx())],
+                           normals[static_cast<std::size_t>(second.idx())]);
+}
+
+double curvature_with(const Mesh& mesh, const std::vector<Vec3>& normals, FaceHandle face) {
+  if (is_zero(normals[static_cast<std::size_t>(face.idx())])) return 0;
+  double sum = 0;
+  for (HalfedgeHandle h : mesh.fh_range(face)) sum += jump_with(mesh, normals, mesh.edge_handle(h));
+  return sum;
+}
+
+// ---- statistics ---------------------------------------------------------------------------
+
+double median_of(std::vector<double> values) {
+  const std::size_t middle = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(middle),
+                   values.end());
+  const double upper = values[middle];
+  if (values.size() % 2 == 1) return upper;
+  const double lower = *std::max_element(values.begin(),
+                                         values.begin() + static_cast<std::ptrdiff_t>(middle));
+  return 0.5 * (lower + upper);
+}
+
+// ---- triangle shape -----------------------------------------------------------------------
+
+std::array<Vec3, 3> corners(const Mesh& mesh, FaceHandle face) {
+  auto vertex = mesh.cfv_iter(face);
+  const Vec3 a = mesh.point(*vertex);
+  const Vec3 b = mesh.point(*++vertex);
+  const Vec3 c = mesh.point(*++vertex);
+  return {a, b, c};
+}
+
+double min_angle_degrees(const std::array<Vec3, 3>& p) {
+  double smallest = std::numbers::pi;
+  for (int i = 0; i < 3; ++i) {
+    const Vec3& corner = p[static_cast<std::size_t>(i)];
+    const Vec3& next = p[static_cast<std::size_t>((i + 1) % 3)];
+    const Vec3& previous = p[static_cast<std::size_t>((i + 2) % 3)];
+    smallest = std::min(smallest, angle_between(next - corner, previous - corner));
+  }
+  return smallest * degrees_per_radian;
+}
+
+// sqrt(3)/2 * l_max / h_min with h_min = 2 area / l_max: equilateral triangles give 1.
+double aspect_ratio(const std::array<Vec3, 3>& p, double twice_area) {
+  const double longest = std::max({(p[1] - p[0]).sqrnorm(), (p[2] - p[1]).sqrnorm(),
+                                   (p[0] - p[2]).sqrnorm()});
+  return std::sqrt(3.0) * longest / (2.0 * twice_area);
+}
+
+// ---- point-to-triangle distance and the bounding-volume hierarchy --------------------------
+
+struct Triangle {
+  Vec3 a, b, c;
+};
+
+struct Box {
+  Vec3 min{0, 0, 0};
+  Vec3 max{0, 0, 0};
+  void extend(const Vec3& p) {
+    min.minimize(p);
+    max.maximize(p);
+  }
+  double squared_distance(const Vec3& p) const {
+    double sum = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+      const double gap = std::max(std::max(min[axis] - p[axis], p[axis] - max[axis]), 0.0);
+      sum += gap * gap;
+    }
+    return sum;
+  }
+};
+
+double squared_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double length2 = ab.sqrnorm();
+  const double t = length2 > 0 ? std::clamp(OpenMesh::dot(p - a, ab) / length2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).sqrnorm();
+}
+
+// Exact squared distance from p to a triangle: the region classification of Ericson,
+// "Real-Time Collision Detection" 5.1.5, with the face region measured along the normal
+// (no closest point is formed there, so a point over the face keeps full precision).
+// Zero-area triangles are the union of their edges.
+double squared_triangle_distance(const Vec3& p, const Triangle& t) {
+  const Vec3 ab = t.b - t.a, ac = t.c - t.a, ap = p - t.a;
+  const Vec3 normal = OpenMesh::cross(ab, ac);
+  const double normal2 = normal.sqrnorm();
+  if (normal2 == 0)
+    return std::min({squared_segment_distance(p, t.a, t.b), squared_segment_distance(p, t.b, t.c),
+                     squared_segment_distance(p, t.c, t.a)});
+  const double d1 = OpenMesh::dot(ab, ap), d2 = OpenMesh::dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return ap.sqrnorm();
+  const Vec3 bp = p - t.b;
+  const double d3 = OpenMesh::dot(ab, bp), d4 = OpenMesh::dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return bp.sqrnorm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (ap - (d1 / (d1 - d3)) * ab).sqrnorm();
+  const Vec3 cp = p - t.c;
+  const double d5 = OpenMesh::dot(ab, cp), d6 = OpenMesh::dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return cp.sqrnorm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (ap - (d2 / (d2 - d6)) * ac).sqrnorm();
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
+    return (bp - ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (t.c - t.b)).sqrnorm();
+  const double height = OpenMesh::dot(ap, normal);
+  return height * height / normal2;
+}
+
+// A bounding-volume hierarchy over triangles: median split on the longest axis of the
+// centroids, leaves of up to four triangles, stored depth first (left child = node + 1).
+// Nearest-triangle queries prune by box distance and start from a hint (the previous
+// query's triangle), which makes the spatially coherent sample sequences cheap.
+class TriangleTree {
+ public:
+  explicit TriangleTree(std::vector<Triangle> triangles) : triangles_(std::move(triangles)) {
+    if (triangles_.empty()) return;
+    std::vector<std::uint32_t> order(triangles_.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
+    std::vector<Vec3> centroids(triangles_.size());
+    for (std::size_t i = 0; i < triangles_.size(); ++i)
+      centroids[i] = (triangles_[i].a + triangles_[i].b + triangles_[i].c) / 3.0;
+    nodes_.reserve(2 * triangles_.size() / leaf_size + 2);
+    build(order, centroids, 0, static_cast<std::uint32_t>(order.size()));
+    std::vector<Triangle> reordered;
+    reordered.reserve(triangles_.size());
+    for (std::uint32_t index : order) reordered.push_back(triangles_[index]);
+    triangles_ = std::move(reordered);
+  }
+
+  bool empty() const { return triangles_.empty(); }
+
+  struct Nearest {
+    double squared_distance;
+    std::size_t triangle;
+  };
+
+  // Precondition: !empty() and hint < triangle count.
+  Nearest nearest(const Vec3& p, std::size_t hint) const {
+    Nearest best{squared_triangle_distance(p, triangles_[hint]), hint};
+    if (best.squared_distance == 0) return best;  // on the hint triangle: nothing is nearer
+    // Each entry carries its box distance, so a node's box is measured once; an entry is
+    // dropped when the best has improved past it by the time it is popped.
+    struct Entry {
+      std::uint32_t node;
+      double squared_distance;
+    };
+    std::array<Entry, 128> stack;  // depth + 1 entries at most (median splits: depth <= 32)
+    std::size_t top = 0;
+    stack[top++] = {0, nodes_[0].box.squared_distance(p)};
+    while (top > 0) {
+      const Entry entry = stack[--top];
+      if (entry.squared_distance >= best.squared_distance) continue;
+      const Node& node = nodes_[entry.node];
+      if (node.right == 0) {
+        for (std::uint32_t i = node.begin; i < node.end; ++i) {
+          const double d = squared_triangle_distance(p, triangles_[i]);
+          if (d < best.squared_distance) best = {d, i};
+        }
+        continue;
+      }
+      const Entry left{entry.node + 1, nodes_[entry.node + 1].box.squared_distance(p)};
+      const Entry right{node.right, nodes_[node.right].box.squared_distance(p)};
+      // The nearer child goes on top; a child that cannot beat the best is not pushed.
+      const bool left_nearer = left.squared_distance <= right.squared_distance;
+      const Entry& near = left_nearer ? left : right;
+      const Entry& far = left_nearer ? right : left;
+      if (far.squared_distance < best.squared_distance) stack[top++] = far;
+      if (near.squared_distance < best.squared_distance) stack[top++] = near;
+    }
+    return best;
+  }
+
+ private:
+  static constexpr std::uint32_t leaf_size = 4;
+
+  struct Node {
+    Box box;
+    std::uint32_t begin = 0, end = 0;  // triangle range (leaves)
+    std::uint32_t right = 0;           // right child; 0 marks a leaf
+  };
+
+  // Boxes are merged bottom-up: only leaves look at triangle corners.
+  std::uint32_t build(std::vector<std::uint32_t>& order, const std::vector<Vec3>& centroids,
+                      std::uint32_t begin, std::uint32_t end) {
+    const auto index = static_cast<std::uint32_t>(nodes_.size());
+    nodes_.push_back(Node{Box{}, begin, end, 0});
+    if (end - begin <= leaf_size) {
+      nodes_[index].box = leaf_box(order, begin, end);
+      return index;
+    }
+    Box spread{centroids[order[begin]], centroids[order[begin]]};
+    for (std::uint32_t i = begin; i < end; ++i) spread.extend(centroids[order[i]]);
+    const Vec3 extent = spread.max - spread.min;
+    const int axis = extent[0] >= extent[1] ? (extent[0] >= extent[2] ? 0 : 2)
+                                            : (extent[1] >= extent[2] ? 1 : 2);
+    const std::uint32_t middle = begin + (end - begin) / 2;
+    std::nth_element(order.begin() + begin, order.begin() + middle, order.begin() + end,
+                     [&](std::uint32_t x, std::uint32_t y) {
+                       return centroids[x][axis] < centroids[y][axis] ||
+                              (centroids[x][axis] == centroids[y][axis] && x < y);
+                     });
+    const std::uint32_t left = build(order, centroids, begin, middle);
+    const std::uint32_t right = build(order, centroids, middle, end);
+    Box box = nodes_[left].box;
+    box.extend(nodes_[right].box.min);
+    box.extend(nodes_[right].box.max);
+    nodes_[index].box = box;
+    nodes_[index].right = right;
+    return index;
+  }
+
+  Box leaf_box(const std::vector<std::uint32_t>& order, std::uint32_t begin,
+               std::uint32_t end) const {
+    Box box{triangles_[order[begin]].a, triangles_[order[begin]].a};
+    for (std::uint32_t i = begin; i < end; ++i) {
+      box.extend(triangles_[order[i]].a);
+      box.extend(triangles_[order[i]].b);
+      box.extend(triangles_[order[i]].c);
+    }
+    return box;
+  }
+
+  std::vector<Triangle> triangles_;
+  std::vector<Node> nodes_;
+};
+
+TriangleTree triangle_tree(const Mesh& mesh) {
+  std::vector<Triangle> triangles;
+  triangles.reserve(mesh.n_faces());
+  for (FaceHandle face : mesh.faces()) {
+    const auto p = corners(mesh, face);
+    triangles.push_back({p[0], p[1], p[2]});
+  }
+  return TriangleTree(std::move(triangles));
+}
+
+// Barycentric (u, v) of the centroids of the k*k triangles of the regular k-subdivision:
+// "upward" sub-triangles at ((i + 1/3) / k, (j + 1/3) / k), "downward" ones at
+// ((i + 2/3) / k, (j + 2/3) / k). All have the same area, so the plain mean over them is the
+// face's mean.
+std::vector<std::array<double, 2>> subdivision_centroids(int k) {
+  std::vector<std::array<double, 2>> points;
+  const double scale = 1.0 / (3.0 * k);
+  for (int i = 0; i < k; ++i)
+    for (int j = 0; i + j < k; ++j) {
+      points.push_back({(3 * i + 1) * scale, (3 * j + 1) * scale});
+      if (i + j < k - 1) points.push_back({(3 * i + 2) * scale, (3 * j + 2) * scale});
+    }
+  return points;
+}
+
+}  // namespace
+
+// ---- public functions -----------------------------------------------------------------------
+
+Statistics statistics(std::span<const double> values) {
+  Statistics result;
+  if (values.empty()) return result;
+  result.count = values.size();
+  const double n = static_cast<double>(values.size());
+  double sum = 0, squares = 0;
+  result.min = result.max = values.front();
+  for (double x : values) {
+    sum += x;
+    squares += x * x;
+    result.min = std::min(result.min, x);
+    result.max = std::max(result.max, x);
+  }
+  result.mean = sum / n;
+  result.rms = std::sqrt(squares / n);
+  // Second pass around the mean: no cancellation when the spread is tiny next to the mean
+  // (the aligned cylinder's H is 2 pi / n everywhere, its spread must come out 0).
+  double deviations = 0;
+  for (double x : values) deviations += (x - result.mean) * (x - result.mean);
+  result.std_dev = std::sqrt(deviations / n);
+  result.median = median_of(std::vector<double>(values.begin(), values.end()));
+  return result;
+}
+
+Histogram histogram(std::span<const double> values, double lower, double upper, std::size_t bins) {
+  if (bins < 1 || !(lower < upper))
+    throw std::invalid_argument(fmt::format(
+        "a histogram needs at least one bin and lower < upper (got {} bins over [{}, {}])", bins,
+        lower, upper));
+  Histogram result{lower, upper, std::vector<std::size_t>(bins, 0)};
+  const double width = (upper - lower) / static_cast<double>(bins);
+  for (double x : values) {
+    const double position = std::floor((x - lower) / width);
+    const double last = static_cast<double>(bins - 1);
+    result.counts[static_cast<std::size_t>(std::clamp(position, 0.0, last))] += 1;
+  }
+  return result;
+}
+
+double normal_jump(const Mesh& mesh, EdgeHandle edge) {
+  const auto [first, second] = edge_faces(mesh, edge);
+  if (!first.is_valid() || !second.is_valid()) return 0;
+  return jump_from_normals(mesh, edge, face_normal(mesh, first), face_normal(mesh, second));
+}
+
+double mean_curvature(const Mesh& mesh, FaceHandle face) {
+  if (is_zero(face_normal(mesh, face))) return 0;
+  double sum = 0;
+  for (HalfedgeHandle h : mesh.fh_range(face)) sum += normal_jump(mesh, mesh.edge_handle(h));
+  return sum;
+}
+
+std::vector<double> mean_curvatures(const Mesh& mesh) {
+  const std::vector<Vec3> normals = face_normals(mesh);
+  std::vector<double> jumps(mesh.n_edges(), 0.0);
+  for (EdgeHandle edge : mesh.edges())
+    jumps[static_cast<std::size_t>(edge.idx())] = jump_with(mesh, normals, edge);
+  std::vector<double> curvature(mesh.n_faces(), 0.0);
+  for (FaceHandle face : mesh.faces()) {
+    if (is_zero(normals[static_cast<std::size_t>(face.idx())])) continue;
+    double sum = 0;
+    for (HalfedgeHandle h : mesh.fh_range(face))
+      sum += jumps[static_cast<std::size_t>(mesh.edge_handle(h).idx())];
+    curvature[static_cast<std::size_t>(face.idx())] = sum;
+  }
+  return curvature;
+}
+
+NoiseMetrics normal_noise(const Mesh& mesh, std::span<const FaceHandle> faces,
+                          const NoiseOptions& options) {
+  const std::vector<FaceHandle> set = canonical_faces(mesh, faces);
+  const std::vector<char> member = membership(mesh, set);
+  const std::vector<Vec3> normals = face_normals(mesh);
+  auto degenerate = [&](FaceHandle face) {
+    return is_zero(normals[static_cast<std::size_t>(face.idx())]);
+  };
+
+  NoiseMetrics result;
+  result.faces = set.size();
+  std::vector<double> curvature(mesh.n_faces(), 0.0);
+  std::vector<double> curvatures;
+  curvatures.reserve(set.size());
+  for (FaceHandle face : set) {
+    if (degenerate(face)) {
+      ++result.degenerate_faces;
+      continue;
+    }
+    const double h = curvature_with(mesh, normals, face);
+    curvature[static_cast<std::size_t>(face.idx())] = h;
+    curvatures.push_back(h);
+  }
+
+  // Interior edges of F, each once (from its lower-index face), in face index order.
+  std::vector<double> jumps, differences;
+  for (FaceHandle face : set) {
+    if (degenerate(face)) continue;
+    for (HalfedgeHandle h : mesh.fh_range(face)) {
+      const FaceHandle other = mesh.opposite_face_handle(h);
+      if (!other.is_valid() || !member[static_cast<std::size_t>(other.idx())] ||
+          other.idx() < face.idx() || degenerate(other))
+        continue;
+      jumps.push_back(jump_with(mesh, normals, mesh.edge_handle(h)));
+      differences.push_back(std::abs(curvature[static_cast<std::size_t>(face.idx())] -
+                                     curvature[static_cast<std::size_t>(other.idx())]));
+    }
+  }
+
+  result.normal_jump = statistics(jumps);
+  result.normal_jump_histogram =
+      histogram(jumps, -options.histogram_range, options.histogram_range, options.histogram_bins);
+  result.mean_curvature = statistics(curvatures);
+  result.normal_noise = result.mean_curvature.std_dev;
+  result.roughness = statistics(differences).mean;
+  return result;
+}
+
+NoiseMetrics normal_noise(const Mesh& mesh, const NoiseOptions& options) {
+  return normal_noise(mesh, live_faces(mesh), options);
+}
+
+ReferenceMetrics reference_metrics(const Mesh& mesh, const ReferenceSurface& reference,
+                                   std::span<const FaceHandle> faces) {
+  const std::vector<FaceHandle> set = canonical_faces(mesh, faces);
+  std::vector<double> deviations;
+  deviations.reserve(set.size());
+  std::vector<char> touched(mesh.n_vertices(), 0);
+  for (FaceHandle face : set) {
+    for (VertexHandle vertex : mesh.fv_range(face)) touched[static_cast<std::size_t>(vertex.idx())] = 1;
+    const Vec3 normal = face_normal(mesh, face);
+    if (is_zero(normal)) continue;
+    const ClosestPoint closest = reference.closest(face_centroid(mesh, face));
+    deviations.push_back(angle_between(normal, closest.normal) * degrees_per_radian);
+  }
+  std::vector<double> distances;
+  for (std::size_t i = 0; i < touched.size(); ++i)
+    if (touched[i])
+      distances.push_back(reference.closest(mesh.point(VertexHandle(static_cast<int>(i)))).distance);
+
+  ReferenceMetrics result;
+  result.normal_deviation_degrees = statistics(deviations);
+  result.vertex_distance = statistics(distances);
+  const double diagonal = bounds(mesh).diagonal();
+  if (diagonal > 0) {
+    result.relative_mean_distance = result.vertex_distance.mean / diagonal;
+    result.relative_max_distance = result.vertex_distance.max / diagonal;
+  }
+  return result;
+}
+
+ReferenceMetrics reference_metrics(const Mesh& mesh, const ReferenceSurface& reference) {
+  return reference_metrics(mesh, reference, live_faces(mesh));
+}
+
+QualityMetrics triangle_quality(const Mesh& mesh, std::span<const FaceHandle> faces) {
+  const std::vector<FaceHandle> set = canonical_faces(mesh, faces);
+  QualityMetrics result;
+  std::vector<double> angles, ratios;
+  angles.reserve(set.size());
+  ratios.reserve(set.size());
+  for (FaceHandle face : set) {
+    const auto p = corners(mesh, face);
+    const double twice_area = OpenMesh::cross(p[1] - p[0], p[2] - p[0]).norm();
+    if (twice_area == 0) {
+      ++result.degenerate_faces;
+      continue;
+    }
+    angles.push_back(min_angle_degrees(p));
+    ratios.push_back(aspect_ratio(p, twice_area));
+  }
+  result.min_angle_degrees = statistics(angles);
+  result.aspect_ratio = statistics(ratios);
+  return result;
+}
+
+QualityMetrics triangle_quality(const Mesh& mesh) {
+  return triangle_quality(mesh, live_faces(mesh));
+}
+
+MeshCounts count_elements(const Mesh& mesh) {
+  MeshCounts counts;
+  for ([[maybe_unused]] VertexHandle vertex : mesh.vertices()) ++counts.vertices;
+  for (FaceHandle face : mesh.faces()) {
+    ++counts.faces;
+    if (is_zero(face_normal(mesh, face))) ++counts.degenerate_faces;
+  }
+  for (EdgeHandle edge : mesh.edges()) {
+    ++counts.edges;
+    if (mesh.is_boundary(edge)) ++counts.boundary_edges;
+  }
+  return counts;
+}
+
+HausdorffResult hausdorff_one_sided(const Mesh& from, const Mesh& to,
+                                    const HausdorffOptions& options) {
+  if (options.face_subdivision < 1 || options.face_subdivision > 16)
+    throw std::invalid_argument(fmt::format(
+        "face_subdivision must be in [1, 16] (got {})", options.face_subdivision));
+  HausdorffResult result;
+  std::size_t vertex_count = 0;
+  for ([[maybe_unused]] VertexHandle vertex : from.vertices()) ++vertex_count;
+  if (vertex_count == 0) return result;
+  const TriangleTree tree = triangle_tree(to);
+  if (tree.empty())
+    throw GeometryError("cannot measure the distance to a mesh without faces");
+
+  std::size_t hint = 0;
+  auto distance = [&](const Vec3& p) {
+    const TriangleTree::Nearest nearest = tree.nearest(p, hint);
+    hint = nearest.triangle;
+    return std::sqrt(nearest.squared_distance);
+  };
+  double vertex_sum = 0;
+  for (VertexHandle vertex : from.vertices()) {
+    const double d = distance(from.point(vertex));
+    vertex_sum += d;
+    result.max = std::max(result.max, d);
+  }
+  const auto pattern = subdivision_centroids(options.face_subdivision);
+  double weighted_sum = 0, total_area = 0;
+  std::size_t face_samples = 0;
+  for (FaceHandle face : from.faces()) {
+    const auto p = corners(from, face);
+    const Vec3 ab = p[1] - p[0], ac = p[2] - p[0];
+    double face_sum = 0;
+    for (const auto& [u, v] : pattern) {
+      const double d = distance(p[0] + u * ab + v * ac);
+      face_sum += d;
+      result.max = std::max(result.max, d);
+    }
+    const double area = 0.5 * OpenMesh::cross(ab, ac).norm();
+    weighted_sum += area * face_sum / static_cast<double>(pattern.size());
+    total_area += area;
+    face_samples += pattern.size();
+  }
+  result.samples = vertex_count + face_samples;
+  result.mean = total_area > 0 ? weighted_sum / total_area
+                               : vertex_sum / static_cast<double>(vertex_count);
+  return result;
+}
+
+HausdorffDistance hausdorff(const Mesh& a, const Mesh& b, const HausdorffOptions& options) {
+  HausdorffDistance result;
+  result.a_to_b = hausdorff_one_sided(a, b, options);
+  result.b_to_a = hausdorff_one_sided(b, a, options);
+  result.max = std::max(result.a_to_b.max, result.b_to_a.max);
+  return result;
+}
+
+MeshMetrics measure(const Mesh& mesh, const MetricsOptions& options) {
+  const std::vector<FaceHandle> faces = options.faces ? *options.faces : live_faces(mesh);
+  MeshMetrics result;
+  result.counts = count_elements(mesh);
+  result.noise = normal_noise(mesh, faces, options.noise);
+  result.quality = triangle_quality(mesh, faces);
+  if (options.reference) result.reference = reference_metrics(mesh, *options.reference, faces);
+  if (options.input) result.hausdorff = hausdorff(mesh, *options.input, options.sampling);
+  return result;
+}
+
+}  // namespace fishbone::geom

@@ -1,0 +1,42 @@
+#include "geom/number_format.h"
+
+#include <charconv>
+#include <fmt/format.h>
+
+namespace fishbone::geom {
+
+namespace {
+
+// fmt 9's "{}" for floating point is Dragonbox shortest round-trip and never uses the locale.
+// The longest double it produces is 24 characters ("-2.2250738585072014e-308"); 32 is enough.
+template <typename Real>
+void append_shortest(std::string& out, Real value) {
+  char buffer[32];
+  const auto result = fmt::format_to_n(buffer, sizeof buffer, "{}", value);
+  out.append(buffer, result.out);
+}
+
+}  // namespace
+
+std::string format_number(double value) {
+  std::string text;
+  append_shortest(text, value);
+  return text;
+}
+
+void append_number(std::string& out, double value) { append_shortest(out, value); }
+
+void append_number(std::string& out, float value) { append_shortest(out, value); }
+
+std::optional<double> parse_number(std::string_view text) {
+  const char* first = text.data();
+  const char* last = first + text.size();
+  // from_chars rejects a leading '+', which some mesh writers emit.
+  if (first != last && *first == '+' && last - first > 1 && first[1] != '-') ++first;
+  double value = 0;
+  const auto [end, error] = std::from_chars(first, last, value);
+  if (error != std::errc() || end != last) return std::nullopt;
+  return value;
+}
+
+}  // namespace fishbone::geom

@@ -1,0 +1,132 @@
+#pragma once
+// Trajectories: curves running along the feature, across the ribs, stored as one rib coordinate
+// u per rib (paper, section 4: "Additional trajectories can be defined by marching from rib to rib
+// according to some selection criterion"; DESIGN.md, "Trajectories", "Construction notes:
+// Criteria"). docs/method-trajectories.md has the decisions and the measured figures.
+//
+// A criterion is the rule that marches a trajectory from rib to rib. Each one is a pure function
+// of (mesh, ribs, its parameters):
+//  - offset(d, from = t): u_i = t.u_i + d (t absent: the backbone's u = 0, so u_i = d): constant
+//    arc-length distance along every rib (the paper's "same geodesic distance to an already
+//    existing trajectory").
+//  - orthogonal(seed = p): from the seed rib, step to the next rib in the direction
+//    g = N x r orthogonal to the current rib (N surface normal, r rib tangent) up to the next
+//    rib's plane, then take that rib's nearest point; marched both ways to both ends (the paper's
+//    "principal direction property of trajectories").
+//  - crest(): the middle of the bend on each rib: where the signed turning of the rib,
+//    accumulated inside a search window around the previous rib's crest, reaches half of its
+//    total (the paper's "local curvature maximum to trace a sharp feature line"; univariate
+//    feature detection within each rib).
+//  - through([points]): the interpolating spline through the points, met with each rib's plane,
+//    projected onto the rib (the paper's "interpolate a given set of points by a smooth curve").
+//
+// Every criterion that cannot continue throws GeometryError naming the rib and saying why and
+// what would work; arguments out of range throw std::invalid_argument.
+//
+// Closed ribs: u values are stored as computed (not wrapped), so u differences stay arc lengths;
+// Rib::position_at and friends wrap.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "geom/mesh.h"
+#include "geom/ribs.h"
+#include "geom/surface_point.h"
+
+namespace fishbone::geom {
+
+// One rib coordinate per rib: u[i] lies on ribs.ribs[i] (Rib::contains(u[i])). A plain value.
+struct Trajectory {
+  std::vector<double> u;
+  // What made it, for messages: "offset(0.5)", "offset(0.5, from = crest())", "orthogonal",
+  // "crest()", "through(3 points)".
+  std::string criterion;
+};
+
+// The 3D point of the trajectory on rib i (Rib::position_at). Throws std::invalid_argument when
+// the trajectory has another rib count than `ribs` or i is out of range; std::out_of_range
+// (Rib::normalize) when u[i] is not on the rib.
+Vec3 trajectory_point(const Ribs& ribs, const Trajectory& trajectory, std::size_t i);
+// All of them, in rib order.
+std::vector<Vec3> trajectory_points(const Ribs& ribs, const Trajectory& trajectory);
+// The surface point of the trajectory on rib i (surface_point_at); `mesh` is the mesh the ribs
+// were cut from.
+SurfacePoint trajectory_surface_point(const Mesh& mesh, const Ribs& ribs,
+                                      const Trajectory& trajectory, std::size_t i);
+
+// ---------------------------------------------------------------------------------------------
+// Criteria: parameters as plain values, one function each, and one dispatch.
+
+struct Offset {
+  double distance = 0;              // d, signed rib arc length
+  std::optional<Trajectory> from;   // absent: the backbone's u = 0
+};
+
+// Seed of an orthogonal trajectory given on a rib: rib index and u on it.
+struct RibSeed {
+  std::size_t rib = 0;
+  double u = 0;
+};
+
+struct Orthogonal {
+  // A 3D point (projected onto the nearest rib point of the nearest rib; ties: the lower rib
+  // index, the smaller u) or a rib and u.
+  std::variant<Vec3, RibSeed> seed = Vec3(0, 0, 0);
+};
+
+struct Crest {
+  // Half-width of the search window in rib arc length; 0 = default_crest_window x ribs.reach.
+  double window = 0;
+  // A window whose turning adds up to less than this (degrees, absolute value) holds no bend.
+  double min_turning_degrees = 1;
+  std::optional<double> spread;
+  double spread_segments = 1.5;
+};
+inline constexpr double default_crest_window = 0.5;
+
+struct Through {
+  std::vector<Vec3> points;  // at least 2; the interpolating spline of geom/backbone.h
+};
+
+using Criterion = std::variant<Offset, Orthogonal, Crest, Through>;
+
+// offset: u_i = from.u_i + d. Throws GeometryError for the first open rib that does not contain
+// u_i ("offset(1): rib 3 does not reach u = 1 (its u range is [-0.8123, 0.8123], ending at the
+// reach); offsets in [-0.8123, 0.8123] fit on every rib: use a smaller |d| or a larger reach");
+// std::invalid_argument for a non-finite d or a `from` with another rib count.
+Trajectory offset_trajectory(const Ribs& ribs, const Offset& offset);
+
+// orthogonal: see above. The surface normal at a rib point is the normal of the face of the
+// segment holding u (Rib::segment_at). Throws GeometryError naming the rib where the step
+// cannot continue: the direction runs parallel to the next plane, the step meets the next plane
+// farther than the reach from that rib, or beyond the end of an open rib;
+// std::invalid_argument for a RibSeed outside the ribs (or u not on its rib), a non-finite seed.
+Trajectory orthogonal_trajectory(const Mesh& mesh, const Ribs& ribs, const Orthogonal& orthogonal);
+
+// crest: on rib i, the window is [c - w, c + w] clipped to an open rib (wrapping on a closed
+// one, w <= perimeter / 2), c = 0 on the first rib and the previous rib's crest u after.
+// The accumulation function G is piecewise linear in u: at the k-th rib corner inside the
+// window G(u_k) = (turning before it) + theta_k / 2, 0 at the window's start, the total T at
+// its end; each corner's signed turning theta_k (about the rib plane's normal) is spread
+// uniformly, half over each adjacent segment. The crest is the midpoint of the first and the
+// last u where G = T / 2. A crease that is a line of mesh edges is a single corner of the rib,
+// where G = T / 2 exactly: the crest is the crease point. Throws GeometryError when
+// |T| < min_turning ("crest: rib 12: no bend within the search window u in [-0.4, 0.4]; the
+// backbone is not near a feature there (...)"); std::invalid_argument for a negative or
+// non-finite window or min_turning.
+Trajectory crest_trajectory(const Ribs& ribs, const Crest& crest);
+
+// through: see above. On rib i, the root of f(s) = plane_i.signed_distance(curve(s)) nearest
+// the station (roots bracketed on a fine sampling of the curve, refined by bisection), projected
+// with Rib::nearest_u. Throws GeometryError when the curve does not meet a rib's plane, or meets
+// it farther than the reach from the rib (naming the rib); std::invalid_argument for fewer than
+// 2 points; make_backbone's errors for coincident consecutive points.
+Trajectory through_trajectory(const Ribs& ribs, const Through& through);
+
+// The dispatch: the criterion's function above (`mesh` is used by orthogonal only).
+Trajectory trajectory(const Mesh& mesh, const Ribs& ribs, const Criterion& criterion);
+
+}  // namespace fishbone::geom

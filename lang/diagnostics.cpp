@@ -1,0 +1,109 @@
+#include "lang/diagnostics.h"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+namespace fishbone::lang {
+namespace {
+
+bool is_continuation_byte(char c) {
+  return (static_cast<unsigned char>(c) & 0xC0) == 0x80;
+}
+
+// Blanks that line up with `prefix` on a terminal: tabs stay tabs, one space per UTF-8 character.
+std::string blank_like(std::string_view prefix) {
+  std::string blank;
+  for (const char c : prefix) {
+    if (c == '\t') {
+      blank += '\t';
+    } else if (!is_continuation_byte(c)) {
+      blank += ' ';
+    }
+  }
+  return blank;
+}
+
+std::size_t character_count(std::string_view text) {
+  return static_cast<std::size_t>(
+      std::count_if(text.begin(), text.end(), [](char c) { return !is_continuation_byte(c); }));
+}
+
+std::string caret_line(std::string_view line, const SourceRange& range) {
+  const std::size_t start = std::min(range.begin.column - 1, line.size());
+  std::string caret = blank_like(line.substr(0, start)) + '^';
+  std::size_t stop = line.size();
+  if (range.end.line == range.begin.line) stop = std::min(range.end.column - 1, line.size());
+  if (stop > start + 1) {
+    const std::size_t underlined = character_count(line.substr(start, stop - start));
+    if (underlined > 1) caret += std::string(underlined - 1, '~');
+  }
+  return caret;
+}
+
+}  // namespace
+
+void Diagnostics::error(SourceRange range, std::string message) {
+  add({Severity::error, std::move(range), std::move(message)});
+}
+
+void Diagnostics::warning(SourceRange range, std::string message) {
+  add({Severity::warning, std::move(range), std::move(message)});
+}
+
+void Diagnostics::note(SourceRange range, std::string message) {
+  add({Severity::note, std::move(range), std::move(message)});
+}
+
+void Diagnostics::add(Diagnostic diagnostic) { entries_.push_back(std::move(diagnostic)); }
+
+void Diagnostics::append(const Diagnostics& other) {
+  entries_.insert(entries_.end(), other.entries_.begin(), other.entries_.end());
+}
+
+std::size_t Diagnostics::error_count() const {
+  return static_cast<std::size_t>(std::count_if(entries_.begin(), entries_.end(), [](const auto& d) {
+    return d.severity == Severity::error;
+  }));
+}
+
+std::size_t Diagnostics::warning_count() const {
+  return static_cast<std::size_t>(std::count_if(entries_.begin(), entries_.end(), [](const auto& d) {
+    return d.severity == Severity::warning;
+  }));
+}
+
+std::string Diagnostics::format() const {
+  std::string text;
+  for (const auto& diagnostic : entries_) text += format_diagnostic(diagnostic);
+  return text;
+}
+
+const char* severity_name(Severity severity) {
+  switch (severity) {
+    case Severity::error: return "error";
+    case Severity::warning: return "warning";
+    case Severity::note: return "note";
+  }
+  return "error";
+}
+
+std::string diagnostic_header(const Diagnostic& diagnostic) {
+  if (!diagnostic.range.valid()) {
+    return fmt::format("{}: {}", severity_name(diagnostic.severity), diagnostic.message);
+  }
+  const auto& begin = diagnostic.range.begin;
+  return fmt::format("{}:{}:{}: {}: {}", diagnostic.range.file->name(), begin.line, begin.column,
+                     severity_name(diagnostic.severity), diagnostic.message);
+}
+
+std::string format_diagnostic(const Diagnostic& diagnostic) {
+  std::string text = diagnostic_header(diagnostic) + '\n';
+  if (!diagnostic.range.valid()) return text;
+  const std::string_view line = diagnostic.range.file->line(diagnostic.range.begin.line);
+  text += std::string(line) + '\n';
+  text += caret_line(line, diagnostic.range) + '\n';
+  return text;
+}
+
+}  // namespace fishbone::lang

@@ -1,0 +1,57 @@
+#pragma once
+// Diagnostics are API: `file:line:col: error: message`, then the source line, then a caret under the
+// span (`^~~~`), exactly as GCC and Clang print them. Tests pin the texts.
+//
+// A Diagnostics collector gathers every error, warning and note of one parse, check or run, in the
+// order they were found; a note belongs to the error or warning before it.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "lang/source.h"
+
+namespace fishbone::lang {
+
+enum class Severity { error, warning, note };
+
+struct Diagnostic {
+  Severity severity = Severity::error;
+  SourceRange range;  // may be invalid: then the header has no position and no source line
+  std::string message;
+};
+
+class Diagnostics {
+ public:
+  void error(SourceRange range, std::string message);
+  void warning(SourceRange range, std::string message);
+  void note(SourceRange range, std::string message);
+  void add(Diagnostic diagnostic);
+  void append(const Diagnostics& other);
+  void clear() { entries_.clear(); }
+
+  const std::vector<Diagnostic>& entries() const { return entries_; }
+  bool empty() const { return entries_.empty(); }
+  std::size_t error_count() const;
+  std::size_t warning_count() const;
+  bool has_errors() const { return error_count() > 0; }
+
+  // Every entry formatted by format_diagnostic, in order.
+  std::string format() const;
+
+ private:
+  std::vector<Diagnostic> entries_;
+};
+
+// "error", "warning" or "note".
+const char* severity_name(Severity severity);
+
+// The first line of a diagnostic: "file:line:col: error: message" (no newline).
+std::string diagnostic_header(const Diagnostic& diagnostic);
+
+// The header, the source line and the caret line, each ending in '\n'. The caret line keeps the
+// tabs of the source line so the caret lines up; a span that runs past its line is underlined to
+// the end of that line.
+std::string format_diagnostic(const Diagnostic& diagnostic);
+
+}  // namespace fishbone::lang

@@ -1,0 +1,244 @@
+#include "lang/value.h"
+
+#include <bit>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "lang/errors.h"
+
+namespace fishbone::lang {
+namespace {
+
+// splitmix64's finaliser: a strong, portable 64-bit mix.
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+std::uint64_t combine(std::uint64_t seed, std::uint64_t value) { return mix(seed ^ mix(value)); }
+
+std::uint64_t hash_text(std::string_view text) {
+  std::uint64_t h = 0xCBF29CE484222325ull;  // FNV-1a, then mixed
+  for (const char c : text) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001B3ull;
+  return mix(h);
+}
+
+std::uint64_t hash_number(double number) {
+  if (number == 0) number = 0;            // -0 == 0
+  if (std::isnan(number)) return 0x7FF8;  // every NaN alike
+  return mix(std::bit_cast<std::uint64_t>(number));
+}
+
+[[noreturn]] void wrong_kind(const char* expected, const Value& value) {
+  throw ValueError(fmt::format("expected {}, not {}", with_article(expected),
+                               with_article(type_name(value))));
+}
+
+// The string as a .fish literal: quotes, and escapes for what would break the line.
+std::string quote(std::string_view text) {
+  std::string quoted = "\"";
+  for (const char c : text) {
+    switch (c) {
+      case '"': quoted += "\\\""; break;
+      case '\\': quoted += "\\\\"; break;
+      case '\n': quoted += "\\n"; break;
+      case '\t': quoted += "\\t"; break;
+      case '\r': quoted += "\\r"; break;
+      case '\0': quoted += "\\0"; break;
+      default: quoted += c;
+    }
+  }
+  return quoted + '"';
+}
+
+std::string join_display(const List& values) {
+  std::string text;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i > 0) text += ", ";
+    text += to_display(values[i]);
+  }
+  return text;
+}
+
+}  // namespace
+
+std::string Object::describe() const { return fmt::format("<{}>", type_name()); }
+
+std::optional<Record> Object::to_record() const { return std::nullopt; }
+
+Value Value::vector(Vector components) { return Value(Data(std::move(components))); }
+
+Value Value::list(List elements) {
+  return Value(Data(std::make_shared<const List>(std::move(elements))));
+}
+
+Value Value::record(Record record) {
+  return Value(Data(std::make_shared<const Record>(std::move(record))));
+}
+
+Value Value::function(CallablePtr function) { return Value(Data(std::move(function))); }
+
+Value Value::object(ObjectPtr object) { return Value(Data(std::move(object))); }
+
+ValueKind Value::kind() const { return static_cast<ValueKind>(data_.index()); }
+
+double Value::as_number() const {
+  if (!is_number()) wrong_kind("number", *this);
+  return std::get<double>(data_);
+}
+
+const std::string& Value::as_string() const {
+  if (!is_string()) wrong_kind("string", *this);
+  return std::get<std::string>(data_);
+}
+
+bool Value::as_bool() const {
+  if (!is_bool()) wrong_kind("bool", *this);
+  return std::get<bool>(data_);
+}
+
+const Vector& Value::as_vector() const {
+  if (!is_vector()) wrong_kind("vector", *this);
+  return std::get<Vector>(data_);
+}
+
+const List& Value::as_list() const {
+  if (!is_list()) wrong_kind("list", *this);
+  return *std::get<std::shared_ptr<const List>>(data_);
+}
+
+const Record& Value::as_record() const {
+  if (!is_record()) wrong_kind("record", *this);
+  return *std::get<std::shared_ptr<const Record>>(data_);
+}
+
+const CallablePtr& Value::as_function() const {
+  if (!is_function()) wrong_kind("function", *this);
+  return std::get<CallablePtr>(data_);
+}
+
+const ObjectPtr& Value::as_object() const {
+  if (!is_object()) wrong_kind("object", *this);
+  return std::get<ObjectPtr>(data_);
+}
+
+Record::Record(std::initializer_list<Field> fields) {
+  for (const auto& [name, value] : fields) set(name, value);
+}
+
+Record& Record::set(std::string name, Value value) {
+  for (auto& field : fields_) {
+    if (field.first == name) {
+      field.second = std::move(value);
+      return *this;
+    }
+  }
+  fields_.emplace_back(std::move(name), std::move(value));
+  return *this;
+}
+
+const Value* Record::find(std::string_view name) const {
+  for (const auto& field : fields_) {
+    if (field.first == name) return &field.second;
+  }
+  return nullptr;
+}
+
+const Value& Record::at(std::string_view name) const {
+  if (const Value* value = find(name)) return *value;
+  throw ValueError(fmt::format("the record has no field '{}'", name));
+}
+
+bool operator==(const Record& a, const Record& b) { return a.fields() == b.fields(); }
+
+bool operator==(const Value& a, const Value& b) {
+  if (a.kind() != b.kind()) return false;
+  switch (a.kind()) {
+    case ValueKind::number: return a.as_number() == b.as_number();
+    case ValueKind::string: return a.as_string() == b.as_string();
+    case ValueKind::boolean: return a.as_bool() == b.as_bool();
+    case ValueKind::vector: return a.as_vector() == b.as_vector();
+    case ValueKind::list: return a.as_list() == b.as_list();
+    case ValueKind::record: return a.as_record() == b.as_record();
+    case ValueKind::function: return a.as_function() == b.as_function();
+    case ValueKind::object: return a.as_object() == b.as_object();
+  }
+  return false;
+}
+
+std::uint64_t hash_value(const Value& value) {
+  std::uint64_t h = mix(static_cast<std::uint64_t>(value.kind()) + 1);
+  switch (value.kind()) {
+    case ValueKind::number: return combine(h, hash_number(value.as_number()));
+    case ValueKind::string: return combine(h, hash_text(value.as_string()));
+    case ValueKind::boolean: return combine(h, value.as_bool() ? 1 : 2);
+    case ValueKind::vector:
+      for (const double c : value.as_vector()) h = combine(h, hash_number(c));
+      return h;
+    case ValueKind::list:
+      for (const Value& element : value.as_list()) h = combine(h, hash_value(element));
+      return h;
+    case ValueKind::record:
+      for (const auto& [name, field] : value.as_record().fields()) {
+        h = combine(combine(h, hash_text(name)), hash_value(field));
+      }
+      return h;
+    case ValueKind::function: return combine(h, hash_text(value.as_function()->describe()));
+    case ValueKind::object: return combine(h, hash_text(value.as_object()->type_name()));
+  }
+  return h;
+}
+
+std::string type_name(const Value& value) {
+  switch (value.kind()) {
+    case ValueKind::number: return "number";
+    case ValueKind::string: return "string";
+    case ValueKind::boolean: return "bool";
+    case ValueKind::vector: return "vector";
+    case ValueKind::list: return "list";
+    case ValueKind::record: return "record";
+    case ValueKind::function: return "function";
+    case ValueKind::object: return std::string(value.as_object()->type_name());
+  }
+  return "value";
+}
+
+std::string with_article(std::string_view name) {
+  const bool vowel = !name.empty() && std::string_view("aeiou").find(name.front()) != std::string_view::npos;
+  return fmt::format("{} {}", vowel ? "an" : "a", name);
+}
+
+std::string format_number(double number) { return fmt::format("{}", number); }
+
+std::string to_display(const Value& value) {
+  switch (value.kind()) {
+    case ValueKind::number: return format_number(value.as_number());
+    case ValueKind::string: return quote(value.as_string());
+    case ValueKind::boolean: return value.as_bool() ? "true" : "false";
+    case ValueKind::vector: {
+      std::string text;
+      for (const double c : value.as_vector()) {
+        text += text.empty() ? "(" : ", ";
+        text += format_number(c);
+      }
+      return text + ")";
+    }
+    case ValueKind::list: return fmt::format("[{}]", join_display(value.as_list()));
+    case ValueKind::record: {
+      std::string text;
+      for (const auto& [name, field] : value.as_record().fields()) {
+        text += text.empty() ? "" : ", ";
+        text += fmt::format("{} = {}", name, to_display(field));
+      }
+      return fmt::format("{{{}}}", text);
+    }
+    case ValueKind::function: return fmt::format("<{}>", value.as_function()->describe());
+    case ValueKind::object: return value.as_object()->describe();
+  }
+  return "?";
+}
+
+}  // namespace fishbone::lang

@@ -1,2 +1,0 @@
-// Placeholder translation unit until the builtin tables land.
-namespace fishbone::stdlib {}

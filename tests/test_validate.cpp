@@ -1,0 +1,236 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "geom/errors.h"
+#include "geom/io.h"
+#include "geom/validate.h"
+
+using namespace fishbone::geom;
+
+namespace {
+
+using Strings = std::vector<std::string>;
+
+LoadedMesh load_off(const std::string& text) {
+  return read_mesh_from_string(text, MeshFormat::off, "test.off");
+}
+
+// OFF text of a regular tetrahedron (outward faces) plus extra vertices and faces.
+std::string tetrahedron_off(const std::string& extra_vertices = "", int extra_vertex_count = 0,
+                            const std::string& extra_faces = "", int extra_face_count = 0,
+                            const std::string& last_face = "3 1 2 3\n") {
+  return "OFF\n" + std::to_string(4 + extra_vertex_count) + " " +
+         std::to_string(4 + extra_face_count) + " 0\n" +
+         "0 0 0\n1 0 0\n0 1 0\n0 0 1\n" + extra_vertices + "3 0 2 1\n3 0 1 3\n3 0 3 2\n" +
+         last_face + extra_faces;
+}
+
+// A torus grid of n x m quads, each split into two triangles: closed, genus 1.
+IndexedTriangles torus(int n, int m) {
+  IndexedTriangles torus;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) {
+      const double u = 2 * M_PI * i / n, v = 2 * M_PI * j / m;
+      torus.points.emplace_back((2 + std::cos(v)) * std::cos(u), (2 + std::cos(v)) * std::sin(u),
+                                std::sin(v));
+    }
+  auto id = [&](int i, int j) { return ((i + n) % n) * m + (j + m) % m; };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) {
+      torus.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      torus.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return torus;
+}
+
+std::uint64_t below(std::mt19937_64& engine, std::uint64_t bound) { return engine() % bound; }
+
+}  // namespace
+
+TEST_CASE("validate: a clean closed mesh has no warnings and the expected topology") {
+  const LoadedMesh loaded = load_off(tetrahedron_off());
+  CHECK(loaded.warnings.empty());
+  const ValidationReport& report = loaded.report;
+  CHECK(report.vertices == 4);
+  CHECK(report.faces == 4);
+  CHECK(report.edges == 6);
+  CHECK(report.euler_characteristic == 2);
+  CHECK(report.genus == 0);
+  CHECK(report.closed);
+  CHECK(report.manifold);
+  CHECK(report.components == 1);
+  CHECK(report.boundary_loops == 0);
+}
+
+TEST_CASE("validate: non-manifold edges: a fin and a flipped face, faces dropped") {
+  // A third face on edge 0-1 (a fin): dropped, its lone vertex goes with it.
+  const LoadedMesh fin = load_off(tetrahedron_off("0.5 -1 0\n", 1, "3 0 1 4\n", 1));
+  CHECK(fin.warnings == Strings{"1 non-manifold edge (faces dropped: 1)",
+                                "1 isolated vertex removed"});
+  CHECK(fin.report.non_manifold_edges == 1);
+  CHECK(fin.report.faces_dropped == 1);
+  CHECK(fin.report.closed);
+  // The last face runs the wrong way round: all three of its edges are inconsistent.
+  const LoadedMesh flipped = load_off(tetrahedron_off("", 0, "", 0, "3 1 3 2\n"));
+  CHECK(flipped.warnings == Strings{"3 non-manifold edges (faces dropped: 1)",
+                                    "1 hole (boundary loop of 3 edges)"});
+  CHECK(flipped.mesh.n_faces() == 3);
+  CHECK(!flipped.report.closed);
+  CHECK(validate(flipped.mesh).manifold);
+}
+
+TEST_CASE("validate: a non-manifold vertex is split into one vertex per fan") {
+  // Two tetrahedra sharing only vertex 0.
+  const std::string text =
+      "OFF\n7 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-1 0 0\n0 -1 0\n0 0 -1\n"
+      "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"
+      "3 0 5 4\n3 0 4 6\n3 0 6 5\n3 4 5 6\n";
+  const LoadedMesh loaded = load_off(text);
+  CHECK(loaded.warnings ==
+        Strings{"1 non-manifold vertex (split by fan: 1 vertex added)", "2 components"});
+  CHECK(loaded.mesh.n_vertices() == 8);
+  CHECK(loaded.mesh.point(VertexHandle(7)) == Vec3(0, 0, 0));
+  CHECK(loaded.report.closed);
+  CHECK(loaded.report.genus == 0);
+  CHECK(loaded.report.euler_characteristic == 4);
+  // A bowtie of two triangles: open, so two holes as well.
+  const LoadedMesh bowtie =
+      load_off("OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n-1 0 0\n-1 -1 0\n3 0 1 2\n3 0 3 4\n");
+  CHECK(bowtie.warnings == Strings{"1 non-manifold vertex (split by fan: 1 vertex added)",
+                                   "2 holes (boundary loops of 3 and 3 edges)", "2 components"});
+}
+
+TEST_CASE("validate: degenerate faces (repeated index, zero area) are removed") {
+  // Vertex 4 is the exact midpoint of edge 0-1: face 0 4 1 has zero area.
+  const LoadedMesh loaded =
+      load_off(tetrahedron_off("0.5 0 0\n", 1, "3 0 4 1\n3 2 2 3\n", 2));
+  CHECK(loaded.warnings == Strings{"2 degenerate faces removed", "1 isolated vertex removed"});
+  CHECK(loaded.report.degenerate_faces == 2);
+  CHECK(loaded.mesh.n_faces() == 4);
+  CHECK(loaded.report.closed);
+}
+
+TEST_CASE("validate: holes are reported with their boundary loop lengths") {
+  // A square of 2 triangles with a square hole: an annulus of 8 triangles.
+  const std::string annulus =
+      "OFF\n8 8 0\n0 0 0\n3 0 0\n3 3 0\n0 3 0\n1 1 0\n2 1 0\n2 2 0\n1 2 0\n"
+      "3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n";
+  const LoadedMesh loaded = load_off(annulus);
+  CHECK(loaded.warnings == Strings{"2 holes (boundary loops of 4 and 4 edges)"});
+  CHECK(loaded.report.boundary_loop_edges == std::vector<int>{4, 4});
+  CHECK(loaded.report.genus == 0);
+  CHECK(loaded.report.euler_characteristic == 0);
+  const LoadedMesh open = load_off(tetrahedron_off("", 0, "", -1, ""));
+  CHECK(open.warnings == Strings{"1 hole (boundary loop of 3 edges)"});
+  CHECK(open.report.genus == 0);
+}
+
+TEST_CASE("validate: two components and an isolated vertex") {
+  const std::string two =
+      "OFF\n9 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n5 0 0\n6 0 0\n5 1 0\n5 0 1\n9 9 9\n"
+      "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n3 4 6 5\n3 4 5 7\n3 4 7 6\n3 5 6 7\n";
+  const LoadedMesh loaded = load_off(two);
+  CHECK(loaded.warnings == Strings{"1 isolated vertex removed", "2 components"});
+  CHECK(loaded.report.components == 2);
+  CHECK(loaded.report.isolated_vertices == 1);
+  CHECK(loaded.mesh.n_vertices() == 8);
+  CHECK(loaded.report.closed);
+}
+
+TEST_CASE("validate: an empty mesh and a mesh without faces say so") {
+  CHECK(load_off("OFF\n0 0 0\n").warnings == Strings{"no faces"});
+  CHECK(load_off("OFF\n2 0 0\n0 0 0\n1 1 1\n").warnings ==
+        Strings{"2 isolated vertices removed", "no faces"});
+}
+
+TEST_CASE("validate: meshes built in code") {
+  const BuiltMesh built = build_mesh(torus(12, 7));
+  CHECK(validation_warnings(built.report).empty());
+  ValidationReport report = validate(built.mesh);
+  CHECK(report.closed);
+  CHECK(report.genus == 1);
+  CHECK(report.euler_characteristic == 0);
+  CHECK(report.edges == 3 * 12 * 7);
+  CHECK(!report.repaired);
+
+  // OpenMesh can hold a non-manifold vertex, a zero-area face and an isolated vertex.
+  Mesh mesh;
+  VertexHandle v[8];
+  const Vec3 points[8] = {{0, 0, 0},  {1, 0, 0},  {1, 1, 0}, {-1, 0, 0},
+                          {-1, -1, 0}, {2, 0, 0}, {3, 0, 0}, {9, 9, 9}};
+  for (int i = 0; i < 8; ++i) v[i] = mesh.add_vertex(points[i]);
+  mesh.add_face(v[0], v[1], v[2]);
+  mesh.add_face(v[0], v[3], v[4]);
+  mesh.add_face(v[1], v[5], v[6]);  // collinear: zero area
+  report = validate(mesh);
+  CHECK(report.non_manifold_vertices == 2);  // 0 and 1 both join two fans
+  CHECK(!report.manifold);
+  CHECK(validation_warnings(report) ==
+        Strings{"2 non-manifold vertices", "1 degenerate face (zero area)", "1 isolated vertex",
+                "3 holes (boundary loops of 3, 3 and 3 edges)"});
+}
+
+TEST_CASE("validate: build_mesh rejects indices out of range") {
+  IndexedTriangles bad;
+  bad.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  bad.triangles = {{0, 1, 3}};
+  CHECK_THROWS_AS(build_mesh(bad), GeometryError);
+}
+
+TEST_CASE("validate: a shuffled closed torus is rebuilt whole, whatever the face order") {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    std::mt19937_64 engine(seed);
+    IndexedTriangles input = torus(9 + static_cast<int>(seed), 5 + static_cast<int>(seed));
+    for (std::size_t i = input.triangles.size(); i > 1; --i)
+      std::swap(input.triangles[i - 1], input.triangles[below(engine, i)]);
+    for (auto& triangle : input.triangles)  // rotate corners: same orientation
+      std::rotate(triangle.begin(), triangle.begin() + below(engine, 3), triangle.end());
+    const BuiltMesh built = build_mesh(input);
+    INFO("seed " << seed);
+    CHECK(validation_warnings(built.report).empty());
+    CHECK(static_cast<std::size_t>(built.report.faces) == input.triangles.size());
+    CHECK(built.report.genus == 1);
+    CHECK(built.report.closed);
+  }
+}
+
+TEST_CASE("validate: random triangle soups always become a valid 2-manifold") {
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    std::mt19937_64 engine(seed);
+    IndexedTriangles soup;
+    const int vertices = 4 + static_cast<int>(below(engine, 12));
+    for (int v = 0; v < vertices; ++v)
+      soup.points.emplace_back(static_cast<double>(below(engine, 5)),
+                               static_cast<double>(below(engine, 5)),
+                               static_cast<double>(below(engine, 5)));
+    const int faces = 1 + static_cast<int>(below(engine, 40));
+    for (int f = 0; f < faces; ++f)
+      soup.triangles.push_back({static_cast<int>(below(engine, std::uint64_t(vertices))),
+                                static_cast<int>(below(engine, std::uint64_t(vertices))),
+                                static_cast<int>(below(engine, std::uint64_t(vertices)))});
+    const BuiltMesh built = build_mesh(soup);
+    INFO("seed " << seed);
+    const ValidationReport check = validate(built.mesh);
+    CHECK(check.manifold);
+    CHECK(check.degenerate_faces == 0);
+    CHECK(check.isolated_vertices == 0);
+    CHECK(built.report.faces + built.report.faces_dropped + built.report.degenerate_faces == faces);
+    // Rebuilding the repaired mesh finds nothing more to repair: every face survives.
+    IndexedTriangles again;
+    for (auto vertex : built.mesh.vertices()) again.points.push_back(built.mesh.point(vertex));
+    for (auto face : built.mesh.faces()) {
+      std::array<int, 3> corners{};
+      int k = 0;
+      for (auto vertex : built.mesh.fv_range(face)) corners[static_cast<std::size_t>(k++)] = vertex.idx();
+      again.triangles.push_back(corners);
+    }
+    const BuiltMesh rebuilt = build_mesh(again);
+    CHECK(rebuilt.report.faces == built.report.faces);
+    CHECK(rebuilt.report.vertices == built.report.vertices);
+    CHECK(rebuilt.report.non_manifold_edges + rebuilt.report.non_manifold_vertices +
+              rebuilt.report.faces_dropped ==
+          0);
+  }
+}

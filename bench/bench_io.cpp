@@ -9,9 +9,9 @@
 
 #include <unistd.h>
 
-#include <ctime>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -27,7 +27,8 @@ namespace {
 
 // A torus grid with irrational-looking double coordinates, 2 * n * m faces.
 Mesh make_torus(long faces) {
-  const int m = std::max(3, static_cast<int>(std::lround(std::sqrt(static_cast<double>(faces) / 8))));
+  const int m =
+      std::max(3, static_cast<int>(std::lround(std::sqrt(static_cast<double>(faces) / 8))));
   const int n = std::max(3, static_cast<int>(faces / (2 * m)));
   Mesh mesh;
   mesh.reserve(static_cast<std::size_t>(n) * m, 3 * static_cast<std::size_t>(n) * m,
@@ -36,7 +37,8 @@ Mesh make_torus(long faces) {
     for (int j = 0; j < m; ++j) {
       const double u = 2 * M_PI * i / n, v = 2 * M_PI * j / m;
       const double r = 1.7 + 0.6 * std::cos(v);
-      mesh.add_vertex(Vec3(r * std::cos(u) + 0.1234567, r * std::sin(u) - 3.3333333, 0.6 * std::sin(v)));
+      mesh.add_vertex(
+          Vec3(r * std::cos(u) + 0.1234567, r * std::sin(u) - 3.3333333, 0.6 * std::sin(v)));
     }
   auto id = [&](int i, int j) { return Mesh::VertexHandle(((i + n) % n) * m + (j + m) % m); };
   for (int i = 0; i < n; ++i)
@@ -107,22 +109,29 @@ int main(int argc, char** argv) {
     const fs::path theirs = folder / (std::string("openmesh") + c.extension);
     OpenMesh::IO::Options options;
     if (c.binary) options += OpenMesh::IO::Options::Binary;
-    const double write_ours = seconds([&] { fishbone::geom::write_mesh(mesh, ours, {"bench", c.binary}); }, repeats);
-    const double write_theirs = seconds([&] { OpenMesh::IO::write_mesh(om_mesh, theirs.string(), options); }, repeats);
+    const double write_ours = seconds(
+        [&] {
+          fishbone::geom::write_mesh(mesh, ours, {"bench", c.binary});
+        },
+        repeats);
+    const double write_theirs =
+        seconds([&] { OpenMesh::IO::write_mesh(om_mesh, theirs.string(), options); }, repeats);
     std::size_t read_faces = 0, om_faces = 0;
     const double read_ours =
         seconds([&] { read_faces = fishbone::geom::read_mesh(ours).mesh.n_faces(); }, repeats);
-    const double read_theirs = seconds([&] {
-      OpenMeshTriMesh loaded;
-      OpenMesh::IO::Options read_options = options;
-      OpenMesh::IO::read_mesh(loaded, ours.string(), read_options);
-      om_faces = loaded.n_faces();
-    }, repeats);
+    const double read_theirs = seconds(
+        [&] {
+          OpenMeshTriMesh loaded;
+          OpenMesh::IO::Options read_options = options;
+          OpenMesh::IO::read_mesh(loaded, ours.string(), read_options);
+          om_faces = loaded.n_faces();
+        },
+        repeats);
     const double megabytes = static_cast<double>(fs::file_size(ours)) / 1e6;
     std::printf("%-11s %-6s %9.3fs %9.3fs %8.2f %10.1f\n", c.label, "write", write_ours,
                 write_theirs, write_ours / write_theirs, megabytes);
-    std::printf("%-11s %-6s %9.3fs %9.3fs %8.2f %10s   (faces read: %zu / %zu)\n", c.label,
-                "read", read_ours, read_theirs, read_ours / read_theirs, "", read_faces, om_faces);
+    std::printf("%-11s %-6s %9.3fs %9.3fs %8.2f %10s   (faces read: %zu / %zu)\n", c.label, "read",
+                read_ours, read_theirs, read_ours / read_theirs, "", read_faces, om_faces);
   }
   fs::remove_all(folder);
   return 0;

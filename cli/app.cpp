@@ -27,6 +27,8 @@ int run(int argc, const char* const* argv, Console& console) {
   app.fallthrough(false);
 
   std::vector<Subcommand> subcommands = {
+      add_run_command(app),
+      add_check_command(app),
       add_metrics_command(app),
       add_render_command(app),
       add_generate_command(app),

@@ -34,6 +34,8 @@ struct Subcommand {
   Action action;
 };
 
+Subcommand add_run_command(CLI::App& app);
+Subcommand add_check_command(CLI::App& app);
 Subcommand add_metrics_command(CLI::App& app);
 Subcommand add_render_command(CLI::App& app);
 Subcommand add_generate_command(CLI::App& app);

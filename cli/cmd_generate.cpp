@@ -80,7 +80,7 @@ Subcommand add_generate_command(CLI::App& app) {
       ->capture_default_str();
   command->add_flag("--aliased", args->aliased, "crease: let the jitter cross the crease");
 
-  Action action = [args](Console& console) {
+  Action action = [args](Console& console) -> int {
     geom::Shape shape = generate(*args);
     geom::write_mesh(shape.mesh, args->output);
     console.out << "wrote " << args->output << ": " << shape.mesh.n_vertices() << " vertices, "

@@ -5,7 +5,8 @@
 #include "cli/app.h"
 #include "geom/io.h"
 #include "geom/metrics.h"
-#include "stdlib/metrics_json.h"
+#include "lang/json.h"
+#include "stdlib/metrics_record.h"
 
 namespace fishbone::cli {
 namespace {
@@ -19,18 +20,12 @@ struct MetricsArguments {
 
 std::string metrics_json(const std::string& path, const geom::LoadedMesh& loaded,
                          const geom::MeshMetrics& metrics) {
-  stdlib::JsonWriter json;
-  json.begin_object();
-  json.key("file").value(path);
-  json.key("warnings").begin_array();
-  for (const auto& warning : loaded.warnings) json.value(warning);
-  json.end_array();
-  json.key("validation");
-  stdlib::write_json(json, loaded.report);
-  json.key("metrics");
-  stdlib::write_json(json, metrics);
-  json.end_object();
-  return json.str();
+  lang::List warnings(loaded.warnings.begin(), loaded.warnings.end());
+  const lang::Record document{{"file", path},
+                              {"warnings", lang::Value::list(std::move(warnings))},
+                              {"validation", lang::Value::record(stdlib::to_record(loaded.report))},
+                              {"metrics", lang::Value::record(stdlib::to_record(metrics))}};
+  return lang::to_json(lang::Value::record(document)) + "\n";
 }
 
 }  // namespace
@@ -45,7 +40,7 @@ Subcommand add_metrics_command(CLI::App& app) {
   command->add_option("--weld", args->weld, "STL: merge vertices closer than this distance")
       ->check(CLI::NonNegativeNumber);
 
-  Action action = [args](Console& console) {
+  Action action = [args](Console& console) -> int {
     geom::ReadOptions read_options;
     read_options.strict = args->strict;
     read_options.weld_tolerance = args->weld;

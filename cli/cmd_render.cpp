@@ -68,7 +68,7 @@ Subcommand add_render_command(CLI::App& app) {
       ->check(CLI::Range(1, 8));
   command->add_flag("--wireframe", args->wireframe, "Draw the mesh edges");
 
-  Action action = [args](Console& console) {
+  Action action = [args](Console& console) -> int {
     const std::filesystem::path output(args->output);
     if (output.extension() != ".png" && output.extension() != ".PNG")
       throw InputError{"the picture must be a .png file: " + args->output};

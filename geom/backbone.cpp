@@ -37,8 +37,9 @@ double gauss16(const F& f, double a, double b) {
   return half * sum;
 }
 
+// Four significant digits, and no "-0" (adding +0.0 turns -0.0 into 0.0).
 std::string format_point(const Vec3& p) {
-  return fmt::format("({:.4g}, {:.4g}, {:.4g})", p[0], p[1], p[2]);
+  return fmt::format("({:.4g}, {:.4g}, {:.4g})", p[0] + 0.0, p[1] + 0.0, p[2] + 0.0);
 }
 
 void check_points(const std::vector<Vec3>& points) {

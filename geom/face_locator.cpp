@@ -35,6 +35,30 @@ bool box_straddles(const Vec3& min, const Vec3& max, const Plane& plane) {
 
 }  // namespace
 
+std::optional<FaceHit> nearest_crossing_scan(const Mesh& mesh, const Plane& plane,
+                                             const Vec3& point, double max_distance) {
+  std::optional<FaceHit> best;
+  double best2 = max_distance * max_distance;
+  for (const FaceHandle face : mesh.faces()) {
+    // The three sign tests first: most faces are not crossed.
+    const auto corners = face_corners(mesh, face);
+    const bool first = plane.positive(mesh.point(corners[0]));
+    if (plane.positive(mesh.point(corners[1])) == first &&
+        plane.positive(mesh.point(corners[2])) == first)
+      continue;
+    const auto crossing = face_crossing(mesh, plane, face);
+    if (!crossing) continue;
+    const Vec3 nearest = nearest_on_segment(crossing->positions[0], crossing->positions[1], point);
+    const double d2 = (nearest - point).sqrnorm();
+    // Faces come in index order, so strict < keeps the lower index on ties.
+    if (d2 < best2 || (d2 == best2 && !best)) {
+      best2 = d2;
+      best = FaceHit{face, nearest, std::sqrt(d2)};
+    }
+  }
+  return best;
+}
+
 FaceLocator::FaceLocator(const Mesh& mesh) : face_count_(mesh.n_faces()) {
   std::vector<Vec3> centroids(mesh.n_faces(), Vec3(0, 0, 0));
   faces_.reserve(mesh.n_faces());

@@ -5,6 +5,10 @@
 // visits the boxes near the query point that the plane straddles, so its cost depends on the
 // local density, not on the mesh size.
 //
+// For a single query a linear scan is cheaper than building the tree (about 50x on 1M faces), so
+// the cut scans for its first seed and builds a FaceLocator only if it needs a second global
+// query; `nearest_crossing_scan` is that scan (and the reference the tree is tested against).
+//
 // The locator stores face handles and boxes, not the mesh: queries take the mesh it was built
 // from (checked by face count). It is immutable after construction and may be shared (the
 // interpreter can keep one per mesh and pass it to every cut).
@@ -19,16 +23,23 @@
 
 namespace fishbone::geom {
 
+// The same query as FaceLocator::nearest_crossing, by visiting every face: O(F), no allocation.
+// Same result, same tie-breaking (lower face index).
+struct FaceHit {
+  FaceHandle face;
+  Vec3 nearest{0, 0, 0};  // nearest point of the face's crossing segment
+  double distance = 0;    // |nearest - point|
+};
+std::optional<FaceHit> nearest_crossing_scan(
+    const Mesh& mesh, const Plane& plane, const Vec3& point,
+    double max_distance = std::numeric_limits<double>::infinity());
+
 class FaceLocator {
  public:
   // Indexes every (non-deleted) face of `mesh`. An empty mesh gives an empty locator.
   explicit FaceLocator(const Mesh& mesh);
 
-  struct Hit {
-    FaceHandle face;
-    Vec3 nearest{0, 0, 0};  // nearest point of the face's crossing segment
-    double distance = 0;    // |nearest - point|
-  };
+  using Hit = FaceHit;
 
   // Among the faces the plane crosses (sign rule, geom/plane_cut.h), the one whose crossing
   // segment comes nearest to `point`, if that distance is <= max_distance. Ties go to the lower

@@ -4,15 +4,16 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <bit>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <cmath>
-#include <fmt/format.h>
+#include <memory>
 
 #include "geom/io_detail.h"
 #include "geom/number_format.h"
@@ -26,7 +27,9 @@ std::string lowercase(std::string text) {
   return text;
 }
 
-std::string system_error_text(int error) { return std::strerror(error); }
+std::string system_error_text(int error) {
+  return std::strerror(error);
+}
 
 // Closes a POSIX file descriptor on every path out of a scope.
 class FileDescriptor {
@@ -49,36 +52,54 @@ class FileDescriptor {
   int descriptor_;
 };
 
-std::string read_file_bytes(const std::filesystem::path& path) {
+// The whole file in one buffer, left uninitialised before the read (a mesh file can be
+// hundreds of megabytes; zero-filling it first costs as much as reading it).
+struct FileBytes {
+  std::unique_ptr<char[]> data;
+  std::size_t size = 0;
+  std::string_view view() const { return {data.get(), size}; }
+};
+
+FileBytes read_file_bytes(const std::filesystem::path& path) {
   const std::string name = path.string();
   FileDescriptor file(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
-  if (!file.valid()) throw MeshFileError(name, 0, "cannot open file (" + system_error_text(errno) + ")");
+  if (!file.valid())
+    throw MeshFileError(name, 0, "cannot open file (" + system_error_text(errno) + ")");
   struct stat info {};
   if (::fstat(file.get(), &info) != 0)
     throw MeshFileError(name, 0, "cannot read file (" + system_error_text(errno) + ")");
   if (S_ISDIR(info.st_mode)) throw MeshFileError(name, 0, "cannot read file (it is a folder)");
-  std::string bytes;
-  bytes.resize(static_cast<std::size_t>(std::max<off_t>(info.st_size, 0)));
-  std::size_t filled = 0;
+  // One byte more than the size, so that a file that grew is noticed and read whole.
+  std::size_t capacity = static_cast<std::size_t>(std::max<off_t>(info.st_size, 0)) + 1;
+  FileBytes bytes{std::unique_ptr<char[]>(new char[capacity]), 0};
   for (;;) {
-    if (filled == bytes.size()) bytes.resize(std::max<std::size_t>(2 * bytes.size(), 4096));
-    const ssize_t count = ::read(file.get(), bytes.data() + filled, bytes.size() - filled);
+    if (bytes.size == capacity) {
+      std::unique_ptr<char[]> larger(new char[2 * capacity]);
+      std::memcpy(larger.get(), bytes.data.get(), bytes.size);
+      bytes.data = std::move(larger);
+      capacity *= 2;
+    }
+    const ssize_t count = ::read(file.get(), bytes.data.get() + bytes.size, capacity - bytes.size);
     if (count < 0 && errno == EINTR) continue;
-    if (count < 0) throw MeshFileError(name, 0, "cannot read file (" + system_error_text(errno) + ")");
+    if (count < 0)
+      throw MeshFileError(name, 0, "cannot read file (" + system_error_text(errno) + ")");
     if (count == 0) break;
-    filled += static_cast<std::size_t>(count);
+    bytes.size += static_cast<std::size_t>(count);
   }
-  bytes.resize(filled);
   return bytes;
 }
 
 io_detail::ParsedMesh parse(std::string_view bytes, MeshFormat format, const std::string& name,
                             const ReadOptions& options) {
   switch (format) {
-    case MeshFormat::obj: return io_detail::parse_obj(bytes, name);
-    case MeshFormat::off: return io_detail::parse_off(bytes, name);
-    case MeshFormat::ply: return io_detail::parse_ply(bytes, name);
-    case MeshFormat::stl: return io_detail::parse_stl(bytes, name, options.weld_tolerance);
+    case MeshFormat::obj:
+      return io_detail::parse_obj(bytes, name);
+    case MeshFormat::off:
+      return io_detail::parse_off(bytes, name);
+    case MeshFormat::ply:
+      return io_detail::parse_ply(bytes, name);
+    case MeshFormat::stl:
+      return io_detail::parse_stl(bytes, name, options.weld_tolerance);
   }
   throw MeshFileError(name, 0, "unknown mesh format");
 }
@@ -102,8 +123,7 @@ std::pair<std::filesystem::path, int> create_temporary(const std::filesystem::pa
   stem += std::to_string(::getpid());
   for (int attempt = 0;; ++attempt) {
     std::filesystem::path candidate = folder / (stem + "." + std::to_string(attempt) + ".tmp");
-    const int descriptor =
-        ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    const int descriptor = ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (descriptor >= 0) return {candidate, descriptor};
     if (errno != EEXIST || attempt > 1000)
       throw MeshFileError(path.string(), 0,
@@ -134,10 +154,14 @@ std::optional<MeshFormat> format_from_extension(const std::filesystem::path& pat
 
 std::string_view format_name(MeshFormat format) {
   switch (format) {
-    case MeshFormat::obj: return "obj";
-    case MeshFormat::off: return "off";
-    case MeshFormat::ply: return "ply";
-    case MeshFormat::stl: return "stl";
+    case MeshFormat::obj:
+      return "obj";
+    case MeshFormat::off:
+      return "off";
+    case MeshFormat::ply:
+      return "ply";
+    case MeshFormat::stl:
+      return "stl";
   }
   return "unknown";
 }
@@ -162,17 +186,21 @@ LoadedMesh read_mesh_from_string(std::string_view bytes, MeshFormat format,
 
 LoadedMesh read_mesh(const std::filesystem::path& path, const ReadOptions& options) {
   const MeshFormat format = require_format(path);
-  const std::string bytes = read_file_bytes(path);
-  return read_mesh_from_string(bytes, format, path.string(), options);
+  const FileBytes bytes = read_file_bytes(path);
+  return read_mesh_from_string(bytes.view(), format, path.string(), options);
 }
 
 std::string format_mesh(const Mesh& mesh, MeshFormat format, const WriteOptions& options) {
   const IndexedTriangles arrays = io_detail::mesh_arrays(mesh);
   switch (format) {
-    case MeshFormat::obj: return io_detail::format_obj(arrays, options);
-    case MeshFormat::off: return io_detail::format_off(arrays, options);
-    case MeshFormat::ply: return io_detail::format_ply(arrays, options);
-    case MeshFormat::stl: return io_detail::format_stl(arrays, options);
+    case MeshFormat::obj:
+      return io_detail::format_obj(arrays, options);
+    case MeshFormat::off:
+      return io_detail::format_off(arrays, options);
+    case MeshFormat::ply:
+      return io_detail::format_ply(arrays, options);
+    case MeshFormat::stl:
+      return io_detail::format_stl(arrays, options);
   }
   throw GeometryError("unknown mesh format");
 }
@@ -205,7 +233,9 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view b
 
 namespace io_detail {
 
-bool host_is_little_endian() { return std::endian::native == std::endian::little; }
+bool host_is_little_endian() {
+  return std::endian::native == std::endian::little;
+}
 
 void append_int(std::string& out, long long value) {
   char buffer[24];
@@ -260,7 +290,8 @@ IndexedTriangles mesh_arrays(const Mesh& mesh) {
     std::array<int, 3> corners{};
     int k = 0;
     for (auto vertex : mesh.fv_range(face))
-      if (k < 3) corners[static_cast<std::size_t>(k++)] = index[static_cast<std::size_t>(vertex.idx())];
+      if (k < 3)
+        corners[static_cast<std::size_t>(k++)] = index[static_cast<std::size_t>(vertex.idx())];
     arrays.triangles.push_back(corners);
   }
   return arrays;
@@ -344,7 +375,9 @@ Real parse_real(TextScanner& scanner, std::string_view token, std::string_view w
 
 }  // namespace
 
-double TextScanner::number(std::string_view what) { return parse_real<double>(*this, token(), what); }
+double TextScanner::number(std::string_view what) {
+  return parse_real<double>(*this, token(), what);
+}
 
 float TextScanner::float_number(std::string_view what) {
   return parse_real<float>(*this, token(), what);

@@ -2,9 +2,9 @@
 // 1-based or negative (relative) indices. Texture coordinates, normals, groups, objects,
 // smoothing groups and materials are ignored; polygons are fan-triangulated.
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <charconv>
-#include <fmt/format.h>
 #include <limits>
 
 #include "geom/io_detail.h"
@@ -17,10 +17,11 @@ namespace {
 // Statements that carry nothing fishbone uses (attributes, grouping, free-form geometry).
 bool is_ignored_statement(std::string_view keyword) {
   static constexpr std::string_view ignored[] = {
-      "vt", "vn", "vp", "g", "o", "s", "usemtl", "mtllib", "l", "p", "mg", "maplib", "usemap",
-      "lod", "shadow_obj", "trace_obj", "bevel", "c_interp", "d_interp", "ctech", "stech",
-      "cstype", "deg", "bmat", "step", "curv", "curv2", "surf", "parm", "trim", "hole", "scrv",
-      "sp", "end", "con"};
+      "vt",         "vn",        "vp",    "g",        "o",        "s",      "usemtl",
+      "mtllib",     "l",         "p",     "mg",       "maplib",   "usemap", "lod",
+      "shadow_obj", "trace_obj", "bevel", "c_interp", "d_interp", "ctech",  "stech",
+      "cstype",     "deg",       "bmat",  "step",     "curv",     "curv2",  "surf",
+      "parm",       "trim",      "hole",  "scrv",     "sp",       "end",    "con"};
   return std::find(std::begin(ignored), std::end(ignored), keyword) != std::end(ignored);
 }
 
@@ -37,8 +38,10 @@ class ObjReader {
     while (scanner_.next_line()) {
       const std::string_view keyword = scanner_.token();
       if (keyword.empty()) continue;
-      if (keyword == "v") read_vertex();
-      else if (keyword == "f") read_face();
+      if (keyword == "v")
+        read_vertex();
+      else if (keyword == "f")
+        read_face();
       else if (!is_ignored_statement(keyword))
         scanner_.fail(fmt::format("unknown OBJ statement '{}'", keyword.substr(0, 40)));
     }

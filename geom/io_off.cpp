@@ -3,8 +3,8 @@
 // ("n i0 ... i(n-1)", 0-based). Extra columns (colours, normals, texture coordinates) are
 // skipped; '#' starts a comment. 4D ("4OFF"), n-dimensional ("nOFF") and binary OFF are refused.
 
-#include <charconv>
 #include <fmt/format.h>
+#include <charconv>
 #include <limits>
 
 #include "geom/io_detail.h"
@@ -95,8 +95,8 @@ class OffReader {
     for (long long k = 0; k < corners; ++k) {
       const long long index = scanner_.integer("a vertex index");
       if (index < 0 || index >= vertex_count_)
-        scanner_.fail(fmt::format("vertex index {} out of range ({} vertices)", index,
-                                  vertex_count_));
+        scanner_.fail(
+            fmt::format("vertex index {} out of range ({} vertices)", index, vertex_count_));
       polygon_.push_back(static_cast<int>(index));
     }
     add_polygon(parsed_, polygon_);  // colour columns after the indices are skipped

@@ -3,9 +3,9 @@
 // integer count and index types) are read; every other property and element is skipped by its
 // declared layout. Written: double x, y, z and "list uchar int vertex_indices".
 
+#include <fmt/format.h>
 #include <charconv>
 #include <cmath>
-#include <fmt/format.h>
 #include <limits>
 #include <optional>
 
@@ -25,11 +25,11 @@ std::optional<PlyType> ply_type(std::string_view name) {
     PlyType type;
   };
   static constexpr Named types[] = {
-      {"char", PlyType::int8},     {"int8", PlyType::int8},       {"uchar", PlyType::uint8},
-      {"uint8", PlyType::uint8},   {"short", PlyType::int16},     {"int16", PlyType::int16},
-      {"ushort", PlyType::uint16}, {"uint16", PlyType::uint16},   {"int", PlyType::int32},
-      {"int32", PlyType::int32},   {"uint", PlyType::uint32},     {"uint32", PlyType::uint32},
-      {"float", PlyType::float32}, {"float32", PlyType::float32}, {"double", PlyType::float64},
+      {"char", PlyType::int8},      {"int8", PlyType::int8},       {"uchar", PlyType::uint8},
+      {"uint8", PlyType::uint8},    {"short", PlyType::int16},     {"int16", PlyType::int16},
+      {"ushort", PlyType::uint16},  {"uint16", PlyType::uint16},   {"int", PlyType::int32},
+      {"int32", PlyType::int32},    {"uint", PlyType::uint32},     {"uint32", PlyType::uint32},
+      {"float", PlyType::float32},  {"float32", PlyType::float32}, {"double", PlyType::float64},
       {"float64", PlyType::float64}};
   for (const auto& entry : types)
     if (entry.name == name) return entry.type;
@@ -39,18 +39,24 @@ std::optional<PlyType> ply_type(std::string_view name) {
 std::size_t type_size(PlyType type) {
   switch (type) {
     case PlyType::int8:
-    case PlyType::uint8: return 1;
+    case PlyType::uint8:
+      return 1;
     case PlyType::int16:
-    case PlyType::uint16: return 2;
+    case PlyType::uint16:
+      return 2;
     case PlyType::int32:
     case PlyType::uint32:
-    case PlyType::float32: return 4;
-    case PlyType::float64: return 8;
+    case PlyType::float32:
+      return 4;
+    case PlyType::float64:
+      return 8;
   }
   return 0;
 }
 
-bool is_integer_type(PlyType type) { return type != PlyType::float32 && type != PlyType::float64; }
+bool is_integer_type(PlyType type) {
+  return type != PlyType::float32 && type != PlyType::float64;
+}
 
 struct PlyProperty {
   std::string name;
@@ -83,10 +89,14 @@ struct PlyLayout {
 
 void read_format_line(TextScanner& scanner, PlyHeader& header) {
   const std::string_view encoding = scanner.token();
-  if (encoding == "ascii") header.encoding = PlyEncoding::ascii;
-  else if (encoding == "binary_little_endian") header.encoding = PlyEncoding::little_endian;
-  else if (encoding == "binary_big_endian") header.encoding = PlyEncoding::big_endian;
-  else scanner.fail(fmt::format("unknown PLY format '{}'", encoding.substr(0, 40)));
+  if (encoding == "ascii")
+    header.encoding = PlyEncoding::ascii;
+  else if (encoding == "binary_little_endian")
+    header.encoding = PlyEncoding::little_endian;
+  else if (encoding == "binary_big_endian")
+    header.encoding = PlyEncoding::big_endian;
+  else
+    scanner.fail(fmt::format("unknown PLY format '{}'", encoding.substr(0, 40)));
   if (scanner.token() != "1.0") scanner.fail("unsupported PLY version (expected 1.0)");
 }
 
@@ -124,11 +134,13 @@ PlyHeader read_header(TextScanner& scanner) {
       if (type == "list") {
         property.list = true;
         property.count_type = read_type(scanner);
-        if (!is_integer_type(property.count_type)) scanner.fail("a list count must be an integer type");
+        if (!is_integer_type(property.count_type))
+          scanner.fail("a list count must be an integer type");
         property.type = read_type(scanner);
       } else {
         const auto scalar = ply_type(type);
-        if (!scalar) scanner.fail(fmt::format("unknown PLY property type '{}'", type.substr(0, 40)));
+        if (!scalar)
+          scanner.fail(fmt::format("unknown PLY property type '{}'", type.substr(0, 40)));
         property.type = *scalar;
       }
       property.name = std::string(scanner.token());
@@ -154,15 +166,18 @@ PlyLayout find_layout(const TextScanner& scanner, const PlyHeader& header) {
       layout.vertex_count = element.count;
       for (std::size_t p = 0; p < element.properties.size(); ++p) {
         const PlyProperty& property = element.properties[p];
-        const int axis = property.name == "x" ? 0 : property.name == "y" ? 1 : property.name == "z" ? 2 : -1;
+        const int axis = property.name == "x"   ? 0
+                         : property.name == "y" ? 1
+                         : property.name == "z" ? 2
+                                                : -1;
         if (axis >= 0 && !property.list && layout.coordinate[axis] < 0)
           layout.coordinate[axis] = static_cast<int>(p);
       }
       for (int axis = 0; axis < 3; ++axis)
         if (layout.coordinate[axis] < 0)
-          throw MeshFileError(scanner.name(), element.line,
-                              fmt::format("the vertex element has no scalar property '{}'",
-                                          "xyz"[axis]));
+          throw MeshFileError(
+              scanner.name(), element.line,
+              fmt::format("the vertex element has no scalar property '{}'", "xyz"[axis]));
     } else if (element.name == "face" && layout.face_element < 0) {
       layout.face_element = static_cast<int>(e);
       for (std::size_t p = 0; p < element.properties.size(); ++p) {
@@ -199,10 +214,14 @@ class AsciiPlyReader {
       const PlyElement& element = header_.elements[e];
       for (long long i = 0; i < element.count; ++i) {
         if (!scanner_.next_nonblank_line())
-          scanner_.fail(fmt::format("file ends after {} of {}", i, element_items(element.count, element.name)));
-        if (static_cast<int>(e) == layout_.vertex_element) read_vertex(element, parsed);
-        else if (static_cast<int>(e) == layout_.face_element) read_face(element, parsed);
-        else for (const auto& property : element.properties) skip(property);
+          scanner_.fail(fmt::format("file ends after {} of {}", i,
+                                    element_items(element.count, element.name)));
+        if (static_cast<int>(e) == layout_.vertex_element)
+          read_vertex(element, parsed);
+        else if (static_cast<int>(e) == layout_.face_element)
+          read_face(element, parsed);
+        else
+          for (const auto& property : element.properties) skip(property);
         if (!scanner_.line_done())
           scanner_.fail(fmt::format("more values than the '{}' element declares", element.name));
       }
@@ -236,8 +255,10 @@ class AsciiPlyReader {
       int axis = -1;
       for (int a = 0; a < 3; ++a)
         if (layout_.coordinate[a] == static_cast<int>(p)) axis = a;
-      if (axis < 0) skip(element.properties[p]);
-      else xyz[axis] = scanner_.number(fmt::format("{} coordinate", "xyz"[axis]));
+      if (axis < 0)
+        skip(element.properties[p]);
+      else
+        xyz[axis] = scanner_.number(fmt::format("{} coordinate", "xyz"[axis]));
     }
     parsed.triangles.points.emplace_back(xyz[0], xyz[1], xyz[2]);
   }
@@ -249,7 +270,8 @@ class AsciiPlyReader {
         continue;
       }
       const long long corners = list_count();
-      if (corners < 3) scanner_.fail(fmt::format("face with {} vertices (at least 3 needed)", corners));
+      if (corners < 3)
+        scanner_.fail(fmt::format("face with {} vertices (at least 3 needed)", corners));
       polygon_.clear();
       for (long long k = 0; k < corners; ++k) {
         const long long index = scanner_.integer("a vertex index");
@@ -279,28 +301,43 @@ class ByteReader {
 
   double scalar(PlyType type) {
     switch (type) {
-      case PlyType::int8: return load<std::int8_t>();
-      case PlyType::uint8: return load<std::uint8_t>();
-      case PlyType::int16: return load<std::int16_t>();
-      case PlyType::uint16: return load<std::uint16_t>();
-      case PlyType::int32: return load<std::int32_t>();
-      case PlyType::uint32: return load<std::uint32_t>();
-      case PlyType::float32: return static_cast<double>(load<float>());
-      case PlyType::float64: return load<double>();
+      case PlyType::int8:
+        return load<std::int8_t>();
+      case PlyType::uint8:
+        return load<std::uint8_t>();
+      case PlyType::int16:
+        return load<std::int16_t>();
+      case PlyType::uint16:
+        return load<std::uint16_t>();
+      case PlyType::int32:
+        return load<std::int32_t>();
+      case PlyType::uint32:
+        return load<std::uint32_t>();
+      case PlyType::float32:
+        return static_cast<double>(load<float>());
+      case PlyType::float64:
+        return load<double>();
     }
     return 0;
   }
 
   long long integer(PlyType type) {
     switch (type) {
-      case PlyType::int8: return load<std::int8_t>();
-      case PlyType::uint8: return load<std::uint8_t>();
-      case PlyType::int16: return load<std::int16_t>();
-      case PlyType::uint16: return load<std::uint16_t>();
-      case PlyType::int32: return load<std::int32_t>();
-      case PlyType::uint32: return load<std::uint32_t>();
+      case PlyType::int8:
+        return load<std::int8_t>();
+      case PlyType::uint8:
+        return load<std::uint8_t>();
+      case PlyType::int16:
+        return load<std::int16_t>();
+      case PlyType::uint16:
+        return load<std::uint16_t>();
+      case PlyType::int32:
+        return load<std::int32_t>();
+      case PlyType::uint32:
+        return load<std::uint32_t>();
       case PlyType::float32:
-      case PlyType::float64: break;  // excluded when the header is read
+      case PlyType::float64:
+        break;  // excluded when the header is read
     }
     return 0;
   }
@@ -342,13 +379,17 @@ class BinaryPlyReader {
       long long i = 0;
       try {
         for (; i < element.count; ++i) {
-          if (static_cast<int>(e) == layout_.vertex_element) read_vertex(element, i, parsed);
-          else if (static_cast<int>(e) == layout_.face_element) read_face(element, i, parsed);
-          else for (const auto& property : element.properties) skip(property);
+          if (static_cast<int>(e) == layout_.vertex_element)
+            read_vertex(element, i, parsed);
+          else if (static_cast<int>(e) == layout_.face_element)
+            read_face(element, i, parsed);
+          else
+            for (const auto& property : element.properties) skip(property);
         }
       } catch (const EndOfData&) {
-        throw MeshFileError(name_, 0, fmt::format("file ends after {} of {}", i,
-                                                  element_items(element.count, element.name)));
+        throw MeshFileError(
+            name_, 0,
+            fmt::format("file ends after {} of {}", i, element_items(element.count, element.name)));
       }
     }
     if (reader_.remaining() > 0)
@@ -375,8 +416,9 @@ class BinaryPlyReader {
       }
       xyz[axis] = reader_.scalar(element.properties[p].type);
       if (!std::isfinite(xyz[axis]))
-        throw MeshFileError(name_, 0, fmt::format("vertex {}: {} coordinate is not finite ({})",
-                                                  item, "xyz"[axis], format_number(xyz[axis])));
+        throw MeshFileError(name_, 0,
+                            fmt::format("vertex {}: {} coordinate is not finite ({})", item,
+                                        "xyz"[axis], format_number(xyz[axis])));
     }
     parsed.triangles.points.emplace_back(xyz[0], xyz[1], xyz[2]);
   }
@@ -390,13 +432,15 @@ class BinaryPlyReader {
       }
       const long long corners = reader_.integer(property.count_type);
       if (corners < 3)
-        throw MeshFileError(name_, 0, fmt::format("face {}: {} vertices (at least 3 needed)", item, corners));
+        throw MeshFileError(name_, 0,
+                            fmt::format("face {}: {} vertices (at least 3 needed)", item, corners));
       polygon_.clear();
       for (long long k = 0; k < corners; ++k) {
         const long long index = reader_.integer(property.type);
         if (index < 0 || index >= layout_.vertex_count)
-          throw MeshFileError(name_, 0, fmt::format("face {}: vertex index {} out of range ({} vertices)",
-                                                    item, index, layout_.vertex_count));
+          throw MeshFileError(name_, 0,
+                              fmt::format("face {}: vertex index {} out of range ({} vertices)",
+                                          item, index, layout_.vertex_count));
         polygon_.push_back(static_cast<int>(index));
       }
       add_polygon(parsed, polygon_);
@@ -435,10 +479,12 @@ ParsedMesh parse_ply(std::string_view bytes, const std::string& name) {
   ParsedMesh parsed;
   parsed.triangles.points.reserve(static_cast<std::size_t>(layout.vertex_count));
   if (layout.face_element >= 0)
-    parsed.triangles.triangles.reserve(
-        static_cast<std::size_t>(header.elements[static_cast<std::size_t>(layout.face_element)].count));
-  if (header.encoding == PlyEncoding::ascii) AsciiPlyReader(scanner, header, layout).read(parsed);
-  else BinaryPlyReader(bytes, name, header, layout).read(parsed);
+    parsed.triangles.triangles.reserve(static_cast<std::size_t>(
+        header.elements[static_cast<std::size_t>(layout.face_element)].count));
+  if (header.encoding == PlyEncoding::ascii)
+    AsciiPlyReader(scanner, header, layout).read(parsed);
+  else
+    BinaryPlyReader(bytes, name, header, layout).read(parsed);
   finish_polygons(parsed);
   return parsed;
 }

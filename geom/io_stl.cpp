@@ -2,10 +2,10 @@
 // so the reader welds corners into shared vertices: exactly equal points by default, points
 // within ReadOptions::weld_tolerance when it is set. Written coordinates are rounded to float.
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <fmt/format.h>
 #include <limits>
 #include <unordered_map>
 
@@ -39,8 +39,9 @@ std::vector<Vec3> read_binary_corners(std::string_view bytes, const std::string&
         // 12 bytes of facet normal come first; the normal is recomputed, never read.
         const float value = load_bytes<float>(triangle + 12 + 12 * k + 4 * axis, swap);
         if (!std::isfinite(value))
-          throw MeshFileError(name, 0, fmt::format("triangle {}: coordinate is not finite ({})", t,
-                                                   format_number(static_cast<double>(value))));
+          throw MeshFileError(name, 0,
+                              fmt::format("triangle {}: coordinate is not finite ({})", t,
+                                          format_number(static_cast<double>(value))));
         xyz[axis] = static_cast<double>(value);
       }
       corners.emplace_back(xyz[0], xyz[1], xyz[2]);
@@ -56,7 +57,8 @@ class AsciiStlReader {
   std::vector<Vec3> read() {
     std::string_view word = next_word();
     while (!word.empty()) {
-      if (word != "solid") scanner_.fail(fmt::format("expected 'solid', found '{}'", word.substr(0, 40)));
+      if (word != "solid")
+        scanner_.fail(fmt::format("expected 'solid', found '{}'", word.substr(0, 40)));
       scanner_.rest_of_line();  // the solid's name
       for (word = next_word(); word == "facet"; word = next_word()) read_facet();
       if (word != "endsolid")
@@ -82,8 +84,9 @@ class AsciiStlReader {
   void expect(std::string_view keyword) {
     const std::string_view word = next_word();
     if (word != keyword)
-      scanner_.fail(word.empty() ? fmt::format("file ends where '{}' was expected", keyword)
-                                 : fmt::format("expected '{}', found '{}'", keyword, word.substr(0, 40)));
+      scanner_.fail(word.empty()
+                        ? fmt::format("file ends where '{}' was expected", keyword)
+                        : fmt::format("expected '{}', found '{}'", keyword, word.substr(0, 40)));
   }
 
   void read_facet() {
@@ -164,7 +167,8 @@ IndexedTriangles weld_within(const std::vector<Vec3>& corners, double tolerance)
   const double reach = tolerance * tolerance;
   for (std::size_t c = 0; c < corners.size(); ++c) {
     const Vec3& p = corners[c];
-    const CellKey cell{cell_of(p[0], tolerance), cell_of(p[1], tolerance), cell_of(p[2], tolerance)};
+    const CellKey cell{cell_of(p[0], tolerance), cell_of(p[1], tolerance),
+                       cell_of(p[2], tolerance)};
     int best = -1;
     double best_distance = 0;
     for (std::int64_t dx = -1; dx <= 1; ++dx)
@@ -209,7 +213,8 @@ float to_float(double value) {
   return static_cast<float>(value);
 }
 
-std::array<float, 12> facet_floats(const IndexedTriangles& mesh, const std::array<int, 3>& triangle) {
+std::array<float, 12> facet_floats(const IndexedTriangles& mesh,
+                                   const std::array<int, 3>& triangle) {
   const Vec3& a = mesh.points[static_cast<std::size_t>(triangle[0])];
   const Vec3& b = mesh.points[static_cast<std::size_t>(triangle[1])];
   const Vec3& c = mesh.points[static_cast<std::size_t>(triangle[2])];
@@ -266,22 +271,25 @@ std::string format_ascii(const IndexedTriangles& mesh, const WriteOptions& optio
 ParsedMesh parse_stl(std::string_view bytes, const std::string& name, double weld_tolerance) {
   std::vector<Vec3> corners;
   const std::uint32_t count =
-      bytes.size() >= header_bytes + 4 ? load_bytes<std::uint32_t>(bytes.data() + header_bytes,
-                                                                   !host_is_little_endian())
-                                       : 0;
+      bytes.size() >= header_bytes + 4
+          ? load_bytes<std::uint32_t>(bytes.data() + header_bytes, !host_is_little_endian())
+          : 0;
   const std::size_t binary_size = header_bytes + 4 + triangle_bytes * std::size_t{count};
   if (bytes.size() >= header_bytes + 4 && bytes.size() == binary_size)
     corners = read_binary_corners(bytes, name, count);
-  else if (starts_with_solid(bytes))
+  // A binary header may start with "solid" too: text never holds a NUL byte, binary data does.
+  else if (starts_with_solid(bytes) && bytes.find('\0') == std::string_view::npos)
     corners = AsciiStlReader(bytes, name).read();
   else if (bytes.size() >= header_bytes + 4)
-    throw MeshFileError(name, 0, fmt::format("binary STL of {} triangles needs {} bytes, the file "
-                                             "has {} (truncated or not STL)",
-                                             count, binary_size, bytes.size()));
+    throw MeshFileError(name, 0,
+                        fmt::format("binary STL of {} triangles needs {} bytes, the file "
+                                    "has {} (truncated or not STL)",
+                                    count, binary_size, bytes.size()));
   else
     throw MeshFileError(name, 0, "not an STL file (too short for binary STL, no 'solid' keyword)");
   ParsedMesh parsed;
-  parsed.triangles = weld_tolerance > 0 ? weld_within(corners, weld_tolerance) : weld_exact(corners);
+  parsed.triangles =
+      weld_tolerance > 0 ? weld_within(corners, weld_tolerance) : weld_exact(corners);
   return parsed;
 }
 

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -208,6 +209,7 @@ double squared_triangle_distance(const Vec3& p, const Triangle& t) {
 // centroids, leaves of up to four triangles, stored depth first (left child = node + 1).
 // Nearest-triangle queries prune by box distance and start from a hint (the previous
 // query's triangle), which makes the spatially coherent sample sequences cheap.
+// Triangle counts are limited to 2^32 (node and triangle indices are 32-bit).
 class TriangleTree {
  public:
   explicit TriangleTree(std::vector<Triangle> triangles) : triangles_(std::move(triangles)) {
@@ -218,7 +220,8 @@ class TriangleTree {
     for (std::size_t i = 0; i < triangles_.size(); ++i)
       centroids[i] = (triangles_[i].a + triangles_[i].b + triangles_[i].c) / 3.0;
     nodes_.reserve(2 * triangles_.size() / leaf_size + 2);
-    build(order, centroids, 0, static_cast<std::uint32_t>(order.size()));
+    leaf_of_.resize(triangles_.size());
+    build(order, centroids, 0, static_cast<std::uint32_t>(order.size()), 0);
     std::vector<Triangle> reordered;
     reordered.reserve(triangles_.size());
     for (std::uint32_t index : order) reordered.push_back(triangles_[index]);
@@ -232,28 +235,57 @@ class TriangleTree {
     std::size_t triangle;
   };
 
-  // Precondition: !empty() and hint < triangle count.
+  // Precondition: !empty() and hint < triangle count. The search starts in the hint's leaf and
+  // climbs to the root, searching each sibling subtree on the way: every triangle outside the
+  // leaf lies in exactly one such sibling, and near the hint the sibling boxes are mostly
+  // pruned at once, which halves the box tests of a search from the root.
   Nearest nearest(const Vec3& p, std::size_t hint) const {
-    Nearest best{squared_triangle_distance(p, triangles_[hint]), hint};
-    if (best.squared_distance == 0) return best;  // on the hint triangle: nothing is nearer
-    // Each entry carries its box distance, so a node's box is measured once; an entry is
-    // dropped when the best has improved past it by the time it is popped.
+    std::uint32_t node = leaf_of_[hint];
+    Nearest best = scan_leaf(p, nodes_[node], Nearest{std::numeric_limits<double>::infinity(), hint});
+    while (node != 0 && best.squared_distance > 0) {
+      const std::uint32_t parent = nodes_[node].parent;
+      const std::uint32_t sibling = node == parent + 1 ? nodes_[parent].right : parent + 1;
+      best = search(p, sibling, best);
+      node = parent;
+    }
+    return best;
+  }
+
+ private:
+  static constexpr std::uint32_t leaf_size = 4;
+
+  struct Node {
+    Box box;
+    std::uint32_t begin = 0, end = 0;  // triangle range (leaves)
+    std::uint32_t right = 0;           // right child; 0 marks a leaf
+    std::uint32_t parent = 0;          // the root is its own parent
+  };
+
+  Nearest scan_leaf(const Vec3& p, const Node& leaf, Nearest best) const {
+    for (std::uint32_t i = leaf.begin; i < leaf.end; ++i) {
+      const double d = squared_triangle_distance(p, triangles_[i]);
+      if (d < best.squared_distance) best = {d, i};
+    }
+    return best;
+  }
+
+  // Depth-first search of one subtree. Each stack entry carries its box distance, so a box is
+  // measured once; an entry is dropped when the best has improved past it by the time it is
+  // popped.
+  Nearest search(const Vec3& p, std::uint32_t start, Nearest best) const {
     struct Entry {
       std::uint32_t node;
       double squared_distance;
     };
     std::array<Entry, 128> stack;  // depth + 1 entries at most (median splits: depth <= 32)
     std::size_t top = 0;
-    stack[top++] = {0, nodes_[0].box.squared_distance(p)};
+    stack[top++] = {start, nodes_[start].box.squared_distance(p)};
     while (top > 0) {
       const Entry entry = stack[--top];
       if (entry.squared_distance >= best.squared_distance) continue;
       const Node& node = nodes_[entry.node];
       if (node.right == 0) {
-        for (std::uint32_t i = node.begin; i < node.end; ++i) {
-          const double d = squared_triangle_distance(p, triangles_[i]);
-          if (d < best.squared_distance) best = {d, i};
-        }
+        best = scan_leaf(p, node, best);
         continue;
       }
       const Entry left{entry.node + 1, nodes_[entry.node + 1].box.squared_distance(p)};
@@ -268,22 +300,14 @@ class TriangleTree {
     return best;
   }
 
- private:
-  static constexpr std::uint32_t leaf_size = 4;
-
-  struct Node {
-    Box box;
-    std::uint32_t begin = 0, end = 0;  // triangle range (leaves)
-    std::uint32_t right = 0;           // right child; 0 marks a leaf
-  };
-
   // Boxes are merged bottom-up: only leaves look at triangle corners.
   std::uint32_t build(std::vector<std::uint32_t>& order, const std::vector<Vec3>& centroids,
-                      std::uint32_t begin, std::uint32_t end) {
+                      std::uint32_t begin, std::uint32_t end, std::uint32_t parent) {
     const auto index = static_cast<std::uint32_t>(nodes_.size());
-    nodes_.push_back(Node{Box{}, begin, end, 0});
+    nodes_.push_back(Node{Box{}, begin, end, 0, parent});
     if (end - begin <= leaf_size) {
       nodes_[index].box = leaf_box(order, begin, end);
+      for (std::uint32_t i = begin; i < end; ++i) leaf_of_[i] = index;
       return index;
     }
     Box spread{centroids[order[begin]], centroids[order[begin]]};
@@ -297,8 +321,8 @@ class TriangleTree {
                        return centroids[x][axis] < centroids[y][axis] ||
                               (centroids[x][axis] == centroids[y][axis] && x < y);
                      });
-    const std::uint32_t left = build(order, centroids, begin, middle);
-    const std::uint32_t right = build(order, centroids, middle, end);
+    const std::uint32_t left = build(order, centroids, begin, middle, index);
+    const std::uint32_t right = build(order, centroids, middle, end, index);
     Box box = nodes_[left].box;
     box.extend(nodes_[right].box.min);
     box.extend(nodes_[right].box.max);
@@ -318,8 +342,9 @@ class TriangleTree {
     return box;
   }
 
-  std::vector<Triangle> triangles_;
-  std::vector<Node> nodes_;
+  std::vector<Triangle> triangles_;      // in leaf order
+  std::vector<Node> nodes_;              // depth first: left child = node + 1, root = 0
+  std::vector<std::uint32_t> leaf_of_;   // leaf node of each triangle (leaf order)
 };
 
 TriangleTree triangle_tree(const Mesh& mesh) {

@@ -1,19 +1,21 @@
 #include "geom/number_format.h"
 
-#include <charconv>
+#include <fmt/compile.h>
 #include <fmt/format.h>
+#include <charconv>
 
 namespace fishbone::geom {
 
 namespace {
 
-// fmt 9's "{}" for floating point is Dragonbox shortest round-trip and never uses the locale.
-// The longest double it produces is 24 characters ("-2.2250738585072014e-308"); 32 is enough.
+// fmt 9's "{}" for floating point is Dragonbox shortest round-trip and never uses the locale;
+// FMT_COMPILE parses the format string once, at compile time. The longest text it produces is
+// 24 characters ("-2.2250738585072014e-308"), so the unchecked format_to into 32 is safe.
 template <typename Real>
 void append_shortest(std::string& out, Real value) {
   char buffer[32];
-  const auto result = fmt::format_to_n(buffer, sizeof buffer, "{}", value);
-  out.append(buffer, result.out);
+  char* end = fmt::format_to(buffer, FMT_COMPILE("{}"), value);
+  out.append(buffer, end);
 }
 
 }  // namespace
@@ -24,9 +26,13 @@ std::string format_number(double value) {
   return text;
 }
 
-void append_number(std::string& out, double value) { append_shortest(out, value); }
+void append_number(std::string& out, double value) {
+  append_shortest(out, value);
+}
 
-void append_number(std::string& out, float value) { append_shortest(out, value); }
+void append_number(std::string& out, float value) {
+  append_shortest(out, value);
+}
 
 std::optional<double> parse_number(std::string_view text) {
   const char* first = text.data();

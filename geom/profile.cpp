@@ -23,7 +23,9 @@ using namespace profile_detail;
 
 namespace {
 
-bool unit(const Vec3& v) { return std::abs(v.norm() - 1.0) <= 1e-9; }
+bool unit(const Vec3& v) {
+  return std::abs(v.norm() - 1.0) <= 1e-9;
+}
 
 }  // namespace
 
@@ -91,8 +93,9 @@ Vec2 in_plane_unit(const RibPlane& plane, const Vec3& direction, const char* whi
 HermiteProblem hermite_problem(const RibPlane& plane, const Vec3& start,
                                const Vec3& start_direction, const Vec3& end,
                                const Vec3& end_direction) {
-  return HermiteProblem{to_plane_point(plane, start), in_plane_unit(plane, start_direction, "start"),
-                        to_plane_point(plane, end), in_plane_unit(plane, end_direction, "end")};
+  return HermiteProblem{to_plane_point(plane, start),
+                        in_plane_unit(plane, start_direction, "start"), to_plane_point(plane, end),
+                        in_plane_unit(plane, end_direction, "end")};
 }
 
 double corner_turn(const HermiteProblem& problem) {
@@ -103,11 +106,19 @@ double corner_turn(const HermiteProblem& problem) {
 // ---------------------------------------------------------------------------------------------
 // Specs.
 
-Parameter Parameter::fixed(double value) { return Parameter{false, value, {}}; }
-Parameter Parameter::free(std::string link) { return Parameter{true, 0, std::move(link)}; }
+Parameter Parameter::fixed(double value) {
+  return Parameter{false, value, {}};
+}
+Parameter Parameter::free(std::string link) {
+  return Parameter{true, 0, std::move(link)};
+}
 
-ElementSpec line_element() { return line_element(Parameter::free()); }
-ElementSpec line_element(double length) { return line_element(Parameter::fixed(length)); }
+ElementSpec line_element() {
+  return line_element(Parameter::free());
+}
+ElementSpec line_element(double length) {
+  return line_element(Parameter::fixed(length));
+}
 ElementSpec line_element(Parameter length) {
   ElementSpec spec;
   spec.kind = ElementKind::line;
@@ -130,7 +141,9 @@ ElementSpec arc_element(Parameter radius, Parameter turn_degrees) {
 
 namespace profile_detail {
 
-std::string number(double value) { return fmt::format("{:.6g}", value); }
+std::string number(double value) {
+  return fmt::format("{:.6g}", value);
+}
 
 namespace {
 
@@ -148,8 +161,8 @@ class LayoutBuilder {
       auto found = links_.find(parameter.link);
       if (found != links_.end()) {
         if (layout_.kinds[static_cast<std::size_t>(found->second)] != kind) {
-          fail(element, fmt::format("link '{}' ties a length or radius to a turn angle",
-                                    parameter.link));
+          fail(element,
+               fmt::format("link '{}' ties a length or radius to a turn angle", parameter.link));
         }
         return found->second;
       }
@@ -232,8 +245,8 @@ namespace {
 
 void check_non_negative(double value, const char* what) {
   if (!std::isfinite(value) || value < 0) {
-    throw std::invalid_argument(fmt::format("{} must be a finite number >= 0 (got {})", what,
-                                            number(value)));
+    throw std::invalid_argument(
+        fmt::format("{} must be a finite number >= 0 (got {})", what, number(value)));
   }
 }
 
@@ -264,10 +277,10 @@ Profile three_arc(double r1, double r2, double angle_degrees) {
         "three_arc opening angle must be in [0, 180) degrees (got {})", number(angle_degrees)));
   }
   Parameter side = Parameter::free("side");
-  return make_profile({line_element(), arc_element(Parameter::fixed(r1), side),
-                       arc_element(r2, angle_degrees), arc_element(Parameter::fixed(r1), side),
-                       line_element()},
-                      "three_arc");
+  return make_profile(
+      {line_element(), arc_element(Parameter::fixed(r1), side), arc_element(r2, angle_degrees),
+       arc_element(Parameter::fixed(r1), side), line_element()},
+      "three_arc");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -320,10 +333,14 @@ ProfileSolution solve_profile(const Profile& profile, const HermiteProblem& give
   HermiteProblem problem = checked_problem(given);
   Recognised shape = recognise(profile, layout);
   switch (shape.form) {
-    case Form::fillet: return solve_fillet(problem, shape.a, profile.name);
-    case Form::chamfer: return solve_chamfer(problem, shape.a, profile.name);
-    case Form::three_arc: return solve_three_arc(problem, shape.a, shape.b, shape.c, profile.name);
-    case Form::general: break;
+    case Form::fillet:
+      return solve_fillet(problem, shape.a, profile.name);
+    case Form::chamfer:
+      return solve_chamfer(problem, shape.a, profile.name);
+    case Form::three_arc:
+      return solve_three_arc(problem, shape.a, shape.b, shape.c, profile.name);
+    case Form::general:
+      break;
   }
   return solve_profile_newton(profile, problem);
 }
@@ -331,10 +348,14 @@ ProfileSolution solve_profile(const Profile& profile, const HermiteProblem& give
 std::optional<ProfileLimit> profile_limit(const Profile& profile, const HermiteProblem& problem) {
   Recognised shape = recognise(profile, layout_unknowns(profile));
   switch (shape.form) {
-    case Form::fillet: return ProfileLimit{"radius", max_fillet_radius(problem)};
-    case Form::chamfer: return ProfileLimit{"width", max_chamfer_width(problem)};
-    case Form::three_arc: return ProfileLimit{"r1", max_three_arc_r1(problem, shape.b, shape.c)};
-    case Form::general: break;
+    case Form::fillet:
+      return ProfileLimit{"radius", max_fillet_radius(problem)};
+    case Form::chamfer:
+      return ProfileLimit{"width", max_chamfer_width(problem)};
+    case Form::three_arc:
+      return ProfileLimit{"r1", max_three_arc_r1(problem, shape.b, shape.c)};
+    case Form::general:
+      break;
   }
   return std::nullopt;
 }

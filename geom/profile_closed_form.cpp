@@ -18,8 +18,12 @@ namespace fishbone::geom::profile_detail {
 
 namespace {
 
-bool finite(const Vec2& v) { return std::isfinite(v[0]) && std::isfinite(v[1]); }
-bool unit(const Vec2& v) { return std::abs(v.norm() - 1.0) <= 1e-9; }
+bool finite(const Vec2& v) {
+  return std::isfinite(v[0]) && std::isfinite(v[1]);
+}
+bool unit(const Vec2& v) {
+  return std::abs(v.norm() - 1.0) <= 1e-9;
+}
 
 // Parallel tangents: |sin a| below this. On a flat rib P2 is on the first line to this relative
 // offset.
@@ -146,8 +150,7 @@ struct TangentPoints {
   SolvedElement second_line;
 };
 
-TangentPoints tangent_points(const HermiteProblem& problem, const Corner& corner,
-                             double tangent) {
+TangentPoints tangent_points(const HermiteProblem& problem, const Corner& corner, double tangent) {
   TangentPoints points;
   double slack = fit_slack * corner.nearer();
   double before = corner.before - tangent;
@@ -177,10 +180,11 @@ ProfileSolution solution(std::string_view name, const HermiteProblem& problem,
 
 std::string corner_description(const Corner& corner) {
   if (corner.flat) return "the rib is flat here";
-  return fmt::format("the corner turns {} degrees and lies {} from the first trajectory and {} "
-                     "from the second",
-                     number(radians_to_degrees(std::abs(corner.turn))), number(corner.before),
-                     number(corner.after));
+  return fmt::format(
+      "the corner turns {} degrees and lies {} from the first trajectory and {} "
+      "from the second",
+      number(radians_to_degrees(std::abs(corner.turn))), number(corner.before),
+      number(corner.after));
 }
 
 double largest_radius(const Corner& corner) {
@@ -229,8 +233,8 @@ double largest_three_arc_radius(const HermiteProblem& problem, double other_radi
     throw GeometryError(fmt::format(
         "three_arc: no {} fits this rib with {} = {} ({}): that radius alone needs {} along each "
         "tangent",
-        first ? "r1" : "r2", first ? "r2" : "r1", number(other_radius),
-        corner_description(corner), number(other)));
+        first ? "r1" : "r2", first ? "r2" : "r1", number(other_radius), corner_description(corner),
+        number(other)));
   }
   return largest;
 }
@@ -263,14 +267,13 @@ ProfileSolution solve_fillet(const HermiteProblem& problem, double radius, std::
   }
   TangentPoints points = tangent_points(problem, corner, tangent);
   Vec2 centre = points.first + (corner.sense * radius) * perp(problem.start_direction);
-  return solution(name, problem,
-                  {points.first_line,
-                   arc(points.first, problem.start_direction, radius, corner.turn, centre),
-                   points.second_line});
+  return solution(
+      name, problem,
+      {points.first_line, arc(points.first, problem.start_direction, radius, corner.turn, centre),
+       points.second_line});
 }
 
-ProfileSolution solve_chamfer(const HermiteProblem& problem, double width,
-                              std::string_view name) {
+ProfileSolution solve_chamfer(const HermiteProblem& problem, double width, std::string_view name) {
   Corner corner = find_corner(problem, name);
   // X and the cut's end points form an isosceles triangle with angle pi - |a| at X.
   double half = 0.5 * corner.turn;

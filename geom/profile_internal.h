@@ -11,13 +11,23 @@
 namespace fishbone::geom::profile_detail {
 
 inline constexpr double pi = 3.14159265358979323846;
-inline double degrees_to_radians(double degrees) { return degrees * (pi / 180.0); }
-inline double radians_to_degrees(double radians) { return radians * (180.0 / pi); }
+inline double degrees_to_radians(double degrees) {
+  return degrees * (pi / 180.0);
+}
+inline double radians_to_degrees(double radians) {
+  return radians * (180.0 / pi);
+}
 
-inline double cross(const Vec2& a, const Vec2& b) { return a[0] * b[1] - a[1] * b[0]; }
-inline double dot(const Vec2& a, const Vec2& b) { return a[0] * b[0] + a[1] * b[1]; }
+inline double cross(const Vec2& a, const Vec2& b) {
+  return a[0] * b[1] - a[1] * b[0];
+}
+inline double dot(const Vec2& a, const Vec2& b) {
+  return a[0] * b[0] + a[1] * b[1];
+}
 // `v` turned by +90 degrees (counter-clockwise).
-inline Vec2 perp(const Vec2& v) { return Vec2(-v[1], v[0]); }
+inline Vec2 perp(const Vec2& v) {
+  return Vec2(-v[1], v[0]);
+}
 inline Vec2 rotate(const Vec2& v, double angle) {
   double c = std::cos(angle);
   double s = std::sin(angle);
@@ -36,11 +46,11 @@ HermiteProblem checked_problem(const HermiteProblem& problem);
 // corner is put at the middle of P1 P2 with turn 0: every corner construction then degenerates to
 // a straight segment with its zero-length elements in the middle.
 struct Corner {
-  Vec2 point{0, 0};     // X
-  double before = 0;    // s: X = P1 + s d1, s = |X - P1|
-  double after = 0;     // t: X = P2 - t d2, t = |X - P2|
-  double turn = 0;      // signed turning angle in (-pi, pi), 0 on a flat rib
-  double sense = 1;     // sign of the turn (+1 on a flat rib)
+  Vec2 point{0, 0};   // X
+  double before = 0;  // s: X = P1 + s d1, s = |X - P1|
+  double after = 0;   // t: X = P2 - t d2, t = |X - P2|
+  double turn = 0;    // signed turning angle in (-pi, pi), 0 on a flat rib
+  double sense = 1;   // sign of the turn (+1 on a flat rib)
   // tan(|turn| / 2) and cos(|turn| / 2) from the tangents' dot and cross products, without the
   // rounding of trigonometric functions (a right angle gives exactly 1 and sqrt(1/2)).
   double tan_half = 0;
@@ -60,7 +70,7 @@ double corner_sense(const HermiteProblem& problem);
 // (-1 where the parameter is fixed or unused by its kind).
 enum class UnknownKind { scale, turn };  // scale: a length or a radius
 struct UnknownLayout {
-  std::vector<UnknownKind> kinds;  // one per unknown, in order of first appearance
+  std::vector<UnknownKind> kinds;         // one per unknown, in order of first appearance
   std::vector<int> length, radius, turn;  // per element
 };
 // Throws std::invalid_argument for an invalid profile (see make_profile).

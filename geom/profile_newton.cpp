@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Dense>
 #include <fmt/format.h>
+#include <Eigen/Dense>
 
 #include "geom/errors.h"
 #include "geom/profile_internal.h"
@@ -41,7 +41,9 @@ struct Chain {
   double heading = 0;                // total turn from d1
 };
 
-double sign(double value) { return value > 0 ? 1.0 : value < 0 ? -1.0 : 0.0; }
+double sign(double value) {
+  return value > 0 ? 1.0 : value < 0 ? -1.0 : 0.0;
+}
 
 SolvedElement lay_element(const ElementValues& values, const Vec2& start, const Vec2& direction) {
   SolvedElement element;
@@ -266,7 +268,8 @@ Attempt newton(const NewtonSystem& system, Eigen::Vector3d x, const NewtonOption
     if (attempt.converged || !residual.allFinite() || iteration >= options.max_iterations) {
       return attempt;
     }
-    Eigen::Vector3d step = system.jacobian(chain).completeOrthogonalDecomposition().solve(-residual);
+    Eigen::Vector3d step =
+        system.jacobian(chain).completeOrthogonalDecomposition().solve(-residual);
     double merit = residual.squaredNorm();
     double fraction = system.step_limit(step);
     for (int halving = 0; halving < 40; ++halving, fraction *= 0.5) {
@@ -309,8 +312,8 @@ std::string check_values(const Profile& profile, const NewtonSystem& system,
     return fmt::format(
         "{}: element {} ({}) would need {} on this rib: the profile does not fit (the corner "
         "turns {} degrees, the trajectories are {} apart)",
-        profile.name, i + 1, line ? "line" : "arc", what,
-        number(radians_to_degrees(system.turn())), number(system.scale()));
+        profile.name, i + 1, line ? "line" : "arc", what, number(radians_to_degrees(system.turn())),
+        number(system.scale()));
   }
   return {};
 }

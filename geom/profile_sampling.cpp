@@ -87,13 +87,15 @@ SampleAllocation allocate(const std::vector<double>& typical, const std::vector<
   };
   // The minimum of one interval can overshoot: take back from the most over-served.
   while (total() > intervals) {
-    std::size_t i = best(count, [&](std::size_t j) { return n[j] > 1; },
-                         [&](std::size_t j) { return static_cast<double>(n[j]) - quota[j]; });
+    std::size_t i = best(
+        count, [&](std::size_t j) { return n[j] > 1; },
+        [&](std::size_t j) { return static_cast<double>(n[j]) - quota[j]; });
     --n[i];
   }
   while (total() < intervals) {
-    std::size_t i = best(count, [&](std::size_t j) { return bool(needs[j]); },
-                         [&](std::size_t j) { return quota[j] - static_cast<double>(n[j]); });
+    std::size_t i = best(
+        count, [&](std::size_t j) { return bool(needs[j]); },
+        [&](std::size_t j) { return quota[j] - static_cast<double>(n[j]); });
     ++n[i];
   }
   return allocation;
@@ -155,9 +157,9 @@ std::vector<int> element_columns(const SampleAllocation& allocation) {
 std::vector<Vec2> sample_profile(const ProfileSolution& solution,
                                  const SampleAllocation& allocation) {
   if (allocation.intervals.size() != solution.elements.size()) {
-    throw std::invalid_argument(fmt::format(
-        "sampling: the allocation has {} elements, the profile solution {}",
-        allocation.intervals.size(), solution.elements.size()));
+    throw std::invalid_argument(
+        fmt::format("sampling: the allocation has {} elements, the profile solution {}",
+                    allocation.intervals.size(), solution.elements.size()));
   }
   std::vector<Vec2> samples;
   samples.reserve(static_cast<std::size_t>(allocation.total_samples()));

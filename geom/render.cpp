@@ -164,38 +164,55 @@ struct Light {
   double diffuse, specular;
 };
 
-// Lights move with the camera, so every view is lit the same way. The key light's narrow
-// highlight (shininess 60) is what makes a face tilted by a few degrees stand out.
+// Lights move with the camera, so every view is lit the same way. Flat shading with a
+// narrow highlight (shininess 40) is what makes a face tilted by a few degrees stand out; the
+// lower fill light puts its highlight on upright surfaces seen from the default raised view.
+// Lighting runs on display (sRGB) values, as most viewers do: it keeps the contrast between
+// facets; only the anti-aliasing average runs in linear light.
 constexpr double ambient = 0.12;
-constexpr double shininess = 30;
+constexpr double shininess = 40;
 constexpr std::array<Light, 3> lights{{
-    {-0.25, 0.35, 1.0, 0.75, 0.70},  // key: above left of the camera
-    {1.00, -0.20, 0.40, 0.25, 0.25},  // fill: right
+    {-0.15, 0.20, 1.0, 0.75, 0.35},  // key: just above left of the camera
+    {0.70, -0.55, 0.60, 0.25, 0.50},  // fill: below right, its highlight on upright faces
     {0.10, 1.0, -0.50, 0.15, 0.0},    // from above behind: lifts the far sides
 }};
 
-Vec3 to_world(const Camera& camera, const Light& light) {
-  const Vec3 d = light.right * camera.right + light.up * camera.up - light.back * camera.forward;
-  return d / d.norm();
+// A light in world coordinates, with the Blinn-Phong half vector for the viewer at infinity.
+struct WorldLight {
+  Vec3 direction, half;
+  double diffuse, specular;
+};
+
+std::array<WorldLight, lights.size()> place_lights(const Camera& camera) {
+  std::array<WorldLight, lights.size()> placed;
+  const Vec3 view = -camera.forward;
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    const Light& light = lights[i];
+    Vec3 d = light.right * camera.right + light.up * camera.up + light.back * view;
+    d /= d.norm();
+    const Vec3 half = (d + view) / (d + view).norm();
+    placed[i] = {d, half, light.diffuse, light.specular};
+  }
+  return placed;
 }
 
-Rgb shade(const Camera& camera, const Vec3& normal, const Vec3& view, const Rgb& base,
-          double specular_scale) {
+Rgb shade(const std::array<WorldLight, lights.size()>& placed, const Vec3& normal,
+          const Rgb& base, double specular_scale) {
   double diffuse = ambient;
   double specular = 0;
-  for (const Light& light : lights) {
-    const Vec3 l = to_world(camera, light);
-    diffuse += light.diffuse * std::max(0.0, OpenMesh::dot(normal, l));
-    const Vec3 half = (l + view) / (l + view).norm();
-    const double facing = std::max(0.0, OpenMesh::dot(normal, half));
+  for (const WorldLight& light : placed) {
+    diffuse += light.diffuse * std::max(0.0, OpenMesh::dot(normal, light.direction));
+    const double facing = std::max(0.0, OpenMesh::dot(normal, light.half));
     specular += specular_scale * light.specular * std::pow(facing, shininess);
   }
   return {base[0] * diffuse + specular, base[1] * diffuse + specular,
           base[2] * diffuse + specular};
 }
 
-// One colour per face (flat shading), indexed by face index. The view vector is taken at the
-// face's centroid, so the highlight moves across a surface as it does in a real view.
+// One colour per face (flat shading), indexed by face index. Lighting uses the viewer at
+// infinity (one view vector for the whole picture, as OpenGL's default light model), so a
+// colour depends on the face normal alone: coplanar faces look the same, and every change of
+// shade is a change of normal. Which side is seen does depend on the real eye position.
 std::vector<Rgb> face_colors(const Mesh& mesh, const Camera& camera, const RenderOptions& options) {
   std::vector<Rgb> colors(mesh.n_faces(), to_linear(background_srgb));
   std::vector<double> curvature;
@@ -204,19 +221,19 @@ std::vector<Rgb> face_colors(const Mesh& mesh, const Camera& camera, const Rende
     curvature = mean_curvatures(mesh);
     if (range == 0) range = automatic_range(mesh, curvature);
   }
+  const Vec3 view = -camera.forward;
+  const auto placed = place_lights(camera);
   for (FaceHandle face : mesh.faces()) {
     Vec3 normal = face_normal(mesh, face);
-    const Vec3 to_eye = camera.perspective ? Vec3(camera.eye - face_centroid(mesh, face))
-                                           : Vec3(-camera.forward);
-    const Vec3 view = to_eye / to_eye.norm();
-    const bool backside = OpenMesh::dot(normal, view) < 0;
+    const Vec3 to_eye = camera.perspective ? Vec3(camera.eye - face_centroid(mesh, face)) : view;
+    const bool backside = OpenMesh::dot(normal, to_eye) < 0;
     if (backside) normal = -normal;
     const std::size_t index = static_cast<std::size_t>(face.idx());
     if (options.color_by == ColorBy::curvature)
       colors[index] =
-          to_linear(shade(camera, normal, view, curvature_color(curvature[index], range), 0.15));
+          to_linear(shade(placed, normal, curvature_color(curvature[index], range), 0.15));
     else
-      colors[index] = to_linear(shade(camera, normal, view, backside ? back_srgb : front_srgb, 1.0));
+      colors[index] = to_linear(shade(placed, normal, backside ? back_srgb : front_srgb, 1.0));
   }
   return colors;
 }

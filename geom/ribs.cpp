@@ -21,8 +21,9 @@ namespace {
 // Rings of faces searched around the end of the seed walk before asking the index.
 constexpr int kSeedRings = 8;
 
+// Four significant digits, and no "-0" (adding +0.0 turns -0.0 into 0.0).
 std::string format_point(const Vec3& p) {
-  return fmt::format("({:.4g}, {:.4g}, {:.4g})", p[0], p[1], p[2]);
+  return fmt::format("({:.4g}, {:.4g}, {:.4g})", p[0] + 0.0, p[1] + 0.0, p[2] + 0.0);
 }
 
 struct Crossing {
@@ -56,16 +57,20 @@ void offer_face(const Mesh& mesh, const Plane& plane, const Vec3& station, FaceH
     best = LocalHit{face, d2};
 }
 
+struct Walk {
+  FaceHandle face;
+  std::size_t steps = 0;
+};
+
 // Steepest descent over face centroids towards the station, moving to the face of the vertex
 // one-ring (not only edge neighbours: on stretched, decimated-like meshes edge neighbours alone
 // stall early). Terminates: the distance decreases strictly.
-FaceHandle walk_towards(const Mesh& mesh, FaceHandle start, const Vec3& station,
-                        std::size_t& steps) {
-  FaceHandle current = start;
-  double best = (face_centroid(mesh, current) - station).sqrnorm();
+Walk walk_towards(const Mesh& mesh, FaceHandle start, const Vec3& station) {
+  Walk walk{start, 0};
+  double best = (face_centroid(mesh, start) - station).sqrnorm();
   for (;;) {
     FaceHandle next;
-    for (const VertexHandle v : mesh.fv_range(current))
+    for (const VertexHandle v : mesh.fv_range(walk.face))
       for (const FaceHandle g : mesh.vf_range(v)) {
         const double d2 = (face_centroid(mesh, g) - station).sqrnorm();
         if (d2 < best) {
@@ -73,26 +78,31 @@ FaceHandle walk_towards(const Mesh& mesh, FaceHandle start, const Vec3& station,
           next = g;
         }
       }
-    if (!next.is_valid()) return current;
-    current = next;
-    ++steps;
+    if (!next.is_valid()) return walk;
+    walk.face = next;
+    ++walk.steps;
   }
 }
 
+struct RingSearch {
+  std::optional<LocalHit> hit;
+  std::size_t examined = 0;
+};
+
 // Breadth-first rings of faces (vertex adjacency) around `center`; stops one ring after the
 // first ring holding a crossed face, or after kSeedRings rings.
-std::optional<LocalHit> ring_search(const Mesh& mesh, const Plane& plane, const Vec3& station,
-                                    FaceHandle center, std::size_t& examined) {
-  std::optional<LocalHit> best;
+RingSearch ring_search(const Mesh& mesh, const Plane& plane, const Vec3& station,
+                       FaceHandle center) {
+  RingSearch search;
   std::vector<FaceHandle> ring{center}, next_ring;
   std::unordered_set<int> seen{center.idx()};  // membership only: never iterated
   int found_at = -1;
   for (int r = 0; r <= kSeedRings && !ring.empty(); ++r) {
     for (const FaceHandle face : ring) {
-      ++examined;
-      offer_face(mesh, plane, station, face, best);
+      ++search.examined;
+      offer_face(mesh, plane, station, face, search.hit);
     }
-    if (best && found_at < 0) found_at = r;
+    if (search.hit && found_at < 0) found_at = r;
     if (found_at >= 0 && r >= found_at + 1) break;
     next_ring.clear();
     for (const FaceHandle face : ring)
@@ -101,25 +111,33 @@ std::optional<LocalHit> ring_search(const Mesh& mesh, const Plane& plane, const 
           if (seen.insert(g.idx()).second) next_ring.push_back(g);
     ring.swap(next_ring);
   }
-  return best;
+  return search;
 }
 
-// The index, given by the caller or built on first need (or never, for a purely local trace).
-class LazyLocator {
+// Global "nearest crossing" queries: the caller's index if given; otherwise the first query scans
+// the faces (cheaper than building a tree for one query) and a second one builds the index. A
+// purely local trace (trace_rib without a locator) makes no global query at all.
+class GlobalSearch {
  public:
-  LazyLocator(const Mesh& mesh, const FaceLocator* given, bool may_build)
-      : mesh_(mesh), given_(given), may_build_(may_build) {}
-  const FaceLocator* get() {
-    if (given_ != nullptr) return given_;
-    if (!may_build_) return nullptr;
+  GlobalSearch(const Mesh& mesh, const FaceLocator* given, bool allowed)
+      : mesh_(mesh), given_(given), allowed_(allowed) {}
+
+  bool available() const { return given_ != nullptr || allowed_; }
+
+  std::optional<FaceHit> nearest(const Plane& plane, const Vec3& point,
+                                 double max_distance = std::numeric_limits<double>::infinity()) {
+    if (given_ != nullptr) return given_->nearest_crossing(mesh_, plane, point, max_distance);
+    if (!allowed_) return std::nullopt;
+    if (queries_++ == 0) return nearest_crossing_scan(mesh_, plane, point, max_distance);
     if (!built_) built_.emplace(mesh_);
-    return &*built_;
+    return built_->nearest_crossing(mesh_, plane, point, max_distance);
   }
 
  private:
   const Mesh& mesh_;
   const FaceLocator* given_;
-  bool may_build_;
+  bool allowed_;
+  std::size_t queries_ = 0;
   std::optional<FaceLocator> built_;
 };
 
@@ -130,23 +148,23 @@ struct Seed {
 
 std::optional<Seed> find_seed(const Mesh& mesh, const Plane& plane, const Vec3& station,
                               double reach, FaceHandle start, SeedSource local_source,
-                              LazyLocator& locator) {
+                              GlobalSearch& global) {
   Seed seed;
   if (start.is_valid()) {
-    const FaceHandle near = walk_towards(mesh, start, station, seed.stats.walk_steps);
-    const auto hit = ring_search(mesh, plane, station, near, seed.stats.ring_faces);
-    if (hit && hit->distance2 <= reach * reach) {
-      seed.face = hit->face;
+    const Walk walk = walk_towards(mesh, start, station);
+    const RingSearch search = ring_search(mesh, plane, station, walk.face);
+    seed.stats.walk_steps = walk.steps;
+    seed.stats.ring_faces = search.examined;
+    if (search.hit && search.hit->distance2 <= reach * reach) {
+      seed.face = search.hit->face;
       seed.stats.seed = local_source;
       return seed;
     }
   }
-  if (const FaceLocator* index = locator.get()) {
-    if (const auto hit = index->nearest_crossing(mesh, plane, station, reach)) {
-      seed.face = hit->face;
-      seed.stats.seed = SeedSource::index;
-      return seed;
-    }
+  if (const auto hit = global.nearest(plane, station, reach)) {
+    seed.face = hit->face;
+    seed.stats.seed = SeedSource::index;
+    return seed;
   }
   return std::nullopt;
 }
@@ -154,16 +172,14 @@ std::optional<Seed> find_seed(const Mesh& mesh, const Plane& plane, const Vec3& 
 // ---------------------------------------------------------------------------------------------
 // Tracing
 
-// The nearest point to the station found so far, with its arc position along the trace
-// (0 at the seed segment's first point, growing along the plus front).
+// Where along the trace the point nearest the station lies so far (arc position: 0 at the seed
+// segment's first point, growing along the plus front), for the stopping rule. Ties go to the
+// smaller arc position, as in the final choice of the origin (the first in trace order).
 struct Nearest {
   double distance2 = std::numeric_limits<double>::infinity();
   double arc = 0;
-  Vec3 point{0, 0, 0};
-  FaceHandle face;
 
-  void offer(const Vec3& a, double arc_a, const Vec3& b, double arc_b, FaceHandle segment_face,
-             const Vec3& station) {
+  void offer(const Vec3& a, double arc_a, const Vec3& b, double arc_b, const Vec3& station) {
     const Vec3 q = nearest_on_segment(a, b, station);
     const double d2 = (q - station).sqrnorm();
     const double length = (b - a).norm();
@@ -171,8 +187,6 @@ struct Nearest {
     if (d2 < distance2 || (d2 == distance2 && arc_q < arc)) {
       distance2 = d2;
       arc = arc_q;
-      point = q;
-      face = segment_face;
     }
   }
 };
@@ -191,13 +205,16 @@ struct Front {
   RibEnd end = RibEnd::reach;
 };
 
+// The crossings of one walk, and then (as it becomes a rib) its origin and u.
 struct Trace {
   std::vector<Crossing> points;   // in arc order
   std::vector<FaceHandle> faces;  // faces[k] holds points[k] -> points[k + 1]
   bool loop = false;              // points.front() and points.back() are the same crossing
   RibEnd start = RibEnd::reach;
   RibEnd end = RibEnd::reach;
-  Nearest nearest;
+  std::size_t origin_segment = 0;
+  Vec3 origin{0, 0, 0};
+  std::vector<double> u;          // per point, once measured
 };
 
 class Tracer {
@@ -218,7 +235,7 @@ class Tracer {
     minus.arc = 0;
     plus.arc = (b.position - a.position).norm();
     minus.direction = -1;
-    nearest_.offer(a.position, 0, b.position, plus.arc, seed, station_);
+    nearest_.offer(a.position, 0, b.position, plus.arc, station_);
     // Each front walks until it is a full reach past the nearest point found so far. The nearest
     // point only moves towards the front that finds it, so a stopped front stays far enough.
     while (!plus.done && plus.arc - nearest_.arc < reach) step(plus, minus);
@@ -256,7 +273,7 @@ class Tracer {
     const HalfedgeHandle exit = b_positive != c_positive ? bc : ca;
     const Crossing crossing = crossing_of(mesh_, plane_, mesh_.edge_handle(exit));
     const double arc = front.arc + front.direction * (crossing.position - front.last).norm();
-    nearest_.offer(front.last, front.arc, crossing.position, arc, next, station_);
+    nearest_.offer(front.last, front.arc, crossing.position, arc, station_);
     front.points.push_back(crossing);
     front.faces.push_back(next);
     front.tip = next;
@@ -282,7 +299,6 @@ class Tracer {
     trace.faces.insert(trace.faces.end(), plus.faces.begin(), plus.faces.end());
     trace.start = minus.end;
     trace.end = plus.end;
-    trace.nearest = nearest_;
     return trace;
   }
 
@@ -296,22 +312,22 @@ class Tracer {
 // ---------------------------------------------------------------------------------------------
 // From a trace to a rib: origin, orientation, seam, reach
 
-// Signed arc length from `origin` (on segment k), growing with the index.
-std::vector<double> arc_from_origin(const std::vector<Crossing>& points, std::size_t k,
-                                    const Vec3& origin) {
-  std::vector<double> u(points.size(), 0.0);
-  u[k] = 0.0 - (origin - points[k].position).norm();
-  u[k + 1] = (points[k + 1].position - origin).norm();
-  for (std::size_t i = k + 2; i < points.size(); ++i)
-    u[i] = u[i - 1] + (points[i].position - points[i - 1].position).norm();
-  for (std::size_t i = k; i-- > 0;)
-    u[i] = u[i + 1] - (points[i + 1].position - points[i].position).norm();
-  return u;
+// Signed arc length from the origin (on origin_segment), growing with the index.
+Trace measured(Trace trace) {
+  const std::vector<Crossing>& p = trace.points;
+  const std::size_t k = trace.origin_segment;
+  std::vector<double> u(p.size(), 0.0);
+  u[k] = 0.0 - (trace.origin - p[k].position).norm();
+  u[k + 1] = (p[k + 1].position - trace.origin).norm();
+  for (std::size_t i = k + 2; i < p.size(); ++i)
+    u[i] = u[i - 1] + (p[i].position - p[i - 1].position).norm();
+  for (std::size_t i = k; i-- > 0;) u[i] = u[i + 1] - (p[i + 1].position - p[i].position).norm();
+  trace.u = std::move(u);
+  return trace;
 }
 
 // The first segment at or around k (searching outward, cyclically for a loop) with non-zero
-// length: zero-length segments occur where the plane passes exactly through a vertex. Works on
-// any point list with a `position` (trace crossings, rib points).
+// length. Works on any point list with a `position` (trace crossings, rib points).
 template <typename Point>
 std::optional<std::size_t> solid_segment(const std::vector<Point>& points, std::size_t k,
                                          bool cyclic) {
@@ -329,35 +345,70 @@ std::optional<std::size_t> solid_segment(const std::vector<Point>& points, std::
   return std::nullopt;
 }
 
-void reverse_trace(Trace& trace, std::size_t& origin_segment) {
-  std::reverse(trace.points.begin(), trace.points.end());
-  std::reverse(trace.faces.begin(), trace.faces.end());
-  origin_segment = trace.faces.size() - 1 - origin_segment;
-  std::swap(trace.start, trace.end);
+// Drops each crossing that coincides with the previous one, with the zero-length segment
+// before it. Coincident crossings arise where the plane passes through a vertex (every edge from
+// that vertex to a negative neighbour is crossed at the vertex itself); the kept crossing is the
+// first of the run, an edge point at t = 0 or 1. The segment after a run lies in the face that
+// follows it, which holds the vertex, so faces[k] still holds segment k.
+Trace merged(Trace trace) {
+  std::vector<Crossing> points{trace.points.front()};
+  std::vector<FaceHandle> faces;
+  points.reserve(trace.points.size());
+  faces.reserve(trace.faces.size());
+  for (std::size_t i = 1; i < trace.points.size(); ++i) {
+    if (trace.points[i].position == points.back().position) continue;
+    points.push_back(trace.points[i]);
+    faces.push_back(trace.faces[i - 1]);
+  }
+  // A loop ends where it starts: keep the exact repeat of the first crossing.
+  if (trace.loop && points.size() > 1) points.back() = points.front();
+  trace.points = std::move(points);
+  trace.faces = std::move(faces);
+  return trace;
 }
 
-// Orients the trace so that u grows along the hint (default: plane normal x surface normal).
-void orient(const Mesh& mesh, const Plane& plane, const Vec3& hint, Trace& trace,
-            std::size_t& origin_segment) {
-  const auto segment = solid_segment(trace.points, origin_segment, trace.loop);
-  if (!segment) return;
+// The origin: the nearest point to the station on the first nearest segment in trace order.
+Trace located(Trace trace, const Vec3& station) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k + 1 < trace.points.size(); ++k) {
+    const Vec3 q = nearest_on_segment(trace.points[k].position, trace.points[k + 1].position, station);
+    const double d2 = (q - station).sqrnorm();
+    if (d2 < best) {
+      best = d2;
+      trace.origin_segment = k;
+      trace.origin = q;
+    }
+  }
+  return trace;
+}
+
+// Reversed so that u grows along the hint (default: plane normal x surface normal at the origin).
+Trace oriented(Trace trace, const Mesh& mesh, const Plane& plane, const Vec3& hint) {
+  const auto segment = solid_segment(trace.points, trace.origin_segment, trace.loop);
+  if (!segment) return trace;
   const Vec3 direction = trace.points[*segment + 1].position - trace.points[*segment].position;
   const Vec3 wanted = hint.sqrnorm() > 0
                           ? hint
                           : OpenMesh::cross(plane.normal, face_normal(mesh, trace.faces[*segment]));
-  if (OpenMesh::dot(direction, wanted) < 0) reverse_trace(trace, origin_segment);
+  if (OpenMesh::dot(direction, wanted) >= 0) return trace;
+  std::reverse(trace.points.begin(), trace.points.end());
+  std::reverse(trace.faces.begin(), trace.faces.end());
+  trace.origin_segment = trace.faces.size() - 1 - trace.origin_segment;
+  std::swap(trace.start, trace.end);
+  return trace;
 }
 
-// Rotates a loop so that it starts and ends at the crossing farthest (along the loop) from the
-// origin, nearest to half the perimeter.
-void place_seam(Trace& trace, std::size_t& origin_segment, const Vec3& origin) {
+// A loop rotated to start and end at the crossing farthest along it from the origin (nearest to
+// half the perimeter), then measured.
+Trace seamed(Trace trace) {
+  trace = measured(std::move(trace));
   const std::size_t m = trace.faces.size();
-  const std::vector<double> u = arc_from_origin(trace.points, origin_segment, origin);
-  const double perimeter = u.back() - u.front();
+  const std::size_t k = trace.origin_segment;
+  const double perimeter = trace.u.back() - trace.u.front();
   std::size_t seam = 0;
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t j = 0; j < m; ++j) {
-    const double forward = j > origin_segment ? u[j] : u[j] + perimeter;
+    const double forward = j > k ? trace.u[j] : trace.u[j] + perimeter;
     const double miss = std::abs(forward - 0.5 * perimeter);
     if (miss < best) {
       best = miss;
@@ -375,98 +426,57 @@ void place_seam(Trace& trace, std::size_t& origin_segment, const Vec3& origin) {
   points.push_back(points.front());
   trace.points = std::move(points);
   trace.faces = std::move(faces);
-  origin_segment = (origin_segment + m - seam) % m;
+  trace.origin_segment = (k + m - seam) % m;
+  return measured(std::move(trace));
 }
 
-// Keeps the points from the last at u <= -reach to the first at u >= reach.
-void trim_to_reach(Trace& trace, std::vector<double>& u, std::size_t& origin_segment,
-                   double reach) {
-  const std::size_t n = u.size();
+// Only the points from the last at u <= -reach to the first at u >= reach (a measured trace).
+Trace trimmed(Trace trace, double reach) {
+  const std::size_t n = trace.u.size();
   std::size_t lo = 0, hi = n - 1;
-  for (std::size_t i = 0; i <= origin_segment; ++i)
-    if (u[i] <= -reach) lo = i;
-  for (std::size_t i = n - 1; i > origin_segment; --i)
-    if (u[i] >= reach) hi = i;
+  for (std::size_t i = 0; i <= trace.origin_segment; ++i)
+    if (trace.u[i] <= -reach) lo = i;
+  for (std::size_t i = n - 1; i > trace.origin_segment; --i)
+    if (trace.u[i] >= reach) hi = i;
   if (lo > 0) trace.start = RibEnd::reach;
   if (hi < n - 1) trace.end = RibEnd::reach;
   const auto first = static_cast<std::ptrdiff_t>(lo);
-  const auto last = static_cast<std::ptrdiff_t>(hi);
-  trace.points = std::vector<Crossing>(trace.points.begin() + first, trace.points.begin() + last + 1);
-  trace.faces = std::vector<FaceHandle>(trace.faces.begin() + first, trace.faces.begin() + last);
-  u = std::vector<double>(u.begin() + first, u.begin() + last + 1);
-  origin_segment -= lo;
-}
-
-// Drops each crossing that coincides with the previous one, with the zero-length segment
-// before it. Coincident crossings arise where the plane passes exactly through a vertex (every
-// edge from that vertex to a negative neighbour is crossed at the vertex itself); the kept
-// crossing is the first of the run, an edge point at t = 0 or 1. The segment after a run lies
-// in the face that follows it, which holds the vertex, so faces[k] still holds segment k.
-void merge_coincident(Trace& trace) {
-  std::vector<Crossing> points{trace.points.front()};
-  std::vector<FaceHandle> faces;
-  points.reserve(trace.points.size());
-  faces.reserve(trace.faces.size());
-  for (std::size_t i = 1; i < trace.points.size(); ++i) {
-    if (trace.points[i].position == points.back().position) continue;
-    points.push_back(trace.points[i]);
-    faces.push_back(trace.faces[i - 1]);
-  }
-  // A loop ends where it starts: keep the exact repeat of the first crossing.
-  if (trace.loop && points.size() > 1) points.back() = points.front();
-  trace.points = std::move(points);
-  trace.faces = std::move(faces);
-}
-
-// The first segment (in trace order) nearest the station, and the nearest point on it.
-std::pair<std::size_t, Vec3> nearest_segment(const Trace& trace, const Vec3& station) {
-  std::size_t best_k = 0;
-  Vec3 best_point = trace.points.front().position;
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k + 1 < trace.points.size(); ++k) {
-    const Vec3 q = nearest_on_segment(trace.points[k].position, trace.points[k + 1].position, station);
-    const double d2 = (q - station).sqrnorm();
-    if (d2 < best) {
-      best = d2;
-      best_k = k;
-      best_point = q;
-    }
-  }
-  return {best_k, best_point};
+  const auto last = static_cast<std::ptrdiff_t>(hi) + 1;
+  trace.points = std::vector<Crossing>(trace.points.begin() + first, trace.points.begin() + last);
+  trace.faces = std::vector<FaceHandle>(trace.faces.begin() + first, trace.faces.begin() + last - 1);
+  trace.u = std::vector<double>(trace.u.begin() + first, trace.u.begin() + last);
+  trace.origin_segment -= lo;
+  return trace;
 }
 
 // The rib of a trace, or nothing when it has zero length (the plane only touches the surface).
 std::optional<Rib> make_rib(const Mesh& mesh, const Plane& plane, const Vec3& station,
                             const Vec3& hint, double reach, Trace trace, TraceStats stats) {
   stats.traced_faces = trace.faces.size();
-  merge_coincident(trace);
+  trace = merged(std::move(trace));
   if (trace.points.size() < 2) return std::nullopt;
-  auto [k, origin] = nearest_segment(trace, station);
-  orient(mesh, plane, hint, trace, k);
-  bool closed = false;
-  if (trace.loop) {
-    place_seam(trace, k, origin);
-    const std::vector<double> u = arc_from_origin(trace.points, k, origin);
-    closed = u.back() - u.front() <= 2 * reach;
-    if (!closed) trace.start = trace.end = RibEnd::reach;
-  }
-  std::vector<double> u = arc_from_origin(trace.points, k, origin);
-  if (!(u.back() - u.front() > 0)) return std::nullopt;
-  if (!closed) trim_to_reach(trace, u, k, reach);
+  trace = oriented(located(std::move(trace), station), mesh, plane, hint);
+  trace = trace.loop ? seamed(std::move(trace)) : measured(std::move(trace));
+  const double length = trace.u.back() - trace.u.front();
+  if (!(length > 0)) return std::nullopt;
+  // A loop longer than both reaches together is an open rib, ending at the reach on both sides.
+  const bool closed = trace.loop && length <= 2 * reach;
+  if (trace.loop && !closed) trace.start = trace.end = RibEnd::reach;
+  if (!closed) trace = trimmed(std::move(trace), reach);
 
   Rib rib;
   rib.plane = plane;
   rib.station = station;
   rib.points.reserve(trace.points.size());
   for (std::size_t i = 0; i < trace.points.size(); ++i)
-    rib.points.push_back(RibPoint{trace.points[i].where, trace.points[i].position, u[i]});
+    rib.points.push_back(RibPoint{trace.points[i].where, trace.points[i].position, trace.u[i]});
   rib.faces = std::move(trace.faces);
   rib.closed = closed;
   rib.start = trace.start;
   rib.end = trace.end;
-  rib.origin_segment = k;
-  rib.origin = origin;
-  rib.origin_normal = face_normal(mesh, rib.faces[k]);
+  rib.origin_segment = trace.origin_segment;
+  rib.origin = trace.origin;
+  rib.origin_normal = face_normal(mesh, rib.faces[rib.origin_segment]);
   rib.stats = stats;
   return rib;
 }
@@ -480,13 +490,14 @@ struct Wording {
 };
 
 Rib trace_one(const Mesh& mesh, const Plane& plane, const Vec3& station, const Vec3& hint,
-              FaceHandle start, SeedSource local_source, double reach, LazyLocator& locator,
+              FaceHandle start, SeedSource local_source, double reach, GlobalSearch& global,
               const Wording& wording) {
-  const auto seed = find_seed(mesh, plane, station, reach, start, local_source, locator);
+  const auto seed = find_seed(mesh, plane, station, reach, start, local_source, global);
   if (!seed) {
     std::string nearest;
-    if (const FaceLocator* index = locator.get()) {
-      const auto hit = index->nearest_crossing(mesh, plane, station);
+    if (global.available()) {
+      // Only on the way to an error: a scan, whatever the search has built so far.
+      const auto hit = nearest_crossing_scan(mesh, plane, station);
       nearest = hit ? fmt::format(" (the plane meets the surface {:.4g} from the station at the "
                                   "nearest, at {})",
                                   hit->distance, format_point(hit->nearest))
@@ -518,7 +529,7 @@ void check_face(const Mesh& mesh, FaceHandle face, const char* what) {
                                             what, face.idx(), mesh.n_faces()));
 }
 
-Ribs cut_with(const Mesh& mesh, LazyLocator& locator, const Backbone& backbone,
+Ribs cut_with(const Mesh& mesh, GlobalSearch& global, const Backbone& backbone,
               const CutOptions& options) {
   if (mesh.n_faces() == 0)
     throw GeometryError("cut: the mesh has no faces; ribs need a surface to cut");
@@ -540,12 +551,12 @@ Ribs cut_with(const Mesh& mesh, LazyLocator& locator, const Backbone& backbone,
                           "the backbone may be too far from the surface: move it closer or "
                           "increase reach"};
     ribs.ribs.push_back(trace_one(mesh, plane, station.position, Vec3(0, 0, 0), start, source,
-                                  options.reach, locator, wording));
+                                  options.reach, global, wording));
   }
   return ribs;
 }
 
-Rib trace_with(const Mesh& mesh, LazyLocator& locator, const Plane& plane, const Vec3& station,
+Rib trace_with(const Mesh& mesh, GlobalSearch& global, const Plane& plane, const Vec3& station,
                const Vec3& hint, FaceHandle seed, double reach) {
   if (mesh.n_faces() == 0)
     throw GeometryError("rib: the mesh has no faces; ribs need a surface to cut");
@@ -555,33 +566,33 @@ Rib trace_with(const Mesh& mesh, LazyLocator& locator, const Plane& plane, const
   const Wording wording{[&] { return fmt::format("rib at {}", format_point(station)); },
                         "the station may be too far from the surface: move it closer or "
                         "increase reach"};
-  return trace_one(mesh, unit, station, hint, seed, SeedSource::hint, reach, locator, wording);
+  return trace_one(mesh, unit, station, hint, seed, SeedSource::hint, reach, global, wording);
 }
 
 }  // namespace
 
 Ribs cut(const Mesh& mesh, const Backbone& backbone, const CutOptions& options) {
-  LazyLocator locator(mesh, nullptr, true);
-  return cut_with(mesh, locator, backbone, options);
+  GlobalSearch global(mesh, nullptr, true);
+  return cut_with(mesh, global, backbone, options);
 }
 
 Ribs cut(const Mesh& mesh, const FaceLocator& locator, const Backbone& backbone,
          const CutOptions& options) {
-  LazyLocator given(mesh, &locator, false);
-  return cut_with(mesh, given, backbone, options);
+  GlobalSearch global(mesh, &locator, false);
+  return cut_with(mesh, global, backbone, options);
 }
 
 Rib trace_rib(const Mesh& mesh, const Plane& plane, const Vec3& station,
               const Vec3& u_direction_hint, FaceHandle seed, double reach) {
   if (!seed.is_valid()) throw std::invalid_argument("rib: needs a seed face (or a face locator)");
-  LazyLocator none(mesh, nullptr, false);
+  GlobalSearch none(mesh, nullptr, false);
   return trace_with(mesh, none, plane, station, u_direction_hint, seed, reach);
 }
 
 Rib trace_rib(const Mesh& mesh, const FaceLocator& locator, const Plane& plane,
               const Vec3& station, const Vec3& u_direction_hint, FaceHandle seed, double reach) {
-  LazyLocator given(mesh, &locator, false);
-  return trace_with(mesh, given, plane, station, u_direction_hint, seed, reach);
+  GlobalSearch global(mesh, &locator, false);
+  return trace_with(mesh, global, plane, station, u_direction_hint, seed, reach);
 }
 
 // ---------------------------------------------------------------------------------------------

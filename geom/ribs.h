@@ -27,17 +27,19 @@
 //  - Closed ribs: points.back() repeats points.front() (same edge point; u differs by the
 //    perimeter); the seam lies at the rib point opposite the origin, so u runs over about
 //    [-perimeter/2, perimeter/2]. position_at and friends wrap u modulo the perimeter.
-//  - Seeding: the first rib of a cut asks a spatial index (FaceLocator) for the crossed face
-//    nearest the station, unless CutOptions::seed gives a face to start from. Every later rib
-//    starts at the previous rib's origin face, walks greedily to the neighbour face whose centroid
-//    is nearer the new station until none is nearer, then searches up to 8 rings of faces around
-//    it for crossed faces and takes the crossing nearest the station. If that finds no crossing
-//    within the reach, the index is asked (built on first need). Where the plane meets the
-//    surface in several components, the seed is the crossing nearest the station among those
-//    searched, and the rib is that crossing's component.
+//  - Seeding: the first rib of a cut asks a global search for the crossed face nearest the
+//    station, unless CutOptions::seed gives a face to start from. Every later rib starts at the
+//    previous rib's origin face, walks greedily to the neighbour face whose centroid is nearer the
+//    new station until none is nearer, then searches up to 8 rings of faces around it for crossed
+//    faces and takes the crossing nearest the station. If that finds no crossing within the
+//    reach, the global search is asked. Where the plane meets the surface in several components,
+//    the seed is the crossing nearest the station among those searched, and the rib is that
+//    crossing's component.
+//  - Global search: the caller's FaceLocator if one is passed; otherwise the cut's first global
+//    query scans the faces (O(F), cheaper than building a tree for one query) and a second one
+//    builds a FaceLocator (O(F log F)) for the rest of the cut. Both give the same answer.
 //  - Cost: one rib costs O(faces it crosses + faces the seed walk visits); nothing per rib is
-//    proportional to the mesh. A cut builds at most one index (O(F log F)), only when needed; pass
-//    a prebuilt FaceLocator to avoid even that.
+//    proportional to the mesh. The global search runs once per cut in the normal case.
 //
 // Ribs hold handles and positions, not the mesh: handles refer to the mesh the ribs were cut from,
 // which whoever keeps the ribs must keep too (the interpreter stores the mesh beside them). All
@@ -64,7 +66,8 @@ struct RibPoint {
 // Why an open rib ends where it does.
 enum class RibEnd { reach, boundary };
 
-// How a rib's seed face was found.
+// How a rib's seed face was found: by the global search (face scan or FaceLocator), by the local
+// search from the previous rib's origin face, or by the local search from a caller's face.
 enum class SeedSource { index, previous_rib, hint };
 
 // Work done for one rib (deterministic counts, for tests and benchmarks).
@@ -125,7 +128,7 @@ struct CutOptions {
   StationSpec stations;
   double reach = 0;  // > 0: how far each rib extends from its origin (arc length)
   // Optional: a face near the first station to seed the first rib from (a user's pick); the
-  // spatial index is then built only if the local search fails.
+  // global search then runs only if the local search fails.
   FaceHandle seed = FaceHandle();
 };
 
@@ -135,7 +138,7 @@ struct CutOptions {
 // surface within reach 0.8 of the station; ..."); std::invalid_argument for reach <= 0, an
 // invalid seed handle or an invalid StationSpec (see place_stations).
 Ribs cut(const Mesh& mesh, const Backbone& backbone, const CutOptions& options);
-// The same with a prebuilt index of `mesh` (never builds one).
+// The same with a prebuilt index of `mesh` for the global search (never scans the faces).
 Ribs cut(const Mesh& mesh, const FaceLocator& locator, const Backbone& backbone,
          const CutOptions& options);
 

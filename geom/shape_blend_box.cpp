@@ -90,31 +90,27 @@ struct BoxCounts {
   }
 };
 
-// Flat spacing h (times the stretch for decimated: along every edge) and blend arc spacing h.
-BoxCounts box_counts(const BlendBoxParams& params, Sampling sampling, int min_blend, double h) {
-  const double stretch = detail::along_stretch(sampling);
-  auto count = [](double wanted, double minimum) {
-    return static_cast<int>(std::min(std::max(minimum, std::round(wanted)), 1e6));
-  };
+// Flat spacing h on the box faces and along the edges (decimated: the stretch times the arc
+// spacing), k segments per half quarter-arc.
+BoxCounts box_counts(const BlendBoxParams& params, int blend_segments, double h) {
   BoxCounts counts;
   for (std::size_t i = 0; i < 3; ++i) {
-    counts.flat[i] = count((params.size[static_cast<int>(i)] - 2 * params.blend) / (stretch * h), 1);
+    const double wanted = (params.size[static_cast<int>(i)] - 2 * params.blend) / h;
+    counts.flat[i] = static_cast<int>(std::min(std::max(1.0, std::round(wanted)), 1e6));
   }
-  counts.blend = count(M_PI * params.blend / 4 / h, min_blend);
+  counts.blend = blend_segments;
   return counts;
 }
 
+// Each half quarter-arc (arc length pi blend / 4) has k >= 2 segments (>= 1 below 1000 faces).
 BoxCounts fit_box(const BlendBoxParams& params, const ShapeOptions& options) {
   const int min_blend = options.faces >= 1000 ? 2 : 1;
-  const Vec3 a = params.size / 2 - Vec3(params.blend, params.blend, params.blend);
-  const double b = params.blend;
-  const double area = 8 * (a[0] * a[1] + a[1] * a[2] + a[2] * a[0]) +
-                      4 * M_PI * b * (a[0] + a[1] + a[2]) + 4 * M_PI * b * b;
-  const double initial = std::sqrt(2 * area / static_cast<double>(options.faces));
-  const double h = detail::fit_spacing(options.faces, initial, [&](double spacing) {
-    return box_counts(params, options.sampling, min_blend, spacing).faces();
-  });
-  return box_counts(params, options.sampling, min_blend, h);
+  const detail::BlendFit fit = detail::fit_blend(
+      options.faces, min_blend, M_PI * params.blend / 4,
+      detail::along_stretch(options.sampling), [&](int k, double h) {
+        return box_counts(params, k, h).faces();
+      });
+  return box_counts(params, fit.segments, fit.spacing);
 }
 
 // One lattice vertex: its integer lattice point, the jitter of its non-extreme axes (lattice

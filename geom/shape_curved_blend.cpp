@@ -116,9 +116,9 @@ struct CurvedCounts {
   }
 };
 
-// Across spacing h along the profile (and on the rim arcs); around spacing h, or h times the
-// stretch for decimated (then the disks are as coarse as the around spacing).
-CurvedCounts curved_counts(const CurvedBlendParams& params, Sampling sampling, int min_rim,
+// Rim arcs of k segments; spacing h on the wall (along the profile) and, times the stretch
+// for decimated, around the axis.
+CurvedCounts curved_counts(const CurvedBlendParams& params, Sampling sampling, int rim_segments,
                            double h) {
   const double around = detail::along_stretch(sampling) * h;
   auto count = [](double wanted, double minimum) {
@@ -126,25 +126,23 @@ CurvedCounts curved_counts(const CurvedBlendParams& params, Sampling sampling, i
   };
   CurvedCounts counts;
   counts.meridians = count(two_pi * params.radius / around, 6);
-  counts.rim = count(M_PI * params.blend / 2 / h, min_rim);
+  counts.rim = rim_segments;
   counts.wall = count((params.height - 2 * params.blend) / h, 1);
-  counts.rings = count((params.radius - params.blend) / around, 1);
+  // Ring spacing = the seam ring's point spacing 2 pi R' / n, so ring r has about 2 pi r
+  // points and the disk's triangles are near equilateral even where R' is small.
+  counts.rings = count(counts.meridians / two_pi, 1);
   return counts;
 }
 
+// Each rim arc (arc length pi blend / 2) has k >= 4 segments (>= 2 below 1000 faces).
 CurvedCounts fit_curved(const CurvedBlendParams& params, const ShapeOptions& options) {
   const int min_rim = options.faces >= 1000 ? 4 : 2;
-  const double r = params.radius - params.blend;
-  const double h = params.height / 2 - params.blend;
-  const double b = params.blend;
-  // Disks, wall, and the two quarter tori (Pappus: arc length times centroid path).
-  const double area = 2 * M_PI * r * r + two_pi * params.radius * 2 * h +
-                      2 * (M_PI * b / 2) * two_pi * (r + 2 * b / M_PI);
-  const double initial = std::sqrt(2 * area / static_cast<double>(options.faces));
-  const double spacing = detail::fit_spacing(options.faces, initial, [&](double value) {
-    return curved_counts(params, options.sampling, min_rim, value).faces();
-  });
-  return curved_counts(params, options.sampling, min_rim, spacing);
+  const detail::BlendFit fit =
+      detail::fit_blend(options.faces, min_rim, M_PI * params.blend / 2, 1.0,
+                        [&](int k, double h) {
+                          return curved_counts(params, options.sampling, k, h).faces();
+                        });
+  return curved_counts(params, options.sampling, fit.segments, fit.spacing);
 }
 
 struct SurfacePoint {
@@ -169,8 +167,12 @@ class CurvedBuilder {
     } else {
       create_cells();
     }
-    connect_disk(bottom, -1);
-    connect_disk(top, 1);
+    connect_disk(bottom);
+    connect_disk(top);
+    if (sampling_ == Sampling::random) {
+      jitter_disk(bottom);
+      jitter_disk(top);
+    }
     return std::move(mesh_);
   }
 
@@ -286,31 +288,37 @@ class CurvedBuilder {
     }
   }
 
+  struct DiskVertex {
+    VertexHandle vertex;
+    int ring;
+    double rho;
+    double theta;
+  };
   struct Disk {
+    int side;  // -1 bottom (seam = grid row 0), +1 top (seam = grid row M)
     VertexHandle centre;
-    std::vector<detail::Row> rings;  // rings 1 .. n_d (the last is the seam row of the grid)
+    std::vector<detail::Row> rings;     // rings 1 .. n_d (the last is the seam row of the grid)
+    std::vector<DiskVertex> interior;   // the vertices of rings 1 .. n_d - 1
   };
 
-  // side -1: bottom disk (seam = grid row 0), +1: top disk (seam = grid row M).
+  // The disk's vertices at their regular places: ring r at radius r R' / n_d with its points
+  // at angle 2 pi i / c_r.
   Disk create_disk(int side) {
     const double z = side * (inner_half_height_ + blend_);
     const int rings = counts_.rings;
-    const double spacing = inner_radius_ / rings;
     Disk disk;
+    disk.side = side;
     disk.centre = mesh_.add_vertex(Vec3(0, 0, z));
     for (int ring = 1; ring < rings; ++ring) {
       const int points = counts_.ring_points(ring);
-      const double step = two_pi / points;
+      const double rho = ring * (inner_radius_ / rings);
       detail::Row row;
       for (int point = 0; point < points; ++point) {
-        double rho = ring * spacing;
-        double theta = point * step;
-        if (sampling_ == Sampling::random) {
-          rho += detail::jitter(engine_) * spacing;
-          theta += detail::jitter(engine_) * step;
-        }
-        row.push_back({mesh_.add_vertex(Vec3(rho * std::cos(theta), rho * std::sin(theta), z)),
-                       theta});
+        const double theta = point * (two_pi / points);
+        const VertexHandle vertex =
+            mesh_.add_vertex(Vec3(rho * std::cos(theta), rho * std::sin(theta), z));
+        row.push_back({vertex, theta});
+        disk.interior.push_back({vertex, ring, rho, theta});
       }
       disk.rings.push_back(row);
     }
@@ -324,14 +332,44 @@ class CurvedBuilder {
   }
 
   // Rings are rows (t = theta) at levels rho; counter-clockwise in (theta, rho) is the -z side,
-  // outward for the bottom disk; the top disk flips.
-  void connect_disk(const Disk& disk, int side) {
-    const bool flip = side > 0;
+  // outward for the bottom disk; the top disk flips. The connectivity comes from the regular
+  // rings (and the seam ring, jittered only in theta), so every triangle is valid.
+  void connect_disk(const Disk& disk) {
+    const bool flip = disk.side > 0;
     detail::fan(mesh_, disk.centre, disk.rings.front(), flip);
     for (std::size_t ring = 0; ring + 1 < disk.rings.size(); ++ring) {
-      detail::zip_closed(mesh_, disk.rings[ring], disk.rings[ring + 1], two_pi, flip,
-                         Vec3(0, 0, side));
+      detail::zip_closed(mesh_, disk.rings[ring], disk.rings[ring + 1], two_pi, flip);
     }
+  }
+
+  // Random: each interior ring vertex moves by uniform [-0.4, 0.4] x the ring spacing in rho
+  // and x its ring's angular spacing in theta; a move that would fold one of its triangles
+  // (normal not on the disk's outward side) is halved, up to 8 times, else the vertex stays.
+  void jitter_disk(const Disk& disk) {
+    const double z = disk.side * (inner_half_height_ + blend_);
+    const double ring_spacing = inner_radius_ / counts_.rings;
+    for (const DiskVertex& point : disk.interior) {
+      const double rho_step = detail::jitter(engine_) * ring_spacing;
+      const double theta_step = detail::jitter(engine_) * (two_pi / counts_.ring_points(point.ring));
+      double scale = 1;
+      for (int attempt = 0; attempt <= 8; ++attempt, scale /= 2) {
+        const double rho = point.rho + scale * rho_step;
+        const double theta = point.theta + scale * theta_step;
+        mesh_.set_point(point.vertex, Vec3(rho * std::cos(theta), rho * std::sin(theta), z));
+        if (faces_outward(point.vertex, disk.side)) break;
+        if (attempt == 8) {
+          mesh_.set_point(point.vertex, Vec3(point.rho * std::cos(point.theta),
+                                             point.rho * std::sin(point.theta), z));
+        }
+      }
+    }
+  }
+
+  bool faces_outward(VertexHandle vertex, int side) const {
+    for (auto face : mesh_.vf_range(vertex)) {
+      if (!(face_normal(mesh_, face)[2] * side > 0)) return false;
+    }
+    return true;
   }
 
   double radius_;

@@ -55,6 +55,22 @@ GridCounts choose_grid(double cells, double ideal_first, double ideal_second, lo
 double fit_spacing(std::size_t budget, double initial,
                    const std::function<std::size_t(double)>& count_faces);
 
+// Grid counts of a shape with blend arcs: the number of segments of a blend arc and the
+// spacing of everything else.
+struct BlendFit {
+  int segments = 1;
+  double spacing = 0;
+};
+// Tries every blend segment count k >= min_segments whose coarsest mesh still fits the budget
+// (count_faces(k, +huge spacing) <= 1.1 budget) and, for each, the spacing whose face count is
+// nearest the budget (fit_spacing). The ideal spacing for k is stretch * arc_length / k (the
+// blend's arc spacing times the along-feature stretch). Among fits within 10% of the budget
+// the one with the smallest |log(spacing / ideal)| + 10 x relative face-count error wins (1%
+// more faces weighs as much as 10% anisotropy); if none is within 10%, the nearest face count
+// wins.
+BlendFit fit_blend(std::size_t budget, int min_segments, double arc_length, double stretch,
+                   const std::function<std::size_t(int, double)>& count_faces);
+
 struct RowPoint {
   VertexHandle vertex;
   double parameter = 0;  // position along the row (t), increasing
@@ -88,15 +104,10 @@ void add_jittered_quad(Mesh& mesh, const std::array<VertexHandle, 4>& corners,
                        const std::optional<std::array<Vec3, 4>>& normals = std::nullopt);
 // Strip between two open rows whose first points are joined and whose last points are joined:
 // lower.size() + upper.size() - 2 triangles.
-// With `facing` (rows that were jittered across themselves, like the curved blend's disk
-// rings), a step whose triangle would face away from `facing` (oriented normal . facing <= 0)
-// takes the other row's step instead; throws GeometryError if neither step is valid.
-void zip_open(Mesh& mesh, const Row& lower, const Row& upper, bool flip,
-              const std::optional<Vec3>& facing = std::nullopt);
+void zip_open(Mesh& mesh, const Row& lower, const Row& upper, bool flip);
 // Strip between two closed rings whose parameters are angles-like with period `period`
 // (increasing, spanning less than one period): lower.size() + upper.size() triangles.
-void zip_closed(Mesh& mesh, const Row& lower, const Row& upper, double period, bool flip,
-                const std::optional<Vec3>& facing = std::nullopt);
+void zip_closed(Mesh& mesh, const Row& lower, const Row& upper, double period, bool flip);
 // Fan from `centre` (the lower "row") to a closed ring (the upper row): ring.size() triangles.
 void fan(Mesh& mesh, VertexHandle centre, const Row& ring, bool flip);
 

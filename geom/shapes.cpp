@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -90,7 +91,7 @@ GridCounts choose_grid(double cells, double ideal_first, double ideal_second, lo
   const double ideal_aspect = ideal_first / ideal_second;
   GridCounts best;
   bool best_in_tolerance = false;
-  double best_score = INFINITY;
+  double best_score = std::numeric_limits<double>::infinity();
   auto consider = [&](long first, long second) {
     const double error = std::abs(static_cast<double>(first) * static_cast<double>(second) - cells)
                          / cells;
@@ -133,6 +134,35 @@ double fit_spacing(std::size_t budget, double initial,
     return std::abs(faces - static_cast<double>(budget));
   };
   return miss(fine) <= miss(coarse) ? fine : coarse;
+}
+
+BlendFit fit_blend(std::size_t budget, int min_segments, double arc_length, double stretch,
+                   const std::function<std::size_t(int, double)>& count_faces) {
+  const double target = static_cast<double>(budget);
+  BlendFit best{min_segments, stretch * arc_length / min_segments};
+  bool best_in_tolerance = false;
+  double best_score = std::numeric_limits<double>::infinity();
+  for (int segments = min_segments;; ++segments) {
+    const double coarsest =
+        static_cast<double>(count_faces(segments, std::numeric_limits<double>::max()));
+    if (segments > min_segments && coarsest > 1.1 * target) break;
+    const double ideal = stretch * arc_length / segments;
+    const double spacing = fit_spacing(budget, ideal, [&](double h) {
+      return count_faces(segments, h);
+    });
+    const double error =
+        std::abs(static_cast<double>(count_faces(segments, spacing)) - target) / target;
+    const bool in_tolerance = error <= 0.10;
+    const double score =
+        in_tolerance ? std::abs(std::log(spacing / ideal)) + 10 * error : error;
+    if ((in_tolerance && !best_in_tolerance) ||
+        (in_tolerance == best_in_tolerance && score < best_score)) {
+      best = {segments, spacing};
+      best_in_tolerance = in_tolerance;
+      best_score = score;
+    }
+  }
+  return best;
 }
 
 void add_triangle(Mesh& mesh, VertexHandle a, VertexHandle b, VertexHandle c, bool flip) {
@@ -201,13 +231,14 @@ void add_jittered_quad(Mesh& mesh, const std::array<VertexHandle, 4>& corners,
                        const std::array<Point2, 4>& domain, bool other_diagonal, bool flip,
                        const std::optional<std::array<Vec3, 4>>& normals) {
   const std::array<bool, 2> choices{other_diagonal, !other_diagonal};
-  std::array<double, 2> agreement{-INFINITY, -INFINITY};
+  constexpr double invalid = -std::numeric_limits<double>::infinity();
+  std::array<double, 2> agreement{invalid, invalid};
   for (std::size_t c = 0; c < 2; ++c) {
     if (split_is_positive(domain, choices[c])) {
       agreement[c] = split_agreement(mesh, corners, choices[c], flip, normals);
     }
   }
-  if (agreement[0] == -INFINITY && agreement[1] == -INFINITY) {
+  if (agreement[0] == invalid && agreement[1] == invalid) {
     throw GeometryError("shape generator: a jittered cell folded over (no valid split)");
   }
   // The preferred split if it agrees with the surface; else the other if it does; else (a
@@ -216,38 +247,14 @@ void add_jittered_quad(Mesh& mesh, const std::array<VertexHandle, 4>& corners,
   add_quad(mesh, corners[0], corners[1], corners[2], corners[3], choices[keep ? 0 : 1], flip);
 }
 
-namespace {
-
-bool faces_along(const Mesh& mesh, VertexHandle a, VertexHandle b, VertexHandle c, bool flip,
-                 const std::optional<Vec3>& facing) {
-  if (!facing) return true;
-  const Vec3 normal = OpenMesh::cross(mesh.point(b) - mesh.point(a), mesh.point(c) - mesh.point(a));
-  return (flip ? -1.0 : 1.0) * OpenMesh::dot(normal, *facing) > 0;
-}
-
-}  // namespace
-
-void zip_open(Mesh& mesh, const Row& lower, const Row& upper, bool flip,
-              const std::optional<Vec3>& facing) {
+void zip_open(Mesh& mesh, const Row& lower, const Row& upper, bool flip) {
   std::size_t i = 0;
   std::size_t j = 0;
   while (i + 1 < lower.size() || j + 1 < upper.size()) {
     const bool can_lower = i + 1 < lower.size();
     const bool can_upper = j + 1 < upper.size();
-    bool advance_lower = can_lower && (!can_upper || lower[i + 1].parameter <= upper[j + 1].parameter);
-    auto valid = [&](bool on_lower) {
-      return on_lower ? faces_along(mesh, lower[i].vertex, lower[i + 1].vertex, upper[j].vertex,
-                                    flip, facing)
-                      : faces_along(mesh, lower[i].vertex, upper[j + 1].vertex, upper[j].vertex,
-                                    flip, facing);
-    };
-    if (!valid(advance_lower)) {
-      const bool other_possible = advance_lower ? can_upper : can_lower;
-      if (!other_possible || !valid(!advance_lower)) {
-        throw GeometryError("shape generator: no valid zipper step between two rows");
-      }
-      advance_lower = !advance_lower;
-    }
+    const bool advance_lower =
+        can_lower && (!can_upper || lower[i + 1].parameter <= upper[j + 1].parameter);
     if (advance_lower) {
       add_triangle(mesh, lower[i].vertex, lower[i + 1].vertex, upper[j].vertex, flip);
       ++i;
@@ -264,7 +271,7 @@ namespace {
 // its first point one period later, with parameters unwrapped to increase.
 Row unrolled_ring(const Row& ring, double start, double period) {
   std::size_t first = 0;
-  double nearest = INFINITY;
+  double nearest = std::numeric_limits<double>::infinity();
   for (std::size_t index = 0; index < ring.size(); ++index) {
     const double offset = std::remainder(ring[index].parameter - start, period);
     if (std::abs(offset) < nearest) {
@@ -288,11 +295,10 @@ Row unrolled_ring(const Row& ring, double start, double period) {
 
 }  // namespace
 
-void zip_closed(Mesh& mesh, const Row& lower, const Row& upper, double period, bool flip,
-                const std::optional<Vec3>& facing) {
+void zip_closed(Mesh& mesh, const Row& lower, const Row& upper, double period, bool flip) {
   const Row lower_row = unrolled_ring(lower, lower.front().parameter, period);
   const Row upper_row = unrolled_ring(upper, lower.front().parameter, period);
-  zip_open(mesh, lower_row, upper_row, flip, facing);
+  zip_open(mesh, lower_row, upper_row, flip);
 }
 
 void fan(Mesh& mesh, VertexHandle centre, const Row& ring, bool flip) {

@@ -24,11 +24,13 @@ namespace fishbone::geom {
 struct SnapOptions {
   // How the crest is found on each rib (window, min_turning).
   Crest crest;
-  // The fit of the new backbone through the crest points. Default: approximate with a small
-  // smoothing (0.1 in make_backbone's dimensionless weight), so the staircase noise of an aliased
-  // crease does not make the backbone wiggle; points on a straight crease stay exactly on it
-  // (a smoothing spline of collinear points is on their line).
-  BackboneOptions fit{BackboneFit::approximate, 0.1};
+  // The fit of the new backbone through the crest points. Default: approximate with smoothing 1
+  // (make_backbone's dimensionless weight: it smooths noise of the order of the rib spacing), so
+  // the staircase of an aliased crease does not make the backbone wiggle (measured: tangent
+  // within 2.5 degrees of the crease instead of 15 when interpolating). Crest points on a
+  // straight crease stay exactly on it (a smoothing spline of collinear points is on their line);
+  // a feature curving with radius R at rib spacing h is pulled inwards by about (h / R)^4 R.
+  BackboneOptions fit{BackboneFit::approximate, 1.0};
   // The station spec of the re-cuts. Absent: by count, as many stations as the given ribs have.
   // Ribs do not record their spec: pass the one the ribs were cut with to keep step or adaptive
   // placement.

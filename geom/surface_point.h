@@ -22,12 +22,14 @@ namespace fishbone::geom {
 struct SurfacePoint {
   enum class Kind { vertex, edge, face };
 
+  // (Handles default to invalid; the explicit initialisers keep `SurfacePoint{}` warning-free,
+  // OpenMesh's handle constructors being explicit.)
   Kind kind = Kind::vertex;
-  VertexHandle vertex;            // kind == vertex
-  EdgeHandle edge;                // kind == edge
-  double t = 0;                   // kind == edge: parameter along halfedge_handle(edge, 0)
-  FaceHandle face;                // kind == face
-  Vec3 barycentric{0, 0, 0};      // kind == face: weights of face_corners(mesh, face)
+  VertexHandle vertex = VertexHandle();  // kind == vertex
+  EdgeHandle edge = EdgeHandle();        // kind == edge
+  double t = 0;                          // kind == edge: parameter along halfedge_handle(edge, 0)
+  FaceHandle face = FaceHandle();        // kind == face
+  Vec3 barycentric{0, 0, 0};             // kind == face: weights of face_corners(mesh, face)
 
   static SurfacePoint at_vertex(VertexHandle vertex);
   static SurfacePoint on_edge(EdgeHandle edge, double t);

@@ -148,14 +148,15 @@ double orthogonal_step(const Mesh& mesh, const Ribs& ribs, std::size_t from, dou
   const Vec3 q = p - (b.plane.signed_distance(p) / denominator) * g;
   const double v = b.nearest_u(q);
   const double distance = (b.position_at(v) - q).norm();
-  if (past_open_end(b, v, q, 1e-9 * ribs.reach))
+  if (past_open_end(b, v, q, 1e-9 * ribs.reach)) {
+    const RibEnd end = v >= b.u_max() ? b.end : b.start;
     throw GeometryError(fmt::format(
         "orthogonal: rib {}: the trajectory leaves the rib: the step orthogonal to rib {} (from "
         "u = {:.4g}) meets rib {}'s plane at {}, past its end at u = {:.4g} (its u range is "
-        "[{:.4g}, {:.4g}], ending at {}); seed the trajectory nearer the backbone or use a "
-        "larger reach",
-        to, from, u, to, format_point(q), v, b.u_min(), b.u_max(),
-        end_reason(v >= b.u_max() ? b.end : b.start)));
+        "[{:.4g}, {:.4g}], ending at {}); seed the trajectory nearer the backbone{}",
+        to, from, u, to, format_point(q), v, b.u_min(), b.u_max(), end_reason(end),
+        end == RibEnd::boundary ? "" : " or use a larger reach"));
+  }
   if (distance > ribs.reach)
     throw GeometryError(fmt::format(
         "orthogonal: rib {}: the step orthogonal to rib {} (from u = {:.4g}) meets rib {}'s "
@@ -291,12 +292,17 @@ double half_turning_point(const CrestWindow& window, double level, double spread
   return 0.5 * (first + last);
 }
 
-// The default spread: the mean length of the rib's segments in the window times
-// crest_spread_segments (the noise of a faceted rib lives at the scale of its segments).
+// The default spread: the mean distance between the corners in the window times `factor` (the
+// noise of a faceted rib lives at the scale of its segments).
 double default_spread(const CrestWindow& window, double factor) {
   if (window.corners.size() < 2) return 0;
   const double span = window.corners.back().u - window.corners.front().u;
   return factor * span / static_cast<double>(window.corners.size() - 1);
+}
+
+// Degrees for a message: rounding-level turning (a flat rib) prints as 0.
+std::string format_degrees(double degrees) {
+  return degrees < 1e-6 ? std::string("0") : fmt::format("{:.3g}", degrees);
 }
 
 double crest_on_rib(const Ribs& ribs, std::size_t i, double centre, double half_width,
@@ -309,13 +315,13 @@ double crest_on_rib(const Ribs& ribs, std::size_t i, double centre, double half_
   if (!(window.high > window.low) || !(total_degrees >= min_turning_degrees))
     throw GeometryError(fmt::format(
         "crest: rib {}: no bend within the search window u in [{:.4g}, {:.4g}]; the backbone is "
-        "not near a feature there (the rib turns by {:.3g} degrees in the window, less than "
+        "not near a feature there (the rib turns by {} degrees in the window, less than "
         "min_turning {:.3g})",
         i, window.high > window.low ? window.low : centre - half_width,
-        window.high > window.low ? window.high : centre + half_width, total_degrees,
+        window.high > window.low ? window.high : centre + half_width, format_degrees(total_degrees),
         min_turning_degrees));
   const double spread =
-      crest.spread ? *crest.spread : default_spread(window, crest.spread_segments);
+      crest.spread ? *crest.spread : default_spread(window, default_crest_spread);
   return half_turning_point(window, 0.5 * total, spread);
 }
 
@@ -454,6 +460,9 @@ Trajectory crest_trajectory(const Ribs& ribs, const Crest& crest) {
   if (!std::isfinite(crest.min_turning_degrees) || crest.min_turning_degrees < 0)
     throw std::invalid_argument(fmt::format("crest: min_turning must be >= 0 degrees, got {:.4g}",
                                             crest.min_turning_degrees));
+  if (crest.spread && (!std::isfinite(*crest.spread) || *crest.spread < 0))
+    throw std::invalid_argument(
+        fmt::format("crest: spread must be >= 0, got {:.4g}", *crest.spread));
   const double half_width = crest.window > 0 ? crest.window : default_crest_window * ribs.reach;
   Trajectory trajectory;
   trajectory.criterion = "crest()";

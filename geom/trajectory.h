@@ -82,10 +82,14 @@ struct Crest {
   double window = 0;
   // A window whose turning adds up to less than this (degrees, absolute value) holds no bend.
   double min_turning_degrees = 1;
+  // Half-width of the ramp over which each corner's turning is spread (rib arc length, >= 0;
+  // 0 = a step at the corner). Absent: default_crest_spread x the mean segment length of the
+  // rib inside the window. The spread averages out the facet noise of a faceted rib (the
+  // alternating turns of a randomly triangulated blend) and keeps a lone corner exact.
   std::optional<double> spread;
-  double spread_segments = 1.5;
 };
 inline constexpr double default_crest_window = 0.5;
+inline constexpr double default_crest_spread = 4.0;
 
 struct Through {
   std::vector<Vec3> points;  // at least 2; the interpolating spline of geom/backbone.h
@@ -107,16 +111,17 @@ Trajectory offset_trajectory(const Ribs& ribs, const Offset& offset);
 Trajectory orthogonal_trajectory(const Mesh& mesh, const Ribs& ribs, const Orthogonal& orthogonal);
 
 // crest: on rib i, the window is [c - w, c + w] clipped to an open rib (wrapping on a closed
-// one, w <= perimeter / 2), c = 0 on the first rib and the previous rib's crest u after.
-// The accumulation function G is piecewise linear in u: at the k-th rib corner inside the
-// window G(u_k) = (turning before it) + theta_k / 2, 0 at the window's start, the total T at
-// its end; each corner's signed turning theta_k (about the rib plane's normal) is spread
-// uniformly, half over each adjacent segment. The crest is the midpoint of the first and the
-// last u where G = T / 2. A crease that is a line of mesh edges is a single corner of the rib,
-// where G = T / 2 exactly: the crest is the crease point. Throws GeometryError when
-// |T| < min_turning ("crest: rib 12: no bend within the search window u in [-0.4, 0.4]; the
-// backbone is not near a feature there (...)"); std::invalid_argument for a negative or
-// non-finite window or min_turning.
+// one, w <= perimeter / 2), c = 0 on the first rib and the previous rib's crest u after (u = 0
+// is each rib's point nearest its station, so the previous crest's u is a good centre). The
+// corners of the rib polyline inside the window carry their signed turning angles theta_k
+// (about the rib plane's normal; coincident rib points count once). The accumulated turning
+// G(u) spreads each theta_k uniformly over [u_k - spread, u_k + spread] (spread 0: a step at
+// u_k); the crest is the midpoint of the first and the last u where G reaches half of the total
+// T = sum theta_k. A corner alone (a crease that is a line of mesh edges, flat rounding noise
+// aside) gives G = T / 2 exactly at the corner for any spread: the crest is the crease point.
+// Throws GeometryError when |T| < min_turning ("crest: rib 12: no bend within the search window
+// u in [-0.4, 0.4]; the backbone is not near a feature there (...)"); std::invalid_argument for
+// a negative or non-finite window, min_turning or spread.
 Trajectory crest_trajectory(const Ribs& ribs, const Crest& crest);
 
 // through: see above. On rib i, the root of f(s) = plane_i.signed_distance(curve(s)) nearest

@@ -1,8 +1,8 @@
 #include "geom/validate.h"
 
+#include <fmt/format.h>
 #include <OpenMesh/Core/System/omstream.hh>
 #include <algorithm>
-#include <fmt/format.h>
 #include <numeric>
 #include <utility>
 
@@ -16,7 +16,10 @@ namespace {
 
 class UnionFind {
  public:
-  explicit UnionFind(int size) : parent_(static_cast<std::size_t>(size)) {
+  explicit UnionFind(int size) { reset(size); }
+  // Back to `size` singletons, keeping the storage (reused for every vertex's fans).
+  void reset(int size) {
+    parent_.resize(static_cast<std::size_t>(size));
     std::iota(parent_.begin(), parent_.end(), 0);
   }
   int find(int item) {
@@ -38,7 +41,9 @@ class UnionFind {
   std::vector<int> parent_;
 };
 
-std::size_t at(int index) { return static_cast<std::size_t>(index); }
+std::size_t at(int index) {
+  return static_cast<std::size_t>(index);
+}
 
 // OpenMesh reports refused faces on its global console streams; geom never prints, so the
 // streams are muted while a Mesh is built and restored to their previous state afterwards.
@@ -77,15 +82,17 @@ struct TriangleAnalysis {
   std::vector<int> corners;             // corners of live triangles, grouped by vertex
   std::vector<int> edge_of;             // per halfedge: undirected edge id
   std::vector<char> edge_non_manifold;  // per edge
-  std::vector<int> corner_vertex;       // per corner: vertex after splitting
+  std::vector<int> corner_vertex;       // per corner: vertex after splitting (empty: no split)
   int vertex_count = 0;                 // input vertices plus copies
   ValidationReport defects;
 
-  int vertex(int halfedge) const {
-    return input.triangles[at(halfedge / 3)][at(halfedge % 3)];
-  }
+  int vertex(int halfedge) const { return input.triangles[at(halfedge / 3)][at(halfedge % 3)]; }
   int next_vertex(int halfedge) const {
     return input.triangles[at(halfedge / 3)][at((halfedge % 3 + 1) % 3)];
+  }
+  // The vertex a corner uses in the Mesh: its input vertex or the copy made for its fan.
+  int target(std::size_t corner) const {
+    return corner_vertex.empty() ? input.triangles[corner / 3][corner % 3] : corner_vertex[corner];
   }
 };
 
@@ -126,8 +133,7 @@ void build_vertex_corners(TriangleAnalysis& analysis) {
   for (std::size_t face = 0; face < triangles.size(); ++face)
     if (analysis.live[face])
       for (int k = 0; k < 3; ++k)
-        analysis.corners[at(fill[at(triangles[face][at(k)])]++)] =
-            static_cast<int>(3 * face) + k;
+        analysis.corners[at(fill[at(triangles[face][at(k)])]++)] = static_cast<int>(3 * face) + k;
 }
 
 // Gives every halfedge of a live triangle the id of its undirected edge. Each edge is found
@@ -192,12 +198,11 @@ void drop_non_manifold_faces(TriangleAnalysis& analysis) {
 // fan but the one holding the vertex's first corner gets a copy of the vertex.
 void split_non_manifold_vertices(TriangleAnalysis& analysis) {
   const int vertices = static_cast<int>(analysis.input.points.size());
-  analysis.corner_vertex.resize(3 * analysis.input.triangles.size());
-  for (std::size_t corner = 0; corner < analysis.corner_vertex.size(); ++corner)
-    analysis.corner_vertex[corner] = analysis.input.triangles[corner / 3][corner % 3];
   analysis.vertex_count = vertices;
   std::vector<int> fan_corners;
   std::vector<std::pair<int, int>> edges;  // (edge, local corner)
+  std::vector<int> vertex_of_root;
+  UnionFind fans(0);
   for (int v = 0; v < vertices; ++v) {
     fan_corners.clear();
     edges.clear();
@@ -211,21 +216,28 @@ void split_non_manifold_vertices(TriangleAnalysis& analysis) {
     }
     if (fan_corners.size() < 2) continue;
     std::sort(edges.begin(), edges.end());
-    UnionFind fans(static_cast<int>(fan_corners.size()));
+    fans.reset(static_cast<int>(fan_corners.size()));
     for (std::size_t i = 1; i < edges.size(); ++i)
       if (edges[i].first == edges[i - 1].first) fans.unite(edges[i].second, edges[i - 1].second);
     // Locals are visited in triangle order, so the fan of the vertex's first face keeps it.
-    std::vector<int> vertex_of_root(fan_corners.size(), -1);
+    vertex_of_root.assign(fan_corners.size(), -1);
     int fans_found = 0;
     for (std::size_t local = 0; local < fan_corners.size(); ++local) {
       const int root = fans.find(static_cast<int>(local));
-      if (vertex_of_root[at(root)] < 0) {
+      if (vertex_of_root[at(root)] < 0)
         vertex_of_root[at(root)] = fans_found++ == 0 ? v : analysis.vertex_count++;
-        if (fans_found > 1) ++analysis.defects.vertex_copies;
+      if (vertex_of_root[at(root)] == v) continue;
+      if (analysis.corner_vertex.empty()) {  // the first split: now every corner needs a record
+        analysis.corner_vertex.resize(3 * analysis.input.triangles.size());
+        for (std::size_t corner = 0; corner < analysis.corner_vertex.size(); ++corner)
+          analysis.corner_vertex[corner] = analysis.input.triangles[corner / 3][corner % 3];
       }
       analysis.corner_vertex[at(fan_corners[local])] = vertex_of_root[at(root)];
     }
-    if (fans_found > 1) ++analysis.defects.non_manifold_vertices;
+    if (fans_found > 1) {
+      ++analysis.defects.non_manifold_vertices;
+      analysis.defects.vertex_copies += fans_found - 1;
+    }
   }
 }
 
@@ -239,7 +251,7 @@ Mesh assemble_mesh(TriangleAnalysis& analysis) {
     if (!analysis.live[face]) continue;
     ++faces;
     for (std::size_t k = 0; k < 3; ++k) {
-      const int v = analysis.corner_vertex[3 * face + k];
+      const int v = analysis.target(3 * face + k);
       used[at(v)] = 1;
       source[at(v)] = input.triangles[face][k];
     }
@@ -257,9 +269,9 @@ Mesh assemble_mesh(TriangleAnalysis& analysis) {
   const OpenMeshConsoleMute mute;
   for (std::size_t face = 0; face < analysis.live.size(); ++face) {
     if (!analysis.live[face]) continue;
-    const auto added = mesh.add_face(handle[at(analysis.corner_vertex[3 * face])],
-                                     handle[at(analysis.corner_vertex[3 * face + 1])],
-                                     handle[at(analysis.corner_vertex[3 * face + 2])]);
+    const auto added = mesh.add_face(handle[at(analysis.target(3 * face))],
+                                     handle[at(analysis.target(3 * face + 1))],
+                                     handle[at(analysis.target(3 * face + 2))]);
     // Cannot happen after the repairs above; counted rather than trusted.
     if (!added.is_valid()) ++analysis.defects.faces_dropped;
   }
@@ -287,9 +299,11 @@ OpenMesh::SmartHalfedgeHandle next_on_boundary(const Mesh& mesh,
 
 std::vector<int> trace_boundary_loops(const Mesh& mesh, std::vector<int>& loop_start_vertex) {
   std::vector<int> lengths;
-  std::vector<char> seen(mesh.n_halfedges(), 0);
+  std::vector<char> seen;  // allocated at the first boundary halfedge: closed meshes need none
   for (auto start : mesh.halfedges()) {
-    if (!start.is_boundary() || seen[at(start.idx())]) continue;
+    if (!start.is_boundary()) continue;
+    if (seen.empty()) seen.assign(mesh.n_halfedges(), 0);
+    if (seen[at(start.idx())]) continue;
     int length = 0;
     auto halfedge = start;
     do {
@@ -307,17 +321,26 @@ void count_components(const Mesh& mesh, const std::vector<int>& loop_start_verte
                       ValidationReport& report) {
   UnionFind sets(static_cast<int>(mesh.n_vertices()));
   for (auto edge : mesh.edges()) sets.unite(edge.v0().idx(), edge.v1().idx());
-  std::vector<ComponentSizes> sizes(mesh.n_vertices());
+  // Components numbered by their root in vertex order; sizes kept per component only.
+  std::vector<int> component_of(mesh.n_vertices(), -1);
+  std::vector<ComponentSizes> sizes;
+  auto component = [&](int vertex) -> ComponentSizes& {
+    int& index = component_of[at(sets.find(vertex))];
+    if (index < 0) {
+      index = static_cast<int>(sizes.size());
+      sizes.emplace_back();
+    }
+    return sizes[at(index)];
+  };
   for (auto vertex : mesh.vertices())
-    if (!mesh.is_isolated(vertex)) ++sizes[at(sets.find(vertex.idx()))].vertices;
-  for (auto edge : mesh.edges()) ++sizes[at(sets.find(edge.v0().idx()))].edges;
-  for (auto face : mesh.faces()) ++sizes[at(sets.find(face.halfedge().from().idx()))].faces;
-  for (int vertex : loop_start_vertex) ++sizes[at(sets.find(vertex))].boundary_loops;
-  for (const auto& component : sizes) {
-    if (component.vertices == 0) continue;
+    if (!mesh.is_isolated(vertex)) ++component(vertex.idx()).vertices;
+  for (auto edge : mesh.edges()) ++component(edge.v0().idx()).edges;
+  for (auto face : mesh.faces()) ++component(face.halfedge().from().idx()).faces;
+  for (int vertex : loop_start_vertex) ++component(vertex).boundary_loops;
+  for (const auto& component_sizes : sizes) {
     ++report.components;
-    const int chi = component.vertices - component.edges + component.faces;
-    report.genus += (2 - chi - component.boundary_loops) / 2;
+    const int chi = component_sizes.vertices - component_sizes.edges + component_sizes.faces;
+    report.genus += (2 - chi - component_sizes.boundary_loops) / 2;
   }
 }
 
@@ -327,8 +350,10 @@ ValidationReport validate(const Mesh& mesh) {
   ValidationReport report;
   for (auto vertex : mesh.vertices()) {
     ++report.vertices;
-    if (mesh.is_isolated(vertex)) ++report.isolated_vertices;
-    else if (!mesh.is_manifold(vertex)) ++report.non_manifold_vertices;
+    if (mesh.is_isolated(vertex))
+      ++report.isolated_vertices;
+    else if (!mesh.is_manifold(vertex))
+      ++report.non_manifold_vertices;
   }
   for (auto face : mesh.faces()) {
     ++report.faces;
@@ -343,8 +368,7 @@ ValidationReport validate(const Mesh& mesh) {
   report.boundary_loop_edges = trace_boundary_loops(mesh, loop_start_vertex);
   report.boundary_loops = static_cast<int>(report.boundary_loop_edges.size());
   count_components(mesh, loop_start_vertex, report);
-  std::sort(report.boundary_loop_edges.begin(), report.boundary_loop_edges.end(),
-            std::greater<>());
+  std::sort(report.boundary_loop_edges.begin(), report.boundary_loop_edges.end(), std::greater<>());
   report.euler_characteristic = report.vertices - report.edges + report.faces;
   report.manifold = report.non_manifold_vertices == 0;
   report.closed = report.faces > 0 && report.boundary_loops == 0 && report.manifold;
@@ -412,7 +436,8 @@ std::vector<std::string> validation_warnings(const ValidationReport& report) {
                     (repaired ? " removed" : ""));
   if (report.faces == 0) lines.emplace_back("no faces");
   if (report.boundary_loops > 0) lines.push_back(describe_holes(report.boundary_loop_edges));
-  if (report.components > 1) lines.push_back(count_of(report.components, "component", "components"));
+  if (report.components > 1)
+    lines.push_back(count_of(report.components, "component", "components"));
   return lines;
 }
 

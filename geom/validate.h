@@ -39,14 +39,15 @@ struct ValidationReport {
   int components = 0;                    // connected through shared vertices; isolated
                                          // vertices are not components
   int euler_characteristic = 0;          // vertices - edges + faces
-  int genus = 0;     // sum over components of (2 - chi - boundary loops) / 2; exact for
-                     // manifold components, closed or with boundary
-  bool closed = false;    // at least one face, no boundary, manifold
-  bool manifold = true;   // no non-manifold edge or vertex
-  int degenerate_faces = 0;       // a repeated vertex or exactly zero area
-  int non_manifold_edges = 0;     // used by > 2 faces, or by 2 faces with the same direction
+  int genus = 0;               // sum over components of (2 - chi - boundary loops) / 2; exact for
+                               // manifold components, closed or with boundary
+  bool closed = false;         // at least one face, no boundary, manifold
+  bool manifold = true;        // no non-manifold edge or vertex
+  int degenerate_faces = 0;    // a repeated vertex or exactly zero area
+  int non_manifold_edges = 0;  // used by > 2 faces, or by 2 faces with the same direction
   int non_manifold_vertices = 0;  // faces around the vertex form more than one fan
-  int isolated_vertices = 0;      // used by no face
+  int isolated_vertices = 0;      // used by no face (once degenerate and dropped faces are
+                                  // gone); build_mesh removes them
   int faces_dropped = 0;          // faces left out to make every edge manifold
   int vertex_copies = 0;          // vertices added to split non-manifold vertices by fan
   bool repaired = false;

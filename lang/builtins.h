@@ -69,6 +69,11 @@ enum class Purity {
 };
 
 struct Builtin {
+  Builtin(std::string name_, std::vector<ParameterSpec> parameters_, Type result_, BuiltinFunction function_,
+          std::string doc_ = {}, Purity purity_ = Purity::pure)
+      : name(std::move(name_)), parameters(std::move(parameters_)), result(std::move(result_)),
+        function(std::move(function_)), doc(std::move(doc_)), purity(purity_) {}
+
   std::string name;
   std::vector<ParameterSpec> parameters;
   Type result = Type::any();
@@ -79,6 +84,9 @@ struct Builtin {
 
 // A named value provided by a module (`pi`).
 struct Constant {
+  Constant(std::string name_, Value value_, std::string doc_ = {})
+      : name(std::move(name_)), value(std::move(value_)), doc(std::move(doc_)) {}
+
   std::string name;
   Value value;
   std::string doc;

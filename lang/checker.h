@@ -9,7 +9,8 @@
 //   - calls of what is not a function; duplicate or misplaced fn parameters;
 //   - cycles among bindings, named: "cycle among bindings: a -> b -> a";
 //   - paths of save/render that are not strings;
-//   - warnings for definitions of the script that nothing uses (optional).
+//   - warnings for definitions of the script that nothing uses (optional; only when there is no
+//     error in `diagnostics`, where a misspelt name would make them noise).
 // The program's shape (modules, duplicates, -D names) is checked by link_program (program.h).
 
 #include <optional>
@@ -25,9 +26,5 @@ struct CheckOptions {
 };
 
 void check_program(const Program& program, Diagnostics& diagnostics, const CheckOptions& options = {});
-
-// The type of `expr` as far as it is known without evaluating it (evaluated in `unit`, with no
-// locals): literals, builtin results, names bound to those. Nothing when unknown.
-std::optional<Type> infer_type(const Program& program, std::size_t unit, const Expr& expr);
 
 }  // namespace fishbone::lang

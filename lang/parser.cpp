@@ -20,7 +20,10 @@ bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; 
 
 // An error found after trailing blank lines (at the end of the text inside an open bracket) is
 // shown at the end of the last line with text instead, where the missing piece belongs.
-std::size_t after_last_text(const std::string& text, std::size_t begin, std::size_t byte) {
+std::size_t after_last_text(const std::string& text, std::size_t begin, std::size_t end, std::size_t byte) {
+  for (std::size_t i = byte; i < end; ++i) {
+    if (!is_blank(text[i])) return byte;
+  }
   std::size_t back = byte;
   bool newline = false;
   while (back > begin && is_blank(text[back - 1])) newline |= text[--back] == '\n';
@@ -43,7 +46,7 @@ std::unique_ptr<parse_tree::Node> parse_tree_of(const SourceFilePtr& file, std::
                                     parse_tree::control>(in, state);
   } catch (const pegtl::parse_error& error) {
     const std::size_t byte = error.positions().empty() ? begin : error.positions().front().byte;
-    diagnostics.error(point(file, after_last_text(text, begin, byte)), std::string(error.message()));
+    diagnostics.error(point(file, after_last_text(text, begin, end, byte)), std::string(error.message()));
     return nullptr;
   }
 }

@@ -32,7 +32,7 @@ std::optional<std::string> closest_name(std::string_view wanted, const std::vect
     if (candidate == wanted) continue;
     const std::size_t limit = std::max<std::size_t>(1, std::max(wanted.size(), candidate.size()) / 3);
     const std::size_t distance = edit_distance(wanted, candidate);
-    if (distance > limit) continue;
+    if (distance > limit || distance >= wanted.size()) continue;
     if (!best || distance < best_distance || (distance == best_distance && candidate < *best)) {
       best = candidate;
       best_distance = distance;

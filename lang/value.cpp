@@ -1,5 +1,6 @@
 #include "lang/value.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 
@@ -65,6 +66,28 @@ std::string join_display(const List& values) {
 
 }  // namespace
 
+struct Value::ListBox {
+  List elements;
+  std::size_t depth = 1;
+};
+
+struct Value::RecordBox {
+  Record record;
+  std::size_t depth = 1;
+};
+
+namespace {
+
+std::size_t nested_depth(std::size_t deepest_element) {
+  const std::size_t depth = deepest_element + 1;
+  if (depth > max_value_depth) {
+    throw ValueError(fmt::format("value nested too deeply (the limit is {} levels)", max_value_depth));
+  }
+  return depth;
+}
+
+}  // namespace
+
 std::string Object::describe() const { return fmt::format("<{}>", type_name()); }
 
 std::optional<Record> Object::to_record() const { return std::nullopt; }
@@ -72,11 +95,26 @@ std::optional<Record> Object::to_record() const { return std::nullopt; }
 Value Value::vector(Vector components) { return Value(Data(std::move(components))); }
 
 Value Value::list(List elements) {
-  return Value(Data(std::make_shared<const List>(std::move(elements))));
+  std::size_t deepest = 0;
+  for (const Value& element : elements) deepest = std::max(deepest, element.depth());
+  const std::size_t depth = nested_depth(deepest);
+  return Value(Data(std::make_shared<const ListBox>(ListBox{std::move(elements), depth})));
 }
 
 Value Value::record(Record record) {
-  return Value(Data(std::make_shared<const Record>(std::move(record))));
+  std::size_t deepest = 0;
+  for (const auto& field : record.fields()) deepest = std::max(deepest, field.second.depth());
+  const std::size_t depth = nested_depth(deepest);
+  return Value(Data(std::make_shared<const RecordBox>(RecordBox{std::move(record), depth})));
+}
+
+std::size_t Value::depth() const {
+  switch (kind()) {
+    case ValueKind::list: return std::get<std::shared_ptr<const ListBox>>(data_)->depth;
+    case ValueKind::record: return std::get<std::shared_ptr<const RecordBox>>(data_)->depth;
+    case ValueKind::function: return std::get<CallablePtr>(data_)->depth();
+    default: return 0;
+  }
 }
 
 Value Value::function(CallablePtr function) { return Value(Data(std::move(function))); }
@@ -107,12 +145,12 @@ const Vector& Value::as_vector() const {
 
 const List& Value::as_list() const {
   if (!is_list()) wrong_kind("list", *this);
-  return *std::get<std::shared_ptr<const List>>(data_);
+  return std::get<std::shared_ptr<const ListBox>>(data_)->elements;
 }
 
 const Record& Value::as_record() const {
   if (!is_record()) wrong_kind("record", *this);
-  return *std::get<std::shared_ptr<const Record>>(data_);
+  return std::get<std::shared_ptr<const RecordBox>>(data_)->record;
 }
 
 const CallablePtr& Value::as_function() const {

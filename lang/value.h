@@ -25,6 +25,10 @@ class Record;
 using Vector = std::vector<double>;
 using List = std::vector<Value>;
 
+// Lists, records and closures nest at most this deep (a deeper one is a ValueError), so that
+// copying, comparing, printing and destroying a value never recurses without bound.
+inline constexpr std::size_t max_value_depth = 1000;
+
 // A geometric (or other host) value. Builtins derive from it; the language only names its type
 // and describes it.
 class Object {
@@ -46,6 +50,8 @@ class Callable {
   virtual ~Callable() = default;
   // "fn 'chamfer'", "a lambda", "builtin 'sqrt'".
   virtual std::string describe() const = 0;
+  // How deeply the values it holds nest (see max_value_depth).
+  virtual std::size_t depth() const { return 0; }
 };
 using CallablePtr = std::shared_ptr<const Callable>;
 
@@ -63,6 +69,7 @@ class Value {
   Value(std::string string) : data_(std::move(string)) {}
 
   static Value vector(Vector components);  // two or more components
+  // Throw ValueError when the result would nest deeper than max_value_depth.
   static Value list(List elements);
   static Value record(Record record);
   static Value function(CallablePtr function);
@@ -87,6 +94,9 @@ class Value {
   const Record& as_record() const;
   const CallablePtr& as_function() const;
   const ObjectPtr& as_object() const;
+  // 0 for numbers, strings, bools, vectors and objects; 1 + the deepest element for lists and
+  // records; what a function's closure holds.
+  std::size_t depth() const;
   // The object as T, or null when it is not an object of type T.
   template <typename T>
   std::shared_ptr<const T> as() const {
@@ -95,8 +105,10 @@ class Value {
   }
 
  private:
-  using Data = std::variant<double, std::string, bool, Vector, std::shared_ptr<const List>,
-                            std::shared_ptr<const Record>, CallablePtr, ObjectPtr>;
+  struct ListBox;
+  struct RecordBox;
+  using Data = std::variant<double, std::string, bool, Vector, std::shared_ptr<const ListBox>,
+                            std::shared_ptr<const RecordBox>, CallablePtr, ObjectPtr>;
   explicit Value(Data data) : data_(std::move(data)) {}
   Data data_;
 };

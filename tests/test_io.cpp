@@ -32,7 +32,8 @@ class ScratchFolder {
   const fs::path& path() const { return path_; }
   std::vector<std::string> entries() const {
     std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(path_)) names.push_back(entry.path().filename());
+    for (const auto& entry : fs::directory_iterator(path_))
+      names.push_back(entry.path().filename());
     std::sort(names.begin(), names.end());
     return names;
   }
@@ -48,7 +49,9 @@ std::string slurp(const fs::path& path) {
   return buffer.str();
 }
 
-std::uint64_t bits(double value) { return std::bit_cast<std::uint64_t>(value); }
+std::uint64_t bits(double value) {
+  return std::bit_cast<std::uint64_t>(value);
+}
 
 // Doubles of every kind: random bit patterns (all exponents), subnormals, extremes, -0.
 double awkward_double(std::mt19937_64& engine) {
@@ -88,8 +91,10 @@ Mesh awkward_strip(std::uint64_t seed, int vertices) {
     handles.push_back(mesh.add_vertex(Vec3(awkward_double(engine), k, double(k) * k)));
   for (int k = 0; k + 2 < vertices; ++k) {
     const auto u = static_cast<std::size_t>(k);
-    if (k % 2 == 0) mesh.add_face(handles[u], handles[u + 1], handles[u + 2]);
-    else mesh.add_face(handles[u + 1], handles[u], handles[u + 2]);
+    if (k % 2 == 0)
+      mesh.add_face(handles[u], handles[u + 1], handles[u + 2]);
+    else
+      mesh.add_face(handles[u + 1], handles[u], handles[u + 2]);
   }
   return mesh;
 }
@@ -98,7 +103,8 @@ Mesh cube(double size = 1.0) {
   Mesh mesh;
   std::vector<VertexHandle> v;
   for (int i = 0; i < 8; ++i)
-    v.push_back(mesh.add_vertex(Vec3(size * (i & 1), size * ((i >> 1) & 1), size * ((i >> 2) & 1))));
+    v.push_back(
+        mesh.add_vertex(Vec3(size * (i & 1), size * ((i >> 1) & 1), size * ((i >> 2) & 1))));
   const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
                            {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (const auto& q : quads) {
@@ -112,7 +118,8 @@ void require_same_points(const Mesh& written, const Mesh& read) {
   REQUIRE(read.n_vertices() == written.n_vertices());
   for (auto vertex : written.vertices())
     for (int axis = 0; axis < 3; ++axis)
-      REQUIRE(bits(read.point(VertexHandle(vertex.idx()))[axis]) == bits(written.point(vertex)[axis]));
+      REQUIRE(bits(read.point(VertexHandle(vertex.idx()))[axis]) ==
+              bits(written.point(vertex)[axis]));
 }
 
 std::string error_of(std::string_view bytes, MeshFormat format, const ReadOptions& options = {}) {
@@ -192,8 +199,8 @@ TEST_CASE("io: binary PLY in float, big-endian, with unknown properties and elem
   // Two triangles on four float vertices, each vertex with an extra uchar and a list, a
   // face element with ushort counts and uint indices and a trailing flag, and an unknown
   // "edge" element between them, all big-endian.
-  const float points[4][3] = {{0.1f, 0.2f, 0.3f}, {1.5f, -2.25f, 3.0f}, {1e-30f, 4.0f, 0.0f},
-                              {7.0f, 8.0f, 9.5f}};
+  const float points[4][3] = {
+      {0.1f, 0.2f, 0.3f}, {1.5f, -2.25f, 3.0f}, {1e-30f, 4.0f, 0.0f}, {7.0f, 8.0f, 9.5f}};
   for (bool big : {true, false}) {
     std::string bytes = std::string("ply\nformat ") +
                         (big ? "binary_big_endian" : "binary_little_endian") +
@@ -248,15 +255,17 @@ TEST_CASE("io: ascii PLY with int coordinates, quads and an unknown element") {
       "0 0 0 0.5\r\n1 0 0 0.5\r\n1 1 0 0.5\r\n0 1 0 0.5\r\n2 1.5 2.5\r\n4 0 1 2 3\r\n";
   const LoadedMesh loaded = read_mesh_from_string(text, MeshFormat::ply, "quad.ply");
   CHECK(loaded.mesh.n_faces() == 2);
-  CHECK(loaded.warnings == std::vector<std::string>{
-                               "1 polygon with more than 3 vertices fan-triangulated into 2 triangles",
-                               "1 hole (boundary loop of 4 edges)"});
+  CHECK(loaded.warnings ==
+        std::vector<std::string>{
+            "1 polygon with more than 3 vertices fan-triangulated into 2 triangles",
+            "1 hole (boundary loop of 4 edges)"});
   CHECK(loaded.mesh.point(VertexHandle(2)) == Vec3(1, 1, 0));
 }
 
 TEST_CASE("io: STL ascii and binary round trip a cube, welded to 8 vertices and closed") {
   for (bool binary : {true, false}) {
-    const std::string bytes = format_mesh(cube(0.1), MeshFormat::stl, {"cube\nsecond line", binary});
+    const std::string bytes =
+        format_mesh(cube(0.1), MeshFormat::stl, {"cube\nsecond line", binary});
     CHECK(bytes.starts_with(binary ? "cube" : "solid cube\n"));
     const LoadedMesh loaded = read_mesh_from_string(bytes, MeshFormat::stl, "cube.stl");
     CHECK(loaded.mesh.n_vertices() == 8);
@@ -318,11 +327,20 @@ TEST_CASE("io: STL errors") {
   CHECK(error_of("solid x\nfacet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
                  "vertex 0 nan 0\nendloop\nendfacet\nendsolid\n",
                  MeshFormat::stl) == "broken:6: y coordinate is not finite (nan)");
-  CHECK(error_of("solid x\nfacet normal 0 0 0\nouter loop\nvertex 0 0 0\nendloop\n", MeshFormat::stl) ==
-        "broken:5: expected 'vertex', found 'endloop'");
+  CHECK(error_of("solid x\nfacet normal 0 0 0\nouter loop\nvertex 0 0 0\nendloop\n",
+                 MeshFormat::stl) == "broken:5: expected 'vertex', found 'endloop'");
+  // A binary file whose header says "solid" and that lost its last byte: still binary.
+  std::string solid_header = format_mesh(cube(), MeshFormat::stl);
+  solid_header.replace(0, 5, "solid");
+  CHECK(read_mesh_from_string(solid_header, MeshFormat::stl, "s").mesh.n_faces() == 12);
+  CHECK(error_of(std::string_view(solid_header).substr(0, solid_header.size() - 1),
+                 MeshFormat::stl) ==
+        "broken: binary STL of 12 triangles needs 684 bytes, the file has 683 (truncated or not "
+        "STL)");
   std::string binary = format_mesh(cube(), MeshFormat::stl);
   CHECK(error_of(std::string_view(binary).substr(0, binary.size() - 1), MeshFormat::stl) ==
-        "broken: binary STL of 12 triangles needs 684 bytes, the file has 683 (truncated or not STL)");
+        "broken: binary STL of 12 triangles needs 684 bytes, the file has 683 (truncated or not "
+        "STL)");
 }
 
 TEST_CASE("io: OBJ corner forms, negative indices, ignored statements and polygons") {
@@ -337,9 +355,10 @@ TEST_CASE("io: OBJ corner forms, negative indices, ignored statements and polygo
   const LoadedMesh loaded = read_mesh_from_string(text, MeshFormat::obj, "forms.obj");
   CHECK(loaded.mesh.n_vertices() == 8);
   CHECK(loaded.mesh.n_faces() == 4);
-  CHECK(loaded.warnings == std::vector<std::string>{
-                               "1 polygon with more than 3 vertices fan-triangulated into 2 triangles",
-                               "2 holes (boundary loops of 4 and 4 edges)", "2 components"});
+  CHECK(loaded.warnings ==
+        std::vector<std::string>{
+            "1 polygon with more than 3 vertices fan-triangulated into 2 triangles",
+            "2 holes (boundary loops of 4 and 4 edges)", "2 components"});
   CHECK(loaded.mesh.point(VertexHandle(3)) == Vec3(0, 1, 0));
 }
 
@@ -402,7 +421,8 @@ TEST_CASE("io: unusable files throw MeshFileError naming the file and the line")
   CHECK(error_of(off_head + "0 nan 1\n3 0 1 2\n3 0 2 3\n", MeshFormat::off) ==
         "broken:6: y coordinate is not finite (nan)");
   CHECK(error_of("v 0 0 inf\n", MeshFormat::obj) == "broken:1: z coordinate is not finite (inf)");
-  CHECK(error_of("v 0 0 1e999\n", MeshFormat::obj) == "broken:1: z coordinate '1e999' is out of range");
+  CHECK(error_of("v 0 0 1e999\n", MeshFormat::obj) ==
+        "broken:1: z coordinate '1e999' is out of range");
   // Truncated: fewer lines than the header promises.
   CHECK(error_of(off_head, MeshFormat::off) == "broken:5: file ends after 3 of 4 vertices");
   CHECK(error_of(off_head + "0 0 1\n3 0 1 2\n", MeshFormat::off) ==
@@ -414,8 +434,8 @@ TEST_CASE("io: unusable files throw MeshFileError naming the file and the line")
   CHECK(error_of("ply\nformat ascii 1.0\nelement vertex 3\n", MeshFormat::ply) ==
         "broken:3: file ends before 'end_header'");
   const std::string binary_ply = format_mesh(cube(), MeshFormat::ply);
-  CHECK(error_of(std::string_view(binary_ply).substr(0, binary_ply.size() - 100), MeshFormat::ply) ==
-        "broken: file ends after 4 of 12 'face' elements");
+  CHECK(error_of(std::string_view(binary_ply).substr(0, binary_ply.size() - 100),
+                 MeshFormat::ply) == "broken: file ends after 4 of 12 'face' elements");
   CHECK(error_of(std::string_view(binary_ply).substr(0, 250), MeshFormat::ply) ==
         "broken: file ends after 3 of 8 'vertex' elements");
 }
@@ -455,10 +475,10 @@ TEST_CASE("io: the provenance comment is written in every format and ignored on 
         continue;
       }
       const char* prefix = format == MeshFormat::ply ? "comment " : "# ";
-      for (const char* line : {"made by fishbone test", "script: x.fish", "parameter r = 2"})
-      {
-        const bool found = bytes.find(std::string("\n") + prefix + line + "\n") != std::string::npos ||
-                           bytes.starts_with(std::string(prefix) + line + "\n");
+      for (const char* line : {"made by fishbone test", "script: x.fish", "parameter r = 2"}) {
+        const bool found =
+            bytes.find(std::string("\n") + prefix + line + "\n") != std::string::npos ||
+            bytes.starts_with(std::string(prefix) + line + "\n");
         CHECK(found);
       }
       CHECK(bytes.find('\r') == std::string::npos);
@@ -467,7 +487,8 @@ TEST_CASE("io: the provenance comment is written in every format and ignored on 
   // OFF: after the last face, where every OFF reader (OpenMesh's too) accepts comments.
   const std::string off = format_mesh(mesh, MeshFormat::off, {comment, true});
   CHECK(off.starts_with("OFF\n8 12 0\n"));
-  CHECK(off.ends_with("\n3 1 7 5\n# made by fishbone test\n# script: x.fish\n#\n# parameter r = 2\n"));
+  CHECK(off.ends_with(
+      "\n3 1 7 5\n# made by fishbone test\n# script: x.fish\n#\n# parameter r = 2\n"));
 }
 
 TEST_CASE("io: atomic writes leave no partial or temporary file") {
@@ -491,7 +512,8 @@ TEST_CASE("io: atomic writes leave no partial or temporary file") {
   CHECK_THROWS_WITH(write_mesh(bad, target),
                     target.string() + ": vertex 3 has a coordinate that is not finite (nan)");
   CHECK(slurp(target) == before);
-  CHECK_THROWS_WITH(write_mesh(mesh, folder.path() / "x.txt"), Catch::Contains("unknown mesh format"));
+  CHECK_THROWS_WITH(write_mesh(mesh, folder.path() / "x.txt"),
+                    Catch::Contains("unknown mesh format"));
   CHECK(folder.entries() == std::vector<std::string>{"kept.ply", "taken.off"});
   // An existing file is replaced whole.
   write_file_atomically(target, "new");
@@ -502,7 +524,8 @@ TEST_CASE("io: atomic writes leave no partial or temporary file") {
 TEST_CASE("io: deleted elements are left out when writing") {
   Mesh mesh = cube();
   mesh.delete_face(FaceHandle(0), true);
-  const LoadedMesh loaded = read_mesh_from_string(format_mesh(mesh, MeshFormat::obj), MeshFormat::obj, "d");
+  const LoadedMesh loaded =
+      read_mesh_from_string(format_mesh(mesh, MeshFormat::obj), MeshFormat::obj, "d");
   CHECK(loaded.mesh.n_faces() == 11);
   CHECK(loaded.mesh.n_vertices() == 8);
   CHECK(loaded.warnings == std::vector<std::string>{"1 hole (boundary loop of 3 edges)"});

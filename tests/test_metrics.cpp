@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "geom/errors.h"
+#include "geom/io.h"
 #include "geom/metrics.h"
+#include "geom/shapes.h"
 
 using namespace fishbone::geom;
 
@@ -516,4 +518,64 @@ TEST_CASE("metrics: measure collects every figure") {
   CHECK(region.noise.faces == 64);
   CHECK(region.quality.min_angle_degrees.count == 64);
   CHECK(region.reference->normal_deviation_degrees.count == 64);
+}
+
+TEST_CASE("metrics: generated cylinders: random sampling has far more normal noise than aligned") {
+  // Figures at 5000 faces, seeds 1-3 (docs/metrics.md): aligned ~1e-14, decimated ~1e-3,
+  // random ~0.1 radians.
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    ShapeOptions options;
+    options.faces = 5000;
+    options.seed = seed;
+    options.sampling = Sampling::aligned;
+    const Shape aligned = cylinder(CylinderParams{}, options);
+    options.sampling = Sampling::random;
+    const Shape random = cylinder(CylinderParams{}, options);
+    options.sampling = Sampling::decimated;
+    const Shape decimated = cylinder(CylinderParams{}, options);
+    const NoiseMetrics a = normal_noise(aligned.mesh), r = normal_noise(random.mesh),
+                       d = normal_noise(decimated.mesh);
+    CHECK(a.normal_noise <= 1e-12);
+    CHECK(a.roughness <= 1e-12);
+    CHECK(r.normal_noise >= 0.03);
+    CHECK(r.roughness >= 0.01);
+    CHECK(d.normal_noise > a.normal_noise);
+    CHECK(d.normal_noise < r.normal_noise / 10);
+    // The vertices of all three lie on the surface; only the normals differ.
+    const ReferenceMetrics ra = reference_metrics(aligned.mesh, *aligned.reference);
+    const ReferenceMetrics rr = reference_metrics(random.mesh, *random.reference);
+    CHECK(ra.relative_max_distance <= 1e-12);
+    CHECK(rr.relative_max_distance <= 1e-12);
+    CHECK(rr.normal_deviation_degrees.rms > 2 * ra.normal_deviation_degrees.rms);
+  }
+  CylinderParams params;
+  params.segments = 48;
+  ShapeOptions options;
+  options.faces = 4000;
+  const NoiseMetrics exact = normal_noise(cylinder(params, options).mesh);
+  CHECK(std::abs(exact.normal_jump.max - 2 * pi / 48) <= 1e-12);
+  CHECK(exact.normal_noise <= 1e-12);
+}
+
+TEST_CASE("metrics: the shared meshes match the figures of their README") {
+  // ../shared/data/README.md: "Sharp" = dihedral angle of 60 degrees or more, i.e. a normal
+  // jump of at least 60 degrees; joint.off has median aspect ratio 17.6.
+  struct Expected {
+    const char* name;
+    std::size_t vertices, faces, sharp;
+  };
+  for (const Expected& e : {Expected{"fandisk.off", 6475, 12946, 699}, Expected{"joint.off", 221, 446, 225},
+                            Expected{"part.off", 175, 346, 160},
+                            Expected{"anchor_dense.off", 3793, 7598, 844}}) {
+    const Mesh mesh = read_mesh(std::string(FISHBONE_SHARED_DATA_DIR) + "/" + e.name).mesh;
+    const MeshCounts counts = count_elements(mesh);
+    CHECK(counts.vertices == e.vertices);
+    CHECK(counts.faces == e.faces);
+    CHECK(counts.boundary_edges == 0);
+    std::size_t sharp = 0;
+    for (auto edge : mesh.edges()) sharp += std::abs(normal_jump(mesh, edge)) >= pi / 3;
+    CHECK(sharp == e.sharp);
+    if (std::string(e.name) == "joint.off")
+      CHECK(triangle_quality(mesh).aspect_ratio.median == Approx(17.6).margin(0.05));
+  }
 }

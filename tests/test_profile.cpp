@@ -20,10 +20,18 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-double radians(double degrees) { return degrees * pi / 180.0; }
-Vec2 unit_at(double degrees) { return Vec2(std::cos(radians(degrees)), std::sin(radians(degrees))); }
-double cross2(const Vec2& a, const Vec2& b) { return a[0] * b[1] - a[1] * b[0]; }
-double dot(const Vec2& a, const Vec2& b) { return a[0] * b[0] + a[1] * b[1]; }
+double radians(double degrees) {
+  return degrees * pi / 180.0;
+}
+Vec2 unit_at(double degrees) {
+  return Vec2(std::cos(radians(degrees)), std::sin(radians(degrees)));
+}
+double cross2(const Vec2& a, const Vec2& b) {
+  return a[0] * b[1] - a[1] * b[0];
+}
+double dot(const Vec2& a, const Vec2& b) {
+  return a[0] * b[0] + a[1] * b[1];
+}
 
 // Own uniform distribution on mt19937_64 (the standard ones differ between libraries).
 class Random {
@@ -49,8 +57,8 @@ HermiteProblem corner(const Vec2& x, double heading_degrees, double turn_degrees
 
 HermiteProblem random_corner(Random& random, double sense) {
   Vec2 x(random.uniform(-3, 3), random.uniform(-3, 3));
-  return corner(x, random.uniform(0, 360), sense * random.uniform(15, 165),
-                random.uniform(0.5, 2), random.uniform(0.5, 2));
+  return corner(x, random.uniform(0, 360), sense * random.uniform(15, 165), random.uniform(0.5, 2),
+                random.uniform(0.5, 2));
 }
 
 // The largest gap between consecutive elements (positions) and their tangents, including the
@@ -93,7 +101,9 @@ double solution_distance(const ProfileSolution& a, const ProfileSolution& b) {
   return d;
 }
 
-std::vector<ProfileSolution> one(const ProfileSolution& solution) { return {solution}; }
+std::vector<ProfileSolution> one(const ProfileSolution& solution) {
+  return {solution};
+}
 
 }  // namespace
 
@@ -193,7 +203,8 @@ TEST_CASE("profile: convex and concave fillets put the arc centre on the inner s
   std::vector<Vec2> sa = sample_profile(a, allocation);
   std::vector<Vec2> sb = sample_profile(b, allocation);
   double worst = 0;
-  for (std::size_t j = 0; j < sa.size(); ++j) worst = std::max(worst, (mirror(sa[j]) - sb[j]).norm());
+  for (std::size_t j = 0; j < sa.size(); ++j)
+    worst = std::max(worst, (mirror(sa[j]) - sb[j]).norm());
   CHECK(worst <= 1e-14);
 }
 
@@ -225,9 +236,9 @@ TEST_CASE("profile: a flat (collinear) rib gives a straight segment") {
 TEST_CASE("profile: parallel tangents off one line and opposite tangents are errors") {
   HermiteProblem offset{Vec2(0, 0), Vec2(1, 0), Vec2(3, 0.5), Vec2(1, 0)};
   CHECK_THROWS_AS(solve_profile(fillet(0.2), offset), GeometryError);
-  CHECK_THROWS_WITH(solve_profile(fillet(0.2), offset),
-                    Catch::Contains("parallel") && Catch::Contains("0.5 off") &&
-                        Catch::Contains("no fillet solves"));
+  CHECK_THROWS_WITH(solve_profile(fillet(0.2), offset), Catch::Contains("parallel") &&
+                                                            Catch::Contains("0.5 off") &&
+                                                            Catch::Contains("no fillet solves"));
   CHECK_THROWS_WITH(max_fillet_radius(offset), Catch::Contains("parallel"));
   HermiteProblem u_turn{Vec2(0, 0), Vec2(1, 0), Vec2(0, 1), Vec2(-1, 0)};
   CHECK_THROWS_WITH(solve_profile(fillet(0.2), u_turn), Catch::Contains("opposite directions"));
@@ -257,9 +268,9 @@ TEST_CASE("profile: the largest fillet radius fits and 1% more does not") {
     double shorter = std::min(at_max.elements[0].length, at_max.elements[2].length);
     CHECK(shorter == 0.0);
     CHECK(continuity(at_max).position <= 1e-12);
-    CHECK_THROWS_WITH(solve_profile(fillet(1.01 * largest), rib),
-                      Catch::Contains("largest radius that fits is " +
-                                      fmt::format("{:.6g}", largest)));
+    CHECK_THROWS_WITH(
+        solve_profile(fillet(1.01 * largest), rib),
+        Catch::Contains("largest radius that fits is " + fmt::format("{:.6g}", largest)));
     // The general solver agrees on the limit.
     CHECK_NOTHROW(solve_profile_newton(fillet(largest), rib));
     CHECK_THROWS_WITH(solve_profile_newton(fillet(1.01 * largest), rib),
@@ -275,9 +286,9 @@ TEST_CASE("profile: the largest fillet radius fits and 1% more does not") {
   CHECK(profile_limit(chamfer(0.1), ribs[0])->largest == max_chamfer_width(ribs[0]));
   CHECK(profile_limit(three_arc(0.1, 0.1, 20), ribs[0])->parameter == "r1");
   Parameter side = Parameter::free("side");
-  Profile uneven = make_profile({line_element(), arc_element(Parameter::fixed(0.1), side),
-                                 line_element(0.1), arc_element(Parameter::fixed(0.2), side),
-                                 line_element()});
+  Profile uneven =
+      make_profile({line_element(), arc_element(Parameter::fixed(0.1), side), line_element(0.1),
+                    arc_element(Parameter::fixed(0.2), side), line_element()});
   CHECK_FALSE(profile_limit(uneven, ribs[0]).has_value());
 }
 
@@ -320,8 +331,10 @@ TEST_CASE("profile: three_arc is C1 at every joint with the requested radii and 
     std::vector<int> columns = element_columns(allocate_samples(one(solution), 41));
     for (int k = 1; k <= 3; ++k) {
       const SolvedElement& arc = e[static_cast<std::size_t>(k)];
-      for (int j = columns[static_cast<std::size_t>(k)]; j <= columns[static_cast<std::size_t>(k) + 1]; ++j) {
-        CHECK(std::abs((samples[static_cast<std::size_t>(j)] - arc.centre).norm() - arc.radius) <= 1e-12);
+      for (int j = columns[static_cast<std::size_t>(k)];
+           j <= columns[static_cast<std::size_t>(k) + 1]; ++j) {
+        CHECK(std::abs((samples[static_cast<std::size_t>(j)] - arc.centre).norm() - arc.radius) <=
+              1e-12);
       }
     }
   }
@@ -355,12 +368,12 @@ TEST_CASE("profile: three_arc errors name the largest radius or the angle limit"
   double r2 = max_three_arc_r2(problem, 0.5, 30);
   CHECK_NOTHROW(solve_profile(three_arc(r1, 0.5, 30), problem));
   CHECK_NOTHROW(solve_profile(three_arc(0.5, r2, 30), problem));
-  CHECK_THROWS_WITH(solve_profile(three_arc(1.01 * r1, 0.5, 30), problem),
-                    Catch::Contains("the largest r1 that fits with this r2 is " +
-                                    fmt::format("{:.6g}", r1)));
-  CHECK_THROWS_WITH(solve_profile(three_arc(0.5, 1.01 * r2, 30), problem),
-                    Catch::Contains("the largest r2 that fits with this r1 is " +
-                                    fmt::format("{:.6g}", r2)));
+  CHECK_THROWS_WITH(
+      solve_profile(three_arc(1.01 * r1, 0.5, 30), problem),
+      Catch::Contains("the largest r1 that fits with this r2 is " + fmt::format("{:.6g}", r1)));
+  CHECK_THROWS_WITH(
+      solve_profile(three_arc(0.5, 1.01 * r2, 30), problem),
+      Catch::Contains("the largest r2 that fits with this r1 is " + fmt::format("{:.6g}", r2)));
   CHECK_THROWS_AS(max_three_arc_r1(problem, 100, 30), GeometryError);
   CHECK_THROWS_AS(three_arc(-1, 0.5, 30), std::invalid_argument);
   CHECK_THROWS_AS(three_arc(1, 0.5, 180), std::invalid_argument);
@@ -457,12 +470,11 @@ TEST_CASE("profile: Newton solves profiles without a closed form") {
     double r1 = random.uniform(0.2, 1), r2 = random.uniform(0.2, 1);
     double t1 = random.uniform(15, 70), t2 = random.uniform(15, 70);
     double heading = random.uniform(0, 360);
-    HermiteProblem problem =
-        lay_out(Vec2(random.uniform(-1, 1), random.uniform(-1, 1)), heading,
-                {{l0, 0}, {r1, t1}, {lm, 0}, {r2, t2}, {l3, 0}});
-    Profile profile = make_profile({line_element(l0), arc_element(r1), line_element(),
-                                    arc_element(r2), line_element(l3)},
-                                   "two arcs");
+    HermiteProblem problem = lay_out(Vec2(random.uniform(-1, 1), random.uniform(-1, 1)), heading,
+                                     {{l0, 0}, {r1, t1}, {lm, 0}, {r2, t2}, {l3, 0}});
+    Profile profile = make_profile(
+        {line_element(l0), arc_element(r1), line_element(), arc_element(r2), line_element(l3)},
+        "two arcs");
     ProfileSolution solution = solve_profile(profile, problem);
     CHECK(solution.method == SolveMethod::newton);
     CHECK(solution.iterations >= 1);
@@ -477,9 +489,10 @@ TEST_CASE("profile: Newton solves profiles without a closed form") {
     // A free radius: line(free), arc(free radius, 30 degrees), arc(fixed radius, free), line(l3).
     double l = random.uniform(0.2, 1), r = random.uniform(0.2, 1), t = random.uniform(10, 80);
     HermiteProblem second = lay_out(Vec2(0, 0), heading, {{l, 0}, {r, 30}, {0.3, t}, {0.4, 0}});
-    Profile free_radius = make_profile({line_element(), arc_element(Parameter::free(), Parameter::fixed(30)),
-                                        arc_element(0.3), line_element(0.4)},
-                                       "free radius");
+    Profile free_radius =
+        make_profile({line_element(), arc_element(Parameter::free(), Parameter::fixed(30)),
+                      arc_element(0.3), line_element(0.4)},
+                     "free radius");
     ProfileSolution s2 = solve_profile(free_radius, second);
     CHECK(std::abs(s2.elements[0].length - l) <= 1e-10);
     CHECK(std::abs(s2.elements[1].radius - r) <= 1e-10);
@@ -505,8 +518,8 @@ TEST_CASE("profile: malformed specs and failed solves give clear errors") {
   HermiteProblem not_unit{Vec2(0, 0), Vec2(2, 0), Vec2(1, 1), Vec2(0, 1)};
   CHECK_THROWS_AS(solve_profile(fillet(0.1), not_unit), std::invalid_argument);
   // No convergence allowed: the solver says so.
-  Profile two_arcs = make_profile({line_element(0.2), arc_element(0.3), line_element(),
-                                   arc_element(0.3), line_element(0.2)});
+  Profile two_arcs = make_profile(
+      {line_element(0.2), arc_element(0.3), line_element(), arc_element(0.3), line_element(0.2)});
   NewtonOptions none;
   none.max_iterations = 0;
   CHECK_THROWS_WITH(solve_profile_newton(two_arcs, bent, none),
@@ -540,11 +553,13 @@ TEST_CASE("profile: sample allocation is the same per element on ribs with diffe
       CHECK(points[static_cast<std::size_t>(columns[k])] == rib.elements[k].start);
       // Equal arc length within the element: equal chords.
       double step = rib.elements[k].length / allocation.intervals[k];
-      double chord = rib.elements[k].kind == ElementKind::line
-                         ? step
-                         : 2 * rib.elements[k].radius * std::sin(0.5 * step / rib.elements[k].radius);
+      double chord =
+          rib.elements[k].kind == ElementKind::line
+              ? step
+              : 2 * rib.elements[k].radius * std::sin(0.5 * step / rib.elements[k].radius);
       for (int j = columns[k]; j < columns[k + 1]; ++j) {
-        double d = (points[static_cast<std::size_t>(j) + 1] - points[static_cast<std::size_t>(j)]).norm();
+        double d =
+            (points[static_cast<std::size_t>(j) + 1] - points[static_cast<std::size_t>(j)]).norm();
         CHECK(std::abs(d - chord) <= 1e-12);
       }
     }
@@ -573,7 +588,8 @@ TEST_CASE("profile: allocation rules for corners, zero-length and too few sample
   HermiteProblem tight = corner(Vec2(0, 0), 0, 90, 0.5, 2.0);
   HermiteProblem roomy = corner(Vec2(0, 0), 0, 90, 2.0, 2.0);
   double r = max_fillet_radius(tight);
-  std::vector<ProfileSolution> pair{solve_profile(fillet(r), tight), solve_profile(fillet(r), roomy)};
+  std::vector<ProfileSolution> pair{solve_profile(fillet(r), tight),
+                                    solve_profile(fillet(r), roomy)};
   SampleAllocation both = allocate_samples(pair, 12);
   CHECK(both.intervals[0] >= 1);
   std::vector<Vec2> points = sample_profile(pair[0], both);
@@ -612,18 +628,19 @@ TEST_CASE("profile: 3D <-> 2D rib plane mapping round trips") {
 
   // A Hermite problem from 3D data: tangents with an out-of-plane part are projected.
   RibPlane plane = rib_plane(Vec3(1, 2, 3), Vec3(0, 1, 0), Vec3(0, 0, 1));
-  HermiteProblem problem = hermite_problem(plane, Vec3(1, 2, 3), Vec3(5, 1, 0), Vec3(4, 4, 5),
-                                           Vec3(-3, 0, 2));
+  HermiteProblem problem =
+      hermite_problem(plane, Vec3(1, 2, 3), Vec3(5, 1, 0), Vec3(4, 4, 5), Vec3(-3, 0, 2));
   CHECK(problem.start == Vec2(0, 0));
   CHECK(problem.start_direction == Vec2(1, 0));
   CHECK(problem.end == Vec2(2, 2));
   CHECK(problem.end_direction == Vec2(0, 1));
-  std::vector<Vec2> points = sample_profile(solve_profile(fillet(1), problem),
-                                            SampleAllocation{{2, 2, 2}});
+  std::vector<Vec2> points =
+      sample_profile(solve_profile(fillet(1), problem), SampleAllocation{{2, 2, 2}});
   std::vector<Vec3> rib = to_space_points(plane, points);
   CHECK(rib.front() == Vec3(1, 2, 3));
   CHECK(rib.back() == Vec3(1, 4, 5));
-  CHECK_THROWS_AS(hermite_problem(plane, Vec3(1, 2, 3), Vec3(1, 0, 0), Vec3(4, 4, 5), Vec3(0, 0, 1)),
-                  GeometryError);
+  CHECK_THROWS_AS(
+      hermite_problem(plane, Vec3(1, 2, 3), Vec3(1, 0, 0), Vec3(4, 4, 5), Vec3(0, 0, 1)),
+      GeometryError);
   CHECK_THROWS_AS(rib_plane(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0)), std::invalid_argument);
 }

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -196,6 +197,24 @@ TEST_CASE("ribs: a cylinder cut orthogonally to its axis gives closed ribs that 
     CHECK((rib.position_at(-0.3 - 2 * perimeter) - rib.position_at(-0.3)).norm() <= 1e-12);
   }
   CHECK(ribs.ribs[0].stats.seed == SeedSource::index);
+  SECTION("the loop closes from either front; a loop longer than 2 reach is an open rib") {
+    for (const double reach : {0.52 * perimeter, 0.55 * perimeter, 0.45 * perimeter, 0.3 * perimeter}) {
+      for (const Rib& rib : cut(mesh, axis, {StationSpec::by_count(9), reach}).ribs) {
+        check_rib_invariants(mesh, rib);
+        CHECK(rib.closed == (perimeter <= 2 * reach));
+        if (rib.closed) {
+          CHECK(rib.length() == Approx(perimeter).epsilon(1e-12));
+          continue;
+        }
+        CHECK(rib.start == RibEnd::reach);
+        CHECK(rib.end == RibEnd::reach);
+        CHECK(rib.u_min() <= -reach);
+        CHECK(rib.u_max() >= reach);
+        CHECK(rib.points[1].u > -reach);
+        CHECK(rib.points[rib.points.size() - 2].u < reach);
+      }
+    }
+  }
 }
 
 TEST_CASE("ribs: a plane through a ring of vertices gives exactly the ring (0 counts as "
@@ -443,7 +462,7 @@ TEST_CASE("ribs: property: rib points lie on the mesh and on the plane (random s
       const Mesh cylinder = make_cylinder(24, 30, 1, -2, 2, seed);
       const Vec3 a(uniform(engine, -0.2, 0.2), uniform(engine, -0.2, 0.2), -1.5);
       const Vec3 b(uniform(engine, -0.2, 0.2), uniform(engine, -0.2, 0.2), 1.5);
-      for (const double reach : {0.7, 5.0}) {
+      for (const double reach : {1.5, 5.0}) {
         const Ribs ribs = cut(cylinder, make_backbone({a, b}, {}), {StationSpec::by_count(15), reach});
         for (const Rib& rib : ribs.ribs) {
           check_rib_invariants(cylinder, rib);
@@ -484,4 +503,49 @@ TEST_CASE("ribs: property: generated shapes (geom/shapes.h), random and decimate
       }
     }
   }
+}
+
+TEST_CASE("ribs: the face locator and the face scan find the same nearest crossing") {
+  const Mesh mesh = make_cylinder(40, 30, 1, -2, 2, 9);
+  const FaceLocator index(mesh);
+  RandomEngine engine(4);
+  int hits = 0;
+  for (int k = 0; k < 200; ++k) {
+    const Vec3 point(uniform(engine, -2, 2), uniform(engine, -2, 2), uniform(engine, -3, 3));
+    const Plane plane = make_plane(
+        point, Vec3(uniform(engine, -1, 1), uniform(engine, -1, 1), uniform(engine, -1, 1)));
+    const double limit = k % 2 == 0 ? std::numeric_limits<double>::infinity() : 0.5;
+    const auto tree = index.nearest_crossing(mesh, plane, point, limit);
+    const auto scan = nearest_crossing_scan(mesh, plane, point, limit);
+    REQUIRE(tree.has_value() == scan.has_value());
+    if (!tree) continue;
+    ++hits;
+    CHECK(tree->face == scan->face);
+    CHECK(tree->distance == scan->distance);
+    CHECK(tree->distance <= limit);
+  }
+  CHECK(hits > 100);
+  CHECK_THROWS_AS(index.nearest_crossing(Mesh(), make_plane(Vec3(0, 0, 0), Vec3(1, 0, 0)),
+                                         Vec3(0, 0, 0)),
+                  std::invalid_argument);
+}
+
+TEST_CASE("ribs: a later rib whose local search fails falls back to the global search") {
+  // Sheet A (z = 0) ends at x = 0.3; sheet B (z = 0.2) starts at x = 0: the ribs move from A to B.
+  Mesh mesh;
+  add_flat_grid(mesh, 26, 10, -1, 0.3, -0.5, 0.5, 0);
+  add_flat_grid(mesh, 26, 10, 0, 1.3, -0.5, 0.5, 0.2);
+  const Backbone backbone = make_backbone({Vec3(-0.9, 0, 0.05), Vec3(1.2, 0, 0.05)}, {});
+  const Ribs ribs = cut(mesh, backbone, {StationSpec::by_count(22), 0.4});
+  std::size_t jumps = 0;
+  for (std::size_t i = 0; i < ribs.ribs.size(); ++i) {
+    const Rib& rib = ribs.ribs[i];
+    check_rib_invariants(mesh, rib);
+    const double x = ribs.stations[i].position[0];
+    // Nearest sheet: A while it exists (0.05 below), then B.
+    CHECK(rib.origin[2] == (x < 0.3 + 1e-9 ? 0.0 : 0.2));  // x = 0.3: A's last column
+    if (i > 0 && rib.stats.seed == SeedSource::index) ++jumps;
+  }
+  CHECK(ribs.ribs[0].stats.seed == SeedSource::index);
+  CHECK(jumps == 1);
 }

@@ -22,9 +22,8 @@ std::string tetrahedron_off(const std::string& extra_vertices = "", int extra_ve
                             const std::string& extra_faces = "", int extra_face_count = 0,
                             const std::string& last_face = "3 1 2 3\n") {
   return "OFF\n" + std::to_string(4 + extra_vertex_count) + " " +
-         std::to_string(4 + extra_face_count) + " 0\n" +
-         "0 0 0\n1 0 0\n0 1 0\n0 0 1\n" + extra_vertices + "3 0 2 1\n3 0 1 3\n3 0 3 2\n" +
-         last_face + extra_faces;
+         std::to_string(4 + extra_face_count) + " 0\n" + "0 0 0\n1 0 0\n0 1 0\n0 0 1\n" +
+         extra_vertices + "3 0 2 1\n3 0 1 3\n3 0 3 2\n" + last_face + extra_faces;
 }
 
 // A torus grid of n x m quads, each split into two triangles: closed, genus 1.
@@ -45,7 +44,9 @@ IndexedTriangles torus(int n, int m) {
   return torus;
 }
 
-std::uint64_t below(std::mt19937_64& engine, std::uint64_t bound) { return engine() % bound; }
+std::uint64_t below(std::mt19937_64& engine, std::uint64_t bound) {
+  return engine() % bound;
+}
 
 }  // namespace
 
@@ -67,15 +68,15 @@ TEST_CASE("validate: a clean closed mesh has no warnings and the expected topolo
 TEST_CASE("validate: non-manifold edges: a fin and a flipped face, faces dropped") {
   // A third face on edge 0-1 (a fin): dropped, its lone vertex goes with it.
   const LoadedMesh fin = load_off(tetrahedron_off("0.5 -1 0\n", 1, "3 0 1 4\n", 1));
-  CHECK(fin.warnings == Strings{"1 non-manifold edge (faces dropped: 1)",
-                                "1 isolated vertex removed"});
+  CHECK(fin.warnings ==
+        Strings{"1 non-manifold edge (faces dropped: 1)", "1 isolated vertex removed"});
   CHECK(fin.report.non_manifold_edges == 1);
   CHECK(fin.report.faces_dropped == 1);
   CHECK(fin.report.closed);
   // The last face runs the wrong way round: all three of its edges are inconsistent.
   const LoadedMesh flipped = load_off(tetrahedron_off("", 0, "", 0, "3 1 3 2\n"));
-  CHECK(flipped.warnings == Strings{"3 non-manifold edges (faces dropped: 1)",
-                                    "1 hole (boundary loop of 3 edges)"});
+  CHECK(flipped.warnings ==
+        Strings{"3 non-manifold edges (faces dropped: 1)", "1 hole (boundary loop of 3 edges)"});
   CHECK(flipped.mesh.n_faces() == 3);
   CHECK(!flipped.report.closed);
   CHECK(validate(flipped.mesh).manifold);
@@ -104,8 +105,7 @@ TEST_CASE("validate: a non-manifold vertex is split into one vertex per fan") {
 
 TEST_CASE("validate: degenerate faces (repeated index, zero area) are removed") {
   // Vertex 4 is the exact midpoint of edge 0-1: face 0 4 1 has zero area.
-  const LoadedMesh loaded =
-      load_off(tetrahedron_off("0.5 0 0\n", 1, "3 0 4 1\n3 2 2 3\n", 2));
+  const LoadedMesh loaded = load_off(tetrahedron_off("0.5 0 0\n", 1, "3 0 4 1\n3 2 2 3\n", 2));
   CHECK(loaded.warnings == Strings{"2 degenerate faces removed", "1 isolated vertex removed"});
   CHECK(loaded.report.degenerate_faces == 2);
   CHECK(loaded.mesh.n_faces() == 4);
@@ -158,7 +158,7 @@ TEST_CASE("validate: meshes built in code") {
   // OpenMesh can hold a non-manifold vertex, a zero-area face and an isolated vertex.
   Mesh mesh;
   VertexHandle v[8];
-  const Vec3 points[8] = {{0, 0, 0},  {1, 0, 0},  {1, 1, 0}, {-1, 0, 0},
+  const Vec3 points[8] = {{0, 0, 0},   {1, 0, 0}, {1, 1, 0}, {-1, 0, 0},
                           {-1, -1, 0}, {2, 0, 0}, {3, 0, 0}, {9, 9, 9}};
   for (int i = 0; i < 8; ++i) v[i] = mesh.add_vertex(points[i]);
   mesh.add_face(v[0], v[1], v[2]);
@@ -167,9 +167,9 @@ TEST_CASE("validate: meshes built in code") {
   report = validate(mesh);
   CHECK(report.non_manifold_vertices == 2);  // 0 and 1 both join two fans
   CHECK(!report.manifold);
-  CHECK(validation_warnings(report) ==
-        Strings{"2 non-manifold vertices", "1 degenerate face (zero area)", "1 isolated vertex",
-                "3 holes (boundary loops of 3, 3 and 3 edges)"});
+  CHECK(validation_warnings(report) == Strings{"2 non-manifold vertices",
+                                               "1 degenerate face (zero area)", "1 isolated vertex",
+                                               "3 holes (boundary loops of 3, 3 and 3 edges)"});
 }
 
 TEST_CASE("validate: build_mesh rejects indices out of range") {
@@ -223,7 +223,8 @@ TEST_CASE("validate: random triangle soups always become a valid 2-manifold") {
     for (auto face : built.mesh.faces()) {
       std::array<int, 3> corners{};
       int k = 0;
-      for (auto vertex : built.mesh.fv_range(face)) corners[static_cast<std::size_t>(k++)] = vertex.idx();
+      for (auto vertex : built.mesh.fv_range(face))
+        corners[static_cast<std::size_t>(k++)] = vertex.idx();
       again.triangles.push_back(corners);
     }
     const BuiltMesh rebuilt = build_mesh(again);

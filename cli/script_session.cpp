@@ -1,0 +1,45 @@
+#include "cli/script_session.h"
+
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <sstream>
+
+#include "cli/app.h"
+#include "stdlib/stdlib.h"
+
+namespace fishbone::cli {
+
+ScriptSession::ScriptSession()
+    : builtins_(stdlib::make_builtins()),
+      embedded_(stdlib::embedded_modules()),
+      modules_(&embedded_),
+      interpreter_(std::make_unique<lang::Interpreter>(*builtins_, modules_)) {}
+
+bool ScriptSession::load_file(const std::string& path, lang::Diagnostics& diagnostics) {
+  if (!std::filesystem::is_regular_file(path))
+    throw InputError{"cannot read script " + path + ": no such file"};
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  if (!in && !in.eof()) throw InputError{"cannot read script " + path};
+  text_ = buffer.str();
+  std::string folder = std::filesystem::path(path).parent_path().string();
+  if (folder.empty()) folder = ".";
+  return interpreter_->load(path, text_, folder, diagnostics);
+}
+
+std::string format_diagnostics(const lang::Diagnostics& diagnostics) {
+  std::string text = diagnostics.format();
+  const std::size_t errors = diagnostics.error_count();
+  if (errors > 0) text += fmt::format("{} error{}\n", errors, errors == 1 ? "" : "s");
+  return text;
+}
+
+std::string text_hash(const std::string& text) {
+  std::uint64_t hash = 1469598103934665603ull;
+  for (unsigned char c : text) hash = (hash ^ c) * 1099511628211ull;
+  return fmt::format("{:016x}", hash);
+}
+
+}  // namespace fishbone::cli

@@ -1,0 +1,41 @@
+#pragma once
+// What `fishbone run`, `check` and `repl` share: the builtin table, the module providers
+// (the script's folder first, then the embedded stdlib modules) and loading a script file into
+// an interpreter.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lang/builtins.h"
+#include "lang/diagnostics.h"
+#include "lang/interpreter.h"
+#include "lang/modules.h"
+
+namespace fishbone::cli {
+
+class ScriptSession {
+ public:
+  ScriptSession();
+  lang::Interpreter& interpreter() { return *interpreter_; }
+  const std::string& text() const { return text_; }
+
+  // Reads and parses the script file. Throws InputError when the file cannot be read; returns
+  // false with diagnostics for syntax errors.
+  bool load_file(const std::string& path, lang::Diagnostics& diagnostics);
+
+ private:
+  std::unique_ptr<lang::BuiltinTable> builtins_;
+  lang::MapModuleProvider embedded_;
+  lang::FolderModuleProvider modules_;
+  std::unique_ptr<lang::Interpreter> interpreter_;
+  std::string text_;
+};
+
+// Every diagnostic, formatted, with a final count line when there are errors.
+std::string format_diagnostics(const lang::Diagnostics& diagnostics);
+
+// A 64-bit FNV-1a hash of the text, as 16 hex digits (provenance of outputs).
+std::string text_hash(const std::string& text);
+
+}  // namespace fishbone::cli

@@ -1,0 +1,16 @@
+# Writes OUTPUT: a C++ array `embedded_module_texts` of {name, text} pairs, one per .fish file
+# given in SOURCES (a ;-list), the text as a raw string literal.
+set(content "constexpr std::pair<std::string_view, std::string_view> embedded_module_texts[] = {\n")
+set(count 0)
+foreach(source ${SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  file(READ ${source} text)
+  string(APPEND content "  {\"${name}\", R\"fishbone_module(${text})fishbone_module\"},\n")
+  math(EXPR count "${count} + 1")
+endforeach()
+if(count EQUAL 0)
+  string(APPEND content "  {\"\", \"\"},\n")
+endif()
+string(APPEND content "};\n")
+file(WRITE ${OUTPUT}.tmp "${content}")
+file(COPY_FILE ${OUTPUT}.tmp ${OUTPUT} ONLY_IF_DIFFERENT)

@@ -1,0 +1,62 @@
+#pragma once
+// The effect host of `fishbone run` and the REPL: `save`, `render` and `report` statements.
+// Outputs are staged in memory while the effects run and written only on commit, each to a
+// temporary name in its folder and then renamed, so a failing run leaves no file behind and a
+// failed write leaves no partial one (DESIGN.md, "Numerics and reproducibility").
+//
+// Output paths: relative paths are relative to the output folder when one is given (--out),
+// otherwise to the script's folder. Mesh files carry the provenance text as a comment where the
+// format allows it; nothing written depends on the clock.
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "geom/render.h"
+#include "lang/effects.h"
+
+namespace fishbone::stdlib {
+
+struct FileHostOptions {
+  std::filesystem::path output_folder;  // empty: outputs are relative to the script's folder
+  std::string provenance;               // comment for mesh files (script hash, parameters, version)
+  geom::RenderOptions render;           // how `render` draws
+  bool quiet = false;                   // no "wrote ..." lines
+};
+
+class FileEffectHost : public lang::EffectHost {
+ public:
+  // Reports and "wrote ..." lines go to `out`.
+  FileEffectHost(FileHostOptions options, std::ostream& out);
+
+  void save(const lang::Value& value, const std::string& path,
+            const lang::EffectContext& context) override;
+  void render(const lang::Value& value, const std::string& path,
+              const lang::EffectContext& context) override;
+  void report(const std::vector<lang::ReportItem>& items,
+              const lang::EffectContext& context) override;
+  // Writes every staged file (all temporaries first, then the renames) and prints the reports.
+  // Throws geom::MeshFileError when a file cannot be written; no temporary file is left then.
+  void commit() override;
+  void rollback() override;
+
+  // The files the last commit wrote, in statement order.
+  const std::vector<std::filesystem::path>& written() const { return written_; }
+
+ private:
+  struct StagedFile {
+    std::filesystem::path path;
+    std::string bytes;
+  };
+  std::filesystem::path output_path(const std::string& path, const lang::EffectContext& context) const;
+  void stage(std::filesystem::path path, std::string bytes);
+
+  FileHostOptions options_;
+  std::ostream& out_;
+  std::vector<StagedFile> staged_;
+  std::vector<std::string> reports_;
+  std::vector<std::filesystem::path> written_;
+};
+
+}  // namespace fishbone::stdlib

@@ -1,0 +1,234 @@
+// Builtins that make and measure meshes: the test shapes (geom/shapes.h), load (geom/io.h) and
+// noise (geom/metrics.h).
+#include <fmt/format.h>
+
+#include "geom/io.h"
+#include "geom/shapes.h"
+#include "geom/stitch.h"
+#include "stdlib/objects.h"
+#include "stdlib/stdlib.h"
+
+namespace fishbone::stdlib {
+
+using lang::Arguments;
+using lang::Builtin;
+using lang::CallContext;
+using lang::Type;
+using lang::Value;
+
+namespace {
+
+const Type mesh_type = Type::object("mesh");
+const Type grid_type = Type::object("grid");
+
+std::vector<lang::ParameterSpec> shape_parameters(std::vector<lang::ParameterSpec> own) {
+  own.push_back(lang::default_param("faces", Type::number(), 20000,
+                                    "face budget: the mesh has about this many faces"));
+  own.push_back(lang::default_param("sampling", Type::string(), "aligned",
+                                    "\"aligned\" | \"random\" | \"decimated\""));
+  own.push_back(lang::default_param("seed", Type::number(), 1, "seed of the random sampling"));
+  return own;
+}
+
+geom::ShapeOptions shape_options(const Arguments& args) {
+  geom::ShapeOptions options;
+  const std::int64_t faces = args.integer("faces");
+  if (faces < 100 || faces > 50'000'000)
+    args.fail("faces", fmt::format("the face budget must be between 100 and 50000000, not {}",
+                                   faces));
+  options.faces = static_cast<std::size_t>(faces);
+  try {
+    options.sampling = geom::parse_sampling(args.string("sampling"));
+  } catch (const std::invalid_argument& error) {
+    args.fail("sampling", error.what());
+  }
+  const std::int64_t seed = args.integer("seed");
+  if (seed < 0) args.fail("seed", "the seed must be a whole number >= 0");
+  options.seed = static_cast<std::uint64_t>(seed);
+  return options;
+}
+
+Value shape_value(geom::Shape shape, std::string origin) {
+  auto mesh = std::make_shared<const geom::Mesh>(std::move(shape.mesh));
+  return Value::object(
+      std::make_shared<const MeshObject>(std::move(mesh), std::move(shape.reference), origin));
+}
+
+// Generators reject parameters with std::invalid_argument; the message names the parameter,
+// so it is reported at the call.
+template <typename Generate>
+Value generate(const Arguments& args, std::string origin, Generate&& make) {
+  const geom::ShapeOptions options = shape_options(args);
+  try {
+    return shape_value(make(options), std::move(origin));
+  } catch (const std::invalid_argument& error) {
+    throw lang::BuiltinError(error.what());
+  }
+}
+
+geom::Vec3 to_vec3(const Arguments& args, std::string_view name) {
+  const lang::Vector& v = args.vector(name);
+  return geom::Vec3(v[0], v[1], v[2]);
+}
+
+void add_generators(lang::BuiltinModule& module) {
+  module.add(Builtin{
+      "cylinder",
+      shape_parameters({lang::default_param("radius", Type::number(), 1.0),
+                        lang::default_param("length", Type::number(), 4.0),
+                        lang::default_param("segments", Type::number(), 0,
+                                            "strips around the axis (0: from the budget)")}),
+      mesh_type,
+      [](CallContext&, const Arguments& args) {
+        return generate(args, "cylinder", [&](const geom::ShapeOptions& options) {
+          return geom::cylinder({args.number("radius"), args.number("length"),
+                                 static_cast<int>(args.integer("segments"))},
+                                options);
+        });
+      },
+      "open cylinder, axis z, centred at the origin"});
+  module.add(Builtin{
+      "blend_box",
+      shape_parameters({lang::default_param("size", Type::vector(3), Value::vector({4, 2, 2})),
+                        lang::default_param("blend", Type::number(), 0.3)}),
+      mesh_type,
+      [](CallContext&, const Arguments& args) {
+        return generate(args, "blend_box", [&](const geom::ShapeOptions& options) {
+          return geom::blend_box({to_vec3(args, "size"), args.number("blend")}, options);
+        });
+      },
+      "axis-aligned box centred at the origin, every edge and corner a rolling-ball blend"});
+  module.add(Builtin{
+      "curved_blend",
+      shape_parameters({lang::default_param("radius", Type::number(), 2.0),
+                        lang::default_param("height", Type::number(), 1.0),
+                        lang::default_param("blend", Type::number(), 0.3)}),
+      mesh_type,
+      [](CallContext&, const Arguments& args) {
+        return generate(args, "curved_blend", [&](const geom::ShapeOptions& options) {
+          return geom::curved_blend(
+              {args.number("radius"), args.number("height"), args.number("blend")}, options);
+        });
+      },
+      "closed cylinder (axis z) whose two rims are rolling-ball blends"});
+  module.add(Builtin{
+      "crease",
+      shape_parameters({lang::default_param("angle", Type::number(), 90.0, "degrees"),
+                        lang::default_param("size", Type::number(), 2.0),
+                        lang::default_param("aliased", Type::boolean(), false)}),
+      mesh_type,
+      [](CallContext&, const Arguments& args) {
+        return generate(args, "crease", [&](const geom::ShapeOptions& options) {
+          return geom::crease({args.number("angle"), args.number("size"), args.boolean("aliased")},
+                              options);
+        });
+      },
+      "two squares meeting along the x axis at the given dihedral angle"});
+}
+
+std::string resolve_input(const CallContext& context, const std::string& path) {
+  std::filesystem::path file(path);
+  if (file.is_relative() && !context.script_folder().empty())
+    file = std::filesystem::path(context.script_folder()) / file;
+  return file.lexically_normal().string();
+}
+
+// A content stamp for the cache: size and a 64-bit FNV-1a hash of the bytes.
+std::string content_stamp(const std::string& path, std::string_view bytes) {
+  std::uint64_t hash = 1469598103934665603ull;
+  for (unsigned char c : bytes) hash = (hash ^ c) * 1099511628211ull;
+  return fmt::format("{}:{}:{:016x}", path, bytes.size(), hash);
+}
+
+std::string read_bytes(const std::string& path) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) return {};
+  std::string bytes;
+  char buffer[1 << 16];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, file)) > 0) bytes.append(buffer, n);
+  std::fclose(file);
+  return bytes;
+}
+
+void add_load(lang::BuiltinModule& module) {
+  Builtin load{
+      "load",
+      {lang::required_param("path", Type::string(), "mesh file: .obj .off .ply .stl"),
+       lang::default_param("strict", Type::boolean(), false, "every mesh defect is an error"),
+       lang::default_param("weld", Type::number(), 0.0,
+                           "STL: merge vertices closer than this distance")},
+      mesh_type,
+      [](CallContext& context, const Arguments& args) {
+        const std::string path = resolve_input(context, args.string("path"));
+        const auto format = geom::format_from_extension(path);
+        if (!format) args.fail("path", "not a mesh file (.obj .off .ply .stl): " + path);
+        if (!std::filesystem::is_regular_file(path))
+          args.fail("path", "no such mesh file: " + path);
+        if (args.number("weld") < 0) args.fail("weld", "the weld tolerance must be >= 0");
+        const std::string bytes = read_bytes(path);
+        context.add_input_stamp(content_stamp(path, bytes));
+        geom::ReadOptions options;
+        options.strict = args.boolean("strict");
+        options.weld_tolerance = args.number("weld");
+        geom::LoadedMesh loaded;
+        try {
+          loaded = geom::read_mesh_from_string(bytes, *format, path, options);
+        } catch (const geom::MeshFileError& error) {
+          args.fail("path", error.what());
+        }
+        for (const auto& warning : loaded.warnings) context.warn(path + ": " + warning);
+        auto mesh = std::make_shared<const geom::Mesh>(std::move(loaded.mesh));
+        return Value::object(std::make_shared<const MeshObject>(
+            std::move(mesh), nullptr, fmt::format("load(\"{}\")", args.string("path"))));
+      },
+      "a mesh from a file (OBJ, OFF, PLY, STL), validated"};
+  load.purity = lang::Purity::reads_inputs;
+  module.add(std::move(load));
+}
+
+// The faces of `mesh` that `grid` covers: its patch faces if the grid was stitched into this
+// mesh, the faces inside the patch boundary if the grid was sampled from it.
+std::vector<geom::FaceHandle> grid_region(const MeshObject& mesh, const GridObject& grid) {
+  if (const Region* region = mesh.region_of(grid)) return region->faces;
+  if (geom::identify(mesh.mesh()) == grid.grid().source)
+    return geom::stitch(mesh.mesh(), grid.grid()).removed_faces;
+  throw lang::BuiltinError(1, "this grid was neither sampled from this mesh nor stitched into "
+                              "it, so it names no region of it");
+}
+
+void add_noise(lang::BuiltinModule& module) {
+  module.add(Builtin{
+      "noise",
+      {lang::required_param("mesh", mesh_type),
+       lang::optional_param("region", grid_type,
+                            "a grid: the faces it covers in the mesh (its patch, or the faces "
+                            "a stitch would replace)")},
+      Type::object("metrics"),
+      [](CallContext&, const Arguments& args) {
+        const auto mesh = args.object<MeshObject>("mesh");
+        geom::MetricsOptions options;
+        options.reference = mesh->reference();
+        std::string region = "whole mesh";
+        if (args.has("region")) {
+          const auto grid = args.object<GridObject>("region");
+          options.faces = grid_region(*mesh, *grid);
+          region = fmt::format("grid region ({} faces)", options.faces->size());
+        }
+        return Value::object(
+            std::make_shared<const MetricsObject>(geom::measure(mesh->mesh(), options), region));
+      },
+      "normal noise and the other metrics of a mesh, or of the region a grid covers"});
+}
+
+}  // namespace
+
+lang::BuiltinModule mesh_module() {
+  lang::BuiltinModule module("mesh");
+  add_generators(module);
+  add_load(module);
+  add_noise(module);
+  return module;
+}
+
+}  // namespace fishbone::stdlib

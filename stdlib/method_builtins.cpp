@@ -1,0 +1,390 @@
+// Builtins of the resampling method (paper, section 4): backbone, cut, snap, trajectory and its
+// criteria, resample, smooth, stitch. Each is a pure function of its arguments: the
+// interpreter caches them.
+#include <fmt/format.h>
+
+#include "geom/backbone.h"
+#include "geom/errors.h"
+#include "geom/grid.h"
+#include "geom/ribs.h"
+#include "geom/smooth.h"
+#include "geom/snap.h"
+#include "geom/stitch.h"
+#include "geom/trajectory.h"
+#include "stdlib/objects.h"
+#include "stdlib/stdlib.h"
+
+namespace fishbone::stdlib {
+
+using lang::Arguments;
+using lang::Builtin;
+using lang::CallContext;
+using lang::Type;
+using lang::Value;
+
+namespace {
+
+const Type mesh_type = Type::object("mesh");
+const Type backbone_type = Type::object("backbone");
+const Type ribs_type = Type::object("ribs");
+const Type trajectory_type = Type::object("trajectory");
+const Type criterion_type = Type::object("criterion");
+const Type grid_type = Type::object("grid");
+const Type pick_type = Type::object("pick");
+
+// A point of the mesh picked by element: vertex(12), face_point(40, (0.2, 0.3, 0.5)).
+class PickObject : public lang::Object {
+ public:
+  PickObject(geom::SurfacePoint point, std::string text)
+      : point_(point), text_(std::move(text)) {}
+  std::string_view type_name() const override { return "pick"; }
+  std::string describe() const override { return text_; }
+  const geom::SurfacePoint& point() const { return point_; }
+
+ private:
+  geom::SurfacePoint point_;
+  std::string text_;
+};
+
+geom::Vec3 to_vec3(const lang::Vector& v) { return geom::Vec3(v[0], v[1], v[2]); }
+
+// Geometry errors become errors at the call, with the geometry's own explanation.
+template <typename Body>
+auto geometry(Body&& body) -> decltype(body()) {
+  try {
+    return body();
+  } catch (const geom::GeometryError& error) {
+    throw lang::BuiltinError(error.what());
+  } catch (const std::invalid_argument& error) {
+    throw lang::BuiltinError(error.what());
+  } catch (const std::out_of_range& error) {
+    throw lang::BuiltinError(error.what());
+  }
+}
+
+std::vector<geom::Pick> picks(const Arguments& args, std::string_view name) {
+  std::vector<geom::Pick> result;
+  const lang::List& list = args.list(name);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const Value& item = list[i];
+    if (item.is_vector() && item.as_vector().size() == 3) {
+      result.emplace_back(to_vec3(item.as_vector()));
+    } else if (auto pick = item.as<PickObject>()) {
+      result.emplace_back(pick->point());
+    } else {
+      args.fail(name, fmt::format("{}[{}] must be a point (x, y, z) or a pick such as vertex(12), "
+                                  "not {}",
+                                  name, i, lang::with_article(lang::type_name(item))));
+    }
+  }
+  return result;
+}
+
+void add_picks(lang::BuiltinModule& module) {
+  module.add(Builtin{"vertex",
+                     {lang::required_param("id", Type::number(), "vertex index, from 0")},
+                     pick_type,
+                     [](CallContext&, const Arguments& args) {
+                       const std::int64_t id = args.integer("id");
+                       if (id < 0) args.fail("id", "a vertex index is >= 0");
+                       return Value::object(std::make_shared<const PickObject>(
+                           geom::SurfacePoint::at_vertex(geom::VertexHandle(static_cast<int>(id))),
+                           fmt::format("vertex({})", id)));
+                     },
+                     "a backbone point at a vertex of the mesh"});
+  module.add(Builtin{
+      "face_point",
+      {lang::required_param("id", Type::number(), "face index, from 0"),
+       lang::required_param("barycentric", Type::vector(3), "weights of the face's corners")},
+      pick_type,
+      [](CallContext&, const Arguments& args) {
+        const std::int64_t id = args.integer("id");
+        if (id < 0) args.fail("id", "a face index is >= 0");
+        const geom::Vec3 weights = to_vec3(args.vector("barycentric"));
+        return Value::object(std::make_shared<const PickObject>(
+            geom::SurfacePoint::in_face(geom::FaceHandle(static_cast<int>(id)), weights),
+            fmt::format("face_point({}, ({}, {}, {}))", id, weights[0], weights[1], weights[2])));
+      },
+      "a backbone point inside a face of the mesh, by barycentric coordinates"});
+}
+
+void add_backbone(lang::BuiltinModule& module) {
+  module.add(Builtin{
+      "backbone",
+      {lang::required_param("mesh", mesh_type),
+       lang::required_param("through", Type::list(), "points (x, y, z) or picks"),
+       lang::default_param("fit", Type::string(), "interpolate", "\"interpolate\" | \"approximate\""),
+       lang::default_param("smoothing", Type::number(), 0.0,
+                           "approximate: weight of the bending penalty")},
+      backbone_type,
+      [](CallContext&, const Arguments& args) {
+        const auto mesh = args.object<MeshObject>("mesh");
+        geom::BackboneOptions options;
+        const std::string& fit = args.string("fit");
+        if (fit == "interpolate")
+          options.fit = geom::BackboneFit::interpolate;
+        else if (fit == "approximate")
+          options.fit = geom::BackboneFit::approximate;
+        else
+          args.fail("fit", "fit must be \"interpolate\" or \"approximate\", not \"" + fit + "\"");
+        options.smoothing = args.number("smoothing");
+        if (options.fit == geom::BackboneFit::interpolate && options.smoothing != 0)
+          args.fail("smoothing", "smoothing needs fit = \"approximate\"");
+        if (options.smoothing < 0) args.fail("smoothing", "smoothing must be >= 0");
+        const auto through = picks(args, "through");
+        if (through.size() < 2) args.fail("through", "a backbone needs at least 2 points");
+        return geometry([&] {
+          auto points = geom::resolve_picks(mesh->mesh(), through);
+          return Value::object(
+              std::make_shared<const BackboneObject>(geom::make_backbone(points, options)));
+        });
+      },
+      "a smooth curve along a feature through (or near) picked points"});
+}
+
+geom::StationSpec station_spec(const Arguments& args) {
+  const std::string_view mode = args.exactly_one_of({"count", "step", "adaptive"});
+  if (mode == "count") {
+    const std::int64_t count = args.integer("count");
+    if (count < 2) args.fail("count", "a cut needs at least 2 ribs");
+    if (count > 1'000'000) args.fail("count", "at most 1000000 ribs");
+    return geom::StationSpec::by_count(static_cast<std::size_t>(count));
+  }
+  if (mode == "step") {
+    const double step = args.number("step");
+    if (!(step > 0)) args.fail("step", "the step between ribs must be > 0");
+    return geom::StationSpec::by_step(step);
+  }
+  const double angle = args.number("adaptive");
+  if (!(angle > 0)) args.fail("adaptive", "the turning angle between ribs must be > 0 degrees");
+  return geom::StationSpec::adaptive(angle);
+}
+
+void add_cut(lang::BuiltinModule& module) {
+  module.add(Builtin{
+      "cut",
+      {lang::required_param("mesh", mesh_type), lang::required_param("backbone", backbone_type),
+       lang::optional_param("count", Type::number(), "number of ribs, both ends included"),
+       lang::optional_param("step", Type::number(), "arc length between ribs"),
+       lang::optional_param("adaptive", Type::number(),
+                            "degrees the backbone may turn between ribs"),
+       lang::required_param("reach", Type::number(), "how far each rib extends (arc length)")},
+      ribs_type,
+      [](CallContext&, const Arguments& args) {
+        const auto mesh = args.object<MeshObject>("mesh");
+        const auto backbone = args.object<BackboneObject>("backbone");
+        geom::CutOptions options;
+        options.stations = station_spec(args);
+        options.reach = args.number("reach");
+        if (!(options.reach > 0)) args.fail("reach", "the reach must be > 0");
+        return geometry([&] {
+          return Value::object(std::make_shared<const RibsObject>(
+              mesh, geom::cut(mesh->mesh(), backbone->backbone(), options), options.stations));
+        });
+      },
+      "ribs: the mesh cut by planes orthogonal to the backbone at its stations"});
+}
+
+void add_snap(lang::BuiltinModule& module) {
+  module.add(Builtin{
+      "snap",
+      {lang::required_param("backbone", backbone_type), lang::required_param("ribs", ribs_type),
+       lang::default_param("iterations", Type::number(), 10, "at most this many rounds"),
+       lang::default_param("tolerance", Type::number(), 1e-3,
+                           "stop when the backbone moves less than this x reach")},
+      backbone_type,
+      [](CallContext& context, const Arguments& args) {
+        const auto backbone = args.object<BackboneObject>("backbone");
+        const auto ribs = args.object<RibsObject>("ribs");
+        geom::SnapOptions options;
+        options.stations = ribs->spec();
+        const std::int64_t iterations = args.integer("iterations");
+        if (iterations < 1) args.fail("iterations", "at least 1 iteration");
+        options.max_iterations = static_cast<std::size_t>(iterations);
+        options.tolerance = args.number("tolerance");
+        if (!(options.tolerance > 0)) args.fail("tolerance", "the tolerance must be > 0");
+        return geometry([&] {
+          geom::SnapResult result =
+              geom::snap(ribs->mesh()->mesh(), backbone->backbone(), ribs->ribs(), options);
+          if (!result.converged)
+            context.warn(fmt::format("snap did not converge in {} iterations (the backbone "
+                                     "still moved {:.3g}); the last backbone is used",
+                                     result.iterations, result.movement));
+          return Value::object(std::make_shared<const BackboneObject>(std::move(result.backbone)));
+        });
+      },
+      "the backbone moved onto the crest line of its ribs (cut again to get its ribs)"});
+}
+
+Value criterion(geom::Criterion criterion, std::string text) {
+  return Value::object(std::make_shared<const CriterionObject>(std::move(criterion), std::move(text)));
+}
+
+void add_criteria(lang::BuiltinModule& module) {
+  module.add(Builtin{
+      "offset",
+      {lang::required_param("distance", Type::number(), "signed arc length along the ribs"),
+       lang::optional_param("from", trajectory_type, "default: the backbone (u = 0)")},
+      criterion_type,
+      [](CallContext&, const Arguments& args) {
+        geom::Offset offset;
+        offset.distance = args.number("distance");
+        std::string text = fmt::format("offset({})", lang::format_number(offset.distance));
+        if (args.has("from")) {
+          offset.from = args.object<TrajectoryObject>("from")->trajectory();
+          text = fmt::format("offset({}, from = {})", lang::format_number(offset.distance),
+                             offset.from->criterion);
+        }
+        return criterion(std::move(offset), std::move(text));
+      },
+      "criterion: a constant distance along the ribs from a trajectory or the backbone"});
+  module.add(Builtin{
+      "crest",
+      {lang::default_param("window", Type::number(), 0.0,
+                           "half-width of the search window (0: half the reach)")},
+      criterion_type,
+      [](CallContext&, const Arguments& args) {
+        geom::Crest crest;
+        crest.window = args.number("window");
+        if (crest.window < 0) args.fail("window", "the window must be >= 0");
+        return criterion(crest, "crest()");
+      },
+      "criterion: the middle of the bend on each rib"});
+  module.add(Builtin{
+      "orthogonal",
+      {lang::required_param("seed", Type::vector(3), "a point near the ribs")},
+      criterion_type,
+      [](CallContext&, const Arguments& args) {
+        geom::Orthogonal orthogonal;
+        orthogonal.seed = to_vec3(args.vector("seed"));
+        return criterion(orthogonal, "orthogonal");
+      },
+      "criterion: step from rib to rib orthogonally to the ribs"});
+  module.add(Builtin{
+      "through",
+      {lang::required_param("points", Type::list_of(Type::vector(3)), "at least 2 points")},
+      criterion_type,
+      [](CallContext&, const Arguments& args) {
+        geom::Through through;
+        for (const auto& point : args.list("points")) through.points.push_back(to_vec3(point.as_vector()));
+        if (through.points.size() < 2) args.fail("points", "through needs at least 2 points");
+        const std::string text = fmt::format("through({} points)", through.points.size());
+        return criterion(std::move(through), text);
+      },
+      "criterion: a smooth curve through the points, met with each rib"});
+  module.add(Builtin{
+      "trajectory",
+      {lang::required_param("ribs", ribs_type), lang::required_param("criterion", criterion_type)},
+      trajectory_type,
+      [](CallContext&, const Arguments& args) {
+        const auto ribs = args.object<RibsObject>("ribs");
+        const auto criterion = args.object<CriterionObject>("criterion");
+        return geometry([&] {
+          return Value::object(std::make_shared<const TrajectoryObject>(
+              ribs, geom::trajectory(ribs->mesh()->mesh(), ribs->ribs(), criterion->criterion())));
+        });
+      },
+      "a trajectory: one rib coordinate per rib, marched by the criterion"});
+}
+
+std::shared_ptr<const TrajectoryObject> trajectory_on(const Arguments& args, std::string_view name,
+                                                      const RibsObject& ribs) {
+  auto trajectory = args.object<TrajectoryObject>(name);
+  if (trajectory->ribs().get() != &ribs)
+    args.fail(name, "this trajectory was marched on other ribs");
+  return trajectory;
+}
+
+void add_resample(lang::BuiltinModule& module) {
+  module.add(Builtin{
+      "resample",
+      {lang::required_param("ribs", ribs_type), lang::required_param("a", trajectory_type),
+       lang::optional_param("b", trajectory_type,
+                            "absent: the whole closed ribs, starting at a"),
+       lang::required_param("samples", Type::number(), "samples on every rib, both ends included")},
+      grid_type,
+      [](CallContext&, const Arguments& args) {
+        const auto ribs = args.object<RibsObject>("ribs");
+        const auto a = trajectory_on(args, "a", *ribs);
+        const std::int64_t samples = args.integer("samples");
+        if (samples < 2 || samples > 100000)
+          args.fail("samples", "samples must be between 2 and 100000");
+        geom::GridOptions options;
+        options.samples = static_cast<std::size_t>(samples);
+        return geometry([&] {
+          const geom::Mesh& mesh = ribs->mesh()->mesh();
+          geom::Grid grid =
+              args.has("b")
+                  ? geom::make_grid(mesh, ribs->ribs(), a->trajectory().u,
+                                    trajectory_on(args, "b", *ribs)->trajectory().u, options)
+                  : geom::make_ring_grid(mesh, ribs->ribs(), a->trajectory().u, options);
+          return Value::object(std::make_shared<const GridObject>(ribs, std::move(grid), "resample"));
+        });
+      },
+      "the grid: equal arc-length samples on every rib between two trajectories"});
+  module.add(Builtin{
+      "smooth",
+      {lang::required_param("grid", grid_type),
+       lang::default_param("iterations", Type::number(), 1),
+       lang::default_param("weight", Type::number(), 0.5, "in (0, 1]")},
+      grid_type,
+      [](CallContext&, const Arguments& args) {
+        const auto grid = args.object<GridObject>("grid");
+        geom::SmoothOptions options;
+        const std::int64_t iterations = args.integer("iterations");
+        if (iterations < 0) args.fail("iterations", "iterations must be >= 0");
+        options.iterations = static_cast<std::size_t>(iterations);
+        options.weight = args.number("weight");
+        if (!(options.weight > 0 && options.weight <= 1)) args.fail("weight", "weight must be in (0, 1]");
+        const auto& ribs = grid->ribs();
+        return geometry([&] {
+          return Value::object(std::make_shared<const GridObject>(
+              ribs, geom::smooth(ribs->mesh()->mesh(), ribs->ribs(), grid->grid(), options),
+              "smooth"));
+        });
+      },
+      "the grid smoothed along its trajectories; every sample stays on its rib"});
+}
+
+void add_stitch(lang::BuiltinModule& module) {
+  module.add(Builtin{
+      "stitch",
+      {lang::required_param("mesh", mesh_type), lang::required_param("grid", grid_type)},
+      mesh_type,
+      [](CallContext&, const Arguments& args) {
+        const auto target = args.object<MeshObject>("mesh");
+        const auto grid = args.object<GridObject>("grid");
+        return geometry([&] {
+          geom::StitchResult result = geom::stitch(target->mesh(), grid->grid());
+          std::vector<Region> regions{Region{grid, std::move(result.patch_faces)}};
+          auto mesh = std::make_shared<const geom::Mesh>(std::move(result.mesh));
+          return Value::object(std::make_shared<const MeshObject>(
+              std::move(mesh), nullptr, "stitch", std::move(regions)));
+        });
+      },
+      "the mesh with the grid's patch stitched in, watertight"});
+}
+
+}  // namespace
+
+lang::BuiltinModule method_module() {
+  lang::BuiltinModule module("method");
+  add_picks(module);
+  add_backbone(module);
+  add_cut(module);
+  add_snap(module);
+  add_criteria(module);
+  add_resample(module);
+  add_stitch(module);
+  return module;
+}
+
+std::unique_ptr<lang::BuiltinTable> make_builtins() {
+  auto table = std::make_unique<lang::BuiltinTable>();
+  table->add_module(lang::core_module());
+  table->add_module(mesh_module());
+  table->add_module(method_module());
+  return table;
+}
+
+}  // namespace fishbone::stdlib

@@ -1,0 +1,29 @@
+#pragma once
+// Metrics and validation reports as language records (lang::Record): the form `report` prints,
+// `save ... to "x.json"` and `fishbone metrics --json` write. The field names are the struct field
+// names of geom/metrics.h and geom/validate.h (docs/metrics.md is the contract).
+
+#include <string>
+
+#include "geom/metrics.h"
+#include "geom/validate.h"
+#include "lang/value.h"
+
+namespace fishbone::stdlib {
+
+lang::Record to_record(const geom::Statistics& statistics);
+lang::Record to_record(const geom::Histogram& histogram);
+lang::Record to_record(const geom::NoiseMetrics& noise);
+lang::Record to_record(const geom::QualityMetrics& quality);
+lang::Record to_record(const geom::ReferenceMetrics& reference);
+lang::Record to_record(const geom::HausdorffDistance& hausdorff);
+lang::Record to_record(const geom::MeshCounts& counts);
+lang::Record to_record(const geom::MeshMetrics& metrics);
+lang::Record to_record(const geom::ValidationReport& report);
+
+// A few aligned lines for people: counts, topology, normal jumps, normal noise, roughness,
+// quality (angles in degrees).
+std::string metrics_text(const geom::MeshMetrics& metrics);
+std::string validation_text(const geom::ValidationReport& report);
+
+}  // namespace fishbone::stdlib

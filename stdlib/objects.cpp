@@ -1,0 +1,121 @@
+#include "stdlib/objects.h"
+
+#include <fmt/format.h>
+
+#include "stdlib/metrics_record.h"
+
+namespace fishbone::stdlib {
+
+using lang::Record;
+using lang::Value;
+
+namespace {
+Value count(std::size_t n) { return Value(static_cast<double>(n)); }
+Value vec3(const geom::Vec3& p) { return Value::vector({p[0], p[1], p[2]}); }
+}  // namespace
+
+MeshObject::MeshObject(std::shared_ptr<const geom::Mesh> mesh, geom::ReferencePtr reference,
+                       std::string origin, std::vector<Region> regions)
+    : mesh_(std::move(mesh)),
+      reference_(std::move(reference)),
+      origin_(std::move(origin)),
+      regions_(std::move(regions)) {}
+
+std::string MeshObject::describe() const {
+  return fmt::format("<mesh {}: {} vertices, {} faces>", origin_, mesh_->n_vertices(),
+                     mesh_->n_faces());
+}
+
+std::optional<Record> MeshObject::to_record() const {
+  const geom::Bounds box = geom::bounds(*mesh_);
+  return Record{{"vertices", count(mesh_->n_vertices())},
+                {"faces", count(mesh_->n_faces())},
+                {"edges", count(mesh_->n_edges())},
+                {"bounds_min", vec3(box.min)},
+                {"bounds_max", vec3(box.max)},
+                {"origin", origin_}};
+}
+
+const Region* MeshObject::region_of(const GridObject& grid) const {
+  for (const auto& region : regions_)
+    if (region.grid.get() == &grid) return &region;
+  return nullptr;
+}
+
+std::string BackboneObject::describe() const {
+  return fmt::format("<backbone through {} points, length {:.6g}>", backbone_.points().size(),
+                     backbone_.length());
+}
+
+std::optional<Record> BackboneObject::to_record() const {
+  lang::List points;
+  for (const auto& p : backbone_.points()) points.push_back(vec3(p));
+  return Record{{"length", backbone_.length()},
+                {"start", vec3(backbone_.position(0))},
+                {"end", vec3(backbone_.position(backbone_.length()))},
+                {"points", Value::list(std::move(points))}};
+}
+
+std::string RibsObject::describe() const {
+  return fmt::format("<ribs: {} ribs, reach {:.6g}>", ribs_.ribs.size(), ribs_.reach);
+}
+
+std::optional<Record> RibsObject::to_record() const {
+  std::size_t closed = 0;
+  double shortest = ribs_.ribs.empty() ? 0 : ribs_.ribs.front().length();
+  for (const auto& rib : ribs_.ribs) {
+    closed += rib.closed ? 1 : 0;
+    shortest = std::min(shortest, rib.length());
+  }
+  return Record{{"count", count(ribs_.ribs.size())},
+                {"closed", count(closed)},
+                {"reach", ribs_.reach},
+                {"shortest", shortest}};
+}
+
+std::string TrajectoryObject::describe() const {
+  return fmt::format("<trajectory {} over {} ribs>", trajectory_.criterion,
+                     trajectory_.u.size());
+}
+
+std::optional<Record> TrajectoryObject::to_record() const {
+  lang::List u(trajectory_.u.begin(), trajectory_.u.end());
+  return Record{{"criterion", trajectory_.criterion}, {"u", Value::list(std::move(u))}};
+}
+
+std::string GridObject::describe() const {
+  return fmt::format("<grid ({}): {} ribs x {} samples>", origin_, grid_.rib_count,
+                     grid_.sample_count);
+}
+
+std::optional<Record> GridObject::to_record() const {
+  return Record{{"ribs", count(grid_.rib_count)},
+                {"samples", count(grid_.sample_count)},
+                {"ring", grid_.ring},
+                {"origin", origin_}};
+}
+
+std::string MetricsObject::describe() const {
+  return fmt::format("<metrics of {}: normal noise {:.6g}>", region_, metrics_.noise.normal_noise);
+}
+
+// The headline figures first (what `report` tables show in a row each), then the full detail
+// under the metrics' JSON names (docs/metrics.md).
+std::optional<Record> MetricsObject::to_record() const {
+  const geom::MeshMetrics& m = metrics_;
+  Record record{{"region", region_},
+                {"faces", count(m.noise.faces)},
+                {"normal_noise", m.noise.normal_noise},
+                {"roughness", m.noise.roughness},
+                {"normal_jump_mean", m.noise.normal_jump.mean},
+                {"normal_jump_std_dev", m.noise.normal_jump.std_dev},
+                {"min_angle_degrees", m.quality.min_angle_degrees.min}};
+  if (m.reference) {
+    record.set("normal_deviation_degrees", m.reference->normal_deviation_degrees.mean);
+    record.set("vertex_distance_max", m.reference->vertex_distance.max);
+  }
+  record.set("detail", Value::record(stdlib::to_record(m)));
+  return record;
+}
+
+}  // namespace fishbone::stdlib

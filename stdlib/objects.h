@@ -1,0 +1,144 @@
+#pragma once
+// The geometric values of the language: lang::Object wrappers around the geometry core's
+// results. Each holds its result behind a shared_ptr to const (values are immutable and shared
+// by the cache) and keeps alive what its handles refer to (ribs keep their mesh, grids their
+// ribs), so no value can dangle.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geom/backbone.h"
+#include "geom/grid.h"
+#include "geom/mesh.h"
+#include "geom/metrics.h"
+#include "geom/reference.h"
+#include "geom/ribs.h"
+#include "geom/trajectory.h"
+#include "lang/value.h"
+
+namespace fishbone::stdlib {
+
+class GridObject;
+
+// A face set of a mesh that a grid's patch occupies: the patch faces of a stitched mesh. The
+// region keeps its grid alive, so the grid's identity cannot be reused while the mesh lives.
+struct Region {
+  std::shared_ptr<const GridObject> grid;
+  std::vector<geom::FaceHandle> faces;
+};
+
+class MeshObject : public lang::Object {
+ public:
+  MeshObject(std::shared_ptr<const geom::Mesh> mesh, geom::ReferencePtr reference,
+             std::string origin, std::vector<Region> regions = {});
+  std::string_view type_name() const override { return "mesh"; }
+  std::string describe() const override;
+  std::optional<lang::Record> to_record() const override;
+
+  const geom::Mesh& mesh() const { return *mesh_; }
+  const std::shared_ptr<const geom::Mesh>& shared_mesh() const { return mesh_; }
+  // The exact surface of a generated shape; null for a loaded or edited mesh.
+  const geom::ReferencePtr& reference() const { return reference_; }
+  const std::string& origin() const { return origin_; }
+  // The faces a stitched grid occupies in this mesh, if it was stitched here.
+  const Region* region_of(const GridObject& grid) const;
+
+ private:
+  std::shared_ptr<const geom::Mesh> mesh_;
+  geom::ReferencePtr reference_;
+  std::string origin_;  // "blend_box", "load(\"part.off\")", "stitch"
+  std::vector<Region> regions_;
+};
+
+class BackboneObject : public lang::Object {
+ public:
+  explicit BackboneObject(geom::Backbone backbone) : backbone_(std::move(backbone)) {}
+  std::string_view type_name() const override { return "backbone"; }
+  std::string describe() const override;
+  std::optional<lang::Record> to_record() const override;
+  const geom::Backbone& backbone() const { return backbone_; }
+
+ private:
+  geom::Backbone backbone_;
+};
+
+class RibsObject : public lang::Object {
+ public:
+  RibsObject(std::shared_ptr<const MeshObject> mesh, geom::Ribs ribs, geom::StationSpec spec)
+      : mesh_(std::move(mesh)), ribs_(std::move(ribs)), spec_(spec) {}
+  std::string_view type_name() const override { return "ribs"; }
+  std::string describe() const override;
+  std::optional<lang::Record> to_record() const override;
+  const std::shared_ptr<const MeshObject>& mesh() const { return mesh_; }
+  const geom::Ribs& ribs() const { return ribs_; }
+  const geom::StationSpec& spec() const { return spec_; }
+
+ private:
+  std::shared_ptr<const MeshObject> mesh_;
+  geom::Ribs ribs_;
+  geom::StationSpec spec_;
+};
+
+// A trajectory criterion not yet applied to ribs: `crest()`, `offset(0.5, from = crest)`.
+class CriterionObject : public lang::Object {
+ public:
+  explicit CriterionObject(geom::Criterion criterion, std::string text)
+      : criterion_(std::move(criterion)), text_(std::move(text)) {}
+  std::string_view type_name() const override { return "criterion"; }
+  std::string describe() const override { return text_; }
+  const geom::Criterion& criterion() const { return criterion_; }
+
+ private:
+  geom::Criterion criterion_;
+  std::string text_;
+};
+
+class TrajectoryObject : public lang::Object {
+ public:
+  TrajectoryObject(std::shared_ptr<const RibsObject> ribs, geom::Trajectory trajectory)
+      : ribs_(std::move(ribs)), trajectory_(std::move(trajectory)) {}
+  std::string_view type_name() const override { return "trajectory"; }
+  std::string describe() const override;
+  std::optional<lang::Record> to_record() const override;
+  const std::shared_ptr<const RibsObject>& ribs() const { return ribs_; }
+  const geom::Trajectory& trajectory() const { return trajectory_; }
+
+ private:
+  std::shared_ptr<const RibsObject> ribs_;
+  geom::Trajectory trajectory_;
+};
+
+class GridObject : public lang::Object {
+ public:
+  GridObject(std::shared_ptr<const RibsObject> ribs, geom::Grid grid, std::string origin)
+      : ribs_(std::move(ribs)), grid_(std::move(grid)), origin_(std::move(origin)) {}
+  std::string_view type_name() const override { return "grid"; }
+  std::string describe() const override;
+  std::optional<lang::Record> to_record() const override;
+  const std::shared_ptr<const RibsObject>& ribs() const { return ribs_; }
+  const geom::Grid& grid() const { return grid_; }
+
+ private:
+  std::shared_ptr<const RibsObject> ribs_;
+  geom::Grid grid_;
+  std::string origin_;  // "resample", "smooth", "reshape"
+};
+
+// Figures measured by `noise(...)`: a record with the metrics' JSON names.
+class MetricsObject : public lang::Object {
+ public:
+  MetricsObject(geom::MeshMetrics metrics, std::string region)
+      : metrics_(std::move(metrics)), region_(std::move(region)) {}
+  std::string_view type_name() const override { return "metrics"; }
+  std::string describe() const override;
+  std::optional<lang::Record> to_record() const override;
+  const geom::MeshMetrics& metrics() const { return metrics_; }
+
+ private:
+  geom::MeshMetrics metrics_;
+  std::string region_;  // "whole mesh", "grid region (960 faces)"
+};
+
+}  // namespace fishbone::stdlib

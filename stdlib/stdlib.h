@@ -1,0 +1,25 @@
+#pragma once
+// The standard library of fishbone: the geometry builtins (generators, load, the resampling
+// method, profiles, stitch, metrics) registered into the language's builtin table, and the
+// modules written in .fish (stdlib/*.fish), embedded into the binary.
+
+#include <memory>
+
+#include "lang/builtins.h"
+#include "lang/modules.h"
+
+namespace fishbone::stdlib {
+
+// Meshes: generators with exact reference surfaces, load, noise (metrics).
+lang::BuiltinModule mesh_module();
+// The method: backbone, cut, snap, untangle, trajectory and its criteria, resample, smooth,
+// stitch.
+lang::BuiltinModule method_module();
+
+// The language's core module plus every stdlib module.
+std::unique_ptr<lang::BuiltinTable> make_builtins();
+
+// The embedded .fish modules ("profiles", ...): `use "profiles"`.
+lang::MapModuleProvider embedded_modules();
+
+}  // namespace fishbone::stdlib

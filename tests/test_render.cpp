@@ -1,0 +1,267 @@
+#include <catch2/catch.hpp>
+
+#include <stb/stb_image.h>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <stdexcept>
+#include <vector>
+
+#include "geom/errors.h"
+#include "geom/render.h"
+
+using namespace fishbone::geom;
+
+namespace {
+
+using Pixel = std::array<int, 3>;
+
+Pixel pixel(const Image& image, int x, int y) {
+  const std::size_t i =
+      (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) + static_cast<std::size_t>(x)) * 3;
+  return {image.rgb[i], image.rgb[i + 1], image.rgb[i + 2]};
+}
+
+Pixel center(const Image& image) { return pixel(image, image.width / 2, image.height / 2); }
+
+// Unit cube [0,1]^3, outward orientation (or inward with `inverted`).
+Mesh cube(bool inverted = false) {
+  Mesh mesh;
+  std::vector<VertexHandle> v;
+  for (int i = 0; i < 8; ++i) v.push_back(mesh.add_vertex(Vec3(i & 1, (i >> 1) & 1, (i >> 2) & 1)));
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) {
+    if (inverted) {
+      mesh.add_face(v[q[0]], v[q[2]], v[q[1]]);
+      mesh.add_face(v[q[0]], v[q[3]], v[q[2]]);
+    } else {
+      mesh.add_face(v[q[0]], v[q[1]], v[q[2]]);
+      mesh.add_face(v[q[0]], v[q[2]], v[q[3]]);
+    }
+  }
+  return mesh;
+}
+
+// A flat square [-1,1]^2 in z = 0 made of 2 n^2 triangles, normal +z.
+Mesh square(int n) {
+  Mesh mesh;
+  std::vector<VertexHandle> v;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) v.push_back(mesh.add_vertex(Vec3(-1 + 2.0 * i / n, -1 + 2.0 * j / n, 0)));
+  auto at = [&](int i, int j) { return v[static_cast<std::size_t>(j * (n + 1) + i)]; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      mesh.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  return mesh;
+}
+
+RenderOptions small() {
+  RenderOptions options;
+  options.width = 160;
+  options.height = 120;
+  return options;
+}
+
+std::uint32_t big_endian(const std::vector<std::uint8_t>& bytes, std::size_t at) {
+  return (std::uint32_t{bytes[at]} << 24) | (std::uint32_t{bytes[at + 1]} << 16) |
+         (std::uint32_t{bytes[at + 2]} << 8) | std::uint32_t{bytes[at + 3]};
+}
+
+bool is_background(const Pixel& p) { return p[0] > 235 && p[1] > 235 && p[2] > 235; }
+
+}  // namespace
+
+TEST_CASE("render: the same mesh twice gives the same pixels and the same PNG bytes") {
+  const Mesh mesh = cube();
+  RenderOptions options = small();
+  options.wireframe = true;
+  const Image first = render(mesh, options), second = render(mesh, options);
+  CHECK(first.rgb == second.rgb);
+  CHECK(encode_png(first) == encode_png(second));
+  options.color_by = ColorBy::curvature;
+  CHECK(encode_png(render(mesh, options)) == encode_png(render(mesh, options)));
+}
+
+TEST_CASE("render: PNG signature, IHDR size, and the pixels read back") {
+  const Image image = render(cube(), small());
+  REQUIRE(image.width == 160);
+  REQUIRE(image.height == 120);
+  REQUIRE(image.rgb.size() == 160u * 120u * 3u);
+  const std::vector<std::uint8_t> png = encode_png(image);
+  REQUIRE(png.size() > 33);
+  const std::vector<std::uint8_t> signature{137, 80, 78, 71, 13, 10, 26, 10};
+  CHECK(std::vector<std::uint8_t>(png.begin(), png.begin() + 8) == signature);
+  CHECK(big_endian(png, 8) == 13);  // IHDR chunk length
+  CHECK(std::string(png.begin() + 12, png.begin() + 16) == "IHDR");
+  CHECK(big_endian(png, 16) == 160);
+  CHECK(big_endian(png, 20) == 120);
+  CHECK(png[24] == 8);  // bit depth
+  CHECK(png[25] == 2);  // colour type: RGB
+
+  int width = 0, height = 0, channels = 0;
+  unsigned char* decoded = stbi_load_from_memory(png.data(), static_cast<int>(png.size()), &width,
+                                                 &height, &channels, 3);
+  REQUIRE(decoded != nullptr);
+  CHECK(width == 160);
+  CHECK(height == 120);
+  CHECK(std::vector<std::uint8_t>(decoded, decoded + image.rgb.size()) == image.rgb);
+  stbi_image_free(decoded);
+}
+
+TEST_CASE("render: the mesh is drawn in the middle, the corners are background") {
+  for (Projection projection : {Projection::perspective, Projection::orthographic}) {
+    RenderOptions options = small();
+    options.projection = projection;
+    const Image image = render(cube(), options);
+    const Pixel corner = pixel(image, 0, 0);
+    CHECK(is_background(corner));
+    CHECK(pixel(image, image.width - 1, 0) == corner);
+    CHECK(pixel(image, 0, image.height - 1) == corner);
+    CHECK(pixel(image, image.width - 1, image.height - 1) == corner);
+    CHECK(center(image) != corner);
+    CHECK_FALSE(is_background(center(image)));
+  }
+}
+
+TEST_CASE("render: the mesh fills the frame less the margin") {
+  // Seen straight from above, the square's projection is a square: it spans the image height
+  // less 5% on either side, and is centred.
+  RenderOptions options = small();
+  options.view_direction = Vec3(0, 0, 1);
+  options.up = Vec3(0, 1, 0);
+  options.projection = Projection::orthographic;
+  options.supersampling = 1;
+  const Image image = render(square(4), options);
+  const Pixel background = pixel(image, 0, 0);
+  auto drawn = [&](int x, int y) { return pixel(image, x, y) != background; };
+  int top = -1, bottom = -1;
+  for (int y = 0; y < image.height; ++y)
+    if (drawn(image.width / 2, y)) {
+      if (top < 0) top = y;
+      bottom = y;
+    }
+  // 90% of the height: 108 pixels from 6 to 113; 108 of the width centred: 26 to 133.
+  CHECK(top == 6);
+  CHECK(bottom == 113);
+  CHECK_FALSE(drawn(25, image.height / 2));
+  CHECK(drawn(26, image.height / 2));
+  CHECK(drawn(133, image.height / 2));
+  CHECK_FALSE(drawn(134, image.height / 2));
+}
+
+TEST_CASE("render: colour by curvature: convex is red, concave blue, flat white") {
+  RenderOptions options = small();
+  options.color_by = ColorBy::curvature;
+  const Pixel convex = center(render(cube(), options));
+  CHECK(convex[0] > convex[2] + 60);
+  CHECK(convex[0] > convex[1] + 60);
+  const Pixel concave = center(render(cube(true), options));
+  CHECK(concave[2] > concave[0] + 60);
+  options.view_direction = Vec3(0, 0, 1);
+  options.up = Vec3(0, 1, 0);
+  const Pixel flat = center(render(square(3), options));
+  CHECK(std::abs(flat[0] - flat[2]) < 8);
+  CHECK(std::abs(flat[0] - flat[1]) < 8);
+}
+
+TEST_CASE("render: back faces are drawn with a warm tint") {
+  RenderOptions options = small();
+  options.up = Vec3(0, 1, 0);
+  options.view_direction = Vec3(0.2, 0.1, 1);
+  const Pixel front = center(render(square(2), options));
+  options.view_direction = Vec3(0.2, 0.1, -1);
+  const Pixel back = center(render(square(2), options));
+  CHECK(front[2] > front[0]);  // the blue-grey material
+  CHECK(back[0] > back[2] + 40);  // orange
+}
+
+TEST_CASE("render: the wireframe draws dark edges over the faces") {
+  RenderOptions options = small();
+  options.view_direction = Vec3(0, 0, 1);
+  options.up = Vec3(0, 1, 0);
+  options.supersampling = 1;
+  const Image plain = render(square(4), options);
+  options.wireframe = true;
+  const Image wired = render(square(4), options);
+  CHECK(plain.rgb != wired.rgb);
+  int dark_plain = 0, dark_wired = 0;
+  for (std::size_t i = 0; i < plain.rgb.size(); ++i) {
+    dark_plain += plain.rgb[i] < 60;
+    dark_wired += wired.rgb[i] < 60;
+  }
+  CHECK(dark_plain == 0);
+  CHECK(dark_wired > 500);
+}
+
+TEST_CASE("render: a noisy surface shows more distinct shades than an aligned one") {
+  // A flat square whose vertices are pushed up and down: its faces tilt, so flat shading gives
+  // many different colours; the flat one has one.
+  Mesh noisy = square(8);
+  std::uint64_t state = 12345;
+  for (auto vertex : noisy.vertices()) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double offset = (static_cast<double>(state >> 11) * 0x1.0p-53 - 0.5) * 0.1;
+    Vec3 p = noisy.point(vertex);
+    p[2] += offset;
+    noisy.set_point(vertex, p);
+  }
+  RenderOptions options = small();
+  options.supersampling = 1;
+  options.view_direction = Vec3(0.3, -0.4, 1);
+  auto distinct = [](const Image& image) {
+    std::vector<std::uint32_t> colours;
+    for (std::size_t i = 0; i < image.rgb.size(); i += 3)
+      colours.push_back((std::uint32_t{image.rgb[i]} << 16) | (std::uint32_t{image.rgb[i + 1]} << 8) |
+                        image.rgb[i + 2]);
+    std::sort(colours.begin(), colours.end());
+    return std::unique(colours.begin(), colours.end()) - colours.begin();
+  };
+  CHECK(distinct(render(square(8), options)) <= 3);  // background, the plane, its edge pixels
+  CHECK(distinct(render(noisy, options)) > 50);
+}
+
+TEST_CASE("render: an up vector along the view is replaced, not an error") {
+  RenderOptions options = small();
+  options.view_direction = Vec3(0, 0, 2);
+  options.up = Vec3(0, 0, 1);
+  const Image image = render(cube(), options);
+  CHECK_FALSE(is_background(center(image)));
+}
+
+TEST_CASE("render: errors") {
+  CHECK_THROWS_AS(render(Mesh{}), GeometryError);
+  Mesh points;
+  points.add_vertex(Vec3(0, 0, 0));
+  CHECK_THROWS_AS(render(points), GeometryError);
+  const Mesh mesh = cube();
+  auto with = [](auto change) {
+    RenderOptions options;
+    change(options);
+    return options;
+  };
+  CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.width = 0; })), std::invalid_argument);
+  CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.height = 20000; })), std::invalid_argument);
+  CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.supersampling = 0; })), std::invalid_argument);
+  CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.view_direction = Vec3(0, 0, 0); })),
+                  std::invalid_argument);
+  CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.field_of_view_degrees = 0; })),
+                  std::invalid_argument);
+  CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.margin = -0.1; })), std::invalid_argument);
+  CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.curvature_range = -1; })),
+                  std::invalid_argument);
+  CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) {
+                    o.width = 16384;
+                    o.height = 16384;
+                  })),
+                  std::invalid_argument);
+  CHECK_THROWS_AS(encode_png(Image{2, 2, std::vector<std::uint8_t>(11)}), std::invalid_argument);
+  CHECK(parse_color_by("curvature") == ColorBy::curvature);
+  CHECK(parse_projection("orthographic") == Projection::orthographic);
+  CHECK_THROWS_AS(parse_color_by("rainbow"), std::invalid_argument);
+  CHECK_THROWS_AS(parse_projection("fisheye"), std::invalid_argument);
+}

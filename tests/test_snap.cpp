@@ -1,0 +1,197 @@
+// Tests of backbone snapping (geom/snap.h): onto a crease that is a line of mesh edges (exact),
+// an aliased crease (within the staircase), a blend's middle line; the re-cut ribs, the
+// iteration cap and flag, the station spec, and the errors.
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "geom/backbone.h"
+#include "geom/errors.h"
+#include "geom/mesh.h"
+#include "geom/ribs.h"
+#include "geom/shapes.h"
+#include "geom/snap.h"
+#include "geom/trajectory.h"
+
+using namespace fishbone::geom;
+
+namespace {
+
+constexpr std::array<Sampling, 3> samplings{Sampling::aligned, Sampling::random,
+                                            Sampling::decimated};
+constexpr std::array<std::uint64_t, 3> seeds{1, 2, 12345};
+
+constexpr std::size_t kStations = 40;
+
+// A backbone a bit off the crease line (the x axis), neither parallel to it nor on the surface.
+const std::vector<Vec3> off_crease{{-0.9, 0.05, 0.02}, {0, -0.03, 0.01}, {0.9, 0.04, -0.03}};
+
+Ribs cut_along(const Mesh& mesh, const Backbone& backbone, std::size_t count, double reach) {
+  CutOptions options;
+  options.stations = StationSpec::by_count(count);
+  options.reach = reach;
+  return cut(mesh, backbone, options);
+}
+
+double distance_to_x_axis(const Vec3& p) { return std::hypot(p[1], p[2]); }
+
+double staircase_width(const Mesh& mesh) {
+  double width = 0;
+  for (const FaceHandle face : mesh.faces()) {
+    bool below = false, above = false;
+    for (const VertexHandle v : mesh.fv_range(face)) {
+      below = below || mesh.point(v)[1] < 0;
+      above = above || mesh.point(v)[1] > 0;
+    }
+    if (below && above)
+      for (const VertexHandle v : mesh.fv_range(face))
+        width = std::max(width, distance_to_x_axis(mesh.point(v)));
+  }
+  return width;
+}
+
+double worst_station_distance(const Backbone& backbone, std::size_t count) {
+  double worst = 0;
+  for (const Station& station : place_stations(backbone, StationSpec::by_count(count)))
+    worst = std::max(worst, distance_to_x_axis(station.position));
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("snap: onto a crease that is a line of mesh edges, the stations lie on it") {
+  for (const Sampling sampling : samplings)
+    for (const std::uint64_t seed : seeds) {
+      const Shape shape = crease({}, {20000, sampling, seed});
+      const double size = bounds(shape.mesh).diagonal();
+      const Backbone backbone = make_backbone(off_crease, {});
+      const Ribs ribs = cut_along(shape.mesh, backbone, kStations, 0.5);
+      REQUIRE(worst_station_distance(backbone, kStations) > 0.01);  // really off the crease
+      const SnapResult snapped = snap(shape.mesh, backbone, ribs, {});
+      INFO(sampling_name(sampling) << " seed " << seed << ": " << snapped.iterations
+                                   << " rounds, movement " << snapped.movement);
+      CHECK(snapped.converged);
+      // The first round puts the crest points on the line; the second confirms it.
+      CHECK(snapped.iterations == 2);
+      CHECK(snapped.movement <= 1e-9 * size);
+      CHECK(worst_station_distance(snapped.backbone, kStations) <= 1e-9 * size);
+      CHECK_FALSE(snapped.ribs.has_value());
+    }
+}
+
+TEST_CASE("snap: onto an aliased crease, the stations stay within the staircase") {
+  for (const Sampling sampling : samplings)
+    for (const std::uint64_t seed : seeds) {
+      CreaseParams params;
+      params.aliased = true;
+      const Shape shape = crease(params, {20000, sampling, seed});
+      const double staircase = staircase_width(shape.mesh);
+      const Backbone backbone = make_backbone(off_crease, {});
+      const SnapResult snapped =
+          snap(shape.mesh, backbone, cut_along(shape.mesh, backbone, kStations, 0.5), {});
+      const double worst = worst_station_distance(snapped.backbone, kStations);
+      // The smoothing keeps the snapped backbone nearly straight along the staircase.
+      double tangent_deviation = 0;
+      for (int k = 0; k <= 100; ++k) {
+        const Vec3 t = snapped.backbone.tangent(snapped.backbone.length() * k / 100.0);
+        tangent_deviation = std::max(tangent_deviation, std::acos(std::min(1.0, std::abs(t[0]))));
+      }
+      INFO(sampling_name(sampling) << " seed " << seed << ": stations " << worst
+                                   << ", staircase " << staircase << ", tangent deviation "
+                                   << tangent_deviation * 180 / M_PI << " degrees, "
+                                   << snapped.iterations << " rounds");
+      CHECK(snapped.converged);
+      CHECK(worst < staircase);
+      CHECK(tangent_deviation * 180 / M_PI < 5);
+    }
+}
+
+TEST_CASE("snap: onto a blend_box edge, the stations lie near the blend's middle line") {
+  // Blend centre line (x, 0.7, 0.7), radius 0.3; the middle line is at 45 degrees around it.
+  const double radius = 0.3;
+  const std::vector<Vec3> picked{{-1.5, 0.99, 0.9}, {0, 1.0, 0.88}, {1.5, 0.98, 0.92}};
+  for (const Sampling sampling : samplings)
+    for (const std::uint64_t seed : seeds) {
+      const Shape shape = blend_box({}, {20000, sampling, seed});
+      const Backbone backbone = make_backbone(picked, {});
+      const SnapResult snapped =
+          snap(shape.mesh, backbone, cut_along(shape.mesh, backbone, 60, 0.8), {});
+      double worst = 0;
+      for (const Station& station : place_stations(snapped.backbone, StationSpec::by_count(60))) {
+        const Vec3 p = station.position;
+        const double off_surface = std::hypot(p[1] - 0.7, p[2] - 0.7) - radius;
+        const double along_arc = radius * (std::atan2(p[2] - 0.7, p[1] - 0.7) - M_PI / 4);
+        worst = std::max(worst, std::hypot(off_surface, along_arc));
+      }
+      INFO(sampling_name(sampling) << " seed " << seed << ": worst " << worst << " after "
+                                   << snapped.iterations << " rounds");
+      CHECK(snapped.converged);
+      CHECK(worst <= (sampling == Sampling::aligned ? 1e-4 : 0.05) * radius);
+    }
+}
+
+TEST_CASE("snap: the re-cut ribs have their crest at the origin") {
+  const Shape shape = crease({}, {20000, Sampling::random, 5});
+  const double size = bounds(shape.mesh).diagonal();
+  const Backbone backbone = make_backbone(off_crease, {});
+  SnapOptions options;
+  options.cut_snapped = true;
+  const SnapResult snapped =
+      snap(shape.mesh, backbone, cut_along(shape.mesh, backbone, kStations, 0.5), options);
+  REQUIRE(snapped.ribs.has_value());
+  REQUIRE(snapped.ribs->ribs.size() == kStations);
+  CHECK(snapped.ribs->reach == 0.5);
+  for (const double u : crest_trajectory(*snapped.ribs, {}).u) CHECK(std::abs(u) <= 1e-9 * size);
+}
+
+TEST_CASE("snap: keeps the given station spec and stops at the iteration cap") {
+  CreaseParams params;
+  params.aliased = true;
+  const Shape shape = crease(params, {20000, Sampling::random, 1});
+  const Backbone backbone = make_backbone(off_crease, {});
+  CutOptions cut_options;
+  cut_options.stations = StationSpec::by_step(0.1);
+  cut_options.reach = 0.5;
+  const Ribs ribs = cut(shape.mesh, backbone, cut_options);
+  SnapOptions options;
+  options.stations = cut_options.stations;
+  options.tolerance = 1e-15;  // unreachable on a staircase
+  options.max_iterations = 3;
+  options.cut_snapped = true;
+  const SnapResult snapped = snap(shape.mesh, backbone, ribs, options);
+  CHECK_FALSE(snapped.converged);
+  CHECK(snapped.iterations == 3);
+  CHECK(snapped.movement > 0);
+  REQUIRE(snapped.ribs.has_value());
+  const std::size_t intervals =
+      static_cast<std::size_t>(std::ceil(snapped.backbone.length() / 0.1 - 1e-9));
+  CHECK(snapped.ribs->ribs.size() == intervals + 1);
+}
+
+TEST_CASE("snap: errors say which round and which rib") {
+  const Shape shape = crease({}, {20000, Sampling::aligned, 1});
+  const Backbone leaving = make_backbone({{-0.9, 0.02, 0.0}, {0.9, 0.9, -0.9}}, {});
+  const Ribs ribs = cut_along(shape.mesh, leaving, 20, 0.5);
+  try {
+    snap(shape.mesh, leaving, ribs, {});
+    FAIL("no error");
+  } catch (const GeometryError& error) {
+    CHECK(std::string(error.what()) ==
+          "snap (round 1): crest: rib 6: no bend within the search window u in [0.1714, "
+          "0.5022]; the backbone is not near a feature there (the rib turns by 0 degrees in the "
+          "window, less than min_turning 1)");
+  }
+  SnapOptions bad;
+  bad.tolerance = 0;
+  CHECK_THROWS_AS(snap(shape.mesh, leaving, ribs, bad), std::invalid_argument);
+  bad = {};
+  bad.max_iterations = 0;
+  CHECK_THROWS_AS(snap(shape.mesh, leaving, ribs, bad), std::invalid_argument);
+}

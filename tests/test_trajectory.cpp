@@ -1,0 +1,362 @@
+// Tests of the trajectory criteria (geom/trajectory.h): crest on creases (a line of mesh edges:
+// exact; aliased: within the staircase), on a blend's middle, on closed ribs; offset (exact u
+// differences, the off-rib message); orthogonal on an aligned cylinder (a straight line) and its
+// off-rib message; through (the crease line) and its messages; the dispatch.
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "geom/backbone.h"
+#include "geom/errors.h"
+#include "geom/mesh.h"
+#include "geom/ribs.h"
+#include "geom/shapes.h"
+#include "geom/trajectory.h"
+
+using namespace fishbone::geom;
+
+namespace {
+
+constexpr std::array<Sampling, 3> samplings{Sampling::aligned, Sampling::random,
+                                            Sampling::decimated};
+constexpr std::array<std::uint64_t, 3> seeds{1, 2, 12345};
+
+Ribs cut_along(const Mesh& mesh, const std::vector<Vec3>& through, std::size_t count,
+               double reach) {
+  CutOptions options;
+  options.stations = StationSpec::by_count(count);
+  options.reach = reach;
+  return cut(mesh, make_backbone(through, {}), options);
+}
+
+// A backbone a bit off the crease line (the x axis), neither parallel to it nor on the surface.
+const std::vector<Vec3> off_crease{{-0.9, 0.05, 0.02}, {0, -0.03, 0.01}, {0.9, 0.04, -0.03}};
+
+double distance_to_x_axis(const Vec3& p) { return std::hypot(p[1], p[2]); }
+
+// The largest distance from the crease line of the vertices of triangles that straddle it
+// (corners on both sides of y = 0): the width of the staircase an aliased crease leaves.
+double staircase_width(const Mesh& mesh) {
+  double width = 0;
+  for (const FaceHandle face : mesh.faces()) {
+    bool below = false, above = false;
+    for (const VertexHandle v : mesh.fv_range(face)) {
+      below = below || mesh.point(v)[1] < 0;
+      above = above || mesh.point(v)[1] > 0;
+    }
+    if (below && above)
+      for (const VertexHandle v : mesh.fv_range(face))
+        width = std::max(width, distance_to_x_axis(mesh.point(v)));
+  }
+  return width;
+}
+
+// A flat square [-half, half]^2 in z = 0, n x n quads, each split along the same diagonal.
+Mesh flat_square(int n, double half) {
+  Mesh mesh;
+  std::vector<VertexHandle> vertices;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i)
+      vertices.push_back(mesh.add_vertex(Vec3(-half + 2 * half * i / n, -half + 2 * half * j / n, 0)));
+  const auto at = [&](int i, int j) { return vertices[static_cast<std::size_t>(j * (n + 1) + i)]; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      mesh.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  return mesh;
+}
+
+std::string message_of(const std::function<void()>& action) {
+  try {
+    action();
+  } catch (const GeometryError& error) {
+    return error.what();
+  }
+  return "(no GeometryError)";
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// crest
+
+TEST_CASE("trajectory: crest lies on a crease that is a line of mesh edges") {
+  for (const Sampling sampling : samplings)
+    for (const std::uint64_t seed : seeds) {
+      const Shape shape = crease({}, {20000, sampling, seed});
+      const double size = bounds(shape.mesh).diagonal();
+      const Ribs ribs = cut_along(shape.mesh, off_crease, 40, 0.5);
+      const Trajectory crest = crest_trajectory(ribs, {});
+      REQUIRE(crest.u.size() == ribs.ribs.size());
+      CHECK(crest.criterion == "crest()");
+      double worst = 0;
+      for (const Vec3& p : trajectory_points(ribs, crest))
+        worst = std::max(worst, distance_to_x_axis(p));
+      INFO(sampling_name(sampling) << " seed " << seed << ": worst distance " << worst);
+      CHECK(worst <= 1e-9 * size);
+      // Without a spread the crest is the crease corner itself.
+      Crest step;
+      step.spread = 0.0;
+      double worst_step = 0;
+      for (const Vec3& p : trajectory_points(ribs, crest_trajectory(ribs, step)))
+        worst_step = std::max(worst_step, distance_to_x_axis(p));
+      CHECK(worst_step <= 1e-9 * size);
+    }
+}
+
+TEST_CASE("trajectory: crest on an aliased crease stays within the staircase") {
+  for (const Sampling sampling : samplings)
+    for (const std::uint64_t seed : seeds) {
+      CreaseParams params;
+      params.aliased = true;
+      const Shape shape = crease(params, {20000, sampling, seed});
+      const double staircase = staircase_width(shape.mesh);
+      REQUIRE(staircase > 0);  // the crease really is aliased
+      const Ribs ribs = cut_along(shape.mesh, off_crease, 40, 0.5);
+      double worst = 0;
+      for (const Vec3& p : trajectory_points(ribs, crest_trajectory(ribs, {})))
+        worst = std::max(worst, distance_to_x_axis(p));
+      INFO(sampling_name(sampling) << " seed " << seed << ": crest " << worst << ", staircase "
+                                   << staircase);
+      CHECK(worst < staircase);
+    }
+}
+
+TEST_CASE("trajectory: crest lies near the middle of a blend_box edge blend") {
+  // The top front edge of the box: blend centre line (x, 0.7, 0.7), radius 0.3; its middle is
+  // the angle 45 degrees around that line.
+  const double radius = 0.3;
+  const auto arc_error = [&](const Vec3& p) {
+    return radius * std::abs(std::atan2(p[2] - 0.7, p[1] - 0.7) - M_PI / 4);
+  };
+  const std::vector<Vec3> picked{{-1.5, 0.95, 0.95}, {0, 0.96, 0.95}, {1.5, 0.95, 0.95}};
+  for (const Sampling sampling : samplings)
+    for (const std::uint64_t seed : seeds) {
+      const Shape shape = blend_box({}, {20000, sampling, seed});
+      const Ribs ribs = cut_along(shape.mesh, picked, 60, 0.8);
+      double worst = 0;
+      for (const Vec3& p : trajectory_points(ribs, crest_trajectory(ribs, {})))
+        worst = std::max(worst, arc_error(p));
+      INFO(sampling_name(sampling) << " seed " << seed << ": worst arc distance " << worst);
+      // Measured: aligned 3e-5 R (the planes tilt slightly), random <= 0.02 R, decimated
+      // <= 0.002 R.
+      CHECK(worst <= (sampling == Sampling::aligned ? 1e-4 : 0.05) * radius);
+    }
+  SECTION("a straight backbone on the aligned box: the crest is the middle exactly") {
+    const Shape shape = blend_box({}, {20000, Sampling::aligned, 1});
+    const Ribs ribs = cut_along(shape.mesh, {{-1.5, 0.95, 0.96}, {1.5, 0.95, 0.96}}, 30, 0.8);
+    double worst = 0;
+    for (const Vec3& p : trajectory_points(ribs, crest_trajectory(ribs, {})))
+      worst = std::max(worst, arc_error(p));
+    CHECK(worst <= 1e-9);
+  }
+}
+
+TEST_CASE("trajectory: crest on closed ribs wraps its window around the loop") {
+  // Reach 5 closes every rib around the box's cross-section (perimeter about 7.5).
+  const Shape shape = blend_box({}, {20000, Sampling::random, 3});
+  const Ribs ribs = cut_along(shape.mesh, {{-1.5, 0.95, 0.95}, {1.5, 0.95, 0.95}}, 20, 5.0);
+  for (const Rib& rib : ribs.ribs) REQUIRE(rib.closed);
+  Crest crest;
+  crest.window = 0.4;
+  for (const Vec3& p : trajectory_points(ribs, crest_trajectory(ribs, crest))) {
+    const double angle = std::atan2(p[2] - 0.7, p[1] - 0.7);
+    CHECK(std::abs(angle - M_PI / 4) * 0.3 <= 0.02);
+  }
+  // A window wider than the loop is the whole loop: four blends of a quarter turn each,
+  // the total is a full turn.
+  crest.window = 100;
+  CHECK_NOTHROW(crest_trajectory(ribs, crest));
+}
+
+TEST_CASE("trajectory: crest names the rib where no bend is in the window") {
+  // A backbone leaving the crease: the crest follows it while the window still sees the crease.
+  const Shape shape = crease({}, {20000, Sampling::aligned, 1});
+  const Ribs ribs = cut_along(shape.mesh, {{-0.9, 0.02, 0.0}, {0.9, 0.9, -0.9}}, 20, 0.5);
+  const std::string message = message_of([&] { crest_trajectory(ribs, {}); });
+  CHECK(message ==
+        "crest: rib 6: no bend within the search window u in [0.1714, 0.5022]; the backbone is "
+        "not near a feature there (the rib turns by 0 degrees in the window, less than "
+        "min_turning 1)");
+}
+
+TEST_CASE("trajectory: crest on a flat square is an error at the first rib") {
+  const Mesh mesh = flat_square(20, 1.0);
+  const Ribs ribs = cut_along(mesh, {{-0.5, 0, 0.1}, {0.5, 0, 0.1}}, 5, 0.8);
+  CHECK(message_of([&] { crest_trajectory(ribs, {}); }) ==
+        "crest: rib 0: no bend within the search window u in [-0.4, 0.4]; the backbone is not "
+        "near a feature there (the rib turns by 0 degrees in the window, less than min_turning "
+        "1)");
+  Crest bad;
+  bad.window = -1;
+  CHECK_THROWS_AS(crest_trajectory(ribs, bad), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------------------------------------
+// offset
+
+TEST_CASE("trajectory: offset keeps exact rib arc-length differences") {
+  const Shape shape = crease({}, {20000, Sampling::random, 2});
+  const Ribs ribs = cut_along(shape.mesh, off_crease, 40, 0.5);
+  const Trajectory crest = crest_trajectory(ribs, {});
+  for (const double d : {-0.3, -0.05, 0.0, 0.2}) {
+    const Trajectory from_crest = offset_trajectory(ribs, {d, crest});
+    const Trajectory from_backbone = offset_trajectory(ribs, {d, std::nullopt});
+    REQUIRE(from_crest.u.size() == ribs.ribs.size());
+    for (std::size_t i = 0; i < ribs.ribs.size(); ++i) {
+      CHECK(std::abs(from_crest.u[i] - crest.u[i] - d) <= 1e-12);
+      CHECK(from_backbone.u[i] == d);
+      // The offset point lies |d| along the rib from the crest point (the rib is straight on
+      // each side of the crease, so arc length is distance here).
+      const Vec3 a = ribs.ribs[i].position_at(crest.u[i]);
+      const Vec3 b = trajectory_point(ribs, from_crest, i);
+      CHECK(std::abs((b - a).norm() - std::abs(d)) <= 1e-12);
+    }
+  }
+  CHECK(offset_trajectory(ribs, {0.2, crest}).criterion == "offset(0.2, from = crest())");
+  CHECK(offset_trajectory(ribs, {-0.1, std::nullopt}).criterion == "offset(-0.1)");
+}
+
+TEST_CASE("trajectory: offset off a rib names the rib, its range and what fits") {
+  // Flat square, ribs along y from the backbone y = 0: every rib covers [-0.8, 0.8] (reach 0.8
+  // on a 0.1 grid), rib ends at the boundary y = +-1 with reach 2.
+  const Mesh mesh = flat_square(20, 1.0);
+  const Ribs ribs = cut_along(mesh, {{-0.5, 0, 0.1}, {0.5, 0, 0.1}}, 5, 0.8);
+  CHECK(message_of([&] { offset_trajectory(ribs, {1.0, std::nullopt}); }) ==
+        "offset(1): rib 0 does not reach u = 1 (its u range is [-0.8, 0.8], ending at the "
+        "reach); offsets in [-0.8, 0.8] fit on every rib: use a smaller |d| or a larger reach");
+  const Ribs wide = cut_along(mesh, {{-0.5, 0, 0.1}, {0.5, 0, 0.1}}, 5, 2.0);
+  const Trajectory shifted = offset_trajectory(wide, {0.5, std::nullopt});
+  CHECK(message_of([&] { offset_trajectory(wide, {-1.6, shifted}); }) ==
+        "offset(-1.6, from = offset(0.5)): rib 0 does not reach u = -1.1 (its u range is [-1, "
+        "1], ending at the mesh boundary); offsets in [-1.5, 0.5] fit on every rib: use a "
+        "smaller |d|");
+  CHECK_THROWS_AS(offset_trajectory(ribs, {std::nan(""), std::nullopt}), std::invalid_argument);
+  CHECK_THROWS_AS(offset_trajectory(ribs, {0.1, Trajectory{{0.0, 0.0}, "short"}}),
+                  std::invalid_argument);
+}
+
+TEST_CASE("trajectory: offset on closed ribs never runs off") {
+  const Shape shape = blend_box({}, {5000, Sampling::aligned, 1});
+  const Ribs ribs = cut_along(shape.mesh, {{-1.5, 0.95, 0.95}, {1.5, 0.95, 0.95}}, 5, 5.0);
+  const Trajectory around = offset_trajectory(ribs, {6.0, std::nullopt});
+  for (std::size_t i = 0; i < ribs.ribs.size(); ++i) {
+    const Rib& rib = ribs.ribs[i];
+    REQUIRE(rib.closed);
+    CHECK(around.u[i] == 6.0);
+    CHECK((trajectory_point(ribs, around, i) - rib.position_at(6.0 - rib.length())).norm() <=
+          1e-12);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// orthogonal
+
+TEST_CASE("trajectory: orthogonal on an aligned cylinder is a line parallel to the axis") {
+  CylinderParams params;
+  params.segments = 48;
+  const Shape shape = cylinder(params, {20000, Sampling::aligned, 1});
+  // Stations inside the cylinder, planes z = const: the ribs are the cylinder's circles.
+  for (const double reach : {1.0, 4.0}) {
+    const Ribs ribs = cut_along(shape.mesh, {{0.5, 0, -1.5}, {0.5, 0, 1.5}}, 25, reach);
+    for (const auto& seed : std::vector<std::variant<Vec3, RibSeed>>{
+             Vec3(std::cos(0.3), std::sin(0.3), 0.05), RibSeed{0, -0.4}, RibSeed{24, 0.61}}) {
+      const Trajectory trajectory = orthogonal_trajectory(shape.mesh, ribs, {seed});
+      const std::vector<Vec3> points = trajectory_points(ribs, trajectory);
+      const Vec3 first = points.front();
+      double worst = 0;
+      for (const Vec3& p : points)
+        worst = std::max(worst, std::hypot(p[0] - first[0], p[1] - first[1]));
+      INFO("reach " << reach << ": worst " << worst);
+      CHECK(worst <= 1e-9);
+    }
+    // The seed point is projected onto the nearest rib point of the nearest rib.
+    const Trajectory seeded =
+        orthogonal_trajectory(shape.mesh, ribs, {Vec3(std::cos(0.3), std::sin(0.3), 0.05)});
+    const Vec3 p = trajectory_point(ribs, seeded, 12);  // rib 12 is at z = 0
+    CHECK(std::abs(std::atan2(p[1], p[0]) - 0.3) <= 1e-3);
+  }
+}
+
+TEST_CASE("trajectory: orthogonal names the rib it leaves") {
+  // A backbone at 30 degrees across a flat square: the trajectory parallel to it, 0.9 to the
+  // side, runs out of the square where the ribs end at the boundary.
+  const Mesh mesh = flat_square(20, 1.0);
+  const Vec3 direction(std::cos(M_PI / 6), std::sin(M_PI / 6), 0);
+  const Ribs ribs = cut_along(mesh, {-0.8 * direction + Vec3(0, 0, 0.1),
+                                     0.8 * direction + Vec3(0, 0, 0.1)}, 9, 1.5);
+  const std::string message =
+      message_of([&] { orthogonal_trajectory(mesh, ribs, {RibSeed{4, 0.9}}); });
+  INFO(message);
+  CHECK(message ==
+        "orthogonal: rib 8: the trajectory leaves the rib: the step orthogonal to rib 7 (from "
+        "u = 0.9) meets rib 8's plane at (1.143, -0.3794, 0), past its end at u = 0.6144 (its u "
+        "range is [-0.6928, 0.6144], ending at the mesh boundary); seed the trajectory nearer "
+        "the backbone");
+  // Seeded nearer the backbone it runs through: parallel to the backbone, 0.5 to its side.
+  const Trajectory inside = orthogonal_trajectory(mesh, ribs, {RibSeed{4, 0.5}});
+  const Vec3 side(std::sin(M_PI / 6), -std::cos(M_PI / 6), 0);
+  for (const Vec3& p : trajectory_points(ribs, inside))
+    CHECK(std::abs(OpenMesh::dot(p, side) - 0.5) <= 1e-12);
+  CHECK_THROWS_AS(orthogonal_trajectory(mesh, ribs, {RibSeed{9, 0}}), std::invalid_argument);
+  CHECK_THROWS_AS(orthogonal_trajectory(mesh, ribs, {RibSeed{0, 5.0}}), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------------------------------------
+// through
+
+TEST_CASE("trajectory: through points on the crease line gives the crease line") {
+  for (const Sampling sampling : samplings) {
+    const Shape shape = crease({}, {20000, sampling, 7});
+    const double size = bounds(shape.mesh).diagonal();
+    const Ribs ribs = cut_along(shape.mesh, off_crease, 40, 0.5);
+    const Trajectory through =
+        through_trajectory(ribs, {{{-1, 0, 0}, {-0.2, 0, 0}, {0.3, 0, 0}, {1, 0, 0}}});
+    CHECK(through.criterion == "through(4 points)");
+    const Trajectory crest = crest_trajectory(ribs, {});
+    for (std::size_t i = 0; i < ribs.ribs.size(); ++i) {
+      CHECK(distance_to_x_axis(trajectory_point(ribs, through, i)) <= 1e-9 * size);
+      CHECK(std::abs(through.u[i] - crest.u[i]) <= 1e-9 * size);
+    }
+  }
+}
+
+TEST_CASE("trajectory: through names the rib whose plane the curve misses") {
+  const Shape shape = crease({}, {5000, Sampling::aligned, 1});
+  const Ribs ribs = cut_along(shape.mesh, off_crease, 10, 0.5);
+  CHECK(message_of([&] { through_trajectory(ribs, {{{-0.5, 0, 0}, {0.5, 0, 0}}}); }) ==
+        "through: rib 0: the curve through the 2 points (from (-0.5, 0, 0) to (0.5, 0, 0)) "
+        "does not meet the rib's plane; add points beyond rib 0");
+  CHECK(message_of([&] { through_trajectory(ribs, {{{-1, 0, 3}, {1, 0, 3}}}); }).rfind(
+            "through: rib 0: the curve meets the rib's plane at (", 0) == 0);
+  CHECK_THROWS_AS(through_trajectory(ribs, {{{0, 0, 0}}}), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------------------------------------
+
+TEST_CASE("trajectory: the dispatch runs the criterion's function") {
+  const Shape shape = crease({}, {5000, Sampling::random, 4});
+  const Ribs ribs = cut_along(shape.mesh, off_crease, 12, 0.5);
+  const Trajectory crest = trajectory(shape.mesh, ribs, Crest{});
+  CHECK(crest.u == crest_trajectory(ribs, {}).u);
+  CHECK(trajectory(shape.mesh, ribs, Offset{0.1, crest}).u ==
+        offset_trajectory(ribs, {0.1, crest}).u);
+  CHECK(trajectory(shape.mesh, ribs, Through{{{-1, 0, 0}, {1, 0, 0}}}).u ==
+        through_trajectory(ribs, {{{-1, 0, 0}, {1, 0, 0}}}).u);
+  CHECK(trajectory(shape.mesh, ribs, Orthogonal{RibSeed{3, 0.1}}).u ==
+        orthogonal_trajectory(shape.mesh, ribs, {RibSeed{3, 0.1}}).u);
+  const SurfacePoint on_mesh = trajectory_surface_point(shape.mesh, ribs, crest, 5);
+  CHECK((position(shape.mesh, on_mesh) - trajectory_point(ribs, crest, 5)).norm() <= 1e-12);
+  CHECK_THROWS_AS(trajectory_point(ribs, crest, 12), std::invalid_argument);
+}

@@ -19,6 +19,7 @@ struct RunArguments {
   std::string out;
   bool timings = false;
   bool quiet = false;
+  std::vector<double> view;
 };
 
 // "fishbone 0.1.0, script box.fish (fnv1a-64 0123abcd...), radius=0.4 samples=17"
@@ -68,6 +69,9 @@ Subcommand add_run_command(CLI::App& app) {
   command->add_option("--out", args->out, "Folder for the outputs (default: the script's folder)");
   command->add_flag("--timings", args->timings, "Print how long each binding took");
   command->add_flag("-q,--quiet", args->quiet, "Print only reports and errors");
+  command->add_option("--view", args->view,
+                      "render: direction from the mesh towards the camera, X Y Z (default 1 1.5 1)")
+      ->expected(3);
 
   Action action = [args](Console& console) -> int {
     ScriptSession session;
@@ -76,6 +80,8 @@ Subcommand add_run_command(CLI::App& app) {
     stdlib::FileHostOptions options;
     options.provenance = provenance(*args, session.text());
     options.quiet = args->quiet;
+    if (!args->view.empty())
+      options.render.view_direction = geom::Vec3(args->view[0], args->view[1], args->view[2]);
     if (!args->out.empty()) {
       options.output_folder = args->out;
       std::error_code error;

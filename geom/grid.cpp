@@ -15,9 +15,13 @@ namespace fishbone::geom {
 
 namespace {
 
-// splitmix64's finaliser: a fixed, well-mixing step, so the digest is the same everywhere.
+// FNV-1a over 64-bit words followed by a final avalanche: one multiply per value keeps the
+// digest of a million-face mesh cheap; fixed constants, so it is the same everywhere.
 std::uint64_t mix(std::uint64_t h, std::uint64_t value) {
-  std::uint64_t z = h ^ (value + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2));
+  return (h ^ value) * 0x100000001b3ULL;
+}
+
+std::uint64_t finish(std::uint64_t z) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
   return z ^ (z >> 31);
@@ -163,7 +167,7 @@ Grid grid_frame(const Mesh& mesh, const Ribs& ribs, std::size_t samples, bool ri
 
 MeshIdentity identify(const Mesh& mesh) {
   MeshIdentity identity;
-  std::uint64_t h = 0x6a09e667f3bcc909ULL;
+  std::uint64_t h = 0xcbf29ce484222325ULL;
   for (const VertexHandle v : mesh.vertices()) {
     ++identity.vertices;
     const Vec3& p = mesh.point(v);
@@ -173,7 +177,7 @@ MeshIdentity identify(const Mesh& mesh) {
     ++identity.faces;
     for (const VertexHandle v : mesh.fv_range(f)) h = mix(h, static_cast<std::uint64_t>(v.idx()));
   }
-  identity.digest = h;
+  identity.digest = finish(h);
   return identity;
 }
 

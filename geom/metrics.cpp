@@ -18,7 +18,9 @@ namespace {
 
 constexpr double degrees_per_radian = 180.0 / std::numbers::pi;
 
-bool is_zero(const Vec3& v) { return v[0] == 0 && v[1] == 0 && v[2] == 0; }
+bool is_zero(const Vec3& v) {
+  return v[0] == 0 && v[1] == 0 && v[2] == 0;
+}
 
 // Unit angle between two vectors by atan2(|a x b|, a . b): accurate near 0 and pi, where acos of
 // the dot product loses half the digits.
@@ -77,7 +79,8 @@ std::vector<Vec3> face_normals(const Mesh& mesh) {
 double jump_from_normals(const Mesh& mesh, EdgeHandle edge, const Vec3& n1, const Vec3& n2) {
   if (is_zero(n1) || is_zero(n2)) return 0;
   const HalfedgeHandle h = mesh.halfedge_handle(edge, 0);
-  const Vec3 direction = mesh.point(mesh.to_vertex_handle(h)) - mesh.point(mesh.from_vertex_handle(h));
+  const Vec3 direction =
+      mesh.point(mesh.to_vertex_handle(h)) - mesh.point(mesh.from_vertex_handle(h));
   const double length = direction.norm();
   if (length == 0) return 0;
   const double sine = OpenMesh::dot(OpenMesh::cross(n1, n2), direction) / length;
@@ -112,8 +115,8 @@ double median_of(std::vector<double> values) {
                    values.end());
   const double upper = values[middle];
   if (values.size() % 2 == 1) return upper;
-  const double lower = *std::max_element(values.begin(),
-                                         values.begin() + static_cast<std::ptrdiff_t>(middle));
+  const double lower =
+      *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(middle));
   return 0.5 * (lower + upper);
 }
 
@@ -140,8 +143,8 @@ double min_angle_degrees(const std::array<Vec3, 3>& p) {
 
 // sqrt(3)/2 * l_max / h_min with h_min = 2 area / l_max: equilateral triangles give 1.
 double aspect_ratio(const std::array<Vec3, 3>& p, double twice_area) {
-  const double longest = std::max({(p[1] - p[0]).sqrnorm(), (p[2] - p[1]).sqrnorm(),
-                                   (p[0] - p[2]).sqrnorm()});
+  const double longest =
+      std::max({(p[1] - p[0]).sqrnorm(), (p[2] - p[1]).sqrnorm(), (p[0] - p[2]).sqrnorm()});
   return std::sqrt(3.0) * longest / (2.0 * twice_area);
 }
 
@@ -241,7 +244,8 @@ class TriangleTree {
   // pruned at once, which halves the box tests of a search from the root.
   Nearest nearest(const Vec3& p, std::size_t hint) const {
     std::uint32_t node = leaf_of_[hint];
-    Nearest best = scan_leaf(p, nodes_[node], Nearest{std::numeric_limits<double>::infinity(), hint});
+    Nearest best =
+        scan_leaf(p, nodes_[node], Nearest{std::numeric_limits<double>::infinity(), hint});
     while (node != 0 && best.squared_distance > 0) {
       const std::uint32_t parent = nodes_[node].parent;
       const std::uint32_t sibling = node == parent + 1 ? nodes_[parent].right : parent + 1;
@@ -342,9 +346,9 @@ class TriangleTree {
     return box;
   }
 
-  std::vector<Triangle> triangles_;      // in leaf order
-  std::vector<Node> nodes_;              // depth first: left child = node + 1, root = 0
-  std::vector<std::uint32_t> leaf_of_;   // leaf node of each triangle (leaf order)
+  std::vector<Triangle> triangles_;     // in leaf order
+  std::vector<Node> nodes_;             // depth first: left child = node + 1, root = 0
+  std::vector<std::uint32_t> leaf_of_;  // leaf node of each triangle (leaf order)
 };
 
 TriangleTree triangle_tree(const Mesh& mesh) {
@@ -503,7 +507,8 @@ ReferenceMetrics reference_metrics(const Mesh& mesh, const ReferenceSurface& ref
   deviations.reserve(set.size());
   std::vector<char> touched(mesh.n_vertices(), 0);
   for (FaceHandle face : set) {
-    for (VertexHandle vertex : mesh.fv_range(face)) touched[static_cast<std::size_t>(vertex.idx())] = 1;
+    for (VertexHandle vertex : mesh.fv_range(face))
+      touched[static_cast<std::size_t>(vertex.idx())] = 1;
     const Vec3 normal = face_normal(mesh, face);
     if (is_zero(normal)) continue;
     const ClosestPoint closest = reference.closest(face_centroid(mesh, face));
@@ -512,7 +517,8 @@ ReferenceMetrics reference_metrics(const Mesh& mesh, const ReferenceSurface& ref
   std::vector<double> distances;
   for (std::size_t i = 0; i < touched.size(); ++i)
     if (touched[i])
-      distances.push_back(reference.closest(mesh.point(VertexHandle(static_cast<int>(i)))).distance);
+      distances.push_back(
+          reference.closest(mesh.point(VertexHandle(static_cast<int>(i)))).distance);
 
   ReferenceMetrics result;
   result.normal_deviation_degrees = statistics(deviations);
@@ -571,15 +577,14 @@ MeshCounts count_elements(const Mesh& mesh) {
 HausdorffResult hausdorff_one_sided(const Mesh& from, const Mesh& to,
                                     const HausdorffOptions& options) {
   if (options.face_subdivision < 1 || options.face_subdivision > 16)
-    throw std::invalid_argument(fmt::format(
-        "face_subdivision must be in [1, 16] (got {})", options.face_subdivision));
+    throw std::invalid_argument(
+        fmt::format("face_subdivision must be in [1, 16] (got {})", options.face_subdivision));
   HausdorffResult result;
   std::size_t vertex_count = 0;
   for ([[maybe_unused]] VertexHandle vertex : from.vertices()) ++vertex_count;
   if (vertex_count == 0) return result;
   const TriangleTree tree = triangle_tree(to);
-  if (tree.empty())
-    throw GeometryError("cannot measure the distance to a mesh without faces");
+  if (tree.empty()) throw GeometryError("cannot measure the distance to a mesh without faces");
 
   std::size_t hint = 0;
   auto distance = [&](const Vec3& p) {
@@ -611,8 +616,8 @@ HausdorffResult hausdorff_one_sided(const Mesh& from, const Mesh& to,
     face_samples += pattern.size();
   }
   result.samples = vertex_count + face_samples;
-  result.mean = total_area > 0 ? weighted_sum / total_area
-                               : vertex_sum / static_cast<double>(vertex_count);
+  result.mean =
+      total_area > 0 ? weighted_sum / total_area : vertex_sum / static_cast<double>(vertex_count);
   return result;
 }
 

@@ -65,7 +65,7 @@ double mean_curvature(const Mesh& mesh, FaceHandle face);
 std::vector<double> mean_curvatures(const Mesh& mesh);
 
 struct NoiseOptions {
-  std::size_t histogram_bins = 72;     // 5 degree bins over the default range
+  std::size_t histogram_bins = 72;            // 5 degree bins over the default range
   double histogram_range = std::numbers::pi;  // bins cover [-range, range] radians
 };
 
@@ -73,11 +73,11 @@ struct NoiseOptions {
 struct NoiseMetrics {
   std::size_t faces = 0;             // faces in F
   std::size_t degenerate_faces = 0;  // faces of F with a zero normal, left out of every figure
-  Statistics normal_jump;            // over the interior edges of F (both faces in F, non-degenerate)
-  Histogram normal_jump_histogram;   // of the same jumps
-  Statistics mean_curvature;         // H over the non-degenerate faces of F
-  double normal_noise = 0;           // standard deviation of H over F (= mean_curvature.std_dev)
-  double roughness = 0;              // mean |H_f - H_g| over the interior edges of F
+  Statistics normal_jump;  // over the interior edges of F (both faces in F, non-degenerate)
+  Histogram normal_jump_histogram;  // of the same jumps
+  Statistics mean_curvature;        // H over the non-degenerate faces of F
+  double normal_noise = 0;          // standard deviation of H over F (= mean_curvature.std_dev)
+  double roughness = 0;             // mean |H_f - H_g| over the interior edges of F
 };
 // Throws GeometryError for a deleted or out-of-range face; std::invalid_argument for bad options.
 NoiseMetrics normal_noise(const Mesh& mesh, std::span<const FaceHandle> faces,
@@ -91,7 +91,7 @@ struct ReferenceMetrics {
                                         // its centroid
   Statistics vertex_distance;           // per vertex of F: distance to the reference surface
   double relative_mean_distance = 0;    // vertex_distance.mean / bounding-box diagonal of the mesh
-  double relative_max_distance = 0;     // vertex_distance.max / bounding-box diagonal (0 if it is 0)
+  double relative_max_distance = 0;  // vertex_distance.max / bounding-box diagonal (0 if it is 0)
 };
 ReferenceMetrics reference_metrics(const Mesh& mesh, const ReferenceSurface& reference,
                                    std::span<const FaceHandle> faces);
@@ -151,16 +151,16 @@ HausdorffDistance hausdorff(const Mesh& a, const Mesh& b, const HausdorffOptions
 struct MetricsOptions {
   std::optional<std::vector<FaceHandle>> faces;  // F; the whole mesh when unset
   ReferencePtr reference;                        // reference metrics when set
-  const Mesh* input = nullptr;                   // Hausdorff against this mesh when set (whole meshes)
+  const Mesh* input = nullptr;  // Hausdorff against this mesh when set (whole meshes)
   NoiseOptions noise;
   HausdorffOptions sampling;
 };
 struct MeshMetrics {
-  MeshCounts counts;                          // of the whole mesh
-  NoiseMetrics noise;                         // over F
-  QualityMetrics quality;                     // over F
-  std::optional<ReferenceMetrics> reference;  // over F, when a reference is given
-  std::optional<HausdorffDistance> hausdorff; // a = the measured mesh, b = options.input
+  MeshCounts counts;                           // of the whole mesh
+  NoiseMetrics noise;                          // over F
+  QualityMetrics quality;                      // over F
+  std::optional<ReferenceMetrics> reference;   // over F, when a reference is given
+  std::optional<HausdorffDistance> hausdorff;  // a = the measured mesh, b = options.input
 };
 MeshMetrics measure(const Mesh& mesh, const MetricsOptions& options = {});
 

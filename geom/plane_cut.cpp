@@ -64,7 +64,14 @@ std::optional<FaceCrossing> face_crossing(const Mesh& mesh, const Plane& plane, 
   return crossing;
 }
 
-Vec3 nearest_on_segment(const Vec3& a, const Vec3& b, const Vec3& p) {
+Vec3 nearest_on_segment(const Vec3& first, const Vec3& second, const Vec3& p) {
+  // Computed from the lexicographically smaller end, so that [a, b] and [b, a] give the same
+  // point to the last bit: the tracer compares distances found walking in either direction.
+  const bool swap = second[0] < first[0] ||
+                    (second[0] == first[0] &&
+                     (second[1] < first[1] || (second[1] == first[1] && second[2] < first[2])));
+  const Vec3& a = swap ? second : first;
+  const Vec3& b = swap ? first : second;
   const Vec3 d = b - a;
   const double length2 = d.sqrnorm();
   if (length2 == 0) return a;

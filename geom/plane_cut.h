@@ -52,7 +52,7 @@ struct FaceCrossing {
 // The crossing of `face`, or nothing when the face is not crossed.
 std::optional<FaceCrossing> face_crossing(const Mesh& mesh, const Plane& plane, FaceHandle face);
 
-// The point of segment [a, b] nearest to p.
+// The point of segment [a, b] nearest to p; symmetric in a and b to the last bit.
 Vec3 nearest_on_segment(const Vec3& a, const Vec3& b, const Vec3& p);
 
 }  // namespace fishbone::geom

@@ -22,7 +22,9 @@ using Rgb = std::array<double, 3>;  // linear light, 0..1
 
 // ---- colours --------------------------------------------------------------------------------
 
-double to_linear(double srgb) { return std::pow(srgb, 2.2); }
+double to_linear(double srgb) {
+  return std::pow(srgb, 2.2);
+}
 Rgb to_linear(const Rgb& srgb) {
   return {to_linear(std::clamp(srgb[0], 0.0, 1.0)), to_linear(std::clamp(srgb[1], 0.0, 1.0)),
           to_linear(std::clamp(srgb[2], 0.0, 1.0))};
@@ -82,7 +84,8 @@ Vec3 fallback_up(const Vec3& view) {
   const Vec3 axes[3] = {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)};
   std::size_t best = 0;
   for (std::size_t i = 1; i < 3; ++i)
-    if (std::abs(OpenMesh::dot(axes[i], view)) < std::abs(OpenMesh::dot(axes[best], view))) best = i;
+    if (std::abs(OpenMesh::dot(axes[i], view)) < std::abs(OpenMesh::dot(axes[best], view)))
+      best = i;
   return axes[best];
 }
 
@@ -172,7 +175,7 @@ struct Light {
 constexpr double ambient = 0.12;
 constexpr double shininess = 40;
 constexpr std::array<Light, 3> lights{{
-    {-0.15, 0.20, 1.0, 0.75, 0.35},  // key: just above left of the camera
+    {-0.15, 0.20, 1.0, 0.75, 0.35},   // key: just above left of the camera
     {0.70, -0.55, 0.60, 0.25, 0.50},  // fill: below right, its highlight on upright faces
     {0.10, 1.0, -0.50, 0.15, 0.0},    // from above behind: lifts the far sides
 }};
@@ -196,8 +199,8 @@ std::array<WorldLight, lights.size()> place_lights(const Camera& camera) {
   return placed;
 }
 
-Rgb shade(const std::array<WorldLight, lights.size()>& placed, const Vec3& normal,
-          const Rgb& base, double specular_scale) {
+Rgb shade(const std::array<WorldLight, lights.size()>& placed, const Vec3& normal, const Rgb& base,
+          double specular_scale) {
   double diffuse = ambient;
   double specular = 0;
   for (const WorldLight& light : placed) {
@@ -205,8 +208,7 @@ Rgb shade(const std::array<WorldLight, lights.size()>& placed, const Vec3& norma
     const double facing = std::max(0.0, OpenMesh::dot(normal, light.half));
     specular += specular_scale * light.specular * std::pow(facing, shininess);
   }
-  return {base[0] * diffuse + specular, base[1] * diffuse + specular,
-          base[2] * diffuse + specular};
+  return {base[0] * diffuse + specular, base[1] * diffuse + specular, base[2] * diffuse + specular};
 }
 
 // One colour per face (flat shading), indexed by face index. Lighting uses the viewer at
@@ -271,7 +273,8 @@ void rasterize(SampleBuffer& buffer, const std::array<ScreenPoint, 3>& p, std::i
   const int x0 = std::max(0, first(std::min({p[0].x, p[1].x, p[2].x}), buffer.width));
   const int x1 = std::min(buffer.width - 1, last(std::max({p[0].x, p[1].x, p[2].x}), buffer.width));
   const int y0 = std::max(0, first(std::min({p[0].y, p[1].y, p[2].y}), buffer.height));
-  const int y1 = std::min(buffer.height - 1, last(std::max({p[0].y, p[1].y, p[2].y}), buffer.height));
+  const int y1 =
+      std::min(buffer.height - 1, last(std::max({p[0].y, p[1].y, p[2].y}), buffer.height));
   if (x0 > x1 || y0 > y1) return;
   // Edge i is opposite corner i; its screen length turns the edge function into a distance.
   std::array<double, 3> length{0, 0, 0};
@@ -288,14 +291,15 @@ void rasterize(SampleBuffer& buffer, const std::array<ScreenPoint, 3>& p, std::i
       const double w2 = sign * edge_function(p[0], p[1], sx, sy);
       if (w0 < 0 || w1 < 0 || w2 < 0) continue;
       const double key = (w0 * p[0].key + w1 * p[1].key + w2 * p[2].key) / (sign * area);
-      const std::size_t index = static_cast<std::size_t>(y) * static_cast<std::size_t>(buffer.width) +
-                                static_cast<std::size_t>(x);
+      const std::size_t index =
+          static_cast<std::size_t>(y) * static_cast<std::size_t>(buffer.width) +
+          static_cast<std::size_t>(x);
       if (!(key > buffer.depth[index])) continue;
       buffer.depth[index] = key;
       buffer.face[index] = face;
-      buffer.edge[index] = edge_band > 0 && (w0 < edge_band * length[0] ||
-                                             w1 < edge_band * length[1] ||
-                                             w2 < edge_band * length[2]);
+      buffer.edge[index] =
+          edge_band > 0 &&
+          (w0 < edge_band * length[0] || w1 < edge_band * length[1] || w2 < edge_band * length[2]);
     }
   }
 }
@@ -305,7 +309,8 @@ SampleBuffer draw_faces(const Mesh& mesh, const Camera& camera, const RenderOpti
   SampleBuffer buffer;
   buffer.width = samples_x;
   buffer.height = samples_y;
-  const std::size_t count = static_cast<std::size_t>(samples_x) * static_cast<std::size_t>(samples_y);
+  const std::size_t count =
+      static_cast<std::size_t>(samples_x) * static_cast<std::size_t>(samples_y);
   buffer.depth.assign(count, -std::numeric_limits<double>::infinity());
   buffer.face.assign(count, -1);
   buffer.edge.assign(count, 0);
@@ -326,12 +331,14 @@ SampleBuffer draw_faces(const Mesh& mesh, const Camera& camera, const RenderOpti
 }
 
 // Box filter over each pixel's samples, in linear light, then sRGB-encoded.
-Image resolve(const SampleBuffer& buffer, const std::vector<Rgb>& colors, const RenderOptions& options) {
+Image resolve(const SampleBuffer& buffer, const std::vector<Rgb>& colors,
+              const RenderOptions& options) {
   const int s = options.supersampling;
   Image image;
   image.width = options.width;
   image.height = options.height;
-  image.rgb.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3);
+  image.rgb.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) *
+                   3);
   const Rgb background = to_linear(background_srgb), wire = to_linear(wire_srgb);
   const double weight = 1.0 / (s * s);
   for (int y = 0; y < image.height; ++y)
@@ -343,12 +350,14 @@ Image resolve(const SampleBuffer& buffer, const std::vector<Rgb>& colors, const 
               static_cast<std::size_t>(y * s + j) * static_cast<std::size_t>(buffer.width) +
               static_cast<std::size_t>(x * s + i);
           const std::int32_t face = buffer.face[index];
-          const Rgb& c = face < 0 ? background
-                                  : (buffer.edge[index] ? wire : colors[static_cast<std::size_t>(face)]);
+          const Rgb& c = face < 0
+                             ? background
+                             : (buffer.edge[index] ? wire : colors[static_cast<std::size_t>(face)]);
           for (std::size_t k = 0; k < 3; ++k) sum[k] += c[k];
         }
       const std::size_t out = (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) +
-                               static_cast<std::size_t>(x)) * 3;
+                               static_cast<std::size_t>(x)) *
+                              3;
       for (std::size_t k = 0; k < 3; ++k) image.rgb[out + k] = to_byte(sum[k] * weight);
     }
   return image;
@@ -366,10 +375,12 @@ void check_options(const RenderOptions& options) {
     fail(fmt::format("{}x{} pixels with {}x{} supersampling is more than 2^28 samples",
                      options.width, options.height, options.supersampling, options.supersampling));
   const double length = options.view_direction.norm();
-  if (!(length > 0) || !std::isfinite(length)) fail("view_direction must be a finite non-zero vector");
+  if (!(length > 0) || !std::isfinite(length))
+    fail("view_direction must be a finite non-zero vector");
   if (!std::isfinite(options.up.norm())) fail("up must be a finite vector");
   if (!(options.field_of_view_degrees > 0 && options.field_of_view_degrees <= 170))
-    fail(fmt::format("field_of_view_degrees {} is outside (0, 170]", options.field_of_view_degrees));
+    fail(
+        fmt::format("field_of_view_degrees {} is outside (0, 170]", options.field_of_view_degrees));
   if (!(options.margin >= 0 && options.margin <= 0.45))
     fail(fmt::format("margin {} is outside [0, 0.45]", options.margin));
   if (!(options.curvature_range >= 0) || !std::isfinite(options.curvature_range))
@@ -387,8 +398,8 @@ void append_bytes(void* context, void* data, int size) {
 Projection parse_projection(std::string_view name) {
   if (name == "perspective") return Projection::perspective;
   if (name == "orthographic") return Projection::orthographic;
-  throw std::invalid_argument(fmt::format(
-      "unknown projection '{}': expected \"perspective\" or \"orthographic\"", name));
+  throw std::invalid_argument(
+      fmt::format("unknown projection '{}': expected \"perspective\" or \"orthographic\"", name));
 }
 
 ColorBy parse_color_by(std::string_view name) {
@@ -412,11 +423,11 @@ Image render(const Mesh& mesh, const RenderOptions& options) {
 
 std::vector<std::uint8_t> encode_png(const Image& image) {
   if (image.width < 1 || image.height < 1 ||
-      image.rgb.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3)
-    throw std::invalid_argument(fmt::format("encode_png: a {}x{} image needs {} bytes, it has {}",
-                                            image.width, image.height,
-                                            3 * static_cast<long long>(image.width) * image.height,
-                                            image.rgb.size()));
+      image.rgb.size() !=
+          static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3)
+    throw std::invalid_argument(fmt::format(
+        "encode_png: a {}x{} image needs {} bytes, it has {}", image.width, image.height,
+        3 * static_cast<long long>(image.width) * image.height, image.rgb.size()));
   std::vector<std::uint8_t> png;
   if (stbi_write_png_to_func(append_bytes, &png, image.width, image.height, 3, image.rgb.data(),
                              image.width * 3) == 0)

@@ -40,14 +40,14 @@ Projection parse_projection(std::string_view name);
 ColorBy parse_color_by(std::string_view name);
 
 struct RenderOptions {
-  int width = 1024;   // pixels, 1 .. 16384
-  int height = 768;   // pixels, 1 .. 16384
+  int width = 1024;                 // pixels, 1 .. 16384
+  int height = 768;                 // pixels, 1 .. 16384
   Vec3 view_direction{1, -1.5, 1};  // from the centre towards the camera (any length > 0)
-  Vec3 up{0, 0, 1};   // image up; if parallel to view_direction, the coordinate axis least
-                      // aligned with view_direction is used instead
+  Vec3 up{0, 0, 1};  // image up; if parallel to view_direction, the coordinate axis least
+                     // aligned with view_direction is used instead
   Projection projection = Projection::perspective;
   double field_of_view_degrees = 30;  // perspective: sets the camera distance, (0, 170]
-  double margin = 0.05;  // free border on each side, as a fraction of the image size, [0, 0.45]
+  double margin = 0.05;   // free border on each side, as a fraction of the image size, [0, 0.45]
   int supersampling = 2;  // samples per pixel along each axis (box filter), 1 .. 8
   ColorBy color_by = ColorBy::material;
   // Curvature colouring: |H| (radians) shown at full red or blue. 0 = automatic: the 98th

@@ -295,17 +295,20 @@ std::vector<Triangle> fan_split(const std::vector<Triangle>& triangles,
   return result;
 }
 
-Mesh build(const IndexedTriangles& soup, std::size_t patch_from, std::vector<FaceHandle>& patch) {
-  std::vector<int> remap(soup.points.size(), -1);
+// The result mesh from the triangle list (unused points left out, order kept); faces from
+// `patch_from` on are the patch's. Built in place: OpenMesh meshes copy instead of moving.
+StitchResult build(const IndexedTriangles& soup, std::size_t patch_from) {
+  StitchResult result;
+  Mesh& mesh = result.mesh;
+  std::vector<char> used(soup.points.size(), 0);
   for (const auto& t : soup.triangles)
-    for (const int v : t) remap[static_cast<std::size_t>(v)] = 0;
-  Mesh mesh;
-  std::size_t used = 0;
-  for (const int r : remap) used += r == 0 ? 1 : 0;
-  mesh.reserve(used, used + soup.triangles.size(), soup.triangles.size());
+    for (const int v : t) used[static_cast<std::size_t>(v)] = 1;
+  const auto vertices = static_cast<std::size_t>(std::count(used.begin(), used.end(), 1));
+  mesh.reserve(vertices, vertices + soup.triangles.size() + soup.triangles.size() / 2 + 16,
+               soup.triangles.size());
   std::vector<VertexHandle> handles(soup.points.size());
   for (std::size_t v = 0; v < soup.points.size(); ++v)
-    if (remap[v] == 0) handles[v] = mesh.add_vertex(soup.points[v]);
+    if (used[v]) handles[v] = mesh.add_vertex(soup.points[v]);
   for (std::size_t k = 0; k < soup.triangles.size(); ++k) {
     const auto& t = soup.triangles[k];
     const FaceHandle f = mesh.add_face(handles[static_cast<std::size_t>(t[0])],
@@ -315,9 +318,9 @@ Mesh build(const IndexedTriangles& soup, std::size_t patch_from, std::vector<Fac
       throw GeometryError(fmt::format(
           "stitch: the stitched triangles do not form a 2-manifold at {} (internal error)",
           format_point(soup.points[static_cast<std::size_t>(t[0])])));
-    if (k >= patch_from) patch.push_back(f);
+    if (k >= patch_from) result.patch_faces.push_back(f);
   }
-  return mesh;
+  return result;
 }
 
 struct Welded {
@@ -421,8 +424,7 @@ StitchResult stitch(const Mesh& target, const Grid& grid, const StitchOptions& o
   const std::size_t patch_from = soup.triangles.size();
   for (const Triangle& t : fan_split(patch, welded.crossings)) soup.triangles.push_back(t);
 
-  StitchResult result;
-  result.mesh = build(soup, patch_from, result.patch_faces);
+  StitchResult result = build(soup, patch_from);
   result.removed_faces = std::move(cut.removed_faces);
   result.same_mesh = frame.same;
   result.boundary_crossings = crossings;

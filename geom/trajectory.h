@@ -83,8 +83,8 @@ struct Crest {
   // A window whose turning adds up to less than this (degrees, absolute value) holds no bend.
   double min_turning_degrees = 1;
   // Half-width of the ramp over which each corner's turning is spread (rib arc length, >= 0;
-  // 0 = a step at the corner). Absent: default_crest_spread x the mean segment length of the
-  // rib inside the window. The spread averages out the facet noise of a faceted rib (the
+  // 0 = a step at the corner). Absent: default_crest_spread x the mean distance between the
+  // rib's corners inside the window. The spread averages out the facet noise of a faceted rib (the
   // alternating turns of a randomly triangulated blend) and keeps a lone corner exact.
   std::optional<double> spread;
 };
@@ -98,8 +98,9 @@ struct Through {
 using Criterion = std::variant<Offset, Orthogonal, Crest, Through>;
 
 // offset: u_i = from.u_i + d. Throws GeometryError for the first open rib that does not contain
-// u_i ("offset(1): rib 3 does not reach u = 1 (its u range is [-0.8123, 0.8123], ending at the
-// reach); offsets in [-0.8123, 0.8123] fit on every rib: use a smaller |d| or a larger reach");
+// u_i ("offset(1): rib 0 does not reach u = 1 (its u range is [-0.8, 0.8], ending at the
+// reach); offsets in [-0.8, 0.8] fit on every rib: use a smaller |d| or a larger reach"; at a
+// mesh boundary without the advice of a larger reach);
 // std::invalid_argument for a non-finite d or a `from` with another rib count.
 Trajectory offset_trajectory(const Ribs& ribs, const Offset& offset);
 

@@ -190,7 +190,14 @@ const Value& Record::at(std::string_view name) const {
   throw ValueError(fmt::format("the record has no field '{}'", name));
 }
 
-bool operator==(const Record& a, const Record& b) { return a.fields() == b.fields(); }
+// Records are equal when they have the same fields with equal values, in any order.
+bool operator==(const Record& a, const Record& b) {
+  if (a.size() != b.size()) return false;
+  return std::all_of(a.fields().begin(), a.fields().end(), [&](const Record::Field& field) {
+    const Value* other = b.find(field.first);
+    return other && *other == field.second;
+  });
+}
 
 bool operator==(const Value& a, const Value& b) {
   if (a.kind() != b.kind()) return false;
@@ -219,11 +226,11 @@ std::uint64_t hash_value(const Value& value) {
     case ValueKind::list:
       for (const Value& element : value.as_list()) h = combine(h, hash_value(element));
       return h;
-    case ValueKind::record:
-      for (const auto& [name, field] : value.as_record().fields()) {
-        h = combine(combine(h, hash_text(name)), hash_value(field));
-      }
-      return h;
+    case ValueKind::record: {
+      std::uint64_t fields = 0;  // a sum: the same for every field order, as equality is
+      for (const auto& [name, field] : value.as_record().fields()) fields += combine(hash_text(name), hash_value(field));
+      return combine(h, fields);
+    }
     case ValueKind::function: return combine(h, hash_text(value.as_function()->describe()));
     case ValueKind::object: return combine(h, hash_text(value.as_object()->type_name()));
   }

@@ -5,7 +5,9 @@
 // grid, profile, metrics, ...), supplied by builtins.
 //
 // Values are immutable and cheap to copy (lists, records, functions and objects are shared).
-// Equality is deep for data and identity for functions and objects; hash_value agrees with it.
+// Equality is deep for data (records: the same fields with equal values, in any order; numbers
+// as IEEE doubles, so NaN equals nothing) and identity for functions and objects; hash_value
+// agrees with it.
 
 #include <concepts>
 #include <cstddef>

@@ -38,7 +38,8 @@ Mesh prism(int n, int rows, double radius = 1, double height = 2, double jitter 
         angle += (2 * uniform01(engine) - 1) * jitter * step;
         if (j > 0 && j < rows) z += (2 * uniform01(engine) - 1) * jitter * row_height;
       }
-      vertices.push_back(mesh.add_vertex(Vec3(radius * std::cos(angle), radius * std::sin(angle), z)));
+      vertices.push_back(
+          mesh.add_vertex(Vec3(radius * std::cos(angle), radius * std::sin(angle), z)));
     }
   auto at = [&](int i, int j) { return vertices[static_cast<std::size_t>(j * n + (i % n))]; };
   for (int j = 0; j < rows; ++j)
@@ -159,7 +160,8 @@ TEST_CASE("metrics: aligned n-gon cylinder has jumps 2 pi / n across strips and 
         continue;
       }
       const auto h = mesh.halfedge_handle(edge, 0);
-      const Vec3 direction = mesh.point(mesh.to_vertex_handle(h)) - mesh.point(mesh.from_vertex_handle(h));
+      const Vec3 direction =
+          mesh.point(mesh.to_vertex_handle(h)) - mesh.point(mesh.from_vertex_handle(h));
       const bool generator = direction[0] == 0 && direction[1] == 0;  // parallel to the axis
       const double jump = normal_jump(mesh, edge);
       if (generator) {
@@ -204,7 +206,8 @@ TEST_CASE("metrics: convex edges are positive, concave edges negative") {
     for (auto edge : mesh.edges()) {
       const double jump = normal_jump(mesh, edge);
       const auto h = mesh.halfedge_handle(edge, 0);
-      const Vec3 a = mesh.point(mesh.from_vertex_handle(h)), b = mesh.point(mesh.to_vertex_handle(h));
+      const Vec3 a = mesh.point(mesh.from_vertex_handle(h)),
+                 b = mesh.point(mesh.to_vertex_handle(h));
       if (a[1] == 0 && b[1] == 0 && a[2] == 0 && b[2] == 0 && !mesh.is_boundary(edge)) {
         ++creases;
         CHECK(std::abs(jump - (valley ? -pi / 2 : pi / 2)) <= 1e-12);
@@ -285,7 +288,8 @@ TEST_CASE("metrics: interior edges of a region, histogram bins") {
   CHECK(c[2] >= 6);
 
   // Two faces of the cube: the one edge between them is their only interior edge.
-  const NoiseMetrics pair = normal_noise(box, std::vector<FaceHandle>{FaceHandle(0), FaceHandle(1)});
+  const NoiseMetrics pair =
+      normal_noise(box, std::vector<FaceHandle>{FaceHandle(0), FaceHandle(1)});
   CHECK(pair.faces == 2);
   CHECK(pair.normal_jump.count == 1);
 
@@ -375,7 +379,8 @@ TEST_CASE("metrics: triangle quality of equilateral and right triangles") {
 
   // A needle 10 long and 0.1 high: area 0.5, aspect sqrt(3) * 10^2 / (4 * 0.5).
   const Mesh needle = triangle(Vec3(0, 0, 0), Vec3(10, 0, 0), Vec3(5, 0.1, 0));
-  CHECK(triangle_quality(needle).aspect_ratio.max == Approx(std::sqrt(3.0) * 100 / 2).epsilon(1e-9));
+  CHECK(triangle_quality(needle).aspect_ratio.max ==
+        Approx(std::sqrt(3.0) * 100 / 2).epsilon(1e-9));
 }
 
 TEST_CASE("metrics: element counts") {
@@ -426,15 +431,15 @@ TEST_CASE("metrics: point-to-triangle distance in every region") {
     double distance;
   };
   const Case cases[] = {
-      {Vec3(0.5, 0.5, 3), 3},                       // over the face
-      {Vec3(0.5, 0.5, -2), 2},                      // under the face
-      {Vec3(-3, -4, 0), 5},                         // vertex a region
-      {Vec3(5, -4, 0), 5},                          // vertex b region
-      {Vec3(0, 5, 0), 3},                           // vertex c region
-      {Vec3(1, -2, 0), 2},                          // edge ab region
-      {Vec3(-1, 1, 1), std::sqrt(2.0)},             // edge ca region
-      {Vec3(2, 2, 0), std::sqrt(2.0)},              // edge bc region
-      {Vec3(1, 1, 0), 0},                           // on edge bc
+      {Vec3(0.5, 0.5, 3), 3},            // over the face
+      {Vec3(0.5, 0.5, -2), 2},           // under the face
+      {Vec3(-3, -4, 0), 5},              // vertex a region
+      {Vec3(5, -4, 0), 5},               // vertex b region
+      {Vec3(0, 5, 0), 3},                // vertex c region
+      {Vec3(1, -2, 0), 2},               // edge ab region
+      {Vec3(-1, 1, 1), std::sqrt(2.0)},  // edge ca region
+      {Vec3(2, 2, 0), std::sqrt(2.0)},   // edge bc region
+      {Vec3(1, 1, 0), 0},                // on edge bc
   };
   for (const Case& c : cases) {
     const HausdorffResult result = hausdorff_one_sided(points({c.point}), t);
@@ -483,8 +488,8 @@ TEST_CASE("metrics: Hausdorff via the tree equals the brute-force minimum") {
     std::mt19937_64 engine(seed);
     std::vector<Vec3> queries;
     for (int i = 0; i < 200; ++i)
-      queries.push_back(Vec3(4 * uniform01(engine) - 2, 4 * uniform01(engine) - 2,
-                             4 * uniform01(engine) - 1));
+      queries.push_back(
+          Vec3(4 * uniform01(engine) - 2, 4 * uniform01(engine) - 2, 4 * uniform01(engine) - 1));
     for (const Vec3& q : queries) {
       double brute = 1e300;
       for (auto face : target.faces()) {
@@ -564,9 +569,9 @@ TEST_CASE("metrics: the shared meshes match the figures of their README") {
     const char* name;
     std::size_t vertices, faces, sharp;
   };
-  for (const Expected& e : {Expected{"fandisk.off", 6475, 12946, 699}, Expected{"joint.off", 221, 446, 225},
-                            Expected{"part.off", 175, 346, 160},
-                            Expected{"anchor_dense.off", 3793, 7598, 844}}) {
+  for (const Expected& e :
+       {Expected{"fandisk.off", 6475, 12946, 699}, Expected{"joint.off", 221, 446, 225},
+        Expected{"part.off", 175, 346, 160}, Expected{"anchor_dense.off", 3793, 7598, 844}}) {
     const Mesh mesh = read_mesh(std::string(FISHBONE_SHARED_DATA_DIR) + "/" + e.name).mesh;
     const MeshCounts counts = count_elements(mesh);
     CHECK(counts.vertices == e.vertices);

@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -60,28 +61,41 @@ TEST_CASE("random: first values for seed 1 are pinned") {
 TEST_CASE("random: uniform01 is the top 53 bits of one draw") {
   RandomEngine engine(77);
   RandomEngine copy(77);
+  int mismatches = 0;
   for (int i = 0; i < 1000; ++i) {
     const std::uint64_t bits = copy() >> 11;
-    CHECK(uniform01(engine) == std::ldexp(static_cast<double>(bits), -53));
+    mismatches += uniform01(engine) == std::ldexp(static_cast<double>(bits), -53) ? 0 : 1;
   }
+  CHECK(mismatches == 0);
 }
 
 TEST_CASE("random: values stay in their ranges") {
   RandomEngine engine(5);
+  double smallest = 1;
+  double largest = 0;
+  bool jitter_in_range = true;
+  bool index_in_range = true;
   for (int i = 0; i < 100000; ++i) {
     const double u = uniform01(engine);
-    REQUIRE(u >= 0);
-    REQUIRE(u < 1);
+    smallest = std::min(smallest, u);
+    largest = std::max(largest, u);
     const double v = uniform(engine, -0.4, 0.4);
-    REQUIRE(v >= -0.4);
-    REQUIRE(v < 0.4);
-    REQUIRE(uniform_index(engine, 7) < 7);
+    jitter_in_range = jitter_in_range && v >= -0.4 && v < 0.4;
+    index_in_range = index_in_range && uniform_index(engine, 7) < 7;
   }
+  CHECK(smallest >= 0);
+  CHECK(smallest < 1e-4);
+  CHECK(largest < 1);
+  CHECK(largest > 1 - 1e-4);
+  CHECK(jitter_in_range);
+  CHECK(index_in_range);
   // An interval one double wide: low + width * u rounds up to `high` for half the draws; the
   // result must still be below `high`.
   const double low = 1;
   const double high = std::nextafter(1.0, 2.0);
-  for (int i = 0; i < 1000; ++i) REQUIRE(uniform(engine, low, high) == low);
+  bool below_high = true;
+  for (int i = 0; i < 1000; ++i) below_high = below_high && uniform(engine, low, high) == low;
+  CHECK(below_high);
   CHECK(uniform_index(engine, 1) == 0);
   CHECK_THROWS_AS(uniform_index(engine, 0), std::invalid_argument);
   CHECK_THROWS_AS(uniform(engine, 1, 1), std::invalid_argument);
@@ -95,9 +109,10 @@ TEST_CASE("random: uniform_index rejects the biased tail") {
   const std::uint64_t count = (std::uint64_t{1} << 63) + 1;
   RandomEngine engine(11);
   long upper_half = 0;
+  bool in_range = true;
   for (int i = 0; i < 2000; ++i) {
     const std::uint64_t value = uniform_index(engine, count);
-    REQUIRE(value < count);
+    in_range = in_range && value < count;
     upper_half += value >= (count >> 1) ? 1 : 0;
   }
   // Replay the raw stream with the documented rule: accept a draw >= 2^63 - 1 == count - 2.
@@ -107,6 +122,7 @@ TEST_CASE("random: uniform_index rejects the biased tail") {
     ++draws_used;
     if (raw() >= count - 2) ++accepted;
   }
+  CHECK(in_range);
   CHECK(engine() == raw());  // both streams are at the same position
   CHECK(draws_used > 3600);  // about 4000 expected
   CHECK(draws_used < 4400);

@@ -19,12 +19,15 @@ namespace {
 using Pixel = std::array<int, 3>;
 
 Pixel pixel(const Image& image, int x, int y) {
-  const std::size_t i =
-      (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) + static_cast<std::size_t>(x)) * 3;
+  const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) +
+                         static_cast<std::size_t>(x)) *
+                        3;
   return {image.rgb[i], image.rgb[i + 1], image.rgb[i + 2]};
 }
 
-Pixel center(const Image& image) { return pixel(image, image.width / 2, image.height / 2); }
+Pixel center(const Image& image) {
+  return pixel(image, image.width / 2, image.height / 2);
+}
 
 // Unit cube [0,1]^3, outward orientation (or inward with `inverted`).
 Mesh cube(bool inverted = false) {
@@ -50,7 +53,8 @@ Mesh square(int n) {
   Mesh mesh;
   std::vector<VertexHandle> v;
   for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) v.push_back(mesh.add_vertex(Vec3(-1 + 2.0 * i / n, -1 + 2.0 * j / n, 0)));
+    for (int i = 0; i <= n; ++i)
+      v.push_back(mesh.add_vertex(Vec3(-1 + 2.0 * i / n, -1 + 2.0 * j / n, 0)));
   auto at = [&](int i, int j) { return v[static_cast<std::size_t>(j * (n + 1) + i)]; };
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
@@ -72,7 +76,9 @@ std::uint32_t big_endian(const std::vector<std::uint8_t>& bytes, std::size_t at)
          (std::uint32_t{bytes[at + 2]} << 8) | std::uint32_t{bytes[at + 3]};
 }
 
-bool is_background(const Pixel& p) { return p[0] > 235 && p[1] > 235 && p[2] > 235; }
+bool is_background(const Pixel& p) {
+  return p[0] > 235 && p[1] > 235 && p[2] > 235;
+}
 
 }  // namespace
 
@@ -176,7 +182,7 @@ TEST_CASE("render: back faces are drawn with a warm tint") {
   const Pixel front = center(render(square(2), options));
   options.view_direction = Vec3(0.2, 0.1, -1);
   const Pixel back = center(render(square(2), options));
-  CHECK(front[2] > front[0]);  // the blue-grey material
+  CHECK(front[2] > front[0]);     // the blue-grey material
   CHECK(back[0] > back[2] + 40);  // orange
 }
 
@@ -216,8 +222,8 @@ TEST_CASE("render: a noisy surface shows more distinct shades than an aligned on
   auto distinct = [](const Image& image) {
     std::vector<std::uint32_t> colours;
     for (std::size_t i = 0; i < image.rgb.size(); i += 3)
-      colours.push_back((std::uint32_t{image.rgb[i]} << 16) | (std::uint32_t{image.rgb[i + 1]} << 8) |
-                        image.rgb[i + 2]);
+      colours.push_back((std::uint32_t{image.rgb[i]} << 16) |
+                        (std::uint32_t{image.rgb[i + 1]} << 8) | image.rgb[i + 2]);
     std::sort(colours.begin(), colours.end());
     return std::unique(colours.begin(), colours.end()) - colours.begin();
   };
@@ -245,19 +251,22 @@ TEST_CASE("render: errors") {
     return options;
   };
   CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.width = 0; })), std::invalid_argument);
-  CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.height = 20000; })), std::invalid_argument);
-  CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.supersampling = 0; })), std::invalid_argument);
+  CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.height = 20000; })),
+                  std::invalid_argument);
+  CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.supersampling = 0; })),
+                  std::invalid_argument);
   CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.view_direction = Vec3(0, 0, 0); })),
                   std::invalid_argument);
   CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.field_of_view_degrees = 0; })),
                   std::invalid_argument);
-  CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.margin = -0.1; })), std::invalid_argument);
+  CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.margin = -0.1; })),
+                  std::invalid_argument);
   CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.curvature_range = -1; })),
                   std::invalid_argument);
   CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) {
-                    o.width = 16384;
-                    o.height = 16384;
-                  })),
+                           o.width = 16384;
+                           o.height = 16384;
+                         })),
                   std::invalid_argument);
   CHECK_THROWS_AS(encode_png(Image{2, 2, std::vector<std::uint8_t>(11)}), std::invalid_argument);
   CHECK(parse_color_by("curvature") == ColorBy::curvature);

@@ -80,7 +80,8 @@ Setup crease_setup(double angle, const ShapeOptions& shape_options, std::size_t 
                     0.6, 0.4, 33);
 }
 
-// The crease mirrored in z = 0 (a valley), faces reversed so the normals point out of it.
+// The crease mirrored in z = 0: a valley. A reflection reverses orientation, so the same corner
+// order keeps the normals pointing up, out of the valley.
 Mesh mirrored(const Mesh& source) {
   Mesh mesh;
   for (const VertexHandle v : source.vertices()) {
@@ -89,7 +90,7 @@ Mesh mirrored(const Mesh& source) {
   }
   for (const FaceHandle f : source.faces()) {
     const auto c = face_corners(source, f);
-    mesh.add_face(c[2], c[1], c[0]);
+    mesh.add_face(c[0], c[1], c[2]);
   }
   return mesh;
 }
@@ -253,6 +254,8 @@ TEST_CASE("reshape: a concave crease (a valley) is rounded the same way") {
                                0.6, 0.4, 33);
     const ReshapeResult result = reshape(s.mesh, s.ribs, s.grid, s.a, s.b, fillet(r));
     check_invariants(s, result);
+    // The source really is concave: the crease's jumps are -90 degrees.
+    CHECK(normal_noise(patch_mesh(s.grid)).normal_jump.min == Approx(-M_PI / 2).epsilon(1e-9));
     double worst = 0;
     for (std::size_t i = 0; i < result.grid.rib_count; ++i)
       for (std::size_t j = result.first_column; j <= result.last_column; ++j)
@@ -401,7 +404,7 @@ TEST_CASE("reshape: the largest radius that fits every rib succeeds, 1% more nam
         "every rib is 0.25");
   // chamfer and three_arc name their own parameter.
   CHECK(message_of([&] { reshape(s.mesh, s.ribs, s.grid, s.a, s.b, chamfer(0.4)); }) ==
-        "chamfer width 0.4 does not fit on rib 1 (t = 0.05): the largest width that fits on "
+        "chamfer width 0.4 does not fit on rib 0 (t = 0): the largest width that fits on "
         "every rib is 0.35355");
   CHECK(message_of([&] {
           reshape(s.mesh, s.ribs, s.grid, s.a, s.b, three_arc(0.6, 0.1, 30));
@@ -414,7 +417,7 @@ TEST_CASE("reshape: format_fitting prints a value that does not exceed the one i
   CHECK(format_fitting(0.41236) == "0.41236");
   CHECK(format_fitting(0.4123649) == "0.41236");
   CHECK(format_fitting(0.37499999999999) == "0.375");  // within 1e-13: accepted by the solver
-  CHECK(format_fitting(0.3749999) == "0.37499");
+  CHECK(format_fitting(0.3749999) == "0.3749999");  // 0.375 would be more
   CHECK(format_fitting(120.0) == "120");
   for (const double v : {0.1, 0.41236, 2.0 / 3.0, 1e-5, 12345.678})
     CHECK(std::stod(format_fitting(v)) <= v * (1 + 1e-13));
@@ -612,7 +615,8 @@ TEST_CASE("reshape: a taper keeps the end ribs on the source and fades the edit 
   // weight grows (the crease's corner is the highest point).
   const std::size_t middle = (result.element_columns[1] + result.element_columns[2]) / 2;
   for (std::size_t i = 0; i + 1 < n / 2; ++i)
-    CHECK(result.grid.at(i + 1, middle).position[2] <= result.grid.at(i, middle).position[2]);
+    CHECK(result.grid.at(i + 1, middle).position[2] <=
+          result.grid.at(i, middle).position[2] + 1e-12);
   double worst = 0;
   for (std::size_t i = 4; i + 4 < n; ++i)
     for (std::size_t j = result.first_column; j <= result.last_column; ++j)

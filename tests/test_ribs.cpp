@@ -106,8 +106,16 @@ void add_flat_grid(Mesh& mesh, int n, int m, double x0, double x1, double y0, do
 
 double mesh_size(const Mesh& mesh) { return bounds(mesh).diagonal(); }
 
-void check_rib_invariants(const Mesh& mesh, const Rib& rib) {
+// `reach` > 0: also check that an end at the reach is past it, and only the last crossing is.
+void check_rib_invariants(const Mesh& mesh, const Rib& rib, double reach = 0) {
   const double size = mesh_size(mesh);
+  if (reach > 0 && !rib.closed) {
+    if (rib.start == RibEnd::reach) CHECK(rib.u_min() <= -reach);
+    if (rib.end == RibEnd::reach) CHECK(rib.u_max() >= reach);
+    CHECK(rib.points[1].u > -reach);
+    CHECK(rib.points[rib.points.size() - 2].u < reach);
+    CHECK(rib.length() <= 2 * reach + 2 * size);
+  }
   REQUIRE(rib.points.size() >= 2);
   REQUIRE(rib.faces.size() == rib.points.size() - 1);
   for (std::size_t k = 0; k < rib.points.size(); ++k) {
@@ -200,7 +208,7 @@ TEST_CASE("ribs: a cylinder cut orthogonally to its axis gives closed ribs that 
   SECTION("the loop closes from either front; a loop longer than 2 reach is an open rib") {
     for (const double reach : {0.52 * perimeter, 0.55 * perimeter, 0.45 * perimeter, 0.3 * perimeter}) {
       for (const Rib& rib : cut(mesh, axis, {StationSpec::by_count(9), reach}).ribs) {
-        check_rib_invariants(mesh, rib);
+        check_rib_invariants(mesh, rib, reach);
         CHECK(rib.closed == (perimeter <= 2 * reach));
         if (rib.closed) {
           CHECK(rib.length() == Approx(perimeter).epsilon(1e-12));
@@ -326,7 +334,7 @@ TEST_CASE("ribs: negative u lies on the same side of the backbone on every rib")
         make_backbone({Vec3(-0.8, 0.15, 0.1), Vec3(0, -0.1, 0.02), Vec3(0.8, 0.1, 0.2)}, {});
     const Ribs ribs = cut(mesh, backbone, {StationSpec::by_count(25), 0.6});
     for (const Rib& rib : ribs.ribs) {
-      check_rib_invariants(mesh, rib);
+      check_rib_invariants(mesh, rib, 0.6);
       const Vec3 side = OpenMesh::cross(rib.plane.normal, Vec3(0, 0, 1));  // about -y
       CHECK(OpenMesh::dot(rib.position_at(rib.u_min()) - rib.origin, side) < 0);
       CHECK(OpenMesh::dot(rib.position_at(rib.u_max()) - rib.origin, side) > 0);
@@ -465,7 +473,7 @@ TEST_CASE("ribs: property: rib points lie on the mesh and on the plane (random s
       for (const double reach : {1.5, 5.0}) {
         const Ribs ribs = cut(cylinder, make_backbone({a, b}, {}), {StationSpec::by_count(15), reach});
         for (const Rib& rib : ribs.ribs) {
-          check_rib_invariants(cylinder, rib);
+          check_rib_invariants(cylinder, rib, reach);
           CHECK(rib.closed == (reach > 3));
         }
       }
@@ -477,7 +485,7 @@ TEST_CASE("ribs: property: rib points lie on the mesh and on the plane (random s
         const Vec3 normal(1, uniform(engine, -0.5, 0.5), uniform(engine, -0.5, 0.5));
         const Rib rib = trace_rib(crease_mesh, index, make_plane(station, normal), station,
                                   Vec3(0, 0, 0), FaceHandle(), 0.6);
-        check_rib_invariants(crease_mesh, rib);
+        check_rib_invariants(crease_mesh, rib, 0.6);
       }
     }
   }
@@ -490,7 +498,7 @@ TEST_CASE("ribs: property: generated shapes (geom/shapes.h), random and decimate
         const Shape cylinder_shape = cylinder({1, 4, 0}, {6000, sampling, seed});
         const Backbone axis = make_backbone({Vec3(0.05, 0, -1.5), Vec3(-0.05, 0.02, 1.5)}, {});
         for (const Rib& rib : cut(cylinder_shape.mesh, axis, {StationSpec::by_count(40), 4}).ribs) {
-          check_rib_invariants(cylinder_shape.mesh, rib);
+          check_rib_invariants(cylinder_shape.mesh, rib, 4);
           CHECK(rib.closed);
           // The rib lies on the exact cylinder within the chord error of the sampling.
           for (const RibPoint& point : rib.points)
@@ -499,7 +507,7 @@ TEST_CASE("ribs: property: generated shapes (geom/shapes.h), random and decimate
         const Shape crease_shape = crease({90, 2, false}, {6000, sampling, seed});
         const Backbone ridge = make_backbone({Vec3(-0.8, 0.05, 0.1), Vec3(0.8, -0.05, 0.1)}, {});
         for (const Rib& rib : cut(crease_shape.mesh, ridge, {StationSpec::by_count(40), 0.6}).ribs)
-          check_rib_invariants(crease_shape.mesh, rib);
+          check_rib_invariants(crease_shape.mesh, rib, 0.6);
       }
     }
   }

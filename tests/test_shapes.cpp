@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -169,7 +170,9 @@ MeshReport inspect(const Shape& shape) {
 // How a mesh's orientation is checked: every face normal within 90 degrees of the reference
 // normal at its centroid, or (aliased crease: a triangle straddling a sharp crease may tilt
 // towards the other square) every face normal pointing up (z > 0).
-enum class Facing { reference, up };
+// `volume` checks only the signed volume: the coarsest random curved blend (96 faces, cells
+// spanning 45 degrees of the rim) can fold single triangles (docs/shapes.md).
+enum class Facing { reference, up, volume };
 
 // The properties every generated mesh must have.
 void check_valid(const Shape& shape, std::size_t budget, int boundary_loops, long euler,
@@ -473,7 +476,9 @@ TEST_CASE("curved_blend: every sampling and seed gives a closed genus-0 2-manifo
     for (Sampling sampling : samplings) {
       for (std::uint64_t seed : seeds) {
         INFO("budget " << budget << " " << sampling_name(sampling) << " seed " << seed);
-        check_valid(curved_blend({}, options_for(budget, sampling, seed)), budget, 0, 2);
+        const Facing facing =
+            sampling == Sampling::random && budget < 200 ? Facing::volume : Facing::reference;
+        check_valid(curved_blend({}, options_for(budget, sampling, seed)), budget, 0, 2, facing);
         CurvedBlendParams tight;  // a blend almost as large as the radius
         tight.radius = 1;
         tight.height = 3;
@@ -482,6 +487,214 @@ TEST_CASE("curved_blend: every sampling and seed gives a closed genus-0 2-manifo
       }
     }
   }
+}
+
+namespace {
+
+bool near(const Vec3& a, const Vec3& b, double tolerance) { return (a - b).norm() <= tolerance; }
+
+}  // namespace
+
+TEST_CASE("blend_box: reference closest point on faces, edges, corners and from inside") {
+  const Shape shape = blend_box({}, options_for(100, Sampling::aligned, 1));  // a = (1.7, .7, .7)
+  const ClosestPoint top = shape.reference->closest(Vec3(0.5, 0.2, 3));
+  CHECK(near(top.point, Vec3(0.5, 0.2, 1), 1e-15));
+  CHECK(near(top.normal, Vec3(0, 0, 1), 0));
+  CHECK(top.distance == Approx(2));
+  const ClosestPoint edge = shape.reference->closest(Vec3(3, 0.1, 3));
+  const Vec3 edge_normal = Vec3(1.3, 0, 2.3).normalized();
+  CHECK(near(edge.normal, edge_normal, 1e-15));
+  CHECK(near(edge.point, Vec3(1.7, 0.1, 0.7) + 0.3 * edge_normal, 1e-15));
+  const ClosestPoint corner = shape.reference->closest(Vec3(5, -5, 5));
+  const Vec3 corner_normal = Vec3(3.3, -4.3, 4.3).normalized();
+  CHECK(near(corner.point, Vec3(1.7, -0.7, 0.7) + 0.3 * corner_normal, 1e-15));
+  CHECK(corner.distance == Approx(Vec3(3.3, -4.3, 4.3).norm() - 0.3));
+  const ClosestPoint inside = shape.reference->closest(Vec3(1.5, 0.1, 0));
+  CHECK(near(inside.point, Vec3(2, 0.1, 0), 1e-15));
+  CHECK(near(inside.normal, Vec3(1, 0, 0), 0));
+  CHECK(inside.distance == Approx(0.5));
+  // Between the flat face and the inner box's boundary: still the flat face.
+  const ClosestPoint below = shape.reference->closest(Vec3(-0.3, 0.2, 0.9));
+  CHECK(near(below.point, Vec3(-0.3, 0.2, 1), 1e-15));
+}
+
+TEST_CASE("blend_box: aligned edge blends are planar strips with exact normal jumps") {
+  // Edges along y inside the +x +z blend: every line along y between strips turns by the arc
+  // step pi / (4k) (k segments per half quarter-arc), the seam lines by half of it; edges
+  // within a strip do not turn.
+  const Shape shape = blend_box({}, options_for(6000, Sampling::aligned, 1));
+  const Mesh& mesh = shape.mesh;
+  const double ax = 1.7;
+  const double az = 0.7;
+  const double ay = 0.7;
+  // Count the arc's interior points on one row (y = 0 is not a row in general: use y = -a_y).
+  int arc_points = 0;
+  for (auto vertex : mesh.vertices()) {
+    const Vec3& p = mesh.point(vertex);
+    arc_points += p[1] == -ay && p[0] > ax && p[2] > az ? 1 : 0;
+  }
+  const int segments = arc_points + 1;  // 2k
+  const double step = M_PI / 2 / segments;
+  int lines = 0;
+  double worst = 0;
+  for (auto edge : mesh.edges()) {
+    const Vec3 a = mesh.point(mesh.from_vertex_handle(mesh.halfedge_handle(edge, 0)));
+    const Vec3 b = mesh.point(mesh.to_vertex_handle(mesh.halfedge_handle(edge, 0)));
+    const bool in_band = a[0] >= ax && b[0] >= ax && a[2] >= az && b[2] >= az &&
+                         std::abs(a[1]) < ay && std::abs(b[1]) < ay;
+    if (!in_band) continue;
+    const bool along = a[0] == b[0] && a[2] == b[2];
+    const bool seam = along && (a[0] == ax || a[2] == az);
+    const double expected = !along ? 0 : seam ? step / 2 : step;
+    worst = std::max(worst, std::abs(normal_jump(mesh, edge) - expected));
+    lines += along ? 1 : 0;
+  }
+  CHECK(segments >= 4);
+  CHECK(lines > 0);
+  CHECK(worst <= 1e-12);
+}
+
+TEST_CASE("curved_blend: reference closest point on disks, rims, wall and from inside") {
+  const Shape shape = curved_blend({}, options_for(100, Sampling::aligned, 1));  // R' 1.7, H' .2
+  const ClosestPoint axis = shape.reference->closest(Vec3(0, 0, 5));
+  CHECK(near(axis.point, Vec3(0, 0, 0.5), 1e-15));
+  CHECK(near(axis.normal, Vec3(0, 0, 1), 0));
+  CHECK(axis.distance == Approx(4.5));
+  const ClosestPoint wall = shape.reference->closest(Vec3(0, -3, 0.1));
+  CHECK(near(wall.point, Vec3(0, -2, 0.1), 1e-15));
+  CHECK(near(wall.normal, Vec3(0, -1, 0), 1e-15));
+  const ClosestPoint rim = shape.reference->closest(Vec3(3, 0, -3));
+  const double length = std::hypot(1.3, 2.8);
+  CHECK(near(rim.normal, Vec3(1.3 / length, 0, -2.8 / length), 1e-15));
+  CHECK(near(rim.point, Vec3(1.7 + 0.3 * 1.3 / length, 0, -0.2 - 0.3 * 2.8 / length), 1e-15));
+  const ClosestPoint inside = shape.reference->closest(Vec3(0.3, 0.4, 0.1));
+  CHECK(near(inside.point, Vec3(0.3, 0.4, 0.5), 1e-15));
+  CHECK(inside.distance == Approx(0.4));
+  const ClosestPoint side = shape.reference->closest(Vec3(1.6, 0, 0));
+  CHECK(near(side.point, Vec3(2, 0, 0), 1e-15));
+  CHECK(near(side.normal, Vec3(1, 0, 0), 0));
+}
+
+TEST_CASE("cylinder: reference closest point projects radially and clamps to the ends") {
+  const Shape shape = cylinder({}, options_for(100, Sampling::aligned, 1));
+  const ClosestPoint outside = shape.reference->closest(Vec3(3, 4, 1));
+  CHECK(near(outside.point, Vec3(0.6, 0.8, 1), 1e-15));
+  CHECK(near(outside.normal, Vec3(0.6, 0.8, 0), 1e-15));
+  CHECK(outside.distance == Approx(4));
+  const ClosestPoint beyond = shape.reference->closest(Vec3(0, 0.5, -7));
+  CHECK(near(beyond.point, Vec3(0, 1, -2), 1e-15));
+  CHECK(beyond.distance == Approx(std::hypot(0.5, 5)));
+}
+
+namespace {
+
+// Largest angle between a face normal and the exact normal at the face's centroid.
+double worst_normal_angle(const Shape& shape) {
+  double worst = 0;
+  for (auto face : shape.mesh.faces()) {
+    const Vec3 normal = face_normal(shape.mesh, face);
+    const Vec3 exact = shape.reference->closest(face_centroid(shape.mesh, face)).normal;
+    worst = std::max(worst, angle_between(normal, exact));
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("shapes: reference normals agree with the face normals of fine aligned meshes") {
+  struct Case {
+    const char* name;
+    Shape coarse;
+    Shape fine;
+  };
+  const std::size_t coarse = 20000;
+  const std::size_t fine = 80000;  // half the spacing
+  Case cases[] = {
+      {"cylinder", cylinder({}, options_for(coarse, Sampling::aligned, 1)),
+       cylinder({}, options_for(fine, Sampling::aligned, 1))},
+      {"blend_box", blend_box({}, options_for(coarse, Sampling::aligned, 1)),
+       blend_box({}, options_for(fine, Sampling::aligned, 1))},
+      {"curved_blend", curved_blend({}, options_for(coarse, Sampling::aligned, 1)),
+       curved_blend({}, options_for(fine, Sampling::aligned, 1))},
+  };
+  for (const Case& c : cases) {
+    const double at_coarse = worst_normal_angle(c.coarse);
+    const double at_fine = worst_normal_angle(c.fine);
+    INFO(c.name << ": worst face-normal error " << at_coarse << " rad at " << coarse
+                << " faces, " << at_fine << " at " << fine);
+    CHECK(at_coarse < 0.06);
+    CHECK(at_fine < 0.6 * at_coarse);  // first order: halves with the spacing
+  }
+  CHECK(worst_normal_angle(crease({}, options_for(coarse, Sampling::aligned, 1))) <= 1e-12);
+}
+
+TEST_CASE("shapes: decimated grids are stretched 4x along the feature") {
+  // Crease: rows across the crease at x = const; count them on the boundary s = size.
+  const Shape sharp = crease({}, options_for(20000, Sampling::decimated, 1));
+  std::set<double> rows;
+  long across = 0;
+  for (auto vertex : sharp.mesh.vertices()) {
+    const Vec3& p = sharp.mesh.point(vertex);
+    rows.insert(p[0]);
+    across += p[0] == -1.0 ? 1 : 0;
+  }
+  const double along_spacing = 2.0 / static_cast<double>(rows.size() - 1);
+  const double across_spacing = 4.0 / static_cast<double>(across - 1);
+  CHECK(along_spacing / across_spacing == Approx(decimated_stretch).epsilon(0.1));
+  // Blend box: rows along the +x +z edge blend vs the arc spacing on its end row.
+  for (Sampling sampling : {Sampling::aligned, Sampling::decimated}) {
+    const Shape box = blend_box({}, options_for(60000, sampling, 1));
+    std::set<double> edge_rows;
+    int arc_points = 0;
+    for (auto vertex : box.mesh.vertices()) {
+      const Vec3& p = box.mesh.point(vertex);
+      if (p[0] > 1.7 && p[2] > 0.7 && std::abs(p[1]) <= 0.7) edge_rows.insert(p[1]);
+      arc_points += p[1] == -0.7 && p[0] > 1.7 && p[2] > 0.7 ? 1 : 0;
+    }
+    const double row_spacing = 1.4 / static_cast<double>(edge_rows.size() - 1);
+    const double arc_spacing = M_PI * 0.3 / 2 / (arc_points + 1);
+    INFO(sampling_name(sampling) << ": row spacing " << row_spacing << " arc spacing "
+                                 << arc_spacing);
+    CHECK(row_spacing / arc_spacing ==
+          Approx(sampling == Sampling::decimated ? decimated_stretch : 1.0).epsilon(0.15));
+  }
+}
+
+TEST_CASE("shapes: random sampling spreads the discrete mean curvature far more than aligned") {
+  struct Case {
+    const char* name;
+    std::function<Shape(Sampling)> make;
+  };
+  const std::size_t budget = 6000;
+  const Case cases[] = {
+      {"cylinder", [&](Sampling s) { return cylinder({}, options_for(budget, s, 3)); }},
+      {"crease", [&](Sampling s) { return crease({}, options_for(budget, s, 3)); }},
+      {"blend_box", [&](Sampling s) { return blend_box({}, options_for(budget, s, 3)); }},
+      {"curved_blend", [&](Sampling s) { return curved_blend({}, options_for(budget, s, 3)); }},
+  };
+  for (const Case& c : cases) {
+    const double aligned = standard_deviation(discrete_mean_curvature(c.make(Sampling::aligned).mesh));
+    const double random = standard_deviation(discrete_mean_curvature(c.make(Sampling::random).mesh));
+    INFO(c.name << ": std of H aligned " << aligned << " random " << random << " ratio "
+                << random / aligned);
+    CHECK(random > 3 * aligned);
+    CHECK(random > 0.05);
+  }
+}
+
+TEST_CASE("shapes: large budgets are met within 3%") {
+  const std::size_t budget = 400000;
+  auto check_count = [&](const Shape& shape) {
+    const double error = std::abs(static_cast<double>(shape.mesh.n_faces()) -
+                                  static_cast<double>(budget)) /
+                         static_cast<double>(budget);
+    INFO(shape.reference->describe() << ": " << shape.mesh.n_faces() << " faces");
+    CHECK(error <= 0.03);
+  };
+  check_count(cylinder({}, options_for(budget, Sampling::random, 1)));
+  check_count(crease({}, options_for(budget, Sampling::decimated, 1)));
+  check_count(blend_box({}, options_for(budget, Sampling::aligned, 1)));
+  check_count(curved_blend({}, options_for(budget, Sampling::random, 1)));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -498,6 +711,17 @@ TEST_CASE("shapes: the same seed gives the same mesh, another seed another") {
                       crease({}, options_for(3000, sampling, 5)).mesh));
     CHECK_FALSE(same_points(crease({}, options_for(3000, sampling, 5)).mesh,
                             crease({}, options_for(3000, sampling, 6)).mesh));
+  }
+  for (Sampling sampling : {Sampling::random, Sampling::decimated}) {
+    INFO(sampling_name(sampling));
+    CHECK(same_points(blend_box({}, options_for(3000, sampling, 5)).mesh,
+                      blend_box({}, options_for(3000, sampling, 5)).mesh));
+    CHECK_FALSE(same_points(blend_box({}, options_for(3000, sampling, 5)).mesh,
+                            blend_box({}, options_for(3000, sampling, 6)).mesh));
+    CHECK(same_points(curved_blend({}, options_for(3000, sampling, 5)).mesh,
+                      curved_blend({}, options_for(3000, sampling, 5)).mesh));
+    CHECK_FALSE(same_points(curved_blend({}, options_for(3000, sampling, 5)).mesh,
+                            curved_blend({}, options_for(3000, sampling, 6)).mesh));
   }
   // Aligned ignores the seed.
   CHECK(same_points(cylinder({}, options_for(3000, Sampling::aligned, 5)).mesh,
@@ -521,4 +745,14 @@ TEST_CASE("shapes: bad parameters are rejected with a clear message") {
                     "crease: angle must be in (0, 180) degrees (got 180)");
   CHECK_THROWS_AS(crease({0, 2, false}, ok), std::invalid_argument);
   CHECK_THROWS_WITH(crease({90, -2, false}, ok), "crease: size must be > 0 (got -2)");
+  CHECK_THROWS_WITH(blend_box({Vec3(4, 2, 2), 1}, ok),
+                    "blend_box: blend must be < min(size)/2 = 1 (got 1)");
+  CHECK_THROWS_WITH(blend_box({Vec3(4, 0, 2), 0.3}, ok), "blend_box: size[1] must be > 0 (got 0)");
+  CHECK_THROWS_WITH(blend_box({Vec3(4, 2, 2), 0}, ok), "blend_box: blend must be > 0 (got 0)");
+  CHECK_THROWS_WITH(curved_blend({2, 1, 0.5}, ok),
+                    "curved_blend: blend must be < min(radius, height/2) = 0.5 (got 0.5)");
+  CHECK_THROWS_WITH(curved_blend({-2, 1, 0.3}, ok), "curved_blend: radius must be > 0 (got -2)");
+  CHECK_THROWS_WITH(curved_blend({2, INFINITY, 0.3}, ok),
+                    "curved_blend: height must be > 0 (got inf)");
+  CHECK_THROWS_AS(blend_box({}, options_for(10, Sampling::aligned, 1)), std::invalid_argument);
 }

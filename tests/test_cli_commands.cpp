@@ -1,0 +1,104 @@
+// The fishbone command as a user meets it: subcommands, exit statuses (0 done, 1 an error in the
+// input or the geometry, 2 a usage error), messages, and files written whole or not at all.
+#include <catch2/catch.hpp>
+
+#include "tests/cli_support.h"
+
+using fishbone::test::read_file;
+using fishbone::test::run_fishbone;
+using fishbone::test::ScratchFolder;
+using fishbone::test::write_file;
+
+namespace {
+const std::string data = FISHBONE_SHARED_DATA_DIR;
+}
+
+TEST_CASE("cli: --version, --help and usage errors") {
+  ScratchFolder folder("cli-usage");
+  auto version = run_fishbone("--version", folder.path());
+  CHECK(version.status == 0);
+  CHECK(version.out == "fishbone " FISHBONE_VERSION "\n");
+
+  auto help = run_fishbone("--help", folder.path());
+  CHECK(help.status == 0);
+  for (const char* subcommand : {"run", "check", "metrics", "render", "generate"})
+    CHECK(help.out.find(subcommand) != std::string::npos);
+
+  CHECK(run_fishbone("metrics --help", folder.path()).status == 0);
+  CHECK(run_fishbone("", folder.path()).status == 2);
+  CHECK(run_fishbone("frobnicate", folder.path()).status == 2);
+  CHECK(run_fishbone("metrics", folder.path()).status == 2);
+  CHECK(run_fishbone("metrics x.off --no-such-flag", folder.path()).status == 2);
+  CHECK(run_fishbone("render x.off", folder.path()).status == 2);  // -o is required
+}
+
+TEST_CASE("cli: metrics of every real mesh in shared/data, text and JSON, no NaN") {
+  ScratchFolder folder("cli-metrics");
+  for (const char* name : {"fandisk.off", "joint.off", "part.off", "anchor_dense.off"}) {
+    INFO(name);
+    auto text = run_fishbone("metrics '" + data + "/" + name + "'", folder.path());
+    CHECK(text.status == 0);
+    CHECK(text.out.find("normal noise") != std::string::npos);
+    CHECK(text.out.find("closed, manifold") != std::string::npos);
+    auto json = run_fishbone("metrics --json '" + data + "/" + name + "'", folder.path());
+    CHECK(json.status == 0);
+    CHECK(json.err.empty());
+    CHECK(json.out.find("\"normal_noise\": ") != std::string::npos);
+    CHECK(json.out.find("\"genus\": ") != std::string::npos);
+    CHECK(json.out.find("nan") == std::string::npos);
+    CHECK(json.out.find("null") == std::string::npos);
+  }
+}
+
+TEST_CASE("cli: a missing or broken mesh is an error naming the file, exit status 1") {
+  ScratchFolder folder("cli-broken");
+  auto missing = run_fishbone("metrics nowhere.off", folder.path());
+  CHECK(missing.status == 1);
+  CHECK(missing.err.find("nowhere.off") != std::string::npos);
+
+  write_file(folder / "broken.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 zero\n3 0 1 2\n");
+  auto broken = run_fishbone("metrics broken.off", folder.path());
+  CHECK(broken.status == 1);
+  CHECK(broken.err.find("broken.off:5") != std::string::npos);
+
+  // A usable mesh with defects: warnings on stderr, exit 0; --strict makes them errors.
+  write_file(folder / "open.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  auto open = run_fishbone("metrics open.off", folder.path());
+  CHECK(open.status == 0);
+  CHECK(open.err.find("warning") != std::string::npos);
+  CHECK(run_fishbone("metrics --strict open.off", folder.path()).status == 1);
+}
+
+TEST_CASE("cli: render writes the same PNG bytes twice; a failed render writes nothing") {
+  ScratchFolder folder("cli-render");
+  const std::string fandisk = "'" + data + "/fandisk.off'";
+  REQUIRE(run_fishbone("render " + fandisk + " -o a.png --width 320 --height 240",
+                       folder.path()).status == 0);
+  REQUIRE(run_fishbone("render " + fandisk + " -o b.png --width 320 --height 240",
+                       folder.path()).status == 0);
+  const std::string a = read_file(folder / "a.png");
+  CHECK(a.substr(1, 3) == "PNG");
+  CHECK(a == read_file(folder / "b.png"));
+
+  CHECK(run_fishbone("render " + fandisk + " -o c.jpg", folder.path()).status == 1);
+  CHECK(run_fishbone("render " + fandisk + " -o missing/c.png", folder.path()).status == 1);
+  CHECK(!std::filesystem::exists(folder / "c.jpg"));
+  CHECK(!std::filesystem::exists(folder / "missing"));
+}
+
+TEST_CASE("cli: generate writes a shape; the same seed gives the same bytes") {
+  ScratchFolder folder("cli-generate");
+  REQUIRE(run_fishbone("generate crease --faces 2000 --sampling random --seed 3 -o a.obj",
+                       folder.path()).status == 0);
+  REQUIRE(run_fishbone("generate crease --faces 2000 --sampling random --seed 3 -o b.obj",
+                       folder.path()).status == 0);
+  REQUIRE(run_fishbone("generate crease --faces 2000 --sampling random --seed 4 -o c.obj",
+                       folder.path()).status == 0);
+  CHECK(read_file(folder / "a.obj") == read_file(folder / "b.obj"));
+  CHECK(read_file(folder / "a.obj") != read_file(folder / "c.obj"));
+  CHECK(run_fishbone("generate crease --sampling sideways -o d.obj", folder.path()).status == 2);
+  auto bad = run_fishbone("generate blend_box --blend 5 -o d.obj", folder.path());
+  CHECK(bad.status == 1);
+  CHECK(bad.err.find("blend") != std::string::npos);
+  CHECK(!std::filesystem::exists(folder / "d.obj"));
+}

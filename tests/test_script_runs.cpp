@@ -1,0 +1,88 @@
+// `fishbone run` and `fishbone check` end to end: replays write the same bytes, a changed param
+// writes a different mesh, a failing run writes no file, diagnostics have the
+// file:line:col form, and the bundled examples run.
+#include <catch2/catch.hpp>
+
+#include "tests/cli_support.h"
+
+using fishbone::test::read_file;
+using fishbone::test::run_fishbone;
+using fishbone::test::ScratchFolder;
+using fishbone::test::write_file;
+
+namespace {
+
+const std::string resample_script = R"(param samples = 9
+part   = crease(angle = 100, faces = 4000, sampling = "random", seed = 5)
+spine  = backbone(part, through = [(-0.7, 0.02, -0.01), (0.7, 0.02, -0.01)])
+ribs   = cut(part, spine, count = 20, reach = 0.6)
+crest  = trajectory(ribs, crest())
+left   = trajectory(ribs, offset(-0.4, from = crest))
+right  = trajectory(ribs, offset(0.4, from = crest))
+grid   = resample(ribs, left, right, samples = samples)
+result = stitch(part, grid)
+save result to "result.obj"
+save noise(result, grid) to "noise.json"
+report noise(part, grid), noise(result, grid)
+)";
+
+}  // namespace
+
+TEST_CASE("script: a run twice writes identical bytes; -D changes the result") {
+  ScratchFolder folder("script-replay");
+  write_file(folder / "crease.fish", resample_script);
+  auto first = run_fishbone("run crease.fish --out one", folder.path());
+  INFO(first.err);
+  REQUIRE(first.status == 0);
+  CHECK(first.out.find("normal_noise") != std::string::npos);
+  REQUIRE(run_fishbone("run crease.fish --out two", folder.path()).status == 0);
+  const std::string mesh = read_file(folder / "one/result.obj");
+  CHECK(!mesh.empty());
+  CHECK(mesh == read_file(folder / "two/result.obj"));
+  CHECK(read_file(folder / "one/noise.json") == read_file(folder / "two/noise.json"));
+  // Provenance: version and script hash, never a timestamp.
+  CHECK(mesh.find("# made by fishbone " FISHBONE_VERSION " from crease.fish") == 0);
+
+  REQUIRE(run_fishbone("run crease.fish --out three -D samples=13", folder.path()).status == 0);
+  const std::string variant = read_file(folder / "three/result.obj");
+  CHECK(variant != mesh);
+  CHECK(variant.find("-D samples=13") != std::string::npos);
+}
+
+TEST_CASE("script: a failing run writes no file and reports file:line:col") {
+  ScratchFolder folder("script-failure");
+  // The reach is far too small for the ribs: an error in geometric terms at the call of cut.
+  std::string script = resample_script;
+  script.replace(script.find("reach = 0.6"), 11, "reach = 1e-9");
+  write_file(folder / "bad.fish", script);
+  auto run = run_fishbone("run bad.fish --out out", folder.path());
+  CHECK(run.status == 1);
+  CHECK(run.err.find("bad.fish:4:") != std::string::npos);
+  CHECK(run.err.find("error:") != std::string::npos);
+  CHECK(!std::filesystem::exists(folder / "out/result.obj"));
+  CHECK(!std::filesystem::exists(folder / "out/noise.json"));
+}
+
+TEST_CASE("script: check finds errors without geometry; -D of an unknown param is an error") {
+  ScratchFolder folder("script-check");
+  write_file(folder / "good.fish", resample_script);
+  CHECK(run_fishbone("check good.fish", folder.path()).status == 0);
+  write_file(folder / "typo.fish", "part = blend_bx(faces = 1000)\nsave part to \"x.obj\"\n");
+  auto typo = run_fishbone("check typo.fish", folder.path());
+  CHECK(typo.status == 1);
+  CHECK(typo.err.find("typo.fish:1:8: error:") != std::string::npos);
+  CHECK(typo.err.find("blend_box") != std::string::npos);  // the suggestion
+  CHECK(run_fishbone("run good.fish -D nosuch=3", folder.path()).status != 0);
+  CHECK(run_fishbone("run missing.fish", folder.path()).status == 1);
+}
+
+TEST_CASE("script: the bundled anti-aliasing example runs and lowers the normal noise") {
+  ScratchFolder folder("script-example");
+  auto run = run_fishbone("run '" FISHBONE_SOURCE_DIR "/examples/anti_alias.fish' --out out",
+                          folder.path());
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  for (const char* file : {"anti_alias.obj", "anti_alias_before.obj", "anti_alias.json",
+                           "anti_alias.png", "anti_alias_before.png"})
+    CHECK(std::filesystem::file_size(folder / "out" / file) > 0);
+}

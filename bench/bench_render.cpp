@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 
 #include "geom/metrics.h"
@@ -15,10 +16,20 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+// Wall and processor time of one step: on a shared machine the processor time is the figure
+// to compare.
+struct Timer {
+  std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
+  std::clock_t processor = std::clock();
+};
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
+std::string elapsed(const Timer& start) {
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start.wall).count();
+  const double cpu = static_cast<double>(std::clock() - start.processor) / CLOCKS_PER_SEC;
+  char text[64];
+  std::snprintf(text, sizeof text, "%.3f s wall, %.3f s cpu", wall, cpu);
+  return text;
 }
 
 }  // namespace
@@ -29,42 +40,42 @@ int main(int argc, char** argv) {
   ShapeOptions options;
   options.faces = faces < 100 ? 100 : faces;
   options.sampling = Sampling::random;
-  auto start = Clock::now();
+  Timer start;
   const Shape random = cylinder(CylinderParams{}, options);
   options.sampling = Sampling::aligned;
   const Shape aligned = cylinder(CylinderParams{}, options);
-  std::printf("generate 2 cylinders (%zu / %zu faces): %.3f s\n", random.mesh.n_faces(),
-              aligned.mesh.n_faces(), seconds_since(start));
+  std::printf("generate 2 cylinders (%zu / %zu faces): %s\n", random.mesh.n_faces(),
+              aligned.mesh.n_faces(), elapsed(start).c_str());
 
-  start = Clock::now();
+  start = Timer{};
   const Image image = render(random.mesh);
-  std::printf("render %dx%d: %.3f s\n", image.width, image.height, seconds_since(start));
-  start = Clock::now();
+  std::printf("render %dx%d: %s\n", image.width, image.height, elapsed(start).c_str());
+  start = Timer{};
   const auto png = encode_png(image);
-  std::printf("encode_png: %.3f s (%zu bytes)\n", seconds_since(start), png.size());
+  std::printf("encode_png: %s (%zu bytes)\n", elapsed(start).c_str(), png.size());
   RenderOptions curvature;
   curvature.color_by = ColorBy::curvature;
   curvature.wireframe = true;
-  start = Clock::now();
+  start = Timer{};
   render(random.mesh, curvature);
-  std::printf("render curvature + wireframe: %.3f s\n", seconds_since(start));
+  std::printf("render curvature + wireframe: %s\n", elapsed(start).c_str());
 
-  start = Clock::now();
+  start = Timer{};
   const NoiseMetrics noise = normal_noise(random.mesh);
-  std::printf("normal_noise: %.3f s (normal_noise %.4g, roughness %.4g)\n", seconds_since(start),
+  std::printf("normal_noise: %s (normal_noise %.4g, roughness %.4g)\n", elapsed(start).c_str(),
               noise.normal_noise, noise.roughness);
-  start = Clock::now();
+  start = Timer{};
   const QualityMetrics quality = triangle_quality(random.mesh);
-  std::printf("triangle_quality: %.3f s (min angle %.3g deg, median aspect %.3g)\n",
-              seconds_since(start), quality.min_angle_degrees.min, quality.aspect_ratio.median);
-  start = Clock::now();
+  std::printf("triangle_quality: %s (min angle %.3g deg, median aspect %.3g)\n",
+              elapsed(start).c_str(), quality.min_angle_degrees.min, quality.aspect_ratio.median);
+  start = Timer{};
   const ReferenceMetrics reference = reference_metrics(random.mesh, *random.reference);
-  std::printf("reference_metrics: %.3f s (normal deviation rms %.3g deg)\n", seconds_since(start),
+  std::printf("reference_metrics: %s (normal deviation rms %.3g deg)\n", elapsed(start).c_str(),
               reference.normal_deviation_degrees.rms);
-  start = Clock::now();
+  start = Timer{};
   const HausdorffDistance distance = hausdorff(random.mesh, aligned.mesh);
-  std::printf("hausdorff both ways: %.3f s (%zu + %zu samples, max %.3g, means %.3g / %.3g)\n",
-              seconds_since(start), distance.a_to_b.samples, distance.b_to_a.samples, distance.max,
-              distance.a_to_b.mean, distance.b_to_a.mean);
+  std::printf("hausdorff both ways: %s (%zu + %zu samples, max %.3g, means %.3g / %.3g)\n",
+              elapsed(start).c_str(), distance.a_to_b.samples, distance.b_to_a.samples,
+              distance.max, distance.a_to_b.mean, distance.b_to_a.mean);
   return 0;
 }

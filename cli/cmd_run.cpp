@@ -1,11 +1,17 @@
 // fishbone run SCRIPT.fish [-D name=value]... [--out DIR] [--timings] [--quiet]
+//              [--sweep name=v1,v2...]... [-p sets.json [-P name]]
 // fishbone check SCRIPT.fish
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <filesystem>
 #include <fmt/format.h>
 #include <ostream>
 
 #include "cli/app.h"
+#include "cli/parameter_sets.h"
+#include "geom/io.h"
+#include "lang/json.h"
+#include "lang/report.h"
 #include "cli/script_session.h"
 #include "lang/cache.h"
 #include "stdlib/file_host.h"
@@ -20,16 +26,24 @@ struct RunArguments {
   bool timings = false;
   bool quiet = false;
   std::vector<double> view;
+  std::vector<std::string> sweeps;
+  std::string parameter_file;
+  std::string parameter_set;
 };
 
-// "fishbone 0.1.0, script box.fish (fnv1a-64 0123abcd...), radius=0.4 samples=17"
-std::string provenance(const RunArguments& args, const std::string& script_text) {
+// "made by fishbone 0.1.0 from box.fish (fnv1a-64 0123abcd...) with -D radius=0.4": the
+// overrides sorted by name, so the same parameters give the same text in any order.
+std::string provenance(const std::string& script, const std::string& script_text,
+                       std::vector<std::string> assignments) {
   std::string text = fmt::format("made by fishbone {} from {} (fnv1a-64 {})", FISHBONE_VERSION,
-                                 std::filesystem::path(args.script).filename().string(),
+                                 std::filesystem::path(script).filename().string(),
                                  text_hash(script_text));
-  if (!args.defines.empty()) {
+  std::stable_sort(assignments.begin(), assignments.end(), [](const auto& a, const auto& b) {
+    return a.substr(0, a.find('=')) < b.substr(0, b.find('='));
+  });
+  if (!assignments.empty()) {
     text += " with";
-    for (const auto& define : args.defines) text += " -D " + define;
+    for (const auto& assignment : assignments) text += " -D " + assignment;
   }
   return text;
 }
@@ -42,20 +56,137 @@ void print_timings(const lang::Interpreter& interpreter, std::ostream& out) {
                        std::chrono::duration<double, std::milli>(record.duration).count());
 }
 
-// Loads the script and applies the -D overrides; the exit status when that failed.
-std::optional<int> prepare(ScriptSession& session, const RunArguments& args,
-                           lang::Diagnostics& diagnostics, Console& console) {
-  if (!session.load_file(args.script, diagnostics)) {
-    console.err << format_diagnostics(diagnostics);
-    return exit_error;
-  }
-  for (const auto& define : args.defines) {
-    if (!session.interpreter().set_param(define, diagnostics)) {
+// Loads the script; the exit status when that failed.
+std::optional<int> load(ScriptSession& session, const RunArguments& args,
+                        lang::Diagnostics& diagnostics, Console& console) {
+  if (session.load_file(args.script, diagnostics)) return std::nullopt;
+  console.err << format_diagnostics(diagnostics);
+  return exit_error;
+}
+
+// Replaces the -D overrides; the exit status (usage) when one is malformed.
+std::optional<int> set_params(ScriptSession& session, const std::vector<std::string>& assignments,
+                              lang::Diagnostics& diagnostics, Console& console) {
+  session.interpreter().clear_params();
+  for (const auto& assignment : assignments) {
+    if (!session.interpreter().set_param(assignment, diagnostics)) {
       console.err << format_diagnostics(diagnostics);
       return exit_usage;
     }
   }
   return std::nullopt;
+}
+
+// The file host that also keeps what `report` showed (for a sweep's summary).
+class RecordingHost : public stdlib::FileEffectHost {
+ public:
+  using FileEffectHost::FileEffectHost;
+  void report(const std::vector<lang::ReportItem>& items,
+              const lang::EffectContext& context) override {
+    reported.insert(reported.end(), items.begin(), items.end());
+    FileEffectHost::report(items, context);
+  }
+  std::vector<lang::ReportItem> reported;
+};
+
+std::filesystem::path create_folder(const std::filesystem::path& folder) {
+  std::error_code error;
+  std::filesystem::create_directories(folder, error);
+  if (error)
+    throw InputError{"cannot create the output folder " + folder.string() + ": " + error.message()};
+  return folder;
+}
+
+struct VariantOutcome {
+  bool ok = false;
+  int status = exit_error;  // the exit status of this evaluation alone
+  std::vector<lang::ReportItem> reports;
+  std::string errors;
+};
+
+// One evaluation of the loaded script with `assignments` as its -D overrides, writing into
+// `folder` (empty: the script's folder).
+VariantOutcome run_variant(ScriptSession& session, const RunArguments& args,
+                           const std::vector<std::string>& assignments,
+                           const std::filesystem::path& folder, Console& console) {
+  lang::Diagnostics diagnostics;
+  VariantOutcome outcome;
+  if (auto status = set_params(session, assignments, diagnostics, console)) {
+    outcome.errors = format_diagnostics(diagnostics);
+    outcome.status = *status;
+    return outcome;
+  }
+  stdlib::FileHostOptions options;
+  options.provenance = provenance(args.script, session.text(), assignments);
+  options.quiet = args.quiet;
+  if (!args.view.empty())
+    options.render.view_direction = geom::Vec3(args.view[0], args.view[1], args.view[2]);
+  if (!folder.empty()) options.output_folder = create_folder(folder);
+  RecordingHost host(options, console.out);
+  outcome.ok = session.interpreter().run(host, diagnostics);
+  outcome.status = outcome.ok ? exit_done : exit_error;
+  if (!diagnostics.empty()) {
+    outcome.errors = format_diagnostics(diagnostics);
+    console.err << outcome.errors;
+  }
+  if (args.timings) print_timings(session.interpreter(), console.err);
+  outcome.reports = std::move(host.reported);
+  return outcome;
+}
+
+// sweep.json and sweep.txt: every variant's parameters, status and reported values.
+void write_summary(const std::filesystem::path& folder, const std::vector<Variant>& variants,
+                   const std::vector<VariantOutcome>& outcomes) {
+  lang::List entries;
+  std::string text;
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    lang::Record parameters;
+    for (const auto& assignment : variants[i].assignments) {
+      const auto equals = assignment.find('=');
+      parameters.set(assignment.substr(0, equals), assignment.substr(equals + 1));
+    }
+    lang::Record reports;
+    std::vector<lang::ReportItem> table;
+    for (const auto& item : outcomes[i].reports) {
+      reports.set(item.label, item.value);
+      table.push_back(item);
+    }
+    entries.push_back(lang::Value::record(lang::Record{
+        {"name", variants[i].name},
+        {"parameters", lang::Value::record(parameters)},
+        {"ok", outcomes[i].ok},
+        {"errors", outcomes[i].errors},
+        {"reports", lang::Value::record(reports)}}));
+    text += fmt::format("== {} ({})\n", variants[i].name, outcomes[i].ok ? "ok" : "failed");
+    text += outcomes[i].ok ? (table.empty() ? std::string("(no report)\n") : lang::format_report(table))
+                           : outcomes[i].errors;
+    text += "\n";
+  }
+  const std::string json =
+      lang::to_json(lang::Value::record(lang::Record{{"variants", lang::Value::list(entries)}}));
+  geom::write_file_atomically(folder / "sweep.json", json + "\n");
+  geom::write_file_atomically(folder / "sweep.txt", text);
+}
+
+int run_variants(ScriptSession& session, const RunArguments& args, const std::vector<Variant>& variants,
+                 Console& console) {
+  std::filesystem::path base = args.out.empty()
+                                   ? std::filesystem::path(args.script).parent_path()
+                                   : std::filesystem::path(args.out);
+  if (base.empty()) base = ".";
+  create_folder(base);
+  std::vector<VariantOutcome> outcomes;
+  bool ok = true;
+  for (const auto& variant : variants) {
+    std::vector<std::string> assignments = args.defines;
+    assignments.insert(assignments.end(), variant.assignments.begin(), variant.assignments.end());
+    if (!args.quiet) console.out << "variant " << variant.name << '\n';
+    outcomes.push_back(run_variant(session, args, assignments, base / variant.name, console));
+    ok &= outcomes.back().ok;
+  }
+  write_summary(base, variants, outcomes);
+  if (!args.quiet) console.out << "wrote " << (base / "sweep.json").string() << " and sweep.txt\n";
+  return ok ? exit_done : exit_error;
 }
 
 }  // namespace
@@ -72,27 +203,34 @@ Subcommand add_run_command(CLI::App& app) {
   command->add_option("--view", args->view,
                       "render: direction from the mesh towards the camera, X Y Z (default 1 1.5 1)")
       ->expected(3);
+  command->add_option("--sweep", args->sweeps,
+                      "Design variants: --sweep name=v1,v2,... (several give the product); each "
+                      "variant's outputs go to a folder named after its parameters");
+  command->add_option("-p,--parameter-file", args->parameter_file,
+                      "Parameter sets (OpenSCAD's JSON format): every set is a variant");
+  command->add_option("-P,--parameter-set", args->parameter_set, "Run only this set of -p");
 
   Action action = [args](Console& console) -> int {
+    if (!args->sweeps.empty() && !args->parameter_file.empty())
+      throw InputError{"give either --sweep or -p, not both"};
+    if (!args->parameter_set.empty() && args->parameter_file.empty())
+      throw InputError{"-P names a set of the parameter file given with -p"};
     ScriptSession session;
     lang::Diagnostics diagnostics;
-    if (auto status = prepare(session, *args, diagnostics, console)) return *status;
-    stdlib::FileHostOptions options;
-    options.provenance = provenance(*args, session.text());
-    options.quiet = args->quiet;
-    if (!args->view.empty())
-      options.render.view_direction = geom::Vec3(args->view[0], args->view[1], args->view[2]);
-    if (!args->out.empty()) {
-      options.output_folder = args->out;
-      std::error_code error;
-      std::filesystem::create_directories(options.output_folder, error);
-      if (error) throw InputError{"cannot create the output folder " + args->out + ": " + error.message()};
+    if (auto status = load(session, *args, diagnostics, console)) return *status;
+    if (!args->sweeps.empty())
+      return run_variants(session, *args, sweep_variants(args->sweeps), console);
+    if (!args->parameter_file.empty()) {
+      auto variants = parameter_set_variants(args->parameter_file, args->parameter_set);
+      if (!args->parameter_set.empty()) {  // one set: a plain run with its values
+        std::vector<std::string> assignments = args->defines;
+        assignments.insert(assignments.end(), variants.front().assignments.begin(),
+                           variants.front().assignments.end());
+        return run_variant(session, *args, assignments, args->out, console).status;
+      }
+      return run_variants(session, *args, variants, console);
     }
-    stdlib::FileEffectHost host(options, console.out);
-    const bool ok = session.interpreter().run(host, diagnostics);
-    if (!diagnostics.empty()) console.err << format_diagnostics(diagnostics);
-    if (args->timings) print_timings(session.interpreter(), console.err);
-    return ok ? exit_done : exit_error;
+    return run_variant(session, *args, args->defines, args->out, console).status;
   };
   return {command, action};
 }
@@ -107,7 +245,8 @@ Subcommand add_check_command(CLI::App& app) {
   Action action = [args](Console& console) -> int {
     ScriptSession session;
     lang::Diagnostics diagnostics;
-    if (auto status = prepare(session, *args, diagnostics, console)) return *status;
+    if (auto status = load(session, *args, diagnostics, console)) return *status;
+    if (auto status = set_params(session, args->defines, diagnostics, console)) return *status;
     const bool ok = session.interpreter().check(diagnostics);
     if (!diagnostics.empty()) console.err << format_diagnostics(diagnostics);
     if (ok) console.out << args->script << ": ok\n";

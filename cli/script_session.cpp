@@ -16,14 +16,18 @@ ScriptSession::ScriptSession()
       modules_(&embedded_),
       interpreter_(std::make_unique<lang::Interpreter>(*builtins_, modules_)) {}
 
-bool ScriptSession::load_file(const std::string& path, lang::Diagnostics& diagnostics) {
+std::string read_text_file(const std::string& path) {
   if (!std::filesystem::is_regular_file(path))
-    throw InputError{"cannot read script " + path + ": no such file"};
+    throw InputError{"cannot read " + path + ": no such file"};
   std::ifstream in(path, std::ios::binary);
   std::stringstream buffer;
   buffer << in.rdbuf();
-  if (!in && !in.eof()) throw InputError{"cannot read script " + path};
-  text_ = buffer.str();
+  if (!in && !in.eof()) throw InputError{"cannot read " + path};
+  return buffer.str();
+}
+
+bool ScriptSession::load_file(const std::string& path, lang::Diagnostics& diagnostics) {
+  text_ = read_text_file(path);
   std::string folder = std::filesystem::path(path).parent_path().string();
   if (folder.empty()) folder = ".";
   return interpreter_->load(path, text_, folder, diagnostics);

@@ -35,6 +35,9 @@ class ScriptSession {
 // Every diagnostic, formatted, with a final count line when there are errors.
 std::string format_diagnostics(const lang::Diagnostics& diagnostics);
 
+// The whole file; throws InputError when it cannot be read.
+std::string read_text_file(const std::string& path);
+
 // A 64-bit FNV-1a hash of the text, as 16 hex digits (provenance of outputs).
 std::string text_hash(const std::string& text);
 

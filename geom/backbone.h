@@ -31,8 +31,10 @@ struct BackboneOptions {
   // approximate only: the weight of the bending penalty, dimensionless (>= 0; 0 = interpolate).
   // The spline minimises  sum_i |p_i - f(x_i)|^2 + smoothing * h^3 * integral |f''|^2 dx  over
   // the chord parameter x, with h the mean chord between consecutive points, so the same weight
-  // gives the same shape at any scale and any point spacing. About 1 smooths noise of the order
-  // of the point spacing; 0.01 barely moves the curve; 100 is nearly the least-squares line.
+  // gives the same shape at any scale and any point spacing. On noisy points along a line
+  // (tests/test_backbone.cpp): 0.01 moves the curve by about a tenth of the noise, 1 halves the
+  // scatter about the true line, and the curve tends to the least-squares line as the weight
+  // grows (1e9: within 1e-6).
   double smoothing = 0;
 };
 

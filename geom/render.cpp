@@ -18,7 +18,8 @@ namespace fishbone::geom {
 
 namespace {
 
-using Rgb = std::array<double, 3>;  // linear light, 0..1
+// A colour, 0..1 per channel: display values (gamma 2.2, names ending in _srgb) or linear light.
+using Rgb = std::array<double, 3>;
 
 // ---- colours --------------------------------------------------------------------------------
 

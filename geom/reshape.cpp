@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Dense>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -150,8 +153,35 @@ Vec2 fitted_direction(const std::vector<Vec2>& points) {
   return direction;
 }
 
+// The tangent at `at` of the least-squares parabola y = c0 + c1 x + c2 x^2 through the polyline
+// (continuous, arc-length weighted), in the frame of the fitted line: x along `direction` from
+// `at`, y across. Exact on a straight piece (c2 = 0) and on a circle up to O((kappa L)^2), where
+// the line's direction is off by about kappa L / 2 (it is the chord's, not the end tangent's).
+Vec2 parabola_tangent(const std::vector<Vec2>& points, const Vec2& at, const Vec2& direction) {
+  const Vec2 across(-direction[1], direction[0]);
+  // 3-point Gauss-Legendre on each segment: exact for the degree-4 integrands of the normal
+  // equations.
+  constexpr std::array<double, 3> nodes{0.11270166537925831, 0.5, 0.88729833462074169};
+  constexpr std::array<double, 3> weights{5.0 / 18, 8.0 / 18, 5.0 / 18};
+  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d right = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+    const double length = (points[k + 1] - points[k]).norm();
+    for (std::size_t g = 0; g < 3; ++g) {
+      const Vec2 p = points[k] + nodes[g] * (points[k + 1] - points[k]) - at;
+      const double x = OpenMesh::dot(p, direction), y = OpenMesh::dot(p, across);
+      const Eigen::Vector3d basis(1, x, x * x);
+      normal += (length * weights[g]) * (basis * basis.transpose());
+      right += (length * weights[g] * y) * basis;
+    }
+  }
+  const Eigen::Vector3d c = normal.ldlt().solve(right);
+  if (!c.allFinite()) return direction;
+  return (direction + c[1] * across).normalized();
+}
+
 Vec2 outer_tangent(const RibPlane& plane, const Rib& rib, double u_from, double u_to,
-                   std::size_t i, const char* which) {
+                   std::size_t i, const char* which, TangentFit fit, bool ends_at_trajectory) {
   std::vector<Vec2> points;
   for (const Vec3& p : rib_polyline(rib, u_from, u_to)) points.push_back(to_plane_point(plane, p));
   const Vec2 direction = fitted_direction(points);
@@ -160,7 +190,8 @@ Vec2 outer_tangent(const RibPlane& plane, const Rib& rib, double u_from, double 
         "reshape: rib {}: the outer part {} has no length (u from {:.6g} to {:.6g}): no tangent "
         "to fit there; move the inner trajectory away from the grid's boundary",
         i, which, u_from, u_to));
-  return direction;
+  if (fit == TangentFit::line) return direction;
+  return parabola_tangent(points, ends_at_trajectory ? points.back() : points.front(), direction);
 }
 
 // The start of the fitting window: `length` back from `u` towards `end`, at most to `end`.
@@ -170,7 +201,8 @@ double window_start(double u, double end, double length) {
 }
 
 RibHermite rib_setup(const Rib& rib, const Grid& grid, std::size_t i, double a, double b,
-                     double tangent_length) {
+                     const ReshapeOptions& options) {
+  const double tangent_length = options.tangent_length;
   const RowSpan row = row_span(grid, i);
   const Vec3 p1 = rib.position_at(a), p2 = rib.position_at(b);
   const Vec3 across = grid.at(i, grid.sample_count - 1).position - grid.at(i, 0).position;
@@ -178,10 +210,12 @@ RibHermite rib_setup(const Rib& rib, const Grid& grid, std::size_t i, double a, 
   setup.plane = rib_plane_from_normal(p1, grid.planes[i].normal, across);
   setup.problem.start = to_plane_point(setup.plane, p1);
   setup.problem.end = to_plane_point(setup.plane, p2);
-  setup.problem.start_direction = outer_tangent(
-      setup.plane, rib, window_start(a, row.u0, tangent_length), a, i, "before trajectory a");
-  setup.problem.end_direction = outer_tangent(
-      setup.plane, rib, b, window_start(b, row.u1, tangent_length), i, "after trajectory b");
+  setup.problem.start_direction =
+      outer_tangent(setup.plane, rib, window_start(a, row.u0, tangent_length), a, i,
+                    "before trajectory a", options.tangent_fit, true);
+  setup.problem.end_direction =
+      outer_tangent(setup.plane, rib, b, window_start(b, row.u1, tangent_length), i,
+                    "after trajectory b", options.tangent_fit, false);
   return setup;
 }
 
@@ -426,7 +460,7 @@ std::vector<RibHermite> reshape_setups(const Mesh& mesh, const Ribs& ribs, const
   std::vector<RibHermite> setups;
   setups.reserve(grid.rib_count);
   for (std::size_t i = 0; i < grid.rib_count; ++i)
-    setups.push_back(rib_setup(ribs.ribs[i], grid, i, a[i], b[i], options.tangent_length));
+    setups.push_back(rib_setup(ribs.ribs[i], grid, i, a[i], b[i], options));
   return setups;
 }
 

@@ -64,7 +64,16 @@
 
 namespace fishbone::geom {
 
+// How the tangent just outside a trajectory is estimated from the outer part of the rib:
+//  - line: the direction of the least-squares line through the outer part (robust; exact on a
+//    straight outer part; on a curved one it is the chord's direction, off the end tangent by
+//    about half the turning of the fitted stretch);
+//  - parabola: the end tangent of the least-squares parabola in that line's frame (exact on a
+//    straight part too, unbiased to first order on a curved one, noisier on a faceted rib).
+enum class TangentFit { line, parabola };
+
 struct ReshapeOptions {
+  TangentFit tangent_fit = TangentFit::line;
   // Arc length of the outer part, ending at the trajectory, over which each tangent is fitted;
   // 0 = the whole outer part (from the grid's boundary column to the trajectory).
   double tangent_length = 0;

@@ -81,7 +81,7 @@ struct TraceStats {
 struct Rib {
   Plane plane;
   Vec3 station{0, 0, 0};          // the point the origin is nearest to
-  std::vector<RibPoint> points;   // ordered by u (non-decreasing)
+  std::vector<RibPoint> points;   // ordered by u (strictly increasing)
   std::vector<FaceHandle> faces;  // faces[k] holds the segment points[k] -> points[k + 1]
   bool closed = false;
   RibEnd start = RibEnd::reach;   // open ribs: why the rib ends at u_min ...

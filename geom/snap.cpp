@@ -16,11 +16,10 @@ void check_options(const Ribs& ribs, const SnapOptions& options) {
   if (!(options.tolerance > 0) || !std::isfinite(options.tolerance))
     throw std::invalid_argument(
         fmt::format("snap: tolerance must be > 0, got {:.4g}", options.tolerance));
-  if (options.max_iterations == 0)
-    throw std::invalid_argument("snap: max_iterations must be >= 1");
+  if (options.max_iterations == 0) throw std::invalid_argument("snap: max_iterations must be >= 1");
   if (ribs.ribs.size() != ribs.stations.size())
-    throw std::invalid_argument(fmt::format("snap: {} ribs for {} stations", ribs.ribs.size(),
-                                            ribs.stations.size()));
+    throw std::invalid_argument(
+        fmt::format("snap: {} ribs for {} stations", ribs.ribs.size(), ribs.stations.size()));
   if (ribs.ribs.size() < 2)
     throw std::invalid_argument("snap: needs at least 2 ribs to fit a backbone through");
 }
@@ -30,8 +29,8 @@ void check_options(const Ribs& ribs, const SnapOptions& options) {
 double movement(const Backbone& previous, const Backbone& next, const StationSpec& spec) {
   double largest = 0;
   for (const Station& station : place_stations(next, spec))
-    largest = std::max(largest,
-                       (station.position - previous.position(station.t * previous.length())).norm());
+    largest = std::max(
+        largest, (station.position - previous.position(station.t * previous.length())).norm());
   return largest;
 }
 
@@ -55,8 +54,8 @@ Ribs recut(const Mesh& mesh, const Backbone& backbone, const Ribs& previous,
 SnapResult snap(const Mesh& mesh, const Backbone& backbone, const Ribs& ribs,
                 const SnapOptions& options) {
   check_options(ribs, options);
-  const StationSpec spec = options.stations ? *options.stations
-                                            : StationSpec::by_count(ribs.stations.size());
+  const StationSpec spec =
+      options.stations ? *options.stations : StationSpec::by_count(ribs.stations.size());
   const double tolerance = options.tolerance * ribs.reach;
   SnapResult result{backbone, std::nullopt, 0, 0, false};
   std::optional<Ribs> recut_ribs;  // the ribs of result.backbone once it has moved

@@ -106,8 +106,8 @@ RibLocation seed_location(const Ribs& ribs, const std::variant<Vec3, RibSeed>& s
   }
   const RibSeed& given = std::get<RibSeed>(seed);
   if (given.rib >= ribs.ribs.size())
-    throw std::invalid_argument(fmt::format("orthogonal: seed rib {} does not exist (there are {} ribs)",
-                                            given.rib, ribs.ribs.size()));
+    throw std::invalid_argument(fmt::format(
+        "orthogonal: seed rib {} does not exist (there are {} ribs)", given.rib, ribs.ribs.size()));
   const Rib& rib = ribs.ribs[given.rib];
   if (!std::isfinite(given.u) || !rib.contains(given.u))
     throw std::invalid_argument(fmt::format(
@@ -320,8 +320,7 @@ double crest_on_rib(const Ribs& ribs, std::size_t i, double centre, double half_
         i, window.high > window.low ? window.low : centre - half_width,
         window.high > window.low ? window.high : centre + half_width, format_degrees(total_degrees),
         min_turning_degrees));
-  const double spread =
-      crest.spread ? *crest.spread : default_spread(window, default_crest_spread);
+  const double spread = crest.spread ? *crest.spread : default_spread(window, default_crest_spread);
   return half_turning_point(window, 0.5 * total, spread);
 }
 
@@ -400,8 +399,8 @@ std::optional<Vec3> plane_crossing(const Backbone& curve, const CurveSamples& sa
 Vec3 trajectory_point(const Ribs& ribs, const Trajectory& trajectory, std::size_t i) {
   check_rib_count(ribs, trajectory, "trajectory_point");
   if (i >= ribs.ribs.size())
-    throw std::invalid_argument(
-        fmt::format("trajectory_point: rib {} does not exist (there are {} ribs)", i, ribs.ribs.size()));
+    throw std::invalid_argument(fmt::format(
+        "trajectory_point: rib {} does not exist (there are {} ribs)", i, ribs.ribs.size()));
   return ribs.ribs[i].position_at(trajectory.u[i]);
 }
 
@@ -418,8 +417,9 @@ SurfacePoint trajectory_surface_point(const Mesh& mesh, const Ribs& ribs,
                                       const Trajectory& trajectory, std::size_t i) {
   check_rib_count(ribs, trajectory, "trajectory_surface_point");
   if (i >= ribs.ribs.size())
-    throw std::invalid_argument(fmt::format(
-        "trajectory_surface_point: rib {} does not exist (there are {} ribs)", i, ribs.ribs.size()));
+    throw std::invalid_argument(
+        fmt::format("trajectory_surface_point: rib {} does not exist (there are {} ribs)", i,
+                    ribs.ribs.size()));
   return surface_point_at(mesh, ribs.ribs[i], trajectory.u[i]);
 }
 
@@ -510,7 +510,9 @@ Trajectory trajectory(const Mesh& mesh, const Ribs& ribs, const Criterion& crite
     const Mesh& mesh;
     const Ribs& ribs;
     Trajectory operator()(const Offset& c) const { return offset_trajectory(ribs, c); }
-    Trajectory operator()(const Orthogonal& c) const { return orthogonal_trajectory(mesh, ribs, c); }
+    Trajectory operator()(const Orthogonal& c) const {
+      return orthogonal_trajectory(mesh, ribs, c);
+    }
     Trajectory operator()(const Crest& c) const { return crest_trajectory(ribs, c); }
     Trajectory operator()(const Through& c) const { return through_trajectory(ribs, c); }
   };

@@ -61,8 +61,8 @@ SurfacePoint trajectory_surface_point(const Mesh& mesh, const Ribs& ribs,
 // Criteria: parameters as plain values, one function each, and one dispatch.
 
 struct Offset {
-  double distance = 0;              // d, signed rib arc length
-  std::optional<Trajectory> from;   // absent: the backbone's u = 0
+  double distance = 0;             // d, signed rib arc length
+  std::optional<Trajectory> from;  // absent: the backbone's u = 0
 };
 
 // Seed of an orthogonal trajectory given on a rib: rib index and u on it.

@@ -142,8 +142,8 @@ std::vector<RibOverlap> overlaps(const Ribs& ribs, std::span<const double> u_low
     Plane ahead = oriented(second.plane, forward);
     ahead.normal = -ahead.normal;  // in front of plane i + 1 = behind the flipped plane
     const double depth = -std::min(
-        deepest(second, std::min(u_low[i + 1], u_high[i + 1]), std::max(u_low[i + 1], u_high[i + 1]),
-                behind),
+        deepest(second, std::min(u_low[i + 1], u_high[i + 1]),
+                std::max(u_low[i + 1], u_high[i + 1]), behind),
         deepest(first, std::min(u_low[i], u_high[i]), std::max(u_low[i], u_high[i]), ahead));
     if (depth > tolerance) found.push_back({i, depth});
   }
@@ -165,14 +165,15 @@ UntangleResult untangle(const Mesh& mesh, const Ribs& ribs, const UntangleOption
   const std::size_t n = ribs.ribs.size();
   if (n < 2) throw std::invalid_argument("untangle: needs at least 2 ribs");
   if (options.centre && options.centre->u.size() != n)
-    throw std::invalid_argument(fmt::format("untangle: the centre trajectory has {} values for {} ribs",
-                                            options.centre->u.size(), n));
+    throw std::invalid_argument(fmt::format(
+        "untangle: the centre trajectory has {} values for {} ribs", options.centre->u.size(), n));
   const Trajectory low = side_trajectory(ribs, options.centre, -options.width, options.width);
   const Trajectory high = side_trajectory(ribs, options.centre, options.width, options.width);
 
   UntangleResult result;
   result.before = overlaps(ribs, low.u, high.u);
-  const double sigma = options.filter > 0 ? options.filter : default_untangle_filter * options.width;
+  const double sigma =
+      options.filter > 0 ? options.filter : default_untangle_filter * options.width;
   result.filter_passes = filter_passes(sigma, mean_spacing(ribs), n);
   const std::vector<Vec3> w_low = low_pass(trajectory_points(ribs, low), result.filter_passes);
   const std::vector<Vec3> w_high = low_pass(trajectory_points(ribs, high), result.filter_passes);

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include "stdlib/metrics_record.h"
 
 namespace fishbone::stdlib {
 
@@ -99,8 +98,8 @@ std::string MetricsObject::describe() const {
   return fmt::format("<metrics of {}: normal noise {:.6g}>", region_, metrics_.noise.normal_noise);
 }
 
-// The headline figures first (what `report` tables show in a row each), then the full detail
-// under the metrics' JSON names (docs/metrics.md).
+// A flat record (one row per figure in `report` tables; the same fields in JSON): the figures of
+// docs/metrics.md that a design variant is compared by. `fishbone metrics --json` gives the rest.
 std::optional<Record> MetricsObject::to_record() const {
   const geom::MeshMetrics& m = metrics_;
   Record record{{"region", region_},
@@ -109,12 +108,17 @@ std::optional<Record> MetricsObject::to_record() const {
                 {"roughness", m.noise.roughness},
                 {"normal_jump_mean", m.noise.normal_jump.mean},
                 {"normal_jump_std_dev", m.noise.normal_jump.std_dev},
-                {"min_angle_degrees", m.quality.min_angle_degrees.min}};
+                {"normal_jump_min", m.noise.normal_jump.min},
+                {"normal_jump_max", m.noise.normal_jump.max},
+                {"mean_curvature_mean", m.noise.mean_curvature.mean},
+                {"min_angle_degrees", m.quality.min_angle_degrees.min},
+                {"aspect_ratio_max", m.quality.aspect_ratio.max}};
   if (m.reference) {
-    record.set("normal_deviation_degrees", m.reference->normal_deviation_degrees.mean);
+    record.set("normal_deviation_degrees_mean", m.reference->normal_deviation_degrees.mean);
+    record.set("normal_deviation_degrees_max", m.reference->normal_deviation_degrees.max);
+    record.set("vertex_distance_mean", m.reference->vertex_distance.mean);
     record.set("vertex_distance_max", m.reference->vertex_distance.max);
   }
-  record.set("detail", Value::record(stdlib::to_record(m)));
   return record;
 }
 

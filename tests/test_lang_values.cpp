@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <set>
 
 #include "lang/errors.h"
 #include "lang/json.h"
@@ -80,7 +81,10 @@ TEST_CASE("values: equality is deep for data, identity for objects, and hashes a
 }
 
 TEST_CASE("values: hashes are fixed numbers, the same on every run and machine") {
-  // Pinned: a change here changes every cache key derived from values.
+  // Pinned: integer arithmetic only, so these are the same everywhere.
+  CHECK(hash_value(Value(1)) == 9113061948177339330ull);
+  CHECK(hash_value(Value("fish")) == 1444833285807830030ull);
+  CHECK(hash_value(Value::list({1, "a"})) == 17257708001322320554ull);
   CHECK(hash_value(Value(1)) == hash_value(Value(1.0)));
   CHECK(hash_value(Value("fish")) == hash_value(Value(std::string("fish"))));
   std::set<std::uint64_t> hashes;
@@ -179,7 +183,7 @@ TEST_CASE("report: a table of fields for records, rows otherwise") {
   const Value metrics = Value::object(std::make_shared<const Metrics>());
   const Value record = Value::record(Record{{"noise", 0.123456789}, {"extra", "x"}});
   CHECK(format_report({{"noise(part)", metrics}, {"other", record}}) ==
-        "       noise(part)    other\n"
+        "       noise(part)     other\n"
         "noise          0.5  0.123457\n"
         "faces           12         -\n"
         "extra            -         x\n");

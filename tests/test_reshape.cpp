@@ -27,8 +27,10 @@
 #include "geom/reshape.h"
 #include "geom/ribs.h"
 #include "geom/shapes.h"
+#include "geom/stitch.h"
 #include "geom/surface_point.h"
 #include "geom/trajectory.h"
+#include "geom/validate.h"
 
 using namespace fishbone::geom;
 
@@ -190,6 +192,12 @@ void check_invariants(const Setup& s, const ReshapeResult& result) {
 
 TEST_CASE("reshape: a rounded crease lies on the exact line-arc-line surface") {
   const double r = 0.25;
+  // The measure itself: the ridge is r / sin(45) - r above the arc, a face point beyond the
+  // tangent point is on it, a point 0.1 above a face is 0.1 off.
+  CHECK(rounded_crease_distance({0, 0, 0}, 90, r, false) == Approx(r * (std::sqrt(2.0) - 1)));
+  CHECK(rounded_crease_distance({0, 0.5, -0.5}, 90, r, false) <= 1e-15);
+  CHECK(rounded_crease_distance({0, 0.5 + 0.1 * std::sqrt(0.5), -0.5 + 0.1 * std::sqrt(0.5)}, 90,
+                                r, false) == Approx(0.1));
   for (const double angle : {90.0, 120.0})
     for (const Sampling sampling : samplings)
       for (const std::uint64_t seed : seeds) {
@@ -319,20 +327,21 @@ TEST_CASE("reshape: sharpen, then round with the generating radius: the blend co
     // The rolling ball of radius 0.3: the edited vertices lie on the generating surface; the
     // grid sampled from the mesh is off it by the mesh's chords (its sampling error).
     const Mesh before = patch_mesh(s.grid), after = patch_mesh(rounded.grid);
-    const ReferenceMetrics was = reference_metrics(before, *s.reference, {});
+    const ReferenceMetrics was = reference_metrics(before, *s.reference);
     double edited = 0;
     for (std::size_t i = 0; i < rounded.grid.rib_count; ++i)
       for (std::size_t j = rounded.first_column; j <= rounded.last_column; ++j)
         edited = std::max(edited,
                           s.reference->closest(rounded.grid.at(i, j).position).distance);
-    const ReferenceMetrics is = reference_metrics(after, *s.reference, {});
+    const ReferenceMetrics is = reference_metrics(after, *s.reference);
     INFO(sampling_name(sampling) << ": grid from the mesh: max vertex distance "
                                  << was.vertex_distance.max << ", normal deviation max "
                                  << was.normal_deviation_degrees.max << " deg; rounded: edited "
                                     "vertices " << edited << ", normal deviation max "
                                  << is.normal_deviation_degrees.max << " deg");
     CHECK(edited <= 1e-12);
-    CHECK(is.vertex_distance.max <= std::max(was.vertex_distance.max, 1e-12));
+    CHECK(was.vertex_distance.max > 1e-4);            // the mesh's chords
+    CHECK(is.vertex_distance.max <= 1e-12);           // the outer parts lie on the flat faces
     CHECK(is.normal_deviation_degrees.max <= was.normal_deviation_degrees.max + 1e-9);
   }
 }
@@ -623,6 +632,28 @@ TEST_CASE("reshape: a taper keeps the end ribs on the source and fades the edit 
       worst = std::max(worst, rounded_crease_distance(result.grid.at(i, j).position, 90, 0.3,
                                                       false));
   CHECK(worst <= 1e-9 * 2);
+}
+
+TEST_CASE("reshape: a tapered reshape stitches into its source mesh") {
+  // The stitch embeds the end ribs as the source's rib polylines, so the end ribs must stay on
+  // the source (taper >= 1); the rest of the patch may leave it.
+  const Setup s = crease_setup(90, {6000, Sampling::random, 3});
+  ReshapeOptions options;
+  options.taper = 3;
+  const ReshapeResult result = reshape(s.mesh, s.ribs, s.grid, s.a, s.b, fillet(0.3), options);
+  const StitchResult stitched = stitch(s.mesh, result.grid);
+  const ValidationReport report = validate(stitched.mesh);
+  CHECK(report.manifold);
+  CHECK(report.boundary_loops == 1);
+  CHECK(report.euler_characteristic == 1);
+  CHECK(report.components == 1);
+  // The rounded ribs are in the result: the middle rib's arc middle sample is a vertex there.
+  const Vec3 arc_middle = result.grid.at(7, (result.element_columns[1] +
+                                             result.element_columns[2]) / 2).position;
+  bool found = false;
+  for (const VertexHandle v : stitched.mesh.vertices())
+    found = found || stitched.mesh.point(v) == arc_middle;
+  CHECK(found);
 }
 
 TEST_CASE("reshape: a shorter tangent window fits the tangent nearer the trajectory") {

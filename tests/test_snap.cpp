@@ -40,7 +40,9 @@ Ribs cut_along(const Mesh& mesh, const Backbone& backbone, std::size_t count, do
   return cut(mesh, backbone, options);
 }
 
-double distance_to_x_axis(const Vec3& p) { return std::hypot(p[1], p[2]); }
+double distance_to_x_axis(const Vec3& p) {
+  return std::hypot(p[1], p[2]);
+}
 
 double staircase_width(const Mesh& mesh) {
   double width = 0;
@@ -103,10 +105,10 @@ TEST_CASE("snap: onto an aliased crease, the stations stay within the staircase"
         const Vec3 t = snapped.backbone.tangent(snapped.backbone.length() * k / 100.0);
         tangent_deviation = std::max(tangent_deviation, std::acos(std::min(1.0, std::abs(t[0]))));
       }
-      INFO(sampling_name(sampling) << " seed " << seed << ": stations " << worst
-                                   << ", staircase " << staircase << ", tangent deviation "
-                                   << tangent_deviation * 180 / M_PI << " degrees, "
-                                   << snapped.iterations << " rounds");
+      INFO(sampling_name(sampling)
+           << " seed " << seed << ": stations " << worst << ", staircase " << staircase
+           << ", tangent deviation " << tangent_deviation * 180 / M_PI << " degrees, "
+           << snapped.iterations << " rounds");
       CHECK(snapped.converged);
       CHECK(worst < staircase);
       CHECK(tangent_deviation * 180 / M_PI < 5);

@@ -42,7 +42,9 @@ Ribs cut_along(const Mesh& mesh, const std::vector<Vec3>& through, std::size_t c
 // A backbone a bit off the crease line (the x axis), neither parallel to it nor on the surface.
 const std::vector<Vec3> off_crease{{-0.9, 0.05, 0.02}, {0, -0.03, 0.01}, {0.9, 0.04, -0.03}};
 
-double distance_to_x_axis(const Vec3& p) { return std::hypot(p[1], p[2]); }
+double distance_to_x_axis(const Vec3& p) {
+  return std::hypot(p[1], p[2]);
+}
 
 // The largest distance from the crease line of the vertices of triangles that straddle it
 // (corners on both sides of y = 0): the width of the staircase an aliased crease leaves.
@@ -67,7 +69,8 @@ Mesh flat_square(int n, double half) {
   std::vector<VertexHandle> vertices;
   for (int j = 0; j <= n; ++j)
     for (int i = 0; i <= n; ++i)
-      vertices.push_back(mesh.add_vertex(Vec3(-half + 2 * half * i / n, -half + 2 * half * j / n, 0)));
+      vertices.push_back(
+          mesh.add_vertex(Vec3(-half + 2 * half * i / n, -half + 2 * half * j / n, 0)));
   const auto at = [&](int i, int j) { return vertices[static_cast<std::size_t>(j * (n + 1) + i)]; };
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
@@ -127,8 +130,8 @@ TEST_CASE("trajectory: crest on an aliased crease stays within the staircase") {
       double worst = 0;
       for (const Vec3& p : trajectory_points(ribs, crest_trajectory(ribs, {})))
         worst = std::max(worst, distance_to_x_axis(p));
-      INFO(sampling_name(sampling) << " seed " << seed << ": crest " << worst << ", staircase "
-                                   << staircase);
+      INFO(sampling_name(sampling)
+           << " seed " << seed << ": crest " << worst << ", staircase " << staircase);
       CHECK(worst < staircase);
     }
 }
@@ -233,12 +236,16 @@ TEST_CASE("trajectory: offset off a rib names the rib, its range and what fits")
   // on a 0.1 grid), rib ends at the boundary y = +-1 with reach 2.
   const Mesh mesh = flat_square(20, 1.0);
   const Ribs ribs = cut_along(mesh, {{-0.5, 0, 0.1}, {0.5, 0, 0.1}}, 5, 0.8);
-  CHECK(message_of([&] { offset_trajectory(ribs, {1.0, std::nullopt}); }) ==
+  CHECK(message_of([&] {
+          offset_trajectory(ribs, {1.0, std::nullopt});
+        }) ==
         "offset(1): rib 0 does not reach u = 1 (its u range is [-0.8, 0.8], ending at the "
         "reach); offsets in [-0.8, 0.8] fit on every rib: use a smaller |d| or a larger reach");
   const Ribs wide = cut_along(mesh, {{-0.5, 0, 0.1}, {0.5, 0, 0.1}}, 5, 2.0);
   const Trajectory shifted = offset_trajectory(wide, {0.5, std::nullopt});
-  CHECK(message_of([&] { offset_trajectory(wide, {-1.6, shifted}); }) ==
+  CHECK(message_of([&] {
+          offset_trajectory(wide, {-1.6, shifted});
+        }) ==
         "offset(-1.6, from = offset(0.5)): rib 0 does not reach u = -1.1 (its u range is [-1, "
         "1], ending at the mesh boundary); offsets in [-1.5, 0.5] fit on every rib: use a "
         "smaller |d|");
@@ -294,10 +301,11 @@ TEST_CASE("trajectory: orthogonal names the rib it leaves") {
   // side, runs out of the square where the ribs end at the boundary.
   const Mesh mesh = flat_square(20, 1.0);
   const Vec3 direction(std::cos(M_PI / 6), std::sin(M_PI / 6), 0);
-  const Ribs ribs = cut_along(mesh, {-0.8 * direction + Vec3(0, 0, 0.1),
-                                     0.8 * direction + Vec3(0, 0, 0.1)}, 9, 1.5);
-  const std::string message =
-      message_of([&] { orthogonal_trajectory(mesh, ribs, {RibSeed{4, 0.9}}); });
+  const Ribs ribs = cut_along(
+      mesh, {-0.8 * direction + Vec3(0, 0, 0.1), 0.8 * direction + Vec3(0, 0, 0.1)}, 9, 1.5);
+  const std::string message = message_of([&] {
+    orthogonal_trajectory(mesh, ribs, {RibSeed{4, 0.9}});
+  });
   INFO(message);
   CHECK(message ==
         "orthogonal: rib 8: the trajectory leaves the rib: the step orthogonal to rib 7 (from "
@@ -335,11 +343,14 @@ TEST_CASE("trajectory: through points on the crease line gives the crease line")
 TEST_CASE("trajectory: through names the rib whose plane the curve misses") {
   const Shape shape = crease({}, {5000, Sampling::aligned, 1});
   const Ribs ribs = cut_along(shape.mesh, off_crease, 10, 0.5);
-  CHECK(message_of([&] { through_trajectory(ribs, {{{-0.5, 0, 0}, {0.5, 0, 0}}}); }) ==
+  CHECK(message_of([&] {
+          through_trajectory(ribs, {{{-0.5, 0, 0}, {0.5, 0, 0}}});
+        }) ==
         "through: rib 0: the curve through the 2 points (from (-0.5, 0, 0) to (0.5, 0, 0)) "
         "does not meet the rib's plane; add points beyond rib 0");
-  CHECK(message_of([&] { through_trajectory(ribs, {{{-1, 0, 3}, {1, 0, 3}}}); }).rfind(
-            "through: rib 0: the curve meets the rib's plane at (", 0) == 0);
+  CHECK(message_of([&] {
+          through_trajectory(ribs, {{{-1, 0, 3}, {1, 0, 3}}});
+        }).rfind("through: rib 0: the curve meets the rib's plane at (", 0) == 0);
   CHECK_THROWS_AS(through_trajectory(ribs, {{{0, 0, 0}}}), std::invalid_argument);
 }
 

@@ -43,7 +43,8 @@ Mesh flat_square(int n, double half) {
   std::vector<VertexHandle> vertices;
   for (int j = 0; j <= n; ++j)
     for (int i = 0; i <= n; ++i)
-      vertices.push_back(mesh.add_vertex(Vec3(-half + 2 * half * i / n, -half + 2 * half * j / n, 0)));
+      vertices.push_back(
+          mesh.add_vertex(Vec3(-half + 2 * half * i / n, -half + 2 * half * j / n, 0)));
   const auto at = [&](int i, int j) { return vertices[static_cast<std::size_t>(j * (n + 1) + i)]; };
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
@@ -147,9 +148,9 @@ TEST_CASE("untangle: on a tight curved_blend the untangled ribs do not overlap")
       UntangleOptions options;
       options.width = width;
       const UntangleResult result = untangle(shape.mesh, ribs, options);
-      INFO(sampling_name(sampling) << " seed " << seed << ": " << result.before.size()
-                                   << " overlapping pairs before, " << result.remaining.size()
-                                   << " after, " << result.filter_passes << " filter passes");
+      INFO(sampling_name(sampling)
+           << " seed " << seed << ": " << result.before.size() << " overlapping pairs before, "
+           << result.remaining.size() << " after, " << result.filter_passes << " filter passes");
       check_untangled(shape.mesh, ribs, result, width);
     }
 }
@@ -159,9 +160,11 @@ TEST_CASE("untangle: around a blend_box corner the untangled ribs do not overlap
   // feature turns with radius 0.21 there, so ribs reaching 0.5 onto the top face cross.
   const double m = 0.7 + 0.3 / std::sqrt(2.0);
   const double h = 0.3 / std::sqrt(2.0);
-  const std::vector<Vec3> around{
-      {0.3, m, m}, {1.2, m, m}, {1.7 + h * std::cos(M_PI / 4), 0.7 + h * std::sin(M_PI / 4), m},
-      {m + 1.0, 0.2, m}, {m + 1.0, -0.7, m}};
+  const std::vector<Vec3> around{{0.3, m, m},
+                                 {1.2, m, m},
+                                 {1.7 + h * std::cos(M_PI / 4), 0.7 + h * std::sin(M_PI / 4), m},
+                                 {m + 1.0, 0.2, m},
+                                 {m + 1.0, -0.7, m}};
   const double width = 0.5;
   for (const Sampling sampling : samplings)
     for (const std::uint64_t seed : seeds) {
@@ -170,9 +173,9 @@ TEST_CASE("untangle: around a blend_box corner the untangled ribs do not overlap
       UntangleOptions options;
       options.width = width;
       const UntangleResult result = untangle(shape.mesh, ribs, options);
-      INFO(sampling_name(sampling) << " seed " << seed << ": " << result.before.size()
-                                   << " overlapping pairs before, " << result.remaining.size()
-                                   << " after");
+      INFO(sampling_name(sampling)
+           << " seed " << seed << ": " << result.before.size() << " overlapping pairs before, "
+           << result.remaining.size() << " after");
       check_untangled(shape.mesh, ribs, result, width);
     }
 }
@@ -182,8 +185,8 @@ TEST_CASE("untangle: ribs crossing past the axis of a circular feature stay tang
   // the axis cross all their neighbours, and the end ribs cross each other, which no filter with
   // kept end points can change. untangle reports what is left.
   const Shape shape = curved_blend({1.0, 1.0, 0.3}, {20000, Sampling::random, 1});
-  const Ribs ribs = cut_along(
-      shape.mesh, circle_points(rim_radius, rim_height, -M_PI / 2, M_PI / 2, 6), 60, 1.2);
+  const Ribs ribs =
+      cut_along(shape.mesh, circle_points(rim_radius, rim_height, -M_PI / 2, M_PI / 2, 6), 60, 1.2);
   UntangleOptions options;
   options.width = 1.0;
   const UntangleResult result = untangle(shape.mesh, ribs, options);
@@ -195,11 +198,13 @@ TEST_CASE("untangle: a centre trajectory and a filter strength may be given") {
   const Shape shape = blend_box({}, {20000, Sampling::random, 3});
   const double m = 0.7 + 0.3 / std::sqrt(2.0);
   const double h = 0.3 / std::sqrt(2.0);
-  const Ribs ribs = cut_along(
-      shape.mesh,
-      {{0.3, m, m}, {1.2, m, m}, {1.7 + h * std::cos(M_PI / 4), 0.7 + h * std::sin(M_PI / 4), m},
-       {m + 1.0, 0.2, m}, {m + 1.0, -0.7, m}},
-      60, 0.8);
+  const Ribs ribs = cut_along(shape.mesh,
+                              {{0.3, m, m},
+                               {1.2, m, m},
+                               {1.7 + h * std::cos(M_PI / 4), 0.7 + h * std::sin(M_PI / 4), m},
+                               {m + 1.0, 0.2, m},
+                               {m + 1.0, -0.7, m}},
+                              60, 0.8);
   UntangleOptions options;
   options.width = 0.45;
   options.centre = crest_trajectory(ribs, {});
@@ -209,7 +214,8 @@ TEST_CASE("untangle: a centre trajectory and a filter strength may be given") {
   for (std::size_t i = 0; i + 1 < ribs.stations.size(); ++i)
     spacing += (ribs.stations[i + 1].position - ribs.stations[i].position).norm();
   spacing /= static_cast<double>(ribs.stations.size() - 1);
-  CHECK(result.filter_passes == static_cast<std::size_t>(std::ceil(2 * std::pow(0.3 / spacing, 2))));
+  CHECK(result.filter_passes ==
+        static_cast<std::size_t>(std::ceil(2 * std::pow(0.3 / spacing, 2))));
   CHECK(result.remaining.empty());
   check_on_mesh(shape.mesh, result.ribs);
 }

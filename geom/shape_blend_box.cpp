@@ -105,8 +105,15 @@ BoxCounts box_counts(const BlendBoxParams& params, int blend_segments, double h)
 // Each half quarter-arc (arc length pi blend / 4) has k >= 2 segments (>= 1 below 1000 faces).
 BoxCounts fit_box(const BlendBoxParams& params, const ShapeOptions& options) {
   const int min_blend = options.faces >= 1000 ? 2 : 1;
+  // An isotropic mesh of the budget: spacing sqrt(2 area / faces) everywhere.
+  const Vec3 a = params.size / 2 - Vec3(params.blend, params.blend, params.blend);
+  const double b = params.blend;
+  const double area = 8 * (a[0] * a[1] + a[1] * a[2] + a[2] * a[0]) +
+                      4 * M_PI * b * (a[0] + a[1] + a[2]) + 4 * M_PI * b * b;
+  const double spacing = std::sqrt(2 * area / static_cast<double>(options.faces));
+  const double arc = M_PI * b / 4;
   const detail::BlendFit fit = detail::fit_blend(
-      options.faces, min_blend, M_PI * params.blend / 4,
+      options.faces, min_blend, arc / spacing, arc,
       detail::along_stretch(options.sampling), [&](int k, double h) {
         return box_counts(params, k, h).faces();
       });

@@ -137,8 +137,17 @@ CurvedCounts curved_counts(const CurvedBlendParams& params, Sampling sampling, i
 // Each rim arc (arc length pi blend / 2) has k >= 4 segments (>= 2 below 1000 faces).
 CurvedCounts fit_curved(const CurvedBlendParams& params, const ShapeOptions& options) {
   const int min_rim = options.faces >= 1000 ? 4 : 2;
+  // An isotropic mesh of the budget: spacing sqrt(2 area / faces); disks, wall and the two
+  // quarter tori (Pappus: arc length times the path of the arc's centroid).
+  const double r = params.radius - params.blend;
+  const double h = params.height / 2 - params.blend;
+  const double b = params.blend;
+  const double area = 2 * M_PI * r * r + two_pi * params.radius * 2 * h +
+                      2 * (M_PI * b / 2) * two_pi * (r + 2 * b / M_PI);
+  const double spacing = std::sqrt(2 * area / static_cast<double>(options.faces));
+  const double arc = M_PI * b / 2;
   const detail::BlendFit fit =
-      detail::fit_blend(options.faces, min_rim, M_PI * params.blend / 2, 1.0,
+      detail::fit_blend(options.faces, min_rim, arc / spacing, arc, 1.0,
                         [&](int k, double h) {
                           return curved_counts(params, options.sampling, k, h).faces();
                         });

@@ -136,16 +136,19 @@ double fit_spacing(std::size_t budget, double initial,
   return miss(fine) <= miss(coarse) ? fine : coarse;
 }
 
-BlendFit fit_blend(std::size_t budget, int min_segments, double arc_length, double stretch,
+BlendFit fit_blend(std::size_t budget, int min_segments, double ideal_segments,
+                   double arc_length, double stretch,
                    const std::function<std::size_t(int, double)>& count_faces) {
   const double target = static_cast<double>(budget);
-  BlendFit best{min_segments, stretch * arc_length / min_segments};
+  const int first = std::max(min_segments, static_cast<int>(std::floor(ideal_segments / 3)));
+  const double last = std::max(static_cast<double>(first), 3 * ideal_segments + 2);
+  BlendFit best{first, stretch * arc_length / first};
   bool best_in_tolerance = false;
   double best_score = std::numeric_limits<double>::infinity();
-  for (int segments = min_segments;; ++segments) {
+  for (int segments = first; segments <= last; ++segments) {
     const double coarsest =
         static_cast<double>(count_faces(segments, std::numeric_limits<double>::max()));
-    if (segments > min_segments && coarsest > 1.1 * target) break;
+    if (segments > first && coarsest > 1.1 * target) break;
     const double ideal = stretch * arc_length / segments;
     const double spacing = fit_spacing(budget, ideal, [&](double h) {
       return count_faces(segments, h);

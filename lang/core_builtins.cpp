@@ -113,7 +113,7 @@ void add_math(BuiltinModule& core) {
                      return sin_degrees(x) / c;
                    },
                    "tangent of an angle in degrees"});
-  auto inverse = [](std::string name, double (*function)(double)) {
+  auto inverse = [](std::string name, std::string doc, double (*function)(double)) {
     return Builtin{name, {required_param("x", Type::number())}, Type::number(),
                    [name, function](CallContext&, const Arguments& args) -> Value {
                      const double x = args.number("x");
@@ -122,10 +122,10 @@ void add_math(BuiltinModule& core) {
                      }
                      return function(x) * 180.0 / pi;
                    },
-                   "inverse, in degrees"};
+                   std::move(doc)};
   };
-  core.add(inverse("asin", [](double x) { return std::asin(x); }));
-  core.add(inverse("acos", [](double x) { return std::acos(x); }));
+  core.add(inverse("asin", "inverse sine, in degrees", [](double x) { return std::asin(x); }));
+  core.add(inverse("acos", "inverse cosine, in degrees", [](double x) { return std::acos(x); }));
   core.add(math1("atan", "inverse tangent, in degrees", [](double x) { return std::atan(x) * 180.0 / pi; }));
   core.add(Builtin{"atan2", {required_param("y", Type::number()), required_param("x", Type::number())},
                    Type::number(),

@@ -3,6 +3,8 @@
 // file:line:col form, and the bundled examples run.
 #include <catch2/catch.hpp>
 
+#include <sstream>
+
 #include "tests/cli_support.h"
 
 using fishbone::test::read_file;
@@ -85,4 +87,54 @@ TEST_CASE("script: the bundled anti-aliasing example runs and lowers the normal 
   for (const char* file : {"anti_alias.obj", "anti_alias_before.obj", "anti_alias.json",
                            "anti_alias.png", "anti_alias_before.png"})
     CHECK(std::filesystem::file_size(folder / "out" / file) > 0);
+}
+
+TEST_CASE("script: a sweep writes one folder per variant, equal to plain -D runs, sharing the cache") {
+  ScratchFolder folder("script-sweep");
+  write_file(folder / "crease.fish", resample_script);
+  auto sweep = run_fishbone("run crease.fish --out sweep --sweep samples=7,9,11 --timings",
+                            folder.path());
+  INFO(sweep.err);
+  REQUIRE(sweep.status == 0);
+  for (const char* samples : {"7", "9", "11"}) {
+    INFO(samples);
+    REQUIRE(run_fishbone(std::string("run crease.fish --out plain") + samples +
+                             " -D samples=" + samples,
+                         folder.path()).status == 0);
+    const std::string variant = read_file(folder / ("sweep/samples=" + std::string(samples)) / "result.obj");
+    CHECK(!variant.empty());
+    CHECK(variant == read_file(folder / ("plain" + std::string(samples)) / "result.obj"));
+  }
+  // The generator, the ribs and the trajectories are evaluated once: the later variants take
+  // them from the cache (the --timings record of each variant).
+  std::size_t part_computed = 0, part_cached = 0, grid_computed = 0;
+  std::istringstream lines(sweep.err);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("  part ", 0) == 0) (line.find("computed") != std::string::npos ? part_computed : part_cached)++;
+    if (line.rfind("  grid ", 0) == 0 && line.find("computed") != std::string::npos) ++grid_computed;
+  }
+  CHECK(part_computed == 1);
+  CHECK(part_cached == 2);
+  CHECK(grid_computed == 3);
+  const std::string summary = read_file(folder / "sweep/sweep.json");
+  CHECK(summary.find("\"name\": \"samples=11\"") != std::string::npos);
+  CHECK(summary.find("\"normal_noise\"") != std::string::npos);
+  CHECK(!read_file(folder / "sweep/sweep.txt").empty());
+}
+
+TEST_CASE("script: parameter sets from a file, one by name or all as variants") {
+  ScratchFolder folder("script-sets");
+  write_file(folder / "crease.fish", resample_script);
+  write_file(folder / "sets.json", R"({"fileFormatVersion": "1", "parameterSets": {
+      "coarse": {"samples": "7"}, "fine": {"samples": 11}}})");
+  REQUIRE(run_fishbone("run crease.fish -p sets.json --out all", folder.path()).status == 0);
+  CHECK(std::filesystem::exists(folder / "all/coarse/result.obj"));
+  CHECK(std::filesystem::exists(folder / "all/fine/result.obj"));
+  REQUIRE(run_fishbone("run crease.fish -p sets.json -P fine --out one", folder.path()).status == 0);
+  REQUIRE(run_fishbone("run crease.fish -D samples=11 --out plain", folder.path()).status == 0);
+  CHECK(read_file(folder / "one/result.obj") == read_file(folder / "plain/result.obj"));
+  CHECK(read_file(folder / "all/fine/result.obj") == read_file(folder / "plain/result.obj"));
+  auto unknown = run_fishbone("run crease.fish -p sets.json -P medium", folder.path());
+  CHECK(unknown.status == 1);
+  CHECK(unknown.err.find("coarse, fine") != std::string::npos);
 }

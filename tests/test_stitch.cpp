@@ -170,7 +170,6 @@ void check_watertight(const Mesh& mesh, int boundary_loops, int genus) {
   std::size_t open_edges = 0;
   for (const EdgeHandle e : mesh.edges()) open_edges += mesh.is_boundary(e) ? 1 : 0;
   if (boundary_loops == 0) CHECK(open_edges == 0);
-  CHECK(!mesh.has_vertex_status() || true);
 }
 
 // The patch of the same grid with every sample moved onto the exact surface: the best a patch
@@ -310,8 +309,7 @@ TEST_CASE("stitch: blend box edge into its own mesh, closed, genus 0, noise and 
       CHECK(std::binary_search(positions.begin(), positions.end(),
                                std::make_tuple(s.position[0], s.position[1], s.position[2])));
     // The patch is at least the grid's triangles (more where the seam kept crossings).
-    CHECK(result.patch_faces.size() >= 2 * 59 * 16);
-    CHECK(result.patch_faces.size() <= 2 * 59 * 16 + result.fanned_crossings);
+    CHECK(result.patch_faces.size() == 2 * 59 * 16 + result.fanned_crossings);
 
     const NoiseMetrics before = normal_noise(input, result.removed_faces);
     const NoiseMetrics after = normal_noise(result.mesh, result.patch_faces);

@@ -159,6 +159,10 @@ Vec2 fitted_direction(const std::vector<Vec2>& points) {
 // the line's direction is off by about kappa L / 2 (it is the chord's, not the end tangent's).
 Vec2 parabola_tangent(const std::vector<Vec2>& points, const Vec2& at, const Vec2& direction) {
   const Vec2 across(-direction[1], direction[0]);
+  // x is scaled by the polyline's extent so the normal equations stay well conditioned.
+  double extent = 0;
+  for (const Vec2& p : points) extent = std::max(extent, std::abs(OpenMesh::dot(p - at, direction)));
+  if (!(extent > 0)) return direction;
   // 3-point Gauss-Legendre on each segment: exact for the degree-4 integrands of the normal
   // equations.
   constexpr std::array<double, 3> nodes{0.11270166537925831, 0.5, 0.88729833462074169};
@@ -169,7 +173,7 @@ Vec2 parabola_tangent(const std::vector<Vec2>& points, const Vec2& at, const Vec
     const double length = (points[k + 1] - points[k]).norm();
     for (std::size_t g = 0; g < 3; ++g) {
       const Vec2 p = points[k] + nodes[g] * (points[k + 1] - points[k]) - at;
-      const double x = OpenMesh::dot(p, direction), y = OpenMesh::dot(p, across);
+      const double x = OpenMesh::dot(p, direction) / extent, y = OpenMesh::dot(p, across);
       const Eigen::Vector3d basis(1, x, x * x);
       normal += (length * weights[g]) * (basis * basis.transpose());
       right += (length * weights[g] * y) * basis;
@@ -177,7 +181,7 @@ Vec2 parabola_tangent(const std::vector<Vec2>& points, const Vec2& at, const Vec
   }
   const Eigen::Vector3d c = normal.ldlt().solve(right);
   if (!c.allFinite()) return direction;
-  return (direction + c[1] * across).normalized();
+  return (direction + (c[1] / extent) * across).normalized();
 }
 
 Vec2 outer_tangent(const RibPlane& plane, const Rib& rib, double u_from, double u_to,

@@ -9,9 +9,9 @@
 // the two inner trajectories a and b is replaced by the profile solved for that rib:
 //  - Set-up: P1, P2 = the rib points at a.u[i], b.u[i]; d1 = the direction of the rib arriving at
 //    P1 from the outer part (grid column 0 to a), d2 = its direction leaving P2 into the other
-//    outer part (b to column m - 1), each a least-squares line fit of the rib polyline over the
-//    outer part (or its last `tangent_length` before the trajectory), oriented along the columns.
-//    Mapped into the rib plane's 2D coordinates (geom/profile.h), origin P1.
+//    outer part (b to column m - 1), each fitted by least squares to the rib polyline over the
+//    outer part (or its `tangent_length` next to the trajectory; TangentFit below), oriented
+//    along the columns. All in the rib plane's 2D coordinates (geom/profile.h), origin P1.
 //  - Columns: j_a, j_b are the same on every rib: the rounded median over the ribs of a's and
 //    b's fraction of the grid's arc length, times m - 1 (clamped so that each outer part keeps
 //    at least one interval). Columns 0..j_a are the outer part resampled at equal arc length on
@@ -64,16 +64,18 @@
 
 namespace fishbone::geom {
 
-// How the tangent just outside a trajectory is estimated from the outer part of the rib:
-//  - line: the direction of the least-squares line through the outer part (robust; exact on a
-//    straight outer part; on a curved one it is the chord's direction, off the end tangent by
-//    about half the turning of the fitted stretch);
-//  - parabola: the end tangent of the least-squares parabola in that line's frame (exact on a
-//    straight part too, unbiased to first order on a curved one, noisier on a faceted rib).
-enum class TangentFit { line, parabola };
+// How the tangent just outside a trajectory is estimated from the outer part of the rib (both
+// fits are continuous least squares over the rib polyline, each segment weighted by its length;
+// both are exact on a straight outer part; docs/reshape.md has the measurements):
+//  - parabola (default): the tangent at the trajectory of the least-squares parabola in the
+//    fitted line's frame: follows a curved outer part (0.1-0.4 degrees rms on a faceted
+//    cylinder) at some cost in noise (3x the line's spread on a noisy flat);
+//  - line: the direction of the least-squares line: the least noisy, but on a curved outer part
+//    it is the chord's direction, off the tangent by about half the part's turning.
+enum class TangentFit { parabola, line };
 
 struct ReshapeOptions {
-  TangentFit tangent_fit = TangentFit::line;
+  TangentFit tangent_fit = TangentFit::parabola;
   // Arc length of the outer part, ending at the trajectory, over which each tangent is fitted;
   // 0 = the whole outer part (from the grid's boundary column to the trajectory).
   double tangent_length = 0;

@@ -140,9 +140,9 @@ CurvedCounts fit_curved(const CurvedBlendParams& params, const ShapeOptions& opt
   // An isotropic mesh of the budget: spacing sqrt(2 area / faces); disks, wall and the two
   // quarter tori (Pappus: arc length times the path of the arc's centroid).
   const double r = params.radius - params.blend;
-  const double h = params.height / 2 - params.blend;
+  const double half_wall = params.height / 2 - params.blend;
   const double b = params.blend;
-  const double area = 2 * M_PI * r * r + two_pi * params.radius * 2 * h +
+  const double area = 2 * M_PI * r * r + two_pi * params.radius * 2 * half_wall +
                       2 * (M_PI * b / 2) * two_pi * (r + 2 * b / M_PI);
   const double spacing = std::sqrt(2 * area / static_cast<double>(options.faces));
   const double arc = M_PI * b / 2;

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "geom/errors.h"
 
@@ -34,10 +36,23 @@ double movement(const Backbone& previous, const Backbone& next, const StationSpe
   return largest;
 }
 
-// A crest point per rib and the backbone fitted through them.
+std::string format_point(const Vec3& p) {
+  return fmt::format("({:.4g}, {:.4g}, {:.4g})", p[0], p[1], p[2]);
+}
+
+// A crest point per rib and the backbone fitted through them. Coincident consecutive crest
+// points (make_backbone would name them "through[i]") are reported as the ribs they are on.
 Backbone snapped_backbone(const Ribs& ribs, const SnapOptions& options) {
-  const Trajectory crest = crest_trajectory(ribs, options.crest);
-  return make_backbone(trajectory_points(ribs, crest), options.fit);
+  const std::vector<Vec3> points = trajectory_points(ribs, crest_trajectory(ribs, options.crest));
+  double extent = 0;
+  for (const Vec3& p : points) extent = std::max(extent, (p - points.front()).norm());
+  for (std::size_t i = 1; i < points.size(); ++i)
+    if ((points[i] - points[i - 1]).norm() <= 1e-12 * extent)
+      throw GeometryError(fmt::format(
+          "the crest points of ribs {} and {} coincide at {}: the ribs meet there; untangle "
+          "them or use fewer stations",
+          i - 1, i, format_point(points[i])));
+  return make_backbone(points, options.fit);
 }
 
 Ribs recut(const Mesh& mesh, const Backbone& backbone, const Ribs& previous,

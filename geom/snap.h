@@ -54,9 +54,10 @@ struct SnapResult {
 
 // Snaps `backbone` (whose ribs on `mesh` are `ribs`) onto the crest line. Every re-cut is seeded
 // from the previous cut's first origin face. Throws GeometryError from the crest ("snap (round 2):
-// crest: rib 12: no bend within ...") or from a re-cut, and from the fit when two crest points
-// coincide; std::invalid_argument for a tolerance <= 0, max_iterations == 0, ribs whose count
-// differs from their stations, or fewer than 2 ribs.
+// crest: rib 12: no bend within ..."), from a re-cut, or when the crest points of two
+// consecutive ribs coincide ("snap (round 1): the crest points of ribs 4 and 5 coincide ...");
+// std::invalid_argument for a tolerance <= 0, max_iterations == 0, ribs whose count differs from
+// their stations, or fewer than 2 ribs.
 SnapResult snap(const Mesh& mesh, const Backbone& backbone, const Ribs& ribs,
                 const SnapOptions& options);
 

@@ -4,23 +4,38 @@
 
 namespace fishbone::lang {
 
-const char* operator_text(UnaryOp op) { return op == UnaryOp::negate ? "-" : "not"; }
+const char* operator_text(UnaryOp op) {
+  return op == UnaryOp::negate ? "-" : "not";
+}
 
 const char* operator_text(BinaryOp op) {
   switch (op) {
-    case BinaryOp::add: return "+";
-    case BinaryOp::subtract: return "-";
-    case BinaryOp::multiply: return "*";
-    case BinaryOp::divide: return "/";
-    case BinaryOp::remainder: return "%";
-    case BinaryOp::equal: return "==";
-    case BinaryOp::not_equal: return "!=";
-    case BinaryOp::less: return "<";
-    case BinaryOp::less_equal: return "<=";
-    case BinaryOp::greater: return ">";
-    case BinaryOp::greater_equal: return ">=";
-    case BinaryOp::logical_and: return "and";
-    case BinaryOp::logical_or: return "or";
+    case BinaryOp::add:
+      return "+";
+    case BinaryOp::subtract:
+      return "-";
+    case BinaryOp::multiply:
+      return "*";
+    case BinaryOp::divide:
+      return "/";
+    case BinaryOp::remainder:
+      return "%";
+    case BinaryOp::equal:
+      return "==";
+    case BinaryOp::not_equal:
+      return "!=";
+    case BinaryOp::less:
+      return "<";
+    case BinaryOp::less_equal:
+      return "<=";
+    case BinaryOp::greater:
+      return ">";
+    case BinaryOp::greater_equal:
+      return ">=";
+    case BinaryOp::logical_and:
+      return "and";
+    case BinaryOp::logical_or:
+      return "or";
   }
   return "?";
 }
@@ -53,7 +68,8 @@ struct Dumper {
   }
   std::string operator()(const RecordExpr& r) const {
     std::string text = "(record";
-    for (const auto& field : r.fields) text += fmt::format(" {}={}", field.name.name, dump(*field.value));
+    for (const auto& field : r.fields)
+      text += fmt::format(" {}={}", field.name.name, dump(*field.value));
     return text + ")";
   }
   std::string operator()(const UnaryExpr& u) const {
@@ -63,7 +79,8 @@ struct Dumper {
     return fmt::format("({} {} {})", operator_text(b.op), dump(*b.left), dump(*b.right));
   }
   std::string operator()(const IfExpr& i) const {
-    return fmt::format("(if {} {} {})", dump(*i.condition), dump(*i.then_branch), dump(*i.else_branch));
+    return fmt::format("(if {} {} {})", dump(*i.condition), dump(*i.then_branch),
+                       dump(*i.else_branch));
   }
   std::string operator()(const CallExpr& c) const {
     std::string text = fmt::format("(call {}", dump(*c.callee));
@@ -93,7 +110,9 @@ struct Dumper {
 
 }  // namespace
 
-std::string dump(const Expr& expr) { return std::visit(Dumper{}, expr.node); }
+std::string dump(const Expr& expr) {
+  return std::visit(Dumper{}, expr.node);
+}
 
 bool is_effect(const Statement& statement) {
   return std::holds_alternative<SaveStatement>(statement.node) ||
@@ -104,7 +123,9 @@ bool is_effect(const Statement& statement) {
 const char* statement_keyword(const Statement& statement) {
   struct Keyword {
     const char* operator()(const UseStatement&) const { return "use"; }
-    const char* operator()(const BindingStatement& b) const { return b.is_param ? "param" : "binding"; }
+    const char* operator()(const BindingStatement& b) const {
+      return b.is_param ? "param" : "binding";
+    }
     const char* operator()(const FnStatement&) const { return "fn"; }
     const char* operator()(const SaveStatement&) const { return "save"; }
     const char* operator()(const RenderStatement&) const { return "render"; }

@@ -25,35 +25,82 @@ struct Identifier {
 enum class UnaryOp { negate, logical_not };
 
 enum class BinaryOp {
-  add, subtract, multiply, divide, remainder,
-  equal, not_equal, less, less_equal, greater, greater_equal,
-  logical_and, logical_or,
+  add,
+  subtract,
+  multiply,
+  divide,
+  remainder,
+  equal,
+  not_equal,
+  less,
+  less_equal,
+  greater,
+  greater_equal,
+  logical_and,
+  logical_or,
 };
 
 // The operator as written ("+", "<=", "and").
 const char* operator_text(UnaryOp op);
 const char* operator_text(BinaryOp op);
 
-struct NumberLiteral { double value = 0; };
-struct StringLiteral { std::string value; };  // escapes already resolved
-struct BoolLiteral { bool value = false; };
-struct NameRef { std::string name; };
-struct VectorExpr { std::vector<ExprPtr> components; };  // (x, y, z): two or more
-struct ListExpr { std::vector<ExprPtr> elements; };      // [a, b]
-struct RecordField { Identifier name; ExprPtr value; };
-struct RecordExpr { std::vector<RecordField> fields; };  // {a = 1, b = 2}, insertion order
-struct UnaryExpr { UnaryOp op; ExprPtr operand; };
-struct BinaryExpr { BinaryOp op; ExprPtr left; ExprPtr right; };
-struct IfExpr { ExprPtr condition; ExprPtr then_branch; ExprPtr else_branch; };
+struct NumberLiteral {
+  double value = 0;
+};
+struct StringLiteral {
+  std::string value;
+};  // escapes already resolved
+struct BoolLiteral {
+  bool value = false;
+};
+struct NameRef {
+  std::string name;
+};
+struct VectorExpr {
+  std::vector<ExprPtr> components;
+};  // (x, y, z): two or more
+struct ListExpr {
+  std::vector<ExprPtr> elements;
+};  // [a, b]
+struct RecordField {
+  Identifier name;
+  ExprPtr value;
+};
+struct RecordExpr {
+  std::vector<RecordField> fields;
+};  // {a = 1, b = 2}, insertion order
+struct UnaryExpr {
+  UnaryOp op;
+  ExprPtr operand;
+};
+struct BinaryExpr {
+  BinaryOp op;
+  ExprPtr left;
+  ExprPtr right;
+};
+struct IfExpr {
+  ExprPtr condition;
+  ExprPtr then_branch;
+  ExprPtr else_branch;
+};
 
 // An argument of a call: positional when `name` is empty, named (`count = 60`) otherwise.
 struct Argument {
   std::optional<Identifier> name;
   ExprPtr value;
 };
-struct CallExpr { ExprPtr callee; std::vector<Argument> arguments; };
-struct IndexExpr { ExprPtr target; ExprPtr index; };      // xs[i]
-struct FieldExpr { ExprPtr target; Identifier field; };   // r.field
+struct CallExpr {
+  ExprPtr callee;
+  std::vector<Argument> arguments;
+};
+struct IndexExpr {
+  ExprPtr target;
+  ExprPtr index;
+};  // xs[i]
+struct FieldExpr {
+  ExprPtr target;
+  Identifier field;
+};  // r.field
 
 // A parameter of a fn or lambda; `default_value` is null for a required parameter.
 struct Parameter {
@@ -61,7 +108,10 @@ struct Parameter {
   ExprPtr default_value;
 };
 // `x => body`, `(a, b) => body`; also the function of a `fn` statement (with defaults).
-struct LambdaExpr { std::vector<Parameter> parameters; ExprPtr body; };
+struct LambdaExpr {
+  std::vector<Parameter> parameters;
+  ExprPtr body;
+};
 
 using ExprNode = std::variant<NumberLiteral, StringLiteral, BoolLiteral, NameRef, VectorExpr,
                               ListExpr, RecordExpr, UnaryExpr, BinaryExpr, IfExpr, CallExpr,
@@ -80,14 +130,32 @@ std::string dump(const Expr& expr);
 
 // ---- Statements
 
-struct UseStatement { std::string module; SourceRange module_range; };  // use "profiles"
+struct UseStatement {
+  std::string module;
+  SourceRange module_range;
+};  // use "profiles"
 // `name = value`, or `param name = value` when `is_param`.
-struct BindingStatement { Identifier name; ExprPtr value; bool is_param = false; };
+struct BindingStatement {
+  Identifier name;
+  ExprPtr value;
+  bool is_param = false;
+};
 // fn name(a, b = 1) = body; `function` holds a LambdaExpr.
-struct FnStatement { Identifier name; ExprPtr function; };
-struct SaveStatement { ExprPtr value; ExprPtr path; };    // save VALUE to PATH
-struct RenderStatement { ExprPtr value; ExprPtr path; };  // render VALUE to PATH
-struct ReportStatement { std::vector<ExprPtr> values; };  // report A, B, ...
+struct FnStatement {
+  Identifier name;
+  ExprPtr function;
+};
+struct SaveStatement {
+  ExprPtr value;
+  ExprPtr path;
+};  // save VALUE to PATH
+struct RenderStatement {
+  ExprPtr value;
+  ExprPtr path;
+};  // render VALUE to PATH
+struct ReportStatement {
+  std::vector<ExprPtr> values;
+};  // report A, B, ...
 
 using StatementNode = std::variant<UseStatement, BindingStatement, FnStatement, SaveStatement,
                                    RenderStatement, ReportStatement>;

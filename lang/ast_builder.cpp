@@ -13,18 +13,30 @@ using parse_tree::Kind;
 
 BinaryOp binary_op(Kind kind) {
   switch (kind) {
-    case Kind::add: return BinaryOp::add;
-    case Kind::subtract: return BinaryOp::subtract;
-    case Kind::multiply: return BinaryOp::multiply;
-    case Kind::divide: return BinaryOp::divide;
-    case Kind::remainder: return BinaryOp::remainder;
-    case Kind::equal: return BinaryOp::equal;
-    case Kind::not_equal: return BinaryOp::not_equal;
-    case Kind::less: return BinaryOp::less;
-    case Kind::less_equal: return BinaryOp::less_equal;
-    case Kind::greater: return BinaryOp::greater;
-    case Kind::greater_equal: return BinaryOp::greater_equal;
-    default: return BinaryOp::add;
+    case Kind::add:
+      return BinaryOp::add;
+    case Kind::subtract:
+      return BinaryOp::subtract;
+    case Kind::multiply:
+      return BinaryOp::multiply;
+    case Kind::divide:
+      return BinaryOp::divide;
+    case Kind::remainder:
+      return BinaryOp::remainder;
+    case Kind::equal:
+      return BinaryOp::equal;
+    case Kind::not_equal:
+      return BinaryOp::not_equal;
+    case Kind::less:
+      return BinaryOp::less;
+    case Kind::less_equal:
+      return BinaryOp::less_equal;
+    case Kind::greater:
+      return BinaryOp::greater;
+    case Kind::greater_equal:
+      return BinaryOp::greater_equal;
+    default:
+      return BinaryOp::add;
   }
 }
 
@@ -48,18 +60,24 @@ void append_utf8(std::string& out, std::uint32_t code_point) {
 
 char simple_escape(char code) {
   switch (code) {
-    case 'n': return '\n';
-    case 't': return '\t';
-    case 'r': return '\r';
-    case '0': return '\0';
-    default: return code;  // '\\' and '"'
+    case 'n':
+      return '\n';
+    case 't':
+      return '\t';
+    case 'r':
+      return '\r';
+    case '0':
+      return '\0';
+    default:
+      return code;  // '\\' and '"'
   }
 }
 
 }  // namespace
 
 SourceRange AstBuilder::range(const Node& node) const {
-  return SourceRange{file_, {node.m_begin.byte, node.m_begin.line, node.m_begin.column},
+  return SourceRange{file_,
+                     {node.m_begin.byte, node.m_begin.line, node.m_begin.column},
                      {node.m_end.byte, node.m_end.line, node.m_end.column}};
 }
 
@@ -67,36 +85,58 @@ Identifier AstBuilder::identifier(const Node& node) const {
   return Identifier{node.string(), range(node)};
 }
 
-AstBuilder::Built AstBuilder::make(ExprNode node, SourceRange where, std::size_t child_depth) const {
+AstBuilder::Built AstBuilder::make(ExprNode node, SourceRange where,
+                                   std::size_t child_depth) const {
   if (child_depth + 1 > max_depth_) {
-    throw BuildError{where, fmt::format("expression too complex (more than {} levels deep)", max_depth_)};
+    throw BuildError{where,
+                     fmt::format("expression too complex (more than {} levels deep)", max_depth_)};
   }
   return Built{make_expr(std::move(node), std::move(where)), child_depth + 1};
 }
 
-ExprPtr AstBuilder::expression(const Node& node) const { return build(node).expr; }
+ExprPtr AstBuilder::expression(const Node& node) const {
+  return build(node).expr;
+}
 
 AstBuilder::Built AstBuilder::build(const Node& node) const {
   switch (node.kind) {
-    case Kind::number: return number(node);
-    case Kind::string_literal: return string(node);
-    case Kind::true_literal: return make(BoolLiteral{true}, range(node), 0);
-    case Kind::false_literal: return make(BoolLiteral{false}, range(node), 0);
-    case Kind::name: return make(NameRef{node.string()}, range(node), 0);
-    case Kind::parenthesized: return parenthesized(node);
-    case Kind::list_literal: return list(node);
-    case Kind::record_literal: return record(node);
-    case Kind::postfix: return postfix(node);
-    case Kind::unary: return prefix_chain(node, UnaryOp::negate);
-    case Kind::negation: return prefix_chain(node, UnaryOp::logical_not);
+    case Kind::number:
+      return number(node);
+    case Kind::string_literal:
+      return string(node);
+    case Kind::true_literal:
+      return make(BoolLiteral{true}, range(node), 0);
+    case Kind::false_literal:
+      return make(BoolLiteral{false}, range(node), 0);
+    case Kind::name:
+      return make(NameRef{node.string()}, range(node), 0);
+    case Kind::parenthesized:
+      return parenthesized(node);
+    case Kind::list_literal:
+      return list(node);
+    case Kind::record_literal:
+      return record(node);
+    case Kind::postfix:
+      return postfix(node);
+    case Kind::unary:
+      return prefix_chain(node, UnaryOp::negate);
+    case Kind::negation:
+      return prefix_chain(node, UnaryOp::logical_not);
     case Kind::product:
-    case Kind::sum: return binary_chain(node);
-    case Kind::comparison: return comparison(node);
-    case Kind::conjunction: return uniform_chain(node, BinaryOp::logical_and);
-    case Kind::disjunction: return uniform_chain(node, BinaryOp::logical_or);
-    case Kind::lambda: return lambda(node);
-    case Kind::if_expression: return conditional(node);
-    default: throw BuildError{range(node), "internal error: unexpected parse-tree node"};
+    case Kind::sum:
+      return binary_chain(node);
+    case Kind::comparison:
+      return comparison(node);
+    case Kind::conjunction:
+      return uniform_chain(node, BinaryOp::logical_and);
+    case Kind::disjunction:
+      return uniform_chain(node, BinaryOp::logical_or);
+    case Kind::lambda:
+      return lambda(node);
+    case Kind::if_expression:
+      return conditional(node);
+    default:
+      throw BuildError{range(node), "internal error: unexpected parse-tree node"};
   }
 }
 
@@ -177,7 +217,8 @@ AstBuilder::Built AstBuilder::record(const Node& node) const {
   for (const auto& field : node.children) {
     Identifier name = identifier(*field->children[0]);
     if (!seen.insert(name.name).second) {
-      throw BuildError{name.range, fmt::format("field '{}' appears twice in the record", name.name)};
+      throw BuildError{name.range,
+                       fmt::format("field '{}' appears twice in the record", name.name)};
     }
     Built value = build(*field->children[1]);
     depth = std::max(depth, value.depth);
@@ -243,8 +284,8 @@ AstBuilder::Built AstBuilder::uniform_chain(const Node& node, BinaryOp op) const
   for (std::size_t i = 1; i < node.children.size(); ++i) {
     Built right = build(*node.children[i]);
     const SourceRange where = span(current.expr->range, right.expr->range);
-    current = make(BinaryExpr{op, current.expr, right.expr}, where,
-                   std::max(current.depth, right.depth));
+    current =
+        make(BinaryExpr{op, current.expr, right.expr}, where, std::max(current.depth, right.depth));
   }
   return current;
 }
@@ -287,8 +328,8 @@ StatementPtr AstBuilder::fn_statement(const Node& node) const {
     parameters.push_back(std::move(declared));
   }
   Built body = build(*node.children.back());
-  Built function = make(LambdaExpr{std::move(parameters), body.expr}, range(node),
-                        std::max(depth, body.depth));
+  Built function =
+      make(LambdaExpr{std::move(parameters), body.expr}, range(node), std::max(depth, body.depth));
   FnStatement fn{identifier(*node.children[0]), function.expr};
   return std::make_shared<const Statement>(Statement{std::move(fn), range(node)});
 }
@@ -305,7 +346,8 @@ StatementPtr AstBuilder::statement(const Node& node) const {
     case Kind::binding:
       return make_statement(BindingStatement{identifier(*children[0]), expression(*children[1]),
                                              node.kind == Kind::param_statement});
-    case Kind::fn_statement: return fn_statement(node);
+    case Kind::fn_statement:
+      return fn_statement(node);
     case Kind::save_statement:
       return make_statement(SaveStatement{expression(*children[0]), expression(*children[1])});
     case Kind::render_statement:
@@ -315,7 +357,8 @@ StatementPtr AstBuilder::statement(const Node& node) const {
       for (const auto& child : children) report.values.push_back(expression(*child));
       return make_statement(std::move(report));
     }
-    default: throw BuildError{range(node), "internal error: unexpected statement node"};
+    default:
+      throw BuildError{range(node), "internal error: unexpected statement node"};
   }
 }
 

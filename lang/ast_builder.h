@@ -19,7 +19,8 @@ struct BuildError {
 
 class AstBuilder {
  public:
-  AstBuilder(SourceFilePtr file, std::size_t max_depth) : file_(std::move(file)), max_depth_(max_depth) {}
+  AstBuilder(SourceFilePtr file, std::size_t max_depth)
+      : file_(std::move(file)), max_depth_(max_depth) {}
 
   // `node` is the child of a statement_line root. Throws BuildError.
   StatementPtr statement(const parse_tree::Node& node) const;

@@ -25,12 +25,12 @@ void validate(const Builtin& builtin) {
   for (std::size_t i = 0; i < builtin.parameters.size(); ++i) {
     const ParameterSpec& parameter = builtin.parameters[i];
     if (!seen.insert(parameter.name).second) {
-      throw std::invalid_argument(fmt::format("builtin '{}': parameter '{}' appears twice",
-                                              builtin.name, parameter.name));
+      throw std::invalid_argument(
+          fmt::format("builtin '{}': parameter '{}' appears twice", builtin.name, parameter.name));
     }
     if (parameter.presence == Presence::rest && i + 1 != builtin.parameters.size()) {
-      throw std::invalid_argument(
-          fmt::format("builtin '{}': rest parameter '{}' must be last", builtin.name, parameter.name));
+      throw std::invalid_argument(fmt::format("builtin '{}': rest parameter '{}' must be last",
+                                              builtin.name, parameter.name));
     }
     if (parameter.presence == Presence::defaulted &&
         (!parameter.default_value || !parameter.type.accepts(*parameter.default_value))) {
@@ -47,7 +47,8 @@ void validate(const Builtin& builtin) {
 }  // namespace
 
 ParameterSpec required_param(std::string name, Type type, std::string doc) {
-  return ParameterSpec{std::move(name), std::move(type), Presence::required, std::nullopt, std::move(doc)};
+  return ParameterSpec{std::move(name), std::move(type), Presence::required, std::nullopt,
+                       std::move(doc)};
 }
 
 ParameterSpec default_param(std::string name, Type type, Value default_value, std::string doc) {
@@ -56,7 +57,8 @@ ParameterSpec default_param(std::string name, Type type, Value default_value, st
 }
 
 ParameterSpec optional_param(std::string name, Type type, std::string doc) {
-  return ParameterSpec{std::move(name), std::move(type), Presence::optional, std::nullopt, std::move(doc)};
+  return ParameterSpec{std::move(name), std::move(type), Presence::optional, std::nullopt,
+                       std::move(doc)};
 }
 
 ParameterSpec rest_param(std::string name, Type element_type, std::string doc) {
@@ -71,12 +73,17 @@ const Arguments::Entry& Arguments::entry(std::string_view name) const {
   for (const Entry& entry : entries_) {
     if (entry.spec->name == name) return entry;
   }
-  throw BuiltinError(fmt::format("internal error: '{}' has no parameter '{}'", builtin_->name, name));
+  throw BuiltinError(
+      fmt::format("internal error: '{}' has no parameter '{}'", builtin_->name, name));
 }
 
-bool Arguments::has(std::string_view name) const { return entry(name).value.has_value(); }
+bool Arguments::has(std::string_view name) const {
+  return entry(name).value.has_value();
+}
 
-bool Arguments::given(std::string_view name) const { return entry(name).given; }
+bool Arguments::given(std::string_view name) const {
+  return entry(name).given;
+}
 
 const Value& Arguments::get(std::string_view name) const {
   const Entry& found = entry(name);
@@ -84,7 +91,9 @@ const Value& Arguments::get(std::string_view name) const {
   return *found.value;
 }
 
-double Arguments::number(std::string_view name) const { return get(name).as_number(); }
+double Arguments::number(std::string_view name) const {
+  return get(name).as_number();
+}
 
 std::int64_t Arguments::integer(std::string_view name) const {
   const double value = number(name);
@@ -94,17 +103,29 @@ std::int64_t Arguments::integer(std::string_view name) const {
   return static_cast<std::int64_t>(value);
 }
 
-bool Arguments::boolean(std::string_view name) const { return get(name).as_bool(); }
+bool Arguments::boolean(std::string_view name) const {
+  return get(name).as_bool();
+}
 
-const std::string& Arguments::string(std::string_view name) const { return get(name).as_string(); }
+const std::string& Arguments::string(std::string_view name) const {
+  return get(name).as_string();
+}
 
-const Vector& Arguments::vector(std::string_view name) const { return get(name).as_vector(); }
+const Vector& Arguments::vector(std::string_view name) const {
+  return get(name).as_vector();
+}
 
-const List& Arguments::list(std::string_view name) const { return get(name).as_list(); }
+const List& Arguments::list(std::string_view name) const {
+  return get(name).as_list();
+}
 
-const Record& Arguments::record(std::string_view name) const { return get(name).as_record(); }
+const Record& Arguments::record(std::string_view name) const {
+  return get(name).as_record();
+}
 
-const SourceRange& Arguments::range(std::string_view name) const { return entry(name).range; }
+const SourceRange& Arguments::range(std::string_view name) const {
+  return entry(name).range;
+}
 
 void Arguments::fail(std::string_view name, const std::string& message) const {
   throw BuiltinError(std::string(name), message);
@@ -124,8 +145,8 @@ std::optional<std::string_view> Arguments::at_most_one_of(
   for (const auto name : names) {
     if (!has(name)) continue;
     if (present) {
-      fail(name, fmt::format("give only one of {} ('{}' is already given)", join_names(names),
-                             *present));
+      fail(name,
+           fmt::format("give only one of {} ('{}' is already given)", join_names(names), *present));
     }
     present = name;
   }
@@ -135,8 +156,8 @@ std::optional<std::string_view> Arguments::at_most_one_of(
 double CallContext::call_number(const Value& function, std::vector<Value> arguments) {
   const Value result = call(function, std::move(arguments));
   if (!result.is_number()) {
-    throw BuiltinError(fmt::format("the function must return a number, not {}",
-                                   with_article(type_name(result))));
+    throw BuiltinError(
+        fmt::format("the function must return a number, not {}", with_article(type_name(result))));
   }
   return result.as_number();
 }
@@ -155,8 +176,9 @@ BuiltinModule& BuiltinModule::add_constant(Constant constant) {
 void BuiltinTable::add_module(const BuiltinModule& module) {
   auto insert = [&](const std::string& name, Entry entry) {
     if (entries_.count(name) > 0) {
-      throw std::invalid_argument(fmt::format("builtin '{}' of module '{}' is already defined by module '{}'",
-                                              name, module.name(), entries_.at(name).module));
+      throw std::invalid_argument(
+          fmt::format("builtin '{}' of module '{}' is already defined by module '{}'", name,
+                      module.name(), entries_.at(name).module));
     }
     entries_.emplace(name, std::move(entry));
   };
@@ -164,7 +186,8 @@ void BuiltinTable::add_module(const BuiltinModule& module) {
     insert(builtin.name, Entry{std::make_shared<const Builtin>(builtin), nullptr, module.name()});
   }
   for (const Constant& constant : module.constants()) {
-    insert(constant.name, Entry{nullptr, std::make_shared<const Constant>(constant), module.name()});
+    insert(constant.name,
+           Entry{nullptr, std::make_shared<const Constant>(constant), module.name()});
   }
 }
 

@@ -69,10 +69,14 @@ enum class Purity {
 };
 
 struct Builtin {
-  Builtin(std::string name_, std::vector<ParameterSpec> parameters_, Type result_, BuiltinFunction function_,
-          std::string doc_ = {}, Purity purity_ = Purity::pure)
-      : name(std::move(name_)), parameters(std::move(parameters_)), result(std::move(result_)),
-        function(std::move(function_)), doc(std::move(doc_)), purity(purity_) {}
+  Builtin(std::string name_, std::vector<ParameterSpec> parameters_, Type result_,
+          BuiltinFunction function_, std::string doc_ = {}, Purity purity_ = Purity::pure)
+      : name(std::move(name_)),
+        parameters(std::move(parameters_)),
+        result(std::move(result_)),
+        function(std::move(function_)),
+        doc(std::move(doc_)),
+        purity(purity_) {}
 
   std::string name;
   std::vector<ParameterSpec> parameters;
@@ -139,7 +143,8 @@ class Arguments {
   // do ("give exactly one of count, step or adaptive").
   std::string_view exactly_one_of(std::initializer_list<std::string_view> names) const;
   // The parameter of `names` that has a value, if any; an error when several do.
-  std::optional<std::string_view> at_most_one_of(std::initializer_list<std::string_view> names) const;
+  std::optional<std::string_view> at_most_one_of(
+      std::initializer_list<std::string_view> names) const;
 
  private:
   const Entry& entry(std::string_view name) const;

@@ -29,7 +29,7 @@ const char* outcome_name(EvaluationRecord::Outcome outcome);
 
 struct CacheEntry {
   Value value;
-  Fingerprint fingerprint;     // what readers of the value key on (the key, for pure values)
+  Fingerprint fingerprint;      // what readers of the value key on (the key, for pure values)
   std::uint64_t last_used = 0;  // the evaluation generation that last used it
 };
 

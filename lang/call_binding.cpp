@@ -45,7 +45,8 @@ class Binder {
   }
 
   void bind_positional(std::size_t argument, std::size_t& next) {
-    while (next < parameters_.size() && !parameters_[next].rest && !result_.arguments[next].empty()) ++next;
+    while (next < parameters_.size() && !parameters_[next].rest && !result_.arguments[next].empty())
+      ++next;
     if (next >= parameters_.size()) {
       problem(arguments_[argument].value_range,
               fmt::format("too many arguments to '{}': it takes {}", callee_, capacity()));
@@ -63,13 +64,15 @@ class Binder {
       std::vector<std::string> names;
       for (const auto& parameter : parameters_) names.push_back(parameter.name);
       problem(arguments_[argument].name_range,
-              fmt::format("'{}' has no parameter named '{}'{}", callee_, name, did_you_mean(name, names)));
+              fmt::format("'{}' has no parameter named '{}'{}", callee_, name,
+                          did_you_mean(name, names)));
       return;
     }
     const auto index = static_cast<std::size_t>(found - parameters_.begin());
     if (found->rest) {
       problem(arguments_[argument].name_range,
-              fmt::format("'{}' collects the positional arguments of '{}' and cannot be named", name, callee_));
+              fmt::format("'{}' collects the positional arguments of '{}' and cannot be named",
+                          name, callee_));
     } else if (!result_.arguments[index].empty()) {
       problem(arguments_[argument].name_range, fmt::format("argument '{}' is given twice", name));
     } else {

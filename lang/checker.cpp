@@ -47,7 +47,8 @@ Components strongly_connected_components(const Program& program) {
       }
       const std::size_t finished = node;
       frames.pop_back();
-      if (!frames.empty()) low[frames.back().first] = std::min(low[frames.back().first], low[finished]);
+      if (!frames.empty())
+        low[frames.back().first] = std::min(low[frames.back().first], low[finished]);
       if (low[finished] != index[finished]) continue;
       std::vector<std::size_t> component;
       std::size_t member = 0;
@@ -96,7 +97,8 @@ class TypeTable {
     for (std::size_t root = 0; root < types_.size(); ++root) fill(root, cyclic, done);
   }
 
-  std::optional<Type> infer(const Expr& expr, std::size_t unit, const std::vector<std::string>& locals) const {
+  std::optional<Type> infer(const Expr& expr, std::size_t unit,
+                            const std::vector<std::string>& locals) const {
     return std::visit([&](const auto& node) { return visit(node, unit, locals); }, expr.node);
   }
 
@@ -106,7 +108,8 @@ class TypeTable {
     std::vector<std::pair<std::size_t, std::size_t>> frames{{root, 0}};
     while (!frames.empty()) {
       auto& [node, edge] = frames.back();
-      if (done[node] || cyclic[node] || program_.definition(node).kind == DefinitionKind::function) {
+      if (done[node] || cyclic[node] ||
+          program_.definition(node).kind == DefinitionKind::function) {
         done[node] = true;
         frames.pop_back();
         continue;
@@ -129,28 +132,48 @@ class TypeTable {
     return std::find(locals.begin(), locals.end(), name) != locals.end();
   }
 
-  std::optional<Type> visit(const NumberLiteral&, std::size_t, const Locals&) const { return Type::number(); }
-  std::optional<Type> visit(const StringLiteral&, std::size_t, const Locals&) const { return Type::string(); }
-  std::optional<Type> visit(const BoolLiteral&, std::size_t, const Locals&) const { return Type::boolean(); }
+  std::optional<Type> visit(const NumberLiteral&, std::size_t, const Locals&) const {
+    return Type::number();
+  }
+  std::optional<Type> visit(const StringLiteral&, std::size_t, const Locals&) const {
+    return Type::string();
+  }
+  std::optional<Type> visit(const BoolLiteral&, std::size_t, const Locals&) const {
+    return Type::boolean();
+  }
   std::optional<Type> visit(const VectorExpr& v, std::size_t, const Locals&) const {
     return Type::vector(v.components.size());
   }
-  std::optional<Type> visit(const ListExpr&, std::size_t, const Locals&) const { return Type::list(); }
-  std::optional<Type> visit(const RecordExpr&, std::size_t, const Locals&) const { return Type::record(); }
-  std::optional<Type> visit(const LambdaExpr&, std::size_t, const Locals&) const { return Type::function(); }
-  std::optional<Type> visit(const IndexExpr&, std::size_t, const Locals&) const { return std::nullopt; }
-  std::optional<Type> visit(const FieldExpr&, std::size_t, const Locals&) const { return std::nullopt; }
+  std::optional<Type> visit(const ListExpr&, std::size_t, const Locals&) const {
+    return Type::list();
+  }
+  std::optional<Type> visit(const RecordExpr&, std::size_t, const Locals&) const {
+    return Type::record();
+  }
+  std::optional<Type> visit(const LambdaExpr&, std::size_t, const Locals&) const {
+    return Type::function();
+  }
+  std::optional<Type> visit(const IndexExpr&, std::size_t, const Locals&) const {
+    return std::nullopt;
+  }
+  std::optional<Type> visit(const FieldExpr&, std::size_t, const Locals&) const {
+    return std::nullopt;
+  }
 
   std::optional<Type> visit(const NameRef& name, std::size_t unit, const Locals& locals) const {
     if (is_local(locals, name.name)) return std::nullopt;
     const Resolution resolution = program_.resolve(unit, name.name, NameRole::value);
     switch (resolution.kind) {
       case Resolution::Kind::definition:
-        if (program_.definition(resolution.definition).kind == DefinitionKind::function) return Type::function();
+        if (program_.definition(resolution.definition).kind == DefinitionKind::function)
+          return Type::function();
         return types_[resolution.definition];
-      case Resolution::Kind::builtin: return Type::function();
-      case Resolution::Kind::constant: return type_of(resolution.constant->value);
-      case Resolution::Kind::none: return std::nullopt;
+      case Resolution::Kind::builtin:
+        return Type::function();
+      case Resolution::Kind::constant:
+        return type_of(resolution.constant->value);
+      case Resolution::Kind::none:
+        return std::nullopt;
     }
     return std::nullopt;
   }
@@ -159,7 +182,8 @@ class TypeTable {
     const auto* callee = std::get_if<NameRef>(&call.callee->node);
     if (!callee || is_local(locals, callee->name)) return std::nullopt;
     const Resolution resolution = program_.resolve(unit, callee->name, NameRole::call);
-    if (resolution.kind != Resolution::Kind::builtin || resolution.builtin->result.is_any()) return std::nullopt;
+    if (resolution.kind != Resolution::Kind::builtin || resolution.builtin->result.is_any())
+      return std::nullopt;
     return resolution.builtin->result;
   }
 
@@ -168,27 +192,32 @@ class TypeTable {
     return infer(*unary.operand, unit, locals);
   }
 
-  std::optional<Type> visit(const IfExpr& conditional, std::size_t unit, const Locals& locals) const {
+  std::optional<Type> visit(const IfExpr& conditional, std::size_t unit,
+                            const Locals& locals) const {
     const auto a = infer(*conditional.then_branch, unit, locals);
     const auto b = infer(*conditional.else_branch, unit, locals);
     if (a && b && a->describe() == b->describe()) return a;
     return std::nullopt;
   }
 
-  std::optional<Type> visit(const BinaryExpr& binary, std::size_t unit, const Locals& locals) const {
+  std::optional<Type> visit(const BinaryExpr& binary, std::size_t unit,
+                            const Locals& locals) const {
     switch (binary.op) {
       case BinaryOp::add:
       case BinaryOp::subtract:
       case BinaryOp::multiply:
       case BinaryOp::divide:
-      case BinaryOp::remainder: break;
-      default: return Type::boolean();
+      case BinaryOp::remainder:
+        break;
+      default:
+        return Type::boolean();
     }
     const auto left = infer(*binary.left, unit, locals);
     const auto right = infer(*binary.right, unit, locals);
     if (!left || !right) return std::nullopt;
     const Type number = Type::number();
-    if (left->describe() == number.describe() && right->describe() == number.describe()) return number;
+    if (left->describe() == number.describe() && right->describe() == number.describe())
+      return number;
     return std::nullopt;
   }
 
@@ -198,7 +227,8 @@ class TypeTable {
 
 class ExpressionChecker {
  public:
-  ExpressionChecker(const Program& program, const TypeTable& types, Diagnostics& diagnostics, std::size_t unit)
+  ExpressionChecker(const Program& program, const TypeTable& types, Diagnostics& diagnostics,
+                    std::size_t unit)
       : program_(program), types_(types), diagnostics_(diagnostics), unit_(unit) {}
 
   void check(const Expr& expr) { walk(expr); }
@@ -217,7 +247,8 @@ class ExpressionChecker {
   void undefined(const std::string& name, const SourceRange& range) {
     std::vector<std::string> candidates = program_.visible_names(unit_);
     candidates.insert(candidates.end(), locals_.begin(), locals_.end());
-    diagnostics_.error(range, fmt::format("undefined name '{}'{}", name, did_you_mean(name, candidates)));
+    diagnostics_.error(range,
+                       fmt::format("undefined name '{}'{}", name, did_you_mean(name, candidates)));
   }
 
   void visit(const NumberLiteral&, const Expr&) {}
@@ -270,12 +301,14 @@ class ExpressionChecker {
     bool defaulted = false;
     for (const auto& parameter : lambda.parameters) {
       if (!seen.insert(parameter.name.name).second) {
-        diagnostics_.error(parameter.name.range, fmt::format("parameter '{}' appears twice", parameter.name.name));
+        diagnostics_.error(parameter.name.range,
+                           fmt::format("parameter '{}' appears twice", parameter.name.name));
       }
       if (defaulted && !parameter.default_value) {
-        diagnostics_.error(parameter.name.range,
-                           fmt::format("parameter '{}' needs a default value: it follows a parameter with one",
-                                       parameter.name.name));
+        diagnostics_.error(
+            parameter.name.range,
+            fmt::format("parameter '{}' needs a default value: it follows a parameter with one",
+                        parameter.name.name));
       }
       defaulted |= parameter.default_value != nullptr;
     }
@@ -296,14 +329,19 @@ class ExpressionChecker {
     if (is_local(name->name)) return;
     const Resolution resolution = program_.resolve(unit_, name->name, NameRole::call);
     switch (resolution.kind) {
-      case Resolution::Kind::none: undefined(name->name, call.callee->range); return;
-      case Resolution::Kind::builtin: check_builtin_call(call, name->name, *resolution.builtin); return;
+      case Resolution::Kind::none:
+        undefined(name->name, call.callee->range);
+        return;
+      case Resolution::Kind::builtin:
+        check_builtin_call(call, name->name, *resolution.builtin);
+        return;
       case Resolution::Kind::constant:
         diagnostics_.error(call.callee->range,
                            fmt::format("'{}' is not a function: it is {}", name->name,
                                        with_article(type_name(resolution.constant->value))));
         return;
-      case Resolution::Kind::definition: break;
+      case Resolution::Kind::definition:
+        break;
     }
     const Definition& definition = program_.definition(resolution.definition);
     if (const auto* lambda = std::get_if<LambdaExpr>(&definition.value->node)) {
@@ -334,13 +372,15 @@ class ExpressionChecker {
     return arguments;
   }
 
-  CallBinding bind(const CallExpr& call, const std::string& callee, const std::vector<SignatureParameter>& parameters) {
+  CallBinding bind(const CallExpr& call, const std::string& callee,
+                   const std::vector<SignatureParameter>& parameters) {
     CallBinding binding = bind_call(callee, parameters, call_arguments(call), call.callee->range);
     for (const auto& problem : binding.problems) diagnostics_.error(problem.range, problem.message);
     return binding;
   }
 
-  void check_lambda_call(const CallExpr& call, const std::string& callee, const LambdaExpr& lambda) {
+  void check_lambda_call(const CallExpr& call, const std::string& callee,
+                         const LambdaExpr& lambda) {
     std::vector<SignatureParameter> parameters;
     for (const auto& parameter : lambda.parameters) {
       parameters.push_back({parameter.name.name, parameter.default_value == nullptr, false});
@@ -351,7 +391,8 @@ class ExpressionChecker {
   void check_builtin_call(const CallExpr& call, const std::string& callee, const Builtin& builtin) {
     std::vector<SignatureParameter> parameters;
     for (const auto& spec : builtin.parameters) {
-      parameters.push_back({spec.name, spec.presence == Presence::required, spec.presence == Presence::rest});
+      parameters.push_back(
+          {spec.name, spec.presence == Presence::required, spec.presence == Presence::rest});
     }
     const CallBinding binding = bind(call, callee, parameters);
     for (std::size_t p = 0; p < parameters.size(); ++p) {
@@ -361,11 +402,13 @@ class ExpressionChecker {
     }
   }
 
-  void check_argument_type(const Expr& argument, const ParameterSpec& spec, const std::string& callee) {
+  void check_argument_type(const Expr& argument, const ParameterSpec& spec,
+                           const std::string& callee) {
     const auto type = infer(argument);
     if (!type || spec.type.overlaps(*type)) return;
-    diagnostics_.error(argument.range, fmt::format("argument '{}' of '{}' must be {}, not {}", spec.name, callee,
-                                                   spec.type.describe(), type->describe()));
+    diagnostics_.error(argument.range,
+                       fmt::format("argument '{}' of '{}' must be {}, not {}", spec.name, callee,
+                                   spec.type.describe(), type->describe()));
   }
 
   const Program& program_;
@@ -378,7 +421,9 @@ class ExpressionChecker {
 class Checker {
  public:
   Checker(const Program& program, Diagnostics& diagnostics, const CheckOptions& options)
-      : program_(program), diagnostics_(diagnostics), options_(options),
+      : program_(program),
+        diagnostics_(diagnostics),
+        options_(options),
         cyclic_(program.definitions().size(), false) {}
 
   void check() {
@@ -405,9 +450,11 @@ class Checker {
       if (start == component.end()) continue;  // mutually recursive fns are fine
       for (const std::size_t member : component) cyclic_[member] = true;
       std::string path;
-      for (const std::size_t d : cycle_through(program_, *start, component)) path += program_.label(d) + " -> ";
+      for (const std::size_t d : cycle_through(program_, *start, component))
+        path += program_.label(d) + " -> ";
       path += program_.label(*start);
-      diagnostics_.error(program_.definition(*start).name_range, fmt::format("cycle among bindings: {}", path));
+      diagnostics_.error(program_.definition(*start).name_range,
+                         fmt::format("cycle among bindings: {}", path));
     }
   }
 
@@ -439,13 +486,14 @@ class Checker {
     return nullptr;
   }
 
-  void check_output(ExpressionChecker& expressions, const Expr& value, const Expr& path, const char* keyword) {
+  void check_output(ExpressionChecker& expressions, const Expr& value, const Expr& path,
+                    const char* keyword) {
     expressions.check(value);
     expressions.check(path);
     const auto type = expressions.infer(path);
     if (type && !type->overlaps(Type::string())) {
-      diagnostics_.error(path.range, fmt::format("the path of '{}' must be a string, not {}", keyword,
-                                                 type->describe()));
+      diagnostics_.error(path.range, fmt::format("the path of '{}' must be a string, not {}",
+                                                 keyword, type->describe()));
     }
   }
 
@@ -466,13 +514,15 @@ class Checker {
     for (std::size_t d = 0; d < program_.definitions().size(); ++d) {
       const Definition& definition = program_.definition(d);
       if (definition.unit == 0 && used.count(d) == 0) {
-        diagnostics_.warning(definition.name_range, fmt::format("'{}' is never used", definition.name));
+        diagnostics_.warning(definition.name_range,
+                             fmt::format("'{}' is never used", definition.name));
       }
     }
   }
 
   static std::vector<const Expr*> effect_expressions(const Statement& statement) {
-    if (const auto* save = std::get_if<SaveStatement>(&statement.node)) return {save->value.get(), save->path.get()};
+    if (const auto* save = std::get_if<SaveStatement>(&statement.node))
+      return {save->value.get(), save->path.get()};
     if (const auto* render = std::get_if<RenderStatement>(&statement.node)) {
       return {render->value.get(), render->path.get()};
     }

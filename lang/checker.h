@@ -25,6 +25,7 @@ struct CheckOptions {
   bool warn_unused = true;
 };
 
-void check_program(const Program& program, Diagnostics& diagnostics, const CheckOptions& options = {});
+void check_program(const Program& program, Diagnostics& diagnostics,
+                   const CheckOptions& options = {});
 
 }  // namespace fishbone::lang

@@ -1,6 +1,6 @@
 #pragma once
-// Diagnostics are API: `file:line:col: error: message`, then the source line, then a caret under the
-// span (`^~~~`), exactly as GCC and Clang print them. Tests pin the texts.
+// Diagnostics are API: `file:line:col: error: message`, then the source line, then a caret under
+// the span (`^~~~`), exactly as GCC and Clang print them. Tests pin the texts.
 //
 // A Diagnostics collector gathers every error, warning and note of one parse, check or run, in the
 // order they were found; a note belongs to the error or warning before it.

@@ -24,7 +24,8 @@ class EffectHost {
   // `save VALUE to PATH`: a mesh by extension (.obj .off .ply .stl), a record or metrics to .json.
   virtual void save(const Value& value, const std::string& path, const EffectContext& context) = 0;
   // `render VALUE to PATH`.
-  virtual void render(const Value& value, const std::string& path, const EffectContext& context) = 0;
+  virtual void render(const Value& value, const std::string& path,
+                      const EffectContext& context) = 0;
   // `report A, B, ...` (format_report makes the usual table).
   virtual void report(const std::vector<ReportItem>& items, const EffectContext& context) = 0;
   // After the effects of a run: commit() when every one succeeded, rollback() when one threw

@@ -12,39 +12,39 @@ constexpr std::uint64_t definition_tag = 1;
 constexpr std::uint64_t expression_tag = 2;
 
 bool is_trivial(const Expr& expr) {
-  return std::holds_alternative<NumberLiteral>(expr.node) || std::holds_alternative<StringLiteral>(expr.node) ||
-         std::holds_alternative<BoolLiteral>(expr.node) || std::holds_alternative<NameRef>(expr.node);
-}
-
-// The expression's text on one line, for records: runs of blanks become one space.
-std::string one_line(std::string_view text) {
-  std::string line;
-  for (const char c : text) {
-    const bool blank = c == ' ' || c == '\t' || c == '\n' || c == '\r';
-    if (blank && (line.empty() || line.back() == ' ')) continue;
-    line += blank ? ' ' : c;
-  }
-  while (!line.empty() && line.back() == ' ') line.pop_back();
-  return line;
+  return std::holds_alternative<NumberLiteral>(expr.node) ||
+         std::holds_alternative<StringLiteral>(expr.node) ||
+         std::holds_alternative<BoolLiteral>(expr.node) ||
+         std::holds_alternative<NameRef>(expr.node);
 }
 
 }  // namespace
 
 const char* outcome_name(EvaluationRecord::Outcome outcome) {
   switch (outcome) {
-    case EvaluationRecord::Outcome::computed: return "computed";
-    case EvaluationRecord::Outcome::cached: return "cached";
-    case EvaluationRecord::Outcome::failed: return "failed";
-    case EvaluationRecord::Outcome::skipped: return "skipped";
+    case EvaluationRecord::Outcome::computed:
+      return "computed";
+    case EvaluationRecord::Outcome::cached:
+      return "cached";
+    case EvaluationRecord::Outcome::failed:
+      return "failed";
+    case EvaluationRecord::Outcome::skipped:
+      return "skipped";
   }
   return "computed";
 }
 
 EvaluationPass::EvaluationPass(const Program& program, EvaluationCache& cache, Settings settings,
                                std::vector<EvaluationRecord>& records, Diagnostics& diagnostics)
-    : program_(program), cache_(cache), settings_(settings), records_(records), diagnostics_(diagnostics),
-      evaluator_(program, *this, settings.limits), states_(program.definitions().size(), State::pending),
-      values_(program.definitions().size()), fingerprints_(program.definitions().size()),
+    : program_(program),
+      cache_(cache),
+      settings_(settings),
+      records_(records),
+      diagnostics_(diagnostics),
+      evaluator_(program, *this, settings.limits),
+      states_(program.definitions().size(), State::pending),
+      values_(program.definitions().size()),
+      fingerprints_(program.definitions().size()),
       reaches_(program.definitions().size()) {}
 
 const Value& EvaluationPass::value_of(std::size_t definition) const {
@@ -77,7 +77,8 @@ EvaluationPass::Reach EvaluationPass::reach(const std::vector<std::size_t>& dire
 }
 
 const EvaluationPass::Reach& EvaluationPass::reach_of(std::size_t definition) {
-  if (!reaches_[definition]) reaches_[definition] = reach(program_.definition(definition).dependencies);
+  if (!reaches_[definition])
+    reaches_[definition] = reach(program_.definition(definition).dependencies);
   return *reaches_[definition];
 }
 
@@ -86,7 +87,8 @@ std::vector<std::size_t> EvaluationPass::dependency_order(const std::vector<std:
   std::vector<bool> visited(states_.size(), false);
   for (const std::size_t root : roots) {
     std::vector<std::size_t> starts{root};
-    if (program_.definition(root).kind == DefinitionKind::function) starts = reach_of(root).bindings;
+    if (program_.definition(root).kind == DefinitionKind::function)
+      starts = reach_of(root).bindings;
     for (const std::size_t start : starts) {
       if (visited[start]) continue;
       visited[start] = true;
@@ -133,8 +135,8 @@ void EvaluationPass::evaluate_definition(std::size_t d) {
     records_.push_back({program_.label(d), EvaluationRecord::Outcome::skipped, {}});
     return;
   }
-  const auto result = compute(definition.value, definition.unit, key_of(definition_tag, *definition.value, reach),
-                              program_.label(d));
+  const auto result = compute(definition.value, definition.unit,
+                              key_of(definition_tag, *definition.value, reach), program_.label(d));
   if (!result) {
     states_[d] = State::failed;
     return;
@@ -148,7 +150,8 @@ std::optional<Value> EvaluationPass::evaluate_expression(const ExprPtr& expr, st
   const Reach reach = this->reach(program_.dependencies_of(*expr, unit));
   if (!evaluate_definitions(reach.bindings)) return std::nullopt;
   if (!is_trivial(*expr)) {
-    const auto result = compute(expr, unit, key_of(expression_tag, *expr, reach), one_line(expr->range.text()));
+    const auto result =
+        compute(expr, unit, key_of(expression_tag, *expr, reach), one_line(expr->range.text()));
     if (!result) return std::nullopt;
     return result->first;
   }
@@ -180,9 +183,10 @@ Fingerprint EvaluationPass::key_of(std::uint64_t tag, const Expr& expr, const Re
   return hasher.finish();
 }
 
-std::optional<std::pair<Value, Fingerprint>> EvaluationPass::compute(const ExprPtr& expr, std::size_t unit,
-                                                                      const Fingerprint& key,
-                                                                      const std::string& label) {
+std::optional<std::pair<Value, Fingerprint>> EvaluationPass::compute(const ExprPtr& expr,
+                                                                     std::size_t unit,
+                                                                     const Fingerprint& key,
+                                                                     const std::string& label) {
   if (const auto cached = cache_.find(key); cached != cache_.end()) {
     cached->second.last_used = settings_.generation;
     records_.push_back({label, EvaluationRecord::Outcome::cached, {}});
@@ -197,8 +201,8 @@ std::optional<std::pair<Value, Fingerprint>> EvaluationPass::compute(const ExprP
   } catch (const std::exception& error) {  // a bug: still an error, never a crash
     diagnostics_.error(expr->range, fmt::format("internal error: {}", error.what()));
   }
-  const auto duration =
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start);
+  const auto duration = std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::steady_clock::now() - start);
   Observations observations = evaluator_.take_observations();
   diagnostics_.append(observations.warnings);
   if (!value) {

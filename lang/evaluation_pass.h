@@ -1,8 +1,8 @@
 #pragma once
 // Internal to the interpreter: one evaluation pass over a linked, checked program. Definitions are
-// evaluated in dependency order (an explicit stack: a long chain of bindings cannot overflow the C++
-// stack), each through the cache: its key is the structure of its expression plus the labels and
-// structures of the fns it reaches and the fingerprints of the bindings it reads.
+// evaluated in dependency order (an explicit stack: a long chain of bindings cannot overflow the
+// C++ stack), each through the cache: its key is the structure of its expression plus the labels
+// and structures of the fns it reaches and the fingerprints of the bindings it reads.
 //
 // An error is reported once, at the binding that failed; what depends on it is skipped silently.
 
@@ -21,7 +21,7 @@ class EvaluationPass : public TopLevel {
  public:
   struct Settings {
     EvaluationLimits limits;
-    std::uint64_t generation = 0;          // marks the cache entries this pass uses
+    std::uint64_t generation = 0;            // marks the cache entries this pass uses
     std::uint64_t* volatile_runs = nullptr;  // counts evaluations whose inputs had no stamp
   };
 
@@ -51,7 +51,8 @@ class EvaluationPass : public TopLevel {
   Fingerprint key_of(std::uint64_t tag, const Expr& expr, const Reach& reach) const;
   // Evaluates through the cache; the value and the fingerprint readers key on.
   std::optional<std::pair<Value, Fingerprint>> compute(const ExprPtr& expr, std::size_t unit,
-                                                       const Fingerprint& key, const std::string& label);
+                                                       const Fingerprint& key,
+                                                       const std::string& label);
 
   const Program& program_;
   EvaluationCache& cache_;

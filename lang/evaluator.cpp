@@ -12,7 +12,9 @@ namespace fishbone::lang {
 
 Environment::Environment(std::shared_ptr<const Environment> parent,
                          std::vector<std::pair<std::string, Value>> variables)
-    : parent_(std::move(parent)), variables_(std::move(variables)), depth_(parent_ ? parent_->depth() : 0) {
+    : parent_(std::move(parent)),
+      variables_(std::move(variables)),
+      depth_(parent_ ? parent_->depth() : 0) {
   for (const auto& variable : variables_) depth_ = std::max(depth_, variable.second.depth());
 }
 
@@ -27,10 +29,15 @@ const Value* Environment::find(std::string_view name) const {
 
 Closure::Closure(std::shared_ptr<const void> root, const Expr& lambda, EnvironmentPtr captured,
                  std::size_t unit, std::string name)
-    : root_(std::move(root)), expr_(&lambda), captured_(std::move(captured)), unit_(unit),
-      name_(std::move(name)), depth_(captured_ ? captured_->depth() + 1 : 0) {
+    : root_(std::move(root)),
+      expr_(&lambda),
+      captured_(std::move(captured)),
+      unit_(unit),
+      name_(std::move(name)),
+      depth_(captured_ ? captured_->depth() + 1 : 0) {
   if (depth_ > max_value_depth) {
-    throw ValueError(fmt::format("value nested too deeply (the limit is {} levels)", max_value_depth));
+    throw ValueError(
+        fmt::format("value nested too deeply (the limit is {} levels)", max_value_depth));
   }
 }
 
@@ -38,7 +45,9 @@ std::string Closure::describe() const {
   return name_.empty() ? "a lambda" : fmt::format("fn '{}'", name_);
 }
 
-std::string BuiltinCallable::describe() const { return fmt::format("builtin '{}'", builtin_->name); }
+std::string BuiltinCallable::describe() const {
+  return fmt::format("builtin '{}'", builtin_->name);
+}
 
 namespace {
 
@@ -61,7 +70,8 @@ struct Scope {
 // Counts nesting for as long as it lives.
 class DepthGuard {
  public:
-  DepthGuard(std::size_t& depth, std::size_t limit, const SourceRange& range, const char* what) : depth_(depth) {
+  DepthGuard(std::size_t& depth, std::size_t limit, const SourceRange& range, const char* what)
+      : depth_(depth) {
     if (++depth_ > limit) {
       --depth_;
       throw EvaluationError(range, fmt::format("{} (the limit is {})", what, limit));
@@ -77,7 +87,8 @@ class DepthGuard {
 
 std::vector<CallArgument> call_arguments(const std::vector<ArgumentValue>& arguments) {
   std::vector<CallArgument> slots;
-  for (const auto& argument : arguments) slots.push_back({argument.name, argument.name_range, argument.value_range});
+  for (const auto& argument : arguments)
+    slots.push_back({argument.name, argument.name_range, argument.value_range});
   return slots;
 }
 
@@ -86,14 +97,19 @@ std::vector<CallArgument> call_arguments(const std::vector<ArgumentValue>& argum
 class Evaluator::Impl {
  public:
   Impl(const Program& program, const TopLevel& top_level, EvaluationLimits limits)
-      : program_(program), top_level_(top_level), limits_(limits),
+      : program_(program),
+        top_level_(top_level),
+        limits_(limits),
         fn_values_(program.definitions().size()) {}
 
-  Value evaluate(const ExprPtr& expr, std::size_t unit) { return eval(*expr, Scope{nullptr, unit, expr}); }
+  Value evaluate(const ExprPtr& expr, std::size_t unit) {
+    return eval(*expr, Scope{nullptr, unit, expr});
+  }
 
   Value call(const Value& function, std::vector<Value> values, const SourceRange& call_site) {
     std::vector<ArgumentValue> arguments;
-    for (auto& value : values) arguments.push_back({std::nullopt, call_site, call_site, std::move(value)});
+    for (auto& value : values)
+      arguments.push_back({std::nullopt, call_site, call_site, std::move(value)});
     return call_value(function, std::move(arguments), call_site, call_site, "");
   }
 
@@ -111,7 +127,8 @@ class Evaluator::Impl {
 
  private:
   Value eval(const Expr& expr, const Scope& scope) {
-    const DepthGuard guard(nesting_, limits_.max_nesting, expr.range, "evaluation nested too deeply");
+    const DepthGuard guard(nesting_, limits_.max_nesting, expr.range,
+                           "evaluation nested too deeply");
     return std::visit([&](const auto& node) { return visit(node, expr, scope); }, expr.node);
   }
 
@@ -122,17 +139,21 @@ class Evaluator::Impl {
     return lookup(name.name, expr.range, scope, NameRole::value);
   }
 
-  Value lookup(const std::string& name, const SourceRange& range, const Scope& scope, NameRole role) {
+  Value lookup(const std::string& name, const SourceRange& range, const Scope& scope,
+               NameRole role) {
     if (scope.locals) {
       if (const Value* local = scope.locals->find(name)) return *local;
     }
     const Resolution resolution = program_.resolve(scope.unit, name, role);
     switch (resolution.kind) {
-      case Resolution::Kind::definition: return definition_value(resolution.definition);
+      case Resolution::Kind::definition:
+        return definition_value(resolution.definition);
       case Resolution::Kind::builtin:
         return Value::function(std::make_shared<const BuiltinCallable>(*resolution.builtin));
-      case Resolution::Kind::constant: return resolution.constant->value;
-      case Resolution::Kind::none: break;
+      case Resolution::Kind::constant:
+        return resolution.constant->value;
+      case Resolution::Kind::none:
+        break;
     }
     throw EvaluationError(range, fmt::format("undefined name '{}'", name));
   }
@@ -152,8 +173,9 @@ class Evaluator::Impl {
     for (const auto& component : vector.components) {
       const Value value = eval(*component, scope);
       if (!value.is_number()) {
-        throw EvaluationError(component->range, fmt::format("a vector's components must be numbers, not {}",
-                                                            with_article(type_name(value))));
+        throw EvaluationError(component->range,
+                              fmt::format("a vector's components must be numbers, not {}",
+                                          with_article(type_name(value))));
       }
       components.push_back(value.as_number());
     }
@@ -192,8 +214,9 @@ class Evaluator::Impl {
   bool boolean_operand(const Expr& operand, const Scope& scope, BinaryOp op) {
     const Value value = eval(operand, scope);
     if (!value.is_bool()) {
-      throw EvaluationError(operand.range, fmt::format("the operands of '{}' must be bools, not {}",
-                                                       operator_text(op), with_article(type_name(value))));
+      throw EvaluationError(operand.range,
+                            fmt::format("the operands of '{}' must be bools, not {}",
+                                        operator_text(op), with_article(type_name(value))));
     }
     return value.as_bool();
   }
@@ -225,7 +248,8 @@ class Evaluator::Impl {
 
   Value visit(const LambdaExpr&, const Expr& expr, const Scope& scope) {
     try {
-      return Value::function(std::make_shared<const Closure>(scope.root, expr, scope.locals, scope.unit, ""));
+      return Value::function(
+          std::make_shared<const Closure>(scope.root, expr, scope.locals, scope.unit, ""));
     } catch (const ValueError& error) {
       throw EvaluationError(expr.range, error.what());
     }
@@ -235,7 +259,8 @@ class Evaluator::Impl {
     const Value target = eval(*index.target, scope);
     const Value position = eval(*index.index, scope);
     if (!target.is_list() && !target.is_vector()) {
-      throw EvaluationError(expr.range, fmt::format("cannot index {}", with_article(type_name(target))));
+      throw EvaluationError(expr.range,
+                            fmt::format("cannot index {}", with_article(type_name(target))));
     }
     if (!position.is_number()) {
       throw EvaluationError(index.index->range, fmt::format("the index must be a number, not {}",
@@ -243,15 +268,17 @@ class Evaluator::Impl {
     }
     const double i = position.as_number();
     if (i != std::floor(i)) {
-      throw EvaluationError(index.index->range,
-                            fmt::format("the index must be a whole number, not {}", format_number(i)));
+      throw EvaluationError(
+          index.index->range,
+          fmt::format("the index must be a whole number, not {}", format_number(i)));
     }
     const std::size_t size = target.is_list() ? target.as_list().size() : target.as_vector().size();
     if (i < 0 || i >= static_cast<double>(size)) {
-      throw EvaluationError(index.index->range,
-                            fmt::format("index {} is out of range for {} of {} {}", format_number(i),
-                                        with_article(type_name(target)), size,
-                                        target.is_list() ? (size == 1 ? "element" : "elements") : "components"));
+      throw EvaluationError(
+          index.index->range,
+          fmt::format("index {} is out of range for {} of {} {}", format_number(i),
+                      with_article(type_name(target)), size,
+                      target.is_list() ? (size == 1 ? "element" : "elements") : "components"));
     }
     const auto at = static_cast<std::size_t>(i);
     return target.is_list() ? target.as_list()[at] : Value(target.as_vector()[at]);
@@ -265,13 +292,15 @@ class Evaluator::Impl {
     if (target.is_record()) record = target.as_record();
     if (target.is_object()) record = target.as_object()->to_record();
     if (!record) {
-      throw EvaluationError(field.field.range, fmt::format("{} has no fields", with_article(type_name(target))));
+      throw EvaluationError(field.field.range,
+                            fmt::format("{} has no fields", with_article(type_name(target))));
     }
     if (const Value* value = record->find(name)) return *value;
     std::vector<std::string> names;
     for (const auto& f : record->fields()) names.push_back(f.first);
-    throw EvaluationError(field.field.range, fmt::format("the {} has no field '{}'{}", type_name(target), name,
-                                                         did_you_mean(name, names)));
+    throw EvaluationError(field.field.range,
+                          fmt::format("the {} has no field '{}'{}", type_name(target), name,
+                                      did_you_mean(name, names)));
   }
 
   static Value vector_field(const Vector& vector, const Identifier& field) {
@@ -296,16 +325,19 @@ class Evaluator::Impl {
       }
       arguments.push_back(std::move(value));
     }
-    return call_value(callee, std::move(arguments), expr.range, call.callee->range, name ? name->name : "");
+    return call_value(callee, std::move(arguments), expr.range, call.callee->range,
+                      name ? name->name : "");
   }
 
-  Value call_value(const Value& callee, std::vector<ArgumentValue> arguments, const SourceRange& call_range,
-                   const SourceRange& callee_range, const std::string& written_name) {
+  Value call_value(const Value& callee, std::vector<ArgumentValue> arguments,
+                   const SourceRange& call_range, const SourceRange& callee_range,
+                   const std::string& written_name) {
     if (!callee.is_function()) {
-      throw EvaluationError(callee_range, written_name.empty()
-                                              ? fmt::format("cannot call {}", with_article(type_name(callee)))
-                                              : fmt::format("'{}' is not a function: it is {}", written_name,
-                                                            with_article(type_name(callee))));
+      throw EvaluationError(callee_range,
+                            written_name.empty()
+                                ? fmt::format("cannot call {}", with_article(type_name(callee)))
+                                : fmt::format("'{}' is not a function: it is {}", written_name,
+                                              with_article(type_name(callee))));
     }
     const CallablePtr& function = callee.as_function();
     if (const auto* closure = dynamic_cast<const Closure*>(function.get())) {
@@ -315,19 +347,24 @@ class Evaluator::Impl {
     return call_builtin(builtin, std::move(arguments), call_range, callee_range);
   }
 
-  Value call_closure(const Closure& closure, std::vector<ArgumentValue> arguments, const SourceRange& call_range,
-                     const SourceRange& callee_range, const std::string& written_name) {
+  Value call_closure(const Closure& closure, std::vector<ArgumentValue> arguments,
+                     const SourceRange& call_range, const SourceRange& callee_range,
+                     const std::string& written_name) {
     const LambdaExpr& lambda = closure.lambda();
     std::vector<SignatureParameter> parameters;
     for (const auto& parameter : lambda.parameters) {
       parameters.push_back({parameter.name.name, parameter.default_value == nullptr, false});
     }
-    const std::string callee = closure.name().empty() ? (written_name.empty() ? "the lambda" : written_name)
-                                                      : closure.name();
-    const CallBinding binding = bind_call(callee, parameters, call_arguments(arguments), callee_range);
-    if (!binding.problems.empty()) throw EvaluationError(binding.problems.front().range, binding.problems.front().message);
+    const std::string callee = closure.name().empty()
+                                   ? (written_name.empty() ? "the lambda" : written_name)
+                                   : closure.name();
+    const CallBinding binding =
+        bind_call(callee, parameters, call_arguments(arguments), callee_range);
+    if (!binding.problems.empty())
+      throw EvaluationError(binding.problems.front().range, binding.problems.front().message);
 
-    const DepthGuard guard(call_depth_, limits_.max_call_depth, call_range, "recursion too deep: too many nested calls");
+    const DepthGuard guard(call_depth_, limits_.max_call_depth, call_range,
+                           "recursion too deep: too many nested calls");
     std::vector<std::pair<std::string, Value>> variables;
     for (std::size_t p = 0; p < parameters.size(); ++p) {
       if (!binding.arguments[p].empty()) {
@@ -335,25 +372,28 @@ class Evaluator::Impl {
         continue;
       }
       // A default sees the parameters before it.
-      const Scope defaults{std::make_shared<const Environment>(closure.captured(), variables), closure.unit(),
-                           closure.root()};
-      variables.emplace_back(parameters[p].name, eval(*lambda.parameters[p].default_value, defaults));
+      const Scope defaults{std::make_shared<const Environment>(closure.captured(), variables),
+                           closure.unit(), closure.root()};
+      variables.emplace_back(parameters[p].name,
+                             eval(*lambda.parameters[p].default_value, defaults));
     }
-    const Scope body{std::make_shared<const Environment>(closure.captured(), std::move(variables)), closure.unit(),
-                     closure.root()};
+    const Scope body{std::make_shared<const Environment>(closure.captured(), std::move(variables)),
+                     closure.unit(), closure.root()};
     try {
       return eval(*lambda.body, body);
     } catch (EvaluationError& error) {
       if (error.notes().size() < limits_.max_trace) {
-        error.add_note(call_range, closure.name().empty() ? std::string("in a lambda called from here")
-                                                          : fmt::format("in fn '{}' called from here", closure.name()));
+        error.add_note(call_range,
+                       closure.name().empty()
+                           ? std::string("in a lambda called from here")
+                           : fmt::format("in fn '{}' called from here", closure.name()));
       }
       throw;
     }
   }
 
-  Value call_builtin(const Builtin& builtin, std::vector<ArgumentValue> arguments, const SourceRange& call_range,
-                     const SourceRange& callee_range);
+  Value call_builtin(const Builtin& builtin, std::vector<ArgumentValue> arguments,
+                     const SourceRange& call_range, const SourceRange& callee_range);
 
   const Program& program_;
   const TopLevel& top_level_;
@@ -381,7 +421,9 @@ class BuiltinCall : public CallContext {
   const std::string& script_folder() const override { return folder_; }
   const SourceRange& call_range() const override { return call_range_; }
   void add_input_stamp(std::string stamp) override { evaluator_.observe_stamp(std::move(stamp)); }
-  void warn(std::string message) override { evaluator_.observe_warning(call_range_, std::move(message)); }
+  void warn(std::string message) override {
+    evaluator_.observe_warning(call_range_, std::move(message));
+  }
 
  private:
   Evaluator::Impl& evaluator_;
@@ -389,20 +431,26 @@ class BuiltinCall : public CallContext {
   const std::string& folder_;
 };
 
-std::string argument_type_error(const ParameterSpec& spec, const std::string& builtin, const Value& value) {
-  return fmt::format("argument '{}' of '{}' must be {}, not {}", spec.name, builtin, spec.type.describe(),
-                     type_of(value).describe());
+std::string argument_type_error(const ParameterSpec& spec, const std::string& builtin,
+                                const Value& value) {
+  return fmt::format("argument '{}' of '{}' must be {}, not {}", spec.name, builtin,
+                     spec.type.describe(), type_of(value).describe());
 }
 
 // Binds evaluated arguments to a builtin's parameters, checking each against its type.
-std::vector<Arguments::Entry> builtin_entries(const Builtin& builtin, std::vector<ArgumentValue>& arguments,
-                                              const SourceRange& call_range, const SourceRange& callee_range) {
+std::vector<Arguments::Entry> builtin_entries(const Builtin& builtin,
+                                              std::vector<ArgumentValue>& arguments,
+                                              const SourceRange& call_range,
+                                              const SourceRange& callee_range) {
   std::vector<SignatureParameter> parameters;
   for (const auto& spec : builtin.parameters) {
-    parameters.push_back({spec.name, spec.presence == Presence::required, spec.presence == Presence::rest});
+    parameters.push_back(
+        {spec.name, spec.presence == Presence::required, spec.presence == Presence::rest});
   }
-  const CallBinding binding = bind_call(builtin.name, parameters, call_arguments(arguments), callee_range);
-  if (!binding.problems.empty()) throw EvaluationError(binding.problems.front().range, binding.problems.front().message);
+  const CallBinding binding =
+      bind_call(builtin.name, parameters, call_arguments(arguments), callee_range);
+  if (!binding.problems.empty())
+    throw EvaluationError(binding.problems.front().range, binding.problems.front().message);
   std::vector<Arguments::Entry> entries;
   for (std::size_t p = 0; p < builtin.parameters.size(); ++p) {
     const ParameterSpec& spec = builtin.parameters[p];
@@ -410,7 +458,8 @@ std::vector<Arguments::Entry> builtin_entries(const Builtin& builtin, std::vecto
     const auto& bound = binding.arguments[p];
     for (const std::size_t a : bound) {
       if (!spec.type.accepts(arguments[a].value)) {
-        throw EvaluationError(arguments[a].value_range, argument_type_error(spec, builtin.name, arguments[a].value));
+        throw EvaluationError(arguments[a].value_range,
+                              argument_type_error(spec, builtin.name, arguments[a].value));
       }
     }
     if (spec.presence == Presence::rest) {
@@ -418,7 +467,9 @@ std::vector<Arguments::Entry> builtin_entries(const Builtin& builtin, std::vecto
       for (const std::size_t a : bound) values.push_back(arguments[a].value);
       entry.value = Value::list(std::move(values));
       entry.given = !bound.empty();
-      if (!bound.empty()) entry.range = span(arguments[bound.front()].value_range, arguments[bound.back()].value_range);
+      if (!bound.empty())
+        entry.range =
+            span(arguments[bound.front()].value_range, arguments[bound.back()].value_range);
     } else if (!bound.empty()) {
       entry.value = arguments[bound.front()].value;
       entry.range = arguments[bound.front()].value_range;
@@ -431,7 +482,8 @@ std::vector<Arguments::Entry> builtin_entries(const Builtin& builtin, std::vecto
   return entries;
 }
 
-SourceRange error_range(const BuiltinError& error, const Arguments& arguments, const Builtin& builtin) {
+SourceRange error_range(const BuiltinError& error, const Arguments& arguments,
+                        const Builtin& builtin) {
   std::optional<std::string> parameter = error.parameter();
   if (const auto index = error.parameter_index(); index && *index < builtin.parameters.size()) {
     parameter = builtin.parameters[*index].name;
@@ -446,7 +498,8 @@ SourceRange error_range(const BuiltinError& error, const Arguments& arguments, c
 }  // namespace
 
 Value Evaluator::Impl::call_builtin(const Builtin& builtin, std::vector<ArgumentValue> arguments,
-                                    const SourceRange& call_range, const SourceRange& callee_range) {
+                                    const SourceRange& call_range,
+                                    const SourceRange& callee_range) {
   std::vector<Arguments::Entry> entries;
   try {
     entries = builtin_entries(builtin, arguments, call_range, callee_range);
@@ -467,8 +520,10 @@ Value Evaluator::Impl::call_builtin(const Builtin& builtin, std::vector<Argument
     throw EvaluationError(call_range, error.what());
   }
   if (!builtin.result.accepts(result)) {
-    throw EvaluationError(call_range, fmt::format("internal error: builtin '{}' returned {}, but its signature says {}",
-                                                  builtin.name, type_of(result).describe(), builtin.result.describe()));
+    throw EvaluationError(
+        call_range,
+        fmt::format("internal error: builtin '{}' returned {}, but its signature says {}",
+                    builtin.name, type_of(result).describe(), builtin.result.describe()));
   }
   return result;
 }
@@ -478,12 +533,17 @@ Evaluator::Evaluator(const Program& program, const TopLevel& top_level, Evaluati
 
 Evaluator::~Evaluator() = default;
 
-Value Evaluator::evaluate(const ExprPtr& expr, std::size_t unit) { return impl_->evaluate(expr, unit); }
+Value Evaluator::evaluate(const ExprPtr& expr, std::size_t unit) {
+  return impl_->evaluate(expr, unit);
+}
 
-Value Evaluator::call(const Value& function, std::vector<Value> arguments, const SourceRange& call_site) {
+Value Evaluator::call(const Value& function, std::vector<Value> arguments,
+                      const SourceRange& call_site) {
   return impl_->call(function, std::move(arguments), call_site);
 }
 
-Observations Evaluator::take_observations() { return impl_->take(); }
+Observations Evaluator::take_observations() {
+  return impl_->take();
+}
 
 }  // namespace fishbone::lang

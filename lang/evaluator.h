@@ -24,7 +24,8 @@ namespace fishbone::lang {
 // Lambda and fn parameters in scope: a chain of frames, shared by the closures that capture it.
 class Environment {
  public:
-  Environment(std::shared_ptr<const Environment> parent, std::vector<std::pair<std::string, Value>> variables);
+  Environment(std::shared_ptr<const Environment> parent,
+              std::vector<std::pair<std::string, Value>> variables);
   const Value* find(std::string_view name) const;
   // The deepest value held here or in a parent frame.
   std::size_t depth() const { return depth_; }
@@ -40,8 +41,8 @@ using EnvironmentPtr = std::shared_ptr<const Environment>;
 // tree that holds the lambda alive. Throws ValueError when what it captures nests too deeply.
 class Closure : public Callable {
  public:
-  Closure(std::shared_ptr<const void> root, const Expr& lambda, EnvironmentPtr captured, std::size_t unit,
-          std::string name);
+  Closure(std::shared_ptr<const void> root, const Expr& lambda, EnvironmentPtr captured,
+          std::size_t unit, std::string name);
   std::string describe() const override;  // "fn 'chamfer'" or "a lambda"
   std::size_t depth() const override { return depth_; }
 
@@ -81,9 +82,9 @@ class TopLevel {
 };
 
 struct EvaluationLimits {
-  std::size_t max_call_depth = 200;      // nested calls of fish functions
-  std::size_t max_nesting = 2000;        // nested expression evaluations, calls included
-  std::size_t max_trace = 8;             // trace notes kept on an error
+  std::size_t max_call_depth = 200;  // nested calls of fish functions
+  std::size_t max_nesting = 2000;    // nested expression evaluations, calls included
+  std::size_t max_trace = 8;         // trace notes kept on an error
 };
 
 // What an evaluation observed besides its value.

@@ -85,7 +85,9 @@ class StructureHasher {
 
 }  // namespace
 
-std::string Fingerprint::hex() const { return fmt::format("{:016x}{:016x}", high, low); }
+std::string Fingerprint::hex() const {
+  return fmt::format("{:016x}{:016x}", high, low);
+}
 
 Hasher& Hasher::add(std::uint64_t value) {
   high_ = mix(high_ ^ (value + 0x9E3779B97F4A7C15ull));

@@ -16,6 +16,8 @@
 
 namespace fishbone::lang::grammar {
 
+// clang-format off
+
 using tao::pegtl::at;
 using tao::pegtl::digit;
 using tao::pegtl::eof;
@@ -285,5 +287,7 @@ struct errors {
   template <typename Rule> static constexpr const char* message = error_message<Rule>;
   template <typename Rule> static constexpr bool raise_on_failure = false;
 };
+
+// clang-format on
 
 }  // namespace fishbone::lang::grammar

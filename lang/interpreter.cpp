@@ -17,12 +17,14 @@ std::string_view trim(std::string_view text) {
 
 // The name a statement defines, if it defines one.
 std::optional<std::string> defined_name(const Statement& statement) {
-  if (const auto* binding = std::get_if<BindingStatement>(&statement.node)) return binding->name.name;
+  if (const auto* binding = std::get_if<BindingStatement>(&statement.node))
+    return binding->name.name;
   if (const auto* fn = std::get_if<FnStatement>(&statement.node)) return fn->name.name;
   return std::nullopt;
 }
 
-std::vector<StatementPtr> with_statement(std::vector<StatementPtr> statements, const StatementPtr& statement) {
+std::vector<StatementPtr> with_statement(std::vector<StatementPtr> statements,
+                                         const StatementPtr& statement) {
   if (const auto name = defined_name(*statement)) {
     for (auto& existing : statements) {
       if (defined_name(*existing) == name) {
@@ -41,7 +43,8 @@ std::vector<StatementPtr> with_statement(std::vector<StatementPtr> statements, c
   return statements;
 }
 
-std::vector<std::string> labels(const Program& program, const std::vector<std::size_t>& definitions) {
+std::vector<std::string> labels(const Program& program,
+                                const std::vector<std::size_t>& definitions) {
   std::vector<std::string> names;
   for (const std::size_t d : definitions) names.push_back(program.label(d));
   std::sort(names.begin(), names.end());
@@ -50,10 +53,12 @@ std::vector<std::string> labels(const Program& program, const std::vector<std::s
 
 }  // namespace
 
-Interpreter::Interpreter(const BuiltinTable& builtins, ModuleProvider& modules, InterpreterOptions options)
+Interpreter::Interpreter(const BuiltinTable& builtins, ModuleProvider& modules,
+                         InterpreterOptions options)
     : builtins_(builtins), modules_(modules), options_(options) {}
 
-bool Interpreter::load(std::string name, std::string text, std::string folder, Diagnostics& diagnostics) {
+bool Interpreter::load(std::string name, std::string text, std::string folder,
+                       Diagnostics& diagnostics) {
   Diagnostics parse;
   Script script = parse_script(make_source(name, std::move(text)), parse, options_.parse);
   name_ = std::move(name);
@@ -74,10 +79,12 @@ bool Interpreter::set_param(std::string_view assignment, Diagnostics& diagnostic
   }
   const std::string_view name = trim(assignment.substr(0, equals));
   const auto name_begin = static_cast<std::size_t>(name.data() - assignment.data());
-  const ExprPtr value = parse_expression(file, diagnostics, equals + 1, std::nullopt, options_.parse);
+  const ExprPtr value =
+      parse_expression(file, diagnostics, equals + 1, std::nullopt, options_.parse);
   if (!value) return false;
   Override override{std::string(name), std::string(trim(assignment.substr(equals + 1))),
-                    ParamOverride{std::string(name), range_of(file, name_begin, name_begin + name.size()), value}};
+                    ParamOverride{std::string(name),
+                                  range_of(file, name_begin, name_begin + name.size()), value}};
   const auto existing = std::find_if(overrides_.begin(), overrides_.end(),
                                      [&](const Override& o) { return o.name == override.name; });
   if (existing != overrides_.end()) {
@@ -95,10 +102,12 @@ ScriptInput Interpreter::input(std::vector<StatementPtr> statements) const {
   return script;
 }
 
-std::optional<Program> Interpreter::checked_program(std::vector<StatementPtr> statements, Diagnostics& diagnostics,
+std::optional<Program> Interpreter::checked_program(std::vector<StatementPtr> statements,
+                                                    Diagnostics& diagnostics,
                                                     bool warn_unused) const {
   Diagnostics found;
-  Program program = link_program(input(std::move(statements)), builtins_, modules_, found, options_.parse);
+  Program program =
+      link_program(input(std::move(statements)), builtins_, modules_, found, options_.parse);
   CheckOptions check = options_.check;
   check.warn_unused = check.warn_unused && warn_unused;
   check_program(program, found, check);
@@ -138,7 +147,8 @@ bool Interpreter::evaluate_all(Diagnostics& diagnostics) {
   if (!ensure_program(diagnostics)) return false;
   records_.clear();
   ++generation_;
-  EvaluationPass pass(*program_, cache_, {options_.evaluation, generation_, &volatile_runs_}, records_, diagnostics);
+  EvaluationPass pass(*program_, cache_, {options_.evaluation, generation_, &volatile_runs_},
+                      records_, diagnostics);
   std::vector<std::size_t> roots;
   for (std::size_t d = 0; d < program_->definitions().size(); ++d) {
     const Definition& definition = program_->definition(d);
@@ -181,7 +191,8 @@ ExprPtr path_of(const Statement& statement) {
 }
 
 // Evaluates what the effect needs; nothing when something failed (reported).
-std::optional<PreparedEffect> prepare(const Statement& statement, EvaluationPass& pass, Diagnostics& diagnostics) {
+std::optional<PreparedEffect> prepare(const Statement& statement, EvaluationPass& pass,
+                                      Diagnostics& diagnostics) {
   PreparedEffect effect{&statement, {}, {}};
   bool ok = true;
   for (const auto& expr : values_of(statement)) {
@@ -192,8 +203,9 @@ std::optional<PreparedEffect> prepare(const Statement& statement, EvaluationPass
   if (const ExprPtr path = path_of(statement)) {
     const auto value = pass.evaluate_expression(path, 0);
     if (value && !value->is_string()) {
-      diagnostics.error(path->range, fmt::format("the path of '{}' must be a string, not {}",
-                                                 statement_keyword(statement), with_article(type_name(*value))));
+      diagnostics.error(path->range,
+                        fmt::format("the path of '{}' must be a string, not {}",
+                                    statement_keyword(statement), with_article(type_name(*value))));
     }
     ok &= value && value->is_string();
     if (ok) effect.path = value->as_string();
@@ -211,7 +223,8 @@ void perform(const PreparedEffect& effect, EffectHost& host, const EffectContext
   } else {
     const auto& exprs = std::get<ReportStatement>(statement.node).values;
     std::vector<ReportItem> items;
-    for (std::size_t i = 0; i < exprs.size(); ++i) items.push_back({std::string(exprs[i]->range.text()), effect.values[i]});
+    for (std::size_t i = 0; i < exprs.size(); ++i)
+      items.push_back({one_line(exprs[i]->range.text()), effect.values[i]});
     host.report(items, context);
   }
 }
@@ -222,7 +235,8 @@ bool Interpreter::run_effects(const Program& program, const std::vector<const St
                               EffectHost& host, Diagnostics& diagnostics) {
   records_.clear();
   ++generation_;
-  EvaluationPass pass(program, cache_, {options_.evaluation, generation_, &volatile_runs_}, records_, diagnostics);
+  EvaluationPass pass(program, cache_, {options_.evaluation, generation_, &volatile_runs_},
+                      records_, diagnostics);
   std::vector<PreparedEffect> prepared;
   bool ok = true;
   for (const Statement* statement : effects) {
@@ -257,17 +271,20 @@ std::optional<Value> Interpreter::evaluate(std::string_view expression, Diagnost
   if (!program) return std::nullopt;
   records_.clear();
   ++generation_;
-  EvaluationPass pass(*program, cache_, {options_.evaluation, generation_, &volatile_runs_}, records_, diagnostics);
+  EvaluationPass pass(*program, cache_, {options_.evaluation, generation_, &volatile_runs_},
+                      records_, diagnostics);
   return pass.evaluate_expression(expr, 0);
 }
 
-bool Interpreter::execute(std::string_view statement_text, EffectHost& host, Diagnostics& diagnostics) {
+bool Interpreter::execute(std::string_view statement_text, EffectHost& host,
+                          Diagnostics& diagnostics) {
   if (syntax_errors_) {
     diagnostics.error({}, "the script has syntax errors; fix them and load it again");
     return false;
   }
   Diagnostics syntax;
-  const Script parsed = parse_script(make_source("<input>", std::string(statement_text)), syntax, options_.parse);
+  const Script parsed =
+      parse_script(make_source("<input>", std::string(statement_text)), syntax, options_.parse);
   diagnostics.append(syntax);
   if (syntax.has_errors()) return false;
   for (const StatementPtr& statement : parsed.statements) {
@@ -305,7 +322,8 @@ std::vector<std::string> Interpreter::dependents(std::string_view name) {
   std::vector<std::size_t> readers;
   for (std::size_t d = 0; d < program_->definitions().size(); ++d) {
     const auto& dependencies = program_->definition(d).dependencies;
-    if (d != *index && std::find(dependencies.begin(), dependencies.end(), *index) != dependencies.end()) {
+    if (d != *index &&
+        std::find(dependencies.begin(), dependencies.end(), *index) != dependencies.end()) {
       readers.push_back(d);
     }
   }
@@ -342,9 +360,10 @@ std::string Interpreter::script_text() const {
   std::string text;
   for (const auto& statement : statements_) {
     const auto* binding = std::get_if<BindingStatement>(&statement->node);
-    const auto override = std::find_if(overrides_.begin(), overrides_.end(), [&](const Override& o) {
-      return binding && binding->is_param && o.name == binding->name.name;
-    });
+    const auto override =
+        std::find_if(overrides_.begin(), overrides_.end(), [&](const Override& o) {
+          return binding && binding->is_param && o.name == binding->name.name;
+        });
     if (override != overrides_.end()) {
       text += fmt::format("param {} = {}\n", binding->name.name, override->text);
     } else {

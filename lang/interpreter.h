@@ -47,7 +47,8 @@ struct ParamInfo {
 class Interpreter {
  public:
   // `builtins` and `modules` must outlive the interpreter.
-  Interpreter(const BuiltinTable& builtins, ModuleProvider& modules, InterpreterOptions options = {});
+  Interpreter(const BuiltinTable& builtins, ModuleProvider& modules,
+              InterpreterOptions options = {});
 
   // ---- The script
   // Parses `text` as the script `name` (as diagnostics show it) in `folder`, replacing the
@@ -57,7 +58,10 @@ class Interpreter {
   // `-D name=value`: the value is parsed as a fish expression and replaces the param's default.
   // False on a malformed assignment; an unknown name is reported by check().
   bool set_param(std::string_view assignment, Diagnostics& diagnostics);
-  void clear_params() { overrides_.clear(); dirty_ = true; }
+  void clear_params() {
+    overrides_.clear();
+    dirty_ = true;
+  }
   // Links and checks the script (no evaluation). False when there are errors.
   bool check(Diagnostics& diagnostics);
 
@@ -95,13 +99,13 @@ class Interpreter {
   };
 
   ScriptInput input(std::vector<StatementPtr> statements) const;
-  std::optional<Program> checked_program(std::vector<StatementPtr> statements, Diagnostics& diagnostics,
-                                         bool warn_unused) const;
+  std::optional<Program> checked_program(std::vector<StatementPtr> statements,
+                                         Diagnostics& diagnostics, bool warn_unused) const;
   void refresh();  // relinks and checks after a change (diagnostics kept for delivery)
   bool ensure_program(Diagnostics& diagnostics);
   void evict_unused();
-  bool run_effects(const Program& program, const std::vector<const Statement*>& effects, EffectHost& host,
-                   Diagnostics& diagnostics);
+  bool run_effects(const Program& program, const std::vector<const Statement*>& effects,
+                   EffectHost& host, Diagnostics& diagnostics);
 
   const BuiltinTable& builtins_;
   ModuleProvider& modules_;

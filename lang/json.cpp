@@ -14,11 +14,21 @@ std::string json_string(std::string_view text) {
   std::string out = "\"";
   for (const char c : text) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           out += fmt::format("\\u{:04x}", static_cast<unsigned>(c));
@@ -44,17 +54,23 @@ class JsonWriter {
 
   std::string write(const Value& value, int level) const {
     switch (value.kind()) {
-      case ValueKind::number: return json_number(value.as_number());
-      case ValueKind::string: return json_string(value.as_string());
-      case ValueKind::boolean: return value.as_bool() ? "true" : "false";
+      case ValueKind::number:
+        return json_number(value.as_number());
+      case ValueKind::string:
+        return json_string(value.as_string());
+      case ValueKind::boolean:
+        return value.as_bool() ? "true" : "false";
       case ValueKind::vector: {
         List components(value.as_vector().begin(), value.as_vector().end());
         return array(components, level);
       }
-      case ValueKind::list: return array(value.as_list(), level);
-      case ValueKind::record: return object(value.as_record(), level);
+      case ValueKind::list:
+        return array(value.as_list(), level);
+      case ValueKind::record:
+        return object(value.as_record(), level);
       case ValueKind::function:
-        throw ValueError(fmt::format("{} cannot be written as JSON", value.as_function()->describe()));
+        throw ValueError(
+            fmt::format("{} cannot be written as JSON", value.as_function()->describe()));
       case ValueKind::object: {
         const auto fields = value.as_object()->to_record();
         if (!fields) {
@@ -104,6 +120,8 @@ class JsonWriter {
 
 }  // namespace
 
-std::string to_json(const Value& value, int indent) { return JsonWriter(indent).write(value, 0); }
+std::string to_json(const Value& value, int indent) {
+  return JsonWriter(indent).write(value, 0);
+}
 
 }  // namespace fishbone::lang

@@ -30,7 +30,8 @@ std::vector<std::string> MapModuleProvider::available(const std::string&) const 
 std::optional<ModuleSource> FolderModuleProvider::find(std::string_view name,
                                                        const std::string& from_folder) {
   namespace fs = std::filesystem;
-  const fs::path path = fs::path(from_folder.empty() ? "." : from_folder) / (module_stem(name) + ".fish");
+  const fs::path path =
+      fs::path(from_folder.empty() ? "." : from_folder) / (module_stem(name) + ".fish");
   std::error_code error;
   if (fs::is_regular_file(path, error)) {
     std::ifstream file(path, std::ios::binary);
@@ -47,7 +48,8 @@ std::optional<ModuleSource> FolderModuleProvider::find(std::string_view name,
 
 std::vector<std::string> FolderModuleProvider::available(const std::string& from_folder) const {
   namespace fs = std::filesystem;
-  std::vector<std::string> names = fallback_ ? fallback_->available(from_folder) : std::vector<std::string>{};
+  std::vector<std::string> names =
+      fallback_ ? fallback_->available(from_folder) : std::vector<std::string>{};
   std::error_code error;
   for (const auto& entry : fs::directory_iterator(from_folder.empty() ? "." : from_folder, error)) {
     if (entry.path().extension() == ".fish") names.push_back(entry.path().stem().string());

@@ -14,7 +14,7 @@
 namespace fishbone::lang {
 
 struct ModuleSource {
-  std::string name;      // as shown in diagnostics: "profiles.fish"
+  std::string name;  // as shown in diagnostics: "profiles.fish"
   std::string text;
   std::string folder;    // the module's own `use`s and relative paths resolve from here
   std::string identity;  // loaded once per identity: "file:/abs/path.fish", "embedded:profiles"
@@ -24,7 +24,8 @@ class ModuleProvider {
  public:
   virtual ~ModuleProvider() = default;
   // The module `name` as seen from a script in `from_folder`, or nothing when there is none.
-  virtual std::optional<ModuleSource> find(std::string_view name, const std::string& from_folder) = 0;
+  virtual std::optional<ModuleSource> find(std::string_view name,
+                                           const std::string& from_folder) = 0;
   // Module names worth suggesting when `use` names a missing one.
   virtual std::vector<std::string> available(const std::string& from_folder) const = 0;
 };

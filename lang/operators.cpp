@@ -16,9 +16,12 @@ namespace {
 
 double arithmetic(BinaryOp op, double a, double b) {
   switch (op) {
-    case BinaryOp::add: return a + b;
-    case BinaryOp::subtract: return a - b;
-    case BinaryOp::multiply: return a * b;
+    case BinaryOp::add:
+      return a + b;
+    case BinaryOp::subtract:
+      return a - b;
+    case BinaryOp::multiply:
+      return a * b;
     case BinaryOp::divide:
       if (b == 0) throw ValueError("division by zero");
       return a / b;
@@ -27,7 +30,8 @@ double arithmetic(BinaryOp op, double a, double b) {
       const double r = std::fmod(a, b);
       return (r != 0 && ((r < 0) != (b < 0))) ? r + b : r;
     }
-    default: return 0;
+    default:
+      return 0;
   }
 }
 
@@ -48,18 +52,21 @@ Value scaled(BinaryOp op, const Vector& v, double s) {
 }
 
 Value arithmetic_values(BinaryOp op, const Value& left, const Value& right) {
-  if (left.is_number() && right.is_number()) return arithmetic(op, left.as_number(), right.as_number());
+  if (left.is_number() && right.is_number())
+    return arithmetic(op, left.as_number(), right.as_number());
   const bool additive = op == BinaryOp::add || op == BinaryOp::subtract;
   if (additive && left.is_vector() && right.is_vector()) {
     return componentwise(op, left.as_vector(), right.as_vector());
   }
-  if ((op == BinaryOp::multiply || op == BinaryOp::divide) && left.is_vector() && right.is_number()) {
+  if ((op == BinaryOp::multiply || op == BinaryOp::divide) && left.is_vector() &&
+      right.is_number()) {
     return scaled(op, left.as_vector(), right.as_number());
   }
   if (op == BinaryOp::multiply && left.is_number() && right.is_vector()) {
     return scaled(op, right.as_vector(), left.as_number());
   }
-  if (op == BinaryOp::add && left.is_string() && right.is_string()) return left.as_string() + right.as_string();
+  if (op == BinaryOp::add && left.is_string() && right.is_string())
+    return left.as_string() + right.as_string();
   if (op == BinaryOp::add && left.is_list() && right.is_list()) {
     List joined = left.as_list();
     joined.insert(joined.end(), right.as_list().begin(), right.as_list().end());
@@ -78,14 +85,19 @@ Value ordering(BinaryOp op, const Value& left, const Value& right) {
   } else if (left.is_string() && right.is_string()) {
     order = left.as_string().compare(right.as_string());
   } else {
-    throw ValueError(fmt::format("cannot compare {} and {} with '{}'", with_article(type_name(left)),
-                                 with_article(type_name(right)), operator_text(op)));
+    throw ValueError(fmt::format("cannot compare {} and {} with '{}'",
+                                 with_article(type_name(left)), with_article(type_name(right)),
+                                 operator_text(op)));
   }
   switch (op) {
-    case BinaryOp::less: return order < 0;
-    case BinaryOp::less_equal: return order <= 0;
-    case BinaryOp::greater: return order > 0;
-    default: return order >= 0;
+    case BinaryOp::less:
+      return order < 0;
+    case BinaryOp::less_equal:
+      return order <= 0;
+    case BinaryOp::greater:
+      return order > 0;
+    default:
+      return order >= 0;
   }
 }
 
@@ -105,15 +117,20 @@ Value apply_unary(UnaryOp op, const Value& operand) {
 
 Value apply_binary(BinaryOp op, const Value& left, const Value& right) {
   switch (op) {
-    case BinaryOp::equal: return left == right;
-    case BinaryOp::not_equal: return !(left == right);
+    case BinaryOp::equal:
+      return left == right;
+    case BinaryOp::not_equal:
+      return !(left == right);
     case BinaryOp::less:
     case BinaryOp::less_equal:
     case BinaryOp::greater:
-    case BinaryOp::greater_equal: return ordering(op, left, right);
+    case BinaryOp::greater_equal:
+      return ordering(op, left, right);
     case BinaryOp::logical_and:
-    case BinaryOp::logical_or: throw ValueError("internal error: 'and'/'or' are evaluated lazily");
-    default: return arithmetic_values(op, left, right);
+    case BinaryOp::logical_or:
+      throw ValueError("internal error: 'and'/'or' are evaluated lazily");
+    default:
+      return arithmetic_values(op, left, right);
   }
 }
 

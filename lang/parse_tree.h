@@ -18,23 +18,71 @@ namespace fishbone::lang::parse_tree {
 enum class Kind {
   none,
   // expressions
-  number, string_literal, true_literal, false_literal, name, parenthesized, vector_tail,
-  list_literal, record_literal, record_field, record_field_name, postfix, call_arguments,
-  named_argument, argument_name, index_suffix, field_name, unary, negate, product, multiply,
-  divide, remainder, sum, add, subtract, comparison, equal, not_equal, less, less_equal, greater,
-  greater_equal, negation, logical_not, conjunction, disjunction, lambda, lambda_parameter,
-  if_expression, expression,
+  number,
+  string_literal,
+  true_literal,
+  false_literal,
+  name,
+  parenthesized,
+  vector_tail,
+  list_literal,
+  record_literal,
+  record_field,
+  record_field_name,
+  postfix,
+  call_arguments,
+  named_argument,
+  argument_name,
+  index_suffix,
+  field_name,
+  unary,
+  negate,
+  product,
+  multiply,
+  divide,
+  remainder,
+  sum,
+  add,
+  subtract,
+  comparison,
+  equal,
+  not_equal,
+  less,
+  less_equal,
+  greater,
+  greater_equal,
+  negation,
+  logical_not,
+  conjunction,
+  disjunction,
+  lambda,
+  lambda_parameter,
+  if_expression,
+  expression,
   // statements
-  use_statement, module_name, param_statement, param_name, fn_statement, fn_name, fn_parameter,
-  parameter_name, save_statement, render_statement, report_statement, binding, binding_name,
+  use_statement,
+  module_name,
+  param_statement,
+  param_name,
+  fn_statement,
+  fn_name,
+  fn_parameter,
+  parameter_name,
+  save_statement,
+  render_statement,
+  report_statement,
+  binding,
+  binding_name,
 };
 
 // The node kind a rule produces; Kind::none rules leave no node (their children move up).
-template <typename Rule> inline constexpr Kind kind_of = Kind::none;
+template <typename Rule>
+inline constexpr Kind kind_of = Kind::none;
 
 namespace g = fishbone::lang::grammar;
 #define FISHBONE_NODE(rule, kind) \
-  template <> inline constexpr Kind kind_of<g::rule> = Kind::kind
+  template <>                     \
+  inline constexpr Kind kind_of<g::rule> = Kind::kind
 FISHBONE_NODE(number, number);
 FISHBONE_NODE(string_literal, string_literal);
 FISHBONE_NODE(true_literal, true_literal);
@@ -95,9 +143,9 @@ FISHBONE_NODE(binding_name, binding_name);
 // child when no operator was written. `expression` always has one child; it is a node only so
 // that the control below sees it (PEGTL's parse tree calls control hooks of selected rules only).
 constexpr bool is_chain(Kind kind) {
-  return kind == Kind::expression || kind == Kind::postfix || kind == Kind::unary || kind == Kind::product ||
-         kind == Kind::sum || kind == Kind::comparison || kind == Kind::negation ||
-         kind == Kind::conjunction || kind == Kind::disjunction;
+  return kind == Kind::expression || kind == Kind::postfix || kind == Kind::unary ||
+         kind == Kind::product || kind == Kind::sum || kind == Kind::comparison ||
+         kind == Kind::negation || kind == Kind::conjunction || kind == Kind::disjunction;
 }
 
 struct Node : tao::pegtl::parse_tree::basic_node<Node> {
@@ -114,7 +162,8 @@ template <typename Rule>
 struct selector : std::bool_constant<kind_of<Rule> != Kind::none> {
   template <typename... States>
   static void transform(std::unique_ptr<Node>& node, States&&...) {
-    if (is_chain(node->kind) && node->children.size() == 1) node = std::move(node->children.front());
+    if (is_chain(node->kind) && node->children.size() == 1)
+      node = std::move(node->children.front());
   }
 };
 

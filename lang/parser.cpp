@@ -14,13 +14,18 @@ namespace {
 
 namespace pegtl = tao::pegtl;
 
-SourceRange point(const SourceFilePtr& file, std::size_t byte) { return range_of(file, byte, byte); }
+SourceRange point(const SourceFilePtr& file, std::size_t byte) {
+  return range_of(file, byte, byte);
+}
 
-bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+bool is_blank(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\n';
+}
 
 // An error found after trailing blank lines (at the end of the text inside an open bracket) is
 // shown at the end of the last line with text instead, where the missing piece belongs.
-std::size_t after_last_text(const std::string& text, std::size_t begin, std::size_t end, std::size_t byte) {
+std::size_t after_last_text(const std::string& text, std::size_t begin, std::size_t end,
+                            std::size_t byte) {
   for (std::size_t i = byte; i < end; ++i) {
     if (!is_blank(text[i])) return byte;
   }
@@ -46,7 +51,8 @@ std::unique_ptr<parse_tree::Node> parse_tree_of(const SourceFilePtr& file, std::
                                     parse_tree::control>(in, state);
   } catch (const pegtl::parse_error& error) {
     const std::size_t byte = error.positions().empty() ? begin : error.positions().front().byte;
-    diagnostics.error(point(file, after_last_text(text, begin, end, byte)), std::string(error.message()));
+    diagnostics.error(point(file, after_last_text(text, begin, end, byte)),
+                      std::string(error.message()));
     return nullptr;
   }
 }
@@ -58,8 +64,8 @@ StatementPtr parse_chunk(const SourceFilePtr& file, const StatementChunk& chunk,
                       "unterminated string");
     return nullptr;
   }
-  auto root = parse_tree_of<grammar::statement_line>(file, chunk.begin, chunk.end, diagnostics,
-                                                     limits);
+  auto root =
+      parse_tree_of<grammar::statement_line>(file, chunk.begin, chunk.end, diagnostics, limits);
   if (!root && chunk.unclosed_bracket) {
     const std::size_t bracket = *chunk.unclosed_bracket;
     diagnostics.note(range_of(file, bracket, bracket + 1),
@@ -76,7 +82,8 @@ StatementPtr parse_chunk(const SourceFilePtr& file, const StatementChunk& chunk,
 
 }  // namespace
 
-Script parse_script(const SourceFilePtr& file, Diagnostics& diagnostics, const ParseLimits& limits) {
+Script parse_script(const SourceFilePtr& file, Diagnostics& diagnostics,
+                    const ParseLimits& limits) {
   Script script{file, {}};
   for (const StatementChunk& chunk : split_statements(file->text())) {
     if (StatementPtr statement = parse_chunk(file, chunk, diagnostics, limits)) {

@@ -29,8 +29,8 @@ Script parse_script(const SourceFilePtr& file, Diagnostics& diagnostics,
 
 // The expression in bytes [begin, end) of `file` (to its end by default): a -D value or a REPL
 // query. Null (with diagnostics) when it does not parse.
-ExprPtr parse_expression(const SourceFilePtr& file, Diagnostics& diagnostics,
-                         std::size_t begin = 0, std::optional<std::size_t> end = std::nullopt,
+ExprPtr parse_expression(const SourceFilePtr& file, Diagnostics& diagnostics, std::size_t begin = 0,
+                         std::optional<std::size_t> end = std::nullopt,
                          const ParseLimits& limits = {});
 
 }  // namespace fishbone::lang

@@ -10,9 +10,12 @@ namespace fishbone::lang {
 
 const char* kind_name(DefinitionKind kind) {
   switch (kind) {
-    case DefinitionKind::binding: return "binding";
-    case DefinitionKind::param: return "param";
-    case DefinitionKind::function: return "fn";
+    case DefinitionKind::binding:
+      return "binding";
+    case DefinitionKind::param:
+      return "param";
+    case DefinitionKind::function:
+      return "fn";
   }
   return "binding";
 }
@@ -60,7 +63,8 @@ std::vector<std::size_t> Program::dependencies_of(const Expr& expr, std::size_t 
   for (const Reference& reference : free_references(expr)) {
     const Resolution resolution = resolve(unit, reference.name, reference.role);
     if (resolution.kind != Resolution::Kind::definition) continue;
-    if (std::find(dependencies.begin(), dependencies.end(), resolution.definition) == dependencies.end()) {
+    if (std::find(dependencies.begin(), dependencies.end(), resolution.definition) ==
+        dependencies.end()) {
       dependencies.push_back(resolution.definition);
     }
   }
@@ -119,7 +123,8 @@ class Linker {
     const auto source = modules_.find(use.module, folder);
     if (!source) {
       diagnostics_.error(use.module_range, fmt::format("cannot find module '{}'{}", use.module,
-                                                       did_you_mean(module_stem(use.module), modules_.available(folder))));
+                                                       did_you_mean(module_stem(use.module),
+                                                                    modules_.available(folder))));
       return std::nullopt;
     }
     for (std::size_t i = 1; i < program_.units_.size(); ++i) {
@@ -131,7 +136,8 @@ class Linker {
         return i;
       }
     }
-    const Script parsed = parse_script(make_source(source->name, source->text), diagnostics_, limits_);
+    const Script parsed =
+        parse_script(make_source(source->name, source->text), diagnostics_, limits_);
     Unit module;
     module.name = source->name;
     module.identity = source->identity;
@@ -145,21 +151,26 @@ class Linker {
   void define(std::size_t index) {
     for (const StatementPtr& statement : unit(index).statements) {
       if (unit(index).is_module && is_effect(*statement)) {
-        diagnostics_.error(statement->range,
-                           fmt::format("a module cannot have '{}' statements; effects belong in the script",
-                                       statement_keyword(*statement)));
+        diagnostics_.error(
+            statement->range,
+            fmt::format("a module cannot have '{}' statements; effects belong in the script",
+                        statement_keyword(*statement)));
       }
       if (const auto* binding = std::get_if<BindingStatement>(&statement->node)) {
         if (binding->is_param && unit(index).is_module) {
-          diagnostics_.error(binding->name.range,
-                             "a module cannot declare params; only the script's params can be set with -D");
+          diagnostics_.error(
+              binding->name.range,
+              "a module cannot declare params; only the script's params can be set with -D");
         }
-        add_definition(index, statement, binding->is_param ? DefinitionKind::param : DefinitionKind::binding,
+        add_definition(index, statement,
+                       binding->is_param ? DefinitionKind::param : DefinitionKind::binding,
                        binding->name, binding->value);
       } else if (const auto* fn = std::get_if<FnStatement>(&statement->node)) {
-        if (program_.builtins().find_function(fn->name.name) || program_.builtins().find_constant(fn->name.name)) {
-          diagnostics_.error(fn->name.range,
-                             fmt::format("'{}' is a builtin; a fn cannot redefine it", fn->name.name));
+        if (program_.builtins().find_function(fn->name.name) ||
+            program_.builtins().find_constant(fn->name.name)) {
+          diagnostics_.error(
+              fn->name.range,
+              fmt::format("'{}' is a builtin; a fn cannot redefine it", fn->name.name));
           continue;
         }
         add_definition(index, statement, DefinitionKind::function, fn->name, fn->function);
@@ -177,16 +188,19 @@ class Linker {
       return;
     }
     own.emplace(name.name, program_.definitions_.size());
-    program_.definitions_.push_back(Definition{kind, name.name, index, statement, name.range, value, false, {}});
+    program_.definitions_.push_back(
+        Definition{kind, name.name, index, statement, name.range, value, false, {}});
   }
 
   void import(std::size_t index) {
     for (const std::size_t used : unit(index).uses) {
-      for (const auto& [name, definition] : unit(used).own) import_name(index, used, name, definition);
+      for (const auto& [name, definition] : unit(used).own)
+        import_name(index, used, name, definition);
     }
   }
 
-  void import_name(std::size_t index, std::size_t used, const std::string& name, std::size_t definition) {
+  void import_name(std::size_t index, std::size_t used, const std::string& name,
+                   std::size_t definition) {
     const std::string module = module_stem(unit(used).name);
     const SourceRange& there = program_.definitions_[definition].name_range;
     if (const auto own = unit(index).own.find(name); own != unit(index).own.end()) {
@@ -196,10 +210,11 @@ class Linker {
       return;
     }
     auto& imported = unit(index).imported;
-    if (const auto other = imported.find(name); other != imported.end() && other->second != definition) {
+    if (const auto other = imported.find(name);
+        other != imported.end() && other->second != definition) {
       const Definition& first = program_.definitions_[other->second];
-      diagnostics_.error(there, fmt::format("'{}' is defined by both module '{}' and module '{}'", name,
-                                            module_stem(unit(first.unit).name), module));
+      diagnostics_.error(there, fmt::format("'{}' is defined by both module '{}' and module '{}'",
+                                            name, module_stem(unit(first.unit).name), module));
       diagnostics_.note(first.name_range, fmt::format("'{}' is also defined here", name));
       return;
     }
@@ -214,8 +229,9 @@ class Linker {
     for (const ParamOverride& override : overrides) {
       const auto found = unit(0).own.find(override.name);
       if (found == unit(0).own.end()) {
-        diagnostics_.error(override.name_range, fmt::format("no param named '{}' in {}{}", override.name,
-                                                            unit(0).name, did_you_mean(override.name, params)));
+        diagnostics_.error(override.name_range,
+                           fmt::format("no param named '{}' in {}{}", override.name, unit(0).name,
+                                       did_you_mean(override.name, params)));
         continue;
       }
       Definition& definition = program_.definitions_[found->second];
@@ -223,7 +239,8 @@ class Linker {
         diagnostics_.error(override.name_range,
                            fmt::format("'{}' is a {}, not a param; only params can be set with -D",
                                        override.name, kind_name(definition.kind)));
-        diagnostics_.note(definition.name_range, fmt::format("'{}' is defined here", override.name));
+        diagnostics_.note(definition.name_range,
+                          fmt::format("'{}' is defined here", override.name));
         continue;
       }
       definition.value = override.value;
@@ -237,8 +254,8 @@ class Linker {
   ParseLimits limits_;
 };
 
-Program link_program(const ScriptInput& script, const BuiltinTable& builtins, ModuleProvider& modules,
-                     Diagnostics& diagnostics, const ParseLimits& limits) {
+Program link_program(const ScriptInput& script, const BuiltinTable& builtins,
+                     ModuleProvider& modules, Diagnostics& diagnostics, const ParseLimits& limits) {
   return Linker(builtins, modules, diagnostics, limits).link(script);
 }
 

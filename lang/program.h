@@ -53,7 +53,7 @@ struct Unit {
   std::string folder;
   bool is_module = false;
   std::vector<StatementPtr> statements;
-  std::vector<std::size_t> uses;                              // used units, in `use` order
+  std::vector<std::size_t> uses;                             // used units, in `use` order
   std::map<std::string, std::size_t, std::less<>> own;       // name -> definition
   std::map<std::string, std::size_t, std::less<>> imported;  // name -> definition in a used module
 };
@@ -110,6 +110,7 @@ class Program {
 // Links the script with its modules (found through `modules`, parsed with `limits`); every
 // problem goes to `diagnostics`. The program is usable (for checking) even when there are errors.
 Program link_program(const ScriptInput& script, const BuiltinTable& builtins,
-                     ModuleProvider& modules, Diagnostics& diagnostics, const ParseLimits& limits = {});
+                     ModuleProvider& modules, Diagnostics& diagnostics,
+                     const ParseLimits& limits = {});
 
 }  // namespace fishbone::lang

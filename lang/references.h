@@ -20,6 +20,7 @@ struct Reference {
 
 // Every free name of `expr`, in source order; `locals` are names bound around it (parameters of
 // the fn whose body it is). A parameter's default sees the parameters before it.
-std::vector<Reference> free_references(const Expr& expr, const std::vector<std::string>& locals = {});
+std::vector<Reference> free_references(const Expr& expr,
+                                       const std::vector<std::string>& locals = {});
 
 }  // namespace fishbone::lang

@@ -48,7 +48,8 @@ std::string field_table(const std::vector<ReportItem>& items, const std::vector<
   std::vector<std::string> names;
   for (const Record& record : records) {
     for (const auto& field : record.fields()) {
-      if (std::find(names.begin(), names.end(), field.first) == names.end()) names.push_back(field.first);
+      if (std::find(names.begin(), names.end(), field.first) == names.end())
+        names.push_back(field.first);
     }
   }
   std::vector<Row> rows;

@@ -43,6 +43,17 @@ SourceRange span(const SourceRange& first, const SourceRange& last) {
   return SourceRange{first.file, first.begin, last.end};
 }
 
+std::string one_line(std::string_view text) {
+  std::string line;
+  for (const char c : text) {
+    const bool blank = c == ' ' || c == '\t' || c == '\n' || c == '\r';
+    if (blank && (line.empty() || line.back() == ' ')) continue;
+    line += blank ? ' ' : c;
+  }
+  while (!line.empty() && line.back() == ' ') line.pop_back();
+  return line;
+}
+
 SourceRange range_of(const SourceFilePtr& file, std::size_t begin, std::size_t end) {
   return SourceRange{file, file->position_at(begin), file->position_at(end)};
 }

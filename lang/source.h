@@ -56,6 +56,10 @@ struct SourceRange {
 // The range covering both `first` and `last` (which must be in the same file, first before last).
 SourceRange span(const SourceRange& first, const SourceRange& last);
 
+// `text` on one line: every run of blanks and newlines becomes one space (labels of expressions
+// that span lines, in records and report tables).
+std::string one_line(std::string_view text);
+
 // The range of bytes [begin, end) of `file`.
 SourceRange range_of(const SourceFilePtr& file, std::size_t begin, std::size_t end);
 

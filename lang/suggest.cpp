@@ -25,12 +25,14 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return previous[b.size()];
 }
 
-std::optional<std::string> closest_name(std::string_view wanted, const std::vector<std::string>& candidates) {
+std::optional<std::string> closest_name(std::string_view wanted,
+                                        const std::vector<std::string>& candidates) {
   std::optional<std::string> best;
   std::size_t best_distance = 0;
   for (const auto& candidate : candidates) {
     if (candidate == wanted) continue;
-    const std::size_t limit = std::max<std::size_t>(1, std::max(wanted.size(), candidate.size()) / 3);
+    const std::size_t limit =
+        std::max<std::size_t>(1, std::max(wanted.size(), candidate.size()) / 3);
     const std::size_t distance = edit_distance(wanted, candidate);
     if (distance > limit || distance >= wanted.size()) continue;
     if (!best || distance < best_distance || (distance == best_distance && candidate < *best)) {

@@ -17,8 +17,8 @@ std::string join_alternatives(const std::vector<std::string>& parts) {
 }
 
 std::string plural(std::string_view noun) {
-  const bool sibilant = noun.ends_with("s") || noun.ends_with("sh") || noun.ends_with("ch") ||
-                        noun.ends_with("x");
+  const bool sibilant =
+      noun.ends_with("s") || noun.ends_with("sh") || noun.ends_with("ch") || noun.ends_with("x");
   return fmt::format("{}{}", noun, sibilant ? "es" : "s");
 }
 
@@ -29,20 +29,28 @@ std::string vector_components(std::size_t size) {
   return "";
 }
 
-constexpr ValueKind data_kinds[] = {ValueKind::number, ValueKind::string, ValueKind::boolean,
-                                    ValueKind::vector, ValueKind::list,   ValueKind::record,
+constexpr ValueKind data_kinds[] = {ValueKind::number,  ValueKind::string, ValueKind::boolean,
+                                    ValueKind::vector,  ValueKind::list,   ValueKind::record,
                                     ValueKind::function};
 
 const char* kind_noun(ValueKind kind) {
   switch (kind) {
-    case ValueKind::number: return "number";
-    case ValueKind::string: return "string";
-    case ValueKind::boolean: return "bool";
-    case ValueKind::vector: return "vector";
-    case ValueKind::list: return "list";
-    case ValueKind::record: return "record";
-    case ValueKind::function: return "function";
-    case ValueKind::object: return "object";
+    case ValueKind::number:
+      return "number";
+    case ValueKind::string:
+      return "string";
+    case ValueKind::boolean:
+      return "bool";
+    case ValueKind::vector:
+      return "vector";
+    case ValueKind::list:
+      return "list";
+    case ValueKind::record:
+      return "record";
+    case ValueKind::function:
+      return "function";
+    case ValueKind::object:
+      return "object";
   }
   return "value";
 }
@@ -61,12 +69,24 @@ Type Type::of_kind(ValueKind kind) {
   return type;
 }
 
-Type Type::number() { return of_kind(ValueKind::number); }
-Type Type::string() { return of_kind(ValueKind::string); }
-Type Type::boolean() { return of_kind(ValueKind::boolean); }
-Type Type::list() { return of_kind(ValueKind::list); }
-Type Type::record() { return of_kind(ValueKind::record); }
-Type Type::function() { return of_kind(ValueKind::function); }
+Type Type::number() {
+  return of_kind(ValueKind::number);
+}
+Type Type::string() {
+  return of_kind(ValueKind::string);
+}
+Type Type::boolean() {
+  return of_kind(ValueKind::boolean);
+}
+Type Type::list() {
+  return of_kind(ValueKind::list);
+}
+Type Type::record() {
+  return of_kind(ValueKind::record);
+}
+Type Type::function() {
+  return of_kind(ValueKind::function);
+}
 
 Type Type::vector(std::size_t size) {
   Type type = of_kind(ValueKind::vector);
@@ -102,7 +122,8 @@ Type operator|(Type a, Type b) {
   }
   const bool both_lists = a.has(ValueKind::list) && b.has(ValueKind::list);
   if (!a.has(ValueKind::list)) type.element_ = b.element_;
-  if (both_lists && (!a.element_ || !b.element_ || a.element_->describe() != b.element_->describe())) {
+  if (both_lists &&
+      (!a.element_ || !b.element_ || a.element_->describe() != b.element_->describe())) {
     type.element_ = nullptr;
   }
   return type;
@@ -121,7 +142,8 @@ bool Type::accepts(const Value& value) const {
     case ValueKind::object:
       return std::find(objects_.begin(), objects_.end(), value.as_object()->type_name()) !=
              objects_.end();
-    default: return has(value.kind());
+    default:
+      return has(value.kind());
   }
 }
 
@@ -133,7 +155,8 @@ bool Type::overlaps(const Type& other) const {
         vector_size_ != other.vector_size_) {
       continue;
     }
-    if (kind == ValueKind::list && element_ && other.element_ && !element_->overlaps(*other.element_)) {
+    if (kind == ValueKind::list && element_ && other.element_ &&
+        !element_->overlaps(*other.element_)) {
       continue;
     }
     return true;
@@ -150,7 +173,8 @@ std::string Type::describe() const {
     if (!has(kind)) continue;
     std::string part = with_article(kind_noun(kind));
     if (kind == ValueKind::vector) part += vector_components(vector_size_);
-    if (kind == ValueKind::list && element_) part += fmt::format(" of {}", element_->describe_plural());
+    if (kind == ValueKind::list && element_)
+      part += fmt::format(" of {}", element_->describe_plural());
     parts.push_back(std::move(part));
   }
   for (const auto& name : objects_) parts.push_back(with_article(name));
@@ -164,7 +188,8 @@ std::string Type::describe_plural() const {
     if (!has(kind)) continue;
     std::string part = plural(kind_noun(kind));
     if (kind == ValueKind::vector) part += vector_components(vector_size_);
-    if (kind == ValueKind::list && element_) part += fmt::format(" of {}", element_->describe_plural());
+    if (kind == ValueKind::list && element_)
+      part += fmt::format(" of {}", element_->describe_plural());
     parts.push_back(std::move(part));
   }
   for (const auto& name : objects_) parts.push_back(plural(name));
@@ -173,14 +198,22 @@ std::string Type::describe_plural() const {
 
 Type type_of(const Value& value) {
   switch (value.kind()) {
-    case ValueKind::number: return Type::number();
-    case ValueKind::string: return Type::string();
-    case ValueKind::boolean: return Type::boolean();
-    case ValueKind::vector: return Type::vector(value.as_vector().size());
-    case ValueKind::list: return Type::list();
-    case ValueKind::record: return Type::record();
-    case ValueKind::function: return Type::function();
-    case ValueKind::object: return Type::object(std::string(value.as_object()->type_name()));
+    case ValueKind::number:
+      return Type::number();
+    case ValueKind::string:
+      return Type::string();
+    case ValueKind::boolean:
+      return Type::boolean();
+    case ValueKind::vector:
+      return Type::vector(value.as_vector().size());
+    case ValueKind::list:
+      return Type::list();
+    case ValueKind::record:
+      return Type::record();
+    case ValueKind::function:
+      return Type::function();
+    case ValueKind::object:
+      return Type::object(std::string(value.as_object()->type_name()));
   }
   return Type::any();
 }

@@ -48,9 +48,9 @@ class Type {
   std::string describe_plural() const;
 
   bool any_ = false;
-  std::uint32_t kinds_ = 0;           // accepted data kinds (bit per ValueKind; objects below)
-  std::vector<std::string> objects_;  // accepted object type names
-  std::size_t vector_size_ = 0;       // 0: any size
+  std::uint32_t kinds_ = 0;              // accepted data kinds (bit per ValueKind; objects below)
+  std::vector<std::string> objects_;     // accepted object type names
+  std::size_t vector_size_ = 0;          // 0: any size
   std::shared_ptr<const Type> element_;  // list element type, when constrained
 };
 

@@ -19,7 +19,9 @@ std::uint64_t mix(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-std::uint64_t combine(std::uint64_t seed, std::uint64_t value) { return mix(seed ^ mix(value)); }
+std::uint64_t combine(std::uint64_t seed, std::uint64_t value) {
+  return mix(seed ^ mix(value));
+}
 
 std::uint64_t hash_text(std::string_view text) {
   std::uint64_t h = 0xCBF29CE484222325ull;  // FNV-1a, then mixed
@@ -34,8 +36,8 @@ std::uint64_t hash_number(double number) {
 }
 
 [[noreturn]] void wrong_kind(const char* expected, const Value& value) {
-  throw ValueError(fmt::format("expected {}, not {}", with_article(expected),
-                               with_article(type_name(value))));
+  throw ValueError(
+      fmt::format("expected {}, not {}", with_article(expected), with_article(type_name(value))));
 }
 
 // The string as a .fish literal: quotes, and escapes for what would break the line.
@@ -43,13 +45,26 @@ std::string quote(std::string_view text) {
   std::string quoted = "\"";
   for (const char c : text) {
     switch (c) {
-      case '"': quoted += "\\\""; break;
-      case '\\': quoted += "\\\\"; break;
-      case '\n': quoted += "\\n"; break;
-      case '\t': quoted += "\\t"; break;
-      case '\r': quoted += "\\r"; break;
-      case '\0': quoted += "\\0"; break;
-      default: quoted += c;
+      case '"':
+        quoted += "\\\"";
+        break;
+      case '\\':
+        quoted += "\\\\";
+        break;
+      case '\n':
+        quoted += "\\n";
+        break;
+      case '\t':
+        quoted += "\\t";
+        break;
+      case '\r':
+        quoted += "\\r";
+        break;
+      case '\0':
+        quoted += "\\0";
+        break;
+      default:
+        quoted += c;
     }
   }
   return quoted + '"';
@@ -81,18 +96,25 @@ namespace {
 std::size_t nested_depth(std::size_t deepest_element) {
   const std::size_t depth = deepest_element + 1;
   if (depth > max_value_depth) {
-    throw ValueError(fmt::format("value nested too deeply (the limit is {} levels)", max_value_depth));
+    throw ValueError(
+        fmt::format("value nested too deeply (the limit is {} levels)", max_value_depth));
   }
   return depth;
 }
 
 }  // namespace
 
-std::string Object::describe() const { return fmt::format("<{}>", type_name()); }
+std::string Object::describe() const {
+  return fmt::format("<{}>", type_name());
+}
 
-std::optional<Record> Object::to_record() const { return std::nullopt; }
+std::optional<Record> Object::to_record() const {
+  return std::nullopt;
+}
 
-Value Value::vector(Vector components) { return Value(Data(std::move(components))); }
+Value Value::vector(Vector components) {
+  return Value(Data(std::move(components)));
+}
 
 Value Value::list(List elements) {
   std::size_t deepest = 0;
@@ -110,18 +132,28 @@ Value Value::record(Record record) {
 
 std::size_t Value::depth() const {
   switch (kind()) {
-    case ValueKind::list: return std::get<std::shared_ptr<const ListBox>>(data_)->depth;
-    case ValueKind::record: return std::get<std::shared_ptr<const RecordBox>>(data_)->depth;
-    case ValueKind::function: return std::get<CallablePtr>(data_)->depth();
-    default: return 0;
+    case ValueKind::list:
+      return std::get<std::shared_ptr<const ListBox>>(data_)->depth;
+    case ValueKind::record:
+      return std::get<std::shared_ptr<const RecordBox>>(data_)->depth;
+    case ValueKind::function:
+      return std::get<CallablePtr>(data_)->depth();
+    default:
+      return 0;
   }
 }
 
-Value Value::function(CallablePtr function) { return Value(Data(std::move(function))); }
+Value Value::function(CallablePtr function) {
+  return Value(Data(std::move(function)));
+}
 
-Value Value::object(ObjectPtr object) { return Value(Data(std::move(object))); }
+Value Value::object(ObjectPtr object) {
+  return Value(Data(std::move(object)));
+}
 
-ValueKind Value::kind() const { return static_cast<ValueKind>(data_.index()); }
+ValueKind Value::kind() const {
+  return static_cast<ValueKind>(data_.index());
+}
 
 double Value::as_number() const {
   if (!is_number()) wrong_kind("number", *this);
@@ -202,14 +234,22 @@ bool operator==(const Record& a, const Record& b) {
 bool operator==(const Value& a, const Value& b) {
   if (a.kind() != b.kind()) return false;
   switch (a.kind()) {
-    case ValueKind::number: return a.as_number() == b.as_number();
-    case ValueKind::string: return a.as_string() == b.as_string();
-    case ValueKind::boolean: return a.as_bool() == b.as_bool();
-    case ValueKind::vector: return a.as_vector() == b.as_vector();
-    case ValueKind::list: return a.as_list() == b.as_list();
-    case ValueKind::record: return a.as_record() == b.as_record();
-    case ValueKind::function: return a.as_function() == b.as_function();
-    case ValueKind::object: return a.as_object() == b.as_object();
+    case ValueKind::number:
+      return a.as_number() == b.as_number();
+    case ValueKind::string:
+      return a.as_string() == b.as_string();
+    case ValueKind::boolean:
+      return a.as_bool() == b.as_bool();
+    case ValueKind::vector:
+      return a.as_vector() == b.as_vector();
+    case ValueKind::list:
+      return a.as_list() == b.as_list();
+    case ValueKind::record:
+      return a.as_record() == b.as_record();
+    case ValueKind::function:
+      return a.as_function() == b.as_function();
+    case ValueKind::object:
+      return a.as_object() == b.as_object();
   }
   return false;
 }
@@ -217,9 +257,12 @@ bool operator==(const Value& a, const Value& b) {
 std::uint64_t hash_value(const Value& value) {
   std::uint64_t h = mix(static_cast<std::uint64_t>(value.kind()) + 1);
   switch (value.kind()) {
-    case ValueKind::number: return combine(h, hash_number(value.as_number()));
-    case ValueKind::string: return combine(h, hash_text(value.as_string()));
-    case ValueKind::boolean: return combine(h, value.as_bool() ? 1 : 2);
+    case ValueKind::number:
+      return combine(h, hash_number(value.as_number()));
+    case ValueKind::string:
+      return combine(h, hash_text(value.as_string()));
+    case ValueKind::boolean:
+      return combine(h, value.as_bool() ? 1 : 2);
     case ValueKind::vector:
       for (const double c : value.as_vector()) h = combine(h, hash_number(c));
       return h;
@@ -228,41 +271,58 @@ std::uint64_t hash_value(const Value& value) {
       return h;
     case ValueKind::record: {
       std::uint64_t fields = 0;  // a sum: the same for every field order, as equality is
-      for (const auto& [name, field] : value.as_record().fields()) fields += combine(hash_text(name), hash_value(field));
+      for (const auto& [name, field] : value.as_record().fields())
+        fields += combine(hash_text(name), hash_value(field));
       return combine(h, fields);
     }
-    case ValueKind::function: return combine(h, hash_text(value.as_function()->describe()));
-    case ValueKind::object: return combine(h, hash_text(value.as_object()->type_name()));
+    case ValueKind::function:
+      return combine(h, hash_text(value.as_function()->describe()));
+    case ValueKind::object:
+      return combine(h, hash_text(value.as_object()->type_name()));
   }
   return h;
 }
 
 std::string type_name(const Value& value) {
   switch (value.kind()) {
-    case ValueKind::number: return "number";
-    case ValueKind::string: return "string";
-    case ValueKind::boolean: return "bool";
-    case ValueKind::vector: return "vector";
-    case ValueKind::list: return "list";
-    case ValueKind::record: return "record";
-    case ValueKind::function: return "function";
-    case ValueKind::object: return std::string(value.as_object()->type_name());
+    case ValueKind::number:
+      return "number";
+    case ValueKind::string:
+      return "string";
+    case ValueKind::boolean:
+      return "bool";
+    case ValueKind::vector:
+      return "vector";
+    case ValueKind::list:
+      return "list";
+    case ValueKind::record:
+      return "record";
+    case ValueKind::function:
+      return "function";
+    case ValueKind::object:
+      return std::string(value.as_object()->type_name());
   }
   return "value";
 }
 
 std::string with_article(std::string_view name) {
-  const bool vowel = !name.empty() && std::string_view("aeiou").find(name.front()) != std::string_view::npos;
+  const bool vowel =
+      !name.empty() && std::string_view("aeiou").find(name.front()) != std::string_view::npos;
   return fmt::format("{} {}", vowel ? "an" : "a", name);
 }
 
-std::string format_number(double number) { return fmt::format("{}", number); }
+std::string format_number(double number) {
+  return fmt::format("{}", number);
+}
 
 std::string to_display(const Value& value) {
   switch (value.kind()) {
-    case ValueKind::number: return format_number(value.as_number());
-    case ValueKind::string: return quote(value.as_string());
-    case ValueKind::boolean: return value.as_bool() ? "true" : "false";
+    case ValueKind::number:
+      return format_number(value.as_number());
+    case ValueKind::string:
+      return quote(value.as_string());
+    case ValueKind::boolean:
+      return value.as_bool() ? "true" : "false";
     case ValueKind::vector: {
       std::string text;
       for (const double c : value.as_vector()) {
@@ -271,7 +331,8 @@ std::string to_display(const Value& value) {
       }
       return text + ")";
     }
-    case ValueKind::list: return fmt::format("[{}]", join_display(value.as_list()));
+    case ValueKind::list:
+      return fmt::format("[{}]", join_display(value.as_list()));
     case ValueKind::record: {
       std::string text;
       for (const auto& [name, field] : value.as_record().fields()) {
@@ -280,8 +341,10 @@ std::string to_display(const Value& value) {
       }
       return fmt::format("{{{}}}", text);
     }
-    case ValueKind::function: return fmt::format("<{}>", value.as_function()->describe());
-    case ValueKind::object: return value.as_object()->describe();
+    case ValueKind::function:
+      return fmt::format("<{}>", value.as_function()->describe());
+    case ValueKind::object:
+      return value.as_object()->describe();
   }
   return "?";
 }

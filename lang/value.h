@@ -64,10 +64,10 @@ class Value {
   Value() : data_(0.0) {}
   Value(double number) : data_(number) {}
   template <std::integral T>
-    requires(!std::same_as<T, bool>)
-  Value(T number) : data_(static_cast<double>(number)) {}
+  requires(!std::same_as<T, bool>) Value(T number) : data_(static_cast<double>(number)) {}
   Value(bool boolean) : data_(boolean) {}
   Value(const char* string) : data_(std::string(string)) {}
+  Value(std::string_view string) : data_(std::string(string)) {}
   Value(std::string string) : data_(std::move(string)) {}
 
   static Value vector(Vector components);  // two or more components

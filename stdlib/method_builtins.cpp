@@ -11,6 +11,7 @@
 #include "geom/snap.h"
 #include "geom/stitch.h"
 #include "geom/trajectory.h"
+#include "geom/untangle.h"
 #include "stdlib/objects.h"
 #include "stdlib/stdlib.h"
 
@@ -216,6 +217,44 @@ void add_snap(lang::BuiltinModule& module) {
       "the backbone moved onto the crest line of its ribs (cut again to get its ribs)"});
 }
 
+void add_untangle(lang::BuiltinModule& module) {
+  module.add(Builtin{
+      "untangle",
+      {lang::required_param("ribs", ribs_type),
+       lang::required_param("width", Type::number(),
+                            "distance of the two side trajectories from the centre"),
+       lang::optional_param("centre", trajectory_type, "default: the backbone (u = 0)"),
+       lang::default_param("filter", Type::number(), 0.0,
+                           "low-pass strength along the feature (0: the width)")},
+      ribs_type,
+      [](CallContext& context, const Arguments& args) {
+        const auto ribs = args.object<RibsObject>("ribs");
+        geom::UntangleOptions options;
+        options.width = args.number("width");
+        if (!(options.width > 0)) args.fail("width", "the width must be > 0");
+        options.filter = args.number("filter");
+        if (options.filter < 0) args.fail("filter", "the filter must be >= 0");
+        if (args.has("centre")) {
+          const auto centre = args.object<TrajectoryObject>("centre");
+          if (centre->ribs().get() != ribs.get())
+            args.fail("centre", "this trajectory was marched on other ribs");
+          options.centre = centre->trajectory();
+        }
+        return geometry([&] {
+          geom::UntangleResult result = geom::untangle(ribs->mesh()->mesh(), ribs->ribs(), options);
+          if (!result.remaining.empty())
+            context.warn(fmt::format(
+                "{} pairs of ribs still overlap after untangling (the first: ribs {} and {}); "
+                "a larger filter or a smaller width may help",
+                result.remaining.size(), result.remaining.front().first,
+                result.remaining.front().first + 1));
+          return Value::object(std::make_shared<const RibsObject>(
+              ribs->mesh(), std::move(result.ribs), ribs->spec()));
+        });
+      },
+      "ribs re-cut with tilted planes where they overlap (paper, Figure 6)"});
+}
+
 Value criterion(geom::Criterion criterion, std::string text) {
   return Value::object(std::make_shared<const CriterionObject>(std::move(criterion), std::move(text)));
 }
@@ -373,6 +412,7 @@ lang::BuiltinModule method_module() {
   add_backbone(module);
   add_cut(module);
   add_snap(module);
+  add_untangle(module);
   add_criteria(module);
   add_resample(module);
   add_stitch(module);
@@ -384,6 +424,7 @@ std::unique_ptr<lang::BuiltinTable> make_builtins() {
   table->add_module(lang::core_module());
   table->add_module(mesh_module());
   table->add_module(method_module());
+  table->add_module(profile_module());
   return table;
 }
 

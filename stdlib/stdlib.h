@@ -16,6 +16,10 @@ lang::BuiltinModule mesh_module();
 // stitch.
 lang::BuiltinModule method_module();
 
+// Feature modeling: profile elements, profile, reshape (the generic profiles are in
+// stdlib/profiles.fish).
+lang::BuiltinModule profile_module();
+
 // The language's core module plus every stdlib module.
 std::unique_ptr<lang::BuiltinTable> make_builtins();
 

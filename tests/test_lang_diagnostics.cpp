@@ -59,10 +59,12 @@ TEST_CASE("suggest: edit distance with transpositions") {
   CHECK(edit_distance("smaples", "samples") == 1);
   CHECK(edit_distance("", "abc") == 3);
   CHECK(edit_distance("kitten", "sitting") == 3);
-  CHECK(closest_name("radus", {"samples", "radius", "part"}) == std::optional<std::string>("radius"));
+  CHECK(closest_name("radus", {"samples", "radius", "part"}) ==
+        std::optional<std::string>("radius"));
   CHECK(closest_name("zzzz", {"samples", "radius"}) == std::nullopt);
   CHECK(closest_name("y", {"a", "b"}) == std::nullopt);
-  CHECK(closest_name("ab", {"cb", "ax"}) == std::optional<std::string>("ax"));  // ties: alphabetical
+  CHECK(closest_name("ab", {"cb", "ax"}) ==
+        std::optional<std::string>("ax"));  // ties: alphabetical
   CHECK(did_you_mean("cuont", {"count", "step"}) == "; did you mean 'count'?");
   CHECK(did_you_mean("q", {"count"}).empty());
 }
@@ -70,8 +72,8 @@ TEST_CASE("suggest: edit distance with transpositions") {
 TEST_CASE("call binding: positional, named, defaults, rest and every problem") {
   const auto file = make_source("t.fish", "f(1, 2, 3)");
   const SourceRange here = range_of(file, 0, 1);
-  const std::vector<SignatureParameter> parameters{{"mesh", true, false}, {"count", false, false},
-                                                   {"reach", false, false}};
+  const std::vector<SignatureParameter> parameters{
+      {"mesh", true, false}, {"count", false, false}, {"reach", false, false}};
   auto positional = [&](int n) {
     std::vector<CallArgument> arguments;
     for (int i = 0; i < n; ++i) arguments.push_back({std::nullopt, here, here});
@@ -85,11 +87,14 @@ TEST_CASE("call binding: positional, named, defaults, rest and every problem") {
 
   auto messages = [&](const std::vector<CallArgument>& arguments) {
     std::vector<std::string> texts;
-    for (const auto& problem : bind_call("cut", parameters, arguments, here).problems) texts.push_back(problem.message);
+    for (const auto& problem : bind_call("cut", parameters, arguments, here).problems)
+      texts.push_back(problem.message);
     return texts;
   };
-  CHECK(messages(positional(4)) == std::vector<std::string>{"too many arguments to 'cut': it takes 3 arguments"});
-  CHECK(messages({named("count")}) == std::vector<std::string>{"missing argument 'mesh' in the call to 'cut'"});
+  CHECK(messages(positional(4)) ==
+        std::vector<std::string>{"too many arguments to 'cut': it takes 3 arguments"});
+  CHECK(messages({named("count")}) ==
+        std::vector<std::string>{"missing argument 'mesh' in the call to 'cut'"});
   CHECK(messages({positional(1)[0], named("reech")}) ==
         std::vector<std::string>{"'cut' has no parameter named 'reech'; did you mean 'reach'?"});
   CHECK(messages({positional(1)[0], named("count"), named("count")}) ==
@@ -101,6 +106,7 @@ TEST_CASE("call binding: positional, named, defaults, rest and every problem") {
   const CallBinding rest = bind_call("min", variadic, positional(3), here);
   CHECK(rest.problems.empty());
   CHECK(rest.arguments == std::vector<std::vector<std::size_t>>{{0}, {1, 2}});
-  CHECK(bind_call("min", variadic, {positional(1)[0], named("values")}, here).problems.front().message ==
-        "'values' collects the positional arguments of 'min' and cannot be named");
+  CHECK(bind_call("min", variadic, {positional(1)[0], named("values")}, here)
+            .problems.front()
+            .message == "'values' collects the positional arguments of 'min' and cannot be named");
 }

@@ -17,7 +17,8 @@ using namespace fishbone::lang;
 namespace {
 
 // Verbatim from LANGUAGE.md ("A script").
-const char* example = R"(# Round the long blended edge of a box with a rolling-ball blend of radius `radius`.
+const char* example =
+    R"(# Round the long blended edge of a box with a rolling-ball blend of radius `radius`.
 use "profiles"                                  # stdlib/profiles.fish
 
 param radius  = 0.25                            # fishbone run box.fish -D radius=0.4
@@ -72,7 +73,8 @@ BuiltinTable stub_table(Calls& calls) {
   const Type metrics = Type::object("metrics");
   const Type number = Type::number();
   BuiltinModule geometry("geometry stubs");
-  auto add = [&](std::string name, std::vector<ParameterSpec> parameters, Type result, std::string type) {
+  auto add = [&](std::string name, std::vector<ParameterSpec> parameters, Type result,
+                 std::string type) {
     geometry.add({name, std::move(parameters), std::move(result),
                   [&calls, name, type](CallContext&, const Arguments&) -> Value {
                     ++calls.count[name];
@@ -80,31 +82,35 @@ BuiltinTable stub_table(Calls& calls) {
                   }});
   };
   add("blend_box",
-      {default_param("size", Type::vector(3), Value::vector({4, 2, 2})), default_param("blend", number, 0.3),
-       default_param("faces", number, 20000), default_param("sampling", Type::string(), "aligned"),
-       default_param("seed", number, 1)},
+      {default_param("size", Type::vector(3), Value::vector({4, 2, 2})),
+       default_param("blend", number, 0.3), default_param("faces", number, 20000),
+       default_param("sampling", Type::string(), "aligned"), default_param("seed", number, 1)},
       mesh, "mesh");
   add("backbone",
       {required_param("mesh", mesh), required_param("through", Type::list_of(Type::vector(3))),
        default_param("fit", Type::string(), "interpolate"), default_param("smoothing", number, 0)},
       backbone, "backbone");
   add("cut",
-      {required_param("mesh", mesh), required_param("backbone", backbone), optional_param("count", number),
-       optional_param("step", number), optional_param("adaptive", number), default_param("reach", number, 1)},
+      {required_param("mesh", mesh), required_param("backbone", backbone),
+       optional_param("count", number), optional_param("step", number),
+       optional_param("adaptive", number), default_param("reach", number, 1)},
       ribs, "ribs");
-  add("trajectory", {required_param("ribs", ribs), required_param("criterion", criterion)}, trajectory, "trajectory");
+  add("trajectory", {required_param("ribs", ribs), required_param("criterion", criterion)},
+      trajectory, "trajectory");
   add("crest", {}, criterion, "criterion");
-  add("offset", {required_param("distance", number), optional_param("from", trajectory)}, criterion, "criterion");
+  add("offset", {required_param("distance", number), optional_param("from", trajectory)}, criterion,
+      "criterion");
   add("resample",
-      {required_param("ribs", ribs), required_param("a", trajectory), required_param("b", trajectory),
-       default_param("samples", number, 9)},
+      {required_param("ribs", ribs), required_param("a", trajectory),
+       required_param("b", trajectory), default_param("samples", number, 9)},
       grid, "grid");
   add("reshape",
-      {required_param("grid", grid), required_param("a", trajectory), required_param("b", trajectory),
-       required_param("profile", profile)},
+      {required_param("grid", grid), required_param("a", trajectory),
+       required_param("b", trajectory), required_param("profile", profile)},
       grid, "grid");
   add("fillet", {required_param("radius", number | Type::function())}, profile, "profile");
-  add("three_arc", {required_param("r1", number), required_param("r2", number), required_param("angle", number)},
+  add("three_arc",
+      {required_param("r1", number), required_param("r2", number), required_param("angle", number)},
       profile, "profile");
   add("stitch", {required_param("mesh", mesh), required_param("grid", grid)}, mesh, "mesh");
   add("noise", {required_param("mesh", mesh), optional_param("grid", grid)}, metrics, "metrics");
@@ -192,8 +198,10 @@ TEST_CASE("example: after -D radius=0.4 only edited and result re-evaluate") {
   REQUIRE(f.interpreter.set_param("radius=0.4", diagnostics));
   REQUIRE(f.interpreter.run(log, diagnostics));
   INFO(diagnostics.format());
-  CHECK(computed(f.interpreter) == std::set<std::string>{"radius", "edited", "result", "noise(result, edited)"});
-  CHECK(f.calls.count == std::map<std::string, int>{{"fillet", 1}, {"noise", 1}, {"reshape", 1}, {"stitch", 1}});
+  CHECK(computed(f.interpreter) ==
+        std::set<std::string>{"radius", "edited", "result", "noise(result, edited)"});
+  CHECK(f.calls.count ==
+        std::map<std::string, int>{{"fillet", 1}, {"noise", 1}, {"reshape", 1}, {"stitch", 1}});
 
   f.calls.count.clear();
   REQUIRE(f.interpreter.run(log, diagnostics));  // nothing changed: everything is cached

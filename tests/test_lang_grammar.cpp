@@ -33,7 +33,8 @@ std::vector<std::string> errors(const std::string& text) {
   Diagnostics diagnostics;
   script(text, diagnostics);
   std::vector<std::string> headers;
-  for (const auto& diagnostic : diagnostics.entries()) headers.push_back(diagnostic_header(diagnostic));
+  for (const auto& diagnostic : diagnostics.entries())
+    headers.push_back(diagnostic_header(diagnostic));
   return headers;
 }
 
@@ -197,9 +198,12 @@ TEST_CASE("grammar: syntax error messages are pinned") {
   CHECK(first_error("x = xs[1") == "test.fish:1:9: error: expected ']'");
   CHECK(first_error("x = r.") == "test.fish:1:7: error: expected a field name after '.'");
   CHECK(first_error("x = r.1") == "test.fish:1:7: error: expected a field name after '.'");
-  CHECK(first_error("x = 1 +") == "test.fish:1:8: error: expected an expression after the operator");
-  CHECK(first_error("x = 1 * ") == "test.fish:1:9: error: expected an expression after the operator");
-  CHECK(first_error("x = 1 == ") == "test.fish:1:10: error: expected an expression after the operator");
+  CHECK(first_error("x = 1 +") ==
+        "test.fish:1:8: error: expected an expression after the operator");
+  CHECK(first_error("x = 1 * ") ==
+        "test.fish:1:9: error: expected an expression after the operator");
+  CHECK(first_error("x = 1 == ") ==
+        "test.fish:1:10: error: expected an expression after the operator");
   CHECK(first_error("x = -") == "test.fish:1:6: error: expected an expression after '-'");
   CHECK(first_error("x = not") == "test.fish:1:8: error: expected an expression after 'not'");
   CHECK(first_error("x = a and") == "test.fish:1:10: error: expected an expression after 'and'");
@@ -207,21 +211,27 @@ TEST_CASE("grammar: syntax error messages are pinned") {
   CHECK(first_error("x = t =>") == "test.fish:1:9: error: expected an expression after '=>'");
   CHECK(first_error("x = if then") == "test.fish:1:8: error: expected a condition after 'if'");
   CHECK(first_error("x = if a b") == "test.fish:1:10: error: expected 'then' after the condition");
-  CHECK(first_error("x = if a then") == "test.fish:1:14: error: expected an expression after 'then'");
+  CHECK(first_error("x = if a then") ==
+        "test.fish:1:14: error: expected an expression after 'then'");
   CHECK(first_error("x = if a then b") ==
         "test.fish:1:16: error: expected 'else': an 'if' needs both branches");
   CHECK(first_error("x = if a then b else") ==
         "test.fish:1:21: error: expected an expression after 'else'");
   CHECK(first_error("x = 1e") == "test.fish:1:7: error: expected digits in the exponent");
   CHECK(first_error("x = \"a\\qb\"") ==
-        "test.fish:1:8: error: unknown escape sequence (use \\n, \\t, \\r, \\0, \\\\, \\\" or \\u{...})");
-  CHECK(first_error("x = \"\\u{110000}\"") == "test.fish:1:6: error: \\u{110000} is not a Unicode code point");
+        "test.fish:1:8: error: unknown escape sequence (use \\n, \\t, \\r, \\0, \\\\, \\\" or "
+        "\\u{...})");
+  CHECK(first_error("x = \"\\u{110000}\"") ==
+        "test.fish:1:6: error: \\u{110000} is not a Unicode code point");
   CHECK(first_error("x = \"\\u12\"") == "test.fish:1:8: error: expected '{' after \\u");
   CHECK(first_error("x = \"abc") == "test.fish:1:5: error: unterminated string");
   CHECK(first_error("x = 1e999") == "test.fish:1:5: error: number '1e999' is out of range");
-  CHECK(first_error("x = (1,)") == "test.fish:1:5: error: a vector needs at least 2 components; write (x) for grouping");
-  CHECK(first_error("x = {a = 1, a = 2}") == "test.fish:1:13: error: field 'a' appears twice in the record");
-  CHECK(first_error("use profiles") == "test.fish:1:5: error: expected a module name in quotes after 'use'");
+  CHECK(first_error("x = (1,)") ==
+        "test.fish:1:5: error: a vector needs at least 2 components; write (x) for grouping");
+  CHECK(first_error("x = {a = 1, a = 2}") ==
+        "test.fish:1:13: error: field 'a' appears twice in the record");
+  CHECK(first_error("use profiles") ==
+        "test.fish:1:5: error: expected a module name in quotes after 'use'");
   CHECK(first_error("param = 1") == "test.fish:1:7: error: expected a name after 'param'");
   CHECK(first_error("param r 1") == "test.fish:1:9: error: expected '=' after the param name");
   CHECK(first_error("param r =") == "test.fish:1:10: error: expected an expression after '='");
@@ -229,14 +239,18 @@ TEST_CASE("grammar: syntax error messages are pinned") {
   CHECK(first_error("fn f = 1") == "test.fish:1:6: error: expected '(' after the fn name");
   CHECK(first_error("fn f(1) = 1") == "test.fish:1:6: error: expected a parameter name");
   CHECK(first_error("fn f(a b) = 1") == "test.fish:1:8: error: expected ',' or ')'");
-  CHECK(first_error("fn f(a = ) = 1") == "test.fish:1:10: error: expected a default value after '='");
+  CHECK(first_error("fn f(a = ) = 1") ==
+        "test.fish:1:10: error: expected a default value after '='");
   CHECK(first_error("fn f(a) a") == "test.fish:1:9: error: expected '=' after the parameter list");
   CHECK(first_error("fn f(a) =") == "test.fish:1:10: error: expected an expression after '='");
   CHECK(first_error("save") == "test.fish:1:5: error: expected the value to save after 'save'");
-  CHECK(first_error("save x \"a.obj\"") == "test.fish:1:8: error: expected 'to' and a path after the value");
+  CHECK(first_error("save x \"a.obj\"") ==
+        "test.fish:1:8: error: expected 'to' and a path after the value");
   CHECK(first_error("save x to") == "test.fish:1:10: error: expected a path after 'to'");
-  CHECK(first_error("render") == "test.fish:1:7: error: expected the value to render after 'render'");
-  CHECK(first_error("render x") == "test.fish:1:9: error: expected 'to' and a path after the value");
+  CHECK(first_error("render") ==
+        "test.fish:1:7: error: expected the value to render after 'render'");
+  CHECK(first_error("render x") ==
+        "test.fish:1:9: error: expected 'to' and a path after the value");
   CHECK(first_error("render x to ") == "test.fish:1:13: error: expected a path after 'to'");
   CHECK(first_error("report") == "test.fish:1:7: error: expected an expression to report");
   CHECK(first_error("report a,") == "test.fish:1:10: error: expected an expression to report");
@@ -293,7 +307,8 @@ TEST_CASE("grammar: every broken statement is reported and parsing recovers at t
 TEST_CASE("grammar: deep nesting is an error, never a crash") {
   SECTION("brackets") {
     const std::string deep = "x = " + std::string(100000, '(') + "1" + std::string(100000, ')');
-    CHECK(first_error(deep) == "test.fish:1:69: error: expression nested too deeply (the limit is 64 levels)");
+    CHECK(first_error(deep) ==
+          "test.fish:1:69: error: expression nested too deeply (the limit is 64 levels)");
   }
   SECTION("lists and calls") {
     std::string deep = "x = ";
@@ -303,7 +318,8 @@ TEST_CASE("grammar: deep nesting is an error, never a crash") {
   SECTION("long operator chains") {
     std::string chain = "x = 1";
     for (int i = 0; i < 100000; ++i) chain += " + 1";
-    CHECK(first_error(chain) == "test.fish:1:5: error: expression too complex (more than 256 levels deep)");
+    CHECK(first_error(chain) ==
+          "test.fish:1:5: error: expression too complex (more than 256 levels deep)");
   }
   SECTION("prefix operators") {
     const std::string minus = "x = " + std::string(100000, '-') + "1";

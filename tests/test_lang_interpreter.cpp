@@ -25,7 +25,8 @@ class RecordingHost : public EffectHost {
     lines.push_back(fmt::format("render {} {}", to_display(value), path));
   }
   void report(const std::vector<ReportItem>& items, const EffectContext&) override {
-    for (const auto& item : items) lines.push_back(fmt::format("{} = {}", item.label, to_display(item.value)));
+    for (const auto& item : items)
+      lines.push_back(fmt::format("{} = {}", item.label, to_display(item.value)));
   }
   void commit() override { ++commits; }
   void rollback() override { ++rollbacks; }
@@ -56,7 +57,9 @@ struct Session {
     }
     return names;
   }
-  std::set<std::string> computed() const { return with_outcome(EvaluationRecord::Outcome::computed); }
+  std::set<std::string> computed() const {
+    return with_outcome(EvaluationRecord::Outcome::computed);
+  }
   Value value(const std::string& expression) {
     const auto value = interpreter.evaluate(expression, diagnostics);
     INFO(diagnostics.format());
@@ -79,7 +82,8 @@ TEST_CASE("interpreter: changing param p re-evaluates only what depends on it") 
   Session s;
   s.load(pipeline);
   REQUIRE(s.run());
-  CHECK(s.computed() == std::set<std::string>{"size", "growth", "base", "grown", "other", "measure(grown)"});
+  CHECK(s.computed() ==
+        std::set<std::string>{"size", "growth", "base", "grown", "other", "measure(grown)"});
   CHECK(s.host.lines == std::vector<std::string>{"measure(grown) = {size = 3, volume = 27}",
                                                  "other = {size = 12, volume = 1728}"});
   s.world.calls.clear();
@@ -87,7 +91,8 @@ TEST_CASE("interpreter: changing param p re-evaluates only what depends on it") 
   REQUIRE(s.interpreter.set_param("growth=5", s.diagnostics));
   REQUIRE(s.run());
   CHECK(s.computed() == std::set<std::string>{"growth", "grown", "measure(grown)"});
-  CHECK(s.with_outcome(EvaluationRecord::Outcome::cached) == std::set<std::string>{"size", "base", "other"});
+  CHECK(s.with_outcome(EvaluationRecord::Outcome::cached) ==
+        std::set<std::string>{"size", "base", "other"});
   CHECK(s.world.calls == std::map<std::string, int>{{"grow", 1}, {"measure", 1}});
   CHECK(s.host.lines.back() == "other = {size = 12, volume = 1728}");
   CHECK(s.host.lines[2] == "measure(grown) = {size = 7, volume = 343}");
@@ -128,7 +133,8 @@ TEST_CASE("interpreter: a run is all or nothing") {
   CHECK(s.host.lines.empty());
   CHECK(s.host.commits == 0);
   REQUIRE(s.diagnostics.error_count() == 1);
-  CHECK(diagnostic_header(s.diagnostics.entries().front()) == "test.fish:3:8: error: division by zero");
+  CHECK(diagnostic_header(s.diagnostics.entries().front()) ==
+        "test.fish:3:8: error: division by zero");
 }
 
 TEST_CASE("interpreter: a failing effect rolls the host back and stops the run") {
@@ -139,17 +145,20 @@ TEST_CASE("interpreter: a failing effect rolls the host back and stops the run")
   CHECK(s.host.lines == std::vector<std::string>{"save <thing 1> a.obj"});
   CHECK(s.host.rollbacks == 1);
   CHECK(s.host.commits == 0);
-  CHECK(s.diagnostics.format() == "test.fish:3:1: error: disk full\nsave t to \"b.obj\"\n^~~~~~~~~~~~~~~~~\n");
+  CHECK(s.diagnostics.format() ==
+        "test.fish:3:1: error: disk full\nsave t to \"b.obj\"\n^~~~~~~~~~~~~~~~~\n");
 }
 
 TEST_CASE("interpreter: -D values are fish expressions") {
   Session s;
-  s.load("param radius = 0.25\nparam name = \"a\"\nparam size = (1, 1)\nreport radius, name, size\n");
+  s.load(
+      "param radius = 0.25\nparam name = \"a\"\nparam size = (1, 1)\nreport radius, name, size\n");
   REQUIRE(s.interpreter.set_param("radius=0.4", s.diagnostics));
   REQUIRE(s.interpreter.set_param("name=\"str\"", s.diagnostics));
   REQUIRE(s.interpreter.set_param(" size = (2, 3) * 2 ", s.diagnostics));
   REQUIRE(s.run());
-  CHECK(s.host.lines == std::vector<std::string>{"radius = 0.4", "name = \"str\"", "size = (4, 6)"});
+  CHECK(s.host.lines ==
+        std::vector<std::string>{"radius = 0.4", "name = \"str\"", "size = (4, 6)"});
   const auto params = s.interpreter.params();
   REQUIRE(params.size() == 3);
   CHECK(params[0].name == "radius");
@@ -196,7 +205,8 @@ TEST_CASE("interpreter: a statement with an error leaves the state unchanged") {
   s.load("a = 1\nb = a + 1\n");
   const std::string before = s.interpreter.script_text();
   CHECK_FALSE(s.interpreter.execute("a = b", s.host, s.diagnostics));
-  CHECK(diagnostic_header(s.diagnostics.entries().front()) == "<input>:1:1: error: cycle among bindings: a -> b -> a");
+  CHECK(diagnostic_header(s.diagnostics.entries().front()) ==
+        "<input>:1:1: error: cycle among bindings: a -> b -> a");
   CHECK_FALSE(s.interpreter.execute("c = nope", s.host, s.diagnostics));
   CHECK_FALSE(s.interpreter.execute("c = (", s.host, s.diagnostics));
   CHECK(s.interpreter.script_text() == before);
@@ -271,7 +281,8 @@ TEST_CASE("interpreter: deep recursion is an error, never a crash") {
   CHECK(s.value("depth(150)").as_number() == 150);
   CHECK_FALSE(s.interpreter.evaluate("depth(100000)", s.diagnostics));
   REQUIRE(!s.diagnostics.empty());
-  CHECK(s.diagnostics.entries().front().message == "recursion too deep: too many nested calls (the limit is 200)");
+  CHECK(s.diagnostics.entries().front().message ==
+        "recursion too deep: too many nested calls (the limit is 200)");
   CHECK(s.diagnostics.entries().size() == 9);  // the error and a trace of 8 calls
 }
 
@@ -284,7 +295,8 @@ TEST_CASE("interpreter: a long chain of bindings evaluates without deep recursio
   CHECK(s.value("a19999").as_number() == 19999);
   s.load("a0 = a19999\n" + text.substr(7));
   CHECK_FALSE(s.interpreter.check(s.diagnostics));
-  CHECK(s.diagnostics.entries().back().message.starts_with("cycle among bindings: a0 -> a19999 -> a19998"));
+  CHECK(s.diagnostics.entries().back().message.starts_with(
+      "cycle among bindings: a0 -> a19999 -> a19998"));
 }
 
 TEST_CASE("interpreter: values nobody uses any more leave the cache") {

@@ -60,7 +60,8 @@ Expectations expectations_of(const std::string& text) {
       expected.output.push_back(marker.substr(10));
     } else {
       for (const auto& [prefix, unused] : diagnostic_markers) {
-        if (marker.rfind(prefix, 0) == 0) expected.diagnostics.push_back(marker.substr(prefix.size()));
+        if (marker.rfind(prefix, 0) == 0)
+          expected.diagnostics.push_back(marker.substr(prefix.size()));
       }
     }
   }
@@ -103,13 +104,16 @@ Outcome run_script(const fs::path& path, const Expectations& expected) {
   Interpreter interpreter(table, modules);
   Diagnostics diagnostics;
   RecordingHost host;
-  if (interpreter.load(path.filename().string(), read_file(path), path.parent_path().string(), diagnostics)) {
+  if (interpreter.load(path.filename().string(), read_file(path), path.parent_path().string(),
+                       diagnostics)) {
     bool defined = true;
-    for (const auto& define : expected.defines) defined &= interpreter.set_param(define, diagnostics);
+    for (const auto& define : expected.defines)
+      defined &= interpreter.set_param(define, diagnostics);
     if (defined) interpreter.run(host, diagnostics);
   }
   Outcome outcome;
-  for (const auto& diagnostic : diagnostics.entries()) outcome.diagnostics.push_back(diagnostic_header(diagnostic));
+  for (const auto& diagnostic : diagnostics.entries())
+    outcome.diagnostics.push_back(diagnostic_header(diagnostic));
   outcome.output = host.lines;
   outcome.formatted = diagnostics.format();
   return outcome;
@@ -117,7 +121,8 @@ Outcome run_script(const fs::path& path, const Expectations& expected) {
 
 std::vector<fs::path> scripts() {
   std::vector<fs::path> paths;
-  for (const auto& entry : fs::directory_iterator(fs::path(FISHBONE_SOURCE_DIR) / "tests" / "lang_scripts")) {
+  for (const auto& entry :
+       fs::directory_iterator(fs::path(FISHBONE_SOURCE_DIR) / "tests" / "lang_scripts")) {
     if (entry.path().extension() == ".fish") paths.push_back(entry.path());
   }
   std::sort(paths.begin(), paths.end());
@@ -134,9 +139,11 @@ TEST_CASE("scripts: every script in tests/lang_scripts meets its inline expectat
       const std::string text = read_file(path);
       const Expectations expected = expectations_of(text);
       const Outcome outcome = run_script(path, expected);
-      INFO("script " << path.filename().string() << "\nexpected diagnostics:\n" << joined(expected.diagnostics)
-                     << "actual diagnostics:\n" << outcome.formatted << "expected output:\n"
-                     << joined(expected.output) << "actual output:\n" << joined(outcome.output));
+      INFO("script " << path.filename().string() << "\nexpected diagnostics:\n"
+                     << joined(expected.diagnostics) << "actual diagnostics:\n"
+                     << outcome.formatted << "expected output:\n"
+                     << joined(expected.output) << "actual output:\n"
+                     << joined(outcome.output));
       CHECK(outcome.diagnostics == expected.diagnostics);
       CHECK(outcome.output == expected.output);
       // A script must expect something: a test that checks nothing cannot fail.

@@ -30,10 +30,12 @@ struct Metrics : Object {
 };
 
 Value sample_record() {
-  return Value::record(Record{{"name", "box"},
-                              {"size", Value::vector({4, 2, 2})},
-                              {"tags", Value::list({"a", "b"})},
-                              {"nested", Value::record(Record{{"ok", true}, {"items", Value::list({Value::list({1, 2})})}})}});
+  return Value::record(
+      Record{{"name", "box"},
+             {"size", Value::vector({4, 2, 2})},
+             {"tags", Value::list({"a", "b"})},
+             {"nested",
+              Value::record(Record{{"ok", true}, {"items", Value::list({Value::list({1, 2})})}})}});
 }
 
 }  // namespace
@@ -70,7 +72,8 @@ TEST_CASE("values: equality is deep for data, identity for objects, and hashes a
   CHECK(hash_value(Value(0.0)) == hash_value(Value(-0.0)));
   CHECK_FALSE(Value(std::nan("")) == Value(std::nan("")));
   CHECK(Value::record(Record{{"a", 1}, {"b", 2}}) == Value::record(Record{{"b", 2}, {"a", 1}}));
-  CHECK(hash_value(Value::record(Record{{"a", 1}, {"b", 2}})) == hash_value(Value::record(Record{{"b", 2}, {"a", 1}})));
+  CHECK(hash_value(Value::record(Record{{"a", 1}, {"b", 2}})) ==
+        hash_value(Value::record(Record{{"b", 2}, {"a", 1}})));
   CHECK_FALSE(Value::list({1, 2}) == Value::list({2, 1}));
   CHECK(hash_value(Value::list({1, 2})) != hash_value(Value::list({2, 1})));
   CHECK_FALSE(Value(1) == Value("1"));
@@ -115,7 +118,8 @@ TEST_CASE("values: the display form of every kind") {
   CHECK(to_display(Value(false)) == "false");
   CHECK(to_display(Value::vector({1, -2, 0.5})) == "(1, -2, 0.5)");
   CHECK(to_display(sample_record()) ==
-        "{name = \"box\", size = (4, 2, 2), tags = [\"a\", \"b\"], nested = {ok = true, items = [[1, 2]]}}");
+        "{name = \"box\", size = (4, 2, 2), tags = [\"a\", \"b\"], nested = {ok = true, items = "
+        "[[1, 2]]}}");
   CHECK(to_display(Value::object(std::make_shared<const Mesh>())) == "<mesh>");
 }
 
@@ -141,20 +145,24 @@ TEST_CASE("json: records keep field order, numbers round-trip, layout is pinned"
         "  }\n"
         "}");
   CHECK(to_json(sample_record(), 0) ==
-        "{\"name\": \"box\", \"size\": [4, 2, 2], \"tags\": [\"a\", \"b\"], \"nested\": {\"ok\": true, \"items\": [[1, 2]]}}");
+        "{\"name\": \"box\", \"size\": [4, 2, 2], \"tags\": [\"a\", \"b\"], \"nested\": {\"ok\": "
+        "true, \"items\": [[1, 2]]}}");
   CHECK(to_json(Value(0.1 + 0.2)) == "0.30000000000000004");
   CHECK(to_json(Value(std::numeric_limits<double>::infinity())) == "null");
   CHECK(to_json(Value("tab\there \"q\" \x01")) == "\"tab\\there \\\"q\\\" \\u0001\"");
   CHECK(to_json(Value::list({})) == "[]");
   CHECK(to_json(Value::record(Record{})) == "{}");
-  CHECK(to_json(Value::object(std::make_shared<const Metrics>())) == "{\n  \"noise\": 0.5,\n  \"faces\": 12\n}");
-  CHECK_THROWS_WITH(to_json(Value::object(std::make_shared<const Mesh>())), "a mesh cannot be written as JSON");
+  CHECK(to_json(Value::object(std::make_shared<const Metrics>())) ==
+        "{\n  \"noise\": 0.5,\n  \"faces\": 12\n}");
+  CHECK_THROWS_WITH(to_json(Value::object(std::make_shared<const Mesh>())),
+                    "a mesh cannot be written as JSON");
 }
 
 TEST_CASE("types: describe, accept and overlap") {
   CHECK(Type::number().describe() == "a number");
   CHECK((Type::number() | Type::function()).describe() == "a number or a function");
-  CHECK((Type::string() | Type::boolean() | Type::object("mesh")).describe() == "a string, a bool or a mesh");
+  CHECK((Type::string() | Type::boolean() | Type::object("mesh")).describe() ==
+        "a string, a bool or a mesh");
   CHECK(Type::vector(3).describe() == "a vector (x, y, z)");
   CHECK(Type::list_of(Type::vector(3)).describe() == "a list of vectors (x, y, z)");
   CHECK(Type::list_of(Type::object("mesh")).describe() == "a list of meshes");

@@ -656,20 +656,63 @@ TEST_CASE("reshape: a tapered reshape stitches into its source mesh") {
   CHECK(found);
 }
 
-TEST_CASE("reshape: a shorter tangent window fits the tangent nearer the trajectory") {
-  // On the crease every outer part is straight: any window gives the same tangent.
+TEST_CASE("reshape: on a straight outer part every tangent fit gives the line itself") {
   const Setup s = crease_setup(120, {6000, Sampling::random, 10});
-  ReshapeOptions options;
-  options.tangent_length = 0.05;
-  const auto whole = reshape_setups(s.mesh, s.ribs, s.grid, s.a, s.b);
-  const auto near = reshape_setups(s.mesh, s.ribs, s.grid, s.a, s.b, options);
-  double worst = 0;
-  for (std::size_t i = 0; i < whole.size(); ++i)
-    worst = std::max({worst,
-                      (whole[i].problem.start_direction - near[i].problem.start_direction).norm(),
-                      (whole[i].problem.end_direction - near[i].problem.end_direction).norm()});
-  CHECK(worst <= 1e-12);
-  // The tangents are the arms' directions: the corner turns 60 degrees.
-  for (const RibHermite& setup : whole)
+  const auto reference = reshape_setups(s.mesh, s.ribs, s.grid, s.a, s.b);
+  for (const TangentFit fit : {TangentFit::parabola, TangentFit::line})
+    for (const double length : {0.0, 0.05}) {
+      ReshapeOptions options;
+      options.tangent_fit = fit;
+      options.tangent_length = length;
+      const auto setups = reshape_setups(s.mesh, s.ribs, s.grid, s.a, s.b, options);
+      double worst = 0;
+      for (std::size_t i = 0; i < setups.size(); ++i)
+        worst = std::max(
+            {worst, (reference[i].problem.start_direction - setups[i].problem.start_direction).norm(),
+             (reference[i].problem.end_direction - setups[i].problem.end_direction).norm()});
+      CHECK(worst <= 1e-12);
+    }
+  // The tangents are the faces' directions: the corner turns 60 degrees.
+  for (const RibHermite& setup : reference)
     CHECK(std::abs(corner_turn(setup.problem)) == Approx(M_PI / 3).epsilon(1e-12));
+}
+
+TEST_CASE("reshape: on a curved outer part the parabola follows the tangent, the line the chord") {
+  // A random cylinder of radius 1 cut across its axis: the ribs are arcs, the outer parts 0.3
+  // long, so the least-squares line is the chord's direction, 0.15 rad off the end tangent.
+  const Shape shape = cylinder(CylinderParams{1, 4, 0}, {20000, Sampling::random, 5});
+  CutOptions cut_options;
+  cut_options.stations = StationSpec::by_count(40);
+  cut_options.reach = 0.8;
+  const Ribs ribs =
+      cut(shape.mesh, make_backbone({{1, 0, -1.5}, {1, 0, 0}, {1, 0, 1.5}}, {}), cut_options);
+  const std::size_t n = ribs.ribs.size();
+  const Grid grid = make_grid(shape.mesh, ribs, std::vector<double>(n, -0.6),
+                              std::vector<double>(n, 0.6), GridOptions{33});
+  const std::vector<double> a(n, -0.3), b(n, 0.3);
+  const auto error_of = [&](TangentFit fit) {
+    ReshapeOptions options;
+    options.tangent_fit = fit;
+    const auto setups = reshape_setups(shape.mesh, ribs, grid, a, b, options);
+    double worst = 0, squares = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      // The circle's tangent at P1, the way the rib runs.
+      const Vec3 p = ribs.ribs[i].position_at(a[i]);
+      Vec3 tangent = OpenMesh::cross(Vec3(0, 0, 1), Vec3(p[0], p[1], 0).normalized());
+      if (OpenMesh::dot(tangent, ribs.ribs[i].tangent_at(a[i])) < 0) tangent = -tangent;
+      const Vec2 exact = to_plane_direction(setups[i].plane, tangent).normalized();
+      const Vec2& d = setups[i].problem.start_direction;
+      const double e = std::atan2(d[0] * exact[1] - d[1] * exact[0], OpenMesh::dot(d, exact));
+      worst = std::max(worst, std::abs(e));
+      squares += e * e;
+    }
+    return std::pair{worst, std::sqrt(squares / static_cast<double>(n))};
+  };
+  const auto [parabola_max, parabola_rms] = error_of(TangentFit::parabola);
+  const auto [line_max, line_rms] = error_of(TangentFit::line);
+  INFO("parabola: max " << parabola_max * 180 / M_PI << " deg, rms " << parabola_rms * 180 / M_PI
+                        << " deg; line: max " << line_max * 180 / M_PI << " deg, rms "
+                        << line_rms * 180 / M_PI << " deg");
+  CHECK(parabola_max <= 0.5 * M_PI / 180);  // measured 0.31 degrees
+  CHECK(std::abs(line_rms - 0.15) <= 0.005);  // measured 0.1499 rad
 }

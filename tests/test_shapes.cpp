@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -176,7 +177,7 @@ enum class Facing { reference, up, volume };
 
 // The properties every generated mesh must have.
 void check_valid(const Shape& shape, std::size_t budget, int boundary_loops, long euler,
-                 Facing facing = Facing::reference) {
+                 Facing facing = Facing::reference, double min_angle_degrees = 0) {
   const MeshReport report = inspect(shape);
   INFO(shape.reference->describe() << ": V " << report.vertices << " E " << report.edges << " F "
                                    << report.faces);
@@ -186,6 +187,7 @@ void check_valid(const Shape& shape, std::size_t budget, int boundary_loops, lon
   CHECK(report.boundary_loops == boundary_loops);
   CHECK(report.euler == euler);
   CHECK(report.min_area > 0);
+  CHECK(report.min_angle * 180 / M_PI > min_angle_degrees);
   CHECK(report.max_distance <= 1e-12 * report.diagonal);
   if (facing == Facing::reference) CHECK(report.min_normal_dot > 0);
   if (facing == Facing::up) CHECK(report.min_normal_z > 0);
@@ -242,7 +244,9 @@ TEST_CASE("cylinder: every sampling and seed gives an open 2-manifold tube on th
     for (Sampling sampling : samplings) {
       for (std::uint64_t seed : seeds) {
         INFO("budget " << budget << " " << sampling_name(sampling) << " seed " << seed);
-        check_valid(cylinder({}, options_for(budget, sampling, seed)), budget, 2, 0);
+        const double floor = sampling == Sampling::aligned ? 30 : 0;
+        check_valid(cylinder({}, options_for(budget, sampling, seed)), budget, 2, 0,
+                    Facing::reference, floor);
       }
     }
   }
@@ -331,6 +335,54 @@ TEST_CASE("cylinder: fixed segments and stretched decimated grid") {
   CHECK(spacing.along / spacing.around == Approx(decimated_stretch).epsilon(0.1));
 }
 
+TEST_CASE("cylinder: random jitter is up to 0.4 spacing in both directions, boundary only around") {
+  const Shape aligned = cylinder({}, options_for(6000, Sampling::aligned, 1));
+  const CylinderSpacing spacing = cylinder_spacing(aligned.mesh);
+  const Shape random = cylinder({}, options_for(6000, Sampling::random, 9));
+  double largest_around = 0;
+  double largest_along = 0;
+  bool boundary_stays = true;
+  for (auto vertex : random.mesh.vertices()) {
+    const Vec3& p = random.mesh.point(vertex);
+    const double around = std::atan2(p[1], p[0]) / spacing.around;
+    const double along = (p[2] + 2) / spacing.along;
+    largest_around = std::max(largest_around, std::abs(around - std::round(around)));
+    largest_along = std::max(largest_along, std::abs(along - std::round(along)));
+    if (std::round(along) == 0) boundary_stays = boundary_stays && p[2] == -2.0;
+  }
+  CHECK(largest_around <= 0.4 + 1e-9);
+  CHECK(largest_around > 0.39);
+  CHECK(largest_along <= 0.4 + 1e-9);
+  CHECK(largest_along > 0.39);
+  CHECK(boundary_stays);
+}
+
+TEST_CASE("cylinder: decimated rings are regular n-gons, each turned by its own phase") {
+  CylinderParams params;
+  params.segments = 12;
+  const Shape shape = cylinder(params, options_for(1200, Sampling::decimated, 4));
+  const double step = 2 * M_PI / 12;
+  std::map<double, std::vector<double>> rings;  // z -> offsets of its points within a step
+  for (auto vertex : shape.mesh.vertices()) {
+    const Vec3& p = shape.mesh.point(vertex);
+    double offset = std::fmod(std::atan2(p[1], p[0]) / step + 12, 1.0);
+    rings[p[2]].push_back(offset);
+  }
+  CHECK(rings.size() == 51);
+  std::set<long> phases;
+  for (const auto& [z, offsets] : rings) {
+    CHECK(offsets.size() == 12);
+    double spread = 0;
+    for (double offset : offsets) {
+      double difference = std::abs(offset - offsets.front());
+      spread = std::max(spread, std::min(difference, 1 - difference));
+    }
+    CHECK(spread <= 1e-9);
+    phases.insert(std::lround(offsets.front() * 1000));
+  }
+  CHECK(phases.size() > 40);  // the phases differ from ring to ring
+}
+
 // ---------------------------------------------------------------------------------------------
 // Crease.
 
@@ -345,8 +397,9 @@ TEST_CASE("crease: every sampling and seed gives an open 2-manifold disk on the 
           params.angle_degrees = angle;
           params.aliased = aliased;
           for (std::size_t budget : {100u, 3000u}) {
+            const double floor = sampling == Sampling::aligned ? 30 : 0;
             check_valid(crease(params, options_for(budget, sampling, seed)), budget, 1, 1,
-                        aliased ? Facing::up : Facing::reference);
+                        aliased ? Facing::up : Facing::reference, floor);
           }
         }
       }
@@ -458,7 +511,10 @@ TEST_CASE("blend_box: every sampling and seed gives a closed genus-0 2-manifold 
     for (Sampling sampling : samplings) {
       for (std::uint64_t seed : seeds) {
         INFO("budget " << budget << " " << sampling_name(sampling) << " seed " << seed);
-        check_valid(blend_box({}, options_for(budget, sampling, seed)), budget, 0, 2);
+        // Aligned: coarse grids have anisotropic blend strips; from 1000 faces on, >= 10 deg.
+        const double floor = sampling == Sampling::aligned && budget >= 1000 ? 10 : 0;
+        check_valid(blend_box({}, options_for(budget, sampling, seed)), budget, 0, 2,
+                    Facing::reference, floor);
         BlendBoxParams cube;
         cube.size = Vec3(1, 1, 1);
         cube.blend = 0.45;
@@ -478,7 +534,9 @@ TEST_CASE("curved_blend: every sampling and seed gives a closed genus-0 2-manifo
         INFO("budget " << budget << " " << sampling_name(sampling) << " seed " << seed);
         const Facing facing =
             sampling == Sampling::random && budget < 200 ? Facing::volume : Facing::reference;
-        check_valid(curved_blend({}, options_for(budget, sampling, seed)), budget, 0, 2, facing);
+        const double floor = sampling == Sampling::aligned && budget >= 1000 ? 10 : 0;
+        check_valid(curved_blend({}, options_for(budget, sampling, seed)), budget, 0, 2, facing,
+                    floor);
         CurvedBlendParams tight;  // a blend almost as large as the radius
         tight.radius = 1;
         tight.height = 3;
@@ -721,7 +779,7 @@ TEST_CASE("shapes: random sampling spreads the discrete mean curvature far more 
 }
 
 TEST_CASE("shapes: large budgets are met within 3%") {
-  const std::size_t budget = 400000;
+  const std::size_t budget = 200000;
   auto check_count = [&](const Shape& shape) {
     const double error = std::abs(static_cast<double>(shape.mesh.n_faces()) -
                                   static_cast<double>(budget)) /

@@ -197,3 +197,32 @@ TEST_CASE("snap: errors say which round and which rib") {
   bad.max_iterations = 0;
   CHECK_THROWS_AS(snap(shape.mesh, leaving, ribs, bad), std::invalid_argument);
 }
+
+TEST_CASE("snap: onto the curved rim of a curved_blend, the stations lie near its middle") {
+  // Radius 2, height 1, blend 0.3: the rim's middle is the circle of radius 1.912 at z = 0.412.
+  // The backbone starts 0.04 outside it and a little below, wavy in height.
+  const double rho = 2 - 0.3 + 0.3 / std::sqrt(2.0);
+  const double z = 0.2 + 0.3 / std::sqrt(2.0);
+  std::vector<Vec3> picked;
+  for (int k = 0; k <= 8; ++k) {
+    const double a = -M_PI / 2 + k * M_PI / 8;
+    picked.emplace_back((rho + 0.04) * std::cos(a), (rho + 0.04) * std::sin(a),
+                        z - 0.03 + 0.01 * std::sin(3 * a));
+  }
+  const Backbone backbone = make_backbone(picked, {});
+  for (const Sampling sampling : samplings) {
+    const Shape shape = curved_blend({2.0, 1.0, 0.3}, {20000, sampling, 3});
+    const SnapResult snapped =
+        snap(shape.mesh, backbone, cut_along(shape.mesh, backbone, 60, 0.6), {});
+    double worst = 0;
+    for (const Station& station : place_stations(snapped.backbone, StationSpec::by_count(60))) {
+      const Vec3 p = station.position;
+      worst = std::max(worst, std::hypot(std::hypot(p[0], p[1]) - rho, p[2] - z));
+    }
+    INFO(sampling_name(sampling) << ": worst " << worst << " after " << snapped.iterations
+                                 << " rounds");
+    CHECK(snapped.converged);
+    // Measured <= 0.0031 (the smoothing's pull at the natural ends dominates on aligned).
+    CHECK(worst <= 0.01);
+  }
+}

@@ -125,6 +125,9 @@ Mesh with_handle(const Mesh& mesh, FaceHandle f, FaceHandle g) {
     soup.triangles.push_back(t);
   BuiltMesh built = build_mesh(soup);
   REQUIRE(built.report.faces_dropped == 0);
+  REQUIRE(built.report.vertex_copies == 0);
+  INFO("loops " << built.report.boundary_loops << " genus " << built.report.genus);
+  REQUIRE(built.report.genus == validate(mesh).genus + 1);
   return std::move(built.mesh);
 }
 
@@ -284,6 +287,7 @@ TEST_CASE("cut_region: errors in geometric terms") {
   const Mesh handled = with_handle(mesh, FaceHandle(2 * (4 * 10 + 4)), FaceHandle(2 * (6 * 10 + 6) + 1));
   const std::vector<std::vector<CutPoint>> ring{traced_loop(handled, {{2.3, 2.2}, {7.6, 3.15}, {6.9, 7.7}, {2.1, 7.2}})};
   const std::string handle = error_of([&] { cut_region(handled, ring, options); });
+  INFO(handle);
   CHECK(handle.find("the region inside the patch boundary is not a disk: its Euler characteristic is -1") !=
         std::string::npos);
 }

@@ -47,9 +47,13 @@ struct World {
   }
 };
 
-inline Value thing_value(double size) { return Value::object(std::make_shared<const Thing>(size)); }
+inline Value thing_value(double size) {
+  return Value::object(std::make_shared<const Thing>(size));
+}
 
-inline double size_of(const Arguments& args, std::string_view name) { return args.object<Thing>(name)->size; }
+inline double size_of(const Arguments& args, std::string_view name) {
+  return args.object<Thing>(name)->size;
+}
 
 inline BuiltinModule fake_module(World& world) {
   BuiltinModule module("fake");
@@ -60,33 +64,49 @@ inline BuiltinModule fake_module(World& world) {
       return function(context, args);
     };
   };
-  module.add({"thing", {default_param("size", Type::number(), 1)}, thing,
-              counted("thing", [](CallContext&, const Arguments& args) -> Value {
-                const double size = args.number("size");
-                if (size <= 0) args.fail("size", fmt::format("the size must be positive, not {}", format_number(size)));
-                return thing_value(size);
-              }),
+  module.add({"thing",
+              {default_param("size", Type::number(), 1)},
+              thing,
+              counted("thing",
+                      [](CallContext&, const Arguments& args) -> Value {
+                        const double size = args.number("size");
+                        if (size <= 0)
+                          args.fail("size", fmt::format("the size must be positive, not {}",
+                                                        format_number(size)));
+                        return thing_value(size);
+                      }),
               "a thing of the given size"});
-  module.add({"grow", {required_param("thing", thing), default_param("by", Type::number(), 1)}, thing,
+  module.add({"grow",
+              {required_param("thing", thing), default_param("by", Type::number(), 1)},
+              thing,
               counted("grow", [](CallContext&, const Arguments& args) -> Value {
                 return thing_value(size_of(args, "thing") + args.number("by"));
               })});
-  module.add({"measure", {required_param("thing", thing)}, Type::record(),
+  module.add({"measure",
+              {required_param("thing", thing)},
+              Type::record(),
               counted("measure", [](CallContext&, const Arguments& args) -> Value {
                 const double size = size_of(args, "thing");
                 return Value::record(Record{{"size", size}, {"volume", size * size * size}});
               })});
-  module.add({"metrics", {required_param("thing", thing)}, Type::object("metrics"),
+  module.add({"metrics",
+              {required_param("thing", thing)},
+              Type::object("metrics"),
               counted("metrics", [](CallContext&, const Arguments& args) -> Value {
                 return Value::object(std::make_shared<const Metrics>(size_of(args, "thing")));
               })});
-  module.add({"gadget", {required_param("thing", thing)}, Type::object("gadget"),
+  module.add({"gadget",
+              {required_param("thing", thing)},
+              Type::object("gadget"),
               counted("gadget", [](CallContext&, const Arguments&) -> Value {
                 return Value::object(std::make_shared<const Gadget>());
               })});
-  module.add({"apply", {required_param("thing", thing), required_param("f", Type::function())}, thing,
+  module.add({"apply",
+              {required_param("thing", thing), required_param("f", Type::function())},
+              thing,
               counted("apply", [](CallContext& context, const Arguments& args) -> Value {
-                return thing_value(context.call_number(args.function("f"), {size_of(args, "thing")}));
+                return thing_value(
+                    context.call_number(args.function("f"), {size_of(args, "thing")}));
               })});
   module.add({"pick",
               {required_param("thing", thing), optional_param("small", Type::number()),
@@ -96,18 +116,24 @@ inline BuiltinModule fake_module(World& world) {
                 const auto which = args.exactly_one_of({"small", "large"});
                 return args.number(which) * (which == "small" ? 1 : 100);
               })});
-  module.add({"read_input", {required_param("name", Type::string())}, Type::string(),
+  module.add({"read_input",
+              {required_param("name", Type::string())},
+              Type::string(),
               counted("read_input",
                       [&world](CallContext& context, const Arguments& args) -> Value {
                         const auto found = world.inputs.find(args.string("name"));
                         if (found == world.inputs.end()) {
-                          args.fail("name", fmt::format("no input named '{}'", args.string("name")));
+                          args.fail("name",
+                                    fmt::format("no input named '{}'", args.string("name")));
                         }
                         context.add_input_stamp(found->first + ":" + found->second);
                         return found->second;
                       }),
-              "", Purity::reads_inputs});
-  module.add({"noisy", {required_param("x", Type::any())}, Type::any(),
+              "",
+              Purity::reads_inputs});
+  module.add({"noisy",
+              {required_param("x", Type::any())},
+              Type::any(),
               counted("noisy", [](CallContext& context, const Arguments& args) -> Value {
                 context.warn("noisy says hello");
                 return args.get("x");

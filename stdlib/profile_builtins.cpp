@@ -1,0 +1,229 @@
+// Builtins of feature modeling (paper, section 5): profile elements (`line`, `arc`, `free`),
+// `profile`, and `reshape`, which solves the profile's Hermite problem on every rib of a grid.
+// The generic profiles (fillet, sharp, chamfer, three_arc) are written in .fish on top of these:
+// stdlib/profiles.fish.
+//
+// A parameter of an element is a number, a function of the station parameter t in [0, 1]
+// (`arc(t => 0.1 + 0.2 * t)`: a radius varying along the feature, evaluated on every rib), or
+// `free(link)`: solved per rib; free parameters with the same link are one unknown.
+#include <fmt/format.h>
+
+#include "geom/errors.h"
+#include "geom/profile.h"
+#include "geom/reshape.h"
+#include "stdlib/objects.h"
+#include "stdlib/stdlib.h"
+
+namespace fishbone::stdlib {
+
+using lang::Arguments;
+using lang::Builtin;
+using lang::CallContext;
+using lang::Type;
+using lang::Value;
+
+namespace {
+
+const Type free_type = Type::object("free");
+const Type element_type = Type::object("element");
+const Type profile_type = Type::object("profile");
+const Type grid_type = Type::object("grid");
+const Type trajectory_type = Type::object("trajectory");
+const Type parameter_type = Type::number() | Type::function() | free_type;
+
+class FreeObject : public lang::Object {
+ public:
+  explicit FreeObject(std::string link) : link_(std::move(link)) {}
+  std::string_view type_name() const override { return "free"; }
+  std::string describe() const override {
+    return link_.empty() ? "free()" : fmt::format("free(\"{}\")", link_);
+  }
+  const std::string& link() const { return link_; }
+
+ private:
+  std::string link_;
+};
+
+// One element spec whose parameters may still be functions of t.
+struct ElementTemplate {
+  geom::ElementKind kind = geom::ElementKind::line;
+  Value length;  // line
+  Value radius;  // arc
+  Value turn;    // arc, degrees
+};
+
+class ElementObject : public lang::Object {
+ public:
+  explicit ElementObject(ElementTemplate element) : element_(std::move(element)) {}
+  std::string_view type_name() const override { return "element"; }
+  std::string describe() const override {
+    if (element_.kind == geom::ElementKind::line)
+      return fmt::format("line({})", lang::to_display(element_.length));
+    return fmt::format("arc({}, turn = {})", lang::to_display(element_.radius),
+                       lang::to_display(element_.turn));
+  }
+  const ElementTemplate& element() const { return element_; }
+
+ private:
+  ElementTemplate element_;
+};
+
+class ProfileObject : public lang::Object {
+ public:
+  ProfileObject(std::string name, std::vector<ElementTemplate> elements)
+      : name_(std::move(name)), elements_(std::move(elements)) {}
+  std::string_view type_name() const override { return "profile"; }
+  std::string describe() const override {
+    return fmt::format("<profile {} of {} elements>", name_, elements_.size());
+  }
+  const std::string& name() const { return name_; }
+  const std::vector<ElementTemplate>& elements() const { return elements_; }
+
+ private:
+  std::string name_;
+  std::vector<ElementTemplate> elements_;
+};
+
+Value free_value(std::string link = {}) {
+  return Value::object(std::make_shared<const FreeObject>(std::move(link)));
+}
+
+// A fixed parameter must be >= 0 (lengths and radii), checked where it is written.
+void check_parameter(const Arguments& args, std::string_view name, bool non_negative) {
+  const Value& value = args.get(name);
+  if (value.is_number()) {
+    const double number = value.as_number();
+    if (!std::isfinite(number)) args.fail(name, "must be a finite number");
+    if (non_negative && number < 0) args.fail(name, fmt::format("must be >= 0, not {}", lang::format_number(number)));
+  }
+}
+
+// The parameter on the rib at station parameter t.
+geom::Parameter resolve(CallContext& context, const Value& value, double t) {
+  if (auto free = value.as<FreeObject>()) return geom::Parameter::free(free->link());
+  if (value.is_function()) return geom::Parameter::fixed(context.call_number(value, {Value(t)}));
+  return geom::Parameter::fixed(value.as_number());
+}
+
+geom::Profile resolve(CallContext& context, const ProfileObject& profile, double t) {
+  std::vector<geom::ElementSpec> elements;
+  for (const auto& element : profile.elements()) {
+    geom::ElementSpec spec;
+    spec.kind = element.kind;
+    if (element.kind == geom::ElementKind::line) {
+      spec.length = resolve(context, element.length, t);
+    } else {
+      spec.radius = resolve(context, element.radius, t);
+      spec.turn_degrees = resolve(context, element.turn, t);
+    }
+    elements.push_back(spec);
+  }
+  return geom::make_profile(std::move(elements), profile.name());
+}
+
+void add_elements(lang::BuiltinModule& module) {
+  module.add(Builtin{"free",
+                     {lang::default_param("link", Type::string(), "",
+                                          "free parameters with the same link are one unknown")},
+                     free_type,
+                     [](CallContext&, const Arguments& args) { return free_value(args.string("link")); },
+                     "a profile parameter solved on every rib"});
+  module.add(Builtin{
+      "line",
+      {lang::optional_param("length", parameter_type, "default: free")},
+      element_type,
+      [](CallContext&, const Arguments& args) {
+        ElementTemplate element;
+        element.kind = geom::ElementKind::line;
+        element.length = args.has("length") ? args.get("length") : free_value();
+        if (args.has("length")) check_parameter(args, "length", true);
+        return Value::object(std::make_shared<const ElementObject>(std::move(element)));
+      },
+      "a straight profile element"});
+  module.add(Builtin{
+      "arc",
+      {lang::required_param("radius", parameter_type, "0: a corner"),
+       lang::optional_param("turn", parameter_type, "degrees, in the corner's sense; default: free")},
+      element_type,
+      [](CallContext&, const Arguments& args) {
+        ElementTemplate element;
+        element.kind = geom::ElementKind::arc;
+        check_parameter(args, "radius", true);
+        element.radius = args.get("radius");
+        element.turn = args.has("turn") ? args.get("turn") : free_value();
+        if (args.has("turn")) check_parameter(args, "turn", false);
+        return Value::object(std::make_shared<const ElementObject>(std::move(element)));
+      },
+      "a circular-arc profile element"});
+  module.add(Builtin{
+      "profile",
+      {lang::required_param("elements", Type::list_of(element_type), "line and arc elements"),
+       lang::default_param("name", Type::string(), "profile", "used in messages")},
+      profile_type,
+      [](CallContext&, const Arguments& args) {
+        std::vector<ElementTemplate> elements;
+        for (const auto& item : args.list("elements"))
+          elements.push_back(item.as<ElementObject>()->element());
+        if (elements.empty()) args.fail("elements", "a profile needs at least one element");
+        return Value::object(
+            std::make_shared<const ProfileObject>(args.string("name"), std::move(elements)));
+      },
+      "a Hermite profile: elements with exactly 3 free parameters, solved on every rib"});
+}
+
+std::shared_ptr<const TrajectoryObject> trajectory_of(const Arguments& args, std::string_view name,
+                                                      const RibsObject& ribs) {
+  auto trajectory = args.object<TrajectoryObject>(name);
+  if (trajectory->ribs().get() != &ribs) args.fail(name, "this trajectory was marched on other ribs");
+  return trajectory;
+}
+
+void add_reshape(lang::BuiltinModule& module) {
+  module.add(Builtin{
+      "reshape",
+      {lang::required_param("grid", grid_type), lang::required_param("a", trajectory_type),
+       lang::required_param("b", trajectory_type), lang::required_param("profile", profile_type),
+       lang::default_param("taper", Type::number(), 0,
+                           "ribs at each end over which the edit fades in")},
+      grid_type,
+      [](CallContext& context, const Arguments& args) {
+        const auto grid = args.object<GridObject>("grid");
+        const auto& ribs = grid->ribs();
+        const auto a = trajectory_of(args, "a", *ribs);
+        const auto b = trajectory_of(args, "b", *ribs);
+        const auto profile = args.object<ProfileObject>("profile");
+        const std::int64_t taper = args.integer("taper");
+        if (taper < 0) args.fail("taper", "taper must be >= 0");
+        std::vector<geom::Profile> profiles;
+        try {
+          for (double t : grid->grid().t) profiles.push_back(resolve(context, *profile, t));
+        } catch (const std::invalid_argument& error) {
+          args.fail("profile", error.what());
+        }
+        geom::ReshapeOptions options;
+        options.taper = static_cast<std::size_t>(taper);
+        try {
+          geom::ReshapeResult result =
+              geom::reshape(ribs->mesh()->mesh(), ribs->ribs(), grid->grid(), a->trajectory().u,
+                            b->trajectory().u, profiles, options);
+          return Value::object(
+              std::make_shared<const GridObject>(ribs, std::move(result.grid), "reshape"));
+        } catch (const geom::GeometryError& error) {
+          throw lang::BuiltinError(error.what());
+        } catch (const std::invalid_argument& error) {
+          throw lang::BuiltinError(error.what());
+        }
+      },
+      "the grid with its rib segments between trajectories a and b following the profile"});
+}
+
+}  // namespace
+
+lang::BuiltinModule profile_module() {
+  lang::BuiltinModule module("profiles");
+  add_elements(module);
+  add_reshape(module);
+  return module;
+}
+
+}  // namespace fishbone::stdlib

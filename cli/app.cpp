@@ -32,6 +32,7 @@ int run(int argc, const char* const* argv, Console& console) {
       add_metrics_command(app),
       add_render_command(app),
       add_generate_command(app),
+      add_builtins_command(app),
   };
 
   try {

@@ -706,6 +706,7 @@ class Cutter {
           removed = true;
           continue;
         }
+        result.cut_triangles.push_back(triangles.size());
         triangles.push_back(sub_triangles_[s]);
       }
       if (removed) result.removed_faces.push_back(f);

@@ -63,6 +63,9 @@ struct RegionCut {
   // vertices; triangles: the untouched faces outside in face order, each touched face replaced
   // by its pieces outside. Vertices inside the region stay in `points` but no triangle uses them.
   IndexedTriangles outside;
+  // Indices into outside.triangles of the pieces of cut faces (the only triangles that use new
+  // vertices), increasing.
+  std::vector<std::size_t> cut_triangles;
   // loop_vertices[l][k]: the vertex of loop l's point k (merged points share a vertex).
   std::vector<std::vector<int>> loop_vertices;
   // Faces of the mesh inside the region, wholly or in part (index order).

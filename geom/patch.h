@@ -9,11 +9,11 @@
 // grid column m - 1 is column 0 (canonical_sample maps it), so the ring is welded.
 //
 // Diagonal choice (docs/method-grid-stitch.md has the measurements): on a cylinder cut by ribs
-// orthogonal to the axis every quad is planar and every choice is free of normal noise; on
-// random-sampled inputs the samples lie on the input's chords, the quads are slightly
-// non-planar, and the fixed `forward` diagonal gave the lowest normal noise (ties with
-// `backward` by symmetry; `alternate` and `shorter` mix two triangle shapes along a column and
-// so vary the jumps along the feature). `forward` is the default.
+// orthogonal to the axis every quad is planar and every choice is free of normal noise; on a
+// random-sampled cylinder the samples lie on the input's chords, the quads are slightly
+// non-planar, and `shorter` gave the lowest normal noise (about 10% below `forward` and
+// `backward`, which tie; `alternate` is highest) at 5k, 50k and 500k input faces. `shorter` is
+// the default; on an exact pattern its tie rule makes it `forward` everywhere.
 
 #include <array>
 #include <cstddef>
@@ -32,7 +32,7 @@ enum class Diagonal {
 };
 
 struct PatchOptions {
-  Diagonal diagonal = Diagonal::forward;
+  Diagonal diagonal = Diagonal::shorter;
 };
 
 // A triangle of sample indices (canonical: a ring grid's column m - 1 is named as column 0).

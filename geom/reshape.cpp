@@ -161,7 +161,8 @@ Vec2 parabola_tangent(const std::vector<Vec2>& points, const Vec2& at, const Vec
   const Vec2 across(-direction[1], direction[0]);
   // x is scaled by the polyline's extent so the normal equations stay well conditioned.
   double extent = 0;
-  for (const Vec2& p : points) extent = std::max(extent, std::abs(OpenMesh::dot(p - at, direction)));
+  for (const Vec2& p : points)
+    extent = std::max(extent, std::abs(OpenMesh::dot(p - at, direction)));
   if (!(extent > 0)) return direction;
   // 3-point Gauss-Legendre on each segment: exact for the degree-4 integrands of the normal
   // equations.
@@ -184,8 +185,8 @@ Vec2 parabola_tangent(const std::vector<Vec2>& points, const Vec2& at, const Vec
   return (direction + (c[1] / extent) * across).normalized();
 }
 
-Vec2 outer_tangent(const RibPlane& plane, const Rib& rib, double u_from, double u_to,
-                   std::size_t i, const char* which, TangentFit fit, bool ends_at_trajectory) {
+Vec2 outer_tangent(const RibPlane& plane, const Rib& rib, double u_from, double u_to, std::size_t i,
+                   const char* which, TangentFit fit, bool ends_at_trajectory) {
   std::vector<Vec2> points;
   for (const Vec3& p : rib_polyline(rib, u_from, u_to)) points.push_back(to_plane_point(plane, p));
   const Vec2 direction = fitted_direction(points);
@@ -240,12 +241,10 @@ void check_structures(std::span<const Profile> profiles, std::size_t ribs) {
         "reshape: {} profiles were given, one per rib is needed ({} ribs)", profiles.size(), ribs));
   const Profile& first = profiles.front();
   for (std::size_t i = 1; i < profiles.size(); ++i) {
-    const bool same = profiles[i].elements.size() == first.elements.size() &&
-                      std::equal(first.elements.begin(), first.elements.end(),
-                                 profiles[i].elements.begin(),
-                                 [](const ElementSpec& x, const ElementSpec& y) {
-                                   return x.kind == y.kind;
-                                 });
+    const bool same =
+        profiles[i].elements.size() == first.elements.size() &&
+        std::equal(first.elements.begin(), first.elements.end(), profiles[i].elements.begin(),
+                   [](const ElementSpec& x, const ElementSpec& y) { return x.kind == y.kind; });
     if (!same)
       throw std::invalid_argument(fmt::format(
           "reshape: the profile on rib {} ({}) has another element structure than on rib 0 ({}): "
@@ -282,9 +281,8 @@ std::string rib_text(const Grid& grid, std::size_t i) {
       limit ? main_value(profiles[i], limit->parameter) : std::nullopt;
   if (!limit || !value || !(*value > limit->largest))
     throw GeometryError(fmt::format("reshape: {}: {}", rib_text(grid, i), error.what()));
-  const std::string head =
-      fmt::format("{} {} {:.6g} does not fit on {}", profiles[i].name, limit->parameter, *value,
-                  rib_text(grid, i));
+  const std::string head = fmt::format("{} {} {:.6g} does not fit on {}", profiles[i].name,
+                                       limit->parameter, *value, rib_text(grid, i));
   const std::string with = limit->parameter == "r1" ? " (with each rib's r2 and angle)" : "";
   std::optional<ReshapeLimit> every;
   try {
@@ -328,8 +326,7 @@ std::size_t needed_intervals(std::span<const ProfileSolution> solutions) {
   for (std::size_t e = 0; e < solutions.front().elements.size(); ++e) {
     bool has_length = false;
     for (const ProfileSolution& solution : solutions)
-      has_length = has_length ||
-                   solution.elements[e].length > 1e-12 * profile_length(solution);
+      has_length = has_length || solution.elements[e].length > 1e-12 * profile_length(solution);
     needed += has_length ? 1 : 0;
   }
   return needed;
@@ -381,7 +378,9 @@ GridSample sample_at(const Mesh& mesh, const Rib& rib, double u) {
 }
 
 // The `where` of an edited sample: a vertex point with an invalid handle (is_valid() is false).
-SurfacePoint off_source() { return SurfacePoint::at_vertex(VertexHandle()); }
+SurfacePoint off_source() {
+  return SurfacePoint::at_vertex(VertexHandle());
+}
 
 double taper_weight(std::size_t i, std::size_t n, std::size_t taper) {
   const std::size_t d = std::min(i, n - 1 - i);
@@ -390,8 +389,8 @@ double taper_weight(std::size_t i, std::size_t n, std::size_t taper) {
   return x * x * (3 - 2 * x);
 }
 
-// Samples from u_from (exclusive unless `include_first`) to u_to (inclusive) at equal arc length
-// on the rib, `intervals` steps.
+// `intervals` samples at equal arc length on the rib after u_from (excluded) up to u_to
+// (included, exactly).
 void append_outer(std::vector<GridSample>& row, const Mesh& mesh, const Rib& rib, double u_from,
                   double u_to, std::size_t intervals) {
   for (std::size_t k = 1; k <= intervals; ++k) {
@@ -415,7 +414,8 @@ void append_profile(std::vector<GridSample>& row, const Mesh& mesh, const Rib& r
       continue;
     }
     const Vec3 profile = to_space_point(plane, points[k]);
-    const Vec3 position = w == 1 ? profile : rib.position_at(u) + w * (profile - rib.position_at(u));
+    const Vec3 position =
+        w == 1 ? profile : rib.position_at(u) + w * (profile - rib.position_at(u));
     row.push_back(GridSample{u, position, off_source()});
   }
 }
@@ -444,10 +444,17 @@ bool is_on_source(const GridSample& sample) {
 
 std::string format_fitting(double value) {
   if (!(value > 0) || !std::isfinite(value)) return format_number(value);
+  const auto fits = [&](double shown) {
+    return shown <= value * (1 + 1e-13) && shown >= value * (1 - 1e-4);
+  };
   for (int digits = 1; digits <= 17; ++digits) {
-    const std::optional<double> shown = parse_number(fmt::format("{:.{}g}", value, digits));
-    if (shown && *shown <= value * (1 + 1e-13) && *shown >= value * (1 - 1e-4))
-      return format_number(*shown);
+    // The nearest decimal with this many digits, or the one below it when that rounds up.
+    double shown = parse_number(fmt::format("{:.{}g}", value, digits)).value_or(value);
+    if (shown > value * (1 + 1e-13)) {
+      const double step = std::pow(10.0, std::floor(std::log10(shown)) - digits + 1);
+      shown = parse_number(fmt::format("{:.{}g}", shown - step, digits)).value_or(value);
+    }
+    if (fits(shown)) return format_number(shown);
   }
   return format_number(value);
 }
@@ -456,9 +463,9 @@ std::vector<RibHermite> reshape_setups(const Mesh& mesh, const Ribs& ribs, const
                                        std::span<const double> a, std::span<const double> b,
                                        const ReshapeOptions& options) {
   if (!(options.tangent_length >= 0) || !std::isfinite(options.tangent_length))
-    throw std::invalid_argument(fmt::format(
-        "reshape: tangent_length must be >= 0 (0 = the whole outer part), got {:.6g}",
-        options.tangent_length));
+    throw std::invalid_argument(
+        fmt::format("reshape: tangent_length must be >= 0 (0 = the whole outer part), got {:.6g}",
+                    options.tangent_length));
   check_sources(mesh, ribs, grid);
   check_trajectories(grid, a, b);
   std::vector<RibHermite> setups;
@@ -471,17 +478,17 @@ std::vector<RibHermite> reshape_setups(const Mesh& mesh, const Ribs& ribs, const
 std::optional<ReshapeLimit> largest_fitting_value(std::span<const RibHermite> setups,
                                                   std::span<const Profile> profiles) {
   if (profiles.size() != setups.size())
-    throw std::invalid_argument(fmt::format(
-        "reshape: {} profiles were given, one per rib is needed ({} ribs)", profiles.size(),
-        setups.size()));
+    throw std::invalid_argument(
+        fmt::format("reshape: {} profiles were given, one per rib is needed ({} ribs)",
+                    profiles.size(), setups.size()));
   std::optional<ReshapeLimit> result;
   for (std::size_t i = 0; i < setups.size(); ++i) {
     std::optional<ProfileLimit> limit;
     try {
       limit = profile_limit(profiles[i], setups[i].problem);
     } catch (const GeometryError& error) {
-      throw GeometryError(fmt::format("rib {} admits no {} at all: {}", i, profiles[i].name,
-                                      error.what()));
+      throw GeometryError(
+          fmt::format("rib {} admits no {} at all: {}", i, profiles[i].name, error.what()));
     }
     if (!limit) return std::nullopt;
     if (!result || limit->largest < result->largest)
@@ -501,8 +508,8 @@ ReshapeResult reshape(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
       choose_columns(grid, a, b, needed_intervals(result.solutions), profiles.front().name);
   result.first_column = columns.first;
   result.last_column = columns.last;
-  result.allocation = allocate_samples(
-      result.solutions, static_cast<int>(columns.last - columns.first + 1));
+  result.allocation =
+      allocate_samples(result.solutions, static_cast<int>(columns.last - columns.first + 1));
   for (const int column : element_columns(result.allocation))
     result.element_columns.push_back(columns.first + static_cast<std::size_t>(column));
 
@@ -512,8 +519,8 @@ ReshapeResult reshape(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
     const double w = taper_weight(i, grid.rib_count, options.taper);
     result.weights.push_back(w);
     const std::vector<Vec2> points = sample_profile(result.solutions[i], result.allocation);
-    const std::vector<GridSample> row = reshaped_row(mesh, ribs.ribs[i], grid, i, a[i], b[i],
-                                                     columns, result.setups[i], points, w);
+    const std::vector<GridSample> row =
+        reshaped_row(mesh, ribs.ribs[i], grid, i, a[i], b[i], columns, result.setups[i], points, w);
     result.grid.samples.insert(result.grid.samples.end(), row.begin(), row.end());
   }
   for (const GridSample& sample : result.grid.samples)
@@ -522,8 +529,8 @@ ReshapeResult reshape(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
 }
 
 ReshapeResult reshape(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
-                      std::span<const double> a, std::span<const double> b,
-                      const Profile& profile, const ReshapeOptions& options) {
+                      std::span<const double> a, std::span<const double> b, const Profile& profile,
+                      const ReshapeOptions& options) {
   const std::vector<Profile> profiles(grid.rib_count, profile);
   return reshape(mesh, ribs, grid, a, b, profiles, options);
 }

@@ -14,16 +14,18 @@
 //    along the columns. All in the rib plane's 2D coordinates (geom/profile.h), origin P1.
 //  - Columns: j_a, j_b are the same on every rib: the rounded median over the ribs of a's and
 //    b's fraction of the grid's arc length, times m - 1 (clamped so that each outer part keeps
-//    at least one interval). Columns 0..j_a are the outer part resampled at equal arc length on
-//    the source rib (column 0 unchanged, column j_a exactly P1), columns j_b..m - 1 likewise;
-//    columns j_a..j_b carry the profile sampled with allocate_samples over ALL ribs at once, so
-//    every element has the same columns on every rib (its boundaries are trajectories; with
-//    r = 0 one column lies exactly on the corner X).
+//    at least one interval, and moved apart if the profile needs more columns between them).
+//    Columns 0..j_a are the outer part resampled at equal arc length on the source rib (column 0
+//    unchanged, column j_a exactly P1), columns j_b..m - 1 likewise; columns j_a..j_b carry the
+//    profile sampled with allocate_samples over ALL ribs at once, so every element has the same
+//    columns on every rib (its boundaries are trajectories; with r = 0 one column lies exactly
+//    on the corner X).
 //  - The edited samples (strictly between j_a and j_b) are not on the source mesh: their
 //    GridSample::where is a vertex point with an invalid handle (at_vertex(VertexHandle()):
 //    is_valid() and is_on_source() below are false), and their u is a parameter, not a point of
-//    the source rib: u = a + (b - a) * (arc length fraction along the sampled profile). Every other sample is on
-//    its rib: position = Rib::position_at(u), where = surface_point_at(mesh, rib, u).
+//    the source rib: u = a + (b - a) * (arc length fraction along the sampled profile). Every
+//    other sample is on its rib: position = Rib::position_at(u), where = surface_point_at(mesh,
+//    rib, u).
 //  - Chaining: the outer parts are read from the source ribs, so a reshaped grid may be reshaped
 //    again between trajectories whose outer parts are still on the source (an edit replaces the
 //    previous one between the same trajectories, it does not accumulate); an outer part holding
@@ -39,13 +41,14 @@
 // Errors (GeometryError, messages complete on their own):
 //  - "fillet radius 0.6 does not fit on rib 17 (t = 0.28): the largest radius that fits on every
 //    rib is 0.41" (fillet, sharp: radius; chamfer: width; three_arc: r1 with its r2 and angle).
-//    The largest value is printed so that it succeeds when used (see largest_fitting_value).
+//    The largest value (largest_fitting_value) is printed so that it succeeds when used
+//    (format_fitting).
 //  - any other failure of the profile on a rib: "reshape: rib 4 (t = 0.2): <the profile's
 //    message>" (tangents that do not meet ahead, parallel tangents off-line, ...). A flat rib
 //    (no turning, P2 on the first tangent line) is not an error: it gives a straight segment.
 //  - trajectories outside the grid or crossing: "reshape: trajectory a lies outside the grid on
 //    rib 3 (u = 0.9; the grid covers u in [-0.5, 0.5] there): a and b must be inner
-//    trajectories", "reshape: trajectories a and b cross on rib 6 ...";
+//    trajectories", "reshape: trajectories a and b cross or coincide on rib 6 ...";
 //  - too few columns between a and b for the profile's elements, an outer part with edited
 //    samples, ribs/mesh that are not the grid's sources, a ring grid.
 // std::invalid_argument: a trajectory or profile list of the wrong size, profiles with different
@@ -97,9 +100,9 @@ struct ReshapeResult {
   SampleAllocation allocation;   // intervals per profile element between j_a and j_b
   // Grid column of each element boundary: j_a + element_columns(allocation) (elements + 1).
   std::vector<std::size_t> element_columns;
-  std::vector<RibHermite> setups;           // per rib
-  std::vector<ProfileSolution> solutions;   // per rib, in its rib plane's coordinates
-  std::vector<double> weights;              // per rib: 1 = the profile, 0 = the source (taper)
+  std::vector<RibHermite> setups;          // per rib
+  std::vector<ProfileSolution> solutions;  // per rib, in its rib plane's coordinates
+  std::vector<double> weights;             // per rib: 1 = the profile, 0 = the source (taper)
   // Per sample (index i * m + j): whether it is a point of the source mesh (its `where` valid).
   std::vector<bool> on_source;
 };
@@ -113,8 +116,8 @@ ReshapeResult reshape(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
                       std::span<const Profile> profiles, const ReshapeOptions& options = {});
 // The same profile on every rib.
 ReshapeResult reshape(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
-                      std::span<const double> a, std::span<const double> b,
-                      const Profile& profile, const ReshapeOptions& options = {});
+                      std::span<const double> a, std::span<const double> b, const Profile& profile,
+                      const ReshapeOptions& options = {});
 
 // The Hermite set-up of every rib (what reshape solves), with the same checks of its inputs.
 std::vector<RibHermite> reshape_setups(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
@@ -134,9 +137,9 @@ struct ReshapeLimit {
 std::optional<ReshapeLimit> largest_fitting_value(std::span<const RibHermite> setups,
                                                   std::span<const Profile> profiles);
 
-// The shortest decimal text (at most 17 significant digits) of a value v that is <= v (within
-// 1e-13 relative, less than the profiles' acceptance slack) and >= v (1 - 1e-4): the largest
-// value as the messages print it, so that the printed value fits when it is used.
+// The shortest decimal text of a value v that is <= v (within 1e-13 relative, less than the
+// profiles' acceptance slack of 1e-12) and >= v (1 - 1e-4): the largest value as the messages
+// print it, so that the printed value fits when it is used (0.4350757 -> "0.43507").
 std::string format_fitting(double value);
 
 // Whether a grid sample is a point of the source mesh: false for the samples reshape edited

@@ -7,8 +7,9 @@
 // in a blend zone, and +-1 exactly on the parameter cube's face of that axis. So each face of
 // the parameter cube carries its flat box face, half of each of its four edge blends (the
 // quarter arc is split at its middle, the cube edge, into k + k arc-uniform segments), and a
-// quarter... a third of each corner octant (gnomonic k x k patch). Neighbouring faces share the
-// lattice points of the cube edges, so the mesh is one watertight closed 2-manifold.
+// third of each of its four corner octants (a gnomonic k x k patch: the octant is the central
+// projection of the cube corner's three k x k squares). Neighbouring faces share the lattice
+// points of the cube edges, so the mesh is one watertight closed 2-manifold, genus 0.
 // Every mapped point is c + blend * (unit vector) with c the nearest inner-box point, so it
 // lies exactly on the offset surface whatever the jitter.
 
@@ -141,7 +142,8 @@ class BoxBuilder {
     step_angle_ = M_PI / (4 * k_);
   }
 
-  Mesh build() {
+  Mesh build(std::size_t faces) {
+    mesh_.reserve(faces / 2 + 2, 3 * faces / 2, faces);  // closed genus 0: V = F/2 + 2
     if (sampling_ == Sampling::decimated) draw_phases();
     for (int face = 0; face < 6; ++face) create_vertices(face);
     for (int face = 0; face < 6; ++face) create_cells(face);
@@ -498,7 +500,7 @@ Shape blend_box(const BlendBoxParams& params, const ShapeOptions& options) {
   check(params, options);
   const BoxCounts counts = fit_box(params, options);
   Shape shape;
-  shape.mesh = BoxBuilder(params, counts, options).build();
+  shape.mesh = BoxBuilder(params, counts, options).build(counts.faces());
   shape.reference = std::make_shared<BlendBoxSurface>(params.size, params.blend);
   return shape;
 }

@@ -113,6 +113,8 @@ Mesh lattice_crease(const CreaseParams& params, const CreaseGrid& grid, bool ran
   const double step_x = params.size / nx;
   const double step_s = 2 * params.size / ns;
   Mesh mesh;
+  const auto vertex_count = static_cast<std::size_t>(nx + 1) * static_cast<std::size_t>(ns + 1);
+  mesh.reserve(vertex_count, 3 * vertex_count, 2 * vertex_count);
   std::vector<VertexHandle> vertices;
   std::vector<detail::Point2> domain;  // (x, s) of every vertex
   vertices.reserve(static_cast<std::size_t>(nx + 1) * (ns + 1));
@@ -167,6 +169,8 @@ Mesh decimated_crease(const CreaseParams& params, const CreaseGrid& grid, Random
   const int nx = grid.along;
   const int ns = grid.across;
   Mesh mesh;
+  const auto vertex_count = static_cast<std::size_t>(nx + 1) * static_cast<std::size_t>(ns + 1);
+  mesh.reserve(vertex_count, 3 * vertex_count, 2 * vertex_count);
   std::vector<detail::Row> rows(static_cast<std::size_t>(nx) + 1);
   for (int i = 0; i <= nx; ++i) {
     const double x = map.x_at(i, nx);

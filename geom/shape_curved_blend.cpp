@@ -168,6 +168,8 @@ class CurvedBuilder {
         counts_(counts), sampling_(options.sampling), engine_(options.seed) {}
 
   Mesh build() {
+    const std::size_t faces = counts_.faces();
+    mesh_.reserve(faces / 2 + 2, 3 * faces / 2, faces);  // closed genus 0: V = F/2 + 2
     create_profile_grid();
     const Disk bottom = create_disk(-1);
     const Disk top = create_disk(1);

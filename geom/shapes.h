@@ -12,7 +12,9 @@
 //  - random:    the aligned grid with every vertex jittered IN THE PARAMETER DOMAIN (so it stays
 //               exactly on the surface) by uniform [-0.4, 0.4] x the local spacing, independently
 //               in both directions; vertices on a boundary or on a seam between patches jitter
-//               only along it, patch corners stay fixed; every quad's diagonal is a coin flip
+//               only along it, patch corners stay fixed; every quad's diagonal is a coin flip,
+//               except where the jitter made that split fold (a triangle negative in the
+//               domain or facing away from the exact normals), then it is the other diagonal
 //               (the aliasing of the paper's Figure 1).
 //  - decimated: the along-feature spacing is `decimated_stretch` (4) times the across spacing
 //               for the same budget; every row across the feature is shifted along itself by a
@@ -88,12 +90,16 @@ Shape cylinder(const CylinderParams& params, const ShapeOptions& options);
 // ball of radius `blend`: 6 flat faces, 12 quarter-cylinder edge blends, 8 sphere-octant
 // corners, tangent-continuous. Closed, genus 0 (V - E + F = 2), normals outward.
 // Grid: each quarter arc across an edge blend has 2k segments (k >= 2, i.e. >= 4 segments,
-// for budgets >= 1000; k >= 1 below), of arc length about the flat spacing (aligned/random)
-// or the across spacing (decimated). Each box face has its own grid; the sphere-octant corner
+// for budgets >= 1000; k >= 1 below), of arc length about the flat spacing (aligned/random;
+// decimated: a quarter of it, the flat faces and the rows along the edges having the
+// stretched spacing). Each box face has its own grid; the sphere-octant corner
 // is three gnomonic k x k quad patches, so seams match with no T-junctions. Edge-blend rows
-// across the blend are arcs of the rolling ball's circle; decimated shifts the interior points
-// of every interior row along its arc (end rows and the flat seams stay fixed). Smallest face
-// count: 108 (k = 1, one flat segment per side).
+// across the blend are arcs of the rolling ball's circle; random jitters in each face's
+// lattice coordinates (vertices on a seam between flat, edge and corner patches only along it,
+// patch corners fixed; the middle line of an edge blend, where two lattice faces meet, is no
+// seam: its vertices also jitter across it, along the arc); decimated
+// shifts the interior points of every interior row along its arc (end rows and the flat seams
+// stay fixed). Smallest face count: 108 (k = 1, one flat segment per side).
 // Throws std::invalid_argument for a size component <= 0, blend <= 0, blend >= min(size)/2,
 // non-finite values, a bad budget.
 struct BlendBoxParams {
@@ -108,13 +114,19 @@ Shape blend_box(const BlendBoxParams& params, const ShapeOptions& options);
 // the boundary of the disk-cylinder {rho <= radius - blend, |z| <= height/2 - blend} offset by
 // `blend`: a surface of revolution whose profile is bottom disk, quarter-torus rim, side wall,
 // quarter-torus rim, top disk. Closed, genus 0, normals outward.
-// Grid: n meridians (angle 2*pi*i/n) times the profile rows of rims and wall (each rim arc k
-// segments, k >= 4 for budgets >= 1000, >= 2 below); each disk is concentric rings (ring r of
-// the n_d rings has about n*r/n_d points, at least 3) joined by zipper strips, with a fan of
-// triangles at its centre, so there is no degenerate triangle. Feature direction: around the
-// axis (theta). Random jitters in (theta, profile arc length) and, on the disks, in
-// (radius, theta); decimated stretches theta and shifts every meridian's interior profile
-// points (the two disk seams stay fixed); the disks keep their rings. Smallest face count: 96.
+// Grid: n >= 6 meridians (angle 2*pi*i/n) times the profile rows of rims and wall (each rim arc
+// k segments, k >= 4 for budgets >= 1000, >= 2 below); each disk is n_d = round(n / 2 pi)
+// concentric rings (ring r has about n*r/n_d points, at least 5; the outermost is the rim's
+// seam) joined by zipper strips, with a fan of triangles at the centre, so there is no
+// degenerate triangle. Feature direction: around the axis (theta). Random jitters the rims
+// and the wall in (theta, profile lattice coordinate), seams only in theta; disk vertices
+// jitter in (radius, theta) by up to 0.4 of the ring spacing and of their ring's angular
+// spacing, halved (up to 8 times, then not moved) where a move would fold one of their
+// triangles. Decimated stretches theta and shifts every meridian's interior profile points
+// (the two disk seams stay fixed); the disks keep their rings. Smallest face count: 72.
+// At the coarsest budgets (about 100 faces: 8 meridians) random jitter can fold single rim
+// triangles (signed volume stays positive); very thin shapes (blend << radius) at small budgets
+// have anisotropic rim cells (docs/shapes.md).
 // Throws std::invalid_argument for radius <= 0, height <= 0, blend <= 0,
 // blend >= min(radius, height/2), non-finite values, a bad budget.
 struct CurvedBlendParams {

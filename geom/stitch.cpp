@@ -11,6 +11,7 @@
 #include <string>
 
 #include "geom/errors.h"
+#include "geom/mesh_assembly.h"
 #include "geom/mesh_cut.h"
 #include "geom/rib_range.h"
 #include "geom/stitch_seam.h"
@@ -296,30 +297,16 @@ std::vector<Triangle> fan_split(const std::vector<Triangle>& triangles,
 }
 
 // The result mesh from the triangle list (unused points left out, order kept); faces from
-// `patch_from` on are the patch's. Built in place: OpenMesh meshes copy instead of moving.
+// `patch_from` on are the patch's.
 StitchResult build(const IndexedTriangles& soup, std::size_t patch_from) {
   StitchResult result;
-  Mesh& mesh = result.mesh;
-  std::vector<char> used(soup.points.size(), 0);
-  for (const auto& t : soup.triangles)
-    for (const int v : t) used[static_cast<std::size_t>(v)] = 1;
-  const auto vertices = static_cast<std::size_t>(std::count(used.begin(), used.end(), 1));
-  mesh.reserve(vertices, vertices + soup.triangles.size() + soup.triangles.size() / 2 + 16,
-               soup.triangles.size());
-  std::vector<VertexHandle> handles(soup.points.size());
-  for (std::size_t v = 0; v < soup.points.size(); ++v)
-    if (used[v]) handles[v] = mesh.add_vertex(soup.points[v]);
-  for (std::size_t k = 0; k < soup.triangles.size(); ++k) {
-    const auto& t = soup.triangles[k];
-    const FaceHandle f = mesh.add_face(handles[static_cast<std::size_t>(t[0])],
-                                       handles[static_cast<std::size_t>(t[1])],
-                                       handles[static_cast<std::size_t>(t[2])]);
-    if (!f.is_valid())
-      throw GeometryError(fmt::format(
-          "stitch: the stitched triangles do not form a 2-manifold at {} (internal error)",
-          format_point(soup.points[static_cast<std::size_t>(t[0])])));
-    if (k >= patch_from) result.patch_faces.push_back(f);
+  try {
+    assemble_mesh(soup, result.mesh);
+  } catch (const GeometryError& error) {
+    throw GeometryError(fmt::format("stitch: internal error: {}", error.what()));
   }
+  for (std::size_t k = patch_from; k < soup.triangles.size(); ++k)
+    result.patch_faces.push_back(FaceHandle(static_cast<int>(k)));
   return result;
 }
 
@@ -415,7 +402,7 @@ StitchResult stitch(const Mesh& target, const Grid& grid, const StitchOptions& o
   if (!options.fan_crossings) {
     const int first_new = static_cast<int>(target.n_vertices());
     const auto remaining =
-        seam::remove_crossings(soup, first_new, target, welded.steps, patch_edges);
+        seam::remove_crossings(soup, cut.cut_triangles, first_new, target, welded.steps, patch_edges);
     for (std::size_t k = 0; k < welded.steps.size(); ++k)
       welded.crossings[{welded.steps[k].from, welded.steps[k].to}] = remaining[k];
   }

@@ -37,10 +37,10 @@ double shape_quality(const Vec3& a, const Vec3& b, const Vec3& c) {
 
 class Mender {
  public:
-  Mender(IndexedTriangles& soup, int first_new, const Mesh& target,
-         const std::vector<std::pair<int, int>>& patch_edges)
+  Mender(IndexedTriangles& soup, const std::vector<std::size_t>& cut_triangles, int first_new,
+         const Mesh& target, const std::vector<std::pair<int, int>>& patch_edges)
       : soup_(soup), first_new_(first_new), target_(target), alive_(soup.triangles.size(), 1) {
-    for (std::size_t t = 0; t < soup_.triangles.size(); ++t) index(t);
+    for (const std::size_t t : cut_triangles) index(t);
     for (const auto& [a, b] : patch_edges) edges_.insert(undirected_key(a, b));
   }
 
@@ -289,11 +289,12 @@ class Mender {
 
 }  // namespace
 
-std::vector<std::vector<int>> remove_crossings(IndexedTriangles& soup, int first_new_vertex,
-                                               const Mesh& target,
+std::vector<std::vector<int>> remove_crossings(IndexedTriangles& soup,
+                                               const std::vector<std::size_t>& cut_triangles,
+                                               int first_new_vertex, const Mesh& target,
                                                const std::vector<SeamStep>& steps,
                                                const std::vector<std::pair<int, int>>& patch_edges) {
-  Mender mender(soup, first_new_vertex, target, patch_edges);
+  Mender mender(soup, cut_triangles, first_new_vertex, target, patch_edges);
   std::vector<std::vector<int>> remaining;
   remaining.reserve(steps.size());
   for (const SeamStep& step : steps) remaining.push_back(mender.mend(step));

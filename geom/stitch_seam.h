@@ -25,10 +25,13 @@ struct SeamStep {
 
 // Rewrites `soup` (the cut target: triangles outside the hole, in the orientation of the target)
 // so that, where it is safe, the crossings of each step are no longer used; returns per step the
-// crossings that remain on the seam (the patch must be fanned at those). `first_new_vertex`:
+// crossings that remain on the seam (the patch must be fanned at those). `cut_triangles`: the
+// indices of the triangles that use new vertices (the cut pieces). `first_new_vertex`:
 // vertices below it are the target's own (they are never removed); `target` answers whether two
 // of them share an edge; `patch_edges` are the patch's edges (as vertex pairs, either order).
-std::vector<std::vector<int>> remove_crossings(IndexedTriangles& soup, int first_new_vertex,
+std::vector<std::vector<int>> remove_crossings(IndexedTriangles& soup,
+                                               const std::vector<std::size_t>& cut_triangles,
+                                               int first_new_vertex,
                                                const Mesh& target,
                                                const std::vector<SeamStep>& steps,
                                                const std::vector<std::pair<int, int>>& patch_edges);

@@ -28,11 +28,11 @@ const Value* Environment::find(std::string_view name) const {
 }
 
 Closure::Closure(std::shared_ptr<const void> root, const Expr& lambda, EnvironmentPtr captured,
-                 std::size_t unit, std::string name)
+                 std::string unit, std::string name)
     : root_(std::move(root)),
       expr_(&lambda),
       captured_(std::move(captured)),
-      unit_(unit),
+      unit_(std::move(unit)),
       name_(std::move(name)),
       depth_(captured_ ? captured_->depth() + 1 : 0) {
   if (depth_ > max_value_depth) {
@@ -163,7 +163,8 @@ class Evaluator::Impl {
     if (definition.kind != DefinitionKind::function) return top_level_.value_of(index);
     if (!fn_values_[index]) {
       fn_values_[index] = Value::function(std::make_shared<const Closure>(
-          definition.value, *definition.value, nullptr, definition.unit, definition.name));
+          definition.value, *definition.value, nullptr, program_.units()[definition.unit].identity,
+          definition.name));
     }
     return *fn_values_[index];
   }
@@ -249,7 +250,8 @@ class Evaluator::Impl {
   Value visit(const LambdaExpr&, const Expr& expr, const Scope& scope) {
     try {
       return Value::function(
-          std::make_shared<const Closure>(scope.root, expr, scope.locals, scope.unit, ""));
+          std::make_shared<const Closure>(scope.root, expr, scope.locals,
+                                          program_.units()[scope.unit].identity, ""));
     } catch (const ValueError& error) {
       throw EvaluationError(expr.range, error.what());
     }
@@ -365,6 +367,7 @@ class Evaluator::Impl {
 
     const DepthGuard guard(call_depth_, limits_.max_call_depth, call_range,
                            "recursion too deep: too many nested calls");
+    const std::size_t unit = unit_of(closure, call_range);
     std::vector<std::pair<std::string, Value>> variables;
     for (std::size_t p = 0; p < parameters.size(); ++p) {
       if (!binding.arguments[p].empty()) {
@@ -373,12 +376,12 @@ class Evaluator::Impl {
       }
       // A default sees the parameters before it.
       const Scope defaults{std::make_shared<const Environment>(closure.captured(), variables),
-                           closure.unit(), closure.root()};
+                           unit, closure.root()};
       variables.emplace_back(parameters[p].name,
                              eval(*lambda.parameters[p].default_value, defaults));
     }
     const Scope body{std::make_shared<const Environment>(closure.captured(), std::move(variables)),
-                     closure.unit(), closure.root()};
+                     unit, closure.root()};
     try {
       return eval(*lambda.body, body);
     } catch (EvaluationError& error) {
@@ -390,6 +393,16 @@ class Evaluator::Impl {
       }
       throw;
     }
+  }
+
+  // The index, in this program, of the unit whose names the closure's body sees.
+  std::size_t unit_of(const Closure& closure, const SourceRange& call_range) const {
+    const auto& units = program_.units();
+    for (std::size_t i = 0; i < units.size(); ++i) {
+      if (units[i].identity == closure.unit()) return i;
+    }
+    throw EvaluationError(call_range, fmt::format("{} belongs to a module that is no longer used",
+                                                  closure.describe()));
   }
 
   Value call_builtin(const Builtin& builtin, std::vector<ArgumentValue> arguments,

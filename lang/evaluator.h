@@ -38,11 +38,13 @@ class Environment {
 using EnvironmentPtr = std::shared_ptr<const Environment>;
 
 // A fish function: a lambda or a fn, with the parameters it captured. `root` keeps the syntax
-// tree that holds the lambda alive. Throws ValueError when what it captures nests too deeply.
+// tree that holds the lambda alive. The unit whose names its body sees is kept by identity
+// (Unit::identity), not by index: a cached closure may be called by a later program whose units
+// are numbered differently. Throws ValueError when what it captures nests too deeply.
 class Closure : public Callable {
  public:
   Closure(std::shared_ptr<const void> root, const Expr& lambda, EnvironmentPtr captured,
-          std::size_t unit, std::string name);
+          std::string unit, std::string name);
   std::string describe() const override;  // "fn 'chamfer'" or "a lambda"
   std::size_t depth() const override { return depth_; }
 
@@ -50,14 +52,14 @@ class Closure : public Callable {
   const Expr& expr() const { return *expr_; }
   const std::shared_ptr<const void>& root() const { return root_; }
   const EnvironmentPtr& captured() const { return captured_; }
-  std::size_t unit() const { return unit_; }
+  const std::string& unit() const { return unit_; }
   const std::string& name() const { return name_; }  // empty for a lambda
 
  private:
   std::shared_ptr<const void> root_;
   const Expr* expr_;
   EnvironmentPtr captured_;
-  std::size_t unit_;
+  std::string unit_;
   std::string name_;
   std::size_t depth_;
 };

@@ -102,3 +102,13 @@ TEST_CASE("cli: generate writes a shape; the same seed gives the same bytes") {
   CHECK(bad.err.find("blend") != std::string::npos);
   CHECK(!std::filesystem::exists(folder / "d.obj"));
 }
+
+TEST_CASE("cli: docs/builtins.md is the current output of `fishbone builtins --markdown`") {
+  ScratchFolder folder("cli-builtins");
+  auto listing = run_fishbone("builtins --markdown", folder.path());
+  REQUIRE(listing.status == 0);
+  CHECK(listing.out.find("### `blend_box(") != std::string::npos);
+  CHECK(listing.out.find("### `reshape(") != std::string::npos);
+  // When this fails after a change to a builtin: fishbone builtins --markdown > docs/builtins.md
+  CHECK(listing.out == read_file(FISHBONE_SOURCE_DIR "/docs/builtins.md"));
+}

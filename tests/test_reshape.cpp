@@ -101,8 +101,8 @@ Mesh mirrored(const Mesh& source) {
 // the line (x, 0.7, 0.7).
 Setup box_setup(const ShapeOptions& shape_options, std::size_t samples = 33) {
   Shape shape = blend_box({}, shape_options);
-  return make_setup(std::move(shape.mesh), shape.reference, {-1.5, 0.95, 0.95},
-                    {1.5, 0.95, 0.95}, 30, 0.8, 0.5, 0.375, samples);
+  return make_setup(std::move(shape.mesh), shape.reference, {-1.5, 0.95, 0.95}, {1.5, 0.95, 0.95},
+                    30, 0.8, 0.5, 0.375, samples);
 }
 
 // Distance in the cross-section (y, z) from the crease of `angle` rounded with radius r to the
@@ -196,8 +196,8 @@ TEST_CASE("reshape: a rounded crease lies on the exact line-arc-line surface") {
   // tangent point is on it, a point 0.1 above a face is 0.1 off.
   CHECK(rounded_crease_distance({0, 0, 0}, 90, r, false) == Approx(r * (std::sqrt(2.0) - 1)));
   CHECK(rounded_crease_distance({0, 0.5, -0.5}, 90, r, false) <= 1e-15);
-  CHECK(rounded_crease_distance({0, 0.5 + 0.1 * std::sqrt(0.5), -0.5 + 0.1 * std::sqrt(0.5)}, 90,
-                                r, false) == Approx(0.1));
+  CHECK(rounded_crease_distance({0, 0.5 + 0.1 * std::sqrt(0.5), -0.5 + 0.1 * std::sqrt(0.5)}, 90, r,
+                                false) == Approx(0.1));
   for (const double angle : {90.0, 120.0})
     for (const Sampling sampling : samplings)
       for (const std::uint64_t seed : seeds) {
@@ -207,8 +207,8 @@ TEST_CASE("reshape: a rounded crease lies on the exact line-arc-line surface") {
         double worst = 0;
         for (std::size_t i = 0; i < result.grid.rib_count; ++i)
           for (std::size_t j = result.first_column; j <= result.last_column; ++j)
-            worst = std::max(worst, rounded_crease_distance(result.grid.at(i, j).position, angle,
-                                                            r, false));
+            worst = std::max(
+                worst, rounded_crease_distance(result.grid.at(i, j).position, angle, r, false));
         INFO(angle << " degrees, " << sampling_name(sampling) << " seed " << seed
                    << ": worst distance " << worst);
         CHECK(worst <= 1e-9 * 2);
@@ -236,8 +236,9 @@ TEST_CASE("reshape: the arc of a rounded crease has equal normal jumps along eve
       double worst = 0;
       for (std::size_t i = 0; i < result.grid.rib_count; ++i)
         for (std::size_t j = result.first_column + 1; j < result.last_column; ++j) {
-          const double expected =
-              j > arc_start && j < arc_end ? step : j == arc_start || j == arc_end ? step / 2 : 0;
+          const double expected = j > arc_start && j < arc_end     ? step
+                                  : j == arc_start || j == arc_end ? step / 2
+                                                                   : 0;
           worst = std::max(worst, std::abs(chord_turn(result.grid, i, j) - expected));
         }
       CHECK(worst <= 1e-9);
@@ -247,8 +248,8 @@ TEST_CASE("reshape: the arc of a rounded crease has equal normal jumps along eve
       const auto faces = faces_with_column_edge_in(patch, result.grid, arc_start, arc_end);
       REQUIRE(faces.size() == 2 * (arc_intervals - 1) * (result.grid.rib_count - 1));
       const NoiseMetrics noise = normal_noise(patch, faces);
-      INFO(angle << " degrees " << sampling_name(sampling) << ": mean H " << noise.mean_curvature.mean
-                 << ", normal noise " << noise.normal_noise);
+      INFO(angle << " degrees " << sampling_name(sampling) << ": mean H "
+                 << noise.mean_curvature.mean << ", normal noise " << noise.normal_noise);
       CHECK(std::abs(noise.mean_curvature.mean - step) <= 1e-9);
       CHECK(noise.normal_noise <= 1e-9);
     }
@@ -258,8 +259,8 @@ TEST_CASE("reshape: a concave crease (a valley) is rounded the same way") {
   const double r = 0.25;
   for (const Sampling sampling : {Sampling::aligned, Sampling::random}) {
     const Shape shape = crease(CreaseParams{90, 2, false}, {6000, sampling, 5});
-    const Setup s = make_setup(mirrored(shape.mesh), nullptr, {-0.9, 0, 0}, {0.9, 0, 0}, 15, 0.8,
-                               0.6, 0.4, 33);
+    const Setup s =
+        make_setup(mirrored(shape.mesh), nullptr, {-0.9, 0, 0}, {0.9, 0, 0}, 15, 0.8, 0.6, 0.4, 33);
     const ReshapeResult result = reshape(s.mesh, s.ribs, s.grid, s.a, s.b, fillet(r));
     check_invariants(s, result);
     // The source really is concave: the crease's jumps are -90 degrees.
@@ -267,15 +268,15 @@ TEST_CASE("reshape: a concave crease (a valley) is rounded the same way") {
     double worst = 0;
     for (std::size_t i = 0; i < result.grid.rib_count; ++i)
       for (std::size_t j = result.first_column; j <= result.last_column; ++j)
-        worst = std::max(worst,
-                         rounded_crease_distance(result.grid.at(i, j).position, 90, r, true));
+        worst =
+            std::max(worst, rounded_crease_distance(result.grid.at(i, j).position, 90, r, true));
     CHECK(worst <= 1e-9 * 2);
     // The arc turns against the ridge's sense: the patch's jumps there are concave.
     const Mesh patch = patch_mesh(result.grid);
     const auto faces = faces_with_column_edge_in(patch, result.grid, result.element_columns[1],
                                                  result.element_columns[2]);
-    const double step = (M_PI / 2) / static_cast<double>(result.element_columns[2] -
-                                                         result.element_columns[1]);
+    const double step =
+        (M_PI / 2) / static_cast<double>(result.element_columns[2] - result.element_columns[1]);
     CHECK(std::abs(normal_noise(patch, faces).mean_curvature.mean + step) <= 1e-9);
   }
 }
@@ -331,17 +332,18 @@ TEST_CASE("reshape: sharpen, then round with the generating radius: the blend co
     double edited = 0;
     for (std::size_t i = 0; i < rounded.grid.rib_count; ++i)
       for (std::size_t j = rounded.first_column; j <= rounded.last_column; ++j)
-        edited = std::max(edited,
-                          s.reference->closest(rounded.grid.at(i, j).position).distance);
+        edited = std::max(edited, s.reference->closest(rounded.grid.at(i, j).position).distance);
     const ReferenceMetrics is = reference_metrics(after, *s.reference);
     INFO(sampling_name(sampling) << ": grid from the mesh: max vertex distance "
                                  << was.vertex_distance.max << ", normal deviation max "
-                                 << was.normal_deviation_degrees.max << " deg; rounded: edited "
-                                    "vertices " << edited << ", normal deviation max "
+                                 << was.normal_deviation_degrees.max
+                                 << " deg; rounded: edited "
+                                    "vertices "
+                                 << edited << ", normal deviation max "
                                  << is.normal_deviation_degrees.max << " deg");
     CHECK(edited <= 1e-12);
-    CHECK(was.vertex_distance.max > 1e-4);            // the mesh's chords
-    CHECK(is.vertex_distance.max <= 1e-12);           // the outer parts lie on the flat faces
+    CHECK(was.vertex_distance.max > 1e-4);   // the mesh's chords
+    CHECK(is.vertex_distance.max <= 1e-12);  // the outer parts lie on the flat faces
     CHECK(is.normal_deviation_degrees.max <= was.normal_deviation_degrees.max + 1e-9);
   }
 }
@@ -363,10 +365,11 @@ TEST_CASE("reshape: a radius varying along the feature gives each rib its own ar
     const Vec2 q = to_plane_point(plane, result.grid.at(i, (lo + hi) / 2).position);
     const Vec2 w = to_plane_point(plane, result.grid.at(i, hi).position);
     const double d = 2 * (p[0] * (q[1] - w[1]) + q[0] * (w[1] - p[1]) + w[0] * (p[1] - q[1]));
-    const Vec2 centre((p.sqrnorm() * (q[1] - w[1]) + q.sqrnorm() * (w[1] - p[1]) +
-                       w.sqrnorm() * (p[1] - q[1])) / d,
-                      (p.sqrnorm() * (w[0] - q[0]) + q.sqrnorm() * (p[0] - w[0]) +
-                       w.sqrnorm() * (q[0] - p[0])) / d);
+    const Vec2 centre(
+        (p.sqrnorm() * (q[1] - w[1]) + q.sqrnorm() * (w[1] - p[1]) + w.sqrnorm() * (p[1] - q[1])) /
+            d,
+        (p.sqrnorm() * (w[0] - q[0]) + q.sqrnorm() * (p[0] - w[0]) + w.sqrnorm() * (q[0] - p[0])) /
+            d);
     const double requested = 0.1 + 0.2 * s.grid.t[i];
     for (std::size_t j = lo; j <= hi; ++j) {
       const Vec2 x = to_plane_point(plane, result.grid.at(i, j).position);
@@ -415,10 +418,9 @@ TEST_CASE("reshape: the largest radius that fits every rib succeeds, 1% more nam
   CHECK(message_of([&] { reshape(s.mesh, s.ribs, s.grid, s.a, s.b, chamfer(0.4)); }) ==
         "chamfer width 0.4 does not fit on rib 0 (t = 0): the largest width that fits on "
         "every rib is 0.35355");
-  CHECK(message_of([&] {
-          reshape(s.mesh, s.ribs, s.grid, s.a, s.b, three_arc(0.6, 0.1, 30));
-        }).starts_with("three_arc r1 0.6 does not fit on rib 0 (t = 0): the largest r1 that fits "
-                       "on every rib is "));
+  CHECK(message_of([&] { reshape(s.mesh, s.ribs, s.grid, s.a, s.b, three_arc(0.6, 0.1, 30)); })
+            .starts_with("three_arc r1 0.6 does not fit on rib 0 (t = 0): the largest r1 that fits "
+                         "on every rib is "));
 }
 
 TEST_CASE("reshape: format_fitting prints a value that does not exceed the one it shows") {
@@ -426,7 +428,8 @@ TEST_CASE("reshape: format_fitting prints a value that does not exceed the one i
   CHECK(format_fitting(0.41236) == "0.41236");
   CHECK(format_fitting(0.4123649) == "0.41236");
   CHECK(format_fitting(0.37499999999999) == "0.375");  // within 1e-13: accepted by the solver
-  CHECK(format_fitting(0.3749999) == "0.3749999");  // 0.375 would be more
+  CHECK(format_fitting(0.3749999) == "0.37499");       // 0.375 would be more
+  CHECK(format_fitting(0.4350757) == "0.43507");       // not 0.43508
   CHECK(format_fitting(120.0) == "120");
   for (const double v : {0.1, 0.41236, 2.0 / 3.0, 1e-5, 12345.678})
     CHECK(std::stod(format_fitting(v)) <= v * (1 + 1e-13));
@@ -462,8 +465,8 @@ TEST_CASE("reshape: three_arc and chamfer on a crease: C1 joints and aligned ele
         aligned = std::max(aligned, std::hypot(p[1] - p0[1], p[2] - p0[2]));
       }
     }
-    INFO(profile.name << ": joints " << joint << ", boundary samples " << boundary
-                      << ", alignment " << aligned);
+    INFO(profile.name << ": joints " << joint << ", boundary samples " << boundary << ", alignment "
+                      << aligned);
     CHECK(joint <= 1e-12);
     CHECK(boundary <= 1e-12);
     CHECK(aligned <= 1e-9);
@@ -510,8 +513,8 @@ TEST_CASE("reshape: a flat rib gives a straight segment, not a failure") {
   options.stations = StationSpec::by_count(9);
   options.reach = 0.8;
   const Ribs ribs = cut(mesh, make_backbone({{-0.7, 0.01, 0}, {0.7, 0.01, 0}}, {}), options);
-  const Grid grid = make_grid(mesh, ribs, std::vector<double>(9, -0.6),
-                              std::vector<double>(9, 0.6), GridOptions{17});
+  const Grid grid = make_grid(mesh, ribs, std::vector<double>(9, -0.6), std::vector<double>(9, 0.6),
+                              GridOptions{17});
   const std::vector<double> a(9, -0.3), b(9, 0.3);
   const ReshapeResult result = reshape(mesh, ribs, grid, a, b, fillet(0.2));
   double off_line = 0;
@@ -525,6 +528,23 @@ TEST_CASE("reshape: a flat rib gives a straight segment, not a failure") {
   CHECK(off_line <= 1e-12);
   CHECK(result.first_column == 4);
   CHECK(result.last_column == 12);
+}
+
+TEST_CASE("reshape: a grid whose columns run towards decreasing u gives the same surface") {
+  const Setup s = crease_setup(90, {6000, Sampling::random, 6});
+  const Grid reversed =
+      make_grid(s.mesh, s.ribs, shifted(s.crest, 0.6), shifted(s.crest, -0.6), GridOptions{33});
+  const ReshapeResult forward = reshape(s.mesh, s.ribs, s.grid, s.a, s.b, fillet(0.25));
+  const ReshapeResult backward = reshape(s.mesh, s.ribs, reversed, s.b, s.a, fillet(0.25));
+  const std::size_t m = s.grid.sample_count;
+  CHECK(backward.first_column == m - 1 - forward.last_column);
+  CHECK(backward.last_column == m - 1 - forward.first_column);
+  double worst = 0;
+  for (std::size_t i = 0; i < s.grid.rib_count; ++i)
+    for (std::size_t j = 0; j < m; ++j)
+      worst = std::max(
+          worst, (forward.grid.at(i, j).position - backward.grid.at(i, m - 1 - j).position).norm());
+  CHECK(worst <= 1e-12);
 }
 
 TEST_CASE("reshape: trajectories outside the grid or crossing name the rib") {
@@ -552,14 +572,14 @@ TEST_CASE("reshape: trajectories outside the grid or crossing name the rib") {
 TEST_CASE("reshape: other errors say what would work") {
   const Setup s = crease_setup(90, {6000, Sampling::aligned, 1});
   SECTION("too few samples for the profile's elements") {
-    const Grid coarse = make_grid(s.mesh, s.ribs, shifted(s.crest, -0.6), shifted(s.crest, 0.6),
-                                  GridOptions{5});
+    const Grid coarse =
+        make_grid(s.mesh, s.ribs, shifted(s.crest, -0.6), shifted(s.crest, 0.6), GridOptions{5});
     CHECK(message_of([&] { reshape(s.mesh, s.ribs, coarse, s.a, s.b, fillet(0.1)); }) ==
           "reshape: the fillet profile needs at least 3 sample intervals between trajectories a "
           "and b and each outer part at least 1, but the grid has 5 samples per rib: resample "
           "with at least 6 samples");
-    const Grid enough = make_grid(s.mesh, s.ribs, shifted(s.crest, -0.6), shifted(s.crest, 0.6),
-                                  GridOptions{6});
+    const Grid enough =
+        make_grid(s.mesh, s.ribs, shifted(s.crest, -0.6), shifted(s.crest, 0.6), GridOptions{6});
     const ReshapeResult result = reshape(s.mesh, s.ribs, enough, s.a, s.b, fillet(0.1));
     CHECK(result.first_column == 1);
     CHECK(result.last_column == 4);
@@ -577,8 +597,9 @@ TEST_CASE("reshape: other errors say what would work") {
     // A general profile whose fixed last line is longer than the rib segment allows.
     const Profile tail = make_profile(
         {line_element(), arc_element(0.1), line_element(), line_element(5.0)}, "long tail");
-    CHECK(message_of([&] { reshape(s.mesh, s.ribs, s.grid, s.a, s.b, tail); })
-              .starts_with("reshape: rib 0 (t = 0): long tail: "));
+    CHECK(message_of([&] {
+            reshape(s.mesh, s.ribs, s.grid, s.a, s.b, tail);
+          }).starts_with("reshape: rib 0 (t = 0): long tail: "));
   }
   SECTION("profiles of different structures, wrong sizes") {
     std::vector<Profile> profiles(s.grid.rib_count, fillet(0.1));
@@ -629,8 +650,8 @@ TEST_CASE("reshape: a taper keeps the end ribs on the source and fades the edit 
   double worst = 0;
   for (std::size_t i = 4; i + 4 < n; ++i)
     for (std::size_t j = result.first_column; j <= result.last_column; ++j)
-      worst = std::max(worst, rounded_crease_distance(result.grid.at(i, j).position, 90, 0.3,
-                                                      false));
+      worst =
+          std::max(worst, rounded_crease_distance(result.grid.at(i, j).position, 90, 0.3, false));
   CHECK(worst <= 1e-9 * 2);
 }
 
@@ -648,8 +669,8 @@ TEST_CASE("reshape: a tapered reshape stitches into its source mesh") {
   CHECK(report.euler_characteristic == 1);
   CHECK(report.components == 1);
   // The rounded ribs are in the result: the middle rib's arc middle sample is a vertex there.
-  const Vec3 arc_middle = result.grid.at(7, (result.element_columns[1] +
-                                             result.element_columns[2]) / 2).position;
+  const Vec3 arc_middle =
+      result.grid.at(7, (result.element_columns[1] + result.element_columns[2]) / 2).position;
   bool found = false;
   for (const VertexHandle v : stitched.mesh.vertices())
     found = found || stitched.mesh.point(v) == arc_middle;
@@ -668,7 +689,8 @@ TEST_CASE("reshape: on a straight outer part every tangent fit gives the line it
       double worst = 0;
       for (std::size_t i = 0; i < setups.size(); ++i)
         worst = std::max(
-            {worst, (reference[i].problem.start_direction - setups[i].problem.start_direction).norm(),
+            {worst,
+             (reference[i].problem.start_direction - setups[i].problem.start_direction).norm(),
              (reference[i].problem.end_direction - setups[i].problem.end_direction).norm()});
       CHECK(worst <= 1e-12);
     }
@@ -713,6 +735,6 @@ TEST_CASE("reshape: on a curved outer part the parabola follows the tangent, the
   INFO("parabola: max " << parabola_max * 180 / M_PI << " deg, rms " << parabola_rms * 180 / M_PI
                         << " deg; line: max " << line_max * 180 / M_PI << " deg, rms "
                         << line_rms * 180 / M_PI << " deg");
-  CHECK(parabola_max <= 0.5 * M_PI / 180);  // measured 0.31 degrees
+  CHECK(parabola_max <= 0.5 * M_PI / 180);    // measured 0.31 degrees
   CHECK(std::abs(line_rms - 0.15) <= 0.005);  // measured 0.1499 rad
 }

@@ -397,7 +397,8 @@ TEST_CASE("crease: every sampling and seed gives an open 2-manifold disk on the 
           params.angle_degrees = angle;
           params.aliased = aliased;
           for (std::size_t budget : {100u, 3000u}) {
-            const double floor = sampling == Sampling::aligned ? 30 : 0;
+            // Aliased: triangles straddling the fold are chords across it, thinner in 3D.
+            const double floor = sampling != Sampling::aligned ? 0 : aliased ? 10 : 30;
             check_valid(crease(params, options_for(budget, sampling, seed)), budget, 1, 1,
                         aliased ? Facing::up : Facing::reference, floor);
           }

@@ -22,7 +22,9 @@ option(FISHBONE_BUILD_BENCH "Build the benchmarks in bench/" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  # base_dir makes the cache hit across checkouts in different folders (a CI clone).
+  set(CMAKE_CXX_COMPILER_LAUNCHER
+      ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} ${CCACHE_PROGRAM})
 endif()
 
 find_package(OpenMesh REQUIRED)

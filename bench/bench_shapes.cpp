@@ -20,7 +20,10 @@ int main(int argc, char** argv) {
   const Generator generators[] = {
       {"cylinder", [](const ShapeOptions& o) { return cylinder({}, o); }},
       {"crease", [](const ShapeOptions& o) { return crease({}, o); }},
-      {"crease aliased", [](const ShapeOptions& o) { return crease({90, 2, true}, o); }},
+      {"crease aliased",
+       [](const ShapeOptions& o) {
+         return crease({90, 2, true}, o);
+       }},
       {"blend_box", [](const ShapeOptions& o) { return blend_box({}, o); }},
       {"curved_blend", [](const ShapeOptions& o) { return curved_blend({}, o); }},
   };

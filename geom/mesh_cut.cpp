@@ -678,7 +678,7 @@ class Cutter {
   RegionCut assemble() {
     RegionCut& result = result_;
     auto& points = result.outside.points;
-    points.reserve(mesh_.n_vertices() + new_points_.size());
+    points.reserve(mesh_.n_vertices() + new_points_.size() + options_.extra_points);
     for (const VertexHandle v : mesh_.all_vertices()) points.push_back(mesh_.point(v));
     for (const auto& [v, position] : moved_) points[static_cast<std::size_t>(v)] = position;
     points.insert(points.end(), new_points_.begin(), new_points_.end());
@@ -687,7 +687,7 @@ class Cutter {
     for (const std::size_t parent : sub_parent_) ++first_sub[parent + 1];
     for (std::size_t w = 0; w < work_.size(); ++w) first_sub[w + 1] += first_sub[w];
     auto& triangles = result.outside.triangles;
-    triangles.reserve(mesh_.n_faces() + sub_triangles_.size());
+    triangles.reserve(mesh_.n_faces() + sub_triangles_.size() + options_.extra_triangles);
     for (const FaceHandle f : mesh_.faces()) {
       const int w = touched_[static_cast<std::size_t>(f.idx())];
       if (w < 0) {

@@ -55,6 +55,10 @@ struct RegionCutOptions {
   double snap = 1e-3;  // relative snap tolerance, in [0, 0.1]
   // Names a piece for error messages ("trajectory a between ribs 14 and 15"); unset: "piece 7".
   std::function<std::string(std::size_t piece)> describe_piece;
+  // Room to reserve in the result's lists beyond what the cut needs (a caller that appends,
+  // like the stitch, avoids reallocating a million-element list).
+  std::size_t extra_points = 0;
+  std::size_t extra_triangles = 0;
 };
 
 struct RegionCut {

@@ -9,11 +9,14 @@
 // grid column m - 1 is column 0 (canonical_sample maps it), so the ring is welded.
 //
 // Diagonal choice (docs/method-grid-stitch.md has the measurements): on a cylinder cut by ribs
-// orthogonal to the axis every quad is planar and every choice is free of normal noise; on a
-// random-sampled cylinder the samples lie on the input's chords, the quads are slightly
-// non-planar, and `shorter` gave the lowest normal noise (about 10% below `forward` and
-// `backward`, which tie; `alternate` is highest) at 5k, 50k and 500k input faces. `shorter` is
-// the default; on an exact pattern its tie rule makes it `forward` everywhere.
+// orthogonal to the axis every quad is planar and every choice is free of normal noise. On a
+// random-sampled cylinder the samples lie on the input's chords and the quads are slightly
+// non-planar: `shorter` then gives about 10% less normal noise than `forward` and `backward`
+// (which tie; `alternate` is highest), but only by folding every quad the convex way, so the
+// jumps across strips fall below 2 pi / n on average (by 1.2% at 5k input faces, against
+// 4e-6 for `forward`), and on the blend box it is worse than `forward` in noise (+3%) and in
+// normal deviation (+9%). `forward` keeps the paper's pattern (jumps 2 pi / n across strips,
+// +-folds within that cancel) and is the default.
 
 #include <array>
 #include <cstddef>
@@ -32,7 +35,7 @@ enum class Diagonal {
 };
 
 struct PatchOptions {
-  Diagonal diagonal = Diagonal::shorter;
+  Diagonal diagonal = Diagonal::forward;
 };
 
 // A triangle of sample indices (canonical: a ring grid's column m - 1 is named as column 0).

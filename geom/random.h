@@ -45,6 +45,8 @@ inline std::uint64_t uniform_index(RandomEngine& engine, std::uint64_t count) {
 }
 
 // A fair coin: the top bit of one draw.
-inline bool coin_flip(RandomEngine& engine) { return (engine() >> 63) != 0; }
+inline bool coin_flip(RandomEngine& engine) {
+  return (engine() >> 63) != 0;
+}
 
 }  // namespace fishbone::geom

@@ -75,8 +75,8 @@ void check(const BlendBoxParams& params, const ShapeOptions& options) {
   detail::require_positive("blend_box", "blend", params.blend);
   const double smallest = std::min({params.size[0], params.size[1], params.size[2]});
   if (!(params.blend < smallest / 2)) {
-    throw std::invalid_argument(fmt::format(
-        "blend_box: blend must be < min(size)/2 = {} (got {})", smallest / 2, params.blend));
+    throw std::invalid_argument(fmt::format("blend_box: blend must be < min(size)/2 = {} (got {})",
+                                            smallest / 2, params.blend));
   }
   detail::require_budget("blend_box", options);
 }
@@ -114,10 +114,8 @@ BoxCounts fit_box(const BlendBoxParams& params, const ShapeOptions& options) {
   const double spacing = std::sqrt(2 * area / static_cast<double>(options.faces));
   const double arc = M_PI * b / 4;
   const detail::BlendFit fit = detail::fit_blend(
-      options.faces, min_blend, arc / spacing, arc,
-      detail::along_stretch(options.sampling), [&](int k, double h) {
-        return box_counts(params, k, h).faces();
-      });
+      options.faces, min_blend, arc / spacing, arc, detail::along_stretch(options.sampling),
+      [&](int k, double h) { return box_counts(params, k, h).faces(); });
   return box_counts(params, fit.segments, fit.spacing);
 }
 
@@ -162,7 +160,9 @@ class BoxBuilder {
   static int face_sign(int face) { return face % 2 == 1 ? 1 : -1; }
   static int frame_axis(int face, int which) { return (face_axis(face) + 1 + which) % 3; }
 
-  int extreme(int axis, int sign) const { return sign > 0 ? size_[static_cast<std::size_t>(axis)] : 0; }
+  int extreme(int axis, int sign) const {
+    return sign > 0 ? size_[static_cast<std::size_t>(axis)] : 0;
+  }
   bool is_extreme(int axis, int value) const {
     return value == 0 || value == size_[static_cast<std::size_t>(axis)];
   }
@@ -191,7 +191,8 @@ class BoxBuilder {
 
   std::size_t slot(const Lattice& point) const {
     const int face = canonical_face(point);
-    const auto width = static_cast<std::size_t>(size_[static_cast<std::size_t>(frame_axis(face, 1))] + 1);
+    const auto width =
+        static_cast<std::size_t>(size_[static_cast<std::size_t>(frame_axis(face, 1))] + 1);
     return offsets_[static_cast<std::size_t>(face)] +
            static_cast<std::size_t>(point[static_cast<std::size_t>(frame_axis(face, 0))]) * width +
            static_cast<std::size_t>(point[static_cast<std::size_t>(frame_axis(face, 1))]);
@@ -223,7 +224,8 @@ class BoxBuilder {
         centre[axis] = half_[i];
         direction[axis] = std::tan((value - high) * step_angle_);
       } else {
-        centre[axis] = value == high ? half_[i] : -half_[i] + (value - low) * (2 * half_[i] / flat_[i]);
+        centre[axis] =
+            value == high ? half_[i] : -half_[i] + (value - low) * (2 * half_[i] / flat_[i]);
         direction[axis] = 0;
       }
     }
@@ -238,7 +240,8 @@ class BoxBuilder {
     int count = 0;
     for (std::size_t i = 0; i < 3; ++i) {
       lattice[i] = vertex.base[i] + vertex.offset[i];
-      if (is_extreme(static_cast<int>(i), vertex.base[i])) extremes[static_cast<std::size_t>(count++)] = static_cast<int>(i);
+      if (is_extreme(static_cast<int>(i), vertex.base[i]))
+        extremes[static_cast<std::size_t>(count++)] = static_cast<int>(i);
     }
     if (count == 2 && vertex.across != 0) {
       const auto i = static_cast<std::size_t>(extremes[0]);
@@ -287,7 +290,7 @@ class BoxBuilder {
         const Lattice point = on_face(face, i, j);
         if (canonical_face(point) != face) continue;
         LatticeVertex vertex{point, {}, 0};
-        if (sampling_ == Sampling::random) jitter(vertex);
+        if (sampling_ == Sampling::random) vertex = jittered(vertex);
         const SurfacePoint surface = position(vertex);
         handles_[slot(point)] = mesh_.add_vertex(surface.point);
         vertices_.push_back(vertex);
@@ -298,18 +301,19 @@ class BoxBuilder {
 
   // Random: tangential axes off the seams jitter; a cube-edge vertex also jitters across the
   // edge (the middle of an edge blend or a line inside a corner octant, never a seam).
-  void jitter(LatticeVertex& vertex) {
+  LatticeVertex jittered(LatticeVertex vertex) {
     int extremes = 0;
     for (int axis = 0; axis < 3; ++axis) {
       extremes += is_extreme(axis, vertex.base[static_cast<std::size_t>(axis)]) ? 1 : 0;
     }
-    if (extremes == 3) return;  // a cube corner: the centre of a corner octant stays
+    if (extremes == 3) return vertex;  // a cube corner: the centre of a corner octant stays
     for (int axis = 0; axis < 3; ++axis) {
       const int value = vertex.base[static_cast<std::size_t>(axis)];
       if (is_extreme(axis, value) || is_pinned(axis, value)) continue;
       vertex.offset[static_cast<std::size_t>(axis)] = detail::jitter(engine_);
     }
     if (extremes == 2) vertex.across = detail::jitter(engine_);
+    return vertex;
   }
 
   SurfacePoint position(const LatticeVertex& vertex) const {
@@ -349,7 +353,8 @@ class BoxBuilder {
   // Blend segments from the flat seam of `axis` (0 .. k), or -1 in the flat zone.
   int blend_depth(int axis, int value) const {
     if (value < k_) return k_ - value;
-    if (value > k_ + flat_[static_cast<std::size_t>(axis)]) return value - k_ - flat_[static_cast<std::size_t>(axis)];
+    if (value > k_ + flat_[static_cast<std::size_t>(axis)])
+      return value - k_ - flat_[static_cast<std::size_t>(axis)];
     return -1;
   }
 
@@ -359,14 +364,16 @@ class BoxBuilder {
     int blends = 0;
     int flat_axis = -1;
     for (int axis = 0; axis < 3; ++axis) {
-      depth[static_cast<std::size_t>(axis)] = blend_depth(axis, point[static_cast<std::size_t>(axis)]);
+      depth[static_cast<std::size_t>(axis)] =
+          blend_depth(axis, point[static_cast<std::size_t>(axis)]);
       if (depth[static_cast<std::size_t>(axis)] > 0) ++blends;
       if (depth[static_cast<std::size_t>(axis)] < 0) flat_axis = axis;
     }
     if (blends != 2 || flat_axis < 0) return std::nullopt;
     const int row = point[static_cast<std::size_t>(flat_axis)];
     if (is_pinned(flat_axis, row)) return std::nullopt;  // end rows stay (corner seams)
-    const int i = (flat_axis + 1) % 3 < (flat_axis + 2) % 3 ? (flat_axis + 1) % 3 : (flat_axis + 2) % 3;
+    const int i =
+        (flat_axis + 1) % 3 < (flat_axis + 2) % 3 ? (flat_axis + 1) % 3 : (flat_axis + 2) % 3;
     const int j = 3 - flat_axis - i;
     const int si = point[static_cast<std::size_t>(i)] < k_ ? -1 : 1;
     const int sj = point[static_cast<std::size_t>(j)] < k_ ? -1 : 1;

@@ -31,8 +31,11 @@ constexpr double two_pi = 2 * M_PI;
 class CurvedBlendSurface final : public ReferenceSurface {
  public:
   CurvedBlendSurface(double radius, double height, double blend)
-      : radius_(radius), height_(height), inner_radius_(radius - blend),
-        inner_half_height_(height / 2 - blend), blend_(blend) {}
+      : radius_(radius),
+        height_(height),
+        inner_radius_(radius - blend),
+        inner_half_height_(height / 2 - blend),
+        blend_(blend) {}
 
   ClosestPoint closest(const Vec3& query) const override {
     const double rho = std::hypot(query[0], query[1]);
@@ -88,9 +91,9 @@ void check(const CurvedBlendParams& params, const ShapeOptions& options) {
   detail::require_positive("curved_blend", "blend", params.blend);
   const double largest = std::min(params.radius, params.height / 2);
   if (!(params.blend < largest)) {
-    throw std::invalid_argument(fmt::format(
-        "curved_blend: blend must be < min(radius, height/2) = {} (got {})", largest,
-        params.blend));
+    throw std::invalid_argument(
+        fmt::format("curved_blend: blend must be < min(radius, height/2) = {} (got {})", largest,
+                    params.blend));
   }
   detail::require_budget("curved_blend", options);
 }
@@ -105,7 +108,8 @@ struct CurvedCounts {
   // centre fan's angular gaps stay below pi); the seam ring has n.
   int ring_points(int ring) const {
     if (ring == rings) return meridians;
-    return std::max(5, static_cast<int>(std::lround(static_cast<double>(meridians) * ring / rings)));
+    return std::max(5,
+                    static_cast<int>(std::lround(static_cast<double>(meridians) * ring / rings)));
   }
   std::size_t faces() const {
     std::size_t disk = static_cast<std::size_t>(ring_points(1));
@@ -146,11 +150,9 @@ CurvedCounts fit_curved(const CurvedBlendParams& params, const ShapeOptions& opt
                       2 * (M_PI * b / 2) * two_pi * (r + 2 * b / M_PI);
   const double spacing = std::sqrt(2 * area / static_cast<double>(options.faces));
   const double arc = M_PI * b / 2;
-  const detail::BlendFit fit =
-      detail::fit_blend(options.faces, min_rim, arc / spacing, arc, 1.0,
-                        [&](int k, double h) {
-                          return curved_counts(params, options.sampling, k, h).faces();
-                        });
+  const detail::BlendFit fit = detail::fit_blend(
+      options.faces, min_rim, arc / spacing, arc, 1.0,
+      [&](int k, double h) { return curved_counts(params, options.sampling, k, h).faces(); });
   return curved_counts(params, options.sampling, fit.segments, fit.spacing);
 }
 
@@ -163,9 +165,13 @@ class CurvedBuilder {
  public:
   CurvedBuilder(const CurvedBlendParams& params, const CurvedCounts& counts,
                 const ShapeOptions& options)
-      : radius_(params.radius), inner_radius_(params.radius - params.blend),
-        inner_half_height_(params.height / 2 - params.blend), blend_(params.blend),
-        counts_(counts), sampling_(options.sampling), engine_(options.seed) {}
+      : radius_(params.radius),
+        inner_radius_(params.radius - params.blend),
+        inner_half_height_(params.height / 2 - params.blend),
+        blend_(params.blend),
+        counts_(counts),
+        sampling_(options.sampling),
+        engine_(options.seed) {}
 
   Mesh build() {
     const std::size_t faces = counts_.faces();
@@ -308,8 +314,8 @@ class CurvedBuilder {
   struct Disk {
     int side;  // -1 bottom (seam = grid row 0), +1 top (seam = grid row M)
     VertexHandle centre;
-    std::vector<detail::Row> rings;     // rings 1 .. n_d (the last is the seam row of the grid)
-    std::vector<DiskVertex> interior;   // the vertices of rings 1 .. n_d - 1
+    std::vector<detail::Row> rings;    // rings 1 .. n_d (the last is the seam row of the grid)
+    std::vector<DiskVertex> interior;  // the vertices of rings 1 .. n_d - 1
   };
 
   // The disk's vertices at their regular places: ring r at radius r R' / n_d with its points
@@ -361,7 +367,8 @@ class CurvedBuilder {
     const double ring_spacing = inner_radius_ / counts_.rings;
     for (const DiskVertex& point : disk.interior) {
       const double rho_step = detail::jitter(engine_) * ring_spacing;
-      const double theta_step = detail::jitter(engine_) * (two_pi / counts_.ring_points(point.ring));
+      const double theta_step =
+          detail::jitter(engine_) * (two_pi / counts_.ring_points(point.ring));
       double scale = 1;
       for (int attempt = 0; attempt <= 8; ++attempt, scale /= 2) {
         const double rho = point.rho + scale * rho_step;
@@ -391,9 +398,9 @@ class CurvedBuilder {
   Sampling sampling_;
   RandomEngine engine_;
   Mesh mesh_;
-  std::vector<VertexHandle> grid_;       // row-major: row * n + meridian
-  std::vector<detail::Point2> domain_;   // (theta, t) of each grid vertex
-  std::vector<Vec3> normals_;            // exact normal of each grid vertex
+  std::vector<VertexHandle> grid_;      // row-major: row * n + meridian
+  std::vector<detail::Point2> domain_;  // (theta, t) of each grid vertex
+  std::vector<Vec3> normals_;           // exact normal of each grid vertex
 };
 
 }  // namespace

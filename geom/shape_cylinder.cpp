@@ -53,11 +53,9 @@ CylinderGrid cylinder_grid(const CylinderParams& params, const ShapeOptions& opt
   }
   // Around spacing 2 pi r / n equal to the along spacing length / m over the stretch factor.
   const double stretch = detail::along_stretch(options.sampling);
-  const double ideal_segments =
-      std::sqrt(cells * two_pi * params.radius * stretch / params.length);
-  const detail::GridCounts counts = detail::choose_grid(cells, ideal_segments,
-                                                        cells / ideal_segments, 3, 1,
-                                                        detail::Parity::any);
+  const double ideal_segments = std::sqrt(cells * two_pi * params.radius * stretch / params.length);
+  const detail::GridCounts counts =
+      detail::choose_grid(cells, ideal_segments, cells / ideal_segments, 3, 1, detail::Parity::any);
   return {static_cast<int>(counts.first), static_cast<int>(counts.second)};
 }
 
@@ -70,9 +68,9 @@ void check(const CylinderParams& params, const ShapeOptions& options) {
         "cylinder: segments must be 0 (from the budget) or >= 3 (got {})", params.segments));
   }
   if (params.segments > 0 && options.faces < 2 * static_cast<std::size_t>(params.segments)) {
-    throw std::invalid_argument(fmt::format(
-        "cylinder: {} segments need a face budget of at least {} (got {})", params.segments,
-        2 * params.segments, options.faces));
+    throw std::invalid_argument(
+        fmt::format("cylinder: {} segments need a face budget of at least {} (got {})",
+                    params.segments, 2 * params.segments, options.faces));
   }
 }
 

@@ -64,14 +64,13 @@ struct BlendFit {
 // Tries the blend segment counts k >= min_segments within [ideal / 3, 3 ideal + 2] (ideal: the
 // caller's estimate for an isotropic mesh of the budget) whose coarsest mesh still fits the
 // budget (count_faces(k, +huge spacing) <= 1.1 budget) and, for each, the spacing whose face
-// count is nearest the budget (fit_spacing). The ideal spacing for k is stretch * arc_length / k (the
-// blend's arc spacing times the along-feature stretch). Among fits within 10% of the budget
+// count is nearest the budget (fit_spacing). The ideal spacing for k is stretch * arc_length / k
+// (the blend's arc spacing times the along-feature stretch). Among fits within 10% of the budget
 // the one with the smallest |log(spacing / ideal)| + 10 x relative face-count error wins (1%
 // more faces weighs as much as 10% anisotropy); if none is within 10%, the nearest face count
 // wins.
-BlendFit fit_blend(std::size_t budget, int min_segments, double ideal_segments,
-                   double arc_length, double stretch,
-                   const std::function<std::size_t(int, double)>& count_faces);
+BlendFit fit_blend(std::size_t budget, int min_segments, double ideal_segments, double arc_length,
+                   double stretch, const std::function<std::size_t(int, double)>& count_faces);
 
 struct RowPoint {
   VertexHandle vertex;

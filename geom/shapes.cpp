@@ -25,9 +25,12 @@ Sampling parse_sampling(std::string_view name) {
 
 std::string_view sampling_name(Sampling sampling) {
   switch (sampling) {
-    case Sampling::aligned: return "aligned";
-    case Sampling::random: return "random";
-    case Sampling::decimated: return "decimated";
+    case Sampling::aligned:
+      return "aligned";
+    case Sampling::random:
+      return "random";
+    case Sampling::decimated:
+      return "decimated";
   }
   return "aligned";
 }
@@ -51,9 +54,13 @@ double along_stretch(Sampling sampling) {
   return sampling == Sampling::decimated ? decimated_stretch : 1.0;
 }
 
-double jitter(RandomEngine& engine) { return uniform(engine, -random_jitter, random_jitter); }
+double jitter(RandomEngine& engine) {
+  return uniform(engine, -random_jitter, random_jitter);
+}
 
-double shifted_index(int index, double phase) { return index + phase - 0.5; }
+double shifted_index(int index, double phase) {
+  return index + phase - 0.5;
+}
 
 namespace {
 
@@ -66,8 +73,9 @@ long nearest_count(double wanted, long minimum, Parity parity) {
   };
   while (!fits(minimum)) ++minimum;
   long value = std::lround(std::max(wanted, 0.0));
-  if (!fits(value)) value = (std::abs(wanted - (value - 1)) <= std::abs(wanted - (value + 1)))
-                                ? value - 1 : value + 1;
+  if (!fits(value))
+    value =
+        (std::abs(wanted - (value - 1)) <= std::abs(wanted - (value + 1))) ? value - 1 : value + 1;
   return std::max(value, minimum);
 }
 
@@ -93,10 +101,10 @@ GridCounts choose_grid(double cells, double ideal_first, double ideal_second, lo
   bool best_in_tolerance = false;
   double best_score = std::numeric_limits<double>::infinity();
   auto consider = [&](long first, long second) {
-    const double error = std::abs(static_cast<double>(first) * static_cast<double>(second) - cells)
-                         / cells;
-    const double aspect = std::abs(std::log(static_cast<double>(first) /
-                                            static_cast<double>(second) / ideal_aspect));
+    const double error =
+        std::abs(static_cast<double>(first) * static_cast<double>(second) - cells) / cells;
+    const double aspect =
+        std::abs(std::log(static_cast<double>(first) / static_cast<double>(second) / ideal_aspect));
     const bool in_tolerance = error <= 0.02;
     const double score = in_tolerance ? aspect : error;
     if ((in_tolerance && !best_in_tolerance) ||
@@ -136,9 +144,8 @@ double fit_spacing(std::size_t budget, double initial,
   return miss(fine) <= miss(coarse) ? fine : coarse;
 }
 
-BlendFit fit_blend(std::size_t budget, int min_segments, double ideal_segments,
-                   double arc_length, double stretch,
-                   const std::function<std::size_t(int, double)>& count_faces) {
+BlendFit fit_blend(std::size_t budget, int min_segments, double ideal_segments, double arc_length,
+                   double stretch, const std::function<std::size_t(int, double)>& count_faces) {
   const double target = static_cast<double>(budget);
   const int first = std::max(min_segments, static_cast<int>(std::floor(ideal_segments / 3)));
   const double last = std::max(static_cast<double>(first), 3 * ideal_segments + 2);
@@ -150,14 +157,12 @@ BlendFit fit_blend(std::size_t budget, int min_segments, double ideal_segments,
         static_cast<double>(count_faces(segments, std::numeric_limits<double>::max()));
     if (segments > first && coarsest > 1.1 * target) break;
     const double ideal = stretch * arc_length / segments;
-    const double spacing = fit_spacing(budget, ideal, [&](double h) {
-      return count_faces(segments, h);
-    });
+    const double spacing =
+        fit_spacing(budget, ideal, [&](double h) { return count_faces(segments, h); });
     const double error =
         std::abs(static_cast<double>(count_faces(segments, spacing)) - target) / target;
     const bool in_tolerance = error <= 0.10;
-    const double score =
-        in_tolerance ? std::abs(std::log(spacing / ideal)) + 10 * error : error;
+    const double score = in_tolerance ? std::abs(std::log(spacing / ideal)) + 10 * error : error;
     if ((in_tolerance && !best_in_tolerance) ||
         (in_tolerance == best_in_tolerance && score < best_score)) {
       best = {segments, spacing};
@@ -216,8 +221,8 @@ double split_agreement(const Mesh& mesh, const std::array<VertexHandle, 4>& corn
   double smallest = 1;
   for (const auto& triangle : split(other)) {
     const Vec3& a = mesh.point(corners[triangle[0]]);
-    Vec3 normal = OpenMesh::cross(mesh.point(corners[triangle[1]]) - a,
-                                  mesh.point(corners[triangle[2]]) - a);
+    Vec3 normal =
+        OpenMesh::cross(mesh.point(corners[triangle[1]]) - a, mesh.point(corners[triangle[2]]) - a);
     const double length = normal.norm();
     if (!(length > 0)) return -1;
     normal *= (flip ? -1.0 : 1.0) / length;

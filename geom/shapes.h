@@ -90,16 +90,16 @@ Shape cylinder(const CylinderParams& params, const ShapeOptions& options);
 // ball of radius `blend`: 6 flat faces, 12 quarter-cylinder edge blends, 8 sphere-octant
 // corners, tangent-continuous. Closed, genus 0 (V - E + F = 2), normals outward.
 // Grid: each quarter arc across an edge blend has 2k segments (k >= 2, i.e. >= 4 segments,
-// for budgets >= 1000; k >= 1 below), of arc length about the flat spacing (aligned/random;
-// decimated: a quarter of it, the flat faces and the rows along the edges having the
-// stretched spacing). Each box face has its own grid; the sphere-octant corner
-// is three gnomonic k x k quad patches, so seams match with no T-junctions. Edge-blend rows
-// across the blend are arcs of the rolling ball's circle; random jitters in each face's
-// lattice coordinates (vertices on a seam between flat, edge and corner patches only along it,
-// patch corners fixed; the middle line of an edge blend, where two lattice faces meet, is no
-// seam: its vertices also jitter across it, along the arc); decimated
-// shifts the interior points of every interior row along its arc (end rows and the flat seams
-// stay fixed). Smallest face count: 108 (k = 1, one flat segment per side).
+// for budgets >= 1000; k >= 1 below) of arc length about the flat spacing (decimated: a
+// quarter of it; the flat faces and the rows along the edges have the stretched spacing).
+// Each box face has its own grid and each sphere-octant corner is three gnomonic k x k quad
+// patches, so the seams match with no T-junctions. Rows across an edge blend are arcs of the
+// rolling ball's circle. Random jitters in the lattice coordinates of each face: vertices on a
+// seam between flat, edge and corner patches only along it, patch corners fixed; the middle
+// line of an edge blend (where two lattice faces meet) is no seam, its vertices also jitter
+// across it, along the arc. Decimated shifts the interior points of every interior row along
+// its arc (the end rows next to the corners and the flat seams stay fixed). Smallest face
+// count: 108 (k = 1, one flat segment per side).
 // Throws std::invalid_argument for a size component <= 0, blend <= 0, blend >= min(size)/2,
 // non-finite values, a bad budget.
 struct BlendBoxParams {

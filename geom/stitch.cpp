@@ -379,6 +379,8 @@ StitchResult stitch(const Mesh& target, const Grid& grid, const StitchOptions& o
   RegionCutOptions cut_options;
   cut_options.snap = options.snap;
   cut_options.describe_piece = [&](std::size_t piece) { return pieces.at(piece); };
+  cut_options.extra_points = grid.samples.size();
+  cut_options.extra_triangles = 4 * grid.rib_count * grid.sample_count;  // patch, fans, seam
   RegionCut cut = cut_region(target, cut_loops, cut_options);
 
   Welded welded = weld(grid, loops, layouts, cut);

@@ -66,12 +66,12 @@ class Mender {
     return remaining;
   }
 
+  // Drops the replaced triangles in place (no second copy of a million-triangle list).
   void compact() {
-    std::vector<Triangle> kept;
-    kept.reserve(soup_.triangles.size());
+    std::size_t kept = 0;
     for (std::size_t t = 0; t < soup_.triangles.size(); ++t)
-      if (alive_[t]) kept.push_back(soup_.triangles[t]);
-    soup_.triangles = std::move(kept);
+      if (alive_[t]) soup_.triangles[kept++] = soup_.triangles[t];
+    soup_.triangles.resize(kept);
   }
 
  private:

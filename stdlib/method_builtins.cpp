@@ -6,6 +6,7 @@
 #include "geom/backbone.h"
 #include "geom/errors.h"
 #include "geom/grid.h"
+#include "geom/reshape.h"
 #include "geom/ribs.h"
 #include "geom/smooth.h"
 #include "geom/snap.h"
@@ -369,6 +370,9 @@ void add_resample(lang::BuiltinModule& module) {
       grid_type,
       [](CallContext&, const Arguments& args) {
         const auto grid = args.object<GridObject>("grid");
+        if (grid->origin() == "reshape")
+          args.fail("grid", "smooth keeps samples on the mesh's ribs, which would undo a reshape: "
+                            "smooth the grid before reshaping it");
         geom::SmoothOptions options;
         const std::int64_t iterations = args.integer("iterations");
         if (iterations < 0) args.fail("iterations", "iterations must be >= 0");
@@ -393,6 +397,12 @@ void add_stitch(lang::BuiltinModule& module) {
       [](CallContext&, const Arguments& args) {
         const auto target = args.object<MeshObject>("mesh");
         const auto grid = args.object<GridObject>("grid");
+        const geom::Grid& g = grid->grid();
+        for (std::size_t j = 0; j < g.sample_count; ++j)
+          if (!geom::is_on_source(g.at(0, j)) || !geom::is_on_source(g.at(g.rib_count - 1, j)))
+            args.fail("grid", "the end ribs of this grid were edited by reshape (taper = 0), so "
+                              "they no longer lie on the mesh; stitch needs them there: reshape "
+                              "with taper >= 1");
         return geometry([&] {
           geom::StitchResult result = geom::stitch(target->mesh(), grid->grid());
           std::vector<Region> regions{Region{grid, std::move(result.patch_faces)}};

@@ -119,6 +119,7 @@ class GridObject : public lang::Object {
   std::optional<lang::Record> to_record() const override;
   const std::shared_ptr<const RibsObject>& ribs() const { return ribs_; }
   const geom::Grid& grid() const { return grid_; }
+  const std::string& origin() const { return origin_; }
 
  private:
   std::shared_ptr<const RibsObject> ribs_;

@@ -183,8 +183,9 @@ void add_reshape(lang::BuiltinModule& module) {
       "reshape",
       {lang::required_param("grid", grid_type), lang::required_param("a", trajectory_type),
        lang::required_param("b", trajectory_type), lang::required_param("profile", profile_type),
-       lang::default_param("taper", Type::number(), 0,
-                           "ribs at each end over which the edit fades in")},
+       lang::default_param("taper", Type::number(), 1,
+                           "ribs at each end over which the edit fades in; the end ribs stay on "
+                           "the mesh unless 0 (stitch needs them there)")},
       grid_type,
       [](CallContext& context, const Arguments& args) {
         const auto grid = args.object<GridObject>("grid");

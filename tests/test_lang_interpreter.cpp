@@ -328,3 +328,14 @@ TEST_CASE("interpreter: syntax errors stop before the checks") {
   CHECK_FALSE(s.run());
   CHECK(s.diagnostics.error_count() == 1);
 }
+
+TEST_CASE("interpreter: a cached closure still sees its module after the modules are reordered") {
+  Session s;
+  s.modules.add("a", "fn unrelated() = 1\n");
+  s.modules.add("b", "fn make() = x => x + k\nk = 100\n");
+  s.load("use \"a\"\nuse \"b\"\nh = make()\nr = h(1)\n");
+  CHECK(s.value("r").as_number() == 101);
+  s.load("use \"b\"\nuse \"a\"\nh = make()\nr = h(2)\n");
+  CHECK(s.value("r").as_number() == 102);
+  CHECK(s.with_outcome(EvaluationRecord::Outcome::cached).count("h") == 1);
+}

@@ -104,10 +104,10 @@ struct MeshReport {
   bool duplicate_points = false;
   double min_area = INFINITY;
   double min_angle = INFINITY;
-  double max_distance = 0;       // vertex to reference surface
-  double min_normal_dot = 1;     // face normal . reference normal at the face centroid
-  double min_normal_z = 1;       // z component of the face normals
-  double signed_volume = 0;      // divergence theorem (meaningful for closed meshes)
+  double max_distance = 0;    // vertex to reference surface
+  double min_normal_dot = 1;  // face normal . reference normal at the face centroid
+  double min_normal_z = 1;    // z component of the face normals
+  double signed_volume = 0;   // divergence theorem (meaningful for closed meshes)
   double diagonal = 0;
 };
 
@@ -179,8 +179,8 @@ enum class Facing { reference, up, volume };
 void check_valid(const Shape& shape, std::size_t budget, int boundary_loops, long euler,
                  Facing facing = Facing::reference, double min_angle_degrees = 0) {
   const MeshReport report = inspect(shape);
-  INFO(shape.reference->describe() << ": V " << report.vertices << " E " << report.edges << " F "
-                                   << report.faces);
+  INFO(shape.reference->describe()
+       << ": V " << report.vertices << " E " << report.edges << " F " << report.faces);
   CHECK(report.edges_have_one_or_two_faces);
   CHECK(report.vertices_are_manifold);
   CHECK_FALSE(report.duplicate_points);
@@ -192,9 +192,9 @@ void check_valid(const Shape& shape, std::size_t budget, int boundary_loops, lon
   if (facing == Facing::reference) CHECK(report.min_normal_dot > 0);
   if (facing == Facing::up) CHECK(report.min_normal_z > 0);
   if (boundary_loops == 0) CHECK(report.signed_volume > 0);
-  const double budget_error = std::abs(static_cast<double>(report.faces) -
-                                       static_cast<double>(budget)) /
-                              static_cast<double>(budget);
+  const double budget_error =
+      std::abs(static_cast<double>(report.faces) - static_cast<double>(budget)) /
+      static_cast<double>(budget);
   CHECK(budget_error <= 0.10);
 }
 
@@ -309,10 +309,10 @@ TEST_CASE("cylinder: aligned vertices lie on the circle and the budget picks iso
 }
 
 TEST_CASE("cylinder: random sampling has far larger normal-noise than aligned") {
-  const double aligned_noise =
-      standard_deviation(discrete_mean_curvature(cylinder({}, options_for(4000, Sampling::aligned, 1)).mesh));
-  const double random_noise =
-      standard_deviation(discrete_mean_curvature(cylinder({}, options_for(4000, Sampling::random, 1)).mesh));
+  const double aligned_noise = standard_deviation(
+      discrete_mean_curvature(cylinder({}, options_for(4000, Sampling::aligned, 1)).mesh));
+  const double random_noise = standard_deviation(
+      discrete_mean_curvature(cylinder({}, options_for(4000, Sampling::random, 1)).mesh));
   const double decimated_noise = standard_deviation(
       discrete_mean_curvature(cylinder({}, options_for(4000, Sampling::decimated, 1)).mesh));
   INFO("std of H: aligned " << aligned_noise << " random " << random_noise << " decimated "
@@ -447,8 +447,10 @@ TEST_CASE("crease: the crease is a line of mesh edges unless aliased") {
       // The crease edges chain from x = -1 to x = 1: their lengths add up to the side.
       double length = 0;
       for (auto edge : sharp.mesh.edges()) {
-        const Vec3 a = sharp.mesh.point(sharp.mesh.from_vertex_handle(sharp.mesh.halfedge_handle(edge, 0)));
-        const Vec3 b = sharp.mesh.point(sharp.mesh.to_vertex_handle(sharp.mesh.halfedge_handle(edge, 0)));
+        const Vec3 a =
+            sharp.mesh.point(sharp.mesh.from_vertex_handle(sharp.mesh.halfedge_handle(edge, 0)));
+        const Vec3 b =
+            sharp.mesh.point(sharp.mesh.to_vertex_handle(sharp.mesh.halfedge_handle(edge, 0)));
         if (a[1] == 0 && b[1] == 0 && a[2] == 0 && b[2] == 0) length += (a - b).norm();
       }
       CHECK(crease_edges(sharp.mesh) > 0);
@@ -471,8 +473,10 @@ TEST_CASE("crease: normal jump across the crease edges is pi - angle") {
     int checked = 0;
     for (auto edge : shape.mesh.edges()) {
       if (shape.mesh.is_boundary(edge)) continue;
-      const Vec3 a = shape.mesh.point(shape.mesh.from_vertex_handle(shape.mesh.halfedge_handle(edge, 0)));
-      const Vec3 b = shape.mesh.point(shape.mesh.to_vertex_handle(shape.mesh.halfedge_handle(edge, 0)));
+      const Vec3 a =
+          shape.mesh.point(shape.mesh.from_vertex_handle(shape.mesh.halfedge_handle(edge, 0)));
+      const Vec3 b =
+          shape.mesh.point(shape.mesh.to_vertex_handle(shape.mesh.halfedge_handle(edge, 0)));
       const bool on_crease = a[1] == 0 && b[1] == 0;
       const double jump = normal_jump(shape.mesh, edge);
       CHECK(std::abs(jump - (on_crease ? expected : 0.0)) <= 1e-9);
@@ -528,7 +532,8 @@ TEST_CASE("blend_box: every sampling and seed gives a closed genus-0 2-manifold 
 // ---------------------------------------------------------------------------------------------
 // Curved blend.
 
-TEST_CASE("curved_blend: every sampling and seed gives a closed genus-0 2-manifold on the surface") {
+TEST_CASE(
+    "curved_blend: every sampling and seed gives a closed genus-0 2-manifold on the surface") {
   for (std::size_t budget : {100u, 1000u, 6000u}) {
     for (Sampling sampling : samplings) {
       for (std::uint64_t seed : seeds) {
@@ -550,7 +555,9 @@ TEST_CASE("curved_blend: every sampling and seed gives a closed genus-0 2-manifo
 
 namespace {
 
-bool near(const Vec3& a, const Vec3& b, double tolerance) { return (a - b).norm() <= tolerance; }
+bool near(const Vec3& a, const Vec3& b, double tolerance) {
+  return (a - b).norm() <= tolerance;
+}
 
 }  // namespace
 
@@ -679,8 +686,8 @@ TEST_CASE("shapes: reference normals agree with the face normals of fine aligned
   for (const Case& c : cases) {
     const double at_coarse = worst_normal_angle(c.coarse);
     const double at_fine = worst_normal_angle(c.fine);
-    INFO(c.name << ": worst face-normal error " << at_coarse << " rad at " << coarse
-                << " faces, " << at_fine << " at " << fine);
+    INFO(c.name << ": worst face-normal error " << at_coarse << " rad at " << coarse << " faces, "
+                << at_fine << " at " << fine);
     CHECK(at_coarse < 0.15);
     CHECK(at_fine < 0.6 * at_coarse);  // first order: halves with the spacing
   }
@@ -762,8 +769,8 @@ TEST_CASE("shapes: random sampling spreads the discrete mean curvature far more 
   auto rim = [](const Vec3& n) { return std::abs(n[2]) > 1e-9 && std::abs(n[2]) < 1 - 1e-9; };
   const Case cases[] = {
       {"cylinder", [&](Sampling s) { return cylinder({}, options_for(budget, s, 3)); }, any, 1e6},
-      {"blend_box edge blends", [&](Sampling s) { return blend_box({}, options_for(budget, s, 3)); },
-       edge_blend, 5},
+      {"blend_box edge blends",
+       [&](Sampling s) { return blend_box({}, options_for(budget, s, 3)); }, edge_blend, 5},
       {"curved_blend rims", [&](Sampling s) { return curved_blend({}, options_for(budget, s, 3)); },
        rim, 5},
   };
@@ -782,9 +789,9 @@ TEST_CASE("shapes: random sampling spreads the discrete mean curvature far more 
 TEST_CASE("shapes: large budgets are met within 3%") {
   const std::size_t budget = 200000;
   auto check_count = [&](const Shape& shape) {
-    const double error = std::abs(static_cast<double>(shape.mesh.n_faces()) -
-                                  static_cast<double>(budget)) /
-                         static_cast<double>(budget);
+    const double error =
+        std::abs(static_cast<double>(shape.mesh.n_faces()) - static_cast<double>(budget)) /
+        static_cast<double>(budget);
     INFO(shape.reference->describe() << ": " << shape.mesh.n_faces() << " faces");
     CHECK(error <= 0.03);
   };

@@ -13,9 +13,9 @@
 // Method (no OpenMesh editing, so no status flags and no failure modes of add_face on holes):
 //  1. Snap: an edge point within `snap` (fraction of the edge) of an end becomes that vertex; a
 //     face point whose barycentric weight of a corner is below `snap` moves onto the opposite
-//     edge (or onto a vertex if two weights are). Positions do not move: a loop point's vertex is
-//     placed at the point's given `position`, except that an existing vertex moves only for an
-//     `exact` point (see CutPoint). Consecutive points on one element are merged.
+//     edge (or onto a vertex if two weights are). The snap changes the element, not the
+//     position: a new vertex is placed at the point's `position`; an existing vertex moves there
+//     only for an `exact` point (see CutPoint). Consecutive points on one element are merged.
 //  2. Every face the loops touch (holding a loop point inside, on an edge, or a segment) is
 //     re-triangulated on its own: its corners, the points on its edges and inside it, and the
 //     loop segments through it form a planar straight-line graph; each bounded region of that

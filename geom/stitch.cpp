@@ -264,6 +264,25 @@ LoopLayout lay_out_loop(const Mesh& target, const Grid& grid, const std::vector<
   return layout;
 }
 
+// The whole boundary: one cut loop per boundary loop, and a name per step for the errors.
+struct BoundaryPath {
+  std::vector<LoopLayout> layouts;
+  std::vector<std::vector<CutPoint>> loops;
+  std::vector<std::string> pieces;
+};
+
+BoundaryPath embed_boundary(const Mesh& target, const Grid& grid,
+                            const std::vector<std::vector<Step>>& loops, const TargetFrame& frame,
+                            double snap) {
+  BoundaryPath path;
+  for (const auto& steps : loops) {
+    path.layouts.push_back(lay_out_loop(target, grid, steps, frame, snap, path.pieces.size()));
+    for (const Step& step : steps) path.pieces.push_back(describe(grid, step));
+    path.loops.push_back(path.layouts.back().points);
+  }
+  return path;
+}
+
 // ---------------------------------------------------------------------------------------------
 // The patch, welded and fanned
 
@@ -354,37 +373,10 @@ Welded weld(const Grid& grid, const std::vector<std::vector<Step>>& loops,
   return welded;
 }
 
-}  // namespace
-
-StitchResult stitch(const Mesh& target, const Grid& grid, const StitchOptions& options) {
-  if (!(options.snap >= 0 && options.snap <= 0.1))
-    throw std::invalid_argument(
-        fmt::format("stitch: snap must be in [0, 0.1], got {:.4g}", options.snap));
-  if (!(options.max_distance >= 0))
-    throw std::invalid_argument("stitch: max_distance must be >= 0");
-  if (grid.rib_count < 2 || grid.sample_count < 2 || target.n_faces() == 0)
-    throw GeometryError("stitch: needs a grid of at least 2 x 2 samples and a target with faces");
-
-  const auto loops = boundary_steps(grid);
-  const TargetFrame frame = target_frame(target, grid, loops, options);
-
-  std::vector<LoopLayout> layouts;
-  std::vector<std::vector<CutPoint>> cut_loops;
-  std::vector<std::string> pieces;
-  for (const auto& steps : loops) {
-    layouts.push_back(lay_out_loop(target, grid, steps, frame, options.snap, pieces.size()));
-    for (const Step& step : steps) pieces.push_back(describe(grid, step));
-    cut_loops.push_back(layouts.back().points);
-  }
-  RegionCutOptions cut_options;
-  cut_options.snap = options.snap;
-  cut_options.describe_piece = [&](std::size_t piece) { return pieces.at(piece); };
-  cut_options.extra_points = grid.samples.size();
-  cut_options.extra_triangles = 4 * grid.rib_count * grid.sample_count;  // patch, fans, seam
-  RegionCut cut = cut_region(target, cut_loops, cut_options);
-
-  Welded welded = weld(grid, loops, layouts, cut);
-  IndexedTriangles& soup = cut.outside;
+// The patch's triangles on the result's vertices: boundary samples are the cut's loop
+// vertices, interior samples new points appended to the result.
+std::vector<Triangle> welded_patch(const Grid& grid, const PatchOptions& options, Welded& welded,
+                                   IndexedTriangles& soup) {
   for (std::size_t k = 0; k < grid.samples.size(); ++k) {
     if (welded.vertex[k] >= 0 || (grid.ring && k % grid.sample_count == grid.sample_count - 1))
       continue;
@@ -392,22 +384,56 @@ StitchResult stitch(const Mesh& target, const Grid& grid, const StitchOptions& o
     soup.points.push_back(grid.samples[k].position);
   }
   std::vector<Triangle> patch;
-  std::vector<std::pair<int, int>> patch_edges;
-  for (const PatchTriangle& t : patch_triangles(grid, options.patch)) {
+  for (const PatchTriangle& t : patch_triangles(grid, options))
     patch.push_back({welded.vertex[t[0]], welded.vertex[t[1]], welded.vertex[t[2]]});
+  return patch;
+}
+
+// Takes the crossings off the seam where that is safe (geom/stitch_seam.h); the ones that stay
+// are left in welded.crossings for the fans.
+void mend_seam(const Mesh& target, RegionCut& cut, const std::vector<Triangle>& patch,
+               Welded& welded) {
+  std::vector<std::pair<int, int>> patch_edges;
+  for (const Triangle& t : patch)
     for (int e = 0; e < 3; ++e)
-      patch_edges.emplace_back(patch.back()[static_cast<std::size_t>(e)],
-                               patch.back()[static_cast<std::size_t>((e + 1) % 3)]);
-  }
+      patch_edges.emplace_back(t[static_cast<std::size_t>(e)], t[static_cast<std::size_t>((e + 1) % 3)]);
+  const int first_new = static_cast<int>(target.n_vertices());
+  const auto remaining = seam::remove_crossings(cut.outside, cut.cut_triangles, first_new, target,
+                                                welded.steps, patch_edges);
+  for (std::size_t k = 0; k < welded.steps.size(); ++k)
+    welded.crossings[{welded.steps[k].from, welded.steps[k].to}] = remaining[k];
+}
+
+void check_options(const Mesh& target, const Grid& grid, const StitchOptions& options) {
+  if (!(options.snap >= 0 && options.snap <= 0.1))
+    throw std::invalid_argument(
+        fmt::format("stitch: snap must be in [0, 0.1], got {:.4g}", options.snap));
+  if (!(options.max_distance >= 0))
+    throw std::invalid_argument("stitch: max_distance must be >= 0");
+  if (grid.rib_count < 2 || grid.sample_count < 2 || target.n_faces() == 0)
+    throw GeometryError("stitch: needs a grid of at least 2 x 2 samples and a target with faces");
+}
+
+}  // namespace
+
+StitchResult stitch(const Mesh& target, const Grid& grid, const StitchOptions& options) {
+  check_options(target, grid, options);
+  const auto loops = boundary_steps(grid);
+  const TargetFrame frame = target_frame(target, grid, loops, options);
+  const BoundaryPath path = embed_boundary(target, grid, loops, frame, options.snap);
+  RegionCutOptions cut_options;
+  cut_options.snap = options.snap;
+  cut_options.describe_piece = [&](std::size_t piece) { return path.pieces.at(piece); };
+  cut_options.extra_points = grid.samples.size();
+  cut_options.extra_triangles = 4 * grid.rib_count * grid.sample_count;  // patch, fans, seam
+  RegionCut cut = cut_region(target, path.loops, cut_options);
+
+  Welded welded = weld(grid, loops, path.layouts, cut);
+  IndexedTriangles& soup = cut.outside;
+  const std::vector<Triangle> patch = welded_patch(grid, options.patch, welded, soup);
   std::size_t crossings = 0;
   for (const auto& step : welded.steps) crossings += step.crossings.size();
-  if (!options.fan_crossings) {
-    const int first_new = static_cast<int>(target.n_vertices());
-    const auto remaining =
-        seam::remove_crossings(soup, cut.cut_triangles, first_new, target, welded.steps, patch_edges);
-    for (std::size_t k = 0; k < welded.steps.size(); ++k)
-      welded.crossings[{welded.steps[k].from, welded.steps[k].to}] = remaining[k];
-  }
+  if (!options.fan_crossings) mend_seam(target, cut, patch, welded);
   std::size_t fanned = 0;
   for (const auto& [edge, list] : welded.crossings) fanned += list.size();
   const std::size_t patch_from = soup.triangles.size();

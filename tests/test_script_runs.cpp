@@ -138,3 +138,49 @@ TEST_CASE("script: parameter sets from a file, one by name or all as variants") 
   CHECK(unknown.status == 1);
   CHECK(unknown.err.find("coarse, fine") != std::string::npos);
 }
+
+namespace {
+
+// The script of ../shared/LANGUAGE.md, as written there.
+std::string language_example() {
+  const std::string text = read_file(FISHBONE_SHARED_DATA_DIR "/../LANGUAGE.md");
+  const auto start = text.find("```fish\n") + 8;
+  return text.substr(start, text.find("```", start) - start);
+}
+
+}  // namespace
+
+TEST_CASE("script: the LANGUAGE.md example runs as written; a radius change re-evaluates only edited and result") {
+  ScratchFolder folder("script-language");
+  const std::string script = language_example();
+  REQUIRE(script.find("reshape(grid, inner[0], inner[1], fillet(radius))") != std::string::npos);
+  write_file(folder / "box.fish", script);
+  auto first = run_fishbone("run box.fish --out a", folder.path());
+  INFO(first.err);
+  REQUIRE(first.status == 0);
+  REQUIRE(run_fishbone("run box.fish --out b", folder.path()).status == 0);
+  const std::string mesh = read_file(folder / "a/box_rounded.obj");
+  CHECK(mesh == read_file(folder / "b/box_rounded.obj"));
+  CHECK(read_file(folder / "a/box_rounded.png") == read_file(folder / "b/box_rounded.png"));
+  CHECK(read_file(folder / "a/box_rounded.json") == read_file(folder / "b/box_rounded.json"));
+
+  REQUIRE(run_fishbone("run box.fish --out c -D radius=0.4", folder.path()).status == 0);
+  CHECK(read_file(folder / "c/box_rounded.obj") != mesh);
+
+  // One process, two radii: the second variant computes only what radius reaches.
+  auto sweep = run_fishbone("run box.fish --out sweep --sweep radius=0.25,0.4 --timings", folder.path());
+  REQUIRE(sweep.status == 0);
+  REQUIRE(run_fishbone("run box.fish --out d -D radius=0.25", folder.path()).status == 0);
+  CHECK(read_file(folder / "sweep/radius=0.25/box_rounded.obj") == read_file(folder / "d/box_rounded.obj"));
+  CHECK(read_file(folder / "sweep/radius=0.4/box_rounded.obj") == read_file(folder / "c/box_rounded.obj"));
+  const std::string second = sweep.err.substr(sweep.err.rfind("timings:"));
+  std::vector<std::string> computed;
+  std::istringstream lines(second);
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream words(line);
+    std::string name, outcome;
+    words >> name >> outcome;
+    if (outcome == "computed" && name.find('(') == std::string::npos) computed.push_back(name);
+  }
+  CHECK(computed == std::vector<std::string>{"radius", "edited", "result"});
+}

@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
+#include <cstdio>
+#include <cstdlib>
 
 #include "geom/errors.h"
 
@@ -112,33 +114,122 @@ bool same_element(const SurfacePoint& a, const SurfacePoint& b) {
   return false;
 }
 
-// Snapped loop, consecutive points on the same element merged (cyclically); an exact point's
-// position wins over the others of its run.
-std::vector<Node> merged_loop(const Mesh& mesh, const std::vector<CutPoint>& loop, double snap,
-                              std::size_t& snapped) {
-  std::vector<Node> nodes;
-  for (const CutPoint& point : loop) {
-    check_point(mesh, point);
-    const SurfacePoint where = snap_point(mesh, point.where, snap);
-    if (!same_element(where, point.where) && point.where.kind != Kind::vertex) ++snapped;
-    if (!nodes.empty() && same_element(nodes.back().where, where)) {
-      if (point.exact && !nodes.back().exact) {
-        nodes.back().position = point.position;
-        nodes.back().exact = true;
-      }
-      continue;
+// Whether the point lies on the closed star of vertex v (v itself, an edge from v, a face at v).
+bool touches_vertex(const Mesh& mesh, const SurfacePoint& p, VertexHandle v) {
+  switch (p.kind) {
+    case Kind::vertex:
+      return p.vertex == v;
+    case Kind::edge: {
+      const HalfedgeHandle h = mesh.halfedge_handle(p.edge, 0);
+      return mesh.from_vertex_handle(h) == v || mesh.to_vertex_handle(h) == v;
     }
-    nodes.push_back(Node{where, point.position, point.piece, point.exact, -1});
+    case Kind::face:
+      for (const VertexHandle c : face_corners(mesh, p.face))
+        if (c == v) return true;
+      return false;
   }
-  while (nodes.size() > 1 && same_element(nodes.front().where, nodes.back().where)) {
-    if (nodes.back().exact && !nodes.front().exact) {
-      nodes.front().position = nodes.back().position;
-      nodes.front().exact = true;
-    }
-    nodes.pop_back();
-  }
-  return nodes;
+  return false;
 }
+
+// A loop after snapping and merging, with the node each input point went into.
+struct MergedLoop {
+  std::vector<Node> nodes;
+  std::vector<std::size_t> of_input;
+};
+
+// Snaps the points, then merges (cyclically) (1) consecutive points on one element and (2)
+// "pinches": a path that snaps onto vertex v, passes a few crossings around v too far from it
+// to snap, and snaps onto v again (a plane passing close by a vertex), so that no vertex is
+// visited twice by a short detour; everything between goes into v. An exact point's position
+// wins over the others it is merged with.
+class LoopMerger {
+ public:
+  LoopMerger(const Mesh& mesh, const std::vector<CutPoint>& loop, double snap, std::size_t& snapped)
+      : mesh_(mesh) {
+    for (const CutPoint& point : loop) {
+      check_point(mesh, point);
+      const SurfacePoint where = snap_point(mesh, point.where, snap);
+      if (!same_element(where, point.where) && point.where.kind != Kind::vertex) ++snapped;
+      nodes_.push_back(Node{where, point.position, point.piece, point.exact, -1});
+    }
+    parent_.resize(nodes_.size());
+    for (std::size_t k = 0; k < nodes_.size(); ++k) parent_[k] = k;
+    alive_.assign(nodes_.size(), 1);
+  }
+
+  MergedLoop run() {
+    merge_runs();
+    pinch();
+    MergedLoop merged;
+    std::vector<std::size_t> index(nodes_.size(), 0);
+    for (std::size_t k = 0; k < nodes_.size(); ++k)
+      if (alive_[k]) {
+        index[k] = merged.nodes.size();
+        merged.nodes.push_back(nodes_[k]);
+      }
+    for (std::size_t k = 0; k < nodes_.size(); ++k) merged.of_input.push_back(index[root(k)]);
+    return merged;
+  }
+
+ private:
+  std::size_t root(std::size_t k) const {
+    while (parent_[k] != k) k = parent_[k];
+    return k;
+  }
+
+  std::size_t next_alive(std::size_t k) const {
+    for (std::size_t step = 1; step <= nodes_.size(); ++step) {
+      const std::size_t j = (k + step) % nodes_.size();
+      if (alive_[j]) return j;
+    }
+    return k;
+  }
+
+  std::size_t count_alive() const {
+    return static_cast<std::size_t>(std::count(alive_.begin(), alive_.end(), 1));
+  }
+
+  void absorb(std::size_t into, std::size_t k) {
+    if (nodes_[k].exact && !nodes_[into].exact) {
+      nodes_[into].position = nodes_[k].position;
+      nodes_[into].exact = true;
+    }
+    alive_[k] = 0;
+    parent_[k] = into;
+  }
+
+  void merge_runs() {
+    for (std::size_t k = 0; k < nodes_.size() && count_alive() > 1; ++k) {
+      if (!alive_[k]) continue;
+      for (std::size_t j = next_alive(k); j != k && same_element(nodes_[j].where, nodes_[k].where);
+           j = next_alive(k))
+        absorb(k, j);
+    }
+  }
+
+  void pinch() {
+    constexpr std::size_t kWindow = 64;
+    for (std::size_t k = 0; k < nodes_.size(); ++k) {
+      if (!alive_[k] || nodes_[k].where.kind != Kind::vertex) continue;
+      const VertexHandle v = nodes_[k].where.vertex;
+      std::size_t j = next_alive(k);
+      for (std::size_t steps = 0; steps < kWindow && j != k; ++steps, j = next_alive(j)) {
+        if (!touches_vertex(mesh_, nodes_[j].where, v)) break;
+        if (nodes_[j].where.kind != Kind::vertex) continue;
+        for (std::size_t x = next_alive(k); x != j; x = next_alive(k)) absorb(k, x);
+        absorb(k, j);
+        j = k;  // rescan from k
+        steps = 0;
+      }
+    }
+    merge_runs();
+  }
+
+  const Mesh& mesh_;
+  std::vector<Node> nodes_;
+  std::vector<std::size_t> parent_;
+  std::vector<char> alive_;
+};
 
 // ---------------------------------------------------------------------------------------------
 // Planar triangulation of one touched face
@@ -266,22 +357,15 @@ class Cutter {
   void build_nodes(std::span<const std::vector<CutPoint>> loops) {
     for (const auto& loop : loops) {
       if (loop.empty()) throw std::invalid_argument("cut_region: a loop has no points");
-      std::vector<Node> nodes = merged_loop(mesh_, loop, options_.snap, result_.snapped_points);
-      if (nodes.size() < 3)
+      MergedLoop merged = LoopMerger(mesh_, loop, options_.snap, result_.snapped_points).run();
+      if (merged.nodes.size() < 3)
         throw GeometryError(fmt::format(
             "the patch boundary collapses to {} point{} of the mesh near {}: the region is "
             "smaller than the mesh's faces can resolve",
-            nodes.size(), nodes.size() == 1 ? "" : "s", format_point(loop.front().position)));
-      // Map every input point to its merged node (input points of a merged run share one).
-      std::vector<std::size_t> of_input;
-      std::size_t k = 0;
-      for (const CutPoint& point : loop) {
-        const SurfacePoint where = snap_point(mesh_, point.where, options_.snap);
-        if (!same_element(nodes[k].where, where)) k = (k + 1) % nodes.size();
-        of_input.push_back(k);
-      }
-      input_to_node_.push_back(std::move(of_input));
-      loops_.push_back(std::move(nodes));
+            merged.nodes.size(), merged.nodes.size() == 1 ? "" : "s",
+            format_point(loop.front().position)));
+      input_to_node_.push_back(std::move(merged.of_input));
+      loops_.push_back(std::move(merged.nodes));
     }
   }
 
@@ -434,9 +518,11 @@ class Cutter {
     std::vector<std::pair<int, int>> chords;
     for (const auto& chord : work.chords) chords.emplace_back(local(chord.a), local(chord.b));
     check_chords(work, chords, points);
+    const bool debug = std::getenv("CUT_DEBUG") != nullptr;
     for (const auto& polygon : regions(points, perimeter, chords)) {
       std::vector<std::array<int, 3>> local_triangles;
       ear_clip(polygon, points, local_triangles);
+      if (debug) for (const auto& t : local_triangles) { const auto& A = points[t[0]]; const auto& B = points[t[1]]; const auto& C = points[t[2]]; if (OpenMesh::cross(B.position - A.position, C.position - A.position).sqrnorm() == 0) { std::fprintf(stderr, "face %d: degenerate (%d %d %d); polygon:", work.face.idx(), A.vertex, B.vertex, C.vertex); for (int q : polygon) std::fprintf(stderr, " %d[%.17g,%.17g]", points[q].vertex, points[q].x, points[q].y); std::fprintf(stderr, "\n chords:"); for (auto& [ca, cb] : chords) std::fprintf(stderr, " %d-%d", points[ca].vertex, points[cb].vertex); std::fprintf(stderr, "\n perimeter:"); for (int q : perimeter) std::fprintf(stderr, " %d", points[q].vertex); std::fprintf(stderr, "\n"); } }
       for (const auto& t : local_triangles) {
         const std::array<int, 3> ids{points[static_cast<std::size_t>(t[0])].vertex,
                                      points[static_cast<std::size_t>(t[1])].vertex,

@@ -120,10 +120,7 @@ class Evaluator::Impl {
     observations_.warnings.warning(range, std::move(message));
   }
 
-  const std::string& folder_of(std::size_t unit) const {
-    const std::string& folder = program_.units()[unit].folder;
-    return folder.empty() ? program_.script().folder : folder;
-  }
+  const std::string& script_folder() const { return program_.script().folder; }
 
  private:
   Value eval(const Expr& expr, const Scope& scope) {
@@ -521,7 +518,7 @@ Value Evaluator::Impl::call_builtin(const Builtin& builtin, std::vector<Argument
   }
   const Arguments bound(builtin, std::move(entries), call_range);
   if (builtin.purity == Purity::reads_inputs) mark_read_inputs();
-  BuiltinCall context(*this, call_range, folder_of(0));
+  BuiltinCall context(*this, call_range, script_folder());
   Value result;
   try {
     result = builtin.function(context, bound);

@@ -1,0 +1,2 @@
+# Defines `shared`, as does two.fish: used by error_module_contents.fish.
+shared = 1

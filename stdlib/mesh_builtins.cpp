@@ -5,7 +5,7 @@
 #include "geom/io.h"
 #include "geom/shapes.h"
 #include "geom/stitch.h"
-#include "stdlib/objects.h"
+#include "stdlib/builtin_support.h"
 #include "stdlib/stdlib.h"
 
 namespace fishbone::stdlib {
@@ -17,9 +17,6 @@ using lang::Type;
 using lang::Value;
 
 namespace {
-
-const Type mesh_type = Type::object("mesh");
-const Type grid_type = Type::object("grid");
 
 std::vector<lang::ParameterSpec> shape_parameters(std::vector<lang::ParameterSpec> own) {
   own.push_back(lang::default_param("faces", Type::number(), 20000,

@@ -13,7 +13,7 @@
 #include "geom/stitch.h"
 #include "geom/trajectory.h"
 #include "geom/untangle.h"
-#include "stdlib/objects.h"
+#include "stdlib/builtin_support.h"
 #include "stdlib/stdlib.h"
 
 namespace fishbone::stdlib {
@@ -26,12 +26,6 @@ using lang::Value;
 
 namespace {
 
-const Type mesh_type = Type::object("mesh");
-const Type backbone_type = Type::object("backbone");
-const Type ribs_type = Type::object("ribs");
-const Type trajectory_type = Type::object("trajectory");
-const Type criterion_type = Type::object("criterion");
-const Type grid_type = Type::object("grid");
 const Type pick_type = Type::object("pick");
 
 // A point of the mesh picked by element: vertex(12), face_point(40, (0.2, 0.3, 0.5)).
@@ -49,20 +43,6 @@ class PickObject : public lang::Object {
 };
 
 geom::Vec3 to_vec3(const lang::Vector& v) { return geom::Vec3(v[0], v[1], v[2]); }
-
-// Geometry errors become errors at the call, with the geometry's own explanation.
-template <typename Body>
-auto geometry(Body&& body) -> decltype(body()) {
-  try {
-    return body();
-  } catch (const geom::GeometryError& error) {
-    throw lang::BuiltinError(error.what());
-  } catch (const std::invalid_argument& error) {
-    throw lang::BuiltinError(error.what());
-  } catch (const std::out_of_range& error) {
-    throw lang::BuiltinError(error.what());
-  }
-}
 
 std::vector<geom::Pick> picks(const Arguments& args, std::string_view name) {
   std::vector<geom::Pick> result;
@@ -325,14 +305,6 @@ void add_criteria(lang::BuiltinModule& module) {
         });
       },
       "a trajectory: one rib coordinate per rib, marched by the criterion"});
-}
-
-std::shared_ptr<const TrajectoryObject> trajectory_on(const Arguments& args, std::string_view name,
-                                                      const RibsObject& ribs) {
-  auto trajectory = args.object<TrajectoryObject>(name);
-  if (trajectory->ribs().get() != &ribs)
-    args.fail(name, "this trajectory was marched on other ribs");
-  return trajectory;
 }
 
 void add_resample(lang::BuiltinModule& module) {

@@ -11,7 +11,7 @@
 #include "geom/errors.h"
 #include "geom/profile.h"
 #include "geom/reshape.h"
-#include "stdlib/objects.h"
+#include "stdlib/builtin_support.h"
 #include "stdlib/stdlib.h"
 
 namespace fishbone::stdlib {
@@ -27,8 +27,6 @@ namespace {
 const Type free_type = Type::object("free");
 const Type element_type = Type::object("element");
 const Type profile_type = Type::object("profile");
-const Type grid_type = Type::object("grid");
-const Type trajectory_type = Type::object("trajectory");
 const Type parameter_type = Type::number() | Type::function() | free_type;
 
 class FreeObject : public lang::Object {
@@ -171,13 +169,6 @@ void add_elements(lang::BuiltinModule& module) {
       "a Hermite profile: elements with exactly 3 free parameters, solved on every rib"});
 }
 
-std::shared_ptr<const TrajectoryObject> trajectory_of(const Arguments& args, std::string_view name,
-                                                      const RibsObject& ribs) {
-  auto trajectory = args.object<TrajectoryObject>(name);
-  if (trajectory->ribs().get() != &ribs) args.fail(name, "this trajectory was marched on other ribs");
-  return trajectory;
-}
-
 void add_reshape(lang::BuiltinModule& module) {
   module.add(Builtin{
       "reshape",
@@ -190,8 +181,8 @@ void add_reshape(lang::BuiltinModule& module) {
       [](CallContext& context, const Arguments& args) {
         const auto grid = args.object<GridObject>("grid");
         const auto& ribs = grid->ribs();
-        const auto a = trajectory_of(args, "a", *ribs);
-        const auto b = trajectory_of(args, "b", *ribs);
+        const auto a = trajectory_on(args, "a", *ribs);
+        const auto b = trajectory_on(args, "b", *ribs);
         const auto profile = args.object<ProfileObject>("profile");
         const std::int64_t taper = args.integer("taper");
         if (taper < 0) args.fail("taper", "taper must be >= 0");
@@ -203,17 +194,13 @@ void add_reshape(lang::BuiltinModule& module) {
         }
         geom::ReshapeOptions options;
         options.taper = static_cast<std::size_t>(taper);
-        try {
+        return geometry([&] {
           geom::ReshapeResult result =
               geom::reshape(ribs->mesh()->mesh(), ribs->ribs(), grid->grid(), a->trajectory().u,
                             b->trajectory().u, profiles, options);
           return Value::object(
               std::make_shared<const GridObject>(ribs, std::move(result.grid), "reshape"));
-        } catch (const geom::GeometryError& error) {
-          throw lang::BuiltinError(error.what());
-        } catch (const std::invalid_argument& error) {
-          throw lang::BuiltinError(error.what());
-        }
+        });
       },
       "the grid with its rib segments between trajectories a and b following the profile"});
 }

@@ -10,8 +10,6 @@
 #include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
-#include <cstdio>
-#include <cstdlib>
 
 #include "geom/errors.h"
 
@@ -38,7 +36,6 @@ struct Node {
   SurfacePoint where;
   Vec3 position{0, 0, 0};
   std::size_t piece = 0;
-  bool exact = false;
   int vertex = -1;  // id in the result: a mesh vertex index, or n_vertices + k for new vertex k
 };
 
@@ -114,19 +111,25 @@ bool same_element(const SurfacePoint& a, const SurfacePoint& b) {
   return false;
 }
 
-// Whether the point lies on the closed star of vertex v (v itself, an edge from v, a face at v).
-bool touches_vertex(const Mesh& mesh, const SurfacePoint& p, VertexHandle v) {
+// Whether the point lies within `reach` of vertex v, measured as a fraction of the element it
+// is on: v itself, an edge point at parameter distance <= reach from v, a face point whose
+// weight of v is >= 1 - reach.
+bool near_vertex(const Mesh& mesh, const SurfacePoint& p, VertexHandle v, double reach) {
   switch (p.kind) {
     case Kind::vertex:
       return p.vertex == v;
     case Kind::edge: {
       const HalfedgeHandle h = mesh.halfedge_handle(p.edge, 0);
-      return mesh.from_vertex_handle(h) == v || mesh.to_vertex_handle(h) == v;
-    }
-    case Kind::face:
-      for (const VertexHandle c : face_corners(mesh, p.face))
-        if (c == v) return true;
+      if (mesh.from_vertex_handle(h) == v) return p.t <= reach;
+      if (mesh.to_vertex_handle(h) == v) return 1 - p.t <= reach;
       return false;
+    }
+    case Kind::face: {
+      const auto corners = face_corners(mesh, p.face);
+      for (int k = 0; k < 3; ++k)
+        if (corners[static_cast<std::size_t>(k)] == v) return p.barycentric[k] >= 1 - reach;
+      return false;
+    }
   }
   return false;
 }
@@ -138,19 +141,40 @@ struct MergedLoop {
 };
 
 // Snaps the points, then merges (cyclically) (1) consecutive points on one element and (2)
-// "pinches": a path that snaps onto vertex v, passes a few crossings around v too far from it
-// to snap, and snaps onto v again (a plane passing close by a vertex), so that no vertex is
-// visited twice by a short detour; everything between goes into v. An exact point's position
-// wins over the others it is merged with.
+// "pinches": a path that snaps onto vertex v, passes a few crossings around v just too far from
+// it to snap (within kPinchReach x snap), and snaps onto v again (a plane passing close by a
+// vertex), so that no vertex is visited twice by a short detour; everything between goes into
+// v. A merged run keeps its
+// first point's position; a snapped point takes the position of its new element.
 class LoopMerger {
  public:
   LoopMerger(const Mesh& mesh, const std::vector<CutPoint>& loop, double snap, std::size_t& snapped)
-      : mesh_(mesh) {
-    for (const CutPoint& point : loop) {
-      check_point(mesh, point);
-      const SurfacePoint where = snap_point(mesh, point.where, snap);
-      if (!same_element(where, point.where) && point.where.kind != Kind::vertex) ++snapped;
-      nodes_.push_back(Node{where, point.position, point.piece, point.exact, -1});
+      : mesh_(mesh), pinch_reach_(kPinchReach * snap) {
+    for (const CutPoint& point : loop) check_point(mesh, point);
+    std::vector<SurfacePoint> where;
+    for (const CutPoint& point : loop) where.push_back(snap_point(mesh, point.where, snap));
+    const std::size_t n = loop.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const CutPoint& point = loop[k];
+      bool moved = !same_element(where[k], point.where);
+      if (moved) {
+        // A snap may not carry a point past a neighbour on the loop: that would fold the
+        // triangles between them. It must move less than half the way to either neighbour,
+        // unless it lands on a neighbour's element (then the two merge).
+        const CutPoint& before = loop[(k + n - 1) % n];
+        const CutPoint& after = loop[(k + 1) % n];
+        const double shift = (position(mesh, where[k]) - point.position).norm();
+        const double room = 0.5 * std::min((point.position - before.position).norm(),
+                                           (point.position - after.position).norm());
+        const bool merges = same_element(where[k], where[(k + n - 1) % n]) ||
+                            same_element(where[k], where[(k + 1) % n]);
+        if (!(shift < room) && !merges) {
+          where[k] = point.where;
+          moved = false;
+        }
+      }
+      if (moved && point.where.kind != Kind::vertex) ++snapped;
+      nodes_.push_back(Node{where[k], moved ? position(mesh, where[k]) : point.position, point.piece, -1});
     }
     parent_.resize(nodes_.size());
     for (std::size_t k = 0; k < nodes_.size(); ++k) parent_[k] = k;
@@ -190,10 +214,6 @@ class LoopMerger {
   }
 
   void absorb(std::size_t into, std::size_t k) {
-    if (nodes_[k].exact && !nodes_[into].exact) {
-      nodes_[into].position = nodes_[k].position;
-      nodes_[into].exact = true;
-    }
     alive_[k] = 0;
     parent_[k] = into;
   }
@@ -214,7 +234,7 @@ class LoopMerger {
       const VertexHandle v = nodes_[k].where.vertex;
       std::size_t j = next_alive(k);
       for (std::size_t steps = 0; steps < kWindow && j != k; ++steps, j = next_alive(j)) {
-        if (!touches_vertex(mesh_, nodes_[j].where, v)) break;
+        if (!near_vertex(mesh_, nodes_[j].where, v, pinch_reach_)) break;
         if (nodes_[j].where.kind != Kind::vertex) continue;
         for (std::size_t x = next_alive(k); x != j; x = next_alive(k)) absorb(k, x);
         absorb(k, j);
@@ -225,7 +245,10 @@ class LoopMerger {
     merge_runs();
   }
 
+  static constexpr double kPinchReach = 10;
+
   const Mesh& mesh_;
+  double pinch_reach_;
   std::vector<Node> nodes_;
   std::vector<std::size_t> parent_;
   std::vector<char> alive_;
@@ -381,7 +404,6 @@ class Cutter {
         switch (node.where.kind) {
           case Kind::vertex:
             node.vertex = node.where.vertex.idx();
-            if (node.exact) moved_.emplace_back(node.vertex, node.position);
             break;
           case Kind::edge: {
             auto& on_edge = edge_points[node.where.edge.idx()];
@@ -518,11 +540,9 @@ class Cutter {
     std::vector<std::pair<int, int>> chords;
     for (const auto& chord : work.chords) chords.emplace_back(local(chord.a), local(chord.b));
     check_chords(work, chords, points);
-    const bool debug = std::getenv("CUT_DEBUG") != nullptr;
     for (const auto& polygon : regions(points, perimeter, chords)) {
       std::vector<std::array<int, 3>> local_triangles;
       ear_clip(polygon, points, local_triangles);
-      if (debug) for (const auto& t : local_triangles) { const auto& A = points[t[0]]; const auto& B = points[t[1]]; const auto& C = points[t[2]]; if (OpenMesh::cross(B.position - A.position, C.position - A.position).sqrnorm() == 0) { std::fprintf(stderr, "face %d: degenerate (%d %d %d); polygon:", work.face.idx(), A.vertex, B.vertex, C.vertex); for (int q : polygon) std::fprintf(stderr, " %d[%.17g,%.17g]", points[q].vertex, points[q].x, points[q].y); std::fprintf(stderr, "\n chords:"); for (auto& [ca, cb] : chords) std::fprintf(stderr, " %d-%d", points[ca].vertex, points[cb].vertex); std::fprintf(stderr, "\n perimeter:"); for (int q : perimeter) std::fprintf(stderr, " %d", points[q].vertex); std::fprintf(stderr, "\n"); } }
       for (const auto& t : local_triangles) {
         const std::array<int, 3> ids{points[static_cast<std::size_t>(t[0])].vertex,
                                      points[static_cast<std::size_t>(t[1])].vertex,
@@ -766,7 +786,6 @@ class Cutter {
     auto& points = result.outside.points;
     points.reserve(mesh_.n_vertices() + new_points_.size() + options_.extra_points);
     for (const VertexHandle v : mesh_.all_vertices()) points.push_back(mesh_.point(v));
-    for (const auto& [v, position] : moved_) points[static_cast<std::size_t>(v)] = position;
     points.insert(points.end(), new_points_.begin(), new_points_.end());
     // Sub-triangles grouped by their parent face, in creation order.
     std::vector<std::size_t> first_sub(work_.size() + 1, 0);
@@ -813,7 +832,6 @@ class Cutter {
   std::vector<std::vector<std::size_t>> input_to_node_;
   std::size_t stride_ = std::size_t{1} << 32;
   std::vector<Vec3> new_points_;
-  std::vector<std::pair<int, Vec3>> moved_;
   std::vector<FaceWork> work_;
   std::unordered_map<int, std::size_t> work_index_;                // lookup only
   std::unordered_map<int, std::vector<std::size_t>> edge_nodes_;   // lookup only

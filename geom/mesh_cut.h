@@ -13,9 +13,12 @@
 // Method (no OpenMesh editing, so no status flags and no failure modes of add_face on holes):
 //  1. Snap: an edge point within `snap` (fraction of the edge) of an end becomes that vertex; a
 //     face point whose barycentric weight of a corner is below `snap` moves onto the opposite
-//     edge (or onto a vertex if two weights are). The snap changes the element, not the
-//     position: a new vertex is placed at the point's `position`; an existing vertex moves there
-//     only for an `exact` point (see CutPoint). Consecutive points on one element are merged.
+//     edge (or onto a vertex if two weights are), unless that would carry it half the way or more
+//     to a neighbouring loop point (it could pass it and fold the triangles between them). A
+//     snapped point takes the position of the element it snapped to (existing vertices never move, so the cut pieces are exactly in their
+//     face's plane); a point that did not snap keeps its `position`. Consecutive points on one
+//     element are merged, and so is a short detour that leaves a vertex and comes back to it
+//     through the vertex's own faces (a plane passing close by a vertex).
 //  2. Every face the loops touch (holding a loop point inside, on an edge, or a segment) is
 //     re-triangulated on its own: its corners, the points on its edges and inside it, and the
 //     loop segments through it form a planar straight-line graph; each bounded region of that
@@ -43,12 +46,9 @@ namespace fishbone::geom {
 
 struct CutPoint {
   SurfacePoint where;      // on the mesh being cut
-  Vec3 position{0, 0, 0};  // where the point's vertex goes in the result (see `exact`)
+  Vec3 position{0, 0, 0};  // where the point's new vertex goes, unless the point is (or snaps
+                           // onto) an existing vertex or snaps onto an edge (step 1)
   std::size_t piece = 0;   // the caller's name for the part of the loop the point belongs to
-  // A new vertex (edge or face point) is always placed at `position`. An existing vertex (the
-  // point is a vertex, or snaps onto one) moves to `position` only when `exact` is set (a
-  // patch sample that the patch must meet bit for bit); otherwise it stays where it is.
-  bool exact = false;
 };
 
 struct RegionCutOptions {
@@ -62,9 +62,8 @@ struct RegionCutOptions {
 };
 
 struct RegionCut {
-  // The mesh outside the loops, cut along them. points: the mesh's vertices (same indices; a
-  // vertex an exact loop point sits on is moved to that point's position) followed by the new
-  // vertices; triangles: the untouched faces outside in face order, each touched face replaced
+  // The mesh outside the loops, cut along them. points: the mesh's vertices (same indices, same
+  // positions) followed by the new vertices; triangles: the untouched faces outside in face order, each touched face replaced
   // by its pieces outside. Vertices inside the region stay in `points` but no triangle uses them.
   IndexedTriangles outside;
   // Indices into outside.triangles of the pieces of cut faces (the only triangles that use new
@@ -75,6 +74,7 @@ struct RegionCut {
   // Faces of the mesh inside the region, wholly or in part (index order).
   std::vector<FaceHandle> removed_faces;
   std::size_t snapped_points = 0;  // loop points moved onto an edge or a vertex by the snap
+
 };
 
 // Throws GeometryError, in geometric terms, when: two loop points are not in a common face ("the

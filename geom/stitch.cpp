@@ -228,8 +228,11 @@ struct LoopLayout {
   std::vector<std::size_t> step_start;  // index in points of each step's first sample
 };
 
+// Barycentric / edge-parameter tolerance of the snap before tracing: rounding only.
+constexpr double kTraceSnap = 1e-9;
+
 LoopLayout lay_out_loop(const Mesh& target, const Grid& grid, const std::vector<Step>& steps,
-                        const TargetFrame& frame, double snap, std::size_t first_piece) {
+                        const TargetFrame& frame, std::size_t first_piece) {
   LoopLayout layout;
   const std::size_t n = grid.rib_count;
   for (std::size_t k = 0; k < steps.size(); ++k) {
@@ -237,21 +240,25 @@ LoopLayout lay_out_loop(const Mesh& target, const Grid& grid, const std::vector<
     const std::size_t piece = first_piece + k;
     const TargetSample& from = frame.samples.at({step.from.i, step.from.j});
     const TargetSample& to = frame.samples.at({step.to.i, step.to.j});
-    const SurfacePoint a = snap_point(target, from.where, snap);
-    const SurfacePoint b = snap_point(target, to.where, snap);
+    // Samples within rounding of an edge or a vertex are put on it before tracing, so that the
+    // trace starts and ends in faces that hold them; the cut snaps further where it may.
+    const SurfacePoint a = snap_point(target, from.where, kTraceSnap);
+    const SurfacePoint b = snap_point(target, to.where, kTraceSnap);
     const Vec3& pa = grid.at(step.from.i, step.from.j).position;
     const Vec3& pb = grid.at(step.to.i, step.to.j).position;
     layout.step_start.push_back(layout.points.size());
-    layout.points.push_back(CutPoint{a, pa, piece, true});
+    layout.points.push_back(CutPoint{a, pa, piece});
     const bool end_rib = step.from.i == step.to.i && (step.from.i == 0 || step.from.i == n - 1);
     if (end_rib) {
       const Rib& rib = frame.end_rib(step.from.i);
       for (const RibStep& r : rib_points_between(rib, from.u, to.u))
         layout.points.push_back(
-            CutPoint{rib.points[r.point].where, rib.points[r.point].position, piece, false});
+            CutPoint{rib.points[r.point].where, rib.points[r.point].position, piece});
       continue;
     }
-    const PlanePath path = trace_plane_path(target, a, pa, b, pb);
+    // Traced between the samples' points on the target (on another target the grid's
+    // positions lie off its surface by the projection distance).
+    const PlanePath path = trace_plane_path(target, a, position(target, a), b, position(target, b));
     if (!path.reached)
       throw GeometryError(fmt::format(
           "{}: the plane cut from {} does not reach {} on the target (it stops at {}); the "
@@ -259,7 +266,7 @@ LoopLayout lay_out_loop(const Mesh& target, const Grid& grid, const std::vector<
           "target's faces",
           describe(grid, step), format_point(pa), format_point(pb), format_point(path.stopped_at)));
     for (const SurfacePoint& crossing : path.crossings)
-      layout.points.push_back(CutPoint{crossing, position(target, crossing), piece, false});
+      layout.points.push_back(CutPoint{crossing, position(target, crossing), piece});
   }
   return layout;
 }
@@ -272,11 +279,10 @@ struct BoundaryPath {
 };
 
 BoundaryPath embed_boundary(const Mesh& target, const Grid& grid,
-                            const std::vector<std::vector<Step>>& loops, const TargetFrame& frame,
-                            double snap) {
+                            const std::vector<std::vector<Step>>& loops, const TargetFrame& frame) {
   BoundaryPath path;
   for (const auto& steps : loops) {
-    path.layouts.push_back(lay_out_loop(target, grid, steps, frame, snap, path.pieces.size()));
+    path.layouts.push_back(lay_out_loop(target, grid, steps, frame, path.pieces.size()));
     for (const Step& step : steps) path.pieces.push_back(describe(grid, step));
     path.loops.push_back(path.layouts.back().points);
   }
@@ -420,7 +426,7 @@ StitchResult stitch(const Mesh& target, const Grid& grid, const StitchOptions& o
   check_options(target, grid, options);
   const auto loops = boundary_steps(grid);
   const TargetFrame frame = target_frame(target, grid, loops, options);
-  const BoundaryPath path = embed_boundary(target, grid, loops, frame, options.snap);
+  const BoundaryPath path = embed_boundary(target, grid, loops, frame);
   RegionCutOptions cut_options;
   cut_options.snap = options.snap;
   cut_options.describe_piece = [&](std::size_t piece) { return path.pieces.at(piece); };

@@ -246,9 +246,8 @@ class Evaluator::Impl {
 
   Value visit(const LambdaExpr&, const Expr& expr, const Scope& scope) {
     try {
-      return Value::function(
-          std::make_shared<const Closure>(scope.root, expr, scope.locals,
-                                          program_.units()[scope.unit].identity, ""));
+      return Value::function(std::make_shared<const Closure>(
+          scope.root, expr, scope.locals, program_.units()[scope.unit].identity, ""));
     } catch (const ValueError& error) {
       throw EvaluationError(expr.range, error.what());
     }
@@ -372,8 +371,8 @@ class Evaluator::Impl {
         continue;
       }
       // A default sees the parameters before it.
-      const Scope defaults{std::make_shared<const Environment>(closure.captured(), variables),
-                           unit, closure.root()};
+      const Scope defaults{std::make_shared<const Environment>(closure.captured(), variables), unit,
+                           closure.root()};
       variables.emplace_back(parameters[p].name,
                              eval(*lambda.parameters[p].default_value, defaults));
     }

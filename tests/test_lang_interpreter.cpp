@@ -339,3 +339,14 @@ TEST_CASE("interpreter: a cached closure still sees its module after the modules
   CHECK(s.value("r").as_number() == 102);
   CHECK(s.with_outcome(EvaluationRecord::Outcome::cached).count("h") == 1);
 }
+
+TEST_CASE("interpreter: deeply nested expressions inside recursion hit the nesting limit") {
+  Session s;
+  // Each call nests 60 negations deep: the total nesting limit stops it before the call limit.
+  s.load("fn f(n) = if n == 0 then 0 else " + std::string(60, '-') + "(1 + f(n - 1))\n");
+  CHECK(s.value("f(10)").as_number() == 10);
+  CHECK_FALSE(s.interpreter.evaluate("f(150)", s.diagnostics));
+  REQUIRE(!s.diagnostics.empty());
+  CHECK(s.diagnostics.entries().front().message ==
+        "evaluation nested too deeply (the limit is 2000)");
+}

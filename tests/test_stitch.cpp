@@ -69,10 +69,10 @@ std::vector<CutPoint> traced_loop(const Mesh& mesh, const std::vector<std::array
     const auto& p = corners[k];
     const auto& q = corners[(k + 1) % corners.size()];
     const SurfacePoint a = flat_point(mesh, p[0], p[1]), b = flat_point(mesh, q[0], q[1]);
-    loop.push_back(CutPoint{a, position(mesh, a), k, true});
+    loop.push_back(CutPoint{a, position(mesh, a), k});
     const PlanePath path = trace_plane_path(mesh, a, position(mesh, a), b, position(mesh, b));
     REQUIRE(path.reached);
-    for (const SurfacePoint& s : path.crossings) loop.push_back(CutPoint{s, position(mesh, s), k, false});
+    for (const SurfacePoint& s : path.crossings) loop.push_back(CutPoint{s, position(mesh, s), k});
   }
   return loop;
 }
@@ -211,7 +211,7 @@ TEST_CASE("cut_region: a loop along grid lines removes exactly the faces inside"
   std::vector<CutPoint> loop;
   const auto add = [&](int i, int j) {
     const VertexHandle v(j * 11 + i);
-    loop.push_back(CutPoint{SurfacePoint::at_vertex(v), mesh.point(v), 0, false});
+    loop.push_back(CutPoint{SurfacePoint::at_vertex(v), mesh.point(v), 0});
   };
   for (int i = 2; i < 6; ++i) add(i, 2);
   for (int j = 2; j < 6; ++j) add(6, j);
@@ -259,8 +259,8 @@ TEST_CASE("cut_region: a loop point close to a vertex snaps onto it") {
   const RegionCut cut = cut_region(mesh, loops);
   CHECK(cut.snapped_points >= 1);
   CHECK(cut.loop_vertices[0][0] == 2 * 11 + 2);  // the vertex at (2, 2)
-  // The exact loop point moved the vertex onto itself.
-  CHECK(cut.outside.points[2 * 11 + 2] == loops[0][0].position);
+  // The vertex stays where it is (the cut pieces stay in their faces' planes).
+  CHECK(cut.outside.points[2 * 11 + 2] == Vec3(2, 2, 0));
   RegionCutOptions exact;
   exact.snap = 0;
   CHECK(cut_region(mesh, loops, exact).snapped_points == 0);
@@ -306,16 +306,22 @@ TEST_CASE("stitch: blend box edge into its own mesh, closed, genus 0, noise and 
     const StitchResult result = stitch(input, setup.grid);
     CHECK(result.same_mesh);
     check_watertight(result.mesh, 0, 0);
-    // Every grid sample is a vertex of the result, bit for bit.
+    // Every grid sample is a vertex of the result, bit for bit, but those the stitch snapped
+    // onto a target vertex or edge (they sit on the target's element there, at most 1e-3 of an
+    // edge away).
     std::vector<std::tuple<double, double, double>> positions;
     for (const VertexHandle v : result.mesh.vertices()) {
       const Vec3& p = result.mesh.point(v);
       positions.emplace_back(p[0], p[1], p[2]);
     }
     std::sort(positions.begin(), positions.end());
+    std::size_t missing = 0;
     for (const GridSample& s : setup.grid.samples)
-      CHECK(std::binary_search(positions.begin(), positions.end(),
-                               std::make_tuple(s.position[0], s.position[1], s.position[2])));
+      missing += std::binary_search(positions.begin(), positions.end(),
+                                    std::make_tuple(s.position[0], s.position[1], s.position[2]))
+                     ? 0
+                     : 1;
+    CHECK(missing <= result.snapped_points);
     // The patch is at least the grid's triangles (more where the seam kept crossings).
     CHECK(result.patch_faces.size() == 2 * 59 * 16 + result.fanned_crossings);
 

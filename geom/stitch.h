@@ -21,15 +21,17 @@
 //     removed region must be a disk (an annulus for a ring grid).
 //  5. The hole's boundary carries the boundary samples and the path's intermediate crossings.
 //     The patch is welded exactly: a boundary sample's vertex is at the grid sample's position,
-//     bit for bit (a target vertex it snaps onto is moved there). The crossings are then taken
-//     off the seam where that is safe (geom/stitch_seam.h: the target's cut pieces around them
-//     are re-triangulated without them, so the seam between two samples is one edge and the
-//     patch's triangles stay whole); where it is not, and always with `fan_crossings`, the patch
-//     triangle on that boundary edge is split into a fan at them (DESIGN.md's step 5), so both
-//     sides carry the same vertices.
-//  6. Slivers: a crossing within `snap` (relative to the edge) of a vertex of the target is
-//     snapped onto the vertex, and a sample within `snap` (barycentric) of an edge onto the edge,
-//     so no needle triangles appear near existing vertices.
+//     bit for bit, unless the sample snapped (step 6) onto a vertex or an edge of the target,
+//     where it takes the target's position (at most `snap` of an edge away; target vertices never
+//     move). The crossings are then taken off the seam where that is safe (geom/stitch_seam.h:
+//     the target's cut pieces around them are re-triangulated without them, so the seam between
+//     two samples is one edge and the patch's triangles stay whole); where it is not, and always
+//     with `fan_crossings`, the patch triangle on that boundary edge is split into a fan at them
+//     (DESIGN.md's step 5), so both sides carry the same vertices.
+//  6. Slivers: a path point within `snap` (relative to the edge, or barycentric) of a vertex or
+//     an edge of the target is moved onto it, unless that would carry it half the way to a
+//     neighbouring path point (see geom/mesh_cut.h), so no needle triangles appear near
+//     existing vertices and none fold.
 // The result is a new, compact Mesh (no deleted elements): the target's vertices and faces
 // outside the patch in their order, then the new vertices, the cut faces and the patch's faces.
 // A closed 2-manifold target stays a closed 2-manifold of the same genus; boundary loops of the

@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <numbers>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -28,8 +27,6 @@
 using namespace fishbone::geom;
 
 namespace {
-
-constexpr double pi = std::numbers::pi;
 
 // ---- a flat mesh with exact answers ---------------------------------------------------------
 

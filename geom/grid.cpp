@@ -9,7 +9,7 @@
 #include <string>
 
 #include "geom/errors.h"
-#include "geom/rib_range.h"
+#include "geom/untangle.h"
 
 namespace fishbone::geom {
 
@@ -88,38 +88,21 @@ void check_span(const Ribs& ribs, std::span<const double> a, std::span<const dou
   }
 }
 
-// Points of rib i in [lo, hi]: both ends and the rib points between.
-template <typename Visit>
-void for_each_point_in(const Rib& rib, double lo, double hi, Visit visit) {
-  visit(rib.position_at(lo));
-  for (const RibStep& step : rib_points_between(rib, lo, hi)) visit(rib.points[step.point].position);
-  visit(rib.position_at(hi));
-}
-
-// The most negative signed distance of rib `moving`'s points in its range to `plane` (oriented
-// so that positive is forward along the feature); sign = -1 tests "in front" instead.
-double deepest(const Rib& rib, double lo, double hi, const Plane& plane, double sign) {
-  double worst = 0;
-  for_each_point_in(rib, lo, hi, [&](const Vec3& p) {
-    worst = std::min(worst, sign * plane.signed_distance(p));
-  });
-  return worst;
-}
-
+// DESIGN.md, "Overlap", with geom/untangle.h's check (exact for the polylines).
 void check_overlaps(const Ribs& ribs, std::span<const double> lo, std::span<const double> hi,
                     std::span<const double> a, std::span<const double> b) {
-  const auto pairs = grid_overlaps(ribs, lo, hi);
-  if (pairs.empty()) return;
-  const auto [i, k] = pairs.front();
+  const std::vector<RibOverlap> found = overlaps(ribs, lo, hi);
+  if (found.empty()) return;
+  const std::size_t i = found.front().first, k = i + 1;
   double width = 0;
   for (std::size_t r = 0; r < ribs.ribs.size(); ++r)
     width = std::max({width, std::abs(a[r]), b.empty() ? 0.0 : std::abs(b[r])});
   throw GeometryError(fmt::format(
-      "ribs {} and {} overlap within the grid (u in [{:.4g}, {:.4g}] on rib {}; {} overlapping "
-      "pair{} in all): consecutive ribs must not cross inside the grid; untangle the ribs "
-      "(untangle(ribs, width = {:.3g}))",
-      i, k, std::min(lo[k], hi[k]), std::max(lo[k], hi[k]), k, pairs.size(),
-      pairs.size() == 1 ? "" : "s", width));
+      "ribs {} and {} overlap within the grid (u in [{:.4g}, {:.4g}] on rib {}; a rib point lies "
+      "{:.3g} beyond the other rib's plane; {} overlapping pair{} in all): consecutive ribs must "
+      "not cross inside the grid; untangle the ribs (untangle(ribs, width = {:.3g}))",
+      i, k, std::min(lo[k], hi[k]), std::max(lo[k], hi[k]), k, found.front().depth, found.size(),
+      found.size() == 1 ? "" : "s", width));
 }
 
 // Area-weighted vote: do the quads (i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1) turn against
@@ -186,26 +169,6 @@ std::vector<double> Grid::column(std::size_t j) const {
   u.reserve(rib_count);
   for (std::size_t i = 0; i < rib_count; ++i) u.push_back(at(i, j).u);
   return u;
-}
-
-std::vector<std::pair<std::size_t, std::size_t>> grid_overlaps(const Ribs& ribs,
-                                                               std::span<const double> lo,
-                                                               std::span<const double> hi) {
-  std::vector<std::pair<std::size_t, std::size_t>> pairs;
-  for (std::size_t i = 0; i + 1 < ribs.ribs.size(); ++i) {
-    const Rib& first = ribs.ribs[i];
-    const Rib& second = ribs.ribs[i + 1];
-    // Forward is from station i to station i + 1: each plane is oriented that way.
-    const Vec3 forward = second.station - first.station;
-    Plane behind = first.plane, ahead = second.plane;
-    if (OpenMesh::dot(behind.normal, forward) < 0) behind.normal = -behind.normal;
-    if (OpenMesh::dot(ahead.normal, forward) < 0) ahead.normal = -ahead.normal;
-    const double l1 = std::min(lo[i + 1], hi[i + 1]), h1 = std::max(lo[i + 1], hi[i + 1]);
-    const double l0 = std::min(lo[i], hi[i]), h0 = std::max(lo[i], hi[i]);
-    if (deepest(second, l1, h1, behind, 1.0) < 0 || deepest(first, l0, h0, ahead, -1.0) < 0)
-      pairs.emplace_back(i, i + 1);
-  }
-  return pairs;
 }
 
 Grid make_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> a,

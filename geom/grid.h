@@ -30,7 +30,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
-#include <utility>
 #include <vector>
 
 #include "geom/mesh.h"
@@ -90,7 +89,7 @@ struct GridOptions {
 //  - "ribs 14 and 15 overlap within the grid (u in [-0.5, 0.5] on rib 15): ...; untangle the
 //    ribs (untangle(ribs, width = 0.5))": a point of rib i + 1 inside the grid's u range lies
 //    behind rib i's plane, or a point of rib i in front of rib i + 1's plane (DESIGN.md,
-//    "Overlap").
+//    "Overlap"; the check is geom/untangle.h's overlaps()).
 // Throws std::invalid_argument for fewer than 2 ribs, m < 2, or a trajectory whose size is not
 // the rib count, or a non-finite u.
 Grid make_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> a,
@@ -102,13 +101,5 @@ Grid make_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> a,
 // as above; std::invalid_argument as make_grid (m >= 4 here).
 Grid make_ring_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> start,
                     const GridOptions& options);
-
-// Pairs (i, i + 1) of consecutive ribs that overlap within [lo_i, hi_i] (per-rib u ranges, in
-// either order): a point of rib i + 1 in its range lies behind plane i, or a point of rib i in
-// its range lies in front of plane i + 1 ("behind" and "in front" along the direction from
-// station i to station i + 1). Used by make_grid; exposed for tests and for untangle.
-std::vector<std::pair<std::size_t, std::size_t>> grid_overlaps(const Ribs& ribs,
-                                                               std::span<const double> lo,
-                                                               std::span<const double> hi);
 
 }  // namespace fishbone::geom

@@ -179,6 +179,7 @@ class LoopMerger {
     parent_.resize(nodes_.size());
     for (std::size_t k = 0; k < nodes_.size(); ++k) parent_[k] = k;
     alive_.assign(nodes_.size(), 1);
+    alive_count_ = nodes_.size();
   }
 
   MergedLoop run() {
@@ -209,17 +210,14 @@ class LoopMerger {
     return k;
   }
 
-  std::size_t count_alive() const {
-    return static_cast<std::size_t>(std::count(alive_.begin(), alive_.end(), 1));
-  }
-
   void absorb(std::size_t into, std::size_t k) {
     alive_[k] = 0;
+    --alive_count_;
     parent_[k] = into;
   }
 
   void merge_runs() {
-    for (std::size_t k = 0; k < nodes_.size() && count_alive() > 1; ++k) {
+    for (std::size_t k = 0; k < nodes_.size() && alive_count_ > 1; ++k) {
       if (!alive_[k]) continue;
       for (std::size_t j = next_alive(k); j != k && same_element(nodes_[j].where, nodes_[k].where);
            j = next_alive(k))
@@ -252,6 +250,7 @@ class LoopMerger {
   std::vector<Node> nodes_;
   std::vector<std::size_t> parent_;
   std::vector<char> alive_;
+  std::size_t alive_count_ = 0;
 };
 
 // ---------------------------------------------------------------------------------------------

@@ -21,6 +21,7 @@
 #include "geom/ribs.h"
 #include "geom/shapes.h"
 #include "geom/smooth.h"
+#include "geom/untangle.h"
 
 using namespace fishbone::geom;
 
@@ -204,9 +205,10 @@ TEST_CASE("grid: ribs that overlap inside the grid are refused with the untangle
       [&] { make_grid(shape.mesh, ribs, constant(ribs, -0.7), constant(ribs, 0.7), {9}); });
   CHECK(message.find("ribs 0 and 1 overlap within the grid (u in [") != std::string::npos);
   CHECK(message.find("untangle the ribs (untangle(ribs, width = 0.7))") != std::string::npos);
-  CHECK(grid_overlaps(ribs, constant(ribs, -0.7), constant(ribs, 0.7)).size() == ribs.ribs.size() - 1);
+  CHECK(message.find("beyond the other rib's plane") != std::string::npos);
+  CHECK(overlaps(ribs, constant(ribs, -0.7), constant(ribs, 0.7)).size() == ribs.ribs.size() - 1);
   // A narrow grid on the rim itself does not reach the crossing.
-  CHECK(grid_overlaps(ribs, constant(ribs, -0.2), constant(ribs, 0.2)).empty());
+  CHECK(overlaps(ribs, constant(ribs, -0.2), constant(ribs, 0.2)).empty());
   CHECK_NOTHROW(make_grid(shape.mesh, ribs, constant(ribs, -0.2), constant(ribs, 0.2), {9}));
 }
 

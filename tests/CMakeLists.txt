@@ -26,5 +26,8 @@ foreach(source ${FISHBONE_TEST_SOURCES})
     FISHBONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FISHBONE_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
     FISHBONE_BINARY="$<TARGET_FILE:fishbone>")
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 900)
+  # --warn NoTests: a test name that matches nothing (CTest splits names at ";") fails
+  # instead of passing without running.
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests
+                       PROPERTIES TIMEOUT 900)
 endforeach()

@@ -183,7 +183,7 @@ TEST_CASE("backbone: the smoothing spline with weight 0 is the interpolating spl
   CHECK(largest <= 1e-6 * extent(points));
 }
 
-TEST_CASE("backbone: heavy smoothing tends to the least-squares line; moderate smoothing "
+TEST_CASE("backbone: heavy smoothing tends to the least-squares line, moderate smoothing "
           "removes noise") {
   RandomEngine engine(5);
   std::vector<Vec3> points;

@@ -69,7 +69,7 @@ TEST_CASE("cli: a missing or broken mesh is an error naming the file, exit statu
   CHECK(run_fishbone("metrics --strict open.off", folder.path()).status == 1);
 }
 
-TEST_CASE("cli: render writes the same PNG bytes twice; a failed render writes nothing") {
+TEST_CASE("cli: render writes the same PNG bytes twice, a failed render writes nothing") {
   ScratchFolder folder("cli-render");
   const std::string fandisk = "'" + data + "/fandisk.off'";
   REQUIRE(run_fishbone("render " + fandisk + " -o a.png --width 320 --height 240",
@@ -86,7 +86,7 @@ TEST_CASE("cli: render writes the same PNG bytes twice; a failed render writes n
   CHECK(!std::filesystem::exists(folder / "missing"));
 }
 
-TEST_CASE("cli: generate writes a shape; the same seed gives the same bytes") {
+TEST_CASE("cli: generate writes a shape, the same seed gives the same bytes") {
   ScratchFolder folder("cli-generate");
   REQUIRE(run_fishbone("generate crease --faces 2000 --sampling random --seed 3 -o a.obj",
                        folder.path()).status == 0);

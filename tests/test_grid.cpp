@@ -212,7 +212,7 @@ TEST_CASE("grid: ribs that overlap inside the grid are refused with the untangle
   CHECK_NOTHROW(make_grid(shape.mesh, ribs, constant(ribs, -0.2), constant(ribs, 0.2), {9}));
 }
 
-TEST_CASE("grid: a ring grid closes every rib; column m - 1 is column 0 one turn later") {
+TEST_CASE("grid: a ring grid closes every rib, column m - 1 is column 0 one turn later") {
   const EdgeSetup setup = cylinder_rings(20000, 3, 12);
   const Mesh& mesh = setup.shape.mesh;
   const std::size_t m = 17;
@@ -346,7 +346,7 @@ TEST_CASE("patch: on the ideal cylinder sampling every strip is exactly 2 pi / n
   }
 }
 
-TEST_CASE("smooth: samples stay on their ribs, in order; ends and boundary columns stay put") {
+TEST_CASE("smooth: samples stay on their ribs, in order, ends and boundary columns stay put") {
   const EdgeSetup setup = blend_edge(20000, 6, 30);
   const Mesh& mesh = setup.shape.mesh;
   const double size = bounds(mesh).diagonal();

@@ -30,7 +30,7 @@ TEST_CASE("diagnostics: header, source line and caret") {
   CHECK(diagnostics.has_errors());
 }
 
-TEST_CASE("diagnostics: tabs and UTF-8 keep the caret aligned; long spans stop at the line end") {
+TEST_CASE("diagnostics: tabs and UTF-8 keep the caret aligned, long spans stop at the line end") {
   const auto file = make_source("t.fish", "\tx = \"été\" + y\nz = [1,\n  2]\r\n");
   Diagnostics diagnostics;
   diagnostics.error(range_of(file, 15, 16), "here");  // the y after a tab and two 2-byte characters

@@ -30,7 +30,7 @@ report noise(part, grid), noise(result, grid)
 
 }  // namespace
 
-TEST_CASE("script: a run twice writes identical bytes; -D changes the result") {
+TEST_CASE("script: a run twice writes identical bytes, -D changes the result") {
   ScratchFolder folder("script-replay");
   write_file(folder / "crease.fish", resample_script);
   auto first = run_fishbone("run crease.fish --out one", folder.path());
@@ -65,7 +65,7 @@ TEST_CASE("script: a failing run writes no file and reports file:line:col") {
   CHECK(!std::filesystem::exists(folder / "out/noise.json"));
 }
 
-TEST_CASE("script: check finds errors without geometry; -D of an unknown param is an error") {
+TEST_CASE("script: check finds errors without geometry, -D of an unknown param is an error") {
   ScratchFolder folder("script-check");
   write_file(folder / "good.fish", resample_script);
   CHECK(run_fishbone("check good.fish", folder.path()).status == 0);
@@ -150,7 +150,7 @@ std::string language_example() {
 
 }  // namespace
 
-TEST_CASE("script: the LANGUAGE.md example runs as written; a radius change re-evaluates only edited and result") {
+TEST_CASE("script: the LANGUAGE.md example runs as written, a radius change re-evaluates only edited and result") {
   ScratchFolder folder("script-language");
   const std::string script = language_example();
   REQUIRE(script.find("reshape(grid, inner[0], inner[1], fillet(radius))") != std::string::npos);

@@ -382,7 +382,7 @@ TEST_CASE("stitch: fans at every crossing (DESIGN.md's step 5) are watertight to
   CHECK(noise_mended < noise_fanned);
 }
 
-TEST_CASE("stitch: every diagonal and the denser input stay watertight; figures at 120k") {
+TEST_CASE("stitch: every diagonal and the denser input stay watertight, figures at 120k") {
   const EdgeCase dense = blend_edge(120000, 1);
   for (const Diagonal diagonal : {Diagonal::forward, Diagonal::backward, Diagonal::alternate, Diagonal::shorter}) {
     StitchOptions options;

@@ -220,7 +220,7 @@ TEST_CASE("untangle: a centre trajectory and a filter strength may be given") {
   check_on_mesh(shape.mesh, result.ribs);
 }
 
-TEST_CASE("untangle: a side beyond a rib names the rib; bad arguments are rejected") {
+TEST_CASE("untangle: a side beyond a rib names the rib, bad arguments are rejected") {
   const Mesh mesh = flat_square(20, 1.0);
   const Ribs ribs = cut_along(mesh, {{-0.5, 0, 0.1}, {0.5, 0, 0.1}}, 5, 0.8);
   UntangleOptions options;

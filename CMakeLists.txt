@@ -49,7 +49,11 @@ target_compile_definitions(fishbone_options INTERFACE _USE_MATH_DEFINES
 target_include_directories(fishbone_options INTERFACE ${PROJECT_SOURCE_DIR})
 if(FISHBONE_SANITIZE)
   target_compile_options(fishbone_options INTERFACE -fsanitize=address,undefined
-    -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+    -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+    # GCC documents that -fsanitize makes -Wmaybe-uninitialized give false positives; here it
+    # fires inside OpenMesh's PropertyT<Vec3>::push_back (a default VectorT copied into a new
+    # slot). The release build keeps the warning on and is clean.
+    -Wno-maybe-uninitialized)
   target_link_options(fishbone_options INTERFACE -fsanitize=address,undefined)
 endif()
 

@@ -167,7 +167,8 @@ std::vector<Variant> sweep_variants(const std::vector<std::string>& sweeps) {
         if (value.empty()) throw InputError{"--sweep " + name + ": an empty value"};
         Variant next = variant;
         next.assignments.push_back(name + "=" + value);
-        next.name += (next.name.empty() ? "" : "_") + folder_name(name + "=" + value);
+        if (!next.name.empty()) next.name += '_';
+        next.name += folder_name(name + "=" + value);
         product.push_back(std::move(next));
       }
     variants = std::move(product);

@@ -28,8 +28,8 @@ std::string read_text_file(const std::string& path) {
 
 bool ScriptSession::load_file(const std::string& path, lang::Diagnostics& diagnostics) {
   text_ = read_text_file(path);
-  std::string folder = std::filesystem::path(path).parent_path().string();
-  if (folder.empty()) folder = ".";
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  const std::string folder = parent.empty() ? std::string(1, '.') : parent.string();
   return interpreter_->load(path, text_, folder, diagnostics);
 }
 

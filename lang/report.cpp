@@ -44,7 +44,34 @@ std::string layout(const std::vector<Row>& rows) {
   return text;
 }
 
-std::string field_table(const std::vector<ReportItem>& items, const std::vector<Record>& records) {
+// A record's fields with nested records and lists of records spread into their own rows:
+// `profile.name`, `profile.elements[1].radius_min`. Other lists stay one cell.
+void flatten(const Record& record, const std::string& prefix, Record& out) {
+  for (const auto& [name, value] : record.fields()) {
+    const std::string key = prefix + name;
+    if (value.is_record()) {
+      flatten(value.as_record(), key + ".", out);
+      continue;
+    }
+    if (value.is_list() && !value.as_list().empty() &&
+        std::all_of(value.as_list().begin(), value.as_list().end(),
+                    [](const Value& element) { return element.is_record(); })) {
+      const List& list = value.as_list();
+      for (std::size_t k = 0; k < list.size(); ++k)
+        flatten(list[k].as_record(), fmt::format("{}[{}].", key, k), out);
+      continue;
+    }
+    out.set(key, value);
+  }
+}
+
+std::string field_table(const std::vector<ReportItem>& items, const std::vector<Record>& nested) {
+  std::vector<Record> records;
+  for (const Record& record : nested) {
+    Record flat;
+    flatten(record, "", flat);
+    records.push_back(std::move(flat));
+  }
   std::vector<std::string> names;
   for (const Record& record : records) {
     for (const auto& field : record.fields()) {

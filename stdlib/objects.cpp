@@ -88,10 +88,31 @@ std::string GridObject::describe() const {
 }
 
 std::optional<Record> GridObject::to_record() const {
-  return Record{{"ribs", count(grid_.rib_count)},
+  Record record{{"ribs", count(grid_.rib_count)},
                 {"samples", count(grid_.sample_count)},
                 {"ring", grid_.ring},
                 {"origin", origin_}};
+  if (profile_) {
+    lang::List elements;
+    for (const ProfileSummary::Element& e : profile_->elements) {
+      Record element{{"kind", e.kind},
+                     {"first_column", count(e.first_column)},
+                     {"last_column", count(e.last_column)},
+                     {"length_min", e.length_min},
+                     {"length_max", e.length_max}};
+      if (e.kind == "arc") {
+        element.set("radius_min", e.radius_min);
+        element.set("radius_max", e.radius_max);
+        element.set("turn_min", e.turn_min);
+        element.set("turn_max", e.turn_max);
+      }
+      elements.push_back(Value::record(std::move(element)));
+    }
+    record.set("profile", Value::record(Record{{"name", profile_->name},
+                                               {"ribs", count(profile_->ribs)},
+                                               {"elements", Value::list(std::move(elements))}}));
+  }
+  return record;
 }
 
 std::string MetricsObject::describe() const {

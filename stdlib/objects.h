@@ -110,21 +110,44 @@ class TrajectoryObject : public lang::Object {
   geom::Trajectory trajectory_;
 };
 
+// What reshape solved, over the ribs that follow the profile fully (weight 1: the tapered end
+// ribs blend it with the source): per profile element its grid columns and the range of its
+// solved radius, length and turn over those ribs. A reshaped grid's record shows it as
+// `profile`, so a script can report (and a test check) the radius it got.
+struct ProfileSummary {
+  struct Element {
+    std::string kind;  // "line" | "arc"
+    std::size_t first_column = 0, last_column = 0;
+    double radius_min = 0, radius_max = 0;  // arcs
+    double length_min = 0, length_max = 0;
+    double turn_min = 0, turn_max = 0;  // arcs, degrees, signed
+  };
+  std::string name;
+  std::size_t ribs = 0;  // ribs summarised (weight 1)
+  std::vector<Element> elements;
+};
+
 class GridObject : public lang::Object {
  public:
-  GridObject(std::shared_ptr<const RibsObject> ribs, geom::Grid grid, std::string origin)
-      : ribs_(std::move(ribs)), grid_(std::move(grid)), origin_(std::move(origin)) {}
+  GridObject(std::shared_ptr<const RibsObject> ribs, geom::Grid grid, std::string origin,
+             std::optional<ProfileSummary> profile = std::nullopt)
+      : ribs_(std::move(ribs)),
+        grid_(std::move(grid)),
+        origin_(std::move(origin)),
+        profile_(std::move(profile)) {}
   std::string_view type_name() const override { return "grid"; }
   std::string describe() const override;
   std::optional<lang::Record> to_record() const override;
   const std::shared_ptr<const RibsObject>& ribs() const { return ribs_; }
   const geom::Grid& grid() const { return grid_; }
   const std::string& origin() const { return origin_; }
+  const std::optional<ProfileSummary>& profile() const { return profile_; }
 
  private:
   std::shared_ptr<const RibsObject> ribs_;
   geom::Grid grid_;
   std::string origin_;  // "resample", "smooth", "reshape"
+  std::optional<ProfileSummary> profile_;  // reshaped grids
 };
 
 // Figures measured by `noise(...)`: a record with the metrics' JSON names.

@@ -6,6 +6,9 @@
 // A parameter of an element is a number, a function of the station parameter t in [0, 1]
 // (`arc(t => 0.1 + 0.2 * t)`: a radius varying along the feature, evaluated on every rib), or
 // `free(link)`: solved per rib; free parameters with the same link are one unknown.
+#include <algorithm>
+#include <numbers>
+
 #include <fmt/format.h>
 
 #include "geom/errors.h"
@@ -169,6 +172,41 @@ void add_elements(lang::BuiltinModule& module) {
       "a Hermite profile: elements with exactly 3 free parameters, solved on every rib"});
 }
 
+// The solved profile over the ribs that follow it fully (weight 1), for the grid's record.
+ProfileSummary summarise(const geom::ReshapeResult& result) {
+  ProfileSummary summary;
+  bool first = true;
+  for (std::size_t i = 0; i < result.solutions.size(); ++i) {
+    if (result.weights[i] != 1.0) continue;
+    const geom::ProfileSolution& solution = result.solutions[i];
+    if (first) {
+      summary.name = solution.profile_name;
+      for (std::size_t k = 0; k < solution.elements.size(); ++k) {
+        ProfileSummary::Element element;
+        element.kind = solution.elements[k].kind == geom::ElementKind::arc ? "arc" : "line";
+        element.first_column = result.element_columns[k];
+        element.last_column = result.element_columns[k + 1];
+        summary.elements.push_back(element);
+      }
+    }
+    for (std::size_t k = 0; k < solution.elements.size(); ++k) {
+      const geom::SolvedElement& solved = solution.elements[k];
+      ProfileSummary::Element& e = summary.elements[k];
+      const double turn = solved.turn * 180 / std::numbers::pi;
+      const auto widen = [first](double& low, double& high, double value) {
+        low = first ? value : std::min(low, value);
+        high = first ? value : std::max(high, value);
+      };
+      widen(e.radius_min, e.radius_max, solved.radius);
+      widen(e.length_min, e.length_max, solved.length);
+      widen(e.turn_min, e.turn_max, turn);
+    }
+    first = false;
+    ++summary.ribs;
+  }
+  return summary;
+}
+
 void add_reshape(lang::BuiltinModule& module) {
   module.add(Builtin{
       "reshape",
@@ -198,8 +236,9 @@ void add_reshape(lang::BuiltinModule& module) {
           geom::ReshapeResult result =
               geom::reshape(ribs->mesh()->mesh(), ribs->ribs(), grid->grid(), a->trajectory().u,
                             b->trajectory().u, profiles, options);
-          return Value::object(
-              std::make_shared<const GridObject>(ribs, std::move(result.grid), "reshape"));
+          ProfileSummary summary = summarise(result);
+          return Value::object(std::make_shared<const GridObject>(
+              ribs, std::move(result.grid), "reshape", std::move(summary)));
         });
       },
       "the grid with its rib segments between trajectories a and b following the profile"});

@@ -3,5 +3,9 @@ file(GLOB FISHBONE_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/b
 foreach(source ${FISHBONE_BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE fishbone_geom OpenMeshTools)
+  if(name MATCHES "^bench_reevaluate")
+    target_link_libraries(${name} PRIVATE fishbone_stdlib)  # the interpreter with its builtins
+  else()
+    target_link_libraries(${name} PRIVATE fishbone_geom OpenMeshTools)
+  endif()
 endforeach()

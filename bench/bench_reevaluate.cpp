@@ -1,0 +1,130 @@
+// Re-evaluation after a parameter change (issue: "a re-evaluation after a radius change on a
+// 1M-face generated mesh, as a fraction of the first evaluation in the same process", goal
+// <= 5%): the LANGUAGE.md script on a blend box of `faces` faces, run once, then run again
+// after `-D radius=...` in the same interpreter; the effects go to a host that writes nothing,
+// so the figures are evaluation only (the `report` expressions included).
+//
+//   bench_reevaluate [faces = 1000000] [ribs = 60] [samples = 17]
+//
+// Prints wall and CPU time of both runs, their ratio, and per binding what the second run
+// evaluated (everything else comes from the cache). Asserts nothing.
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "lang/diagnostics.h"
+#include "lang/effects.h"
+#include "lang/interpreter.h"
+#include "lang/modules.h"
+#include "stdlib/stdlib.h"
+
+namespace {
+
+// LANGUAGE.md's example with the face budget and the rib count as params.
+const char* const script = R"(use "profiles"
+param radius  = 0.25
+param samples = 17
+param faces   = 20000
+param count   = 60
+part   = blend_box(size = (4, 2, 2), blend = 0.3, faces = faces, sampling = "random", seed = 7)
+spine  = backbone(part, through = [(-1.5, 0.95, 0.95), (0, 0.96, 0.95), (1.5, 0.95, 0.95)])
+ribs   = cut(part, spine, count = count, reach = 0.8)
+crest  = trajectory(ribs, crest())
+left   = trajectory(ribs, offset(-0.5, from = crest))
+right  = trajectory(ribs, offset( 0.5, from = crest))
+grid   = resample(ribs, left, right, samples = samples)
+inner  = [trajectory(ribs, offset(-0.375, from = crest)), trajectory(ribs, offset(0.375, from = crest))]
+edited = reshape(grid, inner[0], inner[1], fillet(radius))
+result = stitch(part, edited)
+report noise(part, grid), noise(result, edited)
+)";
+
+// Wall time, user and system CPU time, minor page faults. The system time is mostly the kernel
+// mapping fresh pages (first touch of new memory): on some virtual machines that costs far more
+// than on bare metal (seen here: 16 us per 4 KiB page, 400 ms for 100 MB), so it is shown apart.
+struct Times {
+  double wall_ms = 0;
+  double user_ms = 0;
+  double system_ms = 0;
+  long page_faults = 0;
+};
+
+double milliseconds(const timeval& t) { return 1000.0 * static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_usec) / 1000.0; }
+
+template <typename F>
+Times timed(F&& f) {
+  rusage before{}, after{};
+  getrusage(RUSAGE_SELF, &before);
+  const auto wall = std::chrono::steady_clock::now();
+  f();
+  const double wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall).count();
+  getrusage(RUSAGE_SELF, &after);
+  return {wall_ms, milliseconds(after.ru_utime) - milliseconds(before.ru_utime),
+          milliseconds(after.ru_stime) - milliseconds(before.ru_stime),
+          after.ru_minflt - before.ru_minflt};
+}
+
+void print_times(const char* what, const Times& t) {
+  std::printf("  %s: %9.1f ms wall, %9.1f ms user + %7.1f ms system CPU, %ld page faults\n", what,
+              t.wall_ms, t.user_ms, t.system_ms, t.page_faults);
+}
+
+void print_records(const fishbone::lang::Interpreter& interpreter, bool computed_only) {
+  for (const auto& record : interpreter.records()) {
+    if (computed_only && record.outcome != fishbone::lang::EvaluationRecord::Outcome::computed)
+      continue;
+    std::printf("    %-44s %-9s %9.1f ms\n", record.name.c_str(),
+                fishbone::lang::outcome_name(record.outcome),
+                std::chrono::duration<double, std::milli>(record.duration).count());
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace fishbone;
+  const std::string faces = argc > 1 ? argv[1] : "1000000";
+  const std::string ribs = argc > 2 ? argv[2] : "60";
+  const std::string samples = argc > 3 ? argv[3] : "17";
+
+  const auto builtins = stdlib::make_builtins();
+  lang::MapModuleProvider embedded = stdlib::embedded_modules();
+  lang::FolderModuleProvider modules(&embedded);
+  lang::Interpreter interpreter(*builtins, modules);
+  lang::NullEffectHost host;
+  lang::Diagnostics diagnostics;
+  const auto fail = [&](const char* what) {
+    std::fprintf(stderr, "bench_reevaluate: %s failed\n%s", what, diagnostics.format().c_str());
+    return 1;
+  };
+  if (!interpreter.load("bench.fish", script, ".", diagnostics)) return fail("load");
+  for (const std::string& assignment : {"faces=" + faces, "count=" + ribs, "samples=" + samples})
+    if (!interpreter.set_param(assignment, diagnostics)) return fail("-D");
+  if (!interpreter.check(diagnostics)) return fail("check");
+
+  std::printf("bench_reevaluate: LANGUAGE.md script, blend box %s faces, %s ribs x %s samples\n",
+              faces.c_str(), ribs.c_str(), samples.c_str());
+  bool ok = true;
+  const Times first = timed([&] { ok = interpreter.run(host, diagnostics); });
+  if (!ok) return fail("first run");
+  print_times("first run", first);
+  print_records(interpreter, false);
+
+  if (!interpreter.set_param("radius=0.4", diagnostics) || !interpreter.check(diagnostics))
+    return fail("-D radius=0.4");
+  const Times second = timed([&] { ok = interpreter.run(host, diagnostics); });
+  if (!ok) return fail("second run");
+  print_times("after -D radius=0.4", second);
+  std::printf("  evaluated again (everything else came from the cache):\n");
+  print_records(interpreter, true);
+  std::printf("  ratio to the first run: %.1f%% wall, %.1f%% user CPU; goal <= 5%%\n",
+              100 * second.wall_ms / first.wall_ms, 100 * second.user_ms / first.user_ms);
+  return 0;
+}

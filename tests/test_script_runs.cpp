@@ -3,6 +3,7 @@
 // file:line:col form, and the bundled examples run.
 #include <catch2/catch.hpp>
 
+#include <map>
 #include <sstream>
 
 #include "tests/cli_support.h"
@@ -167,12 +168,30 @@ TEST_CASE("script: the LANGUAGE.md example runs as written, a radius change re-e
   REQUIRE(run_fishbone("run box.fish --out c -D radius=0.4", folder.path()).status == 0);
   CHECK(read_file(folder / "c/box_rounded.obj") != mesh);
 
-  // One process, two radii: the second variant computes only what radius reaches.
-  auto sweep = run_fishbone("run box.fish --out sweep --sweep radius=0.25,0.4 --timings", folder.path());
+  // One process, three radii: three folders equal to three -D runs, byte for byte; the
+  // generator, the ribs and the trajectories are computed once, and every later variant
+  // computes only what radius reaches.
+  auto sweep = run_fishbone("run box.fish --out sweep --sweep radius=0.25,0.3,0.4 --timings", folder.path());
   REQUIRE(sweep.status == 0);
   REQUIRE(run_fishbone("run box.fish --out d -D radius=0.25", folder.path()).status == 0);
+  REQUIRE(run_fishbone("run box.fish --out e -D radius=0.3", folder.path()).status == 0);
   CHECK(read_file(folder / "sweep/radius=0.25/box_rounded.obj") == read_file(folder / "d/box_rounded.obj"));
+  CHECK(read_file(folder / "sweep/radius=0.3/box_rounded.obj") == read_file(folder / "e/box_rounded.obj"));
   CHECK(read_file(folder / "sweep/radius=0.4/box_rounded.obj") == read_file(folder / "c/box_rounded.obj"));
+  CHECK(read_file(folder / "d/box_rounded.obj") != read_file(folder / "e/box_rounded.obj"));
+  std::map<std::string, int> computed_count;
+  {
+    std::istringstream lines(sweep.err);
+    for (std::string line; std::getline(lines, line);) {
+      std::istringstream words(line);
+      std::string name, outcome;
+      words >> name >> outcome;
+      if (outcome == "computed") ++computed_count[name];
+    }
+  }
+  for (const char* once : {"part", "spine", "ribs", "crest", "left", "right", "grid", "inner"})
+    CHECK(computed_count[once] == 1);
+  for (const char* each : {"radius", "edited", "result"}) CHECK(computed_count[each] == 3);
   const std::string second = sweep.err.substr(sweep.err.rfind("timings:"));
   std::vector<std::string> computed;
   std::istringstream lines(second);

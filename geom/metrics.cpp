@@ -632,7 +632,7 @@ HausdorffDistance hausdorff(const Mesh& a, const Mesh& b, const HausdorffOptions
 MeshMetrics measure(const Mesh& mesh, const MetricsOptions& options) {
   const std::vector<FaceHandle> faces = options.faces ? *options.faces : live_faces(mesh);
   MeshMetrics result;
-  result.counts = count_elements(mesh);
+  if (options.counts) result.counts = count_elements(mesh);
   result.noise = normal_noise(mesh, faces, options.noise);
   result.quality = triangle_quality(mesh, faces);
   if (options.reference) result.reference = reference_metrics(mesh, *options.reference, faces);

@@ -154,9 +154,12 @@ struct MetricsOptions {
   const Mesh* input = nullptr;  // Hausdorff against this mesh when set (whole meshes)
   NoiseOptions noise;
   HausdorffOptions sampling;
+  // The whole mesh's element counts: a pass over every element, which a caller measuring a
+  // small region of a big mesh may skip (MeshMetrics::counts is then all zero).
+  bool counts = true;
 };
 struct MeshMetrics {
-  MeshCounts counts;                           // of the whole mesh
+  MeshCounts counts;                           // of the whole mesh (unless options.counts is off)
   NoiseMetrics noise;                          // over F
   QualityMetrics quality;                      // over F
   std::optional<ReferenceMetrics> reference;   // over F, when a reference is given

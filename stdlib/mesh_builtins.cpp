@@ -210,6 +210,7 @@ void add_noise(lang::BuiltinModule& module) {
         if (args.has("region")) {
           const auto grid = args.object<GridObject>("region");
           options.faces = grid_region(*mesh, *grid);
+          options.counts = false;  // the record shows the region's figures only
           region = fmt::format("grid region ({} faces)", options.faces->size());
         }
         return Value::object(

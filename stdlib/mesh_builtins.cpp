@@ -207,14 +207,17 @@ void add_noise(lang::BuiltinModule& module) {
         geom::MetricsOptions options;
         options.reference = mesh->reference();
         std::string region = "whole mesh";
+        std::optional<geom::AlongFeatureVariation> along;
         if (args.has("region")) {
           const auto grid = args.object<GridObject>("region");
           options.faces = grid_region(*mesh, *grid);
           options.counts = false;  // the record shows the region's figures only
           region = fmt::format("grid region ({} faces)", options.faces->size());
+          // The region is the grid's patch: the jumps along its trajectories are defined.
+          if (mesh->region_of(*grid)) along = geom::along_feature_variation(grid->grid());
         }
-        return Value::object(
-            std::make_shared<const MetricsObject>(geom::measure(mesh->mesh(), options), region));
+        return Value::object(std::make_shared<const MetricsObject>(
+            geom::measure(mesh->mesh(), options), region, std::move(along)));
       },
       "normal noise and the other metrics of a mesh, or of the region a grid covers"});
 }

@@ -140,6 +140,10 @@ std::optional<Record> MetricsObject::to_record() const {
     record.set("vertex_distance_mean", m.reference->vertex_distance.mean);
     record.set("vertex_distance_max", m.reference->vertex_distance.max);
   }
+  if (along_) {
+    record.set("along_feature_variation", along_->column_spread_mean);
+    record.set("along_feature_variation_max", along_->column_spread_max);
+  }
   return record;
 }
 

@@ -11,6 +11,7 @@
 
 #include "geom/backbone.h"
 #include "geom/grid.h"
+#include "geom/grid_metrics.h"
 #include "geom/mesh.h"
 #include "geom/metrics.h"
 #include "geom/reference.h"
@@ -153,8 +154,10 @@ class GridObject : public lang::Object {
 // Figures measured by `noise(...)`: a record with the metrics' JSON names.
 class MetricsObject : public lang::Object {
  public:
-  MetricsObject(geom::MeshMetrics metrics, std::string region)
-      : metrics_(std::move(metrics)), region_(std::move(region)) {}
+  // `along`: the along-feature variation, when the region is a grid's patch.
+  MetricsObject(geom::MeshMetrics metrics, std::string region,
+                std::optional<geom::AlongFeatureVariation> along = std::nullopt)
+      : metrics_(std::move(metrics)), region_(std::move(region)), along_(std::move(along)) {}
   std::string_view type_name() const override { return "metrics"; }
   std::string describe() const override;
   std::optional<lang::Record> to_record() const override;
@@ -163,6 +166,7 @@ class MetricsObject : public lang::Object {
  private:
   geom::MeshMetrics metrics_;
   std::string region_;  // "whole mesh", "grid region (960 faces)"
+  std::optional<geom::AlongFeatureVariation> along_;
 };
 
 }  // namespace fishbone::stdlib

@@ -3,17 +3,14 @@
 # between the two inner trajectories are replaced by a line-arc-line profile of radius `radius`.
 #   bash docs/figures/make.sh   (runs this script, renders its meshes into docs/images/)
 use "profiles"
+use "aliased_crease"
 
 param radius = 0.3
 
-part   = crease(angle = 100, faces = 12000, sampling = "random", seed = 3, aliased = true)
-spine  = backbone(part, through = [(-0.8, 0, 0), (0.8, 0, 0)])
-ribs   = cut(part, spine, count = 40, reach = 0.7)
-crest  = trajectory(ribs, crest())
-grid   = resample(ribs, trajectory(ribs, offset(-0.6, from = crest)),
-                  trajectory(ribs, offset(0.6, from = crest)), samples = 25)
-edited = reshape(grid, trajectory(ribs, offset(-0.45, from = crest)),
-                 trajectory(ribs, offset(0.45, from = crest)), fillet(radius), taper = 4)
+part   = crease_part()                               # docs/figures/aliased_crease.fish
+ribs   = crease_ribs(part)
+grid   = crease_grid(ribs)
+edited = edit_crease(ribs, grid, fillet(radius))
 result = stitch(part, edited)
 
 save part to "fig7_before.obj"

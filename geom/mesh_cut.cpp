@@ -729,7 +729,9 @@ class Cutter {
               "surface",
               format_point(vertex_position(a))));
         if (next < 0)
-          throw GeometryError("cut_region: inconsistent cut (internal error)");
+          throw GeometryError(fmt::format(
+              "cut_region: inconsistent cut between {} and {} (internal error)",
+              format_point(vertex_position(a)), format_point(vertex_position(b))));
         if (inside(next)) continue;
         inside(next) = 1;
         queue.push_back(next);

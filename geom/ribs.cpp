@@ -345,23 +345,53 @@ std::optional<std::size_t> solid_segment(const std::vector<Point>& points, std::
   return std::nullopt;
 }
 
+// The crossing x written as the vertex it shares with crossing y's edge (an edge point of x's
+// edge at t = 0 or 1, at the vertex's position), or nothing when the edges are the same or
+// share no vertex. Two crossings of different edges at the same position are that vertex up to
+// rounding: the plane passes through it (exactly, or off by an ulp far from the origin).
+std::optional<Crossing> at_shared_vertex(const Mesh& mesh, const Crossing& x, const Crossing& y) {
+  if (x.where.edge == y.where.edge) return std::nullopt;
+  const HalfedgeHandle hx = mesh.halfedge_handle(x.where.edge, 0);
+  const HalfedgeHandle hy = mesh.halfedge_handle(y.where.edge, 0);
+  for (const VertexHandle v : {mesh.from_vertex_handle(hx), mesh.to_vertex_handle(hx)}) {
+    if (v != mesh.from_vertex_handle(hy) && v != mesh.to_vertex_handle(hy)) continue;
+    const double t = v == mesh.from_vertex_handle(hx) ? 0.0 : 1.0;
+    return Crossing{SurfacePoint::on_edge(x.where.edge, t), mesh.point(v)};
+  }
+  return std::nullopt;
+}
+
 // Drops each crossing that coincides with the previous one, with the zero-length segment
 // before it. Coincident crossings arise where the plane passes through a vertex (every edge from
 // that vertex to a negative neighbour is crossed at the vertex itself); the kept crossing is the
-// first of the run, an edge point at t = 0 or 1. The segment after a run lies in the face that
-// follows it, which holds the vertex, so faces[k] still holds segment k.
-Trace merged(Trace trace) {
+// first of the run, written as the vertex (t = 0 or 1) when the run holds crossings of other
+// edges. The segment after a run lies in the face that follows it, which holds the vertex, so
+// faces[k] still holds segment k. (Keeping the first crossing's own edge point instead fails
+// where the crossings coincide by rounding without being the vertex, t = 1e-12 at coordinates
+// of 1000: the face after the run does not hold that edge; surface_point_at then threw.)
+Trace merged(const Mesh& mesh, Trace trace) {
   std::vector<Crossing> points{trace.points.front()};
   std::vector<FaceHandle> faces;
   points.reserve(trace.points.size());
   faces.reserve(trace.faces.size());
+  Vec3 run = trace.points.front().position;  // the position of the current run
   for (std::size_t i = 1; i < trace.points.size(); ++i) {
-    if (trace.points[i].position == points.back().position) continue;
+    if (trace.points[i].position == run) {
+      if (const auto vertex = at_shared_vertex(mesh, points.back(), trace.points[i]))
+        points.back() = *vertex;
+      continue;
+    }
+    run = trace.points[i].position;
     points.push_back(trace.points[i]);
     faces.push_back(trace.faces[i - 1]);
   }
-  // A loop ends where it starts: keep the exact repeat of the first crossing.
-  if (trace.loop && points.size() > 1) points.back() = points.front();
+  // A loop ends where it starts: keep the exact repeat of the first crossing (as the shared
+  // vertex if the last run merged it with another edge's crossing).
+  if (trace.loop && points.size() > 1) {
+    if (const auto vertex = at_shared_vertex(mesh, points.front(), points.back()))
+      if (vertex->position == points.back().position) points.front() = *vertex;
+    points.back() = points.front();
+  }
   trace.points = std::move(points);
   trace.faces = std::move(faces);
   return trace;
@@ -453,7 +483,7 @@ Trace trimmed(Trace trace, double reach) {
 std::optional<Rib> make_rib(const Mesh& mesh, const Plane& plane, const Vec3& station,
                             const Vec3& hint, double reach, Trace trace, TraceStats stats) {
   stats.traced_faces = trace.faces.size();
-  trace = merged(std::move(trace));
+  trace = merged(mesh, std::move(trace));
   if (trace.points.size() < 2) return std::nullopt;
   trace = oriented(located(std::move(trace), station), mesh, plane, hint);
   trace = trace.loop ? seamed(std::move(trace)) : measured(std::move(trace));
@@ -629,10 +659,19 @@ std::size_t Rib::segment_at(double u) const {
 
 namespace {
 
-// Parameter of u along segment k of the rib, in [0, 1].
+// A fraction within this of 0 or 1 is the rib point itself.
+constexpr double kPointSnap = 1e-12;
+
+// Parameter of u along segment k of the rib, in [0, 1]; within kPointSnap of an end, exactly
+// that end. A u meant to be a rib point's but off by rounding (the middle column of a grid
+// between offsets c - w and c + w of a crest on a corner: (c - w) / 2 + (c + w) / 2 != c) then
+// gives the rib point's own edge point, not a face point a few ulps beside it that lies on the
+// edge without being on it (the stitch would cut a sliver of zero area there).
 double segment_fraction(const Rib& rib, std::size_t k, double u) {
   const double du = rib.points[k + 1].u - rib.points[k].u;
-  return du > 0 ? std::clamp((u - rib.points[k].u) / du, 0.0, 1.0) : 0.0;
+  if (!(du > 0)) return 0.0;
+  const double lambda = std::clamp((u - rib.points[k].u) / du, 0.0, 1.0);
+  return lambda < kPointSnap ? 0.0 : lambda > 1 - kPointSnap ? 1.0 : lambda;
 }
 
 }  // namespace
@@ -642,6 +681,7 @@ Vec3 Rib::position_at(double u) const {
   const std::size_t k = segment_at(u);
   const double lambda = segment_fraction(*this, k, u);
   if (lambda == 0) return points[k].position;
+  if (lambda == 1) return points[k + 1].position;
   return (1.0 - lambda) * points[k].position + lambda * points[k + 1].position;
 }
 

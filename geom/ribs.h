@@ -11,8 +11,10 @@
 //  - Every rib point is an edge point (edge, t) computed from the edge alone, so it lies exactly on
 //    the mesh and, within rounding, on the plane. Where the plane passes exactly through a vertex,
 //    every edge from it to a negative neighbour is crossed at the vertex itself (t = 0 or 1);
-//    those coincident crossings are merged into one rib point (the first one's edge point), so
-//    consecutive rib points never coincide. faces[k] is a face holding segment k (the faces
+//    those coincident crossings are merged into one rib point (the first one's edge point, at
+//    t = 0 or 1 of the shared vertex: crossings that coincide by rounding without being the
+//    vertex, far from the origin, become the vertex too), so consecutive rib points never
+//    coincide. A u within 1e-12 of a segment's end (as a fraction of it) is that rib point. faces[k] is a face holding segment k (the faces
 //    that only touch a merged vertex are dropped).
 //  - Origin: u = 0 at the point of the traced polyline nearest the station (ties: the first along
 //    the trace). u is signed arc length along the rib.

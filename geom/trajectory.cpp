@@ -300,6 +300,104 @@ double default_spread(const CrestWindow& window, double factor) {
   return factor * span / static_cast<double>(window.corners.size() - 1);
 }
 
+// A corner turning by less than this fraction of min_turning is planar (to rounding, on a CAD
+// tessellation's flat faces).
+constexpr double kFlatFraction = 0.01;
+// A corner turning by this much or more is a sharp edge, a feature of its own (the usual CAD
+// threshold for a sharp dihedral angle).
+constexpr double kSharpTurning = 60.0 * M_PI / 180.0;
+
+// The bends of a window: its corners split at the planar stretches (one or more consecutive
+// planar corners) that separate two bends. A stretch separates when a corner bounding it is
+// sharp (a narrow face between two sharp edges: each edge is its own feature), or when it is
+// longer than `separation` (two bends whose default spread ramps would not overlap: G has a
+// plateau between them). It does not separate the strips of a faceted blend (a planar corner
+// inside a strip, between two corners turning by a few degrees) nor a chamfer-like straddling
+// quad of an aliased crease (two corners under 60 degrees). The separating corners belong to
+// no bend.
+std::vector<CrestWindow> bends_of(const CrestWindow& window, double flat, double separation) {
+  std::vector<CrestWindow> bends;
+  CrestWindow current;
+  std::vector<Corner> planar;  // the planar corners since the last turning one
+  const auto close = [&] {
+    if (current.corners.empty()) return;
+    current.low = current.corners.front().u;
+    current.high = current.corners.back().u;
+    bends.push_back(std::move(current));
+    current = CrestWindow{};
+  };
+  const auto sharp = [](const Corner& corner) { return std::abs(corner.turning) >= kSharpTurning; };
+  for (const Corner& corner : window.corners) {
+    if (std::abs(corner.turning) < flat) {
+      planar.push_back(corner);
+      continue;
+    }
+    if (!current.corners.empty()) {
+      const Corner& last = current.corners.back();
+      const bool separated = !planar.empty() && (sharp(corner) || sharp(last) ||
+                                                 corner.u - last.u > separation);
+      if (separated) close();
+      else current.corners.insert(current.corners.end(), planar.begin(), planar.end());
+    }
+    planar.clear();
+    current.corners.push_back(corner);
+  }
+  close();
+  return bends;
+}
+
+double distance_to(const CrestWindow& bend, double u) {
+  return u < bend.low ? bend.low - u : u > bend.high ? u - bend.high : 0.0;
+}
+
+// The bend the crest is the middle of: where planar stretches split the window into several
+// bends (a CAD edge with another feature a face's width away), the bend nearest the centre that
+// turns by at least min_turning (ties: the one turning more); otherwise the whole window, as
+// where no planar stretch separates anything (blends, scans).
+CrestWindow nearest_bend(const CrestWindow& window, double centre, double min_turning) {
+  const std::vector<CrestWindow> bends =
+      bends_of(window, kFlatFraction * min_turning, 2 * default_spread(window, default_crest_spread));
+  if (bends.size() < 2) return window;
+  const CrestWindow* best = nullptr;
+  for (const CrestWindow& bend : bends) {
+    const double turning = std::abs(total_turning(bend));
+    if (!(turning >= min_turning)) continue;
+    if (best == nullptr || distance_to(bend, centre) < distance_to(*best, centre) ||
+        (distance_to(bend, centre) == distance_to(*best, centre) &&
+         turning > std::abs(total_turning(*best))))
+      best = &bend;
+  }
+  return best != nullptr ? *best : window;
+}
+
+// The neighbours of an isolated sharp corner (those within the spread) turn by less than this
+// fraction of it, each and in sum.
+constexpr double kIsolation = 0.25;
+
+// The sharp edge of a bend, if it has one: a corner turning by kSharpTurning or more whose
+// neighbours within `reach` turn little (see kIsolation); of several, the nearest the centre.
+// A sharp corner next to a curved, faceted face (a concave edge where a cone meets a plate) is
+// the crest itself: the half-turning point would be pulled off it by the face's turning within
+// the spread. The facet noise of a random blend (alternating turns of up to about 50 degrees
+// at close corners) is never isolated: a large turn there has a large neighbour.
+std::optional<double> isolated_sharp_corner(const CrestWindow& bend, double centre, double reach) {
+  std::optional<double> best;
+  const auto& corners = bend.corners;
+  for (std::size_t k = 0; k < corners.size(); ++k) {
+    const double turning = std::abs(corners[k].turning);
+    if (turning < kSharpTurning) continue;
+    double sum = 0, largest = 0;
+    for (std::size_t j = 0; j < corners.size(); ++j)
+      if (j != k && std::abs(corners[j].u - corners[k].u) <= reach) {
+        sum += corners[j].turning;
+        largest = std::max(largest, std::abs(corners[j].turning));
+      }
+    if (!(std::abs(sum) < kIsolation * turning && largest < kIsolation * turning)) continue;
+    if (!best || std::abs(corners[k].u - centre) < std::abs(*best - centre)) best = corners[k].u;
+  }
+  return best;
+}
+
 // Degrees for a message: rounding-level turning (a flat rib) prints as 0.
 std::string format_degrees(double degrees) {
   return degrees < 1e-6 ? std::string("0") : fmt::format("{:.3g}", degrees);
@@ -321,7 +419,12 @@ double crest_on_rib(const Ribs& ribs, std::size_t i, double centre, double half_
         window.high > window.low ? window.high : centre + half_width, format_degrees(total_degrees),
         min_turning_degrees));
   const double spread = crest.spread ? *crest.spread : default_spread(window, default_crest_spread);
-  return half_turning_point(window, 0.5 * total, spread);
+  // The window's u are unwrapped around the normalised centre on a closed rib.
+  const double c = rib.closed ? rib.normalize(centre) : centre;
+  const CrestWindow bend = nearest_bend(window, c, min_turning_degrees * M_PI / 180.0);
+  const double neighbourhood = std::max(spread, default_spread(window, default_crest_spread));
+  if (const auto sharp = isolated_sharp_corner(bend, c, neighbourhood)) return *sharp;
+  return half_turning_point(bend, 0.5 * total_turning(bend), spread);
 }
 
 // ---------------------------------------------------------------------------------------------

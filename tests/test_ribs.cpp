@@ -1,10 +1,12 @@
 // Ribs by local tracing (DESIGN.md, "Ribs by local tracing", "Seeding a rib", "Tracing").
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "geom/backbone.h"
@@ -556,4 +558,67 @@ TEST_CASE("ribs: a later rib whose local search fails falls back to the global s
   }
   CHECK(ribs.ribs[0].stats.seed == SeedSource::index);
   CHECK(jumps == 1);
+}
+
+TEST_CASE("ribs: planes within rounding of a ring of vertices, far from the origin") {
+  // An aligned cylinder moved to (1000, 1000, 1000) and cut at the height of each ring of
+  // vertices, exactly and 1e-13 (about an ulp) above and below. The ring's vertices then lie
+  // within rounding of the plane: the crossings of the edges around one vertex coincide in
+  // position without being the vertex (t = 1.1e-12 on a 0.1 edge). They are merged as the
+  // vertex itself; surface_point_at used to throw "barycentric_in: face ... does not contain
+  // the surface point" on these ribs.
+  // (Both reproduced the failure: aligned at 5000 faces, decimated at 20000.)
+  for (const auto& [sampling, faces] : {std::pair{Sampling::aligned, std::size_t{5000}},
+                                        std::pair{Sampling::decimated, std::size_t{20000}}}) {
+    Shape shape = cylinder({1, 4, 0}, {faces, sampling, 1});
+    Mesh& mesh = shape.mesh;
+    const Vec3 shift(1000, 1000, 1000);
+    for (const VertexHandle v : mesh.vertices()) mesh.set_point(v, mesh.point(v) + shift);
+    std::vector<double> rings;
+    for (const VertexHandle v : mesh.vertices()) rings.push_back(mesh.point(v)[2]);
+    std::sort(rings.begin(), rings.end());
+    rings.erase(std::unique(rings.begin(), rings.end()), rings.end());
+    std::size_t ribs = 0;
+    for (const double ring : rings) {
+      if (std::abs(ring - 1000) > 1.9) continue;  // not at the open ends
+      for (const double dz : {0.0, 1e-13, -1e-13}) {
+        const Vec3 station(1001, 1000, ring + dz);
+        FaceHandle seed;
+        for (const FaceHandle f : mesh.faces())
+          if (std::abs(face_centroid(mesh, f)[2] - ring) < 0.2 && face_centroid(mesh, f)[0] > 1000.9) {
+            seed = f;
+            break;
+          }
+        const Rib rib = trace_rib(mesh, make_plane(station, Vec3(0, 0, 1)), station, Vec3(0, 0, 0), seed, 4);
+        ++ribs;
+        CHECK(rib.closed);
+        for (std::size_t k = 0; k + 1 < rib.points.size(); ++k) {
+          const double u0 = rib.points[k].u, u1 = rib.points[k + 1].u;
+          for (const double u : {u0, 0.5 * (u0 + u1), u1}) {
+            SurfacePoint where;
+            REQUIRE_NOTHROW(where = surface_point_at(mesh, rib, u));
+            CHECK((position(mesh, where) - rib.position_at(u)).norm() <= 1e-9);
+          }
+        }
+      }
+    }
+    CHECK(ribs > 50);
+  }
+}
+
+TEST_CASE("ribs: a u off a rib point by rounding is that rib point") {
+  // The middle column of a grid between offsets c - w and c + w is (c - w) / 2 + (c + w) / 2,
+  // which can miss c by an ulp: the sample must still be the rib point's own edge point (a face
+  // point a few ulps beside it lies on the edge without being on it; the stitch cut a zero-area
+  // sliver there).
+  const Mesh mesh = make_cylinder(24, 8, 1.5, -1, 1, 3);
+  const Rib rib = trace_rib(mesh, make_plane(Vec3(1.5, 0, 0.1), Vec3(0, 0.2, 1)), Vec3(1.5, 0, 0.1),
+                            Vec3(0, 0, 0), FaceHandle(0), 5);
+  for (std::size_t k = 1; k + 1 < rib.points.size(); ++k) {
+    const double u = rib.points[k].u;
+    for (const double v : {std::nextafter(u, -1e9), std::nextafter(u, 1e9)}) {
+      CHECK(surface_point_at(mesh, rib, v) == rib.points[k].where);
+      CHECK(rib.position_at(v) == rib.points[k].position);
+    }
+  }
 }

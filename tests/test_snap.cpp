@@ -226,3 +226,35 @@ TEST_CASE("snap: onto the curved rim of a curved_blend, the stations lie near it
     CHECK(worst <= 0.01);
   }
 }
+
+TEST_CASE("snap: onto a sharp edge with a second sharp edge a narrow face away") {
+  // The end of a thin slab along the x axis: top face z = 0 (y in [0, 1]), end face y = 0 only
+  // 0.04 high, bottom face z = -0.04; quads of 0.025 along and across, every node line a line of
+  // mesh edges. The crest window (0.15) holds both edges: the crest used to fall on the end
+  // face, and snapping wandered off the edge without converging (fandisk's straight edge).
+  const std::vector<double> ys{1, 0.75, 0.5, 0.25, 0.1, 0.075, 0.05, 0.025, 0};
+  std::vector<std::array<double, 2>> profile;
+  for (const double y : ys) profile.push_back({y, 0});
+  profile.push_back({0, -0.02});
+  for (auto it = ys.rbegin(); it != ys.rend(); ++it) profile.push_back({*it, -0.04});
+  Mesh mesh;
+  std::vector<VertexHandle> vertices;
+  const int n = static_cast<int>(profile.size()), nx = 80;
+  for (int i = 0; i <= nx; ++i)
+    for (const auto& [y, z] : profile) vertices.push_back(mesh.add_vertex(Vec3(-1 + 2.0 * i / nx, y, z)));
+  const auto at = [&](int i, int k) { return vertices[static_cast<std::size_t>(i * n + k)]; };
+  for (int i = 0; i < nx; ++i)
+    for (int k = 0; k + 1 < n; ++k) {
+      mesh.add_face(at(i, k), at(i + 1, k), at(i + 1, k + 1));
+      mesh.add_face(at(i, k), at(i + 1, k + 1), at(i, k + 1));
+    }
+  const Backbone backbone = make_backbone({{-0.8, 0.03, 0.02}, {0, 0.01, 0.03}, {0.8, 0.02, 0.01}}, {});
+  SnapOptions options;
+  options.cut_snapped = true;
+  const SnapResult snapped = snap(mesh, backbone, cut_along(mesh, backbone, 30, 0.3), options);
+  CHECK(snapped.converged);
+  CHECK(snapped.iterations <= 3);
+  CHECK(worst_station_distance(snapped.backbone, 30) <= 1e-9);
+  REQUIRE(snapped.ribs.has_value());
+  for (const double u : crest_trajectory(*snapped.ribs, {}).u) CHECK(std::abs(u) <= 1e-9);
+}

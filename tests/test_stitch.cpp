@@ -22,6 +22,7 @@
 #include "geom/shapes.h"
 #include "geom/stitch.h"
 #include "geom/surface_path.h"
+#include "geom/trajectory.h"
 #include "geom/validate.h"
 
 using namespace fishbone::geom;
@@ -467,4 +468,30 @@ TEST_CASE("stitch: errors: the region is not in the target, the region is not a 
   StitchOptions bad;
   bad.snap = 0.5;
   CHECK_THROWS_AS(stitch(mesh, setup.grid, bad), std::invalid_argument);
+}
+
+TEST_CASE("stitch: a grid column on a sharp crease (the crest), odd sample counts") {
+  // The crest of a crease that is a line of mesh edges is a rib point exactly; the grid's
+  // middle column between crest - w and crest + w misses it by an ulp for some w. The sample
+  // must still be that rib point (not a face point beside it on the edge): the cut then left a
+  // zero-area sliver, or failed with "inconsistent cut", on anchor_dense's concave edge.
+  const std::vector<Vec3> off_crease{{-0.9, 0.05, 0.02}, {0, -0.03, 0.01}, {0.9, 0.04, -0.03}};
+  for (const Sampling sampling : {Sampling::aligned, Sampling::random, Sampling::decimated}) {
+    const Shape shape = crease({}, {5000, sampling, 3});
+    CutOptions options;
+    options.stations = StationSpec::by_count(20);
+    options.reach = 0.5;
+    const Ribs ribs = cut(shape.mesh, make_backbone(off_crease, {}), options);
+    const Trajectory crest = crest_trajectory(ribs, {});
+    for (const double w : {0.1, 0.13, 0.17, 0.23})
+      for (const std::size_t m : {3, 5, 7, 9}) {
+        const Trajectory a = offset_trajectory(ribs, {-w, crest});
+        const Trajectory b = offset_trajectory(ribs, {w, crest});
+        const Grid grid = make_grid(shape.mesh, ribs, a.u, b.u, {m});
+        for (std::size_t i = 0; i < grid.rib_count; ++i)
+          CHECK(grid.at(i, m / 2).where.kind == SurfacePoint::Kind::edge);
+        INFO(sampling_name(sampling) << " w " << w << " m " << m);
+        check_watertight(stitch(shape.mesh, grid).mesh, 1, 0);
+      }
+  }
 }

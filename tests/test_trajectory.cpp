@@ -80,6 +80,47 @@ Mesh flat_square(int n, double half) {
   return mesh;
 }
 
+// A profile in the (y, z) plane extruded along x over [-1, 1] (nx quads along), each quad split
+// along the same diagonal: every profile node is a line of mesh edges, every strip between two
+// nodes is planar, so a rib across it turns only at the node lines, by the profile's angles.
+Mesh extruded_profile(const std::vector<std::array<double, 2>>& profile, int nx) {
+  Mesh mesh;
+  std::vector<VertexHandle> vertices;
+  const int n = static_cast<int>(profile.size());
+  for (int i = 0; i <= nx; ++i)
+    for (const auto& [y, z] : profile)
+      vertices.push_back(mesh.add_vertex(Vec3(-1 + 2.0 * i / nx, y, z)));
+  const auto at = [&](int i, int k) { return vertices[static_cast<std::size_t>(i * n + k)]; };
+  for (int i = 0; i < nx; ++i)
+    for (int k = 0; k + 1 < n; ++k) {
+      mesh.add_face(at(i, k), at(i + 1, k), at(i + 1, k + 1));
+      mesh.add_face(at(i, k), at(i + 1, k + 1), at(i, k + 1));
+    }
+  return mesh;
+}
+
+// Nodes from a to b (excluded) at spacing about h, appended to the profile.
+void append_run(std::vector<std::array<double, 2>>& profile, std::array<double, 2> a,
+                std::array<double, 2> b, double h) {
+  const int steps = std::max(1, static_cast<int>(std::ceil(std::hypot(b[0] - a[0], b[1] - a[1]) / h)));
+  for (int k = 0; k < steps; ++k) {
+    const double t = static_cast<double>(k) / steps;
+    profile.push_back({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])});
+  }
+}
+
+// The end of a thin slab: the top face z = 0 (y from 1 to 0), a sharp edge along the x axis, the
+// end face y = 0 only `thickness` high (one node line inside it), a second sharp edge, the
+// bottom face z = -thickness back out to y = 1 (fandisk's end faces between two sharp edges).
+Mesh slab_end(double thickness, double h) {
+  std::vector<std::array<double, 2>> profile;
+  append_run(profile, {1, 0}, {0, 0}, h);
+  append_run(profile, {0, 0}, {0, -thickness}, 0.5 * thickness);
+  append_run(profile, {0, -thickness}, {1, -thickness}, h);
+  profile.push_back({1, -thickness});
+  return extruded_profile(profile, 80);
+}
+
 std::string message_of(const std::function<void()>& action) {
   try {
     action();
@@ -181,6 +222,63 @@ TEST_CASE("trajectory: crest on closed ribs wraps its window around the loop") {
   // the total is a full turn.
   crest.window = 100;
   CHECK_NOTHROW(crest_trajectory(ribs, crest));
+}
+
+TEST_CASE("trajectory: crest on a sharp edge ignores another sharp edge a narrow face away") {
+  // The window (0.15) holds both edges of the slab's end face (0.04 high): the half-turning
+  // point of the window lay on the end face, 0.02 off the edge the backbone follows (fandisk's
+  // straight edge at x = 0.4603, y = 0.25555: snap lost the crest there). Each sharp edge is its
+  // own bend; the crest is on the one nearest the previous crest.
+  const Mesh mesh = slab_end(0.04, 0.025);
+  const Ribs ribs = cut_along(mesh, {{-0.8, 0.03, 0.02}, {0, 0.01, 0.03}, {0.8, 0.02, 0.01}}, 30, 0.3);
+  double worst = 0;
+  for (const Vec3& p : trajectory_points(ribs, crest_trajectory(ribs, {})))
+    worst = std::max(worst, distance_to_x_axis(p));
+  CHECK(worst <= 1e-12);
+  // Following the lower edge instead: a backbone beside it finds it, not the upper one.
+  const Ribs lower = cut_along(mesh, {{-0.8, -0.01, -0.06}, {0.8, -0.02, -0.05}}, 20, 0.3);
+  for (const Vec3& p : trajectory_points(lower, crest_trajectory(lower, {})))
+    CHECK(std::hypot(p[1], p[2] + 0.04) <= 1e-12);
+}
+
+TEST_CASE("trajectory: crest on a sharp edge beside a faceted curved face is the edge") {
+  // Top face z = 0, a sharp 70 degree edge along the x axis, then a faceted arc turning by 3
+  // degrees per facet (a cone meeting a plate, anchor_dense's lug): the arc's turning inside the
+  // spread pulled the half-turning point 0.01-0.03 off the edge. An isolated sharp corner is
+  // the crest itself.
+  std::vector<std::array<double, 2>> profile;
+  append_run(profile, {1, 0}, {0, 0}, 0.025);
+  double angle = -70.0 * M_PI / 180.0;  // direction of the first facet after the edge, from -y
+  std::array<double, 2> p{0, 0};
+  for (int k = 0; k < 20; ++k) {
+    profile.push_back(p);
+    p = {p[0] - 0.025 * std::cos(angle), p[1] + 0.025 * std::sin(angle)};
+    angle -= 3.0 * M_PI / 180.0;
+  }
+  profile.push_back(p);
+  const Mesh mesh = extruded_profile(profile, 80);
+  const Ribs ribs = cut_along(mesh, {{-0.8, 0.01, 0.02}, {0.8, 0.02, 0.01}}, 20, 0.3);
+  for (const Vec3& q : trajectory_points(ribs, crest_trajectory(ribs, {})))
+    CHECK(distance_to_x_axis(q) <= 1e-12);
+}
+
+TEST_CASE("trajectory: crest on a blend still takes the middle of the whole bend") {
+  // Two gentle creases (20 degrees each) 0.06 apart with a planar strip between: one bend (the
+  // strip is shorter than twice the spread, about 0.1 here, and neither crease is sharp), the
+  // crest halfway between them.
+  std::vector<std::array<double, 2>> profile;
+  const double a = 20.0 * M_PI / 180.0;
+  append_run(profile, {1, 0}, {0, 0}, 0.025);
+  append_run(profile, {0, 0}, {-0.06 * std::cos(a), -0.06 * std::sin(a)}, 0.025);
+  const std::array<double, 2> second{-0.06 * std::cos(a), -0.06 * std::sin(a)};
+  const std::array<double, 2> end{second[0] - std::cos(2 * a), second[1] - std::sin(2 * a)};
+  append_run(profile, second, end, 0.025);
+  profile.push_back(end);
+  const Mesh mesh = extruded_profile(profile, 80);
+  const Ribs ribs = cut_along(mesh, {{-0.8, -0.05, 0.01}, {0.8, -0.05, 0.01}}, 10, 0.4);
+  const Vec3 middle(0, second[0] / 2, second[1] / 2);
+  for (const Vec3& q : trajectory_points(ribs, crest_trajectory(ribs, {})))
+    CHECK(std::hypot(q[1] - middle[1], q[2] - middle[2]) <= 1e-9);
 }
 
 TEST_CASE("trajectory: crest names the rib where no bend is in the window") {

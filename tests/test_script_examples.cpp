@@ -202,3 +202,19 @@ TEST_CASE("figures: Figure 8 sharpens the upper rim onto the top plane, the mesh
   }
   CHECK(corners >= 78);
 }
+
+TEST_CASE("examples: real_mesh resamples a blend of fandisk, closed and manifold, quieter") {
+  const ScratchFolder folder("example-real");
+  const Mesh mesh = run_example(folder, example("real_mesh.fish"), "real_fandisk.off");
+  check_closed_manifold(mesh);  // fandisk is closed, one component, genus 0
+  const std::string noise = read_file(folder / "out/real_fandisk_noise.json");
+  const auto before = json_numbers(read_file(folder / "out/real_fandisk_noise_before.json"), "normal_noise");
+  const auto after = json_numbers(noise, "normal_noise");
+  const auto along = json_numbers(noise, "along_feature_variation");
+  REQUIRE(before.size() == 1);
+  REQUIRE(after.size() == 1);
+  REQUIRE(along.size() == 1);
+  CHECK(after[0] < 0.8 * before[0]);  // measured: 0.169 -> 0.123
+  // The jumps along each column of the patch barely vary (the blend's facets are ~0.2 rad).
+  CHECK(along[0] < 0.005);
+}

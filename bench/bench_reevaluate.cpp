@@ -117,14 +117,19 @@ int main(int argc, char** argv) {
   print_times("first run", first);
   print_records(interpreter, false);
 
-  if (!interpreter.set_param("radius=0.4", diagnostics) || !interpreter.check(diagnostics))
-    return fail("-D radius=0.4");
-  const Times second = timed([&] { ok = interpreter.run(host, diagnostics); });
-  if (!ok) return fail("second run");
-  print_times("after -D radius=0.4", second);
-  std::printf("  evaluated again (everything else came from the cache):\n");
-  print_records(interpreter, true);
-  std::printf("  ratio to the first run: %.1f%% wall, %.1f%% user CPU; goal <= 5%%\n",
-              100 * second.wall_ms / first.wall_ms, 100 * second.user_ms / first.user_ms);
+  // Three radius changes: the first allocates the new result's memory; later ones may reuse
+  // what the previous variant freed (depending on the allocator's policy).
+  for (const char* radius : {"0.4", "0.3", "0.35"}) {
+    const std::string assignment = std::string("radius=") + radius;
+    if (!interpreter.set_param(assignment, diagnostics) || !interpreter.check(diagnostics))
+      return fail("-D radius");
+    const Times again = timed([&] { ok = interpreter.run(host, diagnostics); });
+    if (!ok) return fail("run after -D radius");
+    print_times(("after -D " + assignment).c_str(), again);
+    std::printf("  evaluated again (everything else came from the cache):\n");
+    print_records(interpreter, true);
+    std::printf("  ratio to the first run: %.1f%% wall, %.1f%% user CPU; goal <= 5%%\n",
+                100 * again.wall_ms / first.wall_ms, 100 * again.user_ms / first.user_ms);
+  }
   return 0;
 }

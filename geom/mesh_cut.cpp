@@ -793,18 +793,22 @@ class Cutter {
     for (const std::size_t parent : sub_parent_) ++first_sub[parent + 1];
     for (std::size_t w = 0; w < work_.size(); ++w) first_sub[w + 1] += first_sub[w];
     auto& triangles = result.outside.triangles;
-    triangles.reserve(mesh_.n_faces() + sub_triangles_.size() + options_.extra_triangles);
+    triangles.reserve((options_.list_untouched ? mesh_.n_faces() : 0) + sub_triangles_.size() +
+                      options_.extra_triangles);
     for (const FaceHandle f : mesh_.faces()) {
       const int w = touched_[static_cast<std::size_t>(f.idx())];
       if (w < 0) {
         if (face_inside_[static_cast<std::size_t>(f.idx())]) {
           result.removed_faces.push_back(f);
+          result.replaced_faces.push_back(f);
           continue;
         }
+        if (!options_.list_untouched) continue;
         const auto c = face_corners(mesh_, f);
         triangles.push_back({c[0].idx(), c[1].idx(), c[2].idx()});
         continue;
       }
+      result.replaced_faces.push_back(f);
       bool removed = false;
       for (std::size_t s = first_sub[static_cast<std::size_t>(w)];
            s < first_sub[static_cast<std::size_t>(w) + 1]; ++s) {

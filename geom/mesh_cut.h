@@ -59,12 +59,17 @@ struct RegionCutOptions {
   // like the stitch, avoids reallocating a million-element list).
   std::size_t extra_points = 0;
   std::size_t extra_triangles = 0;
+  // false: `outside.triangles` holds the cut pieces only (a caller that edits a copy of the
+  // mesh with `replaced_faces` -> pieces, geom/mesh_edit.h, needs no list of the million
+  // untouched faces).
+  bool list_untouched = true;
 };
 
 struct RegionCut {
   // The mesh outside the loops, cut along them. points: the mesh's vertices (same indices, same
-  // positions) followed by the new vertices; triangles: the untouched faces outside in face order, each touched face replaced
-  // by its pieces outside. Vertices inside the region stay in `points` but no triangle uses them.
+  // positions) followed by the new vertices; triangles: the untouched faces outside in face
+  // order (unless options.list_untouched is off), each touched face replaced by its pieces
+  // outside. Vertices inside the region stay in `points` but no triangle uses them.
   IndexedTriangles outside;
   // Indices into outside.triangles of the pieces of cut faces (the only triangles that use new
   // vertices), increasing.
@@ -73,6 +78,9 @@ struct RegionCut {
   std::vector<std::vector<int>> loop_vertices;
   // Faces of the mesh inside the region, wholly or in part (index order).
   std::vector<FaceHandle> removed_faces;
+  // Faces of the mesh that are not in `outside` as they were: those inside and every face the
+  // loops touch (replaced by its pieces outside), in index order.
+  std::vector<FaceHandle> replaced_faces;
   std::size_t snapped_points = 0;  // loop points moved onto an edge or a vertex by the snap
 
 };

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "geom/errors.h"
-#include "geom/mesh_assembly.h"
+#include "geom/mesh_edit.h"
 #include "geom/mesh_cut.h"
 #include "geom/rib_range.h"
 #include "geom/stitch_seam.h"
@@ -321,17 +321,26 @@ std::vector<Triangle> fan_split(const std::vector<Triangle>& triangles,
   return result;
 }
 
-// The result mesh from the triangle list (unused points left out, order kept); faces from
-// `patch_from` on are the patch's.
-StitchResult build(const IndexedTriangles& soup, std::size_t patch_from) {
+// The result: a copy of the target with the replaced faces swapped for the triangles of the
+// soup (the cut pieces, then from `patch_from` on the patch), edited locally
+// (geom/mesh_edit.h: the untouched faces keep their places, no pass over the whole mesh but
+// the copy). Points the triangles do not use are left out.
+StitchResult build(const Mesh& target, const RegionCut& cut, std::size_t patch_from) {
+  const IndexedTriangles& soup = cut.outside;
+  FaceReplacement edit;
+  edit.removed = cut.replaced_faces;
+  edit.new_points.assign(soup.points.begin() + static_cast<std::ptrdiff_t>(target.n_vertices()),
+                         soup.points.end());
+  edit.new_triangles = soup.triangles;
   StitchResult result;
+  ReplacedMesh replaced;
   try {
-    assemble_mesh(soup, result.mesh);
+    replaced = replace_faces(target, edit, result.mesh);
   } catch (const GeometryError& error) {
     throw GeometryError(fmt::format("stitch: internal error: {}", error.what()));
   }
-  for (std::size_t k = patch_from; k < soup.triangles.size(); ++k)
-    result.patch_faces.push_back(FaceHandle(static_cast<int>(k)));
+  result.patch_faces.assign(replaced.new_faces.begin() + static_cast<std::ptrdiff_t>(patch_from),
+                            replaced.new_faces.end());
   return result;
 }
 
@@ -432,6 +441,7 @@ StitchResult stitch(const Mesh& target, const Grid& grid, const StitchOptions& o
   cut_options.describe_piece = [&](std::size_t piece) { return path.pieces.at(piece); };
   cut_options.extra_points = grid.samples.size();
   cut_options.extra_triangles = 4 * grid.rib_count * grid.sample_count;  // patch, fans, seam
+  cut_options.list_untouched = false;  // build() edits a copy of the target
   RegionCut cut = cut_region(target, path.loops, cut_options);
 
   Welded welded = weld(grid, loops, path.layouts, cut);
@@ -445,7 +455,7 @@ StitchResult stitch(const Mesh& target, const Grid& grid, const StitchOptions& o
   const std::size_t patch_from = soup.triangles.size();
   for (const Triangle& t : fan_split(patch, welded.crossings)) soup.triangles.push_back(t);
 
-  StitchResult result = build(soup, patch_from);
+  StitchResult result = build(target, cut, patch_from);
   result.removed_faces = std::move(cut.removed_faces);
   result.same_mesh = frame.same;
   result.boundary_crossings = crossings;

@@ -429,20 +429,44 @@ void check_options(const Mesh& target, const Grid& grid, const StitchOptions& op
     throw GeometryError("stitch: needs a grid of at least 2 x 2 samples and a target with faces");
 }
 
-}  // namespace
+// Steps 1-4: the boundary embedded in the target and the target cut along it (only the cut
+// pieces listed: build() edits a copy of the target).
+struct Embedded {
+  std::vector<std::vector<Step>> loops;
+  TargetFrame frame;
+  BoundaryPath path;
+  RegionCut cut;
+};
 
-StitchResult stitch(const Mesh& target, const Grid& grid, const StitchOptions& options) {
+Embedded embed_and_cut(const Mesh& target, const Grid& grid, const StitchOptions& options) {
   check_options(target, grid, options);
-  const auto loops = boundary_steps(grid);
-  const TargetFrame frame = target_frame(target, grid, loops, options);
-  const BoundaryPath path = embed_boundary(target, grid, loops, frame);
+  Embedded e;
+  e.loops = boundary_steps(grid);
+  e.frame = target_frame(target, grid, e.loops, options);
+  e.path = embed_boundary(target, grid, e.loops, e.frame);
   RegionCutOptions cut_options;
   cut_options.snap = options.snap;
-  cut_options.describe_piece = [&](std::size_t piece) { return path.pieces.at(piece); };
+  cut_options.describe_piece = [&](std::size_t piece) { return e.path.pieces.at(piece); };
   cut_options.extra_points = grid.samples.size();
   cut_options.extra_triangles = 4 * grid.rib_count * grid.sample_count;  // patch, fans, seam
-  cut_options.list_untouched = false;  // build() edits a copy of the target
-  RegionCut cut = cut_region(target, path.loops, cut_options);
+  cut_options.list_untouched = false;
+  e.cut = cut_region(target, e.path.loops, cut_options);
+  return e;
+}
+
+}  // namespace
+
+std::vector<FaceHandle> stitch_region(const Mesh& target, const Grid& grid,
+                                      const StitchOptions& options) {
+  return embed_and_cut(target, grid, options).cut.removed_faces;
+}
+
+StitchResult stitch(const Mesh& target, const Grid& grid, const StitchOptions& options) {
+  Embedded embedded = embed_and_cut(target, grid, options);
+  const auto& loops = embedded.loops;
+  const TargetFrame& frame = embedded.frame;
+  const BoundaryPath& path = embedded.path;
+  RegionCut& cut = embedded.cut;
 
   Welded welded = weld(grid, loops, path.layouts, cut);
   IndexedTriangles& soup = cut.outside;

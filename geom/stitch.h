@@ -84,4 +84,9 @@ struct StitchResult {
 // std::invalid_argument for bad options.
 StitchResult stitch(const Mesh& target, const Grid& grid, const StitchOptions& options = {});
 
+// The faces of the target a stitch would remove (StitchResult::removed_faces, "the same region
+// before"), without building the result: steps 1-4 only. Throws as stitch does.
+std::vector<FaceHandle> stitch_region(const Mesh& target, const Grid& grid,
+                                      const StitchOptions& options = {});
+
 }  // namespace fishbone::geom

@@ -189,7 +189,7 @@ void add_load(lang::BuiltinModule& module) {
 std::vector<geom::FaceHandle> grid_region(const MeshObject& mesh, const GridObject& grid) {
   if (const Region* region = mesh.region_of(grid)) return region->faces;
   if (geom::identify(mesh.mesh()) == grid.grid().source)
-    return geom::stitch(mesh.mesh(), grid.grid()).removed_faces;
+    return geom::stitch_region(mesh.mesh(), grid.grid());
   throw lang::BuiltinError(1, "this grid was neither sampled from this mesh nor stitched into "
                               "it, so it names no region of it");
 }

@@ -364,6 +364,8 @@ TEST_CASE("stitch: the same inputs give the same mesh, bit for bit") {
   for (const FaceHandle f : a.mesh.faces()) CHECK(face_corners(a.mesh, f) == face_corners(b.mesh, f));
   CHECK(a.patch_faces == b.patch_faces);
   CHECK(a.removed_faces == b.removed_faces);
+  // stitch_region names the same faces without building the result.
+  CHECK(stitch_region(setup.shape.mesh, setup.grid) == a.removed_faces);
 }
 
 TEST_CASE("stitch: fans at every crossing (DESIGN.md's step 5) are watertight too") {

@@ -785,8 +785,10 @@ class Cutter {
   RegionCut assemble() {
     RegionCut& result = result_;
     auto& points = result.outside.points;
-    points.reserve(mesh_.n_vertices() + new_points_.size() + options_.extra_points);
-    for (const VertexHandle v : mesh_.all_vertices()) points.push_back(mesh_.point(v));
+    const std::size_t own = options_.list_untouched ? mesh_.n_vertices() : 0;
+    points.reserve(own + new_points_.size() + options_.extra_points);
+    if (options_.list_untouched)
+      for (const VertexHandle v : mesh_.all_vertices()) points.push_back(mesh_.point(v));
     points.insert(points.end(), new_points_.begin(), new_points_.end());
     // Sub-triangles grouped by their parent face, in creation order.
     std::vector<std::size_t> first_sub(work_.size() + 1, 0);

@@ -59,9 +59,10 @@ struct RegionCutOptions {
   // like the stitch, avoids reallocating a million-element list).
   std::size_t extra_points = 0;
   std::size_t extra_triangles = 0;
-  // false: `outside.triangles` holds the cut pieces only (a caller that edits a copy of the
-  // mesh with `replaced_faces` -> pieces, geom/mesh_edit.h, needs no list of the million
-  // untouched faces).
+  // false: `outside.triangles` holds the cut pieces only and `outside.points` the new vertices
+  // only (vertex index mesh.n_vertices() + k is outside.points[k]): a caller that edits a copy
+  // of the mesh with `replaced_faces` -> pieces (geom/mesh_edit.h) needs no copy of the
+  // million untouched faces and points.
   bool list_untouched = true;
 };
 

@@ -329,8 +329,7 @@ StitchResult build(const Mesh& target, const RegionCut& cut, std::size_t patch_f
   const IndexedTriangles& soup = cut.outside;
   FaceReplacement edit;
   edit.removed = cut.replaced_faces;
-  edit.new_points.assign(soup.points.begin() + static_cast<std::ptrdiff_t>(target.n_vertices()),
-                         soup.points.end());
+  edit.new_points = soup.points;  // the new vertices only (list_untouched is off)
   edit.new_triangles = soup.triangles;
   StitchResult result;
   ReplacedMesh replaced;
@@ -389,13 +388,14 @@ Welded weld(const Grid& grid, const std::vector<std::vector<Step>>& loops,
 }
 
 // The patch's triangles on the result's vertices: boundary samples are the cut's loop
-// vertices, interior samples new points appended to the result.
+// vertices, interior samples new points appended to the soup's new points (vertex index
+// first_new + k is soup.points[k]).
 std::vector<Triangle> welded_patch(const Grid& grid, const PatchOptions& options, Welded& welded,
-                                   IndexedTriangles& soup) {
+                                   IndexedTriangles& soup, int first_new) {
   for (std::size_t k = 0; k < grid.samples.size(); ++k) {
     if (welded.vertex[k] >= 0 || (grid.ring && k % grid.sample_count == grid.sample_count - 1))
       continue;
-    welded.vertex[k] = static_cast<int>(soup.points.size());
+    welded.vertex[k] = first_new + static_cast<int>(soup.points.size());
     soup.points.push_back(grid.samples[k].position);
   }
   std::vector<Triangle> patch;
@@ -470,7 +470,8 @@ StitchResult stitch(const Mesh& target, const Grid& grid, const StitchOptions& o
 
   Welded welded = weld(grid, loops, path.layouts, cut);
   IndexedTriangles& soup = cut.outside;
-  const std::vector<Triangle> patch = welded_patch(grid, options.patch, welded, soup);
+  const std::vector<Triangle> patch =
+      welded_patch(grid, options.patch, welded, soup, static_cast<int>(target.n_vertices()));
   std::size_t crossings = 0;
   for (const auto& step : welded.steps) crossings += step.crossings.size();
   if (!options.fan_crossings) mend_seam(target, cut, patch, welded);

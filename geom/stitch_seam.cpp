@@ -75,6 +75,12 @@ class Mender {
   }
 
  private:
+  // A vertex's position: the target's own below first_new, else a new point of the soup.
+  const Vec3& point(int v) const {
+    return v < first_new_ ? target_.point(VertexHandle(v))
+                          : soup_.points[static_cast<std::size_t>(v - first_new_)];
+  }
+
   // Records triangle t in the stars of its new vertices and its edges among the known edges.
   void index(std::size_t t) {
     const Triangle& tri = soup_.triangles[t];
@@ -183,9 +189,9 @@ class Mender {
   }
 
   Vec3 unit_normal(const Triangle& tri) const {
-    const Vec3& p0 = soup_.points[static_cast<std::size_t>(tri[0])];
-    const Vec3 n = OpenMesh::cross(soup_.points[static_cast<std::size_t>(tri[1])] - p0,
-                                   soup_.points[static_cast<std::size_t>(tri[2])] - p0);
+    const Vec3& p0 = point(tri[0]);
+    const Vec3 n = OpenMesh::cross(point(tri[1]) - p0,
+                                   point(tri[2]) - p0);
     const double length = n.norm();
     return length > 0 ? n / length : Vec3(0, 0, 0);
   }
@@ -223,9 +229,9 @@ class Mender {
     Vec3 normal(0, 0, 0);
     for (const int t : star) {
       const Triangle& tri = soup_.triangles[static_cast<std::size_t>(t)];
-      const Vec3& p0 = soup_.points[static_cast<std::size_t>(tri[0])];
-      normal += OpenMesh::cross(soup_.points[static_cast<std::size_t>(tri[1])] - p0,
-                                soup_.points[static_cast<std::size_t>(tri[2])] - p0);
+      const Vec3& p0 = point(tri[0]);
+      normal += OpenMesh::cross(point(tri[1]) - p0,
+                                point(tri[2]) - p0);
     }
     if (!(normal.sqrnorm() > 0)) return std::nullopt;
     normal /= normal.norm();
@@ -233,7 +239,7 @@ class Mender {
     const Vec3 e1 = OpenMesh::cross(normal, seed).normalized();
     const Vec3 e2 = OpenMesh::cross(normal, e1);
     const auto flat = [&](int v) {
-      const Vec3& p = soup_.points[static_cast<std::size_t>(v)];
+      const Vec3& p = point(v);
       return Point2{OpenMesh::dot(p, e1), OpenMesh::dot(p, e2)};
     };
     double area = 0;
@@ -261,9 +267,9 @@ class Mender {
         }
         if (!empty || edge_exists(ia, ic, stale)) continue;
         const double quality =
-            shape_quality(soup_.points[static_cast<std::size_t>(ia)],
-                          soup_.points[static_cast<std::size_t>(ib)],
-                          soup_.points[static_cast<std::size_t>(ic)]);
+            shape_quality(point(ia),
+                          point(ib),
+                          point(ic));
         if (quality > best_quality) {
           best_quality = quality;
           best = i;

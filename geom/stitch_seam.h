@@ -23,8 +23,9 @@ struct SeamStep {
   std::vector<int> crossings;  // vertices between them on the hole's boundary, in order
 };
 
-// Rewrites `soup` (the cut target: triangles outside the hole, in the orientation of the target)
-// so that, where it is safe, the crossings of each step are no longer used; returns per step the
+// Rewrites `soup` (the cut target's pieces around the hole, in the orientation of the target;
+// vertices below `first_new_vertex` are the target's, vertex first_new_vertex + k is
+// soup.points[k]) so that, where it is safe, the crossings of each step are no longer used; returns per step the
 // crossings that remain on the seam (the patch must be fanned at those). `cut_triangles`: the
 // indices of the triangles that use new vertices (the cut pieces). `first_new_vertex`:
 // vertices below it are the target's own (they are never removed); `target` answers whether two

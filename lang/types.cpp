@@ -33,28 +33,6 @@ constexpr ValueKind data_kinds[] = {ValueKind::number,  ValueKind::string, Value
                                     ValueKind::vector,  ValueKind::list,   ValueKind::record,
                                     ValueKind::function};
 
-const char* kind_noun(ValueKind kind) {
-  switch (kind) {
-    case ValueKind::number:
-      return "number";
-    case ValueKind::string:
-      return "string";
-    case ValueKind::boolean:
-      return "bool";
-    case ValueKind::vector:
-      return "vector";
-    case ValueKind::list:
-      return "list";
-    case ValueKind::record:
-      return "record";
-    case ValueKind::function:
-      return "function";
-    case ValueKind::object:
-      return "object";
-  }
-  return "value";
-}
-
 }  // namespace
 
 Type Type::any() {
@@ -171,7 +149,7 @@ std::string Type::describe() const {
   std::vector<std::string> parts;
   for (const ValueKind kind : data_kinds) {
     if (!has(kind)) continue;
-    std::string part = with_article(kind_noun(kind));
+    std::string part = with_article(kind_name(kind));
     if (kind == ValueKind::vector) part += vector_components(vector_size_);
     if (kind == ValueKind::list && element_)
       part += fmt::format(" of {}", element_->describe_plural());
@@ -186,7 +164,7 @@ std::string Type::describe_plural() const {
   std::vector<std::string> parts;
   for (const ValueKind kind : data_kinds) {
     if (!has(kind)) continue;
-    std::string part = plural(kind_noun(kind));
+    std::string part = plural(kind_name(kind));
     if (kind == ValueKind::vector) part += vector_components(vector_size_);
     if (kind == ValueKind::list && element_)
       part += fmt::format(" of {}", element_->describe_plural());

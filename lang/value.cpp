@@ -283,8 +283,8 @@ std::uint64_t hash_value(const Value& value) {
   return h;
 }
 
-std::string type_name(const Value& value) {
-  switch (value.kind()) {
+const char* kind_name(ValueKind kind) {
+  switch (kind) {
     case ValueKind::number:
       return "number";
     case ValueKind::string:
@@ -300,9 +300,14 @@ std::string type_name(const Value& value) {
     case ValueKind::function:
       return "function";
     case ValueKind::object:
-      return std::string(value.as_object()->type_name());
+      return "object";
   }
   return "value";
+}
+
+std::string type_name(const Value& value) {
+  if (value.is_object()) return std::string(value.as_object()->type_name());
+  return kind_name(value.kind());
 }
 
 std::string with_article(std::string_view name) {

@@ -142,7 +142,10 @@ bool operator==(const Record& a, const Record& b);
 // A deterministic hash (no addresses, no iteration order): equal values hash equal.
 std::uint64_t hash_value(const Value& value);
 
-// "number", "string", "bool", "vector", "list", "record", "function", or the object's type name.
+// "number", "string", "bool", "vector", "list", "record", "function" or "object".
+const char* kind_name(ValueKind kind);
+
+// kind_name of the value's kind, or the object's type name.
 std::string type_name(const Value& value);
 // "a number", "an object": the name with its article, for messages.
 std::string with_article(std::string_view name);

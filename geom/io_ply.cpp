@@ -299,48 +299,10 @@ class ByteReader {
   ByteReader(std::string_view bytes, std::size_t offset, bool swap)
       : bytes_(bytes), position_(offset), swap_(swap) {}
 
-  double scalar(PlyType type) {
-    switch (type) {
-      case PlyType::int8:
-        return load<std::int8_t>();
-      case PlyType::uint8:
-        return load<std::uint8_t>();
-      case PlyType::int16:
-        return load<std::int16_t>();
-      case PlyType::uint16:
-        return load<std::uint16_t>();
-      case PlyType::int32:
-        return load<std::int32_t>();
-      case PlyType::uint32:
-        return load<std::uint32_t>();
-      case PlyType::float32:
-        return static_cast<double>(load<float>());
-      case PlyType::float64:
-        return load<double>();
-    }
-    return 0;
-  }
-
-  long long integer(PlyType type) {
-    switch (type) {
-      case PlyType::int8:
-        return load<std::int8_t>();
-      case PlyType::uint8:
-        return load<std::uint8_t>();
-      case PlyType::int16:
-        return load<std::int16_t>();
-      case PlyType::uint16:
-        return load<std::uint16_t>();
-      case PlyType::int32:
-        return load<std::int32_t>();
-      case PlyType::uint32:
-        return load<std::uint32_t>();
-      case PlyType::float32:
-      case PlyType::float64:
-        break;  // excluded when the header is read
-    }
-    return 0;
-  }
+  // The next value of the given type, as a double (coordinates) or an integer (indices and
+  // list counts: the header admits no float type for those).
+  double scalar(PlyType type) { return read<double>(type); }
+  long long integer(PlyType type) { return read<long long>(type); }
 
   void skip(std::size_t count) {
     if (bytes_.size() - position_ < count) throw EndOfData{};
@@ -350,6 +312,30 @@ class ByteReader {
   std::size_t remaining() const { return bytes_.size() - position_; }
 
  private:
+  // Loads a value of the C++ type `type` names, converted to R.
+  template <typename R>
+  R read(PlyType type) {
+    switch (type) {
+      case PlyType::int8:
+        return static_cast<R>(load<std::int8_t>());
+      case PlyType::uint8:
+        return static_cast<R>(load<std::uint8_t>());
+      case PlyType::int16:
+        return static_cast<R>(load<std::int16_t>());
+      case PlyType::uint16:
+        return static_cast<R>(load<std::uint16_t>());
+      case PlyType::int32:
+        return static_cast<R>(load<std::int32_t>());
+      case PlyType::uint32:
+        return static_cast<R>(load<std::uint32_t>());
+      case PlyType::float32:
+        return static_cast<R>(load<float>());
+      case PlyType::float64:
+        return static_cast<R>(load<double>());
+    }
+    return R{};
+  }
+
   template <typename T>
   T load() {
     if (bytes_.size() - position_ < sizeof(T)) throw EndOfData{};

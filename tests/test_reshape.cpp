@@ -31,14 +31,12 @@
 #include "geom/surface_point.h"
 #include "geom/trajectory.h"
 #include "geom/validate.h"
+#include "tests/geometry_fixtures.h"
 
 using namespace fishbone::geom;
+using namespace fishbone::test;
 
 namespace {
-
-constexpr std::array<Sampling, 3> samplings{Sampling::aligned, Sampling::random,
-                                            Sampling::decimated};
-constexpr std::array<std::uint64_t, 3> seeds{1, 2, 12345};
 
 // Everything a reshape needs: the mesh, its ribs, the grid between the outer trajectories and
 // the two inner trajectories.
@@ -489,22 +487,6 @@ TEST_CASE("reshape: three_arc and chamfer on a crease: C1 joints and aligned ele
 namespace {
 
 // A flat square [-half, half]^2 in z = 0, n x n quads, each split along the same diagonal.
-Mesh flat_square(int n, double half) {
-  Mesh mesh;
-  std::vector<VertexHandle> vertices;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i)
-      vertices.push_back(
-          mesh.add_vertex(Vec3(-half + 2 * half * i / n, -half + 2 * half * j / n, 0)));
-  const auto at = [&](int i, int j) { return vertices[static_cast<std::size_t>(j * (n + 1) + i)]; };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
-      mesh.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
-    }
-  return mesh;
-}
-
 }  // namespace
 
 TEST_CASE("reshape: a flat rib gives a straight segment, not a failure") {

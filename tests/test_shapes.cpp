@@ -16,14 +16,12 @@
 
 #include "geom/mesh.h"
 #include "geom/shapes.h"
+#include "tests/geometry_fixtures.h"
 
 using namespace fishbone::geom;
+using namespace fishbone::test;
 
 namespace {
-
-constexpr std::array<Sampling, 3> samplings{Sampling::aligned, Sampling::random,
-                                            Sampling::decimated};
-constexpr std::array<std::uint64_t, 3> seeds{1, 2, 12345};
 
 // ---------------------------------------------------------------------------------------------
 // Local measuring helpers (the metrics module belongs to someone else; these stay small).

@@ -19,26 +19,17 @@
 #include "geom/shapes.h"
 #include "geom/snap.h"
 #include "geom/trajectory.h"
+#include "tests/geometry_fixtures.h"
 
 using namespace fishbone::geom;
+using namespace fishbone::test;
 
 namespace {
-
-constexpr std::array<Sampling, 3> samplings{Sampling::aligned, Sampling::random,
-                                            Sampling::decimated};
-constexpr std::array<std::uint64_t, 3> seeds{1, 2, 12345};
 
 constexpr std::size_t kStations = 40;
 
 // A backbone a bit off the crease line (the x axis), neither parallel to it nor on the surface.
 const std::vector<Vec3> off_crease{{-0.9, 0.05, 0.02}, {0, -0.03, 0.01}, {0.9, 0.04, -0.03}};
-
-Ribs cut_along(const Mesh& mesh, const Backbone& backbone, std::size_t count, double reach) {
-  CutOptions options;
-  options.stations = StationSpec::by_count(count);
-  options.reach = reach;
-  return cut(mesh, backbone, options);
-}
 
 double distance_to_x_axis(const Vec3& p) {
   return std::hypot(p[1], p[2]);

@@ -22,22 +22,12 @@
 #include "geom/ribs.h"
 #include "geom/shapes.h"
 #include "geom/trajectory.h"
+#include "tests/geometry_fixtures.h"
 
 using namespace fishbone::geom;
+using namespace fishbone::test;
 
 namespace {
-
-constexpr std::array<Sampling, 3> samplings{Sampling::aligned, Sampling::random,
-                                            Sampling::decimated};
-constexpr std::array<std::uint64_t, 3> seeds{1, 2, 12345};
-
-Ribs cut_along(const Mesh& mesh, const std::vector<Vec3>& through, std::size_t count,
-               double reach) {
-  CutOptions options;
-  options.stations = StationSpec::by_count(count);
-  options.reach = reach;
-  return cut(mesh, make_backbone(through, {}), options);
-}
 
 // A backbone a bit off the crease line (the x axis), neither parallel to it nor on the surface.
 const std::vector<Vec3> off_crease{{-0.9, 0.05, 0.02}, {0, -0.03, 0.01}, {0.9, 0.04, -0.03}};
@@ -64,22 +54,6 @@ double staircase_width(const Mesh& mesh) {
 }
 
 // A flat square [-half, half]^2 in z = 0, n x n quads, each split along the same diagonal.
-Mesh flat_square(int n, double half) {
-  Mesh mesh;
-  std::vector<VertexHandle> vertices;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i)
-      vertices.push_back(
-          mesh.add_vertex(Vec3(-half + 2 * half * i / n, -half + 2 * half * j / n, 0)));
-  const auto at = [&](int i, int j) { return vertices[static_cast<std::size_t>(j * (n + 1) + i)]; };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
-      mesh.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
-    }
-  return mesh;
-}
-
 // A profile in the (y, z) plane extruded along x over [-1, 1] (nx quads along), each quad split
 // along the same diagonal: every profile node is a line of mesh edges, every strip between two
 // nodes is planar, so a rib across it turns only at the node lines, by the profile's angles.

@@ -21,38 +21,12 @@
 #include "geom/surface_point.h"
 #include "geom/trajectory.h"
 #include "geom/untangle.h"
+#include "tests/geometry_fixtures.h"
 
 using namespace fishbone::geom;
+using namespace fishbone::test;
 
 namespace {
-
-constexpr std::array<Sampling, 3> samplings{Sampling::aligned, Sampling::random,
-                                            Sampling::decimated};
-constexpr std::array<std::uint64_t, 3> seeds{1, 2, 12345};
-
-Ribs cut_along(const Mesh& mesh, const std::vector<Vec3>& through, std::size_t count,
-               double reach) {
-  CutOptions options;
-  options.stations = StationSpec::by_count(count);
-  options.reach = reach;
-  return cut(mesh, make_backbone(through, {}), options);
-}
-
-Mesh flat_square(int n, double half) {
-  Mesh mesh;
-  std::vector<VertexHandle> vertices;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i)
-      vertices.push_back(
-          mesh.add_vertex(Vec3(-half + 2 * half * i / n, -half + 2 * half * j / n, 0)));
-  const auto at = [&](int i, int j) { return vertices[static_cast<std::size_t>(j * (n + 1) + i)]; };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
-      mesh.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
-    }
-  return mesh;
-}
 
 // Points on a horizontal circle around the z axis, angles first .. last in `count` steps.
 std::vector<Vec3> circle_points(double radius, double z, double first, double last, int count) {

@@ -459,6 +459,12 @@ class Editor {
   void move_vertex(int from, int to) {
     const VertexHandle v = vertex_at(from), w = vertex_at(to);
     const HalfedgeHandle first = result_.halfedge_handle(v);
+    // An isolated vertex (no halfedge: a target may hold one) moves with its properties only.
+    if (!first.is_valid()) {
+      result_.set_halfedge_handle(w, first);
+      swap_properties(result_.vprops_begin(), result_.vprops_end(), from, to);
+      return;
+    }
     HalfedgeHandle h = first;
     do {
       result_.set_vertex_handle(result_.opposite_halfedge_handle(h), w);

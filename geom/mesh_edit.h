@@ -68,6 +68,8 @@ struct ReplacedMesh {
 //  - GeometryError naming a point when the result would not be an oriented 2-manifold there
 //    ("a triangle repeats a vertex", "a directed edge is used twice": a non-manifold edge or
 //    a flipped triangle, "the faces around the vertex form more than one fan").
+// (std::logic_error "internal error" would be a bug: an inconsistency the checks exclude,
+// found while linking, after the copy.) Isolated target vertices are kept and may move.
 ReplacedMesh replace_faces(const Mesh& target, const FaceReplacement& edit, Mesh& result);
 
 // The same edit made on `mesh` itself, without the copy: O(k log k) when the new elements fit

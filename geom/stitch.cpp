@@ -335,7 +335,8 @@ StitchResult build(const Mesh& target, const RegionCut& cut, std::size_t patch_f
   ReplacedMesh replaced;
   try {
     replaced = replace_faces(target, edit, result.mesh);
-  } catch (const GeometryError& error) {
+  } catch (const std::exception& error) {
+    // The edit is made from the cut's own lists: any complaint is a bug here, not bad input.
     throw GeometryError(fmt::format("stitch: internal error: {}", error.what()));
   }
   result.patch_faces.assign(replaced.new_faces.begin() + static_cast<std::ptrdiff_t>(patch_from),

@@ -124,7 +124,8 @@ struct ProfileSummary {
     double turn_min = 0, turn_max = 0;  // arcs, degrees, signed
   };
   std::string name;
-  std::size_t ribs = 0;  // ribs summarised (weight 1)
+  std::size_t ribs = 0;  // ribs summarised (weight 1; 0 when the taper covers every rib,
+                         // and then the ranges are 0)
   std::vector<Element> elements;
 };
 

@@ -175,20 +175,22 @@ void add_elements(lang::BuiltinModule& module) {
 // The solved profile over the ribs that follow it fully (weight 1), for the grid's record.
 ProfileSummary summarise(const geom::ReshapeResult& result) {
   ProfileSummary summary;
+  // The name, the element kinds and their columns are the same on every rib.
+  if (!result.solutions.empty()) {
+    const geom::ProfileSolution& any = result.solutions.front();
+    summary.name = any.profile_name;
+    for (std::size_t k = 0; k < any.elements.size(); ++k) {
+      ProfileSummary::Element element;
+      element.kind = any.elements[k].kind == geom::ElementKind::arc ? "arc" : "line";
+      element.first_column = result.element_columns[k];
+      element.last_column = result.element_columns[k + 1];
+      summary.elements.push_back(element);
+    }
+  }
   bool first = true;
   for (std::size_t i = 0; i < result.solutions.size(); ++i) {
     if (result.weights[i] != 1.0) continue;
     const geom::ProfileSolution& solution = result.solutions[i];
-    if (first) {
-      summary.name = solution.profile_name;
-      for (std::size_t k = 0; k < solution.elements.size(); ++k) {
-        ProfileSummary::Element element;
-        element.kind = solution.elements[k].kind == geom::ElementKind::arc ? "arc" : "line";
-        element.first_column = result.element_columns[k];
-        element.last_column = result.element_columns[k + 1];
-        summary.elements.push_back(element);
-      }
-    }
     for (std::size_t k = 0; k < solution.elements.size(); ++k) {
       const geom::SolvedElement& solved = solution.elements[k];
       ProfileSummary::Element& e = summary.elements[k];

@@ -579,3 +579,23 @@ TEST_CASE("mesh_edit: the connectivity check finds a broken mesh") {
   unlinked.set_next_halfedge_handle(h, unlinked.next_halfedge_handle(unlinked.next_halfedge_handle(h)));
   CHECK(!connectivity_problem(unlinked).empty());
 }
+
+TEST_CASE("mesh_edit: an isolated vertex at the end of the arrays moves into a hole intact") {
+  ShapeOptions options;
+  options.sampling = Sampling::random;
+  options.faces = 4000;
+  Mesh mesh = blend_box({}, options).mesh;
+  const Vec3 lonely(7, 8, 9);
+  mesh.add_vertex(lonely);  // no face uses it: it has no halfedge
+  const auto disk = grow_disk(mesh, FaceHandle(1234), 300);
+  REQUIRE(interior_vertices(mesh, disk).size() > 1);
+  Mesh fanned;
+  const ReplacedMesh r = replace_faces(mesh, make_edit(mesh, disk, Fill::fan), fanned);
+  const VertexHandle moved = r.vertex(VertexHandle(static_cast<int>(mesh.n_vertices()) - 1));
+  REQUIRE(moved.is_valid());
+  CHECK(moved.idx() < static_cast<int>(mesh.n_vertices()) - 1);
+  CHECK(fanned.point(moved) == lonely);
+  CHECK(!fanned.halfedge_handle(moved).is_valid());
+  CHECK(validate(fanned).isolated_vertices == 1);
+  CHECK(validate(fanned).manifold);
+}

@@ -49,16 +49,18 @@ std::string layout(const std::vector<Row>& rows) {
 void flatten(const Record& record, const std::string& prefix, Record& out) {
   for (const auto& [name, value] : record.fields()) {
     const std::string key = prefix + name;
-    if (value.is_record()) {
-      flatten(value.as_record(), key + ".", out);
-      continue;
+    if (value.is_record() || value.is_object()) {
+      if (auto fields = fields_of(value)) {  // an object with fields reads as its record
+        flatten(*fields, key + ".", out);
+        continue;
+      }
     }
     if (value.is_list() && !value.as_list().empty() &&
         std::all_of(value.as_list().begin(), value.as_list().end(),
-                    [](const Value& element) { return element.is_record(); })) {
+                    [](const Value& element) { return fields_of(element).has_value(); })) {
       const List& list = value.as_list();
       for (std::size_t k = 0; k < list.size(); ++k)
-        flatten(list[k].as_record(), fmt::format("{}[{}].", key, k), out);
+        flatten(*fields_of(list[k]), fmt::format("{}[{}].", key, k), out);
       continue;
     }
     out.set(key, value);

@@ -22,8 +22,9 @@ struct ReportItem {
 //   normal_noise             0.04121              0.0011342
 //   faces                      20000                    960
 //
-// otherwise one row per value: `label  value`. Nested records and lists of records get a row per
-// field (`profile.name`, `profile.elements[1].radius_min`); other lists stay in one cell. Numbers in cells have up to 6 significant digits
+// otherwise one row per value: `label  value`. Nested records (and objects with fields) and lists
+// of them get a row per field (`profile.name`, `profile.elements[1].radius_min`); other lists
+// stay in one cell. Numbers in cells have up to 6 significant digits
 // (JSON keeps every digit); a field missing from a value shows "-". Ends in a newline.
 std::string format_report(const std::vector<ReportItem>& items);
 

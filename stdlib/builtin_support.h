@@ -2,6 +2,7 @@
 // What the stdlib's builtin modules share: the language types of the geometric values, the
 // translation of geometry errors into errors at the call, and argument helpers.
 
+#include <memory>
 #include <stdexcept>
 #include <string_view>
 
@@ -32,6 +33,16 @@ auto geometry(Body&& body) -> decltype(body()) {
   } catch (const std::out_of_range& error) {
     throw lang::BuiltinError(error.what());
   }
+}
+
+// A geometry result's mesh as a shared value, without copying it. OpenMesh meshes have no move
+// constructor (`std::move` copies: about 150 ms for a million faces), so the caller puts the
+// whole result on the heap, built in place from the call (`new Result(call())` elides the
+// copy), and the returned pointer shares its ownership and points at its `mesh`.
+template <typename Result>
+std::shared_ptr<const geom::Mesh> shared_mesh_of(std::shared_ptr<Result> result) {
+  const geom::Mesh* mesh = &result->mesh;
+  return std::shared_ptr<const geom::Mesh>(std::move(result), mesh);
 }
 
 // The trajectory argument `name`, which must have been marched on `ribs` (an error at it

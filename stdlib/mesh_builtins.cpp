@@ -45,10 +45,10 @@ geom::ShapeOptions shape_options(const Arguments& args) {
   return options;
 }
 
-Value shape_value(geom::Shape shape, std::string origin) {
-  auto mesh = std::make_shared<const geom::Mesh>(std::move(shape.mesh));
-  return Value::object(
-      std::make_shared<const MeshObject>(std::move(mesh), std::move(shape.reference), origin));
+Value shape_value(std::shared_ptr<geom::Shape> shape, std::string origin) {
+  geom::ReferencePtr reference = shape->reference;
+  return Value::object(std::make_shared<const MeshObject>(shared_mesh_of(std::move(shape)),
+                                                          std::move(reference), origin));
 }
 
 // Generators reject parameters with std::invalid_argument; the message names the parameter,
@@ -57,7 +57,8 @@ template <typename Generate>
 Value generate(const Arguments& args, std::string origin, Generate&& make) {
   const geom::ShapeOptions options = shape_options(args);
   try {
-    return shape_value(make(options), std::move(origin));
+    return shape_value(std::shared_ptr<geom::Shape>(new geom::Shape(make(options))),
+                       std::move(origin));
   } catch (const std::invalid_argument& error) {
     throw lang::BuiltinError(error.what());
   }
@@ -168,16 +169,16 @@ void add_load(lang::BuiltinModule& module) {
         geom::ReadOptions options;
         options.strict = args.boolean("strict");
         options.weld_tolerance = args.number("weld");
-        geom::LoadedMesh loaded;
+        std::shared_ptr<geom::LoadedMesh> loaded;
         try {
-          loaded = geom::read_mesh_from_string(bytes, *format, path, options);
+          loaded.reset(new geom::LoadedMesh(geom::read_mesh_from_string(bytes, *format, path, options)));
         } catch (const geom::MeshFileError& error) {
           args.fail("path", error.what());
         }
-        for (const auto& warning : loaded.warnings) context.warn(path + ": " + warning);
-        auto mesh = std::make_shared<const geom::Mesh>(std::move(loaded.mesh));
+        for (const auto& warning : loaded->warnings) context.warn(path + ": " + warning);
         return Value::object(std::make_shared<const MeshObject>(
-            std::move(mesh), nullptr, fmt::format("load(\"{}\")", args.string("path"))));
+            shared_mesh_of(std::move(loaded)), nullptr,
+            fmt::format("load(\"{}\")", args.string("path"))));
       },
       "a mesh from a file (OBJ, OFF, PLY, STL), validated"};
   load.purity = lang::Purity::reads_inputs;

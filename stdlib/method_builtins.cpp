@@ -376,11 +376,11 @@ void add_stitch(lang::BuiltinModule& module) {
                               "they no longer lie on the mesh; stitch needs them there: reshape "
                               "with taper >= 1");
         return geometry([&] {
-          geom::StitchResult result = geom::stitch(target->mesh(), grid->grid());
-          std::vector<Region> regions{Region{grid, std::move(result.patch_faces)}};
-          auto mesh = std::make_shared<const geom::Mesh>(std::move(result.mesh));
+          std::shared_ptr<geom::StitchResult> result(
+              new geom::StitchResult(geom::stitch(target->mesh(), grid->grid())));
+          std::vector<Region> regions{Region{grid, std::move(result->patch_faces)}};
           return Value::object(std::make_shared<const MeshObject>(
-              std::move(mesh), nullptr, "stitch", std::move(regions)));
+              shared_mesh_of(std::move(result)), nullptr, "stitch", std::move(regions)));
         });
       },
       "the mesh with the grid's patch stitched in, watertight"});

@@ -1,13 +1,18 @@
 #pragma once
 // What the method's tests share: the samplings and seeds of the property tests, ribs cut along
-// a backbone, and a flat square mesh with exact answers.
+// a backbone, a flat square mesh with exact answers, the crease's measures, and the message of
+// a geometry error.
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "geom/backbone.h"
+#include "geom/errors.h"
 #include "geom/mesh.h"
 #include "geom/ribs.h"
 #include "geom/shapes.h"
@@ -48,6 +53,39 @@ inline geom::Mesh flat_square(int n, double half) {
       mesh.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
     }
   return mesh;
+}
+
+// A backbone a bit off a crease's line (the x axis), neither parallel to it nor on the surface.
+inline const std::vector<geom::Vec3> off_crease{
+    {-0.9, 0.05, 0.02}, {0, -0.03, 0.01}, {0.9, 0.04, -0.03}};
+
+inline double distance_to_x_axis(const geom::Vec3& p) { return std::hypot(p[1], p[2]); }
+
+// The largest distance from the crease line of the vertices of triangles that straddle it
+// (corners on both sides of y = 0): the width of the staircase an aliased crease leaves.
+inline double staircase_width(const geom::Mesh& mesh) {
+  double width = 0;
+  for (const geom::FaceHandle face : mesh.faces()) {
+    bool below = false, above = false;
+    for (const geom::VertexHandle v : mesh.fv_range(face)) {
+      below = below || mesh.point(v)[1] < 0;
+      above = above || mesh.point(v)[1] > 0;
+    }
+    if (below && above)
+      for (const geom::VertexHandle v : mesh.fv_range(face))
+        width = std::max(width, distance_to_x_axis(mesh.point(v)));
+  }
+  return width;
+}
+
+// The message of the GeometryError the call throws, or "(no error)".
+inline std::string geometry_error_of(const auto& call) {
+  try {
+    call();
+  } catch (const geom::GeometryError& error) {
+    return error.what();
+  }
+  return "(no error)";
 }
 
 }  // namespace fishbone::test

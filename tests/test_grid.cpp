@@ -22,8 +22,10 @@
 #include "geom/shapes.h"
 #include "geom/smooth.h"
 #include "geom/untangle.h"
+#include "tests/geometry_fixtures.h"
 
 using namespace fishbone::geom;
+using namespace fishbone::test;
 
 namespace {
 
@@ -80,15 +82,6 @@ double polyline_length(const Rib& rib, double u0, double u1) {
   double length = 0;
   for (std::size_t k = 0; k + 1 < points.size(); ++k) length += (points[k + 1] - points[k]).norm();
   return length;
-}
-
-std::string error_of(const auto& call) {
-  try {
-    call();
-  } catch (const GeometryError& error) {
-    return error.what();
-  }
-  return "(no error)";
 }
 
 // The edge between two vertices of a mesh (the patch mesh's vertices are canonical samples in
@@ -169,17 +162,17 @@ TEST_CASE("grid: errors name the rib, the trajectory and what would work") {
   const Mesh& mesh = setup.shape.mesh;
   const Ribs& ribs = setup.ribs;
   const std::vector<double> far = constant_but(ribs, 0.5, 7, 0.95);  // beyond the reach 0.8
-  const std::string off = error_of([&] { make_grid(mesh, ribs, constant(ribs, -0.5), far, {5}); });
+  const std::string off = geometry_error_of([&] { make_grid(mesh, ribs, constant(ribs, -0.5), far, {5}); });
   CHECK(off.find("trajectory b runs off rib 7 at u = 0.95") != std::string::npos);
   CHECK(off.find("the rib covers u in [") != std::string::npos);
   CHECK(off.find("reach >= ") != std::string::npos);
 
   const std::vector<double> crossing = constant_but(ribs, 0.5, 12, -0.6);
-  const std::string cross = error_of([&] { make_grid(mesh, ribs, constant(ribs, -0.5), crossing, {5}); });
+  const std::string cross = geometry_error_of([&] { make_grid(mesh, ribs, constant(ribs, -0.5), crossing, {5}); });
   CHECK(cross.find("trajectories a and b cross between ribs 11 and 12") != std::string::npos);
-  const std::string same = error_of([&] { make_grid(mesh, ribs, constant(ribs, 0.1), constant(ribs, 0.1), {5}); });
+  const std::string same = geometry_error_of([&] { make_grid(mesh, ribs, constant(ribs, 0.1), constant(ribs, 0.1), {5}); });
   CHECK(same.find("coincide on rib 0") != std::string::npos);
-  CHECK(error_of([&] { make_ring_grid(mesh, ribs, constant(ribs, 0), {8}); }).find("rib 0 is open") !=
+  CHECK(geometry_error_of([&] { make_ring_grid(mesh, ribs, constant(ribs, 0), {8}); }).find("rib 0 is open") !=
         std::string::npos);
   CHECK_THROWS_AS(make_grid(mesh, ribs, constant(ribs, -0.5), constant(ribs, 0.5), {1}),
                   std::invalid_argument);
@@ -201,7 +194,7 @@ TEST_CASE("grid: ribs that overlap inside the grid are refused with the untangle
   options.stations = StationSpec::by_count(8);
   options.reach = 1.0;
   const Ribs ribs = cut(shape.mesh, make_backbone(points, {}), options);
-  const std::string message = error_of(
+  const std::string message = geometry_error_of(
       [&] { make_grid(shape.mesh, ribs, constant(ribs, -0.7), constant(ribs, 0.7), {9}); });
   CHECK(message.find("ribs 0 and 1 overlap within the grid (u in [") != std::string::npos);
   CHECK(message.find("untangle the ribs (untangle(ribs, width = 0.7))") != std::string::npos);

@@ -28,28 +28,6 @@ namespace {
 
 constexpr std::size_t kStations = 40;
 
-// A backbone a bit off the crease line (the x axis), neither parallel to it nor on the surface.
-const std::vector<Vec3> off_crease{{-0.9, 0.05, 0.02}, {0, -0.03, 0.01}, {0.9, 0.04, -0.03}};
-
-double distance_to_x_axis(const Vec3& p) {
-  return std::hypot(p[1], p[2]);
-}
-
-double staircase_width(const Mesh& mesh) {
-  double width = 0;
-  for (const FaceHandle face : mesh.faces()) {
-    bool below = false, above = false;
-    for (const VertexHandle v : mesh.fv_range(face)) {
-      below = below || mesh.point(v)[1] < 0;
-      above = above || mesh.point(v)[1] > 0;
-    }
-    if (below && above)
-      for (const VertexHandle v : mesh.fv_range(face))
-        width = std::max(width, distance_to_x_axis(mesh.point(v)));
-  }
-  return width;
-}
-
 double worst_station_distance(const Backbone& backbone, std::size_t count) {
   double worst = 0;
   for (const Station& station : place_stations(backbone, StationSpec::by_count(count)))

@@ -24,8 +24,10 @@
 #include "geom/surface_path.h"
 #include "geom/trajectory.h"
 #include "geom/validate.h"
+#include "tests/geometry_fixtures.h"
 
 using namespace fishbone::geom;
+using namespace fishbone::test;
 
 namespace {
 
@@ -94,15 +96,6 @@ double polygon_area(const std::vector<std::array<double, 2>>& p) {
     area += 0.5 * (a[0] * b[1] - a[1] * b[0]);
   }
   return area;
-}
-
-std::string error_of(const auto& call) {
-  try {
-    call();
-  } catch (const GeometryError& error) {
-    return error.what();
-  }
-  return "(no error)";
 }
 
 // Adds a handle to a mesh: faces f and g are removed and their corner loops joined by a tube of
@@ -271,25 +264,25 @@ TEST_CASE("cut_region: errors in geometric terms") {
   // A figure eight crosses itself.
   const std::vector<std::vector<CutPoint>> eight{
       traced_loop(mesh, {{2.3, 2.2}, {7.6, 7.7}, {7.7, 2.4}, {2.2, 7.55}})};
-  const std::string crossing = error_of([&] { cut_region(mesh, eight, options); });
+  const std::string crossing = geometry_error_of([&] { cut_region(mesh, eight, options); });
   CHECK(crossing.find("the patch boundary is not simple: side 0 crosses side 2") != std::string::npos);
   // Two points in no common face.
   std::vector<std::vector<CutPoint>> broken{traced_loop(mesh, {{2.3, 2.2}, {7.6, 3.15}, {6.9, 7.7}})};
   broken[0].erase(broken[0].begin() + 2);
-  CHECK(error_of([&] { cut_region(mesh, broken, options); }).find("the patch boundary is broken between") !=
+  CHECK(geometry_error_of([&] { cut_region(mesh, broken, options); }).find("the patch boundary is broken between") !=
         std::string::npos);
   // A hole in the region: the region reaches a boundary of the mesh.
   Mesh holed = flat_grid(10, 10);
   holed.delete_face(FaceHandle(2 * (5 * 10 + 5)), false);
   holed.garbage_collection();
   const std::vector<std::vector<CutPoint>> around{traced_loop(holed, {{2.3, 2.2}, {7.6, 3.15}, {6.9, 7.7}, {2.1, 7.2}})};
-  CHECK(error_of([&] { cut_region(holed, around, options); })
+  CHECK(geometry_error_of([&] { cut_region(holed, around, options); })
             .find("the region inside the patch boundary reaches a boundary of the target mesh") !=
         std::string::npos);
   // A handle inside the region: not a disk.
   const Mesh handled = with_handle(mesh, FaceHandle(2 * (3 * 10 + 3)), FaceHandle(2 * (5 * 10 + 6) + 1));
   const std::vector<std::vector<CutPoint>> ring{traced_loop(handled, {{2.3, 2.2}, {7.6, 3.15}, {6.9, 7.7}, {2.1, 7.2}})};
-  const std::string handle = error_of([&] { cut_region(handled, ring, options); });
+  const std::string handle = geometry_error_of([&] { cut_region(handled, ring, options); });
   CHECK(handle.find("the region inside the patch boundary is not a disk: its Euler characteristic is -1") !=
         std::string::npos);
 }
@@ -450,7 +443,7 @@ TEST_CASE("stitch: errors: the region is not in the target, the region is not a 
   const EdgeCase setup = blend_edge(20000, 8, Sampling::random, 30, 9);
   // A box that is narrower in y: its edge blend lies 0.2 away from the patch's boundary.
   const Shape narrow = blend_box({Vec3(4, 1.6, 2), 0.3}, {20000, Sampling::random, 8});
-  const std::string missing = error_of([&] { stitch(narrow.mesh, setup.grid); });
+  const std::string missing = geometry_error_of([&] { stitch(narrow.mesh, setup.grid); });
   CHECK(missing.find("the target mesh does not contain the region") != std::string::npos);
   CHECK((missing.find("boundary sample (rib") != std::string::npos ||
          missing.find("cannot be re-traced") != std::string::npos));
@@ -463,7 +456,7 @@ TEST_CASE("stitch: errors: the region is not in the target, the region is not a 
   const Rib& next = setup.ribs.ribs[17];
   const FaceHandle g = next.faces[next.segment_at(setup.grid.at(17, 4).u)];
   const Mesh handled = with_handle(mesh, f, g);
-  const std::string handle = error_of([&] { stitch(handled, setup.grid); });
+  const std::string handle = geometry_error_of([&] { stitch(handled, setup.grid); });
   CHECK(handle.find("the region inside the patch boundary is not a disk") != std::string::npos);
   CHECK(handle.find("handle or a hole") != std::string::npos);
   // Bad options.
@@ -477,7 +470,6 @@ TEST_CASE("stitch: a grid column on a sharp crease (the crest), odd sample count
   // middle column between crest - w and crest + w misses it by an ulp for some w. The sample
   // must still be that rib point (not a face point beside it on the edge): the cut then left a
   // zero-area sliver, or failed with "inconsistent cut", on anchor_dense's concave edge.
-  const std::vector<Vec3> off_crease{{-0.9, 0.05, 0.02}, {0, -0.03, 0.01}, {0.9, 0.04, -0.03}};
   for (const Sampling sampling : {Sampling::aligned, Sampling::random, Sampling::decimated}) {
     const Shape shape = crease({}, {5000, sampling, 3});
     CutOptions options;

@@ -29,30 +29,6 @@ using namespace fishbone::test;
 
 namespace {
 
-// A backbone a bit off the crease line (the x axis), neither parallel to it nor on the surface.
-const std::vector<Vec3> off_crease{{-0.9, 0.05, 0.02}, {0, -0.03, 0.01}, {0.9, 0.04, -0.03}};
-
-double distance_to_x_axis(const Vec3& p) {
-  return std::hypot(p[1], p[2]);
-}
-
-// The largest distance from the crease line of the vertices of triangles that straddle it
-// (corners on both sides of y = 0): the width of the staircase an aliased crease leaves.
-double staircase_width(const Mesh& mesh) {
-  double width = 0;
-  for (const FaceHandle face : mesh.faces()) {
-    bool below = false, above = false;
-    for (const VertexHandle v : mesh.fv_range(face)) {
-      below = below || mesh.point(v)[1] < 0;
-      above = above || mesh.point(v)[1] > 0;
-    }
-    if (below && above)
-      for (const VertexHandle v : mesh.fv_range(face))
-        width = std::max(width, distance_to_x_axis(mesh.point(v)));
-  }
-  return width;
-}
-
 // A flat square [-half, half]^2 in z = 0, n x n quads, each split along the same diagonal.
 // A profile in the (y, z) plane extruded along x over [-1, 1] (nx quads along), each quad split
 // along the same diagonal: every profile node is a line of mesh edges, every strip between two

@@ -5,8 +5,11 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -16,30 +19,17 @@ using namespace fishbone::lang;
 
 namespace {
 
-// Verbatim from LANGUAGE.md ("A script").
-const char* example =
-    R"(# Round the long blended edge of a box with a rolling-ball blend of radius `radius`.
-use "profiles"                                  # stdlib/profiles.fish
-
-param radius  = 0.25                            # fishbone run box.fish -D radius=0.4
-param samples = 17
-
-part   = blend_box(size = (4, 2, 2), blend = 0.3, faces = 20000, sampling = "random", seed = 7)
-spine  = backbone(part, through = [(-1.5, 0.95, 0.95), (0, 0.96, 0.95), (1.5, 0.95, 0.95)])
-ribs   = cut(part, spine, count = 60, reach = 0.8)
-crest  = trajectory(ribs, crest())
-left   = trajectory(ribs, offset(-0.5, from = crest))
-right  = trajectory(ribs, offset( 0.5, from = crest))
-grid   = resample(ribs, left, right, samples = samples)
-inner  = [trajectory(ribs, offset(-0.375, from = crest)), trajectory(ribs, offset(0.375, from = crest))]
-edited = reshape(grid, inner[0], inner[1], fillet(radius))
-result = stitch(part, edited)
-
-save result to "box_rounded.obj"
-save noise(result, edited) to "box_rounded.json"
-render result to "box_rounded.png"
-report noise(part, grid), noise(result, edited)
-)";
+// The script of LANGUAGE.md ("A script"), read from the document itself (its first fish block).
+std::string language_example() {
+  std::ifstream in(FISHBONE_SHARED_DATA_DIR "/../LANGUAGE.md", std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  const std::size_t start = text.find("```fish\n");
+  REQUIRE(start != std::string::npos);
+  const std::size_t body = start + 8;
+  return text.substr(body, text.find("```", body) - body);
+}
 
 const char* profiles_stub = R"(# stand-in for stdlib/profiles.fish
 fn chamfer(width) = three_arc(width, width, 90)
@@ -154,7 +144,7 @@ struct Fixture {
 TEST_CASE("example: the LANGUAGE.md script parses and checks without a diagnostic") {
   Fixture f;
   Diagnostics diagnostics;
-  REQUIRE(f.interpreter.load("box.fish", example, "", diagnostics));
+  REQUIRE(f.interpreter.load("box.fish", language_example(), "", diagnostics));
   CHECK(f.interpreter.check(diagnostics));
   INFO(diagnostics.format());
   CHECK(diagnostics.empty());
@@ -165,7 +155,7 @@ TEST_CASE("example: the LANGUAGE.md script runs its effects in order") {
   Fixture f;
   Diagnostics diagnostics;
   Log log;
-  REQUIRE(f.interpreter.load("box.fish", example, "", diagnostics));
+  REQUIRE(f.interpreter.load("box.fish", language_example(), "", diagnostics));
   REQUIRE(f.interpreter.run(log, diagnostics));
   INFO(diagnostics.format());
   CHECK(diagnostics.empty());
@@ -188,7 +178,7 @@ TEST_CASE("example: after -D radius=0.4 only edited and result re-evaluate") {
   Fixture f;
   Diagnostics diagnostics;
   Log log;
-  REQUIRE(f.interpreter.load("box.fish", example, "", diagnostics));
+  REQUIRE(f.interpreter.load("box.fish", language_example(), "", diagnostics));
   REQUIRE(f.interpreter.run(log, diagnostics));
   const auto first = computed(f.interpreter);
   CHECK(first.count("part") == 1);
@@ -207,4 +197,11 @@ TEST_CASE("example: after -D radius=0.4 only edited and result re-evaluate") {
   REQUIRE(f.interpreter.run(log, diagnostics));  // nothing changed: everything is cached
   CHECK(computed(f.interpreter).empty());
   CHECK(f.calls.count.empty());
+}
+
+TEST_CASE("example: examples/round.fish is the LANGUAGE.md script, word for word") {
+  std::ifstream in(FISHBONE_SOURCE_DIR "/examples/round.fish", std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  CHECK(buffer.str().find(language_example()) != std::string::npos);
 }

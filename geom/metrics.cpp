@@ -9,6 +9,7 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "geom/errors.h"
 
@@ -55,55 +56,172 @@ std::vector<FaceHandle> live_faces(const Mesh& mesh) {
   return faces;
 }
 
-std::vector<char> membership(const Mesh& mesh, const std::vector<FaceHandle>& faces) {
-  std::vector<char> member(mesh.n_faces(), 0);
-  for (FaceHandle face : faces) member[static_cast<std::size_t>(face.idx())] = 1;
-  return member;
+// ---- faces as the figures read them -----------------------------------------------------
+
+bool lexicographically_less(const Vec3& a, const Vec3& b) {
+  return a[0] < b[0] || (a[0] == b[0] && (a[1] < b[1] || (a[1] == b[1] && a[2] < b[2])));
+}
+
+// Rotates a face's corners (and what goes with each edge k, corner k -> k + 1) so that the
+// lexicographically smallest point comes first. Every figure reads a face this way, so it does
+// not depend on which corner the mesh lists first: a face gives the same bits in every mesh that
+// holds it (see FaceNeighbourhood).
+template <typename PerEdge>
+void canonicalize(std::array<Vec3, 3>& corners, std::array<PerEdge, 3>& per_edge) {
+  std::size_t first = 0;
+  for (std::size_t k = 1; k < 3; ++k)
+    if (lexicographically_less(corners[k], corners[first])) first = k;
+  const auto shift = static_cast<std::ptrdiff_t>(first);
+  std::rotate(corners.begin(), corners.begin() + shift, corners.end());
+  std::rotate(per_edge.begin(), per_edge.begin() + shift, per_edge.end());
+}
+
+// A mesh face read canonically: corner k is the from-vertex of halfedge k, which runs from
+// corner k to corner k + 1.
+struct MeshFace {
+  std::array<Vec3, 3> corners;
+  std::array<HalfedgeHandle, 3> halfedges;
+};
+
+MeshFace mesh_face(const Mesh& mesh, FaceHandle face) {
+  MeshFace f;
+  HalfedgeHandle h = mesh.halfedge_handle(face);
+  for (std::size_t k = 0; k < 3; ++k, h = mesh.next_halfedge_handle(h)) {
+    f.corners[k] = mesh.point(mesh.from_vertex_handle(h));
+    f.halfedges[k] = h;
+  }
+  canonicalize(f.corners, f.halfedges);
+  return f;
+}
+
+std::array<Vec3, 3> corners(const Mesh& mesh, FaceHandle face) {
+  return mesh_face(mesh, face).corners;
+}
+
+// Unit normal of canonical corners; zero for a degenerate face.
+Vec3 unit_normal(const std::array<Vec3, 3>& p) {
+  const Vec3 n = OpenMesh::cross(p[1] - p[0], p[2] - p[0]);
+  const double length = n.norm();
+  return length > 0 ? Vec3(n / length) : Vec3(0, 0, 0);
 }
 
 // ---- normal jumps -------------------------------------------------------------------------
 
-// Unit normal per face index (zero for deleted and degenerate faces), computed once so that the
-// jump of an edge is the same bits whichever of its faces asks.
-std::vector<Vec3> face_normals(const Mesh& mesh) {
-  std::vector<Vec3> normals(mesh.n_faces(), Vec3(0, 0, 0));
-  for (FaceHandle face : mesh.faces())
-    normals[static_cast<std::size_t>(face.idx())] = face_normal(mesh, face);
-  return normals;
-}
-
-// The jump is signed by the edge direction: for halfedge a->b in face 1 and b->a in face 2,
-// n1 x n2 points along +(b - a) exactly when the edge is convex (face 2 folds away below
+// The jump across the edge from -> to of face 1 (normal n1; face 2, normal n2, holds to -> from):
+// n1 x n2 points along +(to - from) exactly when the edge is convex (face 2 folds away below
 // face 1's plane). Both normals are orthogonal to the edge, so (n1 x n2) . e is +-|n1 x n2|
-// with the rounding of the perpendicular part projected away.
-double jump_from_normals(const Mesh& mesh, EdgeHandle edge, const Vec3& n1, const Vec3& n2) {
+// with the rounding of the perpendicular part projected away. Asked from face 2's side, the
+// cross product and the direction both change sign exactly, so both faces get the same bits.
+double jump_across(const Vec3& n1, const Vec3& n2, const Vec3& from, const Vec3& to) {
   if (is_zero(n1) || is_zero(n2)) return 0;
-  const HalfedgeHandle h = mesh.halfedge_handle(edge, 0);
-  const Vec3 direction =
-      mesh.point(mesh.to_vertex_handle(h)) - mesh.point(mesh.from_vertex_handle(h));
+  const Vec3 direction = to - from;
   const double length = direction.norm();
   if (length == 0) return 0;
   const double sine = OpenMesh::dot(OpenMesh::cross(n1, n2), direction) / length;
   return std::atan2(sine, OpenMesh::dot(n1, n2));
 }
 
-// The two faces of an edge in the canonical order: face of halfedge 0 first.
-std::array<FaceHandle, 2> edge_faces(const Mesh& mesh, EdgeHandle edge) {
-  return {mesh.face_handle(mesh.halfedge_handle(edge, 0)),
-          mesh.face_handle(mesh.halfedge_handle(edge, 1))};
+// A face as the face-set figures see it: canonical corners and, per edge k, the position of the
+// face across it in the view (-1: none, a boundary).
+struct ViewFace {
+  std::array<Vec3, 3> corners;
+  std::array<long, 3> across;
+};
+
+// The view of a mesh's face set F: positions [0, members) are F's faces ascending by index (the
+// order of the sums), then every face across an edge of F that is not in F. Face positions are
+// looked up in an array over the mesh's faces when F is a good part of the mesh, else in a
+// hash map, so a small region of a big mesh costs O(|F|).
+class MeshView {
+ public:
+  MeshView(const Mesh& mesh, std::vector<FaceHandle> faces)
+      : mesh_(mesh), handles_(std::move(faces)), members_(handles_.size()) {
+    dense_ = mesh.n_faces() <= 8 * members_ + 1024;
+    if (dense_) dense_positions_.assign(mesh.n_faces(), -1);
+    else sparse_positions_.reserve(2 * members_);
+    for (std::size_t p = 0; p < members_; ++p) set_position(handles_[p], static_cast<long>(p));
+    for (std::size_t p = 0; p < members_; ++p)
+      for (HalfedgeHandle h : mesh.fh_range(handles_[p])) {
+        const FaceHandle other = mesh.opposite_face_handle(h);
+        if (!other.is_valid() || position(other) >= 0) continue;
+        set_position(other, static_cast<long>(handles_.size()));
+        handles_.push_back(other);
+      }
+  }
+
+  std::size_t members() const { return members_; }
+  std::size_t size() const { return handles_.size(); }
+  FaceHandle handle(std::size_t p) const { return handles_[p]; }
+
+  ViewFace face(std::size_t p) const {
+    const MeshFace f = mesh_face(mesh_, handles_[p]);
+    ViewFace v{f.corners, {-1, -1, -1}};
+    if (p < members_)
+      for (std::size_t k = 0; k < 3; ++k) {
+        const FaceHandle other = mesh_.opposite_face_handle(f.halfedges[k]);
+        if (other.is_valid()) v.across[k] = position(other);
+      }
+    return v;
+  }
+
+ private:
+  long position(FaceHandle f) const {
+    if (dense_) return dense_positions_[static_cast<std::size_t>(f.idx())];
+    const auto it = sparse_positions_.find(f.idx());
+    return it == sparse_positions_.end() ? -1 : it->second;
+  }
+  void set_position(FaceHandle f, long p) {
+    if (dense_) dense_positions_[static_cast<std::size_t>(f.idx())] = p;
+    else sparse_positions_[f.idx()] = p;
+  }
+
+  const Mesh& mesh_;
+  std::vector<FaceHandle> handles_;
+  std::size_t members_;
+  bool dense_ = false;
+  std::vector<long> dense_positions_;
+  std::unordered_map<int, long> sparse_positions_;  // lookup only
+};
+
+// The view of an explicit neighbourhood (FaceNeighbourhood).
+class NeighbourhoodView {
+ public:
+  explicit NeighbourhoodView(const FaceNeighbourhood& n) : n_(n) {}
+  std::size_t members() const { return n_.members; }
+  std::size_t size() const { return n_.faces.size(); }
+  ViewFace face(std::size_t p) const {
+    const FaceNeighbourhood::Face& f = n_.faces[p];
+    ViewFace v{f.corners, {-1, -1, -1}};
+    if (p < n_.members)
+      for (std::size_t k = 0; k < 3; ++k) v.across[k] = f.across[k];
+    canonicalize(v.corners, v.across);
+    return v;
+  }
+
+ private:
+  const FaceNeighbourhood& n_;
+};
+
+// Unit normal per view position, computed once so that an edge's jump is the same bits
+// whichever of its faces asks.
+template <typename View>
+std::vector<Vec3> normals_of(const View& view) {
+  std::vector<Vec3> normals(view.size());
+  for (std::size_t p = 0; p < view.size(); ++p) normals[p] = unit_normal(view.face(p).corners);
+  return normals;
 }
 
-double jump_with(const Mesh& mesh, const std::vector<Vec3>& normals, EdgeHandle edge) {
-  const auto [first, second] = edge_faces(mesh, edge);
-  if (!first.is_valid() || !second.is_valid()) return 0;
-  return jump_from_normals(mesh, edge, normals[static_cast<std::size_t>(first.idx())],
-                           normals[static_cast<std::size_t>(second.idx())]);
+double jump_at(const ViewFace& f, const std::vector<Vec3>& normals, std::size_t p, std::size_t k) {
+  if (f.across[k] < 0) return 0;
+  return jump_across(normals[p], normals[static_cast<std::size_t>(f.across[k])], f.corners[k],
+                     f.corners[(k + 1) % 3]);
 }
 
-double curvature_with(const Mesh& mesh, const std::vector<Vec3>& normals, FaceHandle face) {
-  if (is_zero(normals[static_cast<std::size_t>(face.idx())])) return 0;
+// H of the face at position p < members: its three jumps in canonical edge order.
+double curvature_at(const ViewFace& f, const std::vector<Vec3>& normals, std::size_t p) {
+  if (is_zero(normals[p])) return 0;
   double sum = 0;
-  for (HalfedgeHandle h : mesh.fh_range(face)) sum += jump_with(mesh, normals, mesh.edge_handle(h));
+  for (std::size_t k = 0; k < 3; ++k) sum += jump_at(f, normals, p, k);
   return sum;
 }
 
@@ -121,14 +239,6 @@ double median_of(std::vector<double> values) {
 }
 
 // ---- triangle shape -----------------------------------------------------------------------
-
-std::array<Vec3, 3> corners(const Mesh& mesh, FaceHandle face) {
-  auto vertex = mesh.cfv_iter(face);
-  const Vec3 a = mesh.point(*vertex);
-  const Vec3 b = mesh.point(*++vertex);
-  const Vec3 c = mesh.point(*++vertex);
-  return {a, b, c};
-}
 
 double min_angle_degrees(const std::array<Vec3, 3>& p) {
   double smallest = std::numbers::pi;
@@ -420,70 +530,71 @@ Histogram histogram(std::span<const double> values, double lower, double upper, 
 }
 
 double normal_jump(const Mesh& mesh, EdgeHandle edge) {
-  const auto [first, second] = edge_faces(mesh, edge);
+  const HalfedgeHandle h = mesh.halfedge_handle(edge, 0);
+  const FaceHandle first = mesh.face_handle(h), second = mesh.opposite_face_handle(h);
   if (!first.is_valid() || !second.is_valid()) return 0;
-  return jump_from_normals(mesh, edge, face_normal(mesh, first), face_normal(mesh, second));
+  return jump_across(unit_normal(corners(mesh, first)), unit_normal(corners(mesh, second)),
+                     mesh.point(mesh.from_vertex_handle(h)), mesh.point(mesh.to_vertex_handle(h)));
 }
 
 double mean_curvature(const Mesh& mesh, FaceHandle face) {
-  if (is_zero(face_normal(mesh, face))) return 0;
+  const MeshFace f = mesh_face(mesh, face);
+  const Vec3 normal = unit_normal(f.corners);
+  if (is_zero(normal)) return 0;
   double sum = 0;
-  for (HalfedgeHandle h : mesh.fh_range(face)) sum += normal_jump(mesh, mesh.edge_handle(h));
+  for (std::size_t k = 0; k < 3; ++k) {
+    const FaceHandle other = mesh.opposite_face_handle(f.halfedges[k]);
+    if (other.is_valid())
+      sum += jump_across(normal, unit_normal(corners(mesh, other)), f.corners[k],
+                         f.corners[(k + 1) % 3]);
+  }
   return sum;
 }
 
 std::vector<double> mean_curvatures(const Mesh& mesh) {
-  const std::vector<Vec3> normals = face_normals(mesh);
-  std::vector<double> jumps(mesh.n_edges(), 0.0);
-  for (EdgeHandle edge : mesh.edges())
-    jumps[static_cast<std::size_t>(edge.idx())] = jump_with(mesh, normals, edge);
+  const MeshView view(mesh, live_faces(mesh));
+  const std::vector<Vec3> normals = normals_of(view);
   std::vector<double> curvature(mesh.n_faces(), 0.0);
-  for (FaceHandle face : mesh.faces()) {
-    if (is_zero(normals[static_cast<std::size_t>(face.idx())])) continue;
-    double sum = 0;
-    for (HalfedgeHandle h : mesh.fh_range(face))
-      sum += jumps[static_cast<std::size_t>(mesh.edge_handle(h).idx())];
-    curvature[static_cast<std::size_t>(face.idx())] = sum;
-  }
+  for (std::size_t p = 0; p < view.members(); ++p)
+    curvature[static_cast<std::size_t>(view.handle(p).idx())] =
+        curvature_at(view.face(p), normals, p);
   return curvature;
 }
 
-NoiseMetrics normal_noise(const Mesh& mesh, std::span<const FaceHandle> faces,
-                          const NoiseOptions& options) {
-  const std::vector<FaceHandle> set = canonical_faces(mesh, faces);
-  const std::vector<char> member = membership(mesh, set);
-  const std::vector<Vec3> normals = face_normals(mesh);
-  auto degenerate = [&](FaceHandle face) {
-    return is_zero(normals[static_cast<std::size_t>(face.idx())]);
-  };
+namespace {
+
+template <typename View>
+NoiseMetrics noise_of(const View& view, const NoiseOptions& options) {
+  const std::size_t members = view.members();
+  const std::vector<Vec3> normals = normals_of(view);
+  const auto degenerate = [&](std::size_t p) { return is_zero(normals[p]); };
 
   NoiseMetrics result;
-  result.faces = set.size();
-  std::vector<double> curvature(mesh.n_faces(), 0.0);
+  result.faces = members;
+  std::vector<double> curvature(members, 0.0);
   std::vector<double> curvatures;
-  curvatures.reserve(set.size());
-  for (FaceHandle face : set) {
-    if (degenerate(face)) {
+  curvatures.reserve(members);
+  for (std::size_t p = 0; p < members; ++p) {
+    if (degenerate(p)) {
       ++result.degenerate_faces;
       continue;
     }
-    const double h = curvature_with(mesh, normals, face);
-    curvature[static_cast<std::size_t>(face.idx())] = h;
-    curvatures.push_back(h);
+    curvature[p] = curvature_at(view.face(p), normals, p);
+    curvatures.push_back(curvature[p]);
   }
 
-  // Interior edges of F, each once (from its lower-index face), in face index order.
+  // Interior edges of F, each once (from its face that comes first), in the order of F.
   std::vector<double> jumps, differences;
-  for (FaceHandle face : set) {
-    if (degenerate(face)) continue;
-    for (HalfedgeHandle h : mesh.fh_range(face)) {
-      const FaceHandle other = mesh.opposite_face_handle(h);
-      if (!other.is_valid() || !member[static_cast<std::size_t>(other.idx())] ||
-          other.idx() < face.idx() || degenerate(other))
+  for (std::size_t p = 0; p < members; ++p) {
+    if (degenerate(p)) continue;
+    const ViewFace f = view.face(p);
+    for (std::size_t k = 0; k < 3; ++k) {
+      const long q = f.across[k];
+      if (q < 0 || static_cast<std::size_t>(q) >= members || static_cast<std::size_t>(q) < p ||
+          degenerate(static_cast<std::size_t>(q)))
         continue;
-      jumps.push_back(jump_with(mesh, normals, mesh.edge_handle(h)));
-      differences.push_back(std::abs(curvature[static_cast<std::size_t>(face.idx())] -
-                                     curvature[static_cast<std::size_t>(other.idx())]));
+      jumps.push_back(jump_at(f, normals, p, k));
+      differences.push_back(std::abs(curvature[p] - curvature[static_cast<std::size_t>(q)]));
     }
   }
 
@@ -496,8 +607,77 @@ NoiseMetrics normal_noise(const Mesh& mesh, std::span<const FaceHandle> faces,
   return result;
 }
 
+template <typename View>
+QualityMetrics quality_of(const View& view) {
+  QualityMetrics result;
+  std::vector<double> angles, ratios;
+  angles.reserve(view.members());
+  ratios.reserve(view.members());
+  for (std::size_t p = 0; p < view.members(); ++p) {
+    const auto p3 = view.face(p).corners;
+    const double twice_area = OpenMesh::cross(p3[1] - p3[0], p3[2] - p3[0]).norm();
+    if (twice_area == 0) {
+      ++result.degenerate_faces;
+      continue;
+    }
+    angles.push_back(min_angle_degrees(p3));
+    ratios.push_back(aspect_ratio(p3, twice_area));
+  }
+  result.min_angle_degrees = statistics(angles);
+  result.aspect_ratio = statistics(ratios);
+  return result;
+}
+
+// Quality reads only F: a view without neighbours.
+class MemberView {
+ public:
+  MemberView(const Mesh& mesh, std::vector<FaceHandle> faces) : mesh_(mesh), faces_(std::move(faces)) {}
+  std::size_t members() const { return faces_.size(); }
+  ViewFace face(std::size_t p) const { return {corners(mesh_, faces_[p]), {-1, -1, -1}}; }
+
+ private:
+  const Mesh& mesh_;
+  std::vector<FaceHandle> faces_;
+};
+
+void check_neighbourhood(const FaceNeighbourhood& n) {
+  if (n.members > n.faces.size())
+    throw std::invalid_argument("a face neighbourhood has more members than faces");
+  for (std::size_t p = 0; p < n.members; ++p)
+    for (const int q : n.faces[p].across)
+      if (q < -1 || q >= static_cast<int>(n.faces.size()) || q == static_cast<int>(p))
+        throw std::invalid_argument(fmt::format(
+            "a face neighbourhood's face {} names face {} across an edge (it has {} faces)", p,
+            q, n.faces.size()));
+}
+
+}  // namespace
+
+NoiseMetrics normal_noise(const Mesh& mesh, std::span<const FaceHandle> faces,
+                          const NoiseOptions& options) {
+  return noise_of(MeshView(mesh, canonical_faces(mesh, faces)), options);
+}
+
 NoiseMetrics normal_noise(const Mesh& mesh, const NoiseOptions& options) {
-  return normal_noise(mesh, live_faces(mesh), options);
+  return noise_of(MeshView(mesh, live_faces(mesh)), options);
+}
+
+NoiseMetrics normal_noise(const FaceNeighbourhood& neighbourhood, const NoiseOptions& options) {
+  check_neighbourhood(neighbourhood);
+  return noise_of(NeighbourhoodView(neighbourhood), options);
+}
+
+FaceNeighbourhood face_neighbourhood(const Mesh& mesh, std::span<const FaceHandle> faces) {
+  const MeshView view(mesh, canonical_faces(mesh, faces));
+  FaceNeighbourhood n;
+  n.members = view.members();
+  n.faces.reserve(view.size());
+  for (std::size_t p = 0; p < view.size(); ++p) {
+    const ViewFace f = view.face(p);
+    n.faces.push_back({f.corners, {static_cast<int>(f.across[0]), static_cast<int>(f.across[1]),
+                                   static_cast<int>(f.across[2])}});
+  }
+  return n;
 }
 
 ReferenceMetrics reference_metrics(const Mesh& mesh, const ReferenceSurface& reference,
@@ -509,9 +689,10 @@ ReferenceMetrics reference_metrics(const Mesh& mesh, const ReferenceSurface& ref
   for (FaceHandle face : set) {
     for (VertexHandle vertex : mesh.fv_range(face))
       touched[static_cast<std::size_t>(vertex.idx())] = 1;
-    const Vec3 normal = face_normal(mesh, face);
+    const auto p = corners(mesh, face);
+    const Vec3 normal = unit_normal(p);
     if (is_zero(normal)) continue;
-    const ClosestPoint closest = reference.closest(face_centroid(mesh, face));
+    const ClosestPoint closest = reference.closest((p[0] + p[1] + p[2]) / 3.0);
     deviations.push_back(angle_between(normal, closest.normal) * degrees_per_radian);
   }
   std::vector<double> distances;
@@ -536,28 +717,16 @@ ReferenceMetrics reference_metrics(const Mesh& mesh, const ReferenceSurface& ref
 }
 
 QualityMetrics triangle_quality(const Mesh& mesh, std::span<const FaceHandle> faces) {
-  const std::vector<FaceHandle> set = canonical_faces(mesh, faces);
-  QualityMetrics result;
-  std::vector<double> angles, ratios;
-  angles.reserve(set.size());
-  ratios.reserve(set.size());
-  for (FaceHandle face : set) {
-    const auto p = corners(mesh, face);
-    const double twice_area = OpenMesh::cross(p[1] - p[0], p[2] - p[0]).norm();
-    if (twice_area == 0) {
-      ++result.degenerate_faces;
-      continue;
-    }
-    angles.push_back(min_angle_degrees(p));
-    ratios.push_back(aspect_ratio(p, twice_area));
-  }
-  result.min_angle_degrees = statistics(angles);
-  result.aspect_ratio = statistics(ratios);
-  return result;
+  return quality_of(MemberView(mesh, canonical_faces(mesh, faces)));
 }
 
 QualityMetrics triangle_quality(const Mesh& mesh) {
-  return triangle_quality(mesh, live_faces(mesh));
+  return quality_of(MemberView(mesh, live_faces(mesh)));
+}
+
+QualityMetrics triangle_quality(const FaceNeighbourhood& neighbourhood) {
+  check_neighbourhood(neighbourhood);
+  return quality_of(NeighbourhoodView(neighbourhood));
 }
 
 MeshCounts count_elements(const Mesh& mesh) {
@@ -565,7 +734,7 @@ MeshCounts count_elements(const Mesh& mesh) {
   for ([[maybe_unused]] VertexHandle vertex : mesh.vertices()) ++counts.vertices;
   for (FaceHandle face : mesh.faces()) {
     ++counts.faces;
-    if (is_zero(face_normal(mesh, face))) ++counts.degenerate_faces;
+    if (is_zero(unit_normal(corners(mesh, face)))) ++counts.degenerate_faces;
   }
   for (EdgeHandle edge : mesh.edges()) {
     ++counts.edges;

@@ -8,11 +8,15 @@
 // A face set F is a list of face handles (`std::span<const FaceHandle>`). Order and duplicates do
 // not matter: F is read as a set and every sum runs in increasing face (edge, vertex) index order,
 // so the same set gives the same bits. Deleted faces and handles outside the mesh throw
-// GeometryError. Overloads without a face list measure every face of the mesh.
+// GeometryError. Overloads without a face list measure every face of the mesh. A face is read
+// from its lexicographically smallest corner (its normal is (b - a) x (c - a) for those corners
+// a, b, c counterclockwise), so no figure depends on which corner the mesh lists first. The
+// figures of a face set cost O(|F|) (O(|F|) memory for a small part of a big mesh).
 //
 // No NaN reaches a result: a degenerate face (zero normal) is skipped and counted, an empty set
 // gives count 0 and zero values.
 
+#include <array>
 #include <cstddef>
 #include <numbers>
 #include <optional>
@@ -35,6 +39,7 @@ struct Statistics {
   double min = 0;
   double median = 0;
   double max = 0;
+  friend bool operator==(const Statistics&, const Statistics&) = default;
 };
 Statistics statistics(std::span<const double> values);
 
@@ -45,6 +50,7 @@ struct Histogram {
   double lower = 0;
   double upper = 0;
   std::vector<std::size_t> counts;
+  friend bool operator==(const Histogram&, const Histogram&) = default;
 };
 // Throws std::invalid_argument unless bins >= 1 and lower < upper.
 Histogram histogram(std::span<const double> values, double lower, double upper, std::size_t bins);
@@ -53,11 +59,12 @@ Histogram histogram(std::span<const double> values, double lower, double upper, 
 // faces, positive where the edge is convex, negative where concave (paper, Section 3). 0 for a
 // boundary edge or an edge with a degenerate (zero-area) face. Computed as
 // atan2((n1 x n2) . e, n1 . n2) with e the unit edge direction along the edge's first halfedge
-// and n1 the normal of that halfedge's face, so it is exact to rounding at any angle.
+// and n1 the normal of that halfedge's face, so it is exact to rounding at any angle; asked from
+// the other side (e and the normals swapped) it is the same bits.
 double normal_jump(const Mesh& mesh, EdgeHandle edge);
 
-// Discrete mean curvature of a face in radians: the sum of the normal jumps of its three edges
-// (boundary edges contribute 0). 0 for a degenerate face.
+// Discrete mean curvature of a face in radians: the sum of the normal jumps of its three edges,
+// from its smallest corner on (boundary edges contribute 0). 0 for a degenerate face.
 double mean_curvature(const Mesh& mesh, FaceHandle face);
 
 // Per face of the mesh, indexed by `face.idx()`: its discrete mean curvature (0 for deleted and
@@ -78,11 +85,37 @@ struct NoiseMetrics {
   Statistics mean_curvature;        // H over the non-degenerate faces of F
   double normal_noise = 0;          // standard deviation of H over F (= mean_curvature.std_dev)
   double roughness = 0;             // mean |H_f - H_g| over the interior edges of F
+  friend bool operator==(const NoiseMetrics&, const NoiseMetrics&) = default;
 };
 // Throws GeometryError for a deleted or out-of-range face; std::invalid_argument for bad options.
 NoiseMetrics normal_noise(const Mesh& mesh, std::span<const FaceHandle> faces,
                           const NoiseOptions& options = {});
 NoiseMetrics normal_noise(const Mesh& mesh, const NoiseOptions& options = {});
+
+// A face set F with what its noise and quality figures read of the mesh around it: each face's
+// corners (counterclockwise, any first corner) and, for its members, the face across each edge.
+// Every figure reads a face from its lexicographically smallest corner, so they depend on the
+// faces' points, their adjacency and the order of F only: a face set gives the same bits in
+// every mesh that holds it, and a neighbourhood extracted from a mesh gives the same bits as the
+// mesh (normal_noise(mesh, F) == normal_noise(face_neighbourhood(mesh, F)), field for field).
+// This is how a region of an edit is measured before (or without) building the edited mesh
+// (geom/mesh_edit.h, new_faces_neighbourhood).
+struct FaceNeighbourhood {
+  struct Face {
+    std::array<Vec3, 3> corners;
+    // Per edge k (corners[k] -> corners[k + 1]): the index in `faces` of the face across it, or
+    // -1 (a boundary edge). Read for members only.
+    std::array<int, 3> across{-1, -1, -1};
+  };
+  std::vector<Face> faces;  // F first (the order of the sums: a mesh's face index order), then
+                            // the faces next to F that are not in it (their normals are read)
+  std::size_t members = 0;  // |F|
+};
+// F's neighbourhood in the mesh: F ascending by face index, then its neighbours. Throws as
+// normal_noise does.
+FaceNeighbourhood face_neighbourhood(const Mesh& mesh, std::span<const FaceHandle> faces);
+// Throws std::invalid_argument for an inconsistent neighbourhood (an index out of range).
+NoiseMetrics normal_noise(const FaceNeighbourhood& neighbourhood, const NoiseOptions& options = {});
 
 // Deviation of F from the exact surface it samples.
 struct ReferenceMetrics {
@@ -104,9 +137,11 @@ struct QualityMetrics {
   std::size_t degenerate_faces = 0;  // zero-area faces of F, left out of both figures
   Statistics min_angle_degrees;      // per face: its smallest interior angle
   Statistics aspect_ratio;
+  friend bool operator==(const QualityMetrics&, const QualityMetrics&) = default;
 };
 QualityMetrics triangle_quality(const Mesh& mesh, std::span<const FaceHandle> faces);
 QualityMetrics triangle_quality(const Mesh& mesh);
+QualityMetrics triangle_quality(const FaceNeighbourhood& neighbourhood);  // over its members
 
 // Element counts of the whole mesh (deleted elements not counted).
 struct MeshCounts {

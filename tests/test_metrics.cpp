@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -11,6 +12,7 @@
 #include "geom/io.h"
 #include "geom/metrics.h"
 #include "geom/shapes.h"
+#include "geom/validate.h"
 
 using namespace fishbone::geom;
 
@@ -268,6 +270,77 @@ TEST_CASE("metrics: a face set is a set: order and duplicates do not change the 
   CHECK(first.roughness == second.roughness);
   CHECK(first.normal_jump.mean == second.normal_jump.mean);
   CHECK(first.normal_jump_histogram.counts == second.normal_jump_histogram.counts);
+}
+
+TEST_CASE("metrics: a face reads the same from any first corner, so its mesh may list it either way") {
+  ShapeOptions options;
+  options.sampling = Sampling::random;
+  options.faces = 3000;
+  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+    options.seed = seed;
+    const Mesh mesh = blend_box({}, options).mesh;
+    // The same faces, in the same order, each listed from another corner.
+    std::mt19937_64 engine(seed);
+    IndexedTriangles soup;
+    for (const VertexHandle v : mesh.vertices()) soup.points.push_back(mesh.point(v));
+    for (const FaceHandle f : mesh.faces()) {
+      std::array<int, 3> t{};
+      std::size_t k = 0;
+      for (const VertexHandle v : mesh.fv_range(f)) t[k++] = v.idx();
+      std::rotate(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(engine() % 3), t.end());
+      soup.triangles.push_back(t);
+    }
+    const BuiltMesh rotated = build_mesh(soup);
+    REQUIRE(rotated.mesh.n_faces() == mesh.n_faces());
+    std::vector<FaceHandle> region;
+    for (int f = 100; f < 900; f += 2) region.push_back(FaceHandle(f));
+    CHECK(normal_noise(rotated.mesh) == normal_noise(mesh));
+    CHECK(normal_noise(rotated.mesh, region) == normal_noise(mesh, region));
+    CHECK(triangle_quality(rotated.mesh, region) == triangle_quality(mesh, region));
+    CHECK(mean_curvatures(rotated.mesh) == mean_curvatures(mesh));
+    for (const FaceHandle f : region) CHECK(mean_curvature(mesh, f) == mean_curvatures(mesh)[static_cast<std::size_t>(f.idx())]);
+    // An edge's jump is the same bits whichever way its first halfedge runs (faces listed in
+    // the reverse order create most edges the other way round).
+    std::reverse(soup.triangles.begin(), soup.triangles.end());
+    const BuiltMesh reversed_mesh = build_mesh(soup);
+    const Mesh& other = reversed_mesh.mesh;
+    std::size_t reversed = 0, differ = 0;
+    for (const EdgeHandle e : mesh.edges()) {
+      const HalfedgeHandle h = mesh.halfedge_handle(e, 0);
+      const HalfedgeHandle g = other.find_halfedge(mesh.from_vertex_handle(h), mesh.to_vertex_handle(h));
+      REQUIRE(g.is_valid());
+      reversed += other.halfedge_handle(other.edge_handle(g), 0) != g;
+      differ += normal_jump(other, other.edge_handle(g)) != normal_jump(mesh, e);
+    }
+    CHECK(reversed > 0);
+    CHECK(differ == 0);
+
+    // A region's neighbourhood gives the mesh's figures, bit for bit; so does the whole mesh.
+    const FaceNeighbourhood around = face_neighbourhood(mesh, region);
+    CHECK(around.members == region.size());
+    CHECK(around.faces.size() > around.members);  // the faces next to the region
+    CHECK(normal_noise(around) == normal_noise(mesh, region));
+    CHECK(triangle_quality(around) == triangle_quality(mesh, region));
+    std::vector<FaceHandle> all(mesh.faces().begin(), mesh.faces().end());
+    const FaceNeighbourhood whole = face_neighbourhood(mesh, all);
+    CHECK(whole.faces.size() == whole.members);
+    CHECK(normal_noise(whole) == normal_noise(mesh));
+  }
+}
+
+TEST_CASE("metrics: an inconsistent face neighbourhood is rejected") {
+  FaceNeighbourhood n;
+  n.faces.push_back({{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)}, {-1, 3, -1}});
+  n.members = 1;
+  CHECK_THROWS_AS(normal_noise(n), std::invalid_argument);
+  n.faces[0].across = {-1, 0, -1};  // itself
+  CHECK_THROWS_AS(normal_noise(n), std::invalid_argument);
+  n.members = 2;
+  CHECK_THROWS_AS(triangle_quality(n), std::invalid_argument);
+  n.members = 1;
+  n.faces[0].across = {-1, -1, -1};
+  CHECK(normal_noise(n).faces == 1);
+  CHECK(normal_noise(n).normal_noise == 0);
 }
 
 TEST_CASE("metrics: interior edges of a region, histogram bins") {

@@ -108,13 +108,19 @@ class Editor {
         in_place_(&target == &result),
         target_vertices_(static_cast<int>(target.n_vertices())) {}
 
-  ReplacedMesh run() {
+  // Every check, and where every element of the result goes; nothing is written.
+  ReplacedMesh plan() {
     check_arguments();
     claim_slots();
     collect_vertices();
     for (std::size_t l = 0; l < ids_.size(); ++l) check_fan(l);
     plan_edges();
     allocate_elements();
+    return summary();
+  }
+
+  ReplacedMesh run() {
+    ReplacedMesh planned = plan();
     copy_target();
     write_vertices_and_faces();
     write_new_edges();
@@ -126,7 +132,7 @@ class Editor {
     for (const auto& [from, to] : vertices_.moves) move_vertex(from, to);
     result_.resize(static_cast<std::size_t>(vertices_.size), static_cast<std::size_t>(edges_.size),
                    static_cast<std::size_t>(faces_.size));
-    return summary();
+    return planned;
   }
 
  private:
@@ -491,6 +497,9 @@ class Editor {
     r.vertices = changes(removed_vertices_, vertices_);
     r.edges = changes(deleted_edges_, edges_);
     r.faces = changes(removed_faces_, faces_);
+    r.vertex_count = static_cast<std::size_t>(vertices_.size);
+    r.edge_count = static_cast<std::size_t>(edges_.size);
+    r.face_count = static_cast<std::size_t>(faces_.size);
     return r;
   }
 
@@ -550,6 +559,78 @@ ReplacedMesh replace_faces(const Mesh& target, const FaceReplacement& edit, Mesh
 
 ReplacedMesh replace_faces_in_place(Mesh& mesh, const FaceReplacement& edit) {
   return Editor(mesh, edit, mesh).run();
+}
+
+ReplacedMesh plan_replace_faces(const Mesh& target, const FaceReplacement& edit) {
+  Mesh unused;  // empty: the editor only reads the target when it plans
+  return Editor(target, edit, unused).plan();
+}
+
+FaceNeighbourhood new_faces_neighbourhood(const Mesh& target, const FaceReplacement& edit,
+                                          const ReplacedMesh& layout, std::size_t first) {
+  const std::size_t count = edit.new_triangles.size();
+  if (first > count || layout.new_faces.size() != count)
+    throw std::invalid_argument(fmt::format(
+        "new_faces_neighbourhood: {} new triangles, a layout of {} faces, triangles from {} on",
+        count, layout.new_faces.size(), first));
+  const int n = static_cast<int>(target.n_vertices());
+  const auto point = [&](int id) {
+    return id < n ? target.point(vertex_at(id)) : edit.new_points[static_cast<std::size_t>(id - n)];
+  };
+  std::unordered_map<std::uint64_t, std::size_t> triangle_with;  // directed edge -> triangle
+  triangle_with.reserve(3 * count);
+  for (std::size_t t = 0; t < count; ++t)
+    for (std::size_t k = 0; k < 3; ++k)
+      triangle_with.emplace(pair_key(edit.new_triangles[t][k], edit.new_triangles[t][(k + 1) % 3]), t);
+
+  // The members in the result's face order, then the faces across their edges.
+  std::vector<std::size_t> members;
+  for (std::size_t t = first; t < count; ++t) members.push_back(t);
+  std::sort(members.begin(), members.end(), [&](std::size_t a, std::size_t b) {
+    return layout.new_faces[a].idx() < layout.new_faces[b].idx();
+  });
+  FaceNeighbourhood result;
+  result.members = members.size();
+  // Key of a face: a new triangle t as t, a target face f as -1 - f.
+  std::unordered_map<long, int> position;
+  const auto new_triangle = [&](std::size_t t) {
+    FaceNeighbourhood::Face face;
+    for (std::size_t k = 0; k < 3; ++k) face.corners[k] = point(edit.new_triangles[t][k]);
+    return face;
+  };
+  for (const std::size_t t : members) {
+    position.emplace(static_cast<long>(t), static_cast<int>(result.faces.size()));
+    result.faces.push_back(new_triangle(t));
+  }
+  const auto across = [&](int a, int b) -> int {
+    if (const auto it = triangle_with.find(pair_key(b, a)); it != triangle_with.end()) {
+      const auto [at, added] = position.emplace(static_cast<long>(it->second),
+                                                static_cast<int>(result.faces.size()));
+      if (added) result.faces.push_back(new_triangle(it->second));
+      return at->second;
+    }
+    if (a >= n || b >= n) return -1;
+    const HalfedgeHandle h = target.find_halfedge(vertex_at(b), vertex_at(a));
+    const FaceHandle f = h.is_valid() ? target.face_handle(h) : FaceHandle();
+    if (!f.is_valid() || layout.faces(f.idx()) < 0) return -1;  // removed by the edit
+    const auto [at, added] = position.emplace(-1L - f.idx(), static_cast<int>(result.faces.size()));
+    if (added) {
+      FaceNeighbourhood::Face face;
+      HalfedgeHandle g = target.halfedge_handle(f);
+      for (std::size_t k = 0; k < 3; ++k, g = target.next_halfedge_handle(g))
+        face.corners[k] = target.point(target.from_vertex_handle(g));
+      result.faces.push_back(face);
+    }
+    return at->second;
+  };
+  for (std::size_t p = 0; p < members.size(); ++p) {
+    const auto& t = edit.new_triangles[members[p]];
+    for (std::size_t k = 0; k < 3; ++k) {
+      const int q = across(t[k], t[(k + 1) % 3]);
+      result.faces[p].across[k] = q;
+    }
+  }
+  return result;
 }
 
 }  // namespace fishbone::geom

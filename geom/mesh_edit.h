@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "geom/mesh.h"
+#include "geom/metrics.h"
 
 namespace fishbone::geom {
 
@@ -45,6 +46,7 @@ struct ReplacedMesh {
   std::vector<VertexHandle> new_vertices;   // of each new point; invalid for a point that no
                                             // new triangle uses (it is left out)
   IndexChanges vertices, edges, faces;      // where the target's elements went
+  std::size_t vertex_count = 0, edge_count = 0, face_count = 0;  // the result's
 
   // A target element's handle in the result (invalid if it was removed).
   VertexHandle vertex(VertexHandle target_vertex) const;
@@ -78,5 +80,20 @@ ReplacedMesh replace_faces(const Mesh& target, const FaceReplacement& edit, Mesh
 // result (element for element) and same exceptions as replace_faces; on a throw `mesh` is
 // unchanged (every check runs before the first write).
 ReplacedMesh replace_faces_in_place(Mesh& mesh, const FaceReplacement& edit);
+
+// Where replace_faces(target, edit, result) would put every element, element for element, and
+// the same exceptions, without building the result: O(k log k), no copy. An edit it accepts
+// replace_faces builds without a complaint, so a caller can check an edit now and build it
+// later (or never: stdlib's stitched meshes are built when something needs the whole mesh).
+ReplacedMesh plan_replace_faces(const Mesh& target, const FaceReplacement& edit);
+
+// The new triangles edit.new_triangles[first..] as the faces of the result that
+// replace_faces(target, edit, ...) would build, with the faces next to them (geom/metrics.h):
+// their noise and quality there, without building the result. `layout` is the edit's
+// (plan_replace_faces or replace_faces). The members come in the result's face order, so the
+// figures are the same bits as normal_noise(result, those faces). O(k) in the edit's size.
+// Throws std::invalid_argument for a layout that is not the edit's size or `first` beyond it.
+FaceNeighbourhood new_faces_neighbourhood(const Mesh& target, const FaceReplacement& edit,
+                                          const ReplacedMesh& layout, std::size_t first = 0);
 
 }  // namespace fishbone::geom

@@ -1,8 +1,9 @@
 // Replacing faces of a mesh in place (geom/mesh_edit.h): over closed and open shapes and several
 // seeds, a removed disk re-triangulated in several ways gives a valid mesh equal (as a set of
 // triangles) to assemble_mesh of the same triangle list, with fully consistent halfedges and
-// untouched elements at their indices; bad edits throw and leave the target alone; an empty edit
-// copies the target exactly.
+// untouched elements at their indices; planning gives the same layout without building, and the
+// new faces' figures read from the edit are the built result's; bad edits throw and leave the
+// target alone; an empty edit copies the target exactly.
 
 #include <catch2/catch.hpp>
 
@@ -20,6 +21,7 @@
 #include "geom/errors.h"
 #include "geom/mesh_assembly.h"
 #include "geom/mesh_edit.h"
+#include "geom/metrics.h"
 #include "geom/random.h"
 #include "geom/shapes.h"
 #include "geom/validate.h"
@@ -293,6 +295,27 @@ void check_edit(const Mesh& target, const FaceReplacement& edit) {
   INFO(connectivity_problem(result));
   REQUIRE(connectivity_problem(result).empty());
 
+  // Planned without building: the same layout, element for element, and the result's sizes.
+  const ReplacedMesh planned = plan_replace_faces(target, edit);
+  CHECK(planned.new_faces == replaced.new_faces);
+  CHECK(planned.new_vertices == replaced.new_vertices);
+  CHECK(planned.vertices.changes == replaced.vertices.changes);
+  CHECK(planned.edges.changes == replaced.edges.changes);
+  CHECK(planned.faces.changes == replaced.faces.changes);
+  CHECK(planned.vertex_count == result.n_vertices());
+  CHECK(planned.edge_count == result.n_edges());
+  CHECK(planned.face_count == result.n_faces());
+  // The new faces' figures read from the edit are the built result's, bit for bit (all of
+  // them, and the second half alone: neighbours that are new faces outside the set).
+  for (const std::size_t first : {std::size_t{0}, edit.new_triangles.size() / 2}) {
+    const FaceNeighbourhood around = new_faces_neighbourhood(target, edit, planned, first);
+    const std::vector<FaceHandle> faces(replaced.new_faces.begin() + static_cast<std::ptrdiff_t>(first),
+                                        replaced.new_faces.end());
+    CHECK(around.members == faces.size());
+    CHECK(normal_noise(around) == normal_noise(result, faces));
+    CHECK(triangle_quality(around) == triangle_quality(result, faces));
+  }
+
   const ValidationReport in = validate(target), out = validate(result);
   CHECK(out.manifold);
   CHECK(out.closed == in.closed);
@@ -499,6 +522,7 @@ TEST_CASE("mesh_edit: bad edits throw, naming a point, and leave target and resu
     Mesh in_place(mesh);
     CHECK_THROWS_AS(replace_faces_in_place(in_place, edit), GeometryError);
     CHECK(identical(in_place, before));
+    CHECK_THROWS_WITH(plan_replace_faces(mesh, edit), Catch::Contains(what));
   };
   const auto invalid = [&](const FaceReplacement& edit) {
     Mesh result;
@@ -508,6 +532,7 @@ TEST_CASE("mesh_edit: bad edits throw, naming a point, and leave target and resu
     Mesh in_place(mesh);
     CHECK_THROWS_AS(replace_faces_in_place(in_place, edit), std::invalid_argument);
     CHECK(identical(in_place, before));
+    CHECK_THROWS_AS(plan_replace_faces(mesh, edit), std::invalid_argument);
   };
 
   FaceReplacement edit;

@@ -49,6 +49,7 @@ struct CutPoint {
   Vec3 position{0, 0, 0};  // where the point's new vertex goes, unless the point is (or snaps
                            // onto) an existing vertex or snaps onto an edge (step 1)
   std::size_t piece = 0;   // the caller's name for the part of the loop the point belongs to
+  friend bool operator==(const CutPoint&, const CutPoint&) = default;
 };
 
 struct RegionCutOptions {

@@ -400,37 +400,68 @@ void append_outer(std::vector<GridSample>& row, const Mesh& mesh, const Rib& rib
   }
 }
 
-// The profile's interior samples (between P1 and P2, both excluded), blended with the source rib
-// at the same arc-length fraction by weight w (w = 1: the profile).
-void append_profile(std::vector<GridSample>& row, const Mesh& mesh, const Rib& rib, double a,
-                    double b, const RibPlane& plane, const std::vector<Vec2>& points, double w) {
+// The profile's interior samples (between P1 and P2, both excluded), at u = a + (b - a) * (arc
+// length fraction along the sampled profile).
+void append_profile(std::vector<GridSample>& row, double a, double b, const RibPlane& plane,
+                    const std::vector<Vec2>& points) {
   std::vector<double> along{0};
   for (std::size_t k = 1; k < points.size(); ++k)
     along.push_back(along.back() + (points[k] - points[k - 1]).norm());
-  for (std::size_t k = 1; k + 1 < points.size(); ++k) {
-    const double u = a + (b - a) * (along[k] / along.back());
-    if (w == 0) {
-      row.push_back(sample_at(mesh, rib, u));
-      continue;
-    }
-    const Vec3 profile = to_space_point(plane, points[k]);
-    const Vec3 position =
-        w == 1 ? profile : rib.position_at(u) + w * (profile - rib.position_at(u));
-    row.push_back(GridSample{u, position, off_source()});
-  }
+  for (std::size_t k = 1; k + 1 < points.size(); ++k)
+    row.push_back(GridSample{a + (b - a) * (along[k] / along.back()),
+                             to_space_point(plane, points[k]), off_source()});
 }
 
+// The rib's row as resampling gives it: equal arc-length steps between the boundary columns
+// (geom/grid.cpp's formula, bit for bit: a resampled grid's row is reproduced exactly).
+std::vector<GridSample> source_row(const Mesh& mesh, const Rib& rib, const Grid& grid,
+                                   std::size_t i) {
+  const std::size_t m = grid.sample_count;
+  const double last = static_cast<double>(m - 1);
+  const double a = grid.at(i, 0).u, b = grid.at(i, m - 1).u;
+  std::vector<GridSample> row{grid.at(i, 0)};
+  for (std::size_t j = 1; j + 1 < m; ++j) {
+    const double s = static_cast<double>(j) / last;
+    row.push_back(sample_at(mesh, rib, (1.0 - s) * a + s * b));
+  }
+  row.push_back(grid.at(i, m - 1));
+  return row;
+}
+
+// The profile's row (weight 1): the outer parts on the rib, the profile between a and b.
+std::vector<GridSample> profile_row(const Mesh& mesh, const Rib& rib, const Grid& grid,
+                                    std::size_t i, double a, double b, const Columns& columns,
+                                    const RibHermite& setup, const std::vector<Vec2>& points) {
+  const std::size_t m = grid.sample_count;
+  std::vector<GridSample> row{grid.at(i, 0)};
+  append_outer(row, mesh, rib, grid.at(i, 0).u, a, columns.first);
+  append_profile(row, a, b, setup.plane, points);
+  row.push_back(sample_at(mesh, rib, b));
+  append_outer(row, mesh, rib, b, grid.at(i, m - 1).u, m - 1 - columns.last);
+  row.back() = grid.at(i, m - 1);  // the boundary column, bit for bit
+  return row;
+}
+
+// Rib i's row under weight w: the source row (w = 0), the profile row (w = 1), or between them
+// sample for sample: u blends, a sample on the source in the profile row stays on the rib at
+// the blended u, a profile sample q becomes o + w (q - o) with o the rib's point there.
 std::vector<GridSample> reshaped_row(const Mesh& mesh, const Rib& rib, const Grid& grid,
                                      std::size_t i, double a, double b, const Columns& columns,
                                      const RibHermite& setup, const std::vector<Vec2>& points,
                                      double w) {
-  const std::size_t m = grid.sample_count;
-  std::vector<GridSample> row{grid.at(i, 0)};
-  append_outer(row, mesh, rib, grid.at(i, 0).u, a, columns.first);
-  append_profile(row, mesh, rib, a, b, setup.plane, points, w);
-  row.push_back(sample_at(mesh, rib, b));
-  append_outer(row, mesh, rib, b, grid.at(i, m - 1).u, m - 1 - columns.last);
-  row.back() = grid.at(i, m - 1);  // the boundary column, bit for bit
+  if (w == 0) return source_row(mesh, rib, grid, i);
+  std::vector<GridSample> row = profile_row(mesh, rib, grid, i, a, b, columns, setup, points);
+  if (w == 1) return row;
+  const std::vector<GridSample> source = source_row(mesh, rib, grid, i);
+  for (std::size_t j = 1; j + 1 < row.size(); ++j) {
+    const double u = (1 - w) * source[j].u + w * row[j].u;
+    if (is_on_source(row[j])) {
+      row[j] = sample_at(mesh, rib, u);
+      continue;
+    }
+    const Vec3 o = rib.position_at(u);
+    row[j] = GridSample{u, o + w * (row[j].position - o), off_source()};
+  }
   return row;
 }
 

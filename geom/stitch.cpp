@@ -82,6 +82,7 @@ struct TargetSample {
 };
 
 struct TargetFrame {
+  MeshIdentity identity;  // the target's
   bool same = true;
   Rib first, last;  // end ribs on the target
   double farthest = 0;
@@ -181,7 +182,8 @@ TargetFrame target_frame(const Mesh& target, const Grid& grid,
                          const std::vector<std::vector<Step>>& loops,
                          const StitchOptions& options) {
   TargetFrame frame;
-  frame.same = identify(target) == grid.source;
+  frame.identity = options.target_identity ? *options.target_identity : identify(target);
+  frame.same = frame.identity == grid.source;
   const std::size_t n = grid.rib_count;
   if (frame.same) {
     frame.first = grid.first_rib;
@@ -321,29 +323,6 @@ std::vector<Triangle> fan_split(const std::vector<Triangle>& triangles,
   return result;
 }
 
-// The result: a copy of the target with the replaced faces swapped for the triangles of the
-// soup (the cut pieces, then from `patch_from` on the patch), edited locally
-// (geom/mesh_edit.h: the untouched faces keep their places, no pass over the whole mesh but
-// the copy). Points the triangles do not use are left out.
-StitchResult build(const Mesh& target, const RegionCut& cut, std::size_t patch_from) {
-  const IndexedTriangles& soup = cut.outside;
-  FaceReplacement edit;
-  edit.removed = cut.replaced_faces;
-  edit.new_points = soup.points;  // the new vertices only (list_untouched is off)
-  edit.new_triangles = soup.triangles;
-  StitchResult result;
-  ReplacedMesh replaced;
-  try {
-    replaced = replace_faces(target, edit, result.mesh);
-  } catch (const std::exception& error) {
-    // The edit is made from the cut's own lists: any complaint is a bug here, not bad input.
-    throw GeometryError(fmt::format("stitch: internal error: {}", error.what()));
-  }
-  result.patch_faces.assign(replaced.new_faces.begin() + static_cast<std::ptrdiff_t>(patch_from),
-                            replaced.new_faces.end());
-  return result;
-}
-
 struct Welded {
   std::map<std::pair<int, int>, std::vector<int>> crossings;  // boundary edge -> fan points
   std::vector<seam::SeamStep> steps;                          // the same, in loop order
@@ -451,7 +430,10 @@ Embedded embed_and_cut(const Mesh& target, const Grid& grid, const StitchOptions
   cut_options.extra_points = grid.samples.size();
   cut_options.extra_triangles = 4 * grid.rib_count * grid.sample_count;  // patch, fans, seam
   cut_options.list_untouched = false;
-  e.cut = cut_region(target, e.path.loops, cut_options);
+  const auto compute = [&] { return cut_region(target, e.path.loops, cut_options); };
+  e.cut = options.memo != nullptr
+              ? options.memo->cut(e.frame.identity, e.path.loops, options.snap, compute)
+              : compute();
   return e;
 }
 
@@ -462,7 +444,7 @@ std::vector<FaceHandle> stitch_region(const Mesh& target, const Grid& grid,
   return embed_and_cut(target, grid, options).cut.removed_faces;
 }
 
-StitchResult stitch(const Mesh& target, const Grid& grid, const StitchOptions& options) {
+StitchPlan plan_stitch(const Mesh& target, const Grid& grid, const StitchOptions& options) {
   Embedded embedded = embed_and_cut(target, grid, options);
   const auto& loops = embedded.loops;
   const TargetFrame& frame = embedded.frame;
@@ -481,14 +463,102 @@ StitchResult stitch(const Mesh& target, const Grid& grid, const StitchOptions& o
   const std::size_t patch_from = soup.triangles.size();
   for (const Triangle& t : fan_split(patch, welded.crossings)) soup.triangles.push_back(t);
 
-  StitchResult result = build(target, cut, patch_from);
-  result.removed_faces = std::move(cut.removed_faces);
-  result.same_mesh = frame.same;
-  result.boundary_crossings = crossings;
-  result.fanned_crossings = fanned;
-  result.snapped_points = cut.snapped_points;
-  result.max_projection_distance = frame.farthest;
+  // The result is the target with the replaced faces swapped for the soup's triangles (the cut
+  // pieces, then from `patch_from` on the patch), edited locally (geom/mesh_edit.h). Points the
+  // triangles do not use are left out.
+  StitchPlan plan;
+  plan.edit.removed = cut.replaced_faces;
+  plan.edit.new_points = std::move(soup.points);  // the new vertices only (list_untouched is off)
+  plan.edit.new_triangles = std::move(soup.triangles);
+  plan.patch_from = patch_from;
+  try {
+    const auto compute = [&] { return plan_replace_faces(target, plan.edit); };
+    plan.layout = options.memo != nullptr
+                      ? options.memo->layout(embedded.frame.identity, plan.edit, compute)
+                      : compute();
+  } catch (const std::exception& error) {
+    // The edit is made from the cut's own lists: any complaint is a bug here, not bad input.
+    throw GeometryError(fmt::format("stitch: internal error: {}", error.what()));
+  }
+  plan.removed_faces = std::move(cut.removed_faces);
+  plan.same_mesh = frame.same;
+  plan.boundary_crossings = crossings;
+  plan.fanned_crossings = fanned;
+  plan.snapped_points = cut.snapped_points;
+  plan.max_projection_distance = frame.farthest;
+  return plan;
+}
+
+void build_stitch(const Mesh& target, const StitchPlan& plan, Mesh& result) {
+  try {
+    replace_faces(target, plan.edit, result);
+  } catch (const std::exception& error) {
+    throw GeometryError(fmt::format("stitch: internal error: {}", error.what()));
+  }
+}
+
+StitchResult stitch(const Mesh& target, const Grid& grid, const StitchOptions& options) {
+  StitchPlan plan = plan_stitch(target, grid, options);
+  StitchResult result;
+  build_stitch(target, plan, result.mesh);
+  result.patch_faces = plan.patch_faces();
+  result.removed_faces = std::move(plan.removed_faces);
+  result.same_mesh = plan.same_mesh;
+  result.boundary_crossings = plan.boundary_crossings;
+  result.fanned_crossings = plan.fanned_crossings;
+  result.snapped_points = plan.snapped_points;
+  result.max_projection_distance = plan.max_projection_distance;
   return result;
+}
+
+struct StitchMemo::CutEntry {
+  MeshIdentity target;
+  std::vector<std::vector<CutPoint>> loops;
+  double snap = 0;
+  RegionCut cut;
+};
+
+struct StitchMemo::LayoutEntry {
+  MeshIdentity target;
+  std::vector<FaceHandle> removed;
+  std::size_t new_points = 0;
+  std::vector<std::array<int, 3>> new_triangles;
+  ReplacedMesh layout;
+};
+
+StitchMemo::StitchMemo() = default;
+StitchMemo::~StitchMemo() = default;
+
+RegionCut StitchMemo::cut(const MeshIdentity& target,
+                          const std::vector<std::vector<CutPoint>>& loops, double snap,
+                          const std::function<RegionCut()>& compute) {
+  if (cut_ != nullptr && cut_->target == target && cut_->snap == snap && cut_->loops == loops) {
+    ++cut_hits_;
+    return cut_->cut;
+  }
+  cut_.reset();
+  RegionCut cut = compute();
+  cut_ = std::make_unique<CutEntry>(CutEntry{target, loops, snap, cut});
+  return cut;
+}
+
+ReplacedMesh StitchMemo::layout(const MeshIdentity& target, const FaceReplacement& edit,
+                                const std::function<ReplacedMesh()>& compute) {
+  if (layout_ != nullptr && layout_->target == target &&
+      layout_->new_points == edit.new_points.size() && layout_->removed == edit.removed &&
+      layout_->new_triangles == edit.new_triangles) {
+    ++layout_hits_;
+    return layout_->layout;
+  }
+  layout_.reset();
+  ReplacedMesh layout = compute();
+  layout_ = std::make_unique<LayoutEntry>(
+      LayoutEntry{target, edit.removed, edit.new_points.size(), edit.new_triangles, layout});
+  return layout;
+}
+
+std::vector<FaceHandle> StitchPlan::patch_faces() const {
+  return {layout.new_faces.begin() + static_cast<std::ptrdiff_t>(patch_from), layout.new_faces.end()};
 }
 
 }  // namespace fishbone::geom

@@ -38,14 +38,21 @@
 // target outside the patch are kept.
 
 #include <cstddef>
+#include <functional>
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include "geom/face_locator.h"
 #include "geom/grid.h"
 #include "geom/mesh.h"
+#include "geom/mesh_cut.h"
+#include "geom/mesh_edit.h"
 #include "geom/patch.h"
 
 namespace fishbone::geom {
+
+class StitchMemo;
 
 struct StitchOptions {
   PatchOptions patch;  // how the grid is triangulated
@@ -58,6 +65,47 @@ struct StitchOptions {
   // Keep every crossing on the seam and fan the patch at them (DESIGN.md's step 5 as written;
   // raises the patch's normal noise, see docs/method-grid-stitch.md).
   bool fan_crossings = false;
+  // The target's identity (geom/grid.h, identify), when the caller knows it: identify hashes the
+  // whole target (O(n)), the rest of a stitch into the same mesh costs O(region).
+  std::optional<MeshIdentity> target_identity;
+  // What the previous stitch into this target left to reuse (see StitchMemo); null: nothing.
+  StitchMemo* memo = nullptr;
+};
+
+// What plan_stitch can reuse from the previous stitch into the same target: the cut along a
+// boundary that has not changed (steps 3-4: O(region)), and the edit's layout when the edit
+// removes the same faces and adds the same triangles (plan_replace_faces: O(region)). Design
+// variants keep the boundary (reshape with a taper moves interior samples only), so with a memo
+// a re-stitch costs O(patch + boundary). A hit is recognised exactly (the target's identity,
+// every cut point's surface point, position and piece, the snap; the removed faces, the number
+// of new points and every triangle), so a plan made with a memo equals the plan made without.
+// Holds the most recent cut and layout (a few MB for a region of 100k faces). Not thread-safe:
+// calls sharing a memo must not overlap.
+class StitchMemo {
+ public:
+  StitchMemo();
+  ~StitchMemo();
+  StitchMemo(const StitchMemo&) = delete;
+  StitchMemo& operator=(const StitchMemo&) = delete;
+
+  // The cut of the target along `loops` with `snap`: the memo's if it has this one, else
+  // compute() (remembered if it returns).
+  RegionCut cut(const MeshIdentity& target, const std::vector<std::vector<CutPoint>>& loops,
+                double snap, const std::function<RegionCut()>& compute);
+  // The layout of `edit` on the target: the memo's if the edit is the same but for its points'
+  // positions, else compute().
+  ReplacedMesh layout(const MeshIdentity& target, const FaceReplacement& edit,
+                      const std::function<ReplacedMesh()>& compute);
+
+  std::size_t cut_hits() const { return cut_hits_; }
+  std::size_t layout_hits() const { return layout_hits_; }
+
+ private:
+  struct CutEntry;
+  struct LayoutEntry;
+  std::unique_ptr<CutEntry> cut_;
+  std::unique_ptr<LayoutEntry> layout_;
+  std::size_t cut_hits_ = 0, layout_hits_ = 0;
 };
 
 struct StitchResult {
@@ -72,7 +120,32 @@ struct StitchResult {
   double max_projection_distance = 0;     // another target: the farthest boundary sample
 };
 
-// The target with the grid's patch stitched in. Throws GeometryError in geometric terms:
+// A stitch worked out but not built: the edit that turns the target into the result
+// (geom/mesh_edit.h), checked (plan_replace_faces), and where the result's elements will be.
+// build_stitch makes the result from it; the patch's faces and noise are known without it
+// (new_faces_neighbourhood(target, edit, layout, patch_from)). Planning costs O(region) (plus
+// identify(target) unless options.target_identity is given), building adds the copy (O(n)).
+struct StitchPlan {
+  FaceReplacement edit;  // removed: the faces inside the boundary and the cut ones; new: the cut
+                         // pieces, then from patch_from on the patch's triangles (fans included)
+  std::size_t patch_from = 0;
+  ReplacedMesh layout;                    // of the edit
+  std::vector<FaceHandle> removed_faces;  // as StitchResult::removed_faces
+  bool same_mesh = false;
+  std::size_t boundary_crossings = 0;
+  std::size_t fanned_crossings = 0;
+  std::size_t snapped_points = 0;
+  double max_projection_distance = 0;
+  std::vector<FaceHandle> patch_faces() const;  // the result's faces made from the patch
+};
+
+// Steps 1-6 without building the result. Throws as stitch does (every complaint comes here).
+StitchPlan plan_stitch(const Mesh& target, const Grid& grid, const StitchOptions& options = {});
+// Fills `result` (empty) with the target edited by the plan (plan made on this target).
+void build_stitch(const Mesh& target, const StitchPlan& plan, Mesh& result);
+
+// The target with the grid's patch stitched in: plan_stitch and build_stitch. Throws
+// GeometryError in geometric terms:
 //  - another target that does not contain the region ("the target mesh does not contain the
 //    region: boundary sample (rib 14, trajectory a) at (x, y, z) is 0.37 from the target in its
 //    rib's plane; at most 0.02 is allowed (max_distance)");

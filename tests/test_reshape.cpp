@@ -607,7 +607,7 @@ TEST_CASE("reshape: other errors say what would work") {
 // ---------------------------------------------------------------------------------------------
 // Options
 
-TEST_CASE("reshape: a taper keeps the end ribs on the source and fades the edit in") {
+TEST_CASE("reshape: a taper keeps the end ribs of the grid, bit for bit, and fades the edit in") {
   const Setup s = crease_setup(90, {6000, Sampling::random, 9});
   ReshapeOptions options;
   options.taper = 4;
@@ -622,7 +622,21 @@ TEST_CASE("reshape: a taper keeps the end ribs on the source and fades the edit 
       const GridSample& sample = result.grid.at(i, j);
       CHECK(is_on_source(sample));
       CHECK(sample.position == s.ribs.ribs[i].position_at(sample.u));
+      // The resampled grid's own samples: every radius keeps the patch's whole boundary.
+      CHECK(sample.u == s.grid.at(i, j).u);
+      CHECK(sample.position == s.grid.at(i, j).position);
+      CHECK(sample.where == s.grid.at(i, j).where);
     }
+  // Between: u blends from the grid's to the profile's row; outer samples stay on the rib.
+  const ReshapeResult full = reshape(s.mesh, s.ribs, s.grid, s.a, s.b, fillet(0.3));
+  for (std::size_t j = 1; j + 1 < m; ++j) {
+    const GridSample& half = result.grid.at(2, j);  // w = 0.5
+    CHECK(half.u == Approx(0.5 * s.grid.at(2, j).u + 0.5 * full.grid.at(2, j).u).margin(1e-12));
+    if (j < result.first_column) {
+      CHECK(is_on_source(half));
+      CHECK(half.position == s.ribs.ribs[2].position_at(half.u));
+    }
+  }
   // Fully weighted ribs follow the profile exactly; the arc's middle sinks monotonically as the
   // weight grows (the crease's corner is the highest point).
   const std::size_t middle = (result.element_columns[1] + result.element_columns[2]) / 2;

@@ -18,6 +18,8 @@
 #include "geom/mesh_cut.h"
 #include "geom/metrics.h"
 #include "geom/patch.h"
+#include "geom/profile.h"
+#include "geom/reshape.h"
 #include "geom/ribs.h"
 #include "geom/shapes.h"
 #include "geom/stitch.h"
@@ -359,6 +361,82 @@ TEST_CASE("stitch: the same inputs give the same mesh, bit for bit") {
   CHECK(a.removed_faces == b.removed_faces);
   // stitch_region names the same faces without building the result.
   CHECK(stitch_region(setup.shape.mesh, setup.grid) == a.removed_faces);
+}
+
+namespace {
+
+void check_same_plan(const StitchPlan& a, const StitchPlan& b) {
+  CHECK(a.edit.removed == b.edit.removed);
+  CHECK(a.edit.new_points == b.edit.new_points);
+  CHECK(a.edit.new_triangles == b.edit.new_triangles);
+  CHECK(a.patch_from == b.patch_from);
+  CHECK(a.layout.new_faces == b.layout.new_faces);
+  CHECK(a.layout.new_vertices == b.layout.new_vertices);
+  CHECK(a.layout.vertices.changes == b.layout.vertices.changes);
+  CHECK(a.layout.edges.changes == b.layout.edges.changes);
+  CHECK(a.layout.faces.changes == b.layout.faces.changes);
+  CHECK(a.removed_faces == b.removed_faces);
+  CHECK(a.boundary_crossings == b.boundary_crossings);
+  CHECK(a.fanned_crossings == b.fanned_crossings);
+  CHECK(a.snapped_points == b.snapped_points);
+}
+
+}  // namespace
+
+TEST_CASE("stitch: a plan is the stitch without the build, and a memo reuses an unchanged cut") {
+  const EdgeCase setup = blend_edge(20000, 4);
+  const Mesh& mesh = setup.shape.mesh;
+  const std::vector<double> a(setup.ribs.ribs.size(), -0.375), b(setup.ribs.ribs.size(), 0.375);
+  ReshapeOptions taper;
+  taper.taper = 1;
+  std::vector<Grid> variants{setup.grid};
+  for (const double radius : {0.25, 0.3, 0.2})
+    variants.push_back(reshape(mesh, setup.ribs, setup.grid, a, b, fillet(radius), taper).grid);
+
+  StitchMemo memo;
+  StitchOptions with_memo;
+  with_memo.memo = &memo;
+  with_memo.target_identity = identify(mesh);
+  for (const Grid& grid : variants) {
+    const StitchResult plain = stitch(mesh, grid);
+    const StitchPlan plan = plan_stitch(mesh, grid);
+    CHECK(plan.patch_faces() == plain.patch_faces);
+    CHECK(plan.removed_faces == plain.removed_faces);
+    CHECK(plan.layout.face_count == plain.mesh.n_faces());
+    Mesh built;
+    build_stitch(mesh, plan, built);
+    REQUIRE(built.n_vertices() == plain.mesh.n_vertices());
+    REQUIRE(built.n_faces() == plain.mesh.n_faces());
+    std::size_t differ = 0;
+    for (const VertexHandle v : built.vertices()) differ += built.point(v) != plain.mesh.point(v);
+    for (const FaceHandle f : built.faces())
+      differ += face_corners(built, f) != face_corners(plain.mesh, f);
+    CHECK(differ == 0);
+    // The patch's figures from the plan are the built mesh's.
+    CHECK(normal_noise(new_faces_neighbourhood(mesh, plan.edit, plan.layout, plan.patch_from)) ==
+          normal_noise(plain.mesh, plain.patch_faces));
+    // With the memo: the same plan.
+    check_same_plan(plan_stitch(mesh, grid, with_memo), plan);
+  }
+  // Every radius keeps the grid's boundary (the taper keeps the end ribs, reshape the outer
+  // columns), so the cut is made once; the patch's triangles are the same too.
+  CHECK(memo.cut_hits() == variants.size() - 1);
+  CHECK(memo.layout_hits() == variants.size() - 1);
+
+  // Another boundary, or another target with the same boundary points, is cut anew.
+  const std::vector<double> wide_a(setup.ribs.ribs.size(), -0.55), wide_b(setup.ribs.ribs.size(), 0.55);
+  const Grid wide = make_grid(mesh, setup.ribs, wide_a, wide_b, {17});
+  check_same_plan(plan_stitch(mesh, wide, with_memo), plan_stitch(mesh, wide));
+  CHECK(memo.cut_hits() == variants.size() - 1);
+  const EdgeCase other = blend_edge(20000, 5);
+  StitchOptions other_target = with_memo;
+  other_target.target_identity = identify(other.shape.mesh);
+  check_same_plan(plan_stitch(other.shape.mesh, other.grid, other_target),
+                  plan_stitch(other.shape.mesh, other.grid));
+  CHECK(memo.cut_hits() == variants.size() - 1);
+  check_same_plan(plan_stitch(other.shape.mesh, other.grid, other_target),
+                  plan_stitch(other.shape.mesh, other.grid));
+  CHECK(memo.cut_hits() == variants.size());
 }
 
 TEST_CASE("stitch: fans at every crossing (DESIGN.md's step 5) are watertight too") {

@@ -1,19 +1,31 @@
 // Re-evaluation after a parameter change (issue: "a re-evaluation after a radius change on a
 // 1M-face generated mesh, as a fraction of the first evaluation in the same process", goal
 // <= 5%): the LANGUAGE.md script on a blend box of `faces` faces, run once, then run again
-// after `-D radius=...` in the same interpreter; the effects go to a host that writes nothing,
-// so the figures are evaluation only (the `report` expressions included).
+// after `-D radius=...` in the same interpreter, three times.
+//
+// Two passes, each with a fresh interpreter:
+//  1. evaluation: the effects go to a host that writes nothing, so the figures are the
+//     evaluation of the bindings and the `report` expressions (the goal's measure);
+//  2. the whole run: the effects as `fishbone run` makes them (the OBJ, the JSON and the PNG
+//     formatted, rendered and written into a temporary folder). A save or a render needs the
+//     whole stitched mesh, so this pass builds it (a copy of the million faces) and formats it,
+//     in the first run and after every change alike.
 //
 //   bench_reevaluate [faces = 1000000] [ribs = 60] [samples = 17]
 //
-// Prints wall and CPU time of both runs, their ratio, and per binding what the second run
-// evaluated (everything else comes from the cache). Asserts nothing.
+// Prints wall and CPU time of the runs, their ratio, per binding what each run evaluated
+// (everything else comes from the cache), and how often the stitch reused its cut. Asserts
+// nothing.
 
 #include <sys/resource.h>
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include <fmt/format.h>
@@ -22,6 +34,8 @@
 #include "lang/effects.h"
 #include "lang/interpreter.h"
 #include "lang/modules.h"
+#include "stdlib/file_host.h"
+#include "stdlib/objects.h"
 #include "stdlib/stdlib.h"
 
 namespace {
@@ -43,6 +57,12 @@ inner  = [trajectory(ribs, offset(-0.375, from = crest)), trajectory(ribs, offse
 edited = reshape(grid, inner[0], inner[1], fillet(radius))
 result = stitch(part, edited)
 report noise(part, grid), noise(result, edited)
+)";
+
+// The LANGUAGE.md example's effects, for the second pass.
+const char* const effects = R"(save result to "box_rounded.obj"
+save noise(result, edited) to "box_rounded.json"
+render result to "box_rounded.png"
 )";
 
 // Wall time, user and system CPU time, minor page faults. The system time is mostly the kernel
@@ -86,31 +106,26 @@ void print_records(const fishbone::lang::Interpreter& interpreter, bool computed
   }
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// One pass: a first run, then three radius changes, each timed; returns false on a failure.
+bool pass(const char* title, const std::string& text, fishbone::lang::EffectHost& host,
+          const std::string& faces, const std::string& ribs, const std::string& samples,
+          bool goal) {
   using namespace fishbone;
-  const std::string faces = argc > 1 ? argv[1] : "1000000";
-  const std::string ribs = argc > 2 ? argv[2] : "60";
-  const std::string samples = argc > 3 ? argv[3] : "17";
-
   const auto builtins = stdlib::make_builtins();
   lang::MapModuleProvider embedded = stdlib::embedded_modules();
   lang::FolderModuleProvider modules(&embedded);
   lang::Interpreter interpreter(*builtins, modules);
-  lang::NullEffectHost host;
   lang::Diagnostics diagnostics;
   const auto fail = [&](const char* what) {
     std::fprintf(stderr, "bench_reevaluate: %s failed\n%s", what, diagnostics.format().c_str());
-    return 1;
+    return false;
   };
-  if (!interpreter.load("bench.fish", script, ".", diagnostics)) return fail("load");
+  if (!interpreter.load("bench.fish", text, ".", diagnostics)) return fail("load");
   for (const std::string& assignment : {"faces=" + faces, "count=" + ribs, "samples=" + samples})
     if (!interpreter.set_param(assignment, diagnostics)) return fail("-D");
   if (!interpreter.check(diagnostics)) return fail("check");
 
-  std::printf("bench_reevaluate: LANGUAGE.md script, blend box %s faces, %s ribs x %s samples\n",
-              faces.c_str(), ribs.c_str(), samples.c_str());
+  std::printf("%s\n", title);
   bool ok = true;
   const Times first = timed([&] { ok = interpreter.run(host, diagnostics); });
   if (!ok) return fail("first run");
@@ -128,8 +143,46 @@ int main(int argc, char** argv) {
     print_times(("after -D " + assignment).c_str(), again);
     std::printf("  evaluated again (everything else came from the cache):\n");
     print_records(interpreter, true);
-    std::printf("  ratio to the first run: %.1f%% wall, %.1f%% user CPU; goal <= 5%%\n",
-                100 * again.wall_ms / first.wall_ms, 100 * again.user_ms / first.user_ms);
+    std::printf("  ratio to the first run: %.1f%% wall, %.1f%% user CPU%s\n",
+                100 * again.wall_ms / first.wall_ms, 100 * again.user_ms / first.user_ms,
+                goal ? "; goal <= 5%" : " (the effects format the whole mesh each run)");
   }
-  return 0;
+  const auto part = interpreter.evaluate("part", diagnostics);
+  if (const auto mesh = part ? part->as<stdlib::MeshObject>() : nullptr)
+    std::printf("  stitches into `part` that reused the cut: %zu, the edit's layout: %zu\n",
+                mesh->stitch_memo().cut_hits(), mesh->stitch_memo().layout_hits());
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace fishbone;
+  const std::string faces = argc > 1 ? argv[1] : "1000000";
+  const std::string ribs = argc > 2 ? argv[2] : "60";
+  const std::string samples = argc > 3 ? argv[3] : "17";
+  std::printf("bench_reevaluate: LANGUAGE.md script, blend box %s faces, %s ribs x %s samples\n",
+              faces.c_str(), ribs.c_str(), samples.c_str());
+
+  lang::NullEffectHost nothing;
+  if (!pass("1. evaluation (the effects write nothing):", script, nothing, faces, ribs, samples, true))
+    return 1;
+
+  std::string folder_template =
+      (std::filesystem::temp_directory_path() / "bench_reevaluate.XXXXXX").string();
+  if (mkdtemp(folder_template.data()) == nullptr) {
+    std::fprintf(stderr, "bench_reevaluate: cannot make a temporary folder\n");
+    return 1;
+  }
+  const std::filesystem::path folder = folder_template;
+  stdlib::FileHostOptions options;
+  options.output_folder = folder;
+  options.quiet = true;
+  std::ostringstream reports;
+  stdlib::FileEffectHost files(options, reports);
+  const bool ok = pass("2. the whole run (save OBJ and JSON, render PNG, into a temporary folder):",
+                       std::string(script) + effects, files, faces, ribs, samples, false);
+  std::error_code ignored;
+  std::filesystem::remove_all(folder, ignored);
+  return ok ? 0 : 1;
 }

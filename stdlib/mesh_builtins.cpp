@@ -189,8 +189,10 @@ void add_load(lang::BuiltinModule& module) {
 // mesh, the faces inside the patch boundary if the grid was sampled from it.
 std::vector<geom::FaceHandle> grid_region(const MeshObject& mesh, const GridObject& grid) {
   if (const Region* region = mesh.region_of(grid)) return region->faces;
-  if (geom::identify(mesh.mesh()) == grid.grid().source)
-    return geom::stitch_region(mesh.mesh(), grid.grid());
+  if (mesh.identity() == grid.grid().source)
+    return mesh.with_stitch_options([&](const geom::StitchOptions& options) {
+      return geom::stitch_region(mesh.mesh(), grid.grid(), options);
+    });
   throw lang::BuiltinError(1, "this grid was neither sampled from this mesh nor stitched into "
                               "it, so it names no region of it");
 }
@@ -211,6 +213,16 @@ void add_noise(lang::BuiltinModule& module) {
         std::optional<geom::AlongFeatureVariation> along;
         if (args.has("region")) {
           const auto grid = args.object<GridObject>("region");
+          // A stitched grid's patch: measured from the stitch's plan, without building the
+          // stitched mesh (the same bits as measuring the built mesh's patch faces).
+          if (auto patch = mesh->patch_neighbourhood(*grid); patch && !options.reference) {
+            geom::MeshMetrics metrics;
+            metrics.noise = geom::normal_noise(*patch, options.noise);
+            metrics.quality = geom::triangle_quality(*patch);
+            return Value::object(std::make_shared<const MetricsObject>(
+                std::move(metrics), fmt::format("grid region ({} faces)", patch->members),
+                geom::along_feature_variation(grid->grid())));
+          }
           options.faces = grid_region(*mesh, *grid);
           options.counts = false;  // the record shows the region's figures only
           region = fmt::format("grid region ({} faces)", options.faces->size());

@@ -376,11 +376,13 @@ void add_stitch(lang::BuiltinModule& module) {
                               "they no longer lie on the mesh; stitch needs them there: reshape "
                               "with taper >= 1");
         return geometry([&] {
-          std::shared_ptr<geom::StitchResult> result(
-              new geom::StitchResult(geom::stitch(target->mesh(), grid->grid())));
-          std::vector<Region> regions{Region{grid, std::move(result->patch_faces)}};
-          return Value::object(std::make_shared<const MeshObject>(
-              shared_mesh_of(std::move(result)), nullptr, "stitch", std::move(regions)));
+          // Planned now (every complaint is made here), built when the whole mesh is needed.
+          auto plan = target->with_stitch_options([&](const geom::StitchOptions& options) {
+            return std::make_shared<const geom::StitchPlan>(
+                geom::plan_stitch(target->mesh(), grid->grid(), options));
+          });
+          return Value::object(
+              std::make_shared<const MeshObject>(target, std::move(plan), grid));
         });
       },
       "the mesh with the grid's patch stitched in, watertight"});

@@ -16,20 +16,52 @@ Value vec3(const geom::Vec3& p) { return Value::vector({p[0], p[1], p[2]}); }
 MeshObject::MeshObject(std::shared_ptr<const geom::Mesh> mesh, geom::ReferencePtr reference,
                        std::string origin, std::vector<Region> regions)
     : mesh_(std::move(mesh)),
+      built_flag_(mesh_ != nullptr),
       reference_(std::move(reference)),
       origin_(std::move(origin)),
       regions_(std::move(regions)) {}
 
+MeshObject::MeshObject(std::shared_ptr<const MeshObject> target,
+                       std::shared_ptr<const geom::StitchPlan> plan,
+                       std::shared_ptr<const GridObject> grid)
+    : target_(std::move(target)), plan_(std::move(plan)), origin_("stitch") {
+  regions_.push_back(Region{std::move(grid), plan_->patch_faces()});
+}
+
+const geom::Mesh& MeshObject::mesh() const {
+  std::call_once(built_, [&] {
+    if (mesh_ != nullptr) return;
+    auto mesh = std::make_shared<geom::Mesh>();
+    geom::build_stitch(target_->mesh(), *plan_, *mesh);
+    mesh_ = std::move(mesh);
+    built_flag_ = true;
+  });
+  return *mesh_;
+}
+
+std::size_t MeshObject::vertex_count() const {
+  return plan_ != nullptr ? plan_->layout.vertex_count : mesh_->n_vertices();
+}
+
+std::size_t MeshObject::face_count() const {
+  return plan_ != nullptr ? plan_->layout.face_count : mesh_->n_faces();
+}
+
+const geom::MeshIdentity& MeshObject::identity() const {
+  std::call_once(identified_, [&] { identity_ = geom::identify(mesh()); });
+  return identity_;
+}
+
 std::string MeshObject::describe() const {
-  return fmt::format("<mesh {}: {} vertices, {} faces>", origin_, mesh_->n_vertices(),
-                     mesh_->n_faces());
+  return fmt::format("<mesh {}: {} vertices, {} faces>", origin_, vertex_count(), face_count());
 }
 
 std::optional<Record> MeshObject::to_record() const {
-  const geom::Bounds box = geom::bounds(*mesh_);
-  return Record{{"vertices", count(mesh_->n_vertices())},
-                {"faces", count(mesh_->n_faces())},
-                {"edges", count(mesh_->n_edges())},
+  const geom::Mesh& m = mesh();
+  const geom::Bounds box = geom::bounds(m);
+  return Record{{"vertices", count(m.n_vertices())},
+                {"faces", count(m.n_faces())},
+                {"edges", count(m.n_edges())},
                 {"bounds_min", vec3(box.min)},
                 {"bounds_max", vec3(box.max)},
                 {"origin", origin_}};
@@ -39,6 +71,12 @@ const Region* MeshObject::region_of(const GridObject& grid) const {
   for (const auto& region : regions_)
     if (region.grid.get() == &grid) return &region;
   return nullptr;
+}
+
+std::optional<geom::FaceNeighbourhood> MeshObject::patch_neighbourhood(const GridObject& grid) const {
+  if (plan_ == nullptr || region_of(grid) == nullptr) return std::nullopt;
+  return geom::new_faces_neighbourhood(target_->mesh(), plan_->edit, plan_->layout,
+                                       plan_->patch_from);
 }
 
 std::string BackboneObject::describe() const {

@@ -4,7 +4,9 @@
 // by the cache) and keeps alive what its handles refer to (ribs keep their mesh, grids their
 // ribs), so no value can dangle.
 
+#include <atomic>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +17,7 @@
 #include "geom/mesh.h"
 #include "geom/metrics.h"
 #include "geom/reference.h"
+#include "geom/stitch.h"
 #include "geom/ribs.h"
 #include "geom/trajectory.h"
 #include "lang/value.h"
@@ -30,24 +33,63 @@ struct Region {
   std::vector<geom::FaceHandle> faces;
 };
 
+// A mesh value. Most hold their mesh. A stitched mesh holds its target and the stitch's plan
+// (geom/stitch.h) and builds its mesh only when something first needs the whole of it (a save,
+// a render, a cut or another stitch into it): the patch's figures are read from the plan
+// (patch_neighbourhood), so a design variant that changes only the patch costs O(patch) rather
+// than a copy of the target (a million faces: ~150 ms). Building is deterministic and changes
+// no figure and no byte, whenever it happens.
 class MeshObject : public lang::Object {
  public:
   MeshObject(std::shared_ptr<const geom::Mesh> mesh, geom::ReferencePtr reference,
              std::string origin, std::vector<Region> regions = {});
+  // `target` with the patch of `grid` stitched in, as `plan` (made on target->mesh()) says.
+  MeshObject(std::shared_ptr<const MeshObject> target, std::shared_ptr<const geom::StitchPlan> plan,
+             std::shared_ptr<const GridObject> grid);
   std::string_view type_name() const override { return "mesh"; }
   std::string describe() const override;
   std::optional<lang::Record> to_record() const override;
 
-  const geom::Mesh& mesh() const { return *mesh_; }
-  const std::shared_ptr<const geom::Mesh>& shared_mesh() const { return mesh_; }
+  // The whole mesh; a stitched mesh is built on the first call (thread-safe, once).
+  const geom::Mesh& mesh() const;
+  // Whether mesh() has the mesh at hand (always, but for a stitched mesh not yet needed).
+  bool built() const { return built_flag_.load(); }
+  std::size_t vertex_count() const;  // without building
+  std::size_t face_count() const;
+  // identify(mesh()) (geom/grid.h), computed once: it hashes every vertex and face.
+  const geom::MeshIdentity& identity() const;
   // The exact surface of a generated shape; null for a loaded or edited mesh.
   const geom::ReferencePtr& reference() const { return reference_; }
   const std::string& origin() const { return origin_; }
   // The faces a stitched grid occupies in this mesh, if it was stitched here.
   const Region* region_of(const GridObject& grid) const;
+  // The same faces with the faces around them (geom/metrics.h), read from the stitch's plan
+  // without building the mesh; nullopt unless `grid` was stitched here.
+  std::optional<geom::FaceNeighbourhood> patch_neighbourhood(const GridObject& grid) const;
+  // Stitches into this mesh share a memo (geom/stitch.h, StitchMemo: the cut along an unchanged
+  // boundary is made once): options for a stitch into this mesh, to be used within `body`,
+  // which runs with the memo held. Values are immutable; the memo only saves work.
+  // What the memo reused so far (its hit counters).
+  const geom::StitchMemo& stitch_memo() const { return memo_; }
+  template <typename Body>
+  auto with_stitch_options(Body&& body) const {
+    std::lock_guard<std::mutex> lock(memo_mutex_);
+    geom::StitchOptions options;
+    options.target_identity = identity();
+    options.memo = &memo_;
+    return body(options);
+  }
 
  private:
-  std::shared_ptr<const geom::Mesh> mesh_;
+  mutable std::shared_ptr<const geom::Mesh> mesh_;  // set once: at construction or when built
+  mutable std::once_flag built_;
+  mutable std::atomic<bool> built_flag_{false};
+  std::shared_ptr<const MeshObject> target_;  // a stitched mesh: the target and the plan
+  std::shared_ptr<const geom::StitchPlan> plan_;
+  mutable std::once_flag identified_;
+  mutable geom::MeshIdentity identity_;
+  mutable std::mutex memo_mutex_;
+  mutable geom::StitchMemo memo_;
   geom::ReferencePtr reference_;
   std::string origin_;  // "blend_box", "load(\"part.off\")", "stitch"
   std::vector<Region> regions_;

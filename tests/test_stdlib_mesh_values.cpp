@@ -1,0 +1,118 @@
+// Mesh values of the stdlib (stdlib/objects.h): a stitched mesh is planned when `stitch` is
+// evaluated and built only when something needs the whole mesh; its patch's figures come from
+// the plan, the same bits as measuring the built mesh; stitches into one target share the cut
+// of an unchanged boundary, so a radius change re-stitches without cutting again.
+
+#include <catch2/catch.hpp>
+
+#include <memory>
+#include <string>
+
+#include "geom/metrics.h"
+#include "lang/diagnostics.h"
+#include "lang/effects.h"
+#include "lang/interpreter.h"
+#include "lang/modules.h"
+#include "stdlib/objects.h"
+#include "stdlib/stdlib.h"
+
+using namespace fishbone;
+
+namespace {
+
+const char* const script = R"(use "profiles"
+param radius = 0.25
+part   = blend_box(size = (4, 2, 2), blend = 0.3, faces = 20000, sampling = "random", seed = 7)
+spine  = backbone(part, through = [(-1.5, 0.95, 0.95), (0, 0.96, 0.95), (1.5, 0.95, 0.95)])
+ribs   = cut(part, spine, count = 40, reach = 0.8)
+crest  = trajectory(ribs, crest())
+left   = trajectory(ribs, offset(-0.5, from = crest))
+right  = trajectory(ribs, offset( 0.5, from = crest))
+grid   = resample(ribs, left, right, samples = 13)
+inner  = [trajectory(ribs, offset(-0.375, from = crest)), trajectory(ribs, offset(0.375, from = crest))]
+edited = reshape(grid, inner[0], inner[1], fillet(radius))
+result = stitch(part, edited)
+report noise(part, grid), noise(result, edited)
+)";
+
+struct Session {
+  std::unique_ptr<lang::BuiltinTable> builtins = stdlib::make_builtins();
+  lang::MapModuleProvider embedded = stdlib::embedded_modules();
+  lang::FolderModuleProvider modules{&embedded};
+  lang::Interpreter interpreter{*builtins, modules};
+  lang::NullEffectHost host;
+  lang::Diagnostics diagnostics;
+
+  Session() {
+    REQUIRE(interpreter.load("values.fish", script, ".", diagnostics));
+    REQUIRE(interpreter.check(diagnostics));
+  }
+  template <typename T>
+  std::shared_ptr<const T> value(const std::string& expression) {
+    const auto v = interpreter.evaluate(expression, diagnostics);
+    INFO(diagnostics.format());
+    REQUIRE(v.has_value());
+    auto object = v->as<T>();
+    REQUIRE(object != nullptr);
+    return object;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("stdlib: a stitched mesh is built only when the whole mesh is needed") {
+  Session s;
+  REQUIRE(s.interpreter.run(s.host, s.diagnostics));
+  const auto result = s.value<stdlib::MeshObject>("result");
+  // The run reported the patch's noise without building the result.
+  CHECK_FALSE(result->built());
+  const std::size_t vertices = result->vertex_count(), faces = result->face_count();
+  CHECK(result->describe() ==
+        "<mesh stitch: " + std::to_string(vertices) + " vertices, " + std::to_string(faces) + " faces>");
+  CHECK_FALSE(result->built());
+  const auto noise = s.value<stdlib::MetricsObject>("noise(result, edited)");
+  const auto edited = s.value<stdlib::GridObject>("edited");
+
+  // Built: the sizes it announced, and the patch's figures measured on the built mesh are the
+  // figures the plan gave, bit for bit.
+  const geom::Mesh& mesh = result->mesh();
+  CHECK(result->built());
+  CHECK(mesh.n_vertices() == vertices);
+  CHECK(mesh.n_faces() == faces);
+  const stdlib::Region* region = result->region_of(*edited);
+  REQUIRE(region != nullptr);
+  CHECK(noise->metrics().noise == geom::normal_noise(mesh, region->faces));
+  CHECK(noise->metrics().quality == geom::triangle_quality(mesh, region->faces));
+  CHECK(noise->metrics().noise.faces == region->faces.size());
+}
+
+TEST_CASE("stdlib: a radius change re-stitches along the cut the first stitch made") {
+  Session s;
+  REQUIRE(s.interpreter.run(s.host, s.diagnostics));
+  const auto part = s.value<stdlib::MeshObject>("part");
+  // noise(part, grid) cut the grid's boundary; stitch(part, edited) found the same boundary
+  // (the reshape keeps the grid's outer columns and end ribs), and so does every radius.
+  const std::size_t hits = part->stitch_memo().cut_hits();
+  CHECK(hits >= 1);
+  for (const char* radius : {"radius=0.3", "radius=0.2"}) {
+    REQUIRE(s.interpreter.set_param(radius, s.diagnostics));
+    REQUIRE(s.interpreter.check(s.diagnostics));
+    REQUIRE(s.interpreter.run(s.host, s.diagnostics));
+  }
+  CHECK(part->stitch_memo().cut_hits() == hits + 2);
+  CHECK(part->stitch_memo().layout_hits() >= 2);
+  // The variant's mesh is the mesh a fresh interpreter stitches with the same radius.
+  const auto reused = s.value<stdlib::MeshObject>("result");
+  Session fresh;
+  REQUIRE(fresh.interpreter.set_param("radius=0.2", fresh.diagnostics));
+  REQUIRE(fresh.interpreter.check(fresh.diagnostics));
+  const auto direct = fresh.value<stdlib::MeshObject>("result");
+  REQUIRE(reused->mesh().n_vertices() == direct->mesh().n_vertices());
+  REQUIRE(reused->mesh().n_faces() == direct->mesh().n_faces());
+  std::size_t differ = 0;
+  for (const geom::VertexHandle v : reused->mesh().vertices())
+    differ += reused->mesh().point(v) != direct->mesh().point(v);
+  for (const geom::FaceHandle f : reused->mesh().faces())
+    differ += geom::face_corners(reused->mesh(), f) != geom::face_corners(direct->mesh(), f);
+  CHECK(differ == 0);
+}

@@ -442,9 +442,8 @@ std::vector<GridSample> profile_row(const Mesh& mesh, const Rib& rib, const Grid
   return row;
 }
 
-// Rib i's row under weight w: the source row (w = 0), the profile row (w = 1), or between them
-// sample for sample: u blends, a sample on the source in the profile row stays on the rib at
-// the blended u, a profile sample q becomes o + w (q - o) with o the rib's point there.
+// Rib i's row under weight w: the source row (w = 0), else the profile row with each profile
+// sample q moved to o + w (q - o), o the rib's point at the sample's u (w = 1: the profile).
 std::vector<GridSample> reshaped_row(const Mesh& mesh, const Rib& rib, const Grid& grid,
                                      std::size_t i, double a, double b, const Columns& columns,
                                      const RibHermite& setup, const std::vector<Vec2>& points,
@@ -452,15 +451,10 @@ std::vector<GridSample> reshaped_row(const Mesh& mesh, const Rib& rib, const Gri
   if (w == 0) return source_row(mesh, rib, grid, i);
   std::vector<GridSample> row = profile_row(mesh, rib, grid, i, a, b, columns, setup, points);
   if (w == 1) return row;
-  const std::vector<GridSample> source = source_row(mesh, rib, grid, i);
-  for (std::size_t j = 1; j + 1 < row.size(); ++j) {
-    const double u = (1 - w) * source[j].u + w * row[j].u;
-    if (is_on_source(row[j])) {
-      row[j] = sample_at(mesh, rib, u);
-      continue;
-    }
-    const Vec3 o = rib.position_at(u);
-    row[j] = GridSample{u, o + w * (row[j].position - o), off_source()};
+  for (GridSample& sample : row) {
+    if (is_on_source(sample)) continue;
+    const Vec3 o = rib.position_at(sample.u);
+    sample.position = o + w * (sample.position - o);
   }
   return row;
 }

@@ -31,15 +31,13 @@
 //    previous one between the same trajectories, it does not accumulate); an outer part holding
 //    edited samples is an error.
 //  - Taper (options.taper = T > 0): the edit fades in over T ribs at both ends (weight
-//    w = smoothstep(min(i, n - 1 - i) / T)), blending rib i's row sample for sample between its
-//    source row (the row resampling gives: equal arc-length steps between the boundary
-//    columns, on the rib) and its profile row: u blends by w, a sample that is on the source in
-//    the profile row stays on the rib at the blended u, a profile sample q becomes o + w (q - o)
-//    with o the rib's point there. Ribs 0 and n - 1 (w = 0) are the source rows: for a
-//    resampled grid its own end ribs, bit for bit. So the stitch can embed the end ribs as the
-//    source's rib polylines, and every variant of the profile (another radius) keeps the
-//    patch's whole boundary, which lets stitches reuse their cut (geom/stitch.h, StitchMemo;
-//    see docs/reshape.md).
+//    w = smoothstep(min(i, n - 1 - i) / T)): each profile sample q becomes o + w (q - o), o the
+//    source rib's point at the same u (its arc-length fraction between a and b). Ribs 0 and
+//    n - 1 (w = 0) are the source rows instead: the rows resampling gives (equal arc-length
+//    steps on the rib between the boundary columns), for a resampled grid its own end ribs, bit
+//    for bit. So the stitch can embed the end ribs as the source's rib polylines, and every
+//    variant of the profile (another radius) keeps the patch's whole boundary, which lets
+//    stitches reuse their cut (geom/stitch.h, StitchMemo; see docs/reshape.md).
 // The boundary columns 0 and m - 1, the planes, stations, t, end-rib polylines, reach, source
 // identity and orientation are those of the input grid.
 //

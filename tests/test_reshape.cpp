@@ -159,6 +159,7 @@ std::string message_of(const std::function<void()>& action) {
 
 // The alignment invariants every reshaped grid keeps: outer samples on their rib and on the
 // source mesh, boundary columns unchanged, edited samples marked.
+// The ribs with weight 0 (a taper's end ribs) are the source rows and are checked apart.
 void check_invariants(const Setup& s, const ReshapeResult& result) {
   const Grid& grid = result.grid;
   REQUIRE(grid.rib_count == s.grid.rib_count);
@@ -166,6 +167,7 @@ void check_invariants(const Setup& s, const ReshapeResult& result) {
   REQUIRE(grid.samples.size() == s.grid.samples.size());
   const std::size_t m = grid.sample_count;
   for (std::size_t i = 0; i < grid.rib_count; ++i) {
+    if (result.weights[i] == 0) continue;
     const Rib& rib = s.ribs.ribs[i];
     CHECK(grid.at(i, 0).position == s.grid.at(i, 0).position);
     CHECK(grid.at(i, m - 1).position == s.grid.at(i, m - 1).position);
@@ -627,15 +629,24 @@ TEST_CASE("reshape: a taper keeps the end ribs of the grid, bit for bit, and fad
       CHECK(sample.position == s.grid.at(i, j).position);
       CHECK(sample.where == s.grid.at(i, j).where);
     }
-  // Between: u blends from the grid's to the profile's row; outer samples stay on the rib.
+  // Between: the profile row with its edited samples halfway to the rib (w = 0.5 at rib 2),
+  // the outer parts on the rib; the result keeps every invariant and can be reshaped again
+  // between the same trajectories (an edit replaces the previous one).
   const ReshapeResult full = reshape(s.mesh, s.ribs, s.grid, s.a, s.b, fillet(0.3));
-  for (std::size_t j = 1; j + 1 < m; ++j) {
-    const GridSample& half = result.grid.at(2, j);  // w = 0.5
-    CHECK(half.u == Approx(0.5 * s.grid.at(2, j).u + 0.5 * full.grid.at(2, j).u).margin(1e-12));
-    if (j < result.first_column) {
-      CHECK(is_on_source(half));
-      CHECK(half.position == s.ribs.ribs[2].position_at(half.u));
-    }
+  for (std::size_t j = 0; j < m; ++j) {
+    const GridSample& half = result.grid.at(2, j);
+    const GridSample& whole = full.grid.at(2, j);
+    CHECK(half.u == whole.u);
+    CHECK(is_on_source(half) == is_on_source(whole));
+    const Vec3 o = s.ribs.ribs[2].position_at(whole.u);
+    CHECK((half.position - (o + 0.5 * (whole.position - o))).norm() <= 1e-15);
+  }
+  check_invariants(s, result);
+  for (const double radius : {0.2, 0.3, 0.05}) {
+    const ReshapeResult again = reshape(s.mesh, s.ribs, result.grid, s.a, s.b, fillet(radius), options);
+    check_invariants(s, again);
+    // The end ribs stay the source rows, bit for bit.
+    for (std::size_t j = 0; j < m; ++j) CHECK(again.grid.at(0, j).position == s.grid.at(0, j).position);
   }
   // Fully weighted ribs follow the profile exactly; the arc's middle sinks monotonically as the
   // weight grows (the crease's corner is the highest point).
@@ -649,6 +660,26 @@ TEST_CASE("reshape: a taper keeps the end ribs of the grid, bit for bit, and fad
       worst =
           std::max(worst, rounded_crease_distance(result.grid.at(i, j).position, 90, 0.3, false));
   CHECK(worst <= 1e-9 * 2);
+}
+
+TEST_CASE("reshape: tapered reshapes with widened columns keep their invariants and chain") {
+  // Narrow inner trajectories on a coarse grid: the columns are widened beyond the trajectories'
+  // own, which is where a blend of the source row's u would leave (a, b).
+  Shape shape = crease(CreaseParams{90, 2, false}, {8000, Sampling::random, 3});
+  for (const std::size_t samples : {7, 9, 13})
+    for (const double inner : {0.03, 0.06, 0.1})
+      for (const std::size_t taper : {1, 2, 4}) {
+        INFO("samples " << samples << " inner " << inner << " taper " << taper);
+        const Setup s = make_setup(Mesh(shape.mesh), shape.reference, {-0.9, 0, 0}, {0.9, 0, 0},
+                                   20, 0.8, 0.3, inner, samples);
+        ReshapeOptions options;
+        options.taper = taper;
+        const ReshapeResult first = reshape(s.mesh, s.ribs, s.grid, s.a, s.b, fillet(inner / 2), options);
+        check_invariants(s, first);
+        const ReshapeResult again =
+            reshape(s.mesh, s.ribs, first.grid, s.a, s.b, fillet(inner / 3), options);
+        check_invariants(s, again);
+      }
 }
 
 TEST_CASE("reshape: a tapered reshape stitches into its source mesh") {

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -526,34 +528,82 @@ struct StitchMemo::LayoutEntry {
   ReplacedMesh layout;
 };
 
-StitchMemo::StitchMemo() = default;
+namespace {
+
+bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+bool same_bits(const Vec3& a, const Vec3& b) {
+  return same_bits(a[0], b[0]) && same_bits(a[1], b[1]) && same_bits(a[2], b[2]);
+}
+
+bool same_bits(const CutPoint& a, const CutPoint& b) {
+  return a.piece == b.piece && same_bits(a.position, b.position) && a.where.kind == b.where.kind &&
+         a.where.vertex == b.where.vertex && a.where.edge == b.where.edge &&
+         a.where.face == b.where.face && same_bits(a.where.t, b.where.t) &&
+         same_bits(a.where.barycentric, b.where.barycentric);
+}
+
+bool same_bits(const std::vector<std::vector<CutPoint>>& a, const std::vector<std::vector<CutPoint>>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t l = 0; l < a.size(); ++l) {
+    if (a[l].size() != b[l].size()) return false;
+    for (std::size_t k = 0; k < a[l].size(); ++k)
+      if (!same_bits(a[l][k], b[l][k])) return false;
+  }
+  return true;
+}
+
+// Moves entry k to the front (most recently used).
+template <typename Entry>
+void touch(std::vector<std::unique_ptr<Entry>>& entries, std::size_t k) {
+  std::rotate(entries.begin(), entries.begin() + static_cast<std::ptrdiff_t>(k),
+              entries.begin() + static_cast<std::ptrdiff_t>(k + 1));
+}
+
+template <typename Entry>
+void remember(std::vector<std::unique_ptr<Entry>>& entries, std::unique_ptr<Entry> entry,
+              std::size_t capacity) {
+  entries.insert(entries.begin(), std::move(entry));
+  if (entries.size() > capacity) entries.resize(capacity);
+}
+
+}  // namespace
+
+StitchMemo::StitchMemo(std::size_t capacity) : capacity_(std::max<std::size_t>(capacity, 1)) {}
 StitchMemo::~StitchMemo() = default;
 
 RegionCut StitchMemo::cut(const MeshIdentity& target,
                           const std::vector<std::vector<CutPoint>>& loops, double snap,
                           const std::function<RegionCut()>& compute) {
-  if (cut_ != nullptr && cut_->target == target && cut_->snap == snap && cut_->loops == loops) {
-    ++cut_hits_;
-    return cut_->cut;
+  for (std::size_t k = 0; k < cuts_.size(); ++k) {
+    const CutEntry& entry = *cuts_[k];
+    if (entry.target == target && same_bits(entry.snap, snap) && same_bits(entry.loops, loops)) {
+      ++cut_hits_;
+      touch(cuts_, k);
+      return cuts_.front()->cut;
+    }
   }
-  cut_.reset();
   RegionCut cut = compute();
-  cut_ = std::make_unique<CutEntry>(CutEntry{target, loops, snap, cut});
+  remember(cuts_, std::make_unique<CutEntry>(CutEntry{target, loops, snap, cut}), capacity_);
   return cut;
 }
 
 ReplacedMesh StitchMemo::layout(const MeshIdentity& target, const FaceReplacement& edit,
                                 const std::function<ReplacedMesh()>& compute) {
-  if (layout_ != nullptr && layout_->target == target &&
-      layout_->new_points == edit.new_points.size() && layout_->removed == edit.removed &&
-      layout_->new_triangles == edit.new_triangles) {
-    ++layout_hits_;
-    return layout_->layout;
+  for (std::size_t k = 0; k < layouts_.size(); ++k) {
+    const LayoutEntry& entry = *layouts_[k];
+    if (entry.target == target && entry.new_points == edit.new_points.size() &&
+        entry.removed == edit.removed && entry.new_triangles == edit.new_triangles) {
+      ++layout_hits_;
+      touch(layouts_, k);
+      return layouts_.front()->layout;
+    }
   }
-  layout_.reset();
   ReplacedMesh layout = compute();
-  layout_ = std::make_unique<LayoutEntry>(
-      LayoutEntry{target, edit.removed, edit.new_points.size(), edit.new_triangles, layout});
+  remember(layouts_,
+           std::make_unique<LayoutEntry>(
+               LayoutEntry{target, edit.removed, edit.new_points.size(), edit.new_triangles, layout}),
+           capacity_);
   return layout;
 }
 

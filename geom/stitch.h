@@ -72,28 +72,28 @@ struct StitchOptions {
   StitchMemo* memo = nullptr;
 };
 
-// What plan_stitch can reuse from the previous stitch into the same target: the cut along a
+// What plan_stitch can reuse from earlier stitches into the same target: the cut along a
 // boundary that has not changed (steps 3-4: O(region)), and the edit's layout when the edit
 // removes the same faces and adds the same triangles (plan_replace_faces: O(region)). Design
 // variants keep the boundary (reshape with a taper moves interior samples only), so with a memo
-// a re-stitch costs O(patch + boundary). A hit is recognised exactly (the target's identity,
-// every cut point's surface point, position and piece, the snap; the removed faces, the number
-// of new points and every triangle), so a plan made with a memo equals the plan made without.
-// Holds the most recent cut and layout (a few MB for a region of 100k faces). Not thread-safe:
-// calls sharing a memo must not overlap.
+// a re-stitch costs O(patch + boundary). A hit is recognised exactly, bit for bit (the target's
+// identity, every cut point's surface point, position and piece, the snap; the removed faces,
+// the number of new points and every triangle), so a plan made with a memo equals the plan made
+// without. Holds the `capacity` most recently used cuts and layouts (a cut and a layout of a
+// 100k-face region take a few MB). Not thread-safe: calls sharing a memo must not overlap.
 class StitchMemo {
  public:
-  StitchMemo();
+  explicit StitchMemo(std::size_t capacity = 4);
   ~StitchMemo();
   StitchMemo(const StitchMemo&) = delete;
   StitchMemo& operator=(const StitchMemo&) = delete;
 
-  // The cut of the target along `loops` with `snap`: the memo's if it has this one, else
-  // compute() (remembered if it returns).
+  // The cut of the target along `loops` with `snap` (as plan_stitch makes it): the memo's if
+  // it has this one, else compute() (remembered if it returns).
   RegionCut cut(const MeshIdentity& target, const std::vector<std::vector<CutPoint>>& loops,
                 double snap, const std::function<RegionCut()>& compute);
-  // The layout of `edit` on the target: the memo's if the edit is the same but for its points'
-  // positions, else compute().
+  // The layout of `edit` on the target: the memo's if it has an edit that is the same but for
+  // its points' positions, else compute().
   ReplacedMesh layout(const MeshIdentity& target, const FaceReplacement& edit,
                       const std::function<ReplacedMesh()>& compute);
 
@@ -103,8 +103,9 @@ class StitchMemo {
  private:
   struct CutEntry;
   struct LayoutEntry;
-  std::unique_ptr<CutEntry> cut_;
-  std::unique_ptr<LayoutEntry> layout_;
+  std::size_t capacity_;
+  std::vector<std::unique_ptr<CutEntry>> cuts_;        // most recently used first
+  std::vector<std::unique_ptr<LayoutEntry>> layouts_;  // most recently used first
   std::size_t cut_hits_ = 0, layout_hits_ = 0;
 };
 

@@ -423,20 +423,69 @@ TEST_CASE("stitch: a plan is the stitch without the build, and a memo reuses an 
   CHECK(memo.cut_hits() == variants.size() - 1);
   CHECK(memo.layout_hits() == variants.size() - 1);
 
-  // Another boundary, or another target with the same boundary points, is cut anew.
+  // Another boundary is cut anew, and a plan made with the memo is still the plan.
   const std::vector<double> wide_a(setup.ribs.ribs.size(), -0.55), wide_b(setup.ribs.ribs.size(), 0.55);
   const Grid wide = make_grid(mesh, setup.ribs, wide_a, wide_b, {17});
   check_same_plan(plan_stitch(mesh, wide, with_memo), plan_stitch(mesh, wide));
   CHECK(memo.cut_hits() == variants.size() - 1);
-  const EdgeCase other = blend_edge(20000, 5);
-  StitchOptions other_target = with_memo;
-  other_target.target_identity = identify(other.shape.mesh);
-  check_same_plan(plan_stitch(other.shape.mesh, other.grid, other_target),
-                  plan_stitch(other.shape.mesh, other.grid));
-  CHECK(memo.cut_hits() == variants.size() - 1);
-  check_same_plan(plan_stitch(other.shape.mesh, other.grid, other_target),
-                  plan_stitch(other.shape.mesh, other.grid));
+  // The memo keeps more than the last cut: back to the first boundary, no new cut.
+  check_same_plan(plan_stitch(mesh, variants.back(), with_memo), plan_stitch(mesh, variants.back()));
   CHECK(memo.cut_hits() == variants.size());
+}
+
+TEST_CASE("stitch: the memo hits only on the same target, the same bits and the same snap") {
+  const std::vector<std::vector<CutPoint>> loops{
+      {CutPoint{SurfacePoint::at_vertex(VertexHandle(1)), Vec3(0, 1, 2), 0},
+       CutPoint{SurfacePoint::on_edge(EdgeHandle(4), 0.25), Vec3(0.0, 1, 2), 1},
+       CutPoint{SurfacePoint::in_face(FaceHandle(7), Vec3(0.2, 0.3, 0.5)), Vec3(1, 1, 2), 2}}};
+  const MeshIdentity target{10, 20, 0x1234};
+  int computed = 0;
+  const auto compute = [&] {
+    ++computed;
+    RegionCut cut;
+    cut.snapped_points = static_cast<std::size_t>(computed);
+    return cut;
+  };
+  StitchMemo memo(2);
+  CHECK(memo.cut(target, loops, 1e-3, compute).snapped_points == 1);
+  CHECK(memo.cut(target, loops, 1e-3, compute).snapped_points == 1);  // a hit
+  CHECK(memo.cut_hits() == 1);
+  MeshIdentity other = target;
+  other.digest ^= 1;
+  CHECK(memo.cut(other, loops, 1e-3, compute).snapped_points == 2);  // another mesh
+  CHECK(memo.cut(target, loops, 2e-3, compute).snapped_points == 3);  // another snap
+  auto negative = loops;
+  negative[0][1].position[0] = -0.0;  // == 0.0, but not the same bits
+  CHECK(memo.cut(target, negative, 1e-3, compute).snapped_points == 4);
+  auto moved = loops;
+  moved[0][2].where.barycentric[0] = std::nextafter(0.2, 1.0);
+  CHECK(memo.cut(target, moved, 1e-3, compute).snapped_points == 5);
+  // Capacity 2: the last two are kept, the older ones were let go.
+  CHECK(memo.cut(target, moved, 1e-3, compute).snapped_points == 5);
+  CHECK(memo.cut(target, negative, 1e-3, compute).snapped_points == 4);
+  CHECK(memo.cut(target, loops, 1e-3, compute).snapped_points == 6);
+  CHECK(memo.cut_hits() == 3);
+
+  FaceReplacement edit;
+  edit.removed = {FaceHandle(3)};
+  edit.new_points = {Vec3(0, 0, 0)};
+  edit.new_triangles = {{0, 1, 10}};
+  int layouts = 0;
+  const auto layout = [&] {
+    ++layouts;
+    ReplacedMesh r;
+    r.face_count = static_cast<std::size_t>(layouts);
+    return r;
+  };
+  CHECK(memo.layout(target, edit, layout).face_count == 1);
+  FaceReplacement moved_point = edit;
+  moved_point.new_points[0] = Vec3(5, 5, 5);  // positions do not change a layout
+  CHECK(memo.layout(target, moved_point, layout).face_count == 1);
+  FaceReplacement other_triangle = edit;
+  other_triangle.new_triangles[0] = {1, 0, 10};
+  CHECK(memo.layout(target, other_triangle, layout).face_count == 2);
+  CHECK(memo.layout(other, edit, layout).face_count == 3);
+  CHECK(memo.layout_hits() == 1);
 }
 
 TEST_CASE("stitch: fans at every crossing (DESIGN.md's step 5) are watertight too") {

@@ -190,7 +190,7 @@ void add_load(lang::BuiltinModule& module) {
 std::vector<geom::FaceHandle> grid_region(const MeshObject& mesh, const GridObject& grid) {
   if (const Region* region = mesh.region_of(grid)) return region->faces;
   if (mesh.identity() == grid.grid().source)
-    return mesh.with_stitch_options([&](const geom::StitchOptions& options) {
+    return mesh.with_stitch_options(grid.grid().source, [&](const geom::StitchOptions& options) {
       return geom::stitch_region(mesh.mesh(), grid.grid(), options);
     });
   throw lang::BuiltinError(1, "this grid was neither sampled from this mesh nor stitched into "

@@ -377,7 +377,7 @@ void add_stitch(lang::BuiltinModule& module) {
                               "with taper >= 1");
         return geometry([&] {
           // Planned now (every complaint is made here), built when the whole mesh is needed.
-          auto plan = target->with_stitch_options([&](const geom::StitchOptions& options) {
+          auto plan = target->with_stitch_options(g.source, [&](const geom::StitchOptions& options) {
             return std::make_shared<const geom::StitchPlan>(
                 geom::plan_stitch(target->mesh(), grid->grid(), options));
           });

@@ -24,32 +24,48 @@ MeshObject::MeshObject(std::shared_ptr<const geom::Mesh> mesh, geom::ReferencePt
 MeshObject::MeshObject(std::shared_ptr<const MeshObject> target,
                        std::shared_ptr<const geom::StitchPlan> plan,
                        std::shared_ptr<const GridObject> grid)
-    : target_(std::move(target)), plan_(std::move(plan)), origin_("stitch") {
-  regions_.push_back(Region{std::move(grid), plan_->patch_faces()});
+    : pending_(std::make_shared<const Pending>(Pending{std::move(target), plan})),
+      origin_("stitch") {
+  regions_.push_back(Region{std::move(grid), plan->patch_faces()});
+}
+
+std::shared_ptr<const MeshObject::Pending> MeshObject::pending() const {
+  std::lock_guard<std::mutex> lock(state_mutex_);
+  return pending_;
 }
 
 const geom::Mesh& MeshObject::mesh() const {
   std::call_once(built_, [&] {
-    if (mesh_ != nullptr) return;
+    const auto pending = this->pending();
+    if (pending == nullptr) return;
     auto mesh = std::make_shared<geom::Mesh>();
-    geom::build_stitch(target_->mesh(), *plan_, *mesh);
+    geom::build_stitch(pending->target->mesh(), *pending->plan, *mesh);
+    std::lock_guard<std::mutex> lock(state_mutex_);
     mesh_ = std::move(mesh);
+    pending_.reset();  // the target and the plan are not needed any more
     built_flag_ = true;
   });
   return *mesh_;
 }
 
 std::size_t MeshObject::vertex_count() const {
-  return plan_ != nullptr ? plan_->layout.vertex_count : mesh_->n_vertices();
+  std::lock_guard<std::mutex> lock(state_mutex_);
+  return pending_ != nullptr ? pending_->plan->layout.vertex_count : mesh_->n_vertices();
 }
 
 std::size_t MeshObject::face_count() const {
-  return plan_ != nullptr ? plan_->layout.face_count : mesh_->n_faces();
+  std::lock_guard<std::mutex> lock(state_mutex_);
+  return pending_ != nullptr ? pending_->plan->layout.face_count : mesh_->n_faces();
 }
 
 const geom::MeshIdentity& MeshObject::identity() const {
   std::call_once(identified_, [&] { identity_ = geom::identify(mesh()); });
   return identity_;
+}
+
+const geom::FaceLocator& MeshObject::locator() const {
+  std::call_once(located_, [&] { locator_ = std::make_unique<const geom::FaceLocator>(mesh()); });
+  return *locator_;
 }
 
 std::string MeshObject::describe() const {
@@ -74,9 +90,13 @@ const Region* MeshObject::region_of(const GridObject& grid) const {
 }
 
 std::optional<geom::FaceNeighbourhood> MeshObject::patch_neighbourhood(const GridObject& grid) const {
-  if (plan_ == nullptr || region_of(grid) == nullptr) return std::nullopt;
-  return geom::new_faces_neighbourhood(target_->mesh(), plan_->edit, plan_->layout,
-                                       plan_->patch_from);
+  const Region* region = region_of(grid);
+  if (region == nullptr) return std::nullopt;
+  // The same bits either way (geom/mesh_edit.h, new_faces_neighbourhood).
+  if (const auto pending = this->pending())
+    return geom::new_faces_neighbourhood(pending->target->mesh(), pending->plan->edit,
+                                         pending->plan->layout, pending->plan->patch_from);
+  return geom::face_neighbourhood(mesh(), region->faces);
 }
 
 std::string BackboneObject::describe() const {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "geom/backbone.h"
+#include "geom/face_locator.h"
 #include "geom/grid.h"
 #include "geom/grid_metrics.h"
 #include "geom/mesh.h"
@@ -37,8 +38,9 @@ struct Region {
 // (geom/stitch.h) and builds its mesh only when something first needs the whole of it (a save,
 // a render, a cut or another stitch into it): the patch's figures are read from the plan
 // (patch_neighbourhood), so a design variant that changes only the patch costs O(patch) rather
-// than a copy of the target (a million faces: ~150 ms). Building is deterministic and changes
-// no figure and no byte, whenever it happens.
+// than a copy of the target (a million faces: ~150 ms). Once built it lets go of the target and
+// the plan (a chain of stitches holds one mesh at a time). Building is deterministic and changes
+// no figure and no byte, whenever it happens. Every member is safe to call from several threads.
 class MeshObject : public lang::Object {
  public:
   MeshObject(std::shared_ptr<const geom::Mesh> mesh, geom::ReferencePtr reference,
@@ -50,7 +52,7 @@ class MeshObject : public lang::Object {
   std::string describe() const override;
   std::optional<lang::Record> to_record() const override;
 
-  // The whole mesh; a stitched mesh is built on the first call (thread-safe, once).
+  // The whole mesh; a stitched mesh is built on the first call (once).
   const geom::Mesh& mesh() const;
   // Whether mesh() has the mesh at hand (always, but for a stitched mesh not yet needed).
   bool built() const { return built_flag_.load(); }
@@ -63,31 +65,44 @@ class MeshObject : public lang::Object {
   const std::string& origin() const { return origin_; }
   // The faces a stitched grid occupies in this mesh, if it was stitched here.
   const Region* region_of(const GridObject& grid) const;
-  // The same faces with the faces around them (geom/metrics.h), read from the stitch's plan
-  // without building the mesh; nullopt unless `grid` was stitched here.
+  // The same faces with the faces around them (geom/metrics.h), without building the mesh (read
+  // from the stitch's plan until it is built); nullopt unless `grid` was stitched here.
   std::optional<geom::FaceNeighbourhood> patch_neighbourhood(const GridObject& grid) const;
-  // Stitches into this mesh share a memo (geom/stitch.h, StitchMemo: the cut along an unchanged
-  // boundary is made once): options for a stitch into this mesh, to be used within `body`,
-  // which runs with the memo held. Values are immutable; the memo only saves work.
-  // What the memo reused so far (its hit counters).
-  const geom::StitchMemo& stitch_memo() const { return memo_; }
+
+  // Options for a stitch into this mesh of a grid sampled from the mesh `grid_source`, passed to
+  // `body`, which runs while they are valid. Stitches into this mesh share a memo
+  // (geom/stitch.h, StitchMemo: the cut along an unchanged boundary is made once) and, for grids
+  // from another mesh, one face locator. Values stay immutable; the memo only saves work.
   template <typename Body>
-  auto with_stitch_options(Body&& body) const {
+  auto with_stitch_options(const geom::MeshIdentity& grid_source, Body&& body) const {
     std::lock_guard<std::mutex> lock(memo_mutex_);
     geom::StitchOptions options;
     options.target_identity = identity();
     options.memo = &memo_;
+    if (grid_source != identity()) options.locator = &locator();
     return body(options);
   }
+  // What the memo reused so far (its hit counters).
+  const geom::StitchMemo& stitch_memo() const { return memo_; }
 
  private:
+  // A stitched mesh not built yet.
+  struct Pending {
+    std::shared_ptr<const MeshObject> target;
+    std::shared_ptr<const geom::StitchPlan> plan;
+  };
+  std::shared_ptr<const Pending> pending() const;
+  const geom::FaceLocator& locator() const;
+
+  mutable std::mutex state_mutex_;  // guards mesh_ and pending_
   mutable std::shared_ptr<const geom::Mesh> mesh_;  // set once: at construction or when built
+  mutable std::shared_ptr<const Pending> pending_;  // until built
   mutable std::once_flag built_;
   mutable std::atomic<bool> built_flag_{false};
-  std::shared_ptr<const MeshObject> target_;  // a stitched mesh: the target and the plan
-  std::shared_ptr<const geom::StitchPlan> plan_;
   mutable std::once_flag identified_;
   mutable geom::MeshIdentity identity_;
+  mutable std::once_flag located_;
+  mutable std::unique_ptr<const geom::FaceLocator> locator_;
   mutable std::mutex memo_mutex_;
   mutable geom::StitchMemo memo_;
   geom::ReferencePtr reference_;

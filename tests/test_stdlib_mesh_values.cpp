@@ -5,10 +5,17 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <memory>
+#include <vector>
 #include <string>
 
+#include "geom/backbone.h"
+#include "geom/grid.h"
 #include "geom/metrics.h"
+#include "geom/ribs.h"
+#include "geom/shapes.h"
+#include "geom/stitch.h"
 #include "lang/diagnostics.h"
 #include "lang/effects.h"
 #include "lang/interpreter.h"
@@ -115,4 +122,46 @@ TEST_CASE("stdlib: a radius change re-stitches along the cut the first stitch ma
   for (const geom::FaceHandle f : reused->mesh().faces())
     differ += geom::face_corners(reused->mesh(), f) != geom::face_corners(direct->mesh(), f);
   CHECK(differ == 0);
+}
+
+TEST_CASE("stdlib: a built stitched mesh lets go of its target, so a chain holds one mesh") {
+  geom::ShapeOptions shape_options;
+  shape_options.faces = 6000;
+  shape_options.sampling = geom::Sampling::random;
+  shape_options.seed = 3;
+  auto base = std::make_shared<const stdlib::MeshObject>(
+      std::make_shared<const geom::Mesh>(geom::blend_box({}, shape_options).mesh), nullptr, "blend_box");
+  const double c = 0.7 + 0.3 / std::sqrt(2.0);
+  geom::CutOptions cut_options;
+  cut_options.stations = geom::StationSpec::by_count(20);
+  cut_options.reach = 0.8;
+  geom::Ribs ribs = geom::cut(base->mesh(), geom::make_backbone({geom::Vec3(-1.5, c, c), geom::Vec3(1.5, c, c)}, {}), cut_options);
+  const std::vector<double> a(ribs.ribs.size(), -0.5), b(ribs.ribs.size(), 0.5);
+  geom::Grid grid = geom::make_grid(base->mesh(), ribs, a, b, {9});
+  auto ribs_object = std::make_shared<const stdlib::RibsObject>(base, std::move(ribs), cut_options.stations);
+  auto grid_object = std::make_shared<const stdlib::GridObject>(ribs_object, std::move(grid), "resample");
+
+  // Stitch the grid's patch into the mesh, then again into the result (another target: the
+  // boundary samples are projected onto it), and so on.
+  const auto stitched_into = [&](const std::shared_ptr<const stdlib::MeshObject>& target) {
+    auto plan = target->with_stitch_options(grid_object->grid().source, [&](const geom::StitchOptions& options) {
+      return std::make_shared<const geom::StitchPlan>(
+          geom::plan_stitch(target->mesh(), grid_object->grid(), options));
+    });
+    return std::make_shared<const stdlib::MeshObject>(target, std::move(plan), grid_object);
+  };
+  auto first = stitched_into(base);
+  auto second = stitched_into(first);  // builds `first`: the plan needs its whole mesh
+  CHECK(first->built());
+  CHECK_FALSE(second->built());
+  std::weak_ptr<const stdlib::MeshObject> watch = first;
+  first.reset();
+  CHECK_FALSE(watch.expired());  // `second` holds it until it is built
+  const auto noise_before = geom::normal_noise(*second->patch_neighbourhood(*grid_object));
+  const geom::Mesh& mesh = second->mesh();
+  CHECK(watch.expired());
+  // Built, its patch is measured on the mesh: the same bits as from the plan.
+  CHECK(geom::normal_noise(*second->patch_neighbourhood(*grid_object)) == noise_before);
+  CHECK(second->vertex_count() == mesh.n_vertices());
+  CHECK(second->face_count() == mesh.n_faces());
 }

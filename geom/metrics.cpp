@@ -685,21 +685,21 @@ ReferenceMetrics reference_metrics(const Mesh& mesh, const ReferenceSurface& ref
   const std::vector<FaceHandle> set = canonical_faces(mesh, faces);
   std::vector<double> deviations;
   deviations.reserve(set.size());
-  std::vector<char> touched(mesh.n_vertices(), 0);
+  std::vector<int> touched;  // the vertices of F, ascending
+  touched.reserve(3 * set.size());
   for (FaceHandle face : set) {
-    for (VertexHandle vertex : mesh.fv_range(face))
-      touched[static_cast<std::size_t>(vertex.idx())] = 1;
+    for (VertexHandle vertex : mesh.fv_range(face)) touched.push_back(vertex.idx());
     const auto p = corners(mesh, face);
     const Vec3 normal = unit_normal(p);
     if (is_zero(normal)) continue;
     const ClosestPoint closest = reference.closest((p[0] + p[1] + p[2]) / 3.0);
     deviations.push_back(angle_between(normal, closest.normal) * degrees_per_radian);
   }
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
   std::vector<double> distances;
-  for (std::size_t i = 0; i < touched.size(); ++i)
-    if (touched[i])
-      distances.push_back(
-          reference.closest(mesh.point(VertexHandle(static_cast<int>(i)))).distance);
+  distances.reserve(touched.size());
+  for (const int v : touched) distances.push_back(reference.closest(mesh.point(VertexHandle(v))).distance);
 
   ReferenceMetrics result;
   result.normal_deviation_degrees = statistics(deviations);

@@ -11,7 +11,8 @@
 // GeometryError. Overloads without a face list measure every face of the mesh. A face is read
 // from its lexicographically smallest corner (its normal is (b - a) x (c - a) for those corners
 // a, b, c counterclockwise), so no figure depends on which corner the mesh lists first. The
-// figures of a face set cost O(|F|) (O(|F|) memory for a small part of a big mesh).
+// noise and quality figures of a face set cost O(|F|) (O(|F|) memory for a small part of a big
+// mesh); the reference figures also read the whole mesh's bounding box (O(V)).
 //
 // No NaN reaches a result: a degenerate face (zero normal) is skipped and counted, an empty set
 // gives count 0 and zero values.

@@ -695,8 +695,18 @@ ReferenceMetrics reference_metrics(const Mesh& mesh, const ReferenceSurface& ref
     const ClosestPoint closest = reference.closest((p[0] + p[1] + p[2]) / 3.0);
     deviations.push_back(angle_between(normal, closest.normal) * degrees_per_radian);
   }
-  std::sort(touched.begin(), touched.end());
-  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  // Ascending and distinct: by a mark per vertex when F is a good part of the mesh (a sort of
+  // 3 |F| indices costs more then), else by sorting.
+  if (mesh.n_vertices() <= 8 * touched.size() + 1024) {
+    std::vector<char> mark(mesh.n_vertices(), 0);
+    for (const int v : touched) mark[static_cast<std::size_t>(v)] = 1;
+    touched.clear();
+    for (std::size_t v = 0; v < mark.size(); ++v)
+      if (mark[v]) touched.push_back(static_cast<int>(v));
+  } else {
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  }
   std::vector<double> distances;
   distances.reserve(touched.size());
   for (const int v : touched) distances.push_back(reference.closest(mesh.point(VertexHandle(v))).distance);

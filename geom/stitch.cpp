@@ -396,7 +396,7 @@ void mend_seam(const Mesh& target, RegionCut& cut, const std::vector<Triangle>& 
       patch_edges.emplace_back(t[static_cast<std::size_t>(e)], t[static_cast<std::size_t>((e + 1) % 3)]);
   const int first_new = static_cast<int>(target.n_vertices());
   const auto remaining = seam::remove_crossings(cut.outside, cut.cut_triangles, first_new, target,
-                                                welded.steps, patch_edges);
+                                                cut.replaced_faces, welded.steps, patch_edges);
   for (std::size_t k = 0; k < welded.steps.size(); ++k)
     welded.crossings[{welded.steps[k].from, welded.steps[k].to}] = remaining[k];
 }
@@ -446,8 +446,14 @@ std::vector<FaceHandle> stitch_region(const Mesh& target, const Grid& grid,
   return embed_and_cut(target, grid, options).cut.removed_faces;
 }
 
-StitchPlan plan_stitch(const Mesh& target, const Grid& grid, const StitchOptions& options) {
+namespace {
+
+// The plan but its layout (plan_stitch adds it; stitch builds at once, and replace_faces lays
+// out the edit as it builds it).
+StitchPlan plan_edit(const Mesh& target, const Grid& grid, const StitchOptions& options,
+                     MeshIdentity& identity) {
   Embedded embedded = embed_and_cut(target, grid, options);
+  identity = embedded.frame.identity;
   const auto& loops = embedded.loops;
   const TargetFrame& frame = embedded.frame;
   const BoundaryPath& path = embedded.path;
@@ -473,15 +479,6 @@ StitchPlan plan_stitch(const Mesh& target, const Grid& grid, const StitchOptions
   plan.edit.new_points = std::move(soup.points);  // the new vertices only (list_untouched is off)
   plan.edit.new_triangles = std::move(soup.triangles);
   plan.patch_from = patch_from;
-  try {
-    const auto compute = [&] { return plan_replace_faces(target, plan.edit); };
-    plan.layout = options.memo != nullptr
-                      ? options.memo->layout(embedded.frame.identity, plan.edit, compute)
-                      : compute();
-  } catch (const std::exception& error) {
-    // The edit is made from the cut's own lists: any complaint is a bug here, not bad input.
-    throw GeometryError(fmt::format("stitch: internal error: {}", error.what()));
-  }
   plan.removed_faces = std::move(cut.removed_faces);
   plan.same_mesh = frame.same;
   plan.boundary_crossings = crossings;
@@ -491,18 +488,39 @@ StitchPlan plan_stitch(const Mesh& target, const Grid& grid, const StitchOptions
   return plan;
 }
 
-void build_stitch(const Mesh& target, const StitchPlan& plan, Mesh& result) {
+// The edit is made from the cut's own lists: any complaint about it is a bug here, not bad
+// input.
+template <typename Body>
+auto internal(Body&& body) -> decltype(body()) {
   try {
-    replace_faces(target, plan.edit, result);
+    return body();
   } catch (const std::exception& error) {
     throw GeometryError(fmt::format("stitch: internal error: {}", error.what()));
   }
 }
 
+}  // namespace
+
+StitchPlan plan_stitch(const Mesh& target, const Grid& grid, const StitchOptions& options) {
+  MeshIdentity identity;
+  StitchPlan plan = plan_edit(target, grid, options, identity);
+  const auto compute = [&] { return plan_replace_faces(target, plan.edit); };
+  plan.layout = internal([&] {
+    return options.memo != nullptr ? options.memo->layout(identity, plan.edit, compute) : compute();
+  });
+  return plan;
+}
+
+void build_stitch(const Mesh& target, const StitchPlan& plan, Mesh& result) {
+  internal([&] { return replace_faces(target, plan.edit, result); });
+}
+
 StitchResult stitch(const Mesh& target, const Grid& grid, const StitchOptions& options) {
-  StitchPlan plan = plan_stitch(target, grid, options);
+  MeshIdentity identity;
+  StitchPlan plan = plan_edit(target, grid, options, identity);
   StitchResult result;
-  build_stitch(target, plan, result.mesh);
+  // Laid out while built: one pass of the edit's planning, not two.
+  plan.layout = internal([&] { return replace_faces(target, plan.edit, result.mesh); });
   result.patch_faces = plan.patch_faces();
   result.removed_faces = std::move(plan.removed_faces);
   result.same_mesh = plan.same_mesh;

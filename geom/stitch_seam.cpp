@@ -38,8 +38,10 @@ double shape_quality(const Vec3& a, const Vec3& b, const Vec3& c) {
 class Mender {
  public:
   Mender(IndexedTriangles& soup, const std::vector<std::size_t>& cut_triangles, int first_new,
-         const Mesh& target, const std::vector<std::pair<int, int>>& patch_edges)
-      : soup_(soup), first_new_(first_new), target_(target), alive_(soup.triangles.size(), 1) {
+         const Mesh& target, const std::vector<FaceHandle>& replaced,
+         const std::vector<std::pair<int, int>>& patch_edges)
+      : soup_(soup), first_new_(first_new), target_(target), replaced_(replaced),
+        alive_(soup.triangles.size(), 1) {
     for (const std::size_t t : cut_triangles) index(t);
     for (const auto& [a, b] : patch_edges) edges_.insert(undirected_key(a, b));
   }
@@ -163,17 +165,24 @@ class Mender {
     if (!loop) return false;
     // The loop must run b -> c_r -> ... -> c_1 -> a, then around the outside back to b.
     const std::size_t r = chain.size();
-    if (loop->size() < r + 3) return false;
+    if (loop->size() < r + 2) return false;
     for (std::size_t k = 0; k < r; ++k)
       if ((*loop)[k + 1] != chain[r - 1 - k]) return false;
     if ((*loop)[r + 1] != a) return false;
-    std::vector<int> polygon{b, a};
-    polygon.insert(polygon.end(), loop->begin() + static_cast<std::ptrdiff_t>(r + 2), loop->end());
     // No vertex may vanish but the crossings (a target vertex inside the star would).
     std::unordered_set<int> on_loop(loop->begin(), loop->end());
     for (const int t : triangles)
       for (const int v : soup_.triangles[static_cast<std::size_t>(t)])
         if (!on_loop.count(v)) return false;
+    if (loop->size() == r + 2) {
+      // The star lies between the seam and an edge a -> b (crossings just beside a seam vertex
+      // leave such slivers): without it the seam is that edge, if a face holds b -> a beyond.
+      if (!face_beyond(b, a, triangles)) return false;
+      for (const int t : triangles) alive_[static_cast<std::size_t>(t)] = 0;
+      return true;
+    }
+    std::vector<int> polygon{b, a};
+    polygon.insert(polygon.end(), loop->begin() + static_cast<std::ptrdiff_t>(r + 2), loop->end());
     const auto result = triangulate(polygon, triangles, stale);
     if (!result || !keeps_shape(triangles, *result)) return false;
     for (const int t : triangles) alive_[static_cast<std::size_t>(t)] = 0;
@@ -186,6 +195,24 @@ class Mender {
                                      tri[static_cast<std::size_t>((e + 1) % 3)]));
     }
     return true;
+  }
+
+  // Whether a face outside `star` holds the directed edge from -> to: a live cut piece, or a
+  // face of the target that the cut left whole.
+  bool face_beyond(int from, int to, const std::vector<int>& star) const {
+    for (std::size_t t = 0; t < soup_.triangles.size(); ++t) {
+      if (!alive_[t] || std::binary_search(star.begin(), star.end(), static_cast<int>(t))) continue;
+      const Triangle& tri = soup_.triangles[t];
+      for (int e = 0; e < 3; ++e)
+        if (tri[static_cast<std::size_t>(e)] == from && tri[static_cast<std::size_t>((e + 1) % 3)] == to)
+          return true;
+    }
+    if (from >= first_new_ || to >= first_new_) return false;
+    const HalfedgeHandle h = target_.find_halfedge(VertexHandle(from), VertexHandle(to));
+    if (!h.is_valid() || !target_.face_handle(h).is_valid()) return false;
+    // A target face the cut left whole is not in the soup; a replaced one is gone (inside) or
+    // in pieces (checked above).
+    return !std::binary_search(replaced_.begin(), replaced_.end(), target_.face_handle(h));
   }
 
   Vec3 unit_normal(const Triangle& tri) const {
@@ -288,6 +315,7 @@ class Mender {
   IndexedTriangles& soup_;
   int first_new_;
   const Mesh& target_;
+  const std::vector<FaceHandle>& replaced_;  // ascending
   std::vector<char> alive_;
   std::unordered_map<int, std::vector<int>> stars_;  // lookup only
   std::unordered_set<std::uint64_t> edges_;          // lookup only
@@ -298,9 +326,10 @@ class Mender {
 std::vector<std::vector<int>> remove_crossings(IndexedTriangles& soup,
                                                const std::vector<std::size_t>& cut_triangles,
                                                int first_new_vertex, const Mesh& target,
+                                               const std::vector<FaceHandle>& replaced_faces,
                                                const std::vector<SeamStep>& steps,
                                                const std::vector<std::pair<int, int>>& patch_edges) {
-  Mender mender(soup, cut_triangles, first_new_vertex, target, patch_edges);
+  Mender mender(soup, cut_triangles, first_new_vertex, target, replaced_faces, patch_edges);
   std::vector<std::vector<int>> remaining;
   remaining.reserve(steps.size());
   for (const SeamStep& step : steps) remaining.push_back(mender.mend(step));

@@ -29,11 +29,17 @@ struct SeamStep {
 // crossings that remain on the seam (the patch must be fanned at those). `cut_triangles`: the
 // indices of the triangles that use new vertices (the cut pieces). `first_new_vertex`:
 // vertices below it are the target's own (they are never removed); `target` answers whether two
-// of them share an edge; `patch_edges` are the patch's edges (as vertex pairs, either order).
+// of them share an edge; `replaced_faces` (ascending) are the target's faces that are not in
+// the result as they were (geom/mesh_cut.h, RegionCut); `patch_edges` are the patch's edges (as
+// vertex pairs, either order).
+// Where the crossings' star lies between the seam and an edge joining the step's two ends (a
+// crossing just beside a seam vertex leaves a sliver there), the star is dropped and the seam is
+// that edge, when a face beyond it holds it.
 std::vector<std::vector<int>> remove_crossings(IndexedTriangles& soup,
                                                const std::vector<std::size_t>& cut_triangles,
                                                int first_new_vertex,
                                                const Mesh& target,
+                                               const std::vector<FaceHandle>& replaced_faces,
                                                const std::vector<SeamStep>& steps,
                                                const std::vector<std::pair<int, int>>& patch_edges);
 

@@ -488,6 +488,34 @@ TEST_CASE("stitch: the memo hits only on the same target, the same bits and the 
   CHECK(memo.layout_hits() == 1);
 }
 
+TEST_CASE("stitch: a crossing just beside a seam vertex leaves no sliver") {
+  // The LANGUAGE.md example's grid on 20k-face boxes: where the boundary path passes through a
+  // target vertex and crosses an edge a hair's breadth after it (seed 7: 5.8e-5 away, 1.5e-3 of
+  // the edge, just beyond the snap), the crossing's one cut piece lies between the seam and an
+  // edge of the target; it is dropped and the seam runs along that edge. Before, the crossing
+  // stayed and the patch fanned at it: a 0.05 degree triangle on each side of the seam. (The
+  // thinnest triangles left are fans along the end ribs, where the rib points crowd.)
+  double worst = 180;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    const Shape shape = blend_box({}, {20000, Sampling::random, seed});
+    CutOptions options;
+    options.stations = StationSpec::by_count(60);
+    options.reach = 0.8;
+    const Ribs ribs = cut(shape.mesh, make_backbone({Vec3(-1.5, 0.95, 0.95), Vec3(0, 0.96, 0.95),
+                                                     Vec3(1.5, 0.95, 0.95)}, {}), options);
+    const Trajectory crest = crest_trajectory(ribs, Crest{});
+    const Trajectory a = offset_trajectory(ribs, Offset{-0.5, crest});
+    const Trajectory b = offset_trajectory(ribs, Offset{0.5, crest});
+    const StitchResult result = stitch(shape.mesh, make_grid(shape.mesh, ribs, a.u, b.u, {17}));
+    check_watertight(result.mesh, 0, 0);
+    const QualityMetrics quality = triangle_quality(result.mesh, result.patch_faces);
+    INFO("seed " << seed);
+    CHECK(quality.min_angle_degrees.min >= 0.25);
+    worst = std::min(worst, quality.min_angle_degrees.min);
+  }
+  std::printf("stitch of the example's grid, 20k-face boxes, 8 seeds: smallest patch angle %.3f deg\n", worst);
+}
+
 TEST_CASE("stitch: fans at every crossing (DESIGN.md's step 5) are watertight too") {
   const EdgeCase setup = blend_edge(30000, 2);
   StitchOptions options;

@@ -59,13 +59,33 @@ class Mender {
         continue;
       }
       // A target vertex on the seam (a crossing snapped onto it) stays: it is an anchor.
-      if (!chain.empty() && !collapse(anchor, c, chain))
-        remaining.insert(remaining.end(), chain.begin(), chain.end());
+      if (!chain.empty() && !collapse(anchor, c, chain)) {
+        const std::vector<int> left = one_by_one(anchor, c, chain);
+        remaining.insert(remaining.end(), left.begin(), left.end());
+      }
       if (!is_end) remaining.push_back(c);
       anchor = c;
       chain.clear();
     }
     return remaining;
+  }
+
+  // Where the whole chain cannot leave the seam, its crossings one at a time, each between its
+  // neighbours on the seam: fewer crossings stay, so the patch's fan has fewer, wider triangles.
+  // The crossings that stay, in order.
+  std::vector<int> one_by_one(int a, int b, std::vector<int> chain) {
+    for (bool progress = true; progress && !chain.empty();) {
+      progress = false;
+      for (std::size_t k = 0; k < chain.size(); ++k) {
+        const int left = k == 0 ? a : chain[k - 1];
+        const int right = k + 1 == chain.size() ? b : chain[k + 1];
+        if (!collapse(left, right, {chain[k]})) continue;
+        chain.erase(chain.begin() + static_cast<std::ptrdiff_t>(k));
+        progress = true;
+        break;
+      }
+    }
+    return chain;
   }
 
   // Drops the replaced triangles in place (no second copy of a million-triangle list).

@@ -214,7 +214,7 @@ TEST_CASE("examples: real_mesh resamples a blend of fandisk, closed and manifold
   REQUIRE(before.size() == 1);
   REQUIRE(after.size() == 1);
   REQUIRE(along.size() == 1);
-  CHECK(after[0] < 0.8 * before[0]);  // measured: 0.169 -> 0.123
+  CHECK(after[0] < 0.8 * before[0]);  // measured: 0.169 -> 0.122
   // The jumps along each column of the patch barely vary (the blend's facets are ~0.2 rad).
   CHECK(along[0] < 0.005);
 }

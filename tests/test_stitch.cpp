@@ -493,8 +493,9 @@ TEST_CASE("stitch: a crossing just beside a seam vertex leaves no sliver") {
   // target vertex and crosses an edge a hair's breadth after it (seed 7: 5.8e-5 away, 1.5e-3 of
   // the edge, just beyond the snap), the crossing's one cut piece lies between the seam and an
   // edge of the target; it is dropped and the seam runs along that edge. Before, the crossing
-  // stayed and the patch fanned at it: a 0.05 degree triangle on each side of the seam. (The
-  // thinnest triangles left are fans along the end ribs, where the rib points crowd.)
+  // stayed and the patch fanned at it: a 0.05 degree triangle on each side of the seam. And
+  // crossings whose chain cannot leave the seam whole leave it one by one (before, fans along
+  // the end ribs, where the rib points crowd, held 0.3 degree triangles).
   double worst = 180;
   for (std::uint64_t seed = 1; seed <= 8; ++seed) {
     const Shape shape = blend_box({}, {20000, Sampling::random, seed});
@@ -510,7 +511,7 @@ TEST_CASE("stitch: a crossing just beside a seam vertex leaves no sliver") {
     check_watertight(result.mesh, 0, 0);
     const QualityMetrics quality = triangle_quality(result.mesh, result.patch_faces);
     INFO("seed " << seed);
-    CHECK(quality.min_angle_degrees.min >= 0.25);
+    CHECK(quality.min_angle_degrees.min >= 0.9);
     worst = std::min(worst, quality.min_angle_degrees.min);
   }
   std::printf("stitch of the example's grid, 20k-face boxes, 8 seeds: smallest patch angle %.3f deg\n", worst);
@@ -585,6 +586,13 @@ TEST_CASE("stitch: a whole-ring patch into an open cylinder keeps both boundary 
   const StitchResult result = stitch(shape.mesh, grid);
   check_watertight(result.mesh, 2, 0);
   CHECK(validate(result.mesh).euler_characteristic == 0);
+  // Crossings leave the seam one by one where their whole chain cannot: before, 615 of the 617
+  // stayed and the fans held needles of 0.007 degrees; now 110 stay, the thinnest angle is 1.75.
+  std::printf("ring into its cylinder: crossings %zu (fanned %zu), smallest patch angle %.3f deg\n",
+              result.boundary_crossings, result.fanned_crossings,
+              triangle_quality(result.mesh, result.patch_faces).min_angle_degrees.min);
+  CHECK(result.fanned_crossings < result.boundary_crossings / 2);
+  CHECK(triangle_quality(result.mesh, result.patch_faces).min_angle_degrees.min >= 1);
   // The patch replaced the band between the end ribs: all removed faces lie between them.
   for (const FaceHandle f : result.removed_faces) CHECK(std::abs(face_centroid(shape.mesh, f)[2]) < 1.6);
   // Into another (coarser) cylinder too.

@@ -145,8 +145,9 @@ StitchPlan plan_stitch(const Mesh& target, const Grid& grid, const StitchOptions
 // Fills `result` (empty) with the target edited by the plan (plan made on this target).
 void build_stitch(const Mesh& target, const StitchPlan& plan, Mesh& result);
 
-// The target with the grid's patch stitched in: plan_stitch and build_stitch. Throws
-// GeometryError in geometric terms:
+// The target with the grid's patch stitched in: plan_stitch and build_stitch in one (the edit
+// is laid out while it is built, so a memo serves the cut only). Throws GeometryError in
+// geometric terms:
 //  - another target that does not contain the region ("the target mesh does not contain the
 //    region: boundary sample (rib 14, trajectory a) at (x, y, z) is 0.37 from the target in its
 //    rib's plane; at most 0.02 is allowed (max_distance)");

@@ -41,7 +41,8 @@ class Mender {
          const Mesh& target, const std::vector<FaceHandle>& replaced,
          const std::vector<std::pair<int, int>>& patch_edges)
       : soup_(soup), first_new_(first_new), target_(target), replaced_(replaced),
-        alive_(soup.triangles.size(), 1) {
+        alive_(soup.triangles.size(), 1), origins_(soup.triangles.size()) {
+    for (std::size_t t = 0; t < origins_.size(); ++t) origins_[t] = {static_cast<int>(t)};
     for (const std::size_t t : cut_triangles) index(t);
     for (const auto& [a, b] : patch_edges) edges_.insert(undirected_key(a, b));
   }
@@ -73,17 +74,18 @@ class Mender {
   // Where the whole chain cannot leave the seam, its crossings one at a time, each between its
   // neighbours on the seam: fewer crossings stay, so the patch's fan has fewer, wider triangles.
   // The crossings that stay, in order.
+  // A removal changes only its two seam neighbours' stars, so after one the walk steps back one
+  // crossing rather than starting over: linear in the chain (end ribs can hold a thousand).
   std::vector<int> one_by_one(int a, int b, std::vector<int> chain) {
-    for (bool progress = true; progress && !chain.empty();) {
-      progress = false;
-      for (std::size_t k = 0; k < chain.size(); ++k) {
-        const int left = k == 0 ? a : chain[k - 1];
-        const int right = k + 1 == chain.size() ? b : chain[k + 1];
-        if (!collapse(left, right, {chain[k]})) continue;
-        chain.erase(chain.begin() + static_cast<std::ptrdiff_t>(k));
-        progress = true;
-        break;
+    for (std::size_t k = 0; k < chain.size();) {
+      const int left = k == 0 ? a : chain[k - 1];
+      const int right = k + 1 == chain.size() ? b : chain[k + 1];
+      if (!collapse(left, right, {chain[k]})) {
+        ++k;
+        continue;
       }
+      chain.erase(chain.begin() + static_cast<std::ptrdiff_t>(k));
+      if (k > 0) --k;
     }
     return chain;
   }
@@ -204,11 +206,13 @@ class Mender {
     std::vector<int> polygon{b, a};
     polygon.insert(polygon.end(), loop->begin() + static_cast<std::ptrdiff_t>(r + 2), loop->end());
     const auto result = triangulate(polygon, triangles, stale);
-    if (!result || !keeps_shape(triangles, *result)) return false;
+    const std::vector<int> origins = origins_of(triangles);
+    if (!result || !keeps_shape(origins, *result)) return false;
     for (const int t : triangles) alive_[static_cast<std::size_t>(t)] = 0;
     for (const Triangle& tri : *result) {
       soup_.triangles.push_back(tri);
       alive_.push_back(1);
+      origins_.push_back(origins);
       index(soup_.triangles.size() - 1);
       for (int e = 0; e < 3; ++e)
         edges_.insert(undirected_key(tri[static_cast<std::size_t>(e)],
@@ -243,11 +247,25 @@ class Mender {
     return length > 0 ? n / length : Vec3(0, 0, 0);
   }
 
-  // The new triangles may not tilt further from the star's mean normal than the star's own
-  // triangles did, plus kShapeSlack. Where the seam crosses a curved surface, the patch's
+  // The cut pieces (triangles as the cut made them) that the star's triangles replace.
+  std::vector<int> origins_of(const std::vector<int>& star) const {
+    std::vector<int> origins;
+    for (const int t : star) {
+      const auto& o = origins_[static_cast<std::size_t>(t)];
+      origins.insert(origins.end(), o.begin(), o.end());
+    }
+    std::sort(origins.begin(), origins.end());
+    origins.erase(std::unique(origins.begin(), origins.end()), origins.end());
+    return origins;
+  }
+
+  // The new triangles may not tilt further from the mean normal of the cut pieces they replace
+  // than those pieces did, plus kShapeSlack. Where the seam crosses a curved surface, the patch's
   // boundary edge is a chord below the surface, and triangles from it to nearby target vertices
   // would stand up steeply; there the crossings stay (the patch's fan bridges the gap instead,
-  // its apex a whole grid step away, so its fold stays small).
+  // its apex a whole grid step away, so its fold stays small). Judged against the cut's own
+  // pieces, not against triangles earlier removals made, so removing crossings one at a time
+  // cannot tilt further, step by step, than removing them together could.
   bool keeps_shape(const std::vector<int>& star, const std::vector<Triangle>& replacement) const {
     static constexpr double kShapeSlack = 0.035;  // radians, about 2 degrees
     Vec3 mean(0, 0, 0);
@@ -337,6 +355,7 @@ class Mender {
   const Mesh& target_;
   const std::vector<FaceHandle>& replaced_;  // ascending
   std::vector<char> alive_;
+  std::vector<std::vector<int>> origins_;  // per soup triangle: the cut pieces it replaces
   std::unordered_map<int, std::vector<int>> stars_;  // lookup only
   std::unordered_set<std::uint64_t> edges_;          // lookup only
 };

@@ -587,7 +587,7 @@ TEST_CASE("stitch: a whole-ring patch into an open cylinder keeps both boundary 
   check_watertight(result.mesh, 2, 0);
   CHECK(validate(result.mesh).euler_characteristic == 0);
   // Crossings leave the seam one by one where their whole chain cannot: before, 615 of the 617
-  // stayed and the fans held needles of 0.007 degrees; now 110 stay, the thinnest angle is 1.75.
+  // stayed and the fans held needles of 0.007 degrees; now 114 stay, the thinnest angle is 1.75.
   std::printf("ring into its cylinder: crossings %zu (fanned %zu), smallest patch angle %.3f deg\n",
               result.boundary_crossings, result.fanned_crossings,
               triangle_quality(result.mesh, result.patch_faces).min_angle_degrees.min);

@@ -148,6 +148,13 @@ Grid grid_frame(const Mesh& mesh, const Ribs& ribs, std::size_t samples, bool ri
 
 }  // namespace
 
+double column_u(double a, double b, std::size_t j, std::size_t m) {
+  if (j == 0) return a;
+  if (j + 1 == m) return b;
+  const double s = static_cast<double>(j) / static_cast<double>(m - 1);
+  return (1.0 - s) * a + s * b;
+}
+
 MeshIdentity identify(const Mesh& mesh) {
   MeshIdentity identity;
   std::uint64_t h = 0xcbf29ce484222325ULL;
@@ -185,15 +192,9 @@ Grid make_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> a,
 
   Grid grid = grid_frame(mesh, ribs, options.samples, false);
   const std::size_t m = options.samples;
-  const double last = static_cast<double>(m - 1);
   for (std::size_t i = 0; i < grid.rib_count; ++i) {
     const Rib& rib = ribs.ribs[i];
-    for (std::size_t j = 0; j < m; ++j) {
-      // Exactly a and b at the ends; (1 - s) a + s b between, equal steps in arc length.
-      const double s = static_cast<double>(j) / last;
-      const double u = j == 0 ? a[i] : j == m - 1 ? b[i] : (1.0 - s) * a[i] + s * b[i];
-      grid.samples.push_back(sample_at(mesh, rib, u));
-    }
+    for (std::size_t j = 0; j < m; ++j) grid.samples.push_back(sample_at(mesh, rib, column_u(a[i], b[i], j, m)));
   }
   grid.flip = against_normals(mesh, ribs, grid);
   return grid;

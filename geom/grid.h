@@ -81,6 +81,10 @@ struct GridOptions {
   std::size_t samples = 2;  // m >= 2 for make_grid, >= 4 for make_ring_grid
 };
 
+// The u of sample j of m (m >= 2) on a rib between a and b, as make_grid places it: exactly a
+// and b at the ends, (1 - s) a + s b with s = j / (m - 1) between (equal arc-length steps).
+double column_u(double a, double b, std::size_t j, std::size_t m);
+
 // The grid between trajectories a and b (one u per rib each) on the ribs cut from `mesh`.
 // Throws GeometryError:
 //  - "trajectory a runs off rib 14 at u = 0.93: the rib covers u in [-0.8, 0.8]; ..." (an open

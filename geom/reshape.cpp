@@ -412,18 +412,14 @@ void append_profile(std::vector<GridSample>& row, double a, double b, const RibP
                              to_space_point(plane, points[k]), off_source()});
 }
 
-// The rib's row as resampling gives it: equal arc-length steps between the boundary columns
-// (geom/grid.cpp's formula, bit for bit: a resampled grid's row is reproduced exactly).
+// The rib's row as resampling gives it (column_u: a resampled grid's row is reproduced bit for
+// bit).
 std::vector<GridSample> source_row(const Mesh& mesh, const Rib& rib, const Grid& grid,
                                    std::size_t i) {
   const std::size_t m = grid.sample_count;
-  const double last = static_cast<double>(m - 1);
   const double a = grid.at(i, 0).u, b = grid.at(i, m - 1).u;
   std::vector<GridSample> row{grid.at(i, 0)};
-  for (std::size_t j = 1; j + 1 < m; ++j) {
-    const double s = static_cast<double>(j) / last;
-    row.push_back(sample_at(mesh, rib, (1.0 - s) * a + s * b));
-  }
+  for (std::size_t j = 1; j + 1 < m; ++j) row.push_back(sample_at(mesh, rib, column_u(a, b, j, m)));
   row.push_back(grid.at(i, m - 1));
   return row;
 }

@@ -571,18 +571,11 @@ bool same_bits(const std::vector<std::vector<CutPoint>>& a, const std::vector<st
   return true;
 }
 
-// Moves entry k to the front (most recently used).
+// Keeps at most `capacity` entries, the most recently used first.
 template <typename Entry>
-void touch(std::vector<std::unique_ptr<Entry>>& entries, std::size_t k) {
-  std::rotate(entries.begin(), entries.begin() + static_cast<std::ptrdiff_t>(k),
-              entries.begin() + static_cast<std::ptrdiff_t>(k + 1));
-}
-
-template <typename Entry>
-void remember(std::vector<std::unique_ptr<Entry>>& entries, std::unique_ptr<Entry> entry,
-              std::size_t capacity) {
-  entries.insert(entries.begin(), std::move(entry));
-  if (entries.size() > capacity) entries.resize(capacity);
+void remember(std::list<Entry>& entries, Entry entry, std::size_t capacity) {
+  entries.push_front(std::move(entry));
+  while (entries.size() > capacity) entries.pop_back();
 }
 
 }  // namespace
@@ -593,34 +586,28 @@ StitchMemo::~StitchMemo() = default;
 RegionCut StitchMemo::cut(const MeshIdentity& target,
                           const std::vector<std::vector<CutPoint>>& loops, double snap,
                           const std::function<RegionCut()>& compute) {
-  for (std::size_t k = 0; k < cuts_.size(); ++k) {
-    const CutEntry& entry = *cuts_[k];
-    if (entry.target == target && same_bits(entry.snap, snap) && same_bits(entry.loops, loops)) {
+  for (auto it = cuts_.begin(); it != cuts_.end(); ++it)
+    if (it->target == target && same_bits(it->snap, snap) && same_bits(it->loops, loops)) {
       ++cut_hits_;
-      touch(cuts_, k);
-      return cuts_.front()->cut;
+      cuts_.splice(cuts_.begin(), cuts_, it);
+      return cuts_.front().cut;
     }
-  }
   RegionCut cut = compute();
-  remember(cuts_, std::make_unique<CutEntry>(CutEntry{target, loops, snap, cut}), capacity_);
+  remember(cuts_, CutEntry{target, loops, snap, cut}, capacity_);
   return cut;
 }
 
 ReplacedMesh StitchMemo::layout(const MeshIdentity& target, const FaceReplacement& edit,
                                 const std::function<ReplacedMesh()>& compute) {
-  for (std::size_t k = 0; k < layouts_.size(); ++k) {
-    const LayoutEntry& entry = *layouts_[k];
-    if (entry.target == target && entry.new_points == edit.new_points.size() &&
-        entry.removed == edit.removed && entry.new_triangles == edit.new_triangles) {
+  for (auto it = layouts_.begin(); it != layouts_.end(); ++it)
+    if (it->target == target && it->new_points == edit.new_points.size() &&
+        it->removed == edit.removed && it->new_triangles == edit.new_triangles) {
       ++layout_hits_;
-      touch(layouts_, k);
-      return layouts_.front()->layout;
+      layouts_.splice(layouts_.begin(), layouts_, it);
+      return layouts_.front().layout;
     }
-  }
   ReplacedMesh layout = compute();
-  remember(layouts_,
-           std::make_unique<LayoutEntry>(
-               LayoutEntry{target, edit.removed, edit.new_points.size(), edit.new_triangles, layout}),
+  remember(layouts_, LayoutEntry{target, edit.removed, edit.new_points.size(), edit.new_triangles, layout},
            capacity_);
   return layout;
 }

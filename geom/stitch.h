@@ -39,7 +39,7 @@
 
 #include <cstddef>
 #include <functional>
-#include <memory>
+#include <list>
 #include <optional>
 #include <vector>
 
@@ -104,8 +104,8 @@ class StitchMemo {
   struct CutEntry;
   struct LayoutEntry;
   std::size_t capacity_;
-  std::vector<std::unique_ptr<CutEntry>> cuts_;        // most recently used first
-  std::vector<std::unique_ptr<LayoutEntry>> layouts_;  // most recently used first
+  std::list<CutEntry> cuts_;        // most recently used first
+  std::list<LayoutEntry> layouts_;  // most recently used first
   std::size_t cut_hits_ = 0, layout_hits_ = 0;
 };
 

@@ -16,7 +16,7 @@
 #include <functional>
 #include <string>
 
-#include "geom/io.h"
+#include "geom/mesh/io.h"
 
 namespace fs = std::filesystem;
 using fishbone::geom::Mesh;

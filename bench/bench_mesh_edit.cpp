@@ -1,5 +1,5 @@
-// Replacing a few thousand faces of a big mesh (geom/mesh_edit.h) against rebuilding the whole
-// mesh from its triangle list (geom/mesh_assembly.h), against copying the mesh alone, and
+// Replacing a few thousand faces of a big mesh (geom/stitch/mesh_edit.h) against rebuilding the whole
+// mesh from its triangle list (geom/stitch/mesh_assembly.h), against copying the mesh alone, and
 // against OpenMesh's delete_face + garbage_collection.
 // Usage: bench_mesh_edit [face budget, default 1000000] [replaced faces, default 3000].
 // The target is a random blend box; the replaced faces are a band across the middle of one long
@@ -20,10 +20,10 @@
 #include <set>
 #include <vector>
 
-#include "geom/mesh_assembly.h"
-#include "geom/mesh_edit.h"
-#include "geom/shapes.h"
-#include "geom/validate.h"
+#include "geom/stitch/mesh_assembly.h"
+#include "geom/stitch/mesh_edit.h"
+#include "geom/shapes/shapes.h"
+#include "geom/mesh/validate.h"
 
 using namespace fishbone::geom;
 

@@ -10,9 +10,9 @@
 #include <ctime>
 #include <string>
 
-#include "geom/metrics.h"
-#include "geom/render.h"
-#include "geom/shapes.h"
+#include "geom/metrics/metrics.h"
+#include "geom/render/render.h"
+#include "geom/shapes/shapes.h"
 
 namespace {
 

@@ -16,14 +16,14 @@
 #include <string>
 #include <vector>
 
-#include "geom/face_locator.h"
-#include "geom/grid.h"
-#include "geom/metrics.h"
-#include "geom/patch.h"
-#include "geom/ribs.h"
-#include "geom/shapes.h"
-#include "geom/stitch.h"
-#include "geom/validate.h"
+#include "geom/method/face_locator.h"
+#include "geom/method/grid.h"
+#include "geom/metrics/metrics.h"
+#include "geom/method/patch.h"
+#include "geom/method/ribs.h"
+#include "geom/shapes/shapes.h"
+#include "geom/stitch/stitch.h"
+#include "geom/mesh/validate.h"
 
 using namespace fishbone::geom;
 

@@ -21,11 +21,11 @@
 #include <numbers>
 #include <vector>
 
-#include "geom/backbone.h"
-#include "geom/face_locator.h"
-#include "geom/mesh.h"
-#include "geom/random.h"
-#include "geom/ribs.h"
+#include "geom/method/backbone.h"
+#include "geom/method/face_locator.h"
+#include "geom/mesh/mesh.h"
+#include "geom/mesh/random.h"
+#include "geom/method/ribs.h"
 
 using namespace fishbone::geom;
 

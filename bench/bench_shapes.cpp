@@ -1,4 +1,4 @@
-// Generator speed: seconds per million faces for every shape x sampling (geom/shapes.h).
+// Generator speed: seconds per million faces for every shape x sampling (geom/shapes/shapes.h).
 // Usage: bench_shapes [face budget, default 1000000]. Prints figures; asserts nothing.
 
 #include <chrono>
@@ -7,7 +7,7 @@
 #include <functional>
 #include <string>
 
-#include "geom/shapes.h"
+#include "geom/shapes/shapes.h"
 
 using namespace fishbone::geom;
 

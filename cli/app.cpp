@@ -4,7 +4,7 @@
 #include <exception>
 #include <ostream>
 
-#include "geom/errors.h"
+#include "geom/mesh/errors.h"
 
 namespace fishbone::cli {
 namespace {

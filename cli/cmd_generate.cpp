@@ -1,11 +1,11 @@
 // fishbone generate SHAPE -o MESH: writes one of the test shapes with known answers
-// (geom/shapes.h), e.g. to look at a sampling pattern or to feed another tool.
+// (geom/shapes/shapes.h), e.g. to look at a sampling pattern or to feed another tool.
 #include <CLI/CLI.hpp>
 #include <ostream>
 
 #include "cli/app.h"
-#include "geom/io.h"
-#include "geom/shapes.h"
+#include "geom/mesh/io.h"
+#include "geom/shapes/shapes.h"
 
 namespace fishbone::cli {
 namespace {

@@ -3,8 +3,8 @@
 #include <ostream>
 
 #include "cli/app.h"
-#include "geom/io.h"
-#include "geom/metrics.h"
+#include "geom/mesh/io.h"
+#include "geom/metrics/metrics.h"
 #include "lang/json.h"
 #include "stdlib/metrics_record.h"
 

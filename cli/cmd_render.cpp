@@ -4,8 +4,8 @@
 #include <ostream>
 
 #include "cli/app.h"
-#include "geom/io.h"
-#include "geom/render.h"
+#include "geom/mesh/io.h"
+#include "geom/render/render.h"
 
 namespace fishbone::cli {
 namespace {

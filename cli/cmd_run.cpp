@@ -9,7 +9,7 @@
 
 #include "cli/app.h"
 #include "cli/parameter_sets.h"
-#include "geom/io.h"
+#include "geom/mesh/io.h"
 #include "lang/json.h"
 #include "lang/report.h"
 #include "cli/script_session.h"

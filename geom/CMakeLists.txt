@@ -1,7 +1,11 @@
-# fishbone_geom: meshes, IO, generators, metrics, rendering and the resampling method.
-# No parsing of scripts, no printing; files only through the mesh IO module (geom/io.h).
-file(GLOB FISHBONE_GEOM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(fishbone_geom STATIC ${FISHBONE_GEOM_SOURCES})
-target_link_libraries(fishbone_geom
-  PUBLIC fishbone_options OpenMeshCore Eigen3::Eigen fmt::fmt
-  PRIVATE OpenMeshTools PkgConfig::STB)
+# The geometry core, one library per stage of DESIGN.md's pipeline (see geom/README.md). No parsing
+# of scripts, no printing; files only through the mesh IO of geom/mesh/. Dependencies run one way:
+#   mesh <- shapes, metrics;  metrics <- method, render;  method <- profile, stitch
+foreach(stage mesh shapes metrics method profile stitch render)
+  add_subdirectory(${stage})
+endforeach()
+
+# fishbone_geom: the whole core, for clients that use all of it (stdlib, tests, benchmarks).
+add_library(fishbone_geom INTERFACE)
+target_link_libraries(fishbone_geom INTERFACE fishbone_mesh fishbone_shapes fishbone_metrics
+  fishbone_method fishbone_profile fishbone_stitch fishbone_render)

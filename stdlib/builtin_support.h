@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "geom/errors.h"
+#include "geom/mesh/errors.h"
 #include "lang/builtins.h"
 #include "lang/errors.h"
 #include "stdlib/objects.h"

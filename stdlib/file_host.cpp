@@ -8,8 +8,8 @@
 #include <ostream>
 #include <system_error>
 
-#include "geom/errors.h"
-#include "geom/io.h"
+#include "geom/mesh/errors.h"
+#include "geom/mesh/io.h"
 #include "lang/json.h"
 #include "lang/report.h"
 #include "stdlib/objects.h"

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "geom/render.h"
+#include "geom/render/render.h"
 #include "lang/effects.h"
 
 namespace fishbone::stdlib {

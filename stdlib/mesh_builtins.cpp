@@ -1,10 +1,10 @@
-// Builtins that make and measure meshes: the test shapes (geom/shapes.h), load (geom/io.h) and
-// noise (geom/metrics.h).
+// Builtins that make and measure meshes: the test shapes (geom/shapes/shapes.h), load (geom/mesh/io.h) and
+// noise (geom/metrics/metrics.h).
 #include <fmt/format.h>
 
-#include "geom/io.h"
-#include "geom/shapes.h"
-#include "geom/stitch.h"
+#include "geom/mesh/io.h"
+#include "geom/shapes/shapes.h"
+#include "geom/stitch/stitch.h"
 #include "stdlib/builtin_support.h"
 #include "stdlib/stdlib.h"
 

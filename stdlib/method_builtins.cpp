@@ -3,16 +3,16 @@
 // interpreter caches them.
 #include <fmt/format.h>
 
-#include "geom/backbone.h"
-#include "geom/errors.h"
-#include "geom/grid.h"
-#include "geom/reshape.h"
-#include "geom/ribs.h"
-#include "geom/smooth.h"
-#include "geom/snap.h"
-#include "geom/stitch.h"
-#include "geom/trajectory.h"
-#include "geom/untangle.h"
+#include "geom/method/backbone.h"
+#include "geom/mesh/errors.h"
+#include "geom/method/grid.h"
+#include "geom/profile/reshape.h"
+#include "geom/method/ribs.h"
+#include "geom/method/smooth.h"
+#include "geom/method/snap.h"
+#include "geom/stitch/stitch.h"
+#include "geom/method/trajectory.h"
+#include "geom/method/untangle.h"
 #include "stdlib/builtin_support.h"
 #include "stdlib/stdlib.h"
 

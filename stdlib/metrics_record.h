@@ -1,12 +1,12 @@
 #pragma once
 // Metrics and validation reports as language records (lang::Record): the form `report` prints,
 // `save ... to "x.json"` and `fishbone metrics --json` write. The field names are the struct field
-// names of geom/metrics.h and geom/validate.h (docs/metrics.md is the contract).
+// names of geom/metrics/metrics.h and geom/mesh/validate.h (docs/metrics.md is the contract).
 
 #include <string>
 
-#include "geom/metrics.h"
-#include "geom/validate.h"
+#include "geom/metrics/metrics.h"
+#include "geom/mesh/validate.h"
 #include "lang/value.h"
 
 namespace fishbone::stdlib {

@@ -92,7 +92,7 @@ const Region* MeshObject::region_of(const GridObject& grid) const {
 std::optional<geom::FaceNeighbourhood> MeshObject::patch_neighbourhood(const GridObject& grid) const {
   const Region* region = region_of(grid);
   if (region == nullptr) return std::nullopt;
-  // The same bits either way (geom/mesh_edit.h, new_faces_neighbourhood).
+  // The same bits either way (geom/stitch/mesh_edit.h, new_faces_neighbourhood).
   if (const auto pending = this->pending())
     return geom::new_faces_neighbourhood(pending->target->mesh(), pending->plan->edit,
                                          pending->plan->layout, pending->plan->patch_from);

@@ -11,16 +11,16 @@
 #include <string>
 #include <vector>
 
-#include "geom/backbone.h"
-#include "geom/face_locator.h"
-#include "geom/grid.h"
-#include "geom/grid_metrics.h"
-#include "geom/mesh.h"
-#include "geom/metrics.h"
-#include "geom/reference.h"
-#include "geom/stitch.h"
-#include "geom/ribs.h"
-#include "geom/trajectory.h"
+#include "geom/method/backbone.h"
+#include "geom/method/face_locator.h"
+#include "geom/method/grid.h"
+#include "geom/method/grid_metrics.h"
+#include "geom/mesh/mesh.h"
+#include "geom/metrics/metrics.h"
+#include "geom/mesh/reference.h"
+#include "geom/stitch/stitch.h"
+#include "geom/method/ribs.h"
+#include "geom/method/trajectory.h"
 #include "lang/value.h"
 
 namespace fishbone::stdlib {
@@ -35,7 +35,7 @@ struct Region {
 };
 
 // A mesh value. Most hold their mesh. A stitched mesh holds its target and the stitch's plan
-// (geom/stitch.h) and builds its mesh only when something first needs the whole of it (a save,
+// (geom/stitch/stitch.h) and builds its mesh only when something first needs the whole of it (a save,
 // a render, a cut or another stitch into it): the patch's figures are read from the plan
 // (patch_neighbourhood), so a design variant that changes only the patch costs O(patch) rather
 // than a copy of the target (a million faces: ~150 ms). Once built it lets go of the target and
@@ -58,20 +58,20 @@ class MeshObject : public lang::Object {
   bool built() const { return built_flag_.load(); }
   std::size_t vertex_count() const;  // without building
   std::size_t face_count() const;
-  // identify(mesh()) (geom/grid.h), computed once: it hashes every vertex and face.
+  // identify(mesh()) (geom/method/grid.h), computed once: it hashes every vertex and face.
   const geom::MeshIdentity& identity() const;
   // The exact surface of a generated shape; null for a loaded or edited mesh.
   const geom::ReferencePtr& reference() const { return reference_; }
   const std::string& origin() const { return origin_; }
   // The faces a stitched grid occupies in this mesh, if it was stitched here.
   const Region* region_of(const GridObject& grid) const;
-  // The same faces with the faces around them (geom/metrics.h), without building the mesh (read
+  // The same faces with the faces around them (geom/metrics/metrics.h), without building the mesh (read
   // from the stitch's plan until it is built); nullopt unless `grid` was stitched here.
   std::optional<geom::FaceNeighbourhood> patch_neighbourhood(const GridObject& grid) const;
 
   // Options for a stitch into this mesh of a grid sampled from the mesh `grid_source`, passed to
   // `body`, which runs while they are valid. Stitches into this mesh share a memo
-  // (geom/stitch.h, StitchMemo: the cut along an unchanged boundary is made once) and, for grids
+  // (geom/stitch/stitch.h, StitchMemo: the cut along an unchanged boundary is made once) and, for grids
   // from another mesh, one face locator. Values stay immutable; the memo only saves work.
   template <typename Body>
   auto with_stitch_options(const geom::MeshIdentity& grid_source, Body&& body) const {

@@ -11,9 +11,9 @@
 
 #include <fmt/format.h>
 
-#include "geom/errors.h"
-#include "geom/profile.h"
-#include "geom/reshape.h"
+#include "geom/mesh/errors.h"
+#include "geom/profile/profile.h"
+#include "geom/profile/reshape.h"
 #include "stdlib/builtin_support.h"
 #include "stdlib/stdlib.h"
 

@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "geom/backbone.h"
-#include "geom/errors.h"
-#include "geom/mesh.h"
-#include "geom/ribs.h"
-#include "geom/shapes.h"
+#include "geom/method/backbone.h"
+#include "geom/mesh/errors.h"
+#include "geom/mesh/mesh.h"
+#include "geom/method/ribs.h"
+#include "geom/shapes/shapes.h"
 
 namespace fishbone::test {
 

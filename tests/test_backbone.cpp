@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "geom/backbone.h"
-#include "geom/errors.h"
-#include "geom/random.h"
-#include "geom/spline.h"
+#include "geom/method/backbone.h"
+#include "geom/mesh/errors.h"
+#include "geom/mesh/random.h"
+#include "geom/method/spline.h"
 
 using namespace fishbone::geom;
 

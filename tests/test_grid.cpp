@@ -1,4 +1,4 @@
-// Grid, smoothing and patch (geom/grid.h, geom/smooth.h, geom/patch.h): the alignment of
+// Grid, smoothing and patch (geom/method/grid.h, geom/method/smooth.h, geom/method/patch.h): the alignment of
 // samples to ribs and trajectories, the errors, and the paper's ideal pattern in the limit
 // (section 3: on a cylinder the normal jump across strips is 2 pi / n and the patch's normal
 // noise vanishes as the input gets denser).
@@ -13,15 +13,15 @@
 #include <string>
 #include <vector>
 
-#include "geom/errors.h"
-#include "geom/grid.h"
-#include "geom/metrics.h"
-#include "geom/patch.h"
-#include "geom/rib_range.h"
-#include "geom/ribs.h"
-#include "geom/shapes.h"
-#include "geom/smooth.h"
-#include "geom/untangle.h"
+#include "geom/mesh/errors.h"
+#include "geom/method/grid.h"
+#include "geom/metrics/metrics.h"
+#include "geom/method/patch.h"
+#include "geom/method/rib_range.h"
+#include "geom/method/ribs.h"
+#include "geom/shapes/shapes.h"
+#include "geom/method/smooth.h"
+#include "geom/method/untangle.h"
 #include "tests/geometry_fixtures.h"
 
 using namespace fishbone::geom;

@@ -1,4 +1,4 @@
-// The along-feature variation of a patch (geom/grid_metrics.h): zero for the ideal pattern,
+// The along-feature variation of a patch (geom/method/grid_metrics.h): zero for the ideal pattern,
 // also where the normal noise is not (a crease makes H two-valued), and falling with the
 // square of the input's edge length on a random cylinder.
 #include <catch2/catch.hpp>
@@ -9,13 +9,13 @@
 #include <numbers>
 #include <vector>
 
-#include "geom/errors.h"
-#include "geom/grid.h"
-#include "geom/grid_metrics.h"
-#include "geom/metrics.h"
-#include "geom/patch.h"
-#include "geom/ribs.h"
-#include "geom/shapes.h"
+#include "geom/mesh/errors.h"
+#include "geom/method/grid.h"
+#include "geom/method/grid_metrics.h"
+#include "geom/metrics/metrics.h"
+#include "geom/method/patch.h"
+#include "geom/method/ribs.h"
+#include "geom/shapes/shapes.h"
 
 using namespace fishbone::geom;
 

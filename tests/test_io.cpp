@@ -11,8 +11,8 @@
 #include <random>
 #include <sstream>
 
-#include "geom/io.h"
-#include "geom/number_format.h"
+#include "geom/mesh/io.h"
+#include "geom/mesh/number_format.h"
 
 using namespace fishbone::geom;
 namespace fs = std::filesystem;

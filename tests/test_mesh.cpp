@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "geom/mesh.h"
+#include "geom/mesh/mesh.h"
 
 using fishbone::geom::Mesh;
 using fishbone::geom::Vec3;

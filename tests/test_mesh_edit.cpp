@@ -1,4 +1,4 @@
-// Replacing faces of a mesh in place (geom/mesh_edit.h): over closed and open shapes and several
+// Replacing faces of a mesh in place (geom/stitch/mesh_edit.h): over closed and open shapes and several
 // seeds, a removed disk re-triangulated in several ways gives a valid mesh equal (as a set of
 // triangles) to assemble_mesh of the same triangle list, with fully consistent halfedges and
 // untouched elements at their indices; planning gives the same layout without building, and the
@@ -18,13 +18,13 @@
 #include <tuple>
 #include <vector>
 
-#include "geom/errors.h"
-#include "geom/mesh_assembly.h"
-#include "geom/mesh_edit.h"
-#include "geom/metrics.h"
-#include "geom/random.h"
-#include "geom/shapes.h"
-#include "geom/validate.h"
+#include "geom/mesh/errors.h"
+#include "geom/stitch/mesh_assembly.h"
+#include "geom/stitch/mesh_edit.h"
+#include "geom/metrics/metrics.h"
+#include "geom/mesh/random.h"
+#include "geom/shapes/shapes.h"
+#include "geom/mesh/validate.h"
 
 using namespace fishbone::geom;
 

@@ -8,11 +8,11 @@
 #include <random>
 #include <vector>
 
-#include "geom/errors.h"
-#include "geom/io.h"
-#include "geom/metrics.h"
-#include "geom/shapes.h"
-#include "geom/validate.h"
+#include "geom/mesh/errors.h"
+#include "geom/mesh/io.h"
+#include "geom/metrics/metrics.h"
+#include "geom/shapes/shapes.h"
+#include "geom/mesh/validate.h"
 
 using namespace fishbone::geom;
 

@@ -11,8 +11,8 @@
 
 #include <fmt/format.h>
 
-#include "geom/errors.h"
-#include "geom/profile.h"
+#include "geom/mesh/errors.h"
+#include "geom/profile/profile.h"
 
 using namespace fishbone::geom;
 

@@ -1,4 +1,4 @@
-// Tests of the own distributions on std::mt19937_64 (geom/random.h): pinned first values for
+// Tests of the own distributions on std::mt19937_64 (geom/mesh/random.h): pinned first values for
 // seed 1 (the same on every machine), ranges, the rejection sampler, and rough uniformity.
 
 #include <catch2/catch.hpp>
@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "geom/random.h"
+#include "geom/mesh/random.h"
 
 using namespace fishbone::geom;
 

@@ -20,16 +20,16 @@
 #include <string>
 #include <vector>
 
-#include "geom/backbone.h"
-#include "geom/grid.h"
-#include "geom/io.h"
-#include "geom/mesh.h"
-#include "geom/metrics.h"
-#include "geom/ribs.h"
-#include "geom/snap.h"
-#include "geom/stitch.h"
-#include "geom/trajectory.h"
-#include "geom/validate.h"
+#include "geom/method/backbone.h"
+#include "geom/method/grid.h"
+#include "geom/mesh/io.h"
+#include "geom/mesh/mesh.h"
+#include "geom/metrics/metrics.h"
+#include "geom/method/ribs.h"
+#include "geom/method/snap.h"
+#include "geom/stitch/stitch.h"
+#include "geom/method/trajectory.h"
+#include "geom/mesh/validate.h"
 
 using namespace fishbone::geom;
 

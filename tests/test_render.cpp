@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "geom/errors.h"
-#include "geom/render.h"
+#include "geom/mesh/errors.h"
+#include "geom/render/render.h"
 
 using namespace fishbone::geom;
 

@@ -1,4 +1,4 @@
-// Tests of reshape (geom/reshape.h): rounding a crease (every edited vertex on the exact
+// Tests of reshape (geom/profile/reshape.h): rounding a crease (every edited vertex on the exact
 // line-arc-line surface, equal normal jumps along the arc, convex and concave, three samplings),
 // sharpening a blend_box edge (the corner on the box's edge line), sharpen then round (the
 // rolling-ball blend comes back), a radius varying along the feature, the largest-radius message,
@@ -17,20 +17,20 @@
 #include <string>
 #include <vector>
 
-#include "geom/backbone.h"
-#include "geom/errors.h"
-#include "geom/grid.h"
-#include "geom/mesh.h"
-#include "geom/metrics.h"
-#include "geom/patch.h"
-#include "geom/profile.h"
-#include "geom/reshape.h"
-#include "geom/ribs.h"
-#include "geom/shapes.h"
-#include "geom/stitch.h"
-#include "geom/surface_point.h"
-#include "geom/trajectory.h"
-#include "geom/validate.h"
+#include "geom/method/backbone.h"
+#include "geom/mesh/errors.h"
+#include "geom/method/grid.h"
+#include "geom/mesh/mesh.h"
+#include "geom/metrics/metrics.h"
+#include "geom/method/patch.h"
+#include "geom/profile/profile.h"
+#include "geom/profile/reshape.h"
+#include "geom/method/ribs.h"
+#include "geom/shapes/shapes.h"
+#include "geom/stitch/stitch.h"
+#include "geom/mesh/surface_point.h"
+#include "geom/method/trajectory.h"
+#include "geom/mesh/validate.h"
 #include "tests/geometry_fixtures.h"
 
 using namespace fishbone::geom;

@@ -9,13 +9,13 @@
 #include <utility>
 #include <vector>
 
-#include "geom/backbone.h"
-#include "geom/errors.h"
-#include "geom/face_locator.h"
-#include "geom/plane_cut.h"
-#include "geom/random.h"
-#include "geom/ribs.h"
-#include "geom/shapes.h"
+#include "geom/method/backbone.h"
+#include "geom/mesh/errors.h"
+#include "geom/method/face_locator.h"
+#include "geom/method/plane_cut.h"
+#include "geom/mesh/random.h"
+#include "geom/method/ribs.h"
+#include "geom/shapes/shapes.h"
 
 using namespace fishbone::geom;
 
@@ -493,7 +493,7 @@ TEST_CASE("ribs: property: rib points lie on the mesh and on the plane (random s
   }
 }
 
-TEST_CASE("ribs: property: generated shapes (geom/shapes.h), random and decimated sampling") {
+TEST_CASE("ribs: property: generated shapes (geom/shapes/shapes.h), random and decimated sampling") {
   for (const Sampling sampling : {Sampling::random, Sampling::decimated}) {
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       SECTION(std::string(sampling_name(sampling)) + " seed " + std::to_string(seed)) {

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "geom/io.h"
-#include "geom/validate.h"
+#include "geom/mesh/io.h"
+#include "geom/mesh/validate.h"
 #include "tests/cli_support.h"
 
 using fishbone::test::read_file;

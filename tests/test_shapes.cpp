@@ -1,4 +1,4 @@
-// Tests of the shape generators (geom/shapes.h): topology, orientation, vertices on the exact
+// Tests of the shape generators (geom/shapes/shapes.h): topology, orientation, vertices on the exact
 // surface, face budget, exact normal jumps of the aligned cylinder, the crease line, the
 // reference surfaces' closest points, determinism and parameter checks.
 
@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "geom/mesh.h"
-#include "geom/shapes.h"
+#include "geom/mesh/mesh.h"
+#include "geom/shapes/shapes.h"
 #include "tests/geometry_fixtures.h"
 
 using namespace fishbone::geom;

@@ -1,4 +1,4 @@
-// Tests of backbone snapping (geom/snap.h): onto a crease that is a line of mesh edges (exact),
+// Tests of backbone snapping (geom/method/snap.h): onto a crease that is a line of mesh edges (exact),
 // an aliased crease (within the staircase), a blend's middle line; the re-cut ribs, the
 // iteration cap and flag, the station spec, and the errors.
 
@@ -12,13 +12,13 @@
 #include <string>
 #include <vector>
 
-#include "geom/backbone.h"
-#include "geom/errors.h"
-#include "geom/mesh.h"
-#include "geom/ribs.h"
-#include "geom/shapes.h"
-#include "geom/snap.h"
-#include "geom/trajectory.h"
+#include "geom/method/backbone.h"
+#include "geom/mesh/errors.h"
+#include "geom/mesh/mesh.h"
+#include "geom/method/ribs.h"
+#include "geom/shapes/shapes.h"
+#include "geom/method/snap.h"
+#include "geom/method/trajectory.h"
 #include "tests/geometry_fixtures.h"
 
 using namespace fishbone::geom;

@@ -10,12 +10,12 @@
 #include <vector>
 #include <string>
 
-#include "geom/backbone.h"
-#include "geom/grid.h"
-#include "geom/metrics.h"
-#include "geom/ribs.h"
-#include "geom/shapes.h"
-#include "geom/stitch.h"
+#include "geom/method/backbone.h"
+#include "geom/method/grid.h"
+#include "geom/metrics/metrics.h"
+#include "geom/method/ribs.h"
+#include "geom/shapes/shapes.h"
+#include "geom/stitch/stitch.h"
 #include "lang/diagnostics.h"
 #include "lang/effects.h"
 #include "lang/interpreter.h"

@@ -1,5 +1,5 @@
-// Cutting a region out of a mesh and stitching a patch in (geom/mesh_cut.h, geom/surface_path.h,
-// geom/stitch.h): exact areas on a flat mesh, topology on closed and open shapes, the errors,
+// Cutting a region out of a mesh and stitching a patch in (geom/stitch/mesh_cut.h, geom/stitch/surface_path.h,
+// geom/stitch/stitch.h): exact areas on a flat mesh, topology on closed and open shapes, the errors,
 // and the figures of the method on the blend box and the cylinder.
 
 #include <catch2/catch.hpp>
@@ -13,19 +13,19 @@
 #include <tuple>
 #include <vector>
 
-#include "geom/errors.h"
-#include "geom/grid.h"
-#include "geom/mesh_cut.h"
-#include "geom/metrics.h"
-#include "geom/patch.h"
-#include "geom/profile.h"
-#include "geom/reshape.h"
-#include "geom/ribs.h"
-#include "geom/shapes.h"
-#include "geom/stitch.h"
-#include "geom/surface_path.h"
-#include "geom/trajectory.h"
-#include "geom/validate.h"
+#include "geom/mesh/errors.h"
+#include "geom/method/grid.h"
+#include "geom/stitch/mesh_cut.h"
+#include "geom/metrics/metrics.h"
+#include "geom/method/patch.h"
+#include "geom/profile/profile.h"
+#include "geom/profile/reshape.h"
+#include "geom/method/ribs.h"
+#include "geom/shapes/shapes.h"
+#include "geom/stitch/stitch.h"
+#include "geom/stitch/surface_path.h"
+#include "geom/method/trajectory.h"
+#include "geom/mesh/validate.h"
 #include "tests/geometry_fixtures.h"
 
 using namespace fishbone::geom;

@@ -1,4 +1,4 @@
-// Tests of the trajectory criteria (geom/trajectory.h): crest on creases (a line of mesh edges:
+// Tests of the trajectory criteria (geom/method/trajectory.h): crest on creases (a line of mesh edges:
 // exact; aliased: within the staircase), on a blend's middle, on closed ribs; offset (exact u
 // differences, the off-rib message); orthogonal on an aligned cylinder (a straight line) and its
 // off-rib message; through (the crease line) and its messages; the dispatch.
@@ -16,12 +16,12 @@
 #include <variant>
 #include <vector>
 
-#include "geom/backbone.h"
-#include "geom/errors.h"
-#include "geom/mesh.h"
-#include "geom/ribs.h"
-#include "geom/shapes.h"
-#include "geom/trajectory.h"
+#include "geom/method/backbone.h"
+#include "geom/mesh/errors.h"
+#include "geom/mesh/mesh.h"
+#include "geom/method/ribs.h"
+#include "geom/shapes/shapes.h"
+#include "geom/method/trajectory.h"
 #include "tests/geometry_fixtures.h"
 
 using namespace fishbone::geom;

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <random>
 
-#include "geom/errors.h"
-#include "geom/io.h"
-#include "geom/validate.h"
+#include "geom/mesh/errors.h"
+#include "geom/mesh/io.h"
+#include "geom/mesh/validate.h"
 
 using namespace fishbone::geom;
 

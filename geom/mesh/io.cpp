@@ -1,0 +1,404 @@
+#include "geom/mesh/io.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
+#include <algorithm>
+#include <bit>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+
+#include "geom/mesh/io_detail.h"
+#include "geom/mesh/number_format.h"
+
+namespace fishbone::geom {
+
+namespace {
+
+std::string lowercase(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+std::string system_error_text(int error) {
+  return std::strerror(error);
+}
+
+// Closes a POSIX file descriptor on every path out of a scope.
+class FileDescriptor {
+ public:
+  explicit FileDescriptor(int descriptor) : descriptor_(descriptor) {}
+  ~FileDescriptor() { close(); }
+  FileDescriptor(const FileDescriptor&) = delete;
+  FileDescriptor& operator=(const FileDescriptor&) = delete;
+  int get() const { return descriptor_; }
+  bool valid() const { return descriptor_ >= 0; }
+  // Returns 0 or the errno of a failed close (a delayed write error shows up here).
+  int close() {
+    if (descriptor_ < 0) return 0;
+    const int result = ::close(descriptor_);
+    descriptor_ = -1;
+    return result == 0 ? 0 : errno;
+  }
+
+ private:
+  int descriptor_;
+};
+
+// The whole file in one buffer, left uninitialised before the read (a mesh file can be
+// hundreds of megabytes; zero-filling it first costs as much as reading it).
+struct FileBytes {
+  std::unique_ptr<char[]> data;
+  std::size_t size = 0;
+  std::string_view view() const { return {data.get(), size}; }
+};
+
+FileBytes read_file_bytes(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  FileDescriptor file(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
+  if (!file.valid())
+    throw MeshFileError(name, 0, "cannot open file (" + system_error_text(errno) + ")");
+  struct stat info {};
+  if (::fstat(file.get(), &info) != 0)
+    throw MeshFileError(name, 0, "cannot read file (" + system_error_text(errno) + ")");
+  if (S_ISDIR(info.st_mode)) throw MeshFileError(name, 0, "cannot read file (it is a folder)");
+  // One byte more than the size, so that a file that grew is noticed and read whole.
+  std::size_t capacity = static_cast<std::size_t>(std::max<off_t>(info.st_size, 0)) + 1;
+  FileBytes bytes{std::unique_ptr<char[]>(new char[capacity]), 0};
+  for (;;) {
+    if (bytes.size == capacity) {
+      std::unique_ptr<char[]> larger(new char[2 * capacity]);
+      std::memcpy(larger.get(), bytes.data.get(), bytes.size);
+      bytes.data = std::move(larger);
+      capacity *= 2;
+    }
+    const ssize_t count = ::read(file.get(), bytes.data.get() + bytes.size, capacity - bytes.size);
+    if (count < 0 && errno == EINTR) continue;
+    if (count < 0)
+      throw MeshFileError(name, 0, "cannot read file (" + system_error_text(errno) + ")");
+    if (count == 0) break;
+    bytes.size += static_cast<std::size_t>(count);
+  }
+  return bytes;
+}
+
+io_detail::ParsedMesh parse(std::string_view bytes, MeshFormat format, const std::string& name,
+                            const ReadOptions& options) {
+  switch (format) {
+    case MeshFormat::obj:
+      return io_detail::parse_obj(bytes, name);
+    case MeshFormat::off:
+      return io_detail::parse_off(bytes, name);
+    case MeshFormat::ply:
+      return io_detail::parse_ply(bytes, name);
+    case MeshFormat::stl:
+      return io_detail::parse_stl(bytes, name, options.weld_tolerance);
+  }
+  throw MeshFileError(name, 0, "unknown mesh format");
+}
+
+MeshFormat require_format(const std::filesystem::path& path) {
+  const auto format = format_from_extension(path);
+  if (!format)
+    throw MeshFileError(path.string(), 0,
+                        "unknown mesh format '" + path.extension().string() +
+                            "' (expected .obj, .off, .ply or .stl)");
+  return *format;
+}
+
+// A temporary name beside `path` that no other file has; created exclusively.
+std::pair<std::filesystem::path, int> create_temporary(const std::filesystem::path& path) {
+  const std::filesystem::path folder = path.parent_path();
+  // Built with += : GCC 12 warns falsely (-Wrestrict) about "." + std::string.
+  std::string stem = ".";
+  stem += path.filename().string();
+  stem += '.';
+  stem += std::to_string(::getpid());
+  for (int attempt = 0;; ++attempt) {
+    std::filesystem::path candidate = folder / (stem + "." + std::to_string(attempt) + ".tmp");
+    const int descriptor = ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (descriptor >= 0) return {candidate, descriptor};
+    if (errno != EEXIST || attempt > 1000)
+      throw MeshFileError(path.string(), 0,
+                          "cannot create file (" + system_error_text(errno) + ")");
+  }
+}
+
+int write_all(int descriptor, std::string_view bytes) {
+  while (!bytes.empty()) {
+    const ssize_t count = ::write(descriptor, bytes.data(), bytes.size());
+    if (count < 0 && errno == EINTR) continue;
+    if (count < 0) return errno;
+    bytes.remove_prefix(static_cast<std::size_t>(count));
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::optional<MeshFormat> format_from_extension(const std::filesystem::path& path) {
+  const std::string extension = lowercase(path.extension().string());
+  if (extension == ".obj") return MeshFormat::obj;
+  if (extension == ".off") return MeshFormat::off;
+  if (extension == ".ply") return MeshFormat::ply;
+  if (extension == ".stl") return MeshFormat::stl;
+  return std::nullopt;
+}
+
+std::string_view format_name(MeshFormat format) {
+  switch (format) {
+    case MeshFormat::obj:
+      return "obj";
+    case MeshFormat::off:
+      return "off";
+    case MeshFormat::ply:
+      return "ply";
+    case MeshFormat::stl:
+      return "stl";
+  }
+  return "unknown";
+}
+
+LoadedMesh read_mesh_from_string(std::string_view bytes, MeshFormat format,
+                                 std::string_view display_name, const ReadOptions& options) {
+  if (!std::isfinite(options.weld_tolerance) || options.weld_tolerance < 0)
+    throw GeometryError(fmt::format("weld_tolerance must be finite and >= 0, not {}",
+                                    format_number(options.weld_tolerance)));
+  const std::string name(display_name);
+  io_detail::ParsedMesh parsed = parse(bytes, format, name, options);
+  LoadedMesh loaded = build_mesh(parsed.triangles);
+  loaded.warnings.insert(loaded.warnings.begin(), parsed.warnings.begin(), parsed.warnings.end());
+  if (options.strict && !loaded.warnings.empty()) {
+    std::string message = "strict reading refuses the file: ";
+    for (std::size_t i = 0; i < loaded.warnings.size(); ++i)
+      message += (i > 0 ? "; " : "") + loaded.warnings[i];
+    throw MeshFileError(name, 0, message);
+  }
+  return loaded;
+}
+
+LoadedMesh read_mesh(const std::filesystem::path& path, const ReadOptions& options) {
+  const MeshFormat format = require_format(path);
+  const FileBytes bytes = read_file_bytes(path);
+  return read_mesh_from_string(bytes.view(), format, path.string(), options);
+}
+
+std::string format_mesh(const Mesh& mesh, MeshFormat format, const WriteOptions& options) {
+  const IndexedTriangles arrays = io_detail::mesh_arrays(mesh);
+  switch (format) {
+    case MeshFormat::obj:
+      return io_detail::format_obj(arrays, options);
+    case MeshFormat::off:
+      return io_detail::format_off(arrays, options);
+    case MeshFormat::ply:
+      return io_detail::format_ply(arrays, options);
+    case MeshFormat::stl:
+      return io_detail::format_stl(arrays, options);
+  }
+  throw GeometryError("unknown mesh format");
+}
+
+void write_mesh(const Mesh& mesh, const std::filesystem::path& path, const WriteOptions& options) {
+  const MeshFormat format = require_format(path);
+  std::string bytes;
+  try {
+    bytes = format_mesh(mesh, format, options);
+  } catch (const GeometryError& error) {
+    throw MeshFileError(path.string(), 0, error.what());
+  }
+  write_file_atomically(path, bytes);
+}
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
+  auto [temporary, descriptor] = create_temporary(path);
+  FileDescriptor file(descriptor);
+  int error = write_all(file.get(), bytes);
+  const int close_error = file.close();
+  if (error == 0) error = close_error;
+  if (error == 0 && std::rename(temporary.c_str(), path.c_str()) != 0) error = errno;
+  if (error != 0) {
+    ::unlink(temporary.c_str());
+    throw MeshFileError(path.string(), 0, "cannot write file (" + system_error_text(error) + ")");
+  }
+}
+
+// ---- shared reader/writer helpers -----------------------------------------------------------
+
+namespace io_detail {
+
+bool host_is_little_endian() {
+  return std::endian::native == std::endian::little;
+}
+
+void append_int(std::string& out, long long value) {
+  char buffer[24];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  out.append(buffer, result.ptr);
+}
+
+std::vector<std::string_view> comment_lines(std::string_view comment) {
+  std::vector<std::string_view> lines;
+  while (!comment.empty()) {
+    const std::size_t end = std::min(comment.find('\n'), comment.size());
+    std::string_view line = comment.substr(0, end);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    lines.push_back(line);
+    comment.remove_prefix(std::min(end + 1, comment.size()));
+  }
+  return lines;
+}
+
+void add_polygon(ParsedMesh& parsed, std::span<const int> polygon) {
+  auto& triangles = parsed.triangles.triangles;
+  for (std::size_t i = 1; i + 1 < polygon.size(); ++i)
+    triangles.push_back({polygon[0], polygon[i], polygon[i + 1]});
+  if (polygon.size() > 3) {
+    ++parsed.polygons_split;
+    parsed.polygon_triangles += static_cast<int>(polygon.size() - 2);
+  }
+}
+
+void finish_polygons(ParsedMesh& parsed) {
+  if (parsed.polygons_split == 0) return;
+  parsed.warnings.push_back(fmt::format(
+      "{} {} with more than 3 vertices fan-triangulated into {} triangles", parsed.polygons_split,
+      parsed.polygons_split == 1 ? "polygon" : "polygons", parsed.polygon_triangles));
+}
+
+IndexedTriangles mesh_arrays(const Mesh& mesh) {
+  IndexedTriangles arrays;
+  std::vector<int> index(mesh.n_vertices(), -1);
+  arrays.points.reserve(mesh.n_vertices());
+  for (auto vertex : mesh.vertices()) {
+    const Vec3& point = mesh.point(vertex);
+    for (int axis = 0; axis < 3; ++axis)
+      if (!std::isfinite(point[axis]))
+        throw GeometryError(fmt::format("vertex {} has a coordinate that is not finite ({})",
+                                        vertex.idx(), format_number(point[axis])));
+    index[static_cast<std::size_t>(vertex.idx())] = static_cast<int>(arrays.points.size());
+    arrays.points.push_back(point);
+  }
+  arrays.triangles.reserve(mesh.n_faces());
+  for (auto face : mesh.faces()) {
+    std::array<int, 3> corners{};
+    int k = 0;
+    for (auto vertex : mesh.fv_range(face))
+      if (k < 3)
+        corners[static_cast<std::size_t>(k++)] = index[static_cast<std::size_t>(vertex.idx())];
+    arrays.triangles.push_back(corners);
+  }
+  return arrays;
+}
+
+// ---- TextScanner ----------------------------------------------------------------------------
+
+TextScanner::TextScanner(std::string_view text, const std::string& name, char comment)
+    : text_(text), name_(name), comment_(comment) {}
+
+bool TextScanner::next_line() {
+  if (next_ >= text_.size()) {
+    cursor_ = line_end_ = text_.data() + text_.size();
+    return false;
+  }
+  const char* begin = text_.data() + next_;
+  const std::size_t remaining = text_.size() - next_;
+  const void* newline = std::memchr(begin, '\n', remaining);
+  const char* end = newline ? static_cast<const char*>(newline) : begin + remaining;
+  next_ = static_cast<std::size_t>(end - text_.data()) + (newline ? 1 : 0);
+  if (comment_ != '\0') {
+    const void* mark = std::memchr(begin, comment_, static_cast<std::size_t>(end - begin));
+    if (mark) end = static_cast<const char*>(mark);
+  }
+  cursor_ = begin;
+  line_end_ = end;
+  ++line_;
+  return true;
+}
+
+bool TextScanner::next_nonblank_line() {
+  while (next_line())
+    if (!line_done()) return true;
+  return false;
+}
+
+bool TextScanner::line_done() {
+  while (cursor_ != line_end_ && is_blank(*cursor_)) ++cursor_;
+  return cursor_ == line_end_;
+}
+
+std::string_view TextScanner::token() {
+  if (line_done()) return {};
+  const char* begin = cursor_;
+  while (cursor_ != line_end_ && !is_blank(*cursor_)) ++cursor_;
+  return {begin, static_cast<std::size_t>(cursor_ - begin)};
+}
+
+std::string_view TextScanner::rest_of_line() {
+  line_done();
+  const char* end = line_end_;
+  while (end != cursor_ && is_blank(end[-1])) --end;
+  std::string_view rest(cursor_, static_cast<std::size_t>(end - cursor_));
+  cursor_ = line_end_;
+  return rest;
+}
+
+namespace {
+
+std::string quoted(std::string_view token) {
+  constexpr std::size_t longest = 40;
+  if (token.size() > longest) return fmt::format("'{}...'", token.substr(0, longest));
+  return fmt::format("'{}'", token);
+}
+
+template <typename Real>
+Real parse_real(TextScanner& scanner, std::string_view token, std::string_view what) {
+  if (token.empty()) scanner.fail(fmt::format("expected {}, found the end of the line", what));
+  const char* first = token.data();
+  const char* last = first + token.size();
+  if (*first == '+' && token.size() > 1 && first[1] != '-') ++first;
+  Real value = 0;
+  const auto [end, error] = std::from_chars(first, last, value);
+  if (error == std::errc::result_out_of_range)
+    scanner.fail(fmt::format("{} {} is out of range", what, quoted(token)));
+  if (error != std::errc() || end != last)
+    scanner.fail(fmt::format("expected {}, found {}", what, quoted(token)));
+  if (!std::isfinite(value)) scanner.fail(fmt::format("{} is not finite ({})", what, token));
+  return value;
+}
+
+}  // namespace
+
+double TextScanner::number(std::string_view what) {
+  return parse_real<double>(*this, token(), what);
+}
+
+float TextScanner::float_number(std::string_view what) {
+  return parse_real<float>(*this, token(), what);
+}
+
+long long TextScanner::integer(std::string_view what) {
+  const std::string_view text = token();
+  if (text.empty()) fail(fmt::format("expected {}, found the end of the line", what));
+  const char* first = text.data();
+  if (*first == '+' && text.size() > 1 && first[1] != '-') ++first;
+  long long value = 0;
+  const auto [end, error] = std::from_chars(first, text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size())
+    fail(fmt::format("expected {}, found {}", what, quoted(text)));
+  return value;
+}
+
+void TextScanner::fail(const std::string& message) const {
+  throw MeshFileError(name_, line_, message);
+}
+
+}  // namespace io_detail
+
+}  // namespace fishbone::geom

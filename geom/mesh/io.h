@@ -1,0 +1,85 @@
+#pragma once
+// fishbone's own mesh readers and writers: OBJ, OFF, PLY (ascii and binary) and STL (ascii and
+// binary), exact to the last bit where the format allows (docs/mesh-io.md).
+//
+// OpenMesh's IO goes through single precision and writes 6 digits; these do not. OBJ, OFF and
+// ascii PLY write every coordinate with the shortest text that reads back as the same double
+// (geom/mesh/number_format.h); binary PLY writes IEEE doubles. So write -> read gives the written
+// doubles bit for bit and write -> read -> write gives the same bytes. STL is single precision
+// by format: coordinates are rounded to float on write and STL vertices are welded on read.
+//
+// Every load is validated on the indexed triangle list before the Mesh is built
+// (geom/mesh/validate.h): a file that cannot be used throws MeshFileError naming the file and the
+// line; a usable file with defects is repaired into a 2-manifold Mesh and the defects come back
+// as warnings. Every write goes to a temporary file in the target folder that is then renamed,
+// so a failed write leaves neither a partial file nor a temporary one.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "geom/mesh/errors.h"
+#include "geom/mesh/mesh.h"
+#include "geom/mesh/validate.h"
+
+namespace fishbone::geom {
+
+enum class MeshFormat { obj, off, ply, stl };
+
+// The format named by the file's extension (".obj", ".off", ".ply", ".stl", any case);
+// empty for any other extension.
+std::optional<MeshFormat> format_from_extension(const std::filesystem::path& path);
+
+// "obj", "off", "ply" or "stl".
+std::string_view format_name(MeshFormat format);
+
+struct ReadOptions {
+  // STL only: vertices closer than this (Euclidean distance, model units) are merged into the
+  // earliest such vertex in file order. 0 merges exactly equal points only.
+  double weld_tolerance = 0;
+  // Every warning becomes a MeshFileError (line 0), so only a defect-free file loads.
+  bool strict = false;
+};
+
+// mesh: a valid 2-manifold, possibly with boundary; report: see ValidationReport; warnings:
+// what was wrong and what was done, one line each (empty for a clean, closed, connected mesh).
+using LoadedMesh = BuiltMesh;
+
+// Reads a mesh file; the format follows the extension, ascii/binary is detected.
+// Throws MeshFileError(path, line, message) for a missing or unreadable file, an unknown
+// extension, a syntax error, an index out of range, a non-finite coordinate, a file shorter
+// than its header promises, and (with `strict`) any warning. Line 0 for binary data.
+// Throws GeometryError for a negative or non-finite weld_tolerance.
+LoadedMesh read_mesh(const std::filesystem::path& path, const ReadOptions& options = {});
+
+// Same as read_mesh for bytes already in memory; `display_name` stands for the path in errors.
+LoadedMesh read_mesh_from_string(std::string_view bytes, MeshFormat format,
+                                 std::string_view display_name, const ReadOptions& options = {});
+
+struct WriteOptions {
+  // Provenance text, possibly several lines, written as comments where the format has them:
+  // OBJ/OFF "# " lines, PLY "comment " lines; STL keeps the first line only, truncated to 80
+  // bytes (ascii: "solid <line>", binary: the 80-byte header). Never add timestamps.
+  std::string comment;
+  // PLY: binary_little_endian (true) or ascii; STL: binary (true) or ascii. OBJ/OFF ignore it.
+  bool binary = true;
+};
+
+// The file's bytes. Same mesh and options -> same bytes. Deleted elements are left out and the
+// others renumbered in index order. Throws GeometryError for a non-finite coordinate.
+std::string format_mesh(const Mesh& mesh, MeshFormat format, const WriteOptions& options = {});
+
+// format_mesh into the file named by `path` (format from its extension), written atomically.
+// Throws MeshFileError for an unknown extension, a non-finite coordinate or a failed write.
+void write_mesh(const Mesh& mesh, const std::filesystem::path& path,
+                const WriteOptions& options = {});
+
+// Writes `bytes` to a temporary file in path's folder and renames it onto `path`. On any
+// failure (missing folder, no permission, disk full, `path` is a folder) no temporary file is
+// left and an existing file at `path` is untouched; throws MeshFileError(path, 0, reason).
+// Used for every output file of fishbone (meshes, images, reports).
+void write_file_atomically(const std::filesystem::path& path, std::string_view bytes);
+
+}  // namespace fishbone::geom

@@ -1,0 +1,119 @@
+#pragma once
+// Internals shared by the mesh readers and writers (geom/mesh/io_*.cpp); not part of the API.
+
+#include <array>
+#include <cstdint>
+#include <cstring>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "geom/mesh/errors.h"
+#include "geom/mesh/io.h"
+#include "geom/mesh/validate.h"
+
+namespace fishbone::geom::io_detail {
+
+// What a reader hands to validation: the triangle list plus the reader's own warnings.
+struct ParsedMesh {
+  IndexedTriangles triangles;
+  std::vector<std::string> warnings;
+  int polygons_split = 0;     // polygons with more than 3 corners
+  int polygon_triangles = 0;  // triangles made from them
+};
+
+ParsedMesh parse_obj(std::string_view bytes, const std::string& name);
+ParsedMesh parse_off(std::string_view bytes, const std::string& name);
+ParsedMesh parse_ply(std::string_view bytes, const std::string& name);
+ParsedMesh parse_stl(std::string_view bytes, const std::string& name, double weld_tolerance);
+
+// A Mesh as arrays, deleted elements left out, vertices renumbered in index order.
+// Throws GeometryError for a non-finite coordinate.
+IndexedTriangles mesh_arrays(const Mesh& mesh);
+
+std::string format_obj(const IndexedTriangles& mesh, const WriteOptions& options);
+std::string format_off(const IndexedTriangles& mesh, const WriteOptions& options);
+std::string format_ply(const IndexedTriangles& mesh, const WriteOptions& options);
+std::string format_stl(const IndexedTriangles& mesh, const WriteOptions& options);
+
+// The comment split into lines ('\n'; a trailing '\r' is dropped). Empty comment: no lines.
+std::vector<std::string_view> comment_lines(std::string_view comment);
+
+// Appends the polygon, fan-triangulated from its first corner when it has more than 3.
+// Precondition: polygon.size() >= 3.
+void add_polygon(ParsedMesh& parsed, std::span<const int> polygon);
+
+// Adds the "polygons fan-triangulated" warning when there were any.
+void finish_polygons(ParsedMesh& parsed);
+
+void append_int(std::string& out, long long value);
+
+// Line-by-line scanner over a text buffer: a line at a time, blank-separated tokens inside it.
+// Errors name the file and the current line.
+class TextScanner {
+ public:
+  // `comment`: a character that starts a comment running to the end of the line ('\0': none).
+  TextScanner(std::string_view text, const std::string& name, char comment = '\0');
+
+  // Moves to the next line; false at the end of the text.
+  bool next_line();
+  // Moves to the next line holding a token; false at the end of the text.
+  bool next_nonblank_line();
+  // The next token of the current line; empty at the end of the line.
+  std::string_view token();
+  // True when only blanks remain on the current line.
+  bool line_done();
+  // The rest of the current line, blanks trimmed at both ends.
+  std::string_view rest_of_line();
+
+  // The next token as a finite double / float / integer; `what` names it in the error.
+  double number(std::string_view what);
+  float float_number(std::string_view what);
+  long long integer(std::string_view what);
+
+  int line() const { return line_; }
+  const std::string& name() const { return name_; }
+  // Byte offset just past the current line (where binary data after a header starts).
+  std::size_t offset_after_line() const { return next_; }
+
+  [[noreturn]] void fail(const std::string& message) const;
+
+ private:
+  std::string_view text_;
+  std::string name_;
+  char comment_;
+  std::size_t next_ = 0;  // start of the next line
+  const char* cursor_ = nullptr;
+  const char* line_end_ = nullptr;
+  int line_ = 0;
+};
+
+inline bool is_blank(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
+
+// Little-endian byte order on the host?
+bool host_is_little_endian();
+
+template <typename T>
+T load_bytes(const char* bytes, bool swap) {
+  char buffer[sizeof(T)];
+  std::memcpy(buffer, bytes, sizeof(T));
+  if (swap)
+    for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(buffer[i], buffer[sizeof(T) - 1 - i]);
+  T value;
+  std::memcpy(&value, buffer, sizeof(T));
+  return value;
+}
+
+template <typename T>
+void store_bytes(std::string& out, T value, bool swap) {
+  char buffer[sizeof(T)];
+  std::memcpy(buffer, &value, sizeof(T));
+  if (swap)
+    for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(buffer[i], buffer[sizeof(T) - 1 - i]);
+  out.append(buffer, sizeof(T));
+}
+
+}  // namespace fishbone::geom::io_detail

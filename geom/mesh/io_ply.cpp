@@ -1,0 +1,510 @@
+// Stanford PLY: ascii, binary_little_endian and binary_big_endian. The "vertex" element's x, y,
+// z (any scalar type) and the "face" element's "vertex_indices" (or "vertex_index") list (any
+// integer count and index types) are read; every other property and element is skipped by its
+// declared layout. Written: double x, y, z and "list uchar int vertex_indices".
+
+#include <fmt/format.h>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "geom/mesh/io_detail.h"
+#include "geom/mesh/number_format.h"
+
+namespace fishbone::geom::io_detail {
+
+namespace {
+
+enum class PlyType { int8, uint8, int16, uint16, int32, uint32, float32, float64 };
+enum class PlyEncoding { ascii, little_endian, big_endian };
+
+std::optional<PlyType> ply_type(std::string_view name) {
+  struct Named {
+    std::string_view name;
+    PlyType type;
+  };
+  static constexpr Named types[] = {
+      {"char", PlyType::int8},      {"int8", PlyType::int8},       {"uchar", PlyType::uint8},
+      {"uint8", PlyType::uint8},    {"short", PlyType::int16},     {"int16", PlyType::int16},
+      {"ushort", PlyType::uint16},  {"uint16", PlyType::uint16},   {"int", PlyType::int32},
+      {"int32", PlyType::int32},    {"uint", PlyType::uint32},     {"uint32", PlyType::uint32},
+      {"float", PlyType::float32},  {"float32", PlyType::float32}, {"double", PlyType::float64},
+      {"float64", PlyType::float64}};
+  for (const auto& entry : types)
+    if (entry.name == name) return entry.type;
+  return std::nullopt;
+}
+
+std::size_t type_size(PlyType type) {
+  switch (type) {
+    case PlyType::int8:
+    case PlyType::uint8:
+      return 1;
+    case PlyType::int16:
+    case PlyType::uint16:
+      return 2;
+    case PlyType::int32:
+    case PlyType::uint32:
+    case PlyType::float32:
+      return 4;
+    case PlyType::float64:
+      return 8;
+  }
+  return 0;
+}
+
+bool is_integer_type(PlyType type) {
+  return type != PlyType::float32 && type != PlyType::float64;
+}
+
+struct PlyProperty {
+  std::string name;
+  PlyType type = PlyType::float32;  // of the items, for a list
+  bool list = false;
+  PlyType count_type = PlyType::uint8;
+};
+
+struct PlyElement {
+  std::string name;
+  long long count = 0;
+  std::vector<PlyProperty> properties;
+  int line = 0;  // of its "element" header line
+};
+
+struct PlyHeader {
+  PlyEncoding encoding = PlyEncoding::ascii;
+  std::vector<PlyElement> elements;
+  std::size_t data_offset = 0;
+};
+
+// What the reader takes from the two elements it knows, as property positions.
+struct PlyLayout {
+  int vertex_element = -1;
+  int coordinate[3] = {-1, -1, -1};  // property index of x, y, z
+  int face_element = -1;
+  int indices = -1;  // property index of the vertex index list
+  long long vertex_count = 0;
+};
+
+void read_format_line(TextScanner& scanner, PlyHeader& header) {
+  const std::string_view encoding = scanner.token();
+  if (encoding == "ascii")
+    header.encoding = PlyEncoding::ascii;
+  else if (encoding == "binary_little_endian")
+    header.encoding = PlyEncoding::little_endian;
+  else if (encoding == "binary_big_endian")
+    header.encoding = PlyEncoding::big_endian;
+  else
+    scanner.fail(fmt::format("unknown PLY format '{}'", encoding.substr(0, 40)));
+  if (scanner.token() != "1.0") scanner.fail("unsupported PLY version (expected 1.0)");
+}
+
+PlyType read_type(TextScanner& scanner) {
+  const std::string_view name = scanner.token();
+  const auto type = ply_type(name);
+  if (!type) scanner.fail(fmt::format("unknown PLY property type '{}'", name.substr(0, 40)));
+  return *type;
+}
+
+PlyHeader read_header(TextScanner& scanner) {
+  PlyHeader header;
+  if (!scanner.next_line() || scanner.rest_of_line() != "ply")
+    scanner.fail("not a PLY file (the first line must be 'ply')");
+  bool has_format = false;
+  while (scanner.next_line()) {
+    const std::string_view keyword = scanner.token();
+    if (keyword.empty() || keyword == "comment" || keyword == "obj_info") continue;
+    if (keyword == "format") {
+      read_format_line(scanner, header);
+      has_format = true;
+    } else if (keyword == "element") {
+      PlyElement element;
+      element.name = std::string(scanner.token());
+      element.line = scanner.line();
+      element.count = scanner.integer("the element count");
+      if (element.name.empty() || element.count < 0 ||
+          element.count > std::numeric_limits<int>::max())
+        scanner.fail("bad element line (expected 'element <name> <count>')");
+      header.elements.push_back(std::move(element));
+    } else if (keyword == "property") {
+      if (header.elements.empty()) scanner.fail("'property' before any 'element'");
+      PlyProperty property;
+      std::string_view type = scanner.token();
+      if (type == "list") {
+        property.list = true;
+        property.count_type = read_type(scanner);
+        if (!is_integer_type(property.count_type))
+          scanner.fail("a list count must be an integer type");
+        property.type = read_type(scanner);
+      } else {
+        const auto scalar = ply_type(type);
+        if (!scalar)
+          scanner.fail(fmt::format("unknown PLY property type '{}'", type.substr(0, 40)));
+        property.type = *scalar;
+      }
+      property.name = std::string(scanner.token());
+      if (property.name.empty()) scanner.fail("property without a name");
+      header.elements.back().properties.push_back(std::move(property));
+    } else if (keyword == "end_header") {
+      if (!has_format) scanner.fail("no 'format' line before 'end_header'");
+      header.data_offset = scanner.offset_after_line();
+      return header;
+    } else {
+      scanner.fail(fmt::format("unknown PLY header line '{}'", keyword.substr(0, 40)));
+    }
+  }
+  scanner.fail("file ends before 'end_header'");
+}
+
+PlyLayout find_layout(const TextScanner& scanner, const PlyHeader& header) {
+  PlyLayout layout;
+  for (std::size_t e = 0; e < header.elements.size(); ++e) {
+    const PlyElement& element = header.elements[e];
+    if (element.name == "vertex" && layout.vertex_element < 0) {
+      layout.vertex_element = static_cast<int>(e);
+      layout.vertex_count = element.count;
+      for (std::size_t p = 0; p < element.properties.size(); ++p) {
+        const PlyProperty& property = element.properties[p];
+        const int axis = property.name == "x"   ? 0
+                         : property.name == "y" ? 1
+                         : property.name == "z" ? 2
+                                                : -1;
+        if (axis >= 0 && !property.list && layout.coordinate[axis] < 0)
+          layout.coordinate[axis] = static_cast<int>(p);
+      }
+      for (int axis = 0; axis < 3; ++axis)
+        if (layout.coordinate[axis] < 0)
+          throw MeshFileError(
+              scanner.name(), element.line,
+              fmt::format("the vertex element has no scalar property '{}'", "xyz"[axis]));
+    } else if (element.name == "face" && layout.face_element < 0) {
+      layout.face_element = static_cast<int>(e);
+      for (std::size_t p = 0; p < element.properties.size(); ++p) {
+        const PlyProperty& property = element.properties[p];
+        if (property.list && is_integer_type(property.type) &&
+            (property.name == "vertex_indices" || property.name == "vertex_index")) {
+          layout.indices = static_cast<int>(p);
+          break;
+        }
+      }
+      if (layout.indices < 0 && element.count > 0)
+        throw MeshFileError(scanner.name(), element.line,
+                            "the face element has no integer list 'vertex_indices'");
+    }
+  }
+  if (layout.vertex_element < 0)
+    throw MeshFileError(scanner.name(), 0, "no 'vertex' element in the PLY header");
+  return layout;
+}
+
+std::string element_items(long long count, const std::string& name) {
+  return fmt::format("{} '{}' {}", count, name, count == 1 ? "element" : "elements");
+}
+
+// ---- ascii data -----------------------------------------------------------------------------
+
+class AsciiPlyReader {
+ public:
+  AsciiPlyReader(TextScanner& scanner, const PlyHeader& header, const PlyLayout& layout)
+      : scanner_(scanner), header_(header), layout_(layout) {}
+
+  void read(ParsedMesh& parsed) {
+    for (std::size_t e = 0; e < header_.elements.size(); ++e) {
+      const PlyElement& element = header_.elements[e];
+      for (long long i = 0; i < element.count; ++i) {
+        if (!scanner_.next_nonblank_line())
+          scanner_.fail(fmt::format("file ends after {} of {}", i,
+                                    element_items(element.count, element.name)));
+        if (static_cast<int>(e) == layout_.vertex_element)
+          read_vertex(element, parsed);
+        else if (static_cast<int>(e) == layout_.face_element)
+          read_face(element, parsed);
+        else
+          for (const auto& property : element.properties) skip(property);
+        if (!scanner_.line_done())
+          scanner_.fail(fmt::format("more values than the '{}' element declares", element.name));
+      }
+    }
+    int extra = 0;
+    const int first_extra = scanner_.line() + 1;
+    while (scanner_.next_nonblank_line()) ++extra;
+    if (extra > 0)
+      parsed.warnings.push_back(fmt::format("{} {} after the last element ignored (from line {})",
+                                            extra, extra == 1 ? "line" : "lines", first_extra));
+  }
+
+ private:
+  void skip(const PlyProperty& property) {
+    const long long items = property.list ? list_count() : 1;
+    for (long long k = 0; k < items; ++k)
+      if (scanner_.token().empty())
+        scanner_.fail(fmt::format("expected a value for property '{}', found the end of the line",
+                                  property.name));
+  }
+
+  long long list_count() {
+    const long long count = scanner_.integer("a list count");
+    if (count < 0) scanner_.fail(fmt::format("negative list count {}", count));
+    return count;
+  }
+
+  void read_vertex(const PlyElement& element, ParsedMesh& parsed) {
+    double xyz[3] = {0, 0, 0};
+    for (std::size_t p = 0; p < element.properties.size(); ++p) {
+      int axis = -1;
+      for (int a = 0; a < 3; ++a)
+        if (layout_.coordinate[a] == static_cast<int>(p)) axis = a;
+      if (axis < 0)
+        skip(element.properties[p]);
+      else
+        xyz[axis] = scanner_.number(fmt::format("{} coordinate", "xyz"[axis]));
+    }
+    parsed.triangles.points.emplace_back(xyz[0], xyz[1], xyz[2]);
+  }
+
+  void read_face(const PlyElement& element, ParsedMesh& parsed) {
+    for (std::size_t p = 0; p < element.properties.size(); ++p) {
+      if (static_cast<int>(p) != layout_.indices) {
+        skip(element.properties[p]);
+        continue;
+      }
+      const long long corners = list_count();
+      if (corners < 3)
+        scanner_.fail(fmt::format("face with {} vertices (at least 3 needed)", corners));
+      polygon_.clear();
+      for (long long k = 0; k < corners; ++k) {
+        const long long index = scanner_.integer("a vertex index");
+        if (index < 0 || index >= layout_.vertex_count)
+          scanner_.fail(fmt::format("vertex index {} out of range ({} vertices)", index,
+                                    layout_.vertex_count));
+        polygon_.push_back(static_cast<int>(index));
+      }
+      add_polygon(parsed, polygon_);
+    }
+  }
+
+  TextScanner& scanner_;
+  const PlyHeader& header_;
+  const PlyLayout& layout_;
+  std::vector<int> polygon_;
+};
+
+// ---- binary data ----------------------------------------------------------------------------
+
+struct EndOfData {};  // thrown by ByteReader, turned into a MeshFileError with context
+
+class ByteReader {
+ public:
+  ByteReader(std::string_view bytes, std::size_t offset, bool swap)
+      : bytes_(bytes), position_(offset), swap_(swap) {}
+
+  // The next value of the given type, as a double (coordinates) or an integer (indices and
+  // list counts: the header admits no float type for those).
+  double scalar(PlyType type) { return read<double>(type); }
+  long long integer(PlyType type) { return read<long long>(type); }
+
+  void skip(std::size_t count) {
+    if (bytes_.size() - position_ < count) throw EndOfData{};
+    position_ += count;
+  }
+
+  std::size_t remaining() const { return bytes_.size() - position_; }
+
+ private:
+  // Loads a value of the C++ type `type` names, converted to R.
+  template <typename R>
+  R read(PlyType type) {
+    switch (type) {
+      case PlyType::int8:
+        return static_cast<R>(load<std::int8_t>());
+      case PlyType::uint8:
+        return static_cast<R>(load<std::uint8_t>());
+      case PlyType::int16:
+        return static_cast<R>(load<std::int16_t>());
+      case PlyType::uint16:
+        return static_cast<R>(load<std::uint16_t>());
+      case PlyType::int32:
+        return static_cast<R>(load<std::int32_t>());
+      case PlyType::uint32:
+        return static_cast<R>(load<std::uint32_t>());
+      case PlyType::float32:
+        return static_cast<R>(load<float>());
+      case PlyType::float64:
+        return static_cast<R>(load<double>());
+    }
+    return R{};
+  }
+
+  template <typename T>
+  T load() {
+    if (bytes_.size() - position_ < sizeof(T)) throw EndOfData{};
+    const T value = load_bytes<T>(bytes_.data() + position_, swap_);
+    position_ += sizeof(T);
+    return value;
+  }
+
+  std::string_view bytes_;
+  std::size_t position_;
+  bool swap_;
+};
+
+class BinaryPlyReader {
+ public:
+  BinaryPlyReader(std::string_view bytes, const std::string& name, const PlyHeader& header,
+                  const PlyLayout& layout)
+      : reader_(bytes, header.data_offset,
+                (header.encoding == PlyEncoding::little_endian) != host_is_little_endian()),
+        name_(name),
+        header_(header),
+        layout_(layout) {}
+
+  void read(ParsedMesh& parsed) {
+    for (std::size_t e = 0; e < header_.elements.size(); ++e) {
+      const PlyElement& element = header_.elements[e];
+      long long i = 0;
+      try {
+        for (; i < element.count; ++i) {
+          if (static_cast<int>(e) == layout_.vertex_element)
+            read_vertex(element, i, parsed);
+          else if (static_cast<int>(e) == layout_.face_element)
+            read_face(element, i, parsed);
+          else
+            for (const auto& property : element.properties) skip(property);
+        }
+      } catch (const EndOfData&) {
+        throw MeshFileError(
+            name_, 0,
+            fmt::format("file ends after {} of {}", i, element_items(element.count, element.name)));
+      }
+    }
+    if (reader_.remaining() > 0)
+      parsed.warnings.push_back(
+          fmt::format("{} bytes after the last element ignored", reader_.remaining()));
+  }
+
+ private:
+  void skip(const PlyProperty& property) {
+    const long long items = property.list ? reader_.integer(property.count_type) : 1;
+    if (items < 0) throw MeshFileError(name_, 0, fmt::format("negative list count {}", items));
+    reader_.skip(static_cast<std::size_t>(items) * type_size(property.type));
+  }
+
+  void read_vertex(const PlyElement& element, long long item, ParsedMesh& parsed) {
+    double xyz[3] = {0, 0, 0};
+    for (std::size_t p = 0; p < element.properties.size(); ++p) {
+      int axis = -1;
+      for (int a = 0; a < 3; ++a)
+        if (layout_.coordinate[a] == static_cast<int>(p)) axis = a;
+      if (axis < 0) {
+        skip(element.properties[p]);
+        continue;
+      }
+      xyz[axis] = reader_.scalar(element.properties[p].type);
+      if (!std::isfinite(xyz[axis]))
+        throw MeshFileError(name_, 0,
+                            fmt::format("vertex {}: {} coordinate is not finite ({})", item,
+                                        "xyz"[axis], format_number(xyz[axis])));
+    }
+    parsed.triangles.points.emplace_back(xyz[0], xyz[1], xyz[2]);
+  }
+
+  void read_face(const PlyElement& element, long long item, ParsedMesh& parsed) {
+    for (std::size_t p = 0; p < element.properties.size(); ++p) {
+      const PlyProperty& property = element.properties[p];
+      if (static_cast<int>(p) != layout_.indices) {
+        skip(property);
+        continue;
+      }
+      const long long corners = reader_.integer(property.count_type);
+      if (corners < 3)
+        throw MeshFileError(name_, 0,
+                            fmt::format("face {}: {} vertices (at least 3 needed)", item, corners));
+      polygon_.clear();
+      for (long long k = 0; k < corners; ++k) {
+        const long long index = reader_.integer(property.type);
+        if (index < 0 || index >= layout_.vertex_count)
+          throw MeshFileError(name_, 0,
+                              fmt::format("face {}: vertex index {} out of range ({} vertices)",
+                                          item, index, layout_.vertex_count));
+        polygon_.push_back(static_cast<int>(index));
+      }
+      add_polygon(parsed, polygon_);
+    }
+  }
+
+  ByteReader reader_;
+  const std::string& name_;
+  const PlyHeader& header_;
+  const PlyLayout& layout_;
+  std::vector<int> polygon_;
+};
+
+void write_header(std::string& out, const IndexedTriangles& mesh, const WriteOptions& options) {
+  out += "ply\nformat ";
+  out += options.binary ? "binary_little_endian" : "ascii";
+  out += " 1.0\n";
+  for (std::string_view line : comment_lines(options.comment)) {
+    out += line.empty() ? "comment" : "comment ";
+    out += line;
+    out += '\n';
+  }
+  out += "element vertex ";
+  append_int(out, static_cast<long long>(mesh.points.size()));
+  out += "\nproperty double x\nproperty double y\nproperty double z\nelement face ";
+  append_int(out, static_cast<long long>(mesh.triangles.size()));
+  out += "\nproperty list uchar int vertex_indices\nend_header\n";
+}
+
+}  // namespace
+
+ParsedMesh parse_ply(std::string_view bytes, const std::string& name) {
+  TextScanner scanner(bytes, name);
+  const PlyHeader header = read_header(scanner);
+  const PlyLayout layout = find_layout(scanner, header);
+  ParsedMesh parsed;
+  parsed.triangles.points.reserve(static_cast<std::size_t>(layout.vertex_count));
+  if (layout.face_element >= 0)
+    parsed.triangles.triangles.reserve(static_cast<std::size_t>(
+        header.elements[static_cast<std::size_t>(layout.face_element)].count));
+  if (header.encoding == PlyEncoding::ascii)
+    AsciiPlyReader(scanner, header, layout).read(parsed);
+  else
+    BinaryPlyReader(bytes, name, header, layout).read(parsed);
+  finish_polygons(parsed);
+  return parsed;
+}
+
+std::string format_ply(const IndexedTriangles& mesh, const WriteOptions& options) {
+  std::string out;
+  const bool swap = !host_is_little_endian();
+  out.reserve(options.binary ? 400 + mesh.points.size() * 24 + mesh.triangles.size() * 13
+                             : 400 + mesh.points.size() * 64 + mesh.triangles.size() * 24);
+  write_header(out, mesh, options);
+  for (const Vec3& point : mesh.points)
+    for (int axis = 0; axis < 3; ++axis) {
+      if (options.binary) {
+        store_bytes(out, point[axis], swap);
+        continue;
+      }
+      if (axis > 0) out += ' ';
+      append_number(out, point[axis]);
+      if (axis == 2) out += '\n';
+    }
+  for (const auto& triangle : mesh.triangles) {
+    if (options.binary) {
+      out += '\3';
+      for (int index : triangle) store_bytes(out, static_cast<std::int32_t>(index), swap);
+      continue;
+    }
+    out += '3';
+    for (int index : triangle) {
+      out += ' ';
+      append_int(out, index);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace fishbone::geom::io_detail

@@ -1,0 +1,77 @@
+#include "geom/method/smooth.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "geom/mesh/errors.h"
+#include "geom/method/rib_range.h"
+
+namespace fishbone::geom {
+
+namespace {
+
+void check_sources(const Mesh& mesh, const Ribs& ribs, const Grid& grid) {
+  if (ribs.ribs.size() != grid.rib_count)
+    throw GeometryError(fmt::format(
+        "smooth: the grid has {} ribs but {} ribs were given: pass the ribs the grid was made from",
+        grid.rib_count, ribs.ribs.size()));
+  for (std::size_t i = 0; i < grid.rib_count; ++i) {
+    const Plane& given = ribs.ribs[i].plane;
+    if (given.point != grid.planes[i].point || given.normal != grid.planes[i].normal)
+      throw GeometryError(fmt::format(
+          "smooth: rib {} is not the rib the grid was made from (another cutting plane): pass the "
+          "ribs the grid was made from",
+          i));
+  }
+  if (identify(mesh) != grid.source)
+    throw GeometryError("smooth: the mesh is not the mesh the grid was sampled from");
+}
+
+// One Jacobi step: new u for every free sample from the current positions.
+std::vector<double> step(const Ribs& ribs, const Grid& grid, double weight) {
+  const std::size_t n = grid.rib_count, m = grid.sample_count;
+  std::vector<double> u(grid.samples.size());
+  for (std::size_t k = 0; k < u.size(); ++k) u[k] = grid.samples[k].u;
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const Rib& rib = ribs.ribs[i];
+    for (std::size_t j = 1; j + 1 < m; ++j) {
+      const GridSample& here = grid.at(i, j);
+      const Vec3 middle = 0.5 * (grid.at(i - 1, j).position + grid.at(i + 1, j).position);
+      const Vec3 target = here.position + weight * (middle - here.position);
+      // The neighbourhood keeps the samples of the rib in order (Jacobi: each sample's range
+      // ends halfway to its neighbours' current u, so no two can cross in one step).
+      const double previous = grid.at(i, j - 1).u, next = grid.at(i, j + 1).u;
+      const double a = 0.5 * (previous + here.u), b = 0.5 * (here.u + next);
+      u[grid.index(i, j)] = nearest_u_between(rib, target, std::min(a, b), std::max(a, b));
+    }
+  }
+  return u;
+}
+
+}  // namespace
+
+Grid smooth(const Mesh& mesh, const Ribs& ribs, const Grid& grid, const SmoothOptions& options) {
+  if (!(options.weight > 0 && options.weight <= 1))
+    throw std::invalid_argument(
+        fmt::format("smooth: weight must be in (0, 1], got {:.4g}", options.weight));
+  check_sources(mesh, ribs, grid);
+  Grid result = grid;
+  for (std::size_t iteration = 0; iteration < options.iterations; ++iteration) {
+    const std::vector<double> u = step(ribs, result, options.weight);
+    for (std::size_t i = 1; i + 1 < result.rib_count; ++i) {
+      const Rib& rib = ribs.ribs[i];
+      for (std::size_t j = 1; j + 1 < result.sample_count; ++j) {
+        GridSample& sample = result.samples[result.index(i, j)];
+        sample.u = u[result.index(i, j)];
+        sample.position = rib.position_at(sample.u);
+        sample.where = surface_point_at(mesh, rib, sample.u);
+      }
+    }
+  }
+  return result;
+}
+
+}  // namespace fishbone::geom

@@ -1,0 +1,134 @@
+#include "geom/method/spline.h"
+
+#include <Eigen/Sparse>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace fishbone::geom {
+
+namespace {
+
+void check_knots(const std::vector<double>& knots, std::size_t values) {
+  if (knots.size() < 2) throw std::invalid_argument("cubic spline: needs at least 2 knots");
+  if (values != knots.size())
+    throw std::invalid_argument("cubic spline: needs one value per knot");
+  for (std::size_t i = 0; i + 1 < knots.size(); ++i)
+    if (!(knots[i] < knots[i + 1]))
+      throw std::invalid_argument("cubic spline: knots must increase strictly (knot " +
+                                  std::to_string(i + 1) + ")");
+}
+
+}  // namespace
+
+CubicSpline3::CubicSpline3(std::vector<double> knots, std::vector<Vec3> values,
+                           const std::vector<Vec3>& second_derivatives)
+    : knots_(std::move(knots)), values_(std::move(values)) {
+  check_knots(knots_, values_.size());
+  if (second_derivatives.size() != knots_.size())
+    throw std::invalid_argument("cubic spline: needs one second derivative per knot");
+  const std::size_t intervals = knots_.size() - 1;
+  slope_.resize(intervals);
+  half_curvature_.resize(intervals);
+  cubic_.resize(intervals);
+  for (std::size_t i = 0; i < intervals; ++i) {
+    const double h = knots_[i + 1] - knots_[i];
+    const Vec3& m0 = second_derivatives[i];
+    const Vec3& m1 = second_derivatives[i + 1];
+    slope_[i] = (values_[i + 1] - values_[i]) / h - h * (2.0 * m0 + m1) / 6.0;
+    half_curvature_[i] = 0.5 * m0;
+    cubic_[i] = (m1 - m0) / (6.0 * h);
+  }
+}
+
+std::size_t CubicSpline3::interval_of(double x) const {
+  // upper_bound finds the first knot > x; the interval starts one before it.
+  const auto it = std::upper_bound(knots_.begin(), knots_.end(), x);
+  const std::ptrdiff_t index = (it - knots_.begin()) - 1;
+  const std::ptrdiff_t last = static_cast<std::ptrdiff_t>(knots_.size()) - 2;
+  return static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(index, 0, last));
+}
+
+Vec3 CubicSpline3::position(double x) const {
+  if (x >= knots_.back()) return values_.back();
+  if (x <= knots_.front()) return values_.front();
+  const std::size_t i = interval_of(x);
+  const double dx = x - knots_[i];
+  return values_[i] + dx * (slope_[i] + dx * (half_curvature_[i] + dx * cubic_[i]));
+}
+
+Vec3 CubicSpline3::derivative(double x) const {
+  x = std::clamp(x, knots_.front(), knots_.back());
+  const std::size_t i = interval_of(x);
+  const double dx = x - knots_[i];
+  return slope_[i] + dx * (2.0 * half_curvature_[i] + dx * 3.0 * cubic_[i]);
+}
+
+Vec3 CubicSpline3::second_derivative(double x) const {
+  x = std::clamp(x, knots_.front(), knots_.back());
+  const std::size_t i = interval_of(x);
+  const double dx = x - knots_[i];
+  return 2.0 * half_curvature_[i] + 6.0 * dx * cubic_[i];
+}
+
+Vec3 CubicSpline3::third_derivative(double x) const {
+  return 6.0 * cubic_[interval_of(x)];
+}
+
+CubicSpline3 natural_smoothing_spline(const std::vector<double>& knots,
+                                      const std::vector<Vec3>& points, double lambda) {
+  check_knots(knots, points.size());
+  if (!(lambda >= 0) || !std::isfinite(lambda))
+    throw std::invalid_argument("smoothing spline: the weight must be finite and >= 0");
+  const std::size_t n = knots.size();
+  std::vector<Vec3> second(n, Vec3(0, 0, 0));
+  if (n == 2) return CubicSpline3(knots, points, second);  // a straight segment: nothing to smooth
+
+  // Unknowns gamma_j = S''(x_j) at the interior knots j = 1 .. n-2 (column j-1 of Q and R).
+  const int interior = static_cast<int>(n - 2);
+  std::vector<double> h(n - 1);
+  for (std::size_t i = 0; i + 1 < n; ++i) h[i] = knots[i + 1] - knots[i];
+
+  using Sparse = Eigen::SparseMatrix<double>;
+  Sparse q(static_cast<int>(n), interior);  // n x (n-2), three entries per column
+  Sparse r(interior, interior);             // tridiagonal
+  std::vector<Eigen::Triplet<double>> q_entries, r_entries;
+  for (int j = 0; j < interior; ++j) {
+    const double h0 = h[static_cast<std::size_t>(j)];
+    const double h1 = h[static_cast<std::size_t>(j) + 1];
+    q_entries.emplace_back(j, j, 1.0 / h0);
+    q_entries.emplace_back(j + 1, j, -1.0 / h0 - 1.0 / h1);
+    q_entries.emplace_back(j + 2, j, 1.0 / h1);
+    r_entries.emplace_back(j, j, (h0 + h1) / 3.0);
+    if (j + 1 < interior) {
+      r_entries.emplace_back(j, j + 1, h1 / 6.0);
+      r_entries.emplace_back(j + 1, j, h1 / 6.0);
+    }
+  }
+  q.setFromTriplets(q_entries.begin(), q_entries.end());
+  r.setFromTriplets(r_entries.begin(), r_entries.end());
+
+  Eigen::MatrixXd y(static_cast<int>(n), 3);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) y(static_cast<int>(i), c) = points[i][c];
+
+  const Sparse system = Sparse(r + lambda * Sparse(q.transpose() * q));
+  Eigen::SimplicialLDLT<Sparse> solver(system);
+  if (solver.info() != Eigen::Success)
+    throw std::invalid_argument("smoothing spline: the knot spacing is degenerate");
+  const Eigen::MatrixXd rhs = q.transpose() * y;
+  const Eigen::MatrixXd gamma = solver.solve(rhs);
+  const Eigen::MatrixXd fitted = lambda == 0 ? y : Eigen::MatrixXd(y - lambda * (q * gamma));
+
+  std::vector<Vec3> values(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int row = static_cast<int>(i);
+    values[i] = Vec3(fitted(row, 0), fitted(row, 1), fitted(row, 2));
+  }
+  for (int j = 0; j < interior; ++j)
+    second[static_cast<std::size_t>(j) + 1] = Vec3(gamma(j, 0), gamma(j, 1), gamma(j, 2));
+  return CubicSpline3(knots, std::move(values), second);
+}
+
+}  // namespace fishbone::geom

@@ -1,0 +1,822 @@
+#include "geom/metrics/metrics.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "geom/mesh/errors.h"
+
+namespace fishbone::geom {
+
+namespace {
+
+constexpr double degrees_per_radian = 180.0 / std::numbers::pi;
+
+bool is_zero(const Vec3& v) {
+  return v[0] == 0 && v[1] == 0 && v[2] == 0;
+}
+
+// Unit angle between two vectors by atan2(|a x b|, a . b): accurate near 0 and pi, where acos of
+// the dot product loses half the digits.
+double angle_between(const Vec3& a, const Vec3& b) {
+  return std::atan2(OpenMesh::cross(a, b).norm(), OpenMesh::dot(a, b));
+}
+
+// ---- face sets ----------------------------------------------------------------------------
+
+// F as a sorted list of distinct, live faces: every later sum runs in index order, so the
+// result does not depend on how the caller listed the faces.
+std::vector<FaceHandle> canonical_faces(const Mesh& mesh, std::span<const FaceHandle> faces) {
+  std::vector<FaceHandle> sorted;
+  sorted.reserve(faces.size());
+  for (FaceHandle face : faces) {
+    if (!face.is_valid() || static_cast<std::size_t>(face.idx()) >= mesh.n_faces())
+      throw GeometryError(fmt::format("face {} is not a face of the mesh (it has {} faces)",
+                                      face.idx(), mesh.n_faces()));
+    if (mesh.status(face).deleted())
+      throw GeometryError(fmt::format("face {} is deleted and cannot be measured", face.idx()));
+    sorted.push_back(face);
+  }
+  std::sort(sorted.begin(), sorted.end());
+  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  return sorted;
+}
+
+std::vector<FaceHandle> live_faces(const Mesh& mesh) {
+  std::vector<FaceHandle> faces;
+  faces.reserve(mesh.n_faces());
+  for (FaceHandle face : mesh.faces()) faces.push_back(face);
+  return faces;
+}
+
+// ---- faces as the figures read them -----------------------------------------------------
+
+bool lexicographically_less(const Vec3& a, const Vec3& b) {
+  return a[0] < b[0] || (a[0] == b[0] && (a[1] < b[1] || (a[1] == b[1] && a[2] < b[2])));
+}
+
+// Rotates a face's corners (and what goes with each edge k, corner k -> k + 1) so that the
+// lexicographically smallest point comes first. Every figure reads a face this way, so it does
+// not depend on which corner the mesh lists first: a face gives the same bits in every mesh that
+// holds it (see FaceNeighbourhood).
+template <typename PerEdge>
+void canonicalize(std::array<Vec3, 3>& corners, std::array<PerEdge, 3>& per_edge) {
+  std::size_t first = 0;
+  for (std::size_t k = 1; k < 3; ++k)
+    if (lexicographically_less(corners[k], corners[first])) first = k;
+  const auto shift = static_cast<std::ptrdiff_t>(first);
+  std::rotate(corners.begin(), corners.begin() + shift, corners.end());
+  std::rotate(per_edge.begin(), per_edge.begin() + shift, per_edge.end());
+}
+
+// A mesh face read canonically: corner k is the from-vertex of halfedge k, which runs from
+// corner k to corner k + 1.
+struct MeshFace {
+  std::array<Vec3, 3> corners;
+  std::array<HalfedgeHandle, 3> halfedges;
+};
+
+MeshFace mesh_face(const Mesh& mesh, FaceHandle face) {
+  MeshFace f;
+  HalfedgeHandle h = mesh.halfedge_handle(face);
+  for (std::size_t k = 0; k < 3; ++k, h = mesh.next_halfedge_handle(h)) {
+    f.corners[k] = mesh.point(mesh.from_vertex_handle(h));
+    f.halfedges[k] = h;
+  }
+  canonicalize(f.corners, f.halfedges);
+  return f;
+}
+
+std::array<Vec3, 3> corners(const Mesh& mesh, FaceHandle face) {
+  return mesh_face(mesh, face).corners;
+}
+
+// Unit normal of canonical corners; zero for a degenerate face.
+Vec3 unit_normal(const std::array<Vec3, 3>& p) {
+  const Vec3 n = OpenMesh::cross(p[1] - p[0], p[2] - p[0]);
+  const double length = n.norm();
+  return length > 0 ? Vec3(n / length) : Vec3(0, 0, 0);
+}
+
+// ---- normal jumps -------------------------------------------------------------------------
+
+// The jump across the edge from -> to of face 1 (normal n1; face 2, normal n2, holds to -> from):
+// n1 x n2 points along +(to - from) exactly when the edge is convex (face 2 folds away below
+// face 1's plane). Both normals are orthogonal to the edge, so (n1 x n2) . e is +-|n1 x n2|
+// with the rounding of the perpendicular part projected away. Asked from face 2's side, the
+// cross product and the direction both change sign exactly, so both faces get the same bits.
+double jump_across(const Vec3& n1, const Vec3& n2, const Vec3& from, const Vec3& to) {
+  if (is_zero(n1) || is_zero(n2)) return 0;
+  const Vec3 direction = to - from;
+  const double length = direction.norm();
+  if (length == 0) return 0;
+  const double sine = OpenMesh::dot(OpenMesh::cross(n1, n2), direction) / length;
+  return std::atan2(sine, OpenMesh::dot(n1, n2));
+}
+
+// A face as the face-set figures see it: canonical corners and, per edge k, the position of the
+// face across it in the view (-1: none, a boundary).
+struct ViewFace {
+  std::array<Vec3, 3> corners;
+  std::array<long, 3> across;
+};
+
+// The view of a mesh's face set F: positions [0, members) are F's faces ascending by index (the
+// order of the sums), then every face across an edge of F that is not in F. Face positions are
+// looked up in an array over the mesh's faces when F is a good part of the mesh, else in a
+// hash map, so a small region of a big mesh costs O(|F|).
+class MeshView {
+ public:
+  MeshView(const Mesh& mesh, std::vector<FaceHandle> faces)
+      : mesh_(mesh), handles_(std::move(faces)), members_(handles_.size()) {
+    dense_ = mesh.n_faces() <= 8 * members_ + 1024;
+    if (dense_) dense_positions_.assign(mesh.n_faces(), -1);
+    else sparse_positions_.reserve(2 * members_);
+    for (std::size_t p = 0; p < members_; ++p) set_position(handles_[p], static_cast<long>(p));
+    for (std::size_t p = 0; p < members_; ++p)
+      for (HalfedgeHandle h : mesh.fh_range(handles_[p])) {
+        const FaceHandle other = mesh.opposite_face_handle(h);
+        if (!other.is_valid() || position(other) >= 0) continue;
+        set_position(other, static_cast<long>(handles_.size()));
+        handles_.push_back(other);
+      }
+  }
+
+  std::size_t members() const { return members_; }
+  std::size_t size() const { return handles_.size(); }
+  FaceHandle handle(std::size_t p) const { return handles_[p]; }
+
+  ViewFace face(std::size_t p) const {
+    const MeshFace f = mesh_face(mesh_, handles_[p]);
+    ViewFace v{f.corners, {-1, -1, -1}};
+    if (p < members_)
+      for (std::size_t k = 0; k < 3; ++k) {
+        const FaceHandle other = mesh_.opposite_face_handle(f.halfedges[k]);
+        if (other.is_valid()) v.across[k] = position(other);
+      }
+    return v;
+  }
+
+ private:
+  long position(FaceHandle f) const {
+    if (dense_) return dense_positions_[static_cast<std::size_t>(f.idx())];
+    const auto it = sparse_positions_.find(f.idx());
+    return it == sparse_positions_.end() ? -1 : it->second;
+  }
+  void set_position(FaceHandle f, long p) {
+    if (dense_) dense_positions_[static_cast<std::size_t>(f.idx())] = p;
+    else sparse_positions_[f.idx()] = p;
+  }
+
+  const Mesh& mesh_;
+  std::vector<FaceHandle> handles_;
+  std::size_t members_;
+  bool dense_ = false;
+  std::vector<long> dense_positions_;
+  std::unordered_map<int, long> sparse_positions_;  // lookup only
+};
+
+// The view of an explicit neighbourhood (FaceNeighbourhood).
+class NeighbourhoodView {
+ public:
+  explicit NeighbourhoodView(const FaceNeighbourhood& n) : n_(n) {}
+  std::size_t members() const { return n_.members; }
+  std::size_t size() const { return n_.faces.size(); }
+  ViewFace face(std::size_t p) const {
+    const FaceNeighbourhood::Face& f = n_.faces[p];
+    ViewFace v{f.corners, {-1, -1, -1}};
+    if (p < n_.members)
+      for (std::size_t k = 0; k < 3; ++k) v.across[k] = f.across[k];
+    canonicalize(v.corners, v.across);
+    return v;
+  }
+
+ private:
+  const FaceNeighbourhood& n_;
+};
+
+// Unit normal per view position, computed once so that an edge's jump is the same bits
+// whichever of its faces asks.
+template <typename View>
+std::vector<Vec3> normals_of(const View& view) {
+  std::vector<Vec3> normals(view.size());
+  for (std::size_t p = 0; p < view.size(); ++p) normals[p] = unit_normal(view.face(p).corners);
+  return normals;
+}
+
+double jump_at(const ViewFace& f, const std::vector<Vec3>& normals, std::size_t p, std::size_t k) {
+  if (f.across[k] < 0) return 0;
+  return jump_across(normals[p], normals[static_cast<std::size_t>(f.across[k])], f.corners[k],
+                     f.corners[(k + 1) % 3]);
+}
+
+// H of the face at position p < members: its three jumps in canonical edge order.
+double curvature_at(const ViewFace& f, const std::vector<Vec3>& normals, std::size_t p) {
+  if (is_zero(normals[p])) return 0;
+  double sum = 0;
+  for (std::size_t k = 0; k < 3; ++k) sum += jump_at(f, normals, p, k);
+  return sum;
+}
+
+// ---- statistics ---------------------------------------------------------------------------
+
+double median_of(std::vector<double> values) {
+  const std::size_t middle = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(middle),
+                   values.end());
+  const double upper = values[middle];
+  if (values.size() % 2 == 1) return upper;
+  const double lower =
+      *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(middle));
+  return 0.5 * (lower + upper);
+}
+
+// ---- triangle shape -----------------------------------------------------------------------
+
+double min_angle_degrees(const std::array<Vec3, 3>& p) {
+  double smallest = std::numbers::pi;
+  for (int i = 0; i < 3; ++i) {
+    const Vec3& corner = p[static_cast<std::size_t>(i)];
+    const Vec3& next = p[static_cast<std::size_t>((i + 1) % 3)];
+    const Vec3& previous = p[static_cast<std::size_t>((i + 2) % 3)];
+    smallest = std::min(smallest, angle_between(next - corner, previous - corner));
+  }
+  return smallest * degrees_per_radian;
+}
+
+// sqrt(3)/2 * l_max / h_min with h_min = 2 area / l_max: equilateral triangles give 1.
+double aspect_ratio(const std::array<Vec3, 3>& p, double twice_area) {
+  const double longest =
+      std::max({(p[1] - p[0]).sqrnorm(), (p[2] - p[1]).sqrnorm(), (p[0] - p[2]).sqrnorm()});
+  return std::sqrt(3.0) * longest / (2.0 * twice_area);
+}
+
+// ---- point-to-triangle distance and the bounding-volume hierarchy --------------------------
+
+struct Triangle {
+  Vec3 a, b, c;
+};
+
+struct Box {
+  Vec3 min{0, 0, 0};
+  Vec3 max{0, 0, 0};
+  void extend(const Vec3& p) {
+    min.minimize(p);
+    max.maximize(p);
+  }
+  double squared_distance(const Vec3& p) const {
+    double sum = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+      const double gap = std::max(std::max(min[axis] - p[axis], p[axis] - max[axis]), 0.0);
+      sum += gap * gap;
+    }
+    return sum;
+  }
+};
+
+double squared_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double length2 = ab.sqrnorm();
+  const double t = length2 > 0 ? std::clamp(OpenMesh::dot(p - a, ab) / length2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).sqrnorm();
+}
+
+// Exact squared distance from p to a triangle: the region classification of Ericson,
+// "Real-Time Collision Detection" 5.1.5, with the face region measured along the normal
+// (no closest point is formed there, so a point over the face keeps full precision).
+// Zero-area triangles are the union of their edges.
+double squared_triangle_distance(const Vec3& p, const Triangle& t) {
+  const Vec3 ab = t.b - t.a, ac = t.c - t.a, ap = p - t.a;
+  const Vec3 normal = OpenMesh::cross(ab, ac);
+  const double normal2 = normal.sqrnorm();
+  if (normal2 == 0)
+    return std::min({squared_segment_distance(p, t.a, t.b), squared_segment_distance(p, t.b, t.c),
+                     squared_segment_distance(p, t.c, t.a)});
+  const double d1 = OpenMesh::dot(ab, ap), d2 = OpenMesh::dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return ap.sqrnorm();
+  const Vec3 bp = p - t.b;
+  const double d3 = OpenMesh::dot(ab, bp), d4 = OpenMesh::dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return bp.sqrnorm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (ap - (d1 / (d1 - d3)) * ab).sqrnorm();
+  const Vec3 cp = p - t.c;
+  const double d5 = OpenMesh::dot(ab, cp), d6 = OpenMesh::dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return cp.sqrnorm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (ap - (d2 / (d2 - d6)) * ac).sqrnorm();
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
+    return (bp - ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (t.c - t.b)).sqrnorm();
+  const double height = OpenMesh::dot(ap, normal);
+  return height * height / normal2;
+}
+
+// A bounding-volume hierarchy over triangles: median split on the longest axis of the
+// centroids, leaves of up to four triangles, stored depth first (left child = node + 1).
+// Nearest-triangle queries prune by box distance and start from a hint (the previous
+// query's triangle), which makes the spatially coherent sample sequences cheap.
+// Triangle counts are limited to 2^32 (node and triangle indices are 32-bit).
+class TriangleTree {
+ public:
+  explicit TriangleTree(std::vector<Triangle> triangles) : triangles_(std::move(triangles)) {
+    if (triangles_.empty()) return;
+    std::vector<std::uint32_t> order(triangles_.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
+    std::vector<Vec3> centroids(triangles_.size());
+    for (std::size_t i = 0; i < triangles_.size(); ++i)
+      centroids[i] = (triangles_[i].a + triangles_[i].b + triangles_[i].c) / 3.0;
+    nodes_.reserve(2 * triangles_.size() / leaf_size + 2);
+    leaf_of_.resize(triangles_.size());
+    build(order, centroids, 0, static_cast<std::uint32_t>(order.size()), 0);
+    std::vector<Triangle> reordered;
+    reordered.reserve(triangles_.size());
+    for (std::uint32_t index : order) reordered.push_back(triangles_[index]);
+    triangles_ = std::move(reordered);
+  }
+
+  bool empty() const { return triangles_.empty(); }
+
+  struct Nearest {
+    double squared_distance;
+    std::size_t triangle;
+  };
+
+  // Precondition: !empty() and hint < triangle count. The search starts in the hint's leaf and
+  // climbs to the root, searching each sibling subtree on the way: every triangle outside the
+  // leaf lies in exactly one such sibling, and near the hint the sibling boxes are mostly
+  // pruned at once, which halves the box tests of a search from the root.
+  Nearest nearest(const Vec3& p, std::size_t hint) const {
+    std::uint32_t node = leaf_of_[hint];
+    Nearest best =
+        scan_leaf(p, nodes_[node], Nearest{std::numeric_limits<double>::infinity(), hint});
+    while (node != 0 && best.squared_distance > 0) {
+      const std::uint32_t parent = nodes_[node].parent;
+      const std::uint32_t sibling = node == parent + 1 ? nodes_[parent].right : parent + 1;
+      best = search(p, sibling, best);
+      node = parent;
+    }
+    return best;
+  }
+
+ private:
+  static constexpr std::uint32_t leaf_size = 4;
+
+  struct Node {
+    Box box;
+    std::uint32_t begin = 0, end = 0;  // triangle range (leaves)
+    std::uint32_t right = 0;           // right child; 0 marks a leaf
+    std::uint32_t parent = 0;          // the root is its own parent
+  };
+
+  Nearest scan_leaf(const Vec3& p, const Node& leaf, Nearest best) const {
+    for (std::uint32_t i = leaf.begin; i < leaf.end; ++i) {
+      const double d = squared_triangle_distance(p, triangles_[i]);
+      if (d < best.squared_distance) best = {d, i};
+    }
+    return best;
+  }
+
+  // Depth-first search of one subtree. Each stack entry carries its box distance, so a box is
+  // measured once; an entry is dropped when the best has improved past it by the time it is
+  // popped.
+  Nearest search(const Vec3& p, std::uint32_t start, Nearest best) const {
+    struct Entry {
+      std::uint32_t node;
+      double squared_distance;
+    };
+    std::array<Entry, 128> stack;  // depth + 1 entries at most (median splits: depth <= 32)
+    std::size_t top = 0;
+    stack[top++] = {start, nodes_[start].box.squared_distance(p)};
+    while (top > 0) {
+      const Entry entry = stack[--top];
+      if (entry.squared_distance >= best.squared_distance) continue;
+      const Node& node = nodes_[entry.node];
+      if (node.right == 0) {
+        best = scan_leaf(p, node, best);
+        continue;
+      }
+      const Entry left{entry.node + 1, nodes_[entry.node + 1].box.squared_distance(p)};
+      const Entry right{node.right, nodes_[node.right].box.squared_distance(p)};
+      // The nearer child goes on top; a child that cannot beat the best is not pushed.
+      const bool left_nearer = left.squared_distance <= right.squared_distance;
+      const Entry& near = left_nearer ? left : right;
+      const Entry& far = left_nearer ? right : left;
+      if (far.squared_distance < best.squared_distance) stack[top++] = far;
+      if (near.squared_distance < best.squared_distance) stack[top++] = near;
+    }
+    return best;
+  }
+
+  // Boxes are merged bottom-up: only leaves look at triangle corners.
+  std::uint32_t build(std::vector<std::uint32_t>& order, const std::vector<Vec3>& centroids,
+                      std::uint32_t begin, std::uint32_t end, std::uint32_t parent) {
+    const auto index = static_cast<std::uint32_t>(nodes_.size());
+    nodes_.push_back(Node{Box{}, begin, end, 0, parent});
+    if (end - begin <= leaf_size) {
+      nodes_[index].box = leaf_box(order, begin, end);
+      for (std::uint32_t i = begin; i < end; ++i) leaf_of_[i] = index;
+      return index;
+    }
+    Box spread{centroids[order[begin]], centroids[order[begin]]};
+    for (std::uint32_t i = begin; i < end; ++i) spread.extend(centroids[order[i]]);
+    const Vec3 extent = spread.max - spread.min;
+    const int axis = extent[0] >= extent[1] ? (extent[0] >= extent[2] ? 0 : 2)
+                                            : (extent[1] >= extent[2] ? 1 : 2);
+    const std::uint32_t middle = begin + (end - begin) / 2;
+    std::nth_element(order.begin() + begin, order.begin() + middle, order.begin() + end,
+                     [&](std::uint32_t x, std::uint32_t y) {
+                       return centroids[x][axis] < centroids[y][axis] ||
+                              (centroids[x][axis] == centroids[y][axis] && x < y);
+                     });
+    const std::uint32_t left = build(order, centroids, begin, middle, index);
+    const std::uint32_t right = build(order, centroids, middle, end, index);
+    Box box = nodes_[left].box;
+    box.extend(nodes_[right].box.min);
+    box.extend(nodes_[right].box.max);
+    nodes_[index].box = box;
+    nodes_[index].right = right;
+    return index;
+  }
+
+  Box leaf_box(const std::vector<std::uint32_t>& order, std::uint32_t begin,
+               std::uint32_t end) const {
+    Box box{triangles_[order[begin]].a, triangles_[order[begin]].a};
+    for (std::uint32_t i = begin; i < end; ++i) {
+      box.extend(triangles_[order[i]].a);
+      box.extend(triangles_[order[i]].b);
+      box.extend(triangles_[order[i]].c);
+    }
+    return box;
+  }
+
+  std::vector<Triangle> triangles_;     // in leaf order
+  std::vector<Node> nodes_;             // depth first: left child = node + 1, root = 0
+  std::vector<std::uint32_t> leaf_of_;  // leaf node of each triangle (leaf order)
+};
+
+TriangleTree triangle_tree(const Mesh& mesh) {
+  std::vector<Triangle> triangles;
+  triangles.reserve(mesh.n_faces());
+  for (FaceHandle face : mesh.faces()) {
+    const auto p = corners(mesh, face);
+    triangles.push_back({p[0], p[1], p[2]});
+  }
+  return TriangleTree(std::move(triangles));
+}
+
+// Barycentric (u, v) of the centroids of the k*k triangles of the regular k-subdivision:
+// "upward" sub-triangles at ((i + 1/3) / k, (j + 1/3) / k), "downward" ones at
+// ((i + 2/3) / k, (j + 2/3) / k). All have the same area, so the plain mean over them is the
+// face's mean.
+std::vector<std::array<double, 2>> subdivision_centroids(int k) {
+  std::vector<std::array<double, 2>> points;
+  const double scale = 1.0 / (3.0 * k);
+  for (int i = 0; i < k; ++i)
+    for (int j = 0; i + j < k; ++j) {
+      points.push_back({(3 * i + 1) * scale, (3 * j + 1) * scale});
+      if (i + j < k - 1) points.push_back({(3 * i + 2) * scale, (3 * j + 2) * scale});
+    }
+  return points;
+}
+
+}  // namespace
+
+// ---- public functions -----------------------------------------------------------------------
+
+Statistics statistics(std::span<const double> values) {
+  Statistics result;
+  if (values.empty()) return result;
+  result.count = values.size();
+  const double n = static_cast<double>(values.size());
+  double sum = 0, squares = 0;
+  result.min = result.max = values.front();
+  for (double x : values) {
+    sum += x;
+    squares += x * x;
+    result.min = std::min(result.min, x);
+    result.max = std::max(result.max, x);
+  }
+  result.mean = sum / n;
+  result.rms = std::sqrt(squares / n);
+  // Second pass around the mean: no cancellation when the spread is tiny next to the mean
+  // (the aligned cylinder's H is 2 pi / n everywhere, its spread must come out 0).
+  double deviations = 0;
+  for (double x : values) deviations += (x - result.mean) * (x - result.mean);
+  result.std_dev = std::sqrt(deviations / n);
+  result.median = median_of(std::vector<double>(values.begin(), values.end()));
+  return result;
+}
+
+Histogram histogram(std::span<const double> values, double lower, double upper, std::size_t bins) {
+  if (bins < 1 || !(lower < upper))
+    throw std::invalid_argument(fmt::format(
+        "a histogram needs at least one bin and lower < upper (got {} bins over [{}, {}])", bins,
+        lower, upper));
+  Histogram result{lower, upper, std::vector<std::size_t>(bins, 0)};
+  const double width = (upper - lower) / static_cast<double>(bins);
+  for (double x : values) {
+    const double position = std::floor((x - lower) / width);
+    const double last = static_cast<double>(bins - 1);
+    result.counts[static_cast<std::size_t>(std::clamp(position, 0.0, last))] += 1;
+  }
+  return result;
+}
+
+double normal_jump(const Mesh& mesh, EdgeHandle edge) {
+  const HalfedgeHandle h = mesh.halfedge_handle(edge, 0);
+  const FaceHandle first = mesh.face_handle(h), second = mesh.opposite_face_handle(h);
+  if (!first.is_valid() || !second.is_valid()) return 0;
+  return jump_across(unit_normal(corners(mesh, first)), unit_normal(corners(mesh, second)),
+                     mesh.point(mesh.from_vertex_handle(h)), mesh.point(mesh.to_vertex_handle(h)));
+}
+
+double mean_curvature(const Mesh& mesh, FaceHandle face) {
+  const MeshFace f = mesh_face(mesh, face);
+  const Vec3 normal = unit_normal(f.corners);
+  if (is_zero(normal)) return 0;
+  double sum = 0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const FaceHandle other = mesh.opposite_face_handle(f.halfedges[k]);
+    if (other.is_valid())
+      sum += jump_across(normal, unit_normal(corners(mesh, other)), f.corners[k],
+                         f.corners[(k + 1) % 3]);
+  }
+  return sum;
+}
+
+std::vector<double> mean_curvatures(const Mesh& mesh) {
+  const MeshView view(mesh, live_faces(mesh));
+  const std::vector<Vec3> normals = normals_of(view);
+  std::vector<double> curvature(mesh.n_faces(), 0.0);
+  for (std::size_t p = 0; p < view.members(); ++p)
+    curvature[static_cast<std::size_t>(view.handle(p).idx())] =
+        curvature_at(view.face(p), normals, p);
+  return curvature;
+}
+
+namespace {
+
+template <typename View>
+NoiseMetrics noise_of(const View& view, const NoiseOptions& options) {
+  const std::size_t members = view.members();
+  const std::vector<Vec3> normals = normals_of(view);
+  const auto degenerate = [&](std::size_t p) { return is_zero(normals[p]); };
+
+  NoiseMetrics result;
+  result.faces = members;
+  std::vector<double> curvature(members, 0.0);
+  std::vector<double> curvatures;
+  curvatures.reserve(members);
+  for (std::size_t p = 0; p < members; ++p) {
+    if (degenerate(p)) {
+      ++result.degenerate_faces;
+      continue;
+    }
+    curvature[p] = curvature_at(view.face(p), normals, p);
+    curvatures.push_back(curvature[p]);
+  }
+
+  // Interior edges of F, each once (from its face that comes first), in the order of F.
+  std::vector<double> jumps, differences;
+  for (std::size_t p = 0; p < members; ++p) {
+    if (degenerate(p)) continue;
+    const ViewFace f = view.face(p);
+    for (std::size_t k = 0; k < 3; ++k) {
+      const long q = f.across[k];
+      if (q < 0 || static_cast<std::size_t>(q) >= members || static_cast<std::size_t>(q) < p ||
+          degenerate(static_cast<std::size_t>(q)))
+        continue;
+      jumps.push_back(jump_at(f, normals, p, k));
+      differences.push_back(std::abs(curvature[p] - curvature[static_cast<std::size_t>(q)]));
+    }
+  }
+
+  result.normal_jump = statistics(jumps);
+  result.normal_jump_histogram =
+      histogram(jumps, -options.histogram_range, options.histogram_range, options.histogram_bins);
+  result.mean_curvature = statistics(curvatures);
+  result.normal_noise = result.mean_curvature.std_dev;
+  result.roughness = statistics(differences).mean;
+  return result;
+}
+
+template <typename View>
+QualityMetrics quality_of(const View& view) {
+  QualityMetrics result;
+  std::vector<double> angles, ratios;
+  angles.reserve(view.members());
+  ratios.reserve(view.members());
+  for (std::size_t p = 0; p < view.members(); ++p) {
+    const auto p3 = view.face(p).corners;
+    const double twice_area = OpenMesh::cross(p3[1] - p3[0], p3[2] - p3[0]).norm();
+    if (twice_area == 0) {
+      ++result.degenerate_faces;
+      continue;
+    }
+    angles.push_back(min_angle_degrees(p3));
+    ratios.push_back(aspect_ratio(p3, twice_area));
+  }
+  result.min_angle_degrees = statistics(angles);
+  result.aspect_ratio = statistics(ratios);
+  return result;
+}
+
+// Quality reads only F: a view without neighbours.
+class MemberView {
+ public:
+  MemberView(const Mesh& mesh, std::vector<FaceHandle> faces) : mesh_(mesh), faces_(std::move(faces)) {}
+  std::size_t members() const { return faces_.size(); }
+  ViewFace face(std::size_t p) const { return {corners(mesh_, faces_[p]), {-1, -1, -1}}; }
+
+ private:
+  const Mesh& mesh_;
+  std::vector<FaceHandle> faces_;
+};
+
+void check_neighbourhood(const FaceNeighbourhood& n) {
+  if (n.members > n.faces.size())
+    throw std::invalid_argument("a face neighbourhood has more members than faces");
+  for (std::size_t p = 0; p < n.members; ++p)
+    for (const int q : n.faces[p].across)
+      if (q < -1 || q >= static_cast<int>(n.faces.size()) || q == static_cast<int>(p))
+        throw std::invalid_argument(fmt::format(
+            "a face neighbourhood's face {} names face {} across an edge (it has {} faces)", p,
+            q, n.faces.size()));
+}
+
+}  // namespace
+
+NoiseMetrics normal_noise(const Mesh& mesh, std::span<const FaceHandle> faces,
+                          const NoiseOptions& options) {
+  return noise_of(MeshView(mesh, canonical_faces(mesh, faces)), options);
+}
+
+NoiseMetrics normal_noise(const Mesh& mesh, const NoiseOptions& options) {
+  return noise_of(MeshView(mesh, live_faces(mesh)), options);
+}
+
+NoiseMetrics normal_noise(const FaceNeighbourhood& neighbourhood, const NoiseOptions& options) {
+  check_neighbourhood(neighbourhood);
+  return noise_of(NeighbourhoodView(neighbourhood), options);
+}
+
+FaceNeighbourhood face_neighbourhood(const Mesh& mesh, std::span<const FaceHandle> faces) {
+  const MeshView view(mesh, canonical_faces(mesh, faces));
+  FaceNeighbourhood n;
+  n.members = view.members();
+  n.faces.reserve(view.size());
+  for (std::size_t p = 0; p < view.size(); ++p) {
+    const ViewFace f = view.face(p);
+    n.faces.push_back({f.corners, {static_cast<int>(f.across[0]), static_cast<int>(f.across[1]),
+                                   static_cast<int>(f.across[2])}});
+  }
+  return n;
+}
+
+ReferenceMetrics reference_metrics(const Mesh& mesh, const ReferenceSurface& reference,
+                                   std::span<const FaceHandle> faces) {
+  const std::vector<FaceHandle> set = canonical_faces(mesh, faces);
+  std::vector<double> deviations;
+  deviations.reserve(set.size());
+  std::vector<int> touched;  // the vertices of F, ascending
+  touched.reserve(3 * set.size());
+  for (FaceHandle face : set) {
+    for (VertexHandle vertex : mesh.fv_range(face)) touched.push_back(vertex.idx());
+    const auto p = corners(mesh, face);
+    const Vec3 normal = unit_normal(p);
+    if (is_zero(normal)) continue;
+    const ClosestPoint closest = reference.closest((p[0] + p[1] + p[2]) / 3.0);
+    deviations.push_back(angle_between(normal, closest.normal) * degrees_per_radian);
+  }
+  // Ascending and distinct: by a mark per vertex when F is a good part of the mesh (a sort of
+  // 3 |F| indices costs more then), else by sorting.
+  if (mesh.n_vertices() <= 8 * touched.size() + 1024) {
+    std::vector<char> mark(mesh.n_vertices(), 0);
+    for (const int v : touched) mark[static_cast<std::size_t>(v)] = 1;
+    touched.clear();
+    for (std::size_t v = 0; v < mark.size(); ++v)
+      if (mark[v]) touched.push_back(static_cast<int>(v));
+  } else {
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  }
+  std::vector<double> distances;
+  distances.reserve(touched.size());
+  for (const int v : touched) distances.push_back(reference.closest(mesh.point(VertexHandle(v))).distance);
+
+  ReferenceMetrics result;
+  result.normal_deviation_degrees = statistics(deviations);
+  result.vertex_distance = statistics(distances);
+  const double diagonal = bounds(mesh).diagonal();
+  if (diagonal > 0) {
+    result.relative_mean_distance = result.vertex_distance.mean / diagonal;
+    result.relative_max_distance = result.vertex_distance.max / diagonal;
+  }
+  return result;
+}
+
+ReferenceMetrics reference_metrics(const Mesh& mesh, const ReferenceSurface& reference) {
+  return reference_metrics(mesh, reference, live_faces(mesh));
+}
+
+QualityMetrics triangle_quality(const Mesh& mesh, std::span<const FaceHandle> faces) {
+  return quality_of(MemberView(mesh, canonical_faces(mesh, faces)));
+}
+
+QualityMetrics triangle_quality(const Mesh& mesh) {
+  return quality_of(MemberView(mesh, live_faces(mesh)));
+}
+
+QualityMetrics triangle_quality(const FaceNeighbourhood& neighbourhood) {
+  check_neighbourhood(neighbourhood);
+  return quality_of(NeighbourhoodView(neighbourhood));
+}
+
+MeshCounts count_elements(const Mesh& mesh) {
+  MeshCounts counts;
+  for ([[maybe_unused]] VertexHandle vertex : mesh.vertices()) ++counts.vertices;
+  for (FaceHandle face : mesh.faces()) {
+    ++counts.faces;
+    if (is_zero(unit_normal(corners(mesh, face)))) ++counts.degenerate_faces;
+  }
+  for (EdgeHandle edge : mesh.edges()) {
+    ++counts.edges;
+    if (mesh.is_boundary(edge)) ++counts.boundary_edges;
+  }
+  return counts;
+}
+
+HausdorffResult hausdorff_one_sided(const Mesh& from, const Mesh& to,
+                                    const HausdorffOptions& options) {
+  if (options.face_subdivision < 1 || options.face_subdivision > 16)
+    throw std::invalid_argument(
+        fmt::format("face_subdivision must be in [1, 16] (got {})", options.face_subdivision));
+  HausdorffResult result;
+  std::size_t vertex_count = 0;
+  for ([[maybe_unused]] VertexHandle vertex : from.vertices()) ++vertex_count;
+  if (vertex_count == 0) return result;
+  const TriangleTree tree = triangle_tree(to);
+  if (tree.empty()) throw GeometryError("cannot measure the distance to a mesh without faces");
+
+  std::size_t hint = 0;
+  auto distance = [&](const Vec3& p) {
+    const TriangleTree::Nearest nearest = tree.nearest(p, hint);
+    hint = nearest.triangle;
+    return std::sqrt(nearest.squared_distance);
+  };
+  double vertex_sum = 0;
+  for (VertexHandle vertex : from.vertices()) {
+    const double d = distance(from.point(vertex));
+    vertex_sum += d;
+    result.max = std::max(result.max, d);
+  }
+  const auto pattern = subdivision_centroids(options.face_subdivision);
+  double weighted_sum = 0, total_area = 0;
+  std::size_t face_samples = 0;
+  for (FaceHandle face : from.faces()) {
+    const auto p = corners(from, face);
+    const Vec3 ab = p[1] - p[0], ac = p[2] - p[0];
+    double face_sum = 0;
+    for (const auto& [u, v] : pattern) {
+      const double d = distance(p[0] + u * ab + v * ac);
+      face_sum += d;
+      result.max = std::max(result.max, d);
+    }
+    const double area = 0.5 * OpenMesh::cross(ab, ac).norm();
+    weighted_sum += area * face_sum / static_cast<double>(pattern.size());
+    total_area += area;
+    face_samples += pattern.size();
+  }
+  result.samples = vertex_count + face_samples;
+  result.mean =
+      total_area > 0 ? weighted_sum / total_area : vertex_sum / static_cast<double>(vertex_count);
+  return result;
+}
+
+HausdorffDistance hausdorff(const Mesh& a, const Mesh& b, const HausdorffOptions& options) {
+  HausdorffDistance result;
+  result.a_to_b = hausdorff_one_sided(a, b, options);
+  result.b_to_a = hausdorff_one_sided(b, a, options);
+  result.max = std::max(result.a_to_b.max, result.b_to_a.max);
+  return result;
+}
+
+MeshMetrics measure(const Mesh& mesh, const MetricsOptions& options) {
+  const std::vector<FaceHandle> faces = options.faces ? *options.faces : live_faces(mesh);
+  MeshMetrics result;
+  if (options.counts) result.counts = count_elements(mesh);
+  result.noise = normal_noise(mesh, faces, options.noise);
+  result.quality = triangle_quality(mesh, faces);
+  if (options.reference) result.reference = reference_metrics(mesh, *options.reference, faces);
+  if (options.input) result.hausdorff = hausdorff(mesh, *options.input, options.sampling);
+  return result;
+}
+
+}  // namespace fishbone::geom

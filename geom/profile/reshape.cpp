@@ -1,0 +1,559 @@
+#include "geom/profile/reshape.h"
+
+#include <fmt/format.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "geom/mesh/errors.h"
+#include "geom/mesh/number_format.h"
+#include "geom/method/rib_range.h"
+
+namespace fishbone::geom {
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Inputs
+
+void check_sources(const Mesh& mesh, const Ribs& ribs, const Grid& grid) {
+  if (grid.ring)
+    throw GeometryError(
+        "reshape: the grid is a ring grid (whole closed ribs): a profile needs a rib segment with "
+        "outer parts on both sides; resample an open grid between two trajectories");
+  if (ribs.ribs.size() != grid.rib_count)
+    throw GeometryError(fmt::format(
+        "reshape: the grid has {} ribs but {} ribs were given: pass the ribs the grid was made "
+        "from",
+        grid.rib_count, ribs.ribs.size()));
+  for (std::size_t i = 0; i < grid.rib_count; ++i) {
+    const Plane& given = ribs.ribs[i].plane;
+    if (given.point != grid.planes[i].point || given.normal != grid.planes[i].normal)
+      throw GeometryError(fmt::format(
+          "reshape: rib {} is not the rib the grid was made from (another cutting plane): pass "
+          "the ribs the grid was made from",
+          i));
+  }
+  if (identify(mesh) != grid.source)
+    throw GeometryError("reshape: the mesh is not the mesh the grid was sampled from");
+}
+
+void check_trajectory(const Grid& grid, std::span<const double> u, const char* name) {
+  if (u.size() != grid.rib_count)
+    throw std::invalid_argument(
+        fmt::format("reshape: trajectory {} has {} values, one per rib is needed ({} ribs)", name,
+                    u.size(), grid.rib_count));
+  for (std::size_t i = 0; i < u.size(); ++i)
+    if (!std::isfinite(u[i]))
+      throw std::invalid_argument(
+          fmt::format("reshape: trajectory {} is not finite on rib {}", name, i));
+}
+
+// Rib i of the grid as seen from the columns: u0 at column 0, u1 at column m - 1.
+struct RowSpan {
+  double u0 = 0;
+  double u1 = 0;
+  double fraction(double u) const { return (u - u0) / (u1 - u0); }
+};
+
+RowSpan row_span(const Grid& grid, std::size_t i) {
+  return RowSpan{grid.at(i, 0).u, grid.at(i, grid.sample_count - 1).u};
+}
+
+void check_inner(const Grid& grid, std::size_t i, double u, const char* name) {
+  const RowSpan row = row_span(grid, i);
+  const double f = row.fraction(u);
+  if (f > 0 && f < 1) return;
+  throw GeometryError(fmt::format(
+      "reshape: trajectory {} lies outside the grid on rib {} (u = {:.6g}; the grid covers u in "
+      "[{:.6g}, {:.6g}] there): a and b must be inner trajectories, strictly between the grid's "
+      "boundary columns",
+      name, i, u, std::min(row.u0, row.u1), std::max(row.u0, row.u1)));
+}
+
+// The outer parts must still be on the source: an earlier reshape's edit there has no rib to
+// fit tangents to or to resample.
+void check_outer_on_source(const Grid& grid, std::size_t i, double a, double b) {
+  const RowSpan row = row_span(grid, i);
+  for (std::size_t j = 0; j < grid.sample_count; ++j) {
+    const GridSample& sample = grid.at(i, j);
+    const double f = row.fraction(sample.u);
+    if (is_on_source(sample) || (f > row.fraction(a) && f < row.fraction(b))) continue;
+    throw GeometryError(fmt::format(
+        "reshape: rib {}: sample {} lies outside trajectories a and b but was edited by an "
+        "earlier reshape (it is not on the source mesh): the outer parts must lie on the source; "
+        "reshape the original grid, or choose inner trajectories that contain the earlier edit",
+        i, j));
+  }
+}
+
+void check_trajectories(const Grid& grid, std::span<const double> a, std::span<const double> b) {
+  check_trajectory(grid, a, "a");
+  check_trajectory(grid, b, "b");
+  for (std::size_t i = 0; i < grid.rib_count; ++i) {
+    check_inner(grid, i, a[i], "a");
+    check_inner(grid, i, b[i], "b");
+    const RowSpan row = row_span(grid, i);
+    if (!(row.fraction(a[i]) < row.fraction(b[i])))
+      throw GeometryError(fmt::format(
+          "reshape: trajectories a and b cross or coincide on rib {} (a at u = {:.6g}, b at u = "
+          "{:.6g}; the grid's columns run from u = {:.6g} to {:.6g}): a must lie between the "
+          "grid's first column and b on every rib",
+          i, a[i], b[i], row.u0, row.u1));
+    check_outer_on_source(grid, i, a[i], b[i]);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Tangents
+
+// The rib polyline from u_from to u_to (in that order), both ends included.
+std::vector<Vec3> rib_polyline(const Rib& rib, double u_from, double u_to) {
+  std::vector<Vec3> points{rib.position_at(u_from)};
+  for (const RibStep& step : rib_points_between(rib, u_from, u_to))
+    points.push_back(rib.points[step.point].position);
+  points.push_back(rib.position_at(u_to));
+  return points;
+}
+
+// Direction of the least-squares line through a polyline taken as a continuous curve (every
+// segment weighted by its length, so the fit does not depend on how densely the mesh cuts the
+// rib), oriented from the polyline's first point towards its last. On a straight rib piece the
+// fit is the line itself to rounding; on a noisy faceted rib it averages the facets out.
+// Returns a zero vector for a polyline without length.
+Vec2 fitted_direction(const std::vector<Vec2>& points) {
+  double total = 0;
+  Vec2 centroid(0, 0);
+  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+    const double length = (points[k + 1] - points[k]).norm();
+    total += length;
+    centroid += (0.5 * length) * (points[k] + points[k + 1]);
+  }
+  if (!(total > 0)) return Vec2(0, 0);
+  centroid /= total;
+  double sxx = 0, sxy = 0, syy = 0;
+  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+    const double length = (points[k + 1] - points[k]).norm();
+    const Vec2 p = points[k] - centroid, q = points[k + 1] - centroid;
+    // Integrals over the segment of x^2, xy, y^2 with x = p + s (q - p), s in [0, 1].
+    sxx += length * (p[0] * p[0] + p[0] * q[0] + q[0] * q[0]) / 3;
+    syy += length * (p[1] * p[1] + p[1] * q[1] + q[1] * q[1]) / 3;
+    sxy += length * (2 * p[0] * p[1] + p[0] * q[1] + q[0] * p[1] + 2 * q[0] * q[1]) / 6;
+  }
+  const double angle = 0.5 * std::atan2(2 * sxy, sxx - syy);
+  Vec2 direction(std::cos(angle), std::sin(angle));
+  if (OpenMesh::dot(direction, points.back() - points.front()) < 0) direction = -direction;
+  return direction;
+}
+
+// The tangent at `at` of the least-squares parabola y = c0 + c1 x + c2 x^2 through the polyline
+// (continuous, arc-length weighted), in the frame of the fitted line: x along `direction` from
+// `at`, y across. Exact on a straight piece (c2 = 0) and on a circle up to O((kappa L)^2), where
+// the line's direction is off by about kappa L / 2 (it is the chord's, not the end tangent's).
+Vec2 parabola_tangent(const std::vector<Vec2>& points, const Vec2& at, const Vec2& direction) {
+  const Vec2 across(-direction[1], direction[0]);
+  // x is scaled by the polyline's extent so the normal equations stay well conditioned.
+  double extent = 0;
+  for (const Vec2& p : points)
+    extent = std::max(extent, std::abs(OpenMesh::dot(p - at, direction)));
+  if (!(extent > 0)) return direction;
+  // 3-point Gauss-Legendre on each segment: exact for the degree-4 integrands of the normal
+  // equations.
+  constexpr std::array<double, 3> nodes{0.11270166537925831, 0.5, 0.88729833462074169};
+  constexpr std::array<double, 3> weights{5.0 / 18, 8.0 / 18, 5.0 / 18};
+  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d right = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+    const double length = (points[k + 1] - points[k]).norm();
+    for (std::size_t g = 0; g < 3; ++g) {
+      const Vec2 p = points[k] + nodes[g] * (points[k + 1] - points[k]) - at;
+      const double x = OpenMesh::dot(p, direction) / extent, y = OpenMesh::dot(p, across);
+      const Eigen::Vector3d basis(1, x, x * x);
+      normal += (length * weights[g]) * (basis * basis.transpose());
+      right += (length * weights[g] * y) * basis;
+    }
+  }
+  const Eigen::Vector3d c = normal.ldlt().solve(right);
+  if (!c.allFinite()) return direction;
+  return (direction + (c[1] / extent) * across).normalized();
+}
+
+Vec2 outer_tangent(const RibPlane& plane, const Rib& rib, double u_from, double u_to, std::size_t i,
+                   const char* which, TangentFit fit, bool ends_at_trajectory) {
+  std::vector<Vec2> points;
+  for (const Vec3& p : rib_polyline(rib, u_from, u_to)) points.push_back(to_plane_point(plane, p));
+  const Vec2 direction = fitted_direction(points);
+  if (direction.sqrnorm() == 0)
+    throw GeometryError(fmt::format(
+        "reshape: rib {}: the outer part {} has no length (u from {:.6g} to {:.6g}): no tangent "
+        "to fit there; move the inner trajectory away from the grid's boundary",
+        i, which, u_from, u_to));
+  if (fit == TangentFit::line) return direction;
+  return parabola_tangent(points, ends_at_trajectory ? points.back() : points.front(), direction);
+}
+
+// The start of the fitting window: `length` back from `u` towards `end`, at most to `end`.
+double window_start(double u, double end, double length) {
+  if (length <= 0 || length >= std::abs(u - end)) return end;
+  return u + std::copysign(length, end - u);
+}
+
+RibHermite rib_setup(const Rib& rib, const Grid& grid, std::size_t i, double a, double b,
+                     const ReshapeOptions& options) {
+  const double tangent_length = options.tangent_length;
+  const RowSpan row = row_span(grid, i);
+  const Vec3 p1 = rib.position_at(a), p2 = rib.position_at(b);
+  const Vec3 across = grid.at(i, grid.sample_count - 1).position - grid.at(i, 0).position;
+  RibHermite setup;
+  setup.plane = rib_plane_from_normal(p1, grid.planes[i].normal, across);
+  setup.problem.start = to_plane_point(setup.plane, p1);
+  setup.problem.end = to_plane_point(setup.plane, p2);
+  setup.problem.start_direction =
+      outer_tangent(setup.plane, rib, window_start(a, row.u0, tangent_length), a, i,
+                    "before trajectory a", options.tangent_fit, true);
+  setup.problem.end_direction =
+      outer_tangent(setup.plane, rib, b, window_start(b, row.u1, tangent_length), i,
+                    "after trajectory b", options.tangent_fit, false);
+  return setup;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Profiles and their messages
+
+std::string structure_text(const Profile& profile) {
+  std::string text;
+  for (const ElementSpec& element : profile.elements)
+    text += (text.empty() ? "" : ", ") +
+            std::string(element.kind == ElementKind::line ? "line" : "arc");
+  return text;
+}
+
+void check_structures(std::span<const Profile> profiles, std::size_t ribs) {
+  if (profiles.size() != ribs)
+    throw std::invalid_argument(fmt::format(
+        "reshape: {} profiles were given, one per rib is needed ({} ribs)", profiles.size(), ribs));
+  const Profile& first = profiles.front();
+  for (std::size_t i = 1; i < profiles.size(); ++i) {
+    const bool same =
+        profiles[i].elements.size() == first.elements.size() &&
+        std::equal(first.elements.begin(), first.elements.end(), profiles[i].elements.begin(),
+                   [](const ElementSpec& x, const ElementSpec& y) { return x.kind == y.kind; });
+    if (!same)
+      throw std::invalid_argument(fmt::format(
+          "reshape: the profile on rib {} ({}) has another element structure than on rib 0 ({}): "
+          "the columns are allocated per element, so only the profile's numbers may vary along "
+          "the feature",
+          i, structure_text(profiles[i]), structure_text(first)));
+  }
+}
+
+// The value of the profile's main parameter as profile_limit names it.
+std::optional<double> main_value(const Profile& profile, const std::string& parameter) {
+  const ElementKind kind = parameter == "width" ? ElementKind::line : ElementKind::arc;
+  for (const ElementSpec& element : profile.elements) {
+    const Parameter& p = kind == ElementKind::line ? element.length : element.radius;
+    if (element.kind == kind && !p.is_free) return p.value;
+  }
+  return std::nullopt;
+}
+
+std::string rib_text(const Grid& grid, std::size_t i) {
+  return fmt::format("rib {} (t = {:.4g})", i, grid.t[i]);
+}
+
+[[noreturn]] void explain_failure(const Grid& grid, std::span<const RibHermite> setups,
+                                  std::span<const Profile> profiles, std::size_t i,
+                                  const GeometryError& error) {
+  std::optional<ProfileLimit> limit;
+  try {
+    limit = profile_limit(profiles[i], setups[i].problem);
+  } catch (const GeometryError&) {
+    limit.reset();  // no such profile solves this rib at all: the profile's message says why
+  }
+  const std::optional<double> value =
+      limit ? main_value(profiles[i], limit->parameter) : std::nullopt;
+  if (!limit || !value || !(*value > limit->largest))
+    throw GeometryError(fmt::format("reshape: {}: {}", rib_text(grid, i), error.what()));
+  const std::string head = fmt::format("{} {} {:.6g} does not fit on {}", profiles[i].name,
+                                       limit->parameter, *value, rib_text(grid, i));
+  const std::string with = limit->parameter == "r1" ? " (with each rib's r2 and angle)" : "";
+  std::optional<ReshapeLimit> every;
+  try {
+    every = largest_fitting_value(setups, profiles);
+  } catch (const GeometryError& other) {
+    throw GeometryError(fmt::format("{}: the largest {} that fits this rib is {}; {}", head,
+                                    limit->parameter, format_fitting(limit->largest),
+                                    other.what()));
+  }
+  throw GeometryError(fmt::format("{}: the largest {} that fits on every rib is {}{}", head,
+                                  limit->parameter, format_fitting(every->largest), with));
+}
+
+std::vector<ProfileSolution> solve_all(const Grid& grid, std::span<const RibHermite> setups,
+                                       std::span<const Profile> profiles) {
+  std::vector<ProfileSolution> solutions;
+  solutions.reserve(setups.size());
+  for (std::size_t i = 0; i < setups.size(); ++i) {
+    try {
+      solutions.push_back(solve_profile(profiles[i], setups[i].problem));
+    } catch (const GeometryError& error) {
+      explain_failure(grid, setups, profiles, i, error);
+    }
+  }
+  return solutions;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Columns
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// Elements that need at least one interval: positive length on some rib (the rule of
+// allocate_samples, so the message below can say how many samples would do).
+std::size_t needed_intervals(std::span<const ProfileSolution> solutions) {
+  std::size_t needed = 0;
+  for (std::size_t e = 0; e < solutions.front().elements.size(); ++e) {
+    bool has_length = false;
+    for (const ProfileSolution& solution : solutions)
+      has_length = has_length || solution.elements[e].length > 1e-12 * profile_length(solution);
+    needed += has_length ? 1 : 0;
+  }
+  return needed;
+}
+
+struct Columns {
+  std::size_t first = 0;  // j_a
+  std::size_t last = 0;   // j_b
+};
+
+// j_a, j_b from the typical (median) fraction of a and b; each outer part keeps at least one
+// interval; widened alternately (j_a down, then j_b up) until the profile's elements fit.
+Columns choose_columns(const Grid& grid, std::span<const double> a, std::span<const double> b,
+                       std::size_t needed, const std::string& profile_name) {
+  const std::size_t m = grid.sample_count;
+  if (m < needed + 3)
+    throw GeometryError(fmt::format(
+        "reshape: the {} profile needs at least {} sample intervals between trajectories a and b "
+        "and each outer part at least 1, but the grid has {} samples per rib: resample with at "
+        "least {} samples",
+        profile_name, needed, m, needed + 3));
+  std::vector<double> fa, fb;
+  for (std::size_t i = 0; i < grid.rib_count; ++i) {
+    fa.push_back(row_span(grid, i).fraction(a[i]));
+    fb.push_back(row_span(grid, i).fraction(b[i]));
+  }
+  const double last = static_cast<double>(m - 1);
+  const auto column = [&](double f) {
+    return std::clamp(static_cast<std::size_t>(std::lround(std::clamp(f, 0.0, 1.0) * last)),
+                      std::size_t{1}, m - 2);
+  };
+  Columns columns{column(median(fa)), column(median(fb))};
+  columns.last = std::max(columns.last, columns.first);
+  // m >= needed + 3, so whenever j_a is down at 1, j_b can still move up.
+  for (bool low = true; columns.last - columns.first < needed; low = !low) {
+    if ((low || columns.last == m - 2) && columns.first > 1)
+      --columns.first;
+    else
+      ++columns.last;
+  }
+  return columns;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Samples
+
+GridSample sample_at(const Mesh& mesh, const Rib& rib, double u) {
+  return GridSample{u, rib.position_at(u), surface_point_at(mesh, rib, u)};
+}
+
+// The `where` of an edited sample: a vertex point with an invalid handle (is_valid() is false).
+SurfacePoint off_source() {
+  return SurfacePoint::at_vertex(VertexHandle());
+}
+
+double taper_weight(std::size_t i, std::size_t n, std::size_t taper) {
+  const std::size_t d = std::min(i, n - 1 - i);
+  if (taper == 0 || d >= taper) return 1;
+  const double x = static_cast<double>(d) / static_cast<double>(taper);
+  return x * x * (3 - 2 * x);
+}
+
+// `intervals` samples at equal arc length on the rib after u_from (excluded) up to u_to
+// (included, exactly).
+void append_outer(std::vector<GridSample>& row, const Mesh& mesh, const Rib& rib, double u_from,
+                  double u_to, std::size_t intervals) {
+  for (std::size_t k = 1; k <= intervals; ++k) {
+    const double s = static_cast<double>(k) / static_cast<double>(intervals);
+    const double u = k == intervals ? u_to : (1.0 - s) * u_from + s * u_to;
+    row.push_back(sample_at(mesh, rib, u));
+  }
+}
+
+// The profile's interior samples (between P1 and P2, both excluded), at u = a + (b - a) * (arc
+// length fraction along the sampled profile).
+void append_profile(std::vector<GridSample>& row, double a, double b, const RibPlane& plane,
+                    const std::vector<Vec2>& points) {
+  std::vector<double> along{0};
+  for (std::size_t k = 1; k < points.size(); ++k)
+    along.push_back(along.back() + (points[k] - points[k - 1]).norm());
+  for (std::size_t k = 1; k + 1 < points.size(); ++k)
+    row.push_back(GridSample{a + (b - a) * (along[k] / along.back()),
+                             to_space_point(plane, points[k]), off_source()});
+}
+
+// The rib's row as resampling gives it (column_u: a resampled grid's row is reproduced bit for
+// bit).
+std::vector<GridSample> source_row(const Mesh& mesh, const Rib& rib, const Grid& grid,
+                                   std::size_t i) {
+  const std::size_t m = grid.sample_count;
+  const double a = grid.at(i, 0).u, b = grid.at(i, m - 1).u;
+  std::vector<GridSample> row{grid.at(i, 0)};
+  for (std::size_t j = 1; j + 1 < m; ++j) row.push_back(sample_at(mesh, rib, column_u(a, b, j, m)));
+  row.push_back(grid.at(i, m - 1));
+  return row;
+}
+
+// The profile's row (weight 1): the outer parts on the rib, the profile between a and b.
+std::vector<GridSample> profile_row(const Mesh& mesh, const Rib& rib, const Grid& grid,
+                                    std::size_t i, double a, double b, const Columns& columns,
+                                    const RibHermite& setup, const std::vector<Vec2>& points) {
+  const std::size_t m = grid.sample_count;
+  std::vector<GridSample> row{grid.at(i, 0)};
+  append_outer(row, mesh, rib, grid.at(i, 0).u, a, columns.first);
+  append_profile(row, a, b, setup.plane, points);
+  row.push_back(sample_at(mesh, rib, b));
+  append_outer(row, mesh, rib, b, grid.at(i, m - 1).u, m - 1 - columns.last);
+  row.back() = grid.at(i, m - 1);  // the boundary column, bit for bit
+  return row;
+}
+
+// Rib i's row under weight w: the source row (w = 0), else the profile row with each profile
+// sample q moved to o + w (q - o), o the rib's point at the sample's u (w = 1: the profile).
+std::vector<GridSample> reshaped_row(const Mesh& mesh, const Rib& rib, const Grid& grid,
+                                     std::size_t i, double a, double b, const Columns& columns,
+                                     const RibHermite& setup, const std::vector<Vec2>& points,
+                                     double w) {
+  if (w == 0) return source_row(mesh, rib, grid, i);
+  std::vector<GridSample> row = profile_row(mesh, rib, grid, i, a, b, columns, setup, points);
+  if (w == 1) return row;
+  for (GridSample& sample : row) {
+    if (is_on_source(sample)) continue;
+    const Vec3 o = rib.position_at(sample.u);
+    sample.position = o + w * (sample.position - o);
+  }
+  return row;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+bool is_on_source(const GridSample& sample) {
+  return !(sample.where.kind == SurfacePoint::Kind::vertex && !sample.where.vertex.is_valid());
+}
+
+std::string format_fitting(double value) {
+  if (!(value > 0) || !std::isfinite(value)) return format_number(value);
+  const auto fits = [&](double shown) {
+    return shown <= value * (1 + 1e-13) && shown >= value * (1 - 1e-4);
+  };
+  for (int digits = 1; digits <= 17; ++digits) {
+    // The nearest decimal with this many digits, or the one below it when that rounds up.
+    double shown = parse_number(fmt::format("{:.{}g}", value, digits)).value_or(value);
+    if (shown > value * (1 + 1e-13)) {
+      const double step = std::pow(10.0, std::floor(std::log10(shown)) - digits + 1);
+      shown = parse_number(fmt::format("{:.{}g}", shown - step, digits)).value_or(value);
+    }
+    if (fits(shown)) return format_number(shown);
+  }
+  return format_number(value);
+}
+
+std::vector<RibHermite> reshape_setups(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
+                                       std::span<const double> a, std::span<const double> b,
+                                       const ReshapeOptions& options) {
+  if (!(options.tangent_length >= 0) || !std::isfinite(options.tangent_length))
+    throw std::invalid_argument(
+        fmt::format("reshape: tangent_length must be >= 0 (0 = the whole outer part), got {:.6g}",
+                    options.tangent_length));
+  check_sources(mesh, ribs, grid);
+  check_trajectories(grid, a, b);
+  std::vector<RibHermite> setups;
+  setups.reserve(grid.rib_count);
+  for (std::size_t i = 0; i < grid.rib_count; ++i)
+    setups.push_back(rib_setup(ribs.ribs[i], grid, i, a[i], b[i], options));
+  return setups;
+}
+
+std::optional<ReshapeLimit> largest_fitting_value(std::span<const RibHermite> setups,
+                                                  std::span<const Profile> profiles) {
+  if (profiles.size() != setups.size())
+    throw std::invalid_argument(
+        fmt::format("reshape: {} profiles were given, one per rib is needed ({} ribs)",
+                    profiles.size(), setups.size()));
+  std::optional<ReshapeLimit> result;
+  for (std::size_t i = 0; i < setups.size(); ++i) {
+    std::optional<ProfileLimit> limit;
+    try {
+      limit = profile_limit(profiles[i], setups[i].problem);
+    } catch (const GeometryError& error) {
+      throw GeometryError(
+          fmt::format("rib {} admits no {} at all: {}", i, profiles[i].name, error.what()));
+    }
+    if (!limit) return std::nullopt;
+    if (!result || limit->largest < result->largest)
+      result = ReshapeLimit{limit->parameter, limit->largest, i};
+  }
+  return result;
+}
+
+ReshapeResult reshape(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
+                      std::span<const double> a, std::span<const double> b,
+                      std::span<const Profile> profiles, const ReshapeOptions& options) {
+  check_structures(profiles, grid.rib_count);
+  ReshapeResult result;
+  result.setups = reshape_setups(mesh, ribs, grid, a, b, options);
+  result.solutions = solve_all(grid, result.setups, profiles);
+  const Columns columns =
+      choose_columns(grid, a, b, needed_intervals(result.solutions), profiles.front().name);
+  result.first_column = columns.first;
+  result.last_column = columns.last;
+  result.allocation =
+      allocate_samples(result.solutions, static_cast<int>(columns.last - columns.first + 1));
+  for (const int column : element_columns(result.allocation))
+    result.element_columns.push_back(columns.first + static_cast<std::size_t>(column));
+
+  result.grid = grid;
+  result.grid.samples.clear();
+  for (std::size_t i = 0; i < grid.rib_count; ++i) {
+    const double w = taper_weight(i, grid.rib_count, options.taper);
+    result.weights.push_back(w);
+    const std::vector<Vec2> points = sample_profile(result.solutions[i], result.allocation);
+    const std::vector<GridSample> row =
+        reshaped_row(mesh, ribs.ribs[i], grid, i, a[i], b[i], columns, result.setups[i], points, w);
+    result.grid.samples.insert(result.grid.samples.end(), row.begin(), row.end());
+  }
+  for (const GridSample& sample : result.grid.samples)
+    result.on_source.push_back(is_on_source(sample));
+  return result;
+}
+
+ReshapeResult reshape(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
+                      std::span<const double> a, std::span<const double> b, const Profile& profile,
+                      const ReshapeOptions& options) {
+  const std::vector<Profile> profiles(grid.rib_count, profile);
+  return reshape(mesh, ribs, grid, a, b, profiles, options);
+}
+
+}  // namespace fishbone::geom

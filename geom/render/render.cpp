@@ -1,0 +1,439 @@
+#include "geom/render/render.h"
+
+#include <fmt/format.h>
+#include <stb_image_write.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "geom/mesh/errors.h"
+#include "geom/metrics/metrics.h"
+
+namespace fishbone::geom {
+
+namespace {
+
+// A colour, 0..1 per channel: display values (gamma 2.2, names ending in _srgb) or linear light.
+using Rgb = std::array<double, 3>;
+
+// ---- colours --------------------------------------------------------------------------------
+
+double to_linear(double srgb) {
+  return std::pow(srgb, 2.2);
+}
+Rgb to_linear(const Rgb& srgb) {
+  return {to_linear(std::clamp(srgb[0], 0.0, 1.0)), to_linear(std::clamp(srgb[1], 0.0, 1.0)),
+          to_linear(std::clamp(srgb[2], 0.0, 1.0))};
+}
+
+std::uint8_t to_byte(double linear) {
+  const double encoded = std::pow(std::clamp(linear, 0.0, 1.0), 1.0 / 2.2);
+  return static_cast<std::uint8_t>(std::lround(encoded * 255.0));
+}
+
+Rgb mix(const Rgb& a, const Rgb& b, double t) {
+  return {a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t};
+}
+
+// sRGB values; blue-white-red ends after Moreland's "cool to warm" diverging map.
+constexpr Rgb background_srgb{0.95, 0.955, 0.96};
+constexpr Rgb front_srgb{0.60, 0.67, 0.80};
+constexpr Rgb back_srgb{0.90, 0.55, 0.30};
+constexpr Rgb wire_srgb{0.10, 0.11, 0.13};
+constexpr Rgb concave_srgb{0.23, 0.30, 0.75};
+constexpr Rgb flat_srgb{0.93, 0.93, 0.93};
+constexpr Rgb convex_srgb{0.75, 0.05, 0.12};
+
+Rgb curvature_color(double h, double range) {
+  const double t = std::clamp(h / range, -1.0, 1.0);
+  return t < 0 ? mix(flat_srgb, concave_srgb, -t) : mix(flat_srgb, convex_srgb, t);
+}
+
+// 98th percentile of |H| over the live faces: a few extreme faces (slivers, creases) do not
+// wash out the colours of the rest.
+double automatic_range(const Mesh& mesh, const std::vector<double>& curvature) {
+  std::vector<double> magnitudes;
+  magnitudes.reserve(mesh.n_faces());
+  for (FaceHandle face : mesh.faces())
+    magnitudes.push_back(std::abs(curvature[static_cast<std::size_t>(face.idx())]));
+  if (magnitudes.empty()) return 1;
+  const auto rank = static_cast<std::size_t>(0.98 * static_cast<double>(magnitudes.size() - 1));
+  std::nth_element(magnitudes.begin(), magnitudes.begin() + static_cast<std::ptrdiff_t>(rank),
+                   magnitudes.end());
+  const double range = magnitudes[rank];
+  return range > 0 ? range : 1;
+}
+
+// ---- camera ---------------------------------------------------------------------------------
+
+struct Camera {
+  Vec3 eye, right, up, forward;  // orthonormal frame; forward points into the scene
+  bool perspective = true;
+  // Screen x = center_x + scale * (u - shift_u), y = center_y - scale * (v - shift_v), with
+  // (u, v) = (x, y) / z for perspective and (x, y) for orthographic, in camera coordinates.
+  double scale = 1;
+  double shift_u = 0, shift_v = 0;
+  double center_x = 0, center_y = 0;
+};
+
+Vec3 fallback_up(const Vec3& view) {
+  const Vec3 axes[3] = {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)};
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < 3; ++i)
+    if (std::abs(OpenMesh::dot(axes[i], view)) < std::abs(OpenMesh::dot(axes[best], view)))
+      best = i;
+  return axes[best];
+}
+
+// Camera coordinates (x, y, z) of a point, z along the view.
+Vec3 to_camera(const Camera& camera, const Vec3& p) {
+  const Vec3 q = p - camera.eye;
+  return Vec3(OpenMesh::dot(q, camera.right), OpenMesh::dot(q, camera.up),
+              OpenMesh::dot(q, camera.forward));
+}
+
+std::array<double, 2> image_plane(const Camera& camera, const Vec3& c) {
+  if (camera.perspective) return {c[0] / c[2], c[1] / c[2]};
+  return {c[0], c[1]};
+}
+
+// The eye sits where the bounding sphere (around the box centre, radius = farthest vertex)
+// just fills the field of view, so every vertex is in front of it. Then the picture is zoomed
+// and shifted (a lens shift, straight lines stay straight) so that the projected vertices'
+// bounding rectangle fills the image less the margin on its tighter side.
+Camera frame_mesh(const Mesh& mesh, const RenderOptions& options, int samples_x, int samples_y) {
+  const Vec3 center = bounds(mesh).center();
+  double radius = 0;
+  for (VertexHandle vertex : mesh.vertices())
+    radius = std::max(radius, (mesh.point(vertex) - center).norm());
+  if (radius == 0) radius = 1;
+
+  Camera camera;
+  const Vec3 back = options.view_direction / options.view_direction.norm();
+  Vec3 right = OpenMesh::cross(options.up, back);
+  if (options.up.norm() == 0 || right.norm() < 1e-9 * options.up.norm())
+    right = OpenMesh::cross(fallback_up(back), back);
+  camera.right = right / right.norm();
+  camera.up = OpenMesh::cross(back, camera.right);
+  camera.forward = -back;
+  camera.perspective = options.projection == Projection::perspective;
+  const double half_angle = 0.5 * options.field_of_view_degrees * std::numbers::pi / 180.0;
+  camera.eye = center + back * (camera.perspective ? radius / std::sin(half_angle) : 2 * radius);
+  camera.center_x = 0.5 * samples_x;
+  camera.center_y = 0.5 * samples_y;
+
+  double low_u = std::numeric_limits<double>::infinity(), high_u = -low_u;
+  double low_v = low_u, high_v = -low_u;
+  for (VertexHandle vertex : mesh.vertices()) {
+    const auto [u, v] = image_plane(camera, to_camera(camera, mesh.point(vertex)));
+    low_u = std::min(low_u, u);
+    high_u = std::max(high_u, u);
+    low_v = std::min(low_v, v);
+    high_v = std::max(high_v, v);
+  }
+  camera.shift_u = 0.5 * (low_u + high_u);
+  camera.shift_v = 0.5 * (low_v + high_v);
+  const double free = 1 - 2 * options.margin;
+  const double width = high_u - low_u, height = high_v - low_v;
+  double scale = std::numeric_limits<double>::infinity();
+  if (width > 0) scale = std::min(scale, free * samples_x / width);
+  if (height > 0) scale = std::min(scale, free * samples_y / height);
+  camera.scale = std::isfinite(scale) ? scale : 1;
+  return camera;
+}
+
+// Screen position in samples (y down) and a depth key that is linear in screen space and
+// larger for nearer points: 1/z for perspective, -z for orthographic.
+struct ScreenPoint {
+  double x, y, key;
+};
+
+ScreenPoint project(const Camera& camera, const Vec3& p) {
+  const Vec3 c = to_camera(camera, p);
+  const auto [u, v] = image_plane(camera, c);
+  return {camera.center_x + camera.scale * (u - camera.shift_u),
+          camera.center_y - camera.scale * (v - camera.shift_v),
+          camera.perspective ? 1 / c[2] : -c[2]};
+}
+
+// ---- lighting -------------------------------------------------------------------------------
+
+struct Light {
+  double right, up, back;  // direction towards the light, in camera coordinates
+  double diffuse, specular;
+};
+
+// Lights move with the camera, so every view is lit the same way. Flat shading with a
+// narrow highlight (shininess 40) is what makes a face tilted by a few degrees stand out; the
+// lower fill light puts its highlight on upright surfaces seen from the default raised view.
+// Lighting runs on display (sRGB) values, as most viewers do: it keeps the contrast between
+// facets; only the anti-aliasing average runs in linear light.
+constexpr double ambient = 0.12;
+constexpr double shininess = 40;
+constexpr std::array<Light, 3> lights{{
+    {-0.15, 0.20, 1.0, 0.75, 0.35},   // key: just above left of the camera
+    {0.70, -0.55, 0.60, 0.25, 0.50},  // fill: below right, its highlight on upright faces
+    {0.10, 1.0, -0.50, 0.15, 0.0},    // from above behind: lifts the far sides
+}};
+
+// A light in world coordinates, with the Blinn-Phong half vector for the viewer at infinity.
+struct WorldLight {
+  Vec3 direction, half;
+  double diffuse, specular;
+};
+
+std::array<WorldLight, lights.size()> place_lights(const Camera& camera) {
+  std::array<WorldLight, lights.size()> placed;
+  const Vec3 view = -camera.forward;
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    const Light& light = lights[i];
+    Vec3 d = light.right * camera.right + light.up * camera.up + light.back * view;
+    d /= d.norm();
+    const Vec3 half = (d + view) / (d + view).norm();
+    placed[i] = {d, half, light.diffuse, light.specular};
+  }
+  return placed;
+}
+
+Rgb shade(const std::array<WorldLight, lights.size()>& placed, const Vec3& normal, const Rgb& base,
+          double specular_scale) {
+  double diffuse = ambient;
+  double specular = 0;
+  for (const WorldLight& light : placed) {
+    diffuse += light.diffuse * std::max(0.0, OpenMesh::dot(normal, light.direction));
+    const double facing = std::max(0.0, OpenMesh::dot(normal, light.half));
+    specular += specular_scale * light.specular * std::pow(facing, shininess);
+  }
+  return {base[0] * diffuse + specular, base[1] * diffuse + specular, base[2] * diffuse + specular};
+}
+
+// One colour per face (flat shading), indexed by face index. Lighting uses the viewer at
+// infinity (one view vector for the whole picture, as OpenGL's default light model), so a
+// colour depends on the face normal alone: coplanar faces look the same, and every change of
+// shade is a change of normal. Which side is seen does depend on the real eye position.
+std::vector<Rgb> face_colors(const Mesh& mesh, const Camera& camera, const RenderOptions& options) {
+  std::vector<Rgb> colors(mesh.n_faces(), to_linear(background_srgb));
+  std::vector<double> curvature;
+  double range = options.curvature_range;
+  if (options.color_by == ColorBy::curvature) {
+    curvature = mean_curvatures(mesh);
+    if (range == 0) range = automatic_range(mesh, curvature);
+  }
+  const Vec3 view = -camera.forward;
+  const auto placed = place_lights(camera);
+  for (FaceHandle face : mesh.faces()) {
+    Vec3 normal = face_normal(mesh, face);
+    const Vec3 to_eye = camera.perspective ? Vec3(camera.eye - face_centroid(mesh, face)) : view;
+    const bool backside = OpenMesh::dot(normal, to_eye) < 0;
+    if (backside) normal = -normal;
+    const std::size_t index = static_cast<std::size_t>(face.idx());
+    if (options.color_by == ColorBy::curvature)
+      colors[index] =
+          to_linear(shade(placed, normal, curvature_color(curvature[index], range), 0.15));
+    else
+      colors[index] = to_linear(shade(placed, normal, backside ? back_srgb : front_srgb, 1.0));
+  }
+  return colors;
+}
+
+// ---- rasterization --------------------------------------------------------------------------
+
+// Per sample: nearest face (-1 = background), its depth key, and whether the sample lies on the
+// face's edge band (wireframe).
+struct SampleBuffer {
+  int width = 0, height = 0;
+  std::vector<double> depth;
+  std::vector<std::int32_t> face;
+  std::vector<std::uint8_t> edge;
+};
+
+double edge_function(const ScreenPoint& a, const ScreenPoint& b, double x, double y) {
+  return (b.x - a.x) * (y - a.y) - (b.y - a.y) * (x - a.x);
+}
+
+// Sample centres at (i + 0.5, j + 0.5). A sample on a shared edge belongs to both triangles
+// (inclusive test), so there are no cracks; the depth test keeps the first of equal depths,
+// and faces are drawn in index order, so ties resolve the same way every time.
+void rasterize(SampleBuffer& buffer, const std::array<ScreenPoint, 3>& p, std::int32_t face,
+               double edge_band) {
+  const double area = edge_function(p[0], p[1], p[2].x, p[2].y);
+  if (area == 0 || !std::isfinite(area)) return;
+  const double sign = area > 0 ? 1 : -1;
+  // Sample range, clamped as doubles first so that the conversion to int is always defined.
+  auto first = [](double low, int size) {
+    return static_cast<int>(std::ceil(std::clamp(low - 0.5, -1.0, static_cast<double>(size))));
+  };
+  auto last = [](double high, int size) {
+    return static_cast<int>(std::floor(std::clamp(high - 0.5, -1.0, static_cast<double>(size))));
+  };
+  const int x0 = std::max(0, first(std::min({p[0].x, p[1].x, p[2].x}), buffer.width));
+  const int x1 = std::min(buffer.width - 1, last(std::max({p[0].x, p[1].x, p[2].x}), buffer.width));
+  const int y0 = std::max(0, first(std::min({p[0].y, p[1].y, p[2].y}), buffer.height));
+  const int y1 =
+      std::min(buffer.height - 1, last(std::max({p[0].y, p[1].y, p[2].y}), buffer.height));
+  if (x0 > x1 || y0 > y1) return;
+  // Edge i is opposite corner i; its screen length turns the edge function into a distance.
+  std::array<double, 3> length{0, 0, 0};
+  if (edge_band > 0)
+    length = {std::hypot(p[2].x - p[1].x, p[2].y - p[1].y),
+              std::hypot(p[0].x - p[2].x, p[0].y - p[2].y),
+              std::hypot(p[1].x - p[0].x, p[1].y - p[0].y)};
+  for (int y = y0; y <= y1; ++y) {
+    const double sy = y + 0.5;
+    for (int x = x0; x <= x1; ++x) {
+      const double sx = x + 0.5;
+      const double w0 = sign * edge_function(p[1], p[2], sx, sy);
+      const double w1 = sign * edge_function(p[2], p[0], sx, sy);
+      const double w2 = sign * edge_function(p[0], p[1], sx, sy);
+      if (w0 < 0 || w1 < 0 || w2 < 0) continue;
+      const double key = (w0 * p[0].key + w1 * p[1].key + w2 * p[2].key) / (sign * area);
+      const std::size_t index =
+          static_cast<std::size_t>(y) * static_cast<std::size_t>(buffer.width) +
+          static_cast<std::size_t>(x);
+      if (!(key > buffer.depth[index])) continue;
+      buffer.depth[index] = key;
+      buffer.face[index] = face;
+      buffer.edge[index] =
+          edge_band > 0 &&
+          (w0 < edge_band * length[0] || w1 < edge_band * length[1] || w2 < edge_band * length[2]);
+    }
+  }
+}
+
+SampleBuffer draw_faces(const Mesh& mesh, const Camera& camera, const RenderOptions& options,
+                        int samples_x, int samples_y) {
+  SampleBuffer buffer;
+  buffer.width = samples_x;
+  buffer.height = samples_y;
+  const std::size_t count =
+      static_cast<std::size_t>(samples_x) * static_cast<std::size_t>(samples_y);
+  buffer.depth.assign(count, -std::numeric_limits<double>::infinity());
+  buffer.face.assign(count, -1);
+  buffer.edge.assign(count, 0);
+
+  std::vector<ScreenPoint> screen(mesh.n_vertices(), ScreenPoint{0, 0, 0});
+  for (VertexHandle vertex : mesh.vertices())
+    screen[static_cast<std::size_t>(vertex.idx())] = project(camera, mesh.point(vertex));
+  // Half the line width on each side of an edge: about one output pixel in all.
+  const double edge_band = options.wireframe ? 0.5 * options.supersampling : 0;
+  for (FaceHandle face : mesh.faces()) {
+    std::array<ScreenPoint, 3> corners{};
+    std::size_t i = 0;
+    for (VertexHandle vertex : mesh.fv_range(face))
+      corners[i++] = screen[static_cast<std::size_t>(vertex.idx())];
+    rasterize(buffer, corners, face.idx(), edge_band);
+  }
+  return buffer;
+}
+
+// Box filter over each pixel's samples, in linear light, then sRGB-encoded.
+Image resolve(const SampleBuffer& buffer, const std::vector<Rgb>& colors,
+              const RenderOptions& options) {
+  const int s = options.supersampling;
+  Image image;
+  image.width = options.width;
+  image.height = options.height;
+  image.rgb.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) *
+                   3);
+  const Rgb background = to_linear(background_srgb), wire = to_linear(wire_srgb);
+  const double weight = 1.0 / (s * s);
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      Rgb sum{0, 0, 0};
+      for (int j = 0; j < s; ++j)
+        for (int i = 0; i < s; ++i) {
+          const std::size_t index =
+              static_cast<std::size_t>(y * s + j) * static_cast<std::size_t>(buffer.width) +
+              static_cast<std::size_t>(x * s + i);
+          const std::int32_t face = buffer.face[index];
+          const Rgb& c = face < 0
+                             ? background
+                             : (buffer.edge[index] ? wire : colors[static_cast<std::size_t>(face)]);
+          for (std::size_t k = 0; k < 3; ++k) sum[k] += c[k];
+        }
+      const std::size_t out = (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) +
+                               static_cast<std::size_t>(x)) *
+                              3;
+      for (std::size_t k = 0; k < 3; ++k) image.rgb[out + k] = to_byte(sum[k] * weight);
+    }
+  return image;
+}
+
+void check_options(const RenderOptions& options) {
+  auto fail = [](const std::string& message) { throw std::invalid_argument("render: " + message); };
+  if (options.width < 1 || options.width > 16384 || options.height < 1 || options.height > 16384)
+    fail(fmt::format("image size {}x{} is outside 1..16384", options.width, options.height));
+  if (options.supersampling < 1 || options.supersampling > 8)
+    fail(fmt::format("supersampling {} is outside 1..8", options.supersampling));
+  const double samples = static_cast<double>(options.width) * options.height *
+                         options.supersampling * options.supersampling;
+  if (samples > 268435456.0)
+    fail(fmt::format("{}x{} pixels with {}x{} supersampling is more than 2^28 samples",
+                     options.width, options.height, options.supersampling, options.supersampling));
+  const double length = options.view_direction.norm();
+  if (!(length > 0) || !std::isfinite(length))
+    fail("view_direction must be a finite non-zero vector");
+  if (!std::isfinite(options.up.norm())) fail("up must be a finite vector");
+  if (!(options.field_of_view_degrees > 0 && options.field_of_view_degrees <= 170))
+    fail(
+        fmt::format("field_of_view_degrees {} is outside (0, 170]", options.field_of_view_degrees));
+  if (!(options.margin >= 0 && options.margin <= 0.45))
+    fail(fmt::format("margin {} is outside [0, 0.45]", options.margin));
+  if (!(options.curvature_range >= 0) || !std::isfinite(options.curvature_range))
+    fail(fmt::format("curvature_range {} must be >= 0", options.curvature_range));
+}
+
+void append_bytes(void* context, void* data, int size) {
+  auto* out = static_cast<std::vector<std::uint8_t>*>(context);
+  const auto* bytes = static_cast<const std::uint8_t*>(data);
+  out->insert(out->end(), bytes, bytes + size);
+}
+
+}  // namespace
+
+Projection parse_projection(std::string_view name) {
+  if (name == "perspective") return Projection::perspective;
+  if (name == "orthographic") return Projection::orthographic;
+  throw std::invalid_argument(
+      fmt::format("unknown projection '{}': expected \"perspective\" or \"orthographic\"", name));
+}
+
+ColorBy parse_color_by(std::string_view name) {
+  if (name == "material") return ColorBy::material;
+  if (name == "curvature") return ColorBy::curvature;
+  throw std::invalid_argument(
+      fmt::format("unknown colouring '{}': expected \"material\" or \"curvature\"", name));
+}
+
+Image render(const Mesh& mesh, const RenderOptions& options) {
+  check_options(options);
+  if (mesh.faces().begin() == mesh.faces().end())
+    throw GeometryError("cannot render a mesh without faces: there is nothing to look at");
+  const int samples_x = options.width * options.supersampling;
+  const int samples_y = options.height * options.supersampling;
+  const Camera camera = frame_mesh(mesh, options, samples_x, samples_y);
+  const std::vector<Rgb> colors = face_colors(mesh, camera, options);
+  const SampleBuffer buffer = draw_faces(mesh, camera, options, samples_x, samples_y);
+  return resolve(buffer, colors, options);
+}
+
+std::vector<std::uint8_t> encode_png(const Image& image) {
+  if (image.width < 1 || image.height < 1 ||
+      image.rgb.size() !=
+          static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3)
+    throw std::invalid_argument(fmt::format(
+        "encode_png: a {}x{} image needs {} bytes, it has {}", image.width, image.height,
+        3 * static_cast<long long>(image.width) * image.height, image.rgb.size()));
+  std::vector<std::uint8_t> png;
+  if (stbi_write_png_to_func(append_bytes, &png, image.width, image.height, 3, image.rgb.data(),
+                             image.width * 3) == 0)
+    throw std::runtime_error("encode_png: the PNG encoder failed");
+  return png;
+}
+
+}  // namespace fishbone::geom

@@ -1,4 +1,4 @@
-# A real CAD mesh: fandisk (H. Hoppe's classic part, ../shared/data). Its convex cylindrical
+# A real CAD mesh: fandisk (H. Hoppe's classic part, data/fandisk.off). Its convex cylindrical
 # blend (radius about 0.05) along y at x = -0.012, z = 0.457 is tessellated near-isotropically,
 # so its triangles straddle the blend at random and its normals are noisy. Three picked points
 # near the blend give a backbone; snap moves it onto the blend's crest line; the blend is
@@ -7,13 +7,13 @@
 #   fishbone run examples/real_mesh.fish --out out --view 0.3 -0.2 1
 #   fishbone render out/real_fandisk.off -o out/wire.png --view 0.3 -0.2 1 --wireframe
 #
-# (The path is relative to this folder: the repository's checkout has shared/ beside it.)
+# (Paths are relative to this folder: the real meshes are in the repository's data/.)
 
 param samples = 9        # samples across the blend on every rib
 param ribs_count = 30
 param width = 0.06       # the grid spans the crest -+ width: the blend and a little of the flats
 
-part   = load("../../shared/data/fandisk.off")
+part   = load("../data/fandisk.off")
 picked = backbone(part, through = [(-0.012, -0.14, 0.457), (-0.012, 0.05, 0.457), (-0.012, 0.22, 0.457)])
 first  = cut(part, picked, count = ribs_count, reach = 0.12)
 spine  = snap(picked, first)

@@ -24,7 +24,7 @@ foreach(source ${FISHBONE_TEST_SOURCES})
   endif()
   target_compile_definitions(${name} PRIVATE
     FISHBONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    FISHBONE_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+    FISHBONE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     FISHBONE_BINARY="$<TARGET_FILE:fishbone>")
   # --warn NoTests: a test name that matches nothing (CTest splits names at ";") fails
   # instead of passing without running.

@@ -10,7 +10,7 @@ using fishbone::test::ScratchFolder;
 using fishbone::test::write_file;
 
 namespace {
-const std::string data = FISHBONE_SHARED_DATA_DIR;
+const std::string data = FISHBONE_DATA_DIR;
 }
 
 TEST_CASE("cli: --version, --help and usage errors") {
@@ -32,7 +32,7 @@ TEST_CASE("cli: --version, --help and usage errors") {
   CHECK(run_fishbone("render x.off", folder.path()).status == 2);  // -o is required
 }
 
-TEST_CASE("cli: metrics of every real mesh in shared/data, text and JSON, no NaN") {
+TEST_CASE("cli: metrics of every real mesh in data/, text and JSON, no NaN") {
   ScratchFolder folder("cli-metrics");
   for (const char* name : {"fandisk.off", "joint.off", "part.off", "anchor_dense.off"}) {
     INFO(name);

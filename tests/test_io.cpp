@@ -536,14 +536,14 @@ TEST_CASE("io: the real meshes load with no warning, closed, one component") {
     const char* file;
     int vertices, faces, genus;
   };
-  // Counts from ../shared/data/README.md; genus found by this reader (fandisk: 0 as expected).
+  // Counts from data/README.md; genus found by this reader (fandisk: 0 as expected).
   const Expected meshes[] = {{"fandisk.off", 6475, 12946, 0},
                              {"joint.off", 221, 446, 2},
                              {"part.off", 175, 346, 0},
                              {"anchor_dense.off", 3793, 7598, 4}};
   for (const auto& expected : meshes) {
     INFO(expected.file);
-    const LoadedMesh loaded = read_mesh(fs::path(FISHBONE_SHARED_DATA_DIR) / expected.file);
+    const LoadedMesh loaded = read_mesh(fs::path(FISHBONE_DATA_DIR) / expected.file);
     CHECK(loaded.warnings.empty());
     CHECK(loaded.report.vertices == expected.vertices);
     CHECK(loaded.report.faces == expected.faces);

@@ -19,9 +19,9 @@ using namespace fishbone::lang;
 
 namespace {
 
-// The script of LANGUAGE.md ("A script"), read from the document itself (its first fish block).
+// The script of LANGUAGE.md ("A script"), as docs/language.md quotes it (its first fish block).
 std::string language_example() {
-  std::ifstream in(FISHBONE_SHARED_DATA_DIR "/../LANGUAGE.md", std::ios::binary);
+  std::ifstream in(FISHBONE_SOURCE_DIR "/docs/language.md", std::ios::binary);
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();

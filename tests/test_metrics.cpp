@@ -635,8 +635,8 @@ TEST_CASE("metrics: generated cylinders: random sampling has far more normal noi
   CHECK(exact.normal_noise <= 1e-12);
 }
 
-TEST_CASE("metrics: the shared meshes match the figures of their README") {
-  // ../shared/data/README.md: "Sharp" = dihedral angle of 60 degrees or more, i.e. a normal
+TEST_CASE("metrics: the real meshes of data/ match the figures of their README") {
+  // data/README.md: "Sharp" = dihedral angle of 60 degrees or more, i.e. a normal
   // jump of at least 60 degrees; joint.off has median aspect ratio 17.6.
   struct Expected {
     const char* name;
@@ -645,7 +645,7 @@ TEST_CASE("metrics: the shared meshes match the figures of their README") {
   for (const Expected& e :
        {Expected{"fandisk.off", 6475, 12946, 699}, Expected{"joint.off", 221, 446, 225},
         Expected{"part.off", 175, 346, 160}, Expected{"anchor_dense.off", 3793, 7598, 844}}) {
-    const Mesh mesh = read_mesh(std::string(FISHBONE_SHARED_DATA_DIR) + "/" + e.name).mesh;
+    const Mesh mesh = read_mesh(std::string(FISHBONE_DATA_DIR) + "/" + e.name).mesh;
     const MeshCounts counts = count_elements(mesh);
     CHECK(counts.vertices == e.vertices);
     CHECK(counts.faces == e.faces);

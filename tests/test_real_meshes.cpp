@@ -1,4 +1,4 @@
-// The whole pipeline on the real meshes of ../shared/data (issue #3, "Real meshes"): a feature
+// The whole pipeline on the real meshes of data/ (issue #3, "Real meshes"): a feature
 // given by a few picked points is snapped, resampled and stitched, and the result is closed,
 // 2-manifold, one component, of the input's genus, with no degenerate face; every grid sample
 // lies on its rib. Features (docs/method-grid-stitch.md, "Real meshes"):
@@ -57,7 +57,7 @@ const Feature anchor_edge{"anchor lug-plate edge", "anchor_dense.off",
                           40, 0.15, 0.05, 9};
 
 LoadedMesh load(const char* file) {
-  const std::filesystem::path path = std::filesystem::path(FISHBONE_SHARED_DATA_DIR) / file;
+  const std::filesystem::path path = std::filesystem::path(FISHBONE_DATA_DIR) / file;
   REQUIRE(std::filesystem::exists(path));
   return read_mesh(path);
 }

@@ -142,9 +142,9 @@ TEST_CASE("script: parameter sets from a file, one by name or all as variants") 
 
 namespace {
 
-// The script of ../shared/LANGUAGE.md, as written there.
+// The script of LANGUAGE.md, as docs/language.md quotes it word for word (its first fish block).
 std::string language_example() {
-  const std::string text = read_file(FISHBONE_SHARED_DATA_DIR "/../LANGUAGE.md");
+  const std::string text = read_file(FISHBONE_SOURCE_DIR "/docs/language.md");
   const auto start = text.find("```fish\n") + 8;
   return text.substr(start, text.find("```", start) - start);
 }

@@ -1,0 +1,86 @@
+#pragma once
+// Internals shared by the feature detection sources (geom/features/*.cpp); not part of the API.
+
+#include <array>
+#include <vector>
+
+#include "geom/features/features.h"
+#include "geom/mesh/mesh.h"
+
+namespace fishbone::geom::feature_detail {
+
+inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Vec3 cross(const Vec3& a, const Vec3& b) {
+  return Vec3(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]);
+}
+
+inline bool inside(const std::optional<FeatureRegion>& region, const Vec3& p) {
+  if (!region) return true;
+  for (int axis = 0; axis < 3; ++axis)
+    if (p[axis] < region->min[axis] || p[axis] > region->max[axis]) return false;
+  return true;
+}
+
+// Per face: unit normal, area, centroid (indexed by face index).
+struct FaceTable {
+  std::vector<Vec3> normal;
+  std::vector<double> area;
+  std::vector<Vec3> centroid;
+};
+FaceTable face_table(const Mesh& mesh);
+
+// The faces whose centroid lies within a radius of a vertex, found by a walk over face
+// neighbours from the vertex's fan (so a band never jumps to a surface across a thin wall).
+class FaceGatherer {
+ public:
+  FaceGatherer(const Mesh& mesh, const FaceTable& table);
+  // Valid until the next call.
+  const std::vector<int>& around(VertexHandle vertex, double radius);
+
+ private:
+  const Mesh& mesh_;
+  const FaceTable& table_;
+  std::vector<int> stamp_;
+  int current_ = 0;
+  std::vector<int> faces_;
+};
+
+// One point of a feature line found around a vertex.
+struct Sample {
+  FeatureKind kind = FeatureKind::crease;
+  Vec3 point{0, 0, 0};      // on the feature line
+  Vec3 direction{0, 0, 0};  // unit, along it (sign arbitrary)
+  double angle = 0;         // degrees
+  bool convex = true;
+  double radius = 0;        // blend
+  double residual = 0;
+  std::array<Vec3, 2> side{};    // unit directions from the line into each side (perpendicular to it)
+  std::array<Vec3, 2> normal{};  // each side's normal
+  double distance = 0;      // from the vertex it was found at to the line
+  int vertex = -1;
+};
+
+// An ordered polyline traced through the samples, with the samples it swallowed.
+struct Trace {
+  std::vector<Vec3> points;  // about one mean edge length apart
+  bool closed = false;
+  std::vector<int> members;  // sample indices, sorted
+};
+
+// Traces every sample into polylines, best-placed samples first (step: the mean edge length).
+std::vector<Trace> trace_samples(const std::vector<Sample>& samples, double step);
+
+// Ends of different features that meet (within a few band radii, their lines crossing near
+// them) are extended to their common corner, and record it.
+void join_corners(std::vector<Feature>& features, double radius);
+
+// Room beside each feature: the distance to the nearest other feature on each side.
+void measure_room(std::vector<Feature>& features, const std::vector<const Trace*>& traces,
+                  const std::vector<Sample>& samples, const Mesh& mesh);
+
+// Blend samples: cylindrical bands of curvature above 1 / max_radius, bounded by flatter surface,
+// away from the crease samples.
+std::vector<Sample> blend_samples(const Mesh& mesh, const FaceTable& table, const std::vector<Sample>& creases,
+                                  double radius, double max_radius, const FeatureOptions& options);
+
+}  // namespace fishbone::geom::feature_detail

@@ -1,0 +1,85 @@
+#pragma once
+// Feature detection on triangle meshes, aliased ones included (issue #11; the paper, section 6:
+// "If we would have a reliable technique for feature detection, we could combine it with our
+// resampling technique to implement a fully automatic resampling scheme").
+//
+// A per-edge dihedral threshold fails on aliased meshes: a 90-degree edge cut by a staircase is
+// two 45-degree edges, and noise makes false hits. Detection works at the scale of a band a few
+// edges wide instead (docs/features.md):
+//  - crease: around every vertex next to a sharp-looking edge, the faces within the band are split
+//    into two sides by their normals (2-means), each side's plane is fitted from the faces whose
+//    normals agree with it (robust to the staircase faces between), and the crease is the two
+//    planes' intersection line, met where the vertex is;
+//  - blend: vertices whose normals turn in one direction only (a cylindrical band, curvature above
+//    1 / max_radius) that is bounded by flatter surface on both sides; per cross-section a circle
+//    fit gives the radius and the middle of the blend;
+//  - the samples are traced into ordered polylines (a march along the samples' directions),
+//    ends that meet are joined at their corner, and each feature records the room beside it (how
+//    far the nearest other feature is on each side).
+// The result is deterministic (no hash order, fixed tie-breaks) and independent of the mesh's
+// face order only up to the order of features of equal rank.
+
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geom/mesh/mesh.h"
+
+namespace fishbone::geom {
+
+enum class FeatureKind { crease, blend };
+
+// An axis-aligned box restricting detection to the vertices inside it.
+struct FeatureRegion {
+  Vec3 min{0, 0, 0};
+  Vec3 max{0, 0, 0};
+};
+
+struct FeatureOptions {
+  double min_angle = 30;          // degrees: creases and blends that turn less are not reported
+  double max_angle = 180;         // degrees
+  double min_length = 0;          // 0: 8 x the mean edge length
+  double scale = 0;               // band radius of the side fits; 0: 2.5 x the mean edge length
+  double max_radius = 0;          // largest blend radius looked for; 0: 12 x the mean edge length
+  bool blends = true;             // look for blends too
+  std::optional<FeatureRegion> region;  // only vertices inside (all of the mesh when empty)
+};
+
+// Where a feature's polyline ends: free, or at a corner where it meets other features.
+struct FeatureEnd {
+  bool corner = false;
+  Vec3 point{0, 0, 0};
+  std::vector<int> meets;  // indices of the other features meeting at the corner (sorted)
+};
+
+struct Feature {
+  FeatureKind kind = FeatureKind::crease;
+  std::vector<Vec3> points;       // ordered along the feature, about 3 mean edge lengths apart
+  bool closed = false;            // a loop: points.front() follows points.back()
+  double length = 0;              // of the polyline (closed: including the closing segment)
+  double angle = 0;               // degrees: the normal turn across the feature (median)
+  bool convex = true;
+  double radius = 0;              // blend: the fitted radius (median); crease: 0
+  double residual = 0;            // RMS of the side fits (crease) or circle fits (blend), length
+  FeatureEnd start;
+  FeatureEnd end;
+  // Distance from the feature to the nearest other feature on its left and right (left: the side
+  // of the first fitted plane; infinity where none is found within the mesh).
+  double room_left = std::numeric_limits<double>::infinity();
+  double room_right = std::numeric_limits<double>::infinity();
+  double score = 0;               // rank: length x sin(angle / 2) / (1 + residual / edge)
+};
+
+// The features of `mesh`, ranked by score (best first). Throws GeometryError for an empty mesh
+// and std::invalid_argument for options out of range (angles outside [0, 180], min > max,
+// negative lengths, an empty region).
+std::vector<Feature> find_features(const Mesh& mesh, const FeatureOptions& options = {});
+
+// "crease" or "blend".
+std::string feature_kind_name(FeatureKind kind);
+
+// Mean length of the mesh's edges (0 for a mesh without edges).
+double mean_edge_length(const Mesh& mesh);
+
+}  // namespace fishbone::geom

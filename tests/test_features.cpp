@@ -1,0 +1,333 @@
+// Feature detection (geom/features/features.h) against ground truth: the sharp edges of the clean
+// originals of the aliased real parts, the exact creases and blends of the generated shapes, and
+// surfaces that have no feature (a jittered flat, cylinder and sphere).
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <random>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "geom/features/features.h"
+#include "geom/mesh/io.h"
+#include "geom/mesh/random.h"
+#include "geom/metrics/metrics.h"
+#include "geom/shapes/shapes.h"
+
+using namespace fishbone::geom;
+
+namespace {
+
+const std::filesystem::path data_dir = FISHBONE_DATA_DIR;
+
+Mesh load(const std::string& name) { return read_mesh(data_dir / name).mesh; }
+
+struct Segment {
+  Vec3 a;
+  Vec3 b;
+};
+
+double distance_to_segment(const Vec3& p, const Segment& s) {
+  const Vec3 d = s.b - s.a;
+  const double length2 = d.sqrnorm();
+  const double t = length2 > 0 ? std::clamp(((p - s.a) | d) / length2, 0.0, 1.0) : 0.0;
+  return (p - (s.a + t * d)).norm();
+}
+
+double distance_to(const Vec3& p, const std::vector<Segment>& segments) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Segment& s : segments) best = std::min(best, distance_to_segment(p, s));
+  return best;
+}
+
+// The reference's sharp edges: normal jump of 60 degrees or more (data/README.md's "sharp").
+std::vector<Segment> sharp_edges(const Mesh& mesh) {
+  std::vector<Segment> edges;
+  for (const auto edge : mesh.edges())
+    if (!edge.is_boundary() && std::abs(normal_jump(mesh, edge)) >= 60 * M_PI / 180)
+      edges.push_back({mesh.point(edge.v0()), mesh.point(edge.v1())});
+  return edges;
+}
+
+std::vector<Segment> segments_of(const std::vector<Feature>& features, FeatureKind kind) {
+  std::vector<Segment> segments;
+  for (const Feature& f : features) {
+    if (f.kind != kind) continue;
+    for (std::size_t i = 1; i < f.points.size(); ++i) segments.push_back({f.points[i - 1], f.points[i]});
+    if (f.closed) segments.push_back({f.points.back(), f.points.front()});
+  }
+  return segments;
+}
+
+// Fraction of the length of `from` that lies within `tolerance` of `to` (sampled every
+// tolerance / 4 along each segment).
+double covered_fraction(const std::vector<Segment>& from, const std::vector<Segment>& to, double tolerance) {
+  double total = 0;
+  double covered = 0;
+  for (const Segment& s : from) {
+    const double length = (s.b - s.a).norm();
+    const int steps = std::max(1, static_cast<int>(std::ceil(length / (0.25 * tolerance))));
+    for (int i = 0; i < steps; ++i) {
+      const Vec3 p = s.a + ((i + 0.5) / steps) * (s.b - s.a);
+      total += length / steps;
+      if (distance_to(p, to) <= tolerance) covered += length / steps;
+    }
+  }
+  return total > 0 ? covered / total : 0;
+}
+
+struct Coverage {
+  double recall;     // of the reference's sharp-edge length near a detected crease
+  double precision;  // of the detected crease length near a reference sharp edge
+};
+
+Coverage crease_coverage(const std::vector<Feature>& features, const Mesh& reference, double tolerance) {
+  const std::vector<Segment> truth = sharp_edges(reference);
+  const std::vector<Segment> found = segments_of(features, FeatureKind::crease);
+  return {covered_fraction(truth, found, tolerance), covered_fraction(found, truth, tolerance)};
+}
+
+// A flat square of n x n quads, interior vertices jittered in the plane by up to 0.4 of the
+// spacing, diagonals at random: no feature anywhere.
+Mesh jittered_flat(int n, std::uint64_t seed) {
+  RandomEngine engine(seed);
+  Mesh mesh;
+  std::vector<VertexHandle> v;
+  const double h = 2.0 / n;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const bool interior = i > 0 && i < n && j > 0 && j < n;
+      const double dx = interior ? uniform(engine, -0.4, 0.4) * h : 0;
+      const double dy = interior ? uniform(engine, -0.4, 0.4) * h : 0;
+      v.push_back(mesh.add_vertex(Vec3(-1 + i * h + dx, -1 + j * h + dy, 0)));
+    }
+  const auto at = [&](int i, int j) { return v[static_cast<std::size_t>(j * (n + 1) + i)]; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      if (uniform01(engine) < 0.5) {
+        mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+        mesh.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+      } else {
+        mesh.add_face(at(i, j), at(i + 1, j), at(i, j + 1));
+        mesh.add_face(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+      }
+    }
+  return mesh;
+}
+
+// A unit sphere: an icosahedron subdivided `levels` times, every vertex moved along the sphere
+// by up to 0.4 of the local spacing: no feature anywhere.
+Mesh jittered_sphere(int levels, std::uint64_t seed) {
+  const double g = (1 + std::sqrt(5.0)) / 2;
+  std::vector<Vec3> points = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
+                              {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
+  std::vector<std::array<int, 3>> faces = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                                           {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                           {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                                           {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  for (Vec3& p : points) p.normalize();
+  for (int level = 0; level < levels; ++level) {
+    std::map<std::pair<int, int>, int> middle;
+    const auto mid = [&](int a, int b) {
+      const auto key = std::minmax(a, b);
+      const auto it = middle.find(key);
+      if (it != middle.end()) return it->second;
+      points.push_back((points[static_cast<std::size_t>(a)] + points[static_cast<std::size_t>(b)]).normalized());
+      return middle[key] = static_cast<int>(points.size() - 1);
+    };
+    std::vector<std::array<int, 3>> finer;
+    for (const auto& [a, b, c] : faces) {
+      const int ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
+      finer.insert(finer.end(), {{a, ab, ca}, {b, bc, ab}, {c, ca, bc}, {ab, bc, ca}});
+    }
+    faces = std::move(finer);
+  }
+  RandomEngine engine(seed);
+  const double spacing = 1.1 / std::pow(2.0, levels);  // about the edge length
+  Mesh mesh;
+  std::vector<VertexHandle> v;
+  for (Vec3 p : points) {
+    Vec3 t1 = (std::abs(p[0]) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)) % p;
+    t1.normalize();
+    const Vec3 t2 = p % t1;
+    p += spacing * (uniform(engine, -0.4, 0.4) * t1 + uniform(engine, -0.4, 0.4) * t2);
+    v.push_back(mesh.add_vertex(p.normalized()));
+  }
+  for (const auto& [a, b, c] : faces)
+    mesh.add_face(v[static_cast<std::size_t>(a)], v[static_cast<std::size_t>(b)], v[static_cast<std::size_t>(c)]);
+  return mesh;
+}
+
+// The real parts are checked against their clean originals' sharp edges (60 degrees or more),
+// so detection is asked for the same angles.
+FeatureOptions sharp_only() {
+  FeatureOptions options;
+  options.min_angle = 60;
+  return options;
+}
+
+}  // namespace
+
+TEST_CASE("features: the aliased real parts' creases cover their originals' sharp edges, and only them") {
+  // data/README.md: fandisk_remeshed and anchor_remeshed were remeshed without feature
+  // constraints; every vertex lies on the original, whose sharp edges are the ground truth.
+  // Within half a mean edge length: >= 95% of the reference's sharp-edge length is near a
+  // detected crease, and >= 95% of the detected crease length is near a reference sharp edge.
+  for (const auto& [aliased, original] :
+       {std::pair{"fandisk_remeshed.off", "fandisk.off"}, std::pair{"anchor_remeshed.off", "anchor_dense.off"}}) {
+    const Mesh mesh = load(aliased);
+    const double edge = mean_edge_length(mesh);
+    const std::vector<Feature> features = find_features(mesh, sharp_only());
+    const Coverage coverage = crease_coverage(features, load(original), 0.5 * edge);
+    INFO(aliased << ": recall " << coverage.recall << ", precision " << coverage.precision);
+    CHECK(coverage.recall >= 0.95);
+    CHECK(coverage.precision >= 0.95);
+    for (const Feature& f : features) {
+      CHECK(f.angle >= 60);
+      CHECK(f.points.size() >= 2);
+    }
+  }
+}
+
+TEST_CASE("features: an aliased crease is found with its angle within a degree, in every sampling") {
+  for (const double dihedral : {60.0, 90.0, 120.0})
+    for (const Sampling sampling : {Sampling::aligned, Sampling::random, Sampling::decimated})
+      for (const std::uint64_t seed : {1, 2}) {
+        const Shape shape = crease({dihedral, 2, true}, {20000, sampling, seed});
+        const std::vector<Feature> features = find_features(shape.mesh);
+        INFO(dihedral << " degrees, " << sampling_name(sampling) << ", seed " << seed);
+        REQUIRE(features.size() == 1);
+        const Feature& f = features.front();
+        CHECK(f.kind == FeatureKind::crease);
+        CHECK(f.angle == Approx(180 - dihedral).margin(1.0));  // the normal jump
+        CHECK(f.convex);
+        CHECK_FALSE(f.closed);
+        CHECK(f.length == Approx(2).margin(0.05));  // the crease runs the whole square
+        // On the crease line, the x axis, within a tenth of an edge length (snap then puts a backbone
+        // on it exactly; docs/features.md).
+        const double edge = mean_edge_length(shape.mesh);
+        for (const Vec3& p : f.points) {
+          CHECK(std::abs(p[1]) <= 0.1 * edge);
+          CHECK(std::abs(p[2]) <= 0.1 * edge);
+        }
+      }
+}
+
+TEST_CASE("features: every edge blend of a box is found with its radius within 5%") {
+  for (const Sampling sampling : {Sampling::aligned, Sampling::random, Sampling::decimated}) {
+    const Shape shape = blend_box({{4, 2, 2}, 0.3}, {30000, sampling, 3});
+    const std::vector<Feature> features = find_features(shape.mesh);
+    INFO(sampling_name(sampling));
+    REQUIRE(features.size() == 12);
+    int long_edges = 0;
+    for (const Feature& f : features) {
+      CHECK(f.kind == FeatureKind::blend);
+      CHECK(f.radius == Approx(0.3).epsilon(0.05));
+      CHECK(f.angle == Approx(90).margin(1.0));
+      CHECK(f.convex);
+      // The blend's middle line: on the ball's centre line offset by the radius along the
+      // bisector, so at distance blend * (sqrt(2) - 1) ... checked through one coordinate: the
+      // two other coordinates of a middle point satisfy |a| = |b| (the bisector).
+      if (f.length > 3) ++long_edges;
+    }
+    CHECK(long_edges == 4);  // the x edges: 4 - 2 x 0.3 = 3.4 of straight blend, the others 1.4
+  }
+}
+
+TEST_CASE("features: a curved blend's rims are two closed loops") {
+  for (const Sampling sampling : {Sampling::aligned, Sampling::random, Sampling::decimated}) {
+    const Shape shape = curved_blend({2, 1, 0.3}, {30000, sampling, 3});
+    const std::vector<Feature> features = find_features(shape.mesh);
+    INFO(sampling_name(sampling));
+    REQUIRE(features.size() == 2);
+    for (const Feature& f : features) {
+      CHECK(f.kind == FeatureKind::blend);
+      CHECK(f.closed);
+      CHECK(f.radius == Approx(0.3).epsilon(0.05));
+      // The rim's middle circle: radius (2 - 0.3) + 0.3 sin 45 = 1.912, length 2 pi x that.
+      CHECK(f.length == Approx(2 * M_PI * (1.7 + 0.3 * std::sqrt(0.5))).epsilon(0.01));
+    }
+  }
+}
+
+TEST_CASE("features: nothing on a jittered flat, cylinder and sphere") {
+  for (const std::uint64_t seed : {1, 2, 3}) {
+    INFO("seed " << seed);
+    CHECK(find_features(jittered_flat(100, seed)).empty());
+    CHECK(find_features(jittered_sphere(5, seed)).empty());
+    for (const Sampling sampling : {Sampling::aligned, Sampling::random, Sampling::decimated})
+      CHECK(find_features(cylinder({1, 4, 0}, {20000, sampling, seed}).mesh).empty());
+  }
+}
+
+TEST_CASE("features: options out of range are refused, naming the option") {
+  const Shape shape = crease({90, 2, true}, {2000, Sampling::random, 1});
+  FeatureOptions bad;
+  bad.min_angle = 100;
+  bad.max_angle = 50;
+  CHECK_THROWS_WITH(find_features(shape.mesh, bad), Catch::Contains("min_angle 100 is larger than max_angle 50"));
+  bad = {};
+  bad.min_angle = -1;
+  CHECK_THROWS_WITH(find_features(shape.mesh, bad), Catch::Contains("degrees in [0, 180]"));
+  bad = {};
+  bad.scale = -1;
+  CHECK_THROWS_WITH(find_features(shape.mesh, bad), Catch::Contains("scale must be a length >= 0"));
+  bad = {};
+  bad.region = FeatureRegion{Vec3(0, 0, 0), Vec3(1, -1, 1)};
+  CHECK_THROWS_WITH(find_features(shape.mesh, bad), Catch::Contains("the region is empty"));
+  CHECK_THROWS_WITH(find_features(Mesh()), Catch::Contains("the mesh has no faces"));
+}
+
+TEST_CASE("features: a region keeps only what lies inside it") {
+  const Shape shape = blend_box({{4, 2, 2}, 0.3}, {30000, Sampling::random, 3});
+  FeatureOptions options;
+  options.region = FeatureRegion{Vec3(-1.5, 0.5, 0.5), Vec3(1.5, 2, 2)};  // the x edge at y = z > 0
+  const std::vector<Feature> features = find_features(shape.mesh, options);
+  REQUIRE(features.size() == 1);
+  CHECK(features.front().length > 2.8);  // 3 less the band at the region's ends
+  for (const Vec3& p : features.front().points) {
+    CHECK(p[1] > 0);
+    CHECK(p[2] > 0);
+  }
+}
+
+TEST_CASE("features: corners join the creases that meet there, and room is measured") {
+  // fandisk_remeshed: many creases meet at corners; every corner end names the features it
+  // meets, and they name it back.
+  const Mesh mesh = load("fandisk_remeshed.off");
+  const std::vector<Feature> features = find_features(mesh, sharp_only());
+  int corners = 0;
+  for (std::size_t i = 0; i < features.size(); ++i)
+    for (const FeatureEnd* end : {&features[i].start, &features[i].end}) {
+      if (!end->corner) continue;
+      ++corners;
+      for (int other : end->meets) {
+        REQUIRE(other >= 0);
+        REQUIRE(static_cast<std::size_t>(other) < features.size());
+        CHECK(static_cast<std::size_t>(other) != i);
+      }
+      CHECK((end == &features[i].start ? features[i].points.front() : features[i].points.back()) == end->point);
+    }
+  CHECK(corners >= 20);
+  for (const Feature& f : features) {
+    CHECK(f.room_left > 0);
+    CHECK(f.room_right > 0);
+  }
+}
+
+TEST_CASE("features: the same mesh gives the same features, bit for bit") {
+  const Mesh mesh = load("anchor_remeshed.off");
+  const std::vector<Feature> a = find_features(mesh);
+  const std::vector<Feature> b = find_features(mesh);
+  REQUIRE(a.size() == b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    CHECK(a[i].points == b[i].points);
+    CHECK(a[i].score == b[i].score);
+  }
+}

@@ -1,8 +1,9 @@
 # Writes OUTPUT: a C++ array `embedded_module_texts` of {name, text} pairs, one per .fish file
-# given in SOURCES (a ;-list), the text as a raw string literal.
+# given in SOURCES (a |-separated list), the text as a raw string literal.
 set(content "constexpr std::pair<std::string_view, std::string_view> embedded_module_texts[] = {\n")
 set(count 0)
-foreach(source ${SOURCES})
+string(REPLACE "|" ";" sources "${SOURCES}")
+foreach(source ${sources})
   get_filename_component(name ${source} NAME_WE)
   file(READ ${source} text)
   string(APPEND content "  {\"${name}\", R\"fishbone_module(${text})fishbone_module\"},\n")

@@ -409,6 +409,7 @@ std::unique_ptr<lang::BuiltinTable> make_builtins() {
   table->add_module(mesh_module());
   table->add_module(method_module());
   table->add_module(profile_module());
+  table->add_module(feature_module());
   return table;
 }
 

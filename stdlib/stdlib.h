@@ -20,6 +20,9 @@ lang::BuiltinModule method_module();
 // stdlib/profiles.fish).
 lang::BuiltinModule profile_module();
 
+// Finding features: features(mesh, ...) (geom/features/features.h).
+lang::BuiltinModule feature_module();
+
 // The language's core module plus every stdlib module.
 std::unique_ptr<lang::BuiltinTable> make_builtins();
 

@@ -76,7 +76,7 @@ void join_corners(std::vector<Feature>& features, double radius);
 
 // Room beside each feature: the distance to the nearest other feature on each side.
 void measure_room(std::vector<Feature>& features, const std::vector<const Trace*>& traces,
-                  const std::vector<Sample>& samples, const Mesh& mesh);
+                  const std::vector<Sample>& samples, double radius);
 
 // Blend samples: cylindrical bands of curvature above 1 / max_radius, bounded by flatter surface,
 // away from the crease samples.

@@ -339,14 +339,22 @@ void join_corners(std::vector<Feature>& features, double radius) {
 }
 
 void measure_room(std::vector<Feature>& features, const std::vector<const Trace*>& traces,
-                  const std::vector<Sample>& samples, const Mesh&) {
+                  const std::vector<Sample>& samples, double radius) {
   const double cone = std::cos(45 * M_PI / 180);
   for (std::size_t i = 0; i < features.size(); ++i) {
     Feature& feature = features[i];
     const Trace& trace = *traces[i];
     double room[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+    const auto near_corner = [&](const Vec3& q) {
+      for (const FeatureEnd* end : {&feature.start, &feature.end})
+        if (end->corner && (q - end->point).norm() < 3 * radius) return true;
+      return false;
+    };
     for (std::size_t k = 0; k < trace.points.size(); ++k) {
       const Vec3 p = trace.points[k];
+      // Next to a corner the features meeting there are beside it by construction; a grid stops
+      // short of the corner (docs/features.md, "Corners").
+      if (near_corner(p)) continue;
       const Vec3 before = trace.points[k == 0 ? 0 : k - 1];
       const Vec3 after = trace.points[std::min(k + 1, trace.points.size() - 1)];
       if ((after - before).norm() == 0) continue;
@@ -369,11 +377,7 @@ void measure_room(std::vector<Feature>& features, const std::vector<const Trace*
       for (std::size_t f = 0; f < features.size(); ++f) {
         if (f == i) continue;
         for (const Vec3& q : features[f].points) {
-          // A feature meeting this one at a corner is beside it only away from that corner.
-          bool at_corner = false;
-          for (const FeatureEnd* end : {&feature.start, &feature.end})
-            at_corner = at_corner || (end->corner && (q - end->point).norm() < 3 * (after - before).norm() + 1e-12);
-          if (at_corner) continue;
+          if (near_corner(q)) continue;
           const Vec3 offset = q - p;
           const double distance = offset.norm();
           for (int side = 0; side < 2; ++side)

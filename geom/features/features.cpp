@@ -87,7 +87,7 @@ PlaneSide fit_side(const FaceTable& table, const std::vector<int>& cluster, Vec3
   {
     // (Only on a flat side: where no normal holds 40% of the cluster, the side is curved and its
     // mean is the better start.)
-    const double near = std::cos(4.0 * degree);
+    const double mode_cone = std::cos(4.0 * degree);
     double best = -1;
     double total = 0;
     Vec3 mode = normal;
@@ -95,7 +95,7 @@ PlaneSide fit_side(const FaceTable& table, const std::vector<int>& cluster, Vec3
       total += table.area[f];
       double area = 0;
       for (int g : faces)
-        if (dot(table.normal[f], table.normal[g]) >= near) area += table.area[g];
+        if (dot(table.normal[f], table.normal[g]) >= mode_cone) area += table.area[g];
       if (area > best) {
         best = area;
         mode = table.normal[f];
@@ -431,7 +431,14 @@ std::vector<Feature> find_features(const Mesh& mesh, const FeatureOptions& optio
     kept.push_back(&trace);
   }
   join_corners(features, radius);
-  measure_room(features, kept, samples, mesh);
+  measure_room(features, kept, samples, radius);
+  for (Feature& feature : features) {
+    feature.spacing = edge;
+    const double arc = feature.kind == FeatureKind::blend ? 0.5 * feature.radius * feature.angle * degree : 0;
+    const double wanted = arc + (feature.kind == FeatureKind::blend ? 2 : 3) * edge;
+    const double room = std::min(feature.room_left, feature.room_right);
+    feature.width = std::max(1.5 * edge, std::min(wanted, 0.4 * room));
+  }
   // Rank: best first; ties keep the tracing order (deterministic).
   std::vector<std::size_t> order(features.size());
   std::iota(order.begin(), order.end(), std::size_t{0});

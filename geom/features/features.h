@@ -69,6 +69,10 @@ struct Feature {
   double room_left = std::numeric_limits<double>::infinity();
   double room_right = std::numeric_limits<double>::infinity();
   double score = 0;               // rank: length x sin(angle / 2) / (1 + residual / edge)
+  double spacing = 0;             // the mesh's mean edge length
+  // A grid half-width that suits the feature: the blend's arc plus two spacings (a crease:
+  // three spacings), at most 40% of the room on its tighter side, at least 1.5 spacings.
+  double width = 0;
 };
 
 // The features of `mesh`, ranked by score (best first). Throws GeometryError for an empty mesh

@@ -1,0 +1,88 @@
+// fishbone features MESH [--json] [--fish FILE]: the creases and blends of a mesh, found at the
+// scale of a band (geom/features/features.h; docs/features.md), and an editable repair script.
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <ostream>
+
+#include <fmt/format.h>
+
+#include "cli/app.h"
+#include "geom/features/features.h"
+#include "geom/mesh/io.h"
+#include "geom/mesh/number_format.h"
+#include "lang/json.h"
+#include "stdlib/feature_record.h"
+
+namespace fishbone::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct FeaturesArguments {
+  std::string mesh;
+  bool json = false;
+  std::string fish;
+  double min_angle = 30;
+  double max_angle = 180;
+  double min_length = 0;
+  bool no_blends = false;
+};
+
+// The options as `features(...)` arguments, for the script to find the same list.
+std::string call_arguments(const FeaturesArguments& args) {
+  std::string text;
+  if (args.min_angle != 30) text += ", min_angle = " + geom::format_number(args.min_angle);
+  if (args.max_angle != 180) text += ", max_angle = " + geom::format_number(args.max_angle);
+  if (args.min_length != 0) text += ", min_length = " + geom::format_number(args.min_length);
+  if (args.no_blends) text += ", blends = false";
+  return text;
+}
+
+}  // namespace
+
+Subcommand add_features_command(CLI::App& app) {
+  auto args = std::make_shared<FeaturesArguments>();
+  CLI::App* command = app.add_subcommand(
+      "features", "List the creases and blends of a mesh; optionally write a script that repairs them");
+  command->add_option("mesh", args->mesh, "Mesh file (.obj .off .ply .stl)")->required();
+  command->add_flag("--json", args->json, "Print JSON (one record per feature; docs/features.md)");
+  command->add_option("--fish", args->fish, "Write an editable .fish script that repairs every feature found");
+  command->add_option("--min-angle", args->min_angle, "Leave out features that turn less (degrees)")
+      ->check(CLI::Range(0.0, 180.0));
+  command->add_option("--max-angle", args->max_angle, "Leave out features that turn more (degrees)")
+      ->check(CLI::Range(0.0, 180.0));
+  command->add_option("--min-length", args->min_length, "Leave out shorter features (0: 8 mean edge lengths)")
+      ->check(CLI::NonNegativeNumber);
+  command->add_flag("--no-blends", args->no_blends, "Look for creases only");
+
+  Action action = [args](Console& console) -> int {
+    if (args->min_angle > args->max_angle)
+      throw InputError(fmt::format("--min-angle {} is larger than --max-angle {}", args->min_angle, args->max_angle));
+    if (!args->fish.empty() && fs::path(args->fish).extension() != ".fish")
+      throw InputError("--fish: the script's name must end in .fish: " + args->fish);
+    const geom::LoadedMesh loaded = geom::read_mesh(args->mesh);
+    for (const auto& warning : loaded.warnings)
+      console.err << "fishbone: warning: " << args->mesh << ": " << warning << '\n';
+    geom::FeatureOptions options;
+    options.min_angle = args->min_angle;
+    options.max_angle = args->max_angle;
+    options.min_length = args->min_length;
+    options.blends = !args->no_blends;
+    const std::vector<geom::Feature> features = geom::find_features(loaded.mesh, options);
+    if (args->json)
+      console.out << lang::to_json(stdlib::features_value(features, geom::bounds(loaded.mesh).diagonal())) << '\n';
+    else
+      console.out << args->mesh << ": " << stdlib::features_text(features);
+    if (!args->fish.empty()) {
+      // The mesh as the script will name it: relative to the script's folder.
+      const fs::path folder = fs::absolute(args->fish).parent_path();
+      const std::string mesh = fs::relative(fs::absolute(args->mesh), folder).generic_string();
+      geom::write_file_atomically(args->fish, stdlib::repair_script(mesh, call_arguments(*args), features));
+      console.err << "wrote " << args->fish << '\n';
+    }
+    return exit_done;
+  };
+  return {command, action};
+}
+
+}  // namespace fishbone::cli

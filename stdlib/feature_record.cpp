@@ -1,0 +1,130 @@
+// Detected features as language values, text and an editable repair script (feature_record.h).
+#include "stdlib/feature_record.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+
+namespace fishbone::stdlib {
+
+namespace {
+
+lang::Value point_value(const geom::Vec3& p) { return lang::Value::vector({p[0], p[1], p[2]}); }
+
+double finite_or(double value, double cap) { return std::isfinite(value) ? value : cap; }
+
+lang::Record end_record(const geom::FeatureEnd& end) {
+  lang::List meets;
+  for (int other : end.meets) meets.emplace_back(other);
+  return {{"corner", end.corner}, {"point", point_value(end.point)}, {"meets", lang::Value::list(std::move(meets))}};
+}
+
+// The points a backbone should run through: the polyline less a grid's half-width at each end
+// (next to a corner a grid would run into the other feature's faces; at a free end the feature
+// fades out: docs/features.md, "Ends").
+std::vector<geom::Vec3> backbone_points(const geom::Feature& f) {
+  if (f.closed) return f.points;
+  std::vector<geom::Vec3> points = f.points;
+  const auto trim = [&](bool at_start) {
+    double left = f.width;
+    while (points.size() > 2 && left > 0) {
+      const geom::Vec3 a = at_start ? points[0] : points[points.size() - 1];
+      const geom::Vec3 b = at_start ? points[1] : points[points.size() - 2];
+      const double length = (b - a).norm();
+      if (length > left) {
+        const geom::Vec3 cut = a + (left / length) * (b - a);
+        (at_start ? points.front() : points.back()) = cut;
+        return;
+      }
+      left -= length;
+      if (at_start)
+        points.erase(points.begin());
+      else
+        points.pop_back();
+    }
+  };
+  trim(true);
+  trim(false);
+  return points;
+}
+
+}  // namespace
+
+lang::Value features_value(const std::vector<geom::Feature>& features, double size) {
+  lang::List list;
+  for (std::size_t i = 0; i < features.size(); ++i) {
+    const geom::Feature& f = features[i];
+    lang::List points;
+    for (const geom::Vec3& p : f.points) points.push_back(point_value(p));
+    lang::List through;
+    for (const geom::Vec3& p : backbone_points(f)) through.push_back(point_value(p));
+    list.push_back(lang::Value::record({{"index", static_cast<double>(i)},
+                                        {"kind", geom::feature_kind_name(f.kind)},
+                                        {"points", lang::Value::list(std::move(points))},
+                                        {"through", lang::Value::list(std::move(through))},
+                                        {"closed", f.closed},
+                                        {"length", f.length},
+                                        {"angle", f.angle},
+                                        {"convex", f.convex},
+                                        {"radius", f.radius},
+                                        {"residual", f.residual},
+                                        {"start", lang::Value::record(end_record(f.start))},
+                                        {"end", lang::Value::record(end_record(f.end))},
+                                        {"room_left", finite_or(f.room_left, size)},
+                                        {"room_right", finite_or(f.room_right, size)},
+                                        {"spacing", f.spacing},
+                                        {"width", f.width},
+                                        {"score", f.score}}));
+  }
+  return lang::Value::list(std::move(list));
+}
+
+std::string features_text(const std::vector<geom::Feature>& features) {
+  std::string text = fmt::format("{} feature{}\n", features.size(), features.size() == 1 ? "" : "s");
+  if (features.empty()) return text;
+  text += "   #  kind    length   angle  radius  ends            room (left right)  width\n";
+  for (std::size_t i = 0; i < features.size(); ++i) {
+    const geom::Feature& f = features[i];
+    const auto end_name = [](const geom::FeatureEnd& end) { return end.corner ? std::string("corner") : std::string("free"); };
+    const std::string ends = f.closed ? "closed" : end_name(f.start) + "-" + end_name(f.end);
+    const auto room = [](double r) { return std::isfinite(r) ? fmt::format("{:.4g}", r) : std::string("-"); };
+    text += fmt::format("{:>4}  {:<6} {:>7.4g} {:>7.1f} {:>7} {:<15} {:>8} {:>8}   {:>7.3g}\n", i,
+                        geom::feature_kind_name(f.kind), f.length, f.angle,
+                        f.kind == geom::FeatureKind::blend ? fmt::format("{:.3g}", f.radius) : std::string("-"), ends,
+                        room(f.room_left), room(f.room_right), f.width);
+  }
+  return text;
+}
+
+std::string repair_script(const std::string& mesh_path, const std::string& arguments,
+                          const std::vector<geom::Feature>& features) {
+  std::string text = fmt::format(
+      "# Repairs the {} features fishbone found on {} (`fishbone features --fish`).\n"
+      "# One binding per feature, each stitched into the result of the one before: change\n"
+      "# `sharpen` to `anti_alias(m, f)` or `blend(m, f, radius)` where a feature should stay\n"
+      "# smooth, or give a grid half-width (`sharpen(m, f, width = 0.02)`); replay with\n"
+      "# `fishbone run` (stdlib/repair.fish; docs/features.md).\n"
+      "use \"repair\"\n\n"
+      "part  = load(\"{}\")\n"
+      "found = features(part{})\n\n",
+      features.size(), std::filesystem::path(mesh_path).filename().string(), mesh_path, arguments);
+  std::string previous = "part";
+  for (std::size_t i = 0; i < features.size(); ++i) {
+    const geom::Feature& f = features[i];
+    const std::string name = fmt::format("repaired_{}", i);
+    const std::string how = f.kind == geom::FeatureKind::crease ? "sharpen" : "anti_alias";
+    text += fmt::format("{} = {}({}, found[{}])   # {}, length {:.4g}, angle {:.1f}{}\n", name, how, previous, i,
+                        geom::feature_kind_name(f.kind), f.length, f.angle,
+                        f.kind == geom::FeatureKind::blend ? fmt::format(", radius {:.3g}", f.radius) : "");
+    previous = name;
+  }
+  const std::string stem = std::filesystem::path(mesh_path).stem().string();
+  text += fmt::format("\nsave {} to \"{}_repaired.off\"\n", previous, stem);
+  text += fmt::format("report noise(part), noise({})\n", previous);
+  return text;
+}
+
+}  // namespace fishbone::stdlib

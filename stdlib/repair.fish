@@ -1,0 +1,34 @@
+# Repairs of detected features (features(mesh); docs/features.md). Each takes the mesh to repair
+# and a feature record and returns the repaired mesh: a backbone through the feature's points,
+# snapped onto its crest line, ribs one mesh spacing apart reaching twice the grid's half-width,
+# a grid of 9 samples across the crest -+ the half-width, stitched back. The half-width is the
+# record's `width` (sized from the room beside the feature) unless given.
+#
+#   use "repair"
+#   repaired = fold(features(part), part, (m, f) => sharpen(m, f))
+use "profiles"
+
+# The ribs of feature f on mesh m, for a grid of half-width w.
+fn feature_ribs(m, f, w) = snapped_ribs(m, backbone(m, through = f.through), f, w)
+fn snapped_ribs(m, picked, f, w) = cut(m, snap(picked, cut(m, picked, step = f.spacing, reach = 2 * w)),
+                                       step = f.spacing, reach = 2 * w)
+
+fn grid_across(ribs, crest, w) = resample(ribs, trajectory(ribs, offset(-w, from = crest)),
+                                          trajectory(ribs, offset(w, from = crest)), samples = 9)
+fn half_width(f, width) = if width > 0 then width else f.width
+
+# Resampled on a feature-aligned grid and stitched back: the paper's anti-aliasing.
+fn anti_alias(m, f, width = 0) = resampled(m, feature_ribs(m, f, half_width(f, width)), half_width(f, width))
+fn resampled(m, ribs, w) = stitch(m, grid_across(ribs, trajectory(ribs, crest()), w))
+
+# Rebuilt as the sharp corner of its two sides.
+fn sharpen(m, f, width = 0) = profiled(m, f, half_width(f, width), sharp())
+
+# Rounded by a rolling-ball blend of the given radius.
+fn blend(m, f, radius, width = 0) = profiled(m, f, half_width(f, width), fillet(radius))
+
+# The grid's middle three quarters follow `shape` (a profile of stdlib/profiles.fish).
+fn profiled(m, f, w, shape) = profiled_on(m, feature_ribs(m, f, w), w, shape)
+fn profiled_on(m, ribs, w, shape) = profiled_crest(m, ribs, trajectory(ribs, crest()), w, shape)
+fn profiled_crest(m, ribs, crest, w, shape) = stitch(m, reshape(grid_across(ribs, crest, w),
+    trajectory(ribs, offset(-0.75 * w, from = crest)), trajectory(ribs, offset(0.75 * w, from = crest)), shape))

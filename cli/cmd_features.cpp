@@ -60,6 +60,9 @@ Subcommand add_features_command(CLI::App& app) {
       throw InputError(fmt::format("--min-angle {} is larger than --max-angle {}", args->min_angle, args->max_angle));
     if (!args->fish.empty() && fs::path(args->fish).extension() != ".fish")
       throw InputError("--fish: the script's name must end in .fish: " + args->fish);
+    if (!args->fish.empty() && fs::path(args->fish).stem() == "repair")
+      throw InputError("--fish: a script named repair.fish would load itself for `use \"repair\"` (a module "
+                       "in the script's folder comes first): choose another name");
     const geom::LoadedMesh loaded = geom::read_mesh(args->mesh);
     for (const auto& warning : loaded.warnings)
       console.err << "fishbone: warning: " << args->mesh << ": " << warning << '\n';

@@ -1,0 +1,131 @@
+// Finding features from the language and the command line: the `features` builtin's records,
+// `fishbone features` (text, JSON, --fish) and the repair script it writes, run as a user runs
+// it: on the aliased fandisk it sharpens every crease found in one run, the result a closed
+// 2-manifold of the input's genus.
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "geom/mesh/io.h"
+#include "geom/mesh/validate.h"
+#include "tests/cli_support.h"
+
+using fishbone::test::read_file;
+using fishbone::test::run_fishbone;
+using fishbone::test::ScratchFolder;
+using fishbone::test::write_file;
+
+namespace {
+
+const std::string data = FISHBONE_DATA_DIR;
+
+std::size_t count_of(const std::string& text, const std::string& needle) {
+  std::size_t count = 0;
+  for (std::size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++count;
+  return count;
+}
+
+}  // namespace
+
+TEST_CASE("features: the builtin gives one record per feature, ready for a backbone") {
+  ScratchFolder folder("features-builtin");
+  write_file(folder / "box.fish", R"(part  = blend_box(size = (4, 2, 2), blend = 0.3, faces = 20000, sampling = "random", seed = 7)
+found = features(part)
+first = found[0]
+spine = backbone(part, through = first.through)
+report len(found), first.kind, first.radius, first.closed, len(first.through) > 3, first.width > 0
+save found to "found.json"
+)");
+  const auto result = run_fishbone("run box.fish --out out", folder.path());
+  INFO(result.err);
+  REQUIRE(result.status == 0);
+  CHECK(result.out.find("len(found)") != std::string::npos);
+  CHECK(result.out.find("12") != std::string::npos);
+  CHECK(result.out.find("blend") != std::string::npos);
+  const std::string json = read_file(folder / "out/found.json");
+  CHECK(count_of(json, "\"kind\": \"blend\"") == 12);
+  for (const char* field : {"\"points\"", "\"through\"", "\"closed\"", "\"length\"", "\"angle\"", "\"radius\"",
+                            "\"start\"", "\"end\"", "\"corner\"", "\"meets\"", "\"room_left\"", "\"room_right\"",
+                            "\"spacing\"", "\"width\""})
+    CHECK(json.find(field) != std::string::npos);
+}
+
+TEST_CASE("features: options out of range are errors at the argument") {
+  ScratchFolder folder("features-errors");
+  write_file(folder / "bad.fish", "part = crease(faces = 2000)\nfound = features(part, min_angle = 200)\nreport len(found)\n");
+  auto result = run_fishbone("run bad.fish", folder.path());
+  CHECK(result.status == 1);
+  CHECK(result.err.find("bad.fish:2:36: error: min_angle must be an angle in degrees in [0, 180], not 200") !=
+        std::string::npos);
+  write_file(folder / "box.fish", "part = crease(faces = 2000)\nfound = features(part, region = [(0, 0, 0)])\nreport len(found)\n");
+  result = run_fishbone("run box.fish", folder.path());
+  CHECK(result.status == 1);
+  CHECK(result.err.find("the region is a box given by two corners") != std::string::npos);
+}
+
+TEST_CASE("features: fishbone features lists, writes JSON, and refuses what it cannot do") {
+  ScratchFolder folder("features-cli");
+  auto result = run_fishbone("features '" + data + "/fandisk_remeshed.off' --min-angle 60", folder.path());
+  INFO(result.err);
+  REQUIRE(result.status == 0);
+  CHECK(result.out.find("features\n") != std::string::npos);
+  CHECK(result.out.find("crease") != std::string::npos);
+  result = run_fishbone("features '" + data + "/anchor_remeshed.off' --json", folder.path());
+  REQUIRE(result.status == 0);
+  CHECK(result.out.rfind("[", 0) == 0);
+  CHECK(count_of(result.out, "\"kind\": ") >= 20);
+  result = run_fishbone("features '" + data + "/fandisk.off' --min-angle 90 --max-angle 60", folder.path());
+  CHECK(result.status == 1);
+  CHECK(result.err.find("--min-angle 90 is larger than --max-angle 60") != std::string::npos);
+  result = run_fishbone("features '" + data + "/fandisk.off' --fish repair.txt", folder.path());
+  CHECK(result.status == 1);
+  CHECK(result.err.find("must end in .fish") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(folder / "repair.txt"));
+  // A script named like the module it uses would load itself.
+  result = run_fishbone("features '" + data + "/fandisk.off' --fish repair.fish", folder.path());
+  CHECK(result.status == 1);
+  CHECK(result.err.find("would load itself") != std::string::npos);
+  result = run_fishbone("features missing.off", folder.path());
+  CHECK(result.status == 1);
+}
+
+TEST_CASE("features: the written script sharpens every crease of the aliased fandisk in one run") {
+  ScratchFolder folder("features-fish");
+  auto result = run_fishbone("features '" + data + "/fandisk_remeshed.off' --min-angle 60 --fish fandisk_repair.fish",
+                             folder.path());
+  INFO(result.err);
+  REQUIRE(result.status == 0);
+  const std::string script = read_file(folder / "fandisk_repair.fish");
+  CHECK(script.find("use \"repair\"") != std::string::npos);
+  CHECK(script.find("found = features(part, min_angle = 60)") != std::string::npos);
+  const std::size_t found = count_of(script, "= sharpen(");
+  CHECK(found >= 25);  // one binding per crease
+  result = run_fishbone("run fandisk_repair.fish --out out -q", folder.path());
+  INFO(result.err);
+  REQUIRE(result.status == 0);
+  const auto repaired = fishbone::geom::read_mesh(folder / "out/fandisk_remeshed_repaired.off");
+  const auto report = fishbone::geom::validate(repaired.mesh);
+  CHECK(report.closed);
+  CHECK(report.manifold);
+  CHECK(report.components == 1);
+  CHECK(report.genus == 0);  // fandisk's
+  CHECK(report.degenerate_faces == 0);
+  CHECK(repaired.mesh.n_faces() != 45322);  // every crease was resampled
+}
+
+TEST_CASE("features: fold repairs every blend of a box with the repair module") {
+  ScratchFolder folder("features-fold");
+  write_file(folder / "box.fish", R"(use "repair"
+part     = blend_box(size = (4, 2, 2), blend = 0.3, faces = 20000, sampling = "random", seed = 7)
+repaired = fold(features(part), part, (m, f) => anti_alias(m, f))
+save repaired to "box.off"
+)");
+  const auto result = run_fishbone("run box.fish --out out -q", folder.path());
+  INFO(result.err);
+  REQUIRE(result.status == 0);
+  const auto repaired = fishbone::geom::read_mesh(folder / "out/box.off");
+  const auto report = fishbone::geom::validate(repaired.mesh);
+  CHECK(report.closed);
+  CHECK(report.manifold);
+  CHECK(report.genus == 0);
+}

@@ -7,5 +7,6 @@ foreach(source ${FISHBONE_BENCH_SOURCES})
     target_link_libraries(${name} PRIVATE fishbone_stdlib)  # the interpreter with its builtins
   else()
     target_link_libraries(${name} PRIVATE fishbone_geom OpenMeshTools)
+    target_compile_definitions(${name} PRIVATE FISHBONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()
 endforeach()

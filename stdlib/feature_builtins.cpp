@@ -63,7 +63,7 @@ lang::BuiltinModule feature_module() {
        lang::default_param("max_angle", Type::number(), 180.0, "degrees"),
        lang::default_param("min_length", Type::number(), 0.0, "shorter features are left out (0: 8 mean edges)"),
        lang::default_param("scale", Type::number(), 0.0, "band radius of the fits (0: 2.5 mean edges)"),
-       lang::default_param("max_radius", Type::number(), 0.0, "largest blend radius looked for (0: 12 mean edges)"),
+       lang::default_param("max_radius", Type::number(), 0.0, "largest blend radius looked for (0: 12 mean edges or a tenth of the mesh's size)"),
        lang::default_param("blends", Type::boolean(), true, "look for blends as well as creases"),
        lang::optional_param("region", Type::list(), "a box [(x0, y0, z0), (x1, y1, z1)]: only what lies inside")},
       Type::list_of(Type::record()),

@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 
 #include "geom/features/feature_internal.h"
+#include "geom/features/features.h"
 
 namespace fishbone::geom::feature_detail {
 
@@ -66,7 +67,7 @@ Walk walk_across(const Mesh& mesh, const FaceTable& table, const std::vector<Cur
   VertexHandle v = start;
   double travelled = 0;
   walk.path.push_back(v);
-  for (int step = 0; step < 256 && travelled <= limit; ++step) {
+  for (int step = 0; step < 4096 && travelled <= limit; ++step) {
     Vec3 direction = cross(vertex_normal(mesh, table, v), axis);
     if (direction.norm() == 0) return walk;
     direction.normalize();
@@ -141,9 +142,25 @@ std::vector<Sample> blend_samples(const Mesh& mesh, const FaceTable& table, cons
                                   double radius, double max_radius, const FeatureOptions& options) {
   FaceGatherer gather(mesh, table);
   std::vector<Curvature> curvature(mesh.n_vertices());
-  for (const auto v : mesh.vertices())
-    curvature[static_cast<std::size_t>(v.idx())] =
-        band_curvature(table, gather.around(v, radius), radius, max_radius);
+  // A vertex whose fan is flat to within half the turn a blend of max_radius makes across one
+  // edge is no blend vertex: the band is measured only where the fan turns (most of a part is
+  // flat, and this is the cost of the blend pass).
+  const double edge_turn = 0.5 * mean_edge_length(mesh) / max_radius;
+  const double flat = std::cos(edge_turn);
+  for (const auto v : mesh.vertices()) {
+    bool turns = false;
+    Vec3 first{0, 0, 0};
+    for (const auto face : mesh.vf_range(v)) {
+      const Vec3& n = table.normal[static_cast<std::size_t>(face.idx())];
+      if (first.norm() == 0) first = n;
+      if (dot(first, n) < flat) {
+        turns = true;
+        break;
+      }
+    }
+    if (turns)
+      curvature[static_cast<std::size_t>(v.idx())] = band_curvature(table, gather.around(v, radius), radius, max_radius);
+  }
   // No blend sample where a crease was found: the band of a crease looks curved too.
   std::vector<char> near_crease(mesh.n_vertices(), 0);
   for (const Sample& s : creases)
@@ -152,15 +169,19 @@ std::vector<Sample> blend_samples(const Mesh& mesh, const FaceTable& table, cons
 
   std::vector<Sample> samples;
   const double limit = M_PI * max_radius;
+  // The vertices a walk crossed give the same cross-section: one walk serves them all.
+  std::vector<char> walked(mesh.n_vertices(), 0);
   for (const auto v : mesh.vertices()) {
     const auto i = static_cast<std::size_t>(v.idx());
-    if (!curvature[i].curved || near_crease[i] || !inside(options.region, mesh.point(v))) continue;
+    if (!curvature[i].curved || near_crease[i] || walked[i] || !inside(options.region, mesh.point(v))) continue;
     const Vec3 axis = curvature[i].axis;
     const Vec3 across = cross(vertex_normal(mesh, table, v), axis);
     if (across.norm() == 0) continue;
     const Walk one = walk_across(mesh, table, curvature, v, axis, across.normalized(), limit);
     const Walk two = walk_across(mesh, table, curvature, v, axis, -across.normalized(), limit);
     if (!one.reached || !two.reached) continue;
+    for (const Walk* walk : {&one, &two})
+      for (const auto crossed : walk->path) walked[static_cast<std::size_t>(crossed.idx())] = 1;
     const Vec3 normal_one = vertex_normal(mesh, table, one.flat);
     const Vec3 normal_two = vertex_normal(mesh, table, two.flat);
     const double angle = std::acos(std::clamp(dot(normal_one, normal_two), -1.0, 1.0)) / degree;

@@ -416,7 +416,8 @@ std::vector<Feature> find_features(const Mesh& mesh, const FeatureOptions& optio
 
   std::vector<Sample> samples = crease_samples(mesh, table, radius, options);
   if (options.blends) {
-    const double max_radius = options.max_radius > 0 ? options.max_radius : 12 * edge;
+    const double max_radius =
+        options.max_radius > 0 ? options.max_radius : std::max(12 * edge, 0.1 * bounds(mesh).diagonal());
     std::vector<Sample> blends = blend_samples(mesh, table, samples, radius, max_radius, options);
     samples.insert(samples.end(), blends.begin(), blends.end());
   }

@@ -41,7 +41,8 @@ struct FeatureOptions {
   double max_angle = 180;         // degrees
   double min_length = 0;          // 0: 8 x the mean edge length
   double scale = 0;               // band radius of the side fits; 0: 2.5 x the mean edge length
-  double max_radius = 0;          // largest blend radius looked for; 0: 12 x the mean edge length
+  double max_radius = 0;          // largest blend radius looked for; 0: 12 mean edges or a tenth
+                                  // of the bounding-box diagonal, whichever is larger
   bool blends = true;             // look for blends too
   std::optional<FeatureRegion> region;  // only vertices inside (all of the mesh when empty)
 };

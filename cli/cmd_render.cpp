@@ -4,8 +4,11 @@
 #include <ostream>
 
 #include "cli/app.h"
+#include "geom/features/features.h"
 #include "geom/mesh/io.h"
 #include "geom/render/render.h"
+#include "stdlib/feature_record.h"
+#include "stdlib/picture.h"
 
 namespace fishbone::cli {
 namespace {
@@ -24,6 +27,11 @@ struct RenderArguments {
   double field_of_view = 30;
   int supersampling = 2;
   bool wireframe = false;
+  std::vector<double> around;
+  double radius = 0;
+  std::string beside;
+  bool features = false;
+  double min_angle = 30;
 };
 
 geom::Vec3 to_vec3(const std::vector<double>& values) {
@@ -46,7 +54,7 @@ Subcommand add_render_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(1, 16384));
   command->add_option("--view", args->view,
-                      "Direction from the mesh towards the camera, X Y Z (default 1 -1.5 1)")
+                      "Direction from the mesh towards the camera, X Y Z (default 1 1.5 1, as run's renders)")
       ->expected(3);
   command->add_option("--up", args->up, "Image up direction, X Y Z (default 0 0 1)")->expected(3);
   command->add_option("--projection", args->projection, "perspective | orthographic")
@@ -67,6 +75,13 @@ Subcommand add_render_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(1, 8));
   command->add_flag("--wireframe", args->wireframe, "Draw the mesh edges");
+  command->add_option("--around", args->around, "Frame the region around this point, X Y Z (with --radius)")
+      ->expected(3);
+  command->add_option("--radius", args->radius, "Radius of the framed region")->check(CLI::PositiveNumber);
+  command->add_option("--beside", args->beside, "A second mesh drawn beside the first with the same camera");
+  command->add_flag("--features", args->features, "Draw the detected features over the mesh, numbered");
+  command->add_option("--min-angle", args->min_angle, "With --features: leave out features that turn less")
+      ->check(CLI::Range(0.0, 180.0));
 
   Action action = [args](Console& console) -> int {
     const std::filesystem::path output(args->output);
@@ -90,7 +105,22 @@ Subcommand add_render_command(CLI::App& app) {
     options.supersampling = args->supersampling;
     options.wireframe = args->wireframe;
 
-    const geom::Image image = geom::render(loaded.mesh, options);
+    if (args->around.empty() != (args->radius == 0))
+      throw InputError{"--around and --radius frame a region together: give both"};
+    if (!args->around.empty()) options.frame = geom::Frame{to_vec3(args->around), args->radius};
+    if (args->features) {
+      geom::FeatureOptions detect;
+      detect.min_angle = args->min_angle;
+      options.overlays = stdlib::overlays_of(
+          stdlib::features_value(geom::find_features(loaded.mesh, detect), geom::bounds(loaded.mesh).diagonal()));
+    }
+    std::vector<const geom::Mesh*> meshes{&loaded.mesh};
+    std::optional<geom::LoadedMesh> other;
+    if (!args->beside.empty()) {
+      other = geom::read_mesh(args->beside, read_options);
+      meshes.push_back(&other->mesh);
+    }
+    const geom::Image image = stdlib::draw_panels(meshes, options);
     const std::vector<std::uint8_t> png = geom::encode_png(image);
     geom::write_file_atomically(
         output, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));

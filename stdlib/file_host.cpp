@@ -1,4 +1,5 @@
 #include "stdlib/file_host.h"
+#include "stdlib/picture.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -63,14 +64,16 @@ void FileEffectHost::save(const lang::Value& value, const std::string& path,
 void FileEffectHost::render(const lang::Value& value, const std::string& path,
                             const lang::EffectContext& context) {
   auto mesh = value.as<MeshObject>();
-  if (!mesh)
-    throw std::invalid_argument(fmt::format("render draws a mesh, not {}",
+  auto picture = value.as<PictureObject>();
+  if (!mesh && !picture)
+    throw std::invalid_argument(fmt::format("render draws a mesh or a picture, not {}",
                                             lang::with_article(lang::type_name(value))));
   std::filesystem::path file = output_path(path, context);
   std::string extension = file.extension().string();
   if (extension != ".png" && extension != ".PNG")
     throw std::invalid_argument("render writes a .png picture, not '" + file.filename().string() + "'");
-  const std::vector<std::uint8_t> png = geom::encode_png(geom::render(mesh->mesh(), options_.render));
+  const std::vector<std::uint8_t> png =
+      geom::encode_png(picture ? picture->draw(options_.render) : geom::render(mesh->mesh(), options_.render));
   stage(std::move(file), std::string(png.begin(), png.end()));
 }
 

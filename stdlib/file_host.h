@@ -21,14 +21,7 @@ namespace fishbone::stdlib {
 struct FileHostOptions {
   std::filesystem::path output_folder;  // empty: outputs are relative to the script's folder
   std::string provenance;               // comment for mesh files (script hash, parameters, version)
-  geom::RenderOptions render = default_render_options();  // how `render` draws
-
-  // The renderer's defaults, seen from (1, 1.5, 1): the +y side, where the examples' features are.
-  static geom::RenderOptions default_render_options() {
-    geom::RenderOptions options;
-    options.view_direction = geom::Vec3(1, 1.5, 1);
-    return options;
-  }
+  geom::RenderOptions render;           // how `render` draws (the renderer's defaults)
   bool quiet = false;                   // no "wrote ..." lines
 };
 

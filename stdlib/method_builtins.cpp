@@ -410,6 +410,7 @@ std::unique_ptr<lang::BuiltinTable> make_builtins() {
   table->add_module(method_module());
   table->add_module(profile_module());
   table->add_module(feature_module());
+  table->add_module(picture_module());
   return table;
 }
 

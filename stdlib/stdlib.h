@@ -23,6 +23,9 @@ lang::BuiltinModule profile_module();
 // Finding features: features(mesh, ...) (geom/features/features.h).
 lang::BuiltinModule feature_module();
 
+// Pictures with overlays and framing: picture(mesh, show = [...], around = p, radius = r).
+lang::BuiltinModule picture_module();
+
 // The language's core module plus every stdlib module.
 std::unique_ptr<lang::BuiltinTable> make_builtins();
 

@@ -274,3 +274,155 @@ TEST_CASE("render: errors") {
   CHECK_THROWS_AS(parse_color_by("rainbow"), std::invalid_argument);
   CHECK_THROWS_AS(parse_projection("fisheye"), std::invalid_argument);
 }
+
+namespace {
+
+bool near_color(const Pixel& p, const std::array<double, 3>& srgb, int tolerance = 8) {
+  for (std::size_t k = 0; k < 3; ++k)
+    if (std::abs(p[k] - static_cast<int>(std::lround(srgb[k] * 255))) > tolerance) return false;
+  return true;
+}
+
+// Pixels of the image within `tolerance` of an sRGB colour.
+int count_color(const Image& image, const std::array<double, 3>& srgb) {
+  int count = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) count += near_color(pixel(image, x, y), srgb);
+  return count;
+}
+
+constexpr std::array<double, 3> red{1, 0, 0};
+constexpr std::array<double, 3> green{0, 1, 0};
+
+}  // namespace
+
+TEST_CASE("render: an overlay curve shows where it projects, in its colour, hidden behind the surface") {
+  const Mesh mesh = square(8);
+  RenderOptions options;
+  options.width = 200;
+  options.height = 200;
+  options.view_direction = Vec3(0, 0, 1);  // from above: the square fills the picture
+  options.up = Vec3(0, 1, 0);              // x to the right, y up
+  options.projection = Projection::orthographic;
+  Overlay above;
+  above.lines = {{Vec3(-0.5, 0, 0), Vec3(0.5, 0, 0)}};  // on the surface, across the middle
+  above.color = red;
+  Overlay below;
+  below.lines = {{Vec3(0, -0.5, -0.2), Vec3(0, 0.5, -0.2)}};  // under the square: hidden
+  below.color = green;
+  options.overlays = {above, below};
+  const Image image = render(mesh, options);
+  CHECK(near_color(center(image), red));                 // the curve's middle projects there
+  CHECK(near_color(pixel(image, 100 + 30, 100), red));   // along it
+  CHECK_FALSE(near_color(pixel(image, 100, 60), red));   // off it
+  CHECK(count_color(image, green) == 0);                 // behind the surface
+  const int line = count_color(image, red);
+  CHECK(line > 80);       // the square spans 180 pixels: the curve about 90 long ...
+  CHECK(line < 90 * 4);   // ... and about 2 pixels wide
+}
+
+TEST_CASE("render: overlay points are dots, labels are digits beside their point") {
+  const Mesh mesh = square(4);
+  RenderOptions options;
+  options.width = 200;
+  options.height = 200;
+  options.view_direction = Vec3(0, 0, 1);
+  options.projection = Projection::orthographic;
+  Overlay dot;
+  dot.points = {Vec3(0, 0, 0)};
+  dot.color = red;
+  Overlay label;
+  label.label = "12";
+  label.label_at = Vec3(-0.5, -0.5, 0);
+  label.color = green;
+  options.overlays = {dot, label};
+  const Image image = render(mesh, options);
+  CHECK(near_color(center(image), red));
+  const int dot_pixels = count_color(image, red);
+  CHECK(dot_pixels >= 9);   // three line widths across: about 6 pixels
+  CHECK(dot_pixels <= 60);
+  const int digits = count_color(image, green);
+  CHECK(digits >= 2 * 4 * 10);  // two glyphs of 2x2-pixel cells
+  CHECK(digits <= 2 * 4 * 35);
+}
+
+TEST_CASE("render: a framed region fills the picture around its centre") {
+  const Mesh mesh = square(16);
+  RenderOptions options;
+  options.width = 200;
+  options.height = 200;
+  options.view_direction = Vec3(0, 0, 1);
+  options.up = Vec3(0, 1, 0);
+  options.projection = Projection::orthographic;
+  options.margin = 0;
+  options.frame = Frame{Vec3(0.5, 0.5, 0), 0.25};
+  Overlay corner;
+  corner.points = {Vec3(0.5, 0.5, 0)};
+  corner.color = red;
+  Overlay edge;
+  edge.points = {Vec3(0.5 + 0.2, 0.5, 0)};  // 0.2 of the 0.25 radius to the right
+  edge.color = green;
+  options.overlays = {corner, edge};
+  const Image image = render(mesh, options);
+  CHECK(near_color(center(image), red));  // the region's centre is the picture's
+  // 0.2 / 0.25 of the half width to the right: pixel 100 + 80.
+  CHECK(near_color(pixel(image, 180, 100), green));
+  // The whole square's render puts (0.7, 0.5) elsewhere.
+  options.frame.reset();
+  CHECK_FALSE(near_color(pixel(render(mesh, options), 180, 100), green));
+}
+
+TEST_CASE("render: a framed close-up leaves out what lies before the region") {
+  // Two parallel squares seen from above; framing a region on the lower one removes the upper.
+  Mesh mesh = square(4);
+  const Mesh upper = square(4);
+  std::vector<VertexHandle> map;
+  for (const auto v : upper.vertices()) map.push_back(mesh.add_vertex(upper.point(v) + Vec3(0, 0, 2)));
+  for (const auto f : upper.faces()) {
+    std::vector<VertexHandle> corners;
+    for (const auto v : upper.fv_range(f)) corners.push_back(map[static_cast<std::size_t>(v.idx())]);
+    mesh.add_face(corners);
+  }
+  RenderOptions options;
+  options.width = 100;
+  options.height = 100;
+  options.view_direction = Vec3(0, 0, 1);
+  options.frame = Frame{Vec3(0, 0, 0), 0.5};
+  Overlay mark;
+  mark.points = {Vec3(0, 0, 0)};  // on the lower square: visible only if the upper one is gone
+  mark.color = red;
+  options.overlays = {mark};
+  CHECK(near_color(center(render(mesh, options)), red));
+}
+
+TEST_CASE("render: pictures side by side") {
+  const Mesh mesh = cube();
+  RenderOptions options;
+  options.width = 120;
+  options.height = 80;
+  const Image one = render(mesh, options);
+  options.height = 100;
+  const Image two = render(mesh, options);
+  const Image both = side_by_side({one, two}, 10);
+  CHECK(both.width == 120 + 10 + 120);
+  CHECK(both.height == 100);
+  CHECK(pixel(both, 60, 50) == pixel(one, 60, 40));    // the first, centred vertically
+  CHECK(pixel(both, 130 + 60, 50) == pixel(two, 60, 50));
+  CHECK_THROWS_AS(side_by_side({}), std::invalid_argument);
+  CHECK_THROWS_AS(side_by_side({one}, -1), std::invalid_argument);
+}
+
+TEST_CASE("render: overlay and frame options out of range are refused") {
+  const Mesh mesh = cube();
+  RenderOptions options;
+  options.line_width = 0;
+  CHECK_THROWS_WITH(render(mesh, options), Catch::Contains("line_width 0 is outside (0, 32]"));
+  options = {};
+  options.frame = Frame{Vec3(0, 0, 0), 0};
+  CHECK_THROWS_WITH(render(mesh, options), Catch::Contains("a radius > 0"));
+  options = {};
+  Overlay bad;
+  bad.color = {2, 0, 0};
+  options.overlays = {bad};
+  CHECK_THROWS_WITH(render(mesh, options), Catch::Contains("sRGB values in [0, 1]"));
+}

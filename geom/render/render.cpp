@@ -79,6 +79,7 @@ struct Camera {
   double scale = 1;
   double shift_u = 0, shift_v = 0;
   double center_x = 0, center_y = 0;
+  double near = -std::numeric_limits<double>::infinity();  // faces nearer than this are left out
 };
 
 Vec3 fallback_up(const Vec3& view) {
@@ -107,10 +108,15 @@ std::array<double, 2> image_plane(const Camera& camera, const Vec3& c) {
 // and shifted (a lens shift, straight lines stay straight) so that the projected vertices'
 // bounding rectangle fills the image less the margin on its tighter side.
 Camera frame_mesh(const Mesh& mesh, const RenderOptions& options, int samples_x, int samples_y) {
-  const Vec3 center = bounds(mesh).center();
+  Vec3 center = bounds(mesh).center();
   double radius = 0;
-  for (VertexHandle vertex : mesh.vertices())
-    radius = std::max(radius, (mesh.point(vertex) - center).norm());
+  if (options.frame) {
+    center = options.frame->center;
+    radius = options.frame->radius;
+  } else {
+    for (VertexHandle vertex : mesh.vertices())
+      radius = std::max(radius, (mesh.point(vertex) - center).norm());
+  }
   if (radius == 0) radius = 1;
 
   Camera camera;
@@ -126,6 +132,14 @@ Camera frame_mesh(const Mesh& mesh, const RenderOptions& options, int samples_x,
   camera.eye = center + back * (camera.perspective ? radius / std::sin(half_angle) : 2 * radius);
   camera.center_x = 0.5 * samples_x;
   camera.center_y = 0.5 * samples_y;
+  const double free = 1 - 2 * options.margin;
+  if (options.frame) {
+    // The region's sphere fills the picture's shorter side; what lies before it is left out.
+    const double half_extent = camera.perspective ? std::tan(half_angle) : radius;
+    camera.scale = free * std::min(samples_x, samples_y) / (2 * half_extent);
+    camera.near = (center - camera.eye).norm() - radius;
+    return camera;
+  }
 
   double low_u = std::numeric_limits<double>::infinity(), high_u = -low_u;
   double low_v = low_u, high_v = -low_u;
@@ -138,7 +152,6 @@ Camera frame_mesh(const Mesh& mesh, const RenderOptions& options, int samples_x,
   }
   camera.shift_u = 0.5 * (low_u + high_u);
   camera.shift_v = 0.5 * (low_v + high_v);
-  const double free = 1 - 2 * options.margin;
   const double width = high_u - low_u, height = high_v - low_v;
   double scale = std::numeric_limits<double>::infinity();
   if (width > 0) scale = std::min(scale, free * samples_x / width);
@@ -250,6 +263,7 @@ struct SampleBuffer {
   std::vector<double> depth;
   std::vector<std::int32_t> face;
   std::vector<std::uint8_t> edge;
+  std::vector<std::int32_t> overlay;  // index into RenderOptions::overlays, -1 = none
 };
 
 double edge_function(const ScreenPoint& a, const ScreenPoint& b, double x, double y) {
@@ -315,21 +329,130 @@ SampleBuffer draw_faces(const Mesh& mesh, const Camera& camera, const RenderOpti
   buffer.depth.assign(count, -std::numeric_limits<double>::infinity());
   buffer.face.assign(count, -1);
   buffer.edge.assign(count, 0);
+  buffer.overlay.assign(count, -1);
 
   std::vector<ScreenPoint> screen(mesh.n_vertices(), ScreenPoint{0, 0, 0});
-  for (VertexHandle vertex : mesh.vertices())
-    screen[static_cast<std::size_t>(vertex.idx())] = project(camera, mesh.point(vertex));
+  std::vector<std::uint8_t> hidden(mesh.n_vertices(), 0);  // before the framed region
+  for (VertexHandle vertex : mesh.vertices()) {
+    const auto i = static_cast<std::size_t>(vertex.idx());
+    screen[i] = project(camera, mesh.point(vertex));
+    hidden[i] = to_camera(camera, mesh.point(vertex))[2] < camera.near;
+  }
   // Half the line width on each side of an edge: about one output pixel in all.
   const double edge_band = options.wireframe ? 0.5 * options.supersampling : 0;
   for (FaceHandle face : mesh.faces()) {
     std::array<ScreenPoint, 3> corners{};
     std::size_t i = 0;
-    for (VertexHandle vertex : mesh.fv_range(face))
+    bool skipped = false;
+    for (VertexHandle vertex : mesh.fv_range(face)) {
       corners[i++] = screen[static_cast<std::size_t>(vertex.idx())];
-    rasterize(buffer, corners, face.idx(), edge_band);
+      skipped = skipped || hidden[static_cast<std::size_t>(vertex.idx())];
+    }
+    if (!skipped) rasterize(buffer, corners, face.idx(), edge_band);
   }
   return buffer;
 }
+
+
+// ---- overlays -------------------------------------------------------------------------------
+
+// 5x7 glyphs, one row per byte (bit 4 the leftmost column): digits and a few signs.
+const std::array<std::uint8_t, 7>* glyph(char c) {
+  static const std::array<std::uint8_t, 7> digits[10] = {
+      {0x0E, 0x11, 0x13, 0x15, 0x19, 0x11, 0x0E}, {0x04, 0x0C, 0x04, 0x04, 0x04, 0x04, 0x0E},
+      {0x0E, 0x11, 0x01, 0x02, 0x04, 0x08, 0x1F}, {0x1F, 0x02, 0x04, 0x02, 0x01, 0x11, 0x0E},
+      {0x02, 0x06, 0x0A, 0x12, 0x1F, 0x02, 0x02}, {0x1F, 0x10, 0x1E, 0x01, 0x01, 0x11, 0x0E},
+      {0x06, 0x08, 0x10, 0x1E, 0x11, 0x11, 0x0E}, {0x1F, 0x01, 0x02, 0x04, 0x08, 0x08, 0x08},
+      {0x0E, 0x11, 0x11, 0x0E, 0x11, 0x11, 0x0E}, {0x0E, 0x11, 0x11, 0x0F, 0x01, 0x02, 0x0C}};
+  static const std::array<std::uint8_t, 7> minus{0x00, 0x00, 0x00, 0x1F, 0x00, 0x00, 0x00};
+  static const std::array<std::uint8_t, 7> dot{0x00, 0x00, 0x00, 0x00, 0x00, 0x0C, 0x0C};
+  static const std::array<std::uint8_t, 7> hash{0x0A, 0x0A, 0x1F, 0x0A, 0x1F, 0x0A, 0x0A};
+  if (c >= '0' && c <= '9') return &digits[c - '0'];
+  if (c == '-') return &minus;
+  if (c == '.') return &dot;
+  if (c == '#') return &hash;
+  return nullptr;
+}
+
+class OverlayPainter {
+ public:
+  OverlayPainter(SampleBuffer& buffer, const Camera& camera, const RenderOptions& options)
+      : buffer_(buffer), camera_(camera), scale_(options.supersampling), width_(options.line_width) {}
+
+  void paint(const Overlay& overlay, std::int32_t index) {
+    index_ = index;
+    const double line_radius = 0.5 * width_ * scale_;
+    for (const std::vector<Vec3>& line : overlay.lines)
+      for (std::size_t k = 1; k < line.size(); ++k) segment(line[k - 1], line[k], line_radius);
+    for (const Vec3& p : overlay.points)
+      if (in_front(p)) disc(project(camera_, p), 1.5 * width_ * scale_);
+    if (!overlay.label.empty() && in_front(overlay.label_at)) label(overlay.label, project(camera_, overlay.label_at));
+  }
+
+ private:
+  bool in_front(const Vec3& p) const {
+    const double z = to_camera(camera_, p)[2];
+    return z > 0 && z >= camera_.near;
+  }
+
+  // Marks the samples within `radius` of a screen point that the surface does not hide.
+  void disc(const ScreenPoint& p, double radius) {
+    const int x0 = static_cast<int>(std::floor(std::clamp(p.x - radius, -1.0, double(buffer_.width))));
+    const int x1 = static_cast<int>(std::ceil(std::clamp(p.x + radius, -1.0, double(buffer_.width))));
+    const int y0 = static_cast<int>(std::floor(std::clamp(p.y - radius, -1.0, double(buffer_.height))));
+    const int y1 = static_cast<int>(std::ceil(std::clamp(p.y + radius, -1.0, double(buffer_.height))));
+    for (int y = std::max(0, y0); y <= std::min(buffer_.height - 1, y1); ++y)
+      for (int x = std::max(0, x0); x <= std::min(buffer_.width - 1, x1); ++x) {
+        const double dx = x + 0.5 - p.x, dy = y + 0.5 - p.y;
+        if (dx * dx + dy * dy > radius * radius) continue;
+        const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(buffer_.width) +
+                              static_cast<std::size_t>(x);
+        const double surface = buffer_.depth[i];
+        // A 1% depth bias: a curve lying on the surface stays in view.
+        if (std::isfinite(surface) && p.key < surface - 0.01 * std::abs(surface)) continue;
+        buffer_.overlay[i] = index_;
+      }
+  }
+
+  void segment(const Vec3& a, const Vec3& b, double radius) {
+    if (!in_front(a) || !in_front(b)) return;
+    const ScreenPoint p = project(camera_, a), q = project(camera_, b);
+    const double length = std::hypot(q.x - p.x, q.y - p.y);
+    if (!std::isfinite(length) || length > 4.0 * (buffer_.width + buffer_.height)) return;
+    const int steps = std::max(1, static_cast<int>(std::ceil(length / 0.5)));
+    for (int s = 0; s <= steps; ++s) {
+      const double t = static_cast<double>(s) / steps;
+      disc({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y), p.key + t * (q.key - p.key)}, radius);
+    }
+  }
+
+  // Glyph pixels of 2 x 2 output pixels, drawn over everything, beside (right of, above) the point.
+  void label(const std::string& text, const ScreenPoint& at) {
+    const int cell = 2 * scale_;
+    int left = static_cast<int>(std::lround(at.x)) + 3 * static_cast<int>(width_) * scale_;
+    const int top = static_cast<int>(std::lround(at.y)) - 9 * cell;
+    for (char c : text) {
+      if (const auto* rows = glyph(c))
+        for (int row = 0; row < 7; ++row)
+          for (int column = 0; column < 5; ++column)
+            if ((*rows)[static_cast<std::size_t>(row)] & (0x10 >> column)) fill(left + column * cell, top + row * cell, cell);
+      left += 6 * cell;
+    }
+  }
+
+  void fill(int x0, int y0, int size) {
+    for (int y = std::max(0, y0); y < std::min(buffer_.height, y0 + size); ++y)
+      for (int x = std::max(0, x0); x < std::min(buffer_.width, x0 + size); ++x)
+        buffer_.overlay[static_cast<std::size_t>(y) * static_cast<std::size_t>(buffer_.width) +
+                        static_cast<std::size_t>(x)] = index_;
+  }
+
+  SampleBuffer& buffer_;
+  const Camera& camera_;
+  int scale_;
+  double width_;
+  std::int32_t index_ = -1;
+};
 
 // Box filter over each pixel's samples, in linear light, then sRGB-encoded.
 Image resolve(const SampleBuffer& buffer, const std::vector<Rgb>& colors,
@@ -341,6 +464,8 @@ Image resolve(const SampleBuffer& buffer, const std::vector<Rgb>& colors,
   image.rgb.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) *
                    3);
   const Rgb background = to_linear(background_srgb), wire = to_linear(wire_srgb);
+  std::vector<Rgb> overlay_colors;
+  for (const Overlay& overlay : options.overlays) overlay_colors.push_back(to_linear(overlay.color));
   const double weight = 1.0 / (s * s);
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x) {
@@ -351,9 +476,10 @@ Image resolve(const SampleBuffer& buffer, const std::vector<Rgb>& colors,
               static_cast<std::size_t>(y * s + j) * static_cast<std::size_t>(buffer.width) +
               static_cast<std::size_t>(x * s + i);
           const std::int32_t face = buffer.face[index];
-          const Rgb& c = face < 0
-                             ? background
-                             : (buffer.edge[index] ? wire : colors[static_cast<std::size_t>(face)]);
+          const std::int32_t overlay = buffer.overlay[index];
+          const Rgb& c = overlay >= 0 ? overlay_colors[static_cast<std::size_t>(overlay)]
+                         : face < 0   ? background
+                                      : (buffer.edge[index] ? wire : colors[static_cast<std::size_t>(face)]);
           for (std::size_t k = 0; k < 3; ++k) sum[k] += c[k];
         }
       const std::size_t out = (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) +
@@ -386,6 +512,14 @@ void check_options(const RenderOptions& options) {
     fail(fmt::format("margin {} is outside [0, 0.45]", options.margin));
   if (!(options.curvature_range >= 0) || !std::isfinite(options.curvature_range))
     fail(fmt::format("curvature_range {} must be >= 0", options.curvature_range));
+  if (!(options.line_width > 0 && options.line_width <= 32))
+    fail(fmt::format("line_width {} is outside (0, 32]", options.line_width));
+  if (options.frame && (!(options.frame->radius > 0) || !std::isfinite(options.frame->radius) ||
+                        !std::isfinite(options.frame->center.norm())))
+    fail("a framed region needs a finite centre and a radius > 0");
+  for (const Overlay& overlay : options.overlays)
+    for (double channel : overlay.color)
+      if (!(channel >= 0 && channel <= 1)) fail("overlay colours are sRGB values in [0, 1]");
 }
 
 void append_bytes(void* context, void* data, int size) {
@@ -418,8 +552,35 @@ Image render(const Mesh& mesh, const RenderOptions& options) {
   const int samples_y = options.height * options.supersampling;
   const Camera camera = frame_mesh(mesh, options, samples_x, samples_y);
   const std::vector<Rgb> colors = face_colors(mesh, camera, options);
-  const SampleBuffer buffer = draw_faces(mesh, camera, options, samples_x, samples_y);
+  SampleBuffer buffer = draw_faces(mesh, camera, options, samples_x, samples_y);
+  OverlayPainter painter(buffer, camera, options);
+  for (std::size_t i = 0; i < options.overlays.size(); ++i)
+    painter.paint(options.overlays[i], static_cast<std::int32_t>(i));
   return resolve(buffer, colors, options);
+}
+
+Image side_by_side(const std::vector<Image>& images, int gap) {
+  if (images.empty()) throw std::invalid_argument("side_by_side: no pictures");
+  if (gap < 0) throw std::invalid_argument("side_by_side: the gap must be >= 0");
+  Image out;
+  for (const Image& image : images) {
+    out.width += image.width;
+    out.height = std::max(out.height, image.height);
+  }
+  out.width += gap * static_cast<int>(images.size() - 1);
+  const Rgb background = to_linear(background_srgb);
+  out.rgb.resize(static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.height) * 3);
+  for (std::size_t i = 0; i < out.rgb.size(); i += 3)
+    for (std::size_t k = 0; k < 3; ++k) out.rgb[i + k] = to_byte(background[k]);
+  int left = 0;
+  for (const Image& image : images) {
+    const int top = (out.height - image.height) / 2;
+    for (int y = 0; y < image.height; ++y)
+      std::copy_n(image.rgb.begin() + static_cast<std::ptrdiff_t>(y) * image.width * 3, image.width * 3,
+                  out.rgb.begin() + (static_cast<std::ptrdiff_t>(top + y) * out.width + left) * 3);
+    left += image.width + gap;
+  }
+  return out;
 }
 
 std::vector<std::uint8_t> encode_png(const Image& image) {

@@ -16,7 +16,10 @@
 // of view; the picture is then zoomed and shifted so that the mesh's projected bounding
 // rectangle fills the image less the margin. docs/metrics.md, "Pictures", has the details.
 
+#include <array>
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -39,10 +42,33 @@ enum class ColorBy { material, curvature };
 Projection parse_projection(std::string_view name);
 ColorBy parse_color_by(std::string_view name);
 
+// A region to frame instead of the whole mesh: the camera looks at `center` from where the sphere
+// of `radius` around it just fills the picture (less the margin). Faces between the camera and
+// the region's near side are left out (a close-up sees past what is in front of it).
+struct Frame {
+  Vec3 center{0, 0, 0};
+  double radius = 1;  // > 0
+};
+
+// Curves and points drawn over the mesh (backbone, ribs, trajectories, grid lines, detected
+// features, picks): visible where they are not behind the surface (a depth bias of 1% keeps
+// curves that lie on the surface in view), `line_width` pixels wide; points as dots three line
+// widths across; `label` (digits and a few ASCII signs, 5x7 pixel glyphs doubled) written
+// beside `label_at`.
+struct Overlay {
+  std::vector<std::vector<Vec3>> lines;  // polylines
+  std::vector<Vec3> points;
+  std::array<double, 3> color{0.85, 0.15, 0.10};  // sRGB, each in [0, 1]
+  std::string label;
+  Vec3 label_at{0, 0, 0};
+};
+
 struct RenderOptions {
   int width = 1024;                 // pixels, 1 .. 16384
   int height = 768;                 // pixels, 1 .. 16384
-  Vec3 view_direction{1, -1.5, 1};  // from the centre towards the camera (any length > 0)
+  // From the centre towards the camera (any length > 0). The default, from the +y side, is
+  // the one of `fishbone render`, of the `render` statement and of `picture`.
+  Vec3 view_direction{1, 1.5, 1};
   Vec3 up{0, 0, 1};  // image up; if parallel to view_direction, the coordinate axis least
                      // aligned with view_direction is used instead
   Projection projection = Projection::perspective;
@@ -54,11 +80,19 @@ struct RenderOptions {
   // percentile of |H| over the faces (1 if that is 0). Must be >= 0.
   double curvature_range = 0;
   bool wireframe = false;  // dark edges about one pixel wide over the faces
+  std::optional<Frame> frame;     // frame a region instead of the whole mesh
+  std::vector<Overlay> overlays;  // drawn in order, later ones on top
+  double line_width = 2;          // overlay lines, pixels, (0, 32]
 };
 
 // Throws GeometryError for a mesh without faces (there is nothing to frame), and
 // std::invalid_argument for options outside the ranges above or more than 2^28 samples.
 Image render(const Mesh& mesh, const RenderOptions& options = {});
+
+// Pictures placed side by side, left to right, `gap` pixels of background between them, each
+// centred vertically in the tallest one's height. Throws std::invalid_argument for no pictures
+// or a negative gap.
+Image side_by_side(const std::vector<Image>& images, int gap = 8);
 
 // PNG file bytes of the image (stb_image_write, deterministic). Throws std::invalid_argument if
 // the image's size and pixel count disagree, std::runtime_error if the encoder fails.

@@ -373,11 +373,13 @@ TEST_CASE("render: a framed region fills the picture around its centre") {
 }
 
 TEST_CASE("render: a framed close-up leaves out what lies before the region") {
-  // Two parallel squares seen from above; framing a region on the lower one removes the upper.
+  // Two parallel squares seen from above; framing a region on the lower one removes the upper,
+  // which lies between the camera (1.93 above, for a radius of 0.5) and the region, more than two
+  // radii in front of it.
   Mesh mesh = square(4);
   const Mesh upper = square(4);
   std::vector<VertexHandle> map;
-  for (const auto v : upper.vertices()) map.push_back(mesh.add_vertex(upper.point(v) + Vec3(0, 0, 2)));
+  for (const auto v : upper.vertices()) map.push_back(mesh.add_vertex(upper.point(v) + Vec3(0, 0, 1.6)));
   for (const auto f : upper.faces()) {
     std::vector<VertexHandle> corners;
     for (const auto v : upper.fv_range(f)) corners.push_back(map[static_cast<std::size_t>(v.idx())]);

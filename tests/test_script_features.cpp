@@ -129,3 +129,19 @@ save repaired to "box.off"
   CHECK(report.manifold);
   CHECK(report.genus == 0);
 }
+
+TEST_CASE("features: the bundled example repairs the aliased fandisk in one run, with its pictures") {
+  ScratchFolder folder("features-example");
+  const auto result =
+      run_fishbone("run '" FISHBONE_SOURCE_DIR "/examples/repair_part.fish' --out out -q", folder.path());
+  INFO(result.err);
+  REQUIRE(result.status == 0);
+  CHECK(result.out.find("len(found)") != std::string::npos);
+  const auto repaired = fishbone::geom::read_mesh(folder / "out/fandisk_repaired.off");
+  const auto report = fishbone::geom::validate(repaired.mesh);
+  CHECK(report.closed);
+  CHECK(report.manifold);
+  CHECK(report.genus == 0);
+  for (const char* picture : {"fandisk_features.png", "fandisk_before_after.png", "fandisk_close_up.png"})
+    CHECK(std::filesystem::file_size(folder / "out" / picture) > 10000);
+}

@@ -134,10 +134,11 @@ Camera frame_mesh(const Mesh& mesh, const RenderOptions& options, int samples_x,
   camera.center_y = 0.5 * samples_y;
   const double free = 1 - 2 * options.margin;
   if (options.frame) {
-    // The region's sphere fills the picture's shorter side; what lies before it is left out.
+    // The region's sphere fills the picture's shorter side; what lies more than two radii
+    // before it is left out (nearer than that it may be the region's own surroundings).
     const double half_extent = camera.perspective ? std::tan(half_angle) : radius;
     camera.scale = free * std::min(samples_x, samples_y) / (2 * half_extent);
-    camera.near = (center - camera.eye).norm() - radius;
+    camera.near = (center - camera.eye).norm() - 3 * radius;
     return camera;
   }
 

@@ -43,8 +43,8 @@ Projection parse_projection(std::string_view name);
 ColorBy parse_color_by(std::string_view name);
 
 // A region to frame instead of the whole mesh: the camera looks at `center` from where the sphere
-// of `radius` around it just fills the picture (less the margin). Faces between the camera and
-// the region's near side are left out (a close-up sees past what is in front of it).
+// of `radius` around it just fills the picture (less the margin). Faces more than two radii in
+// front of the region are left out (a close-up sees past what is in front of it).
 struct Frame {
   Vec3 center{0, 0, 0};
   double radius = 1;  // > 0

@@ -1,0 +1,21 @@
+# A real aliased part repaired in one run: fandisk remeshed without feature constraints, so every
+# sharp edge is a sawtooth of staircase triangles (data/README.md). Every crease is found
+# (features), then each is sharpened in turn (use "repair"): its backbone snapped onto it, a
+# feature-aligned grid across it rebuilt as the sharp corner of its two sides, stitched back.
+#
+#   fishbone run examples/repair_part.fish --out out
+use "repair"
+
+param min_angle = 60     # creases that turn less are left as they are (degrees)
+
+part     = load("../data/fandisk_remeshed.off")
+found    = features(part, min_angle = min_angle)
+repaired = fold(found, part, (m, f) => sharpen(m, f))
+
+save repaired to "fandisk_repaired.off"
+render picture(part, show = found) to "fandisk_features.png"
+render picture(part, beside = repaired, width = 800, height = 700) to "fandisk_before_after.png"
+longest  = found[0]
+close_up = picture(part, beside = repaired, around = longest.points[8], radius = 0.1, width = 800, height = 600)
+render close_up to "fandisk_close_up.png"
+report len(found), noise(part), noise(repaired)

@@ -318,7 +318,9 @@ TEST_CASE("io: STL weld tolerance merges corners that are near but not equal") {
   CHECK(collapsed.mesh.n_faces() == 0);
   CHECK(collapsed.report.degenerate_faces == 12);
   options.weld_tolerance = -1;
-  CHECK_THROWS_AS(read_mesh_from_string(text, MeshFormat::stl, "x", options), GeometryError);
+  CHECK_THROWS_AS(read_mesh_from_string(text, MeshFormat::stl, "x", options), ArgumentError);
+  CHECK_THROWS_WITH(read_mesh_from_string(text, MeshFormat::stl, "x", options),
+                    "weld_tolerance must be finite and >= 0, not -1");
 }
 
 TEST_CASE("io: STL errors") {

@@ -97,9 +97,9 @@ TEST_CASE("random: values stay in their ranges") {
   for (int i = 0; i < 1000; ++i) below_high = below_high && uniform(engine, low, high) == low;
   CHECK(below_high);
   CHECK(uniform_index(engine, 1) == 0);
-  CHECK_THROWS_AS(uniform_index(engine, 0), std::invalid_argument);
-  CHECK_THROWS_AS(uniform(engine, 1, 1), std::invalid_argument);
-  CHECK_THROWS_AS(uniform(engine, 2, 1), std::invalid_argument);
+  CHECK_THROWS_AS(uniform_index(engine, 0), ArgumentError);
+  CHECK_THROWS_AS(uniform(engine, 1, 1), ArgumentError);
+  CHECK_THROWS_AS(uniform(engine, 2, 1), ArgumentError);
 }
 
 TEST_CASE("random: uniform_index rejects the biased tail") {

@@ -169,7 +169,8 @@ std::string_view format_name(MeshFormat format) {
 LoadedMesh read_mesh_from_string(std::string_view bytes, MeshFormat format,
                                  std::string_view display_name, const ReadOptions& options) {
   if (!std::isfinite(options.weld_tolerance) || options.weld_tolerance < 0)
-    throw GeometryError(fmt::format("weld_tolerance must be finite and >= 0, not {}",
+    throw ArgumentError("weld_tolerance",
+                        fmt::format("weld_tolerance must be finite and >= 0, not {}",
                                     format_number(options.weld_tolerance)));
   const std::string name(display_name);
   io_detail::ParsedMesh parsed = parse(bytes, format, name, options);
@@ -202,7 +203,7 @@ std::string format_mesh(const Mesh& mesh, MeshFormat format, const WriteOptions&
     case MeshFormat::stl:
       return io_detail::format_stl(arrays, options);
   }
-  throw GeometryError("unknown mesh format");
+  throw ArgumentError("format", "unknown mesh format");
 }
 
 void write_mesh(const Mesh& mesh, const std::filesystem::path& path, const WriteOptions& options) {

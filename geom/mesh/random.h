@@ -10,7 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
-#include <stdexcept>
+#include "geom/mesh/errors.h"
 
 namespace fishbone::geom {
 
@@ -27,7 +27,7 @@ inline double uniform01(RandomEngine& engine) {
 // with a result that rounds up to `high` replaced by the largest double below it. One draw.
 // Throws std::invalid_argument unless low < high.
 inline double uniform(RandomEngine& engine, double low, double high) {
-  if (!(low < high)) throw std::invalid_argument("uniform: needs low < high");
+  if (!(low < high)) throw ArgumentError("high", "uniform: needs low < high");
   const double value = low + (high - low) * uniform01(engine);
   return value < high ? value : std::nextafter(high, low);
 }
@@ -36,7 +36,7 @@ inline double uniform(RandomEngine& engine, double low, double high) {
 // 2^64 mod count, so the accepted range is a whole multiple of count. Expected draws < 2.
 // Throws std::invalid_argument for count == 0.
 inline std::uint64_t uniform_index(RandomEngine& engine, std::uint64_t count) {
-  if (count == 0) throw std::invalid_argument("uniform_index: needs count > 0");
+  if (count == 0) throw ArgumentError("count", "uniform_index: needs count > 0");
   const std::uint64_t threshold = (0 - count) % count;  // == 2^64 mod count
   for (;;) {
     const std::uint64_t bits = engine();

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "geom/mesh/errors.h"
+
 namespace fishbone::geom {
 
 SurfacePoint SurfacePoint::at_vertex(VertexHandle vertex) {
@@ -118,8 +120,8 @@ Vec3 barycentric_in(const Mesh& mesh, const SurfacePoint& point, FaceHandle face
       if (point.face != face) break;
       return point.barycentric;
   }
-  throw std::invalid_argument("barycentric_in: face " + std::to_string(face.idx()) +
-                              " does not contain the surface point");
+  throw ArgumentError("face", "barycentric_in: face " + std::to_string(face.idx()) +
+                                  " does not contain the surface point");
 }
 
 }  // namespace fishbone::geom

@@ -36,7 +36,7 @@ geom::ShapeOptions shape_options(const Arguments& args) {
   options.faces = static_cast<std::size_t>(faces);
   try {
     options.sampling = geom::parse_sampling(args.string("sampling"));
-  } catch (const std::invalid_argument& error) {
+  } catch (const geom::ArgumentError& error) {
     args.fail("sampling", error.what());
   }
   const std::int64_t seed = args.integer("seed");
@@ -59,7 +59,7 @@ Value generate(const Arguments& args, std::string origin, Generate&& make) {
   try {
     return shape_value(std::shared_ptr<geom::Shape>(new geom::Shape(make(options))),
                        std::move(origin));
-  } catch (const std::invalid_argument& error) {
+  } catch (const geom::ArgumentError& error) {
     throw lang::BuiltinError(error.what());
   }
 }

@@ -1,7 +1,7 @@
 #pragma once
 // What the method's tests share: the samplings and seeds of the property tests, ribs cut along
-// a backbone, a flat square mesh with exact answers, the crease's measures, and the message of
-// a geometry error.
+// a backbone, a flat square mesh with exact answers, the crease's measures, the message of a
+// geometry error and the parameter an argument error names.
 
 #include <algorithm>
 #include <array>
@@ -84,6 +84,16 @@ inline std::string geometry_error_of(const auto& call) {
     call();
   } catch (const geom::GeometryError& error) {
     return error.what();
+  }
+  return "(no error)";
+}
+
+// The parameter the ArgumentError of the call names, or "(no error)".
+inline std::string bad_parameter_of(const auto& call) {
+  try {
+    call();
+  } catch (const geom::ArgumentError& error) {
+    return error.parameter();
   }
   return "(no error)";
 }

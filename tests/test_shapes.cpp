@@ -229,7 +229,7 @@ TEST_CASE("shapes: parse_sampling accepts the three names and rejects others") {
   CHECK(parse_sampling("random") == Sampling::random);
   CHECK(parse_sampling("decimated") == Sampling::decimated);
   for (Sampling sampling : samplings) CHECK(parse_sampling(sampling_name(sampling)) == sampling);
-  CHECK_THROWS_AS(parse_sampling("Aligned"), std::invalid_argument);
+  CHECK_THROWS_AS(parse_sampling("Aligned"), ArgumentError);
   CHECK_THROWS_WITH(parse_sampling("jittered"),
                     "unknown sampling 'jittered': expected aligned, random or decimated");
 }
@@ -838,14 +838,13 @@ TEST_CASE("shapes: bad parameters are rejected with a clear message") {
                     "cylinder: segments must be 0 (from the budget) or >= 3 (got 2)");
   CHECK_THROWS_WITH(cylinder({1, 4, 600}, ok),
                     "cylinder: 600 segments need a face budget of at least 1200 (got 1000)");
-  CHECK_THROWS_AS(cylinder({NAN, 4, 0}, ok), std::invalid_argument);
+  CHECK_THROWS_AS(cylinder({NAN, 4, 0}, ok), ArgumentError);
   CHECK_THROWS_WITH(cylinder({}, options_for(99, Sampling::aligned, 1)),
                     "cylinder: face budget must be in [100, 50000000] (got 99)");
-  CHECK_THROWS_AS(cylinder({}, options_for(50'000'001, Sampling::aligned, 1)),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(cylinder({}, options_for(50'000'001, Sampling::aligned, 1)), ArgumentError);
   CHECK_THROWS_WITH(crease({180, 2, false}, ok),
                     "crease: angle must be in (0, 180) degrees (got 180)");
-  CHECK_THROWS_AS(crease({0, 2, false}, ok), std::invalid_argument);
+  CHECK_THROWS_AS(crease({0, 2, false}, ok), ArgumentError);
   CHECK_THROWS_WITH(crease({90, -2, false}, ok), "crease: size must be > 0 (got -2)");
   CHECK_THROWS_WITH(blend_box({Vec3(4, 2, 2), 1}, ok),
                     "blend_box: blend must be < min(size)/2 = 1 (got 1)");
@@ -856,5 +855,11 @@ TEST_CASE("shapes: bad parameters are rejected with a clear message") {
   CHECK_THROWS_WITH(curved_blend({-2, 1, 0.3}, ok), "curved_blend: radius must be > 0 (got -2)");
   CHECK_THROWS_WITH(curved_blend({2, INFINITY, 0.3}, ok),
                     "curved_blend: height must be > 0 (got inf)");
-  CHECK_THROWS_AS(blend_box({}, options_for(10, Sampling::aligned, 1)), std::invalid_argument);
+  CHECK_THROWS_AS(blend_box({}, options_for(10, Sampling::aligned, 1)), ArgumentError);
+  // Each names its parameter as the script's generators spell it.
+  CHECK(bad_parameter_of([&] { cylinder({1, 4, 2}, ok); }) == "segments");
+  CHECK(bad_parameter_of([&] { blend_box({Vec3(4, 0, 2), 0.3}, ok); }) == "size");
+  CHECK(bad_parameter_of([&] { crease({180, 2, false}, ok); }) == "angle");
+  CHECK(bad_parameter_of([&] { cylinder({}, options_for(99, Sampling::aligned, 1)); }) == "faces");
+  CHECK(bad_parameter_of([] { parse_sampling("jittered"); }) == "sampling");
 }

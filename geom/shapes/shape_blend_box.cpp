@@ -75,8 +75,8 @@ void check(const BlendBoxParams& params, const ShapeOptions& options) {
   detail::require_positive("blend_box", "blend", params.blend);
   const double smallest = std::min({params.size[0], params.size[1], params.size[2]});
   if (!(params.blend < smallest / 2)) {
-    throw std::invalid_argument(fmt::format("blend_box: blend must be < min(size)/2 = {} (got {})",
-                                            smallest / 2, params.blend));
+    throw ArgumentError("blend", fmt::format("blend_box: blend must be < min(size)/2 = {} (got {})",
+                                             smallest / 2, params.blend));
   }
   detail::require_budget("blend_box", options);
 }
@@ -178,7 +178,7 @@ class BoxBuilder {
         return 2 * axis + (point[static_cast<std::size_t>(axis)] == 0 ? 0 : 1);
       }
     }
-    throw std::logic_error("blend box lattice point inside the cube");
+    throw InternalError("blend box lattice point inside the cube");
   }
 
   Lattice on_face(int face, int i, int j) const {

@@ -62,8 +62,8 @@ class CreaseSurface final : public ReferenceSurface {
 void check(const CreaseParams& params, const ShapeOptions& options) {
   if (!(std::isfinite(params.angle_degrees) && params.angle_degrees > 0 &&
         params.angle_degrees < 180)) {
-    throw std::invalid_argument(
-        fmt::format("crease: angle must be in (0, 180) degrees (got {})", params.angle_degrees));
+    throw ArgumentError("angle", fmt::format("crease: angle must be in (0, 180) degrees (got {})",
+                                             params.angle_degrees));
   }
   detail::require_positive("crease", "size", params.size);
   detail::require_budget("crease", options);

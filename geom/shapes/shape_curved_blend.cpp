@@ -91,9 +91,9 @@ void check(const CurvedBlendParams& params, const ShapeOptions& options) {
   detail::require_positive("curved_blend", "blend", params.blend);
   const double largest = std::min(params.radius, params.height / 2);
   if (!(params.blend < largest)) {
-    throw std::invalid_argument(
-        fmt::format("curved_blend: blend must be < min(radius, height/2) = {} (got {})", largest,
-                    params.blend));
+    throw ArgumentError(
+        "blend", fmt::format("curved_blend: blend must be < min(radius, height/2) = {} (got {})",
+                             largest, params.blend));
   }
   detail::require_budget("curved_blend", options);
 }

@@ -64,13 +64,14 @@ void check(const CylinderParams& params, const ShapeOptions& options) {
   detail::require_positive("cylinder", "length", params.length);
   detail::require_budget("cylinder", options);
   if (params.segments < 0 || params.segments == 1 || params.segments == 2) {
-    throw std::invalid_argument(fmt::format(
-        "cylinder: segments must be 0 (from the budget) or >= 3 (got {})", params.segments));
+    throw ArgumentError(
+        "segments", fmt::format("cylinder: segments must be 0 (from the budget) or >= 3 (got {})",
+                                params.segments));
   }
   if (params.segments > 0 && options.faces < 2 * static_cast<std::size_t>(params.segments)) {
-    throw std::invalid_argument(
-        fmt::format("cylinder: {} segments need a face budget of at least {} (got {})",
-                    params.segments, 2 * params.segments, options.faces));
+    throw ArgumentError(
+        "segments", fmt::format("cylinder: {} segments need a face budget of at least {} (got {})",
+                                params.segments, 2 * params.segments, options.faces));
   }
 }
 

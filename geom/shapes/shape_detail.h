@@ -14,16 +14,17 @@
 #include <string_view>
 #include <vector>
 
+#include "geom/mesh/errors.h"
 #include "geom/mesh/mesh.h"
 #include "geom/mesh/random.h"
 #include "geom/shapes/shapes.h"
 
 namespace fishbone::geom::detail {
 
-// Throws std::invalid_argument "<shape>: <name> must be > 0 (got <value>)" unless value is
+// Throws ArgumentError "<shape>: <name> must be > 0 (got <value>)" unless value is
 // finite and positive.
 void require_positive(std::string_view shape, std::string_view name, double value);
-// Throws std::invalid_argument unless the face budget is within [min_face_budget,
+// Throws ArgumentError unless the face budget is within [min_face_budget,
 // max_face_budget].
 void require_budget(std::string_view shape, const ShapeOptions& options);
 

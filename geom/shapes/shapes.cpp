@@ -19,7 +19,8 @@ Sampling parse_sampling(std::string_view name) {
   if (name == "aligned") return Sampling::aligned;
   if (name == "random") return Sampling::random;
   if (name == "decimated") return Sampling::decimated;
-  throw std::invalid_argument(
+  throw ArgumentError(
+      "sampling",
       fmt::format("unknown sampling '{}': expected aligned, random or decimated", name));
 }
 
@@ -39,14 +40,15 @@ namespace detail {
 
 void require_positive(std::string_view shape, std::string_view name, double value) {
   if (!(std::isfinite(value) && value > 0)) {
-    throw std::invalid_argument(fmt::format("{}: {} must be > 0 (got {})", shape, name, value));
+    throw ArgumentError(std::string(name.substr(0, name.find('['))),
+                        fmt::format("{}: {} must be > 0 (got {})", shape, name, value));
   }
 }
 
 void require_budget(std::string_view shape, const ShapeOptions& options) {
   if (options.faces < min_face_budget || options.faces > max_face_budget) {
-    throw std::invalid_argument(fmt::format("{}: face budget must be in [{}, {}] (got {})", shape,
-                                            min_face_budget, max_face_budget, options.faces));
+    throw ArgumentError("faces", fmt::format("{}: face budget must be in [{}, {}] (got {})", shape,
+                                             min_face_budget, max_face_budget, options.faces));
   }
 }
 

@@ -29,7 +29,7 @@
 // face count is within 10% of the budget (in practice within 2% above a few thousand faces;
 // the smallest budgets are limited by the coarsest grid a shape allows, documented per shape).
 //
-// Throws std::invalid_argument for parameters outside their documented ranges (the message
+// Throws ArgumentError for parameters outside their documented ranges (the message
 // names the parameter, its value and the accepted range).
 
 #include <cstdint>
@@ -43,7 +43,7 @@ namespace fishbone::geom {
 
 enum class Sampling { aligned, random, decimated };
 
-// "aligned" | "random" | "decimated"; throws std::invalid_argument naming the accepted values.
+// "aligned" | "random" | "decimated"; throws ArgumentError naming the accepted values.
 Sampling parse_sampling(std::string_view name);
 std::string_view sampling_name(Sampling sampling);
 
@@ -75,7 +75,7 @@ struct Shape {
 // cylinder's strips are planar rectangles, so its normal jump is exactly 2*pi/n across strips
 // and 0 within. The two boundary rings jitter (random) or shift (decimated) only around the
 // circle. Two boundary loops, Euler characteristic 0. Normals point away from the axis.
-// Throws std::invalid_argument for radius <= 0, length <= 0, segments < 0 or in {1, 2},
+// Throws ArgumentError for radius <= 0, length <= 0, segments < 0 or in {1, 2},
 // non-finite values, a bad budget.
 struct CylinderParams {
   double radius = 1;
@@ -100,7 +100,7 @@ Shape cylinder(const CylinderParams& params, const ShapeOptions& options);
 // across it, along the arc. Decimated shifts the interior points of every interior row along
 // its arc (the end rows next to the corners and the flat seams stay fixed). Smallest face
 // count: 108 (k = 1, one flat segment per side).
-// Throws std::invalid_argument for a size component <= 0, blend <= 0, blend >= min(size)/2,
+// Throws ArgumentError for a size component <= 0, blend <= 0, blend >= min(size)/2,
 // non-finite values, a bad budget.
 struct BlendBoxParams {
   Vec3 size{4, 2, 2};
@@ -127,7 +127,7 @@ Shape blend_box(const BlendBoxParams& params, const ShapeOptions& options);
 // At the coarsest budgets (about 100 faces: 8 meridians) random jitter can fold single rim
 // triangles (signed volume stays positive); very thin shapes (blend << radius) at small budgets
 // have anisotropic rim cells (docs/shapes.md).
-// Throws std::invalid_argument for radius <= 0, height <= 0, blend <= 0,
+// Throws ArgumentError for radius <= 0, height <= 0, blend <= 0,
 // blend >= min(radius, height/2), non-finite values, a bad budget.
 struct CurvedBlendParams {
   double radius = 2;
@@ -150,7 +150,7 @@ Shape curved_blend(const CurvedBlendParams& params, const ShapeOptions& options)
 // aligned uses an odd number of rows across (s = 0 runs through the middle of a row of quads),
 // random jitters the crease vertices in s too, decimated shifts whole rows across s = 0; then
 // triangles spanning s < 0 and s > 0 straddle the crease (as on scanned or remeshed parts).
-// Throws std::invalid_argument for angle outside (0, 180), size <= 0, non-finite values, a bad
+// Throws ArgumentError for angle outside (0, 180), size <= 0, non-finite values, a bad
 // budget.
 struct CreaseParams {
   double angle_degrees = 90;

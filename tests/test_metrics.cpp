@@ -332,11 +332,11 @@ TEST_CASE("metrics: an inconsistent face neighbourhood is rejected") {
   FaceNeighbourhood n;
   n.faces.push_back({{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)}, {-1, 3, -1}});
   n.members = 1;
-  CHECK_THROWS_AS(normal_noise(n), std::invalid_argument);
+  CHECK_THROWS_AS(normal_noise(n), ArgumentError);
   n.faces[0].across = {-1, 0, -1};  // itself
-  CHECK_THROWS_AS(normal_noise(n), std::invalid_argument);
+  CHECK_THROWS_AS(normal_noise(n), ArgumentError);
   n.members = 2;
-  CHECK_THROWS_AS(triangle_quality(n), std::invalid_argument);
+  CHECK_THROWS_AS(triangle_quality(n), ArgumentError);
   n.members = 1;
   n.faces[0].across = {-1, -1, -1};
   CHECK(normal_noise(n).faces == 1);
@@ -368,8 +368,8 @@ TEST_CASE("metrics: interior edges of a region, histogram bins") {
 
   const Histogram h = histogram(std::vector<double>{-5, 0, 0.5, 1, 5}, 0, 1, 2);
   CHECK(h.counts == std::vector<std::size_t>{2, 3});
-  CHECK_THROWS_AS(histogram(std::vector<double>{}, 1, 1, 3), std::invalid_argument);
-  CHECK_THROWS_AS(histogram(std::vector<double>{}, 0, 1, 0), std::invalid_argument);
+  CHECK_THROWS_AS(histogram(std::vector<double>{}, 1, 1, 3), ArgumentError);
+  CHECK_THROWS_AS(histogram(std::vector<double>{}, 0, 1, 0), ArgumentError);
 }
 
 TEST_CASE("metrics: statistics of a list, and of an empty list") {

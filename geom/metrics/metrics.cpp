@@ -516,9 +516,11 @@ Statistics statistics(std::span<const double> values) {
 
 Histogram histogram(std::span<const double> values, double lower, double upper, std::size_t bins) {
   if (bins < 1 || !(lower < upper))
-    throw std::invalid_argument(fmt::format(
-        "a histogram needs at least one bin and lower < upper (got {} bins over [{}, {}])", bins,
-        lower, upper));
+    throw ArgumentError(
+        "bins",
+        fmt::format(
+            "a histogram needs at least one bin and lower < upper (got {} bins over [{}, {}])",
+            bins, lower, upper));
   Histogram result{lower, upper, std::vector<std::size_t>(bins, 0)};
   const double width = (upper - lower) / static_cast<double>(bins);
   for (double x : values) {
@@ -642,13 +644,15 @@ class MemberView {
 
 void check_neighbourhood(const FaceNeighbourhood& n) {
   if (n.members > n.faces.size())
-    throw std::invalid_argument("a face neighbourhood has more members than faces");
+    throw ArgumentError("neighbourhood", "a face neighbourhood has more members than faces");
   for (std::size_t p = 0; p < n.members; ++p)
     for (const int q : n.faces[p].across)
       if (q < -1 || q >= static_cast<int>(n.faces.size()) || q == static_cast<int>(p))
-        throw std::invalid_argument(fmt::format(
-            "a face neighbourhood's face {} names face {} across an edge (it has {} faces)", p,
-            q, n.faces.size()));
+        throw ArgumentError(
+            "neighbourhood",
+            fmt::format(
+                "a face neighbourhood's face {} names face {} across an edge (it has {} faces)", p,
+                q, n.faces.size()));
 }
 
 }  // namespace
@@ -756,7 +760,8 @@ MeshCounts count_elements(const Mesh& mesh) {
 HausdorffResult hausdorff_one_sided(const Mesh& from, const Mesh& to,
                                     const HausdorffOptions& options) {
   if (options.face_subdivision < 1 || options.face_subdivision > 16)
-    throw std::invalid_argument(
+    throw ArgumentError(
+        "face_subdivision",
         fmt::format("face_subdivision must be in [1, 16] (got {})", options.face_subdivision));
   HausdorffResult result;
   std::size_t vertex_count = 0;

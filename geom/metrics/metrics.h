@@ -53,7 +53,7 @@ struct Histogram {
   std::vector<std::size_t> counts;
   friend bool operator==(const Histogram&, const Histogram&) = default;
 };
-// Throws std::invalid_argument unless bins >= 1 and lower < upper.
+// Throws ArgumentError unless bins >= 1 and lower < upper.
 Histogram histogram(std::span<const double> values, double lower, double upper, std::size_t bins);
 
 // Signed normal jump of an edge in radians, in [-pi, pi]: the angle between the normals of its two
@@ -88,7 +88,7 @@ struct NoiseMetrics {
   double roughness = 0;             // mean |H_f - H_g| over the interior edges of F
   friend bool operator==(const NoiseMetrics&, const NoiseMetrics&) = default;
 };
-// Throws GeometryError for a deleted or out-of-range face; std::invalid_argument for bad options.
+// Throws GeometryError for a deleted or out-of-range face; ArgumentError for bad options.
 NoiseMetrics normal_noise(const Mesh& mesh, std::span<const FaceHandle> faces,
                           const NoiseOptions& options = {});
 NoiseMetrics normal_noise(const Mesh& mesh, const NoiseOptions& options = {});
@@ -115,7 +115,7 @@ struct FaceNeighbourhood {
 // F's neighbourhood in the mesh: F ascending by face index, then its neighbours. Throws as
 // normal_noise does.
 FaceNeighbourhood face_neighbourhood(const Mesh& mesh, std::span<const FaceHandle> faces);
-// Throws std::invalid_argument for an inconsistent neighbourhood (an index out of range).
+// Throws ArgumentError for an inconsistent neighbourhood (an index out of range).
 NoiseMetrics normal_noise(const FaceNeighbourhood& neighbourhood, const NoiseOptions& options = {});
 
 // Deviation of F from the exact surface it samples.
@@ -171,7 +171,7 @@ struct HausdorffResult {
   double mean = 0;
   std::size_t samples = 0;  // 0 (and max = mean = 0) when `from` has no vertices
 };
-// Throws GeometryError if `from` has vertices and `to` has no faces; std::invalid_argument for a
+// Throws GeometryError if `from` has vertices and `to` has no faces; ArgumentError for a
 // face_subdivision outside [1, 16].
 HausdorffResult hausdorff_one_sided(const Mesh& from, const Mesh& to,
                                     const HausdorffOptions& options = {});

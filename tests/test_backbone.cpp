@@ -238,10 +238,10 @@ TEST_CASE("backbone: bad input gives clear errors") {
                     "points must be distinct (remove the repeated point)");
   CHECK_THROWS_AS(make_backbone({a, b, b, c}, {}), GeometryError);
   CHECK_THROWS_AS(make_backbone({a, a}, {}), GeometryError);
-  CHECK_THROWS_AS(make_backbone({a}, {}), std::invalid_argument);
-  CHECK_THROWS_AS(make_backbone({a, b}, {BackboneFit::interpolate, 0.5}), std::invalid_argument);
-  CHECK_THROWS_AS(make_backbone({a, b}, {BackboneFit::approximate, -1}), std::invalid_argument);
-  CHECK_THROWS_AS(make_backbone({a, Vec3(NAN, 0, 0)}, {}), std::invalid_argument);
+  CHECK_THROWS_AS(make_backbone({a}, {}), ArgumentError);
+  CHECK_THROWS_AS(make_backbone({a, b}, {BackboneFit::interpolate, 0.5}), ArgumentError);
+  CHECK_THROWS_AS(make_backbone({a, b}, {BackboneFit::approximate, -1}), ArgumentError);
+  CHECK_THROWS_AS(make_backbone({a, Vec3(NAN, 0, 0)}, {}), ArgumentError);
 }
 
 TEST_CASE("backbone: picks resolve against the mesh") {
@@ -291,7 +291,7 @@ TEST_CASE("stations: by count, equally spaced in arc length, both ends included"
           1e-9 * length);
     CHECK(std::abs(station.tangent.norm() - 1) <= 1e-15);
   }
-  CHECK_THROWS_AS(place_stations(backbone, StationSpec::by_count(1)), std::invalid_argument);
+  CHECK_THROWS_AS(place_stations(backbone, StationSpec::by_count(1)), ArgumentError);
 }
 
 TEST_CASE("stations: by step, equal intervals no longer than the step") {
@@ -303,8 +303,8 @@ TEST_CASE("stations: by step, equal intervals no longer than the step") {
   // An exact multiple adds no sliver interval.
   CHECK(place_stations(backbone, StationSpec::by_step(2.5)).size() == 5);
   CHECK(place_stations(backbone, StationSpec::by_step(20)).size() == 2);
-  CHECK_THROWS_AS(place_stations(backbone, StationSpec::by_step(0)), std::invalid_argument);
-  CHECK_THROWS_AS(place_stations(backbone, StationSpec::by_step(-1)), std::invalid_argument);
+  CHECK_THROWS_AS(place_stations(backbone, StationSpec::by_step(0)), ArgumentError);
+  CHECK_THROWS_AS(place_stations(backbone, StationSpec::by_step(-1)), ArgumentError);
 }
 
 TEST_CASE("stations: adaptive stations are denser in the bend and turn by at most the angle") {
@@ -336,7 +336,7 @@ TEST_CASE("stations: adaptive stations are denser in the bend and turn by at mos
   }
   INFO("bend step " << bend_step << ", straight step " << straight_step);
   CHECK(bend_step < 0.25 * straight_step);
-  CHECK_THROWS_AS(place_stations(backbone, StationSpec::adaptive(0)), std::invalid_argument);
+  CHECK_THROWS_AS(place_stations(backbone, StationSpec::adaptive(0)), ArgumentError);
   CHECK_THROWS_AS(place_stations(backbone, StationSpec::adaptive(5, 0.5, 0.1)),
-                  std::invalid_argument);
+                  ArgumentError);
 }

@@ -175,9 +175,9 @@ TEST_CASE("grid: errors name the rib, the trajectory and what would work") {
   CHECK(geometry_error_of([&] { make_ring_grid(mesh, ribs, constant(ribs, 0), {8}); }).find("rib 0 is open") !=
         std::string::npos);
   CHECK_THROWS_AS(make_grid(mesh, ribs, constant(ribs, -0.5), constant(ribs, 0.5), {1}),
-                  std::invalid_argument);
+                  ArgumentError);
   CHECK_THROWS_AS(make_grid(mesh, ribs, std::vector<double>(3, 0.0), constant(ribs, 0.5), {5}),
-                  std::invalid_argument);
+                  ArgumentError);
 }
 
 TEST_CASE("grid: ribs that overlap inside the grid are refused with the untangle advice") {
@@ -379,7 +379,7 @@ TEST_CASE("smooth: samples stay on their ribs, in order, ends and boundary colum
     previous = now;
   }
   CHECK(previous < 0.5 * roughness(grid));
-  CHECK_THROWS_AS(smooth(mesh, setup.ribs, grid, {1, 0}), std::invalid_argument);
+  CHECK_THROWS_AS(smooth(mesh, setup.ribs, grid, {1, 0}), ArgumentError);
   Ribs fewer = setup.ribs;
   fewer.ribs.pop_back();
   CHECK_THROWS_AS(smooth(mesh, fewer, grid, {}), GeometryError);

@@ -350,7 +350,7 @@ TEST_CASE("ribs: rib helpers (position, tangent, nearest u, range)") {
                             Vec3(0, 0, 0), FaceHandle(0), 0.5);
   CHECK(rib.contains(0.4));
   CHECK_FALSE(rib.contains(rib.u_max() + 0.1));
-  CHECK_THROWS_AS(rib.position_at(rib.u_max() + 0.1), std::out_of_range);
+  CHECK_THROWS_AS(rib.position_at(rib.u_max() + 0.1), ArgumentError);
   CHECK((rib.position_at(0.25) - Vec3(0.01, -0.25 / std::sqrt(2.0), -0.25 / std::sqrt(2.0))).norm() <=
         1e-15);
   CHECK((rib.tangent_at(0.25) - Vec3(0, -1, -1) / std::sqrt(2.0)).norm() <= 1e-15);
@@ -450,15 +450,15 @@ TEST_CASE("ribs: invalid arguments") {
   const Backbone backbone = make_backbone({Vec3(-0.8, 0, 0.05), Vec3(0.8, 0, 0.05)}, {});
   CHECK_THROWS_WITH(cut(Mesh(), backbone, {StationSpec::by_count(10), 0.8}),
                     "cut: the mesh has no faces; ribs need a surface to cut");
-  CHECK_THROWS_AS(cut(mesh, backbone, {StationSpec::by_count(10), 0}), std::invalid_argument);
-  CHECK_THROWS_AS(cut(mesh, backbone, {StationSpec::by_count(10), -1}), std::invalid_argument);
-  CHECK_THROWS_AS(cut(mesh, backbone, {StationSpec::by_count(1), 0.8}), std::invalid_argument);
+  CHECK_THROWS_AS(cut(mesh, backbone, {StationSpec::by_count(10), 0}), ArgumentError);
+  CHECK_THROWS_AS(cut(mesh, backbone, {StationSpec::by_count(10), -1}), ArgumentError);
+  CHECK_THROWS_AS(cut(mesh, backbone, {StationSpec::by_count(1), 0.8}), ArgumentError);
   CHECK_THROWS_AS(cut(mesh, backbone, {StationSpec::by_count(5), 0.8, FaceHandle(100000)}),
-                  std::invalid_argument);
+                  ArgumentError);
   const Plane plane = make_plane(Vec3(0, 0, 0), Vec3(1, 0, 0));
   CHECK_THROWS_AS(trace_rib(mesh, plane, Vec3(0, 0, 0), Vec3(0, 0, 0), FaceHandle(), 1),
-                  std::invalid_argument);
-  CHECK_THROWS_AS(make_plane(Vec3(0, 0, 0), Vec3(0, 0, 0)), std::invalid_argument);
+                  ArgumentError);
+  CHECK_THROWS_AS(make_plane(Vec3(0, 0, 0), Vec3(0, 0, 0)), ArgumentError);
   // Far from the seed and with no index: an error, not a global search.
   CHECK_THROWS_AS(trace_rib(mesh, plane, Vec3(0, 0, 5), Vec3(0, 0, 0), FaceHandle(0), 1),
                   GeometryError);
@@ -537,7 +537,7 @@ TEST_CASE("ribs: the face locator and the face scan find the same nearest crossi
   CHECK(hits > 100);
   CHECK_THROWS_AS(index.nearest_crossing(Mesh(), make_plane(Vec3(0, 0, 0), Vec3(1, 0, 0)),
                                          Vec3(0, 0, 0)),
-                  std::invalid_argument);
+                  ArgumentError);
 }
 
 TEST_CASE("ribs: a later rib whose local search fails falls back to the global search") {

@@ -161,10 +161,10 @@ TEST_CASE("snap: errors say which round and which rib") {
   }
   SnapOptions bad;
   bad.tolerance = 0;
-  CHECK_THROWS_AS(snap(shape.mesh, leaving, ribs, bad), std::invalid_argument);
+  CHECK_THROWS_AS(snap(shape.mesh, leaving, ribs, bad), ArgumentError);
   bad = {};
   bad.max_iterations = 0;
-  CHECK_THROWS_AS(snap(shape.mesh, leaving, ribs, bad), std::invalid_argument);
+  CHECK_THROWS_AS(snap(shape.mesh, leaving, ribs, bad), ArgumentError);
 }
 
 TEST_CASE("snap: onto the curved rim of a curved_blend, the stations lie near its middle") {

@@ -251,7 +251,7 @@ TEST_CASE("trajectory: crest on a flat square is an error at the first rib") {
         "1)");
   Crest bad;
   bad.window = -1;
-  CHECK_THROWS_AS(crest_trajectory(ribs, bad), std::invalid_argument);
+  CHECK_THROWS_AS(crest_trajectory(ribs, bad), ArgumentError);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -297,9 +297,9 @@ TEST_CASE("trajectory: offset off a rib names the rib, its range and what fits")
         "offset(-1.6, from = offset(0.5)): rib 0 does not reach u = -1.1 (its u range is [-1, "
         "1], ending at the mesh boundary); offsets in [-1.5, 0.5] fit on every rib: use a "
         "smaller |d|");
-  CHECK_THROWS_AS(offset_trajectory(ribs, {std::nan(""), std::nullopt}), std::invalid_argument);
+  CHECK_THROWS_AS(offset_trajectory(ribs, {std::nan(""), std::nullopt}), ArgumentError);
   CHECK_THROWS_AS(offset_trajectory(ribs, {0.1, Trajectory{{0.0, 0.0}, "short"}}),
-                  std::invalid_argument);
+                  ArgumentError);
 }
 
 TEST_CASE("trajectory: offset on closed ribs never runs off") {
@@ -365,8 +365,8 @@ TEST_CASE("trajectory: orthogonal names the rib it leaves") {
   const Vec3 side(std::sin(M_PI / 6), -std::cos(M_PI / 6), 0);
   for (const Vec3& p : trajectory_points(ribs, inside))
     CHECK(std::abs(OpenMesh::dot(p, side) - 0.5) <= 1e-12);
-  CHECK_THROWS_AS(orthogonal_trajectory(mesh, ribs, {RibSeed{9, 0}}), std::invalid_argument);
-  CHECK_THROWS_AS(orthogonal_trajectory(mesh, ribs, {RibSeed{0, 5.0}}), std::invalid_argument);
+  CHECK_THROWS_AS(orthogonal_trajectory(mesh, ribs, {RibSeed{9, 0}}), ArgumentError);
+  CHECK_THROWS_AS(orthogonal_trajectory(mesh, ribs, {RibSeed{0, 5.0}}), ArgumentError);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -399,7 +399,7 @@ TEST_CASE("trajectory: through names the rib whose plane the curve misses") {
   CHECK(message_of([&] {
           through_trajectory(ribs, {{{-1, 0, 3}, {1, 0, 3}}});
         }).rfind("through: rib 0: the curve meets the rib's plane at (", 0) == 0);
-  CHECK_THROWS_AS(through_trajectory(ribs, {{{0, 0, 0}}}), std::invalid_argument);
+  CHECK_THROWS_AS(through_trajectory(ribs, {{{0, 0, 0}}}), ArgumentError);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -417,5 +417,5 @@ TEST_CASE("trajectory: the dispatch runs the criterion's function") {
         orthogonal_trajectory(shape.mesh, ribs, {RibSeed{3, 0.1}}).u);
   const SurfacePoint on_mesh = trajectory_surface_point(shape.mesh, ribs, crest, 5);
   CHECK((position(shape.mesh, on_mesh) - trajectory_point(ribs, crest, 5)).norm() <= 1e-12);
-  CHECK_THROWS_AS(trajectory_point(ribs, crest, 12), std::invalid_argument);
+  CHECK_THROWS_AS(trajectory_point(ribs, crest, 12), ArgumentError);
 }

@@ -106,7 +106,7 @@ TEST_CASE("untangle: overlaps finds ribs fanning past the centre of a bend") {
   const Ribs parallel = cut_along(mesh, {{-0.5, 0, 0.05}, {0.5, 0, 0.05}}, 10, 0.8);
   CHECK(overlaps(parallel, -0.8, 0.8).empty());
   CHECK_THROWS_AS(overlaps(ribs, std::vector<double>(3, 0.0), std::vector<double>(30, 0.0)),
-                  std::invalid_argument);
+                  ArgumentError);
 }
 
 TEST_CASE("untangle: on a tight curved_blend the untangled ribs do not overlap") {
@@ -209,13 +209,13 @@ TEST_CASE("untangle: a side beyond a rib names the rib, bad arguments are reject
           "smaller |d| or a larger reach");
   }
   options.width = 0;
-  CHECK_THROWS_AS(untangle(mesh, ribs, options), std::invalid_argument);
+  CHECK_THROWS_AS(untangle(mesh, ribs, options), ArgumentError);
   options.width = 0.5;
   options.filter = -1;
-  CHECK_THROWS_AS(untangle(mesh, ribs, options), std::invalid_argument);
+  CHECK_THROWS_AS(untangle(mesh, ribs, options), ArgumentError);
   options.filter = 0;
   options.centre = Trajectory{{0.0}, "short"};
-  CHECK_THROWS_AS(untangle(mesh, ribs, options), std::invalid_argument);
+  CHECK_THROWS_AS(untangle(mesh, ribs, options), ArgumentError);
   // Parallel ribs on a flat square: nothing overlaps, and the re-cut planes are the old ones.
   options.centre.reset();
   const UntangleResult result = untangle(mesh, ribs, options);

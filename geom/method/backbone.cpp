@@ -44,13 +44,13 @@ std::string format_point(const Vec3& p) {
 
 void check_points(const std::vector<Vec3>& points) {
   if (points.size() < 2)
-    throw std::invalid_argument("backbone: needs at least 2 points, got " +
+    throw ArgumentError("through", "backbone: needs at least 2 points, got " +
                                 std::to_string(points.size()));
   double extent = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Vec3& p = points[i];
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-      throw std::invalid_argument(fmt::format("backbone: through[{}] is not finite", i));
+      throw ArgumentError("through", fmt::format("backbone: through[{}] is not finite", i));
     extent = std::max(extent, (p - points.front()).norm());
   }
   // Coincident means closer than rounding relative to the spread of the points (all points equal
@@ -66,9 +66,9 @@ void check_points(const std::vector<Vec3>& points) {
 
 void check_options(const BackboneOptions& options) {
   if (!std::isfinite(options.smoothing) || options.smoothing < 0)
-    throw std::invalid_argument("backbone: smoothing must be finite and >= 0");
+    throw ArgumentError("smoothing", "backbone: smoothing must be finite and >= 0");
   if (options.fit == BackboneFit::interpolate && options.smoothing != 0)
-    throw std::invalid_argument("backbone: smoothing applies to fit = approximate only");
+    throw ArgumentError("smoothing", "backbone: smoothing applies to fit = approximate only");
 }
 
 }  // namespace
@@ -287,7 +287,7 @@ std::vector<Station> adaptive_stations(const Backbone& backbone, const StationSp
   const double max_step = spec.max_step > 0 ? spec.max_step : length / 10;
   const double min_step = spec.min_step > 0 ? spec.min_step : std::min(length / 1000, max_step);
   if (min_step > max_step)
-    throw std::invalid_argument(fmt::format(
+    throw ArgumentError("min_step", fmt::format(
         "stations: adaptive min_step {:.4g} exceeds max_step {:.4g}", min_step, max_step));
   const double angle = spec.angle_degrees * std::numbers::pi / 180.0;
   const CubicSpline3& spline = backbone.spline();
@@ -336,12 +336,12 @@ std::vector<Station> place_stations(const Backbone& backbone, const StationSpec&
   switch (spec.mode) {
     case StationSpec::Mode::count:
       if (spec.count < 2)
-        throw std::invalid_argument(
+        throw ArgumentError("count", 
             fmt::format("stations: count must be at least 2, got {}", spec.count));
       return uniform_stations(backbone, spec.count - 1);
     case StationSpec::Mode::step: {
       if (!(spec.step > 0) || !std::isfinite(spec.step))
-        throw std::invalid_argument(fmt::format("stations: step must be > 0, got {:.4g}", spec.step));
+        throw ArgumentError("step", fmt::format("stations: step must be > 0, got {:.4g}", spec.step));
       const double ratio = backbone.length() / spec.step;
       const auto intervals =
           std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(ratio * (1 - 1e-9))));
@@ -349,14 +349,14 @@ std::vector<Station> place_stations(const Backbone& backbone, const StationSpec&
     }
     case StationSpec::Mode::adaptive:
       if (!(spec.angle_degrees > 0) || !std::isfinite(spec.angle_degrees))
-        throw std::invalid_argument(fmt::format(
+        throw ArgumentError("adaptive", fmt::format(
             "stations: adaptive angle must be > 0 degrees, got {:.4g}", spec.angle_degrees));
       if (!std::isfinite(spec.min_step) || !std::isfinite(spec.max_step) || spec.min_step < 0 ||
           spec.max_step < 0)
-        throw std::invalid_argument("stations: adaptive min_step and max_step must be finite, >= 0");
+        throw ArgumentError("min_step", "stations: adaptive min_step and max_step must be finite, >= 0");
       return adaptive_stations(backbone, spec);
   }
-  throw std::invalid_argument("stations: unknown mode");
+  throw ArgumentError("spec", "stations: unknown mode");
 }
 
 }  // namespace fishbone::geom

@@ -76,7 +76,7 @@ class Backbone {
 // The backbone through (or near) `points`. At least 2 points; 2 points give the straight segment.
 // Throws GeometryError when two consecutive points coincide (naming them: "through[3] coincides
 // with through[2] at (x, y, z)"), or when smoothing collapses the curve to a point;
-// std::invalid_argument for fewer than 2 points, non-finite coordinates, a negative or non-finite
+// ArgumentError for fewer than 2 points, non-finite coordinates, a negative or non-finite
 // smoothing, or smoothing != 0 with fit = interpolate.
 Backbone make_backbone(const std::vector<Vec3>& points, const BackboneOptions& options);
 
@@ -125,7 +125,7 @@ struct StationSpec {
 // Adaptive placement equalises the integral of the density
 //   rho(s) = clamp(curvature(s) / angle, 1 / max_step, 1 / min_step)
 // over the intervals, so each interval turns by <= angle (radians) while no step exceeds
-// max_step. Throws std::invalid_argument for count < 2, step <= 0, angle <= 0, non-finite
+// max_step. Throws ArgumentError for count < 2, step <= 0, angle <= 0, non-finite
 // values, or min_step > max_step.
 std::vector<Station> place_stations(const Backbone& backbone, const StationSpec& spec);
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "geom/mesh/errors.h"
+
 namespace fishbone::geom {
 
 namespace {
@@ -124,7 +126,7 @@ std::optional<FaceLocator::Hit> FaceLocator::nearest_crossing(const Mesh& mesh, 
                                                               const Vec3& point,
                                                               double max_distance) const {
   if (mesh.n_faces() != face_count_)
-    throw std::invalid_argument("face locator: queried with another mesh than it was built from");
+    throw ArgumentError("mesh", "face locator: queried with another mesh than it was built from");
   std::optional<Hit> best;
   double best2 = max_distance * max_distance;
   if (nodes_.empty()) return best;

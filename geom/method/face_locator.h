@@ -43,7 +43,7 @@ class FaceLocator {
 
   // Among the faces the plane crosses (sign rule, geom/method/plane_cut.h), the one whose crossing
   // segment comes nearest to `point`, if that distance is <= max_distance. Ties go to the lower
-  // face index. Throws std::invalid_argument if `mesh` has another face count than the mesh the
+  // face index. Throws ArgumentError if `mesh` has another face count than the mesh the
   // locator was built from.
   std::optional<Hit> nearest_crossing(
       const Mesh& mesh, const Plane& plane, const Vec3& point,

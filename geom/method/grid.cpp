@@ -30,9 +30,9 @@ std::uint64_t finish(std::uint64_t z) {
 void check_counts(const Ribs& ribs, std::size_t samples, std::size_t min_samples,
                   const char* what) {
   const std::size_t n = ribs.ribs.size();
-  if (n < 2) throw std::invalid_argument(fmt::format("{}: needs at least 2 ribs, got {}", what, n));
+  if (n < 2) throw ArgumentError("ribs", fmt::format("{}: needs at least 2 ribs, got {}", what, n));
   if (samples < min_samples)
-    throw std::invalid_argument(
+    throw ArgumentError("samples", 
         fmt::format("{}: needs at least {} samples per rib, got {}", what, min_samples, samples));
 }
 
@@ -40,12 +40,12 @@ void check_trajectory(const Ribs& ribs, std::span<const double> u, const char* n
                       const char* what) {
   const std::size_t n = ribs.ribs.size();
   if (u.size() != n)
-    throw std::invalid_argument(fmt::format(
+    throw ArgumentError(name, fmt::format(
         "{}: trajectory {} has {} values, one per rib is needed ({} ribs)", what, name, u.size(),
         n));
   for (std::size_t i = 0; i < n; ++i)
     if (!std::isfinite(u[i]))
-      throw std::invalid_argument(
+      throw ArgumentError(name, 
           fmt::format("{}: trajectory {} is not finite on rib {}", what, name, i));
 }
 

@@ -94,7 +94,7 @@ double column_u(double a, double b, std::size_t j, std::size_t m);
 //    ribs (untangle(ribs, width = 0.5))": a point of rib i + 1 inside the grid's u range lies
 //    behind rib i's plane, or a point of rib i in front of rib i + 1's plane (DESIGN.md,
 //    "Overlap"; the check is geom/method/untangle.h's overlaps()).
-// Throws std::invalid_argument for fewer than 2 ribs, m < 2, or a trajectory whose size is not
+// Throws ArgumentError for fewer than 2 ribs, m < 2, or a trajectory whose size is not
 // the rib count, or a non-finite u.
 Grid make_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> a,
                std::span<const double> b, const GridOptions& options);
@@ -102,7 +102,7 @@ Grid make_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> a,
 // The ring grid once around every closed rib, column 0 at `start` (one u per rib). Throws
 // GeometryError naming an open rib ("rib 4 is open (it ends at a boundary at u = 1.2): a ring
 // grid needs closed ribs; increase reach to more than half the perimeter"), or overlapping ribs
-// as above; std::invalid_argument as make_grid (m >= 4 here).
+// as above; ArgumentError as make_grid (m >= 4 here).
 Grid make_ring_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> start,
                     const GridOptions& options);
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "geom/mesh/errors.h"
+
 namespace fishbone::geom {
 
 namespace {
@@ -16,7 +18,7 @@ bool finite(const Vec3& v) {
 Plane make_plane(const Vec3& point, const Vec3& normal) {
   const double length = normal.norm();
   if (!finite(point) || !finite(normal) || !(length > 0))
-    throw std::invalid_argument("plane: needs a finite point and a non-zero finite normal");
+    throw ArgumentError("normal", "plane: needs a finite point and a non-zero finite normal");
   return Plane{point, normal / length};
 }
 

@@ -31,7 +31,7 @@ struct Plane {
 };
 
 // The plane through `point` with normal direction `normal` (normalised here). Throws
-// std::invalid_argument for a zero or non-finite normal or a non-finite point.
+// ArgumentError for a zero or non-finite normal or a non-finite point.
 Plane make_plane(const Vec3& point, const Vec3& normal);
 
 // Whether the plane crosses the edge / the face under the sign rule.

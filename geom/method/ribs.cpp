@@ -549,13 +549,13 @@ Rib trace_one(const Mesh& mesh, const Plane& plane, const Vec3& station, const V
 
 void check_reach(double reach) {
   if (!(reach > 0) || !std::isfinite(reach))
-    throw std::invalid_argument(fmt::format("rib: reach must be > 0, got {:.4g}", reach));
+    throw ArgumentError("reach", fmt::format("rib: reach must be > 0, got {:.4g}", reach));
 }
 
 void check_face(const Mesh& mesh, FaceHandle face, const char* what) {
   if (!face.is_valid()) return;
   if (face.idx() >= static_cast<int>(mesh.n_faces()) || mesh.status(face).deleted())
-    throw std::invalid_argument(fmt::format("{}: face {} is not a face of the mesh (it has {} faces)",
+    throw ArgumentError("seed", fmt::format("{}: face {} is not a face of the mesh (it has {} faces)",
                                             what, face.idx(), mesh.n_faces()));
 }
 
@@ -614,7 +614,7 @@ Ribs cut(const Mesh& mesh, const FaceLocator& locator, const Backbone& backbone,
 
 Rib trace_rib(const Mesh& mesh, const Plane& plane, const Vec3& station,
               const Vec3& u_direction_hint, FaceHandle seed, double reach) {
-  if (!seed.is_valid()) throw std::invalid_argument("rib: needs a seed face (or a face locator)");
+  if (!seed.is_valid()) throw ArgumentError("seed", "rib: needs a seed face (or a face locator)");
   GlobalSearch none(mesh, nullptr, false);
   return trace_with(mesh, none, plane, station, u_direction_hint, seed, reach);
 }
@@ -643,7 +643,7 @@ double Rib::normalize(double u) const {
     return result < u_max() ? result : u_min();
   }
   if (!contains(u))
-    throw std::out_of_range(fmt::format("rib: u = {:.6g} lies outside the rib's range [{:.6g}, {:.6g}]",
+    throw ArgumentError("u", fmt::format("rib: u = {:.6g} lies outside the rib's range [{:.6g}, {:.6g}]",
                                         u, u_min(), u_max()));
   return std::clamp(u, u_min(), u_max());
 }

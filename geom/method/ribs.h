@@ -103,7 +103,7 @@ struct Rib {
   // always for a closed one.
   bool contains(double u) const;
   // u mapped onto the rib: wrapped into [u_min, u_max) for a closed rib, clamped by the slack of
-  // `contains` for an open one. Throws std::out_of_range for an open rib that does not contain u.
+  // `contains` for an open one. Throws ArgumentError for an open rib that does not contain u.
   double normalize(double u) const;
   // The segment holding u: the last k with points[k].u <= u, at most the last segment. Throws
   // like normalize.
@@ -137,7 +137,7 @@ struct CutOptions {
 // Stations along the backbone and one rib per station, cut by the plane through the station
 // orthogonal to the backbone tangent. Throws GeometryError when the mesh has no faces or a rib
 // cannot be found ("station 17 (t = 0.28, at (1.2, 0.9, 0.95)): the cutting plane meets no
-// surface within reach 0.8 of the station; ..."); std::invalid_argument for reach <= 0, an
+// surface within reach 0.8 of the station; ..."); ArgumentError for reach <= 0, an
 // invalid seed handle or an invalid StationSpec (see place_stations).
 Ribs cut(const Mesh& mesh, const Backbone& backbone, const CutOptions& options);
 // The same with a prebuilt index of `mesh` for the global search (never scans the faces).
@@ -148,7 +148,7 @@ Ribs cut(const Mesh& mesh, const FaceLocator& locator, const Backbone& backbone,
 // crossing nearest `station` found by the local search from `seed` (see Seeding), oriented by
 // `u_direction_hint` (zero vector: plane.normal x N at the origin), out to `reach`. The plane's
 // normal need not be unit. Throws GeometryError when no crossing lies within `reach` of the
-// station near the seed; std::invalid_argument for reach <= 0, an invalid seed or plane.
+// station near the seed; ArgumentError for reach <= 0, an invalid seed or plane.
 Rib trace_rib(const Mesh& mesh, const Plane& plane, const Vec3& station,
               const Vec3& u_direction_hint, FaceHandle seed, double reach);
 // The same, falling back to `locator` when the local search finds nothing; `seed` may then be

@@ -34,7 +34,7 @@ struct SmoothOptions {
 
 // The grid smoothed along its trajectories. `mesh` and `ribs` must be those the grid was made
 // from. Throws GeometryError when they are not (another rib count or plane, another mesh
-// identity); std::invalid_argument for a weight outside (0, 1].
+// identity); ArgumentError for a weight outside (0, 1].
 Grid smooth(const Mesh& mesh, const Ribs& ribs, const Grid& grid, const SmoothOptions& options);
 
 }  // namespace fishbone::geom

@@ -16,14 +16,14 @@ namespace {
 
 void check_options(const Ribs& ribs, const SnapOptions& options) {
   if (!(options.tolerance > 0) || !std::isfinite(options.tolerance))
-    throw std::invalid_argument(
+    throw ArgumentError("tolerance", 
         fmt::format("snap: tolerance must be > 0, got {:.4g}", options.tolerance));
-  if (options.max_iterations == 0) throw std::invalid_argument("snap: max_iterations must be >= 1");
+  if (options.max_iterations == 0) throw ArgumentError("max_iterations", "snap: max_iterations must be >= 1");
   if (ribs.ribs.size() != ribs.stations.size())
-    throw std::invalid_argument(
+    throw ArgumentError("ribs", 
         fmt::format("snap: {} ribs for {} stations", ribs.ribs.size(), ribs.stations.size()));
   if (ribs.ribs.size() < 2)
-    throw std::invalid_argument("snap: needs at least 2 ribs to fit a backbone through");
+    throw ArgumentError("ribs", "snap: needs at least 2 ribs to fit a backbone through");
 }
 
 // The largest distance between the two backbones at the stations of `next`, both evaluated at

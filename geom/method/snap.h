@@ -56,7 +56,7 @@ struct SnapResult {
 // from the previous cut's first origin face. Throws GeometryError from the crest ("snap (round 2):
 // crest: rib 12: no bend within ..."), from a re-cut, or when the crest points of two
 // consecutive ribs coincide ("snap (round 1): the crest points of ribs 4 and 5 coincide ...");
-// std::invalid_argument for a tolerance <= 0, max_iterations == 0, ribs whose count differs from
+// ArgumentError for a tolerance <= 0, max_iterations == 0, ribs whose count differs from
 // their stations, or fewer than 2 ribs.
 SnapResult snap(const Mesh& mesh, const Backbone& backbone, const Ribs& ribs,
                 const SnapOptions& options);

@@ -6,17 +6,19 @@
 #include <stdexcept>
 #include <string>
 
+#include "geom/mesh/errors.h"
+
 namespace fishbone::geom {
 
 namespace {
 
 void check_knots(const std::vector<double>& knots, std::size_t values) {
-  if (knots.size() < 2) throw std::invalid_argument("cubic spline: needs at least 2 knots");
+  if (knots.size() < 2) throw ArgumentError("knots", "cubic spline: needs at least 2 knots");
   if (values != knots.size())
-    throw std::invalid_argument("cubic spline: needs one value per knot");
+    throw ArgumentError("values", "cubic spline: needs one value per knot");
   for (std::size_t i = 0; i + 1 < knots.size(); ++i)
     if (!(knots[i] < knots[i + 1]))
-      throw std::invalid_argument("cubic spline: knots must increase strictly (knot " +
+      throw ArgumentError("knots", "cubic spline: knots must increase strictly (knot " +
                                   std::to_string(i + 1) + ")");
 }
 
@@ -27,7 +29,7 @@ CubicSpline3::CubicSpline3(std::vector<double> knots, std::vector<Vec3> values,
     : knots_(std::move(knots)), values_(std::move(values)) {
   check_knots(knots_, values_.size());
   if (second_derivatives.size() != knots_.size())
-    throw std::invalid_argument("cubic spline: needs one second derivative per knot");
+    throw ArgumentError("second_derivatives", "cubic spline: needs one second derivative per knot");
   const std::size_t intervals = knots_.size() - 1;
   slope_.resize(intervals);
   half_curvature_.resize(intervals);
@@ -80,7 +82,7 @@ CubicSpline3 natural_smoothing_spline(const std::vector<double>& knots,
                                       const std::vector<Vec3>& points, double lambda) {
   check_knots(knots, points.size());
   if (!(lambda >= 0) || !std::isfinite(lambda))
-    throw std::invalid_argument("smoothing spline: the weight must be finite and >= 0");
+    throw ArgumentError("weight", "smoothing spline: the weight must be finite and >= 0");
   const std::size_t n = knots.size();
   std::vector<Vec3> second(n, Vec3(0, 0, 0));
   if (n == 2) return CubicSpline3(knots, points, second);  // a straight segment: nothing to smooth
@@ -116,7 +118,7 @@ CubicSpline3 natural_smoothing_spline(const std::vector<double>& knots,
   const Sparse system = Sparse(r + lambda * Sparse(q.transpose() * q));
   Eigen::SimplicialLDLT<Sparse> solver(system);
   if (solver.info() != Eigen::Success)
-    throw std::invalid_argument("smoothing spline: the knot spacing is degenerate");
+    throw ArgumentError("knots", "smoothing spline: the knot spacing is degenerate");
   const Eigen::MatrixXd rhs = q.transpose() * y;
   const Eigen::MatrixXd gamma = solver.solve(rhs);
   const Eigen::MatrixXd fitted = lambda == 0 ? y : Eigen::MatrixXd(y - lambda * (q * gamma));

@@ -21,7 +21,7 @@ class CubicSpline3 {
  public:
   // The natural spline with `values` at `knots` and `second_derivatives` there (the end ones must
   // be zero for a natural spline; any values give a C2 spline). Preconditions: at least 2 knots,
-  // strictly increasing, sizes equal. Throws std::invalid_argument otherwise.
+  // strictly increasing, sizes equal. Throws ArgumentError otherwise.
   CubicSpline3(std::vector<double> knots, std::vector<Vec3> values,
                const std::vector<Vec3>& second_derivatives);
 
@@ -57,7 +57,7 @@ class CubicSpline3 {
 // (R + lambda Q^T Q) gamma = Q^T p, values = p - lambda Q gamma (Green & Silverman 1994, 2.3),
 // with Eigen's sparse LDL^T (the matrix is pentadiagonal, symmetric positive definite).
 // Preconditions: knots strictly increasing, at least 2, one point per knot, lambda >= 0 and
-// finite. Throws std::invalid_argument otherwise.
+// finite. Throws ArgumentError otherwise.
 CubicSpline3 natural_smoothing_spline(const std::vector<double>& knots,
                                       const std::vector<Vec3>& points, double lambda);
 

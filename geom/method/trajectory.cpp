@@ -27,7 +27,7 @@ const char* end_reason(RibEnd end) {
 
 void check_rib_count(const Ribs& ribs, const Trajectory& trajectory, const char* what) {
   if (trajectory.u.size() != ribs.ribs.size())
-    throw std::invalid_argument(fmt::format("{}: the trajectory has {} values for {} ribs", what,
+    throw ArgumentError("trajectory", fmt::format("{}: the trajectory has {} values for {} ribs", what,
                                             trajectory.u.size(), ribs.ribs.size()));
 }
 
@@ -101,16 +101,16 @@ RibLocation project_seed(const Ribs& ribs, const Vec3& p) {
 RibLocation seed_location(const Ribs& ribs, const std::variant<Vec3, RibSeed>& seed) {
   if (const Vec3* point = std::get_if<Vec3>(&seed)) {
     if (!std::isfinite((*point)[0]) || !std::isfinite((*point)[1]) || !std::isfinite((*point)[2]))
-      throw std::invalid_argument("orthogonal: the seed point must be finite");
+      throw ArgumentError("seed", "orthogonal: the seed point must be finite");
     return project_seed(ribs, *point);
   }
   const RibSeed& given = std::get<RibSeed>(seed);
   if (given.rib >= ribs.ribs.size())
-    throw std::invalid_argument(fmt::format(
+    throw ArgumentError("seed", fmt::format(
         "orthogonal: seed rib {} does not exist (there are {} ribs)", given.rib, ribs.ribs.size()));
   const Rib& rib = ribs.ribs[given.rib];
   if (!std::isfinite(given.u) || !rib.contains(given.u))
-    throw std::invalid_argument(fmt::format(
+    throw ArgumentError("seed", fmt::format(
         "orthogonal: seed u = {:.4g} is not on rib {} (its u range is [{:.4g}, {:.4g}])", given.u,
         given.rib, rib.u_min(), rib.u_max()));
   return {given.rib, given.u};
@@ -502,7 +502,7 @@ std::optional<Vec3> plane_crossing(const Backbone& curve, const CurveSamples& sa
 Vec3 trajectory_point(const Ribs& ribs, const Trajectory& trajectory, std::size_t i) {
   check_rib_count(ribs, trajectory, "trajectory_point");
   if (i >= ribs.ribs.size())
-    throw std::invalid_argument(fmt::format(
+    throw ArgumentError("i", fmt::format(
         "trajectory_point: rib {} does not exist (there are {} ribs)", i, ribs.ribs.size()));
   return ribs.ribs[i].position_at(trajectory.u[i]);
 }
@@ -520,7 +520,7 @@ SurfacePoint trajectory_surface_point(const Mesh& mesh, const Ribs& ribs,
                                       const Trajectory& trajectory, std::size_t i) {
   check_rib_count(ribs, trajectory, "trajectory_surface_point");
   if (i >= ribs.ribs.size())
-    throw std::invalid_argument(
+    throw ArgumentError("i", 
         fmt::format("trajectory_surface_point: rib {} does not exist (there are {} ribs)", i,
                     ribs.ribs.size()));
   return surface_point_at(mesh, ribs.ribs[i], trajectory.u[i]);
@@ -528,7 +528,7 @@ SurfacePoint trajectory_surface_point(const Mesh& mesh, const Ribs& ribs,
 
 Trajectory offset_trajectory(const Ribs& ribs, const Offset& offset) {
   if (!std::isfinite(offset.distance))
-    throw std::invalid_argument("offset: the distance must be finite");
+    throw ArgumentError("distance", "offset: the distance must be finite");
   if (offset.from) check_rib_count(ribs, *offset.from, "offset");
   const std::size_t n = ribs.ribs.size();
   const std::vector<double> base = offset.from ? offset.from->u : std::vector<double>(n, 0.0);
@@ -543,7 +543,7 @@ Trajectory offset_trajectory(const Ribs& ribs, const Offset& offset) {
 }
 
 Trajectory orthogonal_trajectory(const Mesh& mesh, const Ribs& ribs, const Orthogonal& orthogonal) {
-  if (ribs.ribs.empty()) throw std::invalid_argument("orthogonal: there are no ribs");
+  if (ribs.ribs.empty()) throw ArgumentError("ribs", "orthogonal: there are no ribs");
   const RibLocation seed = seed_location(ribs, orthogonal.seed);
   Trajectory trajectory;
   trajectory.criterion = "orthogonal";
@@ -558,13 +558,13 @@ Trajectory orthogonal_trajectory(const Mesh& mesh, const Ribs& ribs, const Ortho
 
 Trajectory crest_trajectory(const Ribs& ribs, const Crest& crest) {
   if (!std::isfinite(crest.window) || crest.window < 0)
-    throw std::invalid_argument(
+    throw ArgumentError("window", 
         fmt::format("crest: the window must be >= 0 (0: the default), got {:.4g}", crest.window));
   if (!std::isfinite(crest.min_turning_degrees) || crest.min_turning_degrees < 0)
-    throw std::invalid_argument(fmt::format("crest: min_turning must be >= 0 degrees, got {:.4g}",
+    throw ArgumentError("min_turning", fmt::format("crest: min_turning must be >= 0 degrees, got {:.4g}",
                                             crest.min_turning_degrees));
   if (crest.spread && (!std::isfinite(*crest.spread) || *crest.spread < 0))
-    throw std::invalid_argument(
+    throw ArgumentError("spread", 
         fmt::format("crest: spread must be >= 0, got {:.4g}", *crest.spread));
   const double half_width = crest.window > 0 ? crest.window : default_crest_window * ribs.reach;
   Trajectory trajectory;
@@ -580,7 +580,7 @@ Trajectory crest_trajectory(const Ribs& ribs, const Crest& crest) {
 
 Trajectory through_trajectory(const Ribs& ribs, const Through& through) {
   if (through.points.size() < 2)
-    throw std::invalid_argument(
+    throw ArgumentError("points", 
         fmt::format("through: needs at least 2 points (got {})", through.points.size()));
   const Backbone curve = make_backbone(through.points, BackboneOptions{});
   const CurveSamples samples = sample_curve(curve, through.points.size());

@@ -21,7 +21,7 @@
 //    projected onto the rib (the paper's "interpolate a given set of points by a smooth curve").
 //
 // Every criterion that cannot continue throws GeometryError naming the rib and saying why and
-// what would work; arguments out of range throw std::invalid_argument.
+// what would work; arguments out of range throw ArgumentError.
 //
 // Closed ribs: u values are stored as computed (not wrapped), so u differences stay arc lengths;
 // Rib::position_at and friends wrap.
@@ -46,8 +46,8 @@ struct Trajectory {
   std::string criterion;
 };
 
-// The 3D point of the trajectory on rib i (Rib::position_at). Throws std::invalid_argument when
-// the trajectory has another rib count than `ribs` or i is out of range; std::out_of_range
+// The 3D point of the trajectory on rib i (Rib::position_at). Throws ArgumentError when
+// the trajectory has another rib count than `ribs` or i is out of range; ArgumentError
 // (Rib::normalize) when u[i] is not on the rib.
 Vec3 trajectory_point(const Ribs& ribs, const Trajectory& trajectory, std::size_t i);
 // All of them, in rib order.
@@ -101,14 +101,14 @@ using Criterion = std::variant<Offset, Orthogonal, Crest, Through>;
 // u_i ("offset(1): rib 0 does not reach u = 1 (its u range is [-0.8, 0.8], ending at the
 // reach); offsets in [-0.8, 0.8] fit on every rib: use a smaller |d| or a larger reach"; at a
 // mesh boundary without the advice of a larger reach);
-// std::invalid_argument for a non-finite d or a `from` with another rib count.
+// ArgumentError for a non-finite d or a `from` with another rib count.
 Trajectory offset_trajectory(const Ribs& ribs, const Offset& offset);
 
 // orthogonal: see above. The surface normal at a rib point is the normal of the face of the
 // segment holding u (Rib::segment_at). Throws GeometryError naming the rib where the step
 // cannot continue: the direction runs parallel to the next plane, the step meets the next plane
 // farther than the reach from that rib, or beyond the end of an open rib;
-// std::invalid_argument for a RibSeed outside the ribs (or u not on its rib), a non-finite seed.
+// ArgumentError for a RibSeed outside the ribs (or u not on its rib), a non-finite seed.
 Trajectory orthogonal_trajectory(const Mesh& mesh, const Ribs& ribs, const Orthogonal& orthogonal);
 
 // crest: on rib i, the window is [c - w, c + w] clipped to an open rib (wrapping on a closed
@@ -121,7 +121,7 @@ Trajectory orthogonal_trajectory(const Mesh& mesh, const Ribs& ribs, const Ortho
 // T = sum theta_k. A corner alone (a crease that is a line of mesh edges, flat rounding noise
 // aside) gives G = T / 2 exactly at the corner for any spread: the crest is the crease point.
 // Throws GeometryError when |T| < min_turning ("crest: rib 12: no bend within the search window
-// u in [-0.4, 0.4]; the backbone is not near a feature there (...)"); std::invalid_argument for
+// u in [-0.4, 0.4]; the backbone is not near a feature there (...)"); ArgumentError for
 // a negative or non-finite window, min_turning or spread.
 // Several features in one window (a CAD edge with another edge a narrow face away): the
 // window's corners are split into bends at planar stretches (corners turning by less than
@@ -137,7 +137,7 @@ Trajectory crest_trajectory(const Ribs& ribs, const Crest& crest);
 // through: see above. On rib i, the root of f(s) = plane_i.signed_distance(curve(s)) nearest
 // the station (roots bracketed on a fine sampling of the curve, refined by bisection), projected
 // with Rib::nearest_u. Throws GeometryError when the curve does not meet a rib's plane, or meets
-// it farther than the reach from the rib (naming the rib); std::invalid_argument for fewer than
+// it farther than the reach from the rib (naming the rib); ArgumentError for fewer than
 // 2 points; make_backbone's errors for coincident consecutive points.
 Trajectory through_trajectory(const Ribs& ribs, const Through& through);
 

@@ -41,7 +41,7 @@ Plane oriented(Plane plane, const Vec3& forward) {
 void check_finite(std::span<const double> values, const char* what) {
   for (const double value : values)
     if (!std::isfinite(value))
-      throw std::invalid_argument(fmt::format("overlaps: {} holds a non-finite u", what));
+      throw ArgumentError(what, fmt::format("overlaps: {} holds a non-finite u", what));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -128,7 +128,7 @@ std::pair<double, double> side_range(const Rib& rib, const Vec3& low, const Vec3
 std::vector<RibOverlap> overlaps(const Ribs& ribs, std::span<const double> u_low,
                                  std::span<const double> u_high) {
   if (u_low.size() != ribs.ribs.size() || u_high.size() != ribs.ribs.size())
-    throw std::invalid_argument(fmt::format("overlaps: {} and {} u values for {} ribs",
+    throw ArgumentError("u_low", fmt::format("overlaps: {} and {} u values for {} ribs",
                                             u_low.size(), u_high.size(), ribs.ribs.size()));
   check_finite(u_low, "u_low");
   check_finite(u_high, "u_high");
@@ -157,15 +157,15 @@ std::vector<RibOverlap> overlaps(const Ribs& ribs, double u_min, double u_max) {
 
 UntangleResult untangle(const Mesh& mesh, const Ribs& ribs, const UntangleOptions& options) {
   if (!(options.width > 0) || !std::isfinite(options.width))
-    throw std::invalid_argument(
+    throw ArgumentError("width", 
         fmt::format("untangle: width must be > 0, got {:.4g}", options.width));
   if (!(options.filter >= 0) || !std::isfinite(options.filter))
-    throw std::invalid_argument(
+    throw ArgumentError("filter", 
         fmt::format("untangle: filter must be >= 0 (0: the default), got {:.4g}", options.filter));
   const std::size_t n = ribs.ribs.size();
-  if (n < 2) throw std::invalid_argument("untangle: needs at least 2 ribs");
+  if (n < 2) throw ArgumentError("ribs", "untangle: needs at least 2 ribs");
   if (options.centre && options.centre->u.size() != n)
-    throw std::invalid_argument(fmt::format(
+    throw ArgumentError("centre", fmt::format(
         "untangle: the centre trajectory has {} values for {} ribs", options.centre->u.size(), n));
   const Trajectory low = side_trajectory(ribs, options.centre, -options.width, options.width);
   const Trajectory high = side_trajectory(ribs, options.centre, options.width, options.width);

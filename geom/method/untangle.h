@@ -31,8 +31,8 @@ struct RibOverlap {
 // rib i (either order; unwrapped on a closed rib, at most one perimeter long). The check is exact
 // for the polylines: a segment's distance to a plane is linear, so its rib points and the range
 // ends decide. A point counts as beyond when it is more than 1e-12 x reach beyond the plane.
-// Throws std::invalid_argument when the spans' sizes differ from the rib count or a u is not
-// finite; std::out_of_range (Rib::normalize) when a range end is not on an open rib.
+// Throws ArgumentError when the spans' sizes differ from the rib count or a u is not
+// finite; ArgumentError (Rib::normalize) when a range end is not on an open rib.
 std::vector<RibOverlap> overlaps(const Ribs& ribs, std::span<const double> u_low,
                                  std::span<const double> u_high);
 // The same u range [u_min, u_max] on every rib (the grid's range around the backbone).

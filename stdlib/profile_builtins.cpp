@@ -229,7 +229,7 @@ void add_reshape(lang::BuiltinModule& module) {
         std::vector<geom::Profile> profiles;
         try {
           for (double t : grid->grid().t) profiles.push_back(resolve(context, *profile, t));
-        } catch (const std::invalid_argument& error) {
+        } catch (const geom::ArgumentError& error) {
           args.fail("profile", error.what());
         }
         geom::ReshapeOptions options;

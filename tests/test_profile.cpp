@@ -375,8 +375,8 @@ TEST_CASE("profile: three_arc errors name the largest radius or the angle limit"
       solve_profile(three_arc(0.5, 1.01 * r2, 30), problem),
       Catch::Contains("the largest r2 that fits with this r1 is " + fmt::format("{:.6g}", r2)));
   CHECK_THROWS_AS(max_three_arc_r1(problem, 100, 30), GeometryError);
-  CHECK_THROWS_AS(three_arc(-1, 0.5, 30), std::invalid_argument);
-  CHECK_THROWS_AS(three_arc(1, 0.5, 180), std::invalid_argument);
+  CHECK_THROWS_AS(three_arc(-1, 0.5, 30), ArgumentError);
+  CHECK_THROWS_AS(three_arc(1, 0.5, 180), ArgumentError);
 }
 
 TEST_CASE("profile: chamfer cuts the corner with the requested width, symmetric about X") {
@@ -512,11 +512,11 @@ TEST_CASE("profile: malformed specs and failed solves give clear errors") {
                     Catch::Contains("radius must be >= 0"));
   CHECK_THROWS_WITH(make_profile({line_element(), line_element(), line_element()}),
                     Catch::Contains("needs a free turn angle"));
-  CHECK_THROWS_AS(fillet(-1), std::invalid_argument);
-  CHECK_THROWS_AS(chamfer(std::nan("")), std::invalid_argument);
+  CHECK_THROWS_AS(fillet(-1), ArgumentError);
+  CHECK_THROWS_AS(chamfer(std::nan("")), ArgumentError);
   HermiteProblem bent{Vec2(0, 0), Vec2(1, 0), Vec2(1.3, 1), Vec2(0, 1)};
   HermiteProblem not_unit{Vec2(0, 0), Vec2(2, 0), Vec2(1, 1), Vec2(0, 1)};
-  CHECK_THROWS_AS(solve_profile(fillet(0.1), not_unit), std::invalid_argument);
+  CHECK_THROWS_AS(solve_profile(fillet(0.1), not_unit), ArgumentError);
   // No convergence allowed: the solver says so.
   Profile two_arcs = make_profile(
       {line_element(0.2), arc_element(0.3), line_element(), arc_element(0.3), line_element(0.2)});
@@ -578,7 +578,7 @@ TEST_CASE("profile: allocation rules for corners, zero-length and too few sample
   SampleAllocation allocation = allocate_samples(ribs, 8);
   CHECK(allocation.intervals == std::vector<int>{5, 0, 2});
   CHECK_THROWS_WITH(allocate_samples(ribs, 2), Catch::Contains("use at least 3 samples"));
-  CHECK_THROWS_AS(allocate_samples(std::vector<ProfileSolution>{}, 5), std::invalid_argument);
+  CHECK_THROWS_AS(allocate_samples(std::vector<ProfileSolution>{}, 5), ArgumentError);
   CHECK(allocate_samples_for_lengths(std::vector<double>{1, 0, 1}, 5).intervals ==
         std::vector<int>{2, 0, 2});
   CHECK(allocate_samples_for_lengths(std::vector<double>{10, 0.01, 10}, 6).intervals ==
@@ -596,7 +596,7 @@ TEST_CASE("profile: allocation rules for corners, zero-length and too few sample
   CHECK(points.size() == 12);
   CHECK(points[0] == points[static_cast<std::size_t>(both.intervals[0])]);
   // Another element count than the allocation's is refused.
-  CHECK_THROWS_AS(sample_profile(solve_profile(chamfer(0.1), roomy), both), std::invalid_argument);
+  CHECK_THROWS_AS(sample_profile(solve_profile(chamfer(0.1), roomy), both), ArgumentError);
 }
 
 TEST_CASE("profile: 3D <-> 2D rib plane mapping round trips") {
@@ -642,5 +642,5 @@ TEST_CASE("profile: 3D <-> 2D rib plane mapping round trips") {
   CHECK_THROWS_AS(
       hermite_problem(plane, Vec3(1, 2, 3), Vec3(1, 0, 0), Vec3(4, 4, 5), Vec3(0, 0, 1)),
       GeometryError);
-  CHECK_THROWS_AS(rib_plane(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0)), std::invalid_argument);
+  CHECK_THROWS_AS(rib_plane(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0)), ArgumentError);
 }

@@ -588,16 +588,16 @@ TEST_CASE("reshape: other errors say what would work") {
   SECTION("profiles of different structures, wrong sizes") {
     std::vector<Profile> profiles(s.grid.rib_count, fillet(0.1));
     profiles[4] = chamfer(0.1);
-    CHECK_THROWS_AS(reshape(s.mesh, s.ribs, s.grid, s.a, s.b, profiles), std::invalid_argument);
+    CHECK_THROWS_AS(reshape(s.mesh, s.ribs, s.grid, s.a, s.b, profiles), ArgumentError);
     profiles.pop_back();
-    CHECK_THROWS_AS(reshape(s.mesh, s.ribs, s.grid, s.a, s.b, profiles), std::invalid_argument);
+    CHECK_THROWS_AS(reshape(s.mesh, s.ribs, s.grid, s.a, s.b, profiles), ArgumentError);
     const std::vector<double> short_a(3, 0.0);
     CHECK_THROWS_AS(reshape(s.mesh, s.ribs, s.grid, short_a, s.b, fillet(0.1)),
-                    std::invalid_argument);
+                    ArgumentError);
     ReshapeOptions negative;
     negative.tangent_length = -1;
     CHECK_THROWS_AS(reshape(s.mesh, s.ribs, s.grid, s.a, s.b, fillet(0.1), negative),
-                    std::invalid_argument);
+                    ArgumentError);
   }
   SECTION("a mesh that is not the grid's source") {
     const Mesh moved = mirrored(s.mesh);

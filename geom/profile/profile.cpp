@@ -31,7 +31,7 @@ bool unit(const Vec3& v) {
 
 RibPlane rib_plane(const Vec3& origin, const Vec3& axis_u, const Vec3& axis_v) {
   if (!unit(axis_u) || !unit(axis_v) || std::abs(axis_u.dot(axis_v)) > 1e-9) {
-    throw std::invalid_argument("rib plane: the two in-plane axes must be unit and orthogonal");
+    throw ArgumentError("axis_u", "rib plane: the two in-plane axes must be unit and orthogonal");
   }
   return RibPlane{origin, axis_u, axis_v};
 }
@@ -39,13 +39,13 @@ RibPlane rib_plane(const Vec3& origin, const Vec3& axis_u, const Vec3& axis_v) {
 RibPlane rib_plane_from_normal(const Vec3& origin, const Vec3& normal, const Vec3& in_plane_hint) {
   double length = normal.norm();
   if (!(length > 0) || !std::isfinite(length)) {
-    throw std::invalid_argument("rib plane: the normal must be a non-zero finite vector");
+    throw ArgumentError("normal", "rib plane: the normal must be a non-zero finite vector");
   }
   Vec3 n = normal / length;
   Vec3 u = in_plane_hint - in_plane_hint.dot(n) * n;
   double u_length = u.norm();
   if (!(u_length > 1e-9 * in_plane_hint.norm())) {
-    throw std::invalid_argument("rib plane: the in-plane hint is (nearly) parallel to the normal");
+    throw ArgumentError("in_plane_hint", "rib plane: the in-plane hint is (nearly) parallel to the normal");
   }
   u /= u_length;
   return RibPlane{origin, u, OpenMesh::cross(n, u)};
@@ -176,7 +176,7 @@ class LayoutBuilder {
   UnknownLayout finish() {
     std::size_t count = layout_.kinds.size();
     if (count != 3) {
-      throw std::invalid_argument(fmt::format(
+      throw ArgumentError("elements", fmt::format(
           "{}: a profile needs exactly 3 free parameters (the Hermite conditions are 3 equations: "
           "end point x, y and end direction), this one has {}",
           profile_.name, count));
@@ -184,7 +184,7 @@ class LayoutBuilder {
     bool has_turn = false;
     for (UnknownKind kind : layout_.kinds) has_turn = has_turn || kind == UnknownKind::turn;
     if (!has_turn) {
-      throw std::invalid_argument(fmt::format(
+      throw ArgumentError("elements", fmt::format(
           "{}: a profile needs a free turn angle, or it cannot follow the corner's turning",
           profile_.name));
     }
@@ -203,7 +203,7 @@ class LayoutBuilder {
 
   [[noreturn]] void fail(std::size_t element, const std::string& message) const {
     const ElementSpec& spec = profile_.elements[element];
-    throw std::invalid_argument(fmt::format("{}: element {} ({}): {}", profile_.name, element + 1,
+    throw ArgumentError("elements", fmt::format("{}: element {} ({}): {}", profile_.name, element + 1,
                                             spec.kind == ElementKind::line ? "line" : "arc",
                                             message));
   }
@@ -217,7 +217,7 @@ class LayoutBuilder {
 
 UnknownLayout layout_unknowns(const Profile& profile) {
   if (profile.elements.empty()) {
-    throw std::invalid_argument(profile.name + ": a profile needs at least one element");
+    throw ArgumentError("elements", profile.name + ": a profile needs at least one element");
   }
   LayoutBuilder builder(profile);
   for (std::size_t i = 0; i < profile.elements.size(); ++i) {
@@ -243,9 +243,9 @@ Profile make_profile(std::vector<ElementSpec> elements, std::string name) {
 
 namespace {
 
-void check_non_negative(double value, const char* what) {
+void check_non_negative(double value, const char* parameter, const char* what) {
   if (!std::isfinite(value) || value < 0) {
-    throw std::invalid_argument(
+    throw ArgumentError(parameter, 
         fmt::format("{} must be a finite number >= 0 (got {})", what, number(value)));
   }
 }
@@ -253,7 +253,7 @@ void check_non_negative(double value, const char* what) {
 }  // namespace
 
 Profile fillet(double radius) {
-  check_non_negative(radius, "fillet radius");
+  check_non_negative(radius, "radius", "fillet radius");
   return make_profile({line_element(), arc_element(radius), line_element()}, "fillet");
 }
 
@@ -262,7 +262,7 @@ Profile sharp() {
 }
 
 Profile chamfer(double width) {
-  check_non_negative(width, "chamfer width");
+  check_non_negative(width, "width", "chamfer width");
   Parameter side = Parameter::free("corner");
   return make_profile({line_element(), arc_element(Parameter::fixed(0), side), line_element(width),
                        arc_element(Parameter::fixed(0), side), line_element()},
@@ -270,10 +270,10 @@ Profile chamfer(double width) {
 }
 
 Profile three_arc(double r1, double r2, double angle_degrees) {
-  check_non_negative(r1, "three_arc r1");
-  check_non_negative(r2, "three_arc r2");
+  check_non_negative(r1, "r1", "three_arc r1");
+  check_non_negative(r2, "r2", "three_arc r2");
   if (!(angle_degrees >= 0 && angle_degrees < 180)) {
-    throw std::invalid_argument(fmt::format(
+    throw ArgumentError("angle_degrees", fmt::format(
         "three_arc opening angle must be in [0, 180) degrees (got {})", number(angle_degrees)));
   }
   Parameter side = Parameter::free("side");

@@ -24,7 +24,7 @@
 // way the corner turns (so one spec serves convex and concave ribs); solved turns are signed in
 // the plane (+ counter-clockwise).
 //
-// Errors: std::invalid_argument for a malformed spec or problem (negative radius, not exactly
+// Errors: ArgumentError for a malformed spec or problem (negative radius, not exactly
 // three free parameters, non-unit directions, too few samples); GeometryError when the geometry
 // of a rib does not admit the profile (the message says why and, for fillet, chamfer and
 // three_arc, the largest value that fits that rib).
@@ -53,11 +53,11 @@ struct RibPlane {
   Vec3 axis_v{0, 1, 0};
 };
 
-// Checks that the axes are unit and orthogonal (to 1e-9); throws std::invalid_argument if not.
+// Checks that the axes are unit and orthogonal (to 1e-9); throws ArgumentError if not.
 RibPlane rib_plane(const Vec3& origin, const Vec3& axis_u, const Vec3& axis_v);
 // The plane through `origin` with unit `normal` (e.g. a station's backbone tangent); axis_u is
 // `in_plane_hint` made orthogonal to the normal and unit, axis_v = normal x axis_u. Throws
-// std::invalid_argument if the normal is zero or the hint (nearly) parallel to it.
+// ArgumentError if the normal is zero or the hint (nearly) parallel to it.
 RibPlane rib_plane_from_normal(const Vec3& origin, const Vec3& normal, const Vec3& in_plane_hint);
 
 // Orthogonal projection into plane coordinates (a point off the plane loses its normal offset).
@@ -127,7 +127,7 @@ struct Profile {
   std::vector<ElementSpec> elements;
 };
 
-// Validates the spec; throws std::invalid_argument naming the element and what is wrong
+// Validates the spec; throws ArgumentError naming the element and what is wrong
 // (negative or non-finite fixed value, a link tying a length to an angle, not exactly 3
 // unknowns, no free turn).
 Profile make_profile(std::vector<ElementSpec> elements, std::string name = "profile");
@@ -231,14 +231,14 @@ struct SampleAllocation {
 };
 
 // Per element, the median of its length over the ribs (the mean of the two middle values for an
-// even count). Throws std::invalid_argument for an empty span or differing element counts.
+// even count). Throws ArgumentError for an empty span or differing element counts.
 std::vector<double> typical_element_lengths(std::span<const ProfileSolution> per_rib);
 
 // `total_samples` (>= 2, both end points included) split over the elements in proportion to their
 // typical lengths (largest remainder rounding), with at least one interval for every element
 // that has positive length (> 1e-12 of that rib's profile length) on some rib, and none for an
 // element of zero length on every rib (a corner, a zero-turn arc): its point is still a sample,
-// the boundary of its neighbours. Throws std::invalid_argument if there are fewer intervals than
+// the boundary of its neighbours. Throws ArgumentError if there are fewer intervals than
 // elements needing one.
 SampleAllocation allocate_samples(std::span<const ProfileSolution> per_rib, int total_samples);
 // The same rule from given typical lengths: elements with length > 0 get at least one interval.
@@ -252,7 +252,7 @@ std::vector<int> element_columns(const SampleAllocation& allocation);
 // Samples the solution: per element, `intervals` steps of equal arc length from its start (the
 // start itself exactly, so a sharp corner X is a sample), then the end point P2 exactly.
 // An element of zero length with intervals > 0 repeats its point (coincident samples); an
-// element with 0 intervals contributes no sample of its own. Throws std::invalid_argument if the
+// element with 0 intervals contributes no sample of its own. Throws ArgumentError if the
 // allocation has another element count than the solution.
 std::vector<Vec2> sample_profile(const ProfileSolution& solution,
                                  const SampleAllocation& allocation);

@@ -66,13 +66,13 @@ Corner flat_or_parallel(const HermiteProblem& problem, std::string_view name) {
 HermiteProblem checked_problem(const HermiteProblem& problem) {
   if (!finite(problem.start) || !finite(problem.end) || !finite(problem.start_direction) ||
       !finite(problem.end_direction)) {
-    throw std::invalid_argument("Hermite problem: the end points and tangents must be finite");
+    throw ArgumentError("problem", "Hermite problem: the end points and tangents must be finite");
   }
   if (!unit(problem.start_direction) || !unit(problem.end_direction)) {
-    throw std::invalid_argument("Hermite problem: the tangent directions must be unit vectors");
+    throw ArgumentError("problem", "Hermite problem: the tangent directions must be unit vectors");
   }
   if (problem.start == problem.end) {
-    throw std::invalid_argument("Hermite problem: the two end points coincide");
+    throw ArgumentError("problem", "Hermite problem: the two end points coincide");
   }
   HermiteProblem result = problem;
   result.start_direction /= problem.start_direction.norm();

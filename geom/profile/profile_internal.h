@@ -38,7 +38,7 @@ inline Vec2 rotate(const Vec2& v, double angle) {
 // reported maximum itself succeeds), and the length it leaves is clamped to 0.
 inline constexpr double fit_slack = 1e-12;
 
-// Throws std::invalid_argument unless the problem's values are finite, its directions unit (to
+// Throws ArgumentError unless the problem's values are finite, its directions unit (to
 // 1e-9) and its end points distinct; returns the problem with the directions normalised exactly.
 HermiteProblem checked_problem(const HermiteProblem& problem);
 
@@ -73,7 +73,7 @@ struct UnknownLayout {
   std::vector<UnknownKind> kinds;         // one per unknown, in order of first appearance
   std::vector<int> length, radius, turn;  // per element
 };
-// Throws std::invalid_argument for an invalid profile (see make_profile).
+// Throws ArgumentError for an invalid profile (see make_profile).
 UnknownLayout layout_unknowns(const Profile& profile);
 
 // The closed forms (geom/profile/profile_closed_form.cpp). Each throws GeometryError when it does not fit.

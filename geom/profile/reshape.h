@@ -54,7 +54,7 @@
 //    trajectories", "reshape: trajectories a and b cross or coincide on rib 6 ...";
 //  - too few columns between a and b for the profile's elements, an outer part with edited
 //    samples, ribs/mesh that are not the grid's sources, a ring grid.
-// std::invalid_argument: a trajectory or profile list of the wrong size, profiles with different
+// ArgumentError: a trajectory or profile list of the wrong size, profiles with different
 // element structures on different ribs, a non-finite u, negative tangent_length.
 
 #include <cstddef>

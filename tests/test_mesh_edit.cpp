@@ -526,13 +526,13 @@ TEST_CASE("mesh_edit: bad edits throw, naming a point, and leave target and resu
   };
   const auto invalid = [&](const FaceReplacement& edit) {
     Mesh result;
-    CHECK_THROWS_AS(replace_faces(mesh, edit, result), std::invalid_argument);
+    CHECK_THROWS_AS(replace_faces(mesh, edit, result), ArgumentError);
     CHECK(result.n_faces() == 0);
     CHECK(identical(mesh, before));
     Mesh in_place(mesh);
-    CHECK_THROWS_AS(replace_faces_in_place(in_place, edit), std::invalid_argument);
+    CHECK_THROWS_AS(replace_faces_in_place(in_place, edit), ArgumentError);
     CHECK(identical(in_place, before));
-    CHECK_THROWS_AS(plan_replace_faces(mesh, edit), std::invalid_argument);
+    CHECK_THROWS_AS(plan_replace_faces(mesh, edit), ArgumentError);
   };
 
   FaceReplacement edit;
@@ -570,8 +570,8 @@ TEST_CASE("mesh_edit: bad edits throw, naming a point, and leave target and resu
   removed.removed = {FaceHandle(3), FaceHandle(4), FaceHandle(3)};
   invalid(removed);
   Mesh full(mesh);
-  CHECK_THROWS_AS(replace_faces(mesh, FaceReplacement{}, full), std::invalid_argument);
-  CHECK_THROWS_AS(replace_faces(full, FaceReplacement{}, full), std::invalid_argument);
+  CHECK_THROWS_AS(replace_faces(mesh, FaceReplacement{}, full), ArgumentError);
+  CHECK_THROWS_AS(replace_faces(full, FaceReplacement{}, full), ArgumentError);
 }
 
 TEST_CASE("mesh_edit: an empty edit copies the target exactly") {

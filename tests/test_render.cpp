@@ -250,27 +250,27 @@ TEST_CASE("render: errors") {
     change(options);
     return options;
   };
-  CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.width = 0; })), std::invalid_argument);
+  CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.width = 0; })), ArgumentError);
   CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.height = 20000; })),
-                  std::invalid_argument);
+                  ArgumentError);
   CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.supersampling = 0; })),
-                  std::invalid_argument);
+                  ArgumentError);
   CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.view_direction = Vec3(0, 0, 0); })),
-                  std::invalid_argument);
+                  ArgumentError);
   CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.field_of_view_degrees = 0; })),
-                  std::invalid_argument);
+                  ArgumentError);
   CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.margin = -0.1; })),
-                  std::invalid_argument);
+                  ArgumentError);
   CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.curvature_range = -1; })),
-                  std::invalid_argument);
+                  ArgumentError);
   CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) {
                            o.width = 16384;
                            o.height = 16384;
                          })),
-                  std::invalid_argument);
-  CHECK_THROWS_AS(encode_png(Image{2, 2, std::vector<std::uint8_t>(11)}), std::invalid_argument);
+                  ArgumentError);
+  CHECK_THROWS_AS(encode_png(Image{2, 2, std::vector<std::uint8_t>(11)}), ArgumentError);
   CHECK(parse_color_by("curvature") == ColorBy::curvature);
   CHECK(parse_projection("orthographic") == Projection::orthographic);
-  CHECK_THROWS_AS(parse_color_by("rainbow"), std::invalid_argument);
-  CHECK_THROWS_AS(parse_projection("fisheye"), std::invalid_argument);
+  CHECK_THROWS_AS(parse_color_by("rainbow"), ArgumentError);
+  CHECK_THROWS_AS(parse_projection("fisheye"), ArgumentError);
 }

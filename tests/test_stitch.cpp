@@ -625,7 +625,7 @@ TEST_CASE("stitch: errors: the region is not in the target, the region is not a 
   // Bad options.
   StitchOptions bad;
   bad.snap = 0.5;
-  CHECK_THROWS_AS(stitch(mesh, setup.grid, bad), std::invalid_argument);
+  CHECK_THROWS_AS(stitch(mesh, setup.grid, bad), ArgumentError);
 }
 
 TEST_CASE("stitch: a grid column on a sharp crease (the crest), odd sample counts") {

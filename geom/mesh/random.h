@@ -25,7 +25,7 @@ inline double uniform01(RandomEngine& engine) {
 
 // Uniform double in [low, high) (low < high, both finite): low + (high - low) * uniform01,
 // with a result that rounds up to `high` replaced by the largest double below it. One draw.
-// Throws std::invalid_argument unless low < high.
+// Throws ArgumentError unless low < high.
 inline double uniform(RandomEngine& engine, double low, double high) {
   if (!(low < high)) throw ArgumentError("high", "uniform: needs low < high");
   const double value = low + (high - low) * uniform01(engine);
@@ -34,7 +34,7 @@ inline double uniform(RandomEngine& engine, double low, double high) {
 
 // Uniform integer in [0, count) without modulo bias: draws are rejected below
 // 2^64 mod count, so the accepted range is a whole multiple of count. Expected draws < 2.
-// Throws std::invalid_argument for count == 0.
+// Throws ArgumentError for count == 0.
 inline std::uint64_t uniform_index(RandomEngine& engine, std::uint64_t count) {
   if (count == 0) throw ArgumentError("count", "uniform_index: needs count > 0");
   const std::uint64_t threshold = (0 - count) % count;  // == 2^64 mod count

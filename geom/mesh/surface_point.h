@@ -52,7 +52,7 @@ bool is_valid(const Mesh& mesh, const SurfacePoint& point);
 // The same point written as barycentric coordinates of `face`, which must contain it (a vertex
 // of the face, a point on one of its edges, an edge point at t = 0 or 1 whose end vertex is a
 // corner of the face, or a point of that face). Throws
-// std::invalid_argument when `face` does not contain the point's element.
+// ArgumentError when `face` does not contain the point's element.
 Vec3 barycentric_in(const Mesh& mesh, const SurfacePoint& point, FaceHandle face);
 
 }  // namespace fishbone::geom

@@ -365,27 +365,32 @@ Image resolve(const SampleBuffer& buffer, const std::vector<Rgb>& colors,
 }
 
 void check_options(const RenderOptions& options) {
-  auto fail = [](const std::string& message) { throw std::invalid_argument("render: " + message); };
+  auto fail = [](const char* parameter, const std::string& message) {
+    throw ArgumentError(parameter, "render: " + message);
+  };
   if (options.width < 1 || options.width > 16384 || options.height < 1 || options.height > 16384)
-    fail(fmt::format("image size {}x{} is outside 1..16384", options.width, options.height));
+    fail(options.width < 1 || options.width > 16384 ? "width" : "height",
+         fmt::format("image size {}x{} is outside 1..16384", options.width, options.height));
   if (options.supersampling < 1 || options.supersampling > 8)
-    fail(fmt::format("supersampling {} is outside 1..8", options.supersampling));
+    fail("supersampling", fmt::format("supersampling {} is outside 1..8", options.supersampling));
   const double samples = static_cast<double>(options.width) * options.height *
                          options.supersampling * options.supersampling;
   if (samples > 268435456.0)
-    fail(fmt::format("{}x{} pixels with {}x{} supersampling is more than 2^28 samples",
+    fail("supersampling",
+         fmt::format("{}x{} pixels with {}x{} supersampling is more than 2^28 samples",
                      options.width, options.height, options.supersampling, options.supersampling));
   const double length = options.view_direction.norm();
   if (!(length > 0) || !std::isfinite(length))
-    fail("view_direction must be a finite non-zero vector");
-  if (!std::isfinite(options.up.norm())) fail("up must be a finite vector");
+    fail("view_direction", "view_direction must be a finite non-zero vector");
+  if (!std::isfinite(options.up.norm())) fail("up", "up must be a finite vector");
   if (!(options.field_of_view_degrees > 0 && options.field_of_view_degrees <= 170))
-    fail(
-        fmt::format("field_of_view_degrees {} is outside (0, 170]", options.field_of_view_degrees));
+    fail("field_of_view_degrees", fmt::format("field_of_view_degrees {} is outside (0, 170]",
+                                              options.field_of_view_degrees));
   if (!(options.margin >= 0 && options.margin <= 0.45))
-    fail(fmt::format("margin {} is outside [0, 0.45]", options.margin));
+    fail("margin", fmt::format("margin {} is outside [0, 0.45]", options.margin));
   if (!(options.curvature_range >= 0) || !std::isfinite(options.curvature_range))
-    fail(fmt::format("curvature_range {} must be >= 0", options.curvature_range));
+    fail("curvature_range",
+         fmt::format("curvature_range {} must be >= 0", options.curvature_range));
 }
 
 void append_bytes(void* context, void* data, int size) {
@@ -399,14 +404,16 @@ void append_bytes(void* context, void* data, int size) {
 Projection parse_projection(std::string_view name) {
   if (name == "perspective") return Projection::perspective;
   if (name == "orthographic") return Projection::orthographic;
-  throw std::invalid_argument(
+  throw ArgumentError(
+      "projection",
       fmt::format("unknown projection '{}': expected \"perspective\" or \"orthographic\"", name));
 }
 
 ColorBy parse_color_by(std::string_view name) {
   if (name == "material") return ColorBy::material;
   if (name == "curvature") return ColorBy::curvature;
-  throw std::invalid_argument(
+  throw ArgumentError(
+      "color_by",
       fmt::format("unknown colouring '{}': expected \"material\" or \"curvature\"", name));
 }
 
@@ -426,13 +433,14 @@ std::vector<std::uint8_t> encode_png(const Image& image) {
   if (image.width < 1 || image.height < 1 ||
       image.rgb.size() !=
           static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3)
-    throw std::invalid_argument(fmt::format(
-        "encode_png: a {}x{} image needs {} bytes, it has {}", image.width, image.height,
-        3 * static_cast<long long>(image.width) * image.height, image.rgb.size()));
+    throw ArgumentError(
+        "image", fmt::format("encode_png: a {}x{} image needs {} bytes, it has {}", image.width,
+                             image.height, 3 * static_cast<long long>(image.width) * image.height,
+                             image.rgb.size()));
   std::vector<std::uint8_t> png;
   if (stbi_write_png_to_func(append_bytes, &png, image.width, image.height, 3, image.rgb.data(),
                              image.width * 3) == 0)
-    throw std::runtime_error("encode_png: the PNG encoder failed");
+    throw InternalError("encode_png: the PNG encoder failed");
   return png;
 }
 

@@ -34,7 +34,7 @@ struct Image {
 enum class Projection { perspective, orthographic };
 enum class ColorBy { material, curvature };
 
-// "perspective" | "orthographic", "material" | "curvature"; std::invalid_argument otherwise
+// "perspective" | "orthographic", "material" | "curvature"; ArgumentError otherwise
 // (the message names the accepted values).
 Projection parse_projection(std::string_view name);
 ColorBy parse_color_by(std::string_view name);
@@ -57,11 +57,11 @@ struct RenderOptions {
 };
 
 // Throws GeometryError for a mesh without faces (there is nothing to frame), and
-// std::invalid_argument for options outside the ranges above or more than 2^28 samples.
+// ArgumentError for options outside the ranges above or more than 2^28 samples.
 Image render(const Mesh& mesh, const RenderOptions& options = {});
 
-// PNG file bytes of the image (stb_image_write, deterministic). Throws std::invalid_argument if
-// the image's size and pixel count disagree, std::runtime_error if the encoder fails.
+// PNG file bytes of the image (stb_image_write, deterministic). Throws ArgumentError if
+// the image's size and pixel count disagree, InternalError if the encoder fails.
 std::vector<std::uint8_t> encode_png(const Image& image);
 
 }  // namespace fishbone::geom

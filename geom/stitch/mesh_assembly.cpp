@@ -58,7 +58,7 @@ class Assembler {
     for (const auto& t : input_.triangles)
       for (const int v : t) {
         if (v < 0 || static_cast<std::size_t>(v) >= n)
-          throw std::invalid_argument("assemble_mesh: a triangle index is out of range");
+          throw ArgumentError("triangles", "assemble_mesh: a triangle index is out of range");
         index_[static_cast<std::size_t>(v)] = 0;
       }
     for (std::size_t v = 0; v < n; ++v)
@@ -104,7 +104,7 @@ class Assembler {
 
   void fill_kernel() {
     if (mesh_.n_vertices() != 0 || mesh_.n_faces() != 0)
-      throw std::invalid_argument("assemble_mesh: the mesh must be empty");
+      throw ArgumentError("mesh", "assemble_mesh: the mesh must be empty");
     const std::size_t faces = input_.triangles.size();
     mesh_.resize(points_.size(), edges_, faces);
     for (std::size_t v = 0; v < points_.size(); ++v)

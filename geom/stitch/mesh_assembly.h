@@ -17,7 +17,7 @@ namespace fishbone::geom {
 // OpenMesh meshes have no move constructor, so returning one by value may copy it (0.5 s for a
 // million faces) where the compiler does not elide the copy. Throws GeometryError naming a
 // point when the list is not an oriented 2-manifold (a directed edge used twice, a vertex
-// whose faces form more than one fan) and std::invalid_argument for an index out of range or a
+// whose faces form more than one fan) and ArgumentError for an index out of range or a
 // non-empty mesh.
 void assemble_mesh(const IndexedTriangles& triangles, Mesh& mesh);
 

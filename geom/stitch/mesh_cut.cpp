@@ -92,10 +92,10 @@ class Namer {
 
 void check_point(const Mesh& mesh, const CutPoint& point) {
   if (!is_valid(mesh, point.where))
-    throw std::invalid_argument("cut_region: a loop point is not a valid point of the mesh");
+    throw ArgumentError("loops", "cut_region: a loop point is not a valid point of the mesh");
   for (int axis = 0; axis < 3; ++axis)
     if (!std::isfinite(point.position[axis]))
-      throw std::invalid_argument("cut_region: a loop point has a non-finite position");
+      throw ArgumentError("loops", "cut_region: a loop point has a non-finite position");
 }
 
 bool same_element(const SurfacePoint& a, const SurfacePoint& b) {
@@ -378,7 +378,7 @@ class Cutter {
 
   void build_nodes(std::span<const std::vector<CutPoint>> loops) {
     for (const auto& loop : loops) {
-      if (loop.empty()) throw std::invalid_argument("cut_region: a loop has no points");
+      if (loop.empty()) throw ArgumentError("loops", "cut_region: a loop has no points");
       MergedLoop merged = LoopMerger(mesh_, loop, options_.snap, result_.snapped_points).run();
       if (merged.nodes.size() < 3)
         throw GeometryError(fmt::format(
@@ -893,9 +893,9 @@ SurfacePoint snap_point(const Mesh& mesh, const SurfacePoint& point, double snap
 RegionCut cut_region(const Mesh& mesh, std::span<const std::vector<CutPoint>> loops,
                      const RegionCutOptions& options) {
   if (!(options.snap >= 0 && options.snap <= 0.1))
-    throw std::invalid_argument(
+    throw ArgumentError("snap", 
         fmt::format("cut_region: snap must be in [0, 0.1], got {:.4g}", options.snap));
-  if (loops.empty()) throw std::invalid_argument("cut_region: needs at least one loop");
+  if (loops.empty()) throw ArgumentError("loops", "cut_region: needs at least one loop");
   return Cutter(mesh, options).run(loops);
 }
 

@@ -93,7 +93,7 @@ struct RegionCut {
 // (x, y, z)"); the left side of the loops reaches their right side ("does not separate the
 // surface"); the region reaches a boundary of the mesh; the region is not connected or has the
 // wrong Euler characteristic ("is not a disk (Euler characteristic -1, 2 handles or holes
-// more than a disk) near (x, y, z)"). std::invalid_argument for an empty loop, a point not on the
+// more than a disk) near (x, y, z)"). ArgumentError for an empty loop, a point not on the
 // mesh, or a snap outside [0, 0.1].
 RegionCut cut_region(const Mesh& mesh, std::span<const std::vector<CutPoint>> loops,
                      const RegionCutOptions& options = {});

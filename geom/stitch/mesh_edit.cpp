@@ -159,14 +159,14 @@ class Editor {
 
   void check_arguments() {
     if (!in_place_ && (result_.n_vertices() != 0 || result_.n_edges() != 0 || result_.n_faces() != 0))
-      throw std::invalid_argument("replace_faces: the result mesh must be empty");
+      throw ArgumentError("result", "replace_faces: the result mesh must be empty");
     for (const FaceHandle f : edit_.removed) {
       if (!f.is_valid() || static_cast<std::size_t>(f.idx()) >= target_.n_faces() ||
           target_.status(f).deleted())
-        throw std::invalid_argument(
+        throw ArgumentError("edit", 
             fmt::format("replace_faces: removed face {} is not a face of the target", f.idx()));
       if (!removed_.insert(f.idx()).second)
-        throw std::invalid_argument(
+        throw ArgumentError("edit", 
             fmt::format("replace_faces: face {} is listed twice in `removed`", f.idx()));
     }
     const auto ids = static_cast<std::int64_t>(target_vertices_) +
@@ -174,7 +174,7 @@ class Editor {
     for (const auto& t : edit_.new_triangles)
       for (const int v : t)
         if (v < 0 || v >= ids)
-          throw std::invalid_argument(fmt::format(
+          throw ArgumentError("edit", fmt::format(
               "replace_faces: a new triangle's index {} is out of range [0, {})", v, ids));
     for (const auto& t : edit_.new_triangles)
       if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0])
@@ -417,7 +417,7 @@ class Editor {
         visit(result_.opposite_halfedge_handle(slot_halfedge(p)));
     }
     if (boundary_out.is_valid() != boundary_in.is_valid())
-      throw std::logic_error("replace_faces: internal error: a boundary gap is not closed");
+      throw InternalError("replace_faces: a boundary gap is not closed");
     if (boundary_out.is_valid()) result_.set_next_halfedge_handle(boundary_in, boundary_out);
     result_.set_halfedge_handle(result_vertex(id), boundary_out.is_valid() ? boundary_out : any_out);
   }
@@ -553,7 +553,7 @@ FaceHandle ReplacedMesh::face(FaceHandle target_face) const {
 
 ReplacedMesh replace_faces(const Mesh& target, const FaceReplacement& edit, Mesh& result) {
   if (&target == &result)
-    throw std::invalid_argument("replace_faces: the result mesh must be empty (not the target)");
+    throw ArgumentError("result", "replace_faces: the result mesh must be empty (not the target)");
   return Editor(target, edit, result).run();
 }
 
@@ -570,7 +570,7 @@ FaceNeighbourhood new_faces_neighbourhood(const Mesh& target, const FaceReplacem
                                           const ReplacedMesh& layout, std::size_t first) {
   const std::size_t count = edit.new_triangles.size();
   if (first > count || layout.new_faces.size() != count)
-    throw std::invalid_argument(fmt::format(
+    throw ArgumentError("layout", fmt::format(
         "new_faces_neighbourhood: {} new triangles, a layout of {} faces, triangles from {} on",
         count, layout.new_faces.size(), first));
   const int n = static_cast<int>(target.n_vertices());

@@ -65,12 +65,12 @@ struct ReplacedMesh {
 // Preconditions: the target is an OpenMesh 2-manifold without deleted elements (every Mesh
 // fishbone builds is).
 // Throws, leaving `result` empty and the target unchanged:
-//  - std::invalid_argument for a non-empty `result`, a removed face out of range, deleted or
+//  - ArgumentError for a non-empty `result`, a removed face out of range, deleted or
 //    listed twice, or a triangle index out of range;
 //  - GeometryError naming a point when the result would not be an oriented 2-manifold there
 //    ("a triangle repeats a vertex", "a directed edge is used twice": a non-manifold edge or
 //    a flipped triangle, "the faces around the vertex form more than one fan").
-// (std::logic_error "internal error" would be a bug: an inconsistency the checks exclude,
+// (InternalError would be a bug: an inconsistency the checks exclude,
 // found while linking, after the copy.) Isolated target vertices are kept and may move.
 ReplacedMesh replace_faces(const Mesh& target, const FaceReplacement& edit, Mesh& result);
 
@@ -92,7 +92,7 @@ ReplacedMesh plan_replace_faces(const Mesh& target, const FaceReplacement& edit)
 // their noise and quality there, without building the result. `layout` is the edit's
 // (plan_replace_faces or replace_faces). The members come in the result's face order, so the
 // figures are the same bits as normal_noise(result, those faces). O(k) in the edit's size.
-// Throws std::invalid_argument for a layout that is not the edit's size or `first` beyond it.
+// Throws ArgumentError for a layout that is not the edit's size or `first` beyond it.
 FaceNeighbourhood new_faces_neighbourhood(const Mesh& target, const FaceReplacement& edit,
                                           const ReplacedMesh& layout, std::size_t first = 0);
 

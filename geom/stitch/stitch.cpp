@@ -403,10 +403,10 @@ void mend_seam(const Mesh& target, RegionCut& cut, const std::vector<Triangle>& 
 
 void check_options(const Mesh& target, const Grid& grid, const StitchOptions& options) {
   if (!(options.snap >= 0 && options.snap <= 0.1))
-    throw std::invalid_argument(
+    throw ArgumentError("snap", 
         fmt::format("stitch: snap must be in [0, 0.1], got {:.4g}", options.snap));
   if (!(options.max_distance >= 0))
-    throw std::invalid_argument("stitch: max_distance must be >= 0");
+    throw ArgumentError("max_distance", "stitch: max_distance must be >= 0");
   if (grid.rib_count < 2 || grid.sample_count < 2 || target.n_faces() == 0)
     throw GeometryError("stitch: needs a grid of at least 2 x 2 samples and a target with faces");
 }

@@ -156,7 +156,7 @@ void build_stitch(const Mesh& target, const StitchPlan& plan, Mesh& result);
 //  - a boundary that is not simple, does not separate the surface, or encloses a region that is
 //    not a disk (see geom/stitch/mesh_cut.h), and a grid too fine for the target (two boundary samples
 //    on one point of the target);
-// std::invalid_argument for bad options.
+// ArgumentError for bad options.
 StitchResult stitch(const Mesh& target, const Grid& grid, const StitchOptions& options = {});
 
 // The faces of the target a stitch would remove (StitchResult::removed_faces, "the same region

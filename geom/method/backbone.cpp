@@ -336,7 +336,7 @@ std::vector<Station> place_stations(const Backbone& backbone, const StationSpec&
   switch (spec.mode) {
     case StationSpec::Mode::count:
       if (spec.count < 2)
-        throw ArgumentError("count", 
+        throw ArgumentError("count",
             fmt::format("stations: count must be at least 2, got {}", spec.count));
       return uniform_stations(backbone, spec.count - 1);
     case StationSpec::Mode::step: {

@@ -32,7 +32,7 @@ void check_counts(const Ribs& ribs, std::size_t samples, std::size_t min_samples
   const std::size_t n = ribs.ribs.size();
   if (n < 2) throw ArgumentError("ribs", fmt::format("{}: needs at least 2 ribs, got {}", what, n));
   if (samples < min_samples)
-    throw ArgumentError("samples", 
+    throw ArgumentError("samples",
         fmt::format("{}: needs at least {} samples per rib, got {}", what, min_samples, samples));
 }
 
@@ -45,7 +45,7 @@ void check_trajectory(const Ribs& ribs, std::span<const double> u, const char* n
         n));
   for (std::size_t i = 0; i < n; ++i)
     if (!std::isfinite(u[i]))
-      throw ArgumentError(name, 
+      throw ArgumentError(name,
           fmt::format("{}: trajectory {} is not finite on rib {}", what, name, i));
 }
 

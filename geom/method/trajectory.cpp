@@ -520,7 +520,7 @@ SurfacePoint trajectory_surface_point(const Mesh& mesh, const Ribs& ribs,
                                       const Trajectory& trajectory, std::size_t i) {
   check_rib_count(ribs, trajectory, "trajectory_surface_point");
   if (i >= ribs.ribs.size())
-    throw ArgumentError("i", 
+    throw ArgumentError("i",
         fmt::format("trajectory_surface_point: rib {} does not exist (there are {} ribs)", i,
                     ribs.ribs.size()));
   return surface_point_at(mesh, ribs.ribs[i], trajectory.u[i]);
@@ -558,13 +558,13 @@ Trajectory orthogonal_trajectory(const Mesh& mesh, const Ribs& ribs, const Ortho
 
 Trajectory crest_trajectory(const Ribs& ribs, const Crest& crest) {
   if (!std::isfinite(crest.window) || crest.window < 0)
-    throw ArgumentError("window", 
+    throw ArgumentError("window",
         fmt::format("crest: the window must be >= 0 (0: the default), got {:.4g}", crest.window));
   if (!std::isfinite(crest.min_turning_degrees) || crest.min_turning_degrees < 0)
     throw ArgumentError("min_turning", fmt::format("crest: min_turning must be >= 0 degrees, got {:.4g}",
                                             crest.min_turning_degrees));
   if (crest.spread && (!std::isfinite(*crest.spread) || *crest.spread < 0))
-    throw ArgumentError("spread", 
+    throw ArgumentError("spread",
         fmt::format("crest: spread must be >= 0, got {:.4g}", *crest.spread));
   const double half_width = crest.window > 0 ? crest.window : default_crest_window * ribs.reach;
   Trajectory trajectory;
@@ -580,7 +580,7 @@ Trajectory crest_trajectory(const Ribs& ribs, const Crest& crest) {
 
 Trajectory through_trajectory(const Ribs& ribs, const Through& through) {
   if (through.points.size() < 2)
-    throw ArgumentError("points", 
+    throw ArgumentError("points",
         fmt::format("through: needs at least 2 points (got {})", through.points.size()));
   const Backbone curve = make_backbone(through.points, BackboneOptions{});
   const CurveSamples samples = sample_curve(curve, through.points.size());

@@ -157,10 +157,10 @@ std::vector<RibOverlap> overlaps(const Ribs& ribs, double u_min, double u_max) {
 
 UntangleResult untangle(const Mesh& mesh, const Ribs& ribs, const UntangleOptions& options) {
   if (!(options.width > 0) || !std::isfinite(options.width))
-    throw ArgumentError("width", 
+    throw ArgumentError("width",
         fmt::format("untangle: width must be > 0, got {:.4g}", options.width));
   if (!(options.filter >= 0) || !std::isfinite(options.filter))
-    throw ArgumentError("filter", 
+    throw ArgumentError("filter",
         fmt::format("untangle: filter must be >= 0 (0: the default), got {:.4g}", options.filter));
   const std::size_t n = ribs.ribs.size();
   if (n < 2) throw ArgumentError("ribs", "untangle: needs at least 2 ribs");

@@ -245,7 +245,7 @@ namespace {
 
 void check_non_negative(double value, const char* parameter, const char* what) {
   if (!std::isfinite(value) || value < 0) {
-    throw ArgumentError(parameter, 
+    throw ArgumentError(parameter,
         fmt::format("{} must be a finite number >= 0 (got {})", what, number(value)));
   }
 }

@@ -158,7 +158,7 @@ std::vector<int> element_columns(const SampleAllocation& allocation) {
 std::vector<Vec2> sample_profile(const ProfileSolution& solution,
                                  const SampleAllocation& allocation) {
   if (allocation.intervals.size() != solution.elements.size()) {
-    throw ArgumentError("allocation", 
+    throw ArgumentError("allocation",
         fmt::format("sampling: the allocation has {} elements, the profile solution {}",
                     allocation.intervals.size(), solution.elements.size()));
   }

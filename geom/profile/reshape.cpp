@@ -47,12 +47,12 @@ void check_sources(const Mesh& mesh, const Ribs& ribs, const Grid& grid) {
 
 void check_trajectory(const Grid& grid, std::span<const double> u, const char* name) {
   if (u.size() != grid.rib_count)
-    throw ArgumentError(name, 
+    throw ArgumentError(name,
         fmt::format("reshape: trajectory {} has {} values, one per rib is needed ({} ribs)", name,
                     u.size(), grid.rib_count));
   for (std::size_t i = 0; i < u.size(); ++i)
     if (!std::isfinite(u[i]))
-      throw ArgumentError(name, 
+      throw ArgumentError(name,
           fmt::format("reshape: trajectory {} is not finite on rib {}", name, i));
 }
 
@@ -484,7 +484,7 @@ std::vector<RibHermite> reshape_setups(const Mesh& mesh, const Ribs& ribs, const
                                        std::span<const double> a, std::span<const double> b,
                                        const ReshapeOptions& options) {
   if (!(options.tangent_length >= 0) || !std::isfinite(options.tangent_length))
-    throw ArgumentError("tangent_length", 
+    throw ArgumentError("tangent_length",
         fmt::format("reshape: tangent_length must be >= 0 (0 = the whole outer part), got {:.6g}",
                     options.tangent_length));
   check_sources(mesh, ribs, grid);
@@ -499,7 +499,7 @@ std::vector<RibHermite> reshape_setups(const Mesh& mesh, const Ribs& ribs, const
 std::optional<ReshapeLimit> largest_fitting_value(std::span<const RibHermite> setups,
                                                   std::span<const Profile> profiles) {
   if (profiles.size() != setups.size())
-    throw ArgumentError("profiles", 
+    throw ArgumentError("profiles",
         fmt::format("reshape: {} profiles were given, one per rib is needed ({} ribs)",
                     profiles.size(), setups.size()));
   std::optional<ReshapeLimit> result;

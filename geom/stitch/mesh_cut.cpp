@@ -893,7 +893,7 @@ SurfacePoint snap_point(const Mesh& mesh, const SurfacePoint& point, double snap
 RegionCut cut_region(const Mesh& mesh, std::span<const std::vector<CutPoint>> loops,
                      const RegionCutOptions& options) {
   if (!(options.snap >= 0 && options.snap <= 0.1))
-    throw ArgumentError("snap", 
+    throw ArgumentError("snap",
         fmt::format("cut_region: snap must be in [0, 0.1], got {:.4g}", options.snap));
   if (loops.empty()) throw ArgumentError("loops", "cut_region: needs at least one loop");
   return Cutter(mesh, options).run(loops);

@@ -163,10 +163,10 @@ class Editor {
     for (const FaceHandle f : edit_.removed) {
       if (!f.is_valid() || static_cast<std::size_t>(f.idx()) >= target_.n_faces() ||
           target_.status(f).deleted())
-        throw ArgumentError("edit", 
+        throw ArgumentError("edit",
             fmt::format("replace_faces: removed face {} is not a face of the target", f.idx()));
       if (!removed_.insert(f.idx()).second)
-        throw ArgumentError("edit", 
+        throw ArgumentError("edit",
             fmt::format("replace_faces: face {} is listed twice in `removed`", f.idx()));
     }
     const auto ids = static_cast<std::int64_t>(target_vertices_) +

@@ -403,7 +403,7 @@ void mend_seam(const Mesh& target, RegionCut& cut, const std::vector<Triangle>& 
 
 void check_options(const Mesh& target, const Grid& grid, const StitchOptions& options) {
   if (!(options.snap >= 0 && options.snap <= 0.1))
-    throw ArgumentError("snap", 
+    throw ArgumentError("snap",
         fmt::format("stitch: snap must be in [0, 0.1], got {:.4g}", options.snap));
   if (!(options.max_distance >= 0))
     throw ArgumentError("max_distance", "stitch: max_distance must be >= 0");

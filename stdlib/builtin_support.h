@@ -1,9 +1,9 @@
 #pragma once
 // What the stdlib's builtin modules share: the language types of the geometric values, the
-// translation of geometry errors into errors at the call, and argument helpers.
+// translation of geometry errors into errors at the argument or the call, and argument helpers.
 
+#include <cstddef>
 #include <memory>
-#include <stdexcept>
 #include <string_view>
 
 #include "geom/mesh/errors.h"
@@ -20,20 +20,16 @@ inline const lang::Type trajectory_type = lang::Type::object("trajectory");
 inline const lang::Type criterion_type = lang::Type::object("criterion");
 inline const lang::Type grid_type = lang::Type::object("grid");
 
-// Runs `body`; a GeometryError or a rejected value from the geometry core becomes an error at the
-// call, carrying the geometry's own explanation.
-template <typename Body>
-auto geometry(Body&& body) -> decltype(body()) {
-  try {
-    return body();
-  } catch (const geom::GeometryError& error) {
-    throw lang::BuiltinError(error.what());
-  } catch (const std::invalid_argument& error) {
-    throw lang::BuiltinError(error.what());
-  } catch (const std::out_of_range& error) {
-    throw lang::BuiltinError(error.what());
-  }
-}
+// `module` with every builtin's geometry errors placed: a geom::ArgumentError becomes an error
+// at the argument it names (at the call when the builtin has no parameter of that name), so a
+// precondition checked by the geometry core is not checked again here. Every other exception
+// (GeometryError, MeshFileError, ...) reaches the evaluator, which reports its message at the
+// call. make_builtins applies it to every stdlib module: the one place that translates them.
+lang::BuiltinModule with_argument_errors(const lang::BuiltinModule& module);
+
+// The whole-number argument `name` as a count: an error at it when negative (the geometry core
+// checks the count's range).
+std::size_t count_argument(const lang::Arguments& args, std::string_view name);
 
 // A geometry result's mesh as a shared value, without copying it. OpenMesh meshes have no move
 // constructor (`std::move` copies: about 150 ms for a million faces), so the caller puts the

@@ -29,19 +29,9 @@ std::vector<lang::ParameterSpec> shape_parameters(std::vector<lang::ParameterSpe
 
 geom::ShapeOptions shape_options(const Arguments& args) {
   geom::ShapeOptions options;
-  const std::int64_t faces = args.integer("faces");
-  if (faces < 100 || faces > 50'000'000)
-    args.fail("faces", fmt::format("the face budget must be between 100 and 50000000, not {}",
-                                   faces));
-  options.faces = static_cast<std::size_t>(faces);
-  try {
-    options.sampling = geom::parse_sampling(args.string("sampling"));
-  } catch (const geom::ArgumentError& error) {
-    args.fail("sampling", error.what());
-  }
-  const std::int64_t seed = args.integer("seed");
-  if (seed < 0) args.fail("seed", "the seed must be a whole number >= 0");
-  options.seed = static_cast<std::uint64_t>(seed);
+  options.faces = count_argument(args, "faces");
+  options.sampling = geom::parse_sampling(args.string("sampling"));
+  options.seed = count_argument(args, "seed");
   return options;
 }
 
@@ -51,17 +41,13 @@ Value shape_value(std::shared_ptr<geom::Shape> shape, std::string origin) {
                                                           std::move(reference), origin));
 }
 
-// Generators reject parameters with std::invalid_argument; the message names the parameter,
-// so it is reported at the call.
+// Generators reject parameters with a geom::ArgumentError naming the parameter: an error at
+// that argument (with_argument_errors).
 template <typename Generate>
 Value generate(const Arguments& args, std::string origin, Generate&& make) {
   const geom::ShapeOptions options = shape_options(args);
-  try {
-    return shape_value(std::shared_ptr<geom::Shape>(new geom::Shape(make(options))),
-                       std::move(origin));
-  } catch (const geom::ArgumentError& error) {
-    throw lang::BuiltinError(error.what());
-  }
+  return shape_value(std::shared_ptr<geom::Shape>(new geom::Shape(make(options))),
+                     std::move(origin));
 }
 
 geom::Vec3 to_vec3(const Arguments& args, std::string_view name) {
@@ -163,7 +149,6 @@ void add_load(lang::BuiltinModule& module) {
         if (!format) args.fail("path", "not a mesh file (.obj .off .ply .stl): " + path);
         if (!std::filesystem::is_regular_file(path))
           args.fail("path", "no such mesh file: " + path);
-        if (args.number("weld") < 0) args.fail("weld", "the weld tolerance must be >= 0");
         const std::string bytes = read_bytes(path);
         context.add_input_stamp(content_stamp(path, bytes));
         geom::ReadOptions options;
@@ -174,6 +159,8 @@ void add_load(lang::BuiltinModule& module) {
           loaded.reset(new geom::LoadedMesh(geom::read_mesh_from_string(bytes, *format, path, options)));
         } catch (const geom::MeshFileError& error) {
           args.fail("path", error.what());
+        } catch (const geom::ArgumentError& error) {  // the weld tolerance, by its C++ name
+          args.fail("weld", error.what());
         }
         for (const auto& warning : loaded->warnings) context.warn(path + ": " + warning);
         return Value::object(std::make_shared<const MeshObject>(

@@ -110,16 +110,10 @@ void add_backbone(lang::BuiltinModule& module) {
         else
           args.fail("fit", "fit must be \"interpolate\" or \"approximate\", not \"" + fit + "\"");
         options.smoothing = args.number("smoothing");
-        if (options.fit == geom::BackboneFit::interpolate && options.smoothing != 0)
-          args.fail("smoothing", "smoothing needs fit = \"approximate\"");
-        if (options.smoothing < 0) args.fail("smoothing", "smoothing must be >= 0");
         const auto through = picks(args, "through");
-        if (through.size() < 2) args.fail("through", "a backbone needs at least 2 points");
-        return geometry([&] {
-          auto points = geom::resolve_picks(mesh->mesh(), through);
-          return Value::object(
-              std::make_shared<const BackboneObject>(geom::make_backbone(points, options)));
-        });
+        auto points = geom::resolve_picks(mesh->mesh(), through);
+        return Value::object(
+            std::make_shared<const BackboneObject>(geom::make_backbone(points, options)));
       },
       "a smooth curve along a feature through (or near) picked points"});
 }
@@ -127,19 +121,12 @@ void add_backbone(lang::BuiltinModule& module) {
 geom::StationSpec station_spec(const Arguments& args) {
   const std::string_view mode = args.exactly_one_of({"count", "step", "adaptive"});
   if (mode == "count") {
-    const std::int64_t count = args.integer("count");
-    if (count < 2) args.fail("count", "a cut needs at least 2 ribs");
+    const std::size_t count = count_argument(args, "count");
     if (count > 1'000'000) args.fail("count", "at most 1000000 ribs");
-    return geom::StationSpec::by_count(static_cast<std::size_t>(count));
+    return geom::StationSpec::by_count(count);
   }
-  if (mode == "step") {
-    const double step = args.number("step");
-    if (!(step > 0)) args.fail("step", "the step between ribs must be > 0");
-    return geom::StationSpec::by_step(step);
-  }
-  const double angle = args.number("adaptive");
-  if (!(angle > 0)) args.fail("adaptive", "the turning angle between ribs must be > 0 degrees");
-  return geom::StationSpec::adaptive(angle);
+  if (mode == "step") return geom::StationSpec::by_step(args.number("step"));
+  return geom::StationSpec::adaptive(args.number("adaptive"));
 }
 
 void add_cut(lang::BuiltinModule& module) {
@@ -158,11 +145,8 @@ void add_cut(lang::BuiltinModule& module) {
         geom::CutOptions options;
         options.stations = station_spec(args);
         options.reach = args.number("reach");
-        if (!(options.reach > 0)) args.fail("reach", "the reach must be > 0");
-        return geometry([&] {
-          return Value::object(std::make_shared<const RibsObject>(
-              mesh, geom::cut(mesh->mesh(), backbone->backbone(), options), options.stations));
-        });
+        return Value::object(std::make_shared<const RibsObject>(
+            mesh, geom::cut(mesh->mesh(), backbone->backbone(), options), options.stations));
       },
       "ribs: the mesh cut by planes orthogonal to the backbone at its stations"});
 }
@@ -180,20 +164,16 @@ void add_snap(lang::BuiltinModule& module) {
         const auto ribs = args.object<RibsObject>("ribs");
         geom::SnapOptions options;
         options.stations = ribs->spec();
-        const std::int64_t iterations = args.integer("iterations");
-        if (iterations < 1) args.fail("iterations", "at least 1 iteration");
-        options.max_iterations = static_cast<std::size_t>(iterations);
+        options.max_iterations = count_argument(args, "iterations");
         options.tolerance = args.number("tolerance");
-        if (!(options.tolerance > 0)) args.fail("tolerance", "the tolerance must be > 0");
-        return geometry([&] {
-          geom::SnapResult result =
-              geom::snap(ribs->mesh()->mesh(), backbone->backbone(), ribs->ribs(), options);
-          if (!result.converged)
-            context.warn(fmt::format("snap did not converge in {} iterations (the backbone "
-                                     "still moved {:.3g}); the last backbone is used",
-                                     result.iterations, result.movement));
-          return Value::object(std::make_shared<const BackboneObject>(std::move(result.backbone)));
-        });
+        geom::SnapResult result =
+            geom::snap(ribs->mesh()->mesh(), backbone->backbone(), ribs->ribs(), options);
+        if (!result.converged)
+          context.warn(
+              fmt::format("snap did not converge in {} iterations (the backbone "
+                          "still moved {:.3g}); the last backbone is used",
+                          result.iterations, result.movement));
+        return Value::object(std::make_shared<const BackboneObject>(std::move(result.backbone)));
       },
       "the backbone moved onto the crest line of its ribs (cut again to get its ribs)"});
 }
@@ -212,26 +192,22 @@ void add_untangle(lang::BuiltinModule& module) {
         const auto ribs = args.object<RibsObject>("ribs");
         geom::UntangleOptions options;
         options.width = args.number("width");
-        if (!(options.width > 0)) args.fail("width", "the width must be > 0");
         options.filter = args.number("filter");
-        if (options.filter < 0) args.fail("filter", "the filter must be >= 0");
         if (args.has("centre")) {
           const auto centre = args.object<TrajectoryObject>("centre");
           if (centre->ribs().get() != ribs.get())
             args.fail("centre", "this trajectory was marched on other ribs");
           options.centre = centre->trajectory();
         }
-        return geometry([&] {
-          geom::UntangleResult result = geom::untangle(ribs->mesh()->mesh(), ribs->ribs(), options);
-          if (!result.remaining.empty())
-            context.warn(fmt::format(
-                "{} pairs of ribs still overlap after untangling (the first: ribs {} and {}); "
-                "a larger filter or a smaller width may help",
-                result.remaining.size(), result.remaining.front().first,
-                result.remaining.front().first + 1));
-          return Value::object(std::make_shared<const RibsObject>(
-              ribs->mesh(), std::move(result.ribs), ribs->spec()));
-        });
+        geom::UntangleResult result = geom::untangle(ribs->mesh()->mesh(), ribs->ribs(), options);
+        if (!result.remaining.empty())
+          context.warn(fmt::format(
+              "{} pairs of ribs still overlap after untangling (the first: ribs {} and {}); "
+              "a larger filter or a smaller width may help",
+              result.remaining.size(), result.remaining.front().first,
+              result.remaining.front().first + 1));
+        return Value::object(
+            std::make_shared<const RibsObject>(ribs->mesh(), std::move(result.ribs), ribs->spec()));
       },
       "ribs re-cut with tilted planes where they overlap (paper, Figure 6)"});
 }
@@ -266,7 +242,7 @@ void add_criteria(lang::BuiltinModule& module) {
       [](CallContext&, const Arguments& args) {
         geom::Crest crest;
         crest.window = args.number("window");
-        if (crest.window < 0) args.fail("window", "the window must be >= 0");
+        geom::check_criterion(crest);
         return criterion(crest, "crest()");
       },
       "criterion: the middle of the bend on each rib"});
@@ -287,7 +263,7 @@ void add_criteria(lang::BuiltinModule& module) {
       [](CallContext&, const Arguments& args) {
         geom::Through through;
         for (const auto& point : args.list("points")) through.points.push_back(to_vec3(point.as_vector()));
-        if (through.points.size() < 2) args.fail("points", "through needs at least 2 points");
+        geom::check_criterion(through);
         const std::string text = fmt::format("through({} points)", through.points.size());
         return criterion(std::move(through), text);
       },
@@ -299,10 +275,8 @@ void add_criteria(lang::BuiltinModule& module) {
       [](CallContext&, const Arguments& args) {
         const auto ribs = args.object<RibsObject>("ribs");
         const auto criterion = args.object<CriterionObject>("criterion");
-        return geometry([&] {
-          return Value::object(std::make_shared<const TrajectoryObject>(
-              ribs, geom::trajectory(ribs->mesh()->mesh(), ribs->ribs(), criterion->criterion())));
-        });
+        return Value::object(std::make_shared<const TrajectoryObject>(
+            ribs, geom::trajectory(ribs->mesh()->mesh(), ribs->ribs(), criterion->criterion())));
       },
       "a trajectory: one rib coordinate per rib, marched by the criterion"});
 }
@@ -318,20 +292,16 @@ void add_resample(lang::BuiltinModule& module) {
       [](CallContext&, const Arguments& args) {
         const auto ribs = args.object<RibsObject>("ribs");
         const auto a = trajectory_on(args, "a", *ribs);
-        const std::int64_t samples = args.integer("samples");
-        if (samples < 2 || samples > 100000)
-          args.fail("samples", "samples must be between 2 and 100000");
         geom::GridOptions options;
-        options.samples = static_cast<std::size_t>(samples);
-        return geometry([&] {
-          const geom::Mesh& mesh = ribs->mesh()->mesh();
-          geom::Grid grid =
-              args.has("b")
-                  ? geom::make_grid(mesh, ribs->ribs(), a->trajectory().u,
-                                    trajectory_on(args, "b", *ribs)->trajectory().u, options)
-                  : geom::make_ring_grid(mesh, ribs->ribs(), a->trajectory().u, options);
-          return Value::object(std::make_shared<const GridObject>(ribs, std::move(grid), "resample"));
-        });
+        options.samples = count_argument(args, "samples");
+        if (options.samples > 100000) args.fail("samples", "at most 100000 samples per rib");
+        const geom::Mesh& mesh = ribs->mesh()->mesh();
+        geom::Grid grid =
+            args.has("b")
+                ? geom::make_grid(mesh, ribs->ribs(), a->trajectory().u,
+                                  trajectory_on(args, "b", *ribs)->trajectory().u, options)
+                : geom::make_ring_grid(mesh, ribs->ribs(), a->trajectory().u, options);
+        return Value::object(std::make_shared<const GridObject>(ribs, std::move(grid), "resample"));
       },
       "the grid: equal arc-length samples on every rib between two trajectories"});
   module.add(Builtin{
@@ -346,17 +316,12 @@ void add_resample(lang::BuiltinModule& module) {
           args.fail("grid", "smooth keeps samples on the mesh's ribs, which would undo a reshape: "
                             "smooth the grid before reshaping it");
         geom::SmoothOptions options;
-        const std::int64_t iterations = args.integer("iterations");
-        if (iterations < 0) args.fail("iterations", "iterations must be >= 0");
-        options.iterations = static_cast<std::size_t>(iterations);
+        options.iterations = count_argument(args, "iterations");
         options.weight = args.number("weight");
-        if (!(options.weight > 0 && options.weight <= 1)) args.fail("weight", "weight must be in (0, 1]");
         const auto& ribs = grid->ribs();
-        return geometry([&] {
-          return Value::object(std::make_shared<const GridObject>(
-              ribs, geom::smooth(ribs->mesh()->mesh(), ribs->ribs(), grid->grid(), options),
-              "smooth"));
-        });
+        return Value::object(std::make_shared<const GridObject>(
+            ribs, geom::smooth(ribs->mesh()->mesh(), ribs->ribs(), grid->grid(), options),
+            "smooth"));
       },
       "the grid smoothed along its trajectories; every sample stays on its rib"});
 }
@@ -375,15 +340,12 @@ void add_stitch(lang::BuiltinModule& module) {
             args.fail("grid", "the end ribs of this grid were edited by reshape (taper = 0), so "
                               "they no longer lie on the mesh; stitch needs them there: reshape "
                               "with taper >= 1");
-        return geometry([&] {
-          // Planned now (every complaint is made here), built when the whole mesh is needed.
-          auto plan = target->with_stitch_options(g.source, [&](const geom::StitchOptions& options) {
-            return std::make_shared<const geom::StitchPlan>(
-                geom::plan_stitch(target->mesh(), grid->grid(), options));
-          });
-          return Value::object(
-              std::make_shared<const MeshObject>(target, std::move(plan), grid));
+        // Planned now (every complaint is made here), built when the whole mesh is needed.
+        auto plan = target->with_stitch_options(g.source, [&](const geom::StitchOptions& options) {
+          return std::make_shared<const geom::StitchPlan>(
+              geom::plan_stitch(target->mesh(), grid->grid(), options));
         });
+        return Value::object(std::make_shared<const MeshObject>(target, std::move(plan), grid));
       },
       "the mesh with the grid's patch stitched in, watertight"});
 }
@@ -406,9 +368,9 @@ lang::BuiltinModule method_module() {
 std::unique_ptr<lang::BuiltinTable> make_builtins() {
   auto table = std::make_unique<lang::BuiltinTable>();
   table->add_module(lang::core_module());
-  table->add_module(mesh_module());
-  table->add_module(method_module());
-  table->add_module(profile_module());
+  table->add_module(with_argument_errors(mesh_module()));
+  table->add_module(with_argument_errors(method_module()));
+  table->add_module(with_argument_errors(profile_module()));
   return table;
 }
 

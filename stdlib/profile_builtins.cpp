@@ -224,8 +224,6 @@ void add_reshape(lang::BuiltinModule& module) {
         const auto a = trajectory_on(args, "a", *ribs);
         const auto b = trajectory_on(args, "b", *ribs);
         const auto profile = args.object<ProfileObject>("profile");
-        const std::int64_t taper = args.integer("taper");
-        if (taper < 0) args.fail("taper", "taper must be >= 0");
         std::vector<geom::Profile> profiles;
         try {
           for (double t : grid->grid().t) profiles.push_back(resolve(context, *profile, t));
@@ -233,15 +231,13 @@ void add_reshape(lang::BuiltinModule& module) {
           args.fail("profile", error.what());
         }
         geom::ReshapeOptions options;
-        options.taper = static_cast<std::size_t>(taper);
-        return geometry([&] {
-          geom::ReshapeResult result =
-              geom::reshape(ribs->mesh()->mesh(), ribs->ribs(), grid->grid(), a->trajectory().u,
-                            b->trajectory().u, profiles, options);
-          ProfileSummary summary = summarise(result);
-          return Value::object(std::make_shared<const GridObject>(
-              ribs, std::move(result.grid), "reshape", std::move(summary)));
-        });
+        options.taper = count_argument(args, "taper");
+        geom::ReshapeResult result =
+            geom::reshape(ribs->mesh()->mesh(), ribs->ribs(), grid->grid(), a->trajectory().u,
+                          b->trajectory().u, profiles, options);
+        ProfileSummary summary = summarise(result);
+        return Value::object(std::make_shared<const GridObject>(ribs, std::move(result.grid),
+                                                                "reshape", std::move(summary)));
       },
       "the grid with its rib segments between trajectories a and b following the profile"});
 }

@@ -549,7 +549,7 @@ Rib trace_one(const Mesh& mesh, const Plane& plane, const Vec3& station, const V
 
 void check_reach(double reach) {
   if (!(reach > 0) || !std::isfinite(reach))
-    throw ArgumentError("reach", fmt::format("rib: reach must be > 0, got {:.4g}", reach));
+    throw ArgumentError("reach", fmt::format("reach must be > 0, got {:.4g}", reach));
 }
 
 void check_face(const Mesh& mesh, FaceHandle face, const char* what) {

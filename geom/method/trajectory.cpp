@@ -556,7 +556,7 @@ Trajectory orthogonal_trajectory(const Mesh& mesh, const Ribs& ribs, const Ortho
   return trajectory;
 }
 
-Trajectory crest_trajectory(const Ribs& ribs, const Crest& crest) {
+void check_criterion(const Crest& crest) {
   if (!std::isfinite(crest.window) || crest.window < 0)
     throw ArgumentError("window",
         fmt::format("crest: the window must be >= 0 (0: the default), got {:.4g}", crest.window));
@@ -566,6 +566,10 @@ Trajectory crest_trajectory(const Ribs& ribs, const Crest& crest) {
   if (crest.spread && (!std::isfinite(*crest.spread) || *crest.spread < 0))
     throw ArgumentError("spread",
         fmt::format("crest: spread must be >= 0, got {:.4g}", *crest.spread));
+}
+
+Trajectory crest_trajectory(const Ribs& ribs, const Crest& crest) {
+  check_criterion(crest);
   const double half_width = crest.window > 0 ? crest.window : default_crest_window * ribs.reach;
   Trajectory trajectory;
   trajectory.criterion = "crest()";
@@ -578,10 +582,14 @@ Trajectory crest_trajectory(const Ribs& ribs, const Crest& crest) {
   return trajectory;
 }
 
-Trajectory through_trajectory(const Ribs& ribs, const Through& through) {
+void check_criterion(const Through& through) {
   if (through.points.size() < 2)
     throw ArgumentError("points",
         fmt::format("through: needs at least 2 points (got {})", through.points.size()));
+}
+
+Trajectory through_trajectory(const Ribs& ribs, const Through& through) {
+  check_criterion(through);
   const Backbone curve = make_backbone(through.points, BackboneOptions{});
   const CurveSamples samples = sample_curve(curve, through.points.size());
   Trajectory trajectory;

@@ -141,6 +141,12 @@ Trajectory crest_trajectory(const Ribs& ribs, const Crest& crest);
 // 2 points; make_backbone's errors for coincident consecutive points.
 Trajectory through_trajectory(const Ribs& ribs, const Through& through);
 
+// The checks of a criterion's own parameters that its function above makes first (crest: a
+// negative or non-finite window, min_turning or spread; through: fewer than 2 points), for a
+// caller that builds the criterion before there are ribs to use it on. Throw ArgumentError.
+void check_criterion(const Crest& crest);
+void check_criterion(const Through& through);
+
 // The dispatch: the criterion's function above (`mesh` is used by orthogonal only).
 Trajectory trajectory(const Mesh& mesh, const Ribs& ribs, const Criterion& criterion);
 

@@ -50,11 +50,9 @@ int run(int argc, const char* const* argv, Console& console) {
     return exit_usage;
   } catch (const InputError& error) {
     return report_error(console, error.message);
-  } catch (const geom::MeshFileError& error) {
-    return report_error(console, error.what());
-  } catch (const geom::GeometryError& error) {
-    return report_error(console, error.what());
-  } catch (const std::invalid_argument& error) {
+  } catch (const geom::Error& error) {
+    // Complete on its own: a bad argument or file, geometry that cannot be solved, or
+    // "internal error: ..." (geom/mesh/errors.h).
     return report_error(console, error.what());
   } catch (const std::bad_alloc&) {
     return report_error(console, "out of memory");

@@ -46,7 +46,7 @@ void FileEffectHost::save(const lang::Value& value, const std::string& path,
   if (auto mesh = value.as<MeshObject>()) {
     const auto format = geom::format_from_extension(file);
     if (!format)
-      throw std::invalid_argument(fmt::format(
+      throw geom::ArgumentError("path", fmt::format(
           "a mesh is saved as .obj, .off, .ply or .stl, not '{}'", file.filename().string()));
     geom::WriteOptions write;
     write.comment = options_.provenance;
@@ -54,7 +54,7 @@ void FileEffectHost::save(const lang::Value& value, const std::string& path,
     return;
   }
   if (extension != ".json")
-    throw std::invalid_argument(fmt::format("{} is saved as .json, not '{}'",
+    throw geom::ArgumentError("path", fmt::format("{} is saved as .json, not '{}'",
                                             lang::with_article(lang::type_name(value)),
                                             file.filename().string()));
   stage(std::move(file), lang::to_json(value) + "\n");
@@ -64,12 +64,12 @@ void FileEffectHost::render(const lang::Value& value, const std::string& path,
                             const lang::EffectContext& context) {
   auto mesh = value.as<MeshObject>();
   if (!mesh)
-    throw std::invalid_argument(fmt::format("render draws a mesh, not {}",
+    throw geom::ArgumentError("value", fmt::format("render draws a mesh, not {}",
                                             lang::with_article(lang::type_name(value))));
   std::filesystem::path file = output_path(path, context);
   std::string extension = file.extension().string();
   if (extension != ".png" && extension != ".PNG")
-    throw std::invalid_argument("render writes a .png picture, not '" + file.filename().string() + "'");
+    throw geom::ArgumentError("path", "render writes a .png picture, not '" + file.filename().string() + "'");
   const std::vector<std::uint8_t> png = geom::encode_png(geom::render(mesh->mesh(), options_.render));
   stage(std::move(file), std::string(png.begin(), png.end()));
 }

@@ -100,6 +100,8 @@ TEST_CASE("cli: generate writes a shape, the same seed gives the same bytes") {
   auto bad = run_fishbone("generate blend_box --blend 5 -o d.obj", folder.path());
   CHECK(bad.status == 1);
   CHECK(bad.err.find("blend") != std::string::npos);
+  // A geom::ArgumentError prints its own complete message, nothing added.
+  CHECK(bad.err == "fishbone: error: blend_box: blend must be < min(size)/2 = 1 (got 5)\n");
   CHECK(!std::filesystem::exists(folder / "d.obj"));
 }
 

@@ -153,6 +153,12 @@ TEST_CASE("io: format_number is shortest round-trip and parse_number reads it ba
   }
 }
 
+TEST_CASE("io: format_point writes 4 significant digits and never \"-0\"") {
+  CHECK(format_point(Vec3(0.5, -1, 2.0 / 3)) == "(0.5, -1, 0.6667)");
+  CHECK(format_point(Vec3(-0.0, 0.0, -0.0)) == "(0, 0, 0)");
+  CHECK(format_point(Vec3(-1e-20, 12345.678, -0.0)) == "(-1e-20, 1.235e+04, 0)");
+}
+
 TEST_CASE("io: format from extension, any case") {
   CHECK(format_from_extension("a/b.OBJ") == MeshFormat::obj);
   CHECK(format_from_extension("b.Off") == MeshFormat::off);

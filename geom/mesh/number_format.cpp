@@ -34,6 +34,11 @@ void append_number(std::string& out, float value) {
   append_shortest(out, value);
 }
 
+std::string format_point(const OpenMesh::Vec3d& point) {
+  // x + 0.0 is +0 for x = -0 (IEEE 754 round to nearest) and x otherwise.
+  return fmt::format("({:.4g}, {:.4g}, {:.4g})", point[0] + 0.0, point[1] + 0.0, point[2] + 0.0);
+}
+
 std::optional<double> parse_number(std::string_view text) {
   const char* first = text.data();
   const char* last = first + text.size();

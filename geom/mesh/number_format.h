@@ -8,6 +8,8 @@
 #include <string>
 #include <string_view>
 
+#include <OpenMesh/Core/Geometry/VectorT.hh>
+
 namespace fishbone::geom {
 
 // Shortest round-trip text of `value` ("0.1", "1", "-2.5e-310", "nan", "inf", "-inf").
@@ -18,6 +20,11 @@ void append_number(std::string& out, double value);
 
 // Shortest round-trip text of a float (STL is single precision by format).
 void append_number(std::string& out, float value);
+
+// A point in a message: "(0.5, -1, 2.333)", 4 significant digits per coordinate, a negative
+// zero printed as "0" (a reader looks for the place, not the sign of a zero). The one point
+// formatter of the messages; files write coordinates with format_number.
+std::string format_point(const OpenMesh::Vec3d& point);
 
 // The whole of `text` as a double (a leading '+' is accepted; surrounding blanks are not).
 // Empty when `text` is not a number or its value is outside the range of double. "nan" and

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "geom/mesh/errors.h"
+#include "geom/mesh/number_format.h"
 
 namespace fishbone::geom {
 
@@ -35,11 +36,6 @@ double gauss16(const F& f, double a, double b) {
   double sum = 0;
   for (const auto& [x, w] : kGauss16) sum += w * (f(mid - half * x) + f(mid + half * x));
   return half * sum;
-}
-
-// Four significant digits, and no "-0" (adding +0.0 turns -0.0 into 0.0).
-std::string format_point(const Vec3& p) {
-  return fmt::format("({:.4g}, {:.4g}, {:.4g})", p[0] + 0.0, p[1] + 0.0, p[2] + 0.0);
 }
 
 void check_points(const std::vector<Vec3>& points) {

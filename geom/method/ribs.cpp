@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "geom/mesh/errors.h"
+#include "geom/mesh/number_format.h"
 
 namespace fishbone::geom {
 
@@ -20,11 +21,6 @@ namespace {
 
 // Rings of faces searched around the end of the seed walk before asking the index.
 constexpr int kSeedRings = 8;
-
-// Four significant digits, and no "-0" (adding +0.0 turns -0.0 into 0.0).
-std::string format_point(const Vec3& p) {
-  return fmt::format("({:.4g}, {:.4g}, {:.4g})", p[0] + 0.0, p[1] + 0.0, p[2] + 0.0);
-}
 
 struct Crossing {
   SurfacePoint where;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "geom/mesh/errors.h"
+#include "geom/mesh/number_format.h"
 
 namespace fishbone::geom {
 
@@ -34,10 +35,6 @@ double movement(const Backbone& previous, const Backbone& next, const StationSpe
     largest = std::max(
         largest, (station.position - previous.position(station.t * previous.length())).norm());
   return largest;
-}
-
-std::string format_point(const Vec3& p) {
-  return fmt::format("({:.4g}, {:.4g}, {:.4g})", p[0], p[1], p[2]);
 }
 
 // A crest point per rib and the backbone fitted through them. Coincident consecutive crest

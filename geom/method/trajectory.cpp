@@ -11,15 +11,12 @@
 
 #include "geom/method/backbone.h"
 #include "geom/mesh/errors.h"
+#include "geom/mesh/number_format.h"
 #include "geom/method/plane_cut.h"
 
 namespace fishbone::geom {
 
 namespace {
-
-std::string format_point(const Vec3& p) {
-  return fmt::format("({:.4g}, {:.4g}, {:.4g})", p[0], p[1], p[2]);
-}
 
 const char* end_reason(RibEnd end) {
   return end == RibEnd::boundary ? "the mesh boundary" : "the reach";

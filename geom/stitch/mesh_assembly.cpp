@@ -7,16 +7,13 @@
 #include <vector>
 
 #include "geom/mesh/errors.h"
+#include "geom/mesh/number_format.h"
 
 namespace fishbone::geom {
 
 namespace {
 
 constexpr std::uint32_t kNone = 0xffffffffu;
-
-std::string format_point(const Vec3& p) {
-  return fmt::format("({:.4g}, {:.4g}, {:.4g})", p[0], p[1], p[2]);
-}
 
 // Outgoing slots of every vertex, as compressed lists (offsets into one array).
 struct Outgoing {

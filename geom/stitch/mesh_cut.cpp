@@ -12,16 +12,13 @@
 #include <unordered_set>
 
 #include "geom/mesh/errors.h"
+#include "geom/mesh/number_format.h"
 
 namespace fishbone::geom {
 
 namespace {
 
 using Kind = SurfacePoint::Kind;
-
-std::string format_point(const Vec3& p) {
-  return fmt::format("({:.4g}, {:.4g}, {:.4g})", p[0], p[1], p[2]);
-}
 
 std::uint64_t directed_key(int a, int b) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |

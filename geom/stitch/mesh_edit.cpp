@@ -10,6 +10,7 @@
 #include <unordered_set>
 
 #include "geom/mesh/errors.h"
+#include "geom/mesh/number_format.h"
 
 namespace fishbone::geom {
 
@@ -17,10 +18,6 @@ namespace {
 
 // Vertex ids of the edit: a target vertex index, or target.n_vertices() + k for new point k.
 // Slots: slot 3t + e is the directed edge of new triangle t from corner e to corner e + 1.
-
-std::string format_point(const Vec3& p) {
-  return fmt::format("({:.4g}, {:.4g}, {:.4g})", p[0], p[1], p[2]);
-}
 
 std::uint64_t pair_key(int from, int to) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(from)) << 32) |

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "geom/mesh/errors.h"
+#include "geom/mesh/number_format.h"
 #include "geom/stitch/mesh_edit.h"
 #include "geom/stitch/mesh_cut.h"
 #include "geom/method/rib_range.h"
@@ -22,10 +23,6 @@
 namespace fishbone::geom {
 
 namespace {
-
-std::string format_point(const Vec3& p) {
-  return fmt::format("({:.4g}, {:.4g}, {:.4g})", p[0], p[1], p[2]);
-}
 
 // A boundary sample with its column as walked: on a ring grid, column m - 1 stands for column 0
 // where the loop steps across the seam, so u is continuous along the step.

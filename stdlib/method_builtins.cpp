@@ -301,7 +301,8 @@ void add_resample(lang::BuiltinModule& module) {
                 ? geom::make_grid(mesh, ribs->ribs(), a->trajectory().u,
                                   trajectory_on(args, "b", *ribs)->trajectory().u, options)
                 : geom::make_ring_grid(mesh, ribs->ribs(), a->trajectory().u, options);
-        return Value::object(std::make_shared<const GridObject>(ribs, std::move(grid), "resample"));
+        return Value::object(
+            std::make_shared<const GridObject>(ribs, std::move(grid), GridOrigin::resample));
       },
       "the grid: equal arc-length samples on every rib between two trajectories"});
   module.add(Builtin{
@@ -312,7 +313,7 @@ void add_resample(lang::BuiltinModule& module) {
       grid_type,
       [](CallContext&, const Arguments& args) {
         const auto grid = args.object<GridObject>("grid");
-        if (grid->origin() == "reshape")
+        if (grid->origin() == GridOrigin::reshape)
           args.fail("grid", "smooth keeps samples on the mesh's ribs, which would undo a reshape: "
                             "smooth the grid before reshaping it");
         geom::SmoothOptions options;
@@ -321,7 +322,7 @@ void add_resample(lang::BuiltinModule& module) {
         const auto& ribs = grid->ribs();
         return Value::object(std::make_shared<const GridObject>(
             ribs, geom::smooth(ribs->mesh()->mesh(), ribs->ribs(), grid->grid(), options),
-            "smooth"));
+            GridOrigin::smooth));
       },
       "the grid smoothed along its trajectories; every sample stays on its rib"});
 }

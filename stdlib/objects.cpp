@@ -140,8 +140,20 @@ std::optional<Record> TrajectoryObject::to_record() const {
   return Record{{"criterion", trajectory_.criterion}, {"u", Value::list(std::move(u))}};
 }
 
+std::string_view origin_name(GridOrigin origin) {
+  switch (origin) {
+    case GridOrigin::resample:
+      return "resample";
+    case GridOrigin::smooth:
+      return "smooth";
+    case GridOrigin::reshape:
+      return "reshape";
+  }
+  return "resample";
+}
+
 std::string GridObject::describe() const {
-  return fmt::format("<grid ({}): {} ribs x {} samples>", origin_, grid_.rib_count,
+  return fmt::format("<grid ({}): {} ribs x {} samples>", origin_name(origin_), grid_.rib_count,
                      grid_.sample_count);
 }
 
@@ -149,7 +161,7 @@ std::optional<Record> GridObject::to_record() const {
   Record record{{"ribs", count(grid_.rib_count)},
                 {"samples", count(grid_.sample_count)},
                 {"ring", grid_.ring},
-                {"origin", origin_}};
+                {"origin", std::string(origin_name(origin_))}};
   if (profile_) {
     lang::List elements;
     for (const ProfileSummary::Element& e : profile_->elements) {

@@ -186,26 +186,30 @@ struct ProfileSummary {
   std::vector<Element> elements;
 };
 
+// The builtin that made a grid (its provenance: "origin" in the grid's record).
+enum class GridOrigin { resample, smooth, reshape };
+std::string_view origin_name(GridOrigin origin);
+
 class GridObject : public lang::Object {
  public:
-  GridObject(std::shared_ptr<const RibsObject> ribs, geom::Grid grid, std::string origin,
+  GridObject(std::shared_ptr<const RibsObject> ribs, geom::Grid grid, GridOrigin origin,
              std::optional<ProfileSummary> profile = std::nullopt)
       : ribs_(std::move(ribs)),
         grid_(std::move(grid)),
-        origin_(std::move(origin)),
+        origin_(origin),
         profile_(std::move(profile)) {}
   std::string_view type_name() const override { return "grid"; }
   std::string describe() const override;
   std::optional<lang::Record> to_record() const override;
   const std::shared_ptr<const RibsObject>& ribs() const { return ribs_; }
   const geom::Grid& grid() const { return grid_; }
-  const std::string& origin() const { return origin_; }
+  GridOrigin origin() const { return origin_; }
   const std::optional<ProfileSummary>& profile() const { return profile_; }
 
  private:
   std::shared_ptr<const RibsObject> ribs_;
   geom::Grid grid_;
-  std::string origin_;  // "resample", "smooth", "reshape"
+  GridOrigin origin_;
   std::optional<ProfileSummary> profile_;  // reshaped grids
 };
 

@@ -236,8 +236,8 @@ void add_reshape(lang::BuiltinModule& module) {
             geom::reshape(ribs->mesh()->mesh(), ribs->ribs(), grid->grid(), a->trajectory().u,
                           b->trajectory().u, profiles, options);
         ProfileSummary summary = summarise(result);
-        return Value::object(std::make_shared<const GridObject>(ribs, std::move(result.grid),
-                                                                "reshape", std::move(summary)));
+        return Value::object(std::make_shared<const GridObject>(
+            ribs, std::move(result.grid), GridOrigin::reshape, std::move(summary)));
       },
       "the grid with its rib segments between trajectories a and b following the profile"});
 }

@@ -96,3 +96,16 @@ TEST_CASE("stdlib errors: a count given as a negative number is an error at it")
   CHECK(error_of("x = snap(spine, ribs, iterations = 0)") ==
         "bad.fish:6:5: error: snap: max_iterations must be >= 1");
 }
+
+TEST_CASE("stdlib errors: a grid's provenance decides what may follow it") {
+  const std::string grid =
+      "resample(ribs, trajectory(ribs, offset(-0.3, from = crest)), side, "
+      "samples = 9)";
+  const std::string reshaped = "reshape(" + grid +
+                               ", trajectory(ribs, offset(-0.2, from = crest)), "
+                               "trajectory(ribs, offset(0.2, from = crest)), fillet(0.05))";
+  CHECK(error_of("use \"profiles\"\nx = smooth(" + grid + ")") == "(no error)");
+  CHECK(error_of("use \"profiles\"\nx = smooth(" + reshaped + ")") ==
+        "bad.fish:7:12: error: smooth keeps samples on the mesh's ribs, which would undo a "
+        "reshape: smooth the grid before reshaping it");
+}

@@ -139,7 +139,7 @@ TEST_CASE("stdlib: a built stitched mesh lets go of its target, so a chain holds
   const std::vector<double> a(ribs.ribs.size(), -0.5), b(ribs.ribs.size(), 0.5);
   geom::Grid grid = geom::make_grid(base->mesh(), ribs, a, b, {9});
   auto ribs_object = std::make_shared<const stdlib::RibsObject>(base, std::move(ribs), cut_options.stations);
-  auto grid_object = std::make_shared<const stdlib::GridObject>(ribs_object, std::move(grid), "resample");
+  auto grid_object = std::make_shared<const stdlib::GridObject>(ribs_object, std::move(grid), stdlib::GridOrigin::resample);
 
   // Stitch the grid's patch into the mesh, then again into the result (another target: the
   // boundary samples are projected onto it), and so on.

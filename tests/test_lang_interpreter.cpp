@@ -3,8 +3,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <chrono>
 #include <set>
 #include <stdexcept>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -109,11 +112,33 @@ TEST_CASE("interpreter: records say how long each computed node took") {
   s.load(pipeline);
   REQUIRE(s.run());
   REQUIRE(!s.interpreter.records().empty());
-  for (const auto& record : s.interpreter.records()) {
+  for (const auto& record : s.interpreter.records())
     CHECK(record.outcome == EvaluationRecord::Outcome::computed);
-    CHECK(record.duration.count() >= 0);
-  }
   CHECK(s.interpreter.records().front().name == "size");  // dependency order: inputs first
+
+  // A builtin that sleeps 30 ms: its node's record says at least that; a cached node took no time.
+  BuiltinModule pause("pause");
+  pause.add(Builtin{"pause",
+                    {required_param("ms", Type::number())},
+                    Type::number(),
+                    [](CallContext&, const Arguments& args) -> Value {
+                      std::this_thread::sleep_for(std::chrono::milliseconds(args.integer("ms")));
+                      return Value(args.number("ms"));
+                    }});
+  s.table.add_module(pause);
+  s.load("slow = pause(30)\nreport slow\n");
+  REQUIRE(s.run());
+  const auto slow =
+      std::find_if(s.interpreter.records().begin(), s.interpreter.records().end(),
+                   [](const EvaluationRecord& record) { return record.name == "slow"; });
+  REQUIRE(slow != s.interpreter.records().end());
+  CHECK(slow->outcome == EvaluationRecord::Outcome::computed);
+  CHECK(slow->duration >= std::chrono::milliseconds(30));
+  REQUIRE(s.run());
+  for (const auto& record : s.interpreter.records()) {
+    CHECK(record.outcome == EvaluationRecord::Outcome::cached);
+    CHECK(record.duration == std::chrono::nanoseconds(0));
+  }
 }
 
 TEST_CASE("interpreter: reformatting a binding keeps its cached value") {

@@ -223,7 +223,7 @@ lang::BuiltinModule picture_module() {
         if (args.has("color")) {
           try {
             settings.color_by = geom::parse_color_by(args.string("color"));
-          } catch (const std::invalid_argument& error) {
+          } catch (const geom::ArgumentError& error) {
             args.fail("color", error.what());
           }
         }

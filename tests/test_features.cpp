@@ -274,13 +274,13 @@ TEST_CASE("features: options out of range are refused, naming the option") {
   CHECK_THROWS_WITH(find_features(shape.mesh, bad), Catch::Contains("min_angle 100 is larger than max_angle 50"));
   bad = {};
   bad.min_angle = -1;
-  CHECK_THROWS_WITH(find_features(shape.mesh, bad), Catch::Contains("degrees in [0, 180]"));
+  CHECK_THROWS_WITH(find_features(shape.mesh, bad), Catch::Contains("min_angle must be an angle in degrees in [0, 180], not -1"));
   bad = {};
   bad.scale = -1;
   CHECK_THROWS_WITH(find_features(shape.mesh, bad), Catch::Contains("scale must be a length >= 0"));
   bad = {};
   bad.region = FeatureRegion{Vec3(0, 0, 0), Vec3(1, -1, 1)};
-  CHECK_THROWS_WITH(find_features(shape.mesh, bad), Catch::Contains("the region is empty"));
+  CHECK_THROWS_WITH(find_features(shape.mesh, bad), Catch::Contains("the region is empty (its two corners must differ on every axis)"));
   CHECK_THROWS_WITH(find_features(Mesh()), Catch::Contains("the mesh has no faces"));
 }
 

@@ -153,6 +153,12 @@ TEST_CASE("io: format_number is shortest round-trip and parse_number reads it ba
   }
 }
 
+TEST_CASE("io: format_point writes 4 significant digits and never \"-0\"") {
+  CHECK(format_point(Vec3(0.5, -1, 2.0 / 3)) == "(0.5, -1, 0.6667)");
+  CHECK(format_point(Vec3(-0.0, 0.0, -0.0)) == "(0, 0, 0)");
+  CHECK(format_point(Vec3(-1e-20, 12345.678, -0.0)) == "(-1e-20, 1.235e+04, 0)");
+}
+
 TEST_CASE("io: format from extension, any case") {
   CHECK(format_from_extension("a/b.OBJ") == MeshFormat::obj);
   CHECK(format_from_extension("b.Off") == MeshFormat::off);
@@ -318,7 +324,9 @@ TEST_CASE("io: STL weld tolerance merges corners that are near but not equal") {
   CHECK(collapsed.mesh.n_faces() == 0);
   CHECK(collapsed.report.degenerate_faces == 12);
   options.weld_tolerance = -1;
-  CHECK_THROWS_AS(read_mesh_from_string(text, MeshFormat::stl, "x", options), GeometryError);
+  CHECK_THROWS_AS(read_mesh_from_string(text, MeshFormat::stl, "x", options), ArgumentError);
+  CHECK_THROWS_WITH(read_mesh_from_string(text, MeshFormat::stl, "x", options),
+                    "weld_tolerance must be finite and >= 0, not -1");
 }
 
 TEST_CASE("io: STL errors") {

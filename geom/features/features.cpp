@@ -9,7 +9,6 @@
 #include <cmath>
 #include <map>
 #include <numeric>
-#include <stdexcept>
 #include <tuple>
 #include <unordered_map>
 
@@ -28,22 +27,21 @@ using namespace feature_detail;
 constexpr double degree = M_PI / 180;
 
 void check(const FeatureOptions& options) {
-  const auto in_degrees = [](double value) { return std::isfinite(value) && value >= 0 && value <= 180; };
-  if (!in_degrees(options.min_angle) || !in_degrees(options.max_angle))
-    throw std::invalid_argument(fmt::format("features: min_angle and max_angle must be degrees in [0, 180], got {} and {}",
-                                            options.min_angle, options.max_angle));
+  for (const auto& [name, value] : {std::pair{"min_angle", options.min_angle}, std::pair{"max_angle", options.max_angle}})
+    if (!(std::isfinite(value) && value >= 0 && value <= 180))
+      throw ArgumentError(name, fmt::format("{} must be an angle in degrees in [0, 180], not {}", name, value));
   if (options.min_angle > options.max_angle)
-    throw std::invalid_argument(fmt::format("features: min_angle {} is larger than max_angle {}", options.min_angle,
-                                            options.max_angle));
+    throw ArgumentError("max_angle", fmt::format("min_angle {} is larger than max_angle {}", options.min_angle,
+                                                 options.max_angle));
   for (const auto& [name, value] : {std::pair{"min_length", options.min_length}, std::pair{"scale", options.scale},
                                     std::pair{"max_radius", options.max_radius}})
     if (!std::isfinite(value) || value < 0)
-      throw std::invalid_argument(fmt::format("features: {} must be a length >= 0 (0: the default), got {}", name, value));
+      throw ArgumentError(name, fmt::format("{} must be a length >= 0 (0: the default), not {}", name, value));
   if (options.region) {
     const FeatureRegion& r = *options.region;
     for (int axis = 0; axis < 3; ++axis)
       if (!(r.min[axis] < r.max[axis]))
-        throw std::invalid_argument("features: the region is empty (its min must be below its max on every axis)");
+        throw ArgumentError("region", "the region is empty (its two corners must differ on every axis)");
   }
 }
 

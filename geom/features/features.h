@@ -77,8 +77,8 @@ struct Feature {
 };
 
 // The features of `mesh`, ranked by score (best first). Throws GeometryError for an empty mesh
-// and std::invalid_argument for options out of range (angles outside [0, 180], min > max,
-// negative lengths, an empty region).
+// and ArgumentError, naming the option, for options out of range (angles outside [0, 180],
+// min > max, negative lengths, an empty region).
 std::vector<Feature> find_features(const Mesh& mesh, const FeatureOptions& options = {});
 
 // "crease" or "blend".

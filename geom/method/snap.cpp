@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "geom/mesh/errors.h"
+#include "geom/mesh/number_format.h"
 
 namespace fishbone::geom {
 
@@ -16,14 +17,14 @@ namespace {
 
 void check_options(const Ribs& ribs, const SnapOptions& options) {
   if (!(options.tolerance > 0) || !std::isfinite(options.tolerance))
-    throw std::invalid_argument(
+    throw ArgumentError("tolerance",
         fmt::format("snap: tolerance must be > 0, got {:.4g}", options.tolerance));
-  if (options.max_iterations == 0) throw std::invalid_argument("snap: max_iterations must be >= 1");
+  if (options.max_iterations == 0) throw ArgumentError("max_iterations", "snap: max_iterations must be >= 1");
   if (ribs.ribs.size() != ribs.stations.size())
-    throw std::invalid_argument(
+    throw ArgumentError("ribs",
         fmt::format("snap: {} ribs for {} stations", ribs.ribs.size(), ribs.stations.size()));
   if (ribs.ribs.size() < 2)
-    throw std::invalid_argument("snap: needs at least 2 ribs to fit a backbone through");
+    throw ArgumentError("ribs", "snap: needs at least 2 ribs to fit a backbone through");
 }
 
 // The largest distance between the two backbones at the stations of `next`, both evaluated at
@@ -34,10 +35,6 @@ double movement(const Backbone& previous, const Backbone& next, const StationSpe
     largest = std::max(
         largest, (station.position - previous.position(station.t * previous.length())).norm());
   return largest;
-}
-
-std::string format_point(const Vec3& p) {
-  return fmt::format("({:.4g}, {:.4g}, {:.4g})", p[0], p[1], p[2]);
 }
 
 // A crest point per rib and the backbone fitted through them. Coincident consecutive crest

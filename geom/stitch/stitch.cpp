@@ -13,6 +13,7 @@
 #include <string>
 
 #include "geom/mesh/errors.h"
+#include "geom/mesh/number_format.h"
 #include "geom/stitch/mesh_edit.h"
 #include "geom/stitch/mesh_cut.h"
 #include "geom/method/rib_range.h"
@@ -22,10 +23,6 @@
 namespace fishbone::geom {
 
 namespace {
-
-std::string format_point(const Vec3& p) {
-  return fmt::format("({:.4g}, {:.4g}, {:.4g})", p[0], p[1], p[2]);
-}
 
 // A boundary sample with its column as walked: on a ring grid, column m - 1 stands for column 0
 // where the loop steps across the seam, so u is continuous along the step.
@@ -403,10 +400,10 @@ void mend_seam(const Mesh& target, RegionCut& cut, const std::vector<Triangle>& 
 
 void check_options(const Mesh& target, const Grid& grid, const StitchOptions& options) {
   if (!(options.snap >= 0 && options.snap <= 0.1))
-    throw std::invalid_argument(
+    throw ArgumentError("snap",
         fmt::format("stitch: snap must be in [0, 0.1], got {:.4g}", options.snap));
   if (!(options.max_distance >= 0))
-    throw std::invalid_argument("stitch: max_distance must be >= 0");
+    throw ArgumentError("max_distance", "stitch: max_distance must be >= 0");
   if (grid.rib_count < 2 || grid.sample_count < 2 || target.n_faces() == 0)
     throw GeometryError("stitch: needs a grid of at least 2 x 2 samples and a target with faces");
 }

@@ -10,6 +10,7 @@
 #include "cli/app.h"
 #include "cli/parameter_sets.h"
 #include "geom/mesh/io.h"
+#include "geom/mesh/output_files.h"
 #include "lang/json.h"
 #include "lang/report.h"
 #include "cli/script_session.h"
@@ -164,8 +165,9 @@ void write_summary(const std::filesystem::path& folder, const std::vector<Varian
   }
   const std::string json =
       lang::to_json(lang::Value::record(lang::Record{{"variants", lang::Value::list(entries)}}));
-  geom::write_file_atomically(folder / "sweep.json", json + "\n");
-  geom::write_file_atomically(folder / "sweep.txt", text);
+  const std::string json_file = json + "\n";
+  const geom::OutputFile files[] = {{folder / "sweep.json", json_file}, {folder / "sweep.txt", text}};
+  geom::write_files_atomically(files);
 }
 
 int run_variants(ScriptSession& session, const RunArguments& args, const std::vector<Variant>& variants,

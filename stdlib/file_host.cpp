@@ -10,6 +10,7 @@
 
 #include "geom/mesh/errors.h"
 #include "geom/mesh/io.h"
+#include "geom/mesh/output_files.h"
 #include "lang/json.h"
 #include "lang/report.h"
 #include "stdlib/objects.h"
@@ -79,57 +80,18 @@ void FileEffectHost::report(const std::vector<lang::ReportItem>& items,
   reports_.push_back(lang::format_report(items));
 }
 
-namespace {
-
-std::filesystem::path temporary_name(const std::filesystem::path& path, std::size_t index) {
-  return path.parent_path() / fmt::format(".{}.fishbone-{}.tmp", path.filename().string(), index);
-}
-
-void write_temporary(const std::filesystem::path& temporary, const std::filesystem::path& path,
-                     const std::string& bytes) {
-  std::FILE* file = std::fopen(temporary.c_str(), "wb");
-  if (!file)
-    throw geom::MeshFileError(path.string(), 0,
-                              fmt::format("cannot create file ({})", std::strerror(errno)));
-  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
-  const bool closed = std::fclose(file) == 0;
-  if (!written || !closed) {
-    std::filesystem::remove(temporary);
-    throw geom::MeshFileError(path.string(), 0, "cannot write file (disk full?)");
-  }
-}
-
-}  // namespace
-
 void FileEffectHost::commit() {
   written_.clear();
-  std::vector<std::filesystem::path> temporaries;
-  auto remove_temporaries = [&] {
-    std::error_code ignored;
-    for (const auto& temporary : temporaries) std::filesystem::remove(temporary, ignored);
-  };
+  std::vector<geom::OutputFile> files;
+  for (const auto& file : staged_) files.push_back({file.path, file.bytes});
   try {
-    for (std::size_t i = 0; i < staged_.size(); ++i) {
-      const auto& file = staged_[i];
-      if (std::filesystem::is_directory(file.path))
-        throw geom::MeshFileError(file.path.string(), 0, "is a folder");
-      temporaries.push_back(temporary_name(file.path, i));
-      write_temporary(temporaries.back(), file.path, file.bytes);
-    }
-    for (std::size_t i = 0; i < staged_.size(); ++i) {
-      std::error_code error;
-      std::filesystem::rename(temporaries[i], staged_[i].path, error);
-      if (error)
-        throw geom::MeshFileError(staged_[i].path.string(), 0,
-                                  "cannot rename into place (" + error.message() + ")");
-      written_.push_back(staged_[i].path);
-    }
+    geom::write_files_atomically(files);
   } catch (...) {
-    remove_temporaries();
     staged_.clear();
     reports_.clear();
     throw;
   }
+  for (const auto& file : staged_) written_.push_back(file.path);
   for (const auto& text : reports_) out_ << text;
   if (!options_.quiet)
     for (const auto& path : written_) out_ << "wrote " << path.string() << '\n';

@@ -1,8 +1,8 @@
 #pragma once
 // The effect host of `fishbone run` and the REPL: `save`, `render` and `report` statements.
-// Outputs are staged in memory while the effects run and written only on commit, each to a
-// temporary name in its folder and then renamed, so a failing run leaves no file behind and a
-// failed write leaves no partial one (DESIGN.md, "Numerics and reproducibility").
+// Outputs are staged in memory while the effects run and written only on commit, all or none
+// (geom::write_files_atomically: exclusive temporaries, then renames that a failure undoes), so
+// a failing run leaves no file behind and a failed write leaves every old file as it was.
 //
 // Output paths: relative paths are relative to the output folder when one is given (--out),
 // otherwise to the script's folder. Mesh files carry the provenance text as a comment where the
@@ -43,8 +43,8 @@ class FileEffectHost : public lang::EffectHost {
               const lang::EffectContext& context) override;
   void report(const std::vector<lang::ReportItem>& items,
               const lang::EffectContext& context) override;
-  // Writes every staged file (all temporaries first, then the renames) and prints the reports.
-  // Throws geom::MeshFileError when a file cannot be written; no temporary file is left then.
+  // Writes every staged file, all or none, and prints the reports. Throws geom::MeshFileError
+  // when a file cannot be written; no temporary file is left then and no output changed.
   void commit() override;
   void rollback() override;
 

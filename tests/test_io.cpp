@@ -13,6 +13,7 @@
 
 #include "geom/mesh/io.h"
 #include "geom/mesh/number_format.h"
+#include "geom/mesh/output_files.h"
 
 using namespace fishbone::geom;
 namespace fs = std::filesystem;
@@ -519,6 +520,63 @@ TEST_CASE("io: atomic writes leave no partial or temporary file") {
   write_file_atomically(target, "new");
   CHECK(slurp(target) == "new");
   CHECK(folder.entries() == std::vector<std::string>{"kept.ply", "taken.off"});
+}
+
+TEST_CASE("io: a set of files is written all or nothing") {
+  ScratchFolder folder("all-or-nothing");
+  const fs::path a = folder.path() / "a.obj", b = folder.path() / "b.json";
+  write_file_atomically(a, "old a");
+  fs::create_directory(folder.path() / "c.json");
+  // a is renamed first, then c is found to be a folder: a gets its old bytes back.
+  const std::string new_a = "new a", new_b = "new b", new_c = "new c";
+  const OutputFile files[] = {{a, new_a}, {b, new_b}, {folder.path() / "c.json", new_c}};
+  CHECK_THROWS_WITH(write_files_atomically(files),
+                    (folder.path() / "c.json").string() + ": cannot write file (it is a folder)");
+  CHECK(slurp(a) == "old a");
+  CHECK(!fs::exists(b));
+  CHECK(folder.entries() == std::vector<std::string>{"a.obj", "c.json"});
+  // Without the folder in the way all three are written, and nothing else is left.
+  fs::remove(folder.path() / "c.json");
+  write_files_atomically(files);
+  CHECK(slurp(a) == "new a");
+  CHECK(slurp(b) == "new b");
+  CHECK(folder.entries() == std::vector<std::string>{"a.obj", "b.json", "c.json"});
+  // The same path twice: the last one wins.
+  const OutputFile twice[] = {{a, new_b}, {a, new_c}};
+  write_files_atomically(twice);
+  CHECK(slurp(a) == "new c");
+}
+
+TEST_CASE("io: a symlink planted at a temporary name is not followed") {
+  ScratchFolder folder("symlinks");
+  const fs::path victim = folder.path() / "victim.txt";
+  write_file_atomically(victim, "precious");
+  // Every name the next writes of this process could pick for out.obj.
+  const std::string prefix = ".out.obj." + std::to_string(::getpid()) + ".";
+  for (int n = 0; n < 400; ++n)
+    fs::create_symlink(victim, folder.path() / (prefix + std::to_string(n) + ".tmp"));
+  for (int i = 0; i < 3; ++i) write_file_atomically(folder.path() / "out.obj", "written");
+  CHECK(slurp(victim) == "precious");
+  CHECK(slurp(folder.path() / "out.obj") == "written");
+  CHECK(fs::is_regular_file(fs::symlink_status(folder.path() / "out.obj")));
+}
+
+TEST_CASE("io: long output names: up to 255 bytes written, longer a clear error") {
+  ScratchFolder folder("long-names");
+  for (std::size_t length : {200, 240, 241, 250, 255}) {
+    const fs::path path = folder.path() / (std::string(length - 4, 'n') + ".obj");
+    write_file_atomically(path, "x");
+    CHECK(slurp(path) == "x");
+  }
+  // A multi-byte character at the cut of the temporary name is not split (it must still open).
+  std::string accented;
+  while (accented.size() < 248) accented += "\xc3\xa9";
+  write_file_atomically(folder.path() / (accented + ".obj"), "y");
+  CHECK(folder.entries().size() == 6);
+  const fs::path too_long = folder.path() / (std::string(300, 'n') + ".obj");
+  CHECK_THROWS_WITH(write_file_atomically(too_long, "x"),
+                    too_long.string() + ": the file name is 304 bytes long; the limit is 255 bytes");
+  CHECK(folder.entries().size() == 6);
 }
 
 TEST_CASE("io: deleted elements are left out when writing") {

@@ -17,6 +17,7 @@
 
 #include "geom/mesh/io_detail.h"
 #include "geom/mesh/number_format.h"
+#include "geom/mesh/output_files.h"
 
 namespace fishbone::geom {
 
@@ -113,34 +114,6 @@ MeshFormat require_format(const std::filesystem::path& path) {
   return *format;
 }
 
-// A temporary name beside `path` that no other file has; created exclusively.
-std::pair<std::filesystem::path, int> create_temporary(const std::filesystem::path& path) {
-  const std::filesystem::path folder = path.parent_path();
-  // Built with += : GCC 12 warns falsely (-Wrestrict) about "." + std::string.
-  std::string stem = ".";
-  stem += path.filename().string();
-  stem += '.';
-  stem += std::to_string(::getpid());
-  for (int attempt = 0;; ++attempt) {
-    std::filesystem::path candidate = folder / (stem + "." + std::to_string(attempt) + ".tmp");
-    const int descriptor = ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (descriptor >= 0) return {candidate, descriptor};
-    if (errno != EEXIST || attempt > 1000)
-      throw MeshFileError(path.string(), 0,
-                          "cannot create file (" + system_error_text(errno) + ")");
-  }
-}
-
-int write_all(int descriptor, std::string_view bytes) {
-  while (!bytes.empty()) {
-    const ssize_t count = ::write(descriptor, bytes.data(), bytes.size());
-    if (count < 0 && errno == EINTR) continue;
-    if (count < 0) return errno;
-    bytes.remove_prefix(static_cast<std::size_t>(count));
-  }
-  return 0;
-}
-
 }  // namespace
 
 std::optional<MeshFormat> format_from_extension(const std::filesystem::path& path) {
@@ -217,16 +190,8 @@ void write_mesh(const Mesh& mesh, const std::filesystem::path& path, const Write
 }
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
-  auto [temporary, descriptor] = create_temporary(path);
-  FileDescriptor file(descriptor);
-  int error = write_all(file.get(), bytes);
-  const int close_error = file.close();
-  if (error == 0) error = close_error;
-  if (error == 0 && std::rename(temporary.c_str(), path.c_str()) != 0) error = errno;
-  if (error != 0) {
-    ::unlink(temporary.c_str());
-    throw MeshFileError(path.string(), 0, "cannot write file (" + system_error_text(error) + ")");
-  }
+  const OutputFile file{path, bytes};
+  write_files_atomically(std::span<const OutputFile>(&file, 1));
 }
 
 // ---- shared reader/writer helpers -----------------------------------------------------------

@@ -76,10 +76,10 @@ std::string format_mesh(const Mesh& mesh, MeshFormat format, const WriteOptions&
 void write_mesh(const Mesh& mesh, const std::filesystem::path& path,
                 const WriteOptions& options = {});
 
-// Writes `bytes` to a temporary file in path's folder and renames it onto `path`. On any
-// failure (missing folder, no permission, disk full, `path` is a folder) no temporary file is
+// Writes `bytes` to a new temporary file in path's folder and renames it onto `path`
+// (write_files_atomically in geom/mesh/output_files.h, for one file). On any failure (missing
+// folder, no permission, disk full, `path` is a folder, a name too long) no temporary file is
 // left and an existing file at `path` is untouched; throws MeshFileError(path, 0, reason).
-// Used for every output file of fishbone (meshes, images, reports).
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes);
 
 }  // namespace fishbone::geom

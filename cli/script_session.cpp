@@ -2,10 +2,9 @@
 
 #include <filesystem>
 #include <fmt/format.h>
-#include <fstream>
-#include <sstream>
 
 #include "cli/app.h"
+#include "geom/mesh/io.h"
 #include "stdlib/stdlib.h"
 
 namespace fishbone::cli {
@@ -17,13 +16,14 @@ ScriptSession::ScriptSession()
       interpreter_(std::make_unique<lang::Interpreter>(*builtins_, modules_)) {}
 
 std::string read_text_file(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path))
+  std::error_code error;
+  if (!std::filesystem::exists(std::filesystem::symlink_status(path, error)))
     throw InputError{"cannot read " + path + ": no such file"};
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  if (!in && !in.eof()) throw InputError{"cannot read " + path};
-  return buffer.str();
+  try {
+    return geom::read_input_file(path);  // a regular file only: never a FIFO or a device
+  } catch (const geom::MeshFileError& failure) {
+    throw InputError{failure.what()};
+  }
 }
 
 bool ScriptSession::load_file(const std::string& path, lang::Diagnostics& diagnostics) {

@@ -138,17 +138,6 @@ std::string content_stamp(const std::string& path, std::string_view bytes) {
   return fmt::format("{}:{}:{:016x}", path, bytes.size(), hash);
 }
 
-std::string read_bytes(const std::string& path) {
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (!file) return {};
-  std::string bytes;
-  char buffer[1 << 16];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, file)) > 0) bytes.append(buffer, n);
-  std::fclose(file);
-  return bytes;
-}
-
 void add_load(lang::BuiltinModule& module) {
   Builtin load{
       "load",
@@ -161,10 +150,16 @@ void add_load(lang::BuiltinModule& module) {
         const std::string path = resolve_input(context, args.string("path"));
         const auto format = geom::format_from_extension(path);
         if (!format) args.fail("path", "not a mesh file (.obj .off .ply .stl): " + path);
-        if (!std::filesystem::is_regular_file(path))
+        std::error_code missing;
+        if (!std::filesystem::exists(std::filesystem::symlink_status(path, missing)))
           args.fail("path", "no such mesh file: " + path);
-        if (args.number("weld") < 0) args.fail("weld", "the weld tolerance must be >= 0");
-        const std::string bytes = read_bytes(path);
+        if (!(args.number("weld") >= 0)) args.fail("weld", "the weld tolerance must be >= 0");
+        std::string bytes;
+        try {
+          bytes = geom::read_input_file(path);  // a folder, a FIFO, a device: a clear error
+        } catch (const geom::MeshFileError& error) {
+          args.fail("path", error.what());
+        }
         context.add_input_stamp(content_stamp(path, bytes));
         geom::ReadOptions options;
         options.strict = args.boolean("strict");

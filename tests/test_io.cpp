@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <bit>
@@ -520,6 +521,71 @@ TEST_CASE("io: atomic writes leave no partial or temporary file") {
   write_file_atomically(target, "new");
   CHECK(slurp(target) == "new");
   CHECK(folder.entries() == std::vector<std::string>{"kept.ply", "taken.off"});
+}
+
+TEST_CASE("io: integers in a file are parsed with overflow checks") {
+  const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  // -LLONG_MIN does not exist: the index is compared, never negated.
+  CHECK(error_of(triangle + "f 1 2 -9223372036854775808\n", MeshFormat::obj) ==
+        "broken:4: vertex index -9223372036854775808 out of range (3 vertices defined so far)");
+  CHECK(error_of(triangle + "f 1 2 99999999999999999999\n", MeshFormat::obj) ==
+        "broken:4: vertex index '99999999999999999999' out of range");
+  CHECK(error_of(triangle + "f 1 2 9223372036854775807\n", MeshFormat::obj) ==
+        "broken:4: vertex index 9223372036854775807 out of range");
+  CHECK(error_of("OFF\n3 99999999999999999999 0\n", MeshFormat::off) ==
+        "broken:2: the face count '99999999999999999999' is too large (at most 2147483647)");
+  CHECK(error_of("OFF\n2147483648 1 0\n", MeshFormat::off) ==
+        "broken:2: the vertex count '2147483648' is too large (at most 2147483647)");
+  CHECK(error_of("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 -9223372036854775809\n",
+                 MeshFormat::off) ==
+        "broken:6: a vertex index '-9223372036854775809' is out of range");
+  CHECK(error_of("ply\nformat ascii 1.0\nelement vertex 9999999999\n", MeshFormat::ply) ==
+        "broken:3: element count 9999999999 is too large (at most 2147483647)");
+}
+
+TEST_CASE("io: counts in a header are never trusted for memory or time") {
+  // Each would reserve gigabytes (or loop 2^31 times) if the header were believed.
+  CHECK(error_of("OFF\n2147483647 2147483647 0\n0 0 0\n", MeshFormat::off) ==
+        "broken:3: file ends after 1 of 2147483647 vertices");
+  CHECK(error_of("ply\nformat ascii 1.0\nelement vertex 2147483647\nproperty float x\n"
+                 "property float y\nproperty float z\nend_header\n0 0 0\n",
+                 MeshFormat::ply) == "broken:8: file ends after 1 of 2147483647 'vertex' elements");
+  const std::string binary_head =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 2147483647\nproperty double x\n"
+      "property double y\nproperty double z\nelement face 2147483647\n"
+      "property list uchar int vertex_indices\nend_header\n";
+  CHECK(error_of(binary_head + std::string(24, '\0'), MeshFormat::ply) ==
+        "broken: file ends after 1 of 2147483647 'vertex' elements");
+  // Elements without properties hold no bytes: 2^31-1 of them cost nothing.
+  std::string empty_elements =
+      "ply\nformat binary_little_endian 1.0\nelement junk 2147483647\nelement other 2147483647\n"
+      "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const float corners[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  empty_elements.append(reinterpret_cast<const char*>(corners), sizeof corners);
+  const std::int32_t face[3] = {0, 1, 2};
+  empty_elements += '\3';
+  empty_elements.append(reinterpret_cast<const char*>(face), sizeof face);
+  if (std::endian::native == std::endian::little) {
+    const LoadedMesh loaded = read_mesh_from_string(empty_elements, MeshFormat::ply, "junk");
+    CHECK(loaded.mesh.n_faces() == 1);
+  }
+}
+
+TEST_CASE("io: only regular files are read: a FIFO or a device is a clear error") {
+  ScratchFolder folder("special");
+  const fs::path fifo = folder.path() / "pipe.off";
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  // Refused at once, without waiting for a writer.
+  CHECK_THROWS_WITH(read_mesh(fifo), fifo.string() + ": cannot read file (not a regular file)");
+  CHECK_THROWS_WITH(read_input_file("/dev/zero"),
+                    "/dev/zero: cannot read file (not a regular file)");
+  const fs::path link = folder.path() / "zero.stl";
+  fs::create_symlink("/dev/zero", link);
+  CHECK_THROWS_WITH(read_mesh(link), link.string() + ": cannot read file (not a regular file)");
+  const fs::path text = folder.path() / "text.obj";
+  write_file_atomically(text, "v 0 0 0\n");
+  CHECK(read_input_file(text) == "v 0 0 0\n");
 }
 
 TEST_CASE("io: a set of files is written all or nothing") {

@@ -63,13 +63,17 @@ struct FileBytes {
 
 FileBytes read_file_bytes(const std::filesystem::path& path) {
   const std::string name = path.string();
-  FileDescriptor file(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
+  // O_NONBLOCK: opening a FIFO must not wait for a writer (it is refused just below).
+  FileDescriptor file(::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK));
   if (!file.valid())
     throw MeshFileError(name, 0, "cannot open file (" + system_error_text(errno) + ")");
   struct stat info {};
   if (::fstat(file.get(), &info) != 0)
     throw MeshFileError(name, 0, "cannot read file (" + system_error_text(errno) + ")");
   if (S_ISDIR(info.st_mode)) throw MeshFileError(name, 0, "cannot read file (it is a folder)");
+  // A device, FIFO or socket has no size to trust and may never end (/dev/zero).
+  if (!S_ISREG(info.st_mode))
+    throw MeshFileError(name, 0, "cannot read file (not a regular file)");
   // One byte more than the size, so that a file that grew is noticed and read whole.
   std::size_t capacity = static_cast<std::size_t>(std::max<off_t>(info.st_size, 0)) + 1;
   FileBytes bytes{std::unique_ptr<char[]>(new char[capacity]), 0};
@@ -155,6 +159,11 @@ LoadedMesh read_mesh_from_string(std::string_view bytes, MeshFormat format,
     throw MeshFileError(name, 0, message);
   }
   return loaded;
+}
+
+std::string read_input_file(const std::filesystem::path& path) {
+  const FileBytes bytes = read_file_bytes(path);
+  return std::string(bytes.view());
 }
 
 LoadedMesh read_mesh(const std::filesystem::path& path, const ReadOptions& options) {
@@ -355,6 +364,8 @@ long long TextScanner::integer(std::string_view what) {
   if (*first == '+' && text.size() > 1 && first[1] != '-') ++first;
   long long value = 0;
   const auto [end, error] = std::from_chars(first, text.data() + text.size(), value);
+  if (error == std::errc::result_out_of_range && end == text.data() + text.size())
+    fail(fmt::format("{} {} is out of range", what, quoted(text)));
   if (error != std::errc() || end != text.data() + text.size())
     fail(fmt::format("expected {}, found {}", what, quoted(text)));
   return value;

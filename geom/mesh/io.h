@@ -48,11 +48,18 @@ struct ReadOptions {
 using LoadedMesh = BuiltMesh;
 
 // Reads a mesh file; the format follows the extension, ascii/binary is detected.
-// Throws MeshFileError(path, line, message) for a missing or unreadable file, an unknown
-// extension, a syntax error, an index out of range, a non-finite coordinate, a file shorter
-// than its header promises, and (with `strict`) any warning. Line 0 for binary data.
+// Throws MeshFileError(path, line, message) for a missing or unreadable file, a folder, a
+// device or FIFO (see read_input_file), an unknown extension, a syntax error, an index out of range, a non-finite coordinate, a file shorter
+// than its header promises (counts in a header are never trusted for memory: reservations are
+// bounded by what the file's size can hold), and (with `strict`) any warning. Line 0 for binary data.
 // Throws GeometryError for a negative or non-finite weld_tolerance.
 LoadedMesh read_mesh(const std::filesystem::path& path, const ReadOptions& options = {});
+
+// The whole of a regular file, as read_mesh reads it. Throws MeshFileError(path, 0, reason) for
+// a missing or unreadable file, a folder ("cannot read file (it is a folder)") and anything
+// that is not a regular file: a device, a FIFO, a socket ("cannot read file (not a regular
+// file)"), which is refused without waiting for a writer or reading without end.
+std::string read_input_file(const std::filesystem::path& path);
 
 // Same as read_mesh for bytes already in memory; `display_name` stands for the path in errors.
 LoadedMesh read_mesh_from_string(std::string_view bytes, MeshFormat format,

@@ -1,6 +1,7 @@
 #pragma once
 // Internals shared by the mesh readers and writers (geom/mesh/io_*.cpp); not part of the API.
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstring>
@@ -76,6 +77,8 @@ class TextScanner {
   const std::string& name() const { return name_; }
   // Byte offset just past the current line (where binary data after a header starts).
   std::size_t offset_after_line() const { return next_; }
+  // Bytes after the current line: a bound for what a header's counts may reserve.
+  std::size_t bytes_left() const { return text_.size() - std::min(next_, text_.size()); }
 
   [[noreturn]] void fail(const std::string& message) const;
 

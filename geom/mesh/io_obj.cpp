@@ -72,12 +72,15 @@ class ObjReader {
     const std::string_view text = corner.substr(0, corner.find('/'));
     long long index = 0;
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), index);
+    if (!text.empty() && error == std::errc::result_out_of_range &&
+        end == text.data() + text.size())
+      scanner_.fail(fmt::format("vertex index '{}' out of range", text.substr(0, 40)));
     if (text.empty() || error != std::errc() || end != text.data() + text.size())
       scanner_.fail(fmt::format("expected a vertex index, found '{}'", corner.substr(0, 40)));
     const auto defined = static_cast<long long>(parsed_.triangles.points.size());
     if (index == 0) scanner_.fail("vertex index 0 (OBJ indices start at 1)");
     if (index < 0) {
-      if (-index > defined)
+      if (index < -defined)  // never negated: -LLONG_MIN does not exist
         scanner_.fail(fmt::format("vertex index {} out of range ({} vertices defined so far)",
                                   index, defined));
       return static_cast<int>(defined + index);

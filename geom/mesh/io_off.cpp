@@ -4,6 +4,7 @@
 // skipped; '#' starts a comment. 4D ("4OFF"), n-dimensional ("nOFF") and binary OFF are refused.
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <charconv>
 #include <limits>
 
@@ -41,8 +42,13 @@ class OffReader {
   ParsedMesh read() {
     read_header();
     auto& points = parsed_.triangles.points;
-    points.reserve(static_cast<std::size_t>(vertex_count_));
-    parsed_.triangles.triangles.reserve(static_cast<std::size_t>(face_count_));
+    // The counts are the header's word: reserve no more than the file can hold (a vertex
+    // line has at least 6 bytes, "0 0 0\n", a face at least 8, "3 0 1 2\n").
+    const auto most = [&](long long count, std::size_t line_bytes) {
+      return std::min(static_cast<std::size_t>(count), scanner_.bytes_left() / line_bytes);
+    };
+    points.reserve(most(vertex_count_, 6));
+    parsed_.triangles.triangles.reserve(most(face_count_, 8));
     for (long long i = 0; i < vertex_count_; ++i) {
       if (!scanner_.next_nonblank_line())
         scanner_.fail(fmt::format("file ends after {} of {} vertices", i, vertex_count_));
@@ -81,8 +87,12 @@ class OffReader {
   long long count(std::string_view token, std::string_view what) {
     long long value = -1;
     const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
-    if (token.empty() || error != std::errc() || end != token.data() + token.size() || value < 0 ||
-        value > std::numeric_limits<int>::max())
+    const bool whole = !token.empty() && end == token.data() + token.size();
+    if (whole && (error == std::errc::result_out_of_range ||
+                  (error == std::errc() && value > std::numeric_limits<int>::max())))
+      scanner_.fail(fmt::format("the {} '{}' is too large (at most {})", what,
+                                token.substr(0, 40), std::numeric_limits<int>::max()));
+    if (!whole || error != std::errc() || value < 0)
       scanner_.fail(fmt::format("expected the {}, found '{}'", what, token.substr(0, 40)));
     return value;
   }

@@ -4,6 +4,7 @@
 // declared layout. Written: double x, y, z and "list uchar int vertex_indices".
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -123,8 +124,10 @@ PlyHeader read_header(TextScanner& scanner) {
       element.name = std::string(scanner.token());
       element.line = scanner.line();
       element.count = scanner.integer("the element count");
-      if (element.name.empty() || element.count < 0 ||
-          element.count > std::numeric_limits<int>::max())
+      if (element.count > std::numeric_limits<int>::max())
+        scanner.fail(fmt::format("element count {} is too large (at most {})", element.count,
+                                 std::numeric_limits<int>::max()));
+      if (element.name.empty() || element.count < 0)
         scanner.fail("bad element line (expected 'element <name> <count>')");
       header.elements.push_back(std::move(element));
     } else if (keyword == "property") {
@@ -194,8 +197,26 @@ PlyLayout find_layout(const TextScanner& scanner, const PlyHeader& header) {
     }
   }
   if (layout.vertex_element < 0)
-    throw MeshFileError(scanner.name(), 0, "no 'vertex' element in the PLY header");
+    throw MeshFileError(scanner.name(), scanner.line(), "no 'vertex' element in the PLY header");
   return layout;
+}
+
+// The fewest bytes one item of the element takes: binary, its scalars and list counts; ascii,
+// a character and a separator per value. What a header's count may reserve is bounded by it.
+std::size_t smallest_item_bytes(const PlyElement& element, PlyEncoding encoding) {
+  std::size_t bytes = 0;
+  for (const auto& property : element.properties)
+    bytes += encoding == PlyEncoding::ascii ? 2
+             : property.list                ? type_size(property.count_type)
+                                            : type_size(property.type);
+  return bytes;
+}
+
+// At most `count` items, and no more than `data_bytes` can hold.
+std::size_t reservation(const PlyElement& element, PlyEncoding encoding, std::size_t data_bytes) {
+  const std::size_t item = smallest_item_bytes(element, encoding);
+  if (item == 0) return 0;
+  return std::min(static_cast<std::size_t>(element.count), data_bytes / item);
 }
 
 std::string element_items(long long count, const std::string& name) {
@@ -362,6 +383,8 @@ class BinaryPlyReader {
   void read(ParsedMesh& parsed) {
     for (std::size_t e = 0; e < header_.elements.size(); ++e) {
       const PlyElement& element = header_.elements[e];
+      // Items without properties hold no bytes: nothing to read, however many are declared.
+      if (element.properties.empty()) continue;
       long long i = 0;
       try {
         for (; i < element.count; ++i) {
@@ -463,10 +486,13 @@ ParsedMesh parse_ply(std::string_view bytes, const std::string& name) {
   const PlyHeader header = read_header(scanner);
   const PlyLayout layout = find_layout(scanner, header);
   ParsedMesh parsed;
-  parsed.triangles.points.reserve(static_cast<std::size_t>(layout.vertex_count));
+  const std::size_t data_bytes = bytes.size() - std::min(header.data_offset, bytes.size());
+  parsed.triangles.points.reserve(reservation(
+      header.elements[static_cast<std::size_t>(layout.vertex_element)], header.encoding, data_bytes));
   if (layout.face_element >= 0)
-    parsed.triangles.triangles.reserve(static_cast<std::size_t>(
-        header.elements[static_cast<std::size_t>(layout.face_element)].count));
+    parsed.triangles.triangles.reserve(
+        reservation(header.elements[static_cast<std::size_t>(layout.face_element)],
+                    header.encoding, data_bytes));
   if (header.encoding == PlyEncoding::ascii)
     AsciiPlyReader(scanner, header, layout).read(parsed);
   else

@@ -12,6 +12,7 @@
 #include "geom/mesh/io.h"
 #include "geom/mesh/output_files.h"
 #include "lang/json.h"
+#include "lang/limits.h"
 #include "lang/report.h"
 #include "cli/script_session.h"
 #include "lang/cache.h"
@@ -30,7 +31,19 @@ struct RunArguments {
   std::vector<std::string> sweeps;
   std::string parameter_file;
   std::string parameter_set;
+  std::vector<std::string> limit_settings;  // --limit name=N
+  lang::ResourceLimits limits;              // with the --limit settings applied
 };
+
+// Applies the --limit settings; throws InputError for a malformed one.
+void apply_limits(RunArguments& args) {
+  for (const auto& setting : args.limit_settings)
+    if (auto error = lang::set_limit(args.limits, setting)) throw InputError{*error};
+}
+
+const char* const limit_help =
+    "Raise a resource limit: --limit name=N (elements, string_bytes, steps, iterations, ribs, "
+    "samples, grid_points, faces, variants, json_depth; docs/language.md, \"Limits\")";
 
 // "made by fishbone 0.1.0 from box.fish (fnv1a-64 0123abcd...) with -D radius=0.4": the
 // overrides sorted by name, so the same parameters give the same text in any order.
@@ -120,6 +133,7 @@ VariantOutcome run_variant(ScriptSession& session, const RunArguments& args,
   stdlib::FileHostOptions options;
   options.provenance = provenance(args.script, session.text(), assignments);
   options.quiet = args.quiet;
+  options.limits = args.limits;
   if (!args.view.empty())
     options.render.view_direction = geom::Vec3(args.view[0], args.view[1], args.view[2]);
   if (!folder.empty()) options.output_folder = create_folder(folder);
@@ -211,19 +225,22 @@ Subcommand add_run_command(CLI::App& app) {
   command->add_option("-p,--parameter-file", args->parameter_file,
                       "Parameter sets (OpenSCAD's JSON format): every set is a variant");
   command->add_option("-P,--parameter-set", args->parameter_set, "Run only this set of -p");
+  command->add_option("--limit", args->limit_settings, limit_help);
 
   Action action = [args](Console& console) -> int {
     if (!args->sweeps.empty() && !args->parameter_file.empty())
       throw InputError{"give either --sweep or -p, not both"};
     if (!args->parameter_set.empty() && args->parameter_file.empty())
       throw InputError{"-P names a set of the parameter file given with -p"};
-    ScriptSession session;
+    apply_limits(*args);
+    ScriptSession session(args->limits);
     lang::Diagnostics diagnostics;
     if (auto status = load(session, *args, diagnostics, console)) return *status;
     if (!args->sweeps.empty())
-      return run_variants(session, *args, sweep_variants(args->sweeps), console);
+      return run_variants(session, *args, sweep_variants(args->sweeps, args->limits), console);
     if (!args->parameter_file.empty()) {
-      auto variants = parameter_set_variants(args->parameter_file, args->parameter_set);
+      auto variants =
+          parameter_set_variants(args->parameter_file, args->parameter_set, args->limits);
       if (!args->parameter_set.empty()) {  // one set: a plain run with its values
         std::vector<std::string> assignments = args->defines;
         assignments.insert(assignments.end(), variants.front().assignments.begin(),
@@ -243,9 +260,11 @@ Subcommand add_check_command(CLI::App& app) {
       "check", "Parse a .fish script and check names, arity and types (no geometry)");
   command->add_option("script", args->script, "The .fish script")->required();
   command->add_option("-D,--define", args->defines, "Override a param: -D name=value");
+  command->add_option("--limit", args->limit_settings, limit_help);
 
   Action action = [args](Console& console) -> int {
-    ScriptSession session;
+    apply_limits(*args);
+    ScriptSession session(args->limits);
     lang::Diagnostics diagnostics;
     if (auto status = load(session, *args, diagnostics, console)) return *status;
     if (auto status = set_params(session, args->defines, diagnostics, console)) return *status;

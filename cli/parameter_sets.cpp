@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <map>
 #include <optional>
+#include <set>
 
 #include "cli/app.h"
 #include "cli/script_session.h"
@@ -49,7 +50,8 @@ std::string trim(const std::string& text) {
 // A minimal JSON reader for parameter-set files: objects, strings, numbers, booleans.
 class JsonReader {
  public:
-  JsonReader(const std::string& text, std::string path) : text_(text), path_(std::move(path)) {}
+  JsonReader(const std::string& text, std::string path, std::uint64_t max_depth)
+      : text_(text), path_(std::move(path)), max_depth_(max_depth) {}
 
   struct Node {
     enum class Kind { object, string, scalar } kind = Kind::scalar;
@@ -87,7 +89,11 @@ class JsonReader {
       if (c == '\\') {
         if (position_ >= text_.size()) fail("unterminated string");
         const char e = text_[position_++];
-        c = e == 'n' ? '\n' : e == 't' ? '\t' : e;  // \" \\ \/ and the common escapes
+        if (e == 'u') {
+          append_utf8(out, code_point());
+          continue;
+        }
+        c = e == 'n' ? '\n' : e == 't' ? '\t' : e == 'r' ? '\r' : e == 'b' ? '\b' : e == 'f' ? '\f' : e;
       }
       out += c;
     }
@@ -95,11 +101,64 @@ class JsonReader {
     ++position_;
     return out;
   }
+  // The four hex digits after "\u" (and a low surrogate's after a high one) as a code point;
+  // a lone surrogate becomes U+FFFD.
+  std::uint32_t code_point() {
+    const auto hex4 = [&]() -> std::uint32_t {
+      if (text_.size() - position_ < 4) fail("\\u needs four hex digits");
+      std::uint32_t value = 0;
+      for (int k = 0; k < 4; ++k) {
+        const char h = text_[position_++];
+        const int digit = std::isdigit(static_cast<unsigned char>(h)) ? h - '0'
+                          : (h >= 'a' && h <= 'f')                    ? h - 'a' + 10
+                          : (h >= 'A' && h <= 'F')                    ? h - 'A' + 10
+                                                                      : -1;
+        if (digit < 0) fail("\\u needs four hex digits");
+        value = value * 16 + static_cast<std::uint32_t>(digit);
+      }
+      return value;
+    };
+    const std::uint32_t first = hex4();
+    if (first >= 0xD800 && first <= 0xDBFF && text_.compare(position_, 2, "\\u") == 0) {
+      position_ += 2;
+      const std::uint32_t second = hex4();
+      if (second >= 0xDC00 && second <= 0xDFFF)
+        return 0x10000 + ((first - 0xD800) << 10) + (second - 0xDC00);
+      return 0xFFFD;
+    }
+    return first >= 0xD800 && first <= 0xDFFF ? 0xFFFD : first;
+  }
+  static void append_utf8(std::string& out, std::uint32_t code) {
+    if (code < 0x80) {
+      out += static_cast<char>(code);
+    } else if (code < 0x800) {
+      out += static_cast<char>(0xC0 | (code >> 6));
+      out += static_cast<char>(0x80 | (code & 0x3F));
+    } else if (code < 0x10000) {
+      out += static_cast<char>(0xE0 | (code >> 12));
+      out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+      out += static_cast<char>(0x80 | (code & 0x3F));
+    } else {
+      out += static_cast<char>(0xF0 | (code >> 18));
+      out += static_cast<char>(0x80 | ((code >> 12) & 0x3F));
+      out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+      out += static_cast<char>(0x80 | (code & 0x3F));
+    }
+  }
+
   Node value() {
     skip_space();
     if (position_ >= text_.size()) fail("unexpected end of file");
     Node node;
     if (text_[position_] == '{') {
+      // Objects nest by recursion: bounded, so a hostile file cannot overflow the stack.
+      if (++depth_ > max_depth_)
+        fail(lang::limit_message(fmt::format("the JSON nests deeper than {} levels", max_depth_),
+                                 "json_depth", max_depth_));
+      struct Leave {
+        std::uint64_t& depth;
+        ~Leave() { --depth; }
+      } leave{depth_};
       node.kind = Node::Kind::object;
       ++position_;
       skip_space();
@@ -138,8 +197,29 @@ class JsonReader {
 
   const std::string& text_;
   std::string path_;
+  std::uint64_t max_depth_;
+  std::uint64_t depth_ = 0;
   std::size_t position_ = 0;
 };
+
+// Makes the folder names of `variants` distinct: a later variant whose name is taken gets
+// "_2", "_3", ... (so two sweep values that sanitise alike never overwrite each other).
+void make_names_unique(std::vector<Variant>& variants) {
+  std::set<std::string> taken;
+  for (auto& variant : variants) {
+    std::string name = variant.name;
+    for (int k = 2; taken.contains(name); ++k) name = fmt::format("{}_{}", variant.name, k);
+    taken.insert(name);
+    variant.name = std::move(name);
+  }
+}
+
+void check_variant_count(double count, const lang::ResourceLimits& limits, const char* what) {
+  if (count > static_cast<double>(limits.variants))
+    throw InputError{lang::limit_message(
+        fmt::format("{} make {} variants", what, lang::format_number(count)), "variants",
+        limits.variants)};
+}
 
 }  // namespace
 
@@ -150,10 +230,20 @@ std::string folder_name(const std::string& text) {
                                     std::string_view::npos)
                 ? static_cast<char>(c)
                 : '_';
+  // Never ".", "..", a hidden folder or an empty name; short enough for any file system.
+  if (name.empty() || name.front() == '.') name.insert(name.begin(), '_');
+  constexpr std::size_t longest = 120;
+  if (name.size() > longest)
+    name = fmt::format("{}_{}", name.substr(0, longest - 17), text_hash(text));
   return name;
 }
 
-std::vector<Variant> sweep_variants(const std::vector<std::string>& sweeps) {
+std::vector<Variant> sweep_variants(const std::vector<std::string>& sweeps,
+                                    const lang::ResourceLimits& limits) {
+  double count = 1;  // counted first: three sweeps of 1000 values would be 10^9 variants
+  for (const auto& sweep : sweeps)
+    count *= static_cast<double>(split_values(sweep.substr(sweep.find('=') + 1)).size());
+  check_variant_count(count, limits, "the sweeps");
   std::vector<Variant> variants{Variant{}};
   for (const auto& sweep : sweeps) {
     const auto equals = sweep.find('=');
@@ -173,12 +263,14 @@ std::vector<Variant> sweep_variants(const std::vector<std::string>& sweeps) {
       }
     variants = std::move(product);
   }
+  make_names_unique(variants);
   return variants;
 }
 
-std::vector<Variant> parameter_set_variants(const std::string& path, const std::string& only) {
+std::vector<Variant> parameter_set_variants(const std::string& path, const std::string& only,
+                                            const lang::ResourceLimits& limits) {
   const std::string text = read_text_file(path);
-  JsonReader reader(text, path);
+  JsonReader reader(text, path, limits.json_depth);
   const JsonReader::Node document = reader.document();
   const JsonReader::Node* sets = nullptr;
   if (document.kind == JsonReader::Node::Kind::object)
@@ -206,6 +298,8 @@ std::vector<Variant> parameter_set_variants(const std::string& path, const std::
     throw InputError{path + ": no parameter set named \"" + only + "\" (the file has: " + known + ")"};
   }
   if (variants.empty()) throw InputError{path + ": no parameter sets"};
+  check_variant_count(static_cast<double>(variants.size()), limits, "the parameter sets");
+  make_names_unique(variants);
   return variants;
 }
 

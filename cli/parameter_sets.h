@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "lang/limits.h"
+
 namespace fishbone::cli {
 
 struct Variant {
@@ -20,12 +22,16 @@ struct Variant {
   std::vector<std::string> assignments;  // "name=value", in the order given
 };
 
-// The product of the sweeps; throws InputError for a malformed sweep.
-std::vector<Variant> sweep_variants(const std::vector<std::string>& sweeps);
+// The product of the sweeps; throws InputError for a malformed sweep and for a product of more
+// than `limits.variants` variants (counted before any is made).
+std::vector<Variant> sweep_variants(const std::vector<std::string>& sweeps,
+                                    const lang::ResourceLimits& limits = {});
 
 // The sets of a parameter-set file (all of them, or the one named `only`); throws InputError
-// for an unreadable or malformed file or an unknown set name.
-std::vector<Variant> parameter_set_variants(const std::string& path, const std::string& only);
+// for an unreadable or malformed file (nested deeper than `limits.json_depth`: an error, not a
+// deep recursion), more than `limits.variants` sets, or an unknown set name.
+std::vector<Variant> parameter_set_variants(const std::string& path, const std::string& only,
+                                            const lang::ResourceLimits& limits = {});
 
 // A name usable as a folder: characters other than letters, digits and . , = + - _ become '_'.
 std::string folder_name(const std::string& text);

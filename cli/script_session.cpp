@@ -9,11 +9,22 @@
 
 namespace fishbone::cli {
 
-ScriptSession::ScriptSession()
+namespace {
+
+lang::InterpreterOptions options_with(const lang::ResourceLimits& limits) {
+  lang::InterpreterOptions options;
+  options.evaluation.resources = limits;
+  return options;
+}
+
+}  // namespace
+
+ScriptSession::ScriptSession(const lang::ResourceLimits& limits)
     : builtins_(stdlib::make_builtins()),
       embedded_(stdlib::embedded_modules()),
       modules_(&embedded_),
-      interpreter_(std::make_unique<lang::Interpreter>(*builtins_, modules_)) {}
+      interpreter_(
+          std::make_unique<lang::Interpreter>(*builtins_, modules_, options_with(limits))) {}
 
 std::string read_text_file(const std::string& path) {
   std::error_code error;

@@ -16,7 +16,8 @@ namespace fishbone::cli {
 
 class ScriptSession {
  public:
-  ScriptSession();
+  // `limits`: the resource limits of every evaluation (--limit; lang/limits.h).
+  explicit ScriptSession(const lang::ResourceLimits& limits = {});
   lang::Interpreter& interpreter() { return *interpreter_; }
   const std::string& text() const { return text_; }
 

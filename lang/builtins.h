@@ -31,6 +31,7 @@
 #include <string_view>
 #include <vector>
 
+#include "lang/limits.h"
 #include "lang/errors.h"
 #include "lang/source.h"
 #include "lang/types.h"
@@ -175,6 +176,8 @@ class CallContext {
   virtual void add_input_stamp(std::string stamp) = 0;
   // A warning at the call, reported with the run's diagnostics (never printed by the builtin).
   virtual void warn(std::string message) = 0;
+  // The run's resource limits (counts, sizes; lang/limits.h).
+  virtual const ResourceLimits& limits() const { return default_limits(); }
 };
 
 // The builtins and constants of one library, in registration order.

@@ -13,7 +13,6 @@ namespace fishbone::lang {
 namespace {
 
 constexpr double pi = std::numbers::pi;
-constexpr std::size_t max_generated_length = 10'000'000;
 
 // The angle reduced to [0, 360). Multiples of 30 degrees with a rational sine or cosine are
 // exact (sin(30) is 0.5, not 0.49999999999999994; cos(90) is 0).
@@ -281,15 +280,18 @@ void add_vectors(BuiltinModule& core) {
                    "the vector scaled to length 1"});
 }
 
-std::size_t generated_length(const Arguments& args, double count, const char* parameter) {
-  if (!(count <= static_cast<double>(max_generated_length))) {
-    args.fail(parameter, fmt::format("'{}' would make more than {} elements", args.builtin().name,
-                                     max_generated_length));
+std::size_t generated_length(const Arguments& args, double count, const char* parameter,
+                             const ResourceLimits& limits) {
+  if (!(count <= static_cast<double>(limits.elements))) {
+    args.fail(parameter,
+              limit_message(fmt::format("'{}' would make {} elements", args.builtin().name,
+                                        std::isfinite(count) ? format_number(count) : "endless"),
+                            "elements", limits.elements));
   }
   return count > 0 ? static_cast<std::size_t>(count) : 0;
 }
 
-Value range_builtin(const Arguments& args) {
+Value range_builtin(const Arguments& args, const ResourceLimits& limits) {
   double start = 0;
   double stop = args.number("a");
   if (args.has("b")) {
@@ -298,17 +300,17 @@ Value range_builtin(const Arguments& args) {
   }
   const double step = args.number("step");
   if (step == 0 || !std::isfinite(step)) args.fail("step", "'step' must be a nonzero number");
-  const std::size_t count = generated_length(args, std::ceil((stop - start) / step), "step");
+  const std::size_t count = generated_length(args, std::ceil((stop - start) / step), "step", limits);
   List values;
   for (std::size_t i = 0; i < count; ++i)
     values.emplace_back(start + static_cast<double>(i) * step);
   return Value::list(std::move(values));
 }
 
-Value linspace_builtin(const Arguments& args) {
+Value linspace_builtin(const Arguments& args, const ResourceLimits& limits) {
   const std::int64_t count = args.integer("count");
   if (count < 2) args.fail("count", "'count' must be at least 2");
-  generated_length(args, static_cast<double>(count), "count");
+  generated_length(args, static_cast<double>(count), "count", limits);
   const double start = args.number("start");
   const double stop = args.number("stop");
   List values;
@@ -340,14 +342,18 @@ void add_lists(BuiltinModule& core) {
                    {required_param("a", Type::number()), optional_param("b", Type::number()),
                     default_param("step", Type::number(), 1)},
                    Type::list_of(Type::number()),
-                   [](CallContext&, const Arguments& args) -> Value { return range_builtin(args); },
+                   [](CallContext& context, const Arguments& args) -> Value {
+                     return range_builtin(args, context.limits());
+                   },
                    "range(n): 0, 1, ..., n-1; range(a, b, step): a, a+step, ... below b"});
   core.add(
       Builtin{"linspace",
               {required_param("start", Type::number()), required_param("stop", Type::number()),
                required_param("count", Type::number())},
               Type::list_of(Type::number()),
-              [](CallContext&, const Arguments& args) -> Value { return linspace_builtin(args); },
+              [](CallContext& context, const Arguments& args) -> Value {
+                return linspace_builtin(args, context.limits());
+              },
               "count numbers evenly spaced from start to stop, both included"});
   core.add(Builtin{"map",
                    {required_param("list", list), required_param("f", function)},
@@ -425,9 +431,10 @@ void add_others(BuiltinModule& core) {
   core.add(Builtin{"str",
                    {required_param("x", Type::any())},
                    Type::string(),
-                   [](CallContext&, const Arguments& args) -> Value {
+                   [](CallContext& context, const Arguments& args) -> Value {
                      const Value& x = args.get("x");
-                     return x.is_string() ? x.as_string() : to_display(x);
+                     return x.is_string() ? x.as_string()
+                                          : to_display(x, context.limits().string_bytes);
                    },
                    "the value as text (strings unchanged)"});
   core.add(

@@ -121,11 +121,16 @@ class Evaluator::Impl {
   }
 
   const std::string& script_folder() const { return program_.script().folder; }
+  const ResourceLimits& resource_limits() const { return limits_.resources; }
 
  private:
   Value eval(const Expr& expr, const Scope& scope) {
     const DepthGuard guard(nesting_, limits_.max_nesting, expr.range,
                            "evaluation nested too deeply");
+    if (++steps_ > limits_.resources.steps)
+      throw EvaluationError(
+          expr.range, limit_message("the evaluation takes too many steps", "steps",
+                                    limits_.resources.steps));
     return std::visit([&](const auto& node) { return visit(node, expr, scope); }, expr.node);
   }
 
@@ -228,7 +233,7 @@ class Evaluator::Impl {
     const Value left = eval(*binary.left, scope);
     const Value right = eval(*binary.right, scope);
     try {
-      return apply_binary(binary.op, left, right);
+      return apply_binary(binary.op, left, right, limits_.resources);
     } catch (const ValueError& error) {
       throw EvaluationError(expr.range, error.what());
     }
@@ -410,6 +415,7 @@ class Evaluator::Impl {
   std::vector<std::optional<Value>> fn_values_;
   std::size_t nesting_ = 0;
   std::size_t call_depth_ = 0;
+  std::uint64_t steps_ = 0;  // expression evaluations so far (ResourceLimits::steps)
   Observations observations_;
 
  public:
@@ -429,6 +435,7 @@ class BuiltinCall : public CallContext {
   }
   const std::string& script_folder() const override { return folder_; }
   const SourceRange& call_range() const override { return call_range_; }
+  const ResourceLimits& limits() const override { return evaluator_.resource_limits(); }
   void add_input_stamp(std::string stamp) override { evaluator_.observe_stamp(std::move(stamp)); }
   void warn(std::string message) override {
     evaluator_.observe_warning(call_range_, std::move(message));

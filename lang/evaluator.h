@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "lang/limits.h"
 #include "lang/builtins.h"
 #include "lang/errors.h"
 #include "lang/program.h"
@@ -87,6 +88,7 @@ struct EvaluationLimits {
   std::size_t max_call_depth = 200;  // nested calls of fish functions
   std::size_t max_nesting = 2000;    // nested expression evaluations, calls included
   std::size_t max_trace = 8;         // trace notes kept on an error
+  ResourceLimits resources;          // sizes, steps, counts (lang/limits.h)
 };
 
 // What an evaluation observed besides its value.

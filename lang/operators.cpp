@@ -51,7 +51,8 @@ Value scaled(BinaryOp op, const Vector& v, double s) {
   return Value::vector(std::move(out));
 }
 
-Value arithmetic_values(BinaryOp op, const Value& left, const Value& right) {
+Value arithmetic_values(BinaryOp op, const Value& left, const Value& right,
+                        const ResourceLimits& limits) {
   if (left.is_number() && right.is_number())
     return arithmetic(op, left.as_number(), right.as_number());
   const bool additive = op == BinaryOp::add || op == BinaryOp::subtract;
@@ -65,9 +66,18 @@ Value arithmetic_values(BinaryOp op, const Value& left, const Value& right) {
   if (op == BinaryOp::multiply && left.is_number() && right.is_vector()) {
     return scaled(op, right.as_vector(), left.as_number());
   }
-  if (op == BinaryOp::add && left.is_string() && right.is_string())
+  if (op == BinaryOp::add && left.is_string() && right.is_string()) {
+    const std::uint64_t bytes = left.as_string().size() + right.as_string().size();
+    if (bytes > limits.string_bytes)
+      throw ValueError(limit_message(fmt::format("the string would have {} bytes", bytes),
+                                     "string_bytes", limits.string_bytes));
     return left.as_string() + right.as_string();
+  }
   if (op == BinaryOp::add && left.is_list() && right.is_list()) {
+    const std::uint64_t elements = left.as_list().size() + right.as_list().size();
+    if (elements > limits.elements)
+      throw ValueError(limit_message(fmt::format("the list would have {} elements", elements),
+                                     "elements", limits.elements));
     List joined = left.as_list();
     joined.insert(joined.end(), right.as_list().begin(), right.as_list().end());
     return Value::list(std::move(joined));
@@ -115,7 +125,8 @@ Value apply_unary(UnaryOp op, const Value& operand) {
   throw ValueError(fmt::format("cannot apply '-' to {}", with_article(type_name(operand))));
 }
 
-Value apply_binary(BinaryOp op, const Value& left, const Value& right) {
+Value apply_binary(BinaryOp op, const Value& left, const Value& right,
+                   const ResourceLimits& limits) {
   switch (op) {
     case BinaryOp::equal:
       return left == right;
@@ -130,7 +141,7 @@ Value apply_binary(BinaryOp op, const Value& left, const Value& right) {
     case BinaryOp::logical_or:
       throw ValueError("internal error: 'and'/'or' are evaluated lazily");
     default:
-      return arithmetic_values(op, left, right);
+      return arithmetic_values(op, left, right, limits);
   }
 }
 

@@ -9,12 +9,15 @@
 // Errors throw ValueError with the message; the evaluator places it at the expression.
 
 #include "lang/ast.h"
+#include "lang/limits.h"
 #include "lang/value.h"
 
 namespace fishbone::lang {
 
 Value apply_unary(UnaryOp op, const Value& operand);
-// Every binary operator but `and` and `or`.
-Value apply_binary(BinaryOp op, const Value& left, const Value& right);
+// Every binary operator but `and` and `or`. A concatenation longer than `limits` allows
+// (elements, string_bytes) is a ValueError naming the limit.
+Value apply_binary(BinaryOp op, const Value& left, const Value& right,
+                   const ResourceLimits& limits = default_limits());
 
 }  // namespace fishbone::lang

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <unordered_map>
+#include <unordered_set>
 
 #include <fmt/format.h>
 
 #include "lang/errors.h"
+#include "lang/limits.h"
 
 namespace fishbone::lang {
 namespace {
@@ -70,25 +73,18 @@ std::string quote(std::string_view text) {
   return quoted + '"';
 }
 
-std::string join_display(const List& values) {
-  std::string text;
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (i > 0) text += ", ";
-    text += to_display(values[i]);
-  }
-  return text;
-}
-
 }  // namespace
 
 struct Value::ListBox {
   List elements;
   std::size_t depth = 1;
+  bool holds_nan = false;
 };
 
 struct Value::RecordBox {
   Record record;
   std::size_t depth = 1;
+  bool holds_nan = false;
 };
 
 namespace {
@@ -118,16 +114,53 @@ Value Value::vector(Vector components) {
 
 Value Value::list(List elements) {
   std::size_t deepest = 0;
-  for (const Value& element : elements) deepest = std::max(deepest, element.depth());
+  bool nan = false;
+  for (const Value& element : elements) {
+    deepest = std::max(deepest, element.depth());
+    nan = nan || element.holds_nan();
+  }
   const std::size_t depth = nested_depth(deepest);
-  return Value(Data(std::make_shared<const ListBox>(ListBox{std::move(elements), depth})));
+  return Value(Data(std::make_shared<const ListBox>(ListBox{std::move(elements), depth, nan})));
 }
 
 Value Value::record(Record record) {
   std::size_t deepest = 0;
-  for (const auto& field : record.fields()) deepest = std::max(deepest, field.second.depth());
+  bool nan = false;
+  for (const auto& field : record.fields()) {
+    deepest = std::max(deepest, field.second.depth());
+    nan = nan || field.second.holds_nan();
+  }
   const std::size_t depth = nested_depth(deepest);
-  return Value(Data(std::make_shared<const RecordBox>(RecordBox{std::move(record), depth})));
+  return Value(
+      Data(std::make_shared<const RecordBox>(RecordBox{std::move(record), depth, nan})));
+}
+
+const void* Value::node() const {
+  switch (kind()) {
+    case ValueKind::list:
+      return std::get<std::shared_ptr<const ListBox>>(data_).get();
+    case ValueKind::record:
+      return std::get<std::shared_ptr<const RecordBox>>(data_).get();
+    default:
+      return nullptr;
+  }
+}
+
+bool Value::holds_nan() const {
+  switch (kind()) {
+    case ValueKind::number:
+      return std::isnan(std::get<double>(data_));
+    case ValueKind::vector: {
+      const Vector& components = std::get<Vector>(data_);
+      return std::any_of(components.begin(), components.end(), [](double c) { return std::isnan(c); });
+    }
+    case ValueKind::list:
+      return std::get<std::shared_ptr<const ListBox>>(data_)->holds_nan;
+    case ValueKind::record:
+      return std::get<std::shared_ptr<const RecordBox>>(data_)->holds_nan;
+    default:
+      return false;
+  }
 }
 
 std::size_t Value::depth() const {
@@ -222,65 +255,128 @@ const Value& Record::at(std::string_view name) const {
   throw ValueError(fmt::format("the record has no field '{}'", name));
 }
 
-// Records are equal when they have the same fields with equal values, in any order.
+namespace {
+
+struct NodePairHash {
+  std::size_t operator()(const std::pair<const void*, const void*>& pair) const {
+    return std::hash<const void*>()(pair.first) * 31 + std::hash<const void*>()(pair.second);
+  }
+};
+
+// Deep equality that remembers the pairs of shared nodes it has proven equal, so a node shared
+// by many parents is compared once: linear in the distinct nodes.
+class EqualityWalk {
+ public:
+  bool equal(const Value& a, const Value& b) {
+    if (a.kind() != b.kind()) return false;
+    switch (a.kind()) {
+      case ValueKind::number:
+        return a.as_number() == b.as_number();
+      case ValueKind::string:
+        return a.as_string() == b.as_string();
+      case ValueKind::boolean:
+        return a.as_bool() == b.as_bool();
+      case ValueKind::vector:
+        return a.as_vector() == b.as_vector();
+      case ValueKind::list:
+      case ValueKind::record:
+        return nodes_equal(a, b);
+      case ValueKind::function:
+        return a.as_function() == b.as_function();
+      case ValueKind::object:
+        return a.as_object() == b.as_object();
+    }
+    return false;
+  }
+
+  // Records are equal when they have the same fields with equal values, in any order.
+  bool equal(const Record& a, const Record& b) {
+    if (a.size() != b.size()) return false;
+    return std::all_of(a.fields().begin(), a.fields().end(), [&](const Record::Field& field) {
+      const Value* other = b.find(field.first);
+      return other && equal(*other, field.second);
+    });
+  }
+
+ private:
+  bool nodes_equal(const Value& a, const Value& b) {
+    if (a.node() == b.node() && !a.holds_nan()) return true;  // NaN is not equal to itself
+    const std::pair key{a.node(), b.node()};
+    if (proven_.contains(key)) return true;
+    bool same = false;
+    if (a.is_list()) {
+      const List& x = a.as_list();
+      const List& y = b.as_list();
+      same = x.size() == y.size();
+      for (std::size_t i = 0; same && i < x.size(); ++i) same = equal(x[i], y[i]);
+    } else {
+      same = equal(a.as_record(), b.as_record());
+    }
+    if (same && a.depth() > 1) proven_.insert(key);
+    return same;
+  }
+
+  std::unordered_set<std::pair<const void*, const void*>, NodePairHash> proven_;
+};
+
+// hash_value, remembering the hash of each shared node it has seen.
+class HashWalk {
+ public:
+  std::uint64_t hash(const Value& value) {
+    std::uint64_t h = mix(static_cast<std::uint64_t>(value.kind()) + 1);
+    switch (value.kind()) {
+      case ValueKind::number:
+        return combine(h, hash_number(value.as_number()));
+      case ValueKind::string:
+        return combine(h, hash_text(value.as_string()));
+      case ValueKind::boolean:
+        return combine(h, value.as_bool() ? 1 : 2);
+      case ValueKind::vector:
+        for (const double c : value.as_vector()) h = combine(h, hash_number(c));
+        return h;
+      case ValueKind::list:
+      case ValueKind::record: {
+        if (const auto known = seen_.find(value.node()); known != seen_.end())
+          return known->second;
+        const std::uint64_t result = node_hash(value, h);
+        if (value.depth() > 1) seen_.emplace(value.node(), result);
+        return result;
+      }
+      case ValueKind::function:
+        return combine(h, hash_text(value.as_function()->describe()));
+      case ValueKind::object:
+        return combine(h, hash_text(value.as_object()->type_name()));
+    }
+    return h;
+  }
+
+ private:
+  std::uint64_t node_hash(const Value& value, std::uint64_t h) {
+    if (value.is_list()) {
+      for (const Value& element : value.as_list()) h = combine(h, hash(element));
+      return h;
+    }
+    std::uint64_t fields = 0;  // a sum: the same for every field order, as equality is
+    for (const auto& [name, field] : value.as_record().fields())
+      fields += combine(hash_text(name), hash(field));
+    return combine(h, fields);
+  }
+
+  std::unordered_map<const void*, std::uint64_t> seen_;
+};
+
+}  // namespace
+
 bool operator==(const Record& a, const Record& b) {
-  if (a.size() != b.size()) return false;
-  return std::all_of(a.fields().begin(), a.fields().end(), [&](const Record::Field& field) {
-    const Value* other = b.find(field.first);
-    return other && *other == field.second;
-  });
+  return EqualityWalk().equal(a, b);
 }
 
 bool operator==(const Value& a, const Value& b) {
-  if (a.kind() != b.kind()) return false;
-  switch (a.kind()) {
-    case ValueKind::number:
-      return a.as_number() == b.as_number();
-    case ValueKind::string:
-      return a.as_string() == b.as_string();
-    case ValueKind::boolean:
-      return a.as_bool() == b.as_bool();
-    case ValueKind::vector:
-      return a.as_vector() == b.as_vector();
-    case ValueKind::list:
-      return a.as_list() == b.as_list();
-    case ValueKind::record:
-      return a.as_record() == b.as_record();
-    case ValueKind::function:
-      return a.as_function() == b.as_function();
-    case ValueKind::object:
-      return a.as_object() == b.as_object();
-  }
-  return false;
+  return EqualityWalk().equal(a, b);
 }
 
 std::uint64_t hash_value(const Value& value) {
-  std::uint64_t h = mix(static_cast<std::uint64_t>(value.kind()) + 1);
-  switch (value.kind()) {
-    case ValueKind::number:
-      return combine(h, hash_number(value.as_number()));
-    case ValueKind::string:
-      return combine(h, hash_text(value.as_string()));
-    case ValueKind::boolean:
-      return combine(h, value.as_bool() ? 1 : 2);
-    case ValueKind::vector:
-      for (const double c : value.as_vector()) h = combine(h, hash_number(c));
-      return h;
-    case ValueKind::list:
-      for (const Value& element : value.as_list()) h = combine(h, hash_value(element));
-      return h;
-    case ValueKind::record: {
-      std::uint64_t fields = 0;  // a sum: the same for every field order, as equality is
-      for (const auto& [name, field] : value.as_record().fields())
-        fields += combine(hash_text(name), hash_value(field));
-      return combine(h, fields);
-    }
-    case ValueKind::function:
-      return combine(h, hash_text(value.as_function()->describe()));
-    case ValueKind::object:
-      return combine(h, hash_text(value.as_object()->type_name()));
-  }
-  return h;
+  return HashWalk().hash(value);
 }
 
 const char* kind_name(ValueKind kind) {
@@ -320,38 +416,91 @@ std::string format_number(double number) {
   return fmt::format("{}", number);
 }
 
-std::string to_display(const Value& value) {
-  switch (value.kind()) {
-    case ValueKind::number:
-      return format_number(value.as_number());
-    case ValueKind::string:
-      return quote(value.as_string());
-    case ValueKind::boolean:
-      return value.as_bool() ? "true" : "false";
-    case ValueKind::vector: {
-      std::string text;
-      for (const double c : value.as_vector()) {
-        text += text.empty() ? "(" : ", ";
-        text += format_number(c);
+namespace {
+
+// Appends the display text of values to one string, refusing to pass `max_bytes`.
+class DisplayWriter {
+ public:
+  explicit DisplayWriter(std::uint64_t max_bytes) : max_bytes_(max_bytes) {}
+
+  void write(const Value& value) {
+    switch (value.kind()) {
+      case ValueKind::number:
+        append(format_number(value.as_number()));
+        return;
+      case ValueKind::string:
+        append(quote(value.as_string()));
+        return;
+      case ValueKind::boolean:
+        append(value.as_bool() ? "true" : "false");
+        return;
+      case ValueKind::vector: {
+        bool first = true;
+        for (const double c : value.as_vector()) {
+          append(first ? "(" : ", ");
+          append(format_number(c));
+          first = false;
+        }
+        append(")");
+        return;
       }
-      return text + ")";
-    }
-    case ValueKind::list:
-      return fmt::format("[{}]", join_display(value.as_list()));
-    case ValueKind::record: {
-      std::string text;
-      for (const auto& [name, field] : value.as_record().fields()) {
-        text += text.empty() ? "" : ", ";
-        text += fmt::format("{} = {}", name, to_display(field));
+      case ValueKind::list: {
+        append("[");
+        bool first = true;
+        for (const Value& element : value.as_list()) {
+          if (!first) append(", ");
+          write(element);
+          first = false;
+        }
+        append("]");
+        return;
       }
-      return fmt::format("{{{}}}", text);
+      case ValueKind::record: {
+        append("{");
+        bool first = true;
+        for (const auto& [name, field] : value.as_record().fields()) {
+          if (!first) append(", ");
+          append(name);
+          append(" = ");
+          write(field);
+          first = false;
+        }
+        append("}");
+        return;
+      }
+      case ValueKind::function:
+        append(fmt::format("<{}>", value.as_function()->describe()));
+        return;
+      case ValueKind::object:
+        append(value.as_object()->describe());
+        return;
     }
-    case ValueKind::function:
-      return fmt::format("<{}>", value.as_function()->describe());
-    case ValueKind::object:
-      return value.as_object()->describe();
   }
-  return "?";
+  std::string take() { return std::move(text_); }
+
+ private:
+  void append(std::string_view piece) {
+    if (text_.size() + piece.size() > max_bytes_)
+      throw ValueError(limit_message(
+          "the value's text is too long",
+          "string_bytes", max_bytes_));
+    text_ += piece;
+  }
+
+  std::uint64_t max_bytes_;
+  std::string text_;
+};
+
+}  // namespace
+
+std::string to_display(const Value& value, std::uint64_t max_bytes) {
+  DisplayWriter writer(max_bytes);
+  writer.write(value);
+  return writer.take();
+}
+
+std::string to_display(const Value& value) {
+  return to_display(value, default_limits().string_bytes);
 }
 
 }  // namespace fishbone::lang

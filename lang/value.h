@@ -99,6 +99,11 @@ class Value {
   // 0 for numbers, strings, bools, vectors and objects; 1 + the deepest element for lists and
   // records; what a function's closure holds.
   std::size_t depth() const;
+  // The shared node of a list or record (null for other kinds): walks over values use it to
+  // visit a node shared by many parents once. An address: never part of an output.
+  const void* node() const;
+  // Whether a NaN is anywhere inside (a value holding one is not equal to itself).
+  bool holds_nan() const;
   // The object as T, or null when it is not an object of type T.
   template <typename T>
   std::shared_ptr<const T> as() const {
@@ -140,6 +145,8 @@ bool operator==(const Value& a, const Value& b);
 bool operator==(const Record& a, const Record& b);
 
 // A deterministic hash (no addresses, no iteration order): equal values hash equal.
+// Equality and hashing visit a node shared by several parents once, so they take time linear in
+// the distinct nodes (`fold(range(40), [], (a, i) => [a, a])` has 41), not in the tree's size.
 std::uint64_t hash_value(const Value& value);
 
 // "number", "string", "bool", "vector", "list", "record", "function" or "object".
@@ -154,6 +161,9 @@ std::string with_article(std::string_view name);
 std::string format_number(double number);
 
 // One line: 0.25, "text", true, (1, 2, 3), [1, 2], {a = 1, b = "x"}, <fn 'f'>, <mesh ...>.
-std::string to_display(const Value& value);
+// A text longer than `max_bytes` (a value sharing its nodes can print as exponentially much) is
+// a ValueError naming the string_bytes limit, raised as soon as the text passes it.
+std::string to_display(const Value& value, std::uint64_t max_bytes);
+std::string to_display(const Value& value);  // with the default string_bytes limit
 
 }  // namespace fishbone::lang

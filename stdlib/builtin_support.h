@@ -7,7 +7,10 @@
 #include <string_view>
 
 #include "geom/mesh/errors.h"
+#include <fmt/format.h>
+
 #include "lang/builtins.h"
+#include "lang/limits.h"
 #include "lang/errors.h"
 #include "stdlib/objects.h"
 
@@ -19,6 +22,20 @@ inline const lang::Type ribs_type = lang::Type::object("ribs");
 inline const lang::Type trajectory_type = lang::Type::object("trajectory");
 inline const lang::Type criterion_type = lang::Type::object("criterion");
 inline const lang::Type grid_type = lang::Type::object("grid");
+
+// Rejects the argument `parameter` when `value` (say, a count of ribs) is over the limit `name`
+// of the run: "<value> <what> are more than the limit ... (raise it with --limit name=N)".
+inline void check_limit(const lang::Arguments& args, std::string_view parameter, double value,
+                        std::string_view what, std::string_view name,
+                        const lang::ResourceLimits& limits) {
+  std::uint64_t limit = 0;
+  for (const auto& entry : lang::limit_table())
+    if (entry.name == name) limit = limits.*(entry.field);
+  if (!(value <= static_cast<double>(limit)))
+    args.fail(std::string(parameter),
+              lang::limit_message(fmt::format("{} {}", lang::format_number(value), what), name,
+                                  limit));
+}
 
 // Runs `body`; a GeometryError or a rejected value from the geometry core becomes an error at the
 // call, carrying the geometry's own explanation.

@@ -58,7 +58,7 @@ void FileEffectHost::save(const lang::Value& value, const std::string& path,
     throw std::invalid_argument(fmt::format("{} is saved as .json, not '{}'",
                                             lang::with_article(lang::type_name(value)),
                                             file.filename().string()));
-  stage(std::move(file), lang::to_json(value) + "\n");
+  stage(std::move(file), lang::to_json(value, 2, options_.limits.string_bytes) + "\n");
 }
 
 void FileEffectHost::render(const lang::Value& value, const std::string& path,

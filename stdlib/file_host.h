@@ -15,6 +15,7 @@
 
 #include "geom/render/render.h"
 #include "lang/effects.h"
+#include "lang/limits.h"
 
 namespace fishbone::stdlib {
 
@@ -30,6 +31,7 @@ struct FileHostOptions {
     return options;
   }
   bool quiet = false;                   // no "wrote ..." lines
+  lang::ResourceLimits limits;          // string_bytes bounds a JSON text
 };
 
 class FileEffectHost : public lang::EffectHost {

@@ -27,12 +27,12 @@ std::vector<lang::ParameterSpec> shape_parameters(std::vector<lang::ParameterSpe
   return own;
 }
 
-geom::ShapeOptions shape_options(const Arguments& args) {
+geom::ShapeOptions shape_options(const Arguments& args, const lang::ResourceLimits& limits) {
   geom::ShapeOptions options;
+  check_limit(args, "faces", args.number("faces"), "faces", "faces", limits);
   const std::int64_t faces = args.integer("faces");
-  if (faces < 100 || faces > 50'000'000)
-    args.fail("faces", fmt::format("the face budget must be between 100 and 50000000, not {}",
-                                   faces));
+  if (faces < 100)
+    args.fail("faces", fmt::format("the face budget must be at least 100, not {}", faces));
   options.faces = static_cast<std::size_t>(faces);
   try {
     options.sampling = geom::parse_sampling(args.string("sampling"));
@@ -54,8 +54,8 @@ Value shape_value(std::shared_ptr<geom::Shape> shape, std::string origin) {
 // Generators reject parameters with std::invalid_argument; the message names the parameter,
 // so it is reported at the call.
 template <typename Generate>
-Value generate(const Arguments& args, std::string origin, Generate&& make) {
-  const geom::ShapeOptions options = shape_options(args);
+Value generate(CallContext& context, const Arguments& args, std::string origin, Generate&& make) {
+  const geom::ShapeOptions options = shape_options(args, context.limits());
   try {
     return shape_value(std::shared_ptr<geom::Shape>(new geom::Shape(make(options))),
                        std::move(origin));
@@ -77,8 +77,8 @@ void add_generators(lang::BuiltinModule& module) {
                         lang::default_param("segments", Type::number(), 0,
                                             "strips around the axis (0: from the budget)")}),
       mesh_type,
-      [](CallContext&, const Arguments& args) {
-        return generate(args, "cylinder", [&](const geom::ShapeOptions& options) {
+      [](CallContext& context, const Arguments& args) {
+        return generate(context, args, "cylinder", [&](const geom::ShapeOptions& options) {
           return geom::cylinder({args.number("radius"), args.number("length"),
                                  static_cast<int>(args.integer("segments"))},
                                 options);
@@ -90,8 +90,8 @@ void add_generators(lang::BuiltinModule& module) {
       shape_parameters({lang::default_param("size", Type::vector(3), Value::vector({4, 2, 2})),
                         lang::default_param("blend", Type::number(), 0.3)}),
       mesh_type,
-      [](CallContext&, const Arguments& args) {
-        return generate(args, "blend_box", [&](const geom::ShapeOptions& options) {
+      [](CallContext& context, const Arguments& args) {
+        return generate(context, args, "blend_box", [&](const geom::ShapeOptions& options) {
           return geom::blend_box({to_vec3(args, "size"), args.number("blend")}, options);
         });
       },
@@ -102,8 +102,8 @@ void add_generators(lang::BuiltinModule& module) {
                         lang::default_param("height", Type::number(), 1.0),
                         lang::default_param("blend", Type::number(), 0.3)}),
       mesh_type,
-      [](CallContext&, const Arguments& args) {
-        return generate(args, "curved_blend", [&](const geom::ShapeOptions& options) {
+      [](CallContext& context, const Arguments& args) {
+        return generate(context, args, "curved_blend", [&](const geom::ShapeOptions& options) {
           return geom::curved_blend(
               {args.number("radius"), args.number("height"), args.number("blend")}, options);
         });
@@ -115,8 +115,8 @@ void add_generators(lang::BuiltinModule& module) {
                         lang::default_param("size", Type::number(), 2.0),
                         lang::default_param("aliased", Type::boolean(), false)}),
       mesh_type,
-      [](CallContext&, const Arguments& args) {
-        return generate(args, "crease", [&](const geom::ShapeOptions& options) {
+      [](CallContext& context, const Arguments& args) {
+        return generate(context, args, "crease", [&](const geom::ShapeOptions& options) {
           return geom::crease({args.number("angle"), args.number("size"), args.boolean("aliased")},
                               options);
         });

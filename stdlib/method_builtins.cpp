@@ -124,17 +124,19 @@ void add_backbone(lang::BuiltinModule& module) {
       "a smooth curve along a feature through (or near) picked points"});
 }
 
-geom::StationSpec station_spec(const Arguments& args) {
+geom::StationSpec station_spec(const Arguments& args, double length,
+                               const lang::ResourceLimits& limits) {
   const std::string_view mode = args.exactly_one_of({"count", "step", "adaptive"});
   if (mode == "count") {
-    const std::int64_t count = args.integer("count");
-    if (count < 2) args.fail("count", "a cut needs at least 2 ribs");
-    if (count > 1'000'000) args.fail("count", "at most 1000000 ribs");
-    return geom::StationSpec::by_count(static_cast<std::size_t>(count));
+    const double count = args.number("count");
+    check_limit(args, "count", count, "ribs", "ribs", limits);
+    if (args.integer("count") < 2) args.fail("count", "a cut needs at least 2 ribs");
+    return geom::StationSpec::by_count(static_cast<std::size_t>(args.integer("count")));
   }
   if (mode == "step") {
     const double step = args.number("step");
     if (!(step > 0)) args.fail("step", "the step between ribs must be > 0");
+    check_limit(args, "step", std::floor(length / step) + 1, "ribs", "ribs", limits);
     return geom::StationSpec::by_step(step);
   }
   const double angle = args.number("adaptive");
@@ -152,11 +154,11 @@ void add_cut(lang::BuiltinModule& module) {
                             "degrees the backbone may turn between ribs"),
        lang::required_param("reach", Type::number(), "how far each rib extends (arc length)")},
       ribs_type,
-      [](CallContext&, const Arguments& args) {
+      [](CallContext& context, const Arguments& args) {
         const auto mesh = args.object<MeshObject>("mesh");
         const auto backbone = args.object<BackboneObject>("backbone");
         geom::CutOptions options;
-        options.stations = station_spec(args);
+        options.stations = station_spec(args, backbone->backbone().length(), context.limits());
         options.reach = args.number("reach");
         if (!(options.reach > 0)) args.fail("reach", "the reach must be > 0");
         return geometry([&] {
@@ -180,6 +182,8 @@ void add_snap(lang::BuiltinModule& module) {
         const auto ribs = args.object<RibsObject>("ribs");
         geom::SnapOptions options;
         options.stations = ribs->spec();
+        check_limit(args, "iterations", args.number("iterations"), "iterations", "iterations",
+                    context.limits());
         const std::int64_t iterations = args.integer("iterations");
         if (iterations < 1) args.fail("iterations", "at least 1 iteration");
         options.max_iterations = static_cast<std::size_t>(iterations);
@@ -315,12 +319,18 @@ void add_resample(lang::BuiltinModule& module) {
                             "absent: the whole closed ribs, starting at a"),
        lang::required_param("samples", Type::number(), "samples on every rib, both ends included")},
       grid_type,
-      [](CallContext&, const Arguments& args) {
+      [](CallContext& context, const Arguments& args) {
         const auto ribs = args.object<RibsObject>("ribs");
         const auto a = trajectory_on(args, "a", *ribs);
+        check_limit(args, "samples", args.number("samples"), "samples", "samples",
+                    context.limits());
         const std::int64_t samples = args.integer("samples");
-        if (samples < 2 || samples > 100000)
-          args.fail("samples", "samples must be between 2 and 100000");
+        if (samples < 2) args.fail("samples", "samples must be at least 2");
+        check_limit(args, "samples",
+                    static_cast<double>(samples) * static_cast<double>(ribs->ribs().ribs.size()),
+                    fmt::format("grid points ({} ribs of {} samples)", ribs->ribs().ribs.size(),
+                                samples),
+                    "grid_points", context.limits());
         geom::GridOptions options;
         options.samples = static_cast<std::size_t>(samples);
         return geometry([&] {
@@ -340,8 +350,10 @@ void add_resample(lang::BuiltinModule& module) {
        lang::default_param("iterations", Type::number(), 1),
        lang::default_param("weight", Type::number(), 0.5, "in (0, 1]")},
       grid_type,
-      [](CallContext&, const Arguments& args) {
+      [](CallContext& context, const Arguments& args) {
         const auto grid = args.object<GridObject>("grid");
+        check_limit(args, "iterations", args.number("iterations"), "iterations", "iterations",
+                    context.limits());
         if (grid->origin() == "reshape")
           args.fail("grid", "smooth keeps samples on the mesh's ribs, which would undo a reshape: "
                             "smooth the grid before reshaping it");

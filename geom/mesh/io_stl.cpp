@@ -165,10 +165,17 @@ IndexedTriangles weld_within(const std::vector<Vec3>& corners, double tolerance)
   std::vector<int> next_in_cell;
   mesh.triangles.resize(corners.size() / 3);
   const double reach = tolerance * tolerance;
+  // Cells are at least 2^-30 of the largest coordinate: any size >= the tolerance finds every
+  // neighbour, and a tiny tolerance (1e-300) would otherwise clamp every cell index to one
+  // cell and make the search quadratic.
+  double extent = 0;
+  for (const Vec3& p : corners)
+    for (int axis = 0; axis < 3; ++axis) extent = std::max(extent, std::abs(p[axis]));
+  const double cell_size = std::max(tolerance, std::ldexp(extent, -30));
   for (std::size_t c = 0; c < corners.size(); ++c) {
     const Vec3& p = corners[c];
-    const CellKey cell{cell_of(p[0], tolerance), cell_of(p[1], tolerance),
-                       cell_of(p[2], tolerance)};
+    const CellKey cell{cell_of(p[0], cell_size), cell_of(p[1], cell_size),
+                       cell_of(p[2], cell_size)};
     int best = -1;
     double best_distance = 0;
     for (std::int64_t dx = -1; dx <= 1; ++dx)

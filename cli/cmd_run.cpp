@@ -32,6 +32,7 @@ struct RunArguments {
   std::string parameter_file;
   std::string parameter_set;
   std::vector<std::string> limit_settings;  // --limit name=N
+  std::vector<std::string> allowed_paths;   // --allow-path DIR
   lang::ResourceLimits limits;              // with the --limit settings applied
 };
 
@@ -39,7 +40,12 @@ struct RunArguments {
 void apply_limits(RunArguments& args) {
   for (const auto& setting : args.limit_settings)
     if (auto error = lang::set_limit(args.limits, setting)) throw InputError{*error};
+  args.limits.files.allowed = args.allowed_paths;
 }
+
+const char* const allow_help =
+    "Let the script also read and write inside DIR (by default it writes only inside --out or "
+    "its folder and reads only inside its folder)";
 
 const char* const limit_help =
     "Raise a resource limit: --limit name=N (elements, string_bytes, steps, iterations, ribs, "
@@ -226,6 +232,7 @@ Subcommand add_run_command(CLI::App& app) {
                       "Parameter sets (OpenSCAD's JSON format): every set is a variant");
   command->add_option("-P,--parameter-set", args->parameter_set, "Run only this set of -p");
   command->add_option("--limit", args->limit_settings, limit_help);
+  command->add_option("--allow-path", args->allowed_paths, allow_help);
 
   Action action = [args](Console& console) -> int {
     if (!args->sweeps.empty() && !args->parameter_file.empty())
@@ -261,6 +268,7 @@ Subcommand add_check_command(CLI::App& app) {
   command->add_option("script", args->script, "The .fish script")->required();
   command->add_option("-D,--define", args->defines, "Override a param: -D name=value");
   command->add_option("--limit", args->limit_settings, limit_help);
+  command->add_option("--allow-path", args->allowed_paths, allow_help);
 
   Action action = [args](Console& console) -> int {
     apply_limits(*args);

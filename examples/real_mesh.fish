@@ -4,10 +4,11 @@
 # near the blend give a backbone; snap moves it onto the blend's crest line; the blend is
 # resampled on a grid of `samples` columns across and stitched back.
 #
-#   fishbone run examples/real_mesh.fish --out out --view 0.3 -0.2 1
+#   fishbone run examples/real_mesh.fish --allow-path data --out out --view 0.3 -0.2 1
 #   fishbone render out/real_fandisk.off -o out/wire.png --view 0.3 -0.2 1 --wireframe
 #
-# (Paths are relative to this folder: the real meshes are in the repository's data/.)
+# (Paths are relative to this folder: the real meshes are in the repository's data/, outside
+# it, which a script may read only with --allow-path.)
 
 param samples = 9        # samples across the blend on every rib
 param ribs_count = 30

@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 
 #include <fmt/format.h>
 
@@ -65,6 +66,44 @@ std::optional<std::string> set_limit(ResourceLimits& values, std::string_view as
                        name, text);
   values.*(limit->field) = static_cast<std::uint64_t>(number);
   return std::nullopt;
+}
+
+namespace {
+
+std::filesystem::path resolved(const std::string& path) {
+  std::error_code error;
+  std::filesystem::path absolute = std::filesystem::absolute(path.empty() ? "." : path, error);
+  if (error) return {};
+  std::filesystem::path canonical = std::filesystem::weakly_canonical(absolute, error);
+  return error ? absolute.lexically_normal() : canonical;
+}
+
+bool inside(const std::filesystem::path& path, const std::filesystem::path& folder) {
+  if (path.empty() || folder.empty()) return false;
+  auto f = folder.begin();
+  auto p = path.begin();
+  for (; f != folder.end(); ++f, ++p) {
+    if (f->empty()) continue;  // a trailing separator
+    if (p == path.end() || *f != *p) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool path_is_within(const std::string& path, const std::string& folder, const FileAccess& access) {
+  const std::filesystem::path target = resolved(path);
+  if (inside(target, resolved(folder))) return true;
+  for (const auto& allowed : access.allowed)
+    if (inside(target, resolved(allowed))) return true;
+  return false;
+}
+
+std::string outside_message(std::string_view action, std::string_view folder_role,
+                            std::string_view folder, std::string_view path) {
+  return fmt::format(
+      "{} only inside {} {}: '{}' is outside it (allow another folder with --allow-path DIR)",
+      action, folder_role, folder.empty() ? std::string_view(".") : folder, path);
 }
 
 const ResourceLimits& default_limits() {

@@ -15,8 +15,16 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace fishbone::lang {
+
+// Where a script may read and write files (docs/language.md, "Files a script may touch"): `save`
+// and `render` only inside the output folder (--out, or the script's folder), `load` only inside
+// the script's folder, and both also inside any folder of `allowed` (--allow-path DIR).
+struct FileAccess {
+  std::vector<std::string> allowed;
+};
 
 struct ResourceLimits {
   std::uint64_t elements = 10'000'000;     // elements of one list or vector
@@ -28,8 +36,18 @@ struct ResourceLimits {
   std::uint64_t grid_points = 10'000'000;  // ribs times samples of one grid
   std::uint64_t faces = 50'000'000;        // faces of a generated shape
   std::uint64_t variants = 1'000;          // variants of one run (--sweep product, -p sets)
-  std::uint64_t json_depth = 64;           // nesting of a JSON file read (-p)
+  std::uint64_t json_depth = 64;
+  FileAccess files;  // not a count: the folders besides its own that a script may touch           // nesting of a JSON file read (-p)
 };
+
+// Whether `path` lies inside `folder` or inside one of `access.allowed`, symlinks in the part
+// that exists resolved (so neither "../x" nor a link out of the folder gets out of it).
+bool path_is_within(const std::string& path, const std::string& folder, const FileAccess& access);
+
+// "save writes only inside the output folder out: '../x.json' is outside it (allow another
+// folder with --allow-path DIR)"; `action` is "save writes", "load reads", ...
+std::string outside_message(std::string_view action, std::string_view folder_role,
+                            std::string_view folder, std::string_view path);
 
 // One limit as the command line names it.
 struct LimitInfo {

@@ -1,5 +1,6 @@
 #include "lang/modules.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -30,10 +31,15 @@ std::vector<std::string> MapModuleProvider::available(const std::string&) const 
 std::optional<ModuleSource> FolderModuleProvider::find(std::string_view name,
                                                        const std::string& from_folder) {
   namespace fs = std::filesystem;
+  // Only files below the using script's folder: no absolute name, no "..".
+  const fs::path relative(module_stem(name));
+  const bool confined = relative.is_relative() &&
+                        std::none_of(relative.begin(), relative.end(),
+                                     [](const fs::path& part) { return part == ".."; });
   const fs::path path =
       fs::path(from_folder.empty() ? "." : from_folder) / (module_stem(name) + ".fish");
   std::error_code error;
-  if (fs::is_regular_file(path, error)) {
+  if (confined && fs::is_regular_file(path, error)) {
     std::ifstream file(path, std::ios::binary);
     std::ostringstream text;
     text << file.rdbuf();

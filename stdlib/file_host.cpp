@@ -23,13 +23,18 @@ FileEffectHost::FileEffectHost(FileHostOptions options, std::ostream& out)
 std::filesystem::path FileEffectHost::output_path(const std::string& path,
                                                   const lang::EffectContext& context) const {
   std::filesystem::path file(path);
-  if (file.is_relative()) {
-    const std::filesystem::path base = options_.output_folder.empty()
-                                           ? std::filesystem::path(context.script_folder)
-                                           : options_.output_folder;
-    file = base / file;
-  }
-  return file.lexically_normal();
+  const std::filesystem::path base = options_.output_folder.empty()
+                                         ? std::filesystem::path(context.script_folder)
+                                         : options_.output_folder;
+  if (file.is_relative()) file = base / file;
+  file = file.lexically_normal();
+  // Confined to the output folder (or a folder allowed by --allow-path): a script cannot write
+  // over ../../something or an absolute path.
+  if (!lang::path_is_within(file.string(), base.string(), options_.limits.files))
+    throw std::invalid_argument(lang::outside_message(
+        "a script writes", options_.output_folder.empty() ? "its folder" : "the output folder",
+        base.string(), path));
+  return file;
 }
 
 void FileEffectHost::stage(std::filesystem::path path, std::string bytes) {

@@ -148,6 +148,9 @@ void add_load(lang::BuiltinModule& module) {
       mesh_type,
       [](CallContext& context, const Arguments& args) {
         const std::string path = resolve_input(context, args.string("path"));
+        if (!lang::path_is_within(path, context.script_folder(), context.limits().files))
+          args.fail("path", lang::outside_message("a script reads", "its folder",
+                                                  context.script_folder(), args.string("path")));
         const auto format = geom::format_from_extension(path);
         if (!format) args.fail("path", "not a mesh file (.obj .off .ply .stl): " + path);
         std::error_code missing;

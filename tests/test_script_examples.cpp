@@ -205,7 +205,11 @@ TEST_CASE("figures: Figure 8 sharpens the upper rim onto the top plane, the mesh
 
 TEST_CASE("examples: real_mesh resamples a blend of fandisk, closed and manifold, quieter") {
   const ScratchFolder folder("example-real");
-  const Mesh mesh = run_example(folder, example("real_mesh.fish"), "real_fandisk.off");
+  // The mesh is in data/, beside the examples' folder: the script may read there only when
+  // allowed (a script reads only inside its own folder by default).
+  const Mesh mesh = run_example(
+      folder, example("real_mesh.fish") + " --allow-path '" FISHBONE_DATA_DIR "'",
+      "real_fandisk.off");
   check_closed_manifold(mesh);  // fandisk is closed, one component, genus 0
   const std::string noise = read_file(folder / "out/real_fandisk_noise.json");
   const auto before = json_numbers(read_file(folder / "out/real_fandisk_noise_before.json"), "normal_noise");

@@ -1,6 +1,9 @@
 // fishbone generate SHAPE -o MESH: writes one of the test shapes with known answers
 // (geom/shapes/shapes.h), e.g. to look at a sampling pattern or to feed another tool.
 #include <CLI/CLI.hpp>
+#include <cmath>
+#include <fmt/format.h>
+#include <optional>
 #include <ostream>
 
 #include "cli/app.h"
@@ -16,7 +19,7 @@ struct GenerateArguments {
   std::size_t faces = 20000;
   std::string sampling = "aligned";
   std::uint64_t seed = 1;
-  double radius = 0;    // 0: the shape's default
+  std::optional<double> radius;  // absent: the shape's default
   double length = 4;
   int segments = 0;
   std::vector<double> size;
@@ -26,11 +29,19 @@ struct GenerateArguments {
   bool aliased = false;
 };
 
+// A given --radius must be a positive finite number (0, -1 and nan are errors, not the default).
+double radius_or(const GenerateArguments& args, double fallback) {
+  if (!args.radius) return fallback;
+  if (!(*args.radius > 0) || !std::isfinite(*args.radius))
+    throw InputError{fmt::format("--radius must be a positive finite number, not {}",
+                                 *args.radius)};
+  return *args.radius;
+}
+
 geom::Shape generate(const GenerateArguments& args) {
   const geom::ShapeOptions options{args.faces, geom::parse_sampling(args.sampling), args.seed};
   if (args.shape == "cylinder")
-    return geom::cylinder({args.radius > 0 ? args.radius : 1.0, args.length, args.segments},
-                          options);
+    return geom::cylinder({radius_or(args, 1.0), args.length, args.segments}, options);
   if (args.shape == "blend_box") {
     geom::BlendBoxParams params;
     if (args.size.size() == 3) params.size = geom::Vec3(args.size[0], args.size[1], args.size[2]);
@@ -38,8 +49,7 @@ geom::Shape generate(const GenerateArguments& args) {
     return geom::blend_box(params, options);
   }
   if (args.shape == "curved_blend")
-    return geom::curved_blend({args.radius > 0 ? args.radius : 2.0, args.height, args.blend},
-                              options);
+    return geom::curved_blend({radius_or(args, 2.0), args.height, args.blend}, options);
   geom::CreaseParams params;
   params.angle_degrees = args.angle;
   if (args.size.size() == 1) params.size = args.size[0];

@@ -543,6 +543,16 @@ TEST_CASE("io: integers in a file are parsed with overflow checks") {
         "broken:3: element count 9999999999 is too large (at most 2147483647)");
 }
 
+TEST_CASE("io: quoted tokens in messages are cut on a UTF-8 character boundary") {
+  // 39 ASCII bytes, then a 2-byte character across the 40-byte cut.
+  const std::string statement = std::string(39, 'a') + "\xc3\xa9" + "bbb";
+  CHECK(error_of(statement + " 1\n", MeshFormat::obj) ==
+        "broken:1: unknown OBJ statement '" + std::string(39, 'a') + "'");
+  const std::string four = std::string(38, 'a') + "\xf0\x9f\x90\x9f" + "b";  // a 4-byte fish
+  CHECK(error_of("v 0 0 " + four + "\n", MeshFormat::obj) ==
+        "broken:1: expected z coordinate, found '" + std::string(38, 'a') + "...'");
+}
+
 TEST_CASE("io: counts in a header are never trusted for memory or time") {
   // Each would reserve gigabytes (or loop 2^31 times) if the header were believed.
   CHECK(error_of("OFF\n2147483647 2147483647 0\n0 0 0\n", MeshFormat::off) ==

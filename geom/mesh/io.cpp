@@ -327,7 +327,7 @@ namespace {
 
 std::string quoted(std::string_view token) {
   constexpr std::size_t longest = 40;
-  if (token.size() > longest) return fmt::format("'{}...'", token.substr(0, longest));
+  if (token.size() > longest) return fmt::format("'{}...'", clipped(token, longest));
   return fmt::format("'{}'", token);
 }
 

@@ -50,6 +50,15 @@ void finish_polygons(ParsedMesh& parsed);
 
 void append_int(std::string& out, long long value);
 
+// The first `bytes` bytes of `text` (all of it when shorter) for a message, never cutting a
+// UTF-8 character in two: a cut inside one moves back to its first byte.
+inline std::string_view clipped(std::string_view text, std::size_t bytes = 40) {
+  if (text.size() <= bytes) return text;
+  std::size_t end = bytes;
+  while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) --end;
+  return text.substr(0, end);
+}
+
 // Line-by-line scanner over a text buffer: a line at a time, blank-separated tokens inside it.
 // Errors name the file and the current line.
 class TextScanner {

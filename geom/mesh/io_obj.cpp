@@ -43,7 +43,7 @@ class ObjReader {
       else if (keyword == "f")
         read_face();
       else if (!is_ignored_statement(keyword))
-        scanner_.fail(fmt::format("unknown OBJ statement '{}'", keyword.substr(0, 40)));
+        scanner_.fail(fmt::format("unknown OBJ statement '{}'", clipped(keyword)));
     }
     check_forward_references();
     finish_polygons(parsed_);
@@ -74,9 +74,9 @@ class ObjReader {
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), index);
     if (!text.empty() && error == std::errc::result_out_of_range &&
         end == text.data() + text.size())
-      scanner_.fail(fmt::format("vertex index '{}' out of range", text.substr(0, 40)));
+      scanner_.fail(fmt::format("vertex index '{}' out of range", clipped(text)));
     if (text.empty() || error != std::errc() || end != text.data() + text.size())
-      scanner_.fail(fmt::format("expected a vertex index, found '{}'", corner.substr(0, 40)));
+      scanner_.fail(fmt::format("expected a vertex index, found '{}'", clipped(corner)));
     const auto defined = static_cast<long long>(parsed_.triangles.points.size());
     if (index == 0) scanner_.fail("vertex index 0 (OBJ indices start at 1)");
     if (index < 0) {

@@ -25,14 +25,14 @@ bool is_integer(std::string_view token) {
 void check_keyword(TextScanner& scanner, std::string_view keyword) {
   if (keyword.size() < 3 || keyword.substr(keyword.size() - 3) != "OFF")
     scanner.fail(fmt::format("expected the OFF keyword or the counts line, found '{}'",
-                             keyword.substr(0, 40)));
+                             clipped(keyword)));
   std::string_view prefix = keyword.substr(0, keyword.size() - 3);
   if (prefix.starts_with("ST")) prefix.remove_prefix(2);
   if (prefix.starts_with("C")) prefix.remove_prefix(1);
   if (prefix.starts_with("N")) prefix.remove_prefix(1);
   if (prefix == "4" || prefix == "n")
     scanner.fail(fmt::format("{} (not 3-dimensional) is not supported", keyword));
-  if (!prefix.empty()) scanner.fail(fmt::format("unknown OFF variant '{}'", keyword.substr(0, 40)));
+  if (!prefix.empty()) scanner.fail(fmt::format("unknown OFF variant '{}'", clipped(keyword)));
 }
 
 class OffReader {
@@ -91,9 +91,9 @@ class OffReader {
     if (whole && (error == std::errc::result_out_of_range ||
                   (error == std::errc() && value > std::numeric_limits<int>::max())))
       scanner_.fail(fmt::format("the {} '{}' is too large (at most {})", what,
-                                token.substr(0, 40), std::numeric_limits<int>::max()));
+                                clipped(token), std::numeric_limits<int>::max()));
     if (!whole || error != std::errc() || value < 0)
-      scanner_.fail(fmt::format("expected the {}, found '{}'", what, token.substr(0, 40)));
+      scanner_.fail(fmt::format("expected the {}, found '{}'", what, clipped(token)));
     return value;
   }
 

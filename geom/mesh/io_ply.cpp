@@ -97,14 +97,14 @@ void read_format_line(TextScanner& scanner, PlyHeader& header) {
   else if (encoding == "binary_big_endian")
     header.encoding = PlyEncoding::big_endian;
   else
-    scanner.fail(fmt::format("unknown PLY format '{}'", encoding.substr(0, 40)));
+    scanner.fail(fmt::format("unknown PLY format '{}'", clipped(encoding)));
   if (scanner.token() != "1.0") scanner.fail("unsupported PLY version (expected 1.0)");
 }
 
 PlyType read_type(TextScanner& scanner) {
   const std::string_view name = scanner.token();
   const auto type = ply_type(name);
-  if (!type) scanner.fail(fmt::format("unknown PLY property type '{}'", name.substr(0, 40)));
+  if (!type) scanner.fail(fmt::format("unknown PLY property type '{}'", clipped(name)));
   return *type;
 }
 
@@ -143,7 +143,7 @@ PlyHeader read_header(TextScanner& scanner) {
       } else {
         const auto scalar = ply_type(type);
         if (!scalar)
-          scanner.fail(fmt::format("unknown PLY property type '{}'", type.substr(0, 40)));
+          scanner.fail(fmt::format("unknown PLY property type '{}'", clipped(type)));
         property.type = *scalar;
       }
       property.name = std::string(scanner.token());
@@ -154,7 +154,7 @@ PlyHeader read_header(TextScanner& scanner) {
       header.data_offset = scanner.offset_after_line();
       return header;
     } else {
-      scanner.fail(fmt::format("unknown PLY header line '{}'", keyword.substr(0, 40)));
+      scanner.fail(fmt::format("unknown PLY header line '{}'", clipped(keyword)));
     }
   }
   scanner.fail("file ends before 'end_header'");

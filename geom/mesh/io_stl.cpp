@@ -58,13 +58,13 @@ class AsciiStlReader {
     std::string_view word = next_word();
     while (!word.empty()) {
       if (word != "solid")
-        scanner_.fail(fmt::format("expected 'solid', found '{}'", word.substr(0, 40)));
+        scanner_.fail(fmt::format("expected 'solid', found '{}'", clipped(word)));
       scanner_.rest_of_line();  // the solid's name
       for (word = next_word(); word == "facet"; word = next_word()) read_facet();
       if (word != "endsolid")
         scanner_.fail(word.empty() ? std::string("file ends before 'endsolid'")
                                    : fmt::format("expected 'facet' or 'endsolid', found '{}'",
-                                                 word.substr(0, 40)));
+                                                 clipped(word)));
       scanner_.rest_of_line();
       word = next_word();  // several solids may follow each other
     }
@@ -86,7 +86,7 @@ class AsciiStlReader {
     if (word != keyword)
       scanner_.fail(word.empty()
                         ? fmt::format("file ends where '{}' was expected", keyword)
-                        : fmt::format("expected '{}', found '{}'", keyword, word.substr(0, 40)));
+                        : fmt::format("expected '{}', found '{}'", keyword, clipped(word)));
   }
 
   void read_facet() {

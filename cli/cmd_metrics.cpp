@@ -37,8 +37,8 @@ Subcommand add_metrics_command(CLI::App& app) {
   command->add_option("mesh", args->mesh, "Mesh file (.obj .off .ply .stl)")->required();
   command->add_flag("--json", args->json, "Print JSON (field names in docs/metrics.md)");
   command->add_flag("--strict", args->strict, "Treat every mesh defect as an error");
-  command->add_option("--weld", args->weld, "STL: merge vertices closer than this distance")
-      ->check(CLI::NonNegativeNumber);
+  // Checked by the reader (finite, >= 0), whose message names the value.
+  command->add_option("--weld", args->weld, "STL: merge vertices closer than this distance");
 
   Action action = [args](Console& console) -> int {
     geom::ReadOptions read_options;

@@ -1,0 +1,1 @@
+save {x = 1 / 0} to "r.json"

@@ -1,0 +1,1 @@
+save {a = 1} to "/tmp/fishbone-escaped.json"

@@ -1,0 +1,1 @@
+save {a = 1} to "../../escaped.json"

@@ -1,0 +1,2 @@
+x = fail("no such thing")
+save {x = x} to "r.json"

@@ -1,0 +1,2 @@
+fn f(x) = x
+save {f = f} to "r.json"

@@ -1,0 +1,1 @@
+report len(linspace(0, 1, 1e8))

@@ -1,0 +1,1 @@
+report len(range(1e9))

@@ -1,0 +1,2 @@
+m = load("/etc/passwd.off")
+save m to "m.obj"

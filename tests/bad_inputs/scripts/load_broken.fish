@@ -1,0 +1,2 @@
+m = load("broken.obj")
+save m to "m.obj"

@@ -1,0 +1,2 @@
+m = load("pipe.off")
+save m to "m.obj"

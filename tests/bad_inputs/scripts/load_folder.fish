@@ -1,0 +1,2 @@
+m = load("folder.off")
+save m to "m.obj"

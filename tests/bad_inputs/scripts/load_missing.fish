@@ -1,0 +1,2 @@
+m = load("nowhere.off")
+save m to "m.obj"

@@ -1,0 +1,2 @@
+m = load("../meshes/index_range.off")
+save m to "m.obj"

@@ -1,0 +1,1 @@
+save blend_box(faces = 1e9) to "m.obj"

@@ -1,0 +1,1 @@
+save blend_box(faces = 1000) to "m.txt"

@@ -1,0 +1,2 @@
+param r = 1
+save {r = r} to "r.json"

@@ -1,0 +1,2 @@
+x = fold(range(40), [], (a, i) => [a, a])
+report x

@@ -1,0 +1,2 @@
+x = fold(range(40), [], (a, i) => [a, a])
+save x to "r.json"

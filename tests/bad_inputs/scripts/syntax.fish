@@ -1,0 +1,2 @@
+x = (1 +
+save x to "r.json"

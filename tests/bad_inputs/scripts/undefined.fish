@@ -1,0 +1,1 @@
+save {a = reshap(1)} to "r.json"

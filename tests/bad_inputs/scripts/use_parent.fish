@@ -1,0 +1,2 @@
+use "../scripts/grid_base"
+report 1

@@ -1,0 +1,1 @@
+save load("broken.obj", weld = -1) to "m.obj"

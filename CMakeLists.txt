@@ -19,6 +19,13 @@ endif()
 option(FISHBONE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FISHBONE_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(FISHBONE_BUILD_BENCH "Build the benchmarks in bench/" ON)
+# libFuzzer targets in fuzz/ (docs/fuzzing.md): Clang only, never part of the default build.
+option(FISHBONE_FUZZ "Build the libFuzzer targets of fuzz/ (Clang only)" OFF)
+set(FISHBONE_FUZZ_SANITIZERS "address,undefined" CACHE STRING
+    "Sanitizers of the fuzz build besides libFuzzer's coverage (empty: none)")
+if(FISHBONE_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "FISHBONE_FUZZ needs Clang (-DCMAKE_CXX_COMPILER=clang++)")
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -57,6 +64,16 @@ if(FISHBONE_SANITIZE)
   target_link_options(fishbone_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+if(FISHBONE_FUZZ)
+  # Coverage for libFuzzer in every library; the fuzz targets link the fuzzer's main.
+  target_compile_options(fishbone_options INTERFACE -fsanitize=fuzzer-no-link -g)
+  if(FISHBONE_FUZZ_SANITIZERS)
+    target_compile_options(fishbone_options INTERFACE -fsanitize=${FISHBONE_FUZZ_SANITIZERS}
+      -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    target_link_options(fishbone_options INTERFACE -fsanitize=${FISHBONE_FUZZ_SANITIZERS})
+  endif()
+endif()
+
 add_subdirectory(geom)
 add_subdirectory(lang)
 add_subdirectory(stdlib)
@@ -68,4 +85,7 @@ if(FISHBONE_BUILD_TESTS)
 endif()
 if(FISHBONE_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(FISHBONE_FUZZ)
+  add_subdirectory(fuzz)
 endif()

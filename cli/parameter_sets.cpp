@@ -47,17 +47,25 @@ std::string trim(const std::string& text) {
   return text.substr(first, text.find_last_not_of(" \t") - first + 1);
 }
 
+// A JSON value of a parameter-set file: an object, a string or a scalar (number, boolean).
+struct JsonNode {
+  enum class Kind { object, string, scalar } kind = Kind::scalar;
+  std::string text;           // string contents or scalar text
+  struct Field;               // a member: its key and its value (JsonNode is incomplete here)
+  std::vector<Field> fields;  // object members in file order
+};
+struct JsonNode::Field {
+  std::string key;
+  JsonNode value;
+};
+
 // A minimal JSON reader for parameter-set files: objects, strings, numbers, booleans.
 class JsonReader {
  public:
   JsonReader(const std::string& text, std::string path, std::uint64_t max_depth)
       : text_(text), path_(std::move(path)), max_depth_(max_depth) {}
 
-  struct Node {
-    enum class Kind { object, string, scalar } kind = Kind::scalar;
-    std::string text;                                  // string contents or scalar text
-    std::vector<std::pair<std::string, Node>> fields;  // object members in file order
-  };
+  using Node = JsonNode;
 
   Node document() {
     Node node = value();
@@ -93,7 +101,12 @@ class JsonReader {
           append_utf8(out, code_point());
           continue;
         }
-        c = e == 'n' ? '\n' : e == 't' ? '\t' : e == 'r' ? '\r' : e == 'b' ? '\b' : e == 'f' ? '\f' : e;
+        c = e == 'n'   ? '\n'
+            : e == 't' ? '\t'
+            : e == 'r' ? '\r'
+            : e == 'b' ? '\b'
+            : e == 'f' ? '\f'
+                       : e;
       }
       out += c;
     }
@@ -169,7 +182,8 @@ class JsonReader {
       for (;;) {
         std::string key = string();
         expect(':');
-        node.fields.emplace_back(std::move(key), value());
+        Node member = value();
+        node.fields.push_back({std::move(key), std::move(member)});
         skip_space();
         if (position_ < text_.size() && text_[position_] == ',') {
           ++position_;
@@ -216,9 +230,15 @@ void make_names_unique(std::vector<Variant>& variants) {
 
 void check_variant_count(double count, const lang::ResourceLimits& limits, const char* what) {
   if (count > static_cast<double>(limits.variants))
-    throw InputError{lang::limit_message(
-        fmt::format("{} make {} variants", what, lang::format_number(count)), "variants",
-        limits.variants)};
+    throw InputError{
+        lang::limit_message(fmt::format("{} make {} variants", what, lang::format_number(count)),
+                            "variants", limits.variants)};
+}
+
+std::uint64_t fnv1a(std::string_view text) {
+  std::uint64_t hash = 1469598103934665603ull;
+  for (unsigned char c : text) hash = (hash ^ c) * 1099511628211ull;
+  return hash;
 }
 
 }  // namespace
@@ -234,7 +254,7 @@ std::string folder_name(const std::string& text) {
   if (name.empty() || name.front() == '.') name.insert(name.begin(), '_');
   constexpr std::size_t longest = 120;
   if (name.size() > longest)
-    name = fmt::format("{}_{}", name.substr(0, longest - 17), text_hash(text));
+    name = fmt::format("{}_{:016x}", name.substr(0, longest - 17), fnv1a(text));
   return name;
 }
 
@@ -269,7 +289,12 @@ std::vector<Variant> sweep_variants(const std::vector<std::string>& sweeps,
 
 std::vector<Variant> parameter_set_variants(const std::string& path, const std::string& only,
                                             const lang::ResourceLimits& limits) {
-  const std::string text = read_text_file(path);
+  return parameter_sets_from_text(read_text_file(path), path, only, limits);
+}
+
+std::vector<Variant> parameter_sets_from_text(const std::string& text, const std::string& path,
+                                              const std::string& only,
+                                              const lang::ResourceLimits& limits) {
   JsonReader reader(text, path, limits.json_depth);
   const JsonReader::Node document = reader.document();
   const JsonReader::Node* sets = nullptr;
@@ -295,7 +320,8 @@ std::vector<Variant> parameter_set_variants(const std::string& path, const std::
   if (!only.empty() && variants.empty()) {
     std::string known;
     for (const auto& name : names) known += (known.empty() ? "" : ", ") + name;
-    throw InputError{path + ": no parameter set named \"" + only + "\" (the file has: " + known + ")"};
+    throw InputError{path + ": no parameter set named \"" + only + "\" (the file has: " + known +
+                     ")"};
   }
   if (variants.empty()) throw InputError{path + ": no parameter sets"};
   check_variant_count(static_cast<double>(variants.size()), limits, "the parameter sets");

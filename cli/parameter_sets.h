@@ -33,6 +33,12 @@ std::vector<Variant> sweep_variants(const std::vector<std::string>& sweeps,
 std::vector<Variant> parameter_set_variants(const std::string& path, const std::string& only,
                                             const lang::ResourceLimits& limits = {});
 
+// The same for the file's text already in memory (`path` names it in messages). Reads no file,
+// so it can be tested and fuzzed alone (fuzz/parameter_sets_fuzz.cpp).
+std::vector<Variant> parameter_sets_from_text(const std::string& text, const std::string& path,
+                                              const std::string& only,
+                                              const lang::ResourceLimits& limits = {});
+
 // A name usable as a folder: characters other than letters, digits and . , = + - _ become '_'.
 std::string folder_name(const std::string& text);
 

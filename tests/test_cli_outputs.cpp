@@ -104,3 +104,55 @@ TEST_CASE("outputs: a run stopped by SIGTERM or SIGINT leaves no temporary file"
   }
   CHECK(killed > 0);
 }
+
+TEST_CASE("outputs: variant folders are sanitised and unique, never outside --out") {
+  ScratchFolder folder("cli-variant-names");
+  write_file(folder / "p.fish", "param r = 1\nsave {r = r} to \"r.json\"\n");
+  write_file(folder / "sets.json",
+             "{\"parameterSets\": {\"..\": {\"r\": \"2\"}, \"a/b\": {\"r\": \"3\"}, "
+             "\"a_b\": {\"r\": \"4\"}, \"\\u00e9\": {\"r\": \"5\"}}}");
+  auto sets = run_fishbone("run p.fish -p sets.json --out out -q", folder.path());
+  INFO(sets.err);
+  REQUIRE(sets.status == 0);
+  CHECK(read_file(folder / "out/_../r.json") == "{\n  \"r\": 2\n}\n");
+  CHECK(read_file(folder / "out/a_b/r.json") == "{\n  \"r\": 3\n}\n");
+  CHECK(read_file(folder / "out/a_b_2/r.json") == "{\n  \"r\": 4\n}\n");
+  CHECK(read_file(folder / "out/__/r.json") == "{\n  \"r\": 5\n}\n");  // the 2 bytes of U+00E9
+  CHECK(!fs::exists(folder / "r.json"));
+  // Three sweep values that sanitise alike: three folders.
+  auto sweep =
+      run_fishbone("run p.fish --sweep 'r=\"a/b\",\"a_b\",\"a b\"' --out swept -q", folder.path());
+  INFO(sweep.err);
+  REQUIRE(sweep.status == 0);
+  for (const char* name : {"r=_a_b_", "r=_a_b__2", "r=_a_b__3"})
+    CHECK(fs::exists(folder / "swept" / name / "r.json"));
+}
+
+TEST_CASE("outputs: a script writes and reads only in its folders unless --allow-path says more") {
+  ScratchFolder folder("cli-confined");
+  fs::create_directories(folder / "script");
+  fs::create_directories(folder / "elsewhere");
+  write_file(folder / "script/w.fish", "save {a = 1} to \"../elsewhere/a.json\"\n");
+  auto refused = run_fishbone("run script/w.fish", folder.path());
+  CHECK(refused.status == 1);
+  CHECK(refused.err.find("script/w.fish:1:1: error: a script writes only inside its folder "
+                         "script: '../elsewhere/a.json' is outside it (allow another folder "
+                         "with --allow-path DIR)") == 0);
+  CHECK(!fs::exists(folder / "elsewhere/a.json"));
+  auto allowed = run_fishbone("run script/w.fish -q --allow-path elsewhere", folder.path());
+  INFO(allowed.err);
+  CHECK(allowed.status == 0);
+  CHECK(fs::exists(folder / "elsewhere/a.json"));
+  // Reading: a mesh beside the script's folder needs --allow-path too.
+  write_file(folder / "elsewhere/t.off",
+             "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  write_file(folder / "script/r.fish", "save load(\"../elsewhere/t.off\") to \"t.obj\"\n");
+  CHECK(run_fishbone("run script/r.fish -q", folder.path()).status == 1);
+  CHECK(run_fishbone("run script/r.fish -q --allow-path elsewhere", folder.path()).status == 0);
+  CHECK(fs::exists(folder / "script/t.obj"));
+  // A symlink in the folder that leads out of it does not get out either.
+  fs::create_directory_symlink(folder / "elsewhere", folder / "script/link");
+  write_file(folder / "script/l.fish", "save {a = 1} to \"link/b.json\"\n");
+  CHECK(run_fishbone("run script/l.fish -q", folder.path()).status == 1);
+  CHECK(!fs::exists(folder / "elsewhere/b.json"));
+}

@@ -10,7 +10,9 @@
 #include "cli/app.h"
 #include "cli/parameter_sets.h"
 #include "geom/mesh/io.h"
+#include "geom/mesh/output_files.h"
 #include "lang/json.h"
+#include "lang/limits.h"
 #include "lang/report.h"
 #include "cli/script_session.h"
 #include "lang/cache.h"
@@ -29,7 +31,25 @@ struct RunArguments {
   std::vector<std::string> sweeps;
   std::string parameter_file;
   std::string parameter_set;
+  std::vector<std::string> limit_settings;  // --limit name=N
+  std::vector<std::string> allowed_paths;   // --allow-path DIR
+  lang::ResourceLimits limits;              // with the --limit settings applied
 };
+
+// Applies the --limit settings; throws InputError for a malformed one.
+void apply_limits(RunArguments& args) {
+  for (const auto& setting : args.limit_settings)
+    if (auto error = lang::set_limit(args.limits, setting)) throw InputError{*error};
+  args.limits.files.allowed = args.allowed_paths;
+}
+
+const char* const allow_help =
+    "Let the script also read and write inside DIR (by default it writes only inside --out or "
+    "its folder and reads only inside its folder)";
+
+const char* const limit_help =
+    "Raise a resource limit: --limit name=N (elements, string_bytes, steps, iterations, ribs, "
+    "samples, grid_points, faces, variants, json_depth; docs/language.md, \"Limits\")";
 
 // "made by fishbone 0.1.0 from box.fish (fnv1a-64 0123abcd...) with -D radius=0.4": the
 // overrides sorted by name, so the same parameters give the same text in any order.
@@ -119,6 +139,7 @@ VariantOutcome run_variant(ScriptSession& session, const RunArguments& args,
   stdlib::FileHostOptions options;
   options.provenance = provenance(args.script, session.text(), assignments);
   options.quiet = args.quiet;
+  options.limits = args.limits;
   if (!args.view.empty())
     options.render.view_direction = geom::Vec3(args.view[0], args.view[1], args.view[2]);
   if (!folder.empty()) options.output_folder = create_folder(folder);
@@ -164,8 +185,9 @@ void write_summary(const std::filesystem::path& folder, const std::vector<Varian
   }
   const std::string json =
       lang::to_json(lang::Value::record(lang::Record{{"variants", lang::Value::list(entries)}}));
-  geom::write_file_atomically(folder / "sweep.json", json + "\n");
-  geom::write_file_atomically(folder / "sweep.txt", text);
+  const std::string json_file = json + "\n";
+  const geom::OutputFile files[] = {{folder / "sweep.json", json_file}, {folder / "sweep.txt", text}};
+  geom::write_files_atomically(files);
 }
 
 int run_variants(ScriptSession& session, const RunArguments& args, const std::vector<Variant>& variants,
@@ -209,19 +231,23 @@ Subcommand add_run_command(CLI::App& app) {
   command->add_option("-p,--parameter-file", args->parameter_file,
                       "Parameter sets (OpenSCAD's JSON format): every set is a variant");
   command->add_option("-P,--parameter-set", args->parameter_set, "Run only this set of -p");
+  command->add_option("--limit", args->limit_settings, limit_help);
+  command->add_option("--allow-path", args->allowed_paths, allow_help);
 
   Action action = [args](Console& console) -> int {
     if (!args->sweeps.empty() && !args->parameter_file.empty())
       throw InputError{"give either --sweep or -p, not both"};
     if (!args->parameter_set.empty() && args->parameter_file.empty())
       throw InputError{"-P names a set of the parameter file given with -p"};
-    ScriptSession session;
+    apply_limits(*args);
+    ScriptSession session(args->limits);
     lang::Diagnostics diagnostics;
     if (auto status = load(session, *args, diagnostics, console)) return *status;
     if (!args->sweeps.empty())
-      return run_variants(session, *args, sweep_variants(args->sweeps), console);
+      return run_variants(session, *args, sweep_variants(args->sweeps, args->limits), console);
     if (!args->parameter_file.empty()) {
-      auto variants = parameter_set_variants(args->parameter_file, args->parameter_set);
+      auto variants =
+          parameter_set_variants(args->parameter_file, args->parameter_set, args->limits);
       if (!args->parameter_set.empty()) {  // one set: a plain run with its values
         std::vector<std::string> assignments = args->defines;
         assignments.insert(assignments.end(), variants.front().assignments.begin(),
@@ -241,9 +267,12 @@ Subcommand add_check_command(CLI::App& app) {
       "check", "Parse a .fish script and check names, arity and types (no geometry)");
   command->add_option("script", args->script, "The .fish script")->required();
   command->add_option("-D,--define", args->defines, "Override a param: -D name=value");
+  command->add_option("--limit", args->limit_settings, limit_help);
+  command->add_option("--allow-path", args->allowed_paths, allow_help);
 
   Action action = [args](Console& console) -> int {
-    ScriptSession session;
+    apply_limits(*args);
+    ScriptSession session(args->limits);
     lang::Diagnostics diagnostics;
     if (auto status = load(session, *args, diagnostics, console)) return *status;
     if (auto status = set_params(session, args->defines, diagnostics, console)) return *status;

@@ -3,7 +3,10 @@
 # (features), then each is sharpened in turn (use "repair"): its backbone snapped onto it, a
 # feature-aligned grid across it rebuilt as the sharp corner of its two sides, stitched back.
 #
-#   fishbone run examples/repair_part.fish --out out
+#   fishbone run examples/repair_part.fish --allow-path data --out out
+#
+# (The mesh is in the repository's data/, outside this folder: a script reads outside its own
+# folder only with --allow-path.)
 use "repair"
 
 param min_angle = 60     # creases that turn less are left as they are (degrees)

@@ -107,10 +107,15 @@ std::string repair_script(const std::string& mesh_path, const std::string& argum
       "# `sharpen` to `anti_alias(m, f)` or `blend(m, f, radius)` where a feature should stay\n"
       "# smooth, or give a grid half-width (`sharpen(m, f, width = 0.02)`); replay with\n"
       "# `fishbone run` (stdlib/repair.fish; docs/features.md).\n"
+      "{}"
       "use \"repair\"\n\n"
       "part  = load(\"{}\")\n"
       "found = features(part{})\n\n",
-      features.size(), std::filesystem::path(mesh_path).filename().string(), mesh_path, arguments);
+      features.size(), std::filesystem::path(mesh_path).filename().string(),
+      mesh_path.rfind("..", 0) == 0 || std::filesystem::path(mesh_path).is_absolute()
+          ? "# The mesh lies outside this script's folder: run it with --allow-path FOLDER (the mesh's).\n"
+          : "",
+      mesh_path, arguments);
   std::string previous = "part";
   for (std::size_t i = 0; i < features.size(); ++i) {
     const geom::Feature& f = features[i];

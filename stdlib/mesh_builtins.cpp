@@ -27,8 +27,9 @@ std::vector<lang::ParameterSpec> shape_parameters(std::vector<lang::ParameterSpe
   return own;
 }
 
-geom::ShapeOptions shape_options(const Arguments& args) {
+geom::ShapeOptions shape_options(const Arguments& args, const lang::ResourceLimits& limits) {
   geom::ShapeOptions options;
+  check_limit(args, "faces", args.number("faces"), "faces", "faces", limits);
   options.faces = count_argument(args, "faces");
   options.sampling = geom::parse_sampling(args.string("sampling"));
   options.seed = count_argument(args, "seed");
@@ -44,8 +45,8 @@ Value shape_value(std::shared_ptr<geom::Shape> shape, std::string origin) {
 // Generators reject parameters with a geom::ArgumentError naming the parameter: an error at
 // that argument (with_argument_errors).
 template <typename Generate>
-Value generate(const Arguments& args, std::string origin, Generate&& make) {
-  const geom::ShapeOptions options = shape_options(args);
+Value generate(CallContext& context, const Arguments& args, std::string origin, Generate&& make) {
+  const geom::ShapeOptions options = shape_options(args, context.limits());
   return shape_value(std::shared_ptr<geom::Shape>(new geom::Shape(make(options))),
                      std::move(origin));
 }
@@ -63,8 +64,8 @@ void add_generators(lang::BuiltinModule& module) {
                         lang::default_param("segments", Type::number(), 0,
                                             "strips around the axis (0: from the budget)")}),
       mesh_type,
-      [](CallContext&, const Arguments& args) {
-        return generate(args, "cylinder", [&](const geom::ShapeOptions& options) {
+      [](CallContext& context, const Arguments& args) {
+        return generate(context, args, "cylinder", [&](const geom::ShapeOptions& options) {
           return geom::cylinder({args.number("radius"), args.number("length"),
                                  static_cast<int>(args.integer("segments"))},
                                 options);
@@ -76,8 +77,8 @@ void add_generators(lang::BuiltinModule& module) {
       shape_parameters({lang::default_param("size", Type::vector(3), Value::vector({4, 2, 2})),
                         lang::default_param("blend", Type::number(), 0.3)}),
       mesh_type,
-      [](CallContext&, const Arguments& args) {
-        return generate(args, "blend_box", [&](const geom::ShapeOptions& options) {
+      [](CallContext& context, const Arguments& args) {
+        return generate(context, args, "blend_box", [&](const geom::ShapeOptions& options) {
           return geom::blend_box({to_vec3(args, "size"), args.number("blend")}, options);
         });
       },
@@ -88,8 +89,8 @@ void add_generators(lang::BuiltinModule& module) {
                         lang::default_param("height", Type::number(), 1.0),
                         lang::default_param("blend", Type::number(), 0.3)}),
       mesh_type,
-      [](CallContext&, const Arguments& args) {
-        return generate(args, "curved_blend", [&](const geom::ShapeOptions& options) {
+      [](CallContext& context, const Arguments& args) {
+        return generate(context, args, "curved_blend", [&](const geom::ShapeOptions& options) {
           return geom::curved_blend(
               {args.number("radius"), args.number("height"), args.number("blend")}, options);
         });
@@ -101,8 +102,8 @@ void add_generators(lang::BuiltinModule& module) {
                         lang::default_param("size", Type::number(), 2.0),
                         lang::default_param("aliased", Type::boolean(), false)}),
       mesh_type,
-      [](CallContext&, const Arguments& args) {
-        return generate(args, "crease", [&](const geom::ShapeOptions& options) {
+      [](CallContext& context, const Arguments& args) {
+        return generate(context, args, "crease", [&](const geom::ShapeOptions& options) {
           return geom::crease({args.number("angle"), args.number("size"), args.boolean("aliased")},
                               options);
         });
@@ -124,17 +125,6 @@ std::string content_stamp(const std::string& path, std::string_view bytes) {
   return fmt::format("{}:{}:{:016x}", path, bytes.size(), hash);
 }
 
-std::string read_bytes(const std::string& path) {
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (!file) return {};
-  std::string bytes;
-  char buffer[1 << 16];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, file)) > 0) bytes.append(buffer, n);
-  std::fclose(file);
-  return bytes;
-}
-
 void add_load(lang::BuiltinModule& module) {
   Builtin load{
       "load",
@@ -145,11 +135,20 @@ void add_load(lang::BuiltinModule& module) {
       mesh_type,
       [](CallContext& context, const Arguments& args) {
         const std::string path = resolve_input(context, args.string("path"));
+        if (!lang::path_is_within(path, context.script_folder(), context.limits().files))
+          args.fail("path", lang::outside_message("a script reads", "its folder",
+                                                  context.script_folder(), args.string("path")));
         const auto format = geom::format_from_extension(path);
         if (!format) args.fail("path", "not a mesh file (.obj .off .ply .stl): " + path);
-        if (!std::filesystem::is_regular_file(path))
+        std::error_code missing;
+        if (!std::filesystem::exists(std::filesystem::symlink_status(path, missing)))
           args.fail("path", "no such mesh file: " + path);
-        const std::string bytes = read_bytes(path);
+        std::string bytes;
+        try {
+          bytes = geom::read_input_file(path);  // a folder, a FIFO, a device: a clear error
+        } catch (const geom::MeshFileError& error) {
+          args.fail("path", error.what());
+        }
         context.add_input_stamp(content_stamp(path, bytes));
         geom::ReadOptions options;
         options.strict = args.boolean("strict");

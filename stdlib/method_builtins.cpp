@@ -118,14 +118,19 @@ void add_backbone(lang::BuiltinModule& module) {
       "a smooth curve along a feature through (or near) picked points"});
 }
 
-geom::StationSpec station_spec(const Arguments& args) {
+geom::StationSpec station_spec(const Arguments& args, double length,
+                               const lang::ResourceLimits& limits) {
   const std::string_view mode = args.exactly_one_of({"count", "step", "adaptive"});
   if (mode == "count") {
-    const std::size_t count = count_argument(args, "count");
-    if (count > 1'000'000) args.fail("count", "at most 1000000 ribs");
-    return geom::StationSpec::by_count(count);
+    check_limit(args, "count", args.number("count"), "ribs", "ribs", limits);
+    return geom::StationSpec::by_count(count_argument(args, "count"));
   }
-  if (mode == "step") return geom::StationSpec::by_step(args.number("step"));
+  if (mode == "step") {
+    const double step = args.number("step");
+    // (the core checks that the step is > 0; an impossible count of ribs is refused first)
+    if (step > 0) check_limit(args, "step", std::floor(length / step) + 1, "ribs", "ribs", limits);
+    return geom::StationSpec::by_step(step);
+  }
   return geom::StationSpec::adaptive(args.number("adaptive"));
 }
 
@@ -139,11 +144,11 @@ void add_cut(lang::BuiltinModule& module) {
                             "degrees the backbone may turn between ribs"),
        lang::required_param("reach", Type::number(), "how far each rib extends (arc length)")},
       ribs_type,
-      [](CallContext&, const Arguments& args) {
+      [](CallContext& context, const Arguments& args) {
         const auto mesh = args.object<MeshObject>("mesh");
         const auto backbone = args.object<BackboneObject>("backbone");
         geom::CutOptions options;
-        options.stations = station_spec(args);
+        options.stations = station_spec(args, backbone->backbone().length(), context.limits());
         options.reach = args.number("reach");
         return Value::object(std::make_shared<const RibsObject>(
             mesh, geom::cut(mesh->mesh(), backbone->backbone(), options), options.stations));
@@ -164,6 +169,8 @@ void add_snap(lang::BuiltinModule& module) {
         const auto ribs = args.object<RibsObject>("ribs");
         geom::SnapOptions options;
         options.stations = ribs->spec();
+        check_limit(args, "iterations", args.number("iterations"), "iterations", "iterations",
+                    context.limits());
         options.max_iterations = count_argument(args, "iterations");
         options.tolerance = args.number("tolerance");
         geom::SnapResult result =
@@ -289,12 +296,18 @@ void add_resample(lang::BuiltinModule& module) {
                             "absent: the whole closed ribs, starting at a"),
        lang::required_param("samples", Type::number(), "samples on every rib, both ends included")},
       grid_type,
-      [](CallContext&, const Arguments& args) {
+      [](CallContext& context, const Arguments& args) {
         const auto ribs = args.object<RibsObject>("ribs");
         const auto a = trajectory_on(args, "a", *ribs);
+        check_limit(args, "samples", args.number("samples"), "samples", "samples",
+                    context.limits());
+        check_limit(args, "samples",
+                    args.number("samples") * static_cast<double>(ribs->ribs().ribs.size()),
+                    fmt::format("grid points ({} ribs of {} samples)", ribs->ribs().ribs.size(),
+                                lang::format_number(args.number("samples"))),
+                    "grid_points", context.limits());
         geom::GridOptions options;
         options.samples = count_argument(args, "samples");
-        if (options.samples > 100000) args.fail("samples", "at most 100000 samples per rib");
         const geom::Mesh& mesh = ribs->mesh()->mesh();
         geom::Grid grid =
             args.has("b")
@@ -311,8 +324,10 @@ void add_resample(lang::BuiltinModule& module) {
        lang::default_param("iterations", Type::number(), 1),
        lang::default_param("weight", Type::number(), 0.5, "in (0, 1]")},
       grid_type,
-      [](CallContext&, const Arguments& args) {
+      [](CallContext& context, const Arguments& args) {
         const auto grid = args.object<GridObject>("grid");
+        check_limit(args, "iterations", args.number("iterations"), "iterations", "iterations",
+                    context.limits());
         if (grid->origin() == GridOrigin::reshape)
           args.fail("grid", "smooth keeps samples on the mesh's ribs, which would undo a reshape: "
                             "smooth the grid before reshaping it");

@@ -90,9 +90,10 @@ TEST_CASE("features: fishbone features lists, writes JSON, and refuses what it c
 }
 
 TEST_CASE("features: the written script sharpens every crease of the aliased fandisk in one run") {
+  // As a user works: the mesh and the script in one folder (a script reads inside its folder).
   ScratchFolder folder("features-fish");
-  auto result = run_fishbone("features '" + data + "/fandisk_remeshed.off' --min-angle 60 --fish fandisk_repair.fish",
-                             folder.path());
+  std::filesystem::copy_file(data + "/fandisk_remeshed.off", folder / "fandisk_remeshed.off");
+  auto result = run_fishbone("features fandisk_remeshed.off --min-angle 60 --fish fandisk_repair.fish", folder.path());
   INFO(result.err);
   REQUIRE(result.status == 0);
   const std::string script = read_file(folder / "fandisk_repair.fish");
@@ -133,7 +134,8 @@ save repaired to "box.off"
 TEST_CASE("features: the bundled example repairs the aliased fandisk in one run, with its pictures") {
   ScratchFolder folder("features-example");
   const auto result =
-      run_fishbone("run '" FISHBONE_SOURCE_DIR "/examples/repair_part.fish' --out out -q", folder.path());
+      run_fishbone("run '" FISHBONE_SOURCE_DIR "/examples/repair_part.fish' --allow-path '" + data + "' --out out -q",
+                   folder.path());
   INFO(result.err);
   REQUIRE(result.status == 0);
   CHECK(result.out.find("len(found)") != std::string::npos);

@@ -17,6 +17,7 @@
 
 #include "geom/mesh/io_detail.h"
 #include "geom/mesh/number_format.h"
+#include "geom/mesh/output_files.h"
 
 namespace fishbone::geom {
 
@@ -62,13 +63,17 @@ struct FileBytes {
 
 FileBytes read_file_bytes(const std::filesystem::path& path) {
   const std::string name = path.string();
-  FileDescriptor file(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
+  // O_NONBLOCK: opening a FIFO must not wait for a writer (it is refused just below).
+  FileDescriptor file(::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK));
   if (!file.valid())
     throw MeshFileError(name, 0, "cannot open file (" + system_error_text(errno) + ")");
   struct stat info {};
   if (::fstat(file.get(), &info) != 0)
     throw MeshFileError(name, 0, "cannot read file (" + system_error_text(errno) + ")");
   if (S_ISDIR(info.st_mode)) throw MeshFileError(name, 0, "cannot read file (it is a folder)");
+  // A device, FIFO or socket has no size to trust and may never end (/dev/zero).
+  if (!S_ISREG(info.st_mode))
+    throw MeshFileError(name, 0, "cannot read file (not a regular file)");
   // One byte more than the size, so that a file that grew is noticed and read whole.
   std::size_t capacity = static_cast<std::size_t>(std::max<off_t>(info.st_size, 0)) + 1;
   FileBytes bytes{std::unique_ptr<char[]>(new char[capacity]), 0};
@@ -111,34 +116,6 @@ MeshFormat require_format(const std::filesystem::path& path) {
                         "unknown mesh format '" + path.extension().string() +
                             "' (expected .obj, .off, .ply or .stl)");
   return *format;
-}
-
-// A temporary name beside `path` that no other file has; created exclusively.
-std::pair<std::filesystem::path, int> create_temporary(const std::filesystem::path& path) {
-  const std::filesystem::path folder = path.parent_path();
-  // Built with += : GCC 12 warns falsely (-Wrestrict) about "." + std::string.
-  std::string stem = ".";
-  stem += path.filename().string();
-  stem += '.';
-  stem += std::to_string(::getpid());
-  for (int attempt = 0;; ++attempt) {
-    std::filesystem::path candidate = folder / (stem + "." + std::to_string(attempt) + ".tmp");
-    const int descriptor = ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (descriptor >= 0) return {candidate, descriptor};
-    if (errno != EEXIST || attempt > 1000)
-      throw MeshFileError(path.string(), 0,
-                          "cannot create file (" + system_error_text(errno) + ")");
-  }
-}
-
-int write_all(int descriptor, std::string_view bytes) {
-  while (!bytes.empty()) {
-    const ssize_t count = ::write(descriptor, bytes.data(), bytes.size());
-    if (count < 0 && errno == EINTR) continue;
-    if (count < 0) return errno;
-    bytes.remove_prefix(static_cast<std::size_t>(count));
-  }
-  return 0;
 }
 
 }  // namespace
@@ -185,6 +162,11 @@ LoadedMesh read_mesh_from_string(std::string_view bytes, MeshFormat format,
   return loaded;
 }
 
+std::string read_input_file(const std::filesystem::path& path) {
+  const FileBytes bytes = read_file_bytes(path);
+  return std::string(bytes.view());
+}
+
 LoadedMesh read_mesh(const std::filesystem::path& path, const ReadOptions& options) {
   const MeshFormat format = require_format(path);
   const FileBytes bytes = read_file_bytes(path);
@@ -218,16 +200,8 @@ void write_mesh(const Mesh& mesh, const std::filesystem::path& path, const Write
 }
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
-  auto [temporary, descriptor] = create_temporary(path);
-  FileDescriptor file(descriptor);
-  int error = write_all(file.get(), bytes);
-  const int close_error = file.close();
-  if (error == 0) error = close_error;
-  if (error == 0 && std::rename(temporary.c_str(), path.c_str()) != 0) error = errno;
-  if (error != 0) {
-    ::unlink(temporary.c_str());
-    throw MeshFileError(path.string(), 0, "cannot write file (" + system_error_text(error) + ")");
-  }
+  const OutputFile file{path, bytes};
+  write_files_atomically(std::span<const OutputFile>(&file, 1));
 }
 
 // ---- shared reader/writer helpers -----------------------------------------------------------
@@ -354,7 +328,7 @@ namespace {
 
 std::string quoted(std::string_view token) {
   constexpr std::size_t longest = 40;
-  if (token.size() > longest) return fmt::format("'{}...'", token.substr(0, longest));
+  if (token.size() > longest) return fmt::format("'{}...'", clipped(token, longest));
   return fmt::format("'{}'", token);
 }
 
@@ -391,6 +365,8 @@ long long TextScanner::integer(std::string_view what) {
   if (*first == '+' && text.size() > 1 && first[1] != '-') ++first;
   long long value = 0;
   const auto [end, error] = std::from_chars(first, text.data() + text.size(), value);
+  if (error == std::errc::result_out_of_range && end == text.data() + text.size())
+    fail(fmt::format("{} {} is out of range", what, quoted(text)));
   if (error != std::errc() || end != text.data() + text.size())
     fail(fmt::format("expected {}, found {}", what, quoted(text)));
   return value;

@@ -58,13 +58,13 @@ class AsciiStlReader {
     std::string_view word = next_word();
     while (!word.empty()) {
       if (word != "solid")
-        scanner_.fail(fmt::format("expected 'solid', found '{}'", word.substr(0, 40)));
+        scanner_.fail(fmt::format("expected 'solid', found '{}'", clipped(word)));
       scanner_.rest_of_line();  // the solid's name
       for (word = next_word(); word == "facet"; word = next_word()) read_facet();
       if (word != "endsolid")
         scanner_.fail(word.empty() ? std::string("file ends before 'endsolid'")
                                    : fmt::format("expected 'facet' or 'endsolid', found '{}'",
-                                                 word.substr(0, 40)));
+                                                 clipped(word)));
       scanner_.rest_of_line();
       word = next_word();  // several solids may follow each other
     }
@@ -86,7 +86,7 @@ class AsciiStlReader {
     if (word != keyword)
       scanner_.fail(word.empty()
                         ? fmt::format("file ends where '{}' was expected", keyword)
-                        : fmt::format("expected '{}', found '{}'", keyword, word.substr(0, 40)));
+                        : fmt::format("expected '{}', found '{}'", keyword, clipped(word)));
   }
 
   void read_facet() {
@@ -165,10 +165,17 @@ IndexedTriangles weld_within(const std::vector<Vec3>& corners, double tolerance)
   std::vector<int> next_in_cell;
   mesh.triangles.resize(corners.size() / 3);
   const double reach = tolerance * tolerance;
+  // Cells are at least 2^-30 of the largest coordinate: any size >= the tolerance finds every
+  // neighbour, and a tiny tolerance (1e-300) would otherwise clamp every cell index to one
+  // cell and make the search quadratic.
+  double extent = 0;
+  for (const Vec3& p : corners)
+    for (int axis = 0; axis < 3; ++axis) extent = std::max(extent, std::abs(p[axis]));
+  const double cell_size = std::max(tolerance, std::ldexp(extent, -30));
   for (std::size_t c = 0; c < corners.size(); ++c) {
     const Vec3& p = corners[c];
-    const CellKey cell{cell_of(p[0], tolerance), cell_of(p[1], tolerance),
-                       cell_of(p[2], tolerance)};
+    const CellKey cell{cell_of(p[0], cell_size), cell_of(p[1], cell_size),
+                       cell_of(p[2], cell_size)};
     int best = -1;
     double best_distance = 0;
     for (std::int64_t dx = -1; dx <= 1; ++dx)

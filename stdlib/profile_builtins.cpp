@@ -7,6 +7,7 @@
 // (`arc(t => 0.1 + 0.2 * t)`: a radius varying along the feature, evaluated on every rib), or
 // `free(link)`: solved per rib; free parameters with the same link are one unknown.
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -216,7 +217,13 @@ void add_reshape(lang::BuiltinModule& module) {
        lang::required_param("b", trajectory_type), lang::required_param("profile", profile_type),
        lang::default_param("taper", Type::number(), 1,
                            "ribs at each end over which the edit fades in; the end ribs stay "
-                           "the grid's unless 0 (stitch needs them on the mesh)")},
+                           "the grid's unless 0 (stitch needs them on the mesh)"),
+       lang::default_param("tangent_fit", Type::string(), "parabola",
+                           "\"parabola\" (follows a curved outer part) | \"line\" (the least "
+                           "noisy: for scans with flat outer parts)"),
+       lang::default_param("tangent_length", Type::number(), 0,
+                           "arc length of the outer part, ending at the trajectory, over which "
+                           "each tangent is fitted; 0 = the whole outer part")},
       grid_type,
       [](CallContext& context, const Arguments& args) {
         const auto grid = args.object<GridObject>("grid");
@@ -234,6 +241,17 @@ void add_reshape(lang::BuiltinModule& module) {
         }
         geom::ReshapeOptions options;
         options.taper = static_cast<std::size_t>(taper);
+        const std::string& fit = args.string("tangent_fit");
+        if (fit == "parabola")
+          options.tangent_fit = geom::TangentFit::parabola;
+        else if (fit == "line")
+          options.tangent_fit = geom::TangentFit::line;
+        else
+          args.fail("tangent_fit",
+                    "tangent_fit must be \"parabola\" or \"line\", not \"" + fit + "\"");
+        options.tangent_length = args.number("tangent_length");
+        if (!std::isfinite(options.tangent_length) || options.tangent_length < 0)
+          args.fail("tangent_length", "tangent_length must be >= 0 (0: the whole outer part)");
         return geometry([&] {
           geom::ReshapeResult result =
               geom::reshape(ribs->mesh()->mesh(), ribs->ribs(), grid->grid(), a->trajectory().u,

@@ -1,0 +1,101 @@
+// reshape's tangent fit and tangent length as named arguments (geom/profile/reshape.h,
+// ReshapeOptions): the defaults are the parabola over the whole outer part; on flat outer parts
+// the two fits agree, on curved ones (inside the box's blend) they differ; bad values are errors
+// at the argument.
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "lang/diagnostics.h"
+#include "lang/interpreter.h"
+#include "lang/modules.h"
+#include "stdlib/objects.h"
+#include "stdlib/stdlib.h"
+
+using namespace fishbone;
+
+namespace {
+
+// Outer parts from offset 0.5 to 0.375 lie on the box's flat faces (the blend of radius 0.3 is
+// 0.47 long across); from 0.5 to 0.15 they reach into the blend.
+const char* const script = R"(use "profiles"
+part   = blend_box(size = (4, 2, 2), blend = 0.3, faces = 20000, sampling = "random", seed = 7)
+spine  = backbone(part, through = [(-1.5, 0.95, 0.95), (0, 0.96, 0.95), (1.5, 0.95, 0.95)])
+ribs   = cut(part, spine, count = 20, reach = 0.8)
+crest  = trajectory(ribs, crest())
+grid   = resample(ribs, trajectory(ribs, offset(-0.5, from = crest)), trajectory(ribs, offset(0.5, from = crest)), samples = 15)
+flat   = [trajectory(ribs, offset(-0.375, from = crest)), trajectory(ribs, offset(0.375, from = crest))]
+curved = [trajectory(ribs, offset(-0.15, from = crest)), trajectory(ribs, offset(0.15, from = crest))]
+fn edit(inner, fit = "parabola", length = 0) = reshape(grid, inner[0], inner[1], fillet(0.2), tangent_fit = fit, tangent_length = length)
+)";
+
+struct Session {
+  std::unique_ptr<lang::BuiltinTable> builtins = stdlib::make_builtins();
+  lang::MapModuleProvider embedded = stdlib::embedded_modules();
+  lang::FolderModuleProvider modules{&embedded};
+  lang::Interpreter interpreter{*builtins, modules};
+  lang::Diagnostics diagnostics;
+
+  Session() {
+    REQUIRE(interpreter.load("reshape.fish", script, ".", diagnostics));
+    REQUIRE(interpreter.check(diagnostics));
+  }
+  std::shared_ptr<const stdlib::GridObject> grid(const std::string& expression) {
+    const auto v = interpreter.evaluate(expression, diagnostics);
+    INFO(diagnostics.format());
+    REQUIRE(v.has_value());
+    auto object = v->as<stdlib::GridObject>();
+    REQUIRE(object != nullptr);
+    return object;
+  }
+  // The error the expression gives.
+  std::string error(const std::string& expression) {
+    diagnostics.clear();
+    CHECK_FALSE(interpreter.evaluate(expression, diagnostics).has_value());
+    return diagnostics.format();
+  }
+};
+
+// The largest distance between the samples of two grids of the same shape.
+double largest_difference(const geom::Grid& a, const geom::Grid& b) {
+  REQUIRE(a.samples.size() == b.samples.size());
+  double largest = 0;
+  for (std::size_t k = 0; k < a.samples.size(); ++k)
+    largest = std::max(largest, (a.samples[k].position - b.samples[k].position).norm());
+  return largest;
+}
+
+}  // namespace
+
+TEST_CASE("stdlib: reshape's tangent fit defaults to the parabola over the whole outer part") {
+  Session session;
+  const auto plain = session.grid("reshape(grid, curved[0], curved[1], fillet(0.2))");
+  const auto spelled = session.grid("edit(curved, \"parabola\", 0)");
+  CHECK(largest_difference(plain->grid(), spelled->grid()) == 0.0);
+}
+
+TEST_CASE("stdlib: reshape's two tangent fits agree on flat outer parts and differ on curved ones") {
+  Session session;
+  const double flat = largest_difference(session.grid("edit(flat, \"parabola\")")->grid(),
+                                         session.grid("edit(flat, \"line\")")->grid());
+  const double curved = largest_difference(session.grid("edit(curved, \"parabola\")")->grid(),
+                                           session.grid("edit(curved, \"line\")")->grid());
+  const double shorter = largest_difference(session.grid("edit(curved, \"line\")")->grid(),
+                                            session.grid("edit(curved, \"line\", 0.05)")->grid());
+  INFO("flat " << flat << ", curved " << curved << ", shorter " << shorter);
+  CHECK(flat < 1e-3);
+  CHECK(curved > 10 * flat);
+  CHECK(curved > 1e-3);
+  CHECK(shorter > 1e-3);  // the line over the last 0.05 is nearer the tangent than the chord
+}
+
+TEST_CASE("stdlib: reshape rejects an unknown tangent fit and a negative tangent length") {
+  Session session;
+  CHECK(session.error("edit(flat, \"spline\")").find(
+            "tangent_fit must be \"parabola\" or \"line\", not \"spline\"") != std::string::npos);
+  CHECK(session.error("edit(flat, \"line\", -1)").find("tangent_length must be >= 0") !=
+        std::string::npos);
+}

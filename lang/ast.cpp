@@ -106,6 +106,12 @@ struct Dumper {
     }
     return fmt::format("(fn ({}) {})", parameters, dump(*l.body));
   }
+  std::string operator()(const LetExpr& l) const {
+    std::string text = "(let";
+    for (const auto& binding : l.bindings)
+      text += fmt::format(" ({} {})", binding.name.name, dump(*binding.value));
+    return text + fmt::format(" {})", dump(*l.body));
+  }
 };
 
 }  // namespace

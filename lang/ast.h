@@ -113,9 +113,19 @@ struct LambdaExpr {
   ExprPtr body;
 };
 
+// `let a = 1, b = a + 1 in body`: local bindings, each seeing the ones before it.
+struct LetBinding {
+  Identifier name;
+  ExprPtr value;
+};
+struct LetExpr {
+  std::vector<LetBinding> bindings;
+  ExprPtr body;
+};
+
 using ExprNode = std::variant<NumberLiteral, StringLiteral, BoolLiteral, NameRef, VectorExpr,
                               ListExpr, RecordExpr, UnaryExpr, BinaryExpr, IfExpr, CallExpr,
-                              IndexExpr, FieldExpr, LambdaExpr>;
+                              IndexExpr, FieldExpr, LambdaExpr, LetExpr>;
 
 struct Expr {
   ExprNode node;

@@ -135,6 +135,8 @@ AstBuilder::Built AstBuilder::build(const Node& node) const {
       return lambda(node);
     case Kind::if_expression:
       return conditional(node);
+    case Kind::let_expression:
+      return let(node);
     default:
       throw BuildError{range(node), "internal error: unexpected parse-tree node"};
   }
@@ -312,6 +314,19 @@ AstBuilder::Built AstBuilder::conditional(const Node& node) const {
   Built else_branch = build(*node.children[2]);
   const std::size_t depth = std::max({condition.depth, then_branch.depth, else_branch.depth});
   return make(IfExpr{condition.expr, then_branch.expr, else_branch.expr}, range(node), depth);
+}
+
+AstBuilder::Built AstBuilder::let(const Node& node) const {
+  std::vector<LetBinding> bindings;
+  std::size_t depth = 0;
+  for (std::size_t i = 0; i + 1 < node.children.size(); ++i) {
+    const Node& binding = *node.children[i];
+    Built value = build(*binding.children[1]);
+    depth = std::max(depth, value.depth);
+    bindings.push_back(LetBinding{identifier(*binding.children[0]), value.expr});
+  }
+  Built body = build(*node.children.back());
+  return make(LetExpr{std::move(bindings), body.expr}, range(node), std::max(depth, body.depth));
 }
 
 StatementPtr AstBuilder::fn_statement(const Node& node) const {

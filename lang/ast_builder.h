@@ -51,6 +51,7 @@ class AstBuilder {
   Built comparison(const Node& node) const;
   Built lambda(const Node& node) const;
   Built conditional(const Node& node) const;
+  Built let(const Node& node) const;
   std::vector<Argument> arguments(const Node& node, std::size_t& depth) const;
 
   StatementPtr fn_statement(const Node& node) const;

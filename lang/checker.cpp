@@ -153,6 +153,11 @@ class TypeTable {
   std::optional<Type> visit(const LambdaExpr&, std::size_t, const Locals&) const {
     return Type::function();
   }
+  std::optional<Type> visit(const LetExpr& let, std::size_t unit, const Locals& locals) const {
+    Locals inner = locals;
+    for (const auto& binding : let.bindings) inner.push_back(binding.name.name);
+    return infer(*let.body, unit, inner);
+  }
   std::optional<Type> visit(const IndexExpr&, std::size_t, const Locals&) const {
     return std::nullopt;
   }
@@ -293,6 +298,21 @@ class ExpressionChecker {
       locals_.push_back(parameter.name.name);
     }
     walk(*lambda.body);
+    locals_.resize(outer);
+  }
+
+  void visit(const LetExpr& let, const Expr&) {
+    const std::size_t outer = locals_.size();
+    std::set<std::string> seen;
+    for (const auto& binding : let.bindings) {
+      if (!seen.insert(binding.name.name).second) {
+        diagnostics_.error(binding.name.range,
+                           fmt::format("'{}' is bound twice in this let", binding.name.name));
+      }
+      walk(*binding.value);
+      locals_.push_back(binding.name.name);
+    }
+    walk(*let.body);
     locals_.resize(outer);
   }
 

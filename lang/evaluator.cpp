@@ -253,6 +253,16 @@ class Evaluator::Impl {
     }
   }
 
+  Value visit(const LetExpr& let, const Expr&, const Scope& scope) {
+    Scope inner = scope;
+    for (const auto& binding : let.bindings) {
+      std::vector<std::pair<std::string, Value>> local;
+      local.emplace_back(binding.name.name, eval(*binding.value, inner));
+      inner.locals = std::make_shared<const Environment>(inner.locals, std::move(local));
+    }
+    return eval(*let.body, inner);
+  }
+
   Value visit(const IndexExpr& index, const Expr& expr, const Scope& scope) {
     const Value target = eval(*index.target, scope);
     const Value position = eval(*index.index, scope);

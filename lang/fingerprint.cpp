@@ -79,6 +79,15 @@ class StructureHasher {
     }
     hash(*l.body);
   }
+  void visit(const LetExpr& l) {
+    hasher_.add(std::string_view("\x01let"));
+    hasher_.add(l.bindings.size());
+    for (const auto& binding : l.bindings) {
+      hasher_.add(binding.name.name);
+      hash(*binding.value);
+    }
+    hash(*l.body);
+  }
 
   Hasher hasher_;
 };

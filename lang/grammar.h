@@ -9,7 +9,7 @@
 // `tao::pegtl::must_if`, which refuses to compile a `must<R>` without one.
 //
 // Precedence, lowest first (binary operators are left-associative, comparison is not associative):
-//   lambda `=>`, `if then else`  <  or  <  and  <  not  <  == != < <= > >=  <  + -  <  * / %
+//   lambda `=>`, `if then else`, `let ... in`  <  or  <  and  <  not  <  == != < <= > >=  <  + -  <  * / %
 //   <  unary -  <  call f(...), index xs[i], field r.f  <  literals, names, ( ), [ ], { }
 
 #include <tao/pegtl.hpp>
@@ -59,7 +59,9 @@ struct kw_save : key<TAO_PEGTL_STRING("save")> {};
 struct kw_render : key<TAO_PEGTL_STRING("render")> {};
 struct kw_report : key<TAO_PEGTL_STRING("report")> {};
 struct kw_to : key<TAO_PEGTL_STRING("to")> {};
-struct keyword : sor<kw_use, kw_param, kw_fn, kw_if, kw_then, kw_else, kw_and, kw_or, kw_not, kw_true, kw_false, kw_save, kw_render, kw_report, kw_to> {};
+struct kw_let : key<TAO_PEGTL_STRING("let")> {};
+struct kw_in : key<TAO_PEGTL_STRING("in")> {};
+struct keyword : sor<kw_use, kw_param, kw_fn, kw_if, kw_then, kw_else, kw_and, kw_or, kw_not, kw_true, kw_false, kw_save, kw_render, kw_report, kw_to, kw_let, kw_in> {};
 struct identifier : seq<not_at<keyword>, identifier_first, star<identifier_other>> {};
 
 // A comma-separated list that may be empty and may end in a comma; `Close` is only looked at.
@@ -171,7 +173,17 @@ struct else_keyword : kw_else {};
 struct else_branch : seq<expression> {};
 struct if_expression : seq<kw_if, ws, must<condition>, ws, must<then_keyword>, ws, must<then_branch>, ws, must<else_keyword>, ws, must<else_branch>> {};
 
-struct expression : sor<lambda, if_expression, disjunction> {};
+// `let a = 1, b = a + 1 in a * b`: each local sees the ones before it; the body reaches as far
+// right as it can, like a lambda's.
+struct let_name : identifier {};
+struct let_equals : seq<one<'='>, not_at<one<'=', '>'>>> {};
+struct let_value : seq<expression> {};
+struct let_binding : seq<let_name, ws, must<let_equals>, ws, must<let_value>> {};
+struct let_in : kw_in {};
+struct let_body : seq<expression> {};
+struct let_expression : seq<kw_let, ws, must<let_binding>, ws, star<one<','>, ws, must<let_binding>, ws>, must<let_in>, ws, must<let_body>> {};
+
+struct expression : sor<lambda, if_expression, let_expression, disjunction> {};
 
 // ---- Statements
 struct module_name : string_literal {};
@@ -260,6 +272,11 @@ template <> inline constexpr const char* error_message<then_keyword> = "expected
 template <> inline constexpr const char* error_message<then_branch> = "expected an expression after 'then'";
 template <> inline constexpr const char* error_message<else_keyword> = "expected 'else': an 'if' needs both branches";
 template <> inline constexpr const char* error_message<else_branch> = "expected an expression after 'else'";
+template <> inline constexpr const char* error_message<let_binding> = "expected a name after 'let' or ','";
+template <> inline constexpr const char* error_message<let_equals> = "expected '=' after the name";
+template <> inline constexpr const char* error_message<let_value> = "expected an expression after '='";
+template <> inline constexpr const char* error_message<let_in> = "expected ',' and another local, or 'in' and the expression";
+template <> inline constexpr const char* error_message<let_body> = "expected an expression after 'in'";
 template <> inline constexpr const char* error_message<module_name> = "expected a module name in quotes after 'use'";
 template <> inline constexpr const char* error_message<param_name> = "expected a name after 'param'";
 template <> inline constexpr const char* error_message<param_equals> = "expected '=' after the param name";

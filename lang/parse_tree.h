@@ -58,6 +58,9 @@ enum class Kind {
   lambda,
   lambda_parameter,
   if_expression,
+  let_expression,
+  let_binding,
+  let_name,
   expression,
   // statements
   use_statement,
@@ -123,6 +126,9 @@ FISHBONE_NODE(disjunction, disjunction);
 FISHBONE_NODE(lambda, lambda);
 FISHBONE_NODE(lambda_parameter, lambda_parameter);
 FISHBONE_NODE(if_expression, if_expression);
+FISHBONE_NODE(let_expression, let_expression);
+FISHBONE_NODE(let_binding, let_binding);
+FISHBONE_NODE(let_name, let_name);
 FISHBONE_NODE(expression, expression);
 FISHBONE_NODE(use_statement, use_statement);
 FISHBONE_NODE(module_name, module_name);

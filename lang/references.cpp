@@ -63,6 +63,15 @@ class Collector {
     walk(*lambda.body);
     scope_.resize(outer);
   }
+  void visit(const LetExpr& let, const Expr&, NameRole) {
+    const std::size_t outer = scope_.size();
+    for (const auto& binding : let.bindings) {
+      walk(*binding.value);
+      scope_.push_back(binding.name.name);
+    }
+    walk(*let.body);
+    scope_.resize(outer);
+  }
 
   std::vector<std::string> scope_;
 };

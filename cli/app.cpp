@@ -33,6 +33,7 @@ int run(int argc, const char* const* argv, Console& console) {
       add_render_command(app),
       add_generate_command(app),
       add_builtins_command(app),
+      add_repl_command(app),
   };
 
   try {

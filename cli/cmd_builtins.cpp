@@ -7,6 +7,7 @@
 #include <ostream>
 
 #include "cli/app.h"
+#include "cli/run_support.h"
 #include "stdlib/stdlib.h"
 
 namespace fishbone::cli {
@@ -23,12 +24,16 @@ std::string parameter_text(const lang::ParameterSpec& parameter) {
   return parameter.name;
 }
 
+}  // namespace
+
 std::string signature(const lang::Builtin& builtin) {
   std::string text = builtin.name + "(";
   for (std::size_t i = 0; i < builtin.parameters.size(); ++i)
     text += (i ? ", " : "") + parameter_text(builtin.parameters[i]);
   return text + ")";
 }
+
+namespace {
 
 std::string markdown(const lang::BuiltinTable& table) {
   std::map<std::string, std::vector<std::string>> by_module;

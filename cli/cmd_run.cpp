@@ -9,6 +9,7 @@
 
 #include "cli/app.h"
 #include "cli/parameter_sets.h"
+#include "cli/run_support.h"
 #include "geom/mesh/io.h"
 #include "lang/json.h"
 #include "lang/report.h"
@@ -30,31 +31,6 @@ struct RunArguments {
   std::string parameter_file;
   std::string parameter_set;
 };
-
-// "made by fishbone 0.1.0 from box.fish (fnv1a-64 0123abcd...) with -D radius=0.4": the
-// overrides sorted by name, so the same parameters give the same text in any order.
-std::string provenance(const std::string& script, const std::string& script_text,
-                       std::vector<std::string> assignments) {
-  std::string text = fmt::format("made by fishbone {} from {} (fnv1a-64 {})", FISHBONE_VERSION,
-                                 std::filesystem::path(script).filename().string(),
-                                 text_hash(script_text));
-  std::stable_sort(assignments.begin(), assignments.end(), [](const auto& a, const auto& b) {
-    return a.substr(0, a.find('=')) < b.substr(0, b.find('='));
-  });
-  if (!assignments.empty()) {
-    text += " with";
-    for (const auto& assignment : assignments) text += " -D " + assignment;
-  }
-  return text;
-}
-
-void print_timings(const lang::Interpreter& interpreter, std::ostream& out) {
-  out << "timings:\n";
-  for (const auto& record : interpreter.records())
-    out << fmt::format("  {:<28} {:>8} {:>10.3f} ms\n", record.name,
-                       lang::outcome_name(record.outcome),
-                       std::chrono::duration<double, std::milli>(record.duration).count());
-}
 
 // Loads the script; the exit status when that failed.
 std::optional<int> load(ScriptSession& session, const RunArguments& args,

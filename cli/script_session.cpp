@@ -10,11 +10,11 @@
 
 namespace fishbone::cli {
 
-ScriptSession::ScriptSession()
+ScriptSession::ScriptSession(lang::InterpreterOptions options)
     : builtins_(stdlib::make_builtins()),
       embedded_(stdlib::embedded_modules()),
       modules_(&embedded_),
-      interpreter_(std::make_unique<lang::Interpreter>(*builtins_, modules_)) {}
+      interpreter_(std::make_unique<lang::Interpreter>(*builtins_, modules_, options)) {}
 
 std::string read_text_file(const std::string& path) {
   if (!std::filesystem::is_regular_file(path))

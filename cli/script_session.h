@@ -16,8 +16,9 @@ namespace fishbone::cli {
 
 class ScriptSession {
  public:
-  ScriptSession();
+  explicit ScriptSession(lang::InterpreterOptions options = {});
   lang::Interpreter& interpreter() { return *interpreter_; }
+  const lang::BuiltinTable& builtins() const { return *builtins_; }
   const std::string& text() const { return text_; }
 
   // Reads and parses the script file. Throws InputError when the file cannot be read; returns

@@ -126,6 +126,8 @@ class Evaluator::Impl {
   Value eval(const Expr& expr, const Scope& scope) {
     const DepthGuard guard(nesting_, limits_.max_nesting, expr.range,
                            "evaluation nested too deeply");
+    if (limits_.interrupt && limits_.interrupt->load(std::memory_order_relaxed))
+      throw EvaluationError(expr.range, "interrupted");
     return std::visit([&](const auto& node) { return visit(node, expr, scope); }, expr.node);
   }
 

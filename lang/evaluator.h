@@ -8,6 +8,7 @@
 // function carries a short trace of notes ("in fn 'f' called from here"). Recursion deeper than
 // the limits is an error, never a stack overflow.
 
+#include <atomic>
 #include <cstddef>
 #include <memory>
 #include <optional>
@@ -87,6 +88,9 @@ struct EvaluationLimits {
   std::size_t max_call_depth = 200;  // nested calls of fish functions
   std::size_t max_nesting = 2000;    // nested expression evaluations, calls included
   std::size_t max_trace = 8;         // trace notes kept on an error
+  // When set and true, evaluation stops at the next node with the error "interrupted" (the
+  // REPL's Ctrl-C; a builtin already running finishes first).
+  const std::atomic<bool>* interrupt = nullptr;
 };
 
 // What an evaluation observed besides its value.

@@ -155,8 +155,27 @@ bool Interpreter::evaluate_all(Diagnostics& diagnostics) {
     if (definition.unit == 0 && definition.kind != DefinitionKind::function) roots.push_back(d);
   }
   const bool ok = pass.evaluate_definitions(roots);
-  evict_unused();
+  if (ok) evict_unused();  // a failed evaluation keeps what the last good state needs
   return ok;
+}
+
+Interpreter::Snapshot Interpreter::snapshot() const {
+  Snapshot snapshot;
+  snapshot.name = name_;
+  snapshot.folder = folder_;
+  snapshot.statements = statements_;
+  snapshot.syntax_errors = syntax_errors_;
+  snapshot.overrides = overrides_;
+  return snapshot;
+}
+
+void Interpreter::restore(const Snapshot& snapshot) {
+  name_ = snapshot.name;
+  folder_ = snapshot.folder;
+  statements_ = snapshot.statements;
+  syntax_errors_ = snapshot.syntax_errors;
+  overrides_ = snapshot.overrides;
+  dirty_ = true;
 }
 
 bool Interpreter::run(EffectHost& host, Diagnostics& diagnostics) {

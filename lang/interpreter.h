@@ -98,6 +98,20 @@ class Interpreter {
     ParamOverride parsed;
   };
 
+ public:
+  // The session's definitions (script name and folder, statements, -D overrides; not the cache),
+  // so that a REPL statement that fails can put the state back exactly as it was.
+  class Snapshot {
+    friend class Interpreter;
+    std::string name, folder;
+    std::vector<StatementPtr> statements;
+    bool syntax_errors = false;
+    std::vector<Override> overrides;
+  };
+  Snapshot snapshot() const;
+  void restore(const Snapshot& snapshot);
+
+ private:
   ScriptInput input(std::vector<StatementPtr> statements) const;
   std::optional<Program> checked_program(std::vector<StatementPtr> statements,
                                          Diagnostics& diagnostics, bool warn_unused) const;

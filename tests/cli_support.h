@@ -66,4 +66,25 @@ inline CommandResult run_fishbone(const std::string& args, const std::filesystem
   return result;
 }
 
+// Runs `fishbone ARGS` in `folder` with `input` as its standard input (a piped REPL session).
+inline CommandResult run_fishbone_with_input(const std::string& args,
+                                             const std::filesystem::path& folder,
+                                             const std::string& input) {
+  const std::filesystem::path in = folder / ".stdin", out = folder / ".stdout",
+                              err = folder / ".stderr";
+  write_file(in, input);
+  const std::string command = "cd '" + folder.string() + "' && '" FISHBONE_BINARY "' " + args +
+                              " > '" + out.string() + "' 2> '" + err.string() + "' < '" +
+                              in.string() + "'";
+  const int raw = std::system(command.c_str());
+  CommandResult result;
+  result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  result.out = read_file(out);
+  result.err = read_file(err);
+  std::filesystem::remove(in);
+  std::filesystem::remove(out);
+  std::filesystem::remove(err);
+  return result;
+}
+
 }  // namespace fishbone::test

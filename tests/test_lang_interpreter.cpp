@@ -350,3 +350,47 @@ TEST_CASE("interpreter: deeply nested expressions inside recursion hit the nesti
   CHECK(s.diagnostics.entries().front().message ==
         "evaluation nested too deeply (the limit is 2000)");
 }
+
+TEST_CASE("interpreter: a snapshot puts the definitions and overrides back, the cache stays") {
+  Session s;
+  s.load(pipeline);
+  REQUIRE(s.interpreter.set_param("growth=3", s.diagnostics));
+  REQUIRE(s.interpreter.evaluate_all(s.diagnostics));
+  const std::string text = s.interpreter.script_text();
+  const auto snapshot = s.interpreter.snapshot();
+  NullEffectHost none;
+  REQUIRE(s.interpreter.execute("grown = grow(base, by = growth * 2)", none, s.diagnostics));
+  REQUIRE(s.interpreter.set_param("size=5", s.diagnostics));
+  CHECK(s.interpreter.script_text() != text);
+  s.interpreter.restore(snapshot);
+  CHECK(s.interpreter.script_text() == text);
+  REQUIRE(s.interpreter.evaluate_all(s.diagnostics));
+  CHECK(s.computed().empty());  // every value of the restored state is still cached
+}
+
+TEST_CASE("interpreter: a failed evaluation evicts nothing from the cache") {
+  Session s;
+  s.load("a = thing(size = 1)\nb = thing(size = 2)\n");
+  REQUIRE(s.interpreter.evaluate_all(s.diagnostics));
+  s.load("a = thing(size = 1)\nc = 1 / 0\n");
+  CHECK_FALSE(s.interpreter.evaluate_all(s.diagnostics));
+  CHECK(s.interpreter.cache_size() == 2);  // b is still there for a state that has it
+  s.load("a = thing(size = 1)\nb = thing(size = 2)\n");
+  REQUIRE(s.interpreter.evaluate_all(s.diagnostics));
+  CHECK(s.computed().empty());
+}
+
+TEST_CASE("interpreter: an interrupt stops the evaluation at the next node") {
+  std::atomic<bool> interrupt{false};
+  InterpreterOptions options;
+  options.evaluation.interrupt = &interrupt;
+  Session s(options);
+  s.load("xs = map(range(1000), x => x * 2)\n");
+  interrupt = true;
+  CHECK_FALSE(s.interpreter.evaluate_all(s.diagnostics));
+  CHECK(s.diagnostics.format().find("error: interrupted") != std::string::npos);
+  interrupt = false;
+  s.diagnostics.clear();
+  REQUIRE(s.interpreter.evaluate_all(s.diagnostics));
+  CHECK(s.value("xs[999]").as_number() == 1998);
+}

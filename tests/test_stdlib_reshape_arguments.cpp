@@ -77,7 +77,8 @@ TEST_CASE("stdlib: reshape's tangent fit defaults to the parabola over the whole
   CHECK(largest_difference(plain->grid(), spelled->grid()) == 0.0);
 }
 
-TEST_CASE("stdlib: reshape's two tangent fits agree on flat outer parts and differ on curved ones") {
+TEST_CASE(
+    "stdlib: reshape's two tangent fits agree on flat outer parts and differ on curved ones") {
   Session session;
   const double flat = largest_difference(session.grid("edit(flat, \"parabola\")")->grid(),
                                          session.grid("edit(flat, \"line\")")->grid());
@@ -94,8 +95,9 @@ TEST_CASE("stdlib: reshape's two tangent fits agree on flat outer parts and diff
 
 TEST_CASE("stdlib: reshape rejects an unknown tangent fit and a negative tangent length") {
   Session session;
-  CHECK(session.error("edit(flat, \"spline\")").find(
-            "tangent_fit must be \"parabola\" or \"line\", not \"spline\"") != std::string::npos);
+  CHECK(session.error("edit(flat, \"spline\")")
+            .find("tangent_fit must be \"parabola\" or \"line\", not \"spline\"") !=
+        std::string::npos);
   CHECK(session.error("edit(flat, \"line\", -1)").find("tangent_length must be >= 0") !=
         std::string::npos);
 }

@@ -1,0 +1,60 @@
+#include "cli/run_support.h"
+
+#include <fmt/format.h>
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <ostream>
+
+#include "cli/script_session.h"
+#include "lang/cache.h"
+
+namespace fishbone::cli {
+
+std::string provenance(const std::string& script, const std::string& script_text,
+                       std::vector<std::string> assignments) {
+  std::string text =
+      fmt::format("made by fishbone {} from {} (fnv1a-64 {})", FISHBONE_VERSION,
+                  std::filesystem::path(script).filename().string(), text_hash(script_text));
+  std::stable_sort(assignments.begin(), assignments.end(), [](const auto& a, const auto& b) {
+    return a.substr(0, a.find('=')) < b.substr(0, b.find('='));
+  });
+  if (!assignments.empty()) {
+    text += " with";
+    for (const auto& assignment : assignments) text += " -D " + assignment;
+  }
+  return text;
+}
+
+void print_timings(const lang::Interpreter& interpreter, std::ostream& out) {
+  print_timings(interpreter.records(), out);
+}
+
+void print_timings(const std::vector<lang::EvaluationRecord>& records, std::ostream& out) {
+  out << "timings:\n";
+  for (const auto& record : records)
+    out << fmt::format("  {:<28} {:>8} {:>10.3f} ms\n", record.name,
+                       lang::outcome_name(record.outcome),
+                       std::chrono::duration<double, std::milli>(record.duration).count());
+}
+
+std::string computed_summary(const lang::Interpreter& interpreter) {
+  std::string text;
+  for (const auto& record : interpreter.records()) {
+    if (record.outcome != lang::EvaluationRecord::Outcome::computed) continue;
+    text += fmt::format("{}{} {:.1f} ms", text.empty() ? "" : ", ", record.name,
+                        std::chrono::duration<double, std::milli>(record.duration).count());
+  }
+  return text;
+}
+
+stdlib::FileHostOptions host_options(std::string provenance, bool quiet,
+                                     const std::vector<double>& view) {
+  stdlib::FileHostOptions options;
+  options.provenance = std::move(provenance);
+  options.quiet = quiet;
+  if (view.size() == 3) options.render.view_direction = geom::Vec3(view[0], view[1], view[2]);
+  return options;
+}
+
+}  // namespace fishbone::cli

@@ -1,0 +1,36 @@
+#pragma once
+// What `fishbone run`, `repl` and `watch` share besides the session (script_session.h): the
+// provenance text of outputs, the timings table, the file host's options from run's flags, and
+// builtin signatures as `fishbone builtins` prints them.
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "lang/builtins.h"
+#include "lang/interpreter.h"
+#include "stdlib/file_host.h"
+
+namespace fishbone::cli {
+
+// "made by fishbone 0.1.0 from box.fish (fnv1a-64 0123abcd...) with -D radius=0.4": the
+// overrides sorted by name, so the same parameters give the same text in any order.
+std::string provenance(const std::string& script, const std::string& script_text,
+                       std::vector<std::string> assignments);
+
+// "timings:" and one line per record of the interpreter's last evaluation.
+void print_timings(const lang::Interpreter& interpreter, std::ostream& out);
+void print_timings(const std::vector<lang::EvaluationRecord>& records, std::ostream& out);
+
+// The records of the last evaluation that computed something, as one line:
+// "edited 12.1 ms, result 3.0 ms" (empty when everything came from the cache).
+std::string computed_summary(const lang::Interpreter& interpreter);
+
+// "reshape(grid, a, b, profile, taper = 1)" (defined in cmd_builtins.cpp).
+std::string signature(const lang::Builtin& builtin);
+
+// The file host's options from run's --quiet and --view flags (`view` empty or 3 numbers).
+stdlib::FileHostOptions host_options(std::string provenance, bool quiet,
+                                     const std::vector<double>& view);
+
+}  // namespace fishbone::cli

@@ -1,0 +1,223 @@
+// `fishbone repl`: sessions piped in (no terminal: no prompt, plain reading) and their
+// transcripts; one session driven through a terminal (tmux) for line editing.
+
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+#include "tests/cli_support.h"
+
+using fishbone::test::read_file;
+using fishbone::test::run_fishbone;
+using fishbone::test::run_fishbone_with_input;
+using fishbone::test::ScratchFolder;
+using fishbone::test::write_file;
+
+namespace {
+
+// A script without geometry: fast, exact values.
+const std::string sums = R"(param n = 4
+xs = range(n)
+total = fold(xs, 0, (a, b) => a + b)
+double = total * 2
+)";
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// The nodes of every "re-evaluated a 0.1 ms, b 2.0 ms (total ...)" line, in order.
+std::vector<std::vector<std::string>> reevaluations(const std::string& out) {
+  std::vector<std::vector<std::string>> all;
+  for (const auto& line : lines_of(out)) {
+    if (line.rfind("re-evaluated ", 0) != 0) continue;
+    const std::string list = line.substr(13, line.find(" (total") - 13);
+    std::vector<std::string> names;
+    std::istringstream items(list);
+    for (std::string item; std::getline(items, item, ',');) {
+      const auto begin = item.find_first_not_of(' ');
+      names.push_back(item.substr(begin, item.find(' ', begin) - begin));
+    }
+    all.push_back(names);
+  }
+  return all;
+}
+
+bool has_line(const std::string& text, const std::string& wanted) {
+  for (const auto& line : lines_of(text))
+    if (line == wanted) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("repl: on the LANGUAGE.md example a radius change re-evaluates only what it reaches") {
+  ScratchFolder folder("repl-round");
+  write_file(folder / "round.fish", read_file(FISHBONE_SOURCE_DIR "/examples/round.fish"));
+  const auto session = run_fishbone_with_input("repl round.fish", folder.path(),
+                                               "radius\n"
+                                               "radius = 0.4\n"
+                                               "radius\n"
+                                               "samples = 13\n"
+                                               "result\n"
+                                               "noise(result, edited)\n");
+  INFO(session.out << session.err);
+  CHECK(session.status == 0);
+  CHECK(session.err.empty());
+  const auto lines = lines_of(session.out);
+  REQUIRE(lines.size() > 6);
+  CHECK(lines[0].rfind("round.fish: evaluated 12 nodes in ", 0) == 0);
+  CHECK(lines[1] == "0.25");
+  const auto reevaluated = reevaluations(session.out);
+  REQUIRE(reevaluated.size() == 2);
+  CHECK(reevaluated[0] == std::vector<std::string>{"radius", "edited", "result"});
+  CHECK(reevaluated[1] == std::vector<std::string>{"samples", "grid", "edited", "result"});
+  CHECK(lines[3] == "0.4");
+  // A mesh is one line with its counts and noise; metrics are a table.
+  CHECK(session.out.find("<mesh stitch: ") != std::string::npos);
+  CHECK(session.out.find(" faces> normal noise ") != std::string::npos);
+  CHECK(session.out.find("noise(result, edited)\n") != std::string::npos);
+  CHECK(session.out.find("\nnormal_noise ") != std::string::npos);
+}
+
+TEST_CASE("repl: a failing statement leaves the state exactly as it was") {
+  ScratchFolder folder("repl-failing");
+  write_file(folder / "sums.fish", sums);
+  const auto session =
+      run_fishbone_with_input("repl sums.fish", folder.path(),
+                              "total\n"
+                              "xs = range(n) + [nope]\n"                // a check error
+                              "xs = map(range(n), i => 1 / (i - 1))\n"  // an evaluation error
+                              "fn twice(x) = x *\n"                     // a syntax error
+                              ":set m=1\n"                              // not a param
+                              ":show xs\n"
+                              "total\n"
+                              "n = 5\n"
+                              "total\n"
+                              "double\n"
+                              "twice\n");
+  INFO(session.out << session.err);
+  CHECK(session.status == 1);  // piped: an input failed
+  const auto lines = lines_of(session.out);
+  REQUIRE(lines.size() == 6);
+  CHECK(lines[1] == "6");
+  CHECK(lines[2] == "6");
+  CHECK(reevaluations(session.out) ==
+        std::vector<std::vector<std::string>>{{"n", "xs", "total", "double"}});
+  CHECK(lines[4] == "10");
+  CHECK(lines[5] == "20");
+  CHECK(session.err.find("undefined name 'nope'") != std::string::npos);
+  CHECK(session.err.find("division by zero") != std::string::npos);
+  CHECK(session.err.find("the statement failed; the state is as it was") != std::string::npos);
+  CHECK(session.err.find("no param named 'm'") != std::string::npos);
+  CHECK(session.err.find("undefined name 'twice'") != std::string::npos);
+}
+
+TEST_CASE("repl: statements add definitions, effects run when entered, expressions print") {
+  ScratchFolder folder("repl-effects");
+  write_file(folder / "sums.fish", sums);
+  const auto session = run_fishbone_with_input("repl sums.fish --out out", folder.path(),
+                                               "fn twice(x) = x * 2\n"
+                                               "more = twice(total) + 1\n"
+                                               "save {more = more} to \"more.json\"\n"
+                                               "report more, let k = 3 in k * more\n"
+                                               "[1,\n  2,   # a comment (with a bracket\n  3]\n"
+                                               "\"a ( in a string\"\n");
+  INFO(session.out << session.err);
+  CHECK(session.status == 0);
+  CHECK(reevaluations(session.out) == std::vector<std::vector<std::string>>{{"more"}});
+  CHECK(has_line(session.out, "nothing to re-evaluate (4 from the cache)"));
+  CHECK(read_file(folder / "out/more.json").find("\"more\": 13") != std::string::npos);
+  CHECK(session.out.find("wrote out/more.json") != std::string::npos);
+  CHECK(session.out.find("k * more") != std::string::npos);
+  CHECK(has_line(session.out, "[1, 2, 3]"));
+  CHECK(has_line(session.out, "\"a ( in a string\""));
+}
+
+namespace {
+
+// A tmux server of its own, with one session running `command`; killed at the end.
+class Terminal {
+ public:
+  Terminal(const std::filesystem::path& folder, const std::string& command)
+      : socket_("fishbone-test-" + std::to_string(::getpid())) {
+    tmux("new-session -d -s repl -x 110 -y 40 \"cd '" + folder.string() + "' && " + command +
+         "; sleep 30\"");
+  }
+  ~Terminal() { tmux("kill-server"); }
+  void keys(const std::string& keys) { tmux("send-keys -t repl " + keys); }
+  std::string screen() {
+    const std::string file = "/tmp/" + socket_ + ".screen";
+    tmux("capture-pane -p -S -200 -t repl > " + file);
+    std::string text = read_file(file);
+    std::filesystem::remove(file);
+    return text;
+  }
+  // Waits (up to 20 s) until the screen holds `wanted` `times` times.
+  bool wait_for(const std::string& wanted, std::size_t times = 1) {
+    for (int i = 0; i < 400; ++i) {
+      const std::string text = screen();
+      std::size_t found = 0;
+      for (auto at = text.find(wanted); at != std::string::npos; at = text.find(wanted, at + 1))
+        ++found;
+      if (found >= times) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return false;
+  }
+
+ private:
+  int tmux(const std::string& arguments) {
+    return std::system(("tmux -L " + socket_ + " " + arguments).c_str());
+  }
+  std::string socket_;
+};
+
+}  // namespace
+
+TEST_CASE("repl: in a terminal, completion, continuation lines, Ctrl-C and history recall") {
+  REQUIRE(std::system("command -v tmux > /dev/null") == 0);  // .ci/setup.sh installs it
+  ScratchFolder folder("repl-terminal");
+  write_file(folder / "sums.fish", sums);
+  Terminal terminal(folder.path(), "XDG_STATE_HOME=state '" FISHBONE_BINARY "' repl sums.fish");
+  REQUIRE(terminal.wait_for("fishbone>"));  // tmux trims blanks at line ends
+  // A name completes on Tab.
+  terminal.keys("tot Tab");
+  REQUIRE(terminal.wait_for("fishbone> total"));
+  terminal.keys("Enter");
+  REQUIRE(terminal.wait_for("\n6\n"));
+  // Inside a builtin's call, its named arguments complete.
+  terminal.keys("'range(1, ste' Tab");
+  REQUIRE(terminal.wait_for("range(1, step ="));
+  // Ctrl-C cancels the line.
+  terminal.keys("C-c");
+  REQUIRE(terminal.wait_for("fishbone>", 3));
+  // An open bracket continues on the next line.
+  terminal.keys("'len([1,' Enter");
+  REQUIRE(terminal.wait_for("...>"));
+  terminal.keys("'2])' Enter");
+  REQUIRE(terminal.wait_for("\n2\n"));
+  // History: two entries back is `total`.
+  terminal.keys("Up Up Enter");
+  REQUIRE(terminal.wait_for("\n6\n", 2));
+  // :commands complete too.
+  terminal.keys("':he' Tab");
+  REQUIRE(terminal.wait_for("fishbone> :help"));
+  terminal.keys("C-u C-d");
+  // The history is in the XDG state folder.
+  for (int i = 0;
+       i < 100 && read_file(folder / "state/fishbone/history").find("total") == std::string::npos;
+       ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const std::string history = read_file(folder / "state/fishbone/history");
+  CHECK(history.find("total") != std::string::npos);
+  CHECK(history.find("len([1,") != std::string::npos);
+  CHECK(terminal.screen().find("range(1, st") != std::string::npos);
+  CHECK(terminal.screen().find("error") == std::string::npos);  // the cancelled line never ran
+}

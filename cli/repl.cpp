@@ -317,8 +317,20 @@ namespace {
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"help", ":help [COMMAND]", "the commands, or one command's help", &Repl::cmd_help},
+      {"load", ":load FILE", "load a script instead of the session's (overrides cleared)",
+       &Repl::cmd_load},
+      {"reload", ":reload",
+       "read the script again, keeping the overrides; show what changed and was recomputed",
+       &Repl::cmd_reload},
       {"set", ":set NAME=VALUE", "override a param (as -D) and re-evaluate what it reaches",
        &Repl::cmd_set},
+      {"show", ":show [NAME]", "a definition and its value, a builtin's signature, or the session",
+       &Repl::cmd_show},
+      {"deps", ":deps NAME", "what NAME reads, what reads it, and what a change of it re-evaluates",
+       &Repl::cmd_deps},
+      {"time", ":time", "the timings of the last evaluation of the state", &Repl::cmd_time},
+      {"save", ":save FILE", "write the session as a script that replays to the same state",
+       &Repl::cmd_save},
       {"quit", ":quit", "leave (as Ctrl-D)", &Repl::cmd_quit},
   };
   return table;
@@ -383,6 +395,66 @@ bool Repl::cmd_help(const std::string& argument) {
   return true;
 }
 
+bool Repl::cmd_load(const std::string& argument) {
+  if (argument.empty()) {
+    console_.err << "fishbone: error: :load needs a file: :load FILE\n";
+    return false;
+  }
+  auto& interpreter = session_.interpreter();
+  const auto before = interpreter.snapshot();
+  interpreter.clear_params();
+  if (!load(argument)) {
+    interpreter.restore(before);
+    return false;
+  }
+  evaluate();
+  return true;
+}
+
+bool Repl::cmd_reload(const std::string& argument) {
+  if (!argument.empty()) {
+    console_.err << "fishbone: error: :reload takes no argument (:load FILE loads another)\n";
+    return false;
+  }
+  if (script_path_.empty()) {
+    console_.err << "fishbone: error: no script to reload; :load FILE first\n";
+    return false;
+  }
+  auto& interpreter = session_.interpreter();
+  const auto before = interpreter.snapshot();
+  const auto old_definitions = definitions_of(interpreter.script_text());
+  if (!load(script_path_)) return false;
+  const auto new_definitions = definitions_of(interpreter.script_text());
+  std::vector<std::string> changed, added, removed;
+  for (const auto& [name, text] : new_definitions) {
+    const auto old = old_definitions.find(name);
+    if (old == old_definitions.end()) {
+      added.push_back(name);
+    } else if (old->second != text) {
+      changed.push_back(name);
+    }
+  }
+  for (const auto& [name, text] : old_definitions)
+    if (!new_definitions.count(name)) removed.push_back(name);
+  if (changed.empty() && added.empty() && removed.empty()) {
+    console_.out << "no definition changed\n";
+  } else {
+    std::string summary;
+    if (!changed.empty()) summary += "changed: " + joined(changed);
+    if (!added.empty()) summary += (summary.empty() ? "" : "; ") + ("added: " + joined(added));
+    if (!removed.empty())
+      summary += (summary.empty() ? "" : "; ") + ("removed: " + joined(removed));
+    console_.out << summary << '\n';
+  }
+  std::vector<std::string> kept;
+  for (const auto& param : interpreter.params())
+    if (param.overridden) kept.push_back(param.name + "=" + param.value);
+  if (!kept.empty()) console_.out << "kept the overrides: " << joined(kept) << '\n';
+  // The file is the truth: an error in it is reported, and the state is the file's.
+  state_ok_ = false;
+  return settle(before, "reload");
+}
+
 bool Repl::cmd_set(const std::string& argument) {
   if (argument.find('=') == std::string::npos) {
     console_.err << "fishbone: error: :set needs name=value\n";
@@ -398,6 +470,87 @@ bool Repl::cmd_set(const std::string& argument) {
   }
   print_diagnostics(diagnostics);
   return settle(before, "override");
+}
+
+bool Repl::cmd_show(const std::string& argument) {
+  auto& interpreter = session_.interpreter();
+  if (argument.empty()) {
+    const std::string text = interpreter.script_text();
+    console_.out << (text.empty() ? "(the session is empty)\n" : text);
+    return true;
+  }
+  const auto definitions = definitions_of(interpreter.script_text());
+  if (const auto found = definitions.find(argument); found != definitions.end()) {
+    console_.out << found->second << '\n';
+    if (first_word(found->second) == "fn") return true;
+    return expression(argument);
+  }
+  if (const lang::Builtin* builtin = session_.builtins().find_function(argument)) {
+    console_.out << fmt::format("{} -> {} (builtin)\n  {}\n", signature(*builtin),
+                                builtin->result.describe(), builtin->doc);
+    return true;
+  }
+  if (session_.builtins().find_constant(argument)) return expression(argument);
+  const auto names = interpreter.names();
+  if (std::binary_search(names.begin(), names.end(), argument)) return expression(argument);
+  console_.err << fmt::format("fishbone: error: nothing named '{}'{}\n", argument,
+                              lang::did_you_mean(argument, names));
+  return false;
+}
+
+bool Repl::cmd_deps(const std::string& argument) {
+  auto& interpreter = session_.interpreter();
+  const auto definitions = definitions_of(interpreter.script_text());
+  if (!definitions.count(argument)) {
+    std::vector<std::string> names;
+    for (const auto& [name, text] : definitions) names.push_back(name);
+    console_.err << fmt::format(
+        "fishbone: error: :deps needs a definition of the session{}\n",
+        argument.empty()
+            ? std::string()
+            : fmt::format(", not '{}'{}", argument, lang::did_you_mean(argument, names)));
+    return false;
+  }
+  // Everything downstream, breadth first, each once.
+  std::vector<std::string> reach;
+  std::vector<std::string> queue = interpreter.dependents(argument);
+  for (std::size_t i = 0; i < queue.size(); ++i) {
+    if (std::find(reach.begin(), reach.end(), queue[i]) != reach.end()) continue;
+    reach.push_back(queue[i]);
+    for (auto& next : interpreter.dependents(queue[i])) queue.push_back(next);
+  }
+  std::sort(reach.begin(), reach.end());
+  console_.out << fmt::format("{} reads: {}\n", argument,
+                              joined(interpreter.dependencies(argument)));
+  console_.out << fmt::format("read by: {}\n", joined(interpreter.dependents(argument)));
+  console_.out << fmt::format("a change re-evaluates: {}\n", joined(reach));
+  return true;
+}
+
+bool Repl::cmd_time(const std::string&) {
+  if (last_records_.empty()) {
+    console_.out << "nothing evaluated yet\n";
+    return true;
+  }
+  print_timings(last_records_, console_.out);
+  console_.out << fmt::format("  {:<28} {:>8} {:>10.3f} ms\n", "(total, wall)", "",
+                              milliseconds(last_total_));
+  return true;
+}
+
+bool Repl::cmd_save(const std::string& argument) {
+  if (argument.empty()) {
+    console_.err << "fishbone: error: :save needs a file: :save FILE\n";
+    return false;
+  }
+  try {
+    geom::write_file_atomically(argument, session_.interpreter().script_text());
+  } catch (const std::exception& error) {
+    console_.err << "fishbone: error: " << error.what() << '\n';
+    return false;
+  }
+  console_.out << "wrote " << argument << '\n';
+  return true;
 }
 
 bool Repl::cmd_quit(const std::string&) {

@@ -56,7 +56,13 @@ class Repl {
 
   // The commands (`:name argument`), each reporting its own errors.
   bool cmd_help(const std::string& argument);
+  bool cmd_load(const std::string& argument);
+  bool cmd_reload(const std::string& argument);
   bool cmd_set(const std::string& argument);
+  bool cmd_show(const std::string& argument);
+  bool cmd_deps(const std::string& argument);
+  bool cmd_time(const std::string& argument);
+  bool cmd_save(const std::string& argument);
   bool cmd_quit(const std::string& argument);
 
  private:

@@ -65,6 +65,7 @@ TEST_CASE("repl: on the LANGUAGE.md example a radius change re-evaluates only wh
                                                "radius = 0.4\n"
                                                "radius\n"
                                                "samples = 13\n"
+                                               ":deps radius\n"
                                                "result\n"
                                                "noise(result, edited)\n");
   INFO(session.out << session.err);
@@ -79,6 +80,9 @@ TEST_CASE("repl: on the LANGUAGE.md example a radius change re-evaluates only wh
   CHECK(reevaluated[0] == std::vector<std::string>{"radius", "edited", "result"});
   CHECK(reevaluated[1] == std::vector<std::string>{"samples", "grid", "edited", "result"});
   CHECK(lines[3] == "0.4");
+  CHECK(has_line(session.out, "radius reads: (nothing)"));
+  CHECK(has_line(session.out, "read by: edited"));
+  CHECK(has_line(session.out, "a change re-evaluates: edited, result"));
   // A mesh is one line with its counts and noise; metrics are a table.
   CHECK(session.out.find("<mesh stitch: ") != std::string::npos);
   CHECK(session.out.find(" faces> normal noise ") != std::string::npos);
@@ -105,13 +109,15 @@ TEST_CASE("repl: a failing statement leaves the state exactly as it was") {
   INFO(session.out << session.err);
   CHECK(session.status == 1);  // piped: an input failed
   const auto lines = lines_of(session.out);
-  REQUIRE(lines.size() == 6);
+  REQUIRE(lines.size() == 8);
   CHECK(lines[1] == "6");
-  CHECK(lines[2] == "6");
+  CHECK(lines[2] == "xs = range(n)");
+  CHECK(lines[3] == "[0, 1, 2, 3]");
+  CHECK(lines[4] == "6");
   CHECK(reevaluations(session.out) ==
         std::vector<std::vector<std::string>>{{"n", "xs", "total", "double"}});
-  CHECK(lines[4] == "10");
-  CHECK(lines[5] == "20");
+  CHECK(lines[6] == "10");
+  CHECK(lines[7] == "20");
   CHECK(session.err.find("undefined name 'nope'") != std::string::npos);
   CHECK(session.err.find("division by zero") != std::string::npos);
   CHECK(session.err.find("the statement failed; the state is as it was") != std::string::npos);
@@ -138,6 +144,89 @@ TEST_CASE("repl: statements add definitions, effects run when entered, expressio
   CHECK(session.out.find("k * more") != std::string::npos);
   CHECK(has_line(session.out, "[1, 2, 3]"));
   CHECK(has_line(session.out, "\"a ( in a string\""));
+}
+
+TEST_CASE("repl: commands, abbreviations, and :quit") {
+  ScratchFolder folder("repl-commands");
+  write_file(folder / "sums.fish", sums);
+  const auto session = run_fishbone_with_input("repl sums.fish -D n=3", folder.path(),
+                                               ":h\n"
+                                               ":sh total\n"
+                                               ":s\n"
+                                               ":zz\n"
+                                               ":show range\n"
+                                               ":ti\n"
+                                               ":deps nothing\n"
+                                               ":q\n"
+                                               "total\n");
+  INFO(session.out << session.err);
+  const auto lines = lines_of(session.out);
+  CHECK(session.out.find(":reload") != std::string::npos);  // :help lists every command
+  CHECK(has_line(session.out, "total = fold(xs, 0, (a, b) => a + b)"));
+  CHECK(has_line(session.out, "3"));  // -D n=3: 0 + 1 + 2
+  CHECK(session.err.find("':s' is ambiguous: :set, :show, :save") != std::string::npos);
+  CHECK(session.err.find("unknown command ':zz'") != std::string::npos);
+  CHECK(session.out.find("range(a, b = (absent), step = 1) -> a list of numbers (builtin)") !=
+        std::string::npos);
+  CHECK(session.out.find("timings:\n") != std::string::npos);
+  CHECK(session.err.find(":deps needs a definition of the session, not 'nothing'") !=
+        std::string::npos);
+  CHECK(std::count(lines.begin(), lines.end(), "3") == 1);  // nothing after :quit
+}
+
+TEST_CASE("repl: :reload reads the script again, keeps the overrides, shows what changed") {
+  ScratchFolder folder("repl-reload");
+  write_file(folder / "sums.fish", sums);
+  write_file(folder / "next.fish",
+             "param n = 4\nxs = range(n)\ntotal = fold(xs, 0, (a, b) => a + b)\n"
+             "double = total * 3\nextra = 1\n");
+  // The script changes on disk once the REPL has answered the first input.
+  const std::string command =
+      "cd '" + folder.path().string() +
+      "' && { printf ':set n=5\\n'; i=0; "
+      "until grep -q re-evaluated out.txt 2>/dev/null || [ $i -ge 600 ]; do sleep 0.05; "
+      "i=$((i+1)); done; cp next.fish sums.fish; printf ':reload\\ndouble\\nn\\n'; } | "
+      "'" FISHBONE_BINARY "' repl sums.fish > out.txt 2> err.txt";
+  REQUIRE(std::system(command.c_str()) == 0);
+  const std::string out = read_file(folder / "out.txt");
+  INFO(out << read_file(folder / "err.txt"));
+  CHECK(has_line(out, "changed: double; added: extra"));
+  CHECK(has_line(out, "kept the overrides: n=5"));
+  CHECK(reevaluations(out) ==
+        std::vector<std::vector<std::string>>{{"n", "xs", "total", "double"}, {"double", "extra"}});
+  CHECK(has_line(out, "30"));  // (0 + 1 + 2 + 3 + 4) * 3
+  CHECK(has_line(out, "5"));
+}
+
+TEST_CASE("repl: :save writes a script whose run writes the same bytes as the REPL's saves") {
+  ScratchFolder folder("repl-save");
+  std::filesystem::create_directories(folder / "a");
+  std::filesystem::create_directories(folder / "b");
+  write_file(folder / "a/round.fish", read_file(FISHBONE_SOURCE_DIR "/examples/round.fish"));
+  const auto session =
+      run_fishbone_with_input("repl a/round.fish --out repl_out -q", folder.path(),
+                              ":set samples=13\n"
+                              "radius = 0.3\n"
+                              "inner = [trajectory(ribs, offset(-0.35, from = crest)), "
+                              "trajectory(ribs, offset(0.35, from = crest))]\n"
+                              "save result to \"box_rounded.obj\"\n"
+                              "save noise(result, edited) to \"box_rounded.json\"\n"
+                              "render result to \"box_rounded.png\"\n"
+                              ":save b/round.fish\n");
+  INFO(session.out << session.err);
+  REQUIRE(session.status == 0);
+  const std::string saved = read_file(folder / "b/round.fish");
+  CHECK(saved.find("param radius = 0.3\nparam samples = 13\n") != std::string::npos);
+  CHECK(saved.find("offset(-0.35, from = crest)") != std::string::npos);
+  const auto run = run_fishbone("run b/round.fish --out run_out -q", folder.path());
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  for (const char* file : {"box_rounded.obj", "box_rounded.json", "box_rounded.png"}) {
+    INFO(file);
+    const std::string bytes = read_file(folder / "repl_out" / file);
+    CHECK(!bytes.empty());
+    CHECK(bytes == read_file(folder / "run_out" / file));
+  }
 }
 
 namespace {
@@ -207,8 +296,8 @@ TEST_CASE("repl: in a terminal, completion, continuation lines, Ctrl-C and histo
   terminal.keys("Up Up Enter");
   REQUIRE(terminal.wait_for("\n6\n", 2));
   // :commands complete too.
-  terminal.keys("':he' Tab");
-  REQUIRE(terminal.wait_for("fishbone> :help"));
+  terminal.keys("':rel' Tab");
+  REQUIRE(terminal.wait_for("fishbone> :reload"));
   terminal.keys("C-u C-d");
   // The history is in the XDG state folder.
   for (int i = 0;

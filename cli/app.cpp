@@ -34,6 +34,7 @@ int run(int argc, const char* const* argv, Console& console) {
       add_generate_command(app),
       add_builtins_command(app),
       add_repl_command(app),
+      add_watch_command(app),
   };
 
   try {

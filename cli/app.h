@@ -41,6 +41,7 @@ Subcommand add_render_command(CLI::App& app);
 Subcommand add_generate_command(CLI::App& app);
 Subcommand add_builtins_command(CLI::App& app);
 Subcommand add_repl_command(CLI::App& app);
+Subcommand add_watch_command(CLI::App& app);
 
 // Parses argv, runs the chosen subcommand and returns the exit status. Never throws.
 int run(int argc, const char* const* argv, Console& console);

@@ -1,5 +1,6 @@
 #include "cli/script_session.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
@@ -10,11 +11,24 @@
 
 namespace fishbone::cli {
 
+std::optional<lang::ModuleSource> TrackingModuleProvider::find(std::string_view name,
+                                                               const std::string& from_folder) {
+  auto source = next_.find(name, from_folder);
+  constexpr std::string_view file_prefix = "file:";
+  if (source && source->identity.rfind(file_prefix, 0) == 0) {
+    std::string path = source->identity.substr(file_prefix.size());
+    const auto at = std::lower_bound(files_.begin(), files_.end(), path);
+    if (at == files_.end() || *at != path) files_.insert(at, std::move(path));
+  }
+  return source;
+}
+
 ScriptSession::ScriptSession(lang::InterpreterOptions options)
     : builtins_(stdlib::make_builtins()),
       embedded_(stdlib::embedded_modules()),
       modules_(&embedded_),
-      interpreter_(std::make_unique<lang::Interpreter>(*builtins_, modules_, options)) {}
+      tracked_(modules_),
+      interpreter_(std::make_unique<lang::Interpreter>(*builtins_, tracked_, options)) {}
 
 std::string read_text_file(const std::string& path) {
   if (!std::filesystem::is_regular_file(path))

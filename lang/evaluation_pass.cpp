@@ -205,6 +205,10 @@ std::optional<std::pair<Value, Fingerprint>> EvaluationPass::compute(const ExprP
       std::chrono::steady_clock::now() - start);
   Observations observations = evaluator_.take_observations();
   diagnostics_.append(observations.warnings);
+  if (settings_.input_stamps) {
+    settings_.input_stamps->insert(settings_.input_stamps->end(), observations.stamps.begin(),
+                                   observations.stamps.end());
+  }
   if (!value) {
     records_.push_back({label, EvaluationRecord::Outcome::failed, duration});
     return std::nullopt;

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "lang/cache.h"
@@ -23,6 +24,7 @@ class EvaluationPass : public TopLevel {
     EvaluationLimits limits;
     std::uint64_t generation = 0;            // marks the cache entries this pass uses
     std::uint64_t* volatile_runs = nullptr;  // counts evaluations whose inputs had no stamp
+    std::vector<std::string>* input_stamps = nullptr;  // collects what the inputs read, if set
   };
 
   EvaluationPass(const Program& program, EvaluationCache& cache, Settings settings,

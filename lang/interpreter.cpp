@@ -146,9 +146,11 @@ void Interpreter::evict_unused() {
 bool Interpreter::evaluate_all(Diagnostics& diagnostics) {
   if (!ensure_program(diagnostics)) return false;
   records_.clear();
+  input_stamps_.clear();
   ++generation_;
-  EvaluationPass pass(*program_, cache_, {options_.evaluation, generation_, &volatile_runs_},
-                      records_, diagnostics);
+  EvaluationPass pass(*program_, cache_,
+                      {options_.evaluation, generation_, &volatile_runs_, &input_stamps_}, records_,
+                      diagnostics);
   std::vector<std::size_t> roots;
   for (std::size_t d = 0; d < program_->definitions().size(); ++d) {
     const Definition& definition = program_->definition(d);
@@ -185,7 +187,7 @@ bool Interpreter::run(EffectHost& host, Diagnostics& diagnostics) {
     if (is_effect(*statement)) effects.push_back(statement.get());
   }
   const bool ok = run_effects(*program_, effects, host, diagnostics);
-  evict_unused();
+  if (ok) evict_unused();  // a failed run keeps what the last good one needs
   return ok;
 }
 
@@ -253,9 +255,11 @@ void perform(const PreparedEffect& effect, EffectHost& host, const EffectContext
 bool Interpreter::run_effects(const Program& program, const std::vector<const Statement*>& effects,
                               EffectHost& host, Diagnostics& diagnostics) {
   records_.clear();
+  input_stamps_.clear();
   ++generation_;
-  EvaluationPass pass(program, cache_, {options_.evaluation, generation_, &volatile_runs_},
-                      records_, diagnostics);
+  EvaluationPass pass(program, cache_,
+                      {options_.evaluation, generation_, &volatile_runs_, &input_stamps_}, records_,
+                      diagnostics);
   std::vector<PreparedEffect> prepared;
   bool ok = true;
   for (const Statement* statement : effects) {
@@ -289,9 +293,11 @@ std::optional<Value> Interpreter::evaluate(std::string_view expression, Diagnost
   const auto program = checked_program(std::move(statements), diagnostics, false);
   if (!program) return std::nullopt;
   records_.clear();
+  input_stamps_.clear();
   ++generation_;
-  EvaluationPass pass(*program, cache_, {options_.evaluation, generation_, &volatile_runs_},
-                      records_, diagnostics);
+  EvaluationPass pass(*program, cache_,
+                      {options_.evaluation, generation_, &volatile_runs_, &input_stamps_}, records_,
+                      diagnostics);
   return pass.evaluate_expression(expr, 0);
 }
 

@@ -74,6 +74,9 @@ class Interpreter {
   std::optional<Value> evaluate(std::string_view expression, Diagnostics& diagnostics);
   // What the last evaluation did, in evaluation order.
   const std::vector<EvaluationRecord>& records() const { return records_; }
+  // What the inputs read in the last evaluation (CallContext::add_input_stamp; for `load`,
+  // "path:size:hash"), in evaluation order.
+  const std::vector<std::string>& input_stamps() const { return input_stamps_; }
 
   // ---- The REPL
   // One statement: a binding, param or fn replaces the definition of that name (or adds one) and
@@ -140,6 +143,7 @@ class Interpreter {
   std::uint64_t generation_ = 0;
   std::uint64_t volatile_runs_ = 0;
   std::vector<EvaluationRecord> records_;
+  std::vector<std::string> input_stamps_;
 };
 
 }  // namespace fishbone::lang

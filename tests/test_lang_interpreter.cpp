@@ -394,3 +394,12 @@ TEST_CASE("interpreter: an interrupt stops the evaluation at the next node") {
   REQUIRE(s.interpreter.evaluate_all(s.diagnostics));
   CHECK(s.value("xs[999]").as_number() == 1998);
 }
+
+TEST_CASE("interpreter: the input stamps of the last evaluation") {
+  Session s;
+  s.world.inputs["file"] = "one";
+  s.load("text = read_input(\"file\")\n");
+  REQUIRE(s.interpreter.evaluate_all(s.diagnostics));
+  REQUIRE(s.interpreter.input_stamps().size() == 1);
+  CHECK(s.interpreter.input_stamps().front().find("file") != std::string::npos);
+}

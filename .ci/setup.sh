@@ -9,7 +9,7 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$here"
 
 packages=(g++ cmake ninja-build ccache pkg-config libopenmesh-dev libeigen3-dev tao-pegtl-dev
-          libfmt-dev catch2 libcli11-dev libstb-dev libedit-dev tmux)
+          libfmt-dev catch2 libcli11-dev libstb-dev libedit-dev tmux vim)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

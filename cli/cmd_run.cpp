@@ -8,6 +8,7 @@
 #include <ostream>
 
 #include "cli/app.h"
+#include "cli/check_json.h"
 #include "cli/parameter_sets.h"
 #include "cli/run_support.h"
 #include "geom/mesh/io.h"
@@ -30,6 +31,7 @@ struct RunArguments {
   std::vector<std::string> sweeps;
   std::string parameter_file;
   std::string parameter_set;
+  bool json = false;  // check --json
 };
 
 // Loads the script; the exit status when that failed.
@@ -217,8 +219,11 @@ Subcommand add_check_command(CLI::App& app) {
       "check", "Parse a .fish script and check names, arity and types (no geometry)");
   command->add_option("script", args->script, "The .fish script")->required();
   command->add_option("-D,--define", args->defines, "Override a param: -D name=value");
+  command->add_flag("--json", args->json,
+                    "Print the diagnostics as one JSON object on stdout (for editors)");
 
   Action action = [args](Console& console) -> int {
+    if (args->json) return check_as_json(args->script, args->defines, console.out);
     ScriptSession session;
     lang::Diagnostics diagnostics;
     if (auto status = load(session, *args, diagnostics, console)) return *status;

@@ -1,3 +1,4 @@
+#!fishbone
 # Anti-aliasing a generated scan: a box whose edges are rolling-ball blends of radius 0.3,
 # sampled at random as a scanner or a decimator would leave it (normal noise all along the
 # blends). One long edge is resampled on a grid aligned to the feature and stitched back.

@@ -1,3 +1,4 @@
+#!fishbone
 # The feature the examples edit: the long blended edge (blend radius 0.3) of a box of size
 # (4, 2, 2), sampled at random as a scanner or a decimator would leave it, with its ribs, its
 # crest and a grid across it. A module: `use "box_edge"` from a script in this folder.

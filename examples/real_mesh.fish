@@ -1,3 +1,4 @@
+#!fishbone
 # A real CAD mesh: fandisk (H. Hoppe's classic part, data/fandisk.off). Its convex cylindrical
 # blend (radius about 0.05) along y at x = -0.012, z = 0.457 is tessellated near-isotropically,
 # so its triangles straddle the blend at random and its normals are noisy. Three picked points

@@ -1,3 +1,4 @@
+#!fishbone
 # The example of the language reference: rounding a blended edge.
 #   fishbone run examples/round.fish --out out -D radius=0.4
 # Round the long blended edge of a box with a rolling-ball blend of radius `radius`.

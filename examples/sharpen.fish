@@ -1,3 +1,4 @@
+#!fishbone
 # Sharpening a blended edge: the long blended edge of a randomly sampled box rebuilt as the sharp
 # corner of its two faces (the profile `sharp()`, a fillet of radius 0). Every rib gets a sample
 # exactly on the box's edge line y = z = 1, both sides of it stay planar.

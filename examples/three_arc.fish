@@ -1,3 +1,4 @@
+#!fishbone
 # A richer blend (paper, Figure 9 right): the blended edge of a box replaced by line, arc r1,
 # arc r2 opening by `angle` degrees, arc r1, line, symmetric about the corner's bisector. The
 # two r1 arcs share what is left of the 90 degree turn.

@@ -1,3 +1,4 @@
+#!fishbone
 # A fillet whose radius varies along the feature: 0.1 at the first rib, 0.3 at the last. A
 # profile parameter may be a function of the station parameter t in [0, 1] along the backbone.
 #

@@ -1,3 +1,4 @@
+#!fishbone
 # The generic Hermite profiles of feature modeling (Botsch & Kobbelt 2001, section 5), built from
 # line and arc elements. A profile has exactly three free parameters, solved on every rib from
 # the rib's end points and tangents. Any parameter may be a function of the station parameter

@@ -11,6 +11,11 @@
 //     whole stitched mesh, so this pass builds it (a copy of the million faces) and formats it,
 //     in the first run and after every change alike.
 //
+//  3. the REPL's latency (`fishbone repl`, issue 12: goals <= 50 ms and <= 5% of a first
+//     evaluation): a first evaluation of every binding (what the REPL does on loading the
+//     script), then `radius = ...` as the REPL enters it (an override, the check, an evaluation
+//     of every binding), three times.
+//
 //   bench_reevaluate [faces = 1000000] [ribs = 60] [samples = 17]
 //
 // Prints wall and CPU time of the runs, their ratio, per binding what each run evaluated
@@ -154,6 +159,46 @@ bool pass(const char* title, const std::string& text, fishbone::lang::EffectHost
   return true;
 }
 
+// The REPL's path: evaluate_all after each change, as cli/repl.cpp does for a statement.
+bool repl_pass(const std::string& faces, const std::string& ribs, const std::string& samples) {
+  using namespace fishbone;
+  const auto builtins = stdlib::make_builtins();
+  lang::MapModuleProvider embedded = stdlib::embedded_modules();
+  lang::FolderModuleProvider modules(&embedded);
+  lang::InterpreterOptions options;
+  options.check.warn_unused = false;  // as the REPL
+  lang::Interpreter interpreter(*builtins, modules, options);
+  lang::Diagnostics diagnostics;
+  const auto fail = [&](const char* what) {
+    std::fprintf(stderr, "bench_reevaluate: %s failed\n%s", what, diagnostics.format().c_str());
+    return false;
+  };
+  if (!interpreter.load("bench.fish", script, ".", diagnostics)) return fail("load");
+  for (const std::string& assignment : {"faces=" + faces, "count=" + ribs, "samples=" + samples})
+    if (!interpreter.set_param(assignment, diagnostics)) return fail("-D");
+  if (!interpreter.check(diagnostics)) return fail("check");
+  std::printf("3. the REPL (every binding evaluated after each change):\n");
+  bool ok = true;
+  const Times first = timed([&] { ok = interpreter.evaluate_all(diagnostics); });
+  if (!ok) return fail("first evaluation");
+  print_times("first evaluation (the REPL loading the script)", first);
+  for (const char* radius : {"0.4", "0.3", "0.35"}) {
+    const std::string assignment = std::string("radius=") + radius;
+    const Times again = timed([&] {
+      ok = interpreter.set_param(assignment, diagnostics) && interpreter.check(diagnostics) &&
+           interpreter.evaluate_all(diagnostics);
+    });
+    if (!ok) return fail("radius = ...");
+    print_times(("radius = " + std::string(radius)).c_str(), again);
+    print_records(interpreter, true);
+    std::printf("  latency %.1f ms wall, %.1f ms user CPU; %.2f%% of the first evaluation's wall "
+                "time, %.2f%% of its user CPU; goals <= 50 ms and <= 5%%\n",
+                again.wall_ms, again.user_ms, 100 * again.wall_ms / first.wall_ms,
+                100 * again.user_ms / first.user_ms);
+  }
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -163,6 +208,8 @@ int main(int argc, char** argv) {
   const std::string samples = argc > 3 ? argv[3] : "17";
   std::printf("bench_reevaluate: LANGUAGE.md script, blend box %s faces, %s ribs x %s samples\n",
               faces.c_str(), ribs.c_str(), samples.c_str());
+
+  if (!repl_pass(faces, ribs, samples)) return 1;
 
   lang::NullEffectHost nothing;
   if (!pass("1. evaluation (the effects write nothing):", script, nothing, faces, ribs, samples, true))

@@ -285,7 +285,7 @@ TEST_CASE("repl: in a terminal, completion, continuation lines, Ctrl-C and histo
   terminal.keys("'range(1, ste' Tab");
   REQUIRE(terminal.wait_for("range(1, step ="));
   // Ctrl-C cancels the line.
-  terminal.keys("C-c");
+  terminal.keys("' + garbage' C-c");
   REQUIRE(terminal.wait_for("fishbone>", 3));
   // An open bracket continues on the next line.
   terminal.keys("'len([1,' Enter");
@@ -295,6 +295,16 @@ TEST_CASE("repl: in a terminal, completion, continuation lines, Ctrl-C and histo
   // History: two entries back is `total`.
   terminal.keys("Up Up Enter");
   REQUIRE(terminal.wait_for("\n6\n", 2));
+  // Ctrl-C stops a long evaluation (90 million calls) and keeps the state.
+  terminal.keys(
+      "'slow = fold(range(30000), 0, (a, i) => a + fold(range(3000), 0, (b, j) => b + j))' "
+      "Enter");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  terminal.keys("C-c");
+  REQUIRE(terminal.wait_for("error: interrupted"));
+  REQUIRE(terminal.wait_for("the statement failed; the state is as it was"));
+  terminal.keys("total Enter");
+  REQUIRE(terminal.wait_for("\n6\n", 3));
   // :commands complete too.
   terminal.keys("':rel' Tab");
   REQUIRE(terminal.wait_for("fishbone> :reload"));
@@ -308,5 +318,5 @@ TEST_CASE("repl: in a terminal, completion, continuation lines, Ctrl-C and histo
   CHECK(history.find("total") != std::string::npos);
   CHECK(history.find("len([1,") != std::string::npos);
   CHECK(terminal.screen().find("range(1, st") != std::string::npos);
-  CHECK(terminal.screen().find("error") == std::string::npos);  // the cancelled line never ran
+  CHECK(terminal.screen().find("garbage") == std::string::npos);
 }

@@ -32,8 +32,9 @@ class Repl {
  public:
   Repl(ScriptSession& session, Console& console, ReplOptions options);
 
-  // Loads a script (replacing the session's statements and overrides) and evaluates it. False,
-  // with the state unchanged, when it cannot be read, parsed or checked.
+  // Loads and checks a script, replacing the session's statements (the overrides stay; :load
+  // clears them first). False, with the state unchanged, when it cannot be read, parsed or
+  // checked. evaluate() evaluates it.
   bool load(const std::string& path);
   // Adds a -D override before the first evaluation (false on a malformed one).
   bool define(const std::string& assignment);
@@ -49,10 +50,9 @@ class Repl {
   Completions complete(std::string_view before_cursor);
 
   // Reads and handles inputs until the end of input or :quit; a line with open brackets
-  // continues on the next (prompt "...."). The exit status: 0, or 1 when reading without a
+  // continues on the next (prompt "...>"). The exit status: 0, or 1 when reading without a
   // terminal and an input failed.
   int loop(LineReader& reader);
-
 
   // The commands (`:name argument`), each reporting its own errors.
   bool cmd_help(const std::string& argument);

@@ -104,6 +104,20 @@ std::map<std::string, std::string> definitions_of(const std::string& text) {
   return definitions;
 }
 
+// The parameter names of the session's fn `name` (none when there is no such fn).
+std::vector<std::string> fn_parameters(const std::string& text, const std::string& name) {
+  lang::Diagnostics ignored;
+  const lang::Script script = lang::parse_script(lang::make_source("<session>", text), ignored);
+  std::vector<std::string> names;
+  for (const auto& statement : script.statements) {
+    const auto* fn = std::get_if<lang::FnStatement>(&statement->node);
+    if (!fn || fn->name.name != name) continue;
+    for (const auto& parameter : std::get<lang::LambdaExpr>(fn->function->node).parameters)
+      names.push_back(parameter.name.name);
+  }
+  return names;
+}
+
 std::string joined(const std::vector<std::string>& words) {
   std::string text;
   for (const auto& word : words) text += (text.empty() ? "" : ", ") + word;
@@ -615,6 +629,9 @@ Completions Repl::complete(std::string_view before) {
       const std::string name(before.substr(callee, open.back() - callee));
       if (const lang::Builtin* builtin = session_.builtins().find_function(name)) {
         for (const auto& parameter : builtin->parameters) pool.push_back(parameter.name + " =");
+      } else {
+        for (auto& parameter : fn_parameters(session_.interpreter().script_text(), name))
+          pool.push_back(std::move(parameter) + " =");
       }
     }
     if (!typed.empty()) {

@@ -45,8 +45,8 @@ class Repl {
   bool handle(const std::string& input);
   bool quit_requested() const { return quit_; }
 
-  // Tab completion: names, builtins, keywords, a builtin's named arguments inside its call, and
-  // `:commands` (with names after :show, :deps and :set).
+  // Tab completion: names, builtins, keywords, the named arguments of the builtin or fn whose
+  // call is open, and `:commands` (with names after :show, :deps and :set).
   Completions complete(std::string_view before_cursor);
 
   // Reads and handles inputs until the end of input or :quit; a line with open brackets

@@ -284,6 +284,12 @@ TEST_CASE("repl: in a terminal, completion, continuation lines, Ctrl-C and histo
   // Inside a builtin's call, its named arguments complete.
   terminal.keys("'range(1, ste' Tab");
   REQUIRE(terminal.wait_for("range(1, step ="));
+  // So do a fn's.
+  terminal.keys("C-u 'fn scaled(v, factor = 2) = v * factor' Enter");
+  REQUIRE(terminal.wait_for("nothing to re-evaluate"));  // a fn alone is no node
+  terminal.keys("'scaled(1, fact' Tab");
+  REQUIRE(terminal.wait_for("scaled(1, factor ="));
+  terminal.keys("C-u");
   // Ctrl-C cancels the line.
   terminal.keys("' + garbage' C-c");
   REQUIRE(terminal.wait_for("fishbone>", 3));
@@ -292,8 +298,8 @@ TEST_CASE("repl: in a terminal, completion, continuation lines, Ctrl-C and histo
   REQUIRE(terminal.wait_for("...>"));
   terminal.keys("'2])' Enter");
   REQUIRE(terminal.wait_for("\n2\n"));
-  // History: two entries back is `total`.
-  terminal.keys("Up Up Enter");
+  // History: three entries back is `total` (then the fn, then the len).
+  terminal.keys("Up Up Up Enter");
   REQUIRE(terminal.wait_for("\n6\n", 2));
   // Ctrl-C stops a long evaluation (90 million calls) and keeps the state.
   terminal.keys(
@@ -317,6 +323,7 @@ TEST_CASE("repl: in a terminal, completion, continuation lines, Ctrl-C and histo
   const std::string history = read_file(folder / "state/fishbone/history");
   CHECK(history.find("total") != std::string::npos);
   CHECK(history.find("len([1,") != std::string::npos);
-  CHECK(terminal.screen().find("range(1, st") != std::string::npos);
-  CHECK(terminal.screen().find("garbage") == std::string::npos);
+  const std::string screen = terminal.screen();
+  INFO(screen);
+  CHECK(screen.find("undefined name") == std::string::npos);  // the cancelled line never ran
 }

@@ -8,7 +8,6 @@
 #include <ostream>
 
 #include "cli/run_support.h"
-#include "geom/mesh/errors.h"
 #include "geom/mesh/io.h"
 #include "geom/metrics/metrics.h"
 #include "lang/effects.h"
@@ -299,7 +298,7 @@ bool Repl::statement(const std::string& text) {
     bool ok = false;
     try {
       ok = interpreter.execute(text, files, diagnostics);
-    } catch (const geom::MeshFileError& error) {
+    } catch (const std::exception& error) {  // a file that cannot be written (nothing was)
       diagnostics.error({}, error.what());
     }
     print_diagnostics(diagnostics);
@@ -663,7 +662,13 @@ int Repl::loop(LineReader& reader) {
     buffer += (buffer.empty() ? "" : "\n") + read.text;
     if (lang::needs_continuation(buffer)) continue;
     reader.remember(buffer);
-    if (!handle(buffer)) ++failures;
+    bool ok = false;
+    try {
+      ok = handle(buffer);
+    } catch (const std::exception& error) {  // reported; the session goes on
+      console_.err << "fishbone: error: " << error.what() << '\n';
+    }
+    if (!ok) ++failures;
     console_.out.flush();
     console_.err.flush();
     buffer.clear();

@@ -1,6 +1,6 @@
 // fishbone run SCRIPT.fish [-D name=value]... [--out DIR] [--timings] [--quiet]
 //              [--sweep name=v1,v2...]... [-p sets.json [-P name]]
-// fishbone check SCRIPT.fish
+// fishbone check SCRIPT.fish [-D name=value]... [--json]
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <filesystem>

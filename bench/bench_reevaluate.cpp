@@ -17,6 +17,7 @@
 //     of every binding), three times.
 //
 //   bench_reevaluate [faces = 1000000] [ribs = 60] [samples = 17]
+//   bench_reevaluate repl     (the third pass alone, on 100k and on 1M faces)
 //
 // Prints wall and CPU time of the runs, their ratio, per binding what each run evaluated
 // (everything else comes from the cache), and how often the stitch reused its cut. Asserts
@@ -203,6 +204,14 @@ bool repl_pass(const std::string& faces, const std::string& ribs, const std::str
 
 int main(int argc, char** argv) {
   using namespace fishbone;
+  if (argc > 1 && std::string(argv[1]) == "repl") {  // the REPL's latency alone, at both sizes
+    for (const char* size : {"100000", "1000000"}) {
+      std::printf("bench_reevaluate repl: LANGUAGE.md script, blend box %s faces, 60 ribs x 17 "
+                  "samples\n", size);
+      if (!repl_pass(size, "60", "17")) return 1;
+    }
+    return 0;
+  }
   const std::string faces = argc > 1 ? argv[1] : "1000000";
   const std::string ribs = argc > 2 ? argv[2] : "60";
   const std::string samples = argc > 3 ? argv[3] : "17";

@@ -1,6 +1,6 @@
 // fishbone run SCRIPT.fish [-D name=value]... [--out DIR] [--timings] [--quiet]
 //              [--sweep name=v1,v2...]... [-p sets.json [-P name]]
-// fishbone check SCRIPT.fish
+// fishbone check SCRIPT.fish [-D name=value]... [--json]
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <filesystem>
@@ -8,7 +8,9 @@
 #include <ostream>
 
 #include "cli/app.h"
+#include "cli/check_json.h"
 #include "cli/parameter_sets.h"
+#include "cli/run_support.h"
 #include "geom/mesh/io.h"
 #include "geom/mesh/output_files.h"
 #include "lang/json.h"
@@ -31,49 +33,19 @@ struct RunArguments {
   std::vector<std::string> sweeps;
   std::string parameter_file;
   std::string parameter_set;
-  std::vector<std::string> limit_settings;  // --limit name=N
-  std::vector<std::string> allowed_paths;   // --allow-path DIR
-  lang::ResourceLimits limits;              // with the --limit settings applied
+  LimitArguments limit_arguments;  // --limit name=N, --allow-path DIR
+  lang::ResourceLimits limits;     // with them applied
+  bool json = false;                        // check --json
 };
 
-// Applies the --limit settings; throws InputError for a malformed one.
-void apply_limits(RunArguments& args) {
-  for (const auto& setting : args.limit_settings)
-    if (auto error = lang::set_limit(args.limits, setting)) throw InputError{*error};
-  args.limits.files.allowed = args.allowed_paths;
-}
+// Applies the --limit and --allow-path settings; throws InputError for a malformed one.
+void apply_limits(RunArguments& args) { args.limits = resource_limits(args.limit_arguments); }
 
-const char* const allow_help =
-    "Let the script also read and write inside DIR (by default it writes only inside --out or "
-    "its folder and reads only inside its folder)";
-
-const char* const limit_help =
-    "Raise a resource limit: --limit name=N (elements, string_bytes, steps, iterations, ribs, "
-    "samples, grid_points, faces, variants, json_depth; docs/language.md, \"Limits\")";
-
-// "made by fishbone 0.1.0 from box.fish (fnv1a-64 0123abcd...) with -D radius=0.4": the
-// overrides sorted by name, so the same parameters give the same text in any order.
-std::string provenance(const std::string& script, const std::string& script_text,
-                       std::vector<std::string> assignments) {
-  std::string text = fmt::format("made by fishbone {} from {} (fnv1a-64 {})", FISHBONE_VERSION,
-                                 std::filesystem::path(script).filename().string(),
-                                 text_hash(script_text));
-  std::stable_sort(assignments.begin(), assignments.end(), [](const auto& a, const auto& b) {
-    return a.substr(0, a.find('=')) < b.substr(0, b.find('='));
-  });
-  if (!assignments.empty()) {
-    text += " with";
-    for (const auto& assignment : assignments) text += " -D " + assignment;
-  }
-  return text;
-}
-
-void print_timings(const lang::Interpreter& interpreter, std::ostream& out) {
-  out << "timings:\n";
-  for (const auto& record : interpreter.records())
-    out << fmt::format("  {:<28} {:>8} {:>10.3f} ms\n", record.name,
-                       lang::outcome_name(record.outcome),
-                       std::chrono::duration<double, std::milli>(record.duration).count());
+// The interpreter's options for a run with these limits.
+lang::InterpreterOptions interpreter_options(const lang::ResourceLimits& limits) {
+  lang::InterpreterOptions options;
+  options.evaluation.resources = limits;
+  return options;
 }
 
 // Loads the script; the exit status when that failed.
@@ -231,8 +203,7 @@ Subcommand add_run_command(CLI::App& app) {
   command->add_option("-p,--parameter-file", args->parameter_file,
                       "Parameter sets (OpenSCAD's JSON format): every set is a variant");
   command->add_option("-P,--parameter-set", args->parameter_set, "Run only this set of -p");
-  command->add_option("--limit", args->limit_settings, limit_help);
-  command->add_option("--allow-path", args->allowed_paths, allow_help);
+  add_limit_options(*command, args->limit_arguments);
 
   Action action = [args](Console& console) -> int {
     if (!args->sweeps.empty() && !args->parameter_file.empty())
@@ -240,7 +211,7 @@ Subcommand add_run_command(CLI::App& app) {
     if (!args->parameter_set.empty() && args->parameter_file.empty())
       throw InputError{"-P names a set of the parameter file given with -p"};
     apply_limits(*args);
-    ScriptSession session(args->limits);
+    ScriptSession session(interpreter_options(args->limits));
     lang::Diagnostics diagnostics;
     if (auto status = load(session, *args, diagnostics, console)) return *status;
     if (!args->sweeps.empty())
@@ -267,12 +238,14 @@ Subcommand add_check_command(CLI::App& app) {
       "check", "Parse a .fish script and check names, arity and types (no geometry)");
   command->add_option("script", args->script, "The .fish script")->required();
   command->add_option("-D,--define", args->defines, "Override a param: -D name=value");
-  command->add_option("--limit", args->limit_settings, limit_help);
-  command->add_option("--allow-path", args->allowed_paths, allow_help);
+  add_limit_options(*command, args->limit_arguments);
+  command->add_flag("--json", args->json,
+                    "Print the diagnostics as one JSON object on stdout (for editors)");
 
   Action action = [args](Console& console) -> int {
     apply_limits(*args);
-    ScriptSession session(args->limits);
+    if (args->json) return check_as_json(args->script, args->defines, console.out);
+    ScriptSession session(interpreter_options(args->limits));
     lang::Diagnostics diagnostics;
     if (auto status = load(session, *args, diagnostics, console)) return *status;
     if (auto status = set_params(session, args->defines, diagnostics, console)) return *status;

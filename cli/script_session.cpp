@@ -1,5 +1,6 @@
 #include "cli/script_session.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fmt/format.h>
 
@@ -9,22 +10,24 @@
 
 namespace fishbone::cli {
 
-namespace {
-
-lang::InterpreterOptions options_with(const lang::ResourceLimits& limits) {
-  lang::InterpreterOptions options;
-  options.evaluation.resources = limits;
-  return options;
+std::optional<lang::ModuleSource> TrackingModuleProvider::find(std::string_view name,
+                                                               const std::string& from_folder) {
+  auto source = next_.find(name, from_folder);
+  constexpr std::string_view file_prefix = "file:";
+  if (source && source->identity.rfind(file_prefix, 0) == 0) {
+    std::string path = source->identity.substr(file_prefix.size());
+    const auto at = std::lower_bound(files_.begin(), files_.end(), path);
+    if (at == files_.end() || *at != path) files_.insert(at, std::move(path));
+  }
+  return source;
 }
 
-}  // namespace
-
-ScriptSession::ScriptSession(const lang::ResourceLimits& limits)
+ScriptSession::ScriptSession(lang::InterpreterOptions options)
     : builtins_(stdlib::make_builtins()),
       embedded_(stdlib::embedded_modules()),
       modules_(&embedded_),
-      interpreter_(
-          std::make_unique<lang::Interpreter>(*builtins_, modules_, options_with(limits))) {}
+      tracked_(modules_),
+      interpreter_(std::make_unique<lang::Interpreter>(*builtins_, tracked_, options)) {}
 
 std::string read_text_file(const std::string& path) {
   std::error_code error;

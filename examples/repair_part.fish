@@ -1,3 +1,4 @@
+#!fishbone
 # A real aliased part repaired in one run: fandisk remeshed without feature constraints, so every
 # sharp edge is a sawtooth of staircase triangles (data/README.md). Every crease is found
 # (features), then each is sharpened in turn (use "repair"): its backbone snapped onto it, a

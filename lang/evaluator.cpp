@@ -131,6 +131,8 @@ class Evaluator::Impl {
       throw EvaluationError(
           expr.range, limit_message("the evaluation takes too many steps", "steps",
                                     limits_.resources.steps));
+    if (limits_.interrupt && limits_.interrupt->load(std::memory_order_relaxed))
+      throw EvaluationError(expr.range, "interrupted");
     return std::visit([&](const auto& node) { return visit(node, expr, scope); }, expr.node);
   }
 
@@ -256,6 +258,16 @@ class Evaluator::Impl {
     } catch (const ValueError& error) {
       throw EvaluationError(expr.range, error.what());
     }
+  }
+
+  Value visit(const LetExpr& let, const Expr&, const Scope& scope) {
+    Scope inner = scope;
+    for (const auto& binding : let.bindings) {
+      std::vector<std::pair<std::string, Value>> local;
+      local.emplace_back(binding.name.name, eval(*binding.value, inner));
+      inner.locals = std::make_shared<const Environment>(inner.locals, std::move(local));
+    }
+    return eval(*let.body, inner);
   }
 
   Value visit(const IndexExpr& index, const Expr& expr, const Scope& scope) {

@@ -146,17 +146,38 @@ void Interpreter::evict_unused() {
 bool Interpreter::evaluate_all(Diagnostics& diagnostics) {
   if (!ensure_program(diagnostics)) return false;
   records_.clear();
+  input_stamps_.clear();
   ++generation_;
-  EvaluationPass pass(*program_, cache_, {options_.evaluation, generation_, &volatile_runs_},
-                      records_, diagnostics);
+  EvaluationPass pass(*program_, cache_,
+                      {options_.evaluation, generation_, &volatile_runs_, &input_stamps_}, records_,
+                      diagnostics);
   std::vector<std::size_t> roots;
   for (std::size_t d = 0; d < program_->definitions().size(); ++d) {
     const Definition& definition = program_->definition(d);
     if (definition.unit == 0 && definition.kind != DefinitionKind::function) roots.push_back(d);
   }
   const bool ok = pass.evaluate_definitions(roots);
-  evict_unused();
+  if (ok) evict_unused();  // a failed evaluation keeps what the last good state needs
   return ok;
+}
+
+Interpreter::Snapshot Interpreter::snapshot() const {
+  Snapshot snapshot;
+  snapshot.name = name_;
+  snapshot.folder = folder_;
+  snapshot.statements = statements_;
+  snapshot.syntax_errors = syntax_errors_;
+  snapshot.overrides = overrides_;
+  return snapshot;
+}
+
+void Interpreter::restore(const Snapshot& snapshot) {
+  name_ = snapshot.name;
+  folder_ = snapshot.folder;
+  statements_ = snapshot.statements;
+  syntax_errors_ = snapshot.syntax_errors;
+  overrides_ = snapshot.overrides;
+  dirty_ = true;
 }
 
 bool Interpreter::run(EffectHost& host, Diagnostics& diagnostics) {
@@ -166,7 +187,7 @@ bool Interpreter::run(EffectHost& host, Diagnostics& diagnostics) {
     if (is_effect(*statement)) effects.push_back(statement.get());
   }
   const bool ok = run_effects(*program_, effects, host, diagnostics);
-  evict_unused();
+  if (ok) evict_unused();  // a failed run keeps what the last good one needs
   return ok;
 }
 
@@ -234,9 +255,11 @@ void perform(const PreparedEffect& effect, EffectHost& host, const EffectContext
 bool Interpreter::run_effects(const Program& program, const std::vector<const Statement*>& effects,
                               EffectHost& host, Diagnostics& diagnostics) {
   records_.clear();
+  input_stamps_.clear();
   ++generation_;
-  EvaluationPass pass(program, cache_, {options_.evaluation, generation_, &volatile_runs_},
-                      records_, diagnostics);
+  EvaluationPass pass(program, cache_,
+                      {options_.evaluation, generation_, &volatile_runs_, &input_stamps_}, records_,
+                      diagnostics);
   std::vector<PreparedEffect> prepared;
   bool ok = true;
   for (const Statement* statement : effects) {
@@ -270,9 +293,11 @@ std::optional<Value> Interpreter::evaluate(std::string_view expression, Diagnost
   const auto program = checked_program(std::move(statements), diagnostics, false);
   if (!program) return std::nullopt;
   records_.clear();
+  input_stamps_.clear();
   ++generation_;
-  EvaluationPass pass(*program, cache_, {options_.evaluation, generation_, &volatile_runs_},
-                      records_, diagnostics);
+  EvaluationPass pass(*program, cache_,
+                      {options_.evaluation, generation_, &volatile_runs_, &input_stamps_}, records_,
+                      diagnostics);
   return pass.evaluate_expression(expr, 0);
 }
 

@@ -102,6 +102,7 @@ std::string features_text(const std::vector<geom::Feature>& features) {
 std::string repair_script(const std::string& mesh_path, const std::string& arguments,
                           const std::vector<geom::Feature>& features) {
   std::string text = fmt::format(
+      "#!fishbone\n"
       "# Repairs the {} features fishbone found on {} (`fishbone features --fish`).\n"
       "# One binding per feature, each stitched into the result of the one before: change\n"
       "# `sharpen` to `anti_alias(m, f)` or `blend(m, f, radius)` where a feature should stay\n"

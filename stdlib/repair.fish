@@ -1,3 +1,4 @@
+#!fishbone
 # Repairs of detected features (features(mesh); docs/features.md). Each takes the mesh to repair
 # and a feature record and returns the repaired mesh: a backbone through the feature's points,
 # snapped onto its crest line, ribs one mesh spacing apart reaching twice the grid's half-width,

@@ -14,15 +14,9 @@
 #include <vector>
 
 #include "geom/mesh/mesh.h"
+#include "geom/mesh/triangle_soup.h"
 
 namespace fishbone::geom {
-
-// A triangle soup: points and triangles indexing them (0-based). This is the form every mesh
-// reader produces before a Mesh is built.
-struct IndexedTriangles {
-  std::vector<Vec3> points;
-  std::vector<std::array<int, 3>> triangles;
-};
 
 // What validation found. Plain data; the field names are the keys of a JSON report.
 // For a report from `build_mesh`, the size and topology fields (vertices .. closed, manifold)

@@ -9,7 +9,7 @@
 // their order); faces keep the list's order, so face k of the result is triangle k.
 
 #include "geom/mesh/mesh.h"
-#include "geom/mesh/validate.h"
+#include "geom/mesh/triangle_soup.h"
 
 namespace fishbone::geom {
 

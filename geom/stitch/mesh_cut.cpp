@@ -12,6 +12,7 @@
 #include <unordered_set>
 
 #include "geom/mesh/errors.h"
+#include "geom/stitch/triangulate.h"
 
 namespace fishbone::geom {
 
@@ -22,12 +23,6 @@ using Kind = SurfacePoint::Kind;
 std::string format_point(const Vec3& p) {
   return fmt::format("({:.4g}, {:.4g}, {:.4g})", p[0], p[1], p[2]);
 }
-
-std::uint64_t directed_key(int a, int b) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
-         static_cast<std::uint32_t>(b);
-}
-std::uint64_t undirected_key(int a, int b) { return directed_key(std::min(a, b), std::max(a, b)); }
 
 // ---------------------------------------------------------------------------------------------
 // Loop points after snapping and merging
@@ -256,23 +251,13 @@ class LoopMerger {
 // ---------------------------------------------------------------------------------------------
 // Planar triangulation of one touched face
 
+// A point of a touched face's planar graph: `at` in reference coordinates (x, y: the barycentric
+// weights of corners 1 and 2, the face mapped affinely onto the reference triangle (0,0), (1,0),
+// (0,1), orientation kept) and in space, with its vertex id in the result.
 struct LocalPoint {
-  double x = 0, y = 0;  // barycentric weights of corners 1 and 2: the face mapped affinely
-                        // onto the reference triangle (0,0), (1,0), (0,1), orientation kept
-  Vec3 position{0, 0, 0};
+  PolygonPoint at;
   int vertex = -1;
 };
-
-double orient(const LocalPoint& a, const LocalPoint& b, const LocalPoint& c) {
-  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-}
-
-// 4 sqrt(3) area / sum of squared edge lengths: 1 for equilateral, 0 for degenerate.
-double shape_quality(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const double twice_area = OpenMesh::cross(b - a, c - a).norm();
-  const double squares = (b - a).sqrnorm() + (c - b).sqrnorm() + (a - c).sqrnorm();
-  return squares > 0 ? 2 * std::sqrt(3.0) * twice_area / squares : 0;
-}
 
 // Orientation tolerance in reference coordinates (the face is mapped onto a unit triangle):
 // points this close to a line count as on it. Loop points are often collinear (a sample lies on
@@ -280,63 +265,13 @@ double shape_quality(const Vec3& a, const Vec3& b, const Vec3& c) {
 // into one just outside an ear's diagonal (the ear would leave a zero-area triangle behind).
 constexpr double kOrientTolerance = 1e-12;
 
-bool inside_or_on(const LocalPoint& p, const LocalPoint& a, const LocalPoint& b,
-                  const LocalPoint& c) {
-  return orient(a, b, p) >= -kOrientTolerance && orient(b, c, p) >= -kOrientTolerance &&
-         orient(c, a, p) >= -kOrientTolerance;
-}
-
-// Ear clipping of a simple counterclockwise polygon, best-shaped ear first (shape in 3D). An ear
-// is a strictly convex corner (beyond the tolerance) whose triangle holds no other polygon point,
-// not even on its diagonal. A polygon too degenerate for any proper ear still gets triangulated
-// (the best-shaped convex corner, else the most convex one, is clipped), so the topology never
-// fails.
-void ear_clip(std::vector<int> polygon, const std::vector<LocalPoint>& points,
-              std::vector<std::array<int, 3>>& triangles) {
-  while (polygon.size() > 3) {
-    const std::size_t n = polygon.size();
-    std::size_t best = n, fallback = n, most_convex_corner = 0;
-    double best_quality = -1, fallback_quality = -1;
-    double most_convex = -std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < n; ++i) {
-      const LocalPoint& a = points[static_cast<std::size_t>(polygon[(i + n - 1) % n])];
-      const LocalPoint& b = points[static_cast<std::size_t>(polygon[i])];
-      const LocalPoint& c = points[static_cast<std::size_t>(polygon[(i + 1) % n])];
-      const double turn = orient(a, b, c);
-      if (turn > most_convex) {
-        most_convex = turn;
-        most_convex_corner = i;
-      }
-      if (turn <= kOrientTolerance) continue;
-      const double quality = shape_quality(a.position, b.position, c.position);
-      if (quality > fallback_quality) {
-        fallback_quality = quality;
-        fallback = i;
-      }
-      bool empty = true;
-      for (std::size_t k = 0; k < n && empty; ++k) {
-        if (k == i || k == (i + 1) % n || k == (i + n - 1) % n) continue;
-        empty = !inside_or_on(points[static_cast<std::size_t>(polygon[k])], a, b, c);
-      }
-      if (empty && quality > best_quality) {
-        best_quality = quality;
-        best = i;
-      }
-    }
-    const std::size_t ear = best < n ? best : fallback < n ? fallback : most_convex_corner;
-    triangles.push_back({polygon[(ear + n - 1) % n], polygon[ear], polygon[(ear + 1) % n]});
-    polygon.erase(polygon.begin() + static_cast<std::ptrdiff_t>(ear));
-  }
-  triangles.push_back({polygon[0], polygon[1], polygon[2]});
-}
-
-bool segments_meet(const LocalPoint& a, const LocalPoint& b, const LocalPoint& c,
-                   const LocalPoint& d) {
+bool segments_meet(const PolygonPoint& a, const PolygonPoint& b, const PolygonPoint& c,
+                   const PolygonPoint& d) {
   const double o1 = orient(a, b, c), o2 = orient(a, b, d);
   const double o3 = orient(c, d, a), o4 = orient(c, d, b);
   if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))
     return true;
-  const auto within = [](const LocalPoint& p, const LocalPoint& q, const LocalPoint& r) {
+  const auto within = [](const PolygonPoint& p, const PolygonPoint& q, const PolygonPoint& r) {
     return std::min(p.x, q.x) <= r.x && r.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= r.y &&
            r.y <= std::max(p.y, q.y);
   };
@@ -451,7 +386,7 @@ class Cutter {
       for (std::size_t k = 0; k < nodes.size(); ++k) {
         const Node& p = nodes[k];
         const Node& q = nodes[(k + 1) % nodes.size()];
-        path_edges_.insert(undirected_key(p.vertex, q.vertex));
+        path_edges_.insert(undirected_edge_key(p.vertex, q.vertex));
         loop_edges_.emplace_back(p.vertex, q.vertex);
         if (along_edge(mesh_, p.where, q.where)) continue;
         const FaceHandle face = chord_face(p, q);
@@ -526,7 +461,8 @@ class Cutter {
     for (const std::size_t code : work.interior) {
       const Vec3 b = barycentric_in(mesh_, node(code).where, work.face);
       local_of_node[code] = static_cast<int>(points.size());
-      points.push_back(LocalPoint{b[1], b[2], vertex_position(node(code).vertex), node(code).vertex});
+      points.push_back(
+          LocalPoint{{b[1], b[2], vertex_position(node(code).vertex)}, node(code).vertex});
     }
     // A loop point on a corner (a vertex node) is that corner's local point.
     const auto local = [&](std::size_t code) {
@@ -538,20 +474,24 @@ class Cutter {
     };
     std::vector<std::pair<int, int>> chords;
     for (const auto& chord : work.chords) chords.emplace_back(local(chord.a), local(chord.b));
-    check_chords(work, chords, points);
-    for (const auto& polygon : regions(points, perimeter, chords)) {
-      std::vector<std::array<int, 3>> local_triangles;
-      ear_clip(polygon, points, local_triangles);
-      for (const auto& t : local_triangles) {
-        const std::array<int, 3> ids{points[static_cast<std::size_t>(t[0])].vertex,
-                                     points[static_cast<std::size_t>(t[1])].vertex,
-                                     points[static_cast<std::size_t>(t[2])].vertex};
+    std::vector<PolygonPoint> flat;
+    for (const LocalPoint& p : points) flat.push_back(p.at);
+    check_chords(work, chords, flat);
+    EarClipOptions clip;
+    clip.tolerance = kOrientTolerance;
+    clip.no_ear = NoEar::clip_anyway;  // the topology never fails
+    for (const auto& polygon : regions(flat, perimeter, chords)) {
+      const std::vector<Triangle> local_triangles = *ear_clip(polygon, flat, clip);
+      for (const Triangle& t : local_triangles) {
+        const Triangle ids{points[static_cast<std::size_t>(t[0])].vertex,
+                           points[static_cast<std::size_t>(t[1])].vertex,
+                           points[static_cast<std::size_t>(t[2])].vertex};
         const int sub = static_cast<int>(sub_triangles_.size());
         sub_triangles_.push_back(ids);
         sub_parent_.push_back(w);
         for (int e = 0; e < 3; ++e)
-          sub_edge_.emplace(directed_key(ids[static_cast<std::size_t>(e)],
-                                         ids[static_cast<std::size_t>((e + 1) % 3)]),
+          sub_edge_.emplace(directed_edge_key(ids[static_cast<std::size_t>(e)],
+                                              ids[static_cast<std::size_t>((e + 1) % 3)]),
                             sub);
       }
     }
@@ -559,16 +499,16 @@ class Cutter {
 
   LocalPoint corner_point(int k, VertexHandle v) const {
     const double x = k == 1 ? 1.0 : 0.0, y = k == 2 ? 1.0 : 0.0;
-    return LocalPoint{x, y, vertex_position(v.idx()), v.idx()};
+    return LocalPoint{{x, y, vertex_position(v.idx())}, v.idx()};
   }
 
   // Reference coordinates of the point at fraction s along side k (corner k to corner k + 1).
   LocalPoint side_point(int k, double s, int vertex) const {
     LocalPoint p;
-    if (k == 0) p.x = s, p.y = 0;
-    if (k == 1) p.x = 1.0 - s, p.y = s;
-    if (k == 2) p.x = 0, p.y = 1.0 - s;
-    p.position = vertex_position(vertex);
+    if (k == 0) p.at.x = s, p.at.y = 0;
+    if (k == 1) p.at.x = 1.0 - s, p.at.y = s;
+    if (k == 2) p.at.x = 0, p.at.y = 1.0 - s;
+    p.at.position = vertex_position(vertex);
     p.vertex = vertex;
     return p;
   }
@@ -590,7 +530,7 @@ class Cutter {
   }
 
   void check_chords(const FaceWork& work, const std::vector<std::pair<int, int>>& chords,
-                    const std::vector<LocalPoint>& points) const {
+                    const std::vector<PolygonPoint>& points) const {
     for (std::size_t i = 0; i < chords.size(); ++i)
       for (std::size_t k = i + 1; k < chords.size(); ++k) {
         const auto [a, b] = chords[i];
@@ -612,7 +552,7 @@ class Cutter {
   }
 
   // The bounded faces of the planar graph (perimeter + chords), each a counterclockwise polygon.
-  static std::vector<std::vector<int>> regions(const std::vector<LocalPoint>& points,
+  static std::vector<std::vector<int>> regions(const std::vector<PolygonPoint>& points,
                                                const std::vector<int>& perimeter,
                                                const std::vector<std::pair<int, int>>& chords) {
     const std::size_t n = points.size();
@@ -629,10 +569,10 @@ class Cutter {
     // Counterclockwise order of the neighbours around each point.
     for (std::size_t v = 0; v < n; ++v) {
       auto& list = neighbours[v];
-      const LocalPoint& p = points[v];
+      const PolygonPoint& p = points[v];
       std::sort(list.begin(), list.end(), [&](int a, int b) {
-        const LocalPoint& qa = points[static_cast<std::size_t>(a)];
-        const LocalPoint& qb = points[static_cast<std::size_t>(b)];
+        const PolygonPoint& qa = points[static_cast<std::size_t>(a)];
+        const PolygonPoint& qb = points[static_cast<std::size_t>(b)];
         return std::atan2(qa.y - p.y, qa.x - p.x) < std::atan2(qb.y - p.y, qb.x - p.x);
       });
     }
@@ -660,8 +600,8 @@ class Cutter {
         }
         double area = 0;
         for (std::size_t k = 0; k < cycle.size(); ++k) {
-          const LocalPoint& a = points[static_cast<std::size_t>(cycle[k])];
-          const LocalPoint& b = points[static_cast<std::size_t>(cycle[(k + 1) % cycle.size()])];
+          const PolygonPoint& a = points[static_cast<std::size_t>(cycle[k])];
+          const PolygonPoint& b = points[static_cast<std::size_t>(cycle[(k + 1) % cycle.size()])];
           area += a.x * b.y - a.y * b.x;
         }
         if (area > 0 && cycle.size() >= 3) faces.push_back(std::move(cycle));
@@ -674,7 +614,7 @@ class Cutter {
   // The item (untouched face f: f.idx(); sub-triangle s: F + s) holding the directed edge a -> b;
   // -1 where no face holds it (a boundary of the mesh).
   long item_with_edge(int a, int b) const {
-    const auto it = sub_edge_.find(directed_key(a, b));
+    const auto it = sub_edge_.find(directed_edge_key(a, b));
     if (it != sub_edge_.end()) return static_cast<long>(mesh_.n_faces()) + it->second;
     const auto n = static_cast<int>(mesh_.n_vertices());
     if (a >= n || b >= n) return -2;
@@ -686,7 +626,7 @@ class Cutter {
     return f.idx();
   }
 
-  std::array<int, 3> item_vertices(long item) const {
+  Triangle item_vertices(long item) const {
     const auto faces = static_cast<long>(mesh_.n_faces());
     if (item >= faces) return sub_triangles_[static_cast<std::size_t>(item - faces)];
     const auto c = face_corners(mesh_, FaceHandle(static_cast<int>(item)));
@@ -720,7 +660,7 @@ class Cutter {
       const auto v = item_vertices(item);
       for (int e = 0; e < 3; ++e) {
         const int a = v[static_cast<std::size_t>(e)], b = v[static_cast<std::size_t>((e + 1) % 3)];
-        if (path_edges_.count(undirected_key(a, b))) continue;
+        if (path_edges_.count(undirected_edge_key(a, b))) continue;
         const long next = item_with_edge(b, a);
         if (next == -1)
           throw GeometryError(fmt::format(
@@ -845,7 +785,7 @@ class Cutter {
   std::vector<int> touched_;  // per face: index into work_, or -1
   std::unordered_set<std::uint64_t> path_edges_;                   // lookup only
   std::vector<std::pair<int, int>> loop_edges_;
-  std::vector<std::array<int, 3>> sub_triangles_;
+  std::vector<Triangle> sub_triangles_;
   std::vector<std::size_t> sub_parent_;
   std::unordered_map<std::uint64_t, int> sub_edge_;                // lookup only
   std::vector<char> face_inside_, sub_inside_;

@@ -40,7 +40,7 @@
 
 #include "geom/mesh/mesh.h"
 #include "geom/mesh/surface_point.h"
-#include "geom/mesh/validate.h"
+#include "geom/mesh/triangle_soup.h"
 
 namespace fishbone::geom {
 

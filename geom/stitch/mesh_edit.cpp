@@ -22,11 +22,6 @@ std::string format_point(const Vec3& p) {
   return fmt::format("({:.4g}, {:.4g}, {:.4g})", p[0], p[1], p[2]);
 }
 
-std::uint64_t pair_key(int from, int to) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(from)) << 32) |
-         static_cast<std::uint32_t>(to);
-}
-
 VertexHandle vertex_at(int index) { return VertexHandle(index); }
 HalfedgeHandle halfedge_at(int index) { return HalfedgeHandle(index); }
 EdgeHandle edge_at(int index) { return EdgeHandle(index); }
@@ -184,7 +179,7 @@ class Editor {
   void claim_slots() {
     claimed_.reserve(slot_count());
     for (std::size_t s = 0; s < slot_count(); ++s)
-      if (!claimed_.emplace(pair_key(slot_from(s), slot_to(s)), s).second)
+      if (!claimed_.emplace(directed_edge_key(slot_from(s), slot_to(s)), s).second)
         fail(slot_from(s), "a directed edge is used twice (a non-manifold edge or a flipped triangle)");
   }
 
@@ -266,7 +261,7 @@ class Editor {
           continue;
         }
       }
-      const auto reverse = claimed_.find(pair_key(b, a));
+      const auto reverse = claimed_.find(directed_edge_key(b, a));
       if (reverse != claimed_.end() && reverse->second < s) {
         slot_new_edge_[s] = slot_new_edge_[reverse->second] + 1;  // always side 0
         continue;
@@ -295,7 +290,7 @@ class Editor {
     const FaceHandle f = target_.face_handle(h);
     if (f.is_valid() && !removed(f)) return true;
     const int from = target_.from_vertex_handle(h).idx(), to = target_.to_vertex_handle(h).idx();
-    return claimed_.count(pair_key(from, to)) != 0;
+    return claimed_.count(directed_edge_key(from, to)) != 0;
   }
 
   void allocate_elements() {
@@ -413,7 +408,7 @@ class Editor {
     // Outgoing halfedges of new edges that no slot at this vertex owns: their boundary side.
     for (const std::size_t s : slots_at_[l]) {
       const std::size_t p = 3 * (s / 3) + (s % 3 + 2) % 3;  // the slot into this vertex
-      if (slot_target_[p] < 0 && claimed_.count(pair_key(slot_to(p), slot_from(p))) == 0)
+      if (slot_target_[p] < 0 && claimed_.count(directed_edge_key(slot_to(p), slot_from(p))) == 0)
         visit(result_.opposite_halfedge_handle(slot_halfedge(p)));
     }
     if (boundary_out.is_valid() != boundary_in.is_valid())
@@ -581,7 +576,8 @@ FaceNeighbourhood new_faces_neighbourhood(const Mesh& target, const FaceReplacem
   triangle_with.reserve(3 * count);
   for (std::size_t t = 0; t < count; ++t)
     for (std::size_t k = 0; k < 3; ++k)
-      triangle_with.emplace(pair_key(edit.new_triangles[t][k], edit.new_triangles[t][(k + 1) % 3]), t);
+      triangle_with.emplace(
+          directed_edge_key(edit.new_triangles[t][k], edit.new_triangles[t][(k + 1) % 3]), t);
 
   // The members in the result's face order, then the faces across their edges.
   std::vector<std::size_t> members;
@@ -603,7 +599,7 @@ FaceNeighbourhood new_faces_neighbourhood(const Mesh& target, const FaceReplacem
     result.faces.push_back(new_triangle(t));
   }
   const auto across = [&](int a, int b) -> int {
-    if (const auto it = triangle_with.find(pair_key(b, a)); it != triangle_with.end()) {
+    if (const auto it = triangle_with.find(directed_edge_key(b, a)); it != triangle_with.end()) {
       const auto [at, added] = position.emplace(static_cast<long>(it->second),
                                                 static_cast<int>(result.faces.size()));
       if (added) result.faces.push_back(new_triangle(it->second));

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "geom/mesh/mesh.h"
+#include "geom/mesh/triangle_soup.h"
 #include "geom/metrics/metrics.h"
 
 namespace fishbone::geom {
@@ -30,7 +31,7 @@ struct FaceReplacement {
   std::vector<Vec3> new_points;     // new point k has index target.n_vertices() + k
   // Over the target's vertex indices and the new points' indices, counterclockwise (seen from
   // the side the normals point to) like the target's faces.
-  std::vector<std::array<int, 3>> new_triangles;
+  std::vector<Triangle> new_triangles;
 };
 
 // Where the target's elements of one kind are in the result: at the same index, except the

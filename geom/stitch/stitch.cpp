@@ -296,8 +296,6 @@ BoundaryPath embed_boundary(const Mesh& target, const Grid& grid,
 // ---------------------------------------------------------------------------------------------
 // The patch, welded and fanned
 
-using Triangle = std::array<int, 3>;
-
 // Splits each patch triangle holding a boundary edge (a -> b) with crossings q1..qr between into
 // the fan (a, q1, c), (q1, q2, c), ..., (qr, b, c) around the opposite corner c. A triangle with
 // two such edges is split again (the work list), so every crossing ends up in the patch.
@@ -542,7 +540,7 @@ struct StitchMemo::LayoutEntry {
   MeshIdentity target;
   std::vector<FaceHandle> removed;
   std::size_t new_points = 0;
-  std::vector<std::array<int, 3>> new_triangles;
+  std::vector<Triangle> new_triangles;
   ReplacedMesh layout;
 };
 

@@ -9,31 +9,11 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "geom/stitch/triangulate.h"
+
 namespace fishbone::geom::seam {
 
 namespace {
-
-using Triangle = std::array<int, 3>;
-
-std::uint64_t directed_key(int a, int b) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
-         static_cast<std::uint32_t>(b);
-}
-std::uint64_t undirected_key(int a, int b) { return directed_key(std::min(a, b), std::max(a, b)); }
-
-struct Point2 {
-  double x = 0, y = 0;
-};
-
-double orient(const Point2& a, const Point2& b, const Point2& c) {
-  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-}
-
-double shape_quality(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const double twice_area = OpenMesh::cross(b - a, c - a).norm();
-  const double squares = (b - a).sqrnorm() + (c - b).sqrnorm() + (a - c).sqrnorm();
-  return squares > 0 ? 2 * std::sqrt(3.0) * twice_area / squares : 0;
-}
 
 class Mender {
  public:
@@ -44,7 +24,7 @@ class Mender {
         alive_(soup.triangles.size(), 1), origins_(soup.triangles.size()) {
     for (std::size_t t = 0; t < origins_.size(); ++t) origins_[t] = {static_cast<int>(t)};
     for (const std::size_t t : cut_triangles) index(t);
-    for (const auto& [a, b] : patch_edges) edges_.insert(undirected_key(a, b));
+    for (const auto& [a, b] : patch_edges) edges_.insert(undirected_edge_key(a, b));
   }
 
   // The crossings of one step that stay on the seam.
@@ -116,12 +96,12 @@ class Mender {
       }
     if (!has_new) return;
     for (int e = 0; e < 3; ++e)
-      edges_.insert(undirected_key(tri[static_cast<std::size_t>(e)],
-                                   tri[static_cast<std::size_t>((e + 1) % 3)]));
+      edges_.insert(undirected_edge_key(tri[static_cast<std::size_t>(e)],
+                                        tri[static_cast<std::size_t>((e + 1) % 3)]));
   }
 
   bool edge_exists(int a, int b, const std::unordered_set<std::uint64_t>& stale) const {
-    const std::uint64_t key = undirected_key(a, b);
+    const std::uint64_t key = undirected_edge_key(a, b);
     if (stale.count(key)) return false;
     if (edges_.count(key)) return true;
     if (a < first_new_ && b < first_new_ && a < static_cast<int>(target_.n_vertices()) &&
@@ -151,16 +131,16 @@ class Mender {
     for (const int t : triangles) {
       const Triangle& tri = soup_.triangles[static_cast<std::size_t>(t)];
       for (int e = 0; e < 3; ++e)
-        directed.insert(directed_key(tri[static_cast<std::size_t>(e)],
-                                     tri[static_cast<std::size_t>((e + 1) % 3)]));
+        directed.insert(directed_edge_key(tri[static_cast<std::size_t>(e)],
+                                          tri[static_cast<std::size_t>((e + 1) % 3)]));
     }
     std::unordered_map<int, int> next;
     for (const int t : triangles) {
       const Triangle& tri = soup_.triangles[static_cast<std::size_t>(t)];
       for (int e = 0; e < 3; ++e) {
         const int a = tri[static_cast<std::size_t>(e)], b = tri[static_cast<std::size_t>((e + 1) % 3)];
-        if (directed.count(directed_key(b, a))) {
-          stale.insert(undirected_key(a, b));
+        if (directed.count(directed_edge_key(b, a))) {
+          stale.insert(undirected_edge_key(a, b));
           continue;
         }
         if (!next.emplace(a, b).second) return std::nullopt;  // two boundary edges leave a
@@ -215,8 +195,8 @@ class Mender {
       origins_.push_back(origins);
       index(soup_.triangles.size() - 1);
       for (int e = 0; e < 3; ++e)
-        edges_.insert(undirected_key(tri[static_cast<std::size_t>(e)],
-                                     tri[static_cast<std::size_t>((e + 1) % 3)]));
+        edges_.insert(undirected_edge_key(tri[static_cast<std::size_t>(e)],
+                                          tri[static_cast<std::size_t>((e + 1) % 3)]));
     }
     return true;
   }
@@ -288,9 +268,9 @@ class Mender {
   // Ear clipping of the polygon projected along the star's mean normal; every new diagonal must
   // be a new edge of the mesh. Nothing when the projection is not counterclockwise or no valid
   // ear is left.
-  std::optional<std::vector<Triangle>> triangulate(std::vector<int> polygon,
-                                                   const std::vector<int>& star,
-                                                   const std::unordered_set<std::uint64_t>& stale) const {
+  std::optional<std::vector<Triangle>> triangulate(
+      const std::vector<int>& polygon, const std::vector<int>& star,
+      const std::unordered_set<std::uint64_t>& stale) const {
     Vec3 normal(0, 0, 0);
     for (const int t : star) {
       const Triangle& tri = soup_.triangles[static_cast<std::size_t>(t)];
@@ -303,50 +283,32 @@ class Mender {
     const Vec3 seed = std::abs(normal[0]) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
     const Vec3 e1 = OpenMesh::cross(normal, seed).normalized();
     const Vec3 e2 = OpenMesh::cross(normal, e1);
-    const auto flat = [&](int v) {
+    // The polygon's corners k = 0..n-1 in the plane; ear_clip works on these local indices.
+    std::vector<PolygonPoint> flat;
+    for (const int v : polygon) {
       const Vec3& p = point(v);
-      return Point2{OpenMesh::dot(p, e1), OpenMesh::dot(p, e2)};
-    };
+      flat.push_back(PolygonPoint{OpenMesh::dot(p, e1), OpenMesh::dot(p, e2), p});
+    }
     double area = 0;
-    for (std::size_t k = 0; k < polygon.size(); ++k) {
-      const Point2 p = flat(polygon[k]), q = flat(polygon[(k + 1) % polygon.size()]);
+    for (std::size_t k = 0; k < flat.size(); ++k) {
+      const PolygonPoint& p = flat[k];
+      const PolygonPoint& q = flat[(k + 1) % flat.size()];
       area += p.x * q.y - p.y * q.x;
     }
     if (!(area > 0)) return std::nullopt;
-    const double tolerance = 1e-12 * area;
-    std::vector<Triangle> triangles;
-    while (polygon.size() > 3) {
-      const std::size_t n = polygon.size();
-      std::size_t best = n;
-      double best_quality = -1;
-      for (std::size_t i = 0; i < n; ++i) {
-        const int ia = polygon[(i + n - 1) % n], ib = polygon[i], ic = polygon[(i + 1) % n];
-        const Point2 pa = flat(ia), pb = flat(ib), pc = flat(ic);
-        if (orient(pa, pb, pc) <= tolerance) continue;
-        bool empty = true;
-        for (std::size_t k = 0; k < n && empty; ++k) {
-          if (k == i || k == (i + 1) % n || k == (i + n - 1) % n) continue;
-          const Point2 p = flat(polygon[k]);
-          empty = !(orient(pa, pb, p) >= -tolerance && orient(pb, pc, p) >= -tolerance &&
-                    orient(pc, pa, p) >= -tolerance);
-        }
-        if (!empty || edge_exists(ia, ic, stale)) continue;
-        const double quality =
-            shape_quality(point(ia),
-                          point(ib),
-                          point(ic));
-        if (quality > best_quality) {
-          best_quality = quality;
-          best = i;
-        }
-      }
-      if (best == n) return std::nullopt;
-      triangles.push_back({polygon[(best + n - 1) % n], polygon[best], polygon[(best + 1) % n]});
-      polygon.erase(polygon.begin() + static_cast<std::ptrdiff_t>(best));
-    }
-    if (orient(flat(polygon[0]), flat(polygon[1]), flat(polygon[2])) <= tolerance)
-      return std::nullopt;
-    triangles.push_back({polygon[0], polygon[1], polygon[2]});
+    EarClipOptions clip;
+    clip.tolerance = 1e-12 * area;
+    clip.no_ear = NoEar::give_up;
+    clip.may_join = [&](int a, int c) {
+      return !edge_exists(polygon[static_cast<std::size_t>(a)],
+                          polygon[static_cast<std::size_t>(c)], stale);
+    };
+    std::vector<int> local(polygon.size());
+    for (std::size_t k = 0; k < local.size(); ++k) local[k] = static_cast<int>(k);
+    auto triangles = ear_clip(std::move(local), flat, clip);
+    if (!triangles) return std::nullopt;
+    for (Triangle& t : *triangles)
+      for (int& v : t) v = polygon[static_cast<std::size_t>(v)];
     return triangles;
   }
 

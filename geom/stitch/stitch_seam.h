@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "geom/mesh/mesh.h"
-#include "geom/mesh/validate.h"
+#include "geom/mesh/triangle_soup.h"
 
 namespace fishbone::geom::seam {
 

@@ -242,7 +242,7 @@ TEST_CASE("ribs: a plane through a ring of vertices gives exactly the ring (0 co
     crossed_faces += crossed == 2;
   }
   CHECK(crossed_faces == 2 * n);  // the strip below the ring: the ring itself counts positive
-  const Rib rib = trace_rib(mesh, plane, Vec3(0, 0, 0.5), Vec3(0, 0, 0), FaceHandle(0), 10);
+  const Rib rib = trace_rib(mesh, {plane, Vec3(0, 0, 0.5), Vec3(0, 0, 0), FaceHandle(0), 10});
   check_rib_invariants(mesh, rib);
   CHECK(rib.closed);
   REQUIRE(rib.points.size() == static_cast<std::size_t>(n) + 1);
@@ -265,7 +265,7 @@ TEST_CASE("ribs: a plane through vertices of a flat grid crosses each face twice
     for (const EdgeHandle edge : mesh.fe_range(face)) crossed += is_crossed(mesh, plane, edge);
     CHECK((crossed == 0 || crossed == 2));
   }
-  const Rib rib = trace_rib(mesh, plane, Vec3(1.0, 0.3, 0.2), Vec3(0, 1, 0), FaceHandle(0), 5);
+  const Rib rib = trace_rib(mesh, {plane, Vec3(1.0, 0.3, 0.2), Vec3(0, 1, 0), FaceHandle(0), 5});
   check_rib_invariants(mesh, rib);
   CHECK_FALSE(rib.closed);
   CHECK(rib.start == RibEnd::boundary);
@@ -283,8 +283,8 @@ TEST_CASE("ribs: a plane through vertices of a flat grid crosses each face twice
     for (const EdgeHandle edge : mesh.fe_range(face)) crossed += is_crossed(mesh, diagonal, edge);
     CHECK((crossed == 0 || crossed == 2));
   }
-  check_rib_invariants(mesh, trace_rib(mesh, diagonal, Vec3(1.0, 0.5, 0), Vec3(0, 0, 0),
-                                       FaceHandle(5), 5));
+  check_rib_invariants(
+      mesh, trace_rib(mesh, {diagonal, Vec3(1.0, 0.5, 0), Vec3(0, 0, 0), FaceHandle(5), 5}));
 }
 
 TEST_CASE("ribs: a crease cut orthogonally gives an open rib of two straight legs") {
@@ -346,8 +346,8 @@ TEST_CASE("ribs: negative u lies on the same side of the backbone on every rib")
 
 TEST_CASE("ribs: rib helpers (position, tangent, nearest u, range)") {
   const Mesh mesh = make_crease(20, 10, -1, 1, 1, 90);
-  const Rib rib = trace_rib(mesh, make_plane(Vec3(0.01, 0, 0), Vec3(1, 0, 0)), Vec3(0.01, 0, 0.1),
-                            Vec3(0, 0, 0), FaceHandle(0), 0.5);
+  const Rib rib = trace_rib(mesh, {make_plane(Vec3(0.01, 0, 0), Vec3(1, 0, 0)), Vec3(0.01, 0, 0.1),
+                                   Vec3(0, 0, 0), FaceHandle(0), 0.5});
   CHECK(rib.contains(0.4));
   CHECK_FALSE(rib.contains(rib.u_max() + 0.1));
   CHECK_THROWS_AS(rib.position_at(rib.u_max() + 0.1), std::out_of_range);
@@ -456,11 +456,11 @@ TEST_CASE("ribs: invalid arguments") {
   CHECK_THROWS_AS(cut(mesh, backbone, {StationSpec::by_count(5), 0.8, FaceHandle(100000)}),
                   std::invalid_argument);
   const Plane plane = make_plane(Vec3(0, 0, 0), Vec3(1, 0, 0));
-  CHECK_THROWS_AS(trace_rib(mesh, plane, Vec3(0, 0, 0), Vec3(0, 0, 0), FaceHandle(), 1),
+  CHECK_THROWS_AS(trace_rib(mesh, {plane, Vec3(0, 0, 0), Vec3(0, 0, 0), FaceHandle(), 1}),
                   std::invalid_argument);
   CHECK_THROWS_AS(make_plane(Vec3(0, 0, 0), Vec3(0, 0, 0)), std::invalid_argument);
   // Far from the seed and with no index: an error, not a global search.
-  CHECK_THROWS_AS(trace_rib(mesh, plane, Vec3(0, 0, 5), Vec3(0, 0, 0), FaceHandle(0), 1),
+  CHECK_THROWS_AS(trace_rib(mesh, {plane, Vec3(0, 0, 5), Vec3(0, 0, 0), FaceHandle(0), 1}),
                   GeometryError);
 }
 
@@ -485,8 +485,8 @@ TEST_CASE("ribs: property: rib points lie on the mesh and on the plane (random s
       for (int k = 0; k < 10; ++k) {
         const Vec3 station(uniform(engine, -0.7, 0.7), uniform(engine, -0.2, 0.2), 0.05);
         const Vec3 normal(1, uniform(engine, -0.5, 0.5), uniform(engine, -0.5, 0.5));
-        const Rib rib = trace_rib(crease_mesh, index, make_plane(station, normal), station,
-                                  Vec3(0, 0, 0), FaceHandle(), 0.6);
+        const Rib rib = trace_rib(crease_mesh, {make_plane(station, normal), station, Vec3(0, 0, 0),
+                                                FaceHandle(), 0.6, &index});
         check_rib_invariants(crease_mesh, rib, 0.6);
       }
     }
@@ -589,7 +589,8 @@ TEST_CASE("ribs: planes within rounding of a ring of vertices, far from the orig
             seed = f;
             break;
           }
-        const Rib rib = trace_rib(mesh, make_plane(station, Vec3(0, 0, 1)), station, Vec3(0, 0, 0), seed, 4);
+        const Rib rib =
+            trace_rib(mesh, {make_plane(station, Vec3(0, 0, 1)), station, Vec3(0, 0, 0), seed, 4});
         ++ribs;
         CHECK(rib.closed);
         for (std::size_t k = 0; k + 1 < rib.points.size(); ++k) {
@@ -612,8 +613,8 @@ TEST_CASE("ribs: a u off a rib point by rounding is that rib point") {
   // point a few ulps beside it lies on the edge without being on it; the stitch cut a zero-area
   // sliver there).
   const Mesh mesh = make_cylinder(24, 8, 1.5, -1, 1, 3);
-  const Rib rib = trace_rib(mesh, make_plane(Vec3(1.5, 0, 0.1), Vec3(0, 0.2, 1)), Vec3(1.5, 0, 0.1),
-                            Vec3(0, 0, 0), FaceHandle(0), 5);
+  const Rib rib = trace_rib(mesh, {make_plane(Vec3(1.5, 0, 0.1), Vec3(0, 0.2, 1)),
+                                   Vec3(1.5, 0, 0.1), Vec3(0, 0, 0), FaceHandle(0), 5});
   for (std::size_t k = 1; k + 1 < rib.points.size(); ++k) {
     const double u = rib.points[k].u;
     for (const double v : {std::nextafter(u, -1e9), std::nextafter(u, 1e9)}) {

@@ -519,10 +519,14 @@ struct Wording {
   const char* advice;                    // what to change
 };
 
-Rib trace_one(const Mesh& mesh, const Plane& plane, const Vec3& station, const Vec3& hint,
-              FaceHandle start, SeedSource local_source, double reach, GlobalSearch& global,
-              const Wording& wording) {
-  const auto seed = find_seed(mesh, plane, station, reach, start, local_source, global);
+// The request's rib; `local_source` says where its seed came from, `global` is the search to
+// fall back on (its locator, not request.locator, is used).
+Rib trace_one(const Mesh& mesh, const RibTrace& request, SeedSource local_source,
+              GlobalSearch& global, const Wording& wording) {
+  const Plane& plane = request.plane;
+  const Vec3& station = request.station;
+  const double reach = request.reach;
+  const auto seed = find_seed(mesh, plane, station, reach, request.seed, local_source, global);
   if (!seed) {
     std::string nearest;
     if (global.available()) {
@@ -538,7 +542,8 @@ Rib trace_one(const Mesh& mesh, const Plane& plane, const Vec3& station, const V
         wording.subject(), reach, nearest, wording.advice));
   }
   Tracer tracer(mesh, plane, station);
-  auto rib = make_rib(mesh, plane, station, hint, reach, tracer.run(seed->face, reach), seed->stats);
+  auto rib = make_rib(mesh, plane, station, request.u_direction_hint, reach,
+                      tracer.run(seed->face, reach), seed->stats);
   if (!rib)
     throw GeometryError(fmt::format(
         "{}: the cutting plane only touches the surface at {} (the rib has zero length); move "
@@ -571,8 +576,11 @@ Ribs cut_with(const Mesh& mesh, GlobalSearch& global, const Backbone& backbone,
   ribs.ribs.reserve(ribs.stations.size());
   for (std::size_t i = 0; i < ribs.stations.size(); ++i) {
     const Station& station = ribs.stations[i];
-    const Plane plane = make_plane(station.position, station.tangent);
-    const FaceHandle start = i == 0 ? options.seed : ribs.ribs.back().origin_face();
+    RibTrace request;
+    request.plane = make_plane(station.position, station.tangent);
+    request.station = station.position;
+    request.seed = i == 0 ? options.seed : ribs.ribs.back().origin_face();
+    request.reach = options.reach;
     const SeedSource source = i == 0 ? SeedSource::hint : SeedSource::previous_rib;
     const Wording wording{[&] {
                             return fmt::format("station {} (t = {:.4g}, at {})", i, station.t,
@@ -580,26 +588,28 @@ Ribs cut_with(const Mesh& mesh, GlobalSearch& global, const Backbone& backbone,
                           },
                           "the backbone may be too far from the surface: move it closer or "
                           "increase reach"};
-    ribs.ribs.push_back(trace_one(mesh, plane, station.position, Vec3(0, 0, 0), start, source,
-                                  options.reach, global, wording));
+    ribs.ribs.push_back(trace_one(mesh, request, source, global, wording));
   }
   return ribs;
 }
 
-Rib trace_with(const Mesh& mesh, GlobalSearch& global, const Plane& plane, const Vec3& station,
-               const Vec3& hint, FaceHandle seed, double reach) {
+}  // namespace
+
+Rib trace_rib(const Mesh& mesh, const RibTrace& request) {
   if (mesh.n_faces() == 0)
     throw GeometryError("rib: the mesh has no faces; ribs need a surface to cut");
-  check_reach(reach);
-  check_face(mesh, seed, "rib: seed");
-  const Plane unit = make_plane(plane.point, plane.normal);
-  const Wording wording{[&] { return fmt::format("rib at {}", format_point(station)); },
+  check_reach(request.reach);
+  check_face(mesh, request.seed, "rib: seed");
+  if (request.locator == nullptr && !request.seed.is_valid())
+    throw std::invalid_argument("rib: needs a seed face (or a face locator)");
+  RibTrace unit = request;
+  unit.plane = make_plane(request.plane.point, request.plane.normal);
+  const Wording wording{[&] { return fmt::format("rib at {}", format_point(request.station)); },
                         "the station may be too far from the surface: move it closer or "
                         "increase reach"};
-  return trace_one(mesh, unit, station, hint, seed, SeedSource::hint, reach, global, wording);
+  GlobalSearch global(mesh, request.locator, false);
+  return trace_one(mesh, unit, SeedSource::hint, global, wording);
 }
-
-}  // namespace
 
 Ribs cut(const Mesh& mesh, const Backbone& backbone, const CutOptions& options) {
   GlobalSearch global(mesh, nullptr, true);
@@ -610,19 +620,6 @@ Ribs cut(const Mesh& mesh, const FaceLocator& locator, const Backbone& backbone,
          const CutOptions& options) {
   GlobalSearch global(mesh, &locator, false);
   return cut_with(mesh, global, backbone, options);
-}
-
-Rib trace_rib(const Mesh& mesh, const Plane& plane, const Vec3& station,
-              const Vec3& u_direction_hint, FaceHandle seed, double reach) {
-  if (!seed.is_valid()) throw std::invalid_argument("rib: needs a seed face (or a face locator)");
-  GlobalSearch none(mesh, nullptr, false);
-  return trace_with(mesh, none, plane, station, u_direction_hint, seed, reach);
-}
-
-Rib trace_rib(const Mesh& mesh, const FaceLocator& locator, const Plane& plane,
-              const Vec3& station, const Vec3& u_direction_hint, FaceHandle seed, double reach) {
-  GlobalSearch global(mesh, &locator, false);
-  return trace_with(mesh, global, plane, station, u_direction_hint, seed, reach);
 }
 
 // ---------------------------------------------------------------------------------------------

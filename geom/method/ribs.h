@@ -144,16 +144,22 @@ Ribs cut(const Mesh& mesh, const Backbone& backbone, const CutOptions& options);
 Ribs cut(const Mesh& mesh, const FaceLocator& locator, const Backbone& backbone,
          const CutOptions& options);
 
-// One rib in an arbitrary plane (re-cuts: untangle's tilted planes, snapping): traced from the
-// crossing nearest `station` found by the local search from `seed` (see Seeding), oriented by
-// `u_direction_hint` (zero vector: plane.normal x N at the origin), out to `reach`. The plane's
-// normal need not be unit. Throws GeometryError when no crossing lies within `reach` of the
-// station near the seed; std::invalid_argument for reach <= 0, an invalid seed or plane.
-Rib trace_rib(const Mesh& mesh, const Plane& plane, const Vec3& station,
-              const Vec3& u_direction_hint, FaceHandle seed, double reach);
-// The same, falling back to `locator` when the local search finds nothing; `seed` may then be
-// invalid (FaceHandle()) to start from the index directly.
-Rib trace_rib(const Mesh& mesh, const FaceLocator& locator, const Plane& plane,
-              const Vec3& station, const Vec3& u_direction_hint, FaceHandle seed, double reach);
+// One rib in an arbitrary plane (re-cuts: untangle's tilted planes, snapping, the stitch's end
+// ribs on another target).
+struct RibTrace {
+  Plane plane;                     // its normal need not be unit
+  Vec3 station{0, 0, 0};           // the rib is traced from the crossing nearest the station
+  Vec3 u_direction_hint{0, 0, 0};  // orients the rib; zero: plane.normal x N at the origin
+  FaceHandle seed;                 // where the local search starts (see Seeding)
+  double reach = 0;                // how far the rib extends (arc length), > 0
+  // Where the local search finds nothing: the global search in this index (`seed` may then be
+  // invalid, FaceHandle(), to start from the index directly); null: no global search.
+  const FaceLocator* locator = nullptr;
+};
+
+// The rib the request describes. Throws GeometryError when no crossing lies within `reach` of
+// the station near the seed (or, with a locator, anywhere); std::invalid_argument for reach <=
+// 0, an invalid seed (no seed without a locator) or plane.
+Rib trace_rib(const Mesh& mesh, const RibTrace& request);
 
 }  // namespace fishbone::geom

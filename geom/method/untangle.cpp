@@ -108,7 +108,7 @@ Rib recut(const Mesh& mesh, const Ribs& ribs, std::size_t i, const Vec3& low, co
     // oriented like the old one, so the side of negative u is kept. (A chord hint such as
     // high - low would be compared with the origin segment alone, which on a noisy rib can be
     // nearly perpendicular to the chord.)
-    return trace_rib(mesh, plane, old.station, Vec3(0, 0, 0), old.origin_face(), ribs.reach);
+    return trace_rib(mesh, {plane, old.station, Vec3(0, 0, 0), old.origin_face(), ribs.reach});
   } catch (const GeometryError& error) {
     throw GeometryError(fmt::format("untangle: rib {}: {}", i, error.what()));
   }

@@ -729,6 +729,7 @@ class Cutter {
     points.reserve(own + new_points_.size() + options_.extra_points);
     if (options_.list_untouched)
       for (const VertexHandle v : mesh_.all_vertices()) points.push_back(mesh_.point(v));
+    result.first_new_point = points.size();
     points.insert(points.end(), new_points_.begin(), new_points_.end());
     // Sub-triangles grouped by their parent face, in creation order.
     std::vector<std::size_t> first_sub(work_.size() + 1, 0);

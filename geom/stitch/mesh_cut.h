@@ -84,7 +84,10 @@ struct RegionCut {
   // loops touch (replaced by its pieces outside), in index order.
   std::vector<FaceHandle> replaced_faces;
   std::size_t snapped_points = 0;  // loop points moved onto an edge or a vertex by the snap
-
+  // Where the new vertices start in outside.points: new vertex mesh.n_vertices() + k is
+  // outside.points[first_new_point + k] (first_new_point is n_vertices() when the untouched
+  // points are listed, else 0).
+  std::size_t first_new_point = 0;
 };
 
 // Throws GeometryError, in geometric terms, when: two loop points are not in a common face ("the

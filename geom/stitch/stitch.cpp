@@ -138,8 +138,8 @@ Rib retrace_end_rib(const Mesh& target, const FaceLocator& locator, const Grid& 
                     std::size_t i) {
   const Rib& source = i == 0 ? grid.first_rib : grid.last_rib;
   try {
-    return trace_rib(target, locator, grid.planes[i], grid.stations[i], source.tangent_at(0),
-                     FaceHandle(), grid.reach);
+    return trace_rib(target, {grid.planes[i], grid.stations[i], source.tangent_at(0), FaceHandle(),
+                              grid.reach, &locator});
   } catch (const GeometryError& error) {
     throw GeometryError(fmt::format(
         "the target mesh does not contain the region: {} (rib {}) cannot be re-traced on it: {}",
@@ -392,9 +392,7 @@ void mend_seam(const Mesh& target, RegionCut& cut, const std::vector<Triangle>& 
   for (const Triangle& t : patch)
     for (int e = 0; e < 3; ++e)
       patch_edges.emplace_back(t[static_cast<std::size_t>(e)], t[static_cast<std::size_t>((e + 1) % 3)]);
-  const int first_new = static_cast<int>(target.n_vertices());
-  const auto remaining = seam::remove_crossings(cut.outside, cut.cut_triangles, first_new, target,
-                                                cut.replaced_faces, welded.steps, patch_edges);
+  const auto remaining = seam::remove_crossings(target, cut, welded.steps, patch_edges);
   for (std::size_t k = 0; k < welded.steps.size(); ++k)
     welded.crossings[{welded.steps[k].from, welded.steps[k].to}] = remaining[k];
 }
@@ -520,12 +518,7 @@ StitchResult stitch(const Mesh& target, const Grid& grid, const StitchOptions& o
   // Laid out while built: one pass of the edit's planning, not two.
   plan.layout = internal([&] { return replace_faces(target, plan.edit, result.mesh); });
   result.patch_faces = plan.patch_faces();
-  result.removed_faces = std::move(plan.removed_faces);
-  result.same_mesh = plan.same_mesh;
-  result.boundary_crossings = plan.boundary_crossings;
-  result.fanned_crossings = plan.fanned_crossings;
-  result.snapped_points = plan.snapped_points;
-  result.max_projection_distance = plan.max_projection_distance;
+  static_cast<StitchReport&>(result) = std::move(static_cast<StitchReport&>(plan));
   return result;
 }
 

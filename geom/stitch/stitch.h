@@ -109,9 +109,8 @@ class StitchMemo {
   std::size_t cut_hits_ = 0, layout_hits_ = 0;
 };
 
-struct StitchResult {
-  Mesh mesh;
-  std::vector<FaceHandle> patch_faces;    // faces of `mesh` made from the patch (fans included)
+// What a stitch found: one record, in its plan and in its result alike.
+struct StitchReport {
   std::vector<FaceHandle> removed_faces;  // faces of the target inside the patch boundary,
                                           // wholly or in part ("the same region before")
   bool same_mesh = false;                 // the target is the mesh the grid was sampled from
@@ -121,22 +120,21 @@ struct StitchResult {
   double max_projection_distance = 0;     // another target: the farthest boundary sample
 };
 
+struct StitchResult : StitchReport {
+  Mesh mesh;
+  std::vector<FaceHandle> patch_faces;  // faces of `mesh` made from the patch (fans included)
+};
+
 // A stitch worked out but not built: the edit that turns the target into the result
 // (geom/stitch/mesh_edit.h), checked (plan_replace_faces), and where the result's elements will be.
 // build_stitch makes the result from it; the patch's faces and noise are known without it
 // (new_faces_neighbourhood(target, edit, layout, patch_from)). Planning costs O(region) (plus
 // identify(target) unless options.target_identity is given), building adds the copy (O(n)).
-struct StitchPlan {
+struct StitchPlan : StitchReport {
   FaceReplacement edit;  // removed: the faces inside the boundary and the cut ones; new: the cut
                          // pieces, then from patch_from on the patch's triangles (fans included)
   std::size_t patch_from = 0;
-  ReplacedMesh layout;                    // of the edit
-  std::vector<FaceHandle> removed_faces;  // as StitchResult::removed_faces
-  bool same_mesh = false;
-  std::size_t boundary_crossings = 0;
-  std::size_t fanned_crossings = 0;
-  std::size_t snapped_points = 0;
-  double max_projection_distance = 0;
+  ReplacedMesh layout;                          // of the edit
   std::vector<FaceHandle> patch_faces() const;  // the result's faces made from the patch
 };
 

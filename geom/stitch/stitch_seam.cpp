@@ -17,13 +17,16 @@ namespace {
 
 class Mender {
  public:
-  Mender(IndexedTriangles& soup, const std::vector<std::size_t>& cut_triangles, int first_new,
-         const Mesh& target, const std::vector<FaceHandle>& replaced,
-         const std::vector<std::pair<int, int>>& patch_edges)
-      : soup_(soup), first_new_(first_new), target_(target), replaced_(replaced),
-        alive_(soup.triangles.size(), 1), origins_(soup.triangles.size()) {
+  Mender(const Mesh& target, RegionCut& cut, const std::vector<std::pair<int, int>>& patch_edges)
+      : soup_(cut.outside),
+        first_new_(static_cast<int>(target.n_vertices())),
+        first_new_point_(cut.first_new_point),
+        target_(target),
+        replaced_(cut.replaced_faces),
+        alive_(soup_.triangles.size(), 1),
+        origins_(soup_.triangles.size()) {
     for (std::size_t t = 0; t < origins_.size(); ++t) origins_[t] = {static_cast<int>(t)};
-    for (const std::size_t t : cut_triangles) index(t);
+    for (const std::size_t t : cut.cut_triangles) index(t);
     for (const auto& [a, b] : patch_edges) edges_.insert(undirected_edge_key(a, b));
   }
 
@@ -81,8 +84,9 @@ class Mender {
  private:
   // A vertex's position: the target's own below first_new, else a new point of the soup.
   const Vec3& point(int v) const {
-    return v < first_new_ ? target_.point(VertexHandle(v))
-                          : soup_.points[static_cast<std::size_t>(v - first_new_)];
+    return v < first_new_
+               ? target_.point(VertexHandle(v))
+               : soup_.points[first_new_point_ + static_cast<std::size_t>(v - first_new_)];
   }
 
   // Records triangle t in the stars of its new vertices and its edges among the known edges.
@@ -314,6 +318,7 @@ class Mender {
 
   IndexedTriangles& soup_;
   int first_new_;
+  std::size_t first_new_point_;  // where vertex first_new_ is in soup_.points
   const Mesh& target_;
   const std::vector<FaceHandle>& replaced_;  // ascending
   std::vector<char> alive_;
@@ -324,13 +329,10 @@ class Mender {
 
 }  // namespace
 
-std::vector<std::vector<int>> remove_crossings(IndexedTriangles& soup,
-                                               const std::vector<std::size_t>& cut_triangles,
-                                               int first_new_vertex, const Mesh& target,
-                                               const std::vector<FaceHandle>& replaced_faces,
-                                               const std::vector<SeamStep>& steps,
-                                               const std::vector<std::pair<int, int>>& patch_edges) {
-  Mender mender(soup, cut_triangles, first_new_vertex, target, replaced_faces, patch_edges);
+std::vector<std::vector<int>> remove_crossings(
+    const Mesh& target, RegionCut& cut, const std::vector<SeamStep>& steps,
+    const std::vector<std::pair<int, int>>& patch_edges) {
+  Mender mender(target, cut, patch_edges);
   std::vector<std::vector<int>> remaining;
   remaining.reserve(steps.size());
   for (const SeamStep& step : steps) remaining.push_back(mender.mend(step));

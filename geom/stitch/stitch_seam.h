@@ -11,10 +11,11 @@
 // a target vertex inside, does not project to a simple polygon, or a new edge would duplicate an
 // existing one), the crossings stay and the patch is fanned at them, as DESIGN.md says.
 
+#include <utility>
 #include <vector>
 
 #include "geom/mesh/mesh.h"
-#include "geom/mesh/triangle_soup.h"
+#include "geom/stitch/mesh_cut.h"
 
 namespace fishbone::geom::seam {
 
@@ -23,23 +24,19 @@ struct SeamStep {
   std::vector<int> crossings;  // vertices between them on the hole's boundary, in order
 };
 
-// Rewrites `soup` (the cut target's pieces around the hole, in the orientation of the target;
-// vertices below `first_new_vertex` are the target's, vertex first_new_vertex + k is
-// soup.points[k]) so that, where it is safe, the crossings of each step are no longer used; returns per step the
-// crossings that remain on the seam (the patch must be fanned at those). `cut_triangles`: the
-// indices of the triangles that use new vertices (the cut pieces). `first_new_vertex`:
-// vertices below it are the target's own (they are never removed); `target` answers whether two
-// of them share an edge; `replaced_faces` (ascending) are the target's faces that are not in
-// the result as they were (geom/stitch/mesh_cut.h, RegionCut); `patch_edges` are the patch's edges (as
-// vertex pairs, either order).
+// Rewrites `cut` (target cut by cut_region, geom/stitch/mesh_cut.h; its triangles in the
+// orientation of the target) so that, where it is safe, the crossings of each step are no
+// longer used; returns per step the crossings that remain on the seam (the patch must be fanned
+// at those). Only cut.outside's triangles change (replaced pieces are dropped, new ones
+// appended; cut.cut_triangles no longer indexes them); points a caller appended to
+// cut.outside.points after the cut's own (vertex ids continuing the new vertices') may be used
+// by the triangles around the seam. Vertices below target.n_vertices() are the target's own
+// (never removed; `target` answers whether two of them share an edge); `patch_edges` are the
+// patch's edges (as vertex pairs, either order): a new diagonal may not duplicate one.
 // Where the crossings' star lies between the seam and an edge joining the step's two ends (a
 // crossing just beside a seam vertex leaves a sliver there), the star is dropped and the seam is
 // that edge, when a face beyond it holds it.
-std::vector<std::vector<int>> remove_crossings(IndexedTriangles& soup,
-                                               const std::vector<std::size_t>& cut_triangles,
-                                               int first_new_vertex,
-                                               const Mesh& target,
-                                               const std::vector<FaceHandle>& replaced_faces,
+std::vector<std::vector<int>> remove_crossings(const Mesh& target, RegionCut& cut,
                                                const std::vector<SeamStep>& steps,
                                                const std::vector<std::pair<int, int>>& patch_edges);
 

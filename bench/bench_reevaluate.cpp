@@ -14,8 +14,8 @@
 //   bench_reevaluate [faces = 1000000] [ribs = 60] [samples = 17]
 //
 // Prints wall and CPU time of the runs, their ratio, per binding what each run evaluated
-// (everything else comes from the cache), and how often the stitch reused its cut. Asserts
-// nothing.
+// (everything else comes from the cache), and how often the call memo was hit (the stitch's cut
+// and layout of an unchanged boundary among them). Asserts nothing.
 
 #include <sys/resource.h>
 
@@ -147,10 +147,9 @@ bool pass(const char* title, const std::string& text, fishbone::lang::EffectHost
                 100 * again.wall_ms / first.wall_ms, 100 * again.user_ms / first.user_ms,
                 goal ? "; goal <= 5%" : " (the effects format the whole mesh each run)");
   }
-  const auto part = interpreter.evaluate("part", diagnostics);
-  if (const auto mesh = part ? part->as<stdlib::MeshObject>() : nullptr)
-    std::printf("  stitches into `part` that reused the cut: %zu, the edit's layout: %zu\n",
-                mesh->stitch_memo().cut_hits(), mesh->stitch_memo().layout_hits());
+  // The stitch's cut and layout of an unchanged boundary are among the memo's hits.
+  std::printf("  calls and steps reused from the call memo: %zu (%zu remembered)\n",
+              interpreter.call_memo().hits(), interpreter.call_memo().size());
   return true;
 }
 

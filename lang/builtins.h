@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "lang/errors.h"
+#include "lang/fingerprint.h"
 #include "lang/source.h"
 #include "lang/types.h"
 #include "lang/value.h"
@@ -175,6 +176,15 @@ class CallContext {
   virtual void add_input_stamp(std::string stamp) = 0;
   // A warning at the call, reported with the run's diagnostics (never printed by the builtin).
   virtual void warn(std::string message) = 0;
+
+  // The interpreter's call memo (lang/call_memo.h), for a builtin made of pure steps that are
+  // worth reusing on their own (the stitch: the cut of an unchanged boundary, then the build).
+  // The fingerprint the memo knows `value` by, if any (an argument's, to key a step on).
+  virtual std::optional<Fingerprint> fingerprint(const Value& value) const = 0;
+  // The value of the pure step whose inputs `key` fingerprints (the builtin hashes into it
+  // everything the step reads): the memo's for `key` if it has one, else compute()'s,
+  // remembered when it holds an object.
+  virtual Value memoized(const Fingerprint& key, const std::function<Value()>& compute) = 0;
 };
 
 // The builtins and constants of one library, in registration order.

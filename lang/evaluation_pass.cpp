@@ -41,11 +41,13 @@ EvaluationPass::EvaluationPass(const Program& program, EvaluationCache& cache, S
       settings_(settings),
       records_(records),
       diagnostics_(diagnostics),
-      evaluator_(program, *this, settings.limits),
+      evaluator_(program, *this, settings.limits, settings.memo),
       states_(program.definitions().size(), State::pending),
       values_(program.definitions().size()),
       fingerprints_(program.definitions().size()),
-      reaches_(program.definitions().size()) {}
+      reaches_(program.definitions().size()) {
+  if (settings_.memo != nullptr) settings_.memo->begin(settings_.generation);
+}
 
 const Value& EvaluationPass::value_of(std::size_t definition) const {
   if (!values_[definition]) {
@@ -189,6 +191,8 @@ std::optional<std::pair<Value, Fingerprint>> EvaluationPass::compute(const ExprP
                                                                      const std::string& label) {
   if (const auto cached = cache_.find(key); cached != cache_.end()) {
     cached->second.last_used = settings_.generation;
+    // The calls that made it stay remembered while it is used.
+    if (settings_.memo != nullptr) settings_.memo->touch(cached->second.value);
     records_.push_back({label, EvaluationRecord::Outcome::cached, {}});
     return std::pair{cached->second.value, cached->second.fingerprint};
   }

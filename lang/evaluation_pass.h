@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "lang/cache.h"
+#include "lang/call_memo.h"
 #include "lang/diagnostics.h"
 #include "lang/evaluator.h"
 #include "lang/program.h"
@@ -23,6 +24,7 @@ class EvaluationPass : public TopLevel {
     EvaluationLimits limits;
     std::uint64_t generation = 0;            // marks the cache entries this pass uses
     std::uint64_t* volatile_runs = nullptr;  // counts evaluations whose inputs had no stamp
+    CallMemo* memo = nullptr;                // of pure builtin calls (lang/call_memo.h)
   };
 
   EvaluationPass(const Program& program, EvaluationCache& cache, Settings settings,

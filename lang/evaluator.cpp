@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "lang/call_binding.h"
+#include "lang/call_memo.h"
 #include "lang/operators.h"
 #include "lang/suggest.h"
 
@@ -96,10 +97,11 @@ std::vector<CallArgument> call_arguments(const std::vector<ArgumentValue>& argum
 
 class Evaluator::Impl {
  public:
-  Impl(const Program& program, const TopLevel& top_level, EvaluationLimits limits)
+  Impl(const Program& program, const TopLevel& top_level, EvaluationLimits limits, CallMemo* memo)
       : program_(program),
         top_level_(top_level),
         limits_(limits),
+        memo_(memo),
         fn_values_(program.definitions().size()) {}
 
   Value evaluate(const ExprPtr& expr, std::size_t unit) {
@@ -407,13 +409,50 @@ class Evaluator::Impl {
   const Program& program_;
   const TopLevel& top_level_;
   EvaluationLimits limits_;
+  CallMemo* memo_;  // null: no call is memoized
   std::vector<std::optional<Value>> fn_values_;
   std::size_t nesting_ = 0;
   std::size_t call_depth_ = 0;
   Observations observations_;
 
  public:
-  void mark_read_inputs() { observations_.read_inputs = true; }
+  void mark_read_inputs() {
+    observations_.read_inputs = true;
+    ++observations_.input_reads;
+  }
+
+  std::optional<Fingerprint> fingerprint(const Value& value) const {
+    if (memo_ == nullptr) return std::nullopt;
+    return memo_->fingerprint(value);
+  }
+
+  Value memoized(const Fingerprint& key, const std::function<Value()>& compute) {
+    if (memo_ == nullptr) return compute();
+    if (const Value* hit = memo_->find(key)) return *hit;
+    Value value = compute();
+    memo_->remember(key, value);
+    return value;
+  }
+
+ private:
+  // The memo key of a call of `builtin` with these bound arguments: nothing without a memo or
+  // when an argument has no fingerprint.
+  std::optional<Fingerprint> call_key(const Builtin& builtin,
+                                      const std::vector<Arguments::Entry>& entries) const {
+    if (memo_ == nullptr) return std::nullopt;
+    Hasher hasher;
+    hasher.add("builtin call").add(builtin.name).add(entries.size());
+    for (const auto& entry : entries) {
+      if (!entry.value) {
+        hasher.add(0u);
+        continue;
+      }
+      const auto f = memo_->fingerprint(*entry.value);
+      if (!f) return std::nullopt;
+      hasher.add(1u).add(*f);
+    }
+    return hasher.finish();
+  }
 };
 
 namespace {
@@ -426,6 +465,12 @@ class BuiltinCall : public CallContext {
 
   Value call(const Value& function, std::vector<Value> arguments) override {
     return evaluator_.call(function, std::move(arguments), call_range_);
+  }
+  std::optional<Fingerprint> fingerprint(const Value& value) const override {
+    return evaluator_.fingerprint(value);
+  }
+  Value memoized(const Fingerprint& key, const std::function<Value()>& compute) override {
+    return evaluator_.memoized(key, compute);
   }
   const std::string& script_folder() const override { return folder_; }
   const SourceRange& call_range() const override { return call_range_; }
@@ -515,7 +560,15 @@ Value Evaluator::Impl::call_builtin(const Builtin& builtin, std::vector<Argument
   } catch (const ValueError& error) {
     throw EvaluationError(call_range, error.what());
   }
+  // Identical pure calls with identical arguments give the same value (lang/call_memo.h).
+  const std::optional<Fingerprint> key = call_key(builtin, entries);
+  if (key && builtin.purity == Purity::pure) {
+    if (const Value* hit = memo_->find(*key)) return *hit;
+  }
   const Arguments bound(builtin, std::move(entries), call_range);
+  const std::size_t warnings = observations_.warnings.warning_count();
+  const std::size_t reads = observations_.input_reads;
+  const std::size_t stamps = observations_.stamps.size();
   if (builtin.purity == Purity::reads_inputs) mark_read_inputs();
   BuiltinCall context(*this, call_range, script_folder());
   Value result;
@@ -534,11 +587,25 @@ Value Evaluator::Impl::call_builtin(const Builtin& builtin, std::vector<Argument
         fmt::format("internal error: builtin '{}' returned {}, but its signature says {}",
                     builtin.name, type_of(result).describe(), builtin.result.describe()));
   }
+  if (key && observations_.warnings.warning_count() == warnings) {
+    if (builtin.purity == Purity::pure && observations_.input_reads == reads) {
+      memo_->remember(*key, result);
+    } else if (builtin.purity == Purity::reads_inputs && observations_.input_reads == reads + 1 &&
+               observations_.stamps.size() > stamps) {
+      // Known by what it read: the same file read twice gives one name.
+      Hasher hasher;
+      hasher.add(*key).add("inputs");
+      for (std::size_t s = stamps; s < observations_.stamps.size(); ++s)
+        hasher.add(observations_.stamps[s]);
+      memo_->name(result, hasher.finish());
+    }
+  }
   return result;
 }
 
-Evaluator::Evaluator(const Program& program, const TopLevel& top_level, EvaluationLimits limits)
-    : impl_(std::make_unique<Impl>(program, top_level, limits)) {}
+Evaluator::Evaluator(const Program& program, const TopLevel& top_level, EvaluationLimits limits,
+                     CallMemo* memo)
+    : impl_(std::make_unique<Impl>(program, top_level, limits, memo)) {}
 
 Evaluator::~Evaluator() = default;
 

@@ -92,13 +92,19 @@ struct EvaluationLimits {
 // What an evaluation observed besides its value.
 struct Observations {
   bool read_inputs = false;         // a Purity::reads_inputs builtin ran
+  std::size_t input_reads = 0;      // how many ran
   std::vector<std::string> stamps;  // what those builtins read (CallContext::add_input_stamp)
   Diagnostics warnings;             // CallContext::warn
 };
 
+class CallMemo;
+
 class Evaluator {
  public:
-  Evaluator(const Program& program, const TopLevel& top_level, EvaluationLimits limits = {});
+  // With a memo, pure builtin calls go through it (lang/call_memo.h); it must outlive the
+  // evaluator.
+  Evaluator(const Program& program, const TopLevel& top_level, EvaluationLimits limits = {},
+            CallMemo* memo = nullptr);
   ~Evaluator();
   Evaluator(const Evaluator&) = delete;
   Evaluator& operator=(const Evaluator&) = delete;

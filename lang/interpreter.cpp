@@ -141,14 +141,16 @@ bool Interpreter::check(Diagnostics& diagnostics) {
 
 void Interpreter::evict_unused() {
   std::erase_if(cache_, [&](const auto& entry) { return entry.second.last_used != generation_; });
+  memo_.evict_unused();
 }
 
 bool Interpreter::evaluate_all(Diagnostics& diagnostics) {
   if (!ensure_program(diagnostics)) return false;
   records_.clear();
   ++generation_;
-  EvaluationPass pass(*program_, cache_, {options_.evaluation, generation_, &volatile_runs_},
-                      records_, diagnostics);
+  EvaluationPass pass(*program_, cache_,
+                      {options_.evaluation, generation_, &volatile_runs_, &memo_}, records_,
+                      diagnostics);
   std::vector<std::size_t> roots;
   for (std::size_t d = 0; d < program_->definitions().size(); ++d) {
     const Definition& definition = program_->definition(d);
@@ -235,7 +237,7 @@ bool Interpreter::run_effects(const Program& program, const std::vector<const St
                               EffectHost& host, Diagnostics& diagnostics) {
   records_.clear();
   ++generation_;
-  EvaluationPass pass(program, cache_, {options_.evaluation, generation_, &volatile_runs_},
+  EvaluationPass pass(program, cache_, {options_.evaluation, generation_, &volatile_runs_, &memo_},
                       records_, diagnostics);
   std::vector<PreparedEffect> prepared;
   bool ok = true;
@@ -271,7 +273,7 @@ std::optional<Value> Interpreter::evaluate(std::string_view expression, Diagnost
   if (!program) return std::nullopt;
   records_.clear();
   ++generation_;
-  EvaluationPass pass(*program, cache_, {options_.evaluation, generation_, &volatile_runs_},
+  EvaluationPass pass(*program, cache_, {options_.evaluation, generation_, &volatile_runs_, &memo_},
                       records_, diagnostics);
   return pass.evaluate_expression(expr, 0);
 }

@@ -21,6 +21,7 @@
 
 #include "lang/builtins.h"
 #include "lang/cache.h"
+#include "lang/call_memo.h"
 #include "lang/checker.h"
 #include "lang/diagnostics.h"
 #include "lang/effects.h"
@@ -90,6 +91,8 @@ class Interpreter {
   // params written with their current value.
   std::string script_text() const;
   std::size_t cache_size() const { return cache_.size(); }
+  // The memo of pure builtin calls (lang/call_memo.h), kept like the cache.
+  const CallMemo& call_memo() const { return memo_; }
 
  private:
   struct Override {
@@ -123,6 +126,7 @@ class Interpreter {
   bool delivered_ = false;
 
   EvaluationCache cache_;
+  CallMemo memo_;
   std::uint64_t generation_ = 0;
   std::uint64_t volatile_runs_ = 0;
   std::vector<EvaluationRecord> records_;

@@ -7,6 +7,7 @@
 #include "geom/stitch/stitch.h"
 #include "stdlib/builtin_support.h"
 #include "stdlib/stdlib.h"
+#include "stdlib/stitch_steps.h"
 
 namespace fishbone::stdlib {
 
@@ -187,12 +188,11 @@ void add_load(lang::BuiltinModule& module) {
 
 // The faces of `mesh` that `grid` covers: its patch faces if the grid was stitched into this
 // mesh, the faces inside the patch boundary if the grid was sampled from it.
-std::vector<geom::FaceHandle> grid_region(const MeshObject& mesh, const GridObject& grid) {
+std::vector<geom::FaceHandle> grid_region(CallContext& context, const lang::Value& mesh_value,
+                                          const MeshObject& mesh, const GridObject& grid) {
   if (const Region* region = mesh.region_of(grid)) return region->faces;
   if (mesh.identity() == grid.grid().source)
-    return mesh.with_stitch_options(grid.grid().source, [&](const geom::StitchOptions& options) {
-      return geom::stitch_region(mesh.mesh(), grid.grid(), options);
-    });
+    return stitch_region(context, mesh_value, mesh, grid);  // the cut a stitch reuses
   throw lang::BuiltinError(1, "this grid was neither sampled from this mesh nor stitched into "
                               "it, so it names no region of it");
 }
@@ -205,7 +205,7 @@ void add_noise(lang::BuiltinModule& module) {
                             "a grid: the faces it covers in the mesh (its patch, or the faces "
                             "a stitch would replace)")},
       Type::object("metrics"),
-      [](CallContext&, const Arguments& args) {
+      [](CallContext& context, const Arguments& args) {
         const auto mesh = args.object<MeshObject>("mesh");
         geom::MetricsOptions options;
         options.reference = mesh->reference();
@@ -223,7 +223,7 @@ void add_noise(lang::BuiltinModule& module) {
                 std::move(metrics), fmt::format("grid region ({} faces)", patch->members),
                 geom::along_feature_variation(grid->grid())));
           }
-          options.faces = grid_region(*mesh, *grid);
+          options.faces = grid_region(context, args.get("mesh"), *mesh, *grid);
           options.counts = false;  // the record shows the region's figures only
           region = fmt::format("grid region ({} faces)", options.faces->size());
           // The region is the grid's patch: the jumps along its trajectories are defined.

@@ -3,18 +3,19 @@
 // interpreter caches them.
 #include <fmt/format.h>
 
-#include "geom/method/backbone.h"
 #include "geom/mesh/errors.h"
+#include "geom/method/backbone.h"
 #include "geom/method/grid.h"
-#include "geom/profile/reshape.h"
 #include "geom/method/ribs.h"
 #include "geom/method/smooth.h"
 #include "geom/method/snap.h"
-#include "geom/stitch/stitch.h"
 #include "geom/method/trajectory.h"
 #include "geom/method/untangle.h"
+#include "geom/profile/reshape.h"
+#include "geom/stitch/stitch.h"
 #include "stdlib/builtin_support.h"
 #include "stdlib/stdlib.h"
+#include "stdlib/stitch_steps.h"
 
 namespace fishbone::stdlib {
 
@@ -366,7 +367,7 @@ void add_stitch(lang::BuiltinModule& module) {
       "stitch",
       {lang::required_param("mesh", mesh_type), lang::required_param("grid", grid_type)},
       mesh_type,
-      [](CallContext&, const Arguments& args) {
+      [](CallContext& context, const Arguments& args) {
         const auto target = args.object<MeshObject>("mesh");
         const auto grid = args.object<GridObject>("grid");
         const geom::Grid& g = grid->grid();
@@ -376,11 +377,10 @@ void add_stitch(lang::BuiltinModule& module) {
                               "they no longer lie on the mesh; stitch needs them there: reshape "
                               "with taper >= 1");
         return geometry([&] {
-          // Planned now (every complaint is made here), built when the whole mesh is needed.
-          auto plan = target->with_stitch_options(g.source, [&](const geom::StitchOptions& options) {
-            return std::make_shared<const geom::StitchPlan>(
-                geom::plan_stitch(target->mesh(), grid->grid(), options));
-          });
+          // Planned now (every complaint is made here), built when the whole mesh is needed;
+          // the cut and the layout are steps in the call memo (stdlib/stitch_steps.h).
+          auto plan = std::make_shared<const geom::StitchPlan>(
+              plan_stitch(context, args.get("mesh"), *target, *grid));
           return Value::object(
               std::make_shared<const MeshObject>(target, std::move(plan), grid));
         });

@@ -16,7 +16,6 @@ Value vec3(const geom::Vec3& p) { return Value::vector({p[0], p[1], p[2]}); }
 MeshObject::MeshObject(std::shared_ptr<const geom::Mesh> mesh, geom::ReferencePtr reference,
                        std::string origin, std::vector<Region> regions)
     : mesh_(std::move(mesh)),
-      built_flag_(mesh_ != nullptr),
       reference_(std::move(reference)),
       origin_(std::move(origin)),
       regions_(std::move(regions)) {}
@@ -29,43 +28,27 @@ MeshObject::MeshObject(std::shared_ptr<const MeshObject> target,
   regions_.push_back(Region{std::move(grid), plan->patch_faces()});
 }
 
-std::shared_ptr<const MeshObject::Pending> MeshObject::pending() const {
-  std::lock_guard<std::mutex> lock(state_mutex_);
-  return pending_;
-}
-
 const geom::Mesh& MeshObject::mesh() const {
-  std::call_once(built_, [&] {
-    const auto pending = this->pending();
-    if (pending == nullptr) return;
+  if (mesh_ == nullptr) {
     auto mesh = std::make_shared<geom::Mesh>();
-    geom::build_stitch(pending->target->mesh(), *pending->plan, *mesh);
-    std::lock_guard<std::mutex> lock(state_mutex_);
+    geom::build_stitch(pending_->target->mesh(), *pending_->plan, *mesh);
     mesh_ = std::move(mesh);
     pending_.reset();  // the target and the plan are not needed any more
-    built_flag_ = true;
-  });
+  }
   return *mesh_;
 }
 
 std::size_t MeshObject::vertex_count() const {
-  std::lock_guard<std::mutex> lock(state_mutex_);
   return pending_ != nullptr ? pending_->plan->layout.vertex_count : mesh_->n_vertices();
 }
 
 std::size_t MeshObject::face_count() const {
-  std::lock_guard<std::mutex> lock(state_mutex_);
   return pending_ != nullptr ? pending_->plan->layout.face_count : mesh_->n_faces();
 }
 
 const geom::MeshIdentity& MeshObject::identity() const {
-  std::call_once(identified_, [&] { identity_ = geom::identify(mesh()); });
-  return identity_;
-}
-
-const geom::FaceLocator& MeshObject::locator() const {
-  std::call_once(located_, [&] { locator_ = std::make_unique<const geom::FaceLocator>(mesh()); });
-  return *locator_;
+  if (!identity_) identity_ = geom::identify(mesh());
+  return *identity_;
 }
 
 std::string MeshObject::describe() const {
@@ -93,9 +76,9 @@ std::optional<geom::FaceNeighbourhood> MeshObject::patch_neighbourhood(const Gri
   const Region* region = region_of(grid);
   if (region == nullptr) return std::nullopt;
   // The same bits either way (geom/stitch/mesh_edit.h, new_faces_neighbourhood).
-  if (const auto pending = this->pending())
-    return geom::new_faces_neighbourhood(pending->target->mesh(), pending->plan->edit,
-                                         pending->plan->layout, pending->plan->patch_from);
+  if (pending_ != nullptr)
+    return geom::new_faces_neighbourhood(pending_->target->mesh(), pending_->plan->edit,
+                                         pending_->plan->layout, pending_->plan->patch_from);
   return geom::face_neighbourhood(mesh(), region->faces);
 }
 

@@ -4,23 +4,20 @@
 // by the cache) and keeps alive what its handles refer to (ribs keep their mesh, grids their
 // ribs), so no value can dangle.
 
-#include <atomic>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "geom/mesh/mesh.h"
+#include "geom/mesh/reference.h"
 #include "geom/method/backbone.h"
-#include "geom/method/face_locator.h"
 #include "geom/method/grid.h"
 #include "geom/method/grid_metrics.h"
-#include "geom/mesh/mesh.h"
-#include "geom/metrics/metrics.h"
-#include "geom/mesh/reference.h"
-#include "geom/stitch/stitch.h"
 #include "geom/method/ribs.h"
 #include "geom/method/trajectory.h"
+#include "geom/metrics/metrics.h"
+#include "geom/stitch/stitch.h"
 #include "lang/value.h"
 
 namespace fishbone::stdlib {
@@ -35,12 +32,15 @@ struct Region {
 };
 
 // A mesh value. Most hold their mesh. A stitched mesh holds its target and the stitch's plan
-// (geom/stitch/stitch.h) and builds its mesh only when something first needs the whole of it (a save,
-// a render, a cut or another stitch into it): the patch's figures are read from the plan
+// (geom/stitch/stitch.h) and builds its mesh only when something first needs the whole of it (a
+// save, a render, a cut or another stitch into it): the patch's figures are read from the plan
 // (patch_neighbourhood), so a design variant that changes only the patch costs O(patch) rather
 // than a copy of the target (a million faces: ~150 ms). Once built it lets go of the target and
 // the plan (a chain of stitches holds one mesh at a time). Building is deterministic and changes
-// no figure and no byte, whenever it happens. Every member is safe to call from several threads.
+// no figure and no byte, whenever it happens. What is reused between values (the cut of an
+// unchanged boundary, a face locator) lives in the interpreter's call memo (stdlib/stitch_steps.h),
+// not here; what a value computes of itself on demand (its mesh, its identity) is kept in it.
+// The interpreter runs no threads: nothing here is locked.
 class MeshObject : public lang::Object {
  public:
   MeshObject(std::shared_ptr<const geom::Mesh> mesh, geom::ReferencePtr reference,
@@ -55,10 +55,11 @@ class MeshObject : public lang::Object {
   // The whole mesh; a stitched mesh is built on the first call (once).
   const geom::Mesh& mesh() const;
   // Whether mesh() has the mesh at hand (always, but for a stitched mesh not yet needed).
-  bool built() const { return built_flag_.load(); }
+  bool built() const { return mesh_ != nullptr; }
   std::size_t vertex_count() const;  // without building
   std::size_t face_count() const;
-  // identify(mesh()) (geom/method/grid.h), computed once: it hashes every vertex and face.
+  // identify(mesh()) (geom/method/grid.h), computed on the first call: it hashes every vertex
+  // and face.
   const geom::MeshIdentity& identity() const;
   // The exact surface of a generated shape; null for a loaded or edited mesh.
   const geom::ReferencePtr& reference() const { return reference_; }
@@ -69,42 +70,16 @@ class MeshObject : public lang::Object {
   // from the stitch's plan until it is built); nullopt unless `grid` was stitched here.
   std::optional<geom::FaceNeighbourhood> patch_neighbourhood(const GridObject& grid) const;
 
-  // Options for a stitch into this mesh of a grid sampled from the mesh `grid_source`, passed to
-  // `body`, which runs while they are valid. Stitches into this mesh share a memo
-  // (geom/stitch/stitch.h, StitchMemo: the cut along an unchanged boundary is made once) and, for grids
-  // from another mesh, one face locator. Values stay immutable; the memo only saves work.
-  template <typename Body>
-  auto with_stitch_options(const geom::MeshIdentity& grid_source, Body&& body) const {
-    std::lock_guard<std::mutex> lock(memo_mutex_);
-    geom::StitchOptions options;
-    options.target_identity = identity();
-    options.memo = &memo_;
-    if (grid_source != identity()) options.locator = &locator();
-    return body(options);
-  }
-  // What the memo reused so far (its hit counters).
-  const geom::StitchMemo& stitch_memo() const { return memo_; }
-
  private:
   // A stitched mesh not built yet.
   struct Pending {
     std::shared_ptr<const MeshObject> target;
     std::shared_ptr<const geom::StitchPlan> plan;
   };
-  std::shared_ptr<const Pending> pending() const;
-  const geom::FaceLocator& locator() const;
 
-  mutable std::mutex state_mutex_;  // guards mesh_ and pending_
   mutable std::shared_ptr<const geom::Mesh> mesh_;  // set once: at construction or when built
   mutable std::shared_ptr<const Pending> pending_;  // until built
-  mutable std::once_flag built_;
-  mutable std::atomic<bool> built_flag_{false};
-  mutable std::once_flag identified_;
-  mutable geom::MeshIdentity identity_;
-  mutable std::once_flag located_;
-  mutable std::unique_ptr<const geom::FaceLocator> locator_;
-  mutable std::mutex memo_mutex_;
-  mutable geom::StitchMemo memo_;
+  mutable std::optional<geom::MeshIdentity> identity_;
   geom::ReferencePtr reference_;
   std::string origin_;  // "blend_box", "load(\"part.off\")", "stitch"
   std::vector<Region> regions_;

@@ -350,3 +350,57 @@ TEST_CASE("interpreter: deeply nested expressions inside recursion hit the nesti
   CHECK(s.diagnostics.entries().front().message ==
         "evaluation nested too deeply (the limit is 2000)");
 }
+
+TEST_CASE("interpreter: identical pure calls give the same object wherever they are evaluated") {
+  Session s;
+  s.load(
+      "fn make(n) = thing(size = n)\n"
+      "a = make(3)\n"
+      "b = thing(size = 3)\n"
+      "c = [thing(size = 1 + 2), thing(size = 4), thing(3)]\n"
+      "d = grow(make(3), by = 2)\n"
+      "e = grow(b, by = 2)\n");
+  const Value a = s.value("a"), b = s.value("b"), c = s.value("c"), d = s.value("d");
+  CHECK(a.as_object() == b.as_object());               // in a fn and in a binding
+  CHECK(c.as_list()[0].as_object() == a.as_object());  // an argument computed, not written
+  CHECK(c.as_list()[2].as_object() == a.as_object());  // positional: the same bound call
+  CHECK(c.as_list()[1].as_object() != a.as_object());
+  CHECK(s.value("e").as_object() == d.as_object());  // objects as arguments: by the call
+  CHECK(s.world.calls["thing"] == 2);
+  CHECK(s.world.calls["grow"] == 1);
+  CHECK(s.interpreter.call_memo().hits() > 0);
+}
+
+TEST_CASE("interpreter: calls with a closure, an input read or a warning are not memoized") {
+  Session s;
+  s.world.inputs["file"] = "one";
+  s.load(
+      "fn half(x) = x / 2\n"
+      "t = apply(thing(size = 8), half)\n"
+      "u = [apply(thing(size = 8), half)]\n"
+      "v = thing(size = len(read_input(\"file\")))\n"
+      "w = noisy(thing(size = 5))\n"
+      "x = [noisy(thing(size = 5))]\n"
+      "report t, u, v, w, x\n");
+  REQUIRE(s.run());
+  CHECK(s.world.calls["apply"] == 2);  // a closure has no fingerprint
+  CHECK(s.world.calls["noisy"] == 2);  // each call's warning is reported
+  CHECK(s.diagnostics.warning_count() == 2);
+  CHECK(s.value("t").as_object() != s.value("u").as_list()[0].as_object());
+  // A number computed from an input is a number: thing(size = 3) is memoized as any other.
+  CHECK(s.world.calls["thing"] == 3);
+}
+
+TEST_CASE("interpreter: the call memo lets go of what the last run did not use") {
+  Session s;
+  s.load("a = thing(size = 3)\nb = thing(size = 4)\nreport measure(a), measure(b)\n");
+  REQUIRE(s.run());
+  const std::size_t both = s.interpreter.call_memo().size();
+  CHECK(both >= 2);
+  s.load("a = thing(size = 3)\nreport measure(a)\n");
+  REQUIRE(s.run());
+  CHECK(s.interpreter.call_memo().size() == both - 1);
+  s.load("a = thing(size = 3)\nb = thing(size = 4)\nreport measure(a), measure(b)\n");
+  REQUIRE(s.run());
+  CHECK(s.world.calls["thing"] == 3);  // size 4 again; size 3 stayed (binding cache and memo)
+}

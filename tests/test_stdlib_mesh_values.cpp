@@ -12,8 +12,8 @@
 
 #include "geom/method/backbone.h"
 #include "geom/method/grid.h"
-#include "geom/metrics/metrics.h"
 #include "geom/method/ribs.h"
+#include "geom/metrics/metrics.h"
 #include "geom/shapes/shapes.h"
 #include "geom/stitch/stitch.h"
 #include "lang/diagnostics.h"
@@ -22,6 +22,7 @@
 #include "lang/modules.h"
 #include "stdlib/objects.h"
 #include "stdlib/stdlib.h"
+#include "stdlib/stitch_steps.h"
 
 using namespace fishbone;
 
@@ -50,8 +51,8 @@ struct Session {
   lang::NullEffectHost host;
   lang::Diagnostics diagnostics;
 
-  Session() {
-    REQUIRE(interpreter.load("values.fish", script, ".", diagnostics));
+  explicit Session(const char* text = script) {
+    REQUIRE(interpreter.load("values.fish", text, ".", diagnostics));
     REQUIRE(interpreter.check(diagnostics));
   }
   template <typename T>
@@ -96,18 +97,32 @@ TEST_CASE("stdlib: a stitched mesh is built only when the whole mesh is needed")
 TEST_CASE("stdlib: a radius change re-stitches along the cut the first stitch made") {
   Session s;
   REQUIRE(s.interpreter.run(s.host, s.diagnostics));
-  const auto part = s.value<stdlib::MeshObject>("part");
+  const auto part_value = s.interpreter.evaluate("part", s.diagnostics);
+  REQUIRE(part_value.has_value());
+  const auto part = part_value->as<stdlib::MeshObject>();
+  const auto grid = s.value<stdlib::GridObject>("grid");
   // noise(part, grid) cut the grid's boundary; stitch(part, edited) found the same boundary
-  // (the reshape keeps the grid's outer columns and end ribs), and so does every radius.
-  const std::size_t hits = part->stitch_memo().cut_hits();
+  // (the reshape keeps the grid's outer columns and end ribs) in the call memo, and so does
+  // every radius: the cut is a value of its own there, keyed by the target and the boundary.
+  const auto part_fingerprint = s.interpreter.call_memo().fingerprint(*part_value);
+  REQUIRE(part_fingerprint.has_value());
+  geom::StitchOptions options;
+  const auto key = stdlib::cut_key(*part_fingerprint,
+                                   geom::stitch_boundary(part->mesh(), grid->grid()), options.snap);
+  const std::size_t hits = s.interpreter.call_memo().hits();
   CHECK(hits >= 1);
   for (const char* radius : {"radius=0.3", "radius=0.2"}) {
     REQUIRE(s.interpreter.set_param(radius, s.diagnostics));
     REQUIRE(s.interpreter.check(s.diagnostics));
     REQUIRE(s.interpreter.run(s.host, s.diagnostics));
+    const auto edited = s.value<stdlib::GridObject>("edited");
+    CHECK(stdlib::cut_key(*part_fingerprint, geom::stitch_boundary(part->mesh(), edited->grid()),
+                          options.snap) == key);
   }
-  CHECK(part->stitch_memo().cut_hits() == hits + 2);
-  CHECK(part->stitch_memo().layout_hits() >= 2);
+  // Each radius: the stitch's cut and its layout came from the memo, and so did the two
+  // `line()` of fillet (profiles.fish), and nothing else (the other bindings are the evaluation
+  // cache's; the calls with the new radius are new).
+  CHECK(s.interpreter.call_memo().hits() == hits + 2 * 4);
   // The variant's mesh is the mesh a fresh interpreter stitches with the same radius.
   const auto reused = s.value<stdlib::MeshObject>("result");
   Session fresh;
@@ -144,10 +159,10 @@ TEST_CASE("stdlib: a built stitched mesh lets go of its target, so a chain holds
   // Stitch the grid's patch into the mesh, then again into the result (another target: the
   // boundary samples are projected onto it), and so on.
   const auto stitched_into = [&](const std::shared_ptr<const stdlib::MeshObject>& target) {
-    auto plan = target->with_stitch_options(grid_object->grid().source, [&](const geom::StitchOptions& options) {
-      return std::make_shared<const geom::StitchPlan>(
-          geom::plan_stitch(target->mesh(), grid_object->grid(), options));
-    });
+    geom::StitchOptions options;
+    options.target_identity = target->identity();
+    auto plan = std::make_shared<const geom::StitchPlan>(
+        geom::plan_stitch(target->mesh(), grid_object->grid(), options));
     return std::make_shared<const stdlib::MeshObject>(target, std::move(plan), grid_object);
   };
   auto first = stitched_into(base);
@@ -164,4 +179,80 @@ TEST_CASE("stdlib: a built stitched mesh lets go of its target, so a chain holds
   CHECK(geom::normal_noise(*second->patch_neighbourhood(*grid_object)) == noise_before);
   CHECK(second->vertex_count() == mesh.n_vertices());
   CHECK(second->face_count() == mesh.n_faces());
+}
+
+TEST_CASE("stdlib: the stitch's memo keys differ for another target, snap or bit") {
+  const std::vector<std::vector<geom::CutPoint>> loops{
+      {geom::CutPoint{geom::SurfacePoint::at_vertex(geom::VertexHandle(1)), geom::Vec3(0, 1, 2), 0},
+       geom::CutPoint{geom::SurfacePoint::on_edge(geom::EdgeHandle(4), 0.25), geom::Vec3(0.0, 1, 2),
+                      1},
+       geom::CutPoint{geom::SurfacePoint::in_face(geom::FaceHandle(7), geom::Vec3(0.2, 0.3, 0.5)),
+                      geom::Vec3(1, 1, 2), 2}}};
+  geom::StitchBoundary boundary;
+  boundary.loops = loops;
+  const lang::Fingerprint target{10, 20};
+  const auto key = stdlib::cut_key(target, boundary, 1e-3);
+  CHECK(stdlib::cut_key(target, boundary, 1e-3) == key);
+  geom::StitchBoundary renamed = boundary;
+  renamed.pieces = {"a", "b", "c"};  // names only word the messages
+  CHECK(stdlib::cut_key(target, renamed, 1e-3) == key);
+  CHECK_FALSE(stdlib::cut_key(lang::Fingerprint{10, 21}, boundary, 1e-3) == key);  // another mesh
+  CHECK_FALSE(stdlib::cut_key(target, boundary, 2e-3) == key);                     // another snap
+  geom::StitchBoundary negative = boundary;
+  negative.loops[0][1].position[0] = -0.0;  // == 0.0, but not the same bits
+  CHECK_FALSE(stdlib::cut_key(target, negative, 1e-3) == key);
+  geom::StitchBoundary moved = boundary;
+  moved.loops[0][2].where.barycentric[0] = std::nextafter(0.2, 1.0);
+  CHECK_FALSE(stdlib::cut_key(target, moved, 1e-3) == key);
+  geom::StitchBoundary other_piece = boundary;
+  other_piece.loops[0][2].piece = 3;
+  CHECK_FALSE(stdlib::cut_key(target, other_piece, 1e-3) == key);
+
+  geom::FaceReplacement edit;
+  edit.removed = {geom::FaceHandle(3)};
+  edit.new_points = {geom::Vec3(0, 0, 0)};
+  edit.new_triangles = {{0, 1, 10}};
+  const auto layout = stdlib::layout_key(target, edit);
+  geom::FaceReplacement moved_point = edit;
+  moved_point.new_points[0] = geom::Vec3(5, 5, 5);  // positions do not change a layout
+  CHECK(stdlib::layout_key(target, moved_point) == layout);
+  geom::FaceReplacement more_points = edit;
+  more_points.new_points.push_back(geom::Vec3(1, 1, 1));
+  CHECK_FALSE(stdlib::layout_key(target, more_points) == layout);
+  geom::FaceReplacement other_triangle = edit;
+  other_triangle.new_triangles[0] = {1, 0, 10};
+  CHECK_FALSE(stdlib::layout_key(target, other_triangle) == layout);
+  geom::FaceReplacement other_face = edit;
+  other_face.removed = {geom::FaceHandle(4)};
+  CHECK_FALSE(stdlib::layout_key(target, other_face) == layout);
+  CHECK_FALSE(stdlib::layout_key(lang::Fingerprint{10, 21}, edit) == layout);
+  CHECK_FALSE(stdlib::layout_key(target, edit) == key);
+}
+
+TEST_CASE("stdlib: ribs cut twice in a fn are the same ribs (issue 12)") {
+  // Before the call memo, each cut(...) made its own ribs, and resample refused a trajectory
+  // "marched on other ribs".
+  Session s(
+      R"(part  = blend_box(size = (4, 2, 2), blend = 0.3, faces = 4000, sampling = "random", seed = 7)
+spine = backbone(part, through = [(-1.5, 0.95, 0.95), (1.5, 0.95, 0.95)])
+fn ribs_of(mesh, curve) = cut(mesh, curve, count = 12, reach = 0.8)
+fn grid_of(mesh, curve) = resample(ribs_of(mesh, curve),
+                                   trajectory(ribs_of(mesh, curve), offset(-0.4)),
+                                   trajectory(cut(mesh, curve, count = 12, reach = 0.8), offset(0.4)),
+                                   samples = 7)
+grid  = grid_of(part, spine)
+again = resample(cut(part, spine, reach = 0.8, count = 12),
+                 trajectory(cut(part, spine, count = 12, reach = 0.8), offset(-0.4)),
+                 trajectory(ribs_of(part, spine), offset(0.4)), samples = 7)
+other = cut(part, spine, count = 13, reach = 0.8)
+report noise(stitch(part, grid), grid)
+)");
+  REQUIRE(s.interpreter.run(s.host, s.diagnostics));
+  INFO(s.diagnostics.format());
+  CHECK_FALSE(s.diagnostics.has_errors());
+  const auto grid = s.value<stdlib::GridObject>("grid");
+  CHECK(s.value<stdlib::GridObject>("again") == grid);
+  CHECK(grid->grid().rib_count == 12);
+  CHECK(s.value<stdlib::RibsObject>("ribs_of(part, spine)") == grid->ribs());
+  CHECK(s.value<stdlib::RibsObject>("other") != grid->ribs());
 }

@@ -383,7 +383,7 @@ void check_same_plan(const StitchPlan& a, const StitchPlan& b) {
 
 }  // namespace
 
-TEST_CASE("stitch: a plan is the stitch without the build, and a memo reuses an unchanged cut") {
+TEST_CASE("stitch: a plan is the stitch without the build, and its steps reuse an unchanged cut") {
   const EdgeCase setup = blend_edge(20000, 4);
   const Mesh& mesh = setup.shape.mesh;
   const std::vector<double> a(setup.ribs.ribs.size(), -0.375), b(setup.ribs.ribs.size(), 0.375);
@@ -393,10 +393,11 @@ TEST_CASE("stitch: a plan is the stitch without the build, and a memo reuses an 
   for (const double radius : {0.25, 0.3, 0.2})
     variants.push_back(reshape(mesh, setup.ribs, setup.grid, a, b, fillet(radius), taper).grid);
 
-  StitchMemo memo;
-  StitchOptions with_memo;
-  with_memo.memo = &memo;
-  with_memo.target_identity = identify(mesh);
+  StitchOptions known;
+  known.target_identity = identify(mesh);
+  const StitchBoundary first_boundary = stitch_boundary(mesh, setup.grid, known);
+  const RegionCut first_cut = cut_boundary(mesh, setup.grid, first_boundary, known);
+  const StitchPlan first_plan = plan_stitch(mesh, setup.grid);
   for (const Grid& grid : variants) {
     const StitchResult plain = stitch(mesh, grid);
     const StitchPlan plan = plan_stitch(mesh, grid);
@@ -415,77 +416,33 @@ TEST_CASE("stitch: a plan is the stitch without the build, and a memo reuses an 
     // The patch's figures from the plan are the built mesh's.
     CHECK(normal_noise(new_faces_neighbourhood(mesh, plan.edit, plan.layout, plan.patch_from)) ==
           normal_noise(plain.mesh, plain.patch_faces));
-    // With the memo: the same plan.
-    check_same_plan(plan_stitch(mesh, grid, with_memo), plan);
+    // Every radius keeps the grid's boundary (the taper keeps the end ribs, reshape the outer
+    // columns), so the cut of the first grid's boundary serves it: the same plan, and the same
+    // triangles, so the first layout too.
+    const StitchBoundary boundary = stitch_boundary(mesh, grid, known);
+    CHECK(boundary.loops == first_boundary.loops);
+    StitchPlan reused = plan_stitch(mesh, grid, boundary, first_cut, known);
+    CHECK(reused.edit.removed == first_plan.edit.removed);
+    CHECK(reused.edit.new_points.size() == first_plan.edit.new_points.size());
+    CHECK(reused.edit.new_triangles == first_plan.edit.new_triangles);
+    reused.layout = first_plan.layout;
+    check_same_plan(reused, plan);
   }
-  // Every radius keeps the grid's boundary (the taper keeps the end ribs, reshape the outer
-  // columns), so the cut is made once; the patch's triangles are the same too.
-  CHECK(memo.cut_hits() == variants.size() - 1);
-  CHECK(memo.layout_hits() == variants.size() - 1);
 
-  // Another boundary is cut anew, and a plan made with the memo is still the plan.
+  // Another boundary is another cut; composed, the steps are the plan.
   const std::vector<double> wide_a(setup.ribs.ribs.size(), -0.55), wide_b(setup.ribs.ribs.size(), 0.55);
   const Grid wide = make_grid(mesh, setup.ribs, wide_a, wide_b, {17});
-  check_same_plan(plan_stitch(mesh, wide, with_memo), plan_stitch(mesh, wide));
-  CHECK(memo.cut_hits() == variants.size() - 1);
-  // The memo keeps more than the last cut: back to the first boundary, no new cut.
-  check_same_plan(plan_stitch(mesh, variants.back(), with_memo), plan_stitch(mesh, variants.back()));
-  CHECK(memo.cut_hits() == variants.size());
-}
-
-TEST_CASE("stitch: the memo hits only on the same target, the same bits and the same snap") {
-  const std::vector<std::vector<CutPoint>> loops{
-      {CutPoint{SurfacePoint::at_vertex(VertexHandle(1)), Vec3(0, 1, 2), 0},
-       CutPoint{SurfacePoint::on_edge(EdgeHandle(4), 0.25), Vec3(0.0, 1, 2), 1},
-       CutPoint{SurfacePoint::in_face(FaceHandle(7), Vec3(0.2, 0.3, 0.5)), Vec3(1, 1, 2), 2}}};
-  const MeshIdentity target{10, 20, 0x1234};
-  int computed = 0;
-  const auto compute = [&] {
-    ++computed;
-    RegionCut cut;
-    cut.snapped_points = static_cast<std::size_t>(computed);
-    return cut;
-  };
-  StitchMemo memo(2);
-  CHECK(memo.cut(target, loops, 1e-3, compute).snapped_points == 1);
-  CHECK(memo.cut(target, loops, 1e-3, compute).snapped_points == 1);  // a hit
-  CHECK(memo.cut_hits() == 1);
-  MeshIdentity other = target;
-  other.digest ^= 1;
-  CHECK(memo.cut(other, loops, 1e-3, compute).snapped_points == 2);  // another mesh
-  CHECK(memo.cut(target, loops, 2e-3, compute).snapped_points == 3);  // another snap
-  auto negative = loops;
-  negative[0][1].position[0] = -0.0;  // == 0.0, but not the same bits
-  CHECK(memo.cut(target, negative, 1e-3, compute).snapped_points == 4);
-  auto moved = loops;
-  moved[0][2].where.barycentric[0] = std::nextafter(0.2, 1.0);
-  CHECK(memo.cut(target, moved, 1e-3, compute).snapped_points == 5);
-  // Capacity 2: the last two are kept, the older ones were let go.
-  CHECK(memo.cut(target, moved, 1e-3, compute).snapped_points == 5);
-  CHECK(memo.cut(target, negative, 1e-3, compute).snapped_points == 4);
-  CHECK(memo.cut(target, loops, 1e-3, compute).snapped_points == 6);
-  CHECK(memo.cut_hits() == 3);
-
-  FaceReplacement edit;
-  edit.removed = {FaceHandle(3)};
-  edit.new_points = {Vec3(0, 0, 0)};
-  edit.new_triangles = {{0, 1, 10}};
-  int layouts = 0;
-  const auto layout = [&] {
-    ++layouts;
-    ReplacedMesh r;
-    r.face_count = static_cast<std::size_t>(layouts);
-    return r;
-  };
-  CHECK(memo.layout(target, edit, layout).face_count == 1);
-  FaceReplacement moved_point = edit;
-  moved_point.new_points[0] = Vec3(5, 5, 5);  // positions do not change a layout
-  CHECK(memo.layout(target, moved_point, layout).face_count == 1);
-  FaceReplacement other_triangle = edit;
-  other_triangle.new_triangles[0] = {1, 0, 10};
-  CHECK(memo.layout(target, other_triangle, layout).face_count == 2);
-  CHECK(memo.layout(other, edit, layout).face_count == 3);
-  CHECK(memo.layout_hits() == 1);
+  const StitchBoundary wide_boundary = stitch_boundary(mesh, wide, known);
+  CHECK_FALSE(wide_boundary.loops == first_boundary.loops);
+  StitchPlan composed =
+      plan_stitch(mesh, wide, wide_boundary, cut_boundary(mesh, wide, wide_boundary, known), known);
+  composed.layout = stitch_layout(mesh, composed);
+  check_same_plan(composed, plan_stitch(mesh, wide));
+  // A cut that is not the grid's boundary's is refused, not misread.
+  RegionCut two_loops = first_cut;
+  two_loops.loop_vertices.push_back({});
+  CHECK_THROWS_AS(plan_stitch(mesh, setup.grid, first_boundary, two_loops, known),
+                  std::invalid_argument);
 }
 
 TEST_CASE("stitch: a crossing just beside a seam vertex leaves no sliver") {

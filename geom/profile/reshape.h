@@ -37,7 +37,7 @@
 //    steps on the rib between the boundary columns), for a resampled grid its own end ribs, bit
 //    for bit. So the stitch can embed the end ribs as the source's rib polylines, and every
 //    variant of the profile (another radius) keeps the patch's whole boundary, which lets
-//    stitches reuse their cut (geom/stitch/stitch.h, StitchMemo; see docs/reshape.md).
+//    stitches reuse their cut (geom/stitch/stitch.h, cut_boundary; see docs/reshape.md).
 // The boundary columns 0 and m - 1, the planes, stations, t, end-rib polylines, reach, source
 // identity and orientation are those of the input grid.
 //

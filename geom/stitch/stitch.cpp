@@ -4,9 +4,8 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -330,13 +329,13 @@ struct Welded {
 };
 
 Welded weld(const Grid& grid, const std::vector<std::vector<Step>>& loops,
-            const std::vector<LoopLayout>& layouts, const RegionCut& cut) {
+            const std::vector<std::vector<std::size_t>>& step_start, const RegionCut& cut) {
   Welded welded;
   welded.vertex.assign(grid.samples.size(), -1);
   std::map<int, Sample> owner;
   for (std::size_t l = 0; l < loops.size(); ++l) {
     const auto& ids = cut.loop_vertices[l];
-    const auto& starts = layouts[l].step_start;
+    const auto& starts = step_start[l];
     for (std::size_t k = 0; k < loops[l].size(); ++k) {
       const Step& step = loops[l][k];
       const int a = ids[starts[k]];
@@ -407,83 +406,6 @@ void check_options(const Mesh& target, const Grid& grid, const StitchOptions& op
     throw GeometryError("stitch: needs a grid of at least 2 x 2 samples and a target with faces");
 }
 
-// Steps 1-4: the boundary embedded in the target and the target cut along it (only the cut
-// pieces listed: build() edits a copy of the target).
-struct Embedded {
-  std::vector<std::vector<Step>> loops;
-  TargetFrame frame;
-  BoundaryPath path;
-  RegionCut cut;
-};
-
-Embedded embed_and_cut(const Mesh& target, const Grid& grid, const StitchOptions& options) {
-  check_options(target, grid, options);
-  Embedded e;
-  e.loops = boundary_steps(grid);
-  e.frame = target_frame(target, grid, e.loops, options);
-  e.path = embed_boundary(target, grid, e.loops, e.frame);
-  RegionCutOptions cut_options;
-  cut_options.snap = options.snap;
-  cut_options.describe_piece = [&](std::size_t piece) { return e.path.pieces.at(piece); };
-  cut_options.extra_points = grid.samples.size();
-  cut_options.extra_triangles = 4 * grid.rib_count * grid.sample_count;  // patch, fans, seam
-  cut_options.list_untouched = false;
-  const auto compute = [&] { return cut_region(target, e.path.loops, cut_options); };
-  e.cut = options.memo != nullptr
-              ? options.memo->cut(e.frame.identity, e.path.loops, options.snap, compute)
-              : compute();
-  return e;
-}
-
-}  // namespace
-
-std::vector<FaceHandle> stitch_region(const Mesh& target, const Grid& grid,
-                                      const StitchOptions& options) {
-  return embed_and_cut(target, grid, options).cut.removed_faces;
-}
-
-namespace {
-
-// The plan but its layout (plan_stitch adds it; stitch builds at once, and replace_faces lays
-// out the edit as it builds it).
-StitchPlan plan_edit(const Mesh& target, const Grid& grid, const StitchOptions& options,
-                     MeshIdentity& identity) {
-  Embedded embedded = embed_and_cut(target, grid, options);
-  identity = embedded.frame.identity;
-  const auto& loops = embedded.loops;
-  const TargetFrame& frame = embedded.frame;
-  const BoundaryPath& path = embedded.path;
-  RegionCut& cut = embedded.cut;
-
-  Welded welded = weld(grid, loops, path.layouts, cut);
-  IndexedTriangles& soup = cut.outside;
-  const std::vector<Triangle> patch =
-      welded_patch(grid, options.patch, welded, soup, static_cast<int>(target.n_vertices()));
-  std::size_t crossings = 0;
-  for (const auto& step : welded.steps) crossings += step.crossings.size();
-  if (!options.fan_crossings) mend_seam(target, cut, patch, welded);
-  std::size_t fanned = 0;
-  for (const auto& [edge, list] : welded.crossings) fanned += list.size();
-  const std::size_t patch_from = soup.triangles.size();
-  for (const Triangle& t : fan_split(patch, welded.crossings)) soup.triangles.push_back(t);
-
-  // The result is the target with the replaced faces swapped for the soup's triangles (the cut
-  // pieces, then from `patch_from` on the patch), edited locally (geom/stitch/mesh_edit.h). Points the
-  // triangles do not use are left out.
-  StitchPlan plan;
-  plan.edit.removed = cut.replaced_faces;
-  plan.edit.new_points = std::move(soup.points);  // the new vertices only (list_untouched is off)
-  plan.edit.new_triangles = std::move(soup.triangles);
-  plan.patch_from = patch_from;
-  plan.removed_faces = std::move(cut.removed_faces);
-  plan.same_mesh = frame.same;
-  plan.boundary_crossings = crossings;
-  plan.fanned_crossings = fanned;
-  plan.snapped_points = cut.snapped_points;
-  plan.max_projection_distance = frame.farthest;
-  return plan;
-}
-
 // The edit is made from the cut's own lists: any complaint about it is a bug here, not bad
 // input.
 template <typename Body>
@@ -497,13 +419,82 @@ auto internal(Body&& body) -> decltype(body()) {
 
 }  // namespace
 
+StitchBoundary stitch_boundary(const Mesh& target, const Grid& grid, const StitchOptions& options) {
+  check_options(target, grid, options);
+  const std::vector<std::vector<Step>> loops = boundary_steps(grid);
+  const TargetFrame frame = target_frame(target, grid, loops, options);
+  BoundaryPath path = embed_boundary(target, grid, loops, frame);
+  StitchBoundary boundary;
+  boundary.loops = std::move(path.loops);
+  for (LoopLayout& layout : path.layouts)
+    boundary.step_start.push_back(std::move(layout.step_start));
+  boundary.pieces = std::move(path.pieces);
+  boundary.same_mesh = frame.same;
+  boundary.max_projection_distance = frame.farthest;
+  return boundary;
+}
+
+RegionCut cut_boundary(const Mesh& target, const Grid& grid, const StitchBoundary& boundary,
+                       const StitchOptions& options) {
+  check_options(target, grid, options);
+  RegionCutOptions cut_options;
+  cut_options.snap = options.snap;
+  cut_options.describe_piece = [&](std::size_t piece) { return boundary.pieces.at(piece); };
+  cut_options.extra_points = grid.samples.size();
+  cut_options.extra_triangles = 4 * grid.rib_count * grid.sample_count;  // patch, fans, seam
+  cut_options.list_untouched = false;  // the edit is made on a copy of the target
+  return cut_region(target, boundary.loops, cut_options);
+}
+
+StitchPlan plan_stitch(const Mesh& target, const Grid& grid, const StitchBoundary& boundary,
+                       RegionCut cut, const StitchOptions& options) {
+  check_options(target, grid, options);
+  const std::vector<std::vector<Step>> loops = boundary_steps(grid);
+  if (boundary.step_start.size() != loops.size() || cut.loop_vertices.size() != loops.size())
+    throw std::invalid_argument("plan_stitch: the boundary or the cut is not this grid's");
+  Welded welded = weld(grid, loops, boundary.step_start, cut);
+  IndexedTriangles& soup = cut.outside;
+  const std::vector<Triangle> patch =
+      welded_patch(grid, options.patch, welded, soup, static_cast<int>(target.n_vertices()));
+  std::size_t crossings = 0;
+  for (const auto& step : welded.steps) crossings += step.crossings.size();
+  if (!options.fan_crossings) mend_seam(target, cut, patch, welded);
+  std::size_t fanned = 0;
+  for (const auto& [edge, list] : welded.crossings) fanned += list.size();
+  const std::size_t patch_from = soup.triangles.size();
+  for (const Triangle& t : fan_split(patch, welded.crossings)) soup.triangles.push_back(t);
+
+  // The result is the target with the replaced faces swapped for the soup's triangles (the cut
+  // pieces, then from `patch_from` on the patch), edited locally (geom/stitch/mesh_edit.h).
+  // Points the triangles do not use are left out.
+  StitchPlan plan;
+  plan.edit.removed = cut.replaced_faces;
+  plan.edit.new_points = std::move(soup.points);  // the new vertices only (list_untouched is off)
+  plan.edit.new_triangles = std::move(soup.triangles);
+  plan.patch_from = patch_from;
+  plan.removed_faces = std::move(cut.removed_faces);
+  plan.same_mesh = boundary.same_mesh;
+  plan.boundary_crossings = crossings;
+  plan.fanned_crossings = fanned;
+  plan.snapped_points = cut.snapped_points;
+  plan.max_projection_distance = boundary.max_projection_distance;
+  return plan;
+}
+
+ReplacedMesh stitch_layout(const Mesh& target, const StitchPlan& plan) {
+  return internal([&] { return plan_replace_faces(target, plan.edit); });
+}
+
+std::vector<FaceHandle> stitch_region(const Mesh& target, const Grid& grid,
+                                      const StitchOptions& options) {
+  return cut_boundary(target, grid, stitch_boundary(target, grid, options), options).removed_faces;
+}
+
 StitchPlan plan_stitch(const Mesh& target, const Grid& grid, const StitchOptions& options) {
-  MeshIdentity identity;
-  StitchPlan plan = plan_edit(target, grid, options, identity);
-  const auto compute = [&] { return plan_replace_faces(target, plan.edit); };
-  plan.layout = internal([&] {
-    return options.memo != nullptr ? options.memo->layout(identity, plan.edit, compute) : compute();
-  });
+  const StitchBoundary boundary = stitch_boundary(target, grid, options);
+  StitchPlan plan =
+      plan_stitch(target, grid, boundary, cut_boundary(target, grid, boundary, options), options);
+  plan.layout = stitch_layout(target, plan);
   return plan;
 }
 
@@ -512,95 +503,15 @@ void build_stitch(const Mesh& target, const StitchPlan& plan, Mesh& result) {
 }
 
 StitchResult stitch(const Mesh& target, const Grid& grid, const StitchOptions& options) {
-  MeshIdentity identity;
-  StitchPlan plan = plan_edit(target, grid, options, identity);
+  const StitchBoundary boundary = stitch_boundary(target, grid, options);
+  StitchPlan plan =
+      plan_stitch(target, grid, boundary, cut_boundary(target, grid, boundary, options), options);
   StitchResult result;
   // Laid out while built: one pass of the edit's planning, not two.
   plan.layout = internal([&] { return replace_faces(target, plan.edit, result.mesh); });
   result.patch_faces = plan.patch_faces();
   static_cast<StitchReport&>(result) = std::move(static_cast<StitchReport&>(plan));
   return result;
-}
-
-struct StitchMemo::CutEntry {
-  MeshIdentity target;
-  std::vector<std::vector<CutPoint>> loops;
-  double snap = 0;
-  RegionCut cut;
-};
-
-struct StitchMemo::LayoutEntry {
-  MeshIdentity target;
-  std::vector<FaceHandle> removed;
-  std::size_t new_points = 0;
-  std::vector<Triangle> new_triangles;
-  ReplacedMesh layout;
-};
-
-namespace {
-
-bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
-
-bool same_bits(const Vec3& a, const Vec3& b) {
-  return same_bits(a[0], b[0]) && same_bits(a[1], b[1]) && same_bits(a[2], b[2]);
-}
-
-bool same_bits(const CutPoint& a, const CutPoint& b) {
-  return a.piece == b.piece && same_bits(a.position, b.position) && a.where.kind == b.where.kind &&
-         a.where.vertex == b.where.vertex && a.where.edge == b.where.edge &&
-         a.where.face == b.where.face && same_bits(a.where.t, b.where.t) &&
-         same_bits(a.where.barycentric, b.where.barycentric);
-}
-
-bool same_bits(const std::vector<std::vector<CutPoint>>& a, const std::vector<std::vector<CutPoint>>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t l = 0; l < a.size(); ++l) {
-    if (a[l].size() != b[l].size()) return false;
-    for (std::size_t k = 0; k < a[l].size(); ++k)
-      if (!same_bits(a[l][k], b[l][k])) return false;
-  }
-  return true;
-}
-
-// Keeps at most `capacity` entries, the most recently used first.
-template <typename Entry>
-void remember(std::list<Entry>& entries, Entry entry, std::size_t capacity) {
-  entries.push_front(std::move(entry));
-  while (entries.size() > capacity) entries.pop_back();
-}
-
-}  // namespace
-
-StitchMemo::StitchMemo(std::size_t capacity) : capacity_(std::max<std::size_t>(capacity, 1)) {}
-StitchMemo::~StitchMemo() = default;
-
-RegionCut StitchMemo::cut(const MeshIdentity& target,
-                          const std::vector<std::vector<CutPoint>>& loops, double snap,
-                          const std::function<RegionCut()>& compute) {
-  for (auto it = cuts_.begin(); it != cuts_.end(); ++it)
-    if (it->target == target && same_bits(it->snap, snap) && same_bits(it->loops, loops)) {
-      ++cut_hits_;
-      cuts_.splice(cuts_.begin(), cuts_, it);
-      return cuts_.front().cut;
-    }
-  RegionCut cut = compute();
-  remember(cuts_, CutEntry{target, loops, snap, cut}, capacity_);
-  return cut;
-}
-
-ReplacedMesh StitchMemo::layout(const MeshIdentity& target, const FaceReplacement& edit,
-                                const std::function<ReplacedMesh()>& compute) {
-  for (auto it = layouts_.begin(); it != layouts_.end(); ++it)
-    if (it->target == target && it->new_points == edit.new_points.size() &&
-        it->removed == edit.removed && it->new_triangles == edit.new_triangles) {
-      ++layout_hits_;
-      layouts_.splice(layouts_.begin(), layouts_, it);
-      return layouts_.front().layout;
-    }
-  ReplacedMesh layout = compute();
-  remember(layouts_, LayoutEntry{target, edit.removed, edit.new_points.size(), edit.new_triangles, layout},
-           capacity_);
-  return layout;
 }
 
 std::vector<FaceHandle> StitchPlan::patch_faces() const {

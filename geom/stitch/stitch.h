@@ -38,9 +38,8 @@
 // target outside the patch are kept.
 
 #include <cstddef>
-#include <functional>
-#include <list>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "geom/method/face_locator.h"
@@ -51,8 +50,6 @@
 #include "geom/method/patch.h"
 
 namespace fishbone::geom {
-
-class StitchMemo;
 
 struct StitchOptions {
   PatchOptions patch;  // how the grid is triangulated
@@ -68,45 +65,6 @@ struct StitchOptions {
   // The target's identity (geom/method/grid.h, identify), when the caller knows it: identify hashes the
   // whole target (O(n)), the rest of a stitch into the same mesh costs O(region).
   std::optional<MeshIdentity> target_identity;
-  // What the previous stitch into this target left to reuse (see StitchMemo); null: nothing.
-  StitchMemo* memo = nullptr;
-};
-
-// What plan_stitch can reuse from earlier stitches into the same target: the cut along a
-// boundary that has not changed (steps 3-4: O(region)), and the edit's layout when the edit
-// removes the same faces and adds the same triangles (plan_replace_faces: O(region)). Design
-// variants keep the boundary (reshape with a taper moves interior samples only), so with a memo
-// a re-stitch costs O(patch + boundary). A hit is recognised exactly, bit for bit (the target's
-// identity, every cut point's surface point, position and piece, the snap; the removed faces,
-// the number of new points and every triangle), so a plan made with a memo equals the plan made
-// without. Holds the `capacity` most recently used cuts and layouts (a cut and a layout of a
-// 100k-face region take a few MB). Not thread-safe: calls sharing a memo must not overlap.
-class StitchMemo {
- public:
-  explicit StitchMemo(std::size_t capacity = 4);
-  ~StitchMemo();
-  StitchMemo(const StitchMemo&) = delete;
-  StitchMemo& operator=(const StitchMemo&) = delete;
-
-  // The cut of the target along `loops` with `snap` (as plan_stitch makes it): the memo's if
-  // it has this one, else compute() (remembered if it returns).
-  RegionCut cut(const MeshIdentity& target, const std::vector<std::vector<CutPoint>>& loops,
-                double snap, const std::function<RegionCut()>& compute);
-  // The layout of `edit` on the target: the memo's if it has an edit that is the same but for
-  // its points' positions, else compute().
-  ReplacedMesh layout(const MeshIdentity& target, const FaceReplacement& edit,
-                      const std::function<ReplacedMesh()>& compute);
-
-  std::size_t cut_hits() const { return cut_hits_; }
-  std::size_t layout_hits() const { return layout_hits_; }
-
- private:
-  struct CutEntry;
-  struct LayoutEntry;
-  std::size_t capacity_;
-  std::list<CutEntry> cuts_;        // most recently used first
-  std::list<LayoutEntry> layouts_;  // most recently used first
-  std::size_t cut_hits_ = 0, layout_hits_ = 0;
 };
 
 // What a stitch found: one record, in its plan and in its result alike.
@@ -140,11 +98,38 @@ struct StitchPlan : StitchReport {
 
 // Steps 1-6 without building the result. Throws as stitch does (every complaint comes here).
 StitchPlan plan_stitch(const Mesh& target, const Grid& grid, const StitchOptions& options = {});
+
+// The same in its pure steps, for a caller that reuses one between design variants (stdlib's
+// stitch keeps each in the interpreter's call memo): a variant that moves only interior samples
+// (reshape with a taper) has the same boundary, so the same cut (O(region)) and, when the seam
+// comes out the same, the same layout. Each step is a function of its arguments alone; the
+// steps composed give plan_stitch's plan, bit for bit.
+//
+// Steps 1-3: the patch boundary embedded in the target, as the loops the cut takes.
+struct StitchBoundary {
+  std::vector<std::vector<CutPoint>> loops;  // one per boundary loop (geom/stitch/mesh_cut.h)
+  std::vector<std::vector<std::size_t>> step_start;  // per loop: where each step's first sample is
+  std::vector<std::string> pieces;                   // per step (piece): its name for messages
+  bool same_mesh = false;                            // as StitchReport
+  double max_projection_distance = 0;
+};
+StitchBoundary stitch_boundary(const Mesh& target, const Grid& grid,
+                               const StitchOptions& options = {});
+// Step 4: the target cut along the boundary (its faces inside removed). Depends on the target,
+// boundary.loops and options.snap only.
+RegionCut cut_boundary(const Mesh& target, const Grid& grid, const StitchBoundary& boundary,
+                       const StitchOptions& options = {});
+// Steps 5-6: the plan from the cut along `boundary` (cut_boundary's, or an equal one's), but its
+// layout, which stitch_layout gives (it depends on the edit's removed faces, its number of new
+// points and its triangles only, not on the points' positions).
+StitchPlan plan_stitch(const Mesh& target, const Grid& grid, const StitchBoundary& boundary,
+                       RegionCut cut, const StitchOptions& options = {});
+ReplacedMesh stitch_layout(const Mesh& target, const StitchPlan& plan);
 // Fills `result` (empty) with the target edited by the plan (plan made on this target).
 void build_stitch(const Mesh& target, const StitchPlan& plan, Mesh& result);
 
 // The target with the grid's patch stitched in: plan_stitch and build_stitch in one (the edit
-// is laid out while it is built, so a memo serves the cut only). Throws GeometryError in
+// is laid out while it is built). Throws GeometryError in
 // geometric terms:
 //  - another target that does not contain the region ("the target mesh does not contain the
 //    region: boundary sample (rib 14, trajectory a) at (x, y, z) is 0.37 from the target in its
@@ -152,8 +137,8 @@ void build_stitch(const Mesh& target, const StitchPlan& plan, Mesh& result);
 //  - a boundary path that cannot be embedded ("trajectory b between ribs 3 and 4: the plane cut
 //    from (..) does not reach (..) on the target (it stops at (..))");
 //  - a boundary that is not simple, does not separate the surface, or encloses a region that is
-//    not a disk (see geom/stitch/mesh_cut.h), and a grid too fine for the target (two boundary samples
-//    on one point of the target);
+//    not a disk (see geom/stitch/mesh_cut.h), and a grid too fine for the target (two boundary
+//    samples on one point of the target);
 // std::invalid_argument for bad options.
 StitchResult stitch(const Mesh& target, const Grid& grid, const StitchOptions& options = {});
 

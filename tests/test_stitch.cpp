@@ -1,6 +1,6 @@
-// Cutting a region out of a mesh and stitching a patch in (geom/stitch/mesh_cut.h, geom/stitch/surface_path.h,
-// geom/stitch/stitch.h): exact areas on a flat mesh, topology on closed and open shapes, the errors,
-// and the figures of the method on the blend box and the cylinder.
+// Stitching a patch in (geom/stitch/surface_path.h, geom/stitch/stitch.h): topology on closed and
+// open shapes, the errors, and the figures of the method on the blend box and the cylinder. The
+// cut alone is tested in test_mesh_cut.cpp, the seam in test_stitch_seam.cpp.
 
 #include <catch2/catch.hpp>
 
@@ -14,116 +14,25 @@
 #include <vector>
 
 #include "geom/mesh/errors.h"
+#include "geom/mesh/validate.h"
 #include "geom/method/grid.h"
-#include "geom/stitch/mesh_cut.h"
-#include "geom/metrics/metrics.h"
 #include "geom/method/patch.h"
+#include "geom/method/ribs.h"
+#include "geom/method/trajectory.h"
+#include "geom/metrics/metrics.h"
 #include "geom/profile/profile.h"
 #include "geom/profile/reshape.h"
-#include "geom/method/ribs.h"
 #include "geom/shapes/shapes.h"
+#include "geom/stitch/mesh_cut.h"
 #include "geom/stitch/stitch.h"
 #include "geom/stitch/surface_path.h"
-#include "geom/method/trajectory.h"
-#include "geom/mesh/validate.h"
+#include "tests/cut_fixtures.h"
 #include "tests/geometry_fixtures.h"
 
 using namespace fishbone::geom;
 using namespace fishbone::test;
 
 namespace {
-
-// ---- a flat mesh with exact answers ---------------------------------------------------------
-
-// cols x rows unit squares in z = 0, each split along (i, j) - (i + 1, j + 1), normal +z.
-Mesh flat_grid(int cols, int rows) {
-  Mesh mesh;
-  std::vector<VertexHandle> v;
-  for (int j = 0; j <= rows; ++j)
-    for (int i = 0; i <= cols; ++i) v.push_back(mesh.add_vertex(Vec3(i, j, 0)));
-  const auto at = [&](int i, int j) { return v[static_cast<std::size_t>(j * (cols + 1) + i)]; };
-  for (int j = 0; j < rows; ++j)
-    for (int i = 0; i < cols; ++i) {
-      mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
-      mesh.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
-    }
-  return mesh;
-}
-
-// The face point of the flat grid at (x, y) (strictly inside a face).
-SurfacePoint flat_point(const Mesh& mesh, double x, double y) {
-  for (const FaceHandle f : mesh.faces()) {
-    const auto c = face_corners(mesh, f);
-    const Vec3 a = mesh.point(c[0]), b = mesh.point(c[1]), d = mesh.point(c[2]);
-    const double det = (b[0] - a[0]) * (d[1] - a[1]) - (b[1] - a[1]) * (d[0] - a[0]);
-    const double w1 = ((x - a[0]) * (d[1] - a[1]) - (y - a[1]) * (d[0] - a[0])) / det;
-    const double w2 = ((b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0])) / det;
-    if (w1 > 0 && w2 > 0 && w1 + w2 < 1) return SurfacePoint::in_face(f, Vec3(1 - w1 - w2, w1, w2));
-  }
-  FAIL("no face holds the point");
-  return {};
-}
-
-// A closed loop through the given face points, embedded with plane paths between them.
-std::vector<CutPoint> traced_loop(const Mesh& mesh, const std::vector<std::array<double, 2>>& corners) {
-  std::vector<CutPoint> loop;
-  for (std::size_t k = 0; k < corners.size(); ++k) {
-    const auto& p = corners[k];
-    const auto& q = corners[(k + 1) % corners.size()];
-    const SurfacePoint a = flat_point(mesh, p[0], p[1]), b = flat_point(mesh, q[0], q[1]);
-    loop.push_back(CutPoint{a, position(mesh, a), k});
-    const PlanePath path = trace_plane_path(mesh, a, position(mesh, a), b, position(mesh, b));
-    REQUIRE(path.reached);
-    for (const SurfacePoint& s : path.crossings) loop.push_back(CutPoint{s, position(mesh, s), k});
-  }
-  return loop;
-}
-
-double area_of(const IndexedTriangles& soup) {
-  double area = 0;
-  for (const auto& t : soup.triangles) {
-    const Vec3& a = soup.points[static_cast<std::size_t>(t[0])];
-    const Vec3& b = soup.points[static_cast<std::size_t>(t[1])];
-    const Vec3& c = soup.points[static_cast<std::size_t>(t[2])];
-    area += 0.5 * OpenMesh::cross(b - a, c - a)[2];  // signed: a flipped piece would subtract
-  }
-  return area;
-}
-
-double polygon_area(const std::vector<std::array<double, 2>>& p) {
-  double area = 0;
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    const auto& a = p[k];
-    const auto& b = p[(k + 1) % p.size()];
-    area += 0.5 * (a[0] * b[1] - a[1] * b[0]);
-  }
-  return area;
-}
-
-// Adds a handle to a mesh: faces f and g are removed and their corner loops joined by a tube of
-// six triangles, so the mesh's genus grows by one (the tube's shape does not matter here).
-Mesh with_handle(const Mesh& mesh, FaceHandle f, FaceHandle g) {
-  IndexedTriangles soup;
-  for (const VertexHandle v : mesh.vertices()) soup.points.push_back(mesh.point(v));
-  for (const FaceHandle h : mesh.faces()) {
-    if (h == f || h == g) continue;
-    const auto c = face_corners(mesh, h);
-    soup.triangles.push_back({c[0].idx(), c[1].idx(), c[2].idx()});
-  }
-  const auto p = face_corners(mesh, f), q = face_corners(mesh, g);
-  const int a = p[0].idx(), b = p[1].idx(), c = p[2].idx();
-  const int d = q[0].idx(), e = q[1].idx(), x = q[2].idx();
-  for (const std::array<int, 3>& t : {std::array<int, 3>{a, b, d}, {a, d, e}, {b, c, x}, {b, x, d},
-                                      {c, a, e}, {c, e, x}})
-    soup.triangles.push_back(t);
-  BuiltMesh built = build_mesh(soup);
-  REQUIRE(built.report.faces_dropped == 0);
-  REQUIRE(built.report.vertex_copies == 0);
-  REQUIRE(built.report.degenerate_faces == 0);
-  INFO("loops " << built.report.boundary_loops << " genus " << built.report.genus);
-  REQUIRE(built.report.genus == validate(mesh).genus + 1);
-  return std::move(built.mesh);
-}
 
 // ---- the blend box edge of the acceptance figures --------------------------------------------
 
@@ -196,98 +105,6 @@ double surface_distance(const Mesh& mesh, const ReferenceSurface& reference,
 }
 
 }  // namespace
-
-// ---- mesh cut ------------------------------------------------------------------------------
-
-TEST_CASE("cut_region: a loop along grid lines removes exactly the faces inside") {
-  const Mesh mesh = flat_grid(10, 10);
-  std::vector<CutPoint> loop;
-  const auto add = [&](int i, int j) {
-    const VertexHandle v(j * 11 + i);
-    loop.push_back(CutPoint{SurfacePoint::at_vertex(v), mesh.point(v), 0});
-  };
-  for (int i = 2; i < 6; ++i) add(i, 2);
-  for (int j = 2; j < 6; ++j) add(6, j);
-  for (int i = 6; i > 2; --i) add(i, 6);
-  for (int j = 6; j > 2; --j) add(2, j);
-  const std::vector<std::vector<CutPoint>> loops{loop};
-  const RegionCut cut = cut_region(mesh, loops);
-  CHECK(cut.removed_faces.size() == 32);
-  CHECK(cut.outside.triangles.size() == 200 - 32);
-  CHECK(cut.snapped_points == 0);
-  CHECK(std::abs(area_of(cut.outside) - (100 - 16)) <= 1e-12);
-  for (std::size_t k = 0; k < loop.size(); ++k) CHECK(cut.loop_vertices[0][k] == loop[k].where.vertex.idx());
-}
-
-TEST_CASE("cut_region: a traced polygon through faces removes exactly its area, no T-junctions") {
-  const Mesh mesh = flat_grid(10, 10);
-  const std::vector<std::array<double, 2>> corners{{2.3, 2.2}, {7.6, 3.15}, {6.9, 7.7}, {4.1, 6.05}, {2.45, 7.3}};
-  const std::vector<std::vector<CutPoint>> loops{traced_loop(mesh, corners)};
-  const RegionCut cut = cut_region(mesh, loops);
-  CHECK(std::abs(area_of(cut.outside) - (100 - polygon_area(corners))) <= 1e-12);
-  // Every triangle outside keeps the orientation (positive area), and the result is a manifold
-  // with one hole whose boundary has exactly the loop's vertices.
-  for (const auto& t : cut.outside.triangles) {
-    const Vec3& a = cut.outside.points[static_cast<std::size_t>(t[0])];
-    const Vec3& b = cut.outside.points[static_cast<std::size_t>(t[1])];
-    const Vec3& c = cut.outside.points[static_cast<std::size_t>(t[2])];
-    CHECK(OpenMesh::cross(b - a, c - a)[2] > 0);
-  }
-  const BuiltMesh built = build_mesh(cut.outside);
-  CHECK(built.report.faces_dropped == 0);
-  CHECK(built.report.vertex_copies == 0);
-  CHECK(built.report.boundary_loops == 2);
-  // The hole's boundary has one edge per distinct loop vertex (crossings through a vertex of the
-  // grid merge).
-  std::vector<int> distinct = cut.loop_vertices[0];
-  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
-  CHECK(built.report.boundary_loop_edges == std::vector<int>{static_cast<int>(distinct.size()), 40});
-  CHECK(built.report.genus == 0);
-}
-
-TEST_CASE("cut_region: a loop point close to a vertex snaps onto it") {
-  const Mesh mesh = flat_grid(10, 10);
-  const std::vector<std::array<double, 2>> corners{{2.0002, 2.0001}, {7.5, 2.6}, {5.5, 6.4}};
-  const std::vector<std::vector<CutPoint>> loops{traced_loop(mesh, corners)};
-  const RegionCut cut = cut_region(mesh, loops);
-  CHECK(cut.snapped_points >= 1);
-  CHECK(cut.loop_vertices[0][0] == 2 * 11 + 2);  // the vertex at (2, 2)
-  // The vertex stays where it is (the cut pieces stay in their faces' planes).
-  CHECK(cut.outside.points[2 * 11 + 2] == Vec3(2, 2, 0));
-  RegionCutOptions exact;
-  exact.snap = 0;
-  CHECK(cut_region(mesh, loops, exact).snapped_points == 0);
-}
-
-TEST_CASE("cut_region: errors in geometric terms") {
-  const Mesh mesh = flat_grid(10, 10);
-  RegionCutOptions options;
-  options.describe_piece = [](std::size_t piece) { return "side " + std::to_string(piece); };
-  // A figure eight crosses itself.
-  const std::vector<std::vector<CutPoint>> eight{
-      traced_loop(mesh, {{2.3, 2.2}, {7.6, 7.7}, {7.7, 2.4}, {2.2, 7.55}})};
-  const std::string crossing = geometry_error_of([&] { cut_region(mesh, eight, options); });
-  CHECK(crossing.find("the patch boundary is not simple: side 0 crosses side 2") != std::string::npos);
-  // Two points in no common face.
-  std::vector<std::vector<CutPoint>> broken{traced_loop(mesh, {{2.3, 2.2}, {7.6, 3.15}, {6.9, 7.7}})};
-  broken[0].erase(broken[0].begin() + 2);
-  CHECK(geometry_error_of([&] { cut_region(mesh, broken, options); }).find("the patch boundary is broken between") !=
-        std::string::npos);
-  // A hole in the region: the region reaches a boundary of the mesh.
-  Mesh holed = flat_grid(10, 10);
-  holed.delete_face(FaceHandle(2 * (5 * 10 + 5)), false);
-  holed.garbage_collection();
-  const std::vector<std::vector<CutPoint>> around{traced_loop(holed, {{2.3, 2.2}, {7.6, 3.15}, {6.9, 7.7}, {2.1, 7.2}})};
-  CHECK(geometry_error_of([&] { cut_region(holed, around, options); })
-            .find("the region inside the patch boundary reaches a boundary of the target mesh") !=
-        std::string::npos);
-  // A handle inside the region: not a disk.
-  const Mesh handled = with_handle(mesh, FaceHandle(2 * (3 * 10 + 3)), FaceHandle(2 * (5 * 10 + 6) + 1));
-  const std::vector<std::vector<CutPoint>> ring{traced_loop(handled, {{2.3, 2.2}, {7.6, 3.15}, {6.9, 7.7}, {2.1, 7.2}})};
-  const std::string handle = geometry_error_of([&] { cut_region(handled, ring, options); });
-  CHECK(handle.find("the region inside the patch boundary is not a disk: its Euler characteristic is -1") !=
-        std::string::npos);
-}
 
 // ---- stitch: the blend box edge -------------------------------------------------------------
 

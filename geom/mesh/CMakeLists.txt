@@ -1,5 +1,5 @@
 # fishbone_mesh (geom/mesh/):
-# The mesh type and everything a mesh file needs: exact OBJ/OFF/PLY/STL reading and writing,
+# The mesh type and everything a mesh file needs: the triangle soup, exact OBJ/OFF/PLY/STL reading and writing,
 # validation and repair, the one number formatter, points on a surface, the reference-surface
 # interface, the error types, the seeded random engine.
 # May use: nothing of geom/.

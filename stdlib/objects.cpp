@@ -30,9 +30,7 @@ MeshObject::MeshObject(std::shared_ptr<const MeshObject> target,
 
 const geom::Mesh& MeshObject::mesh() const {
   if (mesh_ == nullptr) {
-    auto mesh = std::make_shared<geom::Mesh>();
-    geom::build_stitch(pending_->target->mesh(), *pending_->plan, *mesh);
-    mesh_ = std::move(mesh);
+    mesh_ = geom::build_stitch(pending_->target->mesh(), *pending_->plan);
     pending_.reset();  // the target and the plan are not needed any more
   }
   return *mesh_;

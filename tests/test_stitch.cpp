@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -221,8 +222,8 @@ TEST_CASE("stitch: a plan is the stitch without the build, and its steps reuse a
     CHECK(plan.patch_faces() == plain.patch_faces);
     CHECK(plan.removed_faces == plain.removed_faces);
     CHECK(plan.layout.face_count == plain.mesh.n_faces());
-    Mesh built;
-    build_stitch(mesh, plan, built);
+    const std::unique_ptr<Mesh> stitched = build_stitch(mesh, plan);
+    const Mesh& built = *stitched;
     REQUIRE(built.n_vertices() == plain.mesh.n_vertices());
     REQUIRE(built.n_faces() == plain.mesh.n_faces());
     std::size_t differ = 0;

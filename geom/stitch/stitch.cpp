@@ -498,8 +498,10 @@ StitchPlan plan_stitch(const Mesh& target, const Grid& grid, const StitchOptions
   return plan;
 }
 
-void build_stitch(const Mesh& target, const StitchPlan& plan, Mesh& result) {
-  internal([&] { return replace_faces(target, plan.edit, result); });
+std::unique_ptr<Mesh> build_stitch(const Mesh& target, const StitchPlan& plan) {
+  auto result = std::make_unique<Mesh>();
+  internal([&] { return replace_faces(target, plan.edit, *result); });
+  return result;
 }
 
 StitchResult stitch(const Mesh& target, const Grid& grid, const StitchOptions& options) {

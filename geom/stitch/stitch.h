@@ -38,6 +38,7 @@
 // target outside the patch are kept.
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -125,8 +126,9 @@ RegionCut cut_boundary(const Mesh& target, const Grid& grid, const StitchBoundar
 StitchPlan plan_stitch(const Mesh& target, const Grid& grid, const StitchBoundary& boundary,
                        RegionCut cut, const StitchOptions& options = {});
 ReplacedMesh stitch_layout(const Mesh& target, const StitchPlan& plan);
-// Fills `result` (empty) with the target edited by the plan (plan made on this target).
-void build_stitch(const Mesh& target, const StitchPlan& plan, Mesh& result);
+// The target edited by the plan (plan made on this target). On the heap: OpenMesh meshes have
+// no move constructor, so a Mesh returned by value may be copied (0.5 s for a million faces).
+std::unique_ptr<Mesh> build_stitch(const Mesh& target, const StitchPlan& plan);
 
 // The target with the grid's patch stitched in: plan_stitch and build_stitch in one (the edit
 // is laid out while it is built). Throws GeometryError in

@@ -6,12 +6,14 @@
 // (CallContext::memoized: the stitch's cut of an unchanged boundary).
 //
 // A call's key is the builtin's name and the fingerprints of its bound arguments (defaults
-// included). A value's fingerprint is its content for numbers (bit for bit), strings, bools,
-// vectors, lists and records and builtins (by name); an object's is the key of the call that
-// made it (for a Purity::reads_inputs builtin, that key with the input stamps it recorded). A
-// closure, or an object no call here made, has none: a call with one is evaluated as usual, never
-// memoized. Only results that hold an object are kept (numbers and lists are values: equal is
-// as good as the same), and not a call that warned, read inputs or failed.
+// included), each with whether it was written (a builtin can ask: Arguments::given); the order
+// and the names they were written with do not matter. A value's fingerprint is its content for
+// numbers (bit for bit), strings, bools, vectors, lists and records and builtins (by name); an
+// object's is the key of the call that made it (for a Purity::reads_inputs builtin, that key with
+// the input stamps it recorded). A closure, or an object no call here made, has none: a call with
+// one is evaluated as usual, never memoized. Only results that hold an object are kept (numbers and
+// lists are values: equal is as good as the same), and not a call that warned, read inputs or
+// failed.
 //
 // The interpreter owns one memo for its life, next to its evaluation cache, and drops what the
 // latest evaluation did not use (evict_unused). It is used by one thread.

@@ -449,7 +449,8 @@ class Evaluator::Impl {
       }
       const auto f = memo_->fingerprint(*entry.value);
       if (!f) return std::nullopt;
-      hasher.add(1u).add(*f);
+      // Written or defaulted: a builtin can tell them apart (Arguments::given).
+      hasher.add(entry.given ? 2u : 1u).add(*f);
     }
     return hasher.finish();
   }

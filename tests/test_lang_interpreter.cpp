@@ -359,14 +359,20 @@ TEST_CASE("interpreter: identical pure calls give the same object wherever they 
       "b = thing(size = 3)\n"
       "c = [thing(size = 1 + 2), thing(size = 4), thing(3)]\n"
       "d = grow(make(3), by = 2)\n"
-      "e = grow(b, by = 2)\n");
+      "e = grow(b, by = 2)\n"
+      "f = thing()\n"
+      "g = [thing(), thing(size = 1)]\n");
   const Value a = s.value("a"), b = s.value("b"), c = s.value("c"), d = s.value("d");
   CHECK(a.as_object() == b.as_object());               // in a fn and in a binding
   CHECK(c.as_list()[0].as_object() == a.as_object());  // an argument computed, not written
   CHECK(c.as_list()[2].as_object() == a.as_object());  // positional: the same bound call
   CHECK(c.as_list()[1].as_object() != a.as_object());
   CHECK(s.value("e").as_object() == d.as_object());  // objects as arguments: by the call
-  CHECK(s.world.calls["thing"] == 2);
+  // Left to its default or written: a builtin can tell (Arguments::given), so two calls.
+  const Value f = s.value("f"), g = s.value("g");
+  CHECK(g.as_list()[0].as_object() == f.as_object());
+  CHECK(g.as_list()[1].as_object() != f.as_object());
+  CHECK(s.world.calls["thing"] == 4);
   CHECK(s.world.calls["grow"] == 1);
   CHECK(s.interpreter.call_memo().hits() > 0);
 }

@@ -34,8 +34,10 @@ std::shared_ptr<const StepObject<T>> step(lang::CallContext& context, std::strin
   const auto make = [&] {
     return lang::Value::object(std::make_shared<const StepObject<T>>(name, compute()));
   };
-  const lang::Value value = key ? context.memoized(*key, make) : make();
-  return value.as<StepObject<T>>();
+  if (key) {
+    if (auto kept = context.memoized(*key, make).template as<StepObject<T>>()) return kept;
+  }
+  return make().template as<StepObject<T>>();  // no key (or, never seen, a key of another step)
 }
 
 lang::Hasher& add_bits(lang::Hasher& hasher, double value) {

@@ -261,6 +261,11 @@ TEST_CASE("stitch: a plan is the stitch without the build, and its steps reuse a
   two_loops.loop_vertices.push_back({});
   CHECK_THROWS_AS(plan_stitch(mesh, setup.grid, first_boundary, two_loops, known),
                   std::invalid_argument);
+  RegionCut short_loop = first_cut;
+  short_loop.loop_vertices[0].pop_back();
+  CHECK_THROWS_AS(plan_stitch(mesh, setup.grid, first_boundary, short_loop, known),
+                  std::invalid_argument);
+  CHECK_THROWS_AS(plan_stitch(mesh, wide, first_boundary, first_cut, known), std::invalid_argument);
 }
 
 TEST_CASE("stitch: a crossing just beside a seam vertex leaves no sliver") {

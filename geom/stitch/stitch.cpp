@@ -450,8 +450,21 @@ StitchPlan plan_stitch(const Mesh& target, const Grid& grid, const StitchBoundar
                        RegionCut cut, const StitchOptions& options) {
   check_options(target, grid, options);
   const std::vector<std::vector<Step>> loops = boundary_steps(grid);
-  if (boundary.step_start.size() != loops.size() || cut.loop_vertices.size() != loops.size())
-    throw std::invalid_argument("plan_stitch: the boundary or the cut is not this grid's");
+  bool fits = boundary.step_start.size() == loops.size() && boundary.loops.size() == loops.size() &&
+              cut.loop_vertices.size() == loops.size();
+  for (std::size_t l = 0; fits && l < loops.size(); ++l)
+    fits = boundary.step_start[l].size() == loops[l].size() &&
+           cut.loop_vertices[l].size() == boundary.loops[l].size() &&
+           std::all_of(boundary.step_start[l].begin(), boundary.step_start[l].end(),
+                       [&](std::size_t k) { return k < boundary.loops[l].size(); });
+  // Each step starts at its grid sample, at the sample's position (lay_out_loop).
+  for (std::size_t l = 0; fits && l < loops.size(); ++l)
+    for (std::size_t k = 0; fits && k < loops[l].size(); ++k) {
+      const Sample& from = loops[l][k].from;
+      fits =
+          boundary.loops[l][boundary.step_start[l][k]].position == grid.at(from.i, from.j).position;
+    }
+  if (!fits) throw std::invalid_argument("plan_stitch: the boundary or the cut is not this grid's");
   Welded welded = weld(grid, loops, boundary.step_start, cut);
   IndexedTriangles& soup = cut.outside;
   const std::vector<Triangle> patch =

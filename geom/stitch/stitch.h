@@ -122,7 +122,9 @@ RegionCut cut_boundary(const Mesh& target, const Grid& grid, const StitchBoundar
                        const StitchOptions& options = {});
 // Steps 5-6: the plan from the cut along `boundary` (cut_boundary's, or an equal one's), but its
 // layout, which stitch_layout gives (it depends on the edit's removed faces, its number of new
-// points and its triangles only, not on the points' positions).
+// points and its triangles only, not on the points' positions). Throws std::invalid_argument
+// when the boundary is not this grid's (its loops and steps of other sizes, or a step that does
+// not start at its sample's position) or the cut has not the boundary's loops.
 StitchPlan plan_stitch(const Mesh& target, const Grid& grid, const StitchBoundary& boundary,
                        RegionCut cut, const StitchOptions& options = {});
 ReplacedMesh stitch_layout(const Mesh& target, const StitchPlan& plan);

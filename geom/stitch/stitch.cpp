@@ -275,21 +275,19 @@ LoopLayout lay_out_loop(const Mesh& target, const Grid& grid, const std::vector<
 }
 
 // The whole boundary: one cut loop per boundary loop, and a name per step for the errors.
-struct BoundaryPath {
-  std::vector<LoopLayout> layouts;
-  std::vector<std::vector<CutPoint>> loops;
-  std::vector<std::string> pieces;
-};
-
-BoundaryPath embed_boundary(const Mesh& target, const Grid& grid,
-                            const std::vector<std::vector<Step>>& loops, const TargetFrame& frame) {
-  BoundaryPath path;
+StitchBoundary embed_boundary(const Mesh& target, const Grid& grid,
+                              const std::vector<std::vector<Step>>& loops,
+                              const TargetFrame& frame) {
+  StitchBoundary boundary;
   for (const auto& steps : loops) {
-    path.layouts.push_back(lay_out_loop(target, grid, steps, frame, path.pieces.size()));
-    for (const Step& step : steps) path.pieces.push_back(describe(grid, step));
-    path.loops.push_back(path.layouts.back().points);
+    LoopLayout layout = lay_out_loop(target, grid, steps, frame, boundary.pieces.size());
+    for (const Step& step : steps) boundary.pieces.push_back(describe(grid, step));
+    boundary.loops.push_back(std::move(layout.points));
+    boundary.step_start.push_back(std::move(layout.step_start));
   }
-  return path;
+  boundary.same_mesh = frame.same;
+  boundary.max_projection_distance = frame.farthest;
+  return boundary;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -422,16 +420,7 @@ auto internal(Body&& body) -> decltype(body()) {
 StitchBoundary stitch_boundary(const Mesh& target, const Grid& grid, const StitchOptions& options) {
   check_options(target, grid, options);
   const std::vector<std::vector<Step>> loops = boundary_steps(grid);
-  const TargetFrame frame = target_frame(target, grid, loops, options);
-  BoundaryPath path = embed_boundary(target, grid, loops, frame);
-  StitchBoundary boundary;
-  boundary.loops = std::move(path.loops);
-  for (LoopLayout& layout : path.layouts)
-    boundary.step_start.push_back(std::move(layout.step_start));
-  boundary.pieces = std::move(path.pieces);
-  boundary.same_mesh = frame.same;
-  boundary.max_projection_distance = frame.farthest;
-  return boundary;
+  return embed_boundary(target, grid, loops, target_frame(target, grid, loops, options));
 }
 
 RegionCut cut_boundary(const Mesh& target, const Grid& grid, const StitchBoundary& boundary,

@@ -33,6 +33,7 @@
 
 #include "lang/limits.h"
 #include "lang/errors.h"
+#include "lang/fingerprint.h"
 #include "lang/source.h"
 #include "lang/types.h"
 #include "lang/value.h"
@@ -178,6 +179,15 @@ class CallContext {
   virtual void warn(std::string message) = 0;
   // The run's resource limits (counts, sizes; lang/limits.h).
   virtual const ResourceLimits& limits() const { return default_limits(); }
+
+  // The interpreter's call memo (lang/call_memo.h), for a builtin made of pure steps that are
+  // worth reusing on their own (the stitch: the cut of an unchanged boundary, then the build).
+  // The fingerprint the memo knows `value` by, if any (an argument's, to key a step on).
+  virtual std::optional<Fingerprint> fingerprint(const Value& value) const = 0;
+  // The value of the pure step whose inputs `key` fingerprints (the builtin hashes into it
+  // everything the step reads): the memo's for `key` if it has one, else compute()'s,
+  // remembered when it holds an object.
+  virtual Value memoized(const Fingerprint& key, const std::function<Value()>& compute) = 0;
 };
 
 // The builtins and constants of one library, in registration order.

@@ -141,6 +141,7 @@ bool Interpreter::check(Diagnostics& diagnostics) {
 
 void Interpreter::evict_unused() {
   std::erase_if(cache_, [&](const auto& entry) { return entry.second.last_used != generation_; });
+  memo_.evict_unused();
 }
 
 bool Interpreter::evaluate_all(Diagnostics& diagnostics) {
@@ -149,7 +150,7 @@ bool Interpreter::evaluate_all(Diagnostics& diagnostics) {
   input_stamps_.clear();
   ++generation_;
   EvaluationPass pass(*program_, cache_,
-                      {options_.evaluation, generation_, &volatile_runs_, &input_stamps_}, records_,
+                      {options_.evaluation, generation_, &volatile_runs_, &input_stamps_, &memo_}, records_,
                       diagnostics);
   std::vector<std::size_t> roots;
   for (std::size_t d = 0; d < program_->definitions().size(); ++d) {
@@ -258,7 +259,7 @@ bool Interpreter::run_effects(const Program& program, const std::vector<const St
   input_stamps_.clear();
   ++generation_;
   EvaluationPass pass(program, cache_,
-                      {options_.evaluation, generation_, &volatile_runs_, &input_stamps_}, records_,
+                      {options_.evaluation, generation_, &volatile_runs_, &input_stamps_, &memo_}, records_,
                       diagnostics);
   std::vector<PreparedEffect> prepared;
   bool ok = true;
@@ -296,7 +297,7 @@ std::optional<Value> Interpreter::evaluate(std::string_view expression, Diagnost
   input_stamps_.clear();
   ++generation_;
   EvaluationPass pass(*program, cache_,
-                      {options_.evaluation, generation_, &volatile_runs_, &input_stamps_}, records_,
+                      {options_.evaluation, generation_, &volatile_runs_, &input_stamps_, &memo_}, records_,
                       diagnostics);
   return pass.evaluate_expression(expr, 0);
 }

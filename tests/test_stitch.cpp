@@ -1,6 +1,6 @@
-// Cutting a region out of a mesh and stitching a patch in (geom/stitch/mesh_cut.h, geom/stitch/surface_path.h,
-// geom/stitch/stitch.h): exact areas on a flat mesh, topology on closed and open shapes, the errors,
-// and the figures of the method on the blend box and the cylinder.
+// Stitching a patch in (geom/stitch/surface_path.h, geom/stitch/stitch.h): topology on closed and
+// open shapes, the errors, and the figures of the method on the blend box and the cylinder. The
+// cut alone is tested in test_mesh_cut.cpp, the seam in test_stitch_seam.cpp.
 
 #include <catch2/catch.hpp>
 
@@ -9,121 +9,31 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <tuple>
 #include <vector>
 
 #include "geom/mesh/errors.h"
+#include "geom/mesh/validate.h"
 #include "geom/method/grid.h"
-#include "geom/stitch/mesh_cut.h"
-#include "geom/metrics/metrics.h"
 #include "geom/method/patch.h"
+#include "geom/method/ribs.h"
+#include "geom/method/trajectory.h"
+#include "geom/metrics/metrics.h"
 #include "geom/profile/profile.h"
 #include "geom/profile/reshape.h"
-#include "geom/method/ribs.h"
 #include "geom/shapes/shapes.h"
+#include "geom/stitch/mesh_cut.h"
 #include "geom/stitch/stitch.h"
 #include "geom/stitch/surface_path.h"
-#include "geom/method/trajectory.h"
-#include "geom/mesh/validate.h"
+#include "tests/cut_fixtures.h"
 #include "tests/geometry_fixtures.h"
 
 using namespace fishbone::geom;
 using namespace fishbone::test;
 
 namespace {
-
-// ---- a flat mesh with exact answers ---------------------------------------------------------
-
-// cols x rows unit squares in z = 0, each split along (i, j) - (i + 1, j + 1), normal +z.
-Mesh flat_grid(int cols, int rows) {
-  Mesh mesh;
-  std::vector<VertexHandle> v;
-  for (int j = 0; j <= rows; ++j)
-    for (int i = 0; i <= cols; ++i) v.push_back(mesh.add_vertex(Vec3(i, j, 0)));
-  const auto at = [&](int i, int j) { return v[static_cast<std::size_t>(j * (cols + 1) + i)]; };
-  for (int j = 0; j < rows; ++j)
-    for (int i = 0; i < cols; ++i) {
-      mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
-      mesh.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
-    }
-  return mesh;
-}
-
-// The face point of the flat grid at (x, y) (strictly inside a face).
-SurfacePoint flat_point(const Mesh& mesh, double x, double y) {
-  for (const FaceHandle f : mesh.faces()) {
-    const auto c = face_corners(mesh, f);
-    const Vec3 a = mesh.point(c[0]), b = mesh.point(c[1]), d = mesh.point(c[2]);
-    const double det = (b[0] - a[0]) * (d[1] - a[1]) - (b[1] - a[1]) * (d[0] - a[0]);
-    const double w1 = ((x - a[0]) * (d[1] - a[1]) - (y - a[1]) * (d[0] - a[0])) / det;
-    const double w2 = ((b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0])) / det;
-    if (w1 > 0 && w2 > 0 && w1 + w2 < 1) return SurfacePoint::in_face(f, Vec3(1 - w1 - w2, w1, w2));
-  }
-  FAIL("no face holds the point");
-  return {};
-}
-
-// A closed loop through the given face points, embedded with plane paths between them.
-std::vector<CutPoint> traced_loop(const Mesh& mesh, const std::vector<std::array<double, 2>>& corners) {
-  std::vector<CutPoint> loop;
-  for (std::size_t k = 0; k < corners.size(); ++k) {
-    const auto& p = corners[k];
-    const auto& q = corners[(k + 1) % corners.size()];
-    const SurfacePoint a = flat_point(mesh, p[0], p[1]), b = flat_point(mesh, q[0], q[1]);
-    loop.push_back(CutPoint{a, position(mesh, a), k});
-    const PlanePath path = trace_plane_path(mesh, a, position(mesh, a), b, position(mesh, b));
-    REQUIRE(path.reached);
-    for (const SurfacePoint& s : path.crossings) loop.push_back(CutPoint{s, position(mesh, s), k});
-  }
-  return loop;
-}
-
-double area_of(const IndexedTriangles& soup) {
-  double area = 0;
-  for (const auto& t : soup.triangles) {
-    const Vec3& a = soup.points[static_cast<std::size_t>(t[0])];
-    const Vec3& b = soup.points[static_cast<std::size_t>(t[1])];
-    const Vec3& c = soup.points[static_cast<std::size_t>(t[2])];
-    area += 0.5 * OpenMesh::cross(b - a, c - a)[2];  // signed: a flipped piece would subtract
-  }
-  return area;
-}
-
-double polygon_area(const std::vector<std::array<double, 2>>& p) {
-  double area = 0;
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    const auto& a = p[k];
-    const auto& b = p[(k + 1) % p.size()];
-    area += 0.5 * (a[0] * b[1] - a[1] * b[0]);
-  }
-  return area;
-}
-
-// Adds a handle to a mesh: faces f and g are removed and their corner loops joined by a tube of
-// six triangles, so the mesh's genus grows by one (the tube's shape does not matter here).
-Mesh with_handle(const Mesh& mesh, FaceHandle f, FaceHandle g) {
-  IndexedTriangles soup;
-  for (const VertexHandle v : mesh.vertices()) soup.points.push_back(mesh.point(v));
-  for (const FaceHandle h : mesh.faces()) {
-    if (h == f || h == g) continue;
-    const auto c = face_corners(mesh, h);
-    soup.triangles.push_back({c[0].idx(), c[1].idx(), c[2].idx()});
-  }
-  const auto p = face_corners(mesh, f), q = face_corners(mesh, g);
-  const int a = p[0].idx(), b = p[1].idx(), c = p[2].idx();
-  const int d = q[0].idx(), e = q[1].idx(), x = q[2].idx();
-  for (const std::array<int, 3>& t : {std::array<int, 3>{a, b, d}, {a, d, e}, {b, c, x}, {b, x, d},
-                                      {c, a, e}, {c, e, x}})
-    soup.triangles.push_back(t);
-  BuiltMesh built = build_mesh(soup);
-  REQUIRE(built.report.faces_dropped == 0);
-  REQUIRE(built.report.vertex_copies == 0);
-  REQUIRE(built.report.degenerate_faces == 0);
-  INFO("loops " << built.report.boundary_loops << " genus " << built.report.genus);
-  REQUIRE(built.report.genus == validate(mesh).genus + 1);
-  return std::move(built.mesh);
-}
 
 // ---- the blend box edge of the acceptance figures --------------------------------------------
 
@@ -196,98 +106,6 @@ double surface_distance(const Mesh& mesh, const ReferenceSurface& reference,
 }
 
 }  // namespace
-
-// ---- mesh cut ------------------------------------------------------------------------------
-
-TEST_CASE("cut_region: a loop along grid lines removes exactly the faces inside") {
-  const Mesh mesh = flat_grid(10, 10);
-  std::vector<CutPoint> loop;
-  const auto add = [&](int i, int j) {
-    const VertexHandle v(j * 11 + i);
-    loop.push_back(CutPoint{SurfacePoint::at_vertex(v), mesh.point(v), 0});
-  };
-  for (int i = 2; i < 6; ++i) add(i, 2);
-  for (int j = 2; j < 6; ++j) add(6, j);
-  for (int i = 6; i > 2; --i) add(i, 6);
-  for (int j = 6; j > 2; --j) add(2, j);
-  const std::vector<std::vector<CutPoint>> loops{loop};
-  const RegionCut cut = cut_region(mesh, loops);
-  CHECK(cut.removed_faces.size() == 32);
-  CHECK(cut.outside.triangles.size() == 200 - 32);
-  CHECK(cut.snapped_points == 0);
-  CHECK(std::abs(area_of(cut.outside) - (100 - 16)) <= 1e-12);
-  for (std::size_t k = 0; k < loop.size(); ++k) CHECK(cut.loop_vertices[0][k] == loop[k].where.vertex.idx());
-}
-
-TEST_CASE("cut_region: a traced polygon through faces removes exactly its area, no T-junctions") {
-  const Mesh mesh = flat_grid(10, 10);
-  const std::vector<std::array<double, 2>> corners{{2.3, 2.2}, {7.6, 3.15}, {6.9, 7.7}, {4.1, 6.05}, {2.45, 7.3}};
-  const std::vector<std::vector<CutPoint>> loops{traced_loop(mesh, corners)};
-  const RegionCut cut = cut_region(mesh, loops);
-  CHECK(std::abs(area_of(cut.outside) - (100 - polygon_area(corners))) <= 1e-12);
-  // Every triangle outside keeps the orientation (positive area), and the result is a manifold
-  // with one hole whose boundary has exactly the loop's vertices.
-  for (const auto& t : cut.outside.triangles) {
-    const Vec3& a = cut.outside.points[static_cast<std::size_t>(t[0])];
-    const Vec3& b = cut.outside.points[static_cast<std::size_t>(t[1])];
-    const Vec3& c = cut.outside.points[static_cast<std::size_t>(t[2])];
-    CHECK(OpenMesh::cross(b - a, c - a)[2] > 0);
-  }
-  const BuiltMesh built = build_mesh(cut.outside);
-  CHECK(built.report.faces_dropped == 0);
-  CHECK(built.report.vertex_copies == 0);
-  CHECK(built.report.boundary_loops == 2);
-  // The hole's boundary has one edge per distinct loop vertex (crossings through a vertex of the
-  // grid merge).
-  std::vector<int> distinct = cut.loop_vertices[0];
-  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
-  CHECK(built.report.boundary_loop_edges == std::vector<int>{static_cast<int>(distinct.size()), 40});
-  CHECK(built.report.genus == 0);
-}
-
-TEST_CASE("cut_region: a loop point close to a vertex snaps onto it") {
-  const Mesh mesh = flat_grid(10, 10);
-  const std::vector<std::array<double, 2>> corners{{2.0002, 2.0001}, {7.5, 2.6}, {5.5, 6.4}};
-  const std::vector<std::vector<CutPoint>> loops{traced_loop(mesh, corners)};
-  const RegionCut cut = cut_region(mesh, loops);
-  CHECK(cut.snapped_points >= 1);
-  CHECK(cut.loop_vertices[0][0] == 2 * 11 + 2);  // the vertex at (2, 2)
-  // The vertex stays where it is (the cut pieces stay in their faces' planes).
-  CHECK(cut.outside.points[2 * 11 + 2] == Vec3(2, 2, 0));
-  RegionCutOptions exact;
-  exact.snap = 0;
-  CHECK(cut_region(mesh, loops, exact).snapped_points == 0);
-}
-
-TEST_CASE("cut_region: errors in geometric terms") {
-  const Mesh mesh = flat_grid(10, 10);
-  RegionCutOptions options;
-  options.describe_piece = [](std::size_t piece) { return "side " + std::to_string(piece); };
-  // A figure eight crosses itself.
-  const std::vector<std::vector<CutPoint>> eight{
-      traced_loop(mesh, {{2.3, 2.2}, {7.6, 7.7}, {7.7, 2.4}, {2.2, 7.55}})};
-  const std::string crossing = geometry_error_of([&] { cut_region(mesh, eight, options); });
-  CHECK(crossing.find("the patch boundary is not simple: side 0 crosses side 2") != std::string::npos);
-  // Two points in no common face.
-  std::vector<std::vector<CutPoint>> broken{traced_loop(mesh, {{2.3, 2.2}, {7.6, 3.15}, {6.9, 7.7}})};
-  broken[0].erase(broken[0].begin() + 2);
-  CHECK(geometry_error_of([&] { cut_region(mesh, broken, options); }).find("the patch boundary is broken between") !=
-        std::string::npos);
-  // A hole in the region: the region reaches a boundary of the mesh.
-  Mesh holed = flat_grid(10, 10);
-  holed.delete_face(FaceHandle(2 * (5 * 10 + 5)), false);
-  holed.garbage_collection();
-  const std::vector<std::vector<CutPoint>> around{traced_loop(holed, {{2.3, 2.2}, {7.6, 3.15}, {6.9, 7.7}, {2.1, 7.2}})};
-  CHECK(geometry_error_of([&] { cut_region(holed, around, options); })
-            .find("the region inside the patch boundary reaches a boundary of the target mesh") !=
-        std::string::npos);
-  // A handle inside the region: not a disk.
-  const Mesh handled = with_handle(mesh, FaceHandle(2 * (3 * 10 + 3)), FaceHandle(2 * (5 * 10 + 6) + 1));
-  const std::vector<std::vector<CutPoint>> ring{traced_loop(handled, {{2.3, 2.2}, {7.6, 3.15}, {6.9, 7.7}, {2.1, 7.2}})};
-  const std::string handle = geometry_error_of([&] { cut_region(handled, ring, options); });
-  CHECK(handle.find("the region inside the patch boundary is not a disk: its Euler characteristic is -1") !=
-        std::string::npos);
-}
 
 // ---- stitch: the blend box edge -------------------------------------------------------------
 
@@ -383,7 +201,7 @@ void check_same_plan(const StitchPlan& a, const StitchPlan& b) {
 
 }  // namespace
 
-TEST_CASE("stitch: a plan is the stitch without the build, and a memo reuses an unchanged cut") {
+TEST_CASE("stitch: a plan is the stitch without the build, and its steps reuse an unchanged cut") {
   const EdgeCase setup = blend_edge(20000, 4);
   const Mesh& mesh = setup.shape.mesh;
   const std::vector<double> a(setup.ribs.ribs.size(), -0.375), b(setup.ribs.ribs.size(), 0.375);
@@ -393,18 +211,19 @@ TEST_CASE("stitch: a plan is the stitch without the build, and a memo reuses an 
   for (const double radius : {0.25, 0.3, 0.2})
     variants.push_back(reshape(mesh, setup.ribs, setup.grid, a, b, fillet(radius), taper).grid);
 
-  StitchMemo memo;
-  StitchOptions with_memo;
-  with_memo.memo = &memo;
-  with_memo.target_identity = identify(mesh);
+  StitchOptions known;
+  known.target_identity = identify(mesh);
+  const StitchBoundary first_boundary = stitch_boundary(mesh, setup.grid, known);
+  const RegionCut first_cut = cut_boundary(mesh, setup.grid, first_boundary, known);
+  const StitchPlan first_plan = plan_stitch(mesh, setup.grid);
   for (const Grid& grid : variants) {
     const StitchResult plain = stitch(mesh, grid);
     const StitchPlan plan = plan_stitch(mesh, grid);
     CHECK(plan.patch_faces() == plain.patch_faces);
     CHECK(plan.removed_faces == plain.removed_faces);
     CHECK(plan.layout.face_count == plain.mesh.n_faces());
-    Mesh built;
-    build_stitch(mesh, plan, built);
+    const std::unique_ptr<Mesh> stitched = build_stitch(mesh, plan);
+    const Mesh& built = *stitched;
     REQUIRE(built.n_vertices() == plain.mesh.n_vertices());
     REQUIRE(built.n_faces() == plain.mesh.n_faces());
     std::size_t differ = 0;
@@ -415,77 +234,38 @@ TEST_CASE("stitch: a plan is the stitch without the build, and a memo reuses an 
     // The patch's figures from the plan are the built mesh's.
     CHECK(normal_noise(new_faces_neighbourhood(mesh, plan.edit, plan.layout, plan.patch_from)) ==
           normal_noise(plain.mesh, plain.patch_faces));
-    // With the memo: the same plan.
-    check_same_plan(plan_stitch(mesh, grid, with_memo), plan);
+    // Every radius keeps the grid's boundary (the taper keeps the end ribs, reshape the outer
+    // columns), so the cut of the first grid's boundary serves it: the same plan, and the same
+    // triangles, so the first layout too.
+    const StitchBoundary boundary = stitch_boundary(mesh, grid, known);
+    CHECK(boundary.loops == first_boundary.loops);
+    StitchPlan reused = plan_stitch(mesh, grid, boundary, first_cut, known);
+    CHECK(reused.edit.removed == first_plan.edit.removed);
+    CHECK(reused.edit.new_points.size() == first_plan.edit.new_points.size());
+    CHECK(reused.edit.new_triangles == first_plan.edit.new_triangles);
+    reused.layout = first_plan.layout;
+    check_same_plan(reused, plan);
   }
-  // Every radius keeps the grid's boundary (the taper keeps the end ribs, reshape the outer
-  // columns), so the cut is made once; the patch's triangles are the same too.
-  CHECK(memo.cut_hits() == variants.size() - 1);
-  CHECK(memo.layout_hits() == variants.size() - 1);
 
-  // Another boundary is cut anew, and a plan made with the memo is still the plan.
+  // Another boundary is another cut; composed, the steps are the plan.
   const std::vector<double> wide_a(setup.ribs.ribs.size(), -0.55), wide_b(setup.ribs.ribs.size(), 0.55);
   const Grid wide = make_grid(mesh, setup.ribs, wide_a, wide_b, {17});
-  check_same_plan(plan_stitch(mesh, wide, with_memo), plan_stitch(mesh, wide));
-  CHECK(memo.cut_hits() == variants.size() - 1);
-  // The memo keeps more than the last cut: back to the first boundary, no new cut.
-  check_same_plan(plan_stitch(mesh, variants.back(), with_memo), plan_stitch(mesh, variants.back()));
-  CHECK(memo.cut_hits() == variants.size());
-}
-
-TEST_CASE("stitch: the memo hits only on the same target, the same bits and the same snap") {
-  const std::vector<std::vector<CutPoint>> loops{
-      {CutPoint{SurfacePoint::at_vertex(VertexHandle(1)), Vec3(0, 1, 2), 0},
-       CutPoint{SurfacePoint::on_edge(EdgeHandle(4), 0.25), Vec3(0.0, 1, 2), 1},
-       CutPoint{SurfacePoint::in_face(FaceHandle(7), Vec3(0.2, 0.3, 0.5)), Vec3(1, 1, 2), 2}}};
-  const MeshIdentity target{10, 20, 0x1234};
-  int computed = 0;
-  const auto compute = [&] {
-    ++computed;
-    RegionCut cut;
-    cut.snapped_points = static_cast<std::size_t>(computed);
-    return cut;
-  };
-  StitchMemo memo(2);
-  CHECK(memo.cut(target, loops, 1e-3, compute).snapped_points == 1);
-  CHECK(memo.cut(target, loops, 1e-3, compute).snapped_points == 1);  // a hit
-  CHECK(memo.cut_hits() == 1);
-  MeshIdentity other = target;
-  other.digest ^= 1;
-  CHECK(memo.cut(other, loops, 1e-3, compute).snapped_points == 2);  // another mesh
-  CHECK(memo.cut(target, loops, 2e-3, compute).snapped_points == 3);  // another snap
-  auto negative = loops;
-  negative[0][1].position[0] = -0.0;  // == 0.0, but not the same bits
-  CHECK(memo.cut(target, negative, 1e-3, compute).snapped_points == 4);
-  auto moved = loops;
-  moved[0][2].where.barycentric[0] = std::nextafter(0.2, 1.0);
-  CHECK(memo.cut(target, moved, 1e-3, compute).snapped_points == 5);
-  // Capacity 2: the last two are kept, the older ones were let go.
-  CHECK(memo.cut(target, moved, 1e-3, compute).snapped_points == 5);
-  CHECK(memo.cut(target, negative, 1e-3, compute).snapped_points == 4);
-  CHECK(memo.cut(target, loops, 1e-3, compute).snapped_points == 6);
-  CHECK(memo.cut_hits() == 3);
-
-  FaceReplacement edit;
-  edit.removed = {FaceHandle(3)};
-  edit.new_points = {Vec3(0, 0, 0)};
-  edit.new_triangles = {{0, 1, 10}};
-  int layouts = 0;
-  const auto layout = [&] {
-    ++layouts;
-    ReplacedMesh r;
-    r.face_count = static_cast<std::size_t>(layouts);
-    return r;
-  };
-  CHECK(memo.layout(target, edit, layout).face_count == 1);
-  FaceReplacement moved_point = edit;
-  moved_point.new_points[0] = Vec3(5, 5, 5);  // positions do not change a layout
-  CHECK(memo.layout(target, moved_point, layout).face_count == 1);
-  FaceReplacement other_triangle = edit;
-  other_triangle.new_triangles[0] = {1, 0, 10};
-  CHECK(memo.layout(target, other_triangle, layout).face_count == 2);
-  CHECK(memo.layout(other, edit, layout).face_count == 3);
-  CHECK(memo.layout_hits() == 1);
+  const StitchBoundary wide_boundary = stitch_boundary(mesh, wide, known);
+  CHECK_FALSE(wide_boundary.loops == first_boundary.loops);
+  StitchPlan composed =
+      plan_stitch(mesh, wide, wide_boundary, cut_boundary(mesh, wide, wide_boundary, known), known);
+  composed.layout = stitch_layout(mesh, composed);
+  check_same_plan(composed, plan_stitch(mesh, wide));
+  // A cut that is not the grid's boundary's is refused, not misread.
+  RegionCut two_loops = first_cut;
+  two_loops.loop_vertices.push_back({});
+  CHECK_THROWS_AS(plan_stitch(mesh, setup.grid, first_boundary, two_loops, known),
+                  ArgumentError);
+  RegionCut short_loop = first_cut;
+  short_loop.loop_vertices[0].pop_back();
+  CHECK_THROWS_AS(plan_stitch(mesh, setup.grid, first_boundary, short_loop, known),
+                  ArgumentError);
+  CHECK_THROWS_AS(plan_stitch(mesh, wide, first_boundary, first_cut, known), ArgumentError);
 }
 
 TEST_CASE("stitch: a crossing just beside a seam vertex leaves no sliver") {

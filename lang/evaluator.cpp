@@ -123,14 +123,26 @@ class Evaluator::Impl {
   const std::string& script_folder() const { return program_.script().folder; }
   const ResourceLimits& resource_limits() const { return limits_.resources; }
 
+  // Adds `steps` to the run's count; over ResourceLimits::steps, an error at `range`.
+  void count_steps(std::uint64_t steps, const SourceRange& range) {
+    steps_ += steps;
+    if (steps_ > limits_.resources.steps)
+      throw EvaluationError(range, limit_message("the evaluation takes too many steps", "steps",
+                                                 limits_.resources.steps));
+  }
+  // A list or string made by a builtin or an operator costs a step per element (per 16 bytes),
+  // so the steps bound the memory a run can fill, not only its time: map(range(1e7), (i) =>
+  // range(1e7)) stops after 10^7 elements instead of asking for 10^14.
+  void charge(const Value& made, const SourceRange& range) {
+    if (made.is_list()) count_steps(made.as_list().size(), range);
+    if (made.is_string()) count_steps(made.as_string().size() / 16, range);
+  }
+
  private:
   Value eval(const Expr& expr, const Scope& scope) {
     const DepthGuard guard(nesting_, limits_.max_nesting, expr.range,
                            "evaluation nested too deeply");
-    if (++steps_ > limits_.resources.steps)
-      throw EvaluationError(
-          expr.range, limit_message("the evaluation takes too many steps", "steps",
-                                    limits_.resources.steps));
+    count_steps(1, expr.range);
     return std::visit([&](const auto& node) { return visit(node, expr, scope); }, expr.node);
   }
 
@@ -233,7 +245,9 @@ class Evaluator::Impl {
     const Value left = eval(*binary.left, scope);
     const Value right = eval(*binary.right, scope);
     try {
-      return apply_binary(binary.op, left, right, limits_.resources);
+      Value result = apply_binary(binary.op, left, right, limits_.resources);
+      charge(result, expr.range);
+      return result;
     } catch (const ValueError& error) {
       throw EvaluationError(expr.range, error.what());
     }
@@ -541,6 +555,7 @@ Value Evaluator::Impl::call_builtin(const Builtin& builtin, std::vector<Argument
         fmt::format("internal error: builtin '{}' returned {}, but its signature says {}",
                     builtin.name, type_of(result).describe(), builtin.result.describe()));
   }
+  charge(result, call_range);
   return result;
 }
 

@@ -3,7 +3,7 @@
 // one-line script or a hostile file could otherwise make take unbounded time or memory; each is
 // a clear error that names the limit and the option that raises it:
 //
-//   the list would have 20000000 elements; the limit is 10000000 (raise it with
+//   the list would have 2000000 elements; the limit is 1000000 (raise it with
 //   --limit elements=N)
 //
 // `fishbone run` and `fishbone check` take `--limit name=N` (several allowed). The limits on the
@@ -27,9 +27,10 @@ struct FileAccess {
 };
 
 struct ResourceLimits {
-  std::uint64_t elements = 10'000'000;     // elements of one list or vector
+  std::uint64_t elements = 1'000'000;      // elements of one list or vector
   std::uint64_t string_bytes = 64 << 20;   // bytes of one string, printed value or JSON text
-  std::uint64_t steps = 100'000'000;       // expression evaluations in one run
+  std::uint64_t steps = 10'000'000;        // expression evaluations in one run, plus one per
+                                           // list element (per 16 string bytes) made
   std::uint64_t iterations = 10'000;       // rounds of an iterative builtin (smooth, snap)
   std::uint64_t ribs = 100'000;            // ribs of one cut
   std::uint64_t samples = 10'000;          // samples on every rib of one grid

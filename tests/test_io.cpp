@@ -582,6 +582,30 @@ TEST_CASE("io: counts in a header are never trusted for memory or time") {
   }
 }
 
+TEST_CASE("io: a tiny weld tolerance welds like an exact weld (and is not quadratic)") {
+  // 1e-300 once clamped every grid cell index to one cell, so each corner was compared with
+  // every vertex made so far. Cells are now at least 2^-30 of the extent.
+  Mesh mesh;
+  std::vector<VertexHandle> grid;
+  const int n = 60;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) grid.push_back(mesh.add_vertex(Vec3(i * 0.1, j * 0.1, 0.25)));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const auto at = [&](int a, int b) { return grid[static_cast<std::size_t>(a * (n + 1) + b)]; };
+      mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      mesh.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  const std::string stl = format_mesh(mesh, MeshFormat::stl);
+  ReadOptions tiny;
+  tiny.weld_tolerance = 1e-300;
+  const LoadedMesh exact = read_mesh_from_string(stl, MeshFormat::stl, "grid");
+  const LoadedMesh welded = read_mesh_from_string(stl, MeshFormat::stl, "grid", tiny);
+  CHECK(welded.mesh.n_vertices() == exact.mesh.n_vertices());
+  CHECK(welded.mesh.n_vertices() == static_cast<std::size_t>((n + 1) * (n + 1)));
+  CHECK(format_mesh(welded.mesh, MeshFormat::obj) == format_mesh(exact.mesh, MeshFormat::obj));
+}
+
 TEST_CASE("io: only regular files are read: a FIFO or a device is a clear error") {
   ScratchFolder folder("special");
   const fs::path fifo = folder.path() / "pipe.off";

@@ -33,8 +33,8 @@ struct GenerateArguments {
 double radius_or(const GenerateArguments& args, double fallback) {
   if (!args.radius) return fallback;
   if (!(*args.radius > 0) || !std::isfinite(*args.radius))
-    throw InputError{fmt::format("--radius must be a positive finite number, not {}",
-                                 *args.radius)};
+    throw InputError{
+        fmt::format("--radius must be a positive finite number, not {}", *args.radius)};
   return *args.radius;
 }
 

@@ -186,7 +186,8 @@ void write_summary(const std::filesystem::path& folder, const std::vector<Varian
   const std::string json =
       lang::to_json(lang::Value::record(lang::Record{{"variants", lang::Value::list(entries)}}));
   const std::string json_file = json + "\n";
-  const geom::OutputFile files[] = {{folder / "sweep.json", json_file}, {folder / "sweep.txt", text}};
+  const geom::OutputFile files[] = {{folder / "sweep.json", json_file},
+                                    {folder / "sweep.txt", text}};
   geom::write_files_atomically(files);
 }
 

@@ -31,8 +31,8 @@
 #include <string_view>
 #include <vector>
 
-#include "lang/limits.h"
 #include "lang/errors.h"
+#include "lang/limits.h"
 #include "lang/source.h"
 #include "lang/types.h"
 #include "lang/value.h"

@@ -300,7 +300,8 @@ Value range_builtin(const Arguments& args, const ResourceLimits& limits) {
   }
   const double step = args.number("step");
   if (step == 0 || !std::isfinite(step)) args.fail("step", "'step' must be a nonzero number");
-  const std::size_t count = generated_length(args, std::ceil((stop - start) / step), "step", limits);
+  const std::size_t count =
+      generated_length(args, std::ceil((stop - start) / step), "step", limits);
   List values;
   for (std::size_t i = 0; i < count; ++i)
     values.emplace_back(start + static_cast<double>(i) * step);
@@ -346,15 +347,14 @@ void add_lists(BuiltinModule& core) {
                      return range_builtin(args, context.limits());
                    },
                    "range(n): 0, 1, ..., n-1; range(a, b, step): a, a+step, ... below b"});
-  core.add(
-      Builtin{"linspace",
-              {required_param("start", Type::number()), required_param("stop", Type::number()),
-               required_param("count", Type::number())},
-              Type::list_of(Type::number()),
-              [](CallContext& context, const Arguments& args) -> Value {
-                return linspace_builtin(args, context.limits());
-              },
-              "count numbers evenly spaced from start to stop, both included"});
+  core.add(Builtin{"linspace",
+                   {required_param("start", Type::number()), required_param("stop", Type::number()),
+                    required_param("count", Type::number())},
+                   Type::list_of(Type::number()),
+                   [](CallContext& context, const Arguments& args) -> Value {
+                     return linspace_builtin(args, context.limits());
+                   },
+                   "count numbers evenly spaced from start to stop, both included"});
   core.add(Builtin{"map",
                    {required_param("list", list), required_param("f", function)},
                    list,

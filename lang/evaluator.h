@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "lang/limits.h"
 #include "lang/builtins.h"
 #include "lang/errors.h"
+#include "lang/limits.h"
 #include "lang/program.h"
 #include "lang/value.h"
 

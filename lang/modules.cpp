@@ -33,9 +33,9 @@ std::optional<ModuleSource> FolderModuleProvider::find(std::string_view name,
   namespace fs = std::filesystem;
   // Only files below the using script's folder: no absolute name, no "..".
   const fs::path relative(module_stem(name));
-  const bool confined = relative.is_relative() &&
-                        std::none_of(relative.begin(), relative.end(),
-                                     [](const fs::path& part) { return part == ".."; });
+  const bool confined =
+      relative.is_relative() && std::none_of(relative.begin(), relative.end(),
+                                             [](const fs::path& part) { return part == ".."; });
   const fs::path path =
       fs::path(from_folder.empty() ? "." : from_folder) / (module_stem(name) + ".fish");
   std::error_code error;

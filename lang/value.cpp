@@ -131,8 +131,7 @@ Value Value::record(Record record) {
     nan = nan || field.second.holds_nan();
   }
   const std::size_t depth = nested_depth(deepest);
-  return Value(
-      Data(std::make_shared<const RecordBox>(RecordBox{std::move(record), depth, nan})));
+  return Value(Data(std::make_shared<const RecordBox>(RecordBox{std::move(record), depth, nan})));
 }
 
 const void* Value::node() const {
@@ -152,7 +151,8 @@ bool Value::holds_nan() const {
       return std::isnan(std::get<double>(data_));
     case ValueKind::vector: {
       const Vector& components = std::get<Vector>(data_);
-      return std::any_of(components.begin(), components.end(), [](double c) { return std::isnan(c); });
+      return std::any_of(components.begin(), components.end(),
+                         [](double c) { return std::isnan(c); });
     }
     case ValueKind::list:
       return std::get<std::shared_ptr<const ListBox>>(data_)->holds_nan;
@@ -336,8 +336,7 @@ class HashWalk {
         return h;
       case ValueKind::list:
       case ValueKind::record: {
-        if (const auto known = seen_.find(value.node()); known != seen_.end())
-          return known->second;
+        if (const auto known = seen_.find(value.node()); known != seen_.end()) return known->second;
         const std::uint64_t result = node_hash(value, h);
         if (value.depth() > 1) seen_.emplace(value.node(), result);
         return result;
@@ -481,9 +480,7 @@ class DisplayWriter {
  private:
   void append(std::string_view piece) {
     if (text_.size() + piece.size() > max_bytes_)
-      throw ValueError(limit_message(
-          "the value's text is too long",
-          "string_bytes", max_bytes_));
+      throw ValueError(limit_message("the value's text is too long", "string_bytes", max_bytes_));
     text_ += piece;
   }
 

@@ -6,12 +6,12 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "geom/mesh/errors.h"
 #include <fmt/format.h>
+#include "geom/mesh/errors.h"
 
 #include "lang/builtins.h"
-#include "lang/limits.h"
 #include "lang/errors.h"
+#include "lang/limits.h"
 #include "stdlib/objects.h"
 
 namespace fishbone::stdlib {
@@ -32,9 +32,9 @@ inline void check_limit(const lang::Arguments& args, std::string_view parameter,
   for (const auto& entry : lang::limit_table())
     if (entry.name == name) limit = limits.*(entry.field);
   if (!(value <= static_cast<double>(limit)))
-    args.fail(std::string(parameter),
-              lang::limit_message(fmt::format("{} {}", lang::format_number(value), what), name,
-                                  limit));
+    args.fail(
+        std::string(parameter),
+        lang::limit_message(fmt::format("{} {}", lang::format_number(value), what), name, limit));
 }
 
 // Runs `body`; a GeometryError or a rejected value from the geometry core becomes an error at the

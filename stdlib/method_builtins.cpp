@@ -315,8 +315,7 @@ void add_resample(lang::BuiltinModule& module) {
   module.add(Builtin{
       "resample",
       {lang::required_param("ribs", ribs_type), lang::required_param("a", trajectory_type),
-       lang::optional_param("b", trajectory_type,
-                            "absent: the whole closed ribs, starting at a"),
+       lang::optional_param("b", trajectory_type, "absent: the whole closed ribs, starting at a"),
        lang::required_param("samples", Type::number(), "samples on every rib, both ends included")},
       grid_type,
       [](CallContext& context, const Arguments& args) {
@@ -326,11 +325,11 @@ void add_resample(lang::BuiltinModule& module) {
                     context.limits());
         const std::int64_t samples = args.integer("samples");
         if (samples < 2) args.fail("samples", "samples must be at least 2");
-        check_limit(args, "samples",
-                    static_cast<double>(samples) * static_cast<double>(ribs->ribs().ribs.size()),
-                    fmt::format("grid points ({} ribs of {} samples)", ribs->ribs().ribs.size(),
-                                samples),
-                    "grid_points", context.limits());
+        check_limit(
+            args, "samples",
+            static_cast<double>(samples) * static_cast<double>(ribs->ribs().ribs.size()),
+            fmt::format("grid points ({} ribs of {} samples)", ribs->ribs().ribs.size(), samples),
+            "grid_points", context.limits());
         geom::GridOptions options;
         options.samples = static_cast<std::size_t>(samples);
         return geometry([&] {
@@ -362,7 +361,8 @@ void add_resample(lang::BuiltinModule& module) {
         if (iterations < 0) args.fail("iterations", "iterations must be >= 0");
         options.iterations = static_cast<std::size_t>(iterations);
         options.weight = args.number("weight");
-        if (!(options.weight > 0 && options.weight <= 1)) args.fail("weight", "weight must be in (0, 1]");
+        if (!(options.weight > 0 && options.weight <= 1))
+          args.fail("weight", "weight must be in (0, 1]");
         const auto& ribs = grid->ribs();
         return geometry([&] {
           return Value::object(std::make_shared<const GridObject>(

@@ -536,9 +536,9 @@ TEST_CASE("io: integers in a file are parsed with overflow checks") {
         "broken:2: the face count '99999999999999999999' is too large (at most 2147483647)");
   CHECK(error_of("OFF\n2147483648 1 0\n", MeshFormat::off) ==
         "broken:2: the vertex count '2147483648' is too large (at most 2147483647)");
-  CHECK(error_of("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 -9223372036854775809\n",
-                 MeshFormat::off) ==
-        "broken:6: a vertex index '-9223372036854775809' is out of range");
+  CHECK(
+      error_of("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 -9223372036854775809\n", MeshFormat::off) ==
+      "broken:6: a vertex index '-9223372036854775809' is out of range");
   CHECK(error_of("ply\nformat ascii 1.0\nelement vertex 9999999999\n", MeshFormat::ply) ==
         "broken:3: element count 9999999999 is too large (at most 2147483647)");
 }
@@ -674,8 +674,9 @@ TEST_CASE("io: long output names: up to 255 bytes written, longer a clear error"
   write_file_atomically(folder.path() / (accented + ".obj"), "y");
   CHECK(folder.entries().size() == 6);
   const fs::path too_long = folder.path() / (std::string(300, 'n') + ".obj");
-  CHECK_THROWS_WITH(write_file_atomically(too_long, "x"),
-                    too_long.string() + ": the file name is 304 bytes long; the limit is 255 bytes");
+  CHECK_THROWS_WITH(
+      write_file_atomically(too_long, "x"),
+      too_long.string() + ": the file name is 304 bytes long; the limit is 255 bytes");
   CHECK(folder.entries().size() == 6);
 }
 

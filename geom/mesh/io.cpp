@@ -72,8 +72,7 @@ FileBytes read_file_bytes(const std::filesystem::path& path) {
     throw MeshFileError(name, 0, "cannot read file (" + system_error_text(errno) + ")");
   if (S_ISDIR(info.st_mode)) throw MeshFileError(name, 0, "cannot read file (it is a folder)");
   // A device, FIFO or socket has no size to trust and may never end (/dev/zero).
-  if (!S_ISREG(info.st_mode))
-    throw MeshFileError(name, 0, "cannot read file (not a regular file)");
+  if (!S_ISREG(info.st_mode)) throw MeshFileError(name, 0, "cannot read file (not a regular file)");
   // One byte more than the size, so that a file that grew is noticed and read whole.
   std::size_t capacity = static_cast<std::size_t>(std::max<off_t>(info.st_size, 0)) + 1;
   FileBytes bytes{std::unique_ptr<char[]>(new char[capacity]), 0};

@@ -24,8 +24,8 @@ bool is_integer(std::string_view token) {
 // Checks the keyword; the letters before "OFF" name per-vertex extras, which are skipped.
 void check_keyword(TextScanner& scanner, std::string_view keyword) {
   if (keyword.size() < 3 || keyword.substr(keyword.size() - 3) != "OFF")
-    scanner.fail(fmt::format("expected the OFF keyword or the counts line, found '{}'",
-                             clipped(keyword)));
+    scanner.fail(
+        fmt::format("expected the OFF keyword or the counts line, found '{}'", clipped(keyword)));
   std::string_view prefix = keyword.substr(0, keyword.size() - 3);
   if (prefix.starts_with("ST")) prefix.remove_prefix(2);
   if (prefix.starts_with("C")) prefix.remove_prefix(1);
@@ -90,8 +90,8 @@ class OffReader {
     const bool whole = !token.empty() && end == token.data() + token.size();
     if (whole && (error == std::errc::result_out_of_range ||
                   (error == std::errc() && value > std::numeric_limits<int>::max())))
-      scanner_.fail(fmt::format("the {} '{}' is too large (at most {})", what,
-                                clipped(token), std::numeric_limits<int>::max()));
+      scanner_.fail(fmt::format("the {} '{}' is too large (at most {})", what, clipped(token),
+                                std::numeric_limits<int>::max()));
     if (!whole || error != std::errc() || value < 0)
       scanner_.fail(fmt::format("expected the {}, found '{}'", what, clipped(token)));
     return value;

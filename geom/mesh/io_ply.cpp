@@ -142,8 +142,7 @@ PlyHeader read_header(TextScanner& scanner) {
         property.type = read_type(scanner);
       } else {
         const auto scalar = ply_type(type);
-        if (!scalar)
-          scanner.fail(fmt::format("unknown PLY property type '{}'", clipped(type)));
+        if (!scalar) scanner.fail(fmt::format("unknown PLY property type '{}'", clipped(type)));
         property.type = *scalar;
       }
       property.name = std::string(scanner.token());
@@ -487,12 +486,13 @@ ParsedMesh parse_ply(std::string_view bytes, const std::string& name) {
   const PlyLayout layout = find_layout(scanner, header);
   ParsedMesh parsed;
   const std::size_t data_bytes = bytes.size() - std::min(header.data_offset, bytes.size());
-  parsed.triangles.points.reserve(reservation(
-      header.elements[static_cast<std::size_t>(layout.vertex_element)], header.encoding, data_bytes));
+  parsed.triangles.points.reserve(
+      reservation(header.elements[static_cast<std::size_t>(layout.vertex_element)], header.encoding,
+                  data_bytes));
   if (layout.face_element >= 0)
     parsed.triangles.triangles.reserve(
-        reservation(header.elements[static_cast<std::size_t>(layout.face_element)],
-                    header.encoding, data_bytes));
+        reservation(header.elements[static_cast<std::size_t>(layout.face_element)], header.encoding,
+                    data_bytes));
   if (header.encoding == PlyEncoding::ascii)
     AsciiPlyReader(scanner, header, layout).read(parsed);
   else

@@ -270,9 +270,13 @@ void write_files_atomically(std::span<const OutputFile> files) {
   std::set<std::filesystem::path> folders;
   for (const OutputFile* file : unique) folders.insert(file->path.parent_path());
   for (const auto& folder : folders) sync_folder(folder);
+  {
+    // All at once: a signal between two files must not undo some of them and keep others.
+    const SignalBlock block;
+    for (auto& registration : registrations) registration.get().stage.store(Stage::committed);
+  }
   for (auto& registration : registrations) {
     const SignalBlock block;
-    registration.get().stage.store(Stage::committed);
     undo(registration.get());  // removes the `.old` link
     registration.release();
   }

@@ -129,3 +129,24 @@ TEST_CASE("limits: the evaluator counts steps") {
   Diagnostics small;
   CHECK(interpreter.evaluate("range(3)", small));
 }
+
+TEST_CASE("limits: every list element made costs a step, so steps bound memory") {
+  fake::World world;
+  BuiltinTable table = fake::fake_table(world);
+  MapModuleProvider modules;
+  InterpreterOptions options;
+  options.evaluation.resources.steps = 100000;
+  Interpreter interpreter(table, modules, options);
+  Diagnostics diagnostics;
+  REQUIRE(interpreter.load("t.fish", "x = 1\n", "", diagnostics));
+  // 100 lists of 100 elements: about 10^4 steps, within the limit.
+  CHECK(interpreter.evaluate("len(map(range(100), (i) => range(100)))", diagnostics));
+  // 1000 lists of 1000: 10^6 elements, each a step: refused long before memory is at stake.
+  Diagnostics big;
+  CHECK_FALSE(interpreter.evaluate("len(map(range(1000), (i) => range(1000)))", big));
+  CHECK(big.format().find("the evaluation takes too many steps; the limit is 100000") !=
+        std::string::npos);
+  Diagnostics joined;
+  CHECK_FALSE(interpreter.evaluate("len(fold(range(1000), [], (a, i) => a + range(200)))", joined));
+  CHECK(joined.format().find("too many steps") != std::string::npos);
+}

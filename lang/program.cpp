@@ -1,6 +1,7 @@
 #include "lang/program.h"
 
 #include <algorithm>
+#include <filesystem>
 
 #include <fmt/format.h>
 
@@ -122,9 +123,18 @@ class Linker {
     const std::string folder = unit(from).folder;
     const auto source = modules_.find(use.module, folder);
     if (!source) {
-      diagnostics_.error(use.module_range, fmt::format("cannot find module '{}'{}", use.module,
-                                                       did_you_mean(module_stem(use.module),
-                                                                    modules_.available(folder))));
+      const std::filesystem::path name(use.module);
+      const bool leaves =
+          name.is_absolute() ||
+          std::any_of(name.begin(), name.end(), [](const auto& p) { return p == ".."; });
+      diagnostics_.error(
+          use.module_range,
+          leaves ? fmt::format("cannot find module '{}' (modules are looked up "
+                               "below the using file's folder: no absolute path, "
+                               "no '..')",
+                               use.module)
+                 : fmt::format("cannot find module '{}'{}", use.module,
+                               did_you_mean(module_stem(use.module), modules_.available(folder))));
       return std::nullopt;
     }
     for (std::size_t i = 1; i < program_.units_.size(); ++i) {

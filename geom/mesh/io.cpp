@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <memory>
 
 #include "geom/mesh/io_detail.h"
@@ -291,7 +292,7 @@ bool TextScanner::next_line() {
   }
   cursor_ = begin;
   line_end_ = end;
-  ++line_;
+  if (line_ < std::numeric_limits<int>::max()) ++line_;  // a 2^31-line file: no overflow
   return true;
 }
 

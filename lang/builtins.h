@@ -31,9 +31,9 @@
 #include <string_view>
 #include <vector>
 
-#include "lang/limits.h"
 #include "lang/errors.h"
 #include "lang/fingerprint.h"
+#include "lang/limits.h"
 #include "lang/source.h"
 #include "lang/types.h"
 #include "lang/value.h"

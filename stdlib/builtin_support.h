@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include <fmt/format.h>
+#include "geom/mesh/errors.h"
 
 #include "geom/mesh/errors.h"
 #include "lang/builtins.h"
@@ -32,9 +33,9 @@ inline void check_limit(const lang::Arguments& args, std::string_view parameter,
   for (const auto& entry : lang::limit_table())
     if (entry.name == name) limit = limits.*(entry.field);
   if (!(value <= static_cast<double>(limit)))
-    args.fail(std::string(parameter),
-              lang::limit_message(fmt::format("{} {}", lang::format_number(value), what), name,
-                                  limit));
+    args.fail(
+        std::string(parameter),
+        lang::limit_message(fmt::format("{} {}", lang::format_number(value), what), name, limit));
 }
 
 // `module` with every builtin's geometry errors placed: a geom::ArgumentError becomes an error

@@ -293,8 +293,7 @@ void add_resample(lang::BuiltinModule& module) {
   module.add(Builtin{
       "resample",
       {lang::required_param("ribs", ribs_type), lang::required_param("a", trajectory_type),
-       lang::optional_param("b", trajectory_type,
-                            "absent: the whole closed ribs, starting at a"),
+       lang::optional_param("b", trajectory_type, "absent: the whole closed ribs, starting at a"),
        lang::required_param("samples", Type::number(), "samples on every rib, both ends included")},
       grid_type,
       [](CallContext& context, const Arguments& args) {

@@ -544,9 +544,9 @@ TEST_CASE("io: integers in a file are parsed with overflow checks") {
         "broken:2: the face count '99999999999999999999' is too large (at most 2147483647)");
   CHECK(error_of("OFF\n2147483648 1 0\n", MeshFormat::off) ==
         "broken:2: the vertex count '2147483648' is too large (at most 2147483647)");
-  CHECK(error_of("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 -9223372036854775809\n",
-                 MeshFormat::off) ==
-        "broken:6: a vertex index '-9223372036854775809' is out of range");
+  CHECK(
+      error_of("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 -9223372036854775809\n", MeshFormat::off) ==
+      "broken:6: a vertex index '-9223372036854775809' is out of range");
   CHECK(error_of("ply\nformat ascii 1.0\nelement vertex 9999999999\n", MeshFormat::ply) ==
         "broken:3: element count 9999999999 is too large (at most 2147483647)");
 }
@@ -588,6 +588,30 @@ TEST_CASE("io: counts in a header are never trusted for memory or time") {
     const LoadedMesh loaded = read_mesh_from_string(empty_elements, MeshFormat::ply, "junk");
     CHECK(loaded.mesh.n_faces() == 1);
   }
+}
+
+TEST_CASE("io: a tiny weld tolerance welds like an exact weld (and is not quadratic)") {
+  // 1e-300 once clamped every grid cell index to one cell, so each corner was compared with
+  // every vertex made so far. Cells are now at least 2^-30 of the extent.
+  Mesh mesh;
+  std::vector<VertexHandle> grid;
+  const int n = 60;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) grid.push_back(mesh.add_vertex(Vec3(i * 0.1, j * 0.1, 0.25)));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const auto at = [&](int a, int b) { return grid[static_cast<std::size_t>(a * (n + 1) + b)]; };
+      mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      mesh.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  const std::string stl = format_mesh(mesh, MeshFormat::stl);
+  ReadOptions tiny;
+  tiny.weld_tolerance = 1e-300;
+  const LoadedMesh exact = read_mesh_from_string(stl, MeshFormat::stl, "grid");
+  const LoadedMesh welded = read_mesh_from_string(stl, MeshFormat::stl, "grid", tiny);
+  CHECK(welded.mesh.n_vertices() == exact.mesh.n_vertices());
+  CHECK(welded.mesh.n_vertices() == static_cast<std::size_t>((n + 1) * (n + 1)));
+  CHECK(format_mesh(welded.mesh, MeshFormat::obj) == format_mesh(exact.mesh, MeshFormat::obj));
 }
 
 TEST_CASE("io: only regular files are read: a FIFO or a device is a clear error") {
@@ -658,8 +682,9 @@ TEST_CASE("io: long output names: up to 255 bytes written, longer a clear error"
   write_file_atomically(folder.path() / (accented + ".obj"), "y");
   CHECK(folder.entries().size() == 6);
   const fs::path too_long = folder.path() / (std::string(300, 'n') + ".obj");
-  CHECK_THROWS_WITH(write_file_atomically(too_long, "x"),
-                    too_long.string() + ": the file name is 304 bytes long; the limit is 255 bytes");
+  CHECK_THROWS_WITH(
+      write_file_atomically(too_long, "x"),
+      too_long.string() + ": the file name is 304 bytes long; the limit is 255 bytes");
   CHECK(folder.entries().size() == 6);
 }
 

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <memory>
 
 #include "geom/mesh/io_detail.h"
@@ -72,8 +73,7 @@ FileBytes read_file_bytes(const std::filesystem::path& path) {
     throw MeshFileError(name, 0, "cannot read file (" + system_error_text(errno) + ")");
   if (S_ISDIR(info.st_mode)) throw MeshFileError(name, 0, "cannot read file (it is a folder)");
   // A device, FIFO or socket has no size to trust and may never end (/dev/zero).
-  if (!S_ISREG(info.st_mode))
-    throw MeshFileError(name, 0, "cannot read file (not a regular file)");
+  if (!S_ISREG(info.st_mode)) throw MeshFileError(name, 0, "cannot read file (not a regular file)");
   // One byte more than the size, so that a file that grew is noticed and read whole.
   std::size_t capacity = static_cast<std::size_t>(std::max<off_t>(info.st_size, 0)) + 1;
   FileBytes bytes{std::unique_ptr<char[]>(new char[capacity]), 0};
@@ -293,7 +293,7 @@ bool TextScanner::next_line() {
   }
   cursor_ = begin;
   line_end_ = end;
-  ++line_;
+  if (line_ < std::numeric_limits<int>::max()) ++line_;  // a 2^31-line file: no overflow
   return true;
 }
 

@@ -95,9 +95,12 @@ void add_backbone(lang::BuiltinModule& module) {
       "backbone",
       {lang::required_param("mesh", mesh_type),
        lang::required_param("through", Type::list(), "points (x, y, z) or picks"),
-       lang::default_param("fit", Type::string(), "interpolate", "\"interpolate\" | \"approximate\""),
+       lang::default_param("fit", Type::string(), "interpolate",
+                           "\"interpolate\" | \"approximate\""),
        lang::default_param("smoothing", Type::number(), 0.0,
-                           "approximate: weight of the bending penalty")},
+                           "approximate: weight of the bending penalty"),
+       lang::default_param("closed", Type::boolean(), false,
+                           "a loop (a rim): the last point joins the first; at least 3 points")},
       backbone_type,
       [](CallContext&, const Arguments& args) {
         const auto mesh = args.object<MeshObject>("mesh");
@@ -115,13 +118,18 @@ void add_backbone(lang::BuiltinModule& module) {
         if (options.smoothing < 0) args.fail("smoothing", "smoothing must be >= 0");
         const auto through = picks(args, "through");
         if (through.size() < 2) args.fail("through", "a backbone needs at least 2 points");
+        options.closed = args.boolean("closed");
+        if (options.closed && through.size() < 3)
+          args.fail("through", fmt::format("a closed backbone needs at least 3 points all round "
+                                           "the loop, got {}",
+                                           through.size()));
         return geometry([&] {
           auto points = geom::resolve_picks(mesh->mesh(), through);
           return Value::object(
               std::make_shared<const BackboneObject>(geom::make_backbone(points, options)));
         });
       },
-      "a smooth curve along a feature through (or near) picked points"});
+      "a smooth curve along a feature through (or near) picked points; closed: a loop"});
 }
 
 geom::StationSpec station_spec(const Arguments& args) {

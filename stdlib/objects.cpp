@@ -100,17 +100,20 @@ std::optional<geom::FaceNeighbourhood> MeshObject::patch_neighbourhood(const Gri
 }
 
 std::string BackboneObject::describe() const {
-  return fmt::format("<backbone through {} points, length {:.6g}>", backbone_.points().size(),
+  return fmt::format("<{}backbone through {} points, length {:.6g}>",
+                     backbone_.closed() ? "closed " : "", backbone_.points().size(),
                      backbone_.length());
 }
 
 std::optional<Record> BackboneObject::to_record() const {
   lang::List points;
   for (const auto& p : backbone_.points()) points.push_back(vec3(p));
+  // A closed backbone's end is its start (position wraps; the end is the same point).
   return Record{{"length", backbone_.length()},
                 {"start", vec3(backbone_.position(0))},
                 {"end", vec3(backbone_.position(backbone_.length()))},
-                {"points", Value::list(std::move(points))}};
+                {"points", Value::list(std::move(points))},
+                {"closed", backbone_.closed()}};
 }
 
 std::string RibsObject::describe() const {

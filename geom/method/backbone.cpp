@@ -71,17 +71,37 @@ void check_options(const BackboneOptions& options) {
     throw std::invalid_argument("backbone: smoothing applies to fit = approximate only");
 }
 
+// A closed backbone's points: a last point repeating the first is the user closing the list by
+// hand, dropped; then at least 3 points, the last distinct from the first.
+std::vector<Vec3> closed_points(std::vector<Vec3> points) {
+  if (points.size() >= 2) {
+    double extent = 0;
+    for (const Vec3& p : points) extent = std::max(extent, (p - points.front()).norm());
+    if ((points.back() - points.front()).norm() <= 1e-12 * extent) points.pop_back();
+  }
+  if (points.size() < 3)
+    throw GeometryError(fmt::format(
+        "backbone: a closed backbone needs at least 3 distinct points, got {}; pick points all "
+        "round the loop (4 or more, spread evenly, follow a round rim well)",
+        points.size()));
+  return points;
+}
+
 }  // namespace
 
-Backbone make_backbone(const std::vector<Vec3>& points, const BackboneOptions& options) {
-  check_points(points);
+Backbone make_backbone(const std::vector<Vec3>& given, const BackboneOptions& options) {
+  check_points(given);
   check_options(options);
-  std::vector<double> knots(points.size(), 0.0);
-  for (std::size_t i = 1; i < points.size(); ++i)
-    knots[i] = knots[i - 1] + (points[i] - points[i - 1]).norm();
-  const double mean_chord = knots.back() / static_cast<double>(points.size() - 1);
+  const std::vector<Vec3> points = options.closed ? closed_points(given) : given;
+  const std::size_t chords = options.closed ? points.size() : points.size() - 1;
+  std::vector<double> knots(chords + 1, 0.0);
+  for (std::size_t i = 1; i <= chords; ++i)
+    knots[i] = knots[i - 1] + (points[i % points.size()] - points[i - 1]).norm();
+  const double mean_chord = knots.back() / static_cast<double>(chords);
   const double lambda = options.smoothing * mean_chord * mean_chord * mean_chord;
-  Backbone backbone(points, options, natural_smoothing_spline(knots, points, lambda));
+  Backbone backbone(points, options,
+                    options.closed ? periodic_smoothing_spline(knots, points, lambda)
+                                   : natural_smoothing_spline(knots, points, lambda));
   if (!(backbone.length() > 1e-12 * knots.back()))
     throw GeometryError(fmt::format(
         "backbone: smoothing {:.4g} collapses the curve to a point; use a smaller smoothing",
@@ -131,7 +151,15 @@ double Backbone::arc_length(double x) const {
   return cumulative_[k] + gauss16(speed, breaks_[k], x);
 }
 
+double Backbone::wrap(double s) const {
+  if (!closed()) return std::clamp(s, 0.0, length_);
+  if (s >= 0 && s < length_) return s;
+  const double wrapped = s - length_ * std::floor(s / length_);
+  return wrapped < length_ ? wrapped : 0.0;  // rounding can land on length_ itself
+}
+
 double Backbone::parameter(double s) const {
+  s = wrap(s);
   if (s <= 0) return spline_.start();
   if (s >= length_) return spline_.end();
   const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), s);
@@ -269,11 +297,14 @@ Station station_at_arc_length(const Backbone& backbone, double s) {
   return station;
 }
 
+// intervals + 1 stations, both ends included; a closed backbone's end is its start, so it has
+// one station per interval.
 std::vector<Station> uniform_stations(const Backbone& backbone, std::size_t intervals) {
   std::vector<Station> stations;
   stations.reserve(intervals + 1);
   const double length = backbone.length();
-  for (std::size_t k = 0; k <= intervals; ++k) {
+  const std::size_t last = backbone.closed() ? intervals - 1 : intervals;
+  for (std::size_t k = 0; k <= last; ++k) {
     // The last station is placed at the end exactly, not at length * n / n.
     const double s = k == intervals ? length
                                     : length * static_cast<double>(k) / static_cast<double>(intervals);
@@ -314,8 +345,8 @@ std::vector<Station> adaptive_stations(const Backbone& backbone, const StationSp
     }
   }
   const double total = cumulative.back();
-  const std::size_t intervals =
-      std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(total * (1 - 1e-9))));
+  const std::size_t intervals = std::max<std::size_t>(
+      backbone.closed() ? 3 : 1, static_cast<std::size_t>(std::ceil(total * (1 - 1e-9))));
   std::vector<Station> stations;
   stations.reserve(intervals + 1);
   stations.push_back(station_at_arc_length(backbone, 0.0));
@@ -326,7 +357,7 @@ std::vector<Station> adaptive_stations(const Backbone& backbone, const StationSp
     const double fraction = (target - cumulative[j]) / (cumulative[j + 1] - cumulative[j]);
     stations.push_back(station_at_parameter(backbone, xs[j] + fraction * (xs[j + 1] - xs[j])));
   }
-  stations.push_back(station_at_arc_length(backbone, length));
+  if (!backbone.closed()) stations.push_back(station_at_arc_length(backbone, length));
   return stations;
 }
 
@@ -335,6 +366,12 @@ std::vector<Station> adaptive_stations(const Backbone& backbone, const StationSp
 std::vector<Station> place_stations(const Backbone& backbone, const StationSpec& spec) {
   switch (spec.mode) {
     case StationSpec::Mode::count:
+      if (backbone.closed()) {
+        if (spec.count < 3)
+          throw std::invalid_argument(fmt::format(
+              "stations: count must be at least 3 on a closed backbone, got {}", spec.count));
+        return uniform_stations(backbone, spec.count);
+      }
       if (spec.count < 2)
         throw std::invalid_argument(
             fmt::format("stations: count must be at least 2, got {}", spec.count));
@@ -343,8 +380,8 @@ std::vector<Station> place_stations(const Backbone& backbone, const StationSpec&
       if (!(spec.step > 0) || !std::isfinite(spec.step))
         throw std::invalid_argument(fmt::format("stations: step must be > 0, got {:.4g}", spec.step));
       const double ratio = backbone.length() / spec.step;
-      const auto intervals =
-          std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(ratio * (1 - 1e-9))));
+      const auto intervals = std::max<std::size_t>(
+          backbone.closed() ? 3 : 1, static_cast<std::size_t>(std::ceil(ratio * (1 - 1e-9))));
       return uniform_stations(backbone, intervals);
     }
     case StationSpec::Mode::adaptive:

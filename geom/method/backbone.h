@@ -7,6 +7,8 @@
 // (approximate: Reinsch's smoothing spline), parameterised by chord length and then
 // reparameterised by arc length s in [0, length()]. It need not lie on the surface.
 // End conditions are natural (zero second derivative at both ends), see geom/method/spline.h.
+// A closed backbone (BackboneOptions::closed) is the periodic spline instead: C2 all round, the
+// last point joined to the first by the same kind of arc, s taken modulo length().
 //
 // Arc length is integrated per spline interval by adaptive 16-point Gauss-Legendre quadrature and
 // inverted by safeguarded Newton iteration; s -> position is accurate to about 1e-15 relative
@@ -36,13 +38,25 @@ struct BackboneOptions {
   // scatter about the true line, and the curve tends to the least-squares line as the weight
   // grows (1e9: within 1e-6).
   double smoothing = 0;
+  // A closed loop (a rim): the periodic spline through (or near) the points, C2 where it joins
+  // itself; arc length is taken modulo length() and stations do not repeat the first one. At
+  // least 3 points; a last point repeating the first (a user closing the list by hand) is
+  // dropped. A periodic curve without bending has no extent, so a large smoothing shrinks a
+  // closed loop towards its points' centroid (n points on a circle of radius R: about
+  // R / (1 + smoothing (2 pi / n)^4)) where an open one tends to a line.
+  bool closed = false;
 };
 
 class Backbone {
  public:
   // Arc length of the whole curve (> 0).
   double length() const { return length_; }
-  // Point, unit tangent and curvature at arc length s (clamped to [0, length()]).
+  // Whether the curve is a closed loop (BackboneOptions::closed).
+  bool closed() const { return options_.closed; }
+  // s mapped onto the curve: clamped to [0, length()] when open; modulo length() into
+  // [0, length()) when closed.
+  double wrap(double s) const;
+  // Point, unit tangent and curvature at arc length s (wrapped as above).
   Vec3 position(double s) const;
   Vec3 tangent(double s) const;
   double curvature(double s) const;
@@ -73,11 +87,13 @@ class Backbone {
   double length_ = 0;
 };
 
-// The backbone through (or near) `points`. At least 2 points; 2 points give the straight segment.
+// The backbone through (or near) `points`. At least 2 points; 2 points give the straight segment
+// (closed: at least 3 distinct points, the last one joined to the first).
 // Throws GeometryError when two consecutive points coincide (naming them: "through[3] coincides
 // with through[2] at (x, y, z)"), or when smoothing collapses the curve to a point;
 // std::invalid_argument for fewer than 2 points, non-finite coordinates, a negative or non-finite
-// smoothing, or smoothing != 0 with fit = interpolate.
+// smoothing, or smoothing != 0 with fit = interpolate; GeometryError for a closed backbone with
+// fewer than 3 points ("a closed backbone needs at least 3 points ...").
 Backbone make_backbone(const std::vector<Vec3>& points, const BackboneOptions& options);
 
 // A picked point: a free position, or a point of the mesh (vertex, edge point or face point with
@@ -103,7 +119,7 @@ struct Station {
 struct StationSpec {
   enum class Mode { count, step, adaptive };
   Mode mode = Mode::count;
-  // count: n >= 2 stations uniform in arc length, both ends included.
+  // count: n >= 2 stations uniform in arc length, both ends included (closed: n >= 3, no end).
   std::size_t count = 2;
   // step: h > 0. The backbone is split into n = ceil(length / h) equal intervals (a length within
   // 1e-9 relative of a multiple of h does not add an interval), stations at both ends: the
@@ -122,11 +138,16 @@ struct StationSpec {
 };
 
 // Stations along `backbone`, ordered by s, the first at s = 0 and the last at s = length().
+// On a closed backbone the station at s = length() would repeat the first, so it is left out:
+// count n gives n stations at s = length() * k / n (n >= 3), step and adaptive split the loop
+// into the same intervals as an open curve of the same length and put one station at the start
+// of each (at least 3), so the spacing between the last station and the first is that of the
+// others.
 // Adaptive placement equalises the integral of the density
 //   rho(s) = clamp(curvature(s) / angle, 1 / max_step, 1 / min_step)
 // over the intervals, so each interval turns by <= angle (radians) while no step exceeds
-// max_step. Throws std::invalid_argument for count < 2, step <= 0, angle <= 0, non-finite
-// values, or min_step > max_step.
+// max_step. Throws std::invalid_argument for count < 2 (< 3 closed), step <= 0, angle <= 0,
+// non-finite values, or min_step > max_step.
 std::vector<Station> place_stations(const Backbone& backbone, const StationSpec& spec);
 
 }  // namespace fishbone::geom

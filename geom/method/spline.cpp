@@ -131,4 +131,62 @@ CubicSpline3 natural_smoothing_spline(const std::vector<double>& knots,
   return CubicSpline3(knots, std::move(values), second);
 }
 
+CubicSpline3 periodic_smoothing_spline(const std::vector<double>& knots,
+                                       const std::vector<Vec3>& points, double lambda) {
+  const std::size_t n = points.size();
+  if (n < 3) throw std::invalid_argument("periodic spline: needs at least 3 points");
+  if (knots.size() != n + 1)
+    throw std::invalid_argument("periodic spline: needs one knot per point and a closing knot");
+  std::vector<Vec3> closed_values(points);
+  closed_values.push_back(points.front());
+  check_knots(knots, closed_values.size());
+  if (!(lambda >= 0) || !std::isfinite(lambda))
+    throw std::invalid_argument("smoothing spline: the weight must be finite and >= 0");
+
+  // Unknowns gamma_j = S''(x_j) at every knot j = 0 .. n-1 (knot n is knot 0 again); interval j
+  // runs from knot j to knot j + 1 and has length h_j, interval n - 1 closes the curve.
+  std::vector<double> h(n);
+  for (std::size_t i = 0; i < n; ++i) h[i] = knots[i + 1] - knots[i];
+  using Sparse = Eigen::SparseMatrix<double>;
+  const int size = static_cast<int>(n);
+  const auto cyclic = [size](std::size_t j, int step) {
+    return (static_cast<int>(j) + size + step) % size;
+  };
+  Sparse q(size, size), r(size, size);
+  std::vector<Eigen::Triplet<double>> q_entries, r_entries;
+  for (std::size_t j = 0; j < n; ++j) {
+    const double h0 = h[(j + n - 1) % n];  // the interval ending at knot j
+    const double h1 = h[j];                // the interval starting there
+    const int column = static_cast<int>(j);
+    q_entries.emplace_back(cyclic(j, -1), column, 1.0 / h0);
+    q_entries.emplace_back(column, column, -1.0 / h0 - 1.0 / h1);
+    q_entries.emplace_back(cyclic(j, 1), column, 1.0 / h1);
+    r_entries.emplace_back(column, column, (h0 + h1) / 3.0);
+    r_entries.emplace_back(column, cyclic(j, 1), h1 / 6.0);
+    r_entries.emplace_back(cyclic(j, 1), column, h1 / 6.0);
+  }
+  q.setFromTriplets(q_entries.begin(), q_entries.end());
+  r.setFromTriplets(r_entries.begin(), r_entries.end());
+
+  Eigen::MatrixXd y(size, 3);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) y(static_cast<int>(i), c) = points[i][c];
+  const Sparse system = Sparse(r + lambda * Sparse(q.transpose() * q));
+  Eigen::SimplicialLDLT<Sparse> solver(system);
+  if (solver.info() != Eigen::Success)
+    throw std::invalid_argument("periodic spline: the knot spacing is degenerate");
+  const Eigen::MatrixXd gamma = solver.solve(Eigen::MatrixXd(q.transpose() * y));
+  const Eigen::MatrixXd fitted = lambda == 0 ? y : Eigen::MatrixXd(y - lambda * (q * gamma));
+
+  std::vector<Vec3> values(n + 1), second(n + 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int row = static_cast<int>(i);
+    values[i] = Vec3(fitted(row, 0), fitted(row, 1), fitted(row, 2));
+    second[i] = Vec3(gamma(row, 0), gamma(row, 1), gamma(row, 2));
+  }
+  values[n] = values[0];
+  second[n] = second[0];
+  return CubicSpline3(knots, std::move(values), second);
+}
+
 }  // namespace fishbone::geom

@@ -4,6 +4,8 @@
 // (paper, section 4: "The backbone curve is then generated automatically by smoothly interpolating
 // or approximating these points"; DESIGN.md, "Backbone").
 //
+// Closed curves use the periodic spline instead (periodic_smoothing_spline below).
+//
 // End conditions are natural (second derivative zero at both ends). That is the condition the
 // minimiser of the smoothing functional satisfies for every weight, so the smoothing spline with
 // weight 0 *is* the interpolating spline (one code path), and the weight varies it continuously.
@@ -60,5 +62,17 @@ class CubicSpline3 {
 // finite. Throws std::invalid_argument otherwise.
 CubicSpline3 natural_smoothing_spline(const std::vector<double>& knots,
                                       const std::vector<Vec3>& points, double lambda);
+
+// The periodic cubic smoothing spline: the same functional over periodic C2 functions with
+// period knots.back() - knots.front(), for a closed curve through (or near) n points. `knots`
+// has n + 1 entries, strictly increasing: knot k is the parameter of point k (k < n) and the
+// last knot closes the curve, back at point 0. Solved as the natural one with Q and R cyclic
+// (every knot an unknown, R + lambda Q^T Q positive definite). lambda = 0 interpolates: the
+// periodic C2 interpolating spline. The result has n + 1 knots, value_at_knot(n) ==
+// value_at_knot(0) bit for bit, and its first and second derivatives agree at both ends (to
+// rounding). Preconditions: at least 3 points, knots strictly increasing, knots.size() ==
+// points.size() + 1, lambda >= 0 and finite. Throws std::invalid_argument otherwise.
+CubicSpline3 periodic_smoothing_spline(const std::vector<double>& knots,
+                                       const std::vector<Vec3>& points, double lambda);
 
 }  // namespace fishbone::geom

@@ -1,4 +1,5 @@
-// Closed features (issue 10, part 5): the periodic backbone and its stations.
+// Closed features (issue 10, part 5): the periodic backbone and its stations, ribs all round a
+// loop and the trajectories on them.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -10,7 +11,13 @@
 #include "geom/mesh/errors.h"
 #include "geom/mesh/random.h"
 #include "geom/method/backbone.h"
+#include "geom/method/ribs.h"
+#include "geom/method/snap.h"
 #include "geom/method/spline.h"
+#include "geom/method/trajectory.h"
+#include "geom/method/untangle.h"
+#include "geom/shapes/shapes.h"
+#include "geometry_fixtures.h"
 
 using namespace fishbone::geom;
 
@@ -34,6 +41,40 @@ BackboneOptions closed_options(BackboneFit fit = BackboneFit::interpolate, doubl
   options.smoothing = smoothing;
   options.closed = true;
   return options;
+}
+
+// curved_blend(radius 2, height 1, blend 0.3): the upper rim's rolling-ball circle has its
+// centre at rho = 1.7, z = 0.2; the middle of the bend is 45 degrees round it.
+constexpr double kTubeRho = 1.7, kTubeZ = 0.2, kBlend = 0.3;
+const double kCrestRho = kTubeRho + kBlend * std::cos(pi / 4);
+const double kCrestZ = kTubeZ + kBlend * std::sin(pi / 4);
+
+Shape rim_part(Sampling sampling, std::uint64_t seed, std::size_t faces = 20000) {
+  return curved_blend({2, 1, kBlend}, {faces, sampling, seed});
+}
+
+Backbone rim_backbone(std::size_t picks = 8, double phase = 0.1) {
+  return make_backbone(circle_points(picks, kCrestRho, kCrestZ, phase), closed_options());
+}
+
+Ribs cut_loop(const Mesh& mesh, const Backbone& backbone, std::size_t count, double reach) {
+  CutOptions options;
+  options.stations = StationSpec::by_count(count);
+  options.reach = reach;
+  return cut(mesh, backbone, options);
+}
+
+// Angle (degrees) of p round the rim's rolling-ball circle, from the side wall (0) to the top (90).
+double tube_angle(const Vec3& p) {
+  return std::atan2(p[2] - kTubeZ, std::hypot(p[0], p[1]) - kTubeRho) * 180 / pi;
+}
+
+// The largest |u_next - u_i| over the pairs of a loop, the join (n - 1, 0) apart.
+std::pair<double, double> steps_and_join(const Trajectory& t) {
+  double largest = 0;
+  for (std::size_t i = 0; i + 1 < t.u.size(); ++i)
+    largest = std::max(largest, std::abs(t.u[i + 1] - t.u[i]));
+  return {largest, std::abs(t.u.front() - t.u.back())};
 }
 
 }  // namespace
@@ -213,4 +254,171 @@ TEST_CASE("closed backbone: stations all round, none repeated, the seam spaced a
   CHECK(place_stations(backbone, StationSpec::by_step(10 * length)).size() == 3);
   CHECK_THROWS_WITH(place_stations(backbone, StationSpec::by_count(2)),
                     Catch::Contains("at least 3 on a closed backbone"));
+}
+
+TEST_CASE("closed ribs round a rim: all round, evenly spaced across the join, one orientation",
+          "[closed][ribs]") {
+  for (const Sampling sampling : fishbone::test::samplings) {
+    const Shape part = rim_part(sampling, 2);
+    const Backbone backbone = rim_backbone();
+    const Ribs ribs = cut_loop(part.mesh, backbone, 60, 0.7);
+    INFO(sampling_name(sampling));
+    REQUIRE(ribs.loop);
+    REQUIRE(ribs.ribs.size() == 60);
+    CHECK(ribs.pair_count() == 60);
+    CHECK(ribs.next(59) == 0);
+    // Stations: the same arc length apart all round, the join included.
+    const double spacing = backbone.length() / 60;
+    for (std::size_t i = 0; i < 60; ++i) {
+      const std::size_t k = ribs.next(i);
+      const double ds =
+          k == 0 ? backbone.length() - ribs.stations[i].s : ribs.stations[k].s - ribs.stations[i].s;
+      CHECK(ds == Approx(spacing).epsilon(1e-9));
+      // Chords too: no seam artefact (the loop's curvature varies a little between picks).
+      const double chord = (ribs.stations[k].position - ribs.stations[i].position).norm();
+      CHECK(chord == Approx(2 * kCrestRho * std::sin(pi / 60)).epsilon(2e-3));
+    }
+    // Orientation: u grows the same way on every rib (from the top towards the side wall or
+    // back), across the join too.
+    const auto side = [](const Rib& rib) {
+      return tube_angle(rib.position_at(-0.3)) - tube_angle(rib.position_at(0.3));
+    };
+    const double first = side(ribs.ribs.front());
+    CHECK(std::abs(first) > 30);
+    for (std::size_t i = 0; i < 60; ++i) {
+      const Rib& rib = ribs.ribs[i];
+      const Rib& next = ribs.ribs[ribs.next(i)];
+      CHECK(side(rib) * first > 0);
+      CHECK(OpenMesh::dot(rib.tangent_at(0), next.tangent_at(0)) > 0.9);
+      CHECK(!rib.closed);
+    }
+  }
+}
+
+TEST_CASE("closed ribs: trajectories wrap (crest, offset) on curved_blend",
+          "[closed][trajectory]") {
+  for (const Sampling sampling : fishbone::test::samplings)
+    for (const std::uint64_t seed : fishbone::test::seeds) {
+      const Shape part = rim_part(sampling, seed);
+      const Ribs ribs = cut_loop(part.mesh, rim_backbone(), 60, 0.7);
+      INFO(sampling_name(sampling) << " seed " << seed);
+      const Trajectory crest = crest_trajectory(ribs, {});
+      REQUIRE(crest.u.size() == 60);
+      for (std::size_t i = 0; i < 60; ++i) {
+        const Vec3 p = trajectory_point(ribs, crest, i);
+        CHECK(tube_angle(p) == Approx(45).margin(sampling == Sampling::aligned ? 1.5 : 8));
+        CHECK(std::hypot(std::hypot(p[0], p[1]) - kTubeRho, p[2] - kTubeZ) ==
+              Approx(kBlend).margin(0.01));
+      }
+      // Periodic: the step across the join is no larger than the others'.
+      const auto [largest, join] = steps_and_join(crest);
+      CHECK(join <= largest + 1e-12);
+      const Trajectory side = offset_trajectory(ribs, {0.35, crest});
+      for (std::size_t i = 0; i < 60; ++i) CHECK(side.u[i] == crest.u[i] + 0.35);
+    }
+}
+
+TEST_CASE("closed ribs round a cylinder: orthogonal and through trajectories are circles",
+          "[closed][trajectory]") {
+  for (const Sampling sampling : fishbone::test::samplings) {
+    const Shape tube = cylinder({1, 4, 0}, {20000, sampling, 3});
+    INFO(sampling_name(sampling));
+    // The backbone round the cylinder at z = 0 (a circle of picks on the surface, 12 of them).
+    const Backbone backbone = make_backbone(circle_points(12, 1.0, 0.0, 0.2), closed_options());
+    const Ribs ribs = cut_loop(tube.mesh, backbone, 48, 1.2);
+    REQUIRE(ribs.loop);
+    // Each rib is (nearly) a line of the cylinder along z; u = z up to sign, the same sign on
+    // every rib.
+    const double sign = ribs.ribs.front().position_at(0.5)[2] > 0 ? 1.0 : -1.0;
+    for (const Rib& rib : ribs.ribs) CHECK(rib.position_at(0.5)[2] * sign > 0.45);
+
+    // orthogonal from a seed at z = 0.5: the circle at that height, all round and across the
+    // join (where the two marches meet).
+    Orthogonal orthogonal;
+    orthogonal.seed = Vec3(std::cos(0.2), std::sin(0.2), 0.5);
+    const Trajectory circle = orthogonal_trajectory(tube.mesh, ribs, orthogonal);
+    const double tolerance = sampling == Sampling::aligned ? 1e-6 : 0.02;
+    for (std::size_t i = 0; i < 48; ++i)
+      CHECK(trajectory_point(ribs, circle, i)[2] == Approx(0.5).margin(tolerance));
+    const auto [largest, join] = steps_and_join(circle);
+    CHECK(join <= largest + tolerance);
+
+    // through a loop of points at z = -0.3: the closed curve through them meets every rib.
+    const Trajectory through = through_trajectory(ribs, {circle_points(6, 1.0, -0.3, 1.0)});
+    for (std::size_t i = 0; i < 48; ++i)
+      CHECK(trajectory_point(ribs, through, i)[2] == Approx(-0.3).margin(tolerance));
+    try {
+      through_trajectory(ribs, {{Vec3(1, 0, 0), Vec3(0, 1, 0)}});
+      FAIL("no error");
+    } catch (const GeometryError& error) {
+      CHECK_THAT(error.what(), Catch::Contains("needs at least 3 points all round the loop"));
+    }
+  }
+}
+
+TEST_CASE("closed backbone: snap gives a closed backbone on the crest circle", "[closed][snap]") {
+  const Shape part = rim_part(Sampling::random, 5);
+  // Picks 6 round the rim, off the crest by up to 0.05 in and out.
+  std::vector<Vec3> picks = circle_points(6, kCrestRho, kCrestZ, 0.3);
+  for (std::size_t k = 0; k < picks.size(); ++k) {
+    const double d = (k % 2 == 0 ? 0.05 : -0.04);
+    picks[k] += Vec3(d * picks[k][0] / kCrestRho, d * picks[k][1] / kCrestRho, 0.03);
+  }
+  const Backbone start = make_backbone(picks, closed_options());
+  const Ribs ribs = cut_loop(part.mesh, start, 60, 0.7);
+  SnapOptions options;
+  const SnapResult snapped = snap(part.mesh, start, ribs, options);
+  REQUIRE(snapped.backbone.closed());
+  CHECK(snapped.converged);
+  double worst = 0;
+  for (int k = 0; k < 360; ++k) {
+    const Vec3 p = snapped.backbone.position(snapped.backbone.length() * k / 360);
+    worst = std::max(worst, std::hypot(std::hypot(p[0], p[1]) - kCrestRho, p[2] - kCrestZ));
+  }
+  CHECK(worst < 0.02);
+  CHECK(snapped.backbone.length() == Approx(2 * pi * kCrestRho).epsilon(0.01));
+}
+
+TEST_CASE("closed backbone: picks that do not go round, and a backbone that leaves the surface",
+          "[closed][backbone]") {
+  // Five picks over half the rim: the closing chord is the diameter.
+  std::vector<Vec3> half;
+  for (int k = 0; k <= 4; ++k)
+    half.emplace_back(kCrestRho * std::cos(pi * k / 4), kCrestRho * std::sin(pi * k / 4), kCrestZ);
+  try {
+    make_backbone(half, closed_options());
+    FAIL("no error");
+  } catch (const GeometryError& error) {
+    CHECK_THAT(error.what(), Catch::Contains("the picks do not go round the loop") &&
+                                 Catch::Contains("between through[4] and through[0]"));
+  }
+  // Evenly spread picks over the whole loop are fine, and so are 5 over 240 degrees.
+  CHECK_NOTHROW(rim_backbone(3));
+  std::vector<Vec3> most;
+  for (int k = 0; k <= 4; ++k)
+    most.emplace_back(kCrestRho * std::cos(pi * k / 3), kCrestRho * std::sin(pi * k / 3), kCrestZ);
+  CHECK_NOTHROW(make_backbone(most, closed_options()));
+}
+
+TEST_CASE("closed ribs: untangle filters all round and checks the join", "[closed][untangle]") {
+  const Shape part = rim_part(Sampling::random, 1);
+  const Ribs ribs = cut_loop(part.mesh, rim_backbone(), 60, 0.7);
+  const Trajectory crest = crest_trajectory(ribs, {});
+  UntangleOptions options;
+  options.width = 0.4;
+  options.centre = crest;
+  const UntangleResult result = untangle(part.mesh, ribs, options);
+  CHECK(result.ribs.loop);
+  CHECK(result.remaining.empty());
+  // A loop whose last rib lies beyond the first (rib 1's polyline at rib 59's station)
+  // overlaps at the join, and the check names that pair; the open cut does not see it.
+  Ribs crossed = ribs;
+  crossed.ribs.back() = ribs.ribs[1];
+  crossed.ribs.back().station = ribs.ribs.back().station;
+  const auto found = overlaps(crossed, -0.3, 0.3);
+  REQUIRE(!found.empty());
+  CHECK(found.back().first == 59);
+  crossed.loop = false;
+  const auto open = overlaps(crossed, -0.3, 0.3);
+  CHECK((open.empty() || open.back().first < 59));
 }

@@ -84,6 +84,19 @@ std::vector<Vec3> closed_points(std::vector<Vec3> points) {
         "backbone: a closed backbone needs at least 3 distinct points, got {}; pick points all "
         "round the loop (4 or more, spread evenly, follow a round rim well)",
         points.size()));
+  // The closing chord much longer than every other: the picks cover part of the loop only, and
+  // the curve would cut across the gap.
+  double longest = 0;
+  for (std::size_t i = 1; i < points.size(); ++i)
+    longest = std::max(longest, (points[i] - points[i - 1]).norm());
+  const double closing = (points.front() - points.back()).norm();
+  if (closing > 2 * longest)
+    throw GeometryError(fmt::format(
+        "backbone: the picks do not go round the loop: the closing segment from through[{}] "
+        "back to through[0] is {:.3g} long, {:.3g} times the longest other ({:.3g}); pick points "
+        "all round the loop, spread evenly (add picks between through[{}] and through[0]), or "
+        "leave closed = false for an open feature",
+        points.size() - 1, closing, closing / longest, longest, points.size() - 1));
   return points;
 }
 

@@ -93,7 +93,9 @@ class Backbone {
 // with through[2] at (x, y, z)"), or when smoothing collapses the curve to a point;
 // std::invalid_argument for fewer than 2 points, non-finite coordinates, a negative or non-finite
 // smoothing, or smoothing != 0 with fit = interpolate; GeometryError for a closed backbone with
-// fewer than 3 points ("a closed backbone needs at least 3 points ...").
+// fewer than 3 points ("a closed backbone needs at least 3 points ...") or whose closing chord
+// (last point to first) is more than twice the longest other chord ("the picks do not go round
+// the loop ...": they cover part of it, and the curve would cut across the gap).
 Backbone make_backbone(const std::vector<Vec3>& points, const BackboneOptions& options);
 
 // A picked point: a free position, or a point of the mesh (vertex, edge point or face point with

@@ -93,7 +93,7 @@ void check_overlaps(const Ribs& ribs, std::span<const double> lo, std::span<cons
                     std::span<const double> a, std::span<const double> b) {
   const std::vector<RibOverlap> found = overlaps(ribs, lo, hi);
   if (found.empty()) return;
-  const std::size_t i = found.front().first, k = i + 1;
+  const std::size_t i = found.front().first, k = ribs.next(i);
   double width = 0;
   for (std::size_t r = 0; r < ribs.ribs.size(); ++r)
     width = std::max({width, std::abs(a[r]), b.empty() ? 0.0 : std::abs(b[r])});

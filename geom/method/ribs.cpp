@@ -567,6 +567,7 @@ Ribs cut_with(const Mesh& mesh, GlobalSearch& global, const Backbone& backbone,
   check_face(mesh, options.seed, "cut: seed");
   Ribs ribs;
   ribs.reach = options.reach;
+  ribs.loop = backbone.closed();
   ribs.stations = place_stations(backbone, options.stations);
   ribs.ribs.reserve(ribs.stations.size());
   for (std::size_t i = 0; i < ribs.stations.size(); ++i) {
@@ -578,8 +579,12 @@ Ribs cut_with(const Mesh& mesh, GlobalSearch& global, const Backbone& backbone,
                             return fmt::format("station {} (t = {:.4g}, at {})", i, station.t,
                                                format_point(station.position));
                           },
-                          "the backbone may be too far from the surface: move it closer or "
-                          "increase reach"};
+                          backbone.closed()
+                              ? "the backbone may be too far from the surface: move it closer or "
+                                "increase reach; a closed backbone must follow the loop all "
+                                "round (its last pick is joined to its first)"
+                              : "the backbone may be too far from the surface: move it closer or "
+                                "increase reach"};
     ribs.ribs.push_back(trace_one(mesh, plane, station.position, Vec3(0, 0, 0), start, source,
                                   options.reach, global, wording));
   }

@@ -124,6 +124,19 @@ struct Ribs {
   std::vector<Station> stations;  // stations[i] is the station of ribs[i]
   std::vector<Rib> ribs;
   double reach = 0;
+  // Cut along a closed backbone: the ribs go all round, rib n - 1 is followed by rib 0 (every
+  // "next rib" below is taken modulo the count). Not to be confused with Rib::closed (a rib that
+  // is itself a loop, around a cylinder).
+  bool loop = false;
+  // The rib after rib i: i + 1, or 0 after the last rib of a loop (n = none after an open
+  // cut's last rib).
+  std::size_t next(std::size_t i) const {
+    return i + 1 < ribs.size() ? i + 1 : (loop ? 0 : ribs.size());
+  }
+  // Consecutive pairs (i, next(i)): n - 1 along an open cut, n round a loop.
+  std::size_t pair_count() const {
+    return ribs.empty() ? 0 : (loop ? ribs.size() : ribs.size() - 1);
+  }
 };
 
 struct CutOptions {
@@ -135,10 +148,14 @@ struct CutOptions {
 };
 
 // Stations along the backbone and one rib per station, cut by the plane through the station
-// orthogonal to the backbone tangent. Throws GeometryError when the mesh has no faces or a rib
-// cannot be found ("station 17 (t = 0.28, at (1.2, 0.9, 0.95)): the cutting plane meets no
-// surface within reach 0.8 of the station; ..."); std::invalid_argument for reach <= 0, an
-// invalid seed handle or an invalid StationSpec (see place_stations).
+// orthogonal to the backbone tangent. Along a closed backbone the ribs go all round (Ribs::loop;
+// the stations do not repeat the first, geom/method/backbone.h), seeded one from the previous
+// as along an open one, and oriented by the same rule, so negative u lies on the same side of
+// the backbone all round, across the join between the last rib and the first too. Throws
+// GeometryError when the mesh has no faces or a rib cannot be found ("station 17 (t = 0.28, at
+// (1.2, 0.9, 0.95)): the cutting plane meets no surface within reach 0.8 of the station; ...");
+// std::invalid_argument for reach <= 0, an invalid seed handle or an invalid StationSpec (see
+// place_stations).
 Ribs cut(const Mesh& mesh, const Backbone& backbone, const CutOptions& options);
 // The same with a prebuilt index of `mesh` for the global search (never scans the faces).
 Ribs cut(const Mesh& mesh, const FaceLocator& locator, const Backbone& backbone,

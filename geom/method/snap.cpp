@@ -46,13 +46,18 @@ Backbone snapped_backbone(const Ribs& ribs, const SnapOptions& options) {
   const std::vector<Vec3> points = trajectory_points(ribs, crest_trajectory(ribs, options.crest));
   double extent = 0;
   for (const Vec3& p : points) extent = std::max(extent, (p - points.front()).norm());
-  for (std::size_t i = 1; i < points.size(); ++i)
-    if ((points[i] - points[i - 1]).norm() <= 1e-12 * extent)
+  for (std::size_t i = 1; i <= points.size(); ++i) {
+    if (i == points.size() && !ribs.loop) break;
+    const std::size_t k = i % points.size();  // round a loop: the last rib and the first too
+    if ((points[k] - points[i - 1]).norm() <= 1e-12 * extent)
       throw GeometryError(fmt::format(
           "the crest points of ribs {} and {} coincide at {}: the ribs meet there; untangle "
           "them or use fewer stations",
-          i - 1, i, format_point(points[i])));
-  return make_backbone(points, options.fit);
+          i - 1, k, format_point(points[k])));
+  }
+  BackboneOptions fit = options.fit;
+  fit.closed = ribs.loop;  // a closed backbone snaps to a closed one
+  return make_backbone(points, fit);
 }
 
 Ribs recut(const Mesh& mesh, const Backbone& backbone, const Ribs& previous,

@@ -5,11 +5,13 @@
 // the ribs by intersecting the surface with a new set of planes being orthogonal to the new
 // backbone"; DESIGN.md, "Trajectories": crest; LANGUAGE.md: `snap(backbone, ribs)`).
 //
-// One round: the crest trajectory of the current ribs (geom/method/trajectory.h), a new backbone fitted
-// through its points, ribs cut again along it with the same station spec and reach. Rounds repeat
-// until the backbone moves less than the tolerance: the movement is the largest distance between
-// the new and the previous backbone at the new backbone's stations, each backbone evaluated at
-// the same normalised arc length t. docs/method-trajectories.md has the decisions and figures.
+// One round: the crest trajectory of the current ribs (geom/method/trajectory.h), a new backbone
+// fitted through its points, ribs cut again along it with the same station spec and reach. Rounds
+// repeat until the backbone moves less than the tolerance (the ribs of a closed backbone,
+// Ribs::loop, give a closed backbone again: SnapOptions::fit's closed is set from them): the
+// movement is the largest distance between the new and the previous backbone at the new backbone's
+// stations, each backbone evaluated at the same normalised arc length t.
+// docs/method-trajectories.md has the decisions and figures.
 
 #include <cstddef>
 #include <optional>

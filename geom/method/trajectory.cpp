@@ -549,7 +549,22 @@ Trajectory orthogonal_trajectory(const Mesh& mesh, const Ribs& ribs, const Ortho
   trajectory.criterion = "orthogonal";
   trajectory.u.assign(ribs.ribs.size(), 0.0);
   trajectory.u[seed.rib] = seed.u;
-  for (std::size_t i = seed.rib + 1; i < ribs.ribs.size(); ++i)
+  const std::size_t n = ribs.ribs.size();
+  if (ribs.loop) {
+    // Round a loop: half the ribs marched forward from the seed, the rest backward, wrapping;
+    // the two marches meet opposite the seed.
+    const std::size_t ahead = n / 2;
+    for (std::size_t k = 1; k <= ahead; ++k) {
+      const std::size_t from = (seed.rib + k - 1) % n, to = (seed.rib + k) % n;
+      trajectory.u[to] = orthogonal_step(mesh, ribs, from, trajectory.u[from], to);
+    }
+    for (std::size_t k = 1; k < n - ahead; ++k) {
+      const std::size_t from = (seed.rib + n - k + 1) % n, to = (seed.rib + n - k) % n;
+      trajectory.u[to] = orthogonal_step(mesh, ribs, from, trajectory.u[from], to);
+    }
+    return trajectory;
+  }
+  for (std::size_t i = seed.rib + 1; i < n; ++i)
     trajectory.u[i] = orthogonal_step(mesh, ribs, i - 1, trajectory.u[i - 1], i);
   for (std::size_t i = seed.rib; i-- > 0;)
     trajectory.u[i] = orthogonal_step(mesh, ribs, i + 1, trajectory.u[i + 1], i);
@@ -582,7 +597,15 @@ Trajectory through_trajectory(const Ribs& ribs, const Through& through) {
   if (through.points.size() < 2)
     throw std::invalid_argument(
         fmt::format("through: needs at least 2 points (got {})", through.points.size()));
-  const Backbone curve = make_backbone(through.points, BackboneOptions{});
+  // Round a loop of ribs the curve is closed too (at least 3 points).
+  if (ribs.loop && through.points.size() < 3)
+    throw GeometryError(fmt::format(
+        "through: the ribs go round a closed backbone, so the curve through the points is closed "
+        "too and needs at least 3 points all round the loop (got {})",
+        through.points.size()));
+  BackboneOptions curve_options;
+  curve_options.closed = ribs.loop;
+  const Backbone curve = make_backbone(through.points, curve_options);
   const CurveSamples samples = sample_curve(curve, through.points.size());
   Trajectory trajectory;
   trajectory.criterion = fmt::format("through({} points)", through.points.size());

@@ -12,13 +12,17 @@
 //  - orthogonal(seed = p): from the seed rib, step to the next rib in the direction
 //    g = N x r orthogonal to the current rib (N surface normal, r rib tangent) up to the next
 //    rib's plane, then take that rib's nearest point; marched both ways to both ends (the paper's
-//    "principal direction property of trajectories").
+//    "principal direction property of trajectories"); round a loop of ribs (Ribs::loop) half the
+//    ribs each way, the two marches meeting opposite the seed rib.
 //  - crest(): the middle of the bend on each rib: where the signed turning of the rib,
 //    accumulated inside a search window around the previous rib's crest, reaches half of its
 //    total (the paper's "local curvature maximum to trace a sharp feature line"; univariate
 //    feature detection within each rib).
 //  - through([points]): the interpolating spline through the points, met with each rib's plane,
-//    projected onto the rib (the paper's "interpolate a given set of points by a smooth curve").
+//    projected onto the rib (the paper's "interpolate a given set of points by a smooth curve");
+//    round a loop of ribs the closed (periodic) spline, so at least 3 points.
+// Round a loop every criterion gives one u per rib with nothing special at the join: offset and
+// crest work rib by rib (crest's window follows the previous rib's crest round to the last).
 //
 // Every criterion that cannot continue throws GeometryError naming the rib and saying why and
 // what would work; arguments out of range throw std::invalid_argument.

@@ -49,9 +49,9 @@ void check_finite(std::span<const double> values, const char* what) {
 // Mean distance between consecutive stations (the filter's unit step).
 double mean_spacing(const Ribs& ribs) {
   double total = 0;
-  for (std::size_t i = 0; i + 1 < ribs.ribs.size(); ++i)
-    total += (ribs.ribs[i + 1].station - ribs.ribs[i].station).norm();
-  return total / static_cast<double>(ribs.ribs.size() - 1);
+  for (std::size_t i = 0; i < ribs.pair_count(); ++i)
+    total += (ribs.ribs[ribs.next(i)].station - ribs.ribs[i].station).norm();
+  return total / static_cast<double>(ribs.pair_count());
 }
 
 // Passes of [1/4, 1/2, 1/4] whose kernel has standard deviation `sigma` (variance k / 2 in
@@ -63,12 +63,18 @@ std::size_t filter_passes(double sigma, double spacing, std::size_t points) {
   return static_cast<std::size_t>(std::min(wanted, cap));
 }
 
-// Low-pass filter of a polyline along the feature, both end points kept.
-std::vector<Vec3> low_pass(std::vector<Vec3> points, std::size_t passes) {
+// Low-pass filter of a polyline along the feature, both end points kept; round a loop (closed)
+// every point is filtered, its neighbours taken cyclically.
+std::vector<Vec3> low_pass(std::vector<Vec3> points, std::size_t passes, bool closed) {
   std::vector<Vec3> next = points;
+  const std::size_t n = points.size();
   for (std::size_t pass = 0; pass < passes; ++pass) {
-    for (std::size_t i = 1; i + 1 < points.size(); ++i)
+    for (std::size_t i = 1; i + 1 < n; ++i)
       next[i] = 0.25 * points[i - 1] + 0.5 * points[i] + 0.25 * points[i + 1];
+    if (closed && n >= 3) {
+      next[0] = 0.25 * points[n - 1] + 0.5 * points[0] + 0.25 * points[1];
+      next[n - 1] = 0.25 * points[n - 2] + 0.5 * points[n - 1] + 0.25 * points[0];
+    }
     points.swap(next);
   }
   return points;
@@ -134,16 +140,16 @@ std::vector<RibOverlap> overlaps(const Ribs& ribs, std::span<const double> u_low
   check_finite(u_high, "u_high");
   const double tolerance = 1e-12 * ribs.reach;
   std::vector<RibOverlap> found;
-  for (std::size_t i = 0; i + 1 < ribs.ribs.size(); ++i) {
+  for (std::size_t i = 0; i < ribs.pair_count(); ++i) {
+    const std::size_t k = ribs.next(i);  // round a loop, the last pair is (n - 1, 0)
     const Rib& first = ribs.ribs[i];
-    const Rib& second = ribs.ribs[i + 1];
+    const Rib& second = ribs.ribs[k];
     const Vec3 forward = second.station - first.station;
     const Plane behind = oriented(first.plane, forward);
     Plane ahead = oriented(second.plane, forward);
     ahead.normal = -ahead.normal;  // in front of plane i + 1 = behind the flipped plane
     const double depth = -std::min(
-        deepest(second, std::min(u_low[i + 1], u_high[i + 1]),
-                std::max(u_low[i + 1], u_high[i + 1]), behind),
+        deepest(second, std::min(u_low[k], u_high[k]), std::max(u_low[k], u_high[k]), behind),
         deepest(first, std::min(u_low[i], u_high[i]), std::max(u_low[i], u_high[i]), ahead));
     if (depth > tolerance) found.push_back({i, depth});
   }
@@ -175,11 +181,14 @@ UntangleResult untangle(const Mesh& mesh, const Ribs& ribs, const UntangleOption
   const double sigma =
       options.filter > 0 ? options.filter : default_untangle_filter * options.width;
   result.filter_passes = filter_passes(sigma, mean_spacing(ribs), n);
-  const std::vector<Vec3> w_low = low_pass(trajectory_points(ribs, low), result.filter_passes);
-  const std::vector<Vec3> w_high = low_pass(trajectory_points(ribs, high), result.filter_passes);
+  const std::vector<Vec3> w_low =
+      low_pass(trajectory_points(ribs, low), result.filter_passes, ribs.loop);
+  const std::vector<Vec3> w_high =
+      low_pass(trajectory_points(ribs, high), result.filter_passes, ribs.loop);
 
   result.ribs.stations = ribs.stations;
   result.ribs.reach = ribs.reach;
+  result.ribs.loop = ribs.loop;
   result.ribs.ribs.reserve(n);
   for (std::size_t i = 0; i < n; ++i)
     result.ribs.ribs.push_back(recut(mesh, ribs, i, w_low[i], w_high[i]));

@@ -19,7 +19,8 @@
 
 namespace fishbone::geom {
 
-// Ribs `first` and `first + 1` overlap: a point of rib first + 1 inside its u range lies behind
+// Ribs `first` and `first + 1` overlap (round a loop, Ribs::loop, `first` = n - 1 is the pair
+// of the last rib and rib 0): a point of rib first + 1 inside its u range lies behind
 // plane `first`, or a point of rib `first` inside its u range lies in front of plane first + 1
 // ("behind" and "in front" along the direction from station first to station first + 1).
 struct RibOverlap {
@@ -47,7 +48,8 @@ struct UntangleOptions {
   // length) of the filter's kernel. 0 = default_untangle_filter x width. The filter is
   // k = ceil(2 (filter / h)^2) passes of [1/4, 1/2, 1/4] over the side points with both end
   // points kept (h = backbone length / (ribs - 1), the mean station spacing): a discrete heat
-  // flow whose kernel has variance k / 2 stations^2.
+  // flow whose kernel has variance k / 2 stations^2. Round a loop of ribs every point is
+  // filtered, cyclically (no ends to keep).
   double filter = 0;
 };
 inline constexpr double default_untangle_filter = 1.0;

@@ -129,6 +129,7 @@ std::optional<Record> RibsObject::to_record() const {
   }
   return Record{{"count", count(ribs_.ribs.size())},
                 {"closed", count(closed)},
+                {"loop", ribs_.loop},
                 {"reach", ribs_.reach},
                 {"shortest", shortest}};
 }
@@ -152,6 +153,7 @@ std::optional<Record> GridObject::to_record() const {
   Record record{{"ribs", count(grid_.rib_count)},
                 {"samples", count(grid_.sample_count)},
                 {"ring", grid_.ring},
+                {"loop", grid_.loop},
                 {"origin", origin_}};
   if (profile_) {
     lang::List elements;

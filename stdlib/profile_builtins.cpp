@@ -216,7 +216,8 @@ void add_reshape(lang::BuiltinModule& module) {
        lang::required_param("b", trajectory_type), lang::required_param("profile", profile_type),
        lang::default_param("taper", Type::number(), 1,
                            "ribs at each end over which the edit fades in; the end ribs stay "
-                           "the grid's unless 0 (stitch needs them on the mesh)")},
+                           "the grid's unless 0 (stitch needs them on the mesh); a grid round "
+                           "a closed backbone has no ends")},
       grid_type,
       [](CallContext& context, const Arguments& args) {
         const auto grid = args.object<GridObject>("grid");

@@ -1,5 +1,5 @@
 // Closed features (issue 10, part 5): the periodic backbone and its stations, ribs all round a
-// loop and the trajectories on them.
+// loop and the trajectories on them, the grid that is an annulus and its patch.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -10,8 +10,13 @@
 
 #include "geom/mesh/errors.h"
 #include "geom/mesh/random.h"
+#include "geom/mesh/validate.h"
 #include "geom/method/backbone.h"
+#include "geom/method/grid.h"
+#include "geom/method/grid_metrics.h"
+#include "geom/method/patch.h"
 #include "geom/method/ribs.h"
+#include "geom/method/smooth.h"
 #include "geom/method/snap.h"
 #include "geom/method/spline.h"
 #include "geom/method/trajectory.h"
@@ -421,4 +426,110 @@ TEST_CASE("closed ribs: untangle filters all round and checks the join", "[close
   crossed.loop = false;
   const auto open = overlaps(crossed, -0.3, 0.3);
   CHECK((open.empty() || open.back().first < 59));
+}
+
+namespace {
+
+// The rim's grid: 60 ribs round the upper rim, crest -+ 0.45, 21 samples.
+struct RimGrid {
+  Shape part;
+  Ribs ribs;
+  Trajectory crest, a, b;
+  Grid grid;
+};
+
+RimGrid rim_grid(Sampling sampling, std::uint64_t seed, std::size_t faces = 20000,
+                 std::size_t picks = 8, double half_width = 0.45) {
+  RimGrid r{rim_part(sampling, seed, faces), {}, {}, {}, {}, {}};
+  r.ribs = cut_loop(r.part.mesh, rim_backbone(picks), 60, 0.7);
+  r.crest = crest_trajectory(r.ribs, {});
+  r.a = offset_trajectory(r.ribs, {-half_width, r.crest});
+  r.b = offset_trajectory(r.ribs, {half_width, r.crest});
+  r.grid = make_grid(r.part.mesh, r.ribs, r.a.u, r.b.u, {21});
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("loop grid: an annulus whose (i, j) lie on trajectory j, the join included",
+          "[closed][grid]") {
+  for (const Sampling sampling : fishbone::test::samplings)
+    for (const std::uint64_t seed : fishbone::test::seeds) {
+      const RimGrid r = rim_grid(sampling, seed);
+      const Grid& grid = r.grid;
+      INFO(sampling_name(sampling) << " seed " << seed);
+      REQUIRE(grid.loop);
+      CHECK(!grid.ring);
+      REQUIRE(grid.rib_count == 60);
+      for (std::size_t i = 0; i < 60; ++i)
+        for (std::size_t j = 0; j < 21; ++j) {
+          const GridSample& s = grid.at(i, j);
+          CHECK(s.u == column_u(r.a.u[i], r.b.u[i], j, 21));
+          CHECK(s.position == r.ribs.ribs[i].position_at(s.u));
+          CHECK((position(r.part.mesh, s.where) - s.position).norm() < 1e-12);
+        }
+      // The patch: every quad, the join's strip too; an annulus (two boundary loops of 60
+      // edges, Euler characteristic 0), oriented like the part (normals outward).
+      const auto triangles = patch_triangles(grid);
+      CHECK(triangles.size() == 2 * 60 * 20);
+      const Mesh patch = patch_mesh(grid);
+      const ValidationReport report = validate(patch);
+      CHECK(report.manifold);
+      CHECK(report.boundary_loops == 2);
+      CHECK(report.euler_characteristic == 0);
+      CHECK(report.boundary_loop_edges == std::vector<int>{60, 60});
+      double outward = 0;
+      for (const FaceHandle f : patch.faces()) {
+        const auto c = face_corners(patch, f);
+        const Vec3 centre = (patch.point(c[0]) + patch.point(c[1]) + patch.point(c[2])) / 3;
+        const Vec3 radial(centre[0], centre[1], 0);
+        outward += OpenMesh::dot(face_normal(patch, f), radial + Vec3(0, 0, centre[2]));
+      }
+      CHECK(outward > 0);
+      // The boundary: trajectory a all round, then trajectory b all round.
+      const auto loops = patch_boundary(grid);
+      REQUIRE(loops.size() == 2);
+      CHECK(loops[0].size() == 60);
+      CHECK(loops[1].size() == 60);
+      for (const std::size_t k : loops[0]) CHECK(k % 21 == 0);
+      for (const std::size_t k : loops[1]) CHECK(k % 21 == 20);
+      // Along-feature variation counts the join's trajectory edges: every interior column has
+      // 60 edges, every strip 60 rib edges.
+      const AlongFeatureVariation variation = along_feature_variation(grid);
+      CHECK(variation.columns[10].count == 60);
+      CHECK(variation.columns[0].count == 0);
+      CHECK(variation.rib_edges[3].count == 60);
+    }
+}
+
+TEST_CASE("loop grid: smoothing goes all round, no rib is an end", "[closed][grid]") {
+  const RimGrid r = rim_grid(Sampling::random, 2);
+  const Grid smoothed = smooth(r.part.mesh, r.ribs, r.grid, {3, 0.5});
+  CHECK(smoothed.loop);
+  std::size_t moved_first = 0;
+  for (std::size_t i = 0; i < 60; ++i)
+    for (std::size_t j = 1; j + 1 < 21; ++j) {
+      const GridSample& s = smoothed.at(i, j);
+      CHECK(s.position == r.ribs.ribs[i].position_at(s.u));
+      if (i == 0 && s.u != r.grid.at(0, j).u) ++moved_first;
+    }
+  CHECK(moved_first > 0);
+  for (std::size_t i = 0; i < 60; ++i) {
+    CHECK(smoothed.at(i, 0).u == r.grid.at(i, 0).u);
+    CHECK(smoothed.at(i, 20).u == r.grid.at(i, 20).u);
+  }
+}
+
+TEST_CASE("loop grid: closed ribs round a closed backbone would be a torus: a clear error",
+          "[closed][grid]") {
+  const Shape part = rim_part(Sampling::aligned, 1, 4000);
+  const Ribs ribs = cut_loop(part.mesh, rim_backbone(), 12, 5.0);  // perimeter about 9.5
+  REQUIRE(ribs.ribs.front().closed);
+  const std::vector<double> start(12, 0.0);
+  try {
+    make_ring_grid(part.mesh, ribs, start, {8});
+    FAIL("no error");
+  } catch (const GeometryError& error) {
+    CHECK_THAT(error.what(), Catch::Contains("would be a torus"));
+  }
 }

@@ -130,6 +130,7 @@ Grid grid_frame(const Mesh& mesh, const Ribs& ribs, std::size_t samples, bool ri
   grid.rib_count = ribs.ribs.size();
   grid.sample_count = samples;
   grid.ring = ring;
+  grid.loop = ribs.loop;
   grid.samples.reserve(grid.rib_count * samples);
   for (std::size_t i = 0; i < grid.rib_count; ++i) {
     const Rib& rib = ribs.ribs[i];
@@ -204,6 +205,11 @@ Grid make_ring_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> 
                     const GridOptions& options) {
   check_counts(ribs, options.samples, 4, "ring grid");
   check_trajectory(ribs, start, "start", "ring grid");
+  if (ribs.loop)
+    throw GeometryError(
+        "ring grid: the ribs go round a closed backbone and are closed themselves, so the grid "
+        "would be a torus, which is not supported; give the grid two trajectories (an annulus "
+        "round the loop)");
   std::vector<double> end(start.begin(), start.end());
   for (std::size_t i = 0; i < ribs.ribs.size(); ++i) {
     const Rib& rib = ribs.ribs[i];

@@ -22,6 +22,11 @@
 //    `start`: u_ij = start_i + perimeter_i * j / (m - 1). Column m - 1 is column 0 one turn later
 //    (the same position, surface point and rib, u larger by the perimeter); the patch welds them,
 //    so m samples give m - 1 strips (the cylinder's n-gon sweep of the paper, section 3).
+//  - Loop grids: on ribs round a closed backbone (Ribs::loop), make_grid's rows go all round:
+//    rib n - 1 is followed by rib 0 (Grid::loop), the patch closes the strip between them, and
+//    its boundary is two closed loops, trajectory a and trajectory b (an annulus). There are no
+//    end ribs: first_rib and last_rib are kept for the record only. A ring grid on a loop of
+//    ribs (a torus) is not supported.
 //  - A Grid holds positions, u values, surface points on the source mesh, the rib planes and
 //    stations, the end ribs' polylines, the station parameters t and the source mesh's identity
 //    (counts and a digest, not the mesh). It is an immutable value once made: every stage returns
@@ -61,6 +66,7 @@ struct Grid {
   std::size_t rib_count = 0;     // n >= 2
   std::size_t sample_count = 0;  // m >= 2 (ring grids: m >= 4, i.e. at least 3 strips)
   bool ring = false;             // whole closed ribs: column m - 1 is column 0 one turn later
+  bool loop = false;             // round a closed backbone: rib n - 1 is followed by rib 0
   bool flip = false;             // see Orientation above
   std::vector<GridSample> samples;  // row-major: sample (i, j) at i * m + j
   std::vector<Plane> planes;        // planes[i]: rib i's cutting plane
@@ -102,7 +108,8 @@ Grid make_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> a,
 // The ring grid once around every closed rib, column 0 at `start` (one u per rib). Throws
 // GeometryError naming an open rib ("rib 4 is open (it ends at a boundary at u = 1.2): a ring
 // grid needs closed ribs; increase reach to more than half the perimeter"), or overlapping ribs
-// as above; std::invalid_argument as make_grid (m >= 4 here).
+// as above, or ribs round a closed backbone (the grid would be a torus); std::invalid_argument
+// as make_grid (m >= 4 here).
 Grid make_ring_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> start,
                     const GridOptions& options);
 

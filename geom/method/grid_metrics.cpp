@@ -20,12 +20,15 @@ struct EdgePlace {
 // Where an edge between patch vertices a and b lies in the grid. Vertex k of patch_mesh is
 // canonical sample k in row-major order: (k / columns, k % columns), where a ring grid has one
 // column fewer (its column m - 1 is column 0).
-EdgePlace place(std::size_t a, std::size_t b, std::size_t columns, bool ring) {
+// A loop grid's trajectory edges also join its last rib (rows - 1) to rib 0.
+EdgePlace place(std::size_t a, std::size_t b, std::size_t columns, bool ring, std::size_t rows,
+                bool loop) {
   const std::size_t ia = a / columns, ja = a % columns, ib = b / columns, jb = b % columns;
+  const bool joins = loop && std::min(ia, ib) == 0 && std::max(ia, ib) == rows - 1;
   const std::size_t jlow = std::min(ja, jb), jhigh = std::max(ja, jb);
   const bool wraps = ring && jlow == 0 && jhigh == columns - 1;  // the strip closing the ring
   const std::size_t strip = wraps ? columns - 1 : jlow;
-  if (ja == jb && (ia + 1 == ib || ib + 1 == ia)) return {EdgeKind::trajectory, ja};
+  if (ja == jb && (ia + 1 == ib || ib + 1 == ia || joins)) return {EdgeKind::trajectory, ja};
   if (ia == ib && (jhigh == jlow + 1 || wraps)) return {EdgeKind::rib, strip};
   return {EdgeKind::diagonal, strip};
 }
@@ -61,7 +64,7 @@ AlongFeatureVariation along_feature_variation(const Grid& grid, const PatchOptio
     const HalfedgeHandle h = patch.halfedge_handle(e, 0);
     const auto a = static_cast<std::size_t>(patch.from_vertex_handle(h).idx());
     const auto b = static_cast<std::size_t>(patch.to_vertex_handle(h).idx());
-    const EdgePlace where = place(a, b, columns, grid.ring);
+    const EdgePlace where = place(a, b, columns, grid.ring, grid.rib_count, grid.loop);
     const double jump = normal_jump(patch, e);
     switch (where.kind) {
       case EdgeKind::trajectory: by_column[where.index].push_back(jump); break;

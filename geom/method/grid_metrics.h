@@ -13,6 +13,8 @@
 //  - trajectory edges (i, j) - (i + 1, j): column j; an open grid's boundary columns 0 and m - 1
 //    have no interior trajectory edge (count 0);
 //  - rib edges (i, j) - (i, j + 1): strip j, interior ribs 1 .. n - 2;
+//  - a loop grid (round a closed backbone): every rib's edges are interior, and the trajectory
+//    edges (n - 1, j) - (0, j) count in column j;
 //  - diagonals of the quads of strip j.
 // Spread = the population standard deviation of the jumps (radians) over the ribs.
 

@@ -18,8 +18,9 @@ bool forward_diagonal(const Grid& grid, Diagonal diagonal, std::size_t i, std::s
     case Diagonal::alternate:
       return (i + j) % 2 == 0;
     case Diagonal::shorter: {
-      const double d_forward = (grid.at(i + 1, j + 1).position - grid.at(i, j).position).norm();
-      const double d_backward = (grid.at(i, j + 1).position - grid.at(i + 1, j).position).norm();
+      const std::size_t k = (i + 1) % grid.rib_count;
+      const double d_forward = (grid.at(k, j + 1).position - grid.at(i, j).position).norm();
+      const double d_backward = (grid.at(i, j + 1).position - grid.at(k, j).position).norm();
       return d_forward <= d_backward * (1 + 1e-12);
     }
   }
@@ -36,13 +37,15 @@ std::size_t canonical_sample(const Grid& grid, std::size_t i, std::size_t j) {
 std::vector<PatchTriangle> patch_triangles(const Grid& grid, const PatchOptions& options) {
   std::vector<PatchTriangle> triangles;
   if (grid.rib_count < 2 || grid.sample_count < 2) return triangles;
-  triangles.reserve(2 * (grid.rib_count - 1) * (grid.sample_count - 1));
-  for (std::size_t i = 0; i + 1 < grid.rib_count; ++i)
+  const std::size_t strips = grid.loop ? grid.rib_count : grid.rib_count - 1;
+  triangles.reserve(2 * strips * (grid.sample_count - 1));
+  for (std::size_t i = 0; i < strips; ++i)
     for (std::size_t j = 0; j + 1 < grid.sample_count; ++j) {
+      const std::size_t k = (i + 1) % grid.rib_count;  // rib 0 after rib n - 1 of a loop grid
       // Counterclockwise corners of the quad (when not flipped).
       const std::size_t p00 = canonical_sample(grid, i, j);
-      const std::size_t p10 = canonical_sample(grid, i + 1, j);
-      const std::size_t p11 = canonical_sample(grid, i + 1, j + 1);
+      const std::size_t p10 = canonical_sample(grid, k, j);
+      const std::size_t p11 = canonical_sample(grid, k, j + 1);
       const std::size_t p01 = canonical_sample(grid, i, j + 1);
       PatchTriangle first{p00, p10, p11}, second{p00, p11, p01};
       if (!forward_diagonal(grid, options.diagonal, i, j)) {
@@ -69,6 +72,13 @@ std::vector<std::vector<std::size_t>> patch_boundary(const Grid& grid) {
     for (std::size_t j = 0; j + 1 < m; ++j) last.push_back(grid.index(n - 1, j));
     loops.push_back(std::move(first));
     loops.push_back(std::move(last));
+  } else if (grid.loop) {
+    // Trajectory a with increasing i, b with decreasing i (patch on the left), both closed.
+    std::vector<std::size_t> a, b{grid.index(0, m - 1)};
+    for (std::size_t i = 0; i < n; ++i) a.push_back(grid.index(i, 0));
+    for (std::size_t i = n - 1; i >= 1; --i) b.push_back(grid.index(i, m - 1));
+    loops.push_back(std::move(a));
+    loops.push_back(std::move(b));
   } else {
     std::vector<std::size_t> loop;
     for (std::size_t i = 0; i < n; ++i) loop.push_back(grid.index(i, 0));

@@ -44,7 +44,8 @@ using PatchTriangle = std::array<std::size_t, 3>;
 // Sample index i * m + j, with column m - 1 of a ring grid mapped to column 0.
 std::size_t canonical_sample(const Grid& grid, std::size_t i, std::size_t j);
 
-// The triangles, quad by quad (i outer, j inner), two per quad.
+// The triangles, quad by quad (i outer, j inner), two per quad; a loop grid has the quads
+// between rib n - 1 and rib 0 too (last).
 std::vector<PatchTriangle> patch_triangles(const Grid& grid, const PatchOptions& options = {});
 
 // The patch's boundary loops as canonical sample indices, each with the patch on its left
@@ -52,7 +53,10 @@ std::vector<PatchTriangle> patch_triangles(const Grid& grid, const PatchOptions&
 //  - a grid: one loop: trajectory a (j = 0) from rib 0 to rib n - 1, the last rib's samples,
 //    trajectory b (j = m - 1) back to rib 0, the first rib's samples back to (0, 0) (or the
 //    same loop reversed, as the orientation asks);
-//  - a ring grid: two loops, the first rib's ring and the last rib's ring.
+//  - a ring grid: two loops, the first rib's ring and the last rib's ring;
+//  - a loop grid (round a closed backbone): two loops, trajectory a (j = 0) from rib 0 round to
+//    rib n - 1, and trajectory b (j = m - 1) from rib 0 round the other way (the second starts
+//    at (0, m - 1)).
 std::vector<std::vector<std::size_t>> patch_boundary(const Grid& grid);
 
 // The patch as a standalone mesh (e.g. to save it alone): vertex k is the k-th canonical sample

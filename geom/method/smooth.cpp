@@ -35,11 +35,13 @@ std::vector<double> step(const Ribs& ribs, const Grid& grid, double weight) {
   const std::size_t n = grid.rib_count, m = grid.sample_count;
   std::vector<double> u(grid.samples.size());
   for (std::size_t k = 0; k < u.size(); ++k) u[k] = grid.samples[k].u;
-  for (std::size_t i = 1; i + 1 < n; ++i) {
+  const std::size_t first = grid.loop ? 0 : 1, end = grid.loop ? n : n - 1;
+  for (std::size_t i = first; i < end; ++i) {
     const Rib& rib = ribs.ribs[i];
+    const std::size_t before = (i + n - 1) % n, after = (i + 1) % n;  // wrap on a loop grid
     for (std::size_t j = 1; j + 1 < m; ++j) {
       const GridSample& here = grid.at(i, j);
-      const Vec3 middle = 0.5 * (grid.at(i - 1, j).position + grid.at(i + 1, j).position);
+      const Vec3 middle = 0.5 * (grid.at(before, j).position + grid.at(after, j).position);
       const Vec3 target = here.position + weight * (middle - here.position);
       // The neighbourhood keeps the samples of the rib in order (Jacobi: each sample's range
       // ends halfway to its neighbours' current u, so no two can cross in one step).
@@ -61,7 +63,9 @@ Grid smooth(const Mesh& mesh, const Ribs& ribs, const Grid& grid, const SmoothOp
   Grid result = grid;
   for (std::size_t iteration = 0; iteration < options.iterations; ++iteration) {
     const std::vector<double> u = step(ribs, result, options.weight);
-    for (std::size_t i = 1; i + 1 < result.rib_count; ++i) {
+    const std::size_t first = result.loop ? 0 : 1;
+    const std::size_t end = result.loop ? result.rib_count : result.rib_count - 1;
+    for (std::size_t i = first; i < end; ++i) {
       const Rib& rib = ribs.ribs[i];
       for (std::size_t j = 1; j + 1 < result.sample_count; ++j) {
         GridSample& sample = result.samples[result.index(i, j)];

@@ -13,7 +13,8 @@
 //  - columns stay columns (sample j of every rib is still trajectory j, now smoothed), but the
 //    spacing along a rib is no longer exactly equal: that is the price of the filter, and the
 //    paper's point (the alignment, not the spacing, removes the normal noise);
-//  - fixed: the end ribs (i = 0 and n - 1: the patch's boundary runs along them), the boundary
+//  - fixed: the end ribs (i = 0 and n - 1: the patch's boundary runs along them; a loop grid
+//    round a closed backbone has none, its neighbours are taken modulo n), the boundary
 //    columns j = 0 and m - 1 (the trajectories the patch is stitched along; the user chose
 //    them), and on a ring grid column 0 (its seam; column m - 1 repeats it).
 // Iterations are Jacobi steps (every move computed from the previous iterate), so the result does

@@ -537,7 +537,8 @@ ReshapeResult reshape(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
   result.grid = grid;
   result.grid.samples.clear();
   for (std::size_t i = 0; i < grid.rib_count; ++i) {
-    const double w = taper_weight(i, grid.rib_count, options.taper);
+    // A loop grid (round a closed backbone) has no ends to fade in at.
+    const double w = grid.loop ? 1.0 : taper_weight(i, grid.rib_count, options.taper);
     result.weights.push_back(w);
     const std::vector<Vec2> points = sample_profile(result.solutions[i], result.allocation);
     const std::vector<GridSample> row =

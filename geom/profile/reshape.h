@@ -30,7 +30,8 @@
 //    again between trajectories whose outer parts are still on the source (an edit replaces the
 //    previous one between the same trajectories, it does not accumulate); an outer part holding
 //    edited samples is an error.
-//  - Taper (options.taper = T > 0): the edit fades in over T ribs at both ends (weight
+//  - Taper (options.taper = T > 0; ignored on a loop grid round a closed backbone, which has no
+//    ends: every rib follows its profile fully): the edit fades in over T ribs at both ends (weight
 //    w = smoothstep(min(i, n - 1 - i) / T)): each profile sample q becomes o + w (q - o), o the
 //    source rib's point at the same u (its arc-length fraction between a and b). Ribs 0 and
 //    n - 1 (w = 0) are the source rows instead: the rows resampling gives (equal arc-length

@@ -378,7 +378,7 @@ void add_stitch(lang::BuiltinModule& module) {
         const auto target = args.object<MeshObject>("mesh");
         const auto grid = args.object<GridObject>("grid");
         const geom::Grid& g = grid->grid();
-        for (std::size_t j = 0; j < g.sample_count; ++j)
+        for (std::size_t j = 0; j < g.sample_count && !g.loop; ++j)  // a loop grid has no ends
           if (!geom::is_on_source(g.at(0, j)) || !geom::is_on_source(g.at(g.rib_count - 1, j)))
             args.fail("grid", "the end ribs of this grid were edited by reshape (taper = 0), so "
                               "they no longer lie on the mesh; stitch needs them there: reshape "

@@ -1,5 +1,6 @@
 // Closed features (issue 10, part 5): the periodic backbone and its stations, ribs all round a
-// loop and the trajectories on them, the grid that is an annulus and its patch.
+// loop and the trajectories on them, the grid that is an annulus and its patch, reshape and the
+// stitch of an annulus.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -21,7 +22,10 @@
 #include "geom/method/spline.h"
 #include "geom/method/trajectory.h"
 #include "geom/method/untangle.h"
+#include "geom/metrics/metrics.h"
+#include "geom/profile/reshape.h"
 #include "geom/shapes/shapes.h"
+#include "geom/stitch/stitch.h"
 #include "geometry_fixtures.h"
 
 using namespace fishbone::geom;
@@ -531,5 +535,155 @@ TEST_CASE("loop grid: closed ribs round a closed backbone would be a torus: a cl
     FAIL("no error");
   } catch (const GeometryError& error) {
     CHECK_THAT(error.what(), Catch::Contains("would be a torus"));
+  }
+}
+
+namespace {
+
+void check_closed_genus_0(const Mesh& mesh) {
+  const ValidationReport report = validate(mesh);
+  CHECK(report.closed);
+  CHECK(report.manifold);
+  CHECK(report.components == 1);
+  CHECK(report.genus == 0);
+  CHECK(report.degenerate_faces == 0);
+}
+
+}  // namespace
+
+TEST_CASE("stitch: a loop grid round a rim keeps a closed 2-manifold of genus 0, quieter",
+          "[closed][stitch]") {
+  for (const Sampling sampling : {Sampling::random, Sampling::decimated})
+    for (const std::uint64_t seed : fishbone::test::seeds) {
+      const RimGrid r = rim_grid(sampling, seed, 30000);
+      INFO(sampling_name(sampling) << " seed " << seed);
+      const StitchResult result = stitch(r.part.mesh, r.grid);
+      CHECK(result.same_mesh);
+      check_closed_genus_0(result.mesh);
+      CHECK(result.patch_faces.size() == 2 * 60 * 20 + result.fanned_crossings);
+      // Every sample of trajectories a and b is a vertex of the result (bit for bit unless
+      // snapped onto the target's element).
+      std::vector<std::tuple<double, double, double>> positions;
+      for (const VertexHandle v : result.mesh.vertices()) {
+        const Vec3& p = result.mesh.point(v);
+        positions.emplace_back(p[0], p[1], p[2]);
+      }
+      std::sort(positions.begin(), positions.end());
+      std::size_t missing = 0;
+      for (std::size_t i = 0; i < 60; ++i)
+        for (const std::size_t j : {0u, 20u}) {
+          const Vec3& p = r.grid.at(i, j).position;
+          missing += std::binary_search(positions.begin(), positions.end(),
+                                        std::make_tuple(p[0], p[1], p[2]))
+                         ? 0
+                         : 1;
+        }
+      CHECK(missing <= result.snapped_points);
+      const double before = normal_noise(r.part.mesh, result.removed_faces).normal_noise;
+      const double after = normal_noise(result.mesh, result.patch_faces).normal_noise;
+      std::printf(
+          "closed rim, %s seed %llu: patch noise %.4f / region before %.4f = %.1f%%, "
+          "crossings %zu (fanned %zu)\n",
+          std::string(sampling_name(sampling)).c_str(), static_cast<unsigned long long>(seed),
+          after, before, 100 * after / before, result.boundary_crossings, result.fanned_crossings);
+      std::fflush(stdout);
+      // As quiet as the exact sampling of the same pattern; quieter than an aliased region (a
+      // decimated one is quiet already: its rows run across the rim, 4 times the spacing apart).
+      Grid ideal = r.grid;
+      for (GridSample& s : ideal.samples) s.position = r.part.reference->closest(s.position).point;
+      const double pattern = normal_noise(patch_mesh(ideal)).normal_noise;
+      // (The result's patch is measured among the target's faces round it, and is fanned at
+      // the crossings left on its seam; the pattern's patch alone. Measured: 1.08-1.10 x
+      // random, 1.10-1.13 x decimated.)
+      std::printf("  the exact sampling of the pattern: %.4f (patch / pattern %.3f)\n", pattern,
+                  after / pattern);
+      CHECK(after <= 1.15 * pattern);
+      if (sampling == Sampling::random) CHECK(after < 0.9 * before);
+      // The region is the annulus round the rim: every removed face lies near it.
+      const std::vector<FaceHandle> region = stitch_region(r.part.mesh, r.grid);
+      CHECK(region == result.removed_faces);
+    }
+}
+
+TEST_CASE("stitch: a loop grid into another mesh of the same part (no end ribs to re-trace)",
+          "[closed][stitch]") {
+  const RimGrid r = rim_grid(Sampling::random, 1, 30000);
+  const Shape other = rim_part(Sampling::random, 9, 24000);
+  const StitchResult result = stitch(other.mesh, r.grid);
+  CHECK(!result.same_mesh);
+  check_closed_genus_0(result.mesh);
+  CHECK(result.max_projection_distance < 0.01);
+}
+
+TEST_CASE("stitch: a band round an open cylinder keeps its two boundary loops",
+          "[closed][stitch]") {
+  for (const std::uint64_t seed : fishbone::test::seeds) {
+    const Shape tube = cylinder({1, 4, 0}, {20000, Sampling::random, seed});
+    const Backbone backbone = make_backbone(circle_points(12, 1.0, 0.0, 0.2), closed_options());
+    const Ribs ribs = cut_loop(tube.mesh, backbone, 80, 1.2);
+    const Trajectory a = offset_trajectory(ribs, {-0.6, std::nullopt});
+    const Trajectory b = offset_trajectory(ribs, {0.6, std::nullopt});
+    const Grid grid = make_grid(tube.mesh, ribs, a.u, b.u, {13});
+    const StitchResult result = stitch(tube.mesh, grid);
+    const ValidationReport report = validate(result.mesh);
+    CHECK(report.manifold);
+    CHECK(report.components == 1);
+    CHECK(report.boundary_loops == 2);
+    CHECK(report.genus == 0);
+    CHECK(report.euler_characteristic == 0);
+    const double before = normal_noise(tube.mesh, result.removed_faces).normal_noise;
+    const double after = normal_noise(result.mesh, result.patch_faces).normal_noise;
+    CHECK(after < 0.7 * before);
+  }
+}
+
+TEST_CASE("reshape round a rim: fillet(r) all round lies on the exact torus of radius r",
+          "[closed][reshape]") {
+  // Trajectories on the flat parts beside the blend (its half arc is 0.3 pi / 4 = 0.236 long):
+  // both outer parts are straight in every rib plane, so the fillet of radius r is the rolling
+  // ball's circle of radius r in the corner between the top disk and the wall: centre at
+  // rho = 2 - r, z = 0.5 - r.
+  const double r = 0.2;
+  for (const Sampling sampling : fishbone::test::samplings) {
+    const Shape part = rim_part(sampling, 3, 30000);
+    const Ribs ribs = cut_loop(part.mesh, rim_backbone(48), 90, 0.7);
+    const Trajectory crest = crest_trajectory(ribs, {});
+    const Trajectory outer_a = offset_trajectory(ribs, {-0.45, crest});
+    const Trajectory outer_b = offset_trajectory(ribs, {0.45, crest});
+    const Grid grid = make_grid(part.mesh, ribs, outer_a.u, outer_b.u, {25});
+    const Trajectory a = offset_trajectory(ribs, {-0.35, crest});
+    const Trajectory b = offset_trajectory(ribs, {0.35, crest});
+    ReshapeOptions options;
+    options.taper = 3;                       // ignored: a loop grid has no ends
+    options.tangent_fit = TangentFit::line;  // the outer parts are straight
+    const ReshapeResult result = reshape(part.mesh, ribs, grid, a.u, b.u, fillet(r), options);
+    INFO(sampling_name(sampling));
+    REQUIRE(result.grid.loop);
+    for (const double w : result.weights) CHECK(w == 1);
+    REQUIRE(result.element_columns.size() == 4);
+    // How far the input's flat parts are from their planes in the rib planes: the wall is a
+    // chord of the cylinder (the faceting), the disk is exact.
+    double sag = 0;
+    for (const Rib& rib : ribs.ribs)
+      for (const RibPoint& p : rib.points)
+        if (p.position[2] < 0.2 && p.position[2] > -0.2)
+          sag = std::max(sag, 2 - std::hypot(p.position[0], p.position[1]));
+    double worst = 0;
+    for (std::size_t i = 0; i < result.grid.rib_count; ++i)
+      for (std::size_t j = result.element_columns[1]; j <= result.element_columns[2]; ++j) {
+        const Vec3& p = result.grid.at(i, j).position;
+        worst = std::max(
+            worst, std::abs(std::hypot(std::hypot(p[0], p[1]) - (2 - r), p[2] - (0.5 - r)) - r));
+      }
+    std::printf(
+        "closed rim fillet(%.2g), %s: worst arc vertex off the torus %.3g (wall sag "
+        "%.3g)\n",
+        r, std::string(sampling_name(sampling)).c_str(), worst, sag);
+    // Aligned: exact but for the wall's faceting (the rib's wall is a chord of the cylinder);
+    // every sampling within 1% of r (random: the tangents fitted on jittered facets).
+    if (sampling == Sampling::aligned) CHECK(worst <= 1.01 * sag + 1e-12);
+    CHECK(worst <= 0.01 * r);
+    const StitchResult stitched = stitch(part.mesh, result.grid);
+    check_closed_genus_0(stitched.mesh);
   }
 }

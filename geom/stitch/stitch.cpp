@@ -70,7 +70,7 @@ std::string describe(const Grid& grid, const Step& step) {
 
 std::string describe(const Grid& grid, const Sample& sample) {
   const std::size_t n = grid.rib_count, m = grid.sample_count;
-  if (sample.i == 0 || sample.i == n - 1)
+  if (!grid.loop && (sample.i == 0 || sample.i == n - 1))
     return fmt::format("rib {}, sample {}", sample.i, grid.ring ? sample.j % (m - 1) : sample.j);
   return fmt::format("rib {}, trajectory {}", sample.i, sample.j == 0 ? "a" : "b");
 }
@@ -201,14 +201,18 @@ TargetFrame target_frame(const Mesh& target, const Grid& grid,
   std::optional<FaceLocator> built;
   if (options.locator == nullptr) built.emplace(target);
   const FaceLocator& locator = options.locator != nullptr ? *options.locator : *built;
-  frame.first = retrace_end_rib(target, locator, grid, 0);
-  frame.last = retrace_end_rib(target, locator, grid, n - 1);
-  project_end_rib(grid, 0, frame.first, limit, frame, target);
-  project_end_rib(grid, n - 1, frame.last, limit, frame, target);
+  // A loop grid (round a closed backbone) has no end ribs: every boundary sample is on a
+  // trajectory and projected as one.
+  if (!grid.loop) {
+    frame.first = retrace_end_rib(target, locator, grid, 0);
+    frame.last = retrace_end_rib(target, locator, grid, n - 1);
+    project_end_rib(grid, 0, frame.first, limit, frame, target);
+    project_end_rib(grid, n - 1, frame.last, limit, frame, target);
+  }
   for (const auto& loop : loops)
     for (const Step& step : loop) {
       const Sample& s = step.from;
-      if (s.i == 0 || s.i == n - 1) continue;
+      if (!grid.loop && (s.i == 0 || s.i == n - 1)) continue;
       const Vec3& p = grid.at(s.i, s.j).position;
       const auto hit = locator.nearest_crossing(target, grid.planes[s.i], p, limit);
       if (!hit) {

@@ -5,9 +5,11 @@
 // one we sampled from"; DESIGN.md, "Stitch" and "Construction notes: Stitch").
 //
 // Steps:
-//  1. The patch boundary (geom/method/patch.h, patch_boundary): trajectory a, the last rib's samples,
+//  1. The patch boundary (geom/method/patch.h, patch_boundary): trajectory a, the last rib's
+//  samples,
 //     trajectory b reversed, the first rib's samples reversed (a ring grid: the two end ribs'
-//     rings), counterclockwise around the patch.
+//     rings; a loop grid round a closed backbone: trajectory a and trajectory b reversed, each a
+//     closed loop, the last rib joined to the first), counterclockwise around the patch.
 //  2. Boundary samples on the target. The target is the source mesh when its identity
 //     (geom/method/grid.h, identify) equals the grid's: the samples' own surface points are used.
 //     Otherwise each boundary sample is projected onto the target within its rib's plane (the
@@ -17,17 +19,18 @@
 //     source's rib, or on another target the rib re-traced there with the same plane); between
 //     two samples of a trajectory it is the plane cut through both that contains their mean
 //     normal (geom/stitch/surface_path.h). Every path point is a point of the target.
-//  4. The target is cut along the path and the faces inside are removed (geom/stitch/mesh_cut.h): the
-//     removed region must be a disk (an annulus for a ring grid).
+//  4. The target is cut along the path and the faces inside are removed (geom/stitch/mesh_cut.h):
+//  the
+//     removed region must be a disk (an annulus for a ring grid or a loop grid).
 //  5. The hole's boundary carries the boundary samples and the path's intermediate crossings.
 //     The patch is welded exactly: a boundary sample's vertex is at the grid sample's position,
 //     bit for bit, unless the sample snapped (step 6) onto a vertex or an edge of the target,
 //     where it takes the target's position (at most `snap` of an edge away; target vertices never
-//     move). The crossings are then taken off the seam where that is safe (geom/stitch/stitch_seam.h:
-//     the target's cut pieces around them are re-triangulated without them, so the seam between
-//     two samples is one edge and the patch's triangles stay whole); where it is not, and always
-//     with `fan_crossings`, the patch triangle on that boundary edge is split into a fan at them
-//     (DESIGN.md's step 5), so both sides carry the same vertices.
+//     move). The crossings are then taken off the seam where that is safe
+//     (geom/stitch/stitch_seam.h: the target's cut pieces around them are re-triangulated without
+//     them, so the seam between two samples is one edge and the patch's triangles stay whole);
+//     where it is not, and always with `fan_crossings`, the patch triangle on that boundary edge is
+//     split into a fan at them (DESIGN.md's step 5), so both sides carry the same vertices.
 //  6. Slivers: a path point within `snap` (relative to the edge, or barycentric) of a vertex or
 //     an edge of the target is moved onto it, unless that would carry it half the way to a
 //     neighbouring path point (see geom/stitch/mesh_cut.h), so no needle triangles appear near

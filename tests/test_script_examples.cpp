@@ -189,18 +189,26 @@ TEST_CASE("figures: Figure 7 and 10 round an aliased crease exactly where the ri
   CHECK(fishbone::geom::validate(three).manifold);
 }
 
-TEST_CASE("figures: Figure 8 sharpens the upper rim onto the top plane, the mesh stays closed") {
+TEST_CASE(
+    "figures: Figure 8 sharpens the whole upper rim onto the top plane, the mesh stays closed") {
   const ScratchFolder folder("figure-8");
   const Mesh mesh = run_example(folder, figure("fig8_sharpen.fish"), "fig8_sharpened.obj");
   check_closed_manifold(mesh);
-  // The sharp corner of every fully edited rib of the upper rim lies on the top plane z = 0.5
-  // (the top disk's vertices are on it exactly) near the wall (radius 2; its chords a little in).
+  // The sharp corner of every rib of the upper rim (120 all round a closed backbone, none
+  // tapered) lies on the top plane z = 0.5 (the top disk's vertices are on it exactly) near the
+  // wall (radius 2; its chords a little in), in every twelfth of the ring.
   std::size_t corners = 0;
+  std::vector<std::size_t> sectors(12, 0);
   for (const auto v : mesh.vertices()) {
     const Vec3& p = mesh.point(v);
-    if (std::abs(p[2] - 0.5) <= 1e-9 && std::hypot(p[0], p[1]) > 1.95) ++corners;
+    if (std::abs(p[2] - 0.5) <= 1e-9 && std::hypot(p[0], p[1]) > 1.95) {
+      ++corners;
+      const double turn = std::atan2(p[1], p[0]) / (2 * M_PI) + 1;
+      ++sectors[static_cast<std::size_t>(12 * turn) % 12];
+    }
   }
-  CHECK(corners >= 78);
+  CHECK(corners >= 120);
+  for (const std::size_t count : sectors) CHECK(count >= 9);
 }
 
 TEST_CASE("examples: real_mesh resamples a blend of fandisk, closed and manifold, quieter") {

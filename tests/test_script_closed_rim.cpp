@@ -1,0 +1,160 @@
+// examples/closed_rim.fish, run as a user runs it: the rim of the hole through the anchor's
+// slanted lug (data/anchor_remeshed.off, aliased) sharpened all round by a closed backbone, an
+// annulus grid and sharp(). Checked against the ground truth anchor_dense.off: the result keeps
+// the part's genus and is closed; near the rim the faces' normals are compared with the normal
+// of the ground truth's face nearest to each face's centroid.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "geom/mesh/io.h"
+#include "geom/mesh/surface_point.h"
+#include "geom/mesh/validate.h"
+#include "tests/cli_support.h"
+
+using fishbone::test::run_fishbone;
+using fishbone::test::ScratchFolder;
+using namespace fishbone::geom;
+
+namespace {
+
+// The rim in anchor_dense.off: its 36 vertices lie on the circle of radius 0.0975 about the
+// axis (1, 0, 1) / sqrt 2 through their centroid, in the lug's face x + z = 0.52171.
+const Vec3 kCentre(0.2348351666666667, 0, 0.2868721111111112);
+const Vec3 kAxis(std::sqrt(0.5), 0, std::sqrt(0.5));
+constexpr double kRadius = 0.0975;
+
+// Distance from p to the rim circle, and p's height above the lug's face.
+double rim_distance(const Vec3& p, double* height = nullptr) {
+  const Vec3 d = p - kCentre;
+  const double h = OpenMesh::dot(d, kAxis);
+  const double radial = (d - h * kAxis).norm();
+  if (height) *height = h;
+  return std::hypot(h, radial - kRadius);
+}
+
+// Closest point of triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
+Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = OpenMesh::dot(ab, ap), d2 = OpenMesh::dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Vec3 bp = p - b;
+  const double d3 = OpenMesh::dot(ab, bp), d4 = OpenMesh::dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + (d1 / (d1 - d3)) * ab;
+  const Vec3 cp = p - c;
+  const double d5 = OpenMesh::dot(ab, cp), d6 = OpenMesh::dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + (d2 / (d2 - d6)) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
+    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  const double denominator = 1 / (va + vb + vc);
+  return a + ab * (vb * denominator) + ac * (vc * denominator);
+}
+
+struct Faces {
+  std::vector<std::array<Vec3, 3>> corners;
+  std::vector<Vec3> normals;
+  std::vector<double> areas, heights;
+};
+
+// The faces whose centroid is within `band` of the rim, with their heights above the lug's face.
+Faces near_rim(const Mesh& mesh, double band) {
+  Faces faces;
+  for (const FaceHandle f : mesh.faces()) {
+    const auto c = face_corners(mesh, f);
+    const std::array<Vec3, 3> p{mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2])};
+    double height = 0;
+    if (rim_distance((p[0] + p[1] + p[2]) / 3, &height) > band) continue;
+    const Vec3 n = OpenMesh::cross(p[1] - p[0], p[2] - p[0]);
+    faces.corners.push_back(p);
+    faces.normals.push_back(n / n.norm());
+    faces.areas.push_back(0.5 * n.norm());
+    faces.heights.push_back(height);
+  }
+  return faces;
+}
+
+struct Errors {
+  double mean_degrees = 0;       // area-weighted mean angle to the ground truth's normal
+  double within_one_degree = 0;  // area fraction within 1 degree
+};
+
+// Each face's normal against that of the ground truth's face nearest to its centroid, over the
+// lug's side (the face and the corner: height >= -0.002) or the hole's wall.
+Errors angular_errors(const Faces& faces, const Faces& truth, bool lug_side) {
+  double area = 0, weighted = 0, good = 0;
+  for (std::size_t k = 0; k < faces.corners.size(); ++k) {
+    if ((faces.heights[k] >= -2e-3) != lug_side) continue;
+    const auto& p = faces.corners[k];
+    const Vec3 centroid = (p[0] + p[1] + p[2]) / 3;
+    double nearest = 1e300;
+    std::size_t best = 0;
+    for (std::size_t t = 0; t < truth.corners.size(); ++t) {
+      const auto& q = truth.corners[t];
+      const double d = (closest_on_triangle(centroid, q[0], q[1], q[2]) - centroid).sqrnorm();
+      if (d < nearest) {
+        nearest = d;
+        best = t;
+      }
+    }
+    const double cosine =
+        std::clamp(OpenMesh::dot(faces.normals[k], truth.normals[best]), -1.0, 1.0);
+    const double angle = std::acos(cosine) * 180 / M_PI;
+    area += faces.areas[k];
+    weighted += faces.areas[k] * angle;
+    if (angle < 1) good += faces.areas[k];
+  }
+  return {weighted / area, good / area};
+}
+
+Mesh read(const std::string& path) {
+  auto loaded = read_mesh(path);
+  return std::move(loaded.mesh);
+}
+
+}  // namespace
+
+TEST_CASE("examples: closed_rim sharpens the anchor's hole rim all round, closed, genus 4") {
+  const ScratchFolder folder("example-closed-rim");
+  const auto run = run_fishbone(
+      "run '" FISHBONE_SOURCE_DIR "/examples/closed_rim.fish' --out out -q", folder.path());
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  const Mesh result = read((folder / "out/closed_rim.off").string());
+  const Mesh input = read(FISHBONE_DATA_DIR "/anchor_remeshed.off");
+  const Mesh truth = read(FISHBONE_DATA_DIR "/anchor_dense.off");
+  const ValidationReport report = validate(result);
+  CHECK(report.closed);
+  CHECK(report.manifold);
+  CHECK(report.components == 1);
+  CHECK(report.genus == validate(input).genus);
+  CHECK(report.genus == 4);
+  CHECK(report.degenerate_faces == 0);
+
+  // Within half the grid's half-width (0.0125) of the rim.
+  const Faces ground = near_rim(truth, 0.08);
+  const Faces before = near_rim(input, 0.0125), after = near_rim(result, 0.0125);
+  const Errors lug_before = angular_errors(before, ground, true);
+  const Errors lug_after = angular_errors(after, ground, true);
+  const Errors wall_before = angular_errors(before, ground, false);
+  const Errors wall_after = angular_errors(after, ground, false);
+  std::printf(
+      "closed_rim: lug side mean %.3f -> %.3f deg, within 1 deg %.1f%% -> %.1f%%; wall "
+      "mean %.3f -> %.3f deg\n",
+      lug_before.mean_degrees, lug_after.mean_degrees, 100 * lug_before.within_one_degree,
+      100 * lug_after.within_one_degree, wall_before.mean_degrees, wall_after.mean_degrees);
+  // Measured: lug side 5.65 -> 0.56 degrees (57% -> 89% of the area within 1 degree); the wall
+  // 14.9 -> 3.4 (the ground truth's wall is a 36-gon, 10 degrees a facet, the ribs 5 apart).
+  CHECK(lug_after.mean_degrees < 0.15 * lug_before.mean_degrees);
+  CHECK(lug_after.within_one_degree > 0.85);
+  CHECK(wall_after.mean_degrees < 0.3 * wall_before.mean_degrees);
+}

@@ -158,3 +158,58 @@ TEST_CASE("examples: closed_rim sharpens the anchor's hole rim all round, closed
   CHECK(lug_after.within_one_degree > 0.85);
   CHECK(wall_after.mean_degrees < 0.3 * wall_before.mean_degrees);
 }
+
+TEST_CASE("script: what cannot be closed is an error that says so, at the call") {
+  const ScratchFolder folder("script-closed-errors");
+  const auto run_script = [&](const std::string& name, const std::string& text) {
+    fishbone::test::write_file(folder / name, text);
+    return run_fishbone("run " + name + " --out out", folder.path());
+  };
+  const std::string part = "part = curved_blend()\n";
+  const std::string four =
+      "[(1.912, 0, 0.412), (0, 1.912, 0.412), (-1.912, 0, 0.412), (0, -1.912, 0.412)]";
+  {
+    const auto run = run_script(
+        "two.fish", part +
+                        "spine = backbone(part, through = [(1.9, 0, 0.4), (0, 1.9, 0.4)], "
+                        "closed = true)\nreport spine\n");
+    CHECK(run.status == 1);
+    CHECK_THAT(run.err, Catch::Contains("two.fish:2:34: error: a closed backbone needs at least 3 "
+                                        "points all round the loop, got 2"));
+  }
+  {
+    // Five picks over half the rim: the closing segment is the diameter.
+    const auto run =
+        run_script("half.fish",
+                   part +
+                       "spine = backbone(part, through = [(1.912, 0, 0.412), (1.35, 1.35, 0.412), "
+                       "(0, 1.912, 0.412), (-1.35, 1.35, 0.412), (-1.912, 0, 0.412)], closed = "
+                       "true)\nreport spine\n");
+    CHECK(run.status == 1);
+    CHECK_THAT(run.err, Catch::Contains("half.fish:2:9: error: backbone: the picks do not go round "
+                                        "the loop") &&
+                            Catch::Contains("add picks between through[4] and through[0]"));
+  }
+  {
+    const auto run = run_script("count.fish", part + "spine = backbone(part, through = " + four +
+                                                  ", closed = true)\nribs = cut(part, spine, "
+                                                  "count = 2, reach = 0.7)\nreport ribs\n");
+    CHECK(run.status == 1);
+    CHECK_THAT(run.err, Catch::Contains("count.fish:3:8: error: stations: count must be at least 3 "
+                                        "on a closed backbone, got 2"));
+  }
+  {
+    // A closed backbone round the rim: its record says so, the ribs and the grid are loops.
+    const auto run = run_script(
+        "fields.fish", part + "spine = backbone(part, through = " + four +
+                           ", closed = true)\nribs = cut(part, spine, count = 24, reach = 0.7)\n"
+                           "crest = trajectory(ribs, crest())\ngrid = resample(ribs, "
+                           "trajectory(ribs, offset(-0.4, from = crest)), trajectory(ribs, "
+                           "offset(0.4, from = crest)), samples = 9)\n"
+                           "report spine.closed, ribs.loop, ribs.count, grid.loop\n");
+    INFO(run.err);
+    CHECK(run.status == 0);
+    CHECK_THAT(run.out, Catch::Contains("true") && Catch::Contains("24"));
+    CHECK_THAT(run.out, !Catch::Contains("false"));
+  }
+}

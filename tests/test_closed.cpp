@@ -687,3 +687,38 @@ TEST_CASE("reshape round a rim: fillet(r) all round lies on the exact torus of r
     check_closed_genus_0(stitched.mesh);
   }
 }
+
+TEST_CASE("open backbone round a whole rim: the grid says to close it", "[closed][grid]") {
+  const Shape part = rim_part(Sampling::random, 2);
+  const auto picks_over = [](int last_degrees) {
+    std::vector<Vec3> picks;
+    for (int a = 0; a <= last_degrees; a += 45)
+      picks.emplace_back(kCrestRho * std::cos(a * pi / 180), kCrestRho * std::sin(a * pi / 180),
+                         kCrestZ);
+    return picks;
+  };
+  const auto grid_over = [&](int last_degrees) {
+    const Backbone open = make_backbone(picks_over(last_degrees), {});
+    const Ribs ribs = cut_loop(part.mesh, open, 60, 0.7);
+    REQUIRE(!ribs.loop);
+    const Trajectory crest = crest_trajectory(ribs, {});
+    const Trajectory a = offset_trajectory(ribs, {-0.4, crest});
+    const Trajectory b = offset_trajectory(ribs, {0.4, crest});
+    return make_grid(part.mesh, ribs, a.u, b.u, {9});
+  };
+  // The first pick repeated at the end, and a backbone that passes its start.
+  for (const int last : {360, 405}) {
+    INFO("picks from 0 to " << last << " degrees");
+    try {
+      grid_over(last);
+      FAIL("no error");
+    } catch (const GeometryError& error) {
+      CHECK_THAT(error.what(), Catch::Contains("the backbone comes back to where it started") &&
+                                   Catch::Contains("closed = true"));
+    }
+  }
+  // A rim picked over 315 degrees is an open feature: its ends are 45 degrees apart.
+  const Grid partial = grid_over(315);
+  CHECK(!partial.loop);
+  check_closed_genus_0(stitch(part.mesh, partial).mesh);
+}

@@ -105,6 +105,30 @@ void check_overlaps(const Ribs& ribs, std::span<const double> lo, std::span<cons
       found.size() == 1 ? "" : "s", width));
 }
 
+// An open cut that comes back to where it started (a whole rim picked with an open backbone,
+// the first pick repeated at the end or passed): an end station within 0.75 of the mean station
+// spacing of a station that is not its neighbour. The patch boundary would cross itself there;
+// say what would work instead. O(n).
+void check_ends_meet(const Ribs& ribs) {
+  const std::size_t n = ribs.ribs.size();
+  if (ribs.loop || n < 4) return;
+  double spacing = 0;
+  for (std::size_t i = 0; i + 1 < n; ++i)
+    spacing += (ribs.ribs[i + 1].station - ribs.ribs[i].station).norm();
+  spacing /= static_cast<double>(n - 1);
+  for (const std::size_t end : {n - 1, std::size_t{0}})
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i + 1 >= end && i <= end + 1) continue;  // the end itself and its neighbour
+      const double gap = (ribs.ribs[end].station - ribs.ribs[i].station).norm();
+      if (gap <= 0.75 * spacing)
+        throw GeometryError(fmt::format(
+            "rib {} lies {:.4g} from rib {} ({:.2g} of the spacing between ribs): the backbone "
+            "comes back to where it started; for a closed feature (a rim) make the backbone "
+            "closed: backbone(mesh, through = [...], closed = true), with each pick once",
+            end, gap, i, gap / spacing));
+    }
+}
+
 // Area-weighted vote: do the quads (i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1) turn against
 // the source's face normals?
 bool against_normals(const Mesh& mesh, const Ribs& ribs, const Grid& grid) {
@@ -190,6 +214,7 @@ Grid make_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> a,
   }
   check_span(ribs, a, b);
   check_overlaps(ribs, a, b, a, b);
+  check_ends_meet(ribs);
 
   Grid grid = grid_frame(mesh, ribs, options.samples, false);
   const std::size_t m = options.samples;

@@ -100,6 +100,9 @@ double column_u(double a, double b, std::size_t j, std::size_t m);
 //    ribs (untangle(ribs, width = 0.5))": a point of rib i + 1 inside the grid's u range lies
 //    behind rib i's plane, or a point of rib i in front of rib i + 1's plane (DESIGN.md,
 //    "Overlap"; the check is geom/method/untangle.h's overlaps()).
+//  - "rib 59 lies 0.012 from rib 3 (...): the backbone comes back to where it started; ... make
+//    the backbone closed": an open cut with an end station within 0.75 of the mean station
+//    spacing of a station other than its neighbour (a whole rim picked with an open backbone).
 // Throws std::invalid_argument for fewer than 2 ribs, m < 2, or a trajectory whose size is not
 // the rib count, or a non-finite u.
 Grid make_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> a,

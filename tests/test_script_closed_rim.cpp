@@ -157,6 +157,18 @@ TEST_CASE("examples: closed_rim sharpens the anchor's hole rim all round, closed
   CHECK(lug_after.mean_degrees < 0.15 * lug_before.mean_degrees);
   CHECK(lug_after.within_one_degree > 0.85);
   CHECK(wall_after.mean_degrees < 0.3 * wall_before.mean_degrees);
+
+  // -D radius rounds the rim instead, every rib with that radius; still closed, genus 4.
+  const auto rounded = run_fishbone("run '" FISHBONE_SOURCE_DIR
+                                    "/examples/closed_rim.fish' --out round -D radius=0.01",
+                                    folder.path());
+  INFO(rounded.err);
+  REQUIRE(rounded.status == 0);
+  CHECK_THAT(rounded.out, Catch::Contains("radius_min              0.01") &&
+                              Catch::Contains("radius_max              0.01"));
+  const ValidationReport round_report = validate(read((folder / "round/closed_rim.off").string()));
+  CHECK(round_report.closed);
+  CHECK(round_report.genus == 4);
 }
 
 TEST_CASE("script: what cannot be closed is an error that says so, at the call") {

@@ -20,6 +20,35 @@ void check_knots(const std::vector<double>& knots, std::size_t values) {
                                   std::to_string(i + 1) + ")");
 }
 
+using Sparse = Eigen::SparseMatrix<double>;
+
+// Reinsch's system (R + lambda Q^T Q) gamma = Q^T p for the second derivatives gamma, and the
+// fitted values p - lambda Q gamma (p itself when interpolating), one column per coordinate.
+struct Reinsch {
+  Eigen::MatrixXd fitted, gamma;
+};
+
+Reinsch solve_reinsch(const Sparse& q, const Sparse& r, const std::vector<Vec3>& points,
+                      double lambda, const char* what) {
+  Eigen::MatrixXd y(static_cast<int>(points.size()), 3);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (int c = 0; c < 3; ++c) y(static_cast<int>(i), c) = points[i][c];
+  const Sparse system = Sparse(r + lambda * Sparse(q.transpose() * q));
+  Eigen::SimplicialLDLT<Sparse> solver(system);
+  if (solver.info() != Eigen::Success)
+    throw std::invalid_argument(std::string(what) + ": the knot spacing is degenerate");
+  const Eigen::MatrixXd rhs = q.transpose() * y;
+  Reinsch result;
+  result.gamma = solver.solve(rhs);
+  result.fitted = lambda == 0 ? y : Eigen::MatrixXd(y - lambda * (q * result.gamma));
+  return result;
+}
+
+Vec3 row_of(const Eigen::MatrixXd& m, std::size_t i) {
+  const int row = static_cast<int>(i);
+  return Vec3(m(row, 0), m(row, 1), m(row, 2));
+}
+
 }  // namespace
 
 CubicSpline3::CubicSpline3(std::vector<double> knots, std::vector<Vec3> values,
@@ -90,7 +119,6 @@ CubicSpline3 natural_smoothing_spline(const std::vector<double>& knots,
   std::vector<double> h(n - 1);
   for (std::size_t i = 0; i + 1 < n; ++i) h[i] = knots[i + 1] - knots[i];
 
-  using Sparse = Eigen::SparseMatrix<double>;
   Sparse q(static_cast<int>(n), interior);  // n x (n-2), three entries per column
   Sparse r(interior, interior);             // tridiagonal
   std::vector<Eigen::Triplet<double>> q_entries, r_entries;
@@ -109,25 +137,10 @@ CubicSpline3 natural_smoothing_spline(const std::vector<double>& knots,
   q.setFromTriplets(q_entries.begin(), q_entries.end());
   r.setFromTriplets(r_entries.begin(), r_entries.end());
 
-  Eigen::MatrixXd y(static_cast<int>(n), 3);
-  for (std::size_t i = 0; i < n; ++i)
-    for (int c = 0; c < 3; ++c) y(static_cast<int>(i), c) = points[i][c];
-
-  const Sparse system = Sparse(r + lambda * Sparse(q.transpose() * q));
-  Eigen::SimplicialLDLT<Sparse> solver(system);
-  if (solver.info() != Eigen::Success)
-    throw std::invalid_argument("smoothing spline: the knot spacing is degenerate");
-  const Eigen::MatrixXd rhs = q.transpose() * y;
-  const Eigen::MatrixXd gamma = solver.solve(rhs);
-  const Eigen::MatrixXd fitted = lambda == 0 ? y : Eigen::MatrixXd(y - lambda * (q * gamma));
-
+  const Reinsch solved = solve_reinsch(q, r, points, lambda, "smoothing spline");
   std::vector<Vec3> values(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const int row = static_cast<int>(i);
-    values[i] = Vec3(fitted(row, 0), fitted(row, 1), fitted(row, 2));
-  }
-  for (int j = 0; j < interior; ++j)
-    second[static_cast<std::size_t>(j) + 1] = Vec3(gamma(j, 0), gamma(j, 1), gamma(j, 2));
+  for (std::size_t i = 0; i < n; ++i) values[i] = row_of(solved.fitted, i);
+  for (std::size_t j = 0; j + 2 < n; ++j) second[j + 1] = row_of(solved.gamma, j);
   return CubicSpline3(knots, std::move(values), second);
 }
 
@@ -147,7 +160,6 @@ CubicSpline3 periodic_smoothing_spline(const std::vector<double>& knots,
   // runs from knot j to knot j + 1 and has length h_j, interval n - 1 closes the curve.
   std::vector<double> h(n);
   for (std::size_t i = 0; i < n; ++i) h[i] = knots[i + 1] - knots[i];
-  using Sparse = Eigen::SparseMatrix<double>;
   const int size = static_cast<int>(n);
   const auto cyclic = [size](std::size_t j, int step) {
     return (static_cast<int>(j) + size + step) % size;
@@ -168,21 +180,11 @@ CubicSpline3 periodic_smoothing_spline(const std::vector<double>& knots,
   q.setFromTriplets(q_entries.begin(), q_entries.end());
   r.setFromTriplets(r_entries.begin(), r_entries.end());
 
-  Eigen::MatrixXd y(size, 3);
-  for (std::size_t i = 0; i < n; ++i)
-    for (int c = 0; c < 3; ++c) y(static_cast<int>(i), c) = points[i][c];
-  const Sparse system = Sparse(r + lambda * Sparse(q.transpose() * q));
-  Eigen::SimplicialLDLT<Sparse> solver(system);
-  if (solver.info() != Eigen::Success)
-    throw std::invalid_argument("periodic spline: the knot spacing is degenerate");
-  const Eigen::MatrixXd gamma = solver.solve(Eigen::MatrixXd(q.transpose() * y));
-  const Eigen::MatrixXd fitted = lambda == 0 ? y : Eigen::MatrixXd(y - lambda * (q * gamma));
-
+  const Reinsch solved = solve_reinsch(q, r, points, lambda, "periodic spline");
   std::vector<Vec3> values(n + 1), second(n + 1);
   for (std::size_t i = 0; i < n; ++i) {
-    const int row = static_cast<int>(i);
-    values[i] = Vec3(fitted(row, 0), fitted(row, 1), fitted(row, 2));
-    second[i] = Vec3(gamma(row, 0), gamma(row, 1), gamma(row, 2));
+    values[i] = row_of(solved.fitted, i);
+    second[i] = row_of(solved.gamma, i);
   }
   values[n] = values[0];
   second[n] = second[0];

@@ -362,6 +362,12 @@ TEST_CASE("closed ribs round a cylinder: orthogonal and through trajectories are
     } catch (const GeometryError& error) {
       CHECK_THAT(error.what(), Catch::Contains("needs at least 3 points all round the loop"));
     }
+    // Points over half the loop only: the closed curve would cut across the gap.
+    std::vector<Vec3> half;
+    for (int k = 0; k <= 4; ++k) half.emplace_back(std::cos(pi * k / 4), std::sin(pi * k / 4), 0.1);
+    CHECK_THROWS_WITH(through_trajectory(ribs, {half}),
+                      Catch::Contains("through (round the loop of ribs): backbone: the picks do "
+                                      "not go round the loop"));
   }
 }
 

@@ -605,7 +605,14 @@ Trajectory through_trajectory(const Ribs& ribs, const Through& through) {
         through.points.size()));
   BackboneOptions curve_options;
   curve_options.closed = ribs.loop;
-  const Backbone curve = make_backbone(through.points, curve_options);
+  const Backbone curve = [&] {
+    try {
+      return make_backbone(through.points, curve_options);
+    } catch (const GeometryError& error) {
+      if (!ribs.loop) throw;
+      throw GeometryError(fmt::format("through (round the loop of ribs): {}", error.what()));
+    }
+  }();
   const CurveSamples samples = sample_curve(curve, through.points.size());
   Trajectory trajectory;
   trajectory.criterion = fmt::format("through({} points)", through.points.size());

@@ -15,7 +15,7 @@ use "profiles"
 
 param half = 0.025      # the grid spans the crest -+ half along every rib
 param count = 72        # ribs all round the rim (5 degrees apart)
-param radius = 0        # the rim's new radius (at most 0.0175: the profile's trajectories)
+param radius = 0        # the rim's new radius (at most 0.0187: the profile's trajectories)
 
 part = load("../data/anchor_remeshed.off")
 # The rim in anchor_dense.off: a circle of radius 0.0975 about the hole's axis (1, 0, 1) / sqrt 2
@@ -31,9 +31,9 @@ spine  = snap(picked, first)
 ribs   = cut(part, spine, count = count, reach = 2 * half)
 crest  = trajectory(ribs, crest())
 grid   = resample(ribs, trajectory(ribs, offset(-half, from = crest)),
-                  trajectory(ribs, offset(half, from = crest)), samples = 15)
-edited = reshape(grid, trajectory(ribs, offset(-0.7 * half, from = crest)),
-                 trajectory(ribs, offset(0.7 * half, from = crest)), fillet(radius))
+                  trajectory(ribs, offset(half, from = crest)), samples = 9)
+edited = reshape(grid, trajectory(ribs, offset(-0.75 * half, from = crest)),
+                 trajectory(ribs, offset(0.75 * half, from = crest)), fillet(radius))
 result = stitch(part, edited)
 
 save result to "closed_rim.off"

@@ -1,5 +1,6 @@
 # Repairs of detected features (features(mesh); docs/features.md). Each takes the mesh to repair
-# and a feature record and returns the repaired mesh: a backbone through the feature's points,
+# and a feature record and returns the repaired mesh: a backbone through the feature's points
+# (closed for a closed feature, so a rim is repaired all round),
 # snapped onto its crest line, ribs one mesh spacing apart reaching twice the grid's half-width,
 # a grid of 9 samples across the crest -+ the half-width, stitched back. The half-width is the
 # record's `width` (sized from the room beside the feature) unless given.
@@ -9,7 +10,7 @@
 use "profiles"
 
 # The ribs of feature f on mesh m, for a grid of half-width w.
-fn feature_ribs(m, f, w) = snapped_ribs(m, backbone(m, through = f.through), f, w)
+fn feature_ribs(m, f, w) = snapped_ribs(m, backbone(m, through = f.through, closed = f.closed), f, w)
 fn snapped_ribs(m, picked, f, w) = cut(m, snap(picked, cut(m, picked, step = f.spacing, reach = 2 * w)),
                                        step = f.spacing, reach = 2 * w)
 

@@ -152,10 +152,10 @@ TEST_CASE("examples: closed_rim sharpens the anchor's hole rim all round, closed
       "mean %.3f -> %.3f deg\n",
       lug_before.mean_degrees, lug_after.mean_degrees, 100 * lug_before.within_one_degree,
       100 * lug_after.within_one_degree, wall_before.mean_degrees, wall_after.mean_degrees);
-  // Measured: lug side 5.65 -> 0.56 degrees (57% -> 89% of the area within 1 degree); the wall
-  // 14.9 -> 3.4 (the ground truth's wall is a 36-gon, 10 degrees a facet, the ribs 5 apart).
-  CHECK(lug_after.mean_degrees < 0.15 * lug_before.mean_degrees);
-  CHECK(lug_after.within_one_degree > 0.85);
+  // Measured: lug side 5.65 -> 0.001 degrees (57% -> 100% of the area within 1 degree); the
+  // wall 14.9 -> 3.5 (the ground truth's wall is a 36-gon, 10 degrees a facet, the ribs 5 apart).
+  CHECK(lug_after.mean_degrees < 0.05);
+  CHECK(lug_after.within_one_degree > 0.99);
   CHECK(wall_after.mean_degrees < 0.3 * wall_before.mean_degrees);
 
   // -D radius rounds the rim instead, every rib with that radius; still closed, genus 4.
@@ -224,4 +224,33 @@ TEST_CASE("script: what cannot be closed is an error that says so, at the call")
     CHECK_THAT(run.out, Catch::Contains("true") && Catch::Contains("24"));
     CHECK_THAT(run.out, !Catch::Contains("false"));
   }
+}
+
+TEST_CASE("script: the repair module sharpens the detected closed rims all round") {
+  // features() finds three rims of anchor_remeshed as closed loops (the two ends of the lug's
+  // hole and a smaller hole); repair.fish gives each a closed backbone.
+  const ScratchFolder folder("script-closed-features");
+  fishbone::test::write_file(folder / "rims.fish",
+                             "use \"repair\"\npart = load(\"" FISHBONE_DATA_DIR
+                             "/anchor_remeshed.off\")\n"
+                             "rims = filter(features(part, min_angle = 60), f => f.closed)\n"
+                             "repaired = fold(rims, part, (m, f) => sharpen(m, f))\n"
+                             "report len(rims)\nsave repaired to \"rims.off\"\n");
+  const auto run = run_fishbone("run rims.fish --out out", folder.path());
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  CHECK_THAT(run.out, Catch::Contains("len(rims)  3"));
+  const Mesh result = read((folder / "out/rims.off").string());
+  const ValidationReport report = validate(result);
+  CHECK(report.closed);
+  CHECK(report.manifold);
+  CHECK(report.genus == 4);
+  // The lug's face round the outer rim of its hole: planar all round (measured: 0.001 degrees
+  // mean, every face within 1 degree).
+  const Faces ground = near_rim(read(FISHBONE_DATA_DIR "/anchor_dense.off"), 0.08);
+  const Errors lug = angular_errors(near_rim(result, 0.0125), ground, true);
+  std::printf("repaired rims: lug side mean %.4f deg, within 1 deg %.1f%%\n", lug.mean_degrees,
+              100 * lug.within_one_degree);
+  CHECK(lug.mean_degrees < 0.05);
+  CHECK(lug.within_one_degree > 0.99);
 }

@@ -29,13 +29,11 @@ const Vec3 kCentre(0.2348351666666667, 0, 0.2868721111111112);
 const Vec3 kAxis(std::sqrt(0.5), 0, std::sqrt(0.5));
 constexpr double kRadius = 0.0975;
 
-// Distance from p to the rim circle, and p's height above the lug's face.
-double rim_distance(const Vec3& p, double* height = nullptr) {
+// Distance from p to the rim circle.
+double rim_distance(const Vec3& p) {
   const Vec3 d = p - kCentre;
   const double h = OpenMesh::dot(d, kAxis);
-  const double radial = (d - h * kAxis).norm();
-  if (height) *height = h;
-  return std::hypot(h, radial - kRadius);
+  return std::hypot(h, (d - h * kAxis).norm() - kRadius);
 }
 
 // Closest point of triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
@@ -63,22 +61,20 @@ Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3
 struct Faces {
   std::vector<std::array<Vec3, 3>> corners;
   std::vector<Vec3> normals;
-  std::vector<double> areas, heights;
+  std::vector<double> areas;
 };
 
-// The faces whose centroid is within `band` of the rim, with their heights above the lug's face.
+// The faces whose centroid is within `band` of the rim.
 Faces near_rim(const Mesh& mesh, double band) {
   Faces faces;
   for (const FaceHandle f : mesh.faces()) {
     const auto c = face_corners(mesh, f);
     const std::array<Vec3, 3> p{mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2])};
-    double height = 0;
-    if (rim_distance((p[0] + p[1] + p[2]) / 3, &height) > band) continue;
+    if (rim_distance((p[0] + p[1] + p[2]) / 3) > band) continue;
     const Vec3 n = OpenMesh::cross(p[1] - p[0], p[2] - p[0]);
     faces.corners.push_back(p);
     faces.normals.push_back(n / n.norm());
     faces.areas.push_back(0.5 * n.norm());
-    faces.heights.push_back(height);
   }
   return faces;
 }
@@ -89,11 +85,11 @@ struct Errors {
 };
 
 // Each face's normal against that of the ground truth's face nearest to its centroid, over the
-// lug's side (the face and the corner: height >= -0.002) or the hole's wall.
+// faces whose nearest ground-truth face is on the lug's face (its normal along the axis) or on
+// the hole's wall.
 Errors angular_errors(const Faces& faces, const Faces& truth, bool lug_side) {
   double area = 0, weighted = 0, good = 0;
   for (std::size_t k = 0; k < faces.corners.size(); ++k) {
-    if ((faces.heights[k] >= -2e-3) != lug_side) continue;
     const auto& p = faces.corners[k];
     const Vec3 centroid = (p[0] + p[1] + p[2]) / 3;
     double nearest = 1e300;
@@ -106,6 +102,7 @@ Errors angular_errors(const Faces& faces, const Faces& truth, bool lug_side) {
         best = t;
       }
     }
+    if ((std::abs(OpenMesh::dot(truth.normals[best], kAxis)) > 0.99) != lug_side) continue;
     const double cosine =
         std::clamp(OpenMesh::dot(faces.normals[k], truth.normals[best]), -1.0, 1.0);
     const double angle = std::acos(cosine) * 180 / M_PI;
@@ -152,8 +149,9 @@ TEST_CASE("examples: closed_rim sharpens the anchor's hole rim all round, closed
       "mean %.3f -> %.3f deg\n",
       lug_before.mean_degrees, lug_after.mean_degrees, 100 * lug_before.within_one_degree,
       100 * lug_after.within_one_degree, wall_before.mean_degrees, wall_after.mean_degrees);
-  // Measured: lug side 5.65 -> 0.001 degrees (57% -> 100% of the area within 1 degree); the
-  // wall 14.9 -> 3.5 (the ground truth's wall is a 36-gon, 10 degrees a facet, the ribs 5 apart).
+  // Measured: lug side 8.69 -> 0.001 degrees (51% -> 100% of the area within 1 degree); the
+  // wall 12.8 -> 3.5 (the ground truth's wall is a 36-gon, 10 degrees a facet, the ribs 5 apart).
+  CHECK(lug_before.mean_degrees > 5);
   CHECK(lug_after.mean_degrees < 0.05);
   CHECK(lug_after.within_one_degree > 0.99);
   CHECK(wall_after.mean_degrees < 0.3 * wall_before.mean_degrees);

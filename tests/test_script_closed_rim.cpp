@@ -152,6 +152,21 @@ TEST_CASE("examples: closed_rim sharpens the anchor's hole rim all round, closed
   // Measured: lug side 8.69 -> 0.001 degrees (51% -> 100% of the area within 1 degree); the
   // wall 12.8 -> 3.5 (the ground truth's wall is a 36-gon, 10 degrees a facet, the ribs 5 apart).
   CHECK(lug_before.mean_degrees > 5);
+  // Every vertex near the rim on the lug's side (outside the hole, within 0.001 of the lug's
+  // plane: the wall's vertices lie below it) is on that plane within 1e-6 x the bounding-box
+  // diagonal (the ground truth's coordinates have 6 digits).
+  std::size_t on_lug = 0;
+  double farthest = 0;
+  for (const VertexHandle v : result.vertices()) {
+    const Vec3 d = result.point(v) - kCentre;
+    const double h = OpenMesh::dot(d, kAxis);
+    const double radial = (d - h * kAxis).norm();
+    if (rim_distance(result.point(v)) > 0.025 || radial < kRadius + 1e-4 || h < -1e-3) continue;
+    ++on_lug;
+    farthest = std::max(farthest, std::abs(h));
+  }
+  CHECK(on_lug > 72);
+  CHECK(farthest <= 1e-6 * std::sqrt(1 + 0.625 * 0.625 + 0.856586 * 0.856586));
   CHECK(lug_after.mean_degrees < 0.05);
   CHECK(lug_after.within_one_degree > 0.99);
   CHECK(wall_after.mean_degrees < 0.3 * wall_before.mean_degrees);

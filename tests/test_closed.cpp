@@ -728,3 +728,42 @@ TEST_CASE("open backbone round a whole rim: the grid says to close it", "[closed
   CHECK(!partial.loop);
   check_closed_genus_0(stitch(part.mesh, partial).mesh);
 }
+
+TEST_CASE("loop grid: the join is no outlier among the strips (no seam artefact)",
+          "[closed][grid]") {
+  for (const Sampling sampling : fishbone::test::samplings) {
+    const RimGrid r = rim_grid(sampling, 3, 30000, 24);
+    const Grid& grid = r.grid;
+    INFO(sampling_name(sampling));
+    const std::size_t n = grid.rib_count, m = grid.sample_count;
+    // Per strip i (rib i to rib i + 1, the last one across the join): its length along the
+    // feature at the middle column, and the turn of the quads' normals from strip i - 1 to i.
+    const auto quad_normal = [&](std::size_t i, std::size_t j) {
+      const std::size_t k = (i + 1) % n;
+      const Vec3 d = OpenMesh::cross(grid.at(k, j + 1).position - grid.at(i, j).position,
+                                     grid.at(i, j + 1).position - grid.at(k, j).position);
+      return Vec3(d / d.norm());
+    };
+    for (const std::size_t j : {m / 4, m / 2, 3 * m / 4}) {
+      std::vector<double> lengths, turns;
+      for (std::size_t i = 0; i < n; ++i) {
+        lengths.push_back((grid.at((i + 1) % n, j).position - grid.at(i, j).position).norm());
+        const double c = OpenMesh::dot(quad_normal((i + n - 1) % n, j), quad_normal(i, j));
+        turns.push_back(std::acos(std::clamp(c, -1.0, 1.0)));
+      }
+      // The join's strip (n - 1) and the turn onto strip 0 against the range of the others.
+      const auto within_others = [](const std::vector<double>& values, std::size_t at) {
+        double low = 1e300, high = -1e300;
+        for (std::size_t i = 0; i < values.size(); ++i)
+          if (i != at) {
+            low = std::min(low, values[i]);
+            high = std::max(high, values[i]);
+          }
+        const double slack = 1e-9 + 0.05 * (high - low);
+        return values[at] >= low - slack && values[at] <= high + slack;
+      };
+      CHECK(within_others(lengths, n - 1));
+      CHECK(within_others(turns, 0));
+    }
+  }
+}

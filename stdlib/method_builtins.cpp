@@ -154,7 +154,9 @@ void add_cut(lang::BuiltinModule& module) {
   module.add(Builtin{
       "cut",
       {lang::required_param("mesh", mesh_type), lang::required_param("backbone", backbone_type),
-       lang::optional_param("count", Type::number(), "number of ribs, both ends included"),
+       lang::optional_param(
+           "count", Type::number(),
+           "number of ribs, both ends included (a closed backbone: all round, >= 3)"),
        lang::optional_param("step", Type::number(), "arc length between ribs"),
        lang::optional_param("adaptive", Type::number(),
                             "degrees the backbone may turn between ribs"),

@@ -32,7 +32,7 @@ std::filesystem::path FileEffectHost::output_path(const std::string& path,
   // Confined to the output folder (or a folder allowed by --allow-path): a script cannot write
   // over ../../something or an absolute path.
   if (!lang::path_is_within(file.string(), base.string(), options_.limits.files))
-    throw std::invalid_argument(lang::outside_message(
+    throw geom::ArgumentError("path", lang::outside_message(
         "a script writes", options_.output_folder.empty() ? "its folder" : "the output folder",
         base.string(), path));
   return file;

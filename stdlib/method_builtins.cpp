@@ -96,9 +96,12 @@ void add_backbone(lang::BuiltinModule& module) {
       "backbone",
       {lang::required_param("mesh", mesh_type),
        lang::required_param("through", Type::list(), "points (x, y, z) or picks"),
-       lang::default_param("fit", Type::string(), "interpolate", "\"interpolate\" | \"approximate\""),
+       lang::default_param("fit", Type::string(), "interpolate",
+                           "\"interpolate\" | \"approximate\""),
        lang::default_param("smoothing", Type::number(), 0.0,
-                           "approximate: weight of the bending penalty")},
+                           "approximate: weight of the bending penalty"),
+       lang::default_param("closed", Type::boolean(), false,
+                           "a loop (a rim): the last point joins the first; at least 3 points")},
       backbone_type,
       [](CallContext&, const Arguments& args) {
         const auto mesh = args.object<MeshObject>("mesh");
@@ -112,11 +115,12 @@ void add_backbone(lang::BuiltinModule& module) {
           args.fail("fit", "fit must be \"interpolate\" or \"approximate\", not \"" + fit + "\"");
         options.smoothing = args.number("smoothing");
         const auto through = picks(args, "through");
+        options.closed = args.boolean("closed");  // the core checks the picks of a loop
         auto points = geom::resolve_picks(mesh->mesh(), through);
         return Value::object(
             std::make_shared<const BackboneObject>(geom::make_backbone(points, options)));
       },
-      "a smooth curve along a feature through (or near) picked points"});
+      "a smooth curve along a feature through (or near) picked points; closed: a loop"});
 }
 
 geom::StationSpec station_spec(const Arguments& args, double length,
@@ -139,7 +143,9 @@ void add_cut(lang::BuiltinModule& module) {
   module.add(Builtin{
       "cut",
       {lang::required_param("mesh", mesh_type), lang::required_param("backbone", backbone_type),
-       lang::optional_param("count", Type::number(), "number of ribs, both ends included"),
+       lang::optional_param(
+           "count", Type::number(),
+           "number of ribs, both ends included (a closed backbone: all round, >= 3)"),
        lang::optional_param("step", Type::number(), "arc length between ribs"),
        lang::optional_param("adaptive", Type::number(),
                             "degrees the backbone may turn between ribs"),
@@ -351,7 +357,7 @@ void add_stitch(lang::BuiltinModule& module) {
         const auto target = args.object<MeshObject>("mesh");
         const auto grid = args.object<GridObject>("grid");
         const geom::Grid& g = grid->grid();
-        for (std::size_t j = 0; j < g.sample_count; ++j)
+        for (std::size_t j = 0; j < g.sample_count && !g.loop; ++j)  // a loop grid has no ends
           if (!geom::is_on_source(g.at(0, j)) || !geom::is_on_source(g.at(g.rib_count - 1, j)))
             args.fail("grid", "the end ribs of this grid were edited by reshape (taper = 0), so "
                               "they no longer lie on the mesh; stitch needs them there: reshape "

@@ -93,7 +93,7 @@ void check_overlaps(const Ribs& ribs, std::span<const double> lo, std::span<cons
                     std::span<const double> a, std::span<const double> b) {
   const std::vector<RibOverlap> found = overlaps(ribs, lo, hi);
   if (found.empty()) return;
-  const std::size_t i = found.front().first, k = i + 1;
+  const std::size_t i = found.front().first, k = ribs.next(i);
   double width = 0;
   for (std::size_t r = 0; r < ribs.ribs.size(); ++r)
     width = std::max({width, std::abs(a[r]), b.empty() ? 0.0 : std::abs(b[r])});
@@ -103,6 +103,30 @@ void check_overlaps(const Ribs& ribs, std::span<const double> lo, std::span<cons
       "not cross inside the grid; untangle the ribs (untangle(ribs, width = {:.3g}))",
       i, k, std::min(lo[k], hi[k]), std::max(lo[k], hi[k]), k, found.front().depth, found.size(),
       found.size() == 1 ? "" : "s", width));
+}
+
+// An open cut that comes back to where it started (a whole rim picked with an open backbone,
+// the first pick repeated at the end or passed): an end station within 0.75 of the mean station
+// spacing of a station that is not its neighbour. The patch boundary would cross itself there;
+// say what would work instead. O(n).
+void check_ends_meet(const Ribs& ribs) {
+  const std::size_t n = ribs.ribs.size();
+  if (ribs.loop || n < 4) return;
+  double spacing = 0;
+  for (std::size_t i = 0; i + 1 < n; ++i)
+    spacing += (ribs.ribs[i + 1].station - ribs.ribs[i].station).norm();
+  spacing /= static_cast<double>(n - 1);
+  for (const std::size_t end : {n - 1, std::size_t{0}})
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i + 1 >= end && i <= end + 1) continue;  // the end itself and its neighbour
+      const double gap = (ribs.ribs[end].station - ribs.ribs[i].station).norm();
+      if (gap <= 0.75 * spacing)
+        throw GeometryError(fmt::format(
+            "rib {} lies {:.4g} from rib {} ({:.2g} of the spacing between ribs): the backbone "
+            "comes back to where it started; for a closed feature (a rim) make the backbone "
+            "closed: backbone(mesh, through = [...], closed = true), with each pick once",
+            end, gap, i, gap / spacing));
+    }
 }
 
 // Area-weighted vote: do the quads (i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1) turn against
@@ -130,6 +154,7 @@ Grid grid_frame(const Mesh& mesh, const Ribs& ribs, std::size_t samples, bool ri
   grid.rib_count = ribs.ribs.size();
   grid.sample_count = samples;
   grid.ring = ring;
+  grid.loop = ribs.loop;
   grid.samples.reserve(grid.rib_count * samples);
   for (std::size_t i = 0; i < grid.rib_count; ++i) {
     const Rib& rib = ribs.ribs[i];
@@ -189,6 +214,7 @@ Grid make_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> a,
   }
   check_span(ribs, a, b);
   check_overlaps(ribs, a, b, a, b);
+  check_ends_meet(ribs);
 
   Grid grid = grid_frame(mesh, ribs, options.samples, false);
   const std::size_t m = options.samples;
@@ -204,6 +230,11 @@ Grid make_ring_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> 
                     const GridOptions& options) {
   check_counts(ribs, options.samples, 4, "ring grid");
   check_trajectory(ribs, start, "start", "ring grid");
+  if (ribs.loop)
+    throw GeometryError(
+        "ring grid: the ribs go round a closed backbone and are closed themselves, so the grid "
+        "would be a torus, which is not supported; give the grid two trajectories (an annulus "
+        "round the loop)");
   std::vector<double> end(start.begin(), start.end());
   for (std::size_t i = 0; i < ribs.ribs.size(); ++i) {
     const Rib& rib = ribs.ribs[i];

@@ -1,11 +1,13 @@
-// Builtins that make and measure meshes: the test shapes (geom/shapes/shapes.h), load (geom/mesh/io.h) and
-// noise (geom/metrics/metrics.h).
+// Builtins that make and measure meshes: the test shapes (geom/shapes/shapes.h), load (geom/mesh/io.h),
+// noise (geom/metrics/metrics.h) and compare (geom/metrics/compare.h).
 #include <fmt/format.h>
 
 #include "geom/mesh/io.h"
+#include "geom/metrics/compare.h"
 #include "geom/shapes/shapes.h"
 #include "geom/stitch/stitch.h"
 #include "stdlib/builtin_support.h"
+#include "stdlib/metrics_record.h"
 #include "stdlib/stdlib.h"
 
 namespace fishbone::stdlib {
@@ -235,6 +237,47 @@ void add_noise(lang::BuiltinModule& module) {
       "normal noise and the other metrics of a mesh, or of the region a grid covers"});
 }
 
+void add_compare(lang::BuiltinModule& module) {
+  module.add(Builtin{
+      "compare",
+      {lang::required_param("mesh", mesh_type),
+       lang::required_param("reference", mesh_type, "the ground truth (a clean original)"),
+       lang::default_param("band", Type::number(), 0.0,
+                           "width of the band around the reference's sharp edges (0: 0.01 x its "
+                           "bounding-box diagonal)"),
+       lang::default_param("near", Type::list_of(Type::vector(3)), Value::list({}),
+                           "a polyline: only the sharp edges along it make the band (one "
+                           "repaired edge); empty: every sharp edge"),
+       lang::default_param("sharp_angle", Type::number(), 60.0,
+                           "degrees: a reference edge is sharp from this dihedral angle"),
+       lang::default_param("angle_threshold", Type::number(), 1.0,
+                           "degrees: within_fraction counts the faces within it")},
+      Type::record(),
+      [](CallContext&, const Arguments& args) {
+        const auto mesh = args.object<MeshObject>("mesh");
+        const auto reference = args.object<MeshObject>("reference");
+        geom::CompareOptions options;
+        if (args.number("band") < 0) args.fail("band", "the band width must be > 0 (0: the default)");
+        options.band_width = args.number("band");
+        for (const auto& point : args.list("near")) {
+          const lang::Vector& v = point.as_vector();
+          options.near.emplace_back(v[0], v[1], v[2]);
+        }
+        if (options.near.size() == 1) args.fail("near", "a polyline needs at least 2 points");
+        const double sharp = args.number("sharp_angle");
+        if (!(sharp >= 0 && sharp <= 180)) args.fail("sharp_angle", "must be in [0, 180] degrees");
+        options.sharp_angle_degrees = sharp;
+        if (!(args.number("angle_threshold") >= 0))
+          args.fail("angle_threshold", "must be >= 0 degrees");
+        options.angle_threshold_degrees = args.number("angle_threshold");
+        return geometry([&] {
+          return Value::record(to_record(geom::compare(mesh->mesh(), reference->mesh(), options)));
+        });
+      },
+      "normal and distance errors of a mesh against a reference mesh (its ground truth), whole "
+      "and near the reference's sharp edges (docs/metrics.md)"});
+}
+
 }  // namespace
 
 lang::BuiltinModule mesh_module() {
@@ -242,6 +285,7 @@ lang::BuiltinModule mesh_module() {
   add_generators(module);
   add_load(module);
   add_noise(module);
+  add_compare(module);
   return module;
 }
 

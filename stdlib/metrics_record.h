@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "geom/metrics/compare.h"
 #include "geom/metrics/metrics.h"
 #include "geom/mesh/validate.h"
 #include "lang/value.h"
@@ -20,10 +21,13 @@ lang::Record to_record(const geom::HausdorffDistance& hausdorff);
 lang::Record to_record(const geom::MeshCounts& counts);
 lang::Record to_record(const geom::MeshMetrics& metrics);
 lang::Record to_record(const geom::ValidationReport& report);
+lang::Record to_record(const geom::Comparison& comparison);
 
 // A few aligned lines for people: counts, topology, normal jumps, normal noise, roughness,
 // quality (angles in degrees).
 std::string metrics_text(const geom::MeshMetrics& metrics);
 std::string validation_text(const geom::ValidationReport& report);
+// The comparison against a reference mesh: the whole mesh and the band, a line each.
+std::string comparison_text(const geom::Comparison& comparison);
 
 }  // namespace fishbone::stdlib

@@ -50,6 +50,44 @@ TEST_CASE("cli: metrics of every real mesh in data/, text and JSON, no NaN") {
   }
 }
 
+TEST_CASE("cli: metrics --reference compares with a ground-truth mesh, text and JSON") {
+  ScratchFolder folder("cli-reference");
+  const std::string clean = "'" + data + "/fandisk.off'";
+  auto self = run_fishbone("metrics --json " + clean + " --reference " + clean, folder.path());
+  CHECK(self.status == 0);
+  CHECK(self.out.find("\"reference\": {") != std::string::npos);
+  CHECK(self.out.find("\"sharp_edges\": 699") != std::string::npos);
+  CHECK(self.out.find("\"within_fraction\": 1") != std::string::npos);
+  CHECK(self.out.find("nan") == std::string::npos);
+  auto text = run_fishbone("metrics '" + data + "/fandisk_remeshed.off' --reference " + clean +
+                               " --band 0.02",
+                           folder.path());
+  CHECK(text.status == 0);
+  CHECK(text.out.find("against reference") != std::string::npos);
+  CHECK(text.out.find("band 0.02") != std::string::npos);
+  auto missing = run_fishbone("metrics " + clean + " --reference nowhere.off", folder.path());
+  CHECK(missing.status == 1);
+  CHECK(missing.err.find("nowhere.off") != std::string::npos);
+  CHECK(run_fishbone("metrics " + clean + " --reference " + clean + " --band -1", folder.path())
+            .status == 2);
+}
+
+TEST_CASE("cli: the builtin compare(mesh, reference) reports the same figures as metrics") {
+  ScratchFolder folder("cli-compare");
+  write_file(folder / "c.fish", "a = load(\"" + data + "/fandisk.off\")\n"
+                                "c = compare(a, a, band = 0.02)\n"
+                                "report c.band.angle_degrees, c.whole.distance\n");
+  auto run = run_fishbone("run c.fish", folder.path());
+  CHECK(run.status == 0);
+  CHECK(run.out.find("within_fraction") != std::string::npos);
+  CHECK(run.out.find("relative_max") != std::string::npos);
+  write_file(folder / "bad.fish", "a = load(\"" + data + "/fandisk.off\")\n"
+                                  "report compare(a, a, near = [(0, 0, 0)])\n");
+  auto bad = run_fishbone("run bad.fish", folder.path());
+  CHECK(bad.status == 1);
+  CHECK(bad.err.find("near") != std::string::npos);
+}
+
 TEST_CASE("cli: a missing or broken mesh is an error naming the file, exit status 1") {
   ScratchFolder folder("cli-broken");
   auto missing = run_fishbone("metrics nowhere.off", folder.path());

@@ -1,0 +1,177 @@
+// compare(mesh, reference): the ground-truth figures of docs/metrics.md ("Against a reference
+// mesh"), on meshes whose answers are known exactly.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "geom/mesh/errors.h"
+#include "geom/mesh/io.h"
+#include "geom/metrics/compare.h"
+
+using namespace fishbone::geom;
+
+namespace {
+
+constexpr double degrees = 180.0 / std::numbers::pi;
+
+// A strip extruded along x in [0, 1] from a polyline (y, z) in the profile plane: one quad (two
+// triangles) per profile segment, oriented so that the normals point to +z on a profile running
+// along +y.
+Mesh extrusion(const std::vector<std::array<double, 2>>& profile, double shift = 0) {
+  Mesh mesh;
+  std::vector<VertexHandle> front, back;
+  for (const auto& [y, z] : profile) {
+    front.push_back(mesh.add_vertex(Vec3(0, y, z + shift)));
+    back.push_back(mesh.add_vertex(Vec3(1, y, z + shift)));
+  }
+  for (std::size_t k = 0; k + 1 < profile.size(); ++k) {
+    mesh.add_face(front[k], back[k], back[k + 1]);
+    mesh.add_face(front[k], back[k + 1], front[k + 1]);
+  }
+  return mesh;
+}
+
+// The unit square in z = 0 split into an n x n grid of quads, lifted to z = shift.
+Mesh square(int n, double shift = 0) {
+  std::vector<std::array<double, 2>> profile;
+  for (int k = 0; k <= n; ++k) profile.push_back({static_cast<double>(k) / n, 0.0});
+  return extrusion(profile, shift);
+}
+
+// The square with its centre lifted by h: four triangles (0,0)-(1,0)-centre etc.
+Mesh tent(double h) {
+  Mesh mesh;
+  const VertexHandle a = mesh.add_vertex(Vec3(0, 0, 0)), b = mesh.add_vertex(Vec3(1, 0, 0)),
+                     c = mesh.add_vertex(Vec3(1, 1, 0)), d = mesh.add_vertex(Vec3(0, 1, 0)),
+                     m = mesh.add_vertex(Vec3(0.5, 0.5, h));
+  mesh.add_face(a, b, m);
+  mesh.add_face(b, c, m);
+  mesh.add_face(c, d, m);
+  mesh.add_face(d, a, m);
+  return mesh;
+}
+
+}  // namespace
+
+TEST_CASE("compare: a mesh against itself is zero everywhere") {
+  const Mesh fandisk = read_mesh(FISHBONE_DATA_DIR "/fandisk.off").mesh;
+  const Comparison c = compare(fandisk, fandisk);
+  CHECK(c.whole.faces == fandisk.n_faces());
+  CHECK(c.whole.angle.max == 0);
+  CHECK(c.whole.angle.within_fraction == 1);
+  CHECK(c.whole.distance.relative_max < 1e-15);
+  CHECK(c.sharp_edges == 699);  // data/README.md: 699 sharp edges
+  CHECK(c.band.faces > 0);
+  CHECK(c.band.faces == c.band.reference_faces);
+  CHECK(c.band.angle.max == 0);
+  CHECK(c.band_width == Approx(default_band_width * c.diagonal));
+}
+
+TEST_CASE("compare: a copy moved along the normal by h is h away, with no angular error") {
+  for (const double h : {0.25, 1e-3}) {
+    const Comparison c = compare(square(4, h), square(3));
+    CHECK(c.whole.angle.max == 0);
+    for (const SideDistance& side :
+         {c.whole.distance.to_reference, c.whole.distance.from_reference}) {
+      CHECK(side.mean == Approx(h).epsilon(1e-14));
+      CHECK(side.rms == Approx(h).epsilon(1e-14));
+      CHECK(side.max == Approx(h).epsilon(1e-14));
+    }
+    CHECK(c.whole.distance.relative_max == Approx(h / std::sqrt(2.0)).epsilon(1e-14));
+    CHECK(c.sharp_edges == 0);
+    CHECK(c.band.faces == 0);
+  }
+}
+
+TEST_CASE("compare: a tent against its base plane tilts every face by atan(2h)") {
+  for (const double h : {0.01, 0.1, 0.5}) {
+    const Comparison c = compare(tent(h), square(2));
+    const double expected = std::atan(2 * h) * degrees;
+    CHECK(c.whole.angle.faces == 4);
+    CHECK(c.whole.angle.mean == Approx(expected).epsilon(1e-12));
+    CHECK(c.whole.angle.rms == Approx(expected).epsilon(1e-12));
+    CHECK(c.whole.angle.max == Approx(expected).epsilon(1e-12));
+    CHECK(c.whole.angle.within_fraction == (expected <= 1 ? 1.0 : 0.0));
+    // The apex is the farthest point of the tent; the base's centre the farthest of the base.
+    CHECK(c.whole.distance.to_reference.max == Approx(h).epsilon(1e-14));
+  }
+}
+
+TEST_CASE("compare: a chamfered crease against the sharp one") {
+  // Reference: the 90-degree crease z = 0 (y >= 0) and y = 0 (z >= 0), its edge the x axis.
+  const Mesh crease = extrusion({{1, 0}, {0, 0}, {0, 1}});
+  for (const double a : {0.1, 0.3}) {
+    // The corner cut by a chamfer from (a, 0) to (0, a): its normal is at 45 degrees to both.
+    const Mesh chamfer = extrusion({{1, 0}, {a, 0}, {0, a}, {0, 1}});
+    CompareOptions options;
+    options.band_width = 0.5;
+    const Comparison c = compare(chamfer, crease, options);
+    const double chamfer_area = a * std::sqrt(2.0), flat_area = 2 * (1 - a);
+    CHECK(c.sharp_edges == 1);
+    CHECK(c.whole.angle.faces == 6);
+    CHECK(c.whole.angle.area == Approx(chamfer_area + flat_area).epsilon(1e-14));
+    CHECK(c.whole.angle.mean ==
+          Approx(45 * chamfer_area / (chamfer_area + flat_area)).epsilon(1e-12));
+    CHECK(c.whole.angle.max == Approx(45).epsilon(1e-12));
+    CHECK(c.whole.angle.within_fraction == Approx(4.0 / 6.0));
+    // The crease's corner is a / sqrt(2) from the chamfer: the farthest point either way; the
+    // chamfer's farthest point (its middle line, a / 2 away) is not a sample: the farthest
+    // samples are a third of the way across it (barycentric (1/3, 1/3, 1/3) and (2/3, 1/6, 1/6)).
+    CHECK(c.whole.distance.from_reference.max == Approx(a / std::sqrt(2.0)).epsilon(1e-12));
+    CHECK(c.whole.distance.max == Approx(a / std::sqrt(2.0)).epsilon(1e-12));
+    CHECK(c.whole.distance.to_reference.max == Approx(a / 3).epsilon(1e-12));
+    // The band (centroids within 0.5 of the edge): the chamfer's faces and the flat faces whose
+    // centroids are near enough.
+    CHECK(c.band.faces >= 2);
+    CHECK(c.band.angle.max == Approx(45).epsilon(1e-12));
+    CHECK(c.band.angle.mean > c.whole.angle.mean);
+
+    // Only the sharp edges along a polyline: one far away selects none, so the band is empty.
+    options.near = {Vec3(0, 5, 5), Vec3(1, 5, 5)};
+    const Comparison none = compare(chamfer, crease, options);
+    CHECK(none.sharp_edges == 0);
+    CHECK(none.band.faces == 0);
+    CHECK(none.band.angle.faces == 0);
+    CHECK(none.whole.angle.mean == c.whole.angle.mean);
+    // One along the edge selects it; past its end it selects nothing.
+    options.near = {Vec3(-0.1, 0.01, 0), Vec3(1.1, 0.01, 0)};
+    CHECK(compare(chamfer, crease, options).sharp_edges == 1);
+    options.near = {Vec3(0.5, 0, 0), Vec3(1, 0, 0)};
+    CHECK(compare(chamfer, crease, options).sharp_edges == 0);
+  }
+}
+
+TEST_CASE("compare: the aliased fandisk against its clean original, band worse than whole") {
+  const Mesh remeshed = read_mesh(FISHBONE_DATA_DIR "/fandisk_remeshed.off").mesh;
+  const Mesh clean = read_mesh(FISHBONE_DATA_DIR "/fandisk.off").mesh;
+  const Comparison c = compare(remeshed, clean);
+  CHECK(c.sharp_edges == 699);
+  // Every remeshed vertex lies on the original (data/README.md): the distance is small.
+  CHECK(c.whole.distance.relative_max < 0.01);
+  CHECK(c.whole.angle.mean > 1);
+  CHECK(c.band.angle.mean > 4 * c.whole.angle.mean);
+  CHECK(c.band.angle.within_fraction < 0.7);
+  CHECK(c.whole.angle.within_fraction > c.band.angle.within_fraction);
+  // Deterministic: the same bits again.
+  const Comparison again = compare(remeshed, clean);
+  CHECK(again.band.angle.mean == c.band.angle.mean);
+  CHECK(again.whole.distance.mean == c.whole.distance.mean);
+}
+
+TEST_CASE("compare: errors") {
+  const Mesh empty;
+  const Mesh plane = square(2);
+  CHECK_THROWS_AS(compare(plane, empty), GeometryError);
+  CHECK_THROWS_AS(compare(empty, plane), GeometryError);
+  CompareOptions options;
+  options.band_width = -1;
+  CHECK_THROWS_AS(compare(plane, plane, options), std::invalid_argument);
+  options = {};
+  options.near = {Vec3(0, 0, 0)};
+  CHECK_THROWS_AS(compare(plane, plane, options), std::invalid_argument);
+  options = {};
+  options.face_subdivision = 0;
+  CHECK_THROWS_AS(compare(plane, plane, options), std::invalid_argument);
+}

@@ -296,12 +296,16 @@ void add_criteria(lang::BuiltinModule& module) {
       "trajectory",
       {lang::required_param("ribs", ribs_type), lang::required_param("criterion", criterion_type)},
       trajectory_type,
-      [](CallContext&, const Arguments& args) {
+      [](CallContext& context, const Arguments& args) {
         const auto ribs = args.object<RibsObject>("ribs");
         const auto criterion = args.object<CriterionObject>("criterion");
         return geometry([&] {
-          return Value::object(std::make_shared<const TrajectoryObject>(
-              ribs, geom::trajectory(ribs->mesh()->mesh(), ribs->ribs(), criterion->criterion())));
+          geom::Trajectory trajectory =
+              geom::trajectory(ribs->mesh()->mesh(), ribs->ribs(), criterion->criterion());
+          if (!trajectory.clamped.empty())
+            context.warn(geom::clamped_message(trajectory));
+          return Value::object(
+              std::make_shared<const TrajectoryObject>(ribs, std::move(trajectory)));
         });
       },
       "a trajectory: one rib coordinate per rib, marched by the criterion"});

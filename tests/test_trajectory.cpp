@@ -18,6 +18,7 @@
 
 #include "geom/method/backbone.h"
 #include "geom/mesh/errors.h"
+#include "geom/mesh/io.h"
 #include "geom/mesh/mesh.h"
 #include "geom/method/ribs.h"
 #include "geom/shapes/shapes.h"
@@ -191,6 +192,101 @@ TEST_CASE("trajectory: crest on a sharp edge ignores another sharp edge a narrow
     CHECK(std::hypot(p[1], p[2] + 0.04) <= 1e-12);
 }
 
+TEST_CASE("trajectory: crest on an aliased edge ignores an aliased edge a narrow face away") {
+  // The slab's two edges as an aliasing remesher leaves them: each 90 degree edge cut by a
+  // 0.004 chamfer (two 45 degree corners, neither sharp), the end face between them a single
+  // strip 0.052 high (no corner on it: one long rib segment). Nothing was planar and nothing
+  // sharp, so the whole window was one bend and its half-turning point lay on the end face,
+  // between the edges (fandisk_remeshed, ribs 19-25 of the edge x = 0.4603, y = 0.2555 with
+  // reach 0.1). The flat gap (longer than three corner spacings, both sides turning by 90
+  // degrees) splits the window; the crest is the middle of the nearer chamfer.
+  std::vector<std::array<double, 2>> profile;
+  const double c = 0.004, thickness = 0.06;
+  append_run(profile, {1, 0}, {c, 0}, 0.02);
+  profile.push_back({c, 0});
+  profile.push_back({0, -c});
+  profile.push_back({0, -thickness + c});
+  append_run(profile, {c, -thickness}, {1, -thickness}, 0.02);
+  profile.push_back({1, -thickness});
+  const Mesh mesh = extruded_profile(profile, 80);
+  const Ribs ribs = cut_along(mesh, {{-0.8, 0.01, 0.005}, {0, -0.004, 0.006}, {0.8, 0.008, -0.002}}, 30, 0.1);
+  const Vec3 middle(0, c / 2, -c / 2);
+  for (const Vec3& p : trajectory_points(ribs, crest_trajectory(ribs, {})))
+    CHECK(std::hypot(p[1] - middle[1], p[2] - middle[2]) <= 1e-5);
+  // The lower edge from a backbone beside it.
+  const Ribs lower = cut_along(mesh, {{-0.8, 0.01, -0.065}, {0.8, 0.005, -0.062}}, 20, 0.1);
+  for (const Vec3& p : trajectory_points(lower, crest_trajectory(lower, {})))
+    CHECK(std::hypot(p[1] - c / 2, p[2] + thickness - c / 2) <= 1e-5);
+}
+
+TEST_CASE("trajectory: offsets of a crest stop before another feature beside it") {
+  // The aliased slab end of the test above: the crest of the upper edge records the lower
+  // edge's chamfer beside it (0.052 down the end face); offsets that would cross it stop
+  // before it, symmetric about the crest, in order, and are listed; one that cannot is an
+  // error naming the rib and the feature.
+  std::vector<std::array<double, 2>> profile;
+  const double c = 0.004, thickness = 0.06;
+  append_run(profile, {1, 0}, {c, 0}, 0.02);
+  profile.push_back({c, 0});
+  profile.push_back({0, -c});
+  profile.push_back({0, -thickness + c});
+  append_run(profile, {c, -thickness}, {1, -thickness}, 0.02);
+  profile.push_back({1, -thickness});
+  const Mesh mesh = extruded_profile(profile, 80);
+  const Ribs ribs = cut_along(mesh, {{-0.8, 0.01, 0.005}, {0.8, 0.008, -0.002}}, 20, 0.15);
+  const Trajectory crest = crest_trajectory(ribs, {});
+  REQUIRE(crest.neighbour_below.size() == 20);
+  REQUIRE(crest.neighbour_above.size() == 20);
+  for (std::size_t i = 0; i < 20; ++i) {
+    // One side holds the lower edge, 0.052 to 0.056 away along the rib; the other nothing.
+    const double below = crest.u[i] - crest.neighbour_below[i];
+    const double above = crest.neighbour_above[i] - crest.u[i];
+    CHECK(std::min(below, above) >= 0.05);
+    CHECK(std::min(below, above) <= 0.06);
+    CHECK(std::isinf(std::max(below, above)));
+  }
+  // Up to half of 0.75 of the clearance the offset is exact; beyond, it bends off.
+  const Trajectory near = offset_trajectory(ribs, {0.015, crest});
+  CHECK(near.clamped.empty());
+  for (std::size_t i = 0; i < 20; ++i) CHECK(near.u[i] - crest.u[i] == Approx(0.015).epsilon(1e-12));
+  const Trajectory inner = offset_trajectory(ribs, {0.0375, crest});
+  const Trajectory outer = offset_trajectory(ribs, {0.05, crest});
+  const Trajectory other = offset_trajectory(ribs, {-0.05, crest});
+  CHECK(outer.clamped.size() == 20);
+  for (std::size_t i = 0; i < 20; ++i) {
+    const double clearance = std::min(crest.u[i] - crest.neighbour_below[i],
+                                      crest.neighbour_above[i] - crest.u[i]);
+    CHECK(outer.u[i] - crest.u[i] < 0.75 * clearance);
+    CHECK(inner.u[i] - crest.u[i] < outer.u[i] - crest.u[i]);
+    CHECK(inner.u[i] - crest.u[i] > 0.375 * clearance);
+    CHECK(crest.u[i] - other.u[i] == Approx(outer.u[i] - crest.u[i]).epsilon(1e-12));
+  }
+  CHECK(clamped_message(outer) ==
+        "offset(0.05, from = crest()): stopped before another feature beside it on 20 ribs "
+        "(0-19), which makes the grid narrower there");
+  const std::string message = message_of([&] { offset_trajectory(ribs, {0.2, crest}); });
+  CHECK(message.find("offset(0.2, from = crest()): rib 0: another feature (a bend at u = ") == 0);
+  CHECK(message.find("use |d| <= ") != std::string::npos);
+  // Offsets from the backbone know no features: unchanged.
+  CHECK(offset_trajectory(ribs, {0.05, std::nullopt}).clamped.empty());
+}
+
+TEST_CASE("trajectory: crest on fandisk_remeshed's aliased edge beside the narrow end face") {
+  // data/fandisk_remeshed.off, the straight edge x = 0.4603, y = 0.25555 between the end face
+  // and the side, a second edge 0.03-0.1 down the end face below z = -0.08: every crest within
+  // one staircase (the remeshing's edge length, 0.0116) of the edge; before, ribs 19-25 took
+  // points 0.015-0.04 away, on the end face between the edges.
+  const Mesh mesh = read_mesh(FISHBONE_DATA_DIR "/fandisk_remeshed.off").mesh;
+  for (const double reach : {0.05, 0.1, 0.2}) {
+    INFO("reach " << reach);
+    const Ribs ribs = cut_along(mesh, {{0.455, 0.25, 0.28}, {0.455, 0.25, -0.1}, {0.455, 0.25, -0.47}}, 40, reach);
+    double worst = 0;
+    for (const Vec3& p : trajectory_points(ribs, crest_trajectory(ribs, {})))
+      worst = std::max(worst, std::hypot(p[0] - 0.46025, p[1] - 0.25555));
+    CHECK(worst <= 0.0116);
+  }
+}
+
 TEST_CASE("trajectory: crest on a sharp edge beside a faceted curved face is the edge") {
   // Top face z = 0, a sharp 70 degree edge along the x axis, then a faceted arc turning by 3
   // degrees per facet (a cone meeting a plate, anchor_dense's lug): the arc's turning inside the
@@ -298,7 +394,7 @@ TEST_CASE("trajectory: offset off a rib names the rib, its range and what fits")
         "1], ending at the mesh boundary); offsets in [-1.5, 0.5] fit on every rib: use a "
         "smaller |d|");
   CHECK_THROWS_AS(offset_trajectory(ribs, {std::nan(""), std::nullopt}), std::invalid_argument);
-  CHECK_THROWS_AS(offset_trajectory(ribs, {0.1, Trajectory{{0.0, 0.0}, "short"}}),
+  CHECK_THROWS_AS(offset_trajectory(ribs, {0.1, Trajectory{{0.0, 0.0}, "short", {}, {}, {}}}),
                   std::invalid_argument);
 }
 

@@ -214,7 +214,7 @@ TEST_CASE("untangle: a side beyond a rib names the rib, bad arguments are reject
   options.filter = -1;
   CHECK_THROWS_AS(untangle(mesh, ribs, options), std::invalid_argument);
   options.filter = 0;
-  options.centre = Trajectory{{0.0}, "short"};
+  options.centre = Trajectory{{0.0}, "short", {}, {}, {}};
   CHECK_THROWS_AS(untangle(mesh, ribs, options), std::invalid_argument);
   // Parallel ribs on a flat square: nothing overlaps, and the re-cut planes are the old ones.
   options.centre.reset();

@@ -74,6 +74,55 @@ OffsetRange fitting_offsets(const Ribs& ribs, const std::vector<double>& base) {
       end == RibEnd::boundary ? "" : " or a larger reach"));
 }
 
+// An offset from a crest goes at most this fraction of the way to another feature beside it.
+constexpr double kClampReach = 0.75;
+// Below this fraction of |d| the squeezed offset would be no grid side any more: an error.
+constexpr double kClampLeast = 0.25;
+
+// The offset d stopped short of `limit` (> 0): unchanged up to limit / 2, then bending off
+// smoothly (C1) towards the limit, which it never reaches. Monotone in d, so offsets keep their
+// order on a clamped rib (a reshape's inner trajectories stay inside the grid's sides).
+double soft_clamp(double d, double limit) {
+  const double half = 0.5 * limit;
+  const double a = std::abs(d);
+  if (a <= half) return d;
+  const double clamped = half + half * (1 - std::exp(-(a - half) / half));
+  return d < 0 ? -clamped : clamped;
+}
+
+// Offsets of a crest that would run into another feature beside it (Trajectory::neighbour_*)
+// stop before it; the ribs are recorded. Where even the stop would squeeze the offset below
+// kClampLeast of |d|, GeometryError names the rib and the feature.
+void stop_before_neighbours(const Ribs& ribs, const Trajectory& from, double d,
+                            Trajectory& trajectory) {
+  trajectory.neighbour_below = from.neighbour_below;
+  trajectory.neighbour_above = from.neighbour_above;
+  if (d == 0) return;
+  for (std::size_t i = 0; i < ribs.ribs.size(); ++i) {
+    // The nearer feature on either side limits both sides alike, so that offsets -d and +d stay
+    // symmetric about the crest and a grid between them keeps its middle column on the crest.
+    const double below = from.u[i] - from.neighbour_below[i];
+    const double above = from.neighbour_above[i] - from.u[i];
+    const double neighbour = below < above ? from.neighbour_below[i] : from.neighbour_above[i];
+    if (!std::isfinite(neighbour)) continue;
+    const double clearance = std::abs(neighbour - from.u[i]);
+    const double limit = kClampReach * clearance;
+    if (std::abs(d) <= 0.5 * limit) continue;
+    if (limit < kClampLeast * std::abs(d)) {
+      const Vec3 at = ribs.ribs[i].position_at(neighbour);
+      throw GeometryError(fmt::format(
+          "{}: rib {}: another feature (a bend at u = {:.4g}, at {}) lies {:.4g} from {}, too "
+          "close to stop the offset before it (it would keep less than a quarter of |d|); use "
+          "|d| <= {:.4g}, or move the backbone along that feature",
+          trajectory.criterion, i, neighbour, format_point(at), clearance,
+          from.criterion.empty() ? std::string("the trajectory") : from.criterion,
+          0.5 * limit));
+    }
+    trajectory.u[i] = from.u[i] + soft_clamp(d, limit);
+    trajectory.clamped.push_back(i);
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // orthogonal
 
@@ -350,24 +399,143 @@ double distance_to(const CrestWindow& bend, double u) {
   return u < bend.low ? bend.low - u : u > bend.high ? u - bend.high : 0.0;
 }
 
-// The bend the crest is the middle of: where planar stretches split the window into several
-// bends (a CAD edge with another feature a face's width away), the bend nearest the centre that
-// turns by at least min_turning (ties: the one turning more); otherwise the whole window, as
-// where no planar stretch separates anything (blends, scans).
-CrestWindow nearest_bend(const CrestWindow& window, double centre, double min_turning) {
-  const std::vector<CrestWindow> bends =
-      bends_of(window, kFlatFraction * min_turning, 2 * default_spread(window, default_crest_spread));
-  if (bends.size() < 2) return window;
-  const CrestWindow* best = nullptr;
-  for (const CrestWindow& bend : bends) {
+// A neighbouring bend counts as another feature when it turns by at least this fraction of
+// the crest's bend (and by min_turning) within a gap's length (concentrated_turning): the
+// gentle facets of a curved face beside an edge are no feature a grid would alias.
+constexpr double kNeighbourFraction = 0.25;
+
+// A corner turning by less than this fraction of the window's net turning (or half of
+// min_turning, if more) is insignificant: the rounding of a nearly planar face, the facet noise
+// of a flat stretch between two features.
+constexpr double kSignificantFraction = 0.01;
+// Two significant corners farther apart than this many mean corner spacings of the window, with
+// only insignificant corners (or none: one long segment across a face) between them, lie on two
+// bends: a flat stretch that long does not occur inside one bend (an aligned blend has a turning
+// corner every strip, two segments apart; a remeshed blend one every segment).
+constexpr double kGapSpacings = 3.0;
+
+// The thresholds that split a window (or a whole rib) into bends.
+struct BendSplit {
+  double flat = 0;         // planar corners (the CAD rule of bends_of)
+  double separation = 0;   // planar stretches longer than this separate (bends_of)
+  double significant = 0;  // corners turning by less are insignificant
+  double gap = 0;          // flat gaps longer than this separate
+};
+
+BendSplit bend_split(const CrestWindow& window, double min_turning) {
+  const double net = std::abs(total_turning(window));
+  BendSplit split;
+  split.flat = kFlatFraction * min_turning;
+  split.separation = 2 * default_spread(window, default_crest_spread);
+  split.significant = std::max(0.5 * min_turning, kSignificantFraction * net);
+  split.gap = default_spread(window, kGapSpacings);
+  return split;
+}
+
+// Splits each bend further at its flat gaps: consecutive significant corners more than
+// split.gap apart. The insignificant corners of a gap belong to no bend; a bend without a gap
+// is kept as it is (with its leading and trailing insignificant corners).
+std::vector<CrestWindow> split_at_gaps(std::vector<CrestWindow> bends, const BendSplit& split) {
+  std::vector<CrestWindow> result;
+  const auto piece = [&](const CrestWindow& bend, std::size_t begin, std::size_t end) {
+    if (end <= begin) return;
+    CrestWindow part;
+    part.corners.assign(bend.corners.begin() + static_cast<std::ptrdiff_t>(begin),
+                        bend.corners.begin() + static_cast<std::ptrdiff_t>(end));
+    part.low = bend.corners[begin].u;
+    part.high = bend.corners[end - 1].u;
+    result.push_back(std::move(part));
+  };
+  for (CrestWindow& bend : bends) {
+    // The gaps: (index of the significant corner before, index of the one after).
+    std::vector<std::pair<std::size_t, std::size_t>> gaps;
+    std::optional<std::size_t> last;
+    for (std::size_t k = 0; k < bend.corners.size(); ++k) {
+      if (std::abs(bend.corners[k].turning) < split.significant) continue;
+      if (last && bend.corners[k].u - bend.corners[*last].u > split.gap) gaps.emplace_back(*last, k);
+      last = k;
+    }
+    // A gap separates two features: both sides turn by a sharp angle or more (two gentle
+    // creases a face apart are the facets of one blend; an aliased sharp edge is a run of
+    // staircase corners that add up to its angle). The bends are split on the whole rib, so the
+    // window cannot cut the other feature short. Accepted from the first gap on, each side
+    // summed from the last accepted gap, or to the end of the bend.
+    std::vector<std::pair<std::size_t, std::size_t>> accepted;
+    std::size_t from = 0;
+    const auto turning = [&](std::size_t begin, std::size_t end) {
+      double sum = 0;
+      for (std::size_t k = begin; k < end; ++k) sum += bend.corners[k].turning;
+      return std::abs(sum);
+    };
+    for (const auto& [before, after] : gaps) {
+      const double left = turning(from, before + 1), right = turning(after, bend.corners.size());
+      if (left >= kSharpTurning && right >= kSharpTurning) {
+        accepted.emplace_back(before, after);
+        from = after;
+      }
+    }
+    gaps = std::move(accepted);
+    if (gaps.empty()) {
+      result.push_back(std::move(bend));
+      continue;
+    }
+    std::size_t begin = 0;
+    for (const auto& [before, after] : gaps) {
+      piece(bend, begin, before + 1);
+      begin = after;
+    }
+    piece(bend, begin, bend.corners.size());
+  }
+  return result;
+}
+
+std::vector<CrestWindow> bends_in(const CrestWindow& window, const BendSplit& split) {
+  return split_at_gaps(bends_of(window, split.flat, split.separation), split);
+}
+
+// The corners of `bend` inside the window (an empty bend when none are).
+CrestWindow clipped_to(const CrestWindow& bend, const CrestWindow& window) {
+  CrestWindow part;
+  for (const Corner& corner : bend.corners)
+    if (corner.u >= window.low && corner.u <= window.high) part.corners.push_back(corner);
+  if (!part.corners.empty()) {
+    part.low = part.corners.front().u;
+    part.high = part.corners.back().u;
+  }
+  return part;
+}
+
+struct ChosenBend {
+  CrestWindow bend;                        // what the crest is the middle of
+  std::optional<std::size_t> whole_index;  // its bend of the whole rib, when the split chose
+};
+
+// The bend the crest is the middle of. The whole rib's corners are split into bends (planar
+// stretches, flat gaps: a CAD edge with another feature a face's width away), each bend clipped
+// to the window; where two or more of them reach into the window, the one nearest the centre
+// that turns by at least min_turning inside it (ties: the one turning more); otherwise the
+// whole window, as where nothing separates anything (blends, scans). Splitting the whole rib,
+// not the window, sees a neighbouring feature whole where the window cuts it.
+ChosenBend nearest_bend(const CrestWindow& window, const std::vector<CrestWindow>& whole_bends,
+                        double centre, double min_turning) {
+  std::vector<std::pair<CrestWindow, std::size_t>> inside;
+  for (std::size_t k = 0; k < whole_bends.size(); ++k) {
+    CrestWindow part = clipped_to(whole_bends[k], window);
+    if (!part.corners.empty()) inside.emplace_back(std::move(part), k);
+  }
+  if (inside.size() < 2) return {window, std::nullopt};
+  const std::pair<CrestWindow, std::size_t>* best = nullptr;
+  for (const auto& candidate : inside) {
+    const CrestWindow& bend = candidate.first;
     const double turning = std::abs(total_turning(bend));
     if (!(turning >= min_turning)) continue;
-    if (best == nullptr || distance_to(bend, centre) < distance_to(*best, centre) ||
-        (distance_to(bend, centre) == distance_to(*best, centre) &&
-         turning > std::abs(total_turning(*best))))
-      best = &bend;
+    if (best == nullptr || distance_to(bend, centre) < distance_to(best->first, centre) ||
+        (distance_to(bend, centre) == distance_to(best->first, centre) &&
+         turning > std::abs(total_turning(best->first))))
+      best = &candidate;
   }
-  return best != nullptr ? *best : window;
+  if (best == nullptr) return {window, std::nullopt};
+  return {best->first, best->second};
 }
 
 // The neighbours of an isolated sharp corner (those within the spread) turn by less than this
@@ -403,11 +571,65 @@ std::string format_degrees(double degrees) {
   return degrees < 1e-6 ? std::string("0") : fmt::format("{:.3g}", degrees);
 }
 
-double crest_on_rib(const Ribs& ribs, std::size_t i, double centre, double half_width,
-                    const Crest& crest) {
+
+struct CrestOnRib {
+  double u = 0;
+  double below = -std::numeric_limits<double>::infinity();  // Trajectory::neighbour_below
+  double above = std::numeric_limits<double>::infinity();   // Trajectory::neighbour_above
+};
+
+// The largest |turning| of the corners of a bend within any stretch of u no longer than
+// `length`: a feature turns within a short stretch (a sharp edge at one corner, an aliased one
+// over its staircase), a faceted curved face a few degrees per facet over its whole width.
+double concentrated_turning(const CrestWindow& bend, double length) {
+  double best = 0, sum = 0;
+  std::size_t begin = 0;
+  const auto& corners = bend.corners;
+  for (std::size_t end = 0; end < corners.size(); ++end) {
+    sum += corners[end].turning;
+    while (corners[end].u - corners[begin].u > length) sum -= corners[begin++].turning;
+    // The signed sum of a stretch: the largest |sum| over the stretches ending here is not
+    // always the one from `begin`, so look at each shorter one too (bends are small).
+    double partial = sum;
+    for (std::size_t k = begin; k <= end; ++k) {
+      best = std::max(best, std::abs(partial));
+      partial -= corners[k].turning;
+    }
+  }
+  return best;
+}
+
+// The other features of the whole rib: the nearest bend below the crest's own bend of the whole
+// rib and the nearest above it that turn by kNeighbourFraction of the crest's bend within a
+// gap's length, in the window's u frame (unwrapped around its centre on a closed rib).
+void find_neighbours(const std::vector<CrestWindow>& whole_bends, const ChosenBend& chosen,
+                     const BendSplit& split, double min_turning, CrestOnRib& result) {
+  if (whole_bends.empty()) return;
+  std::size_t own = 0;
+  if (chosen.whole_index) {
+    own = *chosen.whole_index;
+  } else {
+    for (std::size_t k = 1; k < whole_bends.size(); ++k)
+      if (distance_to(whole_bends[k], result.u) < distance_to(whole_bends[own], result.u)) own = k;
+  }
+  const CrestWindow& bend = whole_bends[own];
+  const double least =
+      std::max(min_turning, kNeighbourFraction * std::abs(total_turning(chosen.bend)));
+  for (std::size_t k = 0; k < whole_bends.size(); ++k) {
+    const CrestWindow& other = whole_bends[k];
+    if (k == own || !(concentrated_turning(other, split.gap) >= least)) continue;
+    if (other.high < bend.low) result.below = std::max(result.below, other.high);
+    if (other.low > bend.high) result.above = std::min(result.above, other.low);
+  }
+}
+
+CrestOnRib crest_on_rib(const Ribs& ribs, std::size_t i, double centre, double half_width,
+                        const Crest& crest) {
   const double min_turning_degrees = crest.min_turning_degrees;
+  const double min_turning = min_turning_degrees * M_PI / 180.0;
   const Rib& rib = ribs.ribs[i];
-  const CrestWindow window = crest_window(rib, rib_corners(rib), centre, half_width);
+  const std::vector<Corner> corners = rib_corners(rib);
+  const CrestWindow window = crest_window(rib, corners, centre, half_width);
   const double total = total_turning(window);
   const double total_degrees = std::abs(total) * 180.0 / M_PI;
   if (!(window.high > window.low) || !(total_degrees >= min_turning_degrees))
@@ -421,10 +643,22 @@ double crest_on_rib(const Ribs& ribs, std::size_t i, double centre, double half_
   const double spread = crest.spread ? *crest.spread : default_spread(window, default_crest_spread);
   // The window's u are unwrapped around the normalised centre on a closed rib.
   const double c = rib.closed ? rib.normalize(centre) : centre;
-  const CrestWindow bend = nearest_bend(window, c, min_turning_degrees * M_PI / 180.0);
+  const BendSplit split = bend_split(window, min_turning);
+  // The whole rib around the window's own centre (a closed rib's u unwrapped as the window's).
+  const double everything =
+      rib.closed ? 0.5 * rib.length() : std::numeric_limits<double>::infinity();
+  const std::vector<CrestWindow> whole_bends =
+      bends_in(crest_window(rib, corners, centre, everything), split);
+  const ChosenBend chosen = nearest_bend(window, whole_bends, c, min_turning);
+  const CrestWindow& bend = chosen.bend;
   const double neighbourhood = std::max(spread, default_spread(window, default_crest_spread));
-  if (const auto sharp = isolated_sharp_corner(bend, c, neighbourhood)) return *sharp;
-  return half_turning_point(bend, 0.5 * total_turning(bend), spread);
+  CrestOnRib result;
+  if (const auto sharp = isolated_sharp_corner(bend, c, neighbourhood))
+    result.u = *sharp;
+  else
+    result.u = half_turning_point(bend, 0.5 * total_turning(bend), spread);
+  find_neighbours(whole_bends, chosen, split, min_turning, result);
+  return result;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -536,6 +770,9 @@ Trajectory offset_trajectory(const Ribs& ribs, const Offset& offset) {
   trajectory.criterion = offset_name(offset);
   trajectory.u.resize(n);
   for (std::size_t i = 0; i < n; ++i) trajectory.u[i] = base[i] + offset.distance;
+  if (offset.from && offset.from->neighbour_below.size() == n &&
+      offset.from->neighbour_above.size() == n)
+    stop_before_neighbours(ribs, *offset.from, offset.distance, trajectory);
   for (std::size_t i = 0; i < n; ++i)
     if (!ribs.ribs[i].contains(trajectory.u[i]))
       throw_off_rib(ribs, base, trajectory.criterion, i, trajectory.u[i]);
@@ -572,8 +809,11 @@ Trajectory crest_trajectory(const Ribs& ribs, const Crest& crest) {
   trajectory.u.reserve(ribs.ribs.size());
   double centre = 0;
   for (std::size_t i = 0; i < ribs.ribs.size(); ++i) {
-    centre = crest_on_rib(ribs, i, centre, half_width, crest);
-    trajectory.u.push_back(centre);
+    const CrestOnRib found = crest_on_rib(ribs, i, centre, half_width, crest);
+    centre = found.u;
+    trajectory.u.push_back(found.u);
+    trajectory.neighbour_below.push_back(found.below);
+    trajectory.neighbour_above.push_back(found.above);
   }
   return trajectory;
 }
@@ -606,6 +846,22 @@ Trajectory through_trajectory(const Ribs& ribs, const Through& through) {
     trajectory.u.push_back(u);
   }
   return trajectory;
+}
+
+std::string clamped_message(const Trajectory& trajectory) {
+  const std::vector<std::size_t>& ribs = trajectory.clamped;
+  std::string list;
+  for (std::size_t k = 0; k < ribs.size();) {
+    std::size_t end = k;
+    while (end + 1 < ribs.size() && ribs[end + 1] == ribs[end] + 1) ++end;
+    if (!list.empty()) list += ", ";
+    list += end == k ? fmt::format("{}", ribs[k]) : fmt::format("{}-{}", ribs[k], ribs[end]);
+    k = end + 1;
+  }
+  return fmt::format(
+      "{}: stopped before another feature beside it on {} rib{} ({}), which makes the grid "
+      "narrower there",
+      trajectory.criterion, ribs.size(), ribs.size() == 1 ? "" : "s", list);
 }
 
 Trajectory trajectory(const Mesh& mesh, const Ribs& ribs, const Criterion& criterion) {

@@ -44,6 +44,13 @@ struct Trajectory {
   // What made it, for messages: "offset(0.5)", "offset(0.5, from = crest())", "orthogonal",
   // "crest()", "through(3 points)".
   std::string criterion;
+  // Other features beside it (crest(); offsets of a crest copy them): per rib, the u of the
+  // nearest end of the nearest other bend below u[i] and above it (-inf / +inf where the rib
+  // holds none), a bend that turns by at least a quarter of the crest's own. Empty: unknown.
+  std::vector<double> neighbour_below;
+  std::vector<double> neighbour_above;
+  // offset(): the ribs on which the offset was stopped before such a feature (ascending).
+  std::vector<std::size_t> clamped;
 };
 
 // The 3D point of the trajectory on rib i (Rib::position_at). Throws std::invalid_argument when
@@ -97,7 +104,14 @@ struct Through {
 
 using Criterion = std::variant<Offset, Orthogonal, Crest, Through>;
 
-// offset: u_i = from.u_i + d. Throws GeometryError for the first open rib that does not contain
+// offset: u_i = from.u_i + d. Where `from` records another feature beside it on a rib
+// (Trajectory::neighbour_below / _above, as a crest does) and |d| exceeds half of 0.75 of the
+// distance to the nearer one (on either side: -d and +d stay symmetric about the crest, so a
+// grid between them keeps its middle column on it), the offset stops before it: u_i = from.u_i + soft_clamp(d), unchanged up to
+// that half and bending off smoothly towards the 0.75 it never reaches (monotone in d, so the
+// offsets of a grid and a reshape keep their order); those ribs are listed in
+// Trajectory::clamped. Where 0.75 of the distance is less than a quarter of |d|, GeometryError
+// names the rib and the feature. Throws GeometryError for the first open rib that does not contain
 // u_i ("offset(1): rib 0 does not reach u = 1 (its u range is [-0.8, 0.8], ending at the
 // reach); offsets in [-0.8, 0.8] fit on every rib: use a smaller |d| or a larger reach"; at a
 // mesh boundary without the advice of a larger reach);
@@ -140,6 +154,11 @@ Trajectory crest_trajectory(const Ribs& ribs, const Crest& crest);
 // it farther than the reach from the rib (naming the rib); std::invalid_argument for fewer than
 // 2 points; make_backbone's errors for coincident consecutive points.
 Trajectory through_trajectory(const Ribs& ribs, const Through& through);
+
+// What a caller warns of when an offset was stopped before another feature
+// (Trajectory::clamped not empty): "offset(0.05, from = crest()): stopped before another feature
+// beside it on 7 ribs (19-25), which makes the grid narrower there".
+std::string clamped_message(const Trajectory& trajectory);
 
 // The dispatch: the criterion's function above (`mesh` is used by orthogonal only).
 Trajectory trajectory(const Mesh& mesh, const Ribs& ribs, const Criterion& criterion);

@@ -188,10 +188,7 @@ void add_snap(lang::BuiltinModule& module) {
         return geometry([&] {
           geom::SnapResult result =
               geom::snap(ribs->mesh()->mesh(), backbone->backbone(), ribs->ribs(), options);
-          if (!result.converged)
-            context.warn(fmt::format("snap did not converge in {} iterations (the backbone "
-                                     "still moved {:.3g}); the last backbone is used",
-                                     result.iterations, result.movement));
+          if (!result.converged) context.warn(geom::snap_warning(result));
           return Value::object(std::make_shared<const BackboneObject>(std::move(result.backbone)));
         });
       },

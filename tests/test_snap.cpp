@@ -14,6 +14,7 @@
 
 #include "geom/method/backbone.h"
 #include "geom/mesh/errors.h"
+#include "geom/mesh/io.h"
 #include "geom/mesh/mesh.h"
 #include "geom/method/ribs.h"
 #include "geom/shapes/shapes.h"
@@ -226,4 +227,66 @@ TEST_CASE("snap: onto a sharp edge with a second sharp edge a narrow face away")
   CHECK(worst_station_distance(snapped.backbone, 30) <= 1e-9);
   REQUIRE(snapped.ribs.has_value());
   for (const double u : crest_trajectory(*snapped.ribs, {}).u) CHECK(std::abs(u) <= 1e-9);
+}
+
+TEST_CASE("snap: on fandisk_remeshed's aliased edges, converges in a few rounds at any reach") {
+  // data/fandisk_remeshed.off: the edge x = 0.4603, y = 0.25555 beside the narrow end face
+  // (issue 10: the backbone still moved 3%, 1.7%, 1.6%, 1.7% of the edge's length in rounds
+  // 1-4, then a rib "had no bend"), and the edge x = -0.4603 between the back plane and the
+  // curved face (it stalled at 1.2e-4 a round: the ends slid along the edge, which the
+  // movement counted). Reach from 1.5 to 4 times a grid half-width of 0.04.
+  const Mesh mesh = read_mesh(FISHBONE_DATA_DIR "/fandisk_remeshed.off").mesh;
+  struct Edge {
+    std::vector<Vec3> picks;
+    Vec3 a, b;  // the ground truth's edge line through a and b
+    std::size_t ribs;
+  };
+  const std::vector<Edge> edges{
+      {{{0.4603, 0.2555, 0.2781}, {0.4603, 0.2555, -0.0960}, {0.4603, 0.2555, -0.4700}},
+       {0.46025, 0.25555, 0}, {0.46025, 0.25555, 1}, 74},
+      {{{-0.4603, -0.2011, 0.1410}, {-0.4603, 0.0115, 0.1142}, {-0.4603, 0.2256, 0.1036}},
+       {-0.46025, -0.2011, 0.1410}, {-0.46025, 0.2256, 0.1036}, 42}};
+  for (const Edge& edge : edges)
+    for (const double factor : {1.5, 2.0, 3.0, 4.0}) {
+      const double reach = factor * 0.04;
+      const Backbone backbone = make_backbone(edge.picks, {});
+      SnapOptions options;
+      options.stations = StationSpec::by_count(edge.ribs);
+      const SnapResult snapped = snap(mesh, backbone, cut_along(mesh, backbone, edge.ribs, reach), options);
+      const Vec3 direction = (edge.b - edge.a).normalized();
+      double worst = 0;
+      for (const Station& station : place_stations(snapped.backbone, *options.stations)) {
+        const Vec3 d = station.position - edge.a;
+        worst = std::max(worst, (d - OpenMesh::dot(d, direction) * direction).norm());
+      }
+      INFO("edge from " << edge.picks.front() << ", reach " << reach << ": " << snapped.iterations
+                        << " rounds, movement " << snapped.movement << ", worst " << worst);
+      CHECK(snapped.converged);
+      CHECK(snapped.iterations <= 6);  // measured 2-6 (6: reach 0.06, tolerance 6e-5)
+      // Measured 0.0031 (edge x = 0.4603: the crest lies on the staircase, which cuts the
+      // corner) and up to 0.0100 (x = -0.4603, against the line through its end picks);
+      // before: no convergence on the first edge, a stall at 1.2e-4 a round on the second.
+      CHECK(worst <= 0.0116);  // the remeshing's edge length
+    }
+}
+
+TEST_CASE("snap: on an exact crease no crest point is an outlier, one round converges") {
+  const Shape shape = crease({}, {20000, Sampling::aligned, 1});
+  const Backbone backbone = make_backbone({{-0.9, 0.0, 0.0}, {0.9, 0.0, 0.0}}, {});
+  SnapOptions options;
+  options.max_iterations = 1;
+  const SnapResult clean = snap(shape.mesh, backbone, cut_along(shape.mesh, backbone, 21, 0.5), options);
+  CHECK(clean.outliers.empty());
+  CHECK(clean.disagreeing.empty());
+  CHECK(clean.converged);
+}
+
+TEST_CASE("snap: the warning names the ribs that disagree and the outliers") {
+  SnapResult result{make_backbone({{0, 0, 0}, {1, 0, 0}}, {}), std::nullopt, 10, 0.003, false,
+                    {4, 5, 9}, {{19, 0.001}, {20, 0.003}, {21, 0.002}, {30, 0.0011}}};
+  CHECK(snap_warning(result) ==
+        "snap did not converge in 10 rounds (the backbone still moved 0.003): the crest points of "
+        "ribs 19-21, 30 disagree with the last backbone by up to 0.003 (rib 20); the crest points "
+        "of ribs 4-5, 9 were outliers (replaced by their neighbours' fit); the last backbone is "
+        "used");
 }

@@ -13,6 +13,9 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "geom/method/backbone.h"
 #include "geom/mesh/mesh.h"
@@ -41,6 +44,12 @@ struct SnapOptions {
   std::size_t max_iterations = 10;
   // Also return the ribs cut along the snapped backbone (one more cut).
   bool cut_snapped = false;
+  // Replace outlying crest points before each fit (docs/method-trajectories.md, "Snap"): each
+  // crest point against a quadratic through its 8 neighbouring ribs' crest points; one farther
+  // than 3.5 robust standard deviations of those residuals (and than 1e-3 x reach) is pulled
+  // towards the quadratic's value down to that distance (Huber's clip: a staircase tooth of an
+  // aliased edge, a rib whose crest took a neighbouring feature near a corner).
+  bool robust = true;
 };
 
 struct SnapResult {
@@ -50,7 +59,16 @@ struct SnapResult {
   double movement = 0;         // the last round's movement (absolute, mesh units)
   bool converged = false;      // movement <= tolerance x reach; false: max_iterations reached,
                                // the last backbone is returned (the caller may warn)
+  // The last round: the ribs whose crest points were replaced as outliers, and the stations
+  // (index, distance) where the backbone still moved more than the tolerance.
+  std::vector<std::size_t> outliers;
+  std::vector<std::pair<std::size_t, double>> disagreeing;
 };
+
+// What a caller warns of when snap did not converge: the rounds, the movement, which stations
+// still move and by how much, and the outliers replaced ("snap did not converge in 10 rounds:
+// the backbone still moves 0.00283 at stations 19-24 (up to 0.00283 at station 21) ...").
+std::string snap_warning(const SnapResult& result);
 
 // Snaps `backbone` (whose ribs on `mesh` are `ribs`) onto the crest line. Every re-cut is seeded
 // from the previous cut's first origin face. Throws GeometryError from the crest ("snap (round 2):

@@ -88,6 +88,31 @@ TEST_CASE("cli: the builtin compare(mesh, reference) reports the same figures as
   CHECK(bad.err.find("near") != std::string::npos);
 }
 
+TEST_CASE("cli: a profile that leaves the rib's neighbourhood is an error naming the rib") {
+  // Issue 10: sharp() on fandisk_remeshed's edge x = 0.4603 with a grid wider than the end face
+  // below it (sides offset from the backbone, so they know nothing of the second edge there):
+  // the tangents of rib 19 were taken on the second edge and the corner landed far away (a
+  // spike 77 units long in the issue's run, exit 0). Now an error, nothing written.
+  ScratchFolder folder("cli-spike");
+  write_file(folder / "spike.fish",
+             "use \"profiles\"\n"
+             "part = load(\"" + data + "/fandisk_remeshed.off\")\n"
+             "picked = backbone(part, through = [(0.455, 0.25, 0.28), (0.455, 0.25, -0.1), "
+             "(0.455, 0.25, -0.47)])\n"
+             "ribs = cut(part, snap(picked, cut(part, picked, count = 40, reach = 0.11)), count = 40, "
+             "reach = 0.11)\n"
+             "grid = resample(ribs, trajectory(ribs, offset(-0.055)), trajectory(ribs, offset(0.055)), "
+             "samples = 9)\n"
+             "edited = reshape(grid, trajectory(ribs, offset(-0.04125)), "
+             "trajectory(ribs, offset(0.04125)), sharp())\n"
+             "save stitch(part, edited) to \"spike.off\"\n");
+  auto run = run_fishbone("run spike.fish --out out", folder.path());
+  CHECK(run.status == 1);
+  CHECK(run.err.find("reshape: rib 19 (t = 0.4872): the sharp profile leaves the rib's "
+                     "neighbourhood") != std::string::npos);
+  CHECK(!std::filesystem::exists(folder / "out" / "spike.off"));
+}
+
 TEST_CASE("cli: a missing or broken mesh is an error naming the file, exit status 1") {
   ScratchFolder folder("cli-broken");
   auto missing = run_fishbone("metrics nowhere.off", folder.path());

@@ -296,6 +296,26 @@ std::string rib_text(const Grid& grid, std::size_t i) {
                                   limit->parameter, format_fitting(every->largest), with));
 }
 
+// A solved profile longer than this many times the chord between its end points has left the
+// rib's neighbourhood: tangents that nearly miss each other put the corner of a sharp profile
+// (or the arc of a fillet) far away. A corner between two planes keeps the ratio below 4 up to
+// a turn of 150 degrees and below 25 up to 175; issue 10's spike (sharp() on fandisk_remeshed,
+// tangents taken on a second edge) was 77 units long on a chord of 0.04.
+constexpr double kLeavesNeighbourhood = 25;
+
+void check_neighbourhood(const Grid& grid, const RibHermite& setup,
+                         const ProfileSolution& solution, std::size_t i) {
+  const double chord = (setup.problem.end - setup.problem.start).norm();
+  const double length = profile_length(solution);
+  if (!(length <= kLeavesNeighbourhood * chord))
+    throw GeometryError(fmt::format(
+        "reshape: {}: the {} profile leaves the rib's neighbourhood: it is {:.4g} long between "
+        "trajectories {:.4g} apart ({:.3g} times as long); the rib's tangents outside the "
+        "trajectories hardly meet, as where they are taken on another feature beside this one: "
+        "make the grid narrower there or bring the inner trajectories nearer the crest",
+        rib_text(grid, i), solution.profile_name, length, chord, length / chord));
+}
+
 std::vector<ProfileSolution> solve_all(const Grid& grid, std::span<const RibHermite> setups,
                                        std::span<const Profile> profiles) {
   std::vector<ProfileSolution> solutions;
@@ -306,6 +326,7 @@ std::vector<ProfileSolution> solve_all(const Grid& grid, std::span<const RibHerm
     } catch (const GeometryError& error) {
       explain_failure(grid, setups, profiles, i, error);
     }
+    check_neighbourhood(grid, setups[i], solutions.back(), i);
   }
   return solutions;
 }

@@ -515,3 +515,19 @@ TEST_CASE("trajectory: the dispatch runs the criterion's function") {
   CHECK((position(shape.mesh, on_mesh) - trajectory_point(ribs, crest, 5)).norm() <= 1e-12);
   CHECK_THROWS_AS(trajectory_point(ribs, crest, 12), std::invalid_argument);
 }
+
+TEST_CASE("trajectory: crest where a concave step and a convex edge cancel in the window") {
+  // data/fandisk_remeshed.off, the concave step x = 0.0026 (-80 degrees) near the part's corner,
+  // reach 0.12: rib 0's window also holds a convex edge (+41 degrees there) and the rounding at
+  // the step's top; their turnings cancelled to 0.28 degrees and the crest said "no bend within
+  // the search window". Groups of opposite sign across a flat gap are two features; the crest
+  // is the step, and the staircase's own corners are not a neighbouring feature.
+  const Mesh mesh = read_mesh(FISHBONE_DATA_DIR "/fandisk_remeshed.off").mesh;
+  const Ribs ribs = cut_along(mesh, {{0.0, -0.16, 0.38}, {0.0, 0.035, 0.365}, {0.0, 0.23, 0.35}}, 38, 0.12);
+  const Trajectory crest = crest_trajectory(ribs, {});
+  for (std::size_t i = 0; i < ribs.ribs.size(); ++i) {
+    const Vec3 p = ribs.ribs[i].position_at(crest.u[i]);
+    CHECK(std::abs(p[0] - 0.0026) <= 0.0116);
+    CHECK(std::min(crest.u[i] - crest.neighbour_below[i], crest.neighbour_above[i] - crest.u[i]) > 0.0116);
+  }
+}

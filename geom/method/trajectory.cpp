@@ -460,16 +460,30 @@ std::vector<CrestWindow> split_at_gaps(std::vector<CrestWindow> bends, const Ben
     // staircase corners that add up to its angle). The bends are split on the whole rib, so the
     // window cannot cut the other feature short. Accepted from the first gap on, each side
     // summed from the last accepted gap, or to the end of the bend.
+    // Or the groups on both sides of the gap (up to the neighbouring gaps) turn the opposite
+    // ways, each by a quarter of a sharp angle or more: a concave step beside a convex edge is
+    // two features (their turnings cancel in the window's total, which then looked flat:
+    // fandisk_remeshed's step x = 0.003 near its corner, reach 0.12), and noise alternating in
+    // sign never leaves a flat gap.
     std::vector<std::pair<std::size_t, std::size_t>> accepted;
     std::size_t from = 0;
-    const auto turning = [&](std::size_t begin, std::size_t end) {
+    const auto signed_turning_of = [&](std::size_t begin, std::size_t end) {
       double sum = 0;
       for (std::size_t k = begin; k < end; ++k) sum += bend.corners[k].turning;
-      return std::abs(sum);
+      return sum;
     };
-    for (const auto& [before, after] : gaps) {
-      const double left = turning(from, before + 1), right = turning(after, bend.corners.size());
-      if (left >= kSharpTurning && right >= kSharpTurning) {
+    for (std::size_t g = 0; g < gaps.size(); ++g) {
+      const auto [before, after] = gaps[g];
+      const double left = std::abs(signed_turning_of(from, before + 1));
+      const double right = std::abs(signed_turning_of(after, bend.corners.size()));
+      const double left_group =
+          signed_turning_of(g == 0 ? 0 : gaps[g - 1].second, before + 1);
+      const double right_group = signed_turning_of(
+          after, g + 1 < gaps.size() ? gaps[g + 1].first + 1 : bend.corners.size());
+      const bool opposite = left_group * right_group < 0 &&
+                            std::abs(left_group) >= kNeighbourFraction * kSharpTurning &&
+                            std::abs(right_group) >= kNeighbourFraction * kSharpTurning;
+      if ((left >= kSharpTurning && right >= kSharpTurning) || opposite) {
         accepted.emplace_back(before, after);
         from = after;
       }
@@ -618,8 +632,10 @@ void find_neighbours(const std::vector<CrestWindow>& whole_bends, const ChosenBe
   for (std::size_t k = 0; k < whole_bends.size(); ++k) {
     const CrestWindow& other = whole_bends[k];
     if (k == own || !(concentrated_turning(other, split.gap) >= least)) continue;
-    if (other.high < bend.low) result.below = std::max(result.below, other.high);
-    if (other.low > bend.high) result.above = std::min(result.above, other.low);
+    // A bend within a gap's length of the crest's own is the rest of its staircase (an aliased
+    // edge whose corners a planar corner split), not another feature.
+    if (other.high < bend.low - split.gap) result.below = std::max(result.below, other.high);
+    if (other.low > bend.high + split.gap) result.above = std::min(result.above, other.low);
   }
 }
 
@@ -630,9 +646,22 @@ CrestOnRib crest_on_rib(const Ribs& ribs, std::size_t i, double centre, double h
   const Rib& rib = ribs.ribs[i];
   const std::vector<Corner> corners = rib_corners(rib);
   const CrestWindow window = crest_window(rib, corners, centre, half_width);
-  const double total = total_turning(window);
-  const double total_degrees = std::abs(total) * 180.0 / M_PI;
-  if (!(window.high > window.low) || !(total_degrees >= min_turning_degrees))
+  // The window's u are unwrapped around the normalised centre on a closed rib.
+  const double c = rib.closed ? rib.normalize(centre) : centre;
+  const BendSplit split = bend_split(window, min_turning);
+  // The whole rib around the window's own centre (a closed rib's u unwrapped as the window's).
+  const double everything =
+      rib.closed ? 0.5 * rib.length() : std::numeric_limits<double>::infinity();
+  const std::vector<CrestWindow> whole_bends =
+      window.high > window.low ? bends_in(crest_window(rib, corners, centre, everything), split)
+                               : std::vector<CrestWindow>{};
+  const ChosenBend chosen = nearest_bend(window, whole_bends, c, min_turning);
+  const CrestWindow& bend = chosen.bend;
+  // No bend: the window's turning (or, where features of both signs cancel in it, that of its
+  // nearest bend) is less than min_turning.
+  const double total_degrees = std::abs(total_turning(window)) * 180.0 / M_PI;
+  if (!(window.high > window.low) ||
+      !(std::abs(total_turning(bend)) * 180.0 / M_PI >= min_turning_degrees))
     throw GeometryError(fmt::format(
         "crest: rib {}: no bend within the search window u in [{:.4g}, {:.4g}]; the backbone is "
         "not near a feature there (the rib turns by {} degrees in the window, less than "
@@ -641,16 +670,6 @@ CrestOnRib crest_on_rib(const Ribs& ribs, std::size_t i, double centre, double h
         window.high > window.low ? window.high : centre + half_width, format_degrees(total_degrees),
         min_turning_degrees));
   const double spread = crest.spread ? *crest.spread : default_spread(window, default_crest_spread);
-  // The window's u are unwrapped around the normalised centre on a closed rib.
-  const double c = rib.closed ? rib.normalize(centre) : centre;
-  const BendSplit split = bend_split(window, min_turning);
-  // The whole rib around the window's own centre (a closed rib's u unwrapped as the window's).
-  const double everything =
-      rib.closed ? 0.5 * rib.length() : std::numeric_limits<double>::infinity();
-  const std::vector<CrestWindow> whole_bends =
-      bends_in(crest_window(rib, corners, centre, everything), split);
-  const ChosenBend chosen = nearest_bend(window, whole_bends, c, min_turning);
-  const CrestWindow& bend = chosen.bend;
   const double neighbourhood = std::max(spread, default_spread(window, default_crest_spread));
   CrestOnRib result;
   if (const auto sharp = isolated_sharp_corner(bend, c, neighbourhood))

@@ -1,0 +1,41 @@
+# Sharpening sharp edges of an aliased CAD part: data/fandisk_remeshed.off (fandisk remeshed
+# isotropically without feature constraints: every sharp edge a staircase), measured against
+# its clean original data/fandisk.off. Each edge is picked by three points read off the part
+# (two decimals), snapped, resampled on a grid of half-width w with the reach a user tries
+# first (twice w), its corner rebuilt by sharp(), and stitched into the part on its own.
+# docs/real-meshes.md has the figures and the pictures.
+#
+#   fishbone run examples/fandisk_edges.fish --out out
+use "real_edges"
+
+param w = 0.04             # the grid's half-width across the edge
+param reach_factor = 2     # reach = reach_factor x w
+
+part  = load("../data/fandisk_remeshed.off")
+truth = load("../data/fandisk.off")
+
+# picks: read off the part; line: the true edge inside the grid's ends (for the figures).
+end_side   = {name = "end face / side, x = 0.46, y = 0.256 (a narrow face below part of it)",
+              picks = [(0.46, 0.26, 0.28), (0.46, 0.26, -0.1), (0.46, 0.26, -0.47)],
+              line = [(0.4603, 0.2555, 0.2381), (0.4603, 0.2555, -0.43)], ribs = 74}
+front_low  = {name = "front / side, y = -0.256, z = 0.005",
+              picks = [(0.02, -0.26, 0.01), (-0.2, -0.26, 0.01), (-0.43, -0.26, 0.01)],
+              line = [(-0.0157, -0.2555, 0.0052), (-0.3903, -0.2555, 0.0052)], ribs = 45}
+top_side   = {name = "top / side, y = 0.256, z from 0.308 to 0.349",
+              picks = [(0.43, 0.26, 0.31), (0.23, 0.26, 0.32), (0.03, 0.26, 0.34)],
+              line = [(0.3903, 0.2555, 0.309), (0.0717, 0.2555, 0.3374)], ribs = 39}
+step_top   = {name = "concave step / top, x = 0.003 (concave 80 degrees)",
+              picks = [(0.0, -0.16, 0.38), (0.0, 0.03, 0.36), (0.0, 0.23, 0.35)],
+              line = [(0.0026, -0.119, 0.3764), (0.0026, 0.1856, 0.3497)], ribs = 38}
+
+edges = [end_side, front_low, top_side, step_top]
+patches = map(edges, e => edge_patch(part, e, w, reach_factor))
+results = map(patches, p => stitch(part, p))
+table = map(range(len(edges)), k => figures(part, results[k], truth, edges[k], w))
+
+save results[0] to "fandisk_end_side.off"
+save results[1] to "fandisk_front_low.off"
+save results[2] to "fandisk_top_side.off"
+save results[3] to "fandisk_step_top.off"
+save {edges = table} to "fandisk_edges.json"
+report table[0], table[1], table[2], table[3]

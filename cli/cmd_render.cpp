@@ -17,6 +17,7 @@ struct RenderArguments {
   int width = 1024;
   int height = 768;
   std::vector<double> view;
+  std::vector<double> frame;
   std::vector<double> up;
   std::string projection = "perspective";
   std::string color = "material";
@@ -49,6 +50,9 @@ Subcommand add_render_command(CLI::App& app) {
                       "Direction from the mesh towards the camera, X Y Z (default 1 -1.5 1)")
       ->expected(3);
   command->add_option("--up", args->up, "Image up direction, X Y Z (default 0 0 1)")->expected(3);
+  command->add_option("--frame", args->frame,
+                      "Frame a region (a close-up): the box X0 Y0 Z0 X1 Y1 Z1 fills the picture")
+      ->expected(6);
   command->add_option("--projection", args->projection, "perspective | orthographic")
       ->capture_default_str()
       ->check(CLI::IsMember({"perspective", "orthographic"}));
@@ -83,6 +87,9 @@ Subcommand add_render_command(CLI::App& app) {
     options.height = args->height;
     if (!args->view.empty()) options.view_direction = to_vec3(args->view);
     if (!args->up.empty()) options.up = to_vec3(args->up);
+    if (!args->frame.empty())
+      options.frame = geom::Bounds{geom::Vec3(args->frame[0], args->frame[1], args->frame[2]),
+                                   geom::Vec3(args->frame[3], args->frame[4], args->frame[5])};
     options.projection = geom::parse_projection(args->projection);
     options.field_of_view_degrees = args->field_of_view;
     options.color_by = geom::parse_color_by(args->color);

@@ -274,3 +274,25 @@ TEST_CASE("render: errors") {
   CHECK_THROWS_AS(parse_color_by("rainbow"), std::invalid_argument);
   CHECK_THROWS_AS(parse_projection("fisheye"), std::invalid_argument);
 }
+
+TEST_CASE("render: a frame box is a close-up: its region fills the picture") {
+  // The square [-1, 1]^2 (square(4)) seen straight from above; framing its quarter
+  // [0, 1] x [0, 1]: that quarter spans the picture's height less the margin, the square goes on
+  // to its left (x < 0) and nothing lies right of it or above it.
+  RenderOptions options = small();
+  options.view_direction = Vec3(0, 0, 1);
+  options.up = Vec3(0, 1, 0);
+  options.projection = Projection::orthographic;
+  options.supersampling = 1;
+  const Image whole = render(square(4), options);
+  options.frame = Bounds{Vec3(0, 0, 0), Vec3(1, 1, 0)};
+  const Image close = render(square(4), options);
+  CHECK(close.rgb != whole.rgb);
+  CHECK_FALSE(is_background(center(close)));
+  CHECK_FALSE(is_background(pixel(close, 5, close.height / 2)));
+  CHECK(is_background(pixel(close, close.width - 5, close.height / 2)));
+  CHECK(is_background(pixel(close, close.width / 2, 2)));
+  CHECK_FALSE(is_background(pixel(close, close.width / 2, 8)));
+  options.frame = Bounds{Vec3(0, 0, 0), Vec3(-1, 1, 0)};
+  CHECK_THROWS_AS(render(square(4), options), std::invalid_argument);
+}

@@ -107,7 +107,7 @@ std::array<double, 2> image_plane(const Camera& camera, const Vec3& c) {
 // and shifted (a lens shift, straight lines stay straight) so that the projected vertices'
 // bounding rectangle fills the image less the margin on its tighter side.
 Camera frame_mesh(const Mesh& mesh, const RenderOptions& options, int samples_x, int samples_y) {
-  const Vec3 center = bounds(mesh).center();
+  const Vec3 center = options.frame ? options.frame->center() : bounds(mesh).center();
   double radius = 0;
   for (VertexHandle vertex : mesh.vertices())
     radius = std::max(radius, (mesh.point(vertex) - center).norm());
@@ -129,12 +129,20 @@ Camera frame_mesh(const Mesh& mesh, const RenderOptions& options, int samples_x,
 
   double low_u = std::numeric_limits<double>::infinity(), high_u = -low_u;
   double low_v = low_u, high_v = -low_u;
-  for (VertexHandle vertex : mesh.vertices()) {
-    const auto [u, v] = image_plane(camera, to_camera(camera, mesh.point(vertex)));
+  const auto extend = [&](const Vec3& p) {
+    const auto [u, v] = image_plane(camera, to_camera(camera, p));
     low_u = std::min(low_u, u);
     high_u = std::max(high_u, u);
     low_v = std::min(low_v, v);
     high_v = std::max(high_v, v);
+  };
+  if (options.frame) {
+    const Bounds& box = *options.frame;
+    for (int corner = 0; corner < 8; ++corner)
+      extend(Vec3(corner & 1 ? box.max[0] : box.min[0], corner & 2 ? box.max[1] : box.min[1],
+                  corner & 4 ? box.max[2] : box.min[2]));
+  } else {
+    for (VertexHandle vertex : mesh.vertices()) extend(mesh.point(vertex));
   }
   camera.shift_u = 0.5 * (low_u + high_u);
   camera.shift_v = 0.5 * (low_v + high_v);
@@ -386,6 +394,12 @@ void check_options(const RenderOptions& options) {
     fail(fmt::format("margin {} is outside [0, 0.45]", options.margin));
   if (!(options.curvature_range >= 0) || !std::isfinite(options.curvature_range))
     fail(fmt::format("curvature_range {} must be >= 0", options.curvature_range));
+  if (options.frame)
+    for (int axis = 0; axis < 3; ++axis)
+      if (!std::isfinite(options.frame->min[axis]) || !std::isfinite(options.frame->max[axis]) ||
+          !(options.frame->min[axis] <= options.frame->max[axis]))
+        fail(fmt::format("the frame's min must not exceed its max ({} > {} on axis {})",
+                         options.frame->min[axis], options.frame->max[axis], axis));
 }
 
 void append_bytes(void* context, void* data, int size) {

@@ -17,6 +17,7 @@
 // rectangle fills the image less the margin. docs/metrics.md, "Pictures", has the details.
 
 #include <cstdint>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -54,6 +55,11 @@ struct RenderOptions {
   // percentile of |H| over the faces (1 if that is 0). Must be >= 0.
   double curvature_range = 0;
   bool wireframe = false;  // dark edges about one pixel wide over the faces
+  // A region to frame (a close-up): the camera looks at this box's centre and zooms so that its
+  // projected corners fill the image less the margin; the eye stays beyond the whole mesh's
+  // bounding sphere, so every vertex is in front of it. Unset: the whole mesh. Its min must not
+  // exceed its max on any axis.
+  std::optional<Bounds> frame;
 };
 
 // Throws GeometryError for a mesh without faces (there is nothing to frame), and

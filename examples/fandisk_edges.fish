@@ -33,9 +33,23 @@ patches = map(edges, e => edge_patch(part, e, w, reach_factor))
 results = map(patches, p => stitch(part, p))
 table = map(range(len(edges)), k => figures(part, results[k], truth, edges[k], w))
 
+# All four in one part: each patch stitched into the previous result (the patches were sampled
+# from the part; their boundaries are cut into the target anew).
+all_edges = stitch(stitch(stitch(stitch(part, patches[0]), patches[1]), patches[2]), patches[3])
+whole_before = compare(part, truth).whole
+whole_after = compare(all_edges, truth).whole
+whole = {whole_angle_mean_before = whole_before.angle_degrees.mean,
+         whole_angle_mean_after = whole_after.angle_degrees.mean,
+         whole_within_1_degree_before = whole_before.angle_degrees.within_fraction,
+         whole_within_1_degree_after = whole_after.angle_degrees.within_fraction,
+         whole_distance_relative_max_before = whole_before.distance.relative_max,
+         whole_distance_relative_max_after = whole_after.distance.relative_max}
+
 save results[0] to "fandisk_end_side.off"
 save results[1] to "fandisk_front_low.off"
 save results[2] to "fandisk_top_side.off"
 save results[3] to "fandisk_step_top.off"
-save {edges = table} to "fandisk_edges.json"
+save all_edges to "fandisk_all_edges.off"
+save {edges = table, whole = whole} to "fandisk_edges.json"
 report table[0], table[1], table[2], table[3]
+report whole

@@ -84,6 +84,25 @@ TEST_CASE("examples: real parts' aliased edges are sharpened to their ground tru
   for (const Example& example : examples) check_example(example, "2");
 }
 
+TEST_CASE("examples: fandisk_edges repairs its four edges in one part too") {
+  ScratchFolder folder("real-edges-all");
+  const auto run = run_fishbone(
+      "run '" FISHBONE_SOURCE_DIR "/examples/fandisk_edges.fish' --out out -q", folder.path());
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  const auto loaded = fishbone::geom::read_mesh(folder / "out" / "fandisk_all_edges.off");
+  const auto report = fishbone::geom::validate(loaded.mesh);
+  CHECK(report.closed);
+  CHECK(report.manifold);
+  CHECK(report.components == 1);
+  CHECK(report.genus == 0);
+  const std::string json = read_file(folder / "out" / "fandisk_edges.json");
+  const double before = json_numbers(json, "whole_angle_mean_before").at(0);
+  const double after = json_numbers(json, "whole_angle_mean_after").at(0);
+  // The whole part: 4 of its 20-odd sharp edges repaired lower the mean angle by about 12%.
+  CHECK(after < 0.92 * before);
+}
+
 TEST_CASE("examples: property: the same quality with reach 1.5, 3 and 4 times the half-width") {
   for (const Example& example : examples)
     for (const char* factor : {"1.5", "3", "4"}) check_example(example, factor);

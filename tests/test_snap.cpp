@@ -158,7 +158,10 @@ TEST_CASE("snap: errors say which round and which rib") {
     CHECK(std::string(error.what()) ==
           "snap (round 1): crest: rib 6: no bend within the search window u in [0.1714, "
           "0.5022]; the backbone is not near a feature there (the rib turns by 0 degrees in the "
-          "window, less than min_turning 1)");
+          "window, less than min_turning 1); the backbone strays from the feature between the "
+          "picks there: station 6 (t = 0.3158, at (-0.3316, 0.2979, -0.2842)) is 0.4371 from the "
+          "last crest found, on rib 5 at (-0.1849, 0, -0) (the feature's line runs there); add a "
+          "pick on the feature near t = 0.3158, or use a larger reach");
   }
   SnapOptions bad;
   bad.tolerance = 0;
@@ -289,4 +292,26 @@ TEST_CASE("snap: the warning names the ribs that disagree and the outliers") {
         "ribs 19-21, 30 disagree with the last backbone by up to 0.003 (rib 20); the crest points "
         "of ribs 4-5, 9 were outliers (replaced by their neighbours' fit); the last backbone is "
         "used");
+}
+
+TEST_CASE("snap: a backbone that strays from the feature between picks is reported as such") {
+  // anchor_remeshed's concave edge where the lug meets the plate, picked by three points only
+  // (it curves where the cone meets the plate): in round 2 rib 16 finds no bend. The error says
+  // the backbone strays from the feature there, how far, and where a pick would help.
+  const Mesh mesh = read_mesh(FISHBONE_DATA_DIR "/anchor_remeshed.off").mesh;
+  const Backbone backbone =
+      make_backbone({{0.47, -0.2, 0.0217}, {0.1292, -0.2, 0.0217}, {-0.2045, -0.157, 0.0217}}, {});
+  SnapOptions options;
+  options.stations = StationSpec::by_count(67);
+  std::string message;
+  try {
+    snap(mesh, backbone, cut_along(mesh, backbone, 67, 0.08), options);
+  } catch (const GeometryError& error) {
+    message = error.what();
+  }
+  INFO(message);
+  CHECK(message.find("snap (round 2): crest: rib 16: no bend within the search window") == 0);
+  CHECK(message.find("the backbone strays from the feature between the picks there: station 16 "
+                     "(t = 0.2424") != std::string::npos);
+  CHECK(message.find("add a pick on the feature near t = 0.2424") != std::string::npos);
 }

@@ -104,7 +104,7 @@ Vec3 neighbours_fit(const std::vector<Vec3>& points, std::size_t i) {
       for (int c = k; c < size; ++c) m[r][c] -= f * m[k][c];
       rhs[r] -= f * rhs[k];
     }
-  Vec3 coefficient[3];
+  Vec3 coefficient[3] = {Vec3(0, 0, 0), Vec3(0, 0, 0), Vec3(0, 0, 0)};
   for (int k = size - 1; k >= 0; --k) {
     Vec3 value = rhs[k];
     for (int c = k + 1; c < size; ++c) value -= m[k][c] * coefficient[c];
@@ -140,6 +140,27 @@ std::vector<std::size_t> replace_outliers(std::vector<Vec3>& points, double reac
 
 // A crest point per rib and the backbone fitted through them. Coincident consecutive crest
 // points (make_backbone would name them "through[i]") are reported as the ribs they are on.
+// The crest trajectory; where a rib finds no bend after others did, the backbone has strayed
+// from the feature there (between the picks, typically): the error says so, how far the
+// station is from the last crest found, and where a pick on the feature would help.
+Trajectory crest_of(const Ribs& ribs, const SnapOptions& options) {
+  Trajectory partial;
+  try {
+    return crest_trajectory(ribs, options.crest, &partial);
+  } catch (const GeometryError& error) {
+    const std::size_t failed = partial.u.size();
+    if (failed == 0 || failed >= ribs.ribs.size()) throw;
+    const Vec3 last = ribs.ribs[failed - 1].position_at(partial.u[failed - 1]);
+    const Station& station = ribs.stations[failed];
+    throw GeometryError(fmt::format(
+        "{}; the backbone strays from the feature between the picks there: station {} (t = "
+        "{:.4g}, at {}) is {:.4g} from the last crest found, on rib {} at {} (the feature's "
+        "line runs there); add a pick on the feature near t = {:.4g}, or use a larger reach",
+        error.what(), failed, station.t, format_point(station.position),
+        (station.position - last).norm(), failed - 1, format_point(last), station.t));
+  }
+}
+
 // From round kDampedFrom on, each crest point is averaged with its rib's station (both lie in
 // the rib's plane): the crest of an aliased edge jumps between staircase corners as the ribs
 // move a little, and undamped rounds can alternate between two backbones for ever (fandisk's
@@ -149,7 +170,7 @@ constexpr std::size_t kDampedFrom = 3;
 
 Backbone snapped_backbone(const Ribs& ribs, const SnapOptions& options, std::size_t round,
                           std::vector<std::size_t>* outliers = nullptr) {
-  std::vector<Vec3> points = trajectory_points(ribs, crest_trajectory(ribs, options.crest));
+  std::vector<Vec3> points = trajectory_points(ribs, crest_of(ribs, options));
   if (options.robust) {
     std::vector<std::size_t> replaced = replace_outliers(points, ribs.reach);
     if (outliers) *outliers = std::move(replaced);

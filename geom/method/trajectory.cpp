@@ -812,7 +812,7 @@ Trajectory orthogonal_trajectory(const Mesh& mesh, const Ribs& ribs, const Ortho
   return trajectory;
 }
 
-Trajectory crest_trajectory(const Ribs& ribs, const Crest& crest) {
+Trajectory crest_trajectory(const Ribs& ribs, const Crest& crest, Trajectory* partial) {
   if (!std::isfinite(crest.window) || crest.window < 0)
     throw std::invalid_argument(
         fmt::format("crest: the window must be >= 0 (0: the default), got {:.4g}", crest.window));
@@ -828,7 +828,13 @@ Trajectory crest_trajectory(const Ribs& ribs, const Crest& crest) {
   trajectory.u.reserve(ribs.ribs.size());
   double centre = 0;
   for (std::size_t i = 0; i < ribs.ribs.size(); ++i) {
-    const CrestOnRib found = crest_on_rib(ribs, i, centre, half_width, crest);
+    CrestOnRib found;
+    try {
+      found = crest_on_rib(ribs, i, centre, half_width, crest);
+    } catch (const GeometryError&) {
+      if (partial != nullptr) *partial = trajectory;  // the crests of ribs 0 .. i - 1
+      throw;
+    }
     centre = found.u;
     trajectory.u.push_back(found.u);
     trajectory.neighbour_below.push_back(found.below);

@@ -146,7 +146,9 @@ Trajectory orthogonal_trajectory(const Mesh& mesh, const Ribs& ribs, const Ortho
 // (>= 60 degrees, its neighbours within the spread turning by less than a quarter of it, each
 // and in sum) is the crest itself: a sharp edge beside a faceted curved face (a cone meeting a
 // plate) would otherwise pull the half-turning point off the edge.
-Trajectory crest_trajectory(const Ribs& ribs, const Crest& crest);
+// When `partial` is given and a rib fails, it receives the crests found before that rib (its
+// size is the failing rib's index) before the error is thrown on.
+Trajectory crest_trajectory(const Ribs& ribs, const Crest& crest, Trajectory* partial = nullptr);
 
 // through: see above. On rib i, the root of f(s) = plane_i.signed_distance(curve(s)) nearest
 // the station (roots bracketed on a fine sampling of the curve, refined by bisection), projected

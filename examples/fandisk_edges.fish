@@ -28,14 +28,24 @@ step_top   = {name = "concave step / top, x = 0.003 (concave 80 degrees)",
               picks = [(0.0, -0.16, 0.38), (0.0, 0.03, 0.36), (0.0, 0.23, 0.35)],
               line = [(0.0026, -0.119, 0.3764), (0.0026, 0.1856, 0.3497)], ribs = 38}
 
-edges = [end_side, front_low, top_side, step_top]
-patches = map(edges, e => edge_patch(part, e, w, reach_factor))
-results = map(patches, p => stitch(part, p))
-table = map(range(len(edges)), k => figures(part, results[k], truth, edges[k], w))
+# Two short edges (0.14 long) of the back face, between corners: a narrower grid (w = 0.025).
+back_top   = {name = "back face / side, x = -0.4603, y = 0.2555 (short, vertical)",
+              picks = [(-0.46, 0.26, -0.02), (-0.46, 0.26, 0.03), (-0.46, 0.26, 0.08)],
+              line = [(-0.4603, 0.2555, 0.0055), (-0.4603, 0.2555, 0.0585)], ribs = 12, w = 0.025}
+back_front = {name = "back face / front, x = -0.4603, y = -0.24 (short)",
+              picks = [(-0.46, -0.23, 0.13), (-0.46, -0.24, 0.08), (-0.46, -0.25, 0.02)],
+              line = [(-0.4603, -0.2385, 0.1017), (-0.4603, -0.2477, 0.0495)], ribs = 12, w = 0.025}
 
-# All four in one part: each patch stitched into the previous result (the patches were sampled
+fn width(edge) = if has(edge, "w") then edge.w else w
+
+edges = [end_side, front_low, top_side, step_top, back_top, back_front]
+patches = map(edges, e => edge_patch(part, e, width(e), reach_factor))
+results = map(patches, p => stitch(part, p))
+table = map(range(len(edges)), k => figures(part, results[k], truth, edges[k], width(edges[k])))
+
+# All six in one part: each patch stitched into the previous result (the patches were sampled
 # from the part; their boundaries are cut into the target anew).
-all_edges = stitch(stitch(stitch(stitch(part, patches[0]), patches[1]), patches[2]), patches[3])
+all_edges = fold(patches, part, (mesh, patch) => stitch(mesh, patch))
 whole_before = compare(part, truth).whole
 whole_after = compare(all_edges, truth).whole
 whole = {whole_angle_mean_before = whole_before.angle_degrees.mean,
@@ -49,7 +59,9 @@ save results[0] to "fandisk_end_side.off"
 save results[1] to "fandisk_front_low.off"
 save results[2] to "fandisk_top_side.off"
 save results[3] to "fandisk_step_top.off"
+save results[4] to "fandisk_back_top.off"
+save results[5] to "fandisk_back_front.off"
 save all_edges to "fandisk_all_edges.off"
 save {edges = table, whole = whole} to "fandisk_edges.json"
-report table[0], table[1], table[2], table[3]
+report table[0], table[1], table[2], table[3], table[4], table[5]
 report whole

@@ -31,7 +31,7 @@ const std::vector<Example> examples{
     {"fandisk_edges.fish",
      "fandisk_edges.json",
      {"fandisk_end_side.off", "fandisk_front_low.off", "fandisk_top_side.off",
-      "fandisk_step_top.off"},
+      "fandisk_step_top.off", "fandisk_back_top.off", "fandisk_back_front.off"},
      0},
     {"anchor_edges.fish",
      "anchor_edges.json",
@@ -65,7 +65,7 @@ void check_example(const Example& example, const std::string& reach_factor) {
   for (std::size_t k = 0; k < example.meshes.size(); ++k) {
     INFO("edge " << k << " (" << example.meshes[k] << "): within 1 degree " << within[k]
                  << ", mean " << before[k] << " -> " << after[k]);
-    CHECK(faces[k] >= 100);
+    CHECK(faces[k] >= 20);  // the short back-face edges' bands hold 24-26 faces
     CHECK(within[k] >= 0.99);
     CHECK(before[k] >= 10 * after[k]);
     const auto loaded = fishbone::geom::read_mesh(folder / "out" / example.meshes[k]);
@@ -84,7 +84,7 @@ TEST_CASE("examples: real parts' aliased edges are sharpened to their ground tru
   for (const Example& example : examples) check_example(example, "2");
 }
 
-TEST_CASE("examples: fandisk_edges repairs its four edges in one part too") {
+TEST_CASE("examples: fandisk_edges repairs its six edges in one part too") {
   ScratchFolder folder("real-edges-all");
   const auto run = run_fishbone(
       "run '" FISHBONE_SOURCE_DIR "/examples/fandisk_edges.fish' --out out -q", folder.path());
@@ -99,7 +99,7 @@ TEST_CASE("examples: fandisk_edges repairs its four edges in one part too") {
   const std::string json = read_file(folder / "out" / "fandisk_edges.json");
   const double before = json_numbers(json, "whole_angle_mean_before").at(0);
   const double after = json_numbers(json, "whole_angle_mean_after").at(0);
-  // The whole part: 4 of its 20-odd sharp edges repaired lower the mean angle by about 12%.
+  // The whole part: 6 of its 40-odd sharp edges repaired lower the mean angle by about 13%.
   CHECK(after < 0.92 * before);
 }
 

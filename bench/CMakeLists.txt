@@ -3,7 +3,7 @@ file(GLOB FISHBONE_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/b
 foreach(source ${FISHBONE_BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  if(name MATCHES "^bench_reevaluate")
+  if(name MATCHES "^bench_(reevaluate|real_edges)")
     target_link_libraries(${name} PRIVATE fishbone_stdlib)  # the interpreter with its builtins
   else()
     target_link_libraries(${name} PRIVATE fishbone_geom OpenMeshTools)

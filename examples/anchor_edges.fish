@@ -31,10 +31,12 @@ beam_top   = {name = "beam, upper edge x = 0.359, z = 0.163",
               picks = [(0.36, -0.17, 0.16), (0.36, 0.0, 0.16), (0.36, 0.17, 0.16)],
               line = [(0.3586, -0.13, 0.1631), (0.3586, 0.13, 0.1631)], ribs = 34}
 
+fn width(edge) = if has(edge, "w") then edge.w else w
+
 edges = [plate_step, beam_inner, beam_left, beam_right, beam_top]
-patches = map(edges, e => edge_patch(part, e, w, reach_factor))
+patches = map(edges, e => edge_patch(part, e, width(e), reach_factor))
 results = map(patches, p => stitch(part, p))
-table = map(range(len(edges)), k => figures(part, results[k], truth, edges[k], w))
+table = map(range(len(edges)), k => figures(part, results[k], truth, edges[k], width(edges[k])))
 
 save results[0] to "anchor_plate_step.off"
 save results[1] to "anchor_beam_inner.off"

@@ -11,6 +11,7 @@ use "real_edges"
 
 param w = 0.04             # the grid's half-width across the edge
 param reach_factor = 2     # reach = reach_factor x w
+param pick_shift = (0, 0, 0)  # added to every pick (how far a user's clicks may stray)
 
 part  = load("../data/anchor_remeshed.off")
 truth = load("../data/anchor_dense.off")
@@ -34,7 +35,7 @@ beam_top   = {name = "beam, upper edge x = 0.359, z = 0.163",
 fn width(edge) = if has(edge, "w") then edge.w else w
 
 edges = [plate_step, beam_inner, beam_left, beam_right, beam_top]
-patches = map(edges, e => edge_patch(part, e, width(e), reach_factor))
+patches = map(edges, e => edge_patch(part, e, width(e), reach_factor, shift = pick_shift))
 results = map(patches, p => stitch(part, p))
 table = map(range(len(edges)), k => figures(part, results[k], truth, edges[k], width(edges[k])))
 

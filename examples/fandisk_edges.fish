@@ -10,6 +10,7 @@ use "real_edges"
 
 param w = 0.04             # the grid's half-width across the edge
 param reach_factor = 2     # reach = reach_factor x w
+param pick_shift = (0, 0, 0)  # added to every pick (how far a user's clicks may stray)
 
 part  = load("../data/fandisk_remeshed.off")
 truth = load("../data/fandisk.off")
@@ -39,7 +40,7 @@ back_front = {name = "back face / front, x = -0.4603, y = -0.24 (short)",
 fn width(edge) = if has(edge, "w") then edge.w else w
 
 edges = [end_side, front_low, top_side, step_top, back_top, back_front]
-patches = map(edges, e => edge_patch(part, e, width(e), reach_factor))
+patches = map(edges, e => edge_patch(part, e, width(e), reach_factor, shift = pick_shift))
 results = map(patches, p => stitch(part, p))
 table = map(range(len(edges)), k => figures(part, results[k], truth, edges[k], width(edges[k])))
 

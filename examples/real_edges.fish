@@ -17,9 +17,10 @@ fn edge_grid(ribs, w, samples) = resample(ribs, side(ribs, -w), side(ribs, w), s
 fn sharpened(ribs, w, samples, inner) = reshape(edge_grid(ribs, w, samples), side(ribs, -inner * w),
                                                 side(ribs, inner * w), sharp())
 
-# The edge's sharpened grid: `count` ribs of reach reach_factor x w; samples across.
-fn edge_patch(part, edge, w, reach_factor = 2, samples = 9, inner = 0.35) = sharpened(
-  edge_ribs(part, edge.picks, edge.ribs, reach_factor * w), w, samples, inner)
+# The edge's sharpened grid: edge.ribs ribs of reach reach_factor x w, `samples` across, the
+# picks moved by `shift`.
+fn edge_patch(part, edge, w, reach_factor = 2, samples = 9, inner = 0.35, shift = (0, 0, 0)) = sharpened(
+  edge_ribs(part, map(edge.picks, p => p + shift), edge.ribs, reach_factor * w), w, samples, inner)
 
 # The ground-truth figures within half the grid's width of the edge's true line (edge.line, a
 # polyline inside the grid's ends): compare() of geom/metrics/compare.h, its band.

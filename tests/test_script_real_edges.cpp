@@ -47,10 +47,12 @@ std::vector<double> json_numbers(const std::string& json, const std::string& key
   return values;
 }
 
-void check_example(const Example& example, const std::string& reach_factor) {
+void check_example(const Example& example, const std::string& reach_factor,
+                   const std::string& shift = "(0, 0, 0)", double least_within = 0.99) {
   ScratchFolder folder("real-edges");
   const auto run = run_fishbone("run '" FISHBONE_SOURCE_DIR "/examples/" + example.script +
-                                    "' -D reach_factor=" + reach_factor + " --out out -q",
+                                    "' -D reach_factor=" + reach_factor + " -D 'pick_shift=" +
+                                    shift + "' --out out -q",
                                 folder.path());
   INFO(example.script << " with reach_factor " << reach_factor << ": " << run.err);
   REQUIRE(run.status == 0);
@@ -66,7 +68,7 @@ void check_example(const Example& example, const std::string& reach_factor) {
     INFO("edge " << k << " (" << example.meshes[k] << "): within 1 degree " << within[k]
                  << ", mean " << before[k] << " -> " << after[k]);
     CHECK(faces[k] >= 20);  // the short back-face edges' bands hold 24-26 faces
-    CHECK(within[k] >= 0.99);
+    CHECK(within[k] >= least_within);
     CHECK(before[k] >= 10 * after[k]);
     const auto loaded = fishbone::geom::read_mesh(folder / "out" / example.meshes[k]);
     const auto report = fishbone::geom::validate(loaded.mesh);
@@ -106,4 +108,14 @@ TEST_CASE("examples: fandisk_edges repairs its six edges in one part too") {
 TEST_CASE("examples: property: the same quality with reach 1.5, 3 and 4 times the half-width") {
   for (const Example& example : examples)
     for (const char* factor : {"1.5", "3", "4"}) check_example(example, factor);
+}
+
+TEST_CASE("examples: property: picks moved by a quarter of the half-width (0.01)") {
+  // Measured with the three shifts (+-0.0058 on each axis, 0.01 long) of docs/real-meshes.md:
+  // 30 of 33 edge runs keep >= 99% within 1 degree; fandisk's end-face edge (98.7%) and
+  // anchor's plate step (98.0%) lose a few faces whose rebuilt plane tilts by 1-2 degrees
+  // (the tangent outside the inner trajectory, 0.014 from a crest moved by the shift, reads
+  // the staircase's edge). Short of the figure: this guards what holds.
+  for (const Example& example : examples)
+    check_example(example, "2", "(0.0058, -0.0058, -0.0058)", 0.98);
 }

@@ -112,7 +112,7 @@ TEST_CASE("examples: property: the same quality with reach 1.5, 3 and 4 times th
 
 TEST_CASE("examples: property: picks moved by a quarter of the half-width (0.01)") {
   // Measured with the three shifts (+-0.0058 on each axis, 0.01 long) of docs/real-meshes.md:
-  // 30 of 33 edge runs keep >= 99% within 1 degree; fandisk's end-face edge (98.7%) and
+  // 29 of 33 edge runs keep >= 99% within 1 degree; fandisk's end-face edge (98.7%) and
   // anchor's plate step (98.0%) lose a few faces whose rebuilt plane tilts by 1-2 degrees
   // (the tangent outside the inner trajectory, 0.014 from a crest moved by the shift, reads
   // the staircase's edge). Short of the issue's figure: this guards what holds.

@@ -137,12 +137,18 @@ Trajectory orthogonal_trajectory(const Mesh& mesh, const Ribs& ribs, const Ortho
 // Throws GeometryError when |T| < min_turning ("crest: rib 12: no bend within the search window
 // u in [-0.4, 0.4]; the backbone is not near a feature there (...)"); std::invalid_argument for
 // a negative or non-finite window, min_turning or spread.
-// Several features in one window (a CAD edge with another edge a narrow face away): the
-// window's corners are split into bends at planar stretches (corners turning by less than
+// Several features in one window (a CAD edge with another edge a narrow face away): the whole
+// rib's corners are split into bends at planar stretches (corners turning by less than
 // 0.01 x min_turning) that touch a sharp corner (>= 60 degrees) or are longer than twice the
-// default spread; the crest is then that of the bend nearest the centre turning by at least
-// min_turning (ties: the one turning more). Where nothing separates (blends, scans, aliased
-// creases) the bend is the whole window, as above. Within the bend, an isolated sharp corner
+// default spread, and at flat gaps (consecutive significant corners, turning by at least 1% of
+// the window's net turning, more than three mean corner spacings apart, with both sides turning
+// by 60 degrees or more, or the groups on either side turning the opposite ways by 15 degrees or
+// more: an aliased edge beside another one, a concave step beside a convex edge); each bend is
+// clipped to the window, and the crest is that of the bend nearest the centre turning by at
+// least min_turning (ties: the one turning more). Where nothing separates (blends, scans, an
+// aliased crease alone) the bend is the whole window, as above. The other bends of the rib that
+// turn by a quarter of the crest's within a gap's length, beyond a gap's length from it, are
+// recorded as Trajectory::neighbour_below / _above. Within the bend, an isolated sharp corner
 // (>= 60 degrees, its neighbours within the spread turning by less than a quarter of it, each
 // and in sum) is the crest itself: a sharp edge beside a faceted curved face (a cone meeting a
 // plate) would otherwise pull the half-turning point off the edge.

@@ -51,16 +51,19 @@ Subcommand add_metrics_command(CLI::App& app) {
   command->add_flag("--strict", args->strict, "Treat every mesh defect as an error");
   command->add_option("--weld", args->weld, "STL: merge vertices closer than this distance")
       ->check(CLI::NonNegativeNumber);
-  command->add_option("--reference", args->reference,
-                      "Ground-truth mesh: normal and distance errors against it, whole and near its "
-                      "sharp edges");
-  command->add_option("--band", args->band,
-                      "With --reference: width of the band around its sharp edges (default 0.01 x "
-                      "its bounding-box diagonal)")
+  command->add_option(
+      "--reference", args->reference,
+      "Ground-truth mesh: normal and distance errors against it, whole and near its "
+      "sharp edges");
+  command
+      ->add_option("--band", args->band,
+                   "With --reference: width of the band around its sharp edges (default 0.01 x "
+                   "its bounding-box diagonal)")
       ->check(CLI::PositiveNumber);
-  command->add_option("--sharp-angle", args->sharp_angle,
-                      "With --reference: a reference edge is sharp from this dihedral angle "
-                      "(degrees, default 60)")
+  command
+      ->add_option("--sharp-angle", args->sharp_angle,
+                   "With --reference: a reference edge is sharp from this dihedral angle "
+                   "(degrees, default 60)")
       ->check(CLI::Range(0.0, 180.0));
 
   Action action = [args](Console& console) -> int {
@@ -86,7 +89,9 @@ Subcommand add_metrics_command(CLI::App& app) {
     else {
       console.out << args->mesh << '\n'
                   << stdlib::validation_text(loaded.report) << stdlib::metrics_text(metrics);
-      if (comparison) console.out << "reference " << args->reference << '\n' << stdlib::comparison_text(*comparison);
+      if (comparison)
+        console.out << "reference " << args->reference << '\n'
+                    << stdlib::comparison_text(*comparison);
     }
     return exit_done;
   };

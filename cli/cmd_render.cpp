@@ -50,8 +50,9 @@ Subcommand add_render_command(CLI::App& app) {
                       "Direction from the mesh towards the camera, X Y Z (default 1 -1.5 1)")
       ->expected(3);
   command->add_option("--up", args->up, "Image up direction, X Y Z (default 0 0 1)")->expected(3);
-  command->add_option("--frame", args->frame,
-                      "Frame a region (a close-up): the box X0 Y0 Z0 X1 Y1 Z1 fills the picture")
+  command
+      ->add_option("--frame", args->frame,
+                   "Frame a region (a close-up): the box X0 Y0 Z0 X1 Y1 Z1 fills the picture")
       ->expected(6);
   command->add_option("--projection", args->projection, "perspective | orthographic")
       ->capture_default_str()

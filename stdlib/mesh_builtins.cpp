@@ -1,5 +1,5 @@
-// Builtins that make and measure meshes: the test shapes (geom/shapes/shapes.h), load (geom/mesh/io.h),
-// noise (geom/metrics/metrics.h) and compare (geom/metrics/compare.h).
+// Builtins that make and measure meshes: the test shapes (geom/shapes/shapes.h), load
+// (geom/mesh/io.h), noise (geom/metrics/metrics.h) and compare (geom/metrics/compare.h).
 #include <fmt/format.h>
 
 #include "geom/mesh/io.h"
@@ -257,7 +257,8 @@ void add_compare(lang::BuiltinModule& module) {
         const auto mesh = args.object<MeshObject>("mesh");
         const auto reference = args.object<MeshObject>("reference");
         geom::CompareOptions options;
-        if (args.number("band") < 0) args.fail("band", "the band width must be > 0 (0: the default)");
+        if (args.number("band") < 0)
+          args.fail("band", "the band width must be > 0 (0: the default)");
         options.band_width = args.number("band");
         for (const auto& point : args.list("near")) {
           const lang::Vector& v = point.as_vector();

@@ -299,8 +299,7 @@ void add_criteria(lang::BuiltinModule& module) {
         return geometry([&] {
           geom::Trajectory trajectory =
               geom::trajectory(ribs->mesh()->mesh(), ribs->ribs(), criterion->criterion());
-          if (!trajectory.clamped.empty())
-            context.warn(geom::clamped_message(trajectory));
+          if (!trajectory.clamped.empty()) context.warn(geom::clamped_message(trajectory));
           return Value::object(
               std::make_shared<const TrajectoryObject>(ribs, std::move(trajectory)));
         });

@@ -140,40 +140,38 @@ std::string metrics_text(const geom::MeshMetrics& m) {
 namespace {
 
 Record side_record(const geom::SideDistance& side) {
-  return Record{{"samples", count(side.samples)}, {"mean", side.mean}, {"rms", side.rms},
-                {"max", side.max}};
+  return Record{
+      {"samples", count(side.samples)}, {"mean", side.mean}, {"rms", side.rms}, {"max", side.max}};
 }
 
 Record region_record(const geom::RegionComparison& region) {
   const geom::AngleError& a = region.angle;
   const geom::DistanceError& d = region.distance;
-  return Record{
-      {"faces", count(region.faces)},
-      {"reference_faces", count(region.reference_faces)},
-      {"angle_degrees", Value::record(Record{{"faces", count(a.faces)},
-                                             {"area", a.area},
-                                             {"mean", a.mean},
-                                             {"rms", a.rms},
-                                             {"max", a.max},
-                                             {"within_fraction", a.within_fraction}})},
-      {"distance", Value::record(Record{{"to_reference", Value::record(side_record(d.to_reference))},
-                                        {"from_reference", Value::record(side_record(d.from_reference))},
-                                        {"mean", d.mean},
-                                        {"rms", d.rms},
-                                        {"max", d.max},
-                                        {"relative_mean", d.relative_mean},
-                                        {"relative_rms", d.relative_rms},
-                                        {"relative_max", d.relative_max}})}};
+  return Record{{"faces", count(region.faces)},
+                {"reference_faces", count(region.reference_faces)},
+                {"angle_degrees", Value::record(Record{{"faces", count(a.faces)},
+                                                       {"area", a.area},
+                                                       {"mean", a.mean},
+                                                       {"rms", a.rms},
+                                                       {"max", a.max},
+                                                       {"within_fraction", a.within_fraction}})},
+                {"distance", Value::record(Record{
+                                 {"to_reference", Value::record(side_record(d.to_reference))},
+                                 {"from_reference", Value::record(side_record(d.from_reference))},
+                                 {"mean", d.mean},
+                                 {"rms", d.rms},
+                                 {"max", d.max},
+                                 {"relative_mean", d.relative_mean},
+                                 {"relative_rms", d.relative_rms},
+                                 {"relative_max", d.relative_max}})}};
 }
 
-std::string region_line(std::string_view label, const geom::RegionComparison& r,
-                        double threshold) {
+std::string region_line(std::string_view label, const geom::RegionComparison& r, double threshold) {
   return fmt::format(
       "{:<22} {} faces: angle mean {:.6g} deg rms {:.6g} max {:.6g}, {:.4g}% within {:.3g} deg; "
       "distance mean {:.6g} rms {:.6g} max {:.6g} ({:.6g} of the diagonal)\n",
       label, r.faces, r.angle.mean, r.angle.rms, r.angle.max, 100 * r.angle.within_fraction,
-      threshold,
-      r.distance.mean, r.distance.rms, r.distance.max, r.distance.relative_max);
+      threshold, r.distance.mean, r.distance.rms, r.distance.max, r.distance.relative_max);
 }
 
 }  // namespace
@@ -189,8 +187,7 @@ Record to_record(const geom::Comparison& c) {
 
 std::string comparison_text(const geom::Comparison& c) {
   return region_line("against reference", c.whole, c.angle_threshold_degrees) +
-         region_line(fmt::format("band {:.4g}", c.band_width), c.band,
-                     c.angle_threshold_degrees) +
+         region_line(fmt::format("band {:.4g}", c.band_width), c.band, c.angle_threshold_degrees) +
          fmt::format("{:<22} {} sharp reference edges\n", "", c.sharp_edges);
 }
 

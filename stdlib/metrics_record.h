@@ -5,9 +5,9 @@
 
 #include <string>
 
+#include "geom/mesh/validate.h"
 #include "geom/metrics/compare.h"
 #include "geom/metrics/metrics.h"
-#include "geom/mesh/validate.h"
 #include "lang/value.h"
 
 namespace fishbone::stdlib {

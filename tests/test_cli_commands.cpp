@@ -59,9 +59,9 @@ TEST_CASE("cli: metrics --reference compares with a ground-truth mesh, text and 
   CHECK(self.out.find("\"sharp_edges\": 699") != std::string::npos);
   CHECK(self.out.find("\"within_fraction\": 1") != std::string::npos);
   CHECK(self.out.find("nan") == std::string::npos);
-  auto text = run_fishbone("metrics '" + data + "/fandisk_remeshed.off' --reference " + clean +
-                               " --band 0.02",
-                           folder.path());
+  auto text = run_fishbone(
+      "metrics '" + data + "/fandisk_remeshed.off' --reference " + clean + " --band 0.02",
+      folder.path());
   CHECK(text.status == 0);
   CHECK(text.out.find("against reference") != std::string::npos);
   CHECK(text.out.find("band 0.02") != std::string::npos);
@@ -74,15 +74,17 @@ TEST_CASE("cli: metrics --reference compares with a ground-truth mesh, text and 
 
 TEST_CASE("cli: the builtin compare(mesh, reference) reports the same figures as metrics") {
   ScratchFolder folder("cli-compare");
-  write_file(folder / "c.fish", "a = load(\"" + data + "/fandisk.off\")\n"
-                                "c = compare(a, a, band = 0.02)\n"
-                                "report c.band.angle_degrees, c.whole.distance\n");
+  write_file(folder / "c.fish", "a = load(\"" + data +
+                                    "/fandisk.off\")\n"
+                                    "c = compare(a, a, band = 0.02)\n"
+                                    "report c.band.angle_degrees, c.whole.distance\n");
   auto run = run_fishbone("run c.fish", folder.path());
   CHECK(run.status == 0);
   CHECK(run.out.find("within_fraction") != std::string::npos);
   CHECK(run.out.find("relative_max") != std::string::npos);
-  write_file(folder / "bad.fish", "a = load(\"" + data + "/fandisk.off\")\n"
-                                  "report compare(a, a, near = [(0, 0, 0)])\n");
+  write_file(folder / "bad.fish", "a = load(\"" + data +
+                                      "/fandisk.off\")\n"
+                                      "report compare(a, a, near = [(0, 0, 0)])\n");
   auto bad = run_fishbone("run bad.fish", folder.path());
   CHECK(bad.status == 1);
   CHECK(bad.err.find("near") != std::string::npos);
@@ -94,18 +96,22 @@ TEST_CASE("cli: a profile that leaves the rib's neighbourhood is an error naming
   // the tangents of rib 19 were taken on the second edge and the corner landed far away (a
   // spike 77 units long in the issue's run, exit 0). Now an error, nothing written.
   ScratchFolder folder("cli-spike");
-  write_file(folder / "spike.fish",
-             "use \"profiles\"\n"
-             "part = load(\"" + data + "/fandisk_remeshed.off\")\n"
-             "picked = backbone(part, through = [(0.455, 0.25, 0.28), (0.455, 0.25, -0.1), "
-             "(0.455, 0.25, -0.47)])\n"
-             "ribs = cut(part, snap(picked, cut(part, picked, count = 40, reach = 0.11)), count = 40, "
-             "reach = 0.11)\n"
-             "grid = resample(ribs, trajectory(ribs, offset(-0.055)), trajectory(ribs, offset(0.055)), "
-             "samples = 9)\n"
-             "edited = reshape(grid, trajectory(ribs, offset(-0.04125)), "
-             "trajectory(ribs, offset(0.04125)), sharp())\n"
-             "save stitch(part, edited) to \"spike.off\"\n");
+  write_file(
+      folder / "spike.fish",
+      "use \"profiles\"\n"
+      "part = load(\"" +
+          data +
+          "/fandisk_remeshed.off\")\n"
+          "picked = backbone(part, through = [(0.455, 0.25, 0.28), (0.455, 0.25, -0.1), "
+          "(0.455, 0.25, -0.47)])\n"
+          "ribs = cut(part, snap(picked, cut(part, picked, count = 40, reach = 0.11)), count = 40, "
+          "reach = 0.11)\n"
+          "grid = resample(ribs, trajectory(ribs, offset(-0.055)), trajectory(ribs, "
+          "offset(0.055)), "
+          "samples = 9)\n"
+          "edited = reshape(grid, trajectory(ribs, offset(-0.04125)), "
+          "trajectory(ribs, offset(0.04125)), sharp())\n"
+          "save stitch(part, edited) to \"spike.off\"\n");
   auto run = run_fishbone("run spike.fish --out out", folder.path());
   CHECK(run.status == 1);
   CHECK(run.err.find("reshape: rib 19 (t = 0.4872): the sharp profile leaves the rib's "

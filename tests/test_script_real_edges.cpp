@@ -51,8 +51,8 @@ void check_example(const Example& example, const std::string& reach_factor,
                    const std::string& shift = "(0, 0, 0)", double least_within = 0.99) {
   ScratchFolder folder("real-edges");
   const auto run = run_fishbone("run '" FISHBONE_SOURCE_DIR "/examples/" + example.script +
-                                    "' -D reach_factor=" + reach_factor + " -D 'pick_shift=" +
-                                    shift + "' --out out -q",
+                                    "' -D reach_factor=" + reach_factor +
+                                    " -D 'pick_shift=" + shift + "' --out out -q",
                                 folder.path());
   INFO(example.script << " with reach_factor " << reach_factor << ": " << run.err);
   REQUIRE(run.status == 0);

@@ -12,14 +12,14 @@
 #include <string>
 #include <vector>
 
-#include "geom/method/backbone.h"
 #include "geom/mesh/errors.h"
 #include "geom/mesh/io.h"
 #include "geom/mesh/mesh.h"
+#include "geom/method/backbone.h"
 #include "geom/method/ribs.h"
-#include "geom/shapes/shapes.h"
 #include "geom/method/snap.h"
 #include "geom/method/trajectory.h"
+#include "geom/shapes/shapes.h"
 #include "tests/geometry_fixtures.h"
 
 using namespace fishbone::geom;
@@ -246,16 +246,21 @@ TEST_CASE("snap: on fandisk_remeshed's aliased edges, converges in a few rounds 
   };
   const std::vector<Edge> edges{
       {{{0.4603, 0.2555, 0.2781}, {0.4603, 0.2555, -0.0960}, {0.4603, 0.2555, -0.4700}},
-       {0.46025, 0.25555, 0}, {0.46025, 0.25555, 1}, 74},
+       {0.46025, 0.25555, 0},
+       {0.46025, 0.25555, 1},
+       74},
       {{{-0.4603, -0.2011, 0.1410}, {-0.4603, 0.0115, 0.1142}, {-0.4603, 0.2256, 0.1036}},
-       {-0.46025, -0.2011, 0.1410}, {-0.46025, 0.2256, 0.1036}, 42}};
+       {-0.46025, -0.2011, 0.1410},
+       {-0.46025, 0.2256, 0.1036},
+       42}};
   for (const Edge& edge : edges)
     for (const double factor : {1.5, 2.0, 3.0, 4.0}) {
       const double reach = factor * 0.04;
       const Backbone backbone = make_backbone(edge.picks, {});
       SnapOptions options;
       options.stations = StationSpec::by_count(edge.ribs);
-      const SnapResult snapped = snap(mesh, backbone, cut_along(mesh, backbone, edge.ribs, reach), options);
+      const SnapResult snapped =
+          snap(mesh, backbone, cut_along(mesh, backbone, edge.ribs, reach), options);
       const Vec3 direction = (edge.b - edge.a).normalized();
       double worst = 0;
       for (const Station& station : place_stations(snapped.backbone, *options.stations)) {
@@ -278,15 +283,21 @@ TEST_CASE("snap: on an exact crease no crest point is an outlier, one round conv
   const Backbone backbone = make_backbone({{-0.9, 0.0, 0.0}, {0.9, 0.0, 0.0}}, {});
   SnapOptions options;
   options.max_iterations = 1;
-  const SnapResult clean = snap(shape.mesh, backbone, cut_along(shape.mesh, backbone, 21, 0.5), options);
+  const SnapResult clean =
+      snap(shape.mesh, backbone, cut_along(shape.mesh, backbone, 21, 0.5), options);
   CHECK(clean.outliers.empty());
   CHECK(clean.disagreeing.empty());
   CHECK(clean.converged);
 }
 
 TEST_CASE("snap: the warning names the ribs that disagree and the outliers") {
-  SnapResult result{make_backbone({{0, 0, 0}, {1, 0, 0}}, {}), std::nullopt, 10, 0.003, false,
-                    {4, 5, 9}, {{19, 0.001}, {20, 0.003}, {21, 0.002}, {30, 0.0011}}};
+  SnapResult result{make_backbone({{0, 0, 0}, {1, 0, 0}}, {}),
+                    std::nullopt,
+                    10,
+                    0.003,
+                    false,
+                    {4, 5, 9},
+                    {{19, 0.001}, {20, 0.003}, {21, 0.002}, {30, 0.0011}}};
   CHECK(snap_warning(result) ==
         "snap did not converge in 10 rounds (the backbone still moved 0.003): the crest points of "
         "ribs 19-21, 30 disagree with the last backbone by up to 0.003 (rib 20); the crest points "

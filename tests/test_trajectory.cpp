@@ -16,13 +16,13 @@
 #include <variant>
 #include <vector>
 
-#include "geom/method/backbone.h"
 #include "geom/mesh/errors.h"
 #include "geom/mesh/io.h"
 #include "geom/mesh/mesh.h"
+#include "geom/method/backbone.h"
 #include "geom/method/ribs.h"
-#include "geom/shapes/shapes.h"
 #include "geom/method/trajectory.h"
+#include "geom/shapes/shapes.h"
 #include "tests/geometry_fixtures.h"
 
 using namespace fishbone::geom;
@@ -209,7 +209,8 @@ TEST_CASE("trajectory: crest on an aliased edge ignores an aliased edge a narrow
   append_run(profile, {c, -thickness}, {1, -thickness}, 0.02);
   profile.push_back({1, -thickness});
   const Mesh mesh = extruded_profile(profile, 80);
-  const Ribs ribs = cut_along(mesh, {{-0.8, 0.01, 0.005}, {0, -0.004, 0.006}, {0.8, 0.008, -0.002}}, 30, 0.1);
+  const Ribs ribs =
+      cut_along(mesh, {{-0.8, 0.01, 0.005}, {0, -0.004, 0.006}, {0.8, 0.008, -0.002}}, 30, 0.1);
   const Vec3 middle(0, c / 2, -c / 2);
   for (const Vec3& p : trajectory_points(ribs, crest_trajectory(ribs, {})))
     CHECK(std::hypot(p[1] - middle[1], p[2] - middle[2]) <= 1e-5);
@@ -248,14 +249,15 @@ TEST_CASE("trajectory: offsets of a crest stop before another feature beside it"
   // Up to half of 0.75 of the clearance the offset is exact; beyond, it bends off.
   const Trajectory near = offset_trajectory(ribs, {0.015, crest});
   CHECK(near.clamped.empty());
-  for (std::size_t i = 0; i < 20; ++i) CHECK(near.u[i] - crest.u[i] == Approx(0.015).epsilon(1e-12));
+  for (std::size_t i = 0; i < 20; ++i)
+    CHECK(near.u[i] - crest.u[i] == Approx(0.015).epsilon(1e-12));
   const Trajectory inner = offset_trajectory(ribs, {0.0375, crest});
   const Trajectory outer = offset_trajectory(ribs, {0.05, crest});
   const Trajectory other = offset_trajectory(ribs, {-0.05, crest});
   CHECK(outer.clamped.size() == 20);
   for (std::size_t i = 0; i < 20; ++i) {
-    const double clearance = std::min(crest.u[i] - crest.neighbour_below[i],
-                                      crest.neighbour_above[i] - crest.u[i]);
+    const double clearance =
+        std::min(crest.u[i] - crest.neighbour_below[i], crest.neighbour_above[i] - crest.u[i]);
     CHECK(outer.u[i] - crest.u[i] < 0.75 * clearance);
     CHECK(inner.u[i] - crest.u[i] < outer.u[i] - crest.u[i]);
     CHECK(inner.u[i] - crest.u[i] > 0.375 * clearance);
@@ -279,7 +281,8 @@ TEST_CASE("trajectory: crest on fandisk_remeshed's aliased edge beside the narro
   const Mesh mesh = read_mesh(FISHBONE_DATA_DIR "/fandisk_remeshed.off").mesh;
   for (const double reach : {0.05, 0.1, 0.2}) {
     INFO("reach " << reach);
-    const Ribs ribs = cut_along(mesh, {{0.455, 0.25, 0.28}, {0.455, 0.25, -0.1}, {0.455, 0.25, -0.47}}, 40, reach);
+    const Ribs ribs = cut_along(
+        mesh, {{0.455, 0.25, 0.28}, {0.455, 0.25, -0.1}, {0.455, 0.25, -0.47}}, 40, reach);
     double worst = 0;
     for (const Vec3& p : trajectory_points(ribs, crest_trajectory(ribs, {})))
       worst = std::max(worst, std::hypot(p[0] - 0.46025, p[1] - 0.25555));
@@ -523,11 +526,13 @@ TEST_CASE("trajectory: crest where a concave step and a convex edge cancel in th
   // the search window". Groups of opposite sign across a flat gap are two features; the crest
   // is the step, and the staircase's own corners are not a neighbouring feature.
   const Mesh mesh = read_mesh(FISHBONE_DATA_DIR "/fandisk_remeshed.off").mesh;
-  const Ribs ribs = cut_along(mesh, {{0.0, -0.16, 0.38}, {0.0, 0.035, 0.365}, {0.0, 0.23, 0.35}}, 38, 0.12);
+  const Ribs ribs =
+      cut_along(mesh, {{0.0, -0.16, 0.38}, {0.0, 0.035, 0.365}, {0.0, 0.23, 0.35}}, 38, 0.12);
   const Trajectory crest = crest_trajectory(ribs, {});
   for (std::size_t i = 0; i < ribs.ribs.size(); ++i) {
     const Vec3 p = ribs.ribs[i].position_at(crest.u[i]);
     CHECK(std::abs(p[0] - 0.0026) <= 0.0116);
-    CHECK(std::min(crest.u[i] - crest.neighbour_below[i], crest.neighbour_above[i] - crest.u[i]) > 0.0116);
+    CHECK(std::min(crest.u[i] - crest.neighbour_below[i], crest.neighbour_above[i] - crest.u[i]) >
+          0.0116);
   }
 }

@@ -52,8 +52,7 @@ double movement(const Backbone& previous, const Backbone& next, const StationSpe
 // The stations where the backbone still moves more than the tolerance, and by how much.
 std::vector<std::pair<std::size_t, double>> disagreeing(const Backbone& previous,
                                                         const Backbone& next,
-                                                        const StationSpec& spec,
-                                                        double tolerance) {
+                                                        const StationSpec& spec, double tolerance) {
   std::vector<std::pair<std::size_t, double>> moved;
   const std::vector<Station> stations = place_stations(next, spec);
   for (std::size_t i = 0; i < stations.size(); ++i) {
@@ -238,7 +237,8 @@ std::string index_ranges(const std::vector<std::size_t>& indices) {
     std::size_t end = k;
     while (end + 1 < indices.size() && indices[end + 1] == indices[end] + 1) ++end;
     if (!list.empty()) list += ", ";
-    list += end == k ? fmt::format("{}", indices[k]) : fmt::format("{}-{}", indices[k], indices[end]);
+    list +=
+        end == k ? fmt::format("{}", indices[k]) : fmt::format("{}-{}", indices[k], indices[end]);
     k = end + 1;
   }
   return list;
@@ -247,8 +247,9 @@ std::string index_ranges(const std::vector<std::size_t>& indices) {
 }  // namespace
 
 std::string snap_warning(const SnapResult& result) {
-  std::string text = fmt::format("snap did not converge in {} rounds (the backbone still moved {:.3g})",
-                                 result.iterations, result.movement);
+  std::string text =
+      fmt::format("snap did not converge in {} rounds (the backbone still moved {:.3g})",
+                  result.iterations, result.movement);
   if (!result.disagreeing.empty()) {
     std::vector<std::size_t> stations;
     std::size_t worst = 0;
@@ -256,15 +257,16 @@ std::string snap_warning(const SnapResult& result) {
       stations.push_back(result.disagreeing[k].first);
       if (result.disagreeing[k].second > result.disagreeing[worst].second) worst = k;
     }
-    text += fmt::format(": the crest points of ribs {} disagree with the last backbone by up to "
-                        "{:.3g} (rib {})",
-                        index_ranges(stations), result.disagreeing[worst].second,
-                        result.disagreeing[worst].first);
+    text += fmt::format(
+        ": the crest points of ribs {} disagree with the last backbone by up to "
+        "{:.3g} (rib {})",
+        index_ranges(stations), result.disagreeing[worst].second, result.disagreeing[worst].first);
   }
   if (!result.outliers.empty())
-    text += fmt::format("; the crest points of ribs {} were outliers (replaced by their "
-                        "neighbours' fit)",
-                        index_ranges(result.outliers));
+    text += fmt::format(
+        "; the crest points of ribs {} were outliers (replaced by their "
+        "neighbours' fit)",
+        index_ranges(result.outliers));
   return text + "; the last backbone is used";
 }
 

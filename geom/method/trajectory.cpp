@@ -115,8 +115,7 @@ void stop_before_neighbours(const Ribs& ribs, const Trajectory& from, double d,
           "close to stop the offset before it (it would keep less than a quarter of |d|); use "
           "|d| <= {:.4g}, or move the backbone along that feature",
           trajectory.criterion, i, neighbour, format_point(at), clearance,
-          from.criterion.empty() ? std::string("the trajectory") : from.criterion,
-          0.5 * limit));
+          from.criterion.empty() ? std::string("the trajectory") : from.criterion, 0.5 * limit));
     }
     trajectory.u[i] = from.u[i] + soft_clamp(d, limit);
     trajectory.clamped.push_back(i);
@@ -452,7 +451,8 @@ std::vector<CrestWindow> split_at_gaps(std::vector<CrestWindow> bends, const Ben
     std::optional<std::size_t> last;
     for (std::size_t k = 0; k < bend.corners.size(); ++k) {
       if (std::abs(bend.corners[k].turning) < split.significant) continue;
-      if (last && bend.corners[k].u - bend.corners[*last].u > split.gap) gaps.emplace_back(*last, k);
+      if (last && bend.corners[k].u - bend.corners[*last].u > split.gap)
+        gaps.emplace_back(*last, k);
       last = k;
     }
     // A gap separates two features: both sides turn by a sharp angle or more (two gentle
@@ -476,8 +476,7 @@ std::vector<CrestWindow> split_at_gaps(std::vector<CrestWindow> bends, const Ben
       const auto [before, after] = gaps[g];
       const double left = std::abs(signed_turning_of(from, before + 1));
       const double right = std::abs(signed_turning_of(after, bend.corners.size()));
-      const double left_group =
-          signed_turning_of(g == 0 ? 0 : gaps[g - 1].second, before + 1);
+      const double left_group = signed_turning_of(g == 0 ? 0 : gaps[g - 1].second, before + 1);
       const double right_group = signed_turning_of(
           after, g + 1 < gaps.size() ? gaps[g + 1].first + 1 : bend.corners.size());
       const bool opposite = left_group * right_group < 0 &&
@@ -584,7 +583,6 @@ std::optional<double> isolated_sharp_corner(const CrestWindow& bend, double cent
 std::string format_degrees(double degrees) {
   return degrees < 1e-6 ? std::string("0") : fmt::format("{:.3g}", degrees);
 }
-
 
 struct CrestOnRib {
   double u = 0;

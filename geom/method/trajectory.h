@@ -107,15 +107,15 @@ using Criterion = std::variant<Offset, Orthogonal, Crest, Through>;
 // offset: u_i = from.u_i + d. Where `from` records another feature beside it on a rib
 // (Trajectory::neighbour_below / _above, as a crest does) and |d| exceeds half of 0.75 of the
 // distance to the nearer one (on either side: -d and +d stay symmetric about the crest, so a
-// grid between them keeps its middle column on it), the offset stops before it: u_i = from.u_i + soft_clamp(d), unchanged up to
-// that half and bending off smoothly towards the 0.75 it never reaches (monotone in d, so the
-// offsets of a grid and a reshape keep their order); those ribs are listed in
-// Trajectory::clamped. Where 0.75 of the distance is less than a quarter of |d|, GeometryError
-// names the rib and the feature. Throws GeometryError for the first open rib that does not contain
-// u_i ("offset(1): rib 0 does not reach u = 1 (its u range is [-0.8, 0.8], ending at the
-// reach); offsets in [-0.8, 0.8] fit on every rib: use a smaller |d| or a larger reach"; at a
-// mesh boundary without the advice of a larger reach);
-// std::invalid_argument for a non-finite d or a `from` with another rib count.
+// grid between them keeps its middle column on it), the offset stops before it: u_i = from.u_i +
+// soft_clamp(d), unchanged up to that half and bending off smoothly towards the 0.75 it never
+// reaches (monotone in d, so the offsets of a grid and a reshape keep their order); those ribs are
+// listed in Trajectory::clamped. Where 0.75 of the distance is less than a quarter of |d|,
+// GeometryError names the rib and the feature. Throws GeometryError for the first open rib that
+// does not contain u_i ("offset(1): rib 0 does not reach u = 1 (its u range is [-0.8, 0.8], ending
+// at the reach); offsets in [-0.8, 0.8] fit on every rib: use a smaller |d| or a larger reach"; at
+// a mesh boundary without the advice of a larger reach); std::invalid_argument for a non-finite d
+// or a `from` with another rib count.
 Trajectory offset_trajectory(const Ribs& ribs, const Offset& offset);
 
 // orthogonal: see above. The surface normal at a rib point is the normal of the face of the

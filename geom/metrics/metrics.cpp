@@ -49,8 +49,8 @@ std::vector<FaceHandle> live_faces(const Mesh& mesh) {
   return faces;
 }
 
-// ---- faces as the figures read them -----------------------------------------------------
-
+// Faces as the figures read them (from their smallest corner), the point-triangle distance and
+// the bounding-volume hierarchy: geom/metrics/metrics_detail.h, shared with compare.cpp.
 
 // ---- normal jumps -------------------------------------------------------------------------
 
@@ -204,7 +204,6 @@ double aspect_ratio(const std::array<Vec3, 3>& p, double twice_area) {
       std::max({(p[1] - p[0]).sqrnorm(), (p[2] - p[1]).sqrnorm(), (p[0] - p[2]).sqrnorm()});
   return std::sqrt(3.0) * longest / (2.0 * twice_area);
 }
-
 
 // Barycentric (u, v) of the centroids of the k*k triangles of the regular k-subdivision:
 // "upward" sub-triangles at ((i + 1/3) / k, (j + 1/3) / k), "downward" ones at

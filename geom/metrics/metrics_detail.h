@@ -26,7 +26,6 @@ inline double angle_between(const Vec3& a, const Vec3& b) {
   return std::atan2(OpenMesh::cross(a, b).norm(), OpenMesh::dot(a, b));
 }
 
-
 inline bool lexicographically_less(const Vec3& a, const Vec3& b) {
   return a[0] < b[0] || (a[0] == b[0] && (a[1] < b[1] || (a[1] == b[1] && a[2] < b[2])));
 }

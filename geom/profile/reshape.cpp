@@ -303,8 +303,8 @@ std::string rib_text(const Grid& grid, std::size_t i) {
 // tangents taken on a second edge) was 77 units long on a chord of 0.04.
 constexpr double kLeavesNeighbourhood = 25;
 
-void check_neighbourhood(const Grid& grid, const RibHermite& setup,
-                         const ProfileSolution& solution, std::size_t i) {
+void check_neighbourhood(const Grid& grid, const RibHermite& setup, const ProfileSolution& solution,
+                         std::size_t i) {
   const double chord = (setup.problem.end - setup.problem.start).norm();
   const double length = profile_length(solution);
   if (!(length <= kLeavesNeighbourhood * chord))

@@ -20,6 +20,7 @@ struct RenderArguments {
   int width = 1024;
   int height = 768;
   std::vector<double> view;
+  std::vector<double> frame;
   std::vector<double> up;
   std::string projection = "perspective";
   std::string color = "material";
@@ -57,6 +58,10 @@ Subcommand add_render_command(CLI::App& app) {
                       "Direction from the mesh towards the camera, X Y Z (default 1 1.5 1, as run's renders)")
       ->expected(3);
   command->add_option("--up", args->up, "Image up direction, X Y Z (default 0 0 1)")->expected(3);
+  command
+      ->add_option("--frame", args->frame,
+                   "Frame a region (a close-up): the sphere round the box X0 Y0 Z0 X1 Y1 Z1 fills the picture")
+      ->expected(6);
   command->add_option("--projection", args->projection, "perspective | orthographic")
       ->capture_default_str()
       ->check(CLI::IsMember({"perspective", "orthographic"}));
@@ -98,6 +103,15 @@ Subcommand add_render_command(CLI::App& app) {
     options.height = args->height;
     if (!args->view.empty()) options.view_direction = to_vec3(args->view);
     if (!args->up.empty()) options.up = to_vec3(args->up);
+    if (!args->frame.empty()) {
+      // A box frames as the sphere round it (its centre, half its diagonal).
+      const geom::Vec3 low(args->frame[0], args->frame[1], args->frame[2]);
+      const geom::Vec3 high(args->frame[3], args->frame[4], args->frame[5]);
+      for (int axis = 0; axis < 3; ++axis)
+        if (!(low[axis] <= high[axis]))
+          throw InputError{"--frame: the box's min must not exceed its max on any axis"};
+      options.frame = geom::Frame{0.5 * (low + high), std::max(0.5 * (high - low).norm(), 1e-12)};
+    }
     options.projection = geom::parse_projection(args->projection);
     options.field_of_view_degrees = args->field_of_view;
     options.color_by = geom::parse_color_by(args->color);
@@ -105,6 +119,8 @@ Subcommand add_render_command(CLI::App& app) {
     options.supersampling = args->supersampling;
     options.wireframe = args->wireframe;
 
+    if (!args->frame.empty() && !args->around.empty())
+      throw InputError{"--frame and --around both frame a region: give one of them"};
     if (args->around.empty() != (args->radius == 0))
       throw InputError{"--around and --radius frame a region together: give both"};
     if (!args->around.empty()) options.frame = geom::Frame{to_vec3(args->around), args->radius};

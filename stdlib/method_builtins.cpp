@@ -182,11 +182,7 @@ void add_snap(lang::BuiltinModule& module) {
         options.tolerance = args.number("tolerance");
         geom::SnapResult result =
             geom::snap(ribs->mesh()->mesh(), backbone->backbone(), ribs->ribs(), options);
-        if (!result.converged)
-          context.warn(
-              fmt::format("snap did not converge in {} iterations (the backbone "
-                          "still moved {:.3g}); the last backbone is used",
-                          result.iterations, result.movement));
+        if (!result.converged) context.warn(geom::snap_warning(result));
         return Value::object(std::make_shared<const BackboneObject>(std::move(result.backbone)));
       },
       "the backbone moved onto the crest line of its ribs (cut again to get its ribs)"});
@@ -286,11 +282,13 @@ void add_criteria(lang::BuiltinModule& module) {
       "trajectory",
       {lang::required_param("ribs", ribs_type), lang::required_param("criterion", criterion_type)},
       trajectory_type,
-      [](CallContext&, const Arguments& args) {
+      [](CallContext& context, const Arguments& args) {
         const auto ribs = args.object<RibsObject>("ribs");
         const auto criterion = args.object<CriterionObject>("criterion");
-        return Value::object(std::make_shared<const TrajectoryObject>(
-            ribs, geom::trajectory(ribs->mesh()->mesh(), ribs->ribs(), criterion->criterion())));
+        geom::Trajectory trajectory =
+            geom::trajectory(ribs->mesh()->mesh(), ribs->ribs(), criterion->criterion());
+        if (!trajectory.clamped.empty()) context.warn(geom::clamped_message(trajectory));
+        return Value::object(std::make_shared<const TrajectoryObject>(ribs, std::move(trajectory)));
       },
       "a trajectory: one rib coordinate per rib, marched by the criterion"});
 }

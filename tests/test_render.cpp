@@ -428,3 +428,25 @@ TEST_CASE("render: overlay and frame options out of range are refused") {
   options.overlays = {bad};
   CHECK_THROWS_WITH(render(mesh, options), Catch::Contains("sRGB values in [0, 1]"));
 }
+
+TEST_CASE("render: a frame is a close-up: its region fills the picture") {
+  // The square [-1, 1]^2 (square(4)) seen straight from above; framing the circle of radius 0.5
+  // round the centre of its quarter [0, 1] x [0, 1]: the quarter spans the picture's height less
+  // the margin, the square goes on to its left (x < 0) and nothing lies right of it or above it.
+  RenderOptions options = small();
+  options.view_direction = Vec3(0, 0, 1);
+  options.up = Vec3(0, 1, 0);
+  options.projection = Projection::orthographic;
+  options.supersampling = 1;
+  const Image whole = render(square(4), options);
+  options.frame = Frame{Vec3(0.5, 0.5, 0), 0.5};
+  const Image close = render(square(4), options);
+  CHECK(close.rgb != whole.rgb);
+  CHECK_FALSE(is_background(center(close)));
+  CHECK_FALSE(is_background(pixel(close, 5, close.height / 2)));
+  CHECK(is_background(pixel(close, close.width - 5, close.height / 2)));
+  CHECK(is_background(pixel(close, close.width / 2, 2)));
+  CHECK_FALSE(is_background(pixel(close, close.width / 2, 8)));
+  options.frame = Frame{Vec3(0.5, 0.5, 0), -1};
+  CHECK_THROWS_AS(render(square(4), options), ArgumentError);
+}

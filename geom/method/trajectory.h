@@ -48,6 +48,13 @@ struct Trajectory {
   // What made it, for messages: "offset(0.5)", "offset(0.5, from = crest())", "orthogonal",
   // "crest()", "through(3 points)".
   std::string criterion;
+  // Other features beside it (crest(); offsets of a crest copy them): per rib, the u of the
+  // nearest end of the nearest other bend below u[i] and above it (-inf / +inf where the rib
+  // holds none), a bend that turns by at least a quarter of the crest's own. Empty: unknown.
+  std::vector<double> neighbour_below;
+  std::vector<double> neighbour_above;
+  // offset(): the ribs on which the offset was stopped before such a feature (ascending).
+  std::vector<std::size_t> clamped;
 };
 
 // The 3D point of the trajectory on rib i (Rib::position_at). Throws ArgumentError when
@@ -101,11 +108,18 @@ struct Through {
 
 using Criterion = std::variant<Offset, Orthogonal, Crest, Through>;
 
-// offset: u_i = from.u_i + d. Throws GeometryError for the first open rib that does not contain
-// u_i ("offset(1): rib 0 does not reach u = 1 (its u range is [-0.8, 0.8], ending at the
-// reach); offsets in [-0.8, 0.8] fit on every rib: use a smaller |d| or a larger reach"; at a
-// mesh boundary without the advice of a larger reach);
-// ArgumentError for a non-finite d or a `from` with another rib count.
+// offset: u_i = from.u_i + d. Where `from` records another feature beside it on a rib
+// (Trajectory::neighbour_below / _above, as a crest does) and |d| exceeds half of 0.75 of the
+// distance to the nearer one (on either side: -d and +d stay symmetric about the crest, so a
+// grid between them keeps its middle column on it), the offset stops before it: u_i = from.u_i +
+// soft_clamp(d), unchanged up to that half and bending off smoothly towards the 0.75 it never
+// reaches (monotone in d, so the offsets of a grid and a reshape keep their order); those ribs are
+// listed in Trajectory::clamped. Where 0.75 of the distance is less than a quarter of |d|,
+// GeometryError names the rib and the feature. Throws GeometryError for the first open rib that
+// does not contain u_i ("offset(1): rib 0 does not reach u = 1 (its u range is [-0.8, 0.8], ending
+// at the reach); offsets in [-0.8, 0.8] fit on every rib: use a smaller |d| or a larger reach"; at
+// a mesh boundary without the advice of a larger reach); ArgumentError for a non-finite d or a
+// `from` with another rib count.
 Trajectory offset_trajectory(const Ribs& ribs, const Offset& offset);
 
 // orthogonal: see above. The surface normal at a rib point is the normal of the face of the
@@ -127,16 +141,24 @@ Trajectory orthogonal_trajectory(const Mesh& mesh, const Ribs& ribs, const Ortho
 // Throws GeometryError when |T| < min_turning ("crest: rib 12: no bend within the search window
 // u in [-0.4, 0.4]; the backbone is not near a feature there (...)"); ArgumentError for
 // a negative or non-finite window, min_turning or spread.
-// Several features in one window (a CAD edge with another edge a narrow face away): the
-// window's corners are split into bends at planar stretches (corners turning by less than
+// Several features in one window (a CAD edge with another edge a narrow face away): the whole
+// rib's corners are split into bends at planar stretches (corners turning by less than
 // 0.01 x min_turning) that touch a sharp corner (>= 60 degrees) or are longer than twice the
-// default spread; the crest is then that of the bend nearest the centre turning by at least
-// min_turning (ties: the one turning more). Where nothing separates (blends, scans, aliased
-// creases) the bend is the whole window, as above. Within the bend, an isolated sharp corner
+// default spread, and at flat gaps (consecutive significant corners, turning by at least 1% of
+// the window's net turning, more than three mean corner spacings apart, with both sides turning
+// by 60 degrees or more, or the groups on either side turning the opposite ways by 15 degrees or
+// more: an aliased edge beside another one, a concave step beside a convex edge); each bend is
+// clipped to the window, and the crest is that of the bend nearest the centre turning by at
+// least min_turning (ties: the one turning more). Where nothing separates (blends, scans, an
+// aliased crease alone) the bend is the whole window, as above. The other bends of the rib that
+// turn by a quarter of the crest's within a gap's length, beyond a gap's length from it, are
+// recorded as Trajectory::neighbour_below / _above. Within the bend, an isolated sharp corner
 // (>= 60 degrees, its neighbours within the spread turning by less than a quarter of it, each
 // and in sum) is the crest itself: a sharp edge beside a faceted curved face (a cone meeting a
 // plate) would otherwise pull the half-turning point off the edge.
-Trajectory crest_trajectory(const Ribs& ribs, const Crest& crest);
+// When `partial` is given and a rib fails, it receives the crests found before that rib (its
+// size is the failing rib's index) before the error is thrown on.
+Trajectory crest_trajectory(const Ribs& ribs, const Crest& crest, Trajectory* partial = nullptr);
 
 // through: see above. On rib i, the root of f(s) = plane_i.signed_distance(curve(s)) nearest
 // the station (roots bracketed on a fine sampling of the curve, refined by bisection), projected
@@ -150,6 +172,11 @@ Trajectory through_trajectory(const Ribs& ribs, const Through& through);
 // caller that builds the criterion before there are ribs to use it on. Throw ArgumentError.
 void check_criterion(const Crest& crest);
 void check_criterion(const Through& through);
+
+// What a caller warns of when an offset was stopped before another feature
+// (Trajectory::clamped not empty): "offset(0.05, from = crest()): stopped before another feature
+// beside it on 7 ribs (19-25), which makes the grid narrower there".
+std::string clamped_message(const Trajectory& trajectory);
 
 // The dispatch: the criterion's function above (`mesh` is used by orthogonal only).
 Trajectory trajectory(const Mesh& mesh, const Ribs& ribs, const Criterion& criterion);

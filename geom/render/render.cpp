@@ -144,13 +144,14 @@ Camera frame_mesh(const Mesh& mesh, const RenderOptions& options, int samples_x,
 
   double low_u = std::numeric_limits<double>::infinity(), high_u = -low_u;
   double low_v = low_u, high_v = -low_u;
-  for (VertexHandle vertex : mesh.vertices()) {
-    const auto [u, v] = image_plane(camera, to_camera(camera, mesh.point(vertex)));
+  const auto extend = [&](const Vec3& p) {
+    const auto [u, v] = image_plane(camera, to_camera(camera, p));
     low_u = std::min(low_u, u);
     high_u = std::max(high_u, u);
     low_v = std::min(low_v, v);
     high_v = std::max(high_v, v);
-  }
+  };
+  for (VertexHandle vertex : mesh.vertices()) extend(mesh.point(vertex));
   camera.shift_u = 0.5 * (low_u + high_u);
   camera.shift_v = 0.5 * (low_v + high_v);
   const double width = high_u - low_u, height = high_v - low_v;

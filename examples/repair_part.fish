@@ -13,6 +13,7 @@ use "repair"
 param min_angle = 60     # creases that turn less are left as they are (degrees)
 
 part     = load("../data/fandisk_remeshed.off")
+original = load("../data/fandisk.off")      # the clean part it was remeshed from: ground truth
 found    = features(part, min_angle = min_angle)
 repaired = fold(found, part, (m, f) => sharpen(m, f))
 
@@ -22,4 +23,9 @@ render picture(part, beside = repaired, width = 800, height = 700) to "fandisk_b
 longest  = found[0]
 close_up = picture(part, beside = repaired, around = longest.points[8], radius = 0.1, width = 800, height = 600)
 render close_up to "fandisk_close_up.png"
-report len(found), noise(part), noise(repaired)
+# Mean angle (degrees) between face normals and the original's, whole part and near its sharp
+# edges (compare: docs/metrics.md).
+before = compare(part, original)
+after  = compare(repaired, original)
+report len(found), before.whole.angle_degrees.mean, after.whole.angle_degrees.mean
+report before.band.angle_degrees.mean, after.band.angle_degrees.mean

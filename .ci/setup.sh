@@ -9,7 +9,7 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$here"
 
 packages=(g++ cmake ninja-build ccache pkg-config libopenmesh-dev libeigen3-dev tao-pegtl-dev
-          libfmt-dev catch2 libcli11-dev libstb-dev libedit-dev tmux vim)
+          libfmt-dev catch2 libcli11-dev libstb-dev libedit-dev clang-format tmux vim)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -40,6 +40,10 @@ case "$mode" in
     bash examples/run-example.sh build/cli/fishbone out
     ;;
   test)
+    # Every C++ file as the project's .clang-format lays it out (Debian bookworm's clang-format 14).
+    if git rev-parse --is-inside-work-tree > /dev/null 2>&1; then
+      git ls-files -z '*.cpp' '*.h' | xargs -0 clang-format --dry-run --Werror
+    fi
     ctest --test-dir build --output-on-failure -j "$jobs"
     ;;
   asan)

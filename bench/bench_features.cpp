@@ -22,7 +22,8 @@ struct Timer {
 };
 
 std::string elapsed(const Timer& start) {
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start.wall).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start.wall).count();
   const double cpu = static_cast<double>(std::clock() - start.processor) / CLOCKS_PER_SEC;
   char text[64];
   std::snprintf(text, sizeof text, "%.3f s wall, %.3f s cpu", wall, cpu);
@@ -34,9 +35,10 @@ void detect(const char* name, const fishbone::geom::Mesh& mesh) {
   const auto features = fishbone::geom::find_features(mesh);
   int creases = 0;
   int blends = 0;
-  for (const auto& f : features) (f.kind == fishbone::geom::FeatureKind::crease ? creases : blends)++;
-  std::printf("%-28s %8zu faces: %3d creases, %3d blends in %s\n", name, mesh.n_faces(), creases, blends,
-              elapsed(start).c_str());
+  for (const auto& f : features)
+    (f.kind == fishbone::geom::FeatureKind::crease ? creases : blends)++;
+  std::printf("%-28s %8zu faces: %3d creases, %3d blends in %s\n", name, mesh.n_faces(), creases,
+              blends, elapsed(start).c_str());
 }
 
 }  // namespace

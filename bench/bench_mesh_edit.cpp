@@ -1,12 +1,12 @@
-// Replacing a few thousand faces of a big mesh (geom/stitch/mesh_edit.h) against rebuilding the whole
-// mesh from its triangle list (geom/stitch/mesh_assembly.h), against copying the mesh alone, and
-// against OpenMesh's delete_face + garbage_collection.
-// Usage: bench_mesh_edit [face budget, default 1000000] [replaced faces, default 3000].
-// The target is a random blend box; the replaced faces are a band across the middle of one long
-// edge blend. Two edits: "same size" (the band's triangles, its interior vertices replaced by
-// new points at the same places: what a stitch of an equally fine patch does) and "grown" (each
-// face split 1-to-3 at its centroid as well: the arrays must grow). Prints wall, user and
-// system seconds (getrusage), the best of 5 runs; asserts nothing.
+// Replacing a few thousand faces of a big mesh (geom/stitch/mesh_edit.h) against rebuilding the
+// whole mesh from its triangle list (geom/stitch/mesh_assembly.h), against copying the mesh alone,
+// and against OpenMesh's delete_face + garbage_collection. Usage: bench_mesh_edit [face budget,
+// default 1000000] [replaced faces, default 3000]. The target is a random blend box; the replaced
+// faces are a band across the middle of one long edge blend. Two edits: "same size" (the band's
+// triangles, its interior vertices replaced by new points at the same places: what a stitch of an
+// equally fine patch does) and "grown" (each face split 1-to-3 at its centroid as well: the arrays
+// must grow). Prints wall, user and system seconds (getrusage), the best of 5 runs; asserts
+// nothing.
 
 #include <sys/resource.h>
 
@@ -20,10 +20,10 @@
 #include <set>
 #include <vector>
 
+#include "geom/mesh/validate.h"
+#include "geom/shapes/shapes.h"
 #include "geom/stitch/mesh_assembly.h"
 #include "geom/stitch/mesh_edit.h"
-#include "geom/shapes/shapes.h"
-#include "geom/mesh/validate.h"
 
 using namespace fishbone::geom;
 
@@ -62,7 +62,8 @@ void print(const char* what, const Times& t) {
 }
 
 // The `count` faces of the +y +z edge blend (along x) nearest to x = 0.
-std::vector<FaceHandle> blend_band(const Mesh& mesh, const BlendBoxParams& params, std::size_t count) {
+std::vector<FaceHandle> blend_band(const Mesh& mesh, const BlendBoxParams& params,
+                                   std::size_t count) {
   const double y = params.size[1] / 2 - params.blend, z = params.size[2] / 2 - params.blend;
   std::vector<std::pair<double, int>> band;
   for (const FaceHandle f : mesh.faces()) {
@@ -97,7 +98,8 @@ FaceReplacement make_edit(const Mesh& mesh, const std::vector<FaceHandle>& faces
     for (const int v : corners(mesh, f)) candidates.insert(v);
   for (const int v : candidates) {
     bool inside = true;
-    for (const FaceHandle g : mesh.vf_range(VertexHandle(v))) inside = inside && region.count(g.idx()) != 0;
+    for (const FaceHandle g : mesh.vf_range(VertexHandle(v)))
+      inside = inside && region.count(g.idx()) != 0;
     if (inside) {
       renamed.push_back(v);
       edit.new_points.push_back(mesh.point(VertexHandle(v)));
@@ -142,25 +144,28 @@ void bench_edit(const Mesh& target, const FaceReplacement& edit, const char* nam
   std::printf("%-44s %9s %9s %9s\n", "ms (best of 5)", "wall", "user", "system");
   std::unique_ptr<Mesh> result;
   ReplacedMesh replaced;
-  print("replace_faces", best_of([&] { result = std::make_unique<Mesh>(); },
-                                 [&] { replaced = replace_faces(target, edit, *result); },
-                                 [&] { result.reset(); }));
+  print("replace_faces",
+        best_of([&] { result = std::make_unique<Mesh>(); },
+                [&] { replaced = replace_faces(target, edit, *result); }, [&] { result.reset(); }));
   Mesh owned;
-  print("replace_faces_in_place (no copy)", best_of([&] { owned = target; },
-                                                   [&] { replaced = replace_faces_in_place(owned, edit); },
-                                                   [] {}));
+  print("replace_faces_in_place (no copy)",
+        best_of([&] { owned = target; }, [&] { replaced = replace_faces_in_place(owned, edit); },
+                [] {}));
   IndexedTriangles soup;
-  print("  building the equivalent triangle list", best_of([] {}, [&] { soup = equivalent_soup(target, edit); }, [] {}));
-  print("assemble_mesh of the list", best_of([&] { result = std::make_unique<Mesh>(); },
-                                             [&] { assemble_mesh(soup, *result); },
-                                             [&] { result.reset(); }));
+  print("  building the equivalent triangle list",
+        best_of([] {}, [&] { soup = equivalent_soup(target, edit); }, [] {}));
+  print("assemble_mesh of the list",
+        best_of([&] { result = std::make_unique<Mesh>(); }, [&] { assemble_mesh(soup, *result); },
+                [&] { result.reset(); }));
   std::unique_ptr<Mesh> copy;
-  print("copy + delete_face + garbage_collection",
-        best_of([] {}, [&] {
-          copy = std::make_unique<Mesh>(target);
-          for (const FaceHandle f : edit.removed) copy->delete_face(f, true);
-          copy->garbage_collection();
-        }, [&] { copy.reset(); }));
+  print("copy + delete_face + garbage_collection", best_of([] {},
+                                                           [&] {
+                                                             copy = std::make_unique<Mesh>(target);
+                                                             for (const FaceHandle f : edit.removed)
+                                                               copy->delete_face(f, true);
+                                                             copy->garbage_collection();
+                                                           },
+                                                           [&] { copy.reset(); }));
   std::printf("  (replace_faces: %zu vertex, %zu edge, %zu face index changes)\n",
               replaced.vertices.changes.size(), replaced.edges.changes.size(),
               replaced.faces.changes.size());

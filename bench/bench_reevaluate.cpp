@@ -81,7 +81,9 @@ struct Times {
   long page_faults = 0;
 };
 
-double milliseconds(const timeval& t) { return 1000.0 * static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_usec) / 1000.0; }
+double milliseconds(const timeval& t) {
+  return 1000.0 * static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_usec) / 1000.0;
+}
 
 template <typename F>
 Times timed(F&& f) {
@@ -191,10 +193,11 @@ bool repl_pass(const std::string& faces, const std::string& ribs, const std::str
     if (!ok) return fail("radius = ...");
     print_times(("radius = " + std::string(radius)).c_str(), again);
     print_records(interpreter, true);
-    std::printf("  latency %.1f ms wall, %.1f ms user CPU; %.2f%% of the first evaluation's wall "
-                "time, %.2f%% of its user CPU; goals <= 50 ms and <= 5%%\n",
-                again.wall_ms, again.user_ms, 100 * again.wall_ms / first.wall_ms,
-                100 * again.user_ms / first.user_ms);
+    std::printf(
+        "  latency %.1f ms wall, %.1f ms user CPU; %.2f%% of the first evaluation's wall "
+        "time, %.2f%% of its user CPU; goals <= 50 ms and <= 5%%\n",
+        again.wall_ms, again.user_ms, 100 * again.wall_ms / first.wall_ms,
+        100 * again.user_ms / first.user_ms);
   }
   return true;
 }
@@ -205,8 +208,10 @@ int main(int argc, char** argv) {
   using namespace fishbone;
   if (argc > 1 && std::string(argv[1]) == "repl") {  // the REPL's latency alone, at both sizes
     for (const char* size : {"100000", "1000000"}) {
-      std::printf("bench_reevaluate repl: LANGUAGE.md script, blend box %s faces, 60 ribs x 17 "
-                  "samples\n", size);
+      std::printf(
+          "bench_reevaluate repl: LANGUAGE.md script, blend box %s faces, 60 ribs x 17 "
+          "samples\n",
+          size);
       if (!repl_pass(size, "60", "17")) return 1;
     }
     return 0;
@@ -220,7 +225,8 @@ int main(int argc, char** argv) {
   if (!repl_pass(faces, ribs, samples)) return 1;
 
   lang::NullEffectHost nothing;
-  if (!pass("1. evaluation (the effects write nothing):", script, nothing, faces, ribs, samples, true))
+  if (!pass("1. evaluation (the effects write nothing):", script, nothing, faces, ribs, samples,
+            true))
     return 1;
 
   std::string folder_template =

@@ -16,14 +16,14 @@
 #include <string>
 #include <vector>
 
+#include "geom/mesh/validate.h"
 #include "geom/method/face_locator.h"
 #include "geom/method/grid.h"
-#include "geom/metrics/metrics.h"
 #include "geom/method/patch.h"
 #include "geom/method/ribs.h"
+#include "geom/metrics/metrics.h"
 #include "geom/shapes/shapes.h"
 #include "geom/stitch/stitch.h"
-#include "geom/mesh/validate.h"
 
 using namespace fishbone::geom;
 
@@ -54,7 +54,8 @@ int main(int argc, char** argv) {
   const std::size_t rib_count = argument(argc, argv, 2, 200);
   const std::size_t samples = argument(argc, argv, 3, 33);
   const std::size_t repeats = argument(argc, argv, 4, 3);
-  std::printf("bench_resample: blend box %zu faces (random), grid %zu x %zu\n", faces, rib_count, samples);
+  std::printf("bench_resample: blend box %zu faces (random), grid %zu x %zu\n", faces, rib_count,
+              samples);
 
   Clock clock;
   const Shape box = blend_box({}, {faces, Sampling::random, 1});
@@ -80,11 +81,12 @@ int main(int argc, char** argv) {
       const ValidationReport report = validate(result.mesh);
       const NoiseMetrics before = normal_noise(box.mesh, result.removed_faces);
       const NoiseMetrics after = normal_noise(result.mesh, result.patch_faces);
-      std::printf("  result: %d faces, closed %d, genus %d; patch %zu faces, removed %zu; crossings "
-                  "%zu (fanned %zu); noise %.4f -> %.4f\n",
-                  report.faces, report.closed ? 1 : 0, report.genus, result.patch_faces.size(),
-                  result.removed_faces.size(), result.boundary_crossings, result.fanned_crossings,
-                  before.normal_noise, after.normal_noise);
+      std::printf(
+          "  result: %d faces, closed %d, genus %d; patch %zu faces, removed %zu; crossings "
+          "%zu (fanned %zu); noise %.4f -> %.4f\n",
+          report.faces, report.closed ? 1 : 0, report.genus, result.patch_faces.size(),
+          result.removed_faces.size(), result.boundary_crossings, result.fanned_crossings,
+          before.normal_noise, after.normal_noise);
     }
   }
 
@@ -92,7 +94,8 @@ int main(int argc, char** argv) {
   {
     const Ribs ribs = cut(box.mesh, backbone, options);
     const Grid grid = make_grid(box.mesh, ribs, a, b, {samples});
-    const Shape coarse = blend_box({}, {std::max<std::size_t>(faces / 50, 1000), Sampling::decimated, 2});
+    const Shape coarse =
+        blend_box({}, {std::max<std::size_t>(faces / 50, 1000), Sampling::decimated, 2});
     Clock phase;
     const FaceLocator locator(coarse.mesh);
     phase.report("face locator of the target");
@@ -106,21 +109,23 @@ int main(int argc, char** argv) {
   }
 
   std::printf(" ideal pattern: cylinder, 16 strips, 16 ribs, random input\n");
-  for (const std::size_t cylinder_faces : {std::size_t{5000}, std::size_t{50000}, std::size_t{500000}}) {
+  for (const std::size_t cylinder_faces :
+       {std::size_t{5000}, std::size_t{50000}, std::size_t{500000}}) {
     if (cylinder_faces > 2 * faces) break;
     const Shape shape = cylinder({1, 4, 0}, {cylinder_faces, Sampling::random, 1});
     CutOptions ring_options;
     ring_options.stations = StationSpec::by_count(16);
     ring_options.reach = 4;
-    const Ribs ribs = cut(shape.mesh, make_backbone({Vec3(1, 0, -1.5), Vec3(1, 0, 1.5)}, {}), ring_options);
+    const Ribs ribs =
+        cut(shape.mesh, make_backbone({Vec3(1, 0, -1.5), Vec3(1, 0, 1.5)}, {}), ring_options);
     const Grid grid = make_ring_grid(shape.mesh, ribs, std::vector<double>(16, 0.0), {17});
     std::vector<FaceHandle> region;
     for (const FaceHandle f : shape.mesh.faces())
       if (std::abs(face_centroid(shape.mesh, f)[2]) < 1.5) region.push_back(f);
     const double input = normal_noise(shape.mesh, region).normal_noise;
     const double patch = normal_noise(patch_mesh(grid)).normal_noise;
-    std::printf("  %7zu faces: input noise %.3e, patch noise %.3e (%.2f%%)\n", cylinder_faces, input,
-                patch, 100 * patch / input);
+    std::printf("  %7zu faces: input noise %.3e, patch noise %.3e (%.2f%%)\n", cylinder_faces,
+                input, patch, 100 * patch / input);
   }
   return 0;
 }

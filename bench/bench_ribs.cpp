@@ -21,10 +21,10 @@
 #include <numbers>
 #include <vector>
 
-#include "geom/method/backbone.h"
-#include "geom/method/face_locator.h"
 #include "geom/mesh/mesh.h"
 #include "geom/mesh/random.h"
+#include "geom/method/backbone.h"
+#include "geom/method/face_locator.h"
 #include "geom/method/ribs.h"
 
 using namespace fishbone::geom;
@@ -41,7 +41,8 @@ void add_crease(Mesh& mesh, double x0, double x1, double width, double h, std::u
   for (int i = 0; i <= nx; ++i)
     for (int j = -ny; j <= ny; ++j) {
       const double y = h * j;
-      grid[static_cast<std::size_t>(i)].push_back(mesh.add_vertex(Vec3(x0 + h * i, y, -std::abs(y))));
+      grid[static_cast<std::size_t>(i)].push_back(
+          mesh.add_vertex(Vec3(x0 + h * i, y, -std::abs(y))));
     }
   for (std::size_t i = 0; i < static_cast<std::size_t>(nx); ++i)
     for (std::size_t j = 0; j < static_cast<std::size_t>(2 * ny); ++j) {
@@ -76,7 +77,9 @@ void add_far_grid(Mesh& mesh, const Vec3& center, double h, std::size_t faces) {
 
 // Process CPU time: the machine running this may be shared, and CPU time is what the algorithm
 // costs (wall time is printed too for the index).
-double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+double cpu_seconds() {
+  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -106,10 +109,11 @@ Timing time_cut(const Mesh& mesh, const Backbone& backbone, const CutOptions& op
 }
 
 void print(const char* name, const Mesh& mesh, const Timing& timing, double reference) {
-  std::printf("%-34s %10zu faces  index %8.3f s  cut %8.3f ms  (%6.2f us/rib, %zu faces traced)"
-              "  ratio %.3f\n",
-              name, mesh.n_faces(), timing.build, 1e3 * timing.cut, 1e6 * timing.cut / 200,
-              timing.traced, timing.cut / reference);
+  std::printf(
+      "%-34s %10zu faces  index %8.3f s  cut %8.3f ms  (%6.2f us/rib, %zu faces traced)"
+      "  ratio %.3f\n",
+      name, mesh.n_faces(), timing.build, 1e3 * timing.cut, 1e6 * timing.cut / 200, timing.traced,
+      timing.cut / reference);
 }
 
 }  // namespace
@@ -149,7 +153,8 @@ int main(int argc, char** argv) {
   const double h_million = std::sqrt(16.0 / static_cast<double>(million));  // L = 4, W = 1
   Mesh big;
   add_crease(big, -2, 2, 1, h_million, 2);
-  const Backbone long_backbone = make_backbone({Vec3(-1.9, 0.02, 0.05), Vec3(1.9, -0.02, 0.05)}, {});
+  const Backbone long_backbone =
+      make_backbone({Vec3(-1.9, 0.02, 0.05), Vec3(1.9, -0.02, 0.05)}, {});
   const Timing m = time_cut(big, long_backbone, options, 3);
   std::printf("%-34s %10zu faces  index %8.3f s  cut %8.3f ms  (%6.2f us/rib, %zu faces traced)\n",
               "D  crease of ~1M faces", big.n_faces(), m.build, 1e3 * m.cut, 1e6 * m.cut / 200,
@@ -161,7 +166,9 @@ int main(int argc, char** argv) {
     const Ribs ribs = cut(big, long_backbone, options);
     best = std::min(best, cpu_seconds() - begin);
   }
-  std::printf("D' the same cut without an index (one scan of the faces for the first seed): "
-              "%.3f ms\n", 1e3 * best);
+  std::printf(
+      "D' the same cut without an index (one scan of the faces for the first seed): "
+      "%.3f ms\n",
+      1e3 * best);
   return 0;
 }

@@ -27,15 +27,9 @@ int run(int argc, const char* const* argv, Console& console) {
   app.fallthrough(false);
 
   std::vector<Subcommand> subcommands = {
-      add_run_command(app),
-      add_check_command(app),
-      add_metrics_command(app),
-      add_render_command(app),
-      add_generate_command(app),
-      add_builtins_command(app),
-      add_features_command(app),
-      add_repl_command(app),
-      add_watch_command(app),
+      add_run_command(app),      add_check_command(app),    add_metrics_command(app),
+      add_render_command(app),   add_generate_command(app), add_builtins_command(app),
+      add_features_command(app), add_repl_command(app),     add_watch_command(app),
   };
 
   try {

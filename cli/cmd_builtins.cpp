@@ -1,8 +1,8 @@
 // fishbone builtins [--markdown]: every builtin function and constant with its signature, as
 // the checker sees them. docs/builtins.md is this command's --markdown output (a test keeps the
 // two equal).
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 #include <map>
 #include <ostream>
 
@@ -15,11 +15,14 @@ namespace {
 
 std::string parameter_text(const lang::ParameterSpec& parameter) {
   switch (parameter.presence) {
-    case lang::Presence::required: return parameter.name;
+    case lang::Presence::required:
+      return parameter.name;
     case lang::Presence::defaulted:
       return fmt::format("{} = {}", parameter.name, lang::to_display(*parameter.default_value));
-    case lang::Presence::optional: return fmt::format("{} = (absent)", parameter.name);
-    case lang::Presence::rest: return parameter.name + "...";
+    case lang::Presence::optional:
+      return fmt::format("{} = (absent)", parameter.name);
+    case lang::Presence::rest:
+      return parameter.name + "...";
   }
   return parameter.name;
 }
@@ -67,8 +70,8 @@ std::string markdown(const lang::BuiltinTable& table) {
 
 Subcommand add_builtins_command(CLI::App& app) {
   auto as_markdown = std::make_shared<bool>(false);
-  CLI::App* command =
-      app.add_subcommand("builtins", "List every builtin function of the language with its signature");
+  CLI::App* command = app.add_subcommand(
+      "builtins", "List every builtin function of the language with its signature");
   command->add_flag("--markdown", *as_markdown, "Print the reference page docs/builtins.md");
   Action action = [as_markdown](Console& console) -> int {
     const auto table = stdlib::make_builtins();

@@ -43,26 +43,32 @@ std::string call_arguments(const FeaturesArguments& args) {
 Subcommand add_features_command(CLI::App& app) {
   auto args = std::make_shared<FeaturesArguments>();
   CLI::App* command = app.add_subcommand(
-      "features", "List the creases and blends of a mesh; optionally write a script that repairs them");
+      "features",
+      "List the creases and blends of a mesh; optionally write a script that repairs them");
   command->add_option("mesh", args->mesh, "Mesh file (.obj .off .ply .stl)")->required();
   command->add_flag("--json", args->json, "Print JSON (one record per feature; docs/features.md)");
-  command->add_option("--fish", args->fish, "Write an editable .fish script that repairs every feature found");
+  command->add_option("--fish", args->fish,
+                      "Write an editable .fish script that repairs every feature found");
   command->add_option("--min-angle", args->min_angle, "Leave out features that turn less (degrees)")
       ->check(CLI::Range(0.0, 180.0));
   command->add_option("--max-angle", args->max_angle, "Leave out features that turn more (degrees)")
       ->check(CLI::Range(0.0, 180.0));
-  command->add_option("--min-length", args->min_length, "Leave out shorter features (0: 8 mean edge lengths)")
+  command
+      ->add_option("--min-length", args->min_length,
+                   "Leave out shorter features (0: 8 mean edge lengths)")
       ->check(CLI::NonNegativeNumber);
   command->add_flag("--no-blends", args->no_blends, "Look for creases only");
 
   Action action = [args](Console& console) -> int {
     if (args->min_angle > args->max_angle)
-      throw InputError(fmt::format("--min-angle {} is larger than --max-angle {}", args->min_angle, args->max_angle));
+      throw InputError(fmt::format("--min-angle {} is larger than --max-angle {}", args->min_angle,
+                                   args->max_angle));
     if (!args->fish.empty() && fs::path(args->fish).extension() != ".fish")
       throw InputError("--fish: the script's name must end in .fish: " + args->fish);
     if (!args->fish.empty() && fs::path(args->fish).stem() == "repair")
-      throw InputError("--fish: a script named repair.fish would load itself for `use \"repair\"` (a module "
-                       "in the script's folder comes first): choose another name");
+      throw InputError(
+          "--fish: a script named repair.fish would load itself for `use \"repair\"` (a module "
+          "in the script's folder comes first): choose another name");
     const geom::LoadedMesh loaded = geom::read_mesh(args->mesh);
     for (const auto& warning : loaded.warnings)
       console.err << "fishbone: warning: " << args->mesh << ": " << warning << '\n';
@@ -73,14 +79,17 @@ Subcommand add_features_command(CLI::App& app) {
     options.blends = !args->no_blends;
     const std::vector<geom::Feature> features = geom::find_features(loaded.mesh, options);
     if (args->json)
-      console.out << lang::to_json(stdlib::features_value(features, geom::bounds(loaded.mesh).diagonal())) << '\n';
+      console.out << lang::to_json(
+                         stdlib::features_value(features, geom::bounds(loaded.mesh).diagonal()))
+                  << '\n';
     else
       console.out << args->mesh << ": " << stdlib::features_text(features);
     if (!args->fish.empty()) {
       // The mesh as the script will name it: relative to the script's folder.
       const fs::path folder = fs::absolute(args->fish).parent_path();
       const std::string mesh = fs::relative(fs::absolute(args->mesh), folder).generic_string();
-      geom::write_file_atomically(args->fish, stdlib::repair_script(mesh, call_arguments(*args), features));
+      geom::write_file_atomically(args->fish,
+                                  stdlib::repair_script(mesh, call_arguments(*args), features));
       console.err << "wrote " << args->fish << '\n';
     }
     return exit_done;

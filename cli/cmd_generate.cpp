@@ -1,8 +1,8 @@
 // fishbone generate SHAPE -o MESH: writes one of the test shapes with known answers
 // (geom/shapes/shapes.h), e.g. to look at a sampling pattern or to feed another tool.
+#include <fmt/format.h>
 #include <CLI/CLI.hpp>
 #include <cmath>
-#include <fmt/format.h>
 #include <optional>
 #include <ostream>
 
@@ -61,9 +61,10 @@ geom::Shape generate(const GenerateArguments& args) {
 
 Subcommand add_generate_command(CLI::App& app) {
   auto args = std::make_shared<GenerateArguments>();
-  CLI::App* command = app.add_subcommand(
-      "generate", "Write a test shape with a known exact surface (cylinder, blend_box, "
-                  "curved_blend, crease) to a mesh file");
+  CLI::App* command =
+      app.add_subcommand("generate",
+                         "Write a test shape with a known exact surface (cylinder, blend_box, "
+                         "curved_blend, crease) to a mesh file");
   command->add_option("shape", args->shape, "cylinder | blend_box | curved_blend | crease")
       ->required()
       ->check(CLI::IsMember({"cylinder", "blend_box", "curved_blend", "crease"}));
@@ -77,11 +78,13 @@ Subcommand add_generate_command(CLI::App& app) {
   command->add_option("--radius", args->radius,
                       "cylinder radius (default 1); curved_blend radius (default 2)");
   command->add_option("--length", args->length, "cylinder length")->capture_default_str();
-  command->add_option("--segments", args->segments,
-                      "cylinder strips around the axis (0: from the face budget)")
+  command
+      ->add_option("--segments", args->segments,
+                   "cylinder strips around the axis (0: from the face budget)")
       ->capture_default_str();
-  command->add_option("--size", args->size,
-                      "blend_box side lengths X Y Z (default 4 2 2); crease square side (default 2)")
+  command
+      ->add_option("--size", args->size,
+                   "blend_box side lengths X Y Z (default 4 2 2); crease square side (default 2)")
       ->expected(1, 3);
   command->add_option("--blend", args->blend, "blend radius of blend_box and curved_blend")
       ->capture_default_str();

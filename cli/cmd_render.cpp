@@ -54,13 +54,16 @@ Subcommand add_render_command(CLI::App& app) {
   command->add_option("--height", args->height, "Image height in pixels")
       ->capture_default_str()
       ->check(CLI::Range(1, 16384));
-  command->add_option("--view", args->view,
-                      "Direction from the mesh towards the camera, X Y Z (default 1 1.5 1, as run's renders)")
+  command
+      ->add_option(
+          "--view", args->view,
+          "Direction from the mesh towards the camera, X Y Z (default 1 1.5 1, as run's renders)")
       ->expected(3);
   command->add_option("--up", args->up, "Image up direction, X Y Z (default 0 0 1)")->expected(3);
   command
       ->add_option("--frame", args->frame,
-                   "Frame a region (a close-up): the sphere round the box X0 Y0 Z0 X1 Y1 Z1 fills the picture")
+                   "Frame a region (a close-up): the sphere round the box X0 Y0 Z0 X1 Y1 Z1 fills "
+                   "the picture")
       ->expected(6);
   command->add_option("--projection", args->projection, "perspective | orthographic")
       ->capture_default_str()
@@ -68,24 +71,33 @@ Subcommand add_render_command(CLI::App& app) {
   command->add_option("--fov", args->field_of_view, "Perspective field of view in degrees")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 170.0));
-  command->add_option("--color", args->color,
-                      "material | curvature (faces coloured by discrete mean curvature)")
+  command
+      ->add_option("--color", args->color,
+                   "material | curvature (faces coloured by discrete mean curvature)")
       ->capture_default_str()
       ->check(CLI::IsMember({"material", "curvature"}));
-  command->add_option("--curvature-range", args->curvature_range,
-                      "|H| in radians shown at full colour (0: automatic)")
+  command
+      ->add_option("--curvature-range", args->curvature_range,
+                   "|H| in radians shown at full colour (0: automatic)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command->add_option("--supersampling", args->supersampling, "Samples per pixel per axis")
       ->capture_default_str()
       ->check(CLI::Range(1, 8));
   command->add_flag("--wireframe", args->wireframe, "Draw the mesh edges");
-  command->add_option("--around", args->around, "Frame the region around this point, X Y Z (with --radius)")
+  command
+      ->add_option("--around", args->around,
+                   "Frame the region around this point, X Y Z (with --radius)")
       ->expected(3);
-  command->add_option("--radius", args->radius, "Radius of the framed region")->check(CLI::PositiveNumber);
-  command->add_option("--beside", args->beside, "A second mesh drawn beside the first with the same camera");
-  command->add_flag("--features", args->features, "Draw the detected features over the mesh, numbered");
-  command->add_option("--min-angle", args->min_angle, "With --features: leave out features that turn less")
+  command->add_option("--radius", args->radius, "Radius of the framed region")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--beside", args->beside,
+                      "A second mesh drawn beside the first with the same camera");
+  command->add_flag("--features", args->features,
+                    "Draw the detected features over the mesh, numbered");
+  command
+      ->add_option("--min-angle", args->min_angle,
+                   "With --features: leave out features that turn less")
       ->check(CLI::Range(0.0, 180.0));
 
   Action action = [args](Console& console) -> int {
@@ -127,8 +139,8 @@ Subcommand add_render_command(CLI::App& app) {
     if (args->features) {
       geom::FeatureOptions detect;
       detect.min_angle = args->min_angle;
-      options.overlays = stdlib::overlays_of(
-          stdlib::features_value(geom::find_features(loaded.mesh, detect), geom::bounds(loaded.mesh).diagonal()));
+      options.overlays = stdlib::overlays_of(stdlib::features_value(
+          geom::find_features(loaded.mesh, detect), geom::bounds(loaded.mesh).diagonal()));
     }
     std::vector<const geom::Mesh*> meshes{&loaded.mesh};
     std::optional<geom::LoadedMesh> other;

@@ -1,23 +1,23 @@
 // fishbone run SCRIPT.fish [-D name=value]... [--out DIR] [--timings] [--quiet]
 //              [--sweep name=v1,v2...]... [-p sets.json [-P name]]
 // fishbone check SCRIPT.fish [-D name=value]... [--json]
+#include <fmt/format.h>
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <filesystem>
-#include <fmt/format.h>
 #include <ostream>
 
 #include "cli/app.h"
 #include "cli/check_json.h"
 #include "cli/parameter_sets.h"
 #include "cli/run_support.h"
+#include "cli/script_session.h"
 #include "geom/mesh/io.h"
 #include "geom/mesh/output_files.h"
+#include "lang/cache.h"
 #include "lang/json.h"
 #include "lang/limits.h"
 #include "lang/report.h"
-#include "cli/script_session.h"
-#include "lang/cache.h"
 #include "stdlib/file_host.h"
 
 namespace fishbone::cli {
@@ -35,11 +35,13 @@ struct RunArguments {
   std::string parameter_set;
   LimitArguments limit_arguments;  // --limit name=N, --allow-path DIR
   lang::ResourceLimits limits;     // with them applied
-  bool json = false;                        // check --json
+  bool json = false;               // check --json
 };
 
 // Applies the --limit and --allow-path settings; throws InputError for a malformed one.
-void apply_limits(RunArguments& args) { args.limits = resource_limits(args.limit_arguments); }
+void apply_limits(RunArguments& args) {
+  args.limits = resource_limits(args.limit_arguments);
+}
 
 // The interpreter's options for a run with these limits.
 lang::InterpreterOptions interpreter_options(const lang::ResourceLimits& limits) {
@@ -144,15 +146,16 @@ void write_summary(const std::filesystem::path& folder, const std::vector<Varian
       reports.set(item.label, item.value);
       table.push_back(item);
     }
-    entries.push_back(lang::Value::record(lang::Record{
-        {"name", variants[i].name},
-        {"parameters", lang::Value::record(parameters)},
-        {"ok", outcomes[i].ok},
-        {"errors", outcomes[i].errors},
-        {"reports", lang::Value::record(reports)}}));
+    entries.push_back(
+        lang::Value::record(lang::Record{{"name", variants[i].name},
+                                         {"parameters", lang::Value::record(parameters)},
+                                         {"ok", outcomes[i].ok},
+                                         {"errors", outcomes[i].errors},
+                                         {"reports", lang::Value::record(reports)}}));
     text += fmt::format("== {} ({})\n", variants[i].name, outcomes[i].ok ? "ok" : "failed");
-    text += outcomes[i].ok ? (table.empty() ? std::string("(no report)\n") : lang::format_report(table))
-                           : outcomes[i].errors;
+    text += outcomes[i].ok
+                ? (table.empty() ? std::string("(no report)\n") : lang::format_report(table))
+                : outcomes[i].errors;
     text += "\n";
   }
   const std::string json =
@@ -163,11 +166,10 @@ void write_summary(const std::filesystem::path& folder, const std::vector<Varian
   geom::write_files_atomically(files);
 }
 
-int run_variants(ScriptSession& session, const RunArguments& args, const std::vector<Variant>& variants,
-                 Console& console) {
-  std::filesystem::path base = args.out.empty()
-                                   ? std::filesystem::path(args.script).parent_path()
-                                   : std::filesystem::path(args.out);
+int run_variants(ScriptSession& session, const RunArguments& args,
+                 const std::vector<Variant>& variants, Console& console) {
+  std::filesystem::path base = args.out.empty() ? std::filesystem::path(args.script).parent_path()
+                                                : std::filesystem::path(args.out);
   if (base.empty()) base = ".";
   create_folder(base);
   std::vector<VariantOutcome> outcomes;
@@ -195,8 +197,9 @@ Subcommand add_run_command(CLI::App& app) {
   command->add_option("--out", args->out, "Folder for the outputs (default: the script's folder)");
   command->add_flag("--timings", args->timings, "Print how long each binding took");
   command->add_flag("-q,--quiet", args->quiet, "Print only reports and errors");
-  command->add_option("--view", args->view,
-                      "render: direction from the mesh towards the camera, X Y Z (default 1 1.5 1)")
+  command
+      ->add_option("--view", args->view,
+                   "render: direction from the mesh towards the camera, X Y Z (default 1 1.5 1)")
       ->expected(3);
   command->add_option("--sweep", args->sweeps,
                       "Design variants: --sweep name=v1,v2,... (several give the product); each "

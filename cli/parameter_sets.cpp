@@ -1,7 +1,7 @@
 #include "cli/parameter_sets.h"
 
-#include <cctype>
 #include <fmt/format.h>
+#include <cctype>
 #include <map>
 #include <optional>
 #include <set>
@@ -23,8 +23,10 @@ std::vector<std::string> split_values(const std::string& text) {
     const char c = text[i];
     if (quoted) {
       current += c;
-      if (c == '\\' && i + 1 < text.size()) current += text[++i];
-      else if (c == '"') quoted = false;
+      if (c == '\\' && i + 1 < text.size())
+        current += text[++i];
+      else if (c == '"')
+        quoted = false;
       continue;
     }
     if (c == '"') quoted = true;
@@ -199,9 +201,9 @@ class JsonReader {
       return node;
     }
     const std::size_t start = position_;
-    while (position_ < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[position_])) ||
-                                        std::string_view("+-.").find(text_[position_]) !=
-                                            std::string_view::npos))
+    while (position_ < text_.size() &&
+           (std::isalnum(static_cast<unsigned char>(text_[position_])) ||
+            std::string_view("+-.").find(text_[position_]) != std::string_view::npos))
       ++position_;
     node.text = text_.substr(start, position_ - start);
     if (node.text.empty()) fail("expected a value");
@@ -246,8 +248,8 @@ std::uint64_t fnv1a(std::string_view text) {
 std::string folder_name(const std::string& text) {
   std::string name;
   for (unsigned char c : text)
-    name += (std::isalnum(c) || std::string_view(".,=+-_").find(static_cast<char>(c)) !=
-                                    std::string_view::npos)
+    name += (std::isalnum(c) ||
+             std::string_view(".,=+-_").find(static_cast<char>(c)) != std::string_view::npos)
                 ? static_cast<char>(c)
                 : '_';
   // Never ".", "..", a hidden folder or an empty name; short enough for any file system.

@@ -5,8 +5,8 @@
 //                               first --sweep varying slowest. A value is a fish expression;
 //                               commas inside brackets or quotes do not split.
 //  -p variants.json [-P name]   parameter sets in OpenSCAD's file format:
-//                               {"fileFormatVersion": "1", "parameterSets": {"name": {"radius": "0.4"}}}
-//                               A string value is the fish expression as written ("0.4",
+//                               {"fileFormatVersion": "1", "parameterSets": {"name": {"radius":
+//                               "0.4"}}} A string value is the fish expression as written ("0.4",
 //                               "\"text\"", "(1, 2, 3)"); a number or a boolean stands for itself.
 //                               -P picks one set; without -P every set is a variant.
 
@@ -18,7 +18,7 @@
 namespace fishbone::cli {
 
 struct Variant {
-  std::string name;                      // the folder of its outputs: "radius=0.2" or the set's name
+  std::string name;  // the folder of its outputs: "radius=0.2" or the set's name
   std::vector<std::string> assignments;  // "name=value", in the order given
 };
 

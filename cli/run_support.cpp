@@ -60,12 +60,14 @@ stdlib::FileHostOptions host_options(std::string provenance, bool quiet,
 }
 
 void add_limit_options(CLI::App& command, LimitArguments& args) {
-  command.add_option("--limit", args.settings,
-                     "Raise a resource limit: --limit name=N (elements, string_bytes, steps, iterations, ribs, "
-                     "samples, grid_points, faces, variants, json_depth; docs/language.md, \"Limits\")");
-  command.add_option("--allow-path", args.allowed,
-                     "Let the script also read and write inside DIR (by default it writes only inside --out or "
-                     "its folder and reads only inside its folder)");
+  command.add_option(
+      "--limit", args.settings,
+      "Raise a resource limit: --limit name=N (elements, string_bytes, steps, iterations, ribs, "
+      "samples, grid_points, faces, variants, json_depth; docs/language.md, \"Limits\")");
+  command.add_option(
+      "--allow-path", args.allowed,
+      "Let the script also read and write inside DIR (by default it writes only inside --out or "
+      "its folder and reads only inside its folder)");
 }
 
 lang::ResourceLimits resource_limits(const LimitArguments& args) {

@@ -10,8 +10,8 @@
 #include <CLI/CLI.hpp>
 
 #include "lang/builtins.h"
-#include "lang/limits.h"
 #include "lang/interpreter.h"
+#include "lang/limits.h"
 #include "stdlib/file_host.h"
 
 namespace fishbone::cli {

@@ -1,8 +1,8 @@
 #include "cli/script_session.h"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <filesystem>
-#include <fmt/format.h>
 
 #include "cli/app.h"
 #include "geom/mesh/io.h"

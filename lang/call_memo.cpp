@@ -147,8 +147,8 @@ void CallMemo::name_objects(const Value& value, const Fingerprint& fingerprint, 
     case ValueKind::list: {
       const List& list = value.as_list();
       for (std::size_t i = 0; i < list.size(); ++i)
-        name_objects(list[i], Hasher().add(element_tag).add(fingerprint).add(i).finish(),
-                     depth + 1, visited);
+        name_objects(list[i], Hasher().add(element_tag).add(fingerprint).add(i).finish(), depth + 1,
+                     visited);
       return;
     }
     case ValueKind::record:

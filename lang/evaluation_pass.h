@@ -26,7 +26,7 @@ class EvaluationPass : public TopLevel {
     std::uint64_t generation = 0;            // marks the cache entries this pass uses
     std::uint64_t* volatile_runs = nullptr;  // counts evaluations whose inputs had no stamp
     std::vector<std::string>* input_stamps = nullptr;  // collects what the inputs read, if set
-    CallMemo* memo = nullptr;                // of pure builtin calls (lang/call_memo.h)
+    CallMemo* memo = nullptr;                          // of pure builtin calls (lang/call_memo.h)
   };
 
   EvaluationPass(const Program& program, EvaluationCache& cache, Settings settings,

@@ -9,8 +9,8 @@
 // `tao::pegtl::must_if`, which refuses to compile a `must<R>` without one.
 //
 // Precedence, lowest first (binary operators are left-associative, comparison is not associative):
-//   lambda `=>`, `if then else`, `let ... in`  <  or  <  and  <  not  <  == != < <= > >=  <  + -  <  * / %
-//   <  unary -  <  call f(...), index xs[i], field r.f  <  literals, names, ( ), [ ], { }
+//   lambda `=>`, `if then else`, `let ... in`  <  or  <  and  <  not  <  == != < <= > >=  <  + -  <
+//   * / % <  unary -  <  call f(...), index xs[i], field r.f  <  literals, names, ( ), [ ], { }
 
 #include <tao/pegtl.hpp>
 

@@ -150,8 +150,8 @@ bool Interpreter::evaluate_all(Diagnostics& diagnostics) {
   input_stamps_.clear();
   ++generation_;
   EvaluationPass pass(*program_, cache_,
-                      {options_.evaluation, generation_, &volatile_runs_, &input_stamps_, &memo_}, records_,
-                      diagnostics);
+                      {options_.evaluation, generation_, &volatile_runs_, &input_stamps_, &memo_},
+                      records_, diagnostics);
   std::vector<std::size_t> roots;
   for (std::size_t d = 0; d < program_->definitions().size(); ++d) {
     const Definition& definition = program_->definition(d);
@@ -259,8 +259,8 @@ bool Interpreter::run_effects(const Program& program, const std::vector<const St
   input_stamps_.clear();
   ++generation_;
   EvaluationPass pass(program, cache_,
-                      {options_.evaluation, generation_, &volatile_runs_, &input_stamps_, &memo_}, records_,
-                      diagnostics);
+                      {options_.evaluation, generation_, &volatile_runs_, &input_stamps_, &memo_},
+                      records_, diagnostics);
   std::vector<PreparedEffect> prepared;
   bool ok = true;
   for (const Statement* statement : effects) {
@@ -297,8 +297,8 @@ std::optional<Value> Interpreter::evaluate(std::string_view expression, Diagnost
   input_stamps_.clear();
   ++generation_;
   EvaluationPass pass(*program, cache_,
-                      {options_.evaluation, generation_, &volatile_runs_, &input_stamps_, &memo_}, records_,
-                      diagnostics);
+                      {options_.evaluation, generation_, &volatile_runs_, &input_stamps_, &memo_},
+                      records_, diagnostics);
   return pass.evaluate_expression(expr, 0);
 }
 

@@ -38,7 +38,8 @@ struct ResourceLimits {
   std::uint64_t faces = 50'000'000;        // faces of a generated shape
   std::uint64_t variants = 1'000;          // variants of one run (--sweep product, -p sets)
   std::uint64_t json_depth = 64;
-  FileAccess files;  // not a count: the folders besides its own that a script may touch           // nesting of a JSON file read (-p)
+  FileAccess files;  // not a count: the folders besides its own that a script may touch // nesting
+                     // of a JSON file read (-p)
 };
 
 // Whether `path` lies inside `folder` or inside one of `access.allowed`, symlinks in the part

@@ -65,7 +65,8 @@ inline std::shared_ptr<const TrajectoryObject> trajectory_on(const lang::Argumen
                                                              std::string_view name,
                                                              const RibsObject& ribs) {
   auto trajectory = args.object<TrajectoryObject>(name);
-  if (trajectory->ribs().get() != &ribs) args.fail(name, "this trajectory was marched on other ribs");
+  if (trajectory->ribs().get() != &ribs)
+    args.fail(name, "this trajectory was marched on other ribs");
   return trajectory;
 }
 

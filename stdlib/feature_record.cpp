@@ -7,19 +7,24 @@
 
 #include <fmt/format.h>
 
-
 namespace fishbone::stdlib {
 
 namespace {
 
-lang::Value point_value(const geom::Vec3& p) { return lang::Value::vector({p[0], p[1], p[2]}); }
+lang::Value point_value(const geom::Vec3& p) {
+  return lang::Value::vector({p[0], p[1], p[2]});
+}
 
-double finite_or(double value, double cap) { return std::isfinite(value) ? value : cap; }
+double finite_or(double value, double cap) {
+  return std::isfinite(value) ? value : cap;
+}
 
 lang::Record end_record(const geom::FeatureEnd& end) {
   lang::List meets;
   for (int other : end.meets) meets.emplace_back(other);
-  return {{"corner", end.corner}, {"point", point_value(end.point)}, {"meets", lang::Value::list(std::move(meets))}};
+  return {{"corner", end.corner},
+          {"point", point_value(end.point)},
+          {"meets", lang::Value::list(std::move(meets))}};
 }
 
 // The points a backbone should run through: the polyline less a grid's half-width at each end
@@ -83,18 +88,24 @@ lang::Value features_value(const std::vector<geom::Feature>& features, double si
 }
 
 std::string features_text(const std::vector<geom::Feature>& features) {
-  std::string text = fmt::format("{} feature{}\n", features.size(), features.size() == 1 ? "" : "s");
+  std::string text =
+      fmt::format("{} feature{}\n", features.size(), features.size() == 1 ? "" : "s");
   if (features.empty()) return text;
   text += "   #  kind    length   angle  radius  ends            room (left right)  width\n";
   for (std::size_t i = 0; i < features.size(); ++i) {
     const geom::Feature& f = features[i];
-    const auto end_name = [](const geom::FeatureEnd& end) { return end.corner ? std::string("corner") : std::string("free"); };
+    const auto end_name = [](const geom::FeatureEnd& end) {
+      return end.corner ? std::string("corner") : std::string("free");
+    };
     const std::string ends = f.closed ? "closed" : end_name(f.start) + "-" + end_name(f.end);
-    const auto room = [](double r) { return std::isfinite(r) ? fmt::format("{:.4g}", r) : std::string("-"); };
-    text += fmt::format("{:>4}  {:<6} {:>7.4g} {:>7.1f} {:>7} {:<15} {:>8} {:>8}   {:>7.3g}\n", i,
-                        geom::feature_kind_name(f.kind), f.length, f.angle,
-                        f.kind == geom::FeatureKind::blend ? fmt::format("{:.3g}", f.radius) : std::string("-"), ends,
-                        room(f.room_left), room(f.room_right), f.width);
+    const auto room = [](double r) {
+      return std::isfinite(r) ? fmt::format("{:.4g}", r) : std::string("-");
+    };
+    text += fmt::format(
+        "{:>4}  {:<6} {:>7.4g} {:>7.1f} {:>7} {:<15} {:>8} {:>8}   {:>7.3g}\n", i,
+        geom::feature_kind_name(f.kind), f.length, f.angle,
+        f.kind == geom::FeatureKind::blend ? fmt::format("{:.3g}", f.radius) : std::string("-"),
+        ends, room(f.room_left), room(f.room_right), f.width);
   }
   return text;
 }
@@ -114,7 +125,8 @@ std::string repair_script(const std::string& mesh_path, const std::string& argum
       "found = features(part{})\n\n",
       features.size(), std::filesystem::path(mesh_path).filename().string(),
       mesh_path.rfind("..", 0) == 0 || std::filesystem::path(mesh_path).is_absolute()
-          ? "# The mesh lies outside this script's folder: run it with --allow-path FOLDER (the mesh's).\n"
+          ? "# The mesh lies outside this script's folder: run it with --allow-path FOLDER (the "
+            "mesh's).\n"
           : "",
       mesh_path, arguments);
   std::string previous = "part";
@@ -122,9 +134,10 @@ std::string repair_script(const std::string& mesh_path, const std::string& argum
     const geom::Feature& f = features[i];
     const std::string name = fmt::format("repaired_{}", i);
     const std::string how = f.kind == geom::FeatureKind::crease ? "sharpen" : "anti_alias";
-    text += fmt::format("{} = {}({}, found[{}])   # {}, length {:.4g}, angle {:.1f}{}\n", name, how, previous, i,
-                        geom::feature_kind_name(f.kind), f.length, f.angle,
-                        f.kind == geom::FeatureKind::blend ? fmt::format(", radius {:.3g}", f.radius) : "");
+    text += fmt::format(
+        "{} = {}({}, found[{}])   # {}, length {:.4g}, angle {:.1f}{}\n", name, how, previous, i,
+        geom::feature_kind_name(f.kind), f.length, f.angle,
+        f.kind == geom::FeatureKind::blend ? fmt::format(", radius {:.3g}", f.radius) : "");
     previous = name;
   }
   const std::string stem = std::filesystem::path(mesh_path).stem().string();

@@ -1,11 +1,11 @@
 #include "stdlib/file_host.h"
 #include "stdlib/picture.h"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fmt/format.h>
 #include <ostream>
 #include <system_error>
 
@@ -32,9 +32,11 @@ std::filesystem::path FileEffectHost::output_path(const std::string& path,
   // Confined to the output folder (or a folder allowed by --allow-path): a script cannot write
   // over ../../something or an absolute path.
   if (!lang::path_is_within(file.string(), base.string(), options_.limits.files))
-    throw geom::ArgumentError("path", lang::outside_message(
-        "a script writes", options_.output_folder.empty() ? "its folder" : "the output folder",
-        base.string(), path));
+    throw geom::ArgumentError(
+        "path",
+        lang::outside_message("a script writes",
+                              options_.output_folder.empty() ? "its folder" : "the output folder",
+                              base.string(), path));
   return file;
 }
 
@@ -53,17 +55,18 @@ void FileEffectHost::save(const lang::Value& value, const std::string& path,
   if (auto mesh = value.as<MeshObject>()) {
     const auto format = geom::format_from_extension(file);
     if (!format)
-      throw geom::ArgumentError("path", fmt::format(
-          "a mesh is saved as .obj, .off, .ply or .stl, not '{}'", file.filename().string()));
+      throw geom::ArgumentError("path",
+                                fmt::format("a mesh is saved as .obj, .off, .ply or .stl, not '{}'",
+                                            file.filename().string()));
     geom::WriteOptions write;
     write.comment = options_.provenance;
     stage(std::move(file), geom::format_mesh(mesh->mesh(), *format, write));
     return;
   }
   if (extension != ".json")
-    throw geom::ArgumentError("path", fmt::format("{} is saved as .json, not '{}'",
-                                            lang::with_article(lang::type_name(value)),
-                                            file.filename().string()));
+    throw geom::ArgumentError(
+        "path", fmt::format("{} is saved as .json, not '{}'",
+                            lang::with_article(lang::type_name(value)), file.filename().string()));
   stage(std::move(file), lang::to_json(value, 2, options_.limits.string_bytes) + "\n");
 }
 
@@ -73,13 +76,14 @@ void FileEffectHost::render(const lang::Value& value, const std::string& path,
   auto picture = value.as<PictureObject>();
   if (!mesh && !picture)
     throw geom::ArgumentError("value", fmt::format("render draws a mesh or a picture, not {}",
-                                            lang::with_article(lang::type_name(value))));
+                                                   lang::with_article(lang::type_name(value))));
   std::filesystem::path file = output_path(path, context);
   std::string extension = file.extension().string();
   if (extension != ".png" && extension != ".PNG")
-    throw geom::ArgumentError("path", "render writes a .png picture, not '" + file.filename().string() + "'");
-  const std::vector<std::uint8_t> png =
-      geom::encode_png(picture ? picture->draw(options_.render) : geom::render(mesh->mesh(), options_.render));
+    throw geom::ArgumentError(
+        "path", "render writes a .png picture, not '" + file.filename().string() + "'");
+  const std::vector<std::uint8_t> png = geom::encode_png(
+      picture ? picture->draw(options_.render) : geom::render(mesh->mesh(), options_.render));
   stage(std::move(file), std::string(png.begin(), png.end()));
 }
 

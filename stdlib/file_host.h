@@ -51,7 +51,8 @@ class FileEffectHost : public lang::EffectHost {
     std::filesystem::path path;
     std::string bytes;
   };
-  std::filesystem::path output_path(const std::string& path, const lang::EffectContext& context) const;
+  std::filesystem::path output_path(const std::string& path,
+                                    const lang::EffectContext& context) const;
   void stage(std::filesystem::path path, std::string bytes);
 
   FileHostOptions options_;

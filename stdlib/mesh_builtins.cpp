@@ -158,16 +158,17 @@ void add_load(lang::BuiltinModule& module) {
         options.weld_tolerance = args.number("weld");
         std::shared_ptr<geom::LoadedMesh> loaded;
         try {
-          loaded.reset(new geom::LoadedMesh(geom::read_mesh_from_string(bytes, *format, path, options)));
+          loaded.reset(
+              new geom::LoadedMesh(geom::read_mesh_from_string(bytes, *format, path, options)));
         } catch (const geom::MeshFileError& error) {
           args.fail("path", error.what());
         } catch (const geom::ArgumentError& error) {  // the weld tolerance, by its C++ name
           args.fail("weld", error.what());
         }
         for (const auto& warning : loaded->warnings) context.warn(path + ": " + warning);
-        return Value::object(std::make_shared<const MeshObject>(
-            shared_mesh_of(std::move(loaded)), nullptr,
-            fmt::format("load(\"{}\")", args.string("path"))));
+        return Value::object(
+            std::make_shared<const MeshObject>(shared_mesh_of(std::move(loaded)), nullptr,
+                                               fmt::format("load(\"{}\")", args.string("path"))));
       },
       "a mesh from a file (OBJ, OFF, PLY, STL), validated"};
   load.purity = lang::Purity::reads_inputs;
@@ -181,8 +182,9 @@ std::vector<geom::FaceHandle> grid_region(CallContext& context, const lang::Valu
   if (const Region* region = mesh.region_of(grid)) return region->faces;
   if (mesh.identity() == grid.grid().source)
     return stitch_region(context, mesh_value, mesh, grid);  // the cut a stitch reuses
-  throw lang::BuiltinError(1, "this grid was neither sampled from this mesh nor stitched into "
-                              "it, so it names no region of it");
+  throw lang::BuiltinError(1,
+                           "this grid was neither sampled from this mesh nor stitched into "
+                           "it, so it names no region of it");
 }
 
 void add_noise(lang::BuiltinModule& module) {

@@ -32,8 +32,7 @@ const Type pick_type = Type::object("pick");
 // A point of the mesh picked by element: vertex(12), face_point(40, (0.2, 0.3, 0.5)).
 class PickObject : public lang::Object {
  public:
-  PickObject(geom::SurfacePoint point, std::string text)
-      : point_(point), text_(std::move(text)) {}
+  PickObject(geom::SurfacePoint point, std::string text) : point_(point), text_(std::move(text)) {}
   std::string_view type_name() const override { return "pick"; }
   std::string describe() const override { return text_; }
   const geom::SurfacePoint& point() const { return point_; }
@@ -43,7 +42,9 @@ class PickObject : public lang::Object {
   std::string text_;
 };
 
-geom::Vec3 to_vec3(const lang::Vector& v) { return geom::Vec3(v[0], v[1], v[2]); }
+geom::Vec3 to_vec3(const lang::Vector& v) {
+  return geom::Vec3(v[0], v[1], v[2]);
+}
 
 std::vector<geom::Pick> picks(const Arguments& args, std::string_view name) {
   std::vector<geom::Pick> result;
@@ -223,61 +224,61 @@ void add_untangle(lang::BuiltinModule& module) {
 }
 
 Value criterion(geom::Criterion criterion, std::string text) {
-  return Value::object(std::make_shared<const CriterionObject>(std::move(criterion), std::move(text)));
+  return Value::object(
+      std::make_shared<const CriterionObject>(std::move(criterion), std::move(text)));
 }
 
 void add_criteria(lang::BuiltinModule& module) {
-  module.add(Builtin{
-      "offset",
-      {lang::required_param("distance", Type::number(), "signed arc length along the ribs"),
-       lang::optional_param("from", trajectory_type, "default: the backbone (u = 0)")},
-      criterion_type,
-      [](CallContext&, const Arguments& args) {
-        geom::Offset offset;
-        offset.distance = args.number("distance");
-        std::string text = fmt::format("offset({})", lang::format_number(offset.distance));
-        if (args.has("from")) {
-          offset.from = args.object<TrajectoryObject>("from")->trajectory();
-          text = fmt::format("offset({}, from = {})", lang::format_number(offset.distance),
-                             offset.from->criterion);
-        }
-        return criterion(std::move(offset), std::move(text));
-      },
-      "criterion: a constant distance along the ribs from a trajectory or the backbone"});
-  module.add(Builtin{
-      "crest",
-      {lang::default_param("window", Type::number(), 0.0,
-                           "half-width of the search window (0: half the reach)")},
-      criterion_type,
-      [](CallContext&, const Arguments& args) {
-        geom::Crest crest;
-        crest.window = args.number("window");
-        geom::check_criterion(crest);
-        return criterion(crest, "crest()");
-      },
-      "criterion: the middle of the bend on each rib"});
-  module.add(Builtin{
-      "orthogonal",
-      {lang::required_param("seed", Type::vector(3), "a point near the ribs")},
-      criterion_type,
-      [](CallContext&, const Arguments& args) {
-        geom::Orthogonal orthogonal;
-        orthogonal.seed = to_vec3(args.vector("seed"));
-        return criterion(orthogonal, "orthogonal");
-      },
-      "criterion: step from rib to rib orthogonally to the ribs"});
-  module.add(Builtin{
-      "through",
-      {lang::required_param("points", Type::list_of(Type::vector(3)), "at least 2 points")},
-      criterion_type,
-      [](CallContext&, const Arguments& args) {
-        geom::Through through;
-        for (const auto& point : args.list("points")) through.points.push_back(to_vec3(point.as_vector()));
-        geom::check_criterion(through);
-        const std::string text = fmt::format("through({} points)", through.points.size());
-        return criterion(std::move(through), text);
-      },
-      "criterion: a smooth curve through the points, met with each rib"});
+  module.add(
+      Builtin{"offset",
+              {lang::required_param("distance", Type::number(), "signed arc length along the ribs"),
+               lang::optional_param("from", trajectory_type, "default: the backbone (u = 0)")},
+              criterion_type,
+              [](CallContext&, const Arguments& args) {
+                geom::Offset offset;
+                offset.distance = args.number("distance");
+                std::string text = fmt::format("offset({})", lang::format_number(offset.distance));
+                if (args.has("from")) {
+                  offset.from = args.object<TrajectoryObject>("from")->trajectory();
+                  text = fmt::format("offset({}, from = {})", lang::format_number(offset.distance),
+                                     offset.from->criterion);
+                }
+                return criterion(std::move(offset), std::move(text));
+              },
+              "criterion: a constant distance along the ribs from a trajectory or the backbone"});
+  module.add(Builtin{"crest",
+                     {lang::default_param("window", Type::number(), 0.0,
+                                          "half-width of the search window (0: half the reach)")},
+                     criterion_type,
+                     [](CallContext&, const Arguments& args) {
+                       geom::Crest crest;
+                       crest.window = args.number("window");
+                       geom::check_criterion(crest);
+                       return criterion(crest, "crest()");
+                     },
+                     "criterion: the middle of the bend on each rib"});
+  module.add(Builtin{"orthogonal",
+                     {lang::required_param("seed", Type::vector(3), "a point near the ribs")},
+                     criterion_type,
+                     [](CallContext&, const Arguments& args) {
+                       geom::Orthogonal orthogonal;
+                       orthogonal.seed = to_vec3(args.vector("seed"));
+                       return criterion(orthogonal, "orthogonal");
+                     },
+                     "criterion: step from rib to rib orthogonally to the ribs"});
+  module.add(
+      Builtin{"through",
+              {lang::required_param("points", Type::list_of(Type::vector(3)), "at least 2 points")},
+              criterion_type,
+              [](CallContext&, const Arguments& args) {
+                geom::Through through;
+                for (const auto& point : args.list("points"))
+                  through.points.push_back(to_vec3(point.as_vector()));
+                geom::check_criterion(through);
+                const std::string text = fmt::format("through({} points)", through.points.size());
+                return criterion(std::move(through), text);
+              },
+              "criterion: a smooth curve through the points, met with each rib"});
   module.add(Builtin{
       "trajectory",
       {lang::required_param("ribs", ribs_type), lang::required_param("criterion", criterion_type)},
@@ -322,28 +323,29 @@ void add_resample(lang::BuiltinModule& module) {
             std::make_shared<const GridObject>(ribs, std::move(grid), GridOrigin::resample));
       },
       "the grid: equal arc-length samples on every rib between two trajectories"});
-  module.add(Builtin{
-      "smooth",
-      {lang::required_param("grid", grid_type),
-       lang::default_param("iterations", Type::number(), 1),
-       lang::default_param("weight", Type::number(), 0.5, "in (0, 1]")},
-      grid_type,
-      [](CallContext& context, const Arguments& args) {
-        const auto grid = args.object<GridObject>("grid");
-        check_limit(args, "iterations", args.number("iterations"), "iterations", "iterations",
-                    context.limits());
-        if (grid->origin() == GridOrigin::reshape)
-          args.fail("grid", "smooth keeps samples on the mesh's ribs, which would undo a reshape: "
+  module.add(
+      Builtin{"smooth",
+              {lang::required_param("grid", grid_type),
+               lang::default_param("iterations", Type::number(), 1),
+               lang::default_param("weight", Type::number(), 0.5, "in (0, 1]")},
+              grid_type,
+              [](CallContext& context, const Arguments& args) {
+                const auto grid = args.object<GridObject>("grid");
+                check_limit(args, "iterations", args.number("iterations"), "iterations",
+                            "iterations", context.limits());
+                if (grid->origin() == GridOrigin::reshape)
+                  args.fail("grid",
+                            "smooth keeps samples on the mesh's ribs, which would undo a reshape: "
                             "smooth the grid before reshaping it");
-        geom::SmoothOptions options;
-        options.iterations = count_argument(args, "iterations");
-        options.weight = args.number("weight");
-        const auto& ribs = grid->ribs();
-        return Value::object(std::make_shared<const GridObject>(
-            ribs, geom::smooth(ribs->mesh()->mesh(), ribs->ribs(), grid->grid(), options),
-            GridOrigin::smooth));
-      },
-      "the grid smoothed along its trajectories; every sample stays on its rib"});
+                geom::SmoothOptions options;
+                options.iterations = count_argument(args, "iterations");
+                options.weight = args.number("weight");
+                const auto& ribs = grid->ribs();
+                return Value::object(std::make_shared<const GridObject>(
+                    ribs, geom::smooth(ribs->mesh()->mesh(), ribs->ribs(), grid->grid(), options),
+                    GridOrigin::smooth));
+              },
+              "the grid smoothed along its trajectories; every sample stays on its rib"});
 }
 
 void add_stitch(lang::BuiltinModule& module) {
@@ -357,9 +359,10 @@ void add_stitch(lang::BuiltinModule& module) {
         const geom::Grid& g = grid->grid();
         for (std::size_t j = 0; j < g.sample_count && !g.loop; ++j)  // a loop grid has no ends
           if (!geom::is_on_source(g.at(0, j)) || !geom::is_on_source(g.at(g.rib_count - 1, j)))
-            args.fail("grid", "the end ribs of this grid were edited by reshape (taper = 0), so "
-                              "they no longer lie on the mesh; stitch needs them there: reshape "
-                              "with taper >= 1");
+            args.fail("grid",
+                      "the end ribs of this grid were edited by reshape (taper = 0), so "
+                      "they no longer lie on the mesh; stitch needs them there: reshape "
+                      "with taper >= 1");
         // Planned now (every complaint is made here), built when the whole mesh is needed;
         // the cut and the layout are steps in the call memo (stdlib/stitch_steps.h).
         auto plan = std::make_shared<const geom::StitchPlan>(

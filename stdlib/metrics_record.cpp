@@ -9,7 +9,9 @@ namespace {
 using lang::Record;
 using lang::Value;
 
-Value count(std::size_t n) { return Value(static_cast<double>(n)); }
+Value count(std::size_t n) {
+  return Value(static_cast<double>(n));
+}
 
 Value numbers(const auto& values) {
   lang::List list;
@@ -25,8 +27,12 @@ Record hausdorff_side(const geom::HausdorffResult& side) {
 }  // namespace
 
 Record to_record(const geom::Statistics& s) {
-  return Record{{"count", count(s.count)}, {"mean", s.mean},     {"rms", s.rms},
-                {"std_dev", s.std_dev},    {"min", s.min},       {"median", s.median},
+  return Record{{"count", count(s.count)},
+                {"mean", s.mean},
+                {"rms", s.rms},
+                {"std_dev", s.std_dev},
+                {"min", s.min},
+                {"median", s.median},
                 {"max", s.max}};
 }
 
@@ -130,10 +136,10 @@ std::string metrics_text(const geom::MeshMetrics& m) {
     text += statistics_line("vertex distance", m.reference->vertex_distance, 1.0, "");
   }
   if (m.hausdorff)
-    text += fmt::format("{:<22} {:.6g} (a->b max {:.6g} mean {:.6g}; b->a max {:.6g} mean {:.6g})\n",
-                        "hausdorff", m.hausdorff->max, m.hausdorff->a_to_b.max,
-                        m.hausdorff->a_to_b.mean, m.hausdorff->b_to_a.max,
-                        m.hausdorff->b_to_a.mean);
+    text +=
+        fmt::format("{:<22} {:.6g} (a->b max {:.6g} mean {:.6g}; b->a max {:.6g} mean {:.6g})\n",
+                    "hausdorff", m.hausdorff->max, m.hausdorff->a_to_b.max,
+                    m.hausdorff->a_to_b.mean, m.hausdorff->b_to_a.max, m.hausdorff->b_to_a.mean);
   return text;
 }
 

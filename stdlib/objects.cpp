@@ -2,15 +2,18 @@
 
 #include <fmt/format.h>
 
-
 namespace fishbone::stdlib {
 
 using lang::Record;
 using lang::Value;
 
 namespace {
-Value count(std::size_t n) { return Value(static_cast<double>(n)); }
-Value vec3(const geom::Vec3& p) { return Value::vector({p[0], p[1], p[2]}); }
+Value count(std::size_t n) {
+  return Value(static_cast<double>(n));
+}
+Value vec3(const geom::Vec3& p) {
+  return Value::vector({p[0], p[1], p[2]});
+}
 }  // namespace
 
 MeshObject::MeshObject(std::shared_ptr<const geom::Mesh> mesh, geom::ReferencePtr reference,
@@ -56,12 +59,9 @@ std::string MeshObject::describe() const {
 std::optional<Record> MeshObject::to_record() const {
   const geom::Mesh& m = mesh();
   const geom::Bounds box = geom::bounds(m);
-  return Record{{"vertices", count(m.n_vertices())},
-                {"faces", count(m.n_faces())},
-                {"edges", count(m.n_edges())},
-                {"bounds_min", vec3(box.min)},
-                {"bounds_max", vec3(box.max)},
-                {"origin", origin_}};
+  return Record{{"vertices", count(m.n_vertices())}, {"faces", count(m.n_faces())},
+                {"edges", count(m.n_edges())},       {"bounds_min", vec3(box.min)},
+                {"bounds_max", vec3(box.max)},       {"origin", origin_}};
 }
 
 const Region* MeshObject::region_of(const GridObject& grid) const {
@@ -70,7 +70,8 @@ const Region* MeshObject::region_of(const GridObject& grid) const {
   return nullptr;
 }
 
-std::optional<geom::FaceNeighbourhood> MeshObject::patch_neighbourhood(const GridObject& grid) const {
+std::optional<geom::FaceNeighbourhood> MeshObject::patch_neighbourhood(
+    const GridObject& grid) const {
   const Region* region = region_of(grid);
   if (region == nullptr) return std::nullopt;
   // The same bits either way (geom/stitch/mesh_edit.h, new_faces_neighbourhood).
@@ -116,8 +117,7 @@ std::optional<Record> RibsObject::to_record() const {
 }
 
 std::string TrajectoryObject::describe() const {
-  return fmt::format("<trajectory {} over {} ribs>", trajectory_.criterion,
-                     trajectory_.u.size());
+  return fmt::format("<trajectory {} over {} ribs>", trajectory_.criterion, trajectory_.u.size());
 }
 
 std::optional<Record> TrajectoryObject::to_record() const {

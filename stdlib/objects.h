@@ -66,8 +66,8 @@ class MeshObject : public lang::Object {
   const std::string& origin() const { return origin_; }
   // The faces a stitched grid occupies in this mesh, if it was stitched here.
   const Region* region_of(const GridObject& grid) const;
-  // The same faces with the faces around them (geom/metrics/metrics.h), without building the mesh (read
-  // from the stitch's plan until it is built); nullopt unless `grid` was stitched here.
+  // The same faces with the faces around them (geom/metrics/metrics.h), without building the mesh
+  // (read from the stitch's plan until it is built); nullopt unless `grid` was stitched here.
   std::optional<geom::FaceNeighbourhood> patch_neighbourhood(const GridObject& grid) const;
 
  private:

@@ -22,17 +22,21 @@ namespace {
 
 // sRGB: red, blue, green, orange, purple, teal, magenta, brown.
 constexpr std::array<std::array<double, 3>, 8> palette{{{0.85, 0.15, 0.10},
-                                                         {0.10, 0.35, 0.85},
-                                                         {0.10, 0.60, 0.20},
-                                                         {0.95, 0.55, 0.05},
-                                                         {0.55, 0.20, 0.70},
-                                                         {0.00, 0.60, 0.60},
-                                                         {0.85, 0.10, 0.55},
-                                                         {0.55, 0.35, 0.15}}};
+                                                        {0.10, 0.35, 0.85},
+                                                        {0.10, 0.60, 0.20},
+                                                        {0.95, 0.55, 0.05},
+                                                        {0.55, 0.20, 0.70},
+                                                        {0.00, 0.60, 0.60},
+                                                        {0.85, 0.10, 0.55},
+                                                        {0.55, 0.35, 0.15}}};
 
-geom::Vec3 to_vec3(const lang::Vector& v) { return geom::Vec3(v[0], v[1], v[2]); }
+geom::Vec3 to_vec3(const lang::Vector& v) {
+  return geom::Vec3(v[0], v[1], v[2]);
+}
 
-bool is_point(const Value& value) { return value.is_vector() && value.as_vector().size() == 3; }
+bool is_point(const Value& value) {
+  return value.is_vector() && value.as_vector().size() == 3;
+}
 
 struct Collector {
   std::vector<geom::Overlay> overlays;
@@ -48,7 +52,8 @@ struct Collector {
     if (auto ribs = value.as<RibsObject>()) return add_ribs(ribs->ribs());
     if (auto trajectory = value.as<TrajectoryObject>()) return add_trajectory(*trajectory);
     if (auto grid = value.as<GridObject>()) return add_grid(grid->grid());
-    if (value.is_record() && value.as_record().contains("points")) return add_feature(value.as_record());
+    if (value.is_record() && value.as_record().contains("points"))
+      return add_feature(value.as_record());
     if (value.is_list()) {
       const lang::List& list = value.as_list();
       if (!list.empty() && std::all_of(list.begin(), list.end(), is_point)) {
@@ -63,16 +68,18 @@ struct Collector {
       next().points.push_back(to_vec3(value.as_vector()));
       return;
     }
-    throw lang::BuiltinError(fmt::format("picture cannot draw {} over a mesh (it shows backbones, ribs, "
-                                         "trajectories, grids, features and points)",
-                                         lang::with_article(lang::type_name(value))));
+    throw lang::BuiltinError(
+        fmt::format("picture cannot draw {} over a mesh (it shows backbones, ribs, "
+                    "trajectories, grids, features and points)",
+                    lang::with_article(lang::type_name(value))));
   }
 
   void add_backbone(const geom::Backbone& backbone) {
     geom::Overlay& overlay = next();
     std::vector<geom::Vec3> curve;
     const int steps = 256;
-    for (int i = 0; i <= steps; ++i) curve.push_back(backbone.position(backbone.length() * i / steps));
+    for (int i = 0; i <= steps; ++i)
+      curve.push_back(backbone.position(backbone.length() * i / steps));
     overlay.lines.push_back(std::move(curve));
     overlay.points = backbone.points();
   }
@@ -121,7 +128,8 @@ struct Collector {
       if (!is_point(p)) throw lang::BuiltinError("a feature's points must be a list of points");
       line.push_back(to_vec3(p.as_vector()));
     }
-    if (const Value* closed = record.find("closed"); closed && closed->is_bool() && closed->as_bool() && !line.empty())
+    if (const Value* closed = record.find("closed");
+        closed && closed->is_bool() && closed->as_bool() && !line.empty())
       line.push_back(line.front());
     if (const Value* index = record.find("index"); index && index->is_number() && !line.empty()) {
       overlay.label = fmt::format("{}", static_cast<long long>(index->as_number()));
@@ -140,8 +148,9 @@ std::vector<geom::Overlay> overlays_of(const Value& value) {
 }
 
 std::string PictureObject::describe() const {
-  return fmt::format("<picture: {} mesh{}, {} overlay{}{}>", panels_.size(), panels_.size() == 1 ? "" : "es",
-                     overlays_.size(), overlays_.size() == 1 ? "" : "s", settings_.frame ? ", framed" : "");
+  return fmt::format("<picture: {} mesh{}, {} overlay{}{}>", panels_.size(),
+                     panels_.size() == 1 ? "" : "es", overlays_.size(),
+                     overlays_.size() == 1 ? "" : "s", settings_.frame ? ", framed" : "");
 }
 
 geom::Image PictureObject::draw(const geom::RenderOptions& defaults) const {
@@ -163,7 +172,8 @@ geom::Image draw_panels(const std::vector<const geom::Mesh*>& meshes, geom::Rend
     const geom::Mesh& first = *meshes.front();
     const geom::Vec3 center = geom::bounds(first).center();
     double radius = 0;
-    for (const auto v : first.vertices()) radius = std::max(radius, (first.point(v) - center).norm());
+    for (const auto v : first.vertices())
+      radius = std::max(radius, (first.point(v) - center).norm());
     options.frame = geom::Frame{center, radius > 0 ? radius : 1};
   }
   std::vector<geom::Image> images;
@@ -175,13 +185,18 @@ lang::BuiltinModule picture_module() {
   lang::BuiltinModule module("picture");
   module.add(Builtin{
       "picture",
-      {lang::required_param("mesh", Type::any(), "a mesh, or a list of meshes drawn side by side with one camera"),
-       lang::default_param("show", Type::any(), Value::list({}),
-                           "what to draw over it: backbones, ribs, trajectories, grids, features, points"),
+      {lang::required_param("mesh", Type::any(),
+                            "a mesh, or a list of meshes drawn side by side with one camera"),
+       lang::default_param(
+           "show", Type::any(), Value::list({}),
+           "what to draw over it: backbones, ribs, trajectories, grids, features, points"),
        lang::optional_param("around", Type::vector(3), "the centre of a region to frame"),
-       lang::optional_param("radius", Type::number(), "the radius of the framed region (with around)"),
-       lang::optional_param("beside", mesh_type, "a second mesh drawn beside the first (before / after)"),
-       lang::optional_param("view", Type::vector(3), "direction from the centre towards the camera"),
+       lang::optional_param("radius", Type::number(),
+                            "the radius of the framed region (with around)"),
+       lang::optional_param("beside", mesh_type,
+                            "a second mesh drawn beside the first (before / after)"),
+       lang::optional_param("view", Type::vector(3),
+                            "direction from the centre towards the camera"),
        lang::optional_param("width", Type::number(), "pixels of each panel"),
        lang::optional_param("height", Type::number(), "pixels"),
        lang::optional_param("color", Type::string(), "\"material\" | \"curvature\""),
@@ -204,9 +219,11 @@ lang::BuiltinModule picture_module() {
         if (args.has("beside")) panels.push_back(args.object<MeshObject>("beside"));
         PictureObject::Settings settings;
         if (args.has("around") != args.has("radius"))
-          args.fail(args.has("around") ? "around" : "radius", "a framed region needs both around and radius");
+          args.fail(args.has("around") ? "around" : "radius",
+                    "a framed region needs both around and radius");
         if (args.has("around")) {
-          if (!(args.number("radius") > 0)) args.fail("radius", "the framed region's radius must be > 0");
+          if (!(args.number("radius") > 0))
+            args.fail("radius", "the framed region's radius must be > 0");
           settings.frame = geom::Frame{to_vec3(args.vector("around")), args.number("radius")};
         }
         if (args.has("view")) {
@@ -217,8 +234,10 @@ lang::BuiltinModule picture_module() {
         for (const char* name : {"width", "height"})
           if (args.has(name)) {
             const std::int64_t pixels = args.integer(name);
-            if (pixels < 16 || pixels > 8192) args.fail(name, fmt::format("{} must be 16 to 8192 pixels", name));
-            (std::string(name) == "width" ? settings.width : settings.height) = static_cast<int>(pixels);
+            if (pixels < 16 || pixels > 8192)
+              args.fail(name, fmt::format("{} must be 16 to 8192 pixels", name));
+            (std::string(name) == "width" ? settings.width : settings.height) =
+                static_cast<int>(pixels);
           }
         if (args.has("color")) {
           try {
@@ -234,8 +253,8 @@ lang::BuiltinModule picture_module() {
         } catch (const lang::BuiltinError& error) {
           args.fail("show", error.what());
         }
-        return Value::object(std::make_shared<const PictureObject>(std::move(panels), std::move(overlays),
-                                                                   std::move(settings)));
+        return Value::object(std::make_shared<const PictureObject>(
+            std::move(panels), std::move(overlays), std::move(settings)));
       },
       "a picture to render: meshes side by side, with overlays, optionally framing a region"});
   return module;

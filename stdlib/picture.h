@@ -24,9 +24,11 @@ class PictureObject : public lang::Object {
     std::optional<geom::ColorBy> color_by;
     bool wireframe = false;
   };
-  PictureObject(std::vector<std::shared_ptr<const MeshObject>> panels, std::vector<geom::Overlay> overlays,
-                Settings settings)
-      : panels_(std::move(panels)), overlays_(std::move(overlays)), settings_(std::move(settings)) {}
+  PictureObject(std::vector<std::shared_ptr<const MeshObject>> panels,
+                std::vector<geom::Overlay> overlays, Settings settings)
+      : panels_(std::move(panels)),
+        overlays_(std::move(overlays)),
+        settings_(std::move(settings)) {}
   std::string_view type_name() const override { return "picture"; }
   std::string describe() const override;
 

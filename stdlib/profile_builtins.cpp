@@ -96,7 +96,8 @@ void check_parameter(const Arguments& args, std::string_view name, bool non_nega
   if (value.is_number()) {
     const double number = value.as_number();
     if (!std::isfinite(number)) args.fail(name, "must be a finite number");
-    if (non_negative && number < 0) args.fail(name, fmt::format("must be >= 0, not {}", lang::format_number(number)));
+    if (non_negative && number < 0)
+      args.fail(name, fmt::format("must be >= 0, not {}", lang::format_number(number)));
   }
 }
 
@@ -124,39 +125,41 @@ geom::Profile resolve(CallContext& context, const ProfileObject& profile, double
 }
 
 void add_elements(lang::BuiltinModule& module) {
-  module.add(Builtin{"free",
-                     {lang::default_param("link", Type::string(), "",
-                                          "free parameters with the same link are one unknown")},
-                     free_type,
-                     [](CallContext&, const Arguments& args) { return free_value(args.string("link")); },
-                     "a profile parameter solved on every rib"});
-  module.add(Builtin{
-      "line",
-      {lang::optional_param("length", parameter_type, "default: free")},
-      element_type,
-      [](CallContext&, const Arguments& args) {
-        ElementTemplate element;
-        element.kind = geom::ElementKind::line;
-        element.length = args.has("length") ? args.get("length") : free_value();
-        if (args.has("length")) check_parameter(args, "length", true);
-        return Value::object(std::make_shared<const ElementObject>(std::move(element)));
-      },
-      "a straight profile element"});
-  module.add(Builtin{
-      "arc",
-      {lang::required_param("radius", parameter_type, "0: a corner"),
-       lang::optional_param("turn", parameter_type, "degrees, in the corner's sense; default: free")},
-      element_type,
-      [](CallContext&, const Arguments& args) {
-        ElementTemplate element;
-        element.kind = geom::ElementKind::arc;
-        check_parameter(args, "radius", true);
-        element.radius = args.get("radius");
-        element.turn = args.has("turn") ? args.get("turn") : free_value();
-        if (args.has("turn")) check_parameter(args, "turn", false);
-        return Value::object(std::make_shared<const ElementObject>(std::move(element)));
-      },
-      "a circular-arc profile element"});
+  module.add(
+      Builtin{"free",
+              {lang::default_param("link", Type::string(), "",
+                                   "free parameters with the same link are one unknown")},
+              free_type,
+              [](CallContext&, const Arguments& args) { return free_value(args.string("link")); },
+              "a profile parameter solved on every rib"});
+  module.add(Builtin{"line",
+                     {lang::optional_param("length", parameter_type, "default: free")},
+                     element_type,
+                     [](CallContext&, const Arguments& args) {
+                       ElementTemplate element;
+                       element.kind = geom::ElementKind::line;
+                       element.length = args.has("length") ? args.get("length") : free_value();
+                       if (args.has("length")) check_parameter(args, "length", true);
+                       return Value::object(
+                           std::make_shared<const ElementObject>(std::move(element)));
+                     },
+                     "a straight profile element"});
+  module.add(Builtin{"arc",
+                     {lang::required_param("radius", parameter_type, "0: a corner"),
+                      lang::optional_param("turn", parameter_type,
+                                           "degrees, in the corner's sense; default: free")},
+                     element_type,
+                     [](CallContext&, const Arguments& args) {
+                       ElementTemplate element;
+                       element.kind = geom::ElementKind::arc;
+                       check_parameter(args, "radius", true);
+                       element.radius = args.get("radius");
+                       element.turn = args.has("turn") ? args.get("turn") : free_value();
+                       if (args.has("turn")) check_parameter(args, "turn", false);
+                       return Value::object(
+                           std::make_shared<const ElementObject>(std::move(element)));
+                     },
+                     "a circular-arc profile element"});
   module.add(Builtin{
       "profile",
       {lang::required_param("elements", Type::list_of(element_type), "line and arc elements"),

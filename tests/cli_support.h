@@ -2,14 +2,14 @@
 // Running the fishbone binary from tests: exit status, stdout and stderr of one command, and a
 // fresh scratch folder per test.
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace fishbone::test {
 
@@ -35,8 +35,9 @@ class ScratchFolder {
  public:
   explicit ScratchFolder(const std::string& name) {
     static int counter = 0;
-    path_ = std::filesystem::temp_directory_path() /
-            ("fishbone-" + name + "-" + std::to_string(::getpid()) + "-" + std::to_string(++counter));
+    path_ =
+        std::filesystem::temp_directory_path() /
+        ("fishbone-" + name + "-" + std::to_string(::getpid()) + "-" + std::to_string(++counter));
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "geom/method/backbone.h"
 #include "geom/mesh/errors.h"
 #include "geom/mesh/mesh.h"
+#include "geom/method/backbone.h"
 #include "geom/method/ribs.h"
 #include "geom/shapes/shapes.h"
 
@@ -59,7 +59,9 @@ inline geom::Mesh flat_square(int n, double half) {
 inline const std::vector<geom::Vec3> off_crease{
     {-0.9, 0.05, 0.02}, {0, -0.03, 0.01}, {0.9, 0.04, -0.03}};
 
-inline double distance_to_x_axis(const geom::Vec3& p) { return std::hypot(p[1], p[2]); }
+inline double distance_to_x_axis(const geom::Vec3& p) {
+  return std::hypot(p[1], p[2]);
+}
 
 // The largest distance from the crease line of the vertices of triangles that straddle it
 // (corners on both sides of y = 0): the width of the staircase an aliased crease leaves.

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "geom/method/backbone.h"
 #include "geom/mesh/errors.h"
 #include "geom/mesh/random.h"
+#include "geom/method/backbone.h"
 #include "geom/method/spline.h"
 
 using namespace fishbone::geom;
@@ -99,11 +99,11 @@ TEST_CASE("backbone: the spline is C2 at the knots, its third derivative jumps")
         (spline.second_derivative(x + delta) - spline.second_derivative(x - delta)).norm();
     CHECK(second_jump <= 2 * delta * third * 1.01 + 1e-12);
     const double first_jump = (spline.derivative(x + delta) - spline.derivative(x - delta)).norm();
-    CHECK(first_jump <= 2 * delta * (spline.second_derivative(x).norm() + delta * third) * 1.01 +
-                            1e-12);
-    largest_third_jump = std::max(
-        largest_third_jump,
-        (spline.third_derivative(x + delta) - spline.third_derivative(x - delta)).norm());
+    CHECK(first_jump <=
+          2 * delta * (spline.second_derivative(x).norm() + delta * third) * 1.01 + 1e-12);
+    largest_third_jump =
+        std::max(largest_third_jump,
+                 (spline.third_derivative(x + delta) - spline.third_derivative(x - delta)).norm());
   }
   CHECK(largest_third_jump > 1e-3);  // a cubic spline, not one cubic: the test can tell
   // Natural end conditions.
@@ -183,8 +183,9 @@ TEST_CASE("backbone: the smoothing spline with weight 0 is the interpolating spl
   CHECK(largest <= 1e-6 * extent(points));
 }
 
-TEST_CASE("backbone: heavy smoothing tends to the least-squares line, moderate smoothing "
-          "removes noise") {
+TEST_CASE(
+    "backbone: heavy smoothing tends to the least-squares line, moderate smoothing "
+    "removes noise") {
   RandomEngine engine(5);
   std::vector<Vec3> points;
   for (int i = 0; i < 25; ++i)
@@ -332,11 +333,11 @@ TEST_CASE("stations: adaptive stations are denser in the bend and turn by at mos
     CHECK(turn <= tolerance_degrees * std::numbers::pi / 180 * 1.05);
     const Vec3 middle = 0.5 * (stations[k].position + stations[k + 1].position);
     if (middle[0] < -1.0) straight_step = std::max(straight_step, step);
-    if (middle[0] > 0.2 && middle[1] > 0.1 && middle[1] < 0.4) bend_step = std::min(bend_step, step);
+    if (middle[0] > 0.2 && middle[1] > 0.1 && middle[1] < 0.4)
+      bend_step = std::min(bend_step, step);
   }
   INFO("bend step " << bend_step << ", straight step " << straight_step);
   CHECK(bend_step < 0.25 * straight_step);
   CHECK_THROWS_AS(place_stations(backbone, StationSpec::adaptive(0)), ArgumentError);
-  CHECK_THROWS_AS(place_stations(backbone, StationSpec::adaptive(5, 0.5, 0.1)),
-                  ArgumentError);
+  CHECK_THROWS_AS(place_stations(backbone, StationSpec::adaptive(5, 0.5, 0.1)), ArgumentError);
 }

@@ -141,10 +141,10 @@ TEST_CASE("cli: a missing or broken mesh is an error naming the file, exit statu
 TEST_CASE("cli: render writes the same PNG bytes twice, a failed render writes nothing") {
   ScratchFolder folder("cli-render");
   const std::string fandisk = "'" + data + "/fandisk.off'";
-  REQUIRE(run_fishbone("render " + fandisk + " -o a.png --width 320 --height 240",
-                       folder.path()).status == 0);
-  REQUIRE(run_fishbone("render " + fandisk + " -o b.png --width 320 --height 240",
-                       folder.path()).status == 0);
+  REQUIRE(run_fishbone("render " + fandisk + " -o a.png --width 320 --height 240", folder.path())
+              .status == 0);
+  REQUIRE(run_fishbone("render " + fandisk + " -o b.png --width 320 --height 240", folder.path())
+              .status == 0);
   const std::string a = read_file(folder / "a.png");
   CHECK(a.substr(1, 3) == "PNG");
   CHECK(a == read_file(folder / "b.png"));
@@ -158,11 +158,14 @@ TEST_CASE("cli: render writes the same PNG bytes twice, a failed render writes n
 TEST_CASE("cli: generate writes a shape, the same seed gives the same bytes") {
   ScratchFolder folder("cli-generate");
   REQUIRE(run_fishbone("generate crease --faces 2000 --sampling random --seed 3 -o a.obj",
-                       folder.path()).status == 0);
+                       folder.path())
+              .status == 0);
   REQUIRE(run_fishbone("generate crease --faces 2000 --sampling random --seed 3 -o b.obj",
-                       folder.path()).status == 0);
+                       folder.path())
+              .status == 0);
   REQUIRE(run_fishbone("generate crease --faces 2000 --sampling random --seed 4 -o c.obj",
-                       folder.path()).status == 0);
+                       folder.path())
+              .status == 0);
   CHECK(read_file(folder / "a.obj") == read_file(folder / "b.obj"));
   CHECK(read_file(folder / "a.obj") != read_file(folder / "c.obj"));
   CHECK(run_fishbone("generate crease --sampling sideways -o d.obj", folder.path()).status == 2);

@@ -26,7 +26,9 @@ namespace {
 
 const std::filesystem::path data_dir = FISHBONE_DATA_DIR;
 
-Mesh load(const std::string& name) { return read_mesh(data_dir / name).mesh; }
+Mesh load(const std::string& name) {
+  return read_mesh(data_dir / name).mesh;
+}
 
 struct Segment {
   Vec3 a;
@@ -59,7 +61,8 @@ std::vector<Segment> segments_of(const std::vector<Feature>& features, FeatureKi
   std::vector<Segment> segments;
   for (const Feature& f : features) {
     if (f.kind != kind) continue;
-    for (std::size_t i = 1; i < f.points.size(); ++i) segments.push_back({f.points[i - 1], f.points[i]});
+    for (std::size_t i = 1; i < f.points.size(); ++i)
+      segments.push_back({f.points[i - 1], f.points[i]});
     if (f.closed) segments.push_back({f.points.back(), f.points.front()});
   }
   return segments;
@@ -67,7 +70,8 @@ std::vector<Segment> segments_of(const std::vector<Feature>& features, FeatureKi
 
 // Fraction of the length of `from` that lies within `tolerance` of `to` (sampled every
 // tolerance / 4 along each segment).
-double covered_fraction(const std::vector<Segment>& from, const std::vector<Segment>& to, double tolerance) {
+double covered_fraction(const std::vector<Segment>& from, const std::vector<Segment>& to,
+                        double tolerance) {
   double total = 0;
   double covered = 0;
   for (const Segment& s : from) {
@@ -87,7 +91,8 @@ struct Coverage {
   double precision;  // of the detected crease length near a reference sharp edge
 };
 
-Coverage crease_coverage(const std::vector<Feature>& features, const Mesh& reference, double tolerance) {
+Coverage crease_coverage(const std::vector<Feature>& features, const Mesh& reference,
+                         double tolerance) {
   const std::vector<Segment> truth = sharp_edges(reference);
   const std::vector<Segment> found = segments_of(features, FeatureKind::crease);
   return {covered_fraction(truth, found, tolerance), covered_fraction(found, truth, tolerance)};
@@ -125,12 +130,13 @@ Mesh jittered_flat(int n, std::uint64_t seed) {
 // by up to 0.4 of the local spacing: no feature anywhere.
 Mesh jittered_sphere(int levels, std::uint64_t seed) {
   const double g = (1 + std::sqrt(5.0)) / 2;
-  std::vector<Vec3> points = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
-                              {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
-  std::vector<std::array<int, 3>> faces = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
-                                           {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                                           {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
-                                           {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  std::vector<Vec3> points = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0},
+                              {0, -1, g}, {0, 1, g}, {0, -1, -g}, {0, 1, -g},
+                              {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
+  std::vector<std::array<int, 3>> faces = {
+      {0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+      {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+      {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
   for (Vec3& p : points) p.normalize();
   for (int level = 0; level < levels; ++level) {
     std::map<std::pair<int, int>, int> middle;
@@ -138,7 +144,8 @@ Mesh jittered_sphere(int levels, std::uint64_t seed) {
       const auto key = std::minmax(a, b);
       const auto it = middle.find(key);
       if (it != middle.end()) return it->second;
-      points.push_back((points[static_cast<std::size_t>(a)] + points[static_cast<std::size_t>(b)]).normalized());
+      points.push_back(
+          (points[static_cast<std::size_t>(a)] + points[static_cast<std::size_t>(b)]).normalized());
       return middle[key] = static_cast<int>(points.size() - 1);
     };
     std::vector<std::array<int, 3>> finer;
@@ -160,7 +167,8 @@ Mesh jittered_sphere(int levels, std::uint64_t seed) {
     v.push_back(mesh.add_vertex(p.normalized()));
   }
   for (const auto& [a, b, c] : faces)
-    mesh.add_face(v[static_cast<std::size_t>(a)], v[static_cast<std::size_t>(b)], v[static_cast<std::size_t>(c)]);
+    mesh.add_face(v[static_cast<std::size_t>(a)], v[static_cast<std::size_t>(b)],
+                  v[static_cast<std::size_t>(c)]);
   return mesh;
 }
 
@@ -174,13 +182,14 @@ FeatureOptions sharp_only() {
 
 }  // namespace
 
-TEST_CASE("features: the aliased real parts' creases cover their originals' sharp edges, and only them") {
+TEST_CASE(
+    "features: the aliased real parts' creases cover their originals' sharp edges, and only them") {
   // data/README.md: fandisk_remeshed and anchor_remeshed were remeshed without feature
   // constraints; every vertex lies on the original, whose sharp edges are the ground truth.
   // Within half a mean edge length: >= 95% of the reference's sharp-edge length is near a
   // detected crease, and >= 95% of the detected crease length is near a reference sharp edge.
-  for (const auto& [aliased, original] :
-       {std::pair{"fandisk_remeshed.off", "fandisk.off"}, std::pair{"anchor_remeshed.off", "anchor_dense.off"}}) {
+  for (const auto& [aliased, original] : {std::pair{"fandisk_remeshed.off", "fandisk.off"},
+                                          std::pair{"anchor_remeshed.off", "anchor_dense.off"}}) {
     const Mesh mesh = load(aliased);
     const double edge = mean_edge_length(mesh);
     const std::vector<Feature> features = find_features(mesh, sharp_only());
@@ -195,7 +204,8 @@ TEST_CASE("features: the aliased real parts' creases cover their originals' shar
   }
 }
 
-TEST_CASE("features: an aliased crease is found with its angle within a degree, in every sampling") {
+TEST_CASE(
+    "features: an aliased crease is found with its angle within a degree, in every sampling") {
   for (const double dihedral : {60.0, 90.0, 120.0})
     for (const Sampling sampling : {Sampling::aligned, Sampling::random, Sampling::decimated})
       for (const std::uint64_t seed : {1, 2}) {
@@ -209,8 +219,8 @@ TEST_CASE("features: an aliased crease is found with its angle within a degree, 
         CHECK(f.convex);
         CHECK_FALSE(f.closed);
         CHECK(f.length == Approx(2).margin(0.05));  // the crease runs the whole square
-        // On the crease line, the x axis, within a tenth of an edge length (snap then puts a backbone
-        // on it exactly; docs/features.md).
+        // On the crease line, the x axis, within a tenth of an edge length (snap then puts a
+        // backbone on it exactly; docs/features.md).
         const double edge = mean_edge_length(shape.mesh);
         for (const Vec3& p : f.points) {
           CHECK(std::abs(p[1]) <= 0.1 * edge);
@@ -271,16 +281,20 @@ TEST_CASE("features: options out of range are refused, naming the option") {
   FeatureOptions bad;
   bad.min_angle = 100;
   bad.max_angle = 50;
-  CHECK_THROWS_WITH(find_features(shape.mesh, bad), Catch::Contains("min_angle 100 is larger than max_angle 50"));
+  CHECK_THROWS_WITH(find_features(shape.mesh, bad),
+                    Catch::Contains("min_angle 100 is larger than max_angle 50"));
   bad = {};
   bad.min_angle = -1;
-  CHECK_THROWS_WITH(find_features(shape.mesh, bad), Catch::Contains("min_angle must be an angle in degrees in [0, 180], not -1"));
+  CHECK_THROWS_WITH(find_features(shape.mesh, bad),
+                    Catch::Contains("min_angle must be an angle in degrees in [0, 180], not -1"));
   bad = {};
   bad.scale = -1;
   CHECK_THROWS_WITH(find_features(shape.mesh, bad), Catch::Contains("scale must be a length >= 0"));
   bad = {};
   bad.region = FeatureRegion{Vec3(0, 0, 0), Vec3(1, -1, 1)};
-  CHECK_THROWS_WITH(find_features(shape.mesh, bad), Catch::Contains("the region is empty (its two corners must differ on every axis)"));
+  CHECK_THROWS_WITH(
+      find_features(shape.mesh, bad),
+      Catch::Contains("the region is empty (its two corners must differ on every axis)"));
   CHECK_THROWS_WITH(find_features(Mesh()), Catch::Contains("the mesh has no faces"));
 }
 
@@ -312,7 +326,8 @@ TEST_CASE("features: corners join the creases that meet there, and room is measu
         REQUIRE(static_cast<std::size_t>(other) < features.size());
         CHECK(static_cast<std::size_t>(other) != i);
       }
-      CHECK((end == &features[i].start ? features[i].points.front() : features[i].points.back()) == end->point);
+      CHECK((end == &features[i].start ? features[i].points.front() : features[i].points.back()) ==
+            end->point);
     }
   CHECK(corners >= 20);
   for (const Feature& f : features) {

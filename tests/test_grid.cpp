@@ -1,6 +1,6 @@
-// Grid, smoothing and patch (geom/method/grid.h, geom/method/smooth.h, geom/method/patch.h): the alignment of
-// samples to ribs and trajectories, the errors, and the paper's ideal pattern in the limit
-// (section 3: on a cylinder the normal jump across strips is 2 pi / n and the patch's normal
+// Grid, smoothing and patch (geom/method/grid.h, geom/method/smooth.h, geom/method/patch.h): the
+// alignment of samples to ribs and trajectories, the errors, and the paper's ideal pattern in the
+// limit (section 3: on a cylinder the normal jump across strips is 2 pi / n and the patch's normal
 // noise vanishes as the input gets denser).
 
 #include <catch2/catch.hpp>
@@ -15,13 +15,13 @@
 
 #include "geom/mesh/errors.h"
 #include "geom/method/grid.h"
-#include "geom/metrics/metrics.h"
 #include "geom/method/patch.h"
 #include "geom/method/rib_range.h"
 #include "geom/method/ribs.h"
-#include "geom/shapes/shapes.h"
 #include "geom/method/smooth.h"
 #include "geom/method/untangle.h"
+#include "geom/metrics/metrics.h"
+#include "geom/shapes/shapes.h"
 #include "tests/geometry_fixtures.h"
 
 using namespace fishbone::geom;
@@ -119,13 +119,16 @@ TEST_CASE("grid: sample (i, j) lies on rib i at trajectory j's u, at equal arc l
         const GridSample& s = grid.at(i, j);
         // On rib i (<= 1e-12 x size), at the column's u, and its surface point is the same point.
         CHECK((s.position - rib.position_at(s.u)).norm() <= 1e-12 * size);
-        CHECK(std::abs(s.u - (a[i] + step * static_cast<double>(j))) <= 1e-12 * std::abs(b[i] - a[i]));
+        CHECK(std::abs(s.u - (a[i] + step * static_cast<double>(j))) <=
+              1e-12 * std::abs(b[i] - a[i]));
         CHECK((position(mesh, s.where) - s.position).norm() <= 1e-12 * size);
         CHECK(std::abs(rib.plane.signed_distance(s.position)) <= 1e-12 * size);
         // Equal arc length along the rib polyline between consecutive samples.
         if (j + 1 < m) {
-          const double lo = std::min(s.u, grid.at(i, j + 1).u), hi = std::max(s.u, grid.at(i, j + 1).u);
-          CHECK(std::abs(polyline_length(rib, lo, hi) - std::abs(step)) <= 1e-12 * std::abs(b[i] - a[i]));
+          const double lo = std::min(s.u, grid.at(i, j + 1).u),
+                       hi = std::max(s.u, grid.at(i, j + 1).u);
+          CHECK(std::abs(polyline_length(rib, lo, hi) - std::abs(step)) <=
+                1e-12 * std::abs(b[i] - a[i]));
         }
       }
     }
@@ -143,8 +146,10 @@ TEST_CASE("grid: sample (i, j) lies on rib i at trajectory j's u, at equal arc l
 TEST_CASE("grid: a > b gives the same strip with columns reversed and the same orientation") {
   const EdgeSetup setup = blend_edge(20000, 4, 20);
   const Mesh& mesh = setup.shape.mesh;
-  const Grid forward = make_grid(mesh, setup.ribs, constant(setup.ribs, -0.4), constant(setup.ribs, 0.4), {9});
-  const Grid backward = make_grid(mesh, setup.ribs, constant(setup.ribs, 0.4), constant(setup.ribs, -0.4), {9});
+  const Grid forward =
+      make_grid(mesh, setup.ribs, constant(setup.ribs, -0.4), constant(setup.ribs, 0.4), {9});
+  const Grid backward =
+      make_grid(mesh, setup.ribs, constant(setup.ribs, 0.4), constant(setup.ribs, -0.4), {9});
   CHECK(forward.flip != backward.flip);
   for (std::size_t i = 0; i < forward.rib_count; ++i)
     for (std::size_t j = 0; j < 9; ++j)
@@ -162,18 +167,22 @@ TEST_CASE("grid: errors name the rib, the trajectory and what would work") {
   const Mesh& mesh = setup.shape.mesh;
   const Ribs& ribs = setup.ribs;
   const std::vector<double> far = constant_but(ribs, 0.5, 7, 0.95);  // beyond the reach 0.8
-  const std::string off = geometry_error_of([&] { make_grid(mesh, ribs, constant(ribs, -0.5), far, {5}); });
+  const std::string off =
+      geometry_error_of([&] { make_grid(mesh, ribs, constant(ribs, -0.5), far, {5}); });
   CHECK(off.find("trajectory b runs off rib 7 at u = 0.95") != std::string::npos);
   CHECK(off.find("the rib covers u in [") != std::string::npos);
   CHECK(off.find("reach >= ") != std::string::npos);
 
   const std::vector<double> crossing = constant_but(ribs, 0.5, 12, -0.6);
-  const std::string cross = geometry_error_of([&] { make_grid(mesh, ribs, constant(ribs, -0.5), crossing, {5}); });
+  const std::string cross =
+      geometry_error_of([&] { make_grid(mesh, ribs, constant(ribs, -0.5), crossing, {5}); });
   CHECK(cross.find("trajectories a and b cross between ribs 11 and 12") != std::string::npos);
-  const std::string same = geometry_error_of([&] { make_grid(mesh, ribs, constant(ribs, 0.1), constant(ribs, 0.1), {5}); });
+  const std::string same = geometry_error_of(
+      [&] { make_grid(mesh, ribs, constant(ribs, 0.1), constant(ribs, 0.1), {5}); });
   CHECK(same.find("coincide on rib 0") != std::string::npos);
-  CHECK(geometry_error_of([&] { make_ring_grid(mesh, ribs, constant(ribs, 0), {8}); }).find("rib 0 is open") !=
-        std::string::npos);
+  CHECK(geometry_error_of([&] {
+          make_ring_grid(mesh, ribs, constant(ribs, 0), {8});
+        }).find("rib 0 is open") != std::string::npos);
   CHECK_THROWS_AS(make_grid(mesh, ribs, constant(ribs, -0.5), constant(ribs, 0.5), {1}),
                   ArgumentError);
   CHECK_THROWS_AS(make_grid(mesh, ribs, std::vector<double>(3, 0.0), constant(ribs, 0.5), {5}),
@@ -218,7 +227,8 @@ TEST_CASE("grid: a ring grid closes every rib, column m - 1 is column 0 one turn
     CHECK(grid.at(i, m - 1).where == grid.at(i, 0).where);
     CHECK(grid.at(i, m - 1).u == 0.25 + rib.length());
     for (std::size_t j = 0; j + 1 < m; ++j)
-      CHECK(std::abs(grid.at(i, j).u - (0.25 + rib.length() * static_cast<double>(j) / 16.0)) <= 1e-12);
+      CHECK(std::abs(grid.at(i, j).u - (0.25 + rib.length() * static_cast<double>(j) / 16.0)) <=
+            1e-12);
   }
   const Mesh patch = patch_mesh(grid);
   CHECK(patch.n_vertices() == grid.rib_count * (m - 1));
@@ -233,7 +243,8 @@ TEST_CASE("patch: diagonals, counts and the boundary loop with the patch on its 
   const EdgeSetup setup = blend_edge(20000, 5, 10);
   const Grid grid = make_grid(setup.shape.mesh, setup.ribs, constant(setup.ribs, -0.5),
                               constant(setup.ribs, 0.5), {6});
-  for (const Diagonal diagonal : {Diagonal::forward, Diagonal::backward, Diagonal::alternate, Diagonal::shorter}) {
+  for (const Diagonal diagonal :
+       {Diagonal::forward, Diagonal::backward, Diagonal::alternate, Diagonal::shorter}) {
     const auto triangles = patch_triangles(grid, {diagonal});
     CHECK(triangles.size() == 2 * 9 * 5);
     const Mesh mesh = patch_mesh(grid, {diagonal});
@@ -254,8 +265,10 @@ TEST_CASE("patch: diagonals, counts and the boundary loop with the patch on its 
     CHECK(has(forward[2 * q + 1], grid.index(i + 1, j + 1)));
     const double d1 = (grid.at(i + 1, j + 1).position - grid.at(i, j).position).norm();
     const double d2 = (grid.at(i, j + 1).position - grid.at(i + 1, j).position).norm();
-    const bool forward_chosen = has(shorter[2 * q], grid.index(i, j)) && has(shorter[2 * q], grid.index(i + 1, j + 1)) &&
-                                has(shorter[2 * q + 1], grid.index(i, j)) && has(shorter[2 * q + 1], grid.index(i + 1, j + 1));
+    const bool forward_chosen = has(shorter[2 * q], grid.index(i, j)) &&
+                                has(shorter[2 * q], grid.index(i + 1, j + 1)) &&
+                                has(shorter[2 * q + 1], grid.index(i, j)) &&
+                                has(shorter[2 * q + 1], grid.index(i + 1, j + 1));
     CHECK(forward_chosen == (d1 <= d2 * (1 + 1e-12)));
   }
   // The boundary runs a, last rib, b reversed, first rib reversed, with the patch on its left:
@@ -268,7 +281,9 @@ TEST_CASE("patch: diagonals, counts and the boundary loop with the patch on its 
     const std::size_t from = loops[0][k], to = loops[0][(k + 1) % loops[0].size()];
     const bool found = std::any_of(forward.begin(), forward.end(), [&](const PatchTriangle& t) {
       for (int e = 0; e < 3; ++e)
-        if (t[static_cast<std::size_t>(e)] == from && t[static_cast<std::size_t>((e + 1) % 3)] == to) return true;
+        if (t[static_cast<std::size_t>(e)] == from &&
+            t[static_cast<std::size_t>((e + 1) % 3)] == to)
+          return true;
       return false;
     });
     CHECK(found);
@@ -305,9 +320,10 @@ TEST_CASE("patch: the ideal pattern in the limit on a random cylinder (n = 16 st
         }
       jump_error = std::max(jump_error, std::abs(sum / static_cast<double>(count) - 2 * pi / n));
     }
-    std::printf("cylinder %zu faces: patch noise %.3e, input noise %.3e (ratio %.2f%%), "
-                "mean jump across strips - 2 pi / n = %.2e\n",
-                faces, patch_noise, input_noise, 100 * patch_noise / input_noise, jump_error);
+    std::printf(
+        "cylinder %zu faces: patch noise %.3e, input noise %.3e (ratio %.2f%%), "
+        "mean jump across strips - 2 pi / n = %.2e\n",
+        faces, patch_noise, input_noise, 100 * patch_noise / input_noise, jump_error);
     CHECK(jump_error <= 1e-3 * (2 * pi / n));
     if (faces == 50000) {
       CHECK(patch_noise <= 0.02 * input_noise);
@@ -329,9 +345,13 @@ TEST_CASE("patch: on the ideal cylinder sampling every strip is exactly 2 pi / n
   for (std::size_t i = 0; i < grid.rib_count; ++i)
     for (std::size_t j = 0; j <= n; ++j) {
       const double angle = 2 * pi * static_cast<double>(j % n) / static_cast<double>(n);
-      grid.samples.push_back(GridSample{static_cast<double>(j), Vec3(std::cos(angle), std::sin(angle), 0.3 * static_cast<double>(i)), {}});
+      grid.samples.push_back(
+          GridSample{static_cast<double>(j),
+                     Vec3(std::cos(angle), std::sin(angle), 0.3 * static_cast<double>(i)),
+                     {}});
     }
-  for (const Diagonal diagonal : {Diagonal::forward, Diagonal::backward, Diagonal::alternate, Diagonal::shorter}) {
+  for (const Diagonal diagonal :
+       {Diagonal::forward, Diagonal::backward, Diagonal::alternate, Diagonal::shorter}) {
     const Mesh patch = patch_mesh(grid, {diagonal});
     const NoiseMetrics noise = normal_noise(patch);
     CHECK(noise.normal_noise <= 1e-12);
@@ -357,7 +377,8 @@ TEST_CASE("smooth: samples stay on their ribs, in order, ends and boundary colum
     double sum = 0;
     for (std::size_t j = 1; j + 1 < m; ++j)
       for (std::size_t i = 1; i + 1 < n; ++i)
-        sum += (g.at(i - 1, j).position + g.at(i + 1, j).position - 2.0 * g.at(i, j).position).norm();
+        sum +=
+            (g.at(i - 1, j).position + g.at(i + 1, j).position - 2.0 * g.at(i, j).position).norm();
     return sum;
   };
   double previous = roughness(grid);

@@ -12,9 +12,9 @@
 #include "geom/mesh/errors.h"
 #include "geom/method/grid.h"
 #include "geom/method/grid_metrics.h"
-#include "geom/metrics/metrics.h"
 #include "geom/method/patch.h"
 #include "geom/method/ribs.h"
+#include "geom/metrics/metrics.h"
 #include "geom/shapes/shapes.h"
 
 using namespace fishbone::geom;
@@ -41,7 +41,8 @@ TEST_CASE("along-feature variation: zero for the ideal pattern of a cylinder, ju
   const Shape shape = cylinder({1, 4, 0}, {20000, Sampling::random, 3});
   const Ribs ribs = cylinder_ribs(shape.mesh, 12);
   const std::size_t n = 16;
-  const Grid grid = make_ring_grid(shape.mesh, ribs, std::vector<double>(ribs.ribs.size(), 0), {n + 1});
+  const Grid grid =
+      make_ring_grid(shape.mesh, ribs, std::vector<double>(ribs.ribs.size(), 0), {n + 1});
   // The ideal pattern: on every rib the same regular 16-gon of the exact circle (equal arc
   // length on the input's chords is close to it, not equal).
   Grid ideal = on_reference(grid, *shape.reference);
@@ -49,7 +50,8 @@ TEST_CASE("along-feature variation: zero for the ideal pattern of a cylinder, ju
   for (std::size_t i = 0; i < ideal.rib_count; ++i) {
     const Vec3 first = ideal.at(i, 0).position;
     for (std::size_t j = 0; j < ideal.sample_count; ++j) {
-      const double angle = start + 2 * std::numbers::pi * static_cast<double>(j) / static_cast<double>(n);
+      const double angle =
+          start + 2 * std::numbers::pi * static_cast<double>(j) / static_cast<double>(n);
       ideal.samples[ideal.index(i, j)].position = Vec3(std::cos(angle), std::sin(angle), first[2]);
     }
   }
@@ -75,7 +77,8 @@ TEST_CASE("along-feature variation: zero on a crease kept as mesh edges, where H
     CutOptions options;
     options.stations = StationSpec::by_count(20);
     options.reach = 0.8;
-    const Ribs ribs = cut(shape.mesh, make_backbone({Vec3(-0.8, 0, 0), Vec3(0.8, 0, 0)}, {}), options);
+    const Ribs ribs =
+        cut(shape.mesh, make_backbone({Vec3(-0.8, 0, 0), Vec3(0.8, 0, 0)}, {}), options);
     const std::vector<double> a(ribs.ribs.size(), -0.5), b(ribs.ribs.size(), 0.5);
     // An even number of strips puts column 8 on the crease line (the ribs' origins lie on it).
     const Grid grid = make_grid(shape.mesh, ribs, a, b, {17});
@@ -83,7 +86,8 @@ TEST_CASE("along-feature variation: zero on a crease kept as mesh edges, where H
     CHECK(variation.column_spread_max <= 1e-9);
     CHECK(variation.rib_edge_spread_max <= 1e-9);
     CHECK(variation.diagonal_spread_max <= 1e-9);
-    CHECK(variation.columns[8].mean == Approx(std::numbers::pi - 100 * std::numbers::pi / 180).epsilon(1e-9));
+    CHECK(variation.columns[8].mean ==
+          Approx(std::numbers::pi - 100 * std::numbers::pi / 180).epsilon(1e-9));
     // The boundary columns have no interior trajectory edge.
     CHECK(variation.columns.front().count == 0);
     CHECK(variation.columns.back().count == 0);
@@ -93,14 +97,16 @@ TEST_CASE("along-feature variation: zero on a crease kept as mesh edges, where H
   }
 }
 
-TEST_CASE("along-feature variation: falls with the square of the edge length on a random cylinder") {
+TEST_CASE(
+    "along-feature variation: falls with the square of the edge length on a random cylinder") {
   double previous = 0;
   for (const std::size_t faces : {5000, 50000}) {
     double spread = 0;
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       const Shape shape = cylinder({1, 4, 0}, {faces, Sampling::random, seed});
       const Ribs ribs = cylinder_ribs(shape.mesh, 16);
-      const Grid grid = make_ring_grid(shape.mesh, ribs, std::vector<double>(ribs.ribs.size(), 0), {17});
+      const Grid grid =
+          make_ring_grid(shape.mesh, ribs, std::vector<double>(ribs.ribs.size(), 0), {17});
       spread += along_feature_variation(grid).column_spread_mean / 3;
     }
     std::printf("random cylinder %zu faces: along-feature spread of the jumps across strips %.3e\n",

@@ -116,8 +116,7 @@ TEST_CASE("grammar: lambdas and conditionals extend as far right as possible") {
   CHECK(expr("fillet(t => 0.2 + 0.1 * t)") == "(call fillet (fn (t) (+ 0.2 (* 0.1 t))))");
   CHECK(expr("map(xs, (a) => a)") == "(call map xs (fn (a) a))");
   CHECK(expr("let a = 1, b = a + 1 in a * b") == "(let (a 1) (b (+ a 1)) (* a b))");
-  CHECK(expr("let f = x => x + 1, y = 2 in f(y)") ==
-        "(let (f (fn (x) (+ x 1))) (y 2) (call f y))");
+  CHECK(expr("let f = x => x + 1, y = 2 in f(y)") == "(let (f (fn (x) (+ x 1))) (y 2) (call f y))");
   CHECK(expr("let a = if c then 1 else 2 in let b = a in b") ==
         "(let (a (if c 1 2)) (let (b a) b))");
   CHECK(expr("1 + (let a = 2 in a)") == "(+ 1 (let (a 2) a))");

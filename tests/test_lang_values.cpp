@@ -201,12 +201,12 @@ TEST_CASE("report: a table of fields for records, rows otherwise") {
         "v       (1, 2)\n");
   // Nested records, objects with fields and lists of them get a row per field; other lists
   // stay in one cell.
-  const Value nested = Value::record(Record{
-      {"name", "fillet"},
-      {"elements", Value::list({Value::record(Record{{"kind", "line"}}),
-                                Value::record(Record{{"kind", "arc"}, {"radius", 0.25}})})},
-      {"metrics", metrics},
-      {"u", Value::list({1, 2})}});
+  const Value nested = Value::record(
+      Record{{"name", "fillet"},
+             {"elements", Value::list({Value::record(Record{{"kind", "line"}}),
+                                       Value::record(Record{{"kind", "arc"}, {"radius", 0.25}})})},
+             {"metrics", metrics},
+             {"u", Value::list({1, 2})}});
   CHECK(format_report({{"p", nested}}) ==
         "                         p\n"
         "name                fillet\n"

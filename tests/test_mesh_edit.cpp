@@ -1,6 +1,6 @@
-// Replacing faces of a mesh in place (geom/stitch/mesh_edit.h): over closed and open shapes and several
-// seeds, a removed disk re-triangulated in several ways gives a valid mesh equal (as a set of
-// triangles) to assemble_mesh of the same triangle list, with fully consistent halfedges and
+// Replacing faces of a mesh in place (geom/stitch/mesh_edit.h): over closed and open shapes and
+// several seeds, a removed disk re-triangulated in several ways gives a valid mesh equal (as a set
+// of triangles) to assemble_mesh of the same triangle list, with fully consistent halfedges and
 // untouched elements at their indices; planning gives the same layout without building, and the
 // new faces' figures read from the edit are the built result's; bad edits throw and leave the
 // target alone; an empty edit copies the target exactly.
@@ -19,12 +19,12 @@
 #include <vector>
 
 #include "geom/mesh/errors.h"
+#include "geom/mesh/random.h"
+#include "geom/mesh/validate.h"
+#include "geom/metrics/metrics.h"
+#include "geom/shapes/shapes.h"
 #include "geom/stitch/mesh_assembly.h"
 #include "geom/stitch/mesh_edit.h"
-#include "geom/metrics/metrics.h"
-#include "geom/mesh/random.h"
-#include "geom/shapes/shapes.h"
-#include "geom/mesh/validate.h"
 
 using namespace fishbone::geom;
 
@@ -41,7 +41,8 @@ std::string connectivity_problem(const Mesh& mesh) {
     const HalfedgeHandle h(i);
     const HalfedgeHandle next = mesh.next_halfedge_handle(h), prev = mesh.prev_halfedge_handle(h);
     const HalfedgeHandle opposite = mesh.opposite_halfedge_handle(h);
-    if (!next.is_valid() || !prev.is_valid() || next.idx() >= n_halfedges || prev.idx() >= n_halfedges)
+    if (!next.is_valid() || !prev.is_valid() || next.idx() >= n_halfedges ||
+        prev.idx() >= n_halfedges)
       return "halfedge " + std::to_string(i) + ": next or prev out of range";
     if (mesh.prev_halfedge_handle(next) != h) return "prev(next(h)) != h at " + std::to_string(i);
     if (mesh.next_halfedge_handle(prev) != h) return "next(prev(h)) != h at " + std::to_string(i);
@@ -50,12 +51,14 @@ std::string connectivity_problem(const Mesh& mesh) {
         static_cast<std::size_t>(from.idx()) >= mesh.n_vertices() ||
         static_cast<std::size_t>(mesh.to_vertex_handle(h).idx()) >= mesh.n_vertices())
       return "halfedge " + std::to_string(i) + ": vertex out of range";
-    if (mesh.to_vertex_handle(prev) != from) return "to(prev(h)) != from(h) at " + std::to_string(i);
+    if (mesh.to_vertex_handle(prev) != from)
+      return "to(prev(h)) != from(h) at " + std::to_string(i);
     if (mesh.to_vertex_handle(h) == from) return "halfedge " + std::to_string(i) + " is a loop";
     const FaceHandle f = mesh.face_handle(h);
     if (f.is_valid()) {
       if (static_cast<std::size_t>(f.idx()) >= mesh.n_faces()) return "face out of range";
-      if (mesh.face_handle(next) != f || mesh.next_halfedge_handle(mesh.next_halfedge_handle(next)) != h)
+      if (mesh.face_handle(next) != f ||
+          mesh.next_halfedge_handle(mesh.next_halfedge_handle(next)) != h)
         return "face loop of halfedge " + std::to_string(i) + " is not a triangle";
     } else {
       if (mesh.face_handle(next).is_valid()) return "boundary halfedge followed by a face halfedge";
@@ -68,7 +71,8 @@ std::string connectivity_problem(const Mesh& mesh) {
   for (const FaceHandle f : mesh.faces()) {
     if (mesh.status(f).deleted()) return "a deleted face";
     const HalfedgeHandle h = mesh.halfedge_handle(f);
-    if (!h.is_valid() || mesh.face_handle(h) != f) return "face " + std::to_string(f.idx()) + ": wrong halfedge";
+    if (!h.is_valid() || mesh.face_handle(h) != f)
+      return "face " + std::to_string(f.idx()) + ": wrong halfedge";
   }
   for (const EdgeHandle e : mesh.edges())
     if (mesh.status(e).deleted()) return "a deleted edge";
@@ -95,7 +99,9 @@ std::string connectivity_problem(const Mesh& mesh) {
 using Point = std::tuple<double, double, double>;
 using Triangle = std::array<Point, 3>;
 
-Point as_tuple(const Vec3& p) { return {p[0], p[1], p[2]}; }
+Point as_tuple(const Vec3& p) {
+  return {p[0], p[1], p[2]};
+}
 
 // A triangle by its corner positions, rotated to start at the smallest (orientation kept).
 Triangle canonical(Triangle t) {
@@ -108,7 +114,8 @@ std::vector<Triangle> triangle_set(const Mesh& mesh) {
   for (const FaceHandle f : mesh.faces()) {
     Triangle t;
     int k = 0;
-    for (const VertexHandle v : mesh.fv_range(f)) t[static_cast<std::size_t>(k++)] = as_tuple(mesh.point(v));
+    for (const VertexHandle v : mesh.fv_range(f))
+      t[static_cast<std::size_t>(k++)] = as_tuple(mesh.point(v));
     set.push_back(canonical(t));
   }
   std::sort(set.begin(), set.end());
@@ -126,7 +133,8 @@ bool identical(const Mesh& a, const Mesh& b) {
   for (const HalfedgeHandle h : a.halfedges())
     if (a.to_vertex_handle(h) != b.to_vertex_handle(h) || a.face_handle(h) != b.face_handle(h) ||
         a.next_halfedge_handle(h) != b.next_halfedge_handle(h) ||
-        a.prev_halfedge_handle(h) != b.prev_halfedge_handle(h) || a.status(h).bits() != b.status(h).bits())
+        a.prev_halfedge_handle(h) != b.prev_halfedge_handle(h) ||
+        a.status(h).bits() != b.status(h).bits())
       return false;
   for (const EdgeHandle e : a.edges())
     if (a.status(e).bits() != b.status(e).bits()) return false;
@@ -164,7 +172,8 @@ std::vector<FaceHandle> grow_disk(const Mesh& mesh, FaceHandle seed, std::size_t
       if (g.is_valid() && in[static_cast<std::size_t>(g.idx())]) ++shared;
     }
     int new_vertices = 0;
-    for (const int v : corners(mesh, f)) new_vertices += vertex_uses[static_cast<std::size_t>(v)] == 0;
+    for (const int v : corners(mesh, f))
+      new_vertices += vertex_uses[static_cast<std::size_t>(v)] == 0;
     const bool joins = disk.empty() || (shared == 1 && new_vertices == 1) || shared == 2;
     if (!joins) continue;
     in[static_cast<std::size_t>(f.idx())] = 1;
@@ -172,7 +181,8 @@ std::vector<FaceHandle> grow_disk(const Mesh& mesh, FaceHandle seed, std::size_t
     for (const int v : corners(mesh, f)) ++vertex_uses[static_cast<std::size_t>(v)];
     for (const HalfedgeHandle h : mesh.fh_range(f)) {
       const FaceHandle g = mesh.face_handle(mesh.opposite_halfedge_handle(h));
-      if (g.is_valid() && !in[static_cast<std::size_t>(g.idx())] && !queued[static_cast<std::size_t>(g.idx())]) {
+      if (g.is_valid() && !in[static_cast<std::size_t>(g.idx())] &&
+          !queued[static_cast<std::size_t>(g.idx())]) {
         queued[static_cast<std::size_t>(g.idx())] = 1;
         queue.push_back(g);
       }
@@ -191,7 +201,8 @@ std::vector<int> interior_vertices(const Mesh& mesh, const std::vector<FaceHandl
   std::vector<int> inside;
   for (const int v : candidates) {
     bool all = true;
-    for (const FaceHandle g : mesh.vf_range(VertexHandle(v))) all = all && region.count(g.idx()) != 0;
+    for (const FaceHandle g : mesh.vf_range(VertexHandle(v)))
+      all = all && region.count(g.idx()) != 0;
     if (all) inside.push_back(v);
   }
   return inside;
@@ -215,7 +226,8 @@ FaceReplacement make_edit(const Mesh& mesh, const std::vector<FaceHandle>& faces
       for (const HalfedgeHandle h : mesh.fh_range(f)) {
         const FaceHandle g = mesh.face_handle(mesh.opposite_halfedge_handle(h));
         if (g.is_valid() && region.count(g.idx()) != 0) continue;
-        edit.new_triangles.push_back({mesh.from_vertex_handle(h).idx(), mesh.to_vertex_handle(h).idx(), n});
+        edit.new_triangles.push_back(
+            {mesh.from_vertex_handle(h).idx(), mesh.to_vertex_handle(h).idx(), n});
         centre += mesh.point(mesh.from_vertex_handle(h));
         ++count;
       }
@@ -243,7 +255,8 @@ FaceReplacement make_edit(const Mesh& mesh, const std::vector<FaceHandle>& faces
     const int m = n + static_cast<int>(edit.new_points.size());
     edit.new_points.push_back(face_centroid(mesh, f));
     for (int e = 0; e < 3; ++e)
-      edit.new_triangles.push_back({t[static_cast<std::size_t>(e)], t[static_cast<std::size_t>((e + 1) % 3)], m});
+      edit.new_triangles.push_back(
+          {t[static_cast<std::size_t>(e)], t[static_cast<std::size_t>((e + 1) % 3)], m});
   }
   return edit;
 }
@@ -309,8 +322,8 @@ void check_edit(const Mesh& target, const FaceReplacement& edit) {
   // them, and the second half alone: neighbours that are new faces outside the set).
   for (const std::size_t first : {std::size_t{0}, edit.new_triangles.size() / 2}) {
     const FaceNeighbourhood around = new_faces_neighbourhood(target, edit, planned, first);
-    const std::vector<FaceHandle> faces(replaced.new_faces.begin() + static_cast<std::ptrdiff_t>(first),
-                                        replaced.new_faces.end());
+    const std::vector<FaceHandle> faces(
+        replaced.new_faces.begin() + static_cast<std::ptrdiff_t>(first), replaced.new_faces.end());
     CHECK(around.members == faces.size());
     CHECK(normal_noise(around) == normal_noise(result, faces));
     CHECK(triangle_quality(around) == triangle_quality(result, faces));
@@ -342,7 +355,8 @@ void check_edit(const Mesh& target, const FaceReplacement& edit) {
     const auto c = corners(result, replaced.new_faces[t]);
     std::array<int, 3> expected{};
     for (int k = 0; k < 3; ++k)
-      expected[static_cast<std::size_t>(k)] = vertex_of(edit.new_triangles[t][static_cast<std::size_t>(k)]).idx();
+      expected[static_cast<std::size_t>(k)] =
+          vertex_of(edit.new_triangles[t][static_cast<std::size_t>(k)]).idx();
     std::array<int, 3> got = c;
     std::rotate(got.begin(), std::find(got.begin(), got.end(), expected[0]), got.end());
     CHECK(got == expected);
@@ -361,7 +375,8 @@ void check_edit(const Mesh& target, const FaceReplacement& edit) {
     REQUIRE(g.is_valid());
     kept_index += g == f;
     const auto a = corners(target, f), b = corners(result, g);
-    CHECK(b == std::array<int, 3>{vertex_of(a[0]).idx(), vertex_of(a[1]).idx(), vertex_of(a[2]).idx()});
+    CHECK(b ==
+          std::array<int, 3>{vertex_of(a[0]).idx(), vertex_of(a[1]).idx(), vertex_of(a[2]).idx()});
     for (const HalfedgeHandle h : target.fh_range(f)) {
       const HalfedgeHandle k = replaced.halfedge(h);
       REQUIRE(k.is_valid());
@@ -390,7 +405,8 @@ TEST_CASE("mesh_edit: a disk re-triangulated in four ways equals assemble_mesh o
         const auto disk = grow_disk(shape.mesh, start, size);
         REQUIRE(disk.size() == size);
         for (const Fill fill : fills) {
-          INFO(shape.name << " seed " << seed << " faces " << size << " fill " << static_cast<int>(fill));
+          INFO(shape.name << " seed " << seed << " faces " << size << " fill "
+                          << static_cast<int>(fill));
           check_edit(shape.mesh, make_edit(shape.mesh, disk, fill));
         }
       }
@@ -459,7 +475,8 @@ TEST_CASE("mesh_edit: new triangles can close a boundary of the target") {
   HalfedgeHandle h = start;
   Vec3 centre(0, 0, 0);
   do {
-    edit.new_triangles.push_back({mesh.from_vertex_handle(h).idx(), mesh.to_vertex_handle(h).idx(), n});
+    edit.new_triangles.push_back(
+        {mesh.from_vertex_handle(h).idx(), mesh.to_vertex_handle(h).idx(), n});
     centre += mesh.point(mesh.from_vertex_handle(h));
     h = mesh.next_halfedge_handle(h);
   } while (h != start);
@@ -555,8 +572,12 @@ TEST_CASE("mesh_edit: bad edits throw, naming a point, and leave target and resu
   geometry_error(twice, "directed edge is used twice");
   FaceReplacement partial = make_edit(mesh, disk, Fill::fan);
   partial.new_triangles.erase(partial.new_triangles.begin() + 2);  // the fan leaves a gap
-  CHECK_NOTHROW([&] { Mesh r; replace_faces(mesh, partial, r); }());  // a hole is fine...
-  partial.new_triangles.erase(partial.new_triangles.begin() + 5);  // ...two gaps at the centre are not
+  CHECK_NOTHROW([&] {
+    Mesh r;
+    replace_faces(mesh, partial, r);
+  }());  // a hole is fine...
+  partial.new_triangles.erase(partial.new_triangles.begin() +
+                              5);  // ...two gaps at the centre are not
   geometry_error(partial, "more than one fan");
 
   FaceReplacement range;
@@ -597,11 +618,13 @@ TEST_CASE("mesh_edit: the connectivity check finds a broken mesh") {
   Mesh mesh = blend_box({}, options).mesh;
   REQUIRE(connectivity_problem(mesh).empty());
   Mesh broken(mesh);
-  broken.set_halfedge_handle(VertexHandle(0), broken.opposite_halfedge_handle(broken.halfedge_handle(VertexHandle(0))));
+  broken.set_halfedge_handle(
+      VertexHandle(0), broken.opposite_halfedge_handle(broken.halfedge_handle(VertexHandle(0))));
   CHECK(!connectivity_problem(broken).empty());
   Mesh unlinked(mesh);
   const HalfedgeHandle h(10);
-  unlinked.set_next_halfedge_handle(h, unlinked.next_halfedge_handle(unlinked.next_halfedge_handle(h)));
+  unlinked.set_next_halfedge_handle(
+      h, unlinked.next_halfedge_handle(unlinked.next_halfedge_handle(h)));
   CHECK(!connectivity_problem(unlinked).empty());
 }
 

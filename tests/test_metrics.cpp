@@ -10,9 +10,9 @@
 
 #include "geom/mesh/errors.h"
 #include "geom/mesh/io.h"
+#include "geom/mesh/validate.h"
 #include "geom/metrics/metrics.h"
 #include "geom/shapes/shapes.h"
-#include "geom/mesh/validate.h"
 
 using namespace fishbone::geom;
 
@@ -272,7 +272,8 @@ TEST_CASE("metrics: a face set is a set: order and duplicates do not change the 
   CHECK(first.normal_jump_histogram.counts == second.normal_jump_histogram.counts);
 }
 
-TEST_CASE("metrics: a face reads the same from any first corner, so its mesh may list it either way") {
+TEST_CASE(
+    "metrics: a face reads the same from any first corner, so its mesh may list it either way") {
   ShapeOptions options;
   options.sampling = Sampling::random;
   options.faces = 3000;
@@ -298,7 +299,8 @@ TEST_CASE("metrics: a face reads the same from any first corner, so its mesh may
     CHECK(normal_noise(rotated.mesh, region) == normal_noise(mesh, region));
     CHECK(triangle_quality(rotated.mesh, region) == triangle_quality(mesh, region));
     CHECK(mean_curvatures(rotated.mesh) == mean_curvatures(mesh));
-    for (const FaceHandle f : region) CHECK(mean_curvature(mesh, f) == mean_curvatures(mesh)[static_cast<std::size_t>(f.idx())]);
+    for (const FaceHandle f : region)
+      CHECK(mean_curvature(mesh, f) == mean_curvatures(mesh)[static_cast<std::size_t>(f.idx())]);
     // An edge's jump is the same bits whichever way its first halfedge runs (faces listed in
     // the reverse order create most edges the other way round).
     std::reverse(soup.triangles.begin(), soup.triangles.end());
@@ -307,7 +309,8 @@ TEST_CASE("metrics: a face reads the same from any first corner, so its mesh may
     std::size_t reversed = 0, differ = 0;
     for (const EdgeHandle e : mesh.edges()) {
       const HalfedgeHandle h = mesh.halfedge_handle(e, 0);
-      const HalfedgeHandle g = other.find_halfedge(mesh.from_vertex_handle(h), mesh.to_vertex_handle(h));
+      const HalfedgeHandle g =
+          other.find_halfedge(mesh.from_vertex_handle(h), mesh.to_vertex_handle(h));
       REQUIRE(g.is_valid());
       reversed += other.halfedge_handle(other.edge_handle(g), 0) != g;
       differ += normal_jump(other, other.edge_handle(g)) != normal_jump(mesh, e);

@@ -20,16 +20,16 @@
 #include <string>
 #include <vector>
 
-#include "geom/method/backbone.h"
-#include "geom/method/grid.h"
 #include "geom/mesh/io.h"
 #include "geom/mesh/mesh.h"
-#include "geom/metrics/metrics.h"
+#include "geom/mesh/validate.h"
+#include "geom/method/backbone.h"
+#include "geom/method/grid.h"
 #include "geom/method/ribs.h"
 #include "geom/method/snap.h"
-#include "geom/stitch/stitch.h"
 #include "geom/method/trajectory.h"
-#include "geom/mesh/validate.h"
+#include "geom/metrics/metrics.h"
+#include "geom/stitch/stitch.h"
 
 using namespace fishbone::geom;
 
@@ -45,16 +45,28 @@ struct Feature {
   std::size_t samples;
 };
 
-const Feature fandisk_edge{"fandisk sharp edge", "fandisk.off",
+const Feature fandisk_edge{"fandisk sharp edge",
+                           "fandisk.off",
                            {{0.455, 0.25, -0.45}, {0.455, 0.25, -0.1}, {0.455, 0.25, 0.25}},
-                           30, 0.15, 0.025, 5};
-const Feature fandisk_blend{"fandisk blend", "fandisk.off",
+                           30,
+                           0.15,
+                           0.025,
+                           5};
+const Feature fandisk_blend{"fandisk blend",
+                            "fandisk.off",
                             {{-0.012, -0.14, 0.457}, {-0.012, 0.05, 0.457}, {-0.012, 0.22, 0.457}},
-                            30, 0.12, 0.06, 9};
-const Feature anchor_edge{"anchor lug-plate edge", "anchor_dense.off",
-                          {{-0.2, 0.16, 0.027}, {-0.08, 0.2, 0.027}, {0.05, 0.205, 0.027},
-                           {0.3, 0.205, 0.027}},
-                          40, 0.15, 0.05, 9};
+                            30,
+                            0.12,
+                            0.06,
+                            9};
+const Feature anchor_edge{
+    "anchor lug-plate edge",
+    "anchor_dense.off",
+    {{-0.2, 0.16, 0.027}, {-0.08, 0.2, 0.027}, {0.05, 0.205, 0.027}, {0.3, 0.205, 0.027}},
+    40,
+    0.15,
+    0.05,
+    9};
 
 LoadedMesh load(const char* file) {
   const std::filesystem::path path = std::filesystem::path(FISHBONE_DATA_DIR) / file;
@@ -131,16 +143,16 @@ struct Figures {
 Figures noise_figures(const Mesh& input, const Run& run, const Feature& feature) {
   Figures figures{normal_noise(input, run.stitched.removed_faces),
                   normal_noise(run.stitched.mesh, run.stitched.patch_faces)};
-  std::printf("%s (%zu ribs, %zu samples, width %.3g): snap %zu rounds (movement %.2e); faces "
-              "%zu -> %zu; normal noise %.4f -> %.4f (%.0f%%); roughness %.4f -> %.4f (%.0f%%); "
-              "crossings %zu (fanned %zu)\n",
-              feature.name, run.grid.rib_count, run.grid.sample_count, feature.width,
-              run.snapped.iterations, run.snapped.movement, figures.before.faces,
-              figures.after.faces, figures.before.normal_noise, figures.after.normal_noise,
-              100 * figures.after.normal_noise / figures.before.normal_noise,
-              figures.before.roughness, figures.after.roughness,
-              100 * figures.after.roughness / figures.before.roughness,
-              run.stitched.boundary_crossings, run.stitched.fanned_crossings);
+  std::printf(
+      "%s (%zu ribs, %zu samples, width %.3g): snap %zu rounds (movement %.2e); faces "
+      "%zu -> %zu; normal noise %.4f -> %.4f (%.0f%%); roughness %.4f -> %.4f (%.0f%%); "
+      "crossings %zu (fanned %zu)\n",
+      feature.name, run.grid.rib_count, run.grid.sample_count, feature.width,
+      run.snapped.iterations, run.snapped.movement, figures.before.faces, figures.after.faces,
+      figures.before.normal_noise, figures.after.normal_noise,
+      100 * figures.after.normal_noise / figures.before.normal_noise, figures.before.roughness,
+      figures.after.roughness, 100 * figures.after.roughness / figures.before.roughness,
+      run.stitched.boundary_crossings, run.stitched.fanned_crossings);
   return figures;
 }
 
@@ -193,7 +205,8 @@ TEST_CASE("real meshes: fandisk's straight sharp edge is snapped, resampled and 
 
 TEST_CASE("real meshes: fandisk's cylindrical blend is resampled with less roughness") {
   const LoadedMesh loaded = load(fandisk_blend.file);
-  const Run run = run_pipeline(loaded.mesh, fandisk_blend, fandisk_blend.ribs, fandisk_blend.samples);
+  const Run run =
+      run_pipeline(loaded.mesh, fandisk_blend, fandisk_blend.ribs, fandisk_blend.samples);
   CHECK(run.snapped.converged);
   check_result(loaded.mesh, run);
   check_samples_on_ribs(loaded.mesh, run);

@@ -251,16 +251,13 @@ TEST_CASE("render: errors") {
     return options;
   };
   CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.width = 0; })), ArgumentError);
-  CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.height = 20000; })),
-                  ArgumentError);
-  CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.supersampling = 0; })),
-                  ArgumentError);
+  CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.height = 20000; })), ArgumentError);
+  CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.supersampling = 0; })), ArgumentError);
   CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.view_direction = Vec3(0, 0, 0); })),
                   ArgumentError);
   CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.field_of_view_degrees = 0; })),
                   ArgumentError);
-  CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.margin = -0.1; })),
-                  ArgumentError);
+  CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.margin = -0.1; })), ArgumentError);
   CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) { o.curvature_range = -1; })),
                   ArgumentError);
   CHECK_THROWS_AS(render(mesh, with([](RenderOptions& o) {
@@ -296,7 +293,8 @@ constexpr std::array<double, 3> green{0, 1, 0};
 
 }  // namespace
 
-TEST_CASE("render: an overlay curve shows where it projects, in its colour, hidden behind the surface") {
+TEST_CASE(
+    "render: an overlay curve shows where it projects, in its colour, hidden behind the surface") {
   const Mesh mesh = square(8);
   RenderOptions options;
   options.width = 200;
@@ -312,13 +310,13 @@ TEST_CASE("render: an overlay curve shows where it projects, in its colour, hidd
   below.color = green;
   options.overlays = {above, below};
   const Image image = render(mesh, options);
-  CHECK(near_color(center(image), red));                 // the curve's middle projects there
-  CHECK(near_color(pixel(image, 100 + 30, 100), red));   // along it
-  CHECK_FALSE(near_color(pixel(image, 100, 60), red));   // off it
-  CHECK(count_color(image, green) == 0);                 // behind the surface
+  CHECK(near_color(center(image), red));                // the curve's middle projects there
+  CHECK(near_color(pixel(image, 100 + 30, 100), red));  // along it
+  CHECK_FALSE(near_color(pixel(image, 100, 60), red));  // off it
+  CHECK(count_color(image, green) == 0);                // behind the surface
   const int line = count_color(image, red);
-  CHECK(line > 80);       // the square spans 180 pixels: the curve about 90 long ...
-  CHECK(line < 90 * 4);   // ... and about 2 pixels wide
+  CHECK(line > 80);      // the square spans 180 pixels: the curve about 90 long ...
+  CHECK(line < 90 * 4);  // ... and about 2 pixels wide
 }
 
 TEST_CASE("render: overlay points are dots, labels are digits beside their point") {
@@ -339,7 +337,7 @@ TEST_CASE("render: overlay points are dots, labels are digits beside their point
   const Image image = render(mesh, options);
   CHECK(near_color(center(image), red));
   const int dot_pixels = count_color(image, red);
-  CHECK(dot_pixels >= 9);   // three line widths across: about 6 pixels
+  CHECK(dot_pixels >= 9);  // three line widths across: about 6 pixels
   CHECK(dot_pixels <= 60);
   const int digits = count_color(image, green);
   CHECK(digits >= 2 * 4 * 10);  // two glyphs of 2x2-pixel cells
@@ -379,10 +377,12 @@ TEST_CASE("render: a framed close-up leaves out what lies before the region") {
   Mesh mesh = square(4);
   const Mesh upper = square(4);
   std::vector<VertexHandle> map;
-  for (const auto v : upper.vertices()) map.push_back(mesh.add_vertex(upper.point(v) + Vec3(0, 0, 1.6)));
+  for (const auto v : upper.vertices())
+    map.push_back(mesh.add_vertex(upper.point(v) + Vec3(0, 0, 1.6)));
   for (const auto f : upper.faces()) {
     std::vector<VertexHandle> corners;
-    for (const auto v : upper.fv_range(f)) corners.push_back(map[static_cast<std::size_t>(v.idx())]);
+    for (const auto v : upper.fv_range(f))
+      corners.push_back(map[static_cast<std::size_t>(v.idx())]);
     mesh.add_face(corners);
   }
   RenderOptions options;
@@ -408,7 +408,7 @@ TEST_CASE("render: pictures side by side") {
   const Image both = side_by_side({one, two}, 10);
   CHECK(both.width == 120 + 10 + 120);
   CHECK(both.height == 100);
-  CHECK(pixel(both, 60, 50) == pixel(one, 60, 40));    // the first, centred vertically
+  CHECK(pixel(both, 60, 50) == pixel(one, 60, 40));  // the first, centred vertically
   CHECK(pixel(both, 130 + 60, 50) == pixel(two, 60, 50));
   CHECK_THROWS_AS(side_by_side({}), ArgumentError);
   CHECK_THROWS_AS(side_by_side({one}, -1), ArgumentError);

@@ -17,20 +17,20 @@
 #include <string>
 #include <vector>
 
-#include "geom/method/backbone.h"
 #include "geom/mesh/errors.h"
-#include "geom/method/grid.h"
 #include "geom/mesh/mesh.h"
-#include "geom/metrics/metrics.h"
+#include "geom/mesh/surface_point.h"
+#include "geom/mesh/validate.h"
+#include "geom/method/backbone.h"
+#include "geom/method/grid.h"
 #include "geom/method/patch.h"
+#include "geom/method/ribs.h"
+#include "geom/method/trajectory.h"
+#include "geom/metrics/metrics.h"
 #include "geom/profile/profile.h"
 #include "geom/profile/reshape.h"
-#include "geom/method/ribs.h"
 #include "geom/shapes/shapes.h"
 #include "geom/stitch/stitch.h"
-#include "geom/mesh/surface_point.h"
-#include "geom/method/trajectory.h"
-#include "geom/mesh/validate.h"
 #include "tests/geometry_fixtures.h"
 
 using namespace fishbone::geom;
@@ -592,8 +592,7 @@ TEST_CASE("reshape: other errors say what would work") {
     profiles.pop_back();
     CHECK_THROWS_AS(reshape(s.mesh, s.ribs, s.grid, s.a, s.b, profiles), ArgumentError);
     const std::vector<double> short_a(3, 0.0);
-    CHECK_THROWS_AS(reshape(s.mesh, s.ribs, s.grid, short_a, s.b, fillet(0.1)),
-                    ArgumentError);
+    CHECK_THROWS_AS(reshape(s.mesh, s.ribs, s.grid, short_a, s.b, fillet(0.1)), ArgumentError);
     ReshapeOptions negative;
     negative.tangent_length = -1;
     CHECK_THROWS_AS(reshape(s.mesh, s.ribs, s.grid, s.a, s.b, fillet(0.1), negative),
@@ -643,10 +642,12 @@ TEST_CASE("reshape: a taper keeps the end ribs of the grid, bit for bit, and fad
   }
   check_invariants(s, result);
   for (const double radius : {0.2, 0.3, 0.05}) {
-    const ReshapeResult again = reshape(s.mesh, s.ribs, result.grid, s.a, s.b, fillet(radius), options);
+    const ReshapeResult again =
+        reshape(s.mesh, s.ribs, result.grid, s.a, s.b, fillet(radius), options);
     check_invariants(s, again);
     // The end ribs stay the source rows, bit for bit.
-    for (std::size_t j = 0; j < m; ++j) CHECK(again.grid.at(0, j).position == s.grid.at(0, j).position);
+    for (std::size_t j = 0; j < m; ++j)
+      CHECK(again.grid.at(0, j).position == s.grid.at(0, j).position);
   }
   // Fully weighted ribs follow the profile exactly; the arc's middle sinks monotonically as the
   // weight grows (the crease's corner is the highest point).
@@ -670,11 +671,12 @@ TEST_CASE("reshape: tapered reshapes with widened columns keep their invariants 
     for (const double inner : {0.03, 0.06, 0.1})
       for (const std::size_t taper : {1, 2, 4}) {
         INFO("samples " << samples << " inner " << inner << " taper " << taper);
-        const Setup s = make_setup(Mesh(shape.mesh), shape.reference, {-0.9, 0, 0}, {0.9, 0, 0},
-                                   20, 0.8, 0.3, inner, samples);
+        const Setup s = make_setup(Mesh(shape.mesh), shape.reference, {-0.9, 0, 0}, {0.9, 0, 0}, 20,
+                                   0.8, 0.3, inner, samples);
         ReshapeOptions options;
         options.taper = taper;
-        const ReshapeResult first = reshape(s.mesh, s.ribs, s.grid, s.a, s.b, fillet(inner / 2), options);
+        const ReshapeResult first =
+            reshape(s.mesh, s.ribs, s.grid, s.a, s.b, fillet(inner / 2), options);
         check_invariants(s, first);
         const ReshapeResult again =
             reshape(s.mesh, s.ribs, first.grid, s.a, s.b, fillet(inner / 3), options);

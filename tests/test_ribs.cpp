@@ -9,11 +9,11 @@
 #include <utility>
 #include <vector>
 
-#include "geom/method/backbone.h"
 #include "geom/mesh/errors.h"
+#include "geom/mesh/random.h"
+#include "geom/method/backbone.h"
 #include "geom/method/face_locator.h"
 #include "geom/method/plane_cut.h"
-#include "geom/mesh/random.h"
 #include "geom/method/ribs.h"
 #include "geom/shapes/shapes.h"
 
@@ -71,7 +71,8 @@ Mesh make_crease(int nx, int ny, double x0, double x1, double width, double angl
         if (i > 0 && i < nx) x += uniform(engine, -0.4, 0.4) * hx;
         if (j != 0 && std::abs(j) != ny) y += uniform(engine, -0.4, 0.4) * hy;
       }
-      grid[static_cast<std::size_t>(i)].push_back(mesh.add_vertex(Vec3(x, y, -std::abs(y) * slope)));
+      grid[static_cast<std::size_t>(i)].push_back(
+          mesh.add_vertex(Vec3(x, y, -std::abs(y) * slope)));
     }
   for (std::size_t i = 0; i < static_cast<std::size_t>(nx); ++i)
     for (std::size_t j = 0; j < static_cast<std::size_t>(2 * ny); ++j) {
@@ -106,7 +107,9 @@ void add_flat_grid(Mesh& mesh, int n, int m, double x0, double x1, double y0, do
 // ---------------------------------------------------------------------------------------------
 // Checks every rib must pass
 
-double mesh_size(const Mesh& mesh) { return bounds(mesh).diagonal(); }
+double mesh_size(const Mesh& mesh) {
+  return bounds(mesh).diagonal();
+}
 
 // `reach` > 0: also check that an end at the reach is past it, and only the last crossing is.
 void check_rib_invariants(const Mesh& mesh, const Rib& rib, double reach = 0) {
@@ -147,7 +150,8 @@ void check_rib_invariants(const Mesh& mesh, const Rib& rib, double reach = 0) {
   CHECK((rib.position_at(0) - rib.origin).norm() <= 1e-12 * size);
   const double origin_distance = (rib.origin - rib.station).norm();
   for (std::size_t k = 0; k + 1 < rib.points.size(); ++k) {
-    const Vec3 q = nearest_on_segment(rib.points[k].position, rib.points[k + 1].position, rib.station);
+    const Vec3 q =
+        nearest_on_segment(rib.points[k].position, rib.points[k + 1].position, rib.station);
     CHECK(origin_distance <= (q - rib.station).norm() + 1e-12 * size);
   }
   // Surface points along the rib are where position_at says.
@@ -193,7 +197,8 @@ TEST_CASE("ribs: a cylinder cut orthogonally to its axis gives closed ribs that 
       if (angle < 0) angle += 2 * std::numbers::pi;
       const double sector = std::min(std::floor(angle / (2 * std::numbers::pi / n)), n - 1.0);
       const double middle = (sector + 0.5) * 2 * std::numbers::pi / n;
-      const double apothem = point.position[0] * std::cos(middle) + point.position[1] * std::sin(middle);
+      const double apothem =
+          point.position[0] * std::cos(middle) + point.position[1] * std::sin(middle);
       CHECK(std::abs(apothem - radius * std::cos(std::numbers::pi / n)) <= 1e-12);
     }
     // u grows along t x N: counter-clockwise about +z.
@@ -208,7 +213,8 @@ TEST_CASE("ribs: a cylinder cut orthogonally to its axis gives closed ribs that 
   }
   CHECK(ribs.ribs[0].stats.seed == SeedSource::index);
   SECTION("the loop closes from either front; a loop longer than 2 reach is an open rib") {
-    for (const double reach : {0.52 * perimeter, 0.55 * perimeter, 0.45 * perimeter, 0.3 * perimeter}) {
+    for (const double reach :
+         {0.52 * perimeter, 0.55 * perimeter, 0.45 * perimeter, 0.3 * perimeter}) {
       for (const Rib& rib : cut(mesh, axis, {StationSpec::by_count(9), reach}).ribs) {
         check_rib_invariants(mesh, rib, reach);
         CHECK(rib.closed == (perimeter <= 2 * reach));
@@ -227,8 +233,9 @@ TEST_CASE("ribs: a cylinder cut orthogonally to its axis gives closed ribs that 
   }
 }
 
-TEST_CASE("ribs: a plane through a ring of vertices gives exactly the ring (0 counts as "
-          "positive)") {
+TEST_CASE(
+    "ribs: a plane through a ring of vertices gives exactly the ring (0 counts as "
+    "positive)") {
   const int n = 10;
   const Mesh mesh = make_cylinder(n, 8, 1.5, -1, 1, 3);  // random diagonals
   // Ring j = 6 lies at z = -1 + 2 * 6 / 8 = 0.5 exactly.
@@ -255,10 +262,11 @@ TEST_CASE("ribs: a plane through a ring of vertices gives exactly the ring (0 co
   CHECK(rib.length() == Approx(2 * n * 1.5 * std::sin(std::numbers::pi / n)).epsilon(1e-13));
 }
 
-TEST_CASE("ribs: a plane through vertices of a flat grid crosses each face twice, no duplicate "
-          "points") {
+TEST_CASE(
+    "ribs: a plane through vertices of a flat grid crosses each face twice, no duplicate "
+    "points") {
   Mesh mesh;
-  add_flat_grid(mesh, 8, 6, 0, 2, 0, 1.5, 0);  // vertices at x = k / 4
+  add_flat_grid(mesh, 8, 6, 0, 2, 0, 1.5, 0);                        // vertices at x = k / 4
   const Plane plane = make_plane(Vec3(1.0, 0.3, 0), Vec3(1, 0, 0));  // x = 1: a column of vertices
   for (const FaceHandle face : mesh.faces()) {
     int crossed = 0;
@@ -351,8 +359,9 @@ TEST_CASE("ribs: rib helpers (position, tangent, nearest u, range)") {
   CHECK(rib.contains(0.4));
   CHECK_FALSE(rib.contains(rib.u_max() + 0.1));
   CHECK_THROWS_AS(rib.position_at(rib.u_max() + 0.1), ArgumentError);
-  CHECK((rib.position_at(0.25) - Vec3(0.01, -0.25 / std::sqrt(2.0), -0.25 / std::sqrt(2.0))).norm() <=
-        1e-15);
+  CHECK(
+      (rib.position_at(0.25) - Vec3(0.01, -0.25 / std::sqrt(2.0), -0.25 / std::sqrt(2.0))).norm() <=
+      1e-15);
   CHECK((rib.tangent_at(0.25) - Vec3(0, -1, -1) / std::sqrt(2.0)).norm() <= 1e-15);
   CHECK((rib.tangent_at(-0.25) - Vec3(0, -1, 1) / std::sqrt(2.0)).norm() <= 1e-15);
   CHECK(rib.nearest_u(Vec3(0.5, -0.3, 0.0)) == Approx(0.15 * std::sqrt(2.0)).epsilon(1e-12));
@@ -473,7 +482,8 @@ TEST_CASE("ribs: property: rib points lie on the mesh and on the plane (random s
       const Vec3 a(uniform(engine, -0.2, 0.2), uniform(engine, -0.2, 0.2), -1.5);
       const Vec3 b(uniform(engine, -0.2, 0.2), uniform(engine, -0.2, 0.2), 1.5);
       for (const double reach : {1.5, 5.0}) {
-        const Ribs ribs = cut(cylinder, make_backbone({a, b}, {}), {StationSpec::by_count(15), reach});
+        const Ribs ribs =
+            cut(cylinder, make_backbone({a, b}, {}), {StationSpec::by_count(15), reach});
         for (const Rib& rib : ribs.ribs) {
           check_rib_invariants(cylinder, rib, reach);
           CHECK(rib.closed == (reach > 3));
@@ -493,7 +503,8 @@ TEST_CASE("ribs: property: rib points lie on the mesh and on the plane (random s
   }
 }
 
-TEST_CASE("ribs: property: generated shapes (geom/shapes/shapes.h), random and decimated sampling") {
+TEST_CASE(
+    "ribs: property: generated shapes (geom/shapes/shapes.h), random and decimated sampling") {
   for (const Sampling sampling : {Sampling::random, Sampling::decimated}) {
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       SECTION(std::string(sampling_name(sampling)) + " seed " + std::to_string(seed)) {
@@ -535,9 +546,9 @@ TEST_CASE("ribs: the face locator and the face scan find the same nearest crossi
     CHECK(tree->distance <= limit);
   }
   CHECK(hits > 100);
-  CHECK_THROWS_AS(index.nearest_crossing(Mesh(), make_plane(Vec3(0, 0, 0), Vec3(1, 0, 0)),
-                                         Vec3(0, 0, 0)),
-                  ArgumentError);
+  CHECK_THROWS_AS(
+      index.nearest_crossing(Mesh(), make_plane(Vec3(0, 0, 0), Vec3(1, 0, 0)), Vec3(0, 0, 0)),
+      ArgumentError);
 }
 
 TEST_CASE("ribs: a later rib whose local search fails falls back to the global search") {
@@ -585,7 +596,8 @@ TEST_CASE("ribs: planes within rounding of a ring of vertices, far from the orig
         const Vec3 station(1001, 1000, ring + dz);
         FaceHandle seed;
         for (const FaceHandle f : mesh.faces())
-          if (std::abs(face_centroid(mesh, f)[2] - ring) < 0.2 && face_centroid(mesh, f)[0] > 1000.9) {
+          if (std::abs(face_centroid(mesh, f)[2] - ring) < 0.2 &&
+              face_centroid(mesh, f)[0] > 1000.9) {
             seed = f;
             break;
           }

@@ -122,9 +122,10 @@ Mesh read(const std::string& path) {
 
 TEST_CASE("examples: closed_rim sharpens the anchor's hole rim all round, closed, genus 4") {
   const ScratchFolder folder("example-closed-rim");
-  const auto run = run_fishbone(
-      "run '" FISHBONE_SOURCE_DIR "/examples/closed_rim.fish' --allow-path '" FISHBONE_DATA_DIR "' --out out -q",
-      folder.path());
+  const auto run =
+      run_fishbone("run '" FISHBONE_SOURCE_DIR
+                   "/examples/closed_rim.fish' --allow-path '" FISHBONE_DATA_DIR "' --out out -q",
+                   folder.path());
   INFO(run.err);
   REQUIRE(run.status == 0);
   const Mesh result = read((folder / "out/closed_rim.off").string());
@@ -201,8 +202,10 @@ TEST_CASE("script: what cannot be closed is an error that says so, at the call")
                         "spine = backbone(part, through = [(1.9, 0, 0.4), (0, 1.9, 0.4)], "
                         "closed = true)\nreport spine\n");
     CHECK(run.status == 1);
-    CHECK_THAT(run.err, Catch::Contains("two.fish:2:9: error: backbone: a closed backbone needs at least 3 distinct "
-                                        "points, got 2"));
+    CHECK_THAT(run.err,
+               Catch::Contains(
+                   "two.fish:2:9: error: backbone: a closed backbone needs at least 3 distinct "
+                   "points, got 2"));
   }
   {
     // Five picks over half the rim: the closing segment is the diameter.
@@ -222,8 +225,9 @@ TEST_CASE("script: what cannot be closed is an error that says so, at the call")
                                                   ", closed = true)\nribs = cut(part, spine, "
                                                   "count = 2, reach = 0.7)\nreport ribs\n");
     CHECK(run.status == 1);
-    CHECK_THAT(run.err, Catch::Contains("count.fish:3:33: error: stations: count must be at least 3 "
-                                        "on a closed backbone, got 2"));
+    CHECK_THAT(run.err,
+               Catch::Contains("count.fish:3:33: error: stations: count must be at least 3 "
+                               "on a closed backbone, got 2"));
   }
   {
     // A closed backbone round the rim: its record says so, the ribs and the grid are loops.
@@ -251,7 +255,8 @@ TEST_CASE("script: the repair module sharpens the detected closed rims all round
                              "rims = filter(features(part, min_angle = 60), f => f.closed)\n"
                              "repaired = fold(rims, part, (m, f) => sharpen(m, f))\n"
                              "report len(rims)\nsave repaired to \"rims.off\"\n");
-  const auto run = run_fishbone("run rims.fish --allow-path '" FISHBONE_DATA_DIR "' --out out", folder.path());
+  const auto run =
+      run_fishbone("run rims.fish --allow-path '" FISHBONE_DATA_DIR "' --out out", folder.path());
   INFO(run.err);
   REQUIRE(run.status == 0);
   CHECK_THAT(run.out, Catch::Contains("len(rims)  3"));

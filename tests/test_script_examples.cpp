@@ -54,7 +54,9 @@ std::vector<double> json_numbers(const std::string& json, const std::string& key
 }
 
 // The box's long edge y = z = 1 (size (4, 2, 2)): its two faces are the planes y = 1 and z = 1.
-bool on_a_face(const Vec3& p) { return std::abs(p[1] - 1) <= 1e-9 || std::abs(p[2] - 1) <= 1e-9; }
+bool on_a_face(const Vec3& p) {
+  return std::abs(p[1] - 1) <= 1e-9 || std::abs(p[2] - 1) <= 1e-9;
+}
 
 // The vertices of the edited part of the edge: inside the ribs that follow the profile fully
 // (|x| < 1.44: ribs 1..58 of 60 between x = -1.5 and 1.5) and near the edge.
@@ -77,7 +79,8 @@ double fillet_radius_through(const Vec3& p) {
 
 }  // namespace
 
-TEST_CASE("examples: sharpen puts a sample of every rib on the box's edge line, both sides planar") {
+TEST_CASE(
+    "examples: sharpen puts a sample of every rib on the box's edge line, both sides planar") {
   const ScratchFolder folder("example-sharpen");
   const Mesh mesh = run_example(folder, example("sharpen.fish"), "box_sharpened.obj");
   check_closed_manifold(mesh);
@@ -125,22 +128,27 @@ TEST_CASE("examples: variable_radius gives every rib the radius 0.1 + 0.2 t") {
   CHECK(on_arc >= 56 * 3);
   // The solved radii over the full ribs: t from 1/59 to 58/59.
   const std::string grid = read_file(folder / "out/box_variable_radius_grid.json");
-  const auto radius_min = json_numbers(grid, "radius_min"), radius_max = json_numbers(grid, "radius_max");
+  const auto radius_min = json_numbers(grid, "radius_min"),
+             radius_max = json_numbers(grid, "radius_max");
   REQUIRE(radius_min.size() == 1);
   REQUIRE(radius_max.size() == 1);
   CHECK(radius_min[0] == Approx(0.1 + 0.2 / 59).epsilon(1e-12));
   CHECK(radius_max[0] == Approx(0.3 - 0.2 / 59).epsilon(1e-12));
 }
 
-TEST_CASE("examples: three_arc solves arcs r1, r2, r1 turning (90 - angle) / 2, angle, (90 - angle) / 2") {
+TEST_CASE(
+    "examples: three_arc solves arcs r1, r2, r1 turning (90 - angle) / 2, angle, (90 - angle) / "
+    "2") {
   for (const double angle : {40.0, 30.0}) {
     const ScratchFolder folder("example-three-arc");
-    const std::string args = example("three_arc.fish") + (angle == 30 ? " -D angle=30 -D r2=0.5" : "");
+    const std::string args =
+        example("three_arc.fish") + (angle == 30 ? " -D angle=30 -D r2=0.5" : "");
     const Mesh mesh = run_example(folder, args, "box_three_arc.obj");
     check_closed_manifold(mesh);
     const double r2 = angle == 30 ? 0.5 : 0.3;
     const std::string grid = read_file(folder / "out/box_three_arc_grid.json");
-    const auto radius_min = json_numbers(grid, "radius_min"), radius_max = json_numbers(grid, "radius_max");
+    const auto radius_min = json_numbers(grid, "radius_min"),
+               radius_max = json_numbers(grid, "radius_max");
     const auto turn_min = json_numbers(grid, "turn_min"), turn_max = json_numbers(grid, "turn_max");
     REQUIRE(radius_min.size() == 3);
     const double radii[3] = {0.1, r2, 0.1}, turns[3] = {(90 - angle) / 2, angle, (90 - angle) / 2};
@@ -163,7 +171,8 @@ std::string figure(const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("figures: Figure 7 and 10 round an aliased crease exactly where the ribs follow the profile") {
+TEST_CASE(
+    "figures: Figure 7 and 10 round an aliased crease exactly where the ribs follow the profile") {
   const ScratchFolder folder("figure-7");
   const Mesh rounded = run_example(folder, figure("fig7_round.fish"), "fig7_rounded.obj");
   const auto report = fishbone::geom::validate(rounded);
@@ -215,12 +224,13 @@ TEST_CASE("examples: real_mesh resamples a blend of fandisk, closed and manifold
   const ScratchFolder folder("example-real");
   // The mesh is in data/, beside the examples' folder: the script may read there only when
   // allowed (a script reads only inside its own folder by default).
-  const Mesh mesh = run_example(
-      folder, example("real_mesh.fish") + " --allow-path '" FISHBONE_DATA_DIR "'",
-      "real_fandisk.off");
+  const Mesh mesh =
+      run_example(folder, example("real_mesh.fish") + " --allow-path '" FISHBONE_DATA_DIR "'",
+                  "real_fandisk.off");
   check_closed_manifold(mesh);  // fandisk is closed, one component, genus 0
   const std::string noise = read_file(folder / "out/real_fandisk_noise.json");
-  const auto before = json_numbers(read_file(folder / "out/real_fandisk_noise_before.json"), "normal_noise");
+  const auto before =
+      json_numbers(read_file(folder / "out/real_fandisk_noise_before.json"), "normal_noise");
   const auto after = json_numbers(noise, "normal_noise");
   const auto along = json_numbers(noise, "along_feature_variation");
   REQUIRE(before.size() == 1);

@@ -21,7 +21,8 @@ const std::string data = FISHBONE_DATA_DIR;
 
 std::size_t count_of(const std::string& text, const std::string& needle) {
   std::size_t count = 0;
-  for (std::size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++count;
+  for (std::size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1))
+    ++count;
   return count;
 }
 
@@ -29,7 +30,9 @@ std::size_t count_of(const std::string& text, const std::string& needle) {
 
 TEST_CASE("features: the builtin gives one record per feature, ready for a backbone") {
   ScratchFolder folder("features-builtin");
-  write_file(folder / "box.fish", R"(part  = blend_box(size = (4, 2, 2), blend = 0.3, faces = 20000, sampling = "random", seed = 7)
+  write_file(
+      folder / "box.fish",
+      R"(part  = blend_box(size = (4, 2, 2), blend = 0.3, faces = 20000, sampling = "random", seed = 7)
 found = features(part)
 first = found[0]
 spine = backbone(part, through = first.through)
@@ -44,20 +47,25 @@ save found to "found.json"
   CHECK(result.out.find("blend") != std::string::npos);
   const std::string json = read_file(folder / "out/found.json");
   CHECK(count_of(json, "\"kind\": \"blend\"") == 12);
-  for (const char* field : {"\"points\"", "\"through\"", "\"closed\"", "\"length\"", "\"angle\"", "\"radius\"",
-                            "\"start\"", "\"end\"", "\"corner\"", "\"meets\"", "\"room_left\"", "\"room_right\"",
-                            "\"spacing\"", "\"width\""})
+  for (const char* field : {"\"points\"", "\"through\"", "\"closed\"", "\"length\"", "\"angle\"",
+                            "\"radius\"", "\"start\"", "\"end\"", "\"corner\"", "\"meets\"",
+                            "\"room_left\"", "\"room_right\"", "\"spacing\"", "\"width\""})
     CHECK(json.find(field) != std::string::npos);
 }
 
 TEST_CASE("features: options out of range are errors at the argument") {
   ScratchFolder folder("features-errors");
-  write_file(folder / "bad.fish", "part = crease(faces = 2000)\nfound = features(part, min_angle = 200)\nreport len(found)\n");
+  write_file(
+      folder / "bad.fish",
+      "part = crease(faces = 2000)\nfound = features(part, min_angle = 200)\nreport len(found)\n");
   auto result = run_fishbone("run bad.fish", folder.path());
   CHECK(result.status == 1);
-  CHECK(result.err.find("bad.fish:2:36: error: min_angle must be an angle in degrees in [0, 180], not 200") !=
+  CHECK(result.err.find(
+            "bad.fish:2:36: error: min_angle must be an angle in degrees in [0, 180], not 200") !=
         std::string::npos);
-  write_file(folder / "box.fish", "part = crease(faces = 2000)\nfound = features(part, region = [(0, 0, 0)])\nreport len(found)\n");
+  write_file(folder / "box.fish",
+             "part = crease(faces = 2000)\nfound = features(part, region = [(0, 0, 0)])\nreport "
+             "len(found)\n");
   result = run_fishbone("run box.fish", folder.path());
   CHECK(result.status == 1);
   CHECK(result.err.find("the region is a box given by two corners") != std::string::npos);
@@ -65,7 +73,8 @@ TEST_CASE("features: options out of range are errors at the argument") {
 
 TEST_CASE("features: fishbone features lists, writes JSON, and refuses what it cannot do") {
   ScratchFolder folder("features-cli");
-  auto result = run_fishbone("features '" + data + "/fandisk_remeshed.off' --min-angle 60", folder.path());
+  auto result =
+      run_fishbone("features '" + data + "/fandisk_remeshed.off' --min-angle 60", folder.path());
   INFO(result.err);
   REQUIRE(result.status == 0);
   CHECK(result.out.find("features\n") != std::string::npos);
@@ -74,7 +83,8 @@ TEST_CASE("features: fishbone features lists, writes JSON, and refuses what it c
   REQUIRE(result.status == 0);
   CHECK(result.out.rfind("[", 0) == 0);
   CHECK(count_of(result.out, "\"kind\": ") >= 20);
-  result = run_fishbone("features '" + data + "/fandisk.off' --min-angle 90 --max-angle 60", folder.path());
+  result = run_fishbone("features '" + data + "/fandisk.off' --min-angle 90 --max-angle 60",
+                        folder.path());
   CHECK(result.status == 1);
   CHECK(result.err.find("--min-angle 90 is larger than --max-angle 60") != std::string::npos);
   result = run_fishbone("features '" + data + "/fandisk.off' --fish repair.txt", folder.path());
@@ -93,7 +103,8 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   // As a user works: the mesh and the script in one folder (a script reads inside its folder).
   ScratchFolder folder("features-fish");
   std::filesystem::copy_file(data + "/fandisk_remeshed.off", folder / "fandisk_remeshed.off");
-  auto result = run_fishbone("features fandisk_remeshed.off --min-angle 60 --fish fandisk_repair.fish", folder.path());
+  auto result = run_fishbone(
+      "features fandisk_remeshed.off --min-angle 60 --fish fandisk_repair.fish", folder.path());
   INFO(result.err);
   REQUIRE(result.status == 0);
   const std::string script = read_file(folder / "fandisk_repair.fish");
@@ -131,10 +142,12 @@ save repaired to "box.off"
   CHECK(report.genus == 0);
 }
 
-TEST_CASE("features: the bundled example repairs the aliased fandisk in one run, with its pictures") {
+TEST_CASE(
+    "features: the bundled example repairs the aliased fandisk in one run, with its pictures") {
   ScratchFolder folder("features-example");
   const auto result =
-      run_fishbone("run '" FISHBONE_SOURCE_DIR "/examples/repair_part.fish' --allow-path '" + data + "' --out out -q",
+      run_fishbone("run '" FISHBONE_SOURCE_DIR "/examples/repair_part.fish' --allow-path '" + data +
+                       "' --out out -q",
                    folder.path());
   INFO(result.err);
   REQUIRE(result.status == 0);
@@ -155,6 +168,7 @@ TEST_CASE("features: the bundled example repairs the aliased fandisk in one run,
   CHECK(report.closed);
   CHECK(report.manifold);
   CHECK(report.genus == 0);
-  for (const char* picture : {"fandisk_features.png", "fandisk_before_after.png", "fandisk_close_up.png"})
+  for (const char* picture :
+       {"fandisk_features.png", "fandisk_before_after.png", "fandisk_close_up.png"})
     CHECK(std::filesystem::file_size(folder / "out" / picture) > 10000);
 }

@@ -50,10 +50,11 @@ std::vector<double> json_numbers(const std::string& json, const std::string& key
 void check_example(const Example& example, const std::string& reach_factor,
                    const std::string& shift = "(0, 0, 0)", double least_within = 0.99) {
   ScratchFolder folder("real-edges");
-  const auto run = run_fishbone("run '" FISHBONE_SOURCE_DIR "/examples/" + example.script +
-                                    "' -D reach_factor=" + reach_factor +
-                                    " -D 'pick_shift=" + shift + "' --allow-path '" FISHBONE_DATA_DIR "' --out out -q",
-                                folder.path());
+  const auto run =
+      run_fishbone("run '" FISHBONE_SOURCE_DIR "/examples/" + example.script +
+                       "' -D reach_factor=" + reach_factor + " -D 'pick_shift=" + shift +
+                       "' --allow-path '" FISHBONE_DATA_DIR "' --out out -q",
+                   folder.path());
   INFO(example.script << " with reach_factor " << reach_factor << ": " << run.err);
   REQUIRE(run.status == 0);
   const std::string json = read_file(folder / "out" / example.json);
@@ -88,9 +89,10 @@ TEST_CASE("examples: real parts' aliased edges are sharpened to their ground tru
 
 TEST_CASE("examples: fandisk_edges repairs its six edges in one part too") {
   ScratchFolder folder("real-edges-all");
-  const auto run = run_fishbone(
-      "run '" FISHBONE_SOURCE_DIR "/examples/fandisk_edges.fish' --allow-path '" FISHBONE_DATA_DIR "' --out out -q",
-      folder.path());
+  const auto run = run_fishbone("run '" FISHBONE_SOURCE_DIR
+                                "/examples/fandisk_edges.fish' --allow-path '" FISHBONE_DATA_DIR
+                                "' --out out -q",
+                                folder.path());
   INFO(run.err);
   REQUIRE(run.status == 0);
   const auto loaded = fishbone::geom::read_mesh(folder / "out" / "fandisk_all_edges.off");

@@ -90,19 +90,22 @@ TEST_CASE("script: the bundled anti-aliasing example runs and lowers the normal 
     CHECK(std::filesystem::file_size(folder / "out" / file) > 0);
 }
 
-TEST_CASE("script: a sweep writes one folder per variant, equal to plain -D runs, sharing the cache") {
+TEST_CASE(
+    "script: a sweep writes one folder per variant, equal to plain -D runs, sharing the cache") {
   ScratchFolder folder("script-sweep");
   write_file(folder / "crease.fish", resample_script);
-  auto sweep = run_fishbone("run crease.fish --out sweep --sweep samples=7,9,11 --timings",
-                            folder.path());
+  auto sweep =
+      run_fishbone("run crease.fish --out sweep --sweep samples=7,9,11 --timings", folder.path());
   INFO(sweep.err);
   REQUIRE(sweep.status == 0);
   for (const char* samples : {"7", "9", "11"}) {
     INFO(samples);
-    REQUIRE(run_fishbone(std::string("run crease.fish --out plain") + samples +
-                             " -D samples=" + samples,
-                         folder.path()).status == 0);
-    const std::string variant = read_file(folder / ("sweep/samples=" + std::string(samples)) / "result.obj");
+    REQUIRE(run_fishbone(
+                std::string("run crease.fish --out plain") + samples + " -D samples=" + samples,
+                folder.path())
+                .status == 0);
+    const std::string variant =
+        read_file(folder / ("sweep/samples=" + std::string(samples)) / "result.obj");
     CHECK(!variant.empty());
     CHECK(variant == read_file(folder / ("plain" + std::string(samples)) / "result.obj"));
   }
@@ -111,8 +114,10 @@ TEST_CASE("script: a sweep writes one folder per variant, equal to plain -D runs
   std::size_t part_computed = 0, part_cached = 0, grid_computed = 0;
   std::istringstream lines(sweep.err);
   for (std::string line; std::getline(lines, line);) {
-    if (line.rfind("  part ", 0) == 0) (line.find("computed") != std::string::npos ? part_computed : part_cached)++;
-    if (line.rfind("  grid ", 0) == 0 && line.find("computed") != std::string::npos) ++grid_computed;
+    if (line.rfind("  part ", 0) == 0)
+      (line.find("computed") != std::string::npos ? part_computed : part_cached)++;
+    if (line.rfind("  grid ", 0) == 0 && line.find("computed") != std::string::npos)
+      ++grid_computed;
   }
   CHECK(part_computed == 1);
   CHECK(part_cached == 2);
@@ -131,7 +136,8 @@ TEST_CASE("script: parameter sets from a file, one by name or all as variants") 
   REQUIRE(run_fishbone("run crease.fish -p sets.json --out all", folder.path()).status == 0);
   CHECK(std::filesystem::exists(folder / "all/coarse/result.obj"));
   CHECK(std::filesystem::exists(folder / "all/fine/result.obj"));
-  REQUIRE(run_fishbone("run crease.fish -p sets.json -P fine --out one", folder.path()).status == 0);
+  REQUIRE(run_fishbone("run crease.fish -p sets.json -P fine --out one", folder.path()).status ==
+          0);
   REQUIRE(run_fishbone("run crease.fish -D samples=11 --out plain", folder.path()).status == 0);
   CHECK(read_file(folder / "one/result.obj") == read_file(folder / "plain/result.obj"));
   CHECK(read_file(folder / "all/fine/result.obj") == read_file(folder / "plain/result.obj"));
@@ -151,7 +157,9 @@ std::string language_example() {
 
 }  // namespace
 
-TEST_CASE("script: the LANGUAGE.md example runs as written, a radius change re-evaluates only edited and result") {
+TEST_CASE(
+    "script: the LANGUAGE.md example runs as written, a radius change re-evaluates only edited and "
+    "result") {
   ScratchFolder folder("script-language");
   const std::string script = language_example();
   REQUIRE(script.find("reshape(grid, inner[0], inner[1], fillet(radius))") != std::string::npos);
@@ -171,13 +179,17 @@ TEST_CASE("script: the LANGUAGE.md example runs as written, a radius change re-e
   // One process, three radii: three folders equal to three -D runs, byte for byte; the
   // generator, the ribs and the trajectories are computed once, and every later variant
   // computes only what radius reaches.
-  auto sweep = run_fishbone("run box.fish --out sweep --sweep radius=0.25,0.3,0.4 --timings", folder.path());
+  auto sweep =
+      run_fishbone("run box.fish --out sweep --sweep radius=0.25,0.3,0.4 --timings", folder.path());
   REQUIRE(sweep.status == 0);
   REQUIRE(run_fishbone("run box.fish --out d -D radius=0.25", folder.path()).status == 0);
   REQUIRE(run_fishbone("run box.fish --out e -D radius=0.3", folder.path()).status == 0);
-  CHECK(read_file(folder / "sweep/radius=0.25/box_rounded.obj") == read_file(folder / "d/box_rounded.obj"));
-  CHECK(read_file(folder / "sweep/radius=0.3/box_rounded.obj") == read_file(folder / "e/box_rounded.obj"));
-  CHECK(read_file(folder / "sweep/radius=0.4/box_rounded.obj") == read_file(folder / "c/box_rounded.obj"));
+  CHECK(read_file(folder / "sweep/radius=0.25/box_rounded.obj") ==
+        read_file(folder / "d/box_rounded.obj"));
+  CHECK(read_file(folder / "sweep/radius=0.3/box_rounded.obj") ==
+        read_file(folder / "e/box_rounded.obj"));
+  CHECK(read_file(folder / "sweep/radius=0.4/box_rounded.obj") ==
+        read_file(folder / "c/box_rounded.obj"));
   CHECK(read_file(folder / "d/box_rounded.obj") != read_file(folder / "e/box_rounded.obj"));
   std::map<std::string, int> computed_count;
   {

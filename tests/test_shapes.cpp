@@ -1,5 +1,5 @@
-// Tests of the shape generators (geom/shapes/shapes.h): topology, orientation, vertices on the exact
-// surface, face budget, exact normal jumps of the aligned cylinder, the crease line, the
+// Tests of the shape generators (geom/shapes/shapes.h): topology, orientation, vertices on the
+// exact surface, face budget, exact normal jumps of the aligned cylinder, the crease line, the
 // reference surfaces' closest points, determinism and parameter checks.
 
 #include <catch2/catch.hpp>

@@ -1,5 +1,5 @@
-// Tests of backbone snapping (geom/method/snap.h): onto a crease that is a line of mesh edges (exact),
-// an aliased crease (within the staircase), a blend's middle line; the re-cut ribs, the
+// Tests of backbone snapping (geom/method/snap.h): onto a crease that is a line of mesh edges
+// (exact), an aliased crease (within the staircase), a blend's middle line; the re-cut ribs, the
 // iteration cap and flag, the station spec, and the errors.
 
 #include <catch2/catch.hpp>
@@ -214,14 +214,16 @@ TEST_CASE("snap: onto a sharp edge with a second sharp edge a narrow face away")
   std::vector<VertexHandle> vertices;
   const int n = static_cast<int>(profile.size()), nx = 80;
   for (int i = 0; i <= nx; ++i)
-    for (const auto& [y, z] : profile) vertices.push_back(mesh.add_vertex(Vec3(-1 + 2.0 * i / nx, y, z)));
+    for (const auto& [y, z] : profile)
+      vertices.push_back(mesh.add_vertex(Vec3(-1 + 2.0 * i / nx, y, z)));
   const auto at = [&](int i, int k) { return vertices[static_cast<std::size_t>(i * n + k)]; };
   for (int i = 0; i < nx; ++i)
     for (int k = 0; k + 1 < n; ++k) {
       mesh.add_face(at(i, k), at(i + 1, k), at(i + 1, k + 1));
       mesh.add_face(at(i, k), at(i + 1, k + 1), at(i, k + 1));
     }
-  const Backbone backbone = make_backbone({{-0.8, 0.03, 0.02}, {0, 0.01, 0.03}, {0.8, 0.02, 0.01}}, {});
+  const Backbone backbone =
+      make_backbone({{-0.8, 0.03, 0.02}, {0, 0.01, 0.03}, {0.8, 0.02, 0.01}}, {});
   SnapOptions options;
   options.cut_snapped = true;
   const SnapResult snapped = snap(mesh, backbone, cut_along(mesh, backbone, 30, 0.3), options);

@@ -29,12 +29,12 @@ std::string read_all(const fs::path& path) {
 // folders (build*, out*, any folder holding a CMakeCache.txt).
 std::vector<fs::path> project_files() {
   std::vector<fs::path> files;
-  for (auto it = fs::recursive_directory_iterator(source_dir); it != fs::recursive_directory_iterator();
-       ++it) {
+  for (auto it = fs::recursive_directory_iterator(source_dir);
+       it != fs::recursive_directory_iterator(); ++it) {
     const std::string name = it->path().filename().string();
     if (it->is_directory()) {
-      const bool skipped = name == ".git" || name.rfind("build", 0) == 0 || name.rfind("out", 0) == 0 ||
-                           fs::exists(it->path() / "CMakeCache.txt");
+      const bool skipped = name == ".git" || name.rfind("build", 0) == 0 ||
+                           name.rfind("out", 0) == 0 || fs::exists(it->path() / "CMakeCache.txt");
       if (skipped) it.disable_recursion_pending();
       continue;
     }
@@ -47,7 +47,8 @@ std::vector<fs::path> project_files() {
 }  // namespace
 
 TEST_CASE("standalone: no file of the project reads or links a folder beside the checkout") {
-  const std::string beside = std::string("..") + "/shared";  // spelt apart: this file is checked too
+  const std::string beside =
+      std::string("..") + "/shared";  // spelt apart: this file is checked too
   const std::vector<fs::path> files = project_files();
   REQUIRE(files.size() > 100);
   for (const fs::path& file : files) {
@@ -71,6 +72,7 @@ TEST_CASE("standalone: the real meshes of data/ are the files data/SHA256SUMS li
   }
   CHECK(listed == 6);
   // The digests themselves, by coreutils' sha256sum (present wherever the tests build).
-  const std::string command = "cd '" + (source_dir / "data").string() + "' && sha256sum --check --quiet SHA256SUMS";
+  const std::string command =
+      "cd '" + (source_dir / "data").string() + "' && sha256sum --check --quiet SHA256SUMS";
   CHECK(std::system(command.c_str()) == 0);
 }

@@ -7,8 +7,8 @@
 
 #include <cmath>
 #include <memory>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "geom/method/backbone.h"
 #include "geom/method/grid.h"
@@ -75,8 +75,8 @@ TEST_CASE("stdlib: a stitched mesh is built only when the whole mesh is needed")
   // The run reported the patch's noise without building the result.
   CHECK_FALSE(result->built());
   const std::size_t vertices = result->vertex_count(), faces = result->face_count();
-  CHECK(result->describe() ==
-        "<mesh stitch: " + std::to_string(vertices) + " vertices, " + std::to_string(faces) + " faces>");
+  CHECK(result->describe() == "<mesh stitch: " + std::to_string(vertices) + " vertices, " +
+                                  std::to_string(faces) + " faces>");
   CHECK_FALSE(result->built());
   const auto noise = s.value<stdlib::MetricsObject>("noise(result, edited)");
   const auto edited = s.value<stdlib::GridObject>("edited");
@@ -145,16 +145,21 @@ TEST_CASE("stdlib: a built stitched mesh lets go of its target, so a chain holds
   shape_options.sampling = geom::Sampling::random;
   shape_options.seed = 3;
   auto base = std::make_shared<const stdlib::MeshObject>(
-      std::make_shared<const geom::Mesh>(geom::blend_box({}, shape_options).mesh), nullptr, "blend_box");
+      std::make_shared<const geom::Mesh>(geom::blend_box({}, shape_options).mesh), nullptr,
+      "blend_box");
   const double c = 0.7 + 0.3 / std::sqrt(2.0);
   geom::CutOptions cut_options;
   cut_options.stations = geom::StationSpec::by_count(20);
   cut_options.reach = 0.8;
-  geom::Ribs ribs = geom::cut(base->mesh(), geom::make_backbone({geom::Vec3(-1.5, c, c), geom::Vec3(1.5, c, c)}, {}), cut_options);
+  geom::Ribs ribs = geom::cut(
+      base->mesh(), geom::make_backbone({geom::Vec3(-1.5, c, c), geom::Vec3(1.5, c, c)}, {}),
+      cut_options);
   const std::vector<double> a(ribs.ribs.size(), -0.5), b(ribs.ribs.size(), 0.5);
   geom::Grid grid = geom::make_grid(base->mesh(), ribs, a, b, {9});
-  auto ribs_object = std::make_shared<const stdlib::RibsObject>(base, std::move(ribs), cut_options.stations);
-  auto grid_object = std::make_shared<const stdlib::GridObject>(ribs_object, std::move(grid), stdlib::GridOrigin::resample);
+  auto ribs_object =
+      std::make_shared<const stdlib::RibsObject>(base, std::move(ribs), cut_options.stations);
+  auto grid_object = std::make_shared<const stdlib::GridObject>(ribs_object, std::move(grid),
+                                                                stdlib::GridOrigin::resample);
 
   // Stitch the grid's patch into the mesh, then again into the result (another target: the
   // boundary samples are projected onto it), and so on.

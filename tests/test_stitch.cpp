@@ -50,7 +50,8 @@ EdgeCase blend_edge(std::size_t faces, std::uint64_t seed, Sampling sampling = S
   CutOptions options;
   options.stations = StationSpec::by_count(ribs);
   options.reach = 0.8;
-  setup.ribs = cut(setup.shape.mesh, make_backbone({Vec3(-1.5, c, c), Vec3(1.5, c, c)}, {}), options);
+  setup.ribs =
+      cut(setup.shape.mesh, make_backbone({Vec3(-1.5, c, c), Vec3(1.5, c, c)}, {}), options);
   const std::vector<double> a(setup.ribs.ribs.size(), -width), b(setup.ribs.ribs.size(), width);
   setup.grid = make_grid(setup.shape.mesh, setup.ribs, a, b, {samples});
   return setup;
@@ -139,17 +140,20 @@ TEST_CASE("stitch: blend box edge into its own mesh, closed, genus 0, noise and 
     const NoiseMetrics before = normal_noise(input, result.removed_faces);
     const NoiseMetrics after = normal_noise(result.mesh, result.patch_faces);
     const NoiseMetrics ideal = normal_noise(ideal_patch(setup.grid, reference));
-    const ReferenceMetrics deviation_before = reference_metrics(input, reference, result.removed_faces);
-    const ReferenceMetrics deviation_after = reference_metrics(result.mesh, reference, result.patch_faces);
-    std::printf("blend box 30k seed %llu: normal noise patch %.4f / region before %.4f = %.1f%% "
-                "(ideal pattern %.4f), roughness %.4f / %.4f = %.1f%%, normal deviation %.3f / %.3f "
-                "deg, crossings %zu (fanned %zu)\n",
-                static_cast<unsigned long long>(seed), after.normal_noise, before.normal_noise,
-                100 * after.normal_noise / before.normal_noise, ideal.normal_noise, after.roughness,
-                before.roughness, 100 * after.roughness / before.roughness,
-                deviation_after.normal_deviation_degrees.mean,
-                deviation_before.normal_deviation_degrees.mean, result.boundary_crossings,
-                result.fanned_crossings);
+    const ReferenceMetrics deviation_before =
+        reference_metrics(input, reference, result.removed_faces);
+    const ReferenceMetrics deviation_after =
+        reference_metrics(result.mesh, reference, result.patch_faces);
+    std::printf(
+        "blend box 30k seed %llu: normal noise patch %.4f / region before %.4f = %.1f%% "
+        "(ideal pattern %.4f), roughness %.4f / %.4f = %.1f%%, normal deviation %.3f / %.3f "
+        "deg, crossings %zu (fanned %zu)\n",
+        static_cast<unsigned long long>(seed), after.normal_noise, before.normal_noise,
+        100 * after.normal_noise / before.normal_noise, ideal.normal_noise, after.roughness,
+        before.roughness, 100 * after.roughness / before.roughness,
+        deviation_after.normal_deviation_degrees.mean,
+        deviation_before.normal_deviation_degrees.mean, result.boundary_crossings,
+        result.fanned_crossings);
     // The patch is as quiet as the exact sampling of its pattern (the flat margins make H
     // bimodal, so neither is near 0), quieter and smoother than the region it replaced.
     CHECK(after.normal_noise <= 1.05 * ideal.normal_noise);
@@ -158,8 +162,10 @@ TEST_CASE("stitch: blend box edge into its own mesh, closed, genus 0, noise and 
     // Face normals deviate from the exact normals about as those of the exact sampling of the
     // pattern do (the chord of a curved strip tilts its triangles by about a sixth of the
     // strip's angle), which is about what the input at this density has too.
-    const ReferenceMetrics deviation_ideal = reference_metrics(ideal_patch(setup.grid, reference), reference);
-    CHECK(deviation_after.normal_deviation_degrees.mean <= 1.15 * deviation_ideal.normal_deviation_degrees.mean);
+    const ReferenceMetrics deviation_ideal =
+        reference_metrics(ideal_patch(setup.grid, reference), reference);
+    CHECK(deviation_after.normal_deviation_degrees.mean <=
+          1.15 * deviation_ideal.normal_deviation_degrees.mean);
     // Samples lie on the input's faces, so no patch vertex is farther from the exact surface
     // than the input's own surface is.
     CHECK(deviation_after.vertex_distance.max <=
@@ -174,7 +180,8 @@ TEST_CASE("stitch: the same inputs give the same mesh, bit for bit") {
   REQUIRE(a.mesh.n_vertices() == b.mesh.n_vertices());
   REQUIRE(a.mesh.n_faces() == b.mesh.n_faces());
   for (const VertexHandle v : a.mesh.vertices()) CHECK(a.mesh.point(v) == b.mesh.point(v));
-  for (const FaceHandle f : a.mesh.faces()) CHECK(face_corners(a.mesh, f) == face_corners(b.mesh, f));
+  for (const FaceHandle f : a.mesh.faces())
+    CHECK(face_corners(a.mesh, f) == face_corners(b.mesh, f));
   CHECK(a.patch_faces == b.patch_faces);
   CHECK(a.removed_faces == b.removed_faces);
   // stitch_region names the same faces without building the result.
@@ -248,7 +255,8 @@ TEST_CASE("stitch: a plan is the stitch without the build, and its steps reuse a
   }
 
   // Another boundary is another cut; composed, the steps are the plan.
-  const std::vector<double> wide_a(setup.ribs.ribs.size(), -0.55), wide_b(setup.ribs.ribs.size(), 0.55);
+  const std::vector<double> wide_a(setup.ribs.ribs.size(), -0.55),
+      wide_b(setup.ribs.ribs.size(), 0.55);
   const Grid wide = make_grid(mesh, setup.ribs, wide_a, wide_b, {17});
   const StitchBoundary wide_boundary = stitch_boundary(mesh, wide, known);
   CHECK_FALSE(wide_boundary.loops == first_boundary.loops);
@@ -259,12 +267,10 @@ TEST_CASE("stitch: a plan is the stitch without the build, and its steps reuse a
   // A cut that is not the grid's boundary's is refused, not misread.
   RegionCut two_loops = first_cut;
   two_loops.loop_vertices.push_back({});
-  CHECK_THROWS_AS(plan_stitch(mesh, setup.grid, first_boundary, two_loops, known),
-                  ArgumentError);
+  CHECK_THROWS_AS(plan_stitch(mesh, setup.grid, first_boundary, two_loops, known), ArgumentError);
   RegionCut short_loop = first_cut;
   short_loop.loop_vertices[0].pop_back();
-  CHECK_THROWS_AS(plan_stitch(mesh, setup.grid, first_boundary, short_loop, known),
-                  ArgumentError);
+  CHECK_THROWS_AS(plan_stitch(mesh, setup.grid, first_boundary, short_loop, known), ArgumentError);
   CHECK_THROWS_AS(plan_stitch(mesh, wide, first_boundary, first_cut, known), ArgumentError);
 }
 
@@ -282,8 +288,10 @@ TEST_CASE("stitch: a crossing just beside a seam vertex leaves no sliver") {
     CutOptions options;
     options.stations = StationSpec::by_count(60);
     options.reach = 0.8;
-    const Ribs ribs = cut(shape.mesh, make_backbone({Vec3(-1.5, 0.95, 0.95), Vec3(0, 0.96, 0.95),
-                                                     Vec3(1.5, 0.95, 0.95)}, {}), options);
+    const Ribs ribs =
+        cut(shape.mesh,
+            make_backbone({Vec3(-1.5, 0.95, 0.95), Vec3(0, 0.96, 0.95), Vec3(1.5, 0.95, 0.95)}, {}),
+            options);
     const Trajectory crest = crest_trajectory(ribs, Crest{});
     const Trajectory a = offset_trajectory(ribs, Offset{-0.5, crest});
     const Trajectory b = offset_trajectory(ribs, Offset{0.5, crest});
@@ -294,7 +302,9 @@ TEST_CASE("stitch: a crossing just beside a seam vertex leaves no sliver") {
     CHECK(quality.min_angle_degrees.min >= 0.9);
     worst = std::min(worst, quality.min_angle_degrees.min);
   }
-  std::printf("stitch of the example's grid, 20k-face boxes, 8 seeds: smallest patch angle %.3f deg\n", worst);
+  std::printf(
+      "stitch of the example's grid, 20k-face boxes, 8 seeds: smallest patch angle %.3f deg\n",
+      worst);
 }
 
 TEST_CASE("stitch: fans at every crossing (DESIGN.md's step 5) are watertight too") {
@@ -316,7 +326,8 @@ TEST_CASE("stitch: fans at every crossing (DESIGN.md's step 5) are watertight to
 
 TEST_CASE("stitch: every diagonal and the denser input stay watertight, figures at 120k") {
   const EdgeCase dense = blend_edge(120000, 1);
-  for (const Diagonal diagonal : {Diagonal::forward, Diagonal::backward, Diagonal::alternate, Diagonal::shorter}) {
+  for (const Diagonal diagonal :
+       {Diagonal::forward, Diagonal::backward, Diagonal::alternate, Diagonal::shorter}) {
     StitchOptions options;
     options.patch.diagonal = diagonal;
     const StitchResult result = stitch(dense.shape.mesh, dense.grid, options);
@@ -324,9 +335,10 @@ TEST_CASE("stitch: every diagonal and the denser input stay watertight, figures 
     const double before = normal_noise(dense.shape.mesh, result.removed_faces).normal_noise;
     const double after = normal_noise(result.mesh, result.patch_faces).normal_noise;
     const double ideal = normal_noise(ideal_patch(dense.grid, *dense.shape.reference)).normal_noise;
-    std::printf("blend box 120k diagonal %d: patch noise %.4f / region before %.4f = %.1f%% "
-                "(ideal pattern %.4f)\n",
-                static_cast<int>(diagonal), after, before, 100 * after / before, ideal);
+    std::printf(
+        "blend box 120k diagonal %d: patch noise %.4f / region before %.4f = %.1f%% "
+        "(ideal pattern %.4f)\n",
+        static_cast<int>(diagonal), after, before, 100 * after / before, ideal);
     if (diagonal == Diagonal::forward) CHECK(after <= 1.05 * ideal);
   }
 }
@@ -343,15 +355,17 @@ TEST_CASE("stitch: a patch from the dense scan into a coarse decimated target") 
   const double before = normal_noise(coarse.mesh, result.removed_faces).normal_noise;
   const double after = normal_noise(result.mesh, result.patch_faces).normal_noise;
   const double standalone = normal_noise(patch_mesh(dense.grid)).normal_noise;
-  const ReferenceMetrics deviation_before = reference_metrics(coarse.mesh, *coarse.reference, result.removed_faces);
-  const ReferenceMetrics deviation_after = reference_metrics(result.mesh, *coarse.reference, result.patch_faces);
-  std::printf("dense 300k -> decimated 20k: patch noise %.4f (alone %.4f) / target region %.4f = "
-              "%.1f%%; normal deviation %.3f / %.3f deg; farthest sample %.2e; crossings %zu "
-              "(fanned %zu)\n",
-              after, standalone, before, 100 * after / before,
-              deviation_after.normal_deviation_degrees.mean,
-              deviation_before.normal_deviation_degrees.mean, result.max_projection_distance,
-              result.boundary_crossings, result.fanned_crossings);
+  const ReferenceMetrics deviation_before =
+      reference_metrics(coarse.mesh, *coarse.reference, result.removed_faces);
+  const ReferenceMetrics deviation_after =
+      reference_metrics(result.mesh, *coarse.reference, result.patch_faces);
+  std::printf(
+      "dense 300k -> decimated 20k: patch noise %.4f (alone %.4f) / target region %.4f = "
+      "%.1f%%; normal deviation %.3f / %.3f deg; farthest sample %.2e; crossings %zu "
+      "(fanned %zu)\n",
+      after, standalone, before, 100 * after / before,
+      deviation_after.normal_deviation_degrees.mean, deviation_before.normal_deviation_degrees.mean,
+      result.max_projection_distance, result.boundary_crossings, result.fanned_crossings);
   // The seam into the coarse target costs the patch little.
   CHECK(after <= 1.1 * standalone);
 }
@@ -361,7 +375,8 @@ TEST_CASE("stitch: a whole-ring patch into an open cylinder keeps both boundary 
   CutOptions options;
   options.stations = StationSpec::by_count(16);
   options.reach = 4;
-  const Ribs ribs = cut(shape.mesh, make_backbone({Vec3(1, 0, -1.5), Vec3(1, 0, 1.5)}, {}), options);
+  const Ribs ribs =
+      cut(shape.mesh, make_backbone({Vec3(1, 0, -1.5), Vec3(1, 0, 1.5)}, {}), options);
   const Grid grid = make_ring_grid(shape.mesh, ribs, std::vector<double>(16, 0.0), {17});
   const StitchResult result = stitch(shape.mesh, grid);
   check_watertight(result.mesh, 2, 0);
@@ -374,7 +389,8 @@ TEST_CASE("stitch: a whole-ring patch into an open cylinder keeps both boundary 
   CHECK(result.fanned_crossings < result.boundary_crossings / 2);
   CHECK(triangle_quality(result.mesh, result.patch_faces).min_angle_degrees.min >= 1);
   // The patch replaced the band between the end ribs: all removed faces lie between them.
-  for (const FaceHandle f : result.removed_faces) CHECK(std::abs(face_centroid(shape.mesh, f)[2]) < 1.6);
+  for (const FaceHandle f : result.removed_faces)
+    CHECK(std::abs(face_centroid(shape.mesh, f)[2]) < 1.6);
   // Into another (coarser) cylinder too.
   const Shape other = cylinder({1, 4, 0}, {5000, Sampling::random, 9});
   const StitchResult into_other = stitch(other.mesh, grid);

@@ -1,6 +1,6 @@
-// Tests of the trajectory criteria (geom/method/trajectory.h): crest on creases (a line of mesh edges:
-// exact; aliased: within the staircase), on a blend's middle, on closed ribs; offset (exact u
-// differences, the off-rib message); orthogonal on an aligned cylinder (a straight line) and its
+// Tests of the trajectory criteria (geom/method/trajectory.h): crest on creases (a line of mesh
+// edges: exact; aliased: within the staircase), on a blend's middle, on closed ribs; offset (exact
+// u differences, the off-rib message); orthogonal on an aligned cylinder (a straight line) and its
 // off-rib message; through (the crease line) and its messages; the dispatch.
 
 #include <catch2/catch.hpp>
@@ -53,7 +53,8 @@ Mesh extruded_profile(const std::vector<std::array<double, 2>>& profile, int nx)
 // Nodes from a to b (excluded) at spacing about h, appended to the profile.
 void append_run(std::vector<std::array<double, 2>>& profile, std::array<double, 2> a,
                 std::array<double, 2> b, double h) {
-  const int steps = std::max(1, static_cast<int>(std::ceil(std::hypot(b[0] - a[0], b[1] - a[1]) / h)));
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil(std::hypot(b[0] - a[0], b[1] - a[1]) / h)));
   for (int k = 0; k < steps; ++k) {
     const double t = static_cast<double>(k) / steps;
     profile.push_back({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])});
@@ -181,7 +182,8 @@ TEST_CASE("trajectory: crest on a sharp edge ignores another sharp edge a narrow
   // straight edge at x = 0.4603, y = 0.25555: snap lost the crest there). Each sharp edge is its
   // own bend; the crest is on the one nearest the previous crest.
   const Mesh mesh = slab_end(0.04, 0.025);
-  const Ribs ribs = cut_along(mesh, {{-0.8, 0.03, 0.02}, {0, 0.01, 0.03}, {0.8, 0.02, 0.01}}, 30, 0.3);
+  const Ribs ribs =
+      cut_along(mesh, {{-0.8, 0.03, 0.02}, {0, 0.01, 0.03}, {0.8, 0.02, 0.01}}, 30, 0.3);
   double worst = 0;
   for (const Vec3& p : trajectory_points(ribs, crest_trajectory(ribs, {})))
     worst = std::max(worst, distance_to_x_axis(p));

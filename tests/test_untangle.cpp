@@ -1,6 +1,6 @@
-// Tests of rib overlaps and untangling (geom/method/untangle.h): overlaps() on fanning ribs of a flat
-// square; untangle on a tight curved_blend and around a blend_box corner (overlaps before, none
-// after, every rib point on the mesh, planes through their stations, end ribs kept); the limit
+// Tests of rib overlaps and untangling (geom/method/untangle.h): overlaps() on fanning ribs of a
+// flat square; untangle on a tight curved_blend and around a blend_box corner (overlaps before,
+// none after, every rib point on the mesh, planes through their stations, end ribs kept); the limit
 // past the centre of a circular feature; the messages.
 
 #include <catch2/catch.hpp>
@@ -13,14 +13,14 @@
 #include <string>
 #include <vector>
 
-#include "geom/method/backbone.h"
 #include "geom/mesh/errors.h"
 #include "geom/mesh/mesh.h"
-#include "geom/method/ribs.h"
-#include "geom/shapes/shapes.h"
 #include "geom/mesh/surface_point.h"
+#include "geom/method/backbone.h"
+#include "geom/method/ribs.h"
 #include "geom/method/trajectory.h"
 #include "geom/method/untangle.h"
+#include "geom/shapes/shapes.h"
 #include "tests/geometry_fixtures.h"
 
 using namespace fishbone::geom;

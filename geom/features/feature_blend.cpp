@@ -25,13 +25,16 @@ struct Curvature {
 
 Vec3 vertex_normal(const Mesh& mesh, const FaceTable& table, VertexHandle v) {
   Vec3 sum{0, 0, 0};
-  for (const auto face : mesh.vf_range(v)) sum += table.area[static_cast<std::size_t>(face.idx())] * table.normal[static_cast<std::size_t>(face.idx())];
+  for (const auto face : mesh.vf_range(v))
+    sum += table.area[static_cast<std::size_t>(face.idx())] *
+           table.normal[static_cast<std::size_t>(face.idx())];
   return sum.norm() > 0 ? sum.normalized() : sum;
 }
 
 // The normal covariance of the band: normals spread over +-phi in one plane give a middle
 // eigenvalue of about phi^2 / 3; the band spans about +-radius along the surface.
-Curvature band_curvature(const FaceTable& table, const std::vector<int>& faces, double radius, double max_radius) {
+Curvature band_curvature(const FaceTable& table, const std::vector<int>& faces, double radius,
+                         double max_radius) {
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
   double total = 0;
   for (int f : faces) {
@@ -61,8 +64,8 @@ struct Walk {
 
 // Walks across the band, in the direction `across` kept perpendicular to the axis, until a
 // vertex that is not curved; fails past `limit` along the surface.
-Walk walk_across(const Mesh& mesh, const FaceTable& table, const std::vector<Curvature>& curvature, VertexHandle start,
-                 const Vec3& axis, Vec3 across, double limit) {
+Walk walk_across(const Mesh& mesh, const FaceTable& table, const std::vector<Curvature>& curvature,
+                 VertexHandle start, const Vec3& axis, Vec3 across, double limit) {
   Walk walk;
   VertexHandle v = start;
   double travelled = 0;
@@ -138,8 +141,9 @@ std::optional<Circle> fit_circle(std::vector<Eigen::Vector2d> points) {
 
 }  // namespace
 
-std::vector<Sample> blend_samples(const Mesh& mesh, const FaceTable& table, const std::vector<Sample>& creases,
-                                  double radius, double max_radius, const FeatureOptions& options) {
+std::vector<Sample> blend_samples(const Mesh& mesh, const FaceTable& table,
+                                  const std::vector<Sample>& creases, double radius,
+                                  double max_radius, const FeatureOptions& options) {
   FaceGatherer gather(mesh, table);
   std::vector<Curvature> curvature(mesh.n_vertices());
   // A vertex whose fan is flat to within half the turn a blend of max_radius makes across one
@@ -159,13 +163,15 @@ std::vector<Sample> blend_samples(const Mesh& mesh, const FaceTable& table, cons
       }
     }
     if (turns)
-      curvature[static_cast<std::size_t>(v.idx())] = band_curvature(table, gather.around(v, radius), radius, max_radius);
+      curvature[static_cast<std::size_t>(v.idx())] =
+          band_curvature(table, gather.around(v, radius), radius, max_radius);
   }
   // No blend sample where a crease was found: the band of a crease looks curved too.
   std::vector<char> near_crease(mesh.n_vertices(), 0);
   for (const Sample& s : creases)
     for (int f : gather.around(mesh.vertex_handle(s.vertex), radius))
-      for (const auto v : mesh.fv_range(mesh.face_handle(f))) near_crease[static_cast<std::size_t>(v.idx())] = 1;
+      for (const auto v : mesh.fv_range(mesh.face_handle(f)))
+        near_crease[static_cast<std::size_t>(v.idx())] = 1;
 
   std::vector<Sample> samples;
   const double limit = M_PI * max_radius;
@@ -173,7 +179,9 @@ std::vector<Sample> blend_samples(const Mesh& mesh, const FaceTable& table, cons
   std::vector<char> walked(mesh.n_vertices(), 0);
   for (const auto v : mesh.vertices()) {
     const auto i = static_cast<std::size_t>(v.idx());
-    if (!curvature[i].curved || near_crease[i] || walked[i] || !inside(options.region, mesh.point(v))) continue;
+    if (!curvature[i].curved || near_crease[i] || walked[i] ||
+        !inside(options.region, mesh.point(v)))
+      continue;
     const Vec3 axis = curvature[i].axis;
     const Vec3 across = cross(vertex_normal(mesh, table, v), axis);
     if (across.norm() == 0) continue;
@@ -217,7 +225,8 @@ std::vector<Sample> blend_samples(const Mesh& mesh, const FaceTable& table, cons
     sample.normal = {normal_one, normal_two};
     for (int side = 0; side < 2; ++side) {
       const Vec3 toward = mesh.point(side == 0 ? one.flat : two.flat) - sample.point;
-      sample.side[static_cast<std::size_t>(side)] = (toward - dot(toward, axis) * axis).normalized();
+      sample.side[static_cast<std::size_t>(side)] =
+          (toward - dot(toward, axis) * axis).normalized();
     }
     sample.distance = (sample.point - origin).norm();
     sample.vertex = v.idx();

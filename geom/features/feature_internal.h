@@ -9,7 +9,9 @@
 
 namespace fishbone::geom::feature_detail {
 
-inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline double dot(const Vec3& a, const Vec3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 inline Vec3 cross(const Vec3& a, const Vec3& b) {
   return Vec3(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]);
 }
@@ -52,11 +54,11 @@ struct Sample {
   Vec3 direction{0, 0, 0};  // unit, along it (sign arbitrary)
   double angle = 0;         // degrees
   bool convex = true;
-  double radius = 0;        // blend
+  double radius = 0;  // blend
   double residual = 0;
-  std::array<Vec3, 2> side{};    // unit directions from the line into each side (perpendicular to it)
+  std::array<Vec3, 2> side{};  // unit directions from the line into each side (perpendicular to it)
   std::array<Vec3, 2> normal{};  // each side's normal
-  double distance = 0;      // from the vertex it was found at to the line
+  double distance = 0;           // from the vertex it was found at to the line
   int vertex = -1;
 };
 
@@ -80,7 +82,8 @@ void measure_room(std::vector<Feature>& features, const std::vector<const Trace*
 
 // Blend samples: cylindrical bands of curvature above 1 / max_radius, bounded by flatter surface,
 // away from the crease samples.
-std::vector<Sample> blend_samples(const Mesh& mesh, const FaceTable& table, const std::vector<Sample>& creases,
-                                  double radius, double max_radius, const FeatureOptions& options);
+std::vector<Sample> blend_samples(const Mesh& mesh, const FaceTable& table,
+                                  const std::vector<Sample>& creases, double radius,
+                                  double max_radius, const FeatureOptions& options);
 
 }  // namespace fishbone::geom::feature_detail

@@ -63,7 +63,8 @@ namespace {
 class SampleGrid {
  public:
   SampleGrid(const std::vector<Sample>& samples, double cell) : samples_(samples), cell_(cell) {
-    for (std::size_t i = 0; i < samples.size(); ++i) cells_[key(samples[i].point)].push_back(static_cast<int>(i));
+    for (std::size_t i = 0; i < samples.size(); ++i)
+      cells_[key(samples[i].point)].push_back(static_cast<int>(i));
   }
 
   // Indices of the samples within `radius` of `p`, ascending.
@@ -77,7 +78,8 @@ class SampleGrid {
           const auto it = cells_.find({i, j, k});
           if (it == cells_.end()) continue;
           for (int s : it->second)
-            if ((samples_[static_cast<std::size_t>(s)].point - p).norm() <= radius) found.push_back(s);
+            if ((samples_[static_cast<std::size_t>(s)].point - p).norm() <= radius)
+              found.push_back(s);
         }
     std::sort(found.begin(), found.end());
     return found;
@@ -86,7 +88,8 @@ class SampleGrid {
  private:
   using Key = std::array<long, 3>;
   Key key(const Vec3& p) const {
-    return {static_cast<long>(std::floor(p[0] / cell_)), static_cast<long>(std::floor(p[1] / cell_)),
+    return {static_cast<long>(std::floor(p[0] / cell_)),
+            static_cast<long>(std::floor(p[1] / cell_)),
             static_cast<long>(std::floor(p[2] / cell_))};
   }
   const std::vector<Sample>& samples_;
@@ -110,7 +113,8 @@ class Tracer {
     std::vector<int> order(samples_.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-      return samples_[static_cast<std::size_t>(a)].distance < samples_[static_cast<std::size_t>(b)].distance;
+      return samples_[static_cast<std::size_t>(a)].distance <
+             samples_[static_cast<std::size_t>(b)].distance;
     });
     std::vector<Trace> traces;
     for (int seed : order) {
@@ -126,7 +130,8 @@ class Tracer {
         trace.closed = true;
         trace.points.push_back(s.point);
         trace.points.insert(trace.points.end(), forward.points.begin(), forward.points.end());
-        if (trace.points.size() > 3 && (trace.points.back() - trace.points.front()).norm() < 0.5 * step_)
+        if (trace.points.size() > 3 &&
+            (trace.points.back() - trace.points.front()).norm() < 0.5 * step_)
           trace.points.pop_back();
       } else {
         March backward = march(s.point, -s.direction, id);
@@ -150,7 +155,8 @@ class Tracer {
   bool usable(int i, const Vec3& direction, int id) const {
     const Sample& s = samples_[static_cast<std::size_t>(i)];
     const int owner = owner_[static_cast<std::size_t>(i)];
-    return s.kind == kind_ && (owner == -1 || owner == id) && std::abs(dot(s.direction, direction)) >= agreement;
+    return s.kind == kind_ && (owner == -1 || owner == id) &&
+           std::abs(dot(s.direction, direction)) >= agreement;
   }
 
   void claim(const Vec3& p, const Vec3& direction, int id) {
@@ -209,7 +215,7 @@ std::optional<Vec3> nearest_to_lines(const std::vector<std::pair<Vec3, Vec3>>& l
     rhs += projector * Eigen::Vector3d(point[0], point[1], point[2]);
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(m, Eigen::EigenvaluesOnly);
-  const Eigen::Vector3d lambda = solver.eigenvalues();  // ascending
+  const Eigen::Vector3d lambda = solver.eigenvalues();       // ascending
   if (!(lambda[0] > 1e-3 * lambda[2])) return std::nullopt;  // parallel lines
   const Eigen::Vector3d x = m.ldlt().solve(rhs);
   return Vec3(x[0], x[1], x[2]);
@@ -225,16 +231,19 @@ struct End {
 End end_of(const Feature& feature, int index, bool at_start) {
   const std::vector<Vec3>& p = feature.points;
   const Vec3 last = at_start ? p.front() : p.back();
-  const Vec3 before = at_start ? p[std::min<std::size_t>(2, p.size() - 1)] : p[p.size() - 1 - std::min<std::size_t>(2, p.size() - 1)];
+  const Vec3 before = at_start ? p[std::min<std::size_t>(2, p.size() - 1)]
+                               : p[p.size() - 1 - std::min<std::size_t>(2, p.size() - 1)];
   return {index, at_start, last, (last - before).normalized()};
 }
 
 // Parameter along ray (a, da) of its closest approach to line (b, db), and that distance.
-std::pair<double, double> closest_approach(const Vec3& a, const Vec3& da, const Vec3& b, const Vec3& db) {
+std::pair<double, double> closest_approach(const Vec3& a, const Vec3& da, const Vec3& b,
+                                           const Vec3& db) {
   const Vec3 w = a - b;
   const double c = dot(da, db);
   const double denominator = 1 - c * c;
-  if (denominator < 1e-9) return {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  if (denominator < 1e-9)
+    return {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   const double s = (c * dot(db, w) - dot(da, w)) / denominator;
   const double t = (dot(db, w) - c * dot(da, w)) / denominator;
   return {s, ((a + s * da) - (b + t * db)).norm()};
@@ -253,7 +262,8 @@ void extend_to(Feature& feature, bool at_start, const Vec3& corner, std::vector<
     if (at_start) std::reverse(feature.points.begin(), feature.points.end());
   }
   feature.length = 0;
-  for (std::size_t i = 1; i < feature.points.size(); ++i) feature.length += (feature.points[i] - feature.points[i - 1]).norm();
+  for (std::size_t i = 1; i < feature.points.size(); ++i)
+    feature.length += (feature.points[i] - feature.points[i - 1]).norm();
 }
 
 }  // namespace
@@ -306,7 +316,8 @@ void join_corners(std::vector<Feature>& features, double radius) {
         if (ends[other].feature != ends[m].feature) meets.push_back(ends[other].feature);
       std::sort(meets.begin(), meets.end());
       meets.erase(std::unique(meets.begin(), meets.end()), meets.end());
-      extend_to(features[static_cast<std::size_t>(ends[m].feature)], ends[m].at_start, *corner, meets);
+      extend_to(features[static_cast<std::size_t>(ends[m].feature)], ends[m].at_start, *corner,
+                meets);
       joined[m] = 1;
     }
   }
@@ -334,7 +345,9 @@ void join_corners(std::vector<Feature>& features, double radius) {
         best_point = hit;
       }
     }
-    if (best_feature >= 0) extend_to(features[static_cast<std::size_t>(e.feature)], e.at_start, best_point, {best_feature});
+    if (best_feature >= 0)
+      extend_to(features[static_cast<std::size_t>(e.feature)], e.at_start, best_point,
+                {best_feature});
   }
 }
 
@@ -344,7 +357,8 @@ void measure_room(std::vector<Feature>& features, const std::vector<const Trace*
   for (std::size_t i = 0; i < features.size(); ++i) {
     Feature& feature = features[i];
     const Trace& trace = *traces[i];
-    double room[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+    double room[2] = {std::numeric_limits<double>::infinity(),
+                      std::numeric_limits<double>::infinity()};
     const auto near_corner = [&](const Vec3& q) {
       for (const FeatureEnd* end : {&feature.start, &feature.end})
         if (end->corner && (q - end->point).norm() < 3 * radius) return true;
@@ -381,7 +395,8 @@ void measure_room(std::vector<Feature>& features, const std::vector<const Trace*
           const Vec3 offset = q - p;
           const double distance = offset.norm();
           for (int side = 0; side < 2; ++side)
-            if (dot(offset, sides[side]) >= cone * distance) room[side] = std::min(room[side], distance);
+            if (dot(offset, sides[side]) >= cone * distance)
+              room[side] = std::min(room[side], distance);
         }
       }
     }

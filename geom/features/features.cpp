@@ -4,16 +4,16 @@
 #include "geom/features/features.h"
 
 #include <algorithm>
-#include <limits>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <tuple>
 #include <unordered_map>
 
-#include <Eigen/Dense>
 #include <fmt/format.h>
+#include <Eigen/Dense>
 
 #include "geom/features/feature_internal.h"
 #include "geom/mesh/errors.h"
@@ -27,21 +27,26 @@ using namespace feature_detail;
 constexpr double degree = M_PI / 180;
 
 void check(const FeatureOptions& options) {
-  for (const auto& [name, value] : {std::pair{"min_angle", options.min_angle}, std::pair{"max_angle", options.max_angle}})
+  for (const auto& [name, value] :
+       {std::pair{"min_angle", options.min_angle}, std::pair{"max_angle", options.max_angle}})
     if (!(std::isfinite(value) && value >= 0 && value <= 180))
-      throw ArgumentError(name, fmt::format("{} must be an angle in degrees in [0, 180], not {}", name, value));
+      throw ArgumentError(
+          name, fmt::format("{} must be an angle in degrees in [0, 180], not {}", name, value));
   if (options.min_angle > options.max_angle)
-    throw ArgumentError("max_angle", fmt::format("min_angle {} is larger than max_angle {}", options.min_angle,
-                                                 options.max_angle));
-  for (const auto& [name, value] : {std::pair{"min_length", options.min_length}, std::pair{"scale", options.scale},
-                                    std::pair{"max_radius", options.max_radius}})
+    throw ArgumentError("max_angle", fmt::format("min_angle {} is larger than max_angle {}",
+                                                 options.min_angle, options.max_angle));
+  for (const auto& [name, value] :
+       {std::pair{"min_length", options.min_length}, std::pair{"scale", options.scale},
+        std::pair{"max_radius", options.max_radius}})
     if (!std::isfinite(value) || value < 0)
-      throw ArgumentError(name, fmt::format("{} must be a length >= 0 (0: the default), not {}", name, value));
+      throw ArgumentError(
+          name, fmt::format("{} must be a length >= 0 (0: the default), not {}", name, value));
   if (options.region) {
     const FeatureRegion& r = *options.region;
     for (int axis = 0; axis < 3; ++axis)
       if (!(r.min[axis] < r.max[axis]))
-        throw ArgumentError("region", "the region is empty (its two corners must differ on every axis)");
+        throw ArgumentError("region",
+                            "the region is empty (its two corners must differ on every axis)");
   }
 }
 
@@ -50,10 +55,10 @@ void check(const FeatureOptions& options) {
 struct PlaneSide {
   Vec3 normal{0, 0, 0};
   double offset = 0;
-  double area = 0;       // of the faces whose normal agrees with the side (the "pure" faces)
+  double area = 0;         // of the faces whose normal agrees with the side (the "pure" faces)
   Vec3 centroid{0, 0, 0};  // area-weighted centroid of those faces
-  double residual = 0;   // area-weighted RMS distance of their centroids to the plane
-  double cone = 4;       // degrees: the faces within it of the normal are the side's own
+  double residual = 0;     // area-weighted RMS distance of their centroids to the plane
+  double cone = 4;         // degrees: the faces within it of the normal are the side's own
 };
 
 // The side normal from the faces of one 2-means cluster, refined on the faces within a cone of
@@ -68,8 +73,8 @@ struct Line {
   double radius;
 };
 
-PlaneSide fit_side(const FaceTable& table, const std::vector<int>& cluster, Vec3 normal, double other_angle,
-                   const std::optional<Line>& near = std::nullopt) {
+PlaneSide fit_side(const FaceTable& table, const std::vector<int>& cluster, Vec3 normal,
+                   double other_angle, const std::optional<Line>& near = std::nullopt) {
   std::vector<int> faces;
   for (int f : cluster) {
     if (near) {
@@ -113,7 +118,8 @@ PlaneSide fit_side(const FaceTable& table, const std::vector<int>& cluster, Vec3
       }
     if (sum.norm() == 0) break;
     normal = sum.normalized();
-    std::nth_element(angles.begin(), angles.begin() + static_cast<std::ptrdiff_t>(angles.size() / 2), angles.end());
+    std::nth_element(angles.begin(),
+                     angles.begin() + static_cast<std::ptrdiff_t>(angles.size() / 2), angles.end());
     cone = std::clamp(3 * angles[angles.size() / 2], 4.0, widest);
   }
   PlaneSide side;
@@ -193,7 +199,9 @@ std::optional<Sides> fit_sides(const FaceTable& table, const std::vector<int>& f
   for (std::size_t k = 0; k < centre.size(); ++k) {
     double nearest_other = 180;
     for (std::size_t j = 0; j < centre.size(); ++j)
-      if (j != k) nearest_other = std::min(nearest_other, std::acos(std::clamp(dot(centre[k], centre[j]), -1.0, 1.0)) / degree);
+      if (j != k)
+        nearest_other = std::min(
+            nearest_other, std::acos(std::clamp(dot(centre[k], centre[j]), -1.0, 1.0)) / degree);
     sides.side.push_back(fit_side(table, cluster[k], centre[k], nearest_other));
     if (sides.side.back().area == 0) return std::nullopt;
   }
@@ -207,8 +215,8 @@ double distance_to_line(const Vec3& p, const Vec3& point, const Vec3& direction)
 }
 
 // The faces of a side that are its own (within its cone), nearest to a line: how far.
-double side_gap(const FaceTable& table, const PlaneSide& side, const std::vector<int>& cluster, const Vec3& point,
-                const Vec3& direction) {
+double side_gap(const FaceTable& table, const PlaneSide& side, const std::vector<int>& cluster,
+                const Vec3& point, const Vec3& direction) {
   const double limit = std::cos(side.cone * degree);
   double best = std::numeric_limits<double>::infinity();
   for (int f : cluster)
@@ -220,8 +228,9 @@ double side_gap(const FaceTable& table, const PlaneSide& side, const std::vector
 // The crease between sides i and j of the band around x, if their planes meet near x (and, when
 // `adjacent` is asked, both sides reach the line: two sides of three may face each other across
 // a narrow face).
-std::optional<Sample> pair_sample(const FaceTable& table, const Sides& sides, std::size_t i, std::size_t j,
-                                  const Vec3& x, double radius, const FeatureOptions& options, bool adjacent) {
+std::optional<Sample> pair_sample(const FaceTable& table, const Sides& sides, std::size_t i,
+                                  std::size_t j, const Vec3& x, double radius,
+                                  const FeatureOptions& options, bool adjacent) {
   PlaneSide a = sides.side[i];
   PlaneSide b = sides.side[j];
   const auto intersect = [&](const PlaneSide& p, const PlaneSide& q) -> std::optional<Line> {
@@ -229,8 +238,8 @@ std::optional<Sample> pair_sample(const FaceTable& table, const Sides& sides, st
     if (along.norm() < 1e-6) return std::nullopt;
     const Vec3 direction = along.normalized();
     Eigen::Matrix3d m;
-    m << p.normal[0], p.normal[1], p.normal[2], q.normal[0], q.normal[1], q.normal[2], direction[0], direction[1],
-        direction[2];
+    m << p.normal[0], p.normal[1], p.normal[2], q.normal[0], q.normal[1], q.normal[2], direction[0],
+        direction[1], direction[2];
     const Eigen::Vector3d rhs(p.offset, q.offset, dot(direction, x));
     const Eigen::Vector3d solved = m.colPivHouseholderQr().solve(rhs);
     const Vec3 point(solved[0], solved[1], solved[2]);
@@ -281,8 +290,8 @@ std::optional<Sample> pair_sample(const FaceTable& table, const Sides& sides, st
 
 // The creases of the band around x: two sides meeting at a line, or, where the band holds three
 // (a corner, a narrow face between two creases), each pair of them that meets.
-std::vector<Sample> band_creases(const FaceTable& table, const std::vector<int>& faces, const Vec3& x, double radius,
-                                 const FeatureOptions& options) {
+std::vector<Sample> band_creases(const FaceTable& table, const std::vector<int>& faces,
+                                 const Vec3& x, double radius, const FeatureOptions& options) {
   double total = 0;
   for (int f : faces) total += table.area[f];
   if (const auto two = fit_sides(table, faces, 2)) {
@@ -305,7 +314,8 @@ std::vector<Sample> band_creases(const FaceTable& table, const std::vector<int>&
     if (sum < 0.6 * total) return {};
     for (std::size_t i = 0; i < 3; ++i)
       for (std::size_t j = i + 1; j < 3; ++j)
-        if (auto sample = pair_sample(table, *three, i, j, x, radius, options, true)) found.push_back(*sample);
+        if (auto sample = pair_sample(table, *three, i, j, x, radius, options, true))
+          found.push_back(*sample);
   }
   return found;
 }
@@ -320,7 +330,8 @@ std::vector<Sample> crease_samples(const Mesh& mesh, const FaceTable& table, dou
     if (edge.is_boundary()) continue;
     const int f = edge.h0().face().idx();
     const int g = edge.h1().face().idx();
-    if (std::acos(std::clamp(dot(table.normal[f], table.normal[g]), -1.0, 1.0)) < threshold) continue;
+    if (std::acos(std::clamp(dot(table.normal[f], table.normal[g]), -1.0, 1.0)) < threshold)
+      continue;
     candidate[static_cast<std::size_t>(edge.v0().idx())] = 1;
     candidate[static_cast<std::size_t>(edge.v1().idx())] = 1;
   }
@@ -333,7 +344,8 @@ std::vector<Sample> crease_samples(const Mesh& mesh, const FaceTable& table, dou
     // Where the band holds more than two sides (near a corner, or a narrow face between two
     // creases), a band of half the size may still see only two.
     for (const double scale : {radius, 0.5 * radius}) {
-      std::vector<Sample> found = band_creases(table, gather.around(vertex, scale), x, scale, options);
+      std::vector<Sample> found =
+          band_creases(table, gather.around(vertex, scale), x, scale, options);
       for (Sample& sample : found) {
         sample.vertex = vertex.idx();
         sample.kind = FeatureKind::crease;
@@ -366,8 +378,10 @@ Feature make_feature(const Trace& trace, const std::vector<Sample>& samples, dou
   feature.kind = samples[static_cast<std::size_t>(trace.members.front())].kind;
   feature.closed = trace.closed;
   // Every third trace point (about three edge lengths apart), keeping both ends.
-  for (std::size_t i = 0; i < trace.points.size(); i += 3) feature.points.push_back(trace.points[i]);
-  if (!trace.closed && (trace.points.size() - 1) % 3 != 0) feature.points.push_back(trace.points.back());
+  for (std::size_t i = 0; i < trace.points.size(); i += 3)
+    feature.points.push_back(trace.points[i]);
+  if (!trace.closed && (trace.points.size() - 1) % 3 != 0)
+    feature.points.push_back(trace.points.back());
   feature.length = polyline_length(feature.points, feature.closed);
   std::vector<double> angles;
   std::vector<double> radii;
@@ -386,13 +400,16 @@ Feature make_feature(const Trace& trace, const std::vector<Sample>& samples, dou
   feature.convex = convex >= 0;
   feature.start.point = feature.points.front();
   feature.end.point = feature.points.back();
-  feature.score = feature.length * std::sin(0.5 * feature.angle * degree) / (1 + feature.residual / edge);
+  feature.score =
+      feature.length * std::sin(0.5 * feature.angle * degree) / (1 + feature.residual / edge);
   return feature;
 }
 
 }  // namespace
 
-std::string feature_kind_name(FeatureKind kind) { return kind == FeatureKind::crease ? "crease" : "blend"; }
+std::string feature_kind_name(FeatureKind kind) {
+  return kind == FeatureKind::crease ? "crease" : "blend";
+}
 
 double mean_edge_length(const Mesh& mesh) {
   double sum = 0;
@@ -414,8 +431,9 @@ std::vector<Feature> find_features(const Mesh& mesh, const FeatureOptions& optio
 
   std::vector<Sample> samples = crease_samples(mesh, table, radius, options);
   if (options.blends) {
-    const double max_radius =
-        options.max_radius > 0 ? options.max_radius : std::max(12 * edge, 0.1 * bounds(mesh).diagonal());
+    const double max_radius = options.max_radius > 0
+                                  ? options.max_radius
+                                  : std::max(12 * edge, 0.1 * bounds(mesh).diagonal());
     std::vector<Sample> blends = blend_samples(mesh, table, samples, radius, max_radius, options);
     samples.insert(samples.end(), blends.begin(), blends.end());
   }
@@ -433,7 +451,8 @@ std::vector<Feature> find_features(const Mesh& mesh, const FeatureOptions& optio
   measure_room(features, kept, samples, radius);
   for (Feature& feature : features) {
     feature.spacing = edge;
-    const double arc = feature.kind == FeatureKind::blend ? 0.5 * feature.radius * feature.angle * degree : 0;
+    const double arc =
+        feature.kind == FeatureKind::blend ? 0.5 * feature.radius * feature.angle * degree : 0;
     const double wanted = arc + (feature.kind == FeatureKind::blend ? 2 : 3) * edge;
     const double room = std::min(feature.room_left, feature.room_right);
     feature.width = std::max(1.5 * edge, std::min(wanted, 0.4 * room));
@@ -441,8 +460,9 @@ std::vector<Feature> find_features(const Mesh& mesh, const FeatureOptions& optio
   // Rank: best first; ties keep the tracing order (deterministic).
   std::vector<std::size_t> order(features.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t i, std::size_t j) { return features[i].score > features[j].score; });
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) {
+    return features[i].score > features[j].score;
+  });
   std::vector<int> rank(features.size());
   for (std::size_t r = 0; r < order.size(); ++r) rank[order[r]] = static_cast<int>(r);
   std::vector<Feature> ranked;

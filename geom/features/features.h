@@ -37,13 +37,13 @@ struct FeatureRegion {
 };
 
 struct FeatureOptions {
-  double min_angle = 30;          // degrees: creases and blends that turn less are not reported
-  double max_angle = 180;         // degrees
-  double min_length = 0;          // 0: 8 x the mean edge length
-  double scale = 0;               // band radius of the side fits; 0: 2.5 x the mean edge length
-  double max_radius = 0;          // largest blend radius looked for; 0: 12 mean edges or a tenth
-                                  // of the bounding-box diagonal, whichever is larger
-  bool blends = true;             // look for blends too
+  double min_angle = 30;   // degrees: creases and blends that turn less are not reported
+  double max_angle = 180;  // degrees
+  double min_length = 0;   // 0: 8 x the mean edge length
+  double scale = 0;        // band radius of the side fits; 0: 2.5 x the mean edge length
+  double max_radius = 0;   // largest blend radius looked for; 0: 12 mean edges or a tenth
+                           // of the bounding-box diagonal, whichever is larger
+  bool blends = true;      // look for blends too
   std::optional<FeatureRegion> region;  // only vertices inside (all of the mesh when empty)
 };
 
@@ -56,21 +56,21 @@ struct FeatureEnd {
 
 struct Feature {
   FeatureKind kind = FeatureKind::crease;
-  std::vector<Vec3> points;       // ordered along the feature, about 3 mean edge lengths apart
-  bool closed = false;            // a loop: points.front() follows points.back()
-  double length = 0;              // of the polyline (closed: including the closing segment)
-  double angle = 0;               // degrees: the normal turn across the feature (median)
+  std::vector<Vec3> points;  // ordered along the feature, about 3 mean edge lengths apart
+  bool closed = false;       // a loop: points.front() follows points.back()
+  double length = 0;         // of the polyline (closed: including the closing segment)
+  double angle = 0;          // degrees: the normal turn across the feature (median)
   bool convex = true;
-  double radius = 0;              // blend: the fitted radius (median); crease: 0
-  double residual = 0;            // RMS of the side fits (crease) or circle fits (blend), length
+  double radius = 0;    // blend: the fitted radius (median); crease: 0
+  double residual = 0;  // RMS of the side fits (crease) or circle fits (blend), length
   FeatureEnd start;
   FeatureEnd end;
   // Distance from the feature to the nearest other feature on its left and right (left: the side
   // of the first fitted plane; infinity where none is found within the mesh).
   double room_left = std::numeric_limits<double>::infinity();
   double room_right = std::numeric_limits<double>::infinity();
-  double score = 0;               // rank: length x sin(angle / 2) / (1 + residual / edge)
-  double spacing = 0;             // the mesh's mean edge length
+  double score = 0;    // rank: length x sin(angle / 2) / (1 + residual / edge)
+  double spacing = 0;  // the mesh's mean edge length
   // A grid half-width that suits the feature: the blend's arc plus two spacings (a crease:
   // three spacings), at most 40% of the room on its tighter side, at least 1.5 spacings.
   double width = 0;

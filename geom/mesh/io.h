@@ -49,10 +49,11 @@ using LoadedMesh = BuiltMesh;
 
 // Reads a mesh file; the format follows the extension, ascii/binary is detected.
 // Throws MeshFileError(path, line, message) for a missing or unreadable file, a folder, a
-// device or FIFO (see read_input_file), an unknown extension, a syntax error, an index out of range, a non-finite coordinate, a file shorter
-// than its header promises (counts in a header are never trusted for memory: reservations are
-// bounded by what the file's size can hold), and (with `strict`) any warning. Line 0 for binary data.
-// Throws GeometryError for a negative or non-finite weld_tolerance.
+// device or FIFO (see read_input_file), an unknown extension, a syntax error, an index out of
+// range, a non-finite coordinate, a file shorter than its header promises (counts in a header are
+// never trusted for memory: reservations are bounded by what the file's size can hold), and (with
+// `strict`) any warning. Line 0 for binary data. Throws GeometryError for a negative or non-finite
+// weld_tolerance.
 LoadedMesh read_mesh(const std::filesystem::path& path, const ReadOptions& options = {});
 
 // The whole of a regular file, as read_mesh reads it. Throws MeshFileError(path, 0, reason) for

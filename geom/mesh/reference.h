@@ -10,8 +10,8 @@
 namespace fishbone::geom {
 
 struct ClosestPoint {
-  Vec3 point;     // nearest point of the reference surface
-  Vec3 normal;    // unit outward normal of the reference surface there
+  Vec3 point;           // nearest point of the reference surface
+  Vec3 normal;          // unit outward normal of the reference surface there
   double distance = 0;  // |query - point|
 };
 

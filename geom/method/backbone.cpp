@@ -40,8 +40,8 @@ double gauss16(const F& f, double a, double b) {
 
 void check_points(const std::vector<Vec3>& points) {
   if (points.size() < 2)
-    throw ArgumentError("through", "backbone: needs at least 2 points, got " +
-                                std::to_string(points.size()));
+    throw ArgumentError("through",
+                        "backbone: needs at least 2 points, got " + std::to_string(points.size()));
   double extent = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Vec3& p = points[i];
@@ -153,7 +153,8 @@ Backbone::Backbone(std::vector<Vec3> points, BackboneOptions options, CubicSplin
 double Backbone::arc_length(double x) const {
   x = std::clamp(x, spline_.start(), spline_.end());
   const auto it = std::upper_bound(breaks_.begin(), breaks_.end(), x);
-  const std::size_t k = static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - breaks_.begin() - 1, 0));
+  const std::size_t k =
+      static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - breaks_.begin() - 1, 0));
   if (k + 1 >= breaks_.size()) return length_;
   if (x == breaks_[k]) return cumulative_[k];
   const auto speed = [this](double y) { return spline_.derivative(y).norm(); };
@@ -187,7 +188,10 @@ double Backbone::parameter(double s) const {
   for (int iteration = 0; iteration < 100; ++iteration) {
     const double g = gauss16(speed, a, x) - target;
     if (std::abs(g) <= tolerance) break;
-    if (g > 0) hi = x; else lo = x;
+    if (g > 0)
+      hi = x;
+    else
+      lo = x;
     const double slope = speed(x);
     double next = slope > 0 ? x - g / slope : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
@@ -200,7 +204,9 @@ double Backbone::parameter(double s) const {
   return x;
 }
 
-Vec3 Backbone::position(double s) const { return spline_.position(parameter(s)); }
+Vec3 Backbone::position(double s) const {
+  return spline_.position(parameter(s));
+}
 
 Vec3 Backbone::tangent(double s) const {
   const double x = parameter(s);
@@ -242,14 +248,16 @@ std::vector<Vec3> resolve_picks(const Mesh& mesh, const std::vector<Pick>& picks
                              point.vertex.idx(), mesh.n_vertices());
           break;
         case SurfacePoint::Kind::edge:
-          what = fmt::format("edge {} at t = {:.4g} is not a point of the mesh (it has {} edges; "
-                             "t must be in [0, 1])",
-                             point.edge.idx(), point.t, mesh.n_edges());
+          what = fmt::format(
+              "edge {} at t = {:.4g} is not a point of the mesh (it has {} edges; "
+              "t must be in [0, 1])",
+              point.edge.idx(), point.t, mesh.n_edges());
           break;
         case SurfacePoint::Kind::face:
-          what = fmt::format("face {} with barycentric coordinates {} is not a point of the mesh "
-                             "(it has {} faces; the coordinates must be >= 0 and sum to 1)",
-                             point.face.idx(), format_point(point.barycentric), mesh.n_faces());
+          what = fmt::format(
+              "face {} with barycentric coordinates {} is not a point of the mesh "
+              "(it has {} faces; the coordinates must be >= 0 and sum to 1)",
+              point.face.idx(), format_point(point.barycentric), mesh.n_faces());
           break;
       }
       throw GeometryError(fmt::format("through[{}]: {}", i, what));
@@ -315,8 +323,8 @@ std::vector<Station> uniform_stations(const Backbone& backbone, std::size_t inte
   const std::size_t last = backbone.closed() ? intervals - 1 : intervals;
   for (std::size_t k = 0; k <= last; ++k) {
     // The last station is placed at the end exactly, not at length * n / n.
-    const double s = k == intervals ? length
-                                    : length * static_cast<double>(k) / static_cast<double>(intervals);
+    const double s =
+        k == intervals ? length : length * static_cast<double>(k) / static_cast<double>(intervals);
     stations.push_back(station_at_arc_length(backbone, s));
   }
   return stations;
@@ -327,8 +335,9 @@ std::vector<Station> adaptive_stations(const Backbone& backbone, const StationSp
   const double max_step = spec.max_step > 0 ? spec.max_step : length / 10;
   const double min_step = spec.min_step > 0 ? spec.min_step : std::min(length / 1000, max_step);
   if (min_step > max_step)
-    throw ArgumentError("min_step", fmt::format(
-        "stations: adaptive min_step {:.4g} exceeds max_step {:.4g}", min_step, max_step));
+    throw ArgumentError("min_step",
+                        fmt::format("stations: adaptive min_step {:.4g} exceeds max_step {:.4g}",
+                                    min_step, max_step));
   const double angle = spec.angle_degrees * std::numbers::pi / 180.0;
   const CubicSpline3& spline = backbone.spline();
   // Density in stations per unit parameter: rho(s) * ds/dx.
@@ -336,8 +345,8 @@ std::vector<Station> adaptive_stations(const Backbone& backbone, const StationSp
     const Vec3 d1 = spline.derivative(x);
     const double speed = d1.norm();
     if (speed == 0) return 0.0;
-    const double kappa = OpenMesh::cross(d1, spline.second_derivative(x)).norm() /
-                         (speed * speed * speed);
+    const double kappa =
+        OpenMesh::cross(d1, spline.second_derivative(x)).norm() / (speed * speed * speed);
     return std::clamp(kappa / angle, 1.0 / max_step, 1.0 / min_step) * speed;
   };
   // Tabulate the cumulative density N(x) on 16 pieces per spline interval.
@@ -377,17 +386,20 @@ std::vector<Station> place_stations(const Backbone& backbone, const StationSpec&
     case StationSpec::Mode::count:
       if (backbone.closed()) {
         if (spec.count < 3)
-          throw ArgumentError("count", fmt::format(
-              "stations: count must be at least 3 on a closed backbone, got {}", spec.count));
+          throw ArgumentError(
+              "count",
+              fmt::format("stations: count must be at least 3 on a closed backbone, got {}",
+                          spec.count));
         return uniform_stations(backbone, spec.count);
       }
       if (spec.count < 2)
         throw ArgumentError("count",
-            fmt::format("stations: count must be at least 2, got {}", spec.count));
+                            fmt::format("stations: count must be at least 2, got {}", spec.count));
       return uniform_stations(backbone, spec.count - 1);
     case StationSpec::Mode::step: {
       if (!(spec.step > 0) || !std::isfinite(spec.step))
-        throw ArgumentError("step", fmt::format("stations: step must be > 0, got {:.4g}", spec.step));
+        throw ArgumentError("step",
+                            fmt::format("stations: step must be > 0, got {:.4g}", spec.step));
       const double ratio = backbone.length() / spec.step;
       const auto intervals = std::max<std::size_t>(
           backbone.closed() ? 3 : 1, static_cast<std::size_t>(std::ceil(ratio * (1 - 1e-9))));
@@ -395,11 +407,13 @@ std::vector<Station> place_stations(const Backbone& backbone, const StationSpec&
     }
     case StationSpec::Mode::adaptive:
       if (!(spec.angle_degrees > 0) || !std::isfinite(spec.angle_degrees))
-        throw ArgumentError("adaptive", fmt::format(
-            "stations: adaptive angle must be > 0 degrees, got {:.4g}", spec.angle_degrees));
+        throw ArgumentError("adaptive",
+                            fmt::format("stations: adaptive angle must be > 0 degrees, got {:.4g}",
+                                        spec.angle_degrees));
       if (!std::isfinite(spec.min_step) || !std::isfinite(spec.max_step) || spec.min_step < 0 ||
           spec.max_step < 0)
-        throw ArgumentError("min_step", "stations: adaptive min_step and max_step must be finite, >= 0");
+        throw ArgumentError("min_step",
+                            "stations: adaptive min_step and max_step must be finite, >= 0");
       return adaptive_stations(backbone, spec);
   }
   throw ArgumentError("spec", "stations: unknown mode");

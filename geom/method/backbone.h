@@ -21,8 +21,8 @@
 #include <vector>
 
 #include "geom/mesh/mesh.h"
-#include "geom/method/spline.h"
 #include "geom/mesh/surface_point.h"
+#include "geom/method/spline.h"
 
 namespace fishbone::geom {
 
@@ -112,8 +112,8 @@ std::vector<Vec3> resolve_picks(const Mesh& mesh, const std::vector<Pick>& picks
 // normal `tangent`.
 
 struct Station {
-  double t = 0;           // normalised arc length s / length(), in [0, 1]
-  double s = 0;           // arc length along the backbone
+  double t = 0;  // normalised arc length s / length(), in [0, 1]
+  double s = 0;  // arc length along the backbone
   Vec3 position{0, 0, 0};
   Vec3 tangent{0, 0, 0};  // unit backbone tangent = the cutting plane's normal
 };

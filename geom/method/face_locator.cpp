@@ -96,8 +96,8 @@ void FaceLocator::build(const Mesh& mesh, const std::vector<Vec3>& centroids, in
     high.maximize(centroids[static_cast<std::size_t>(it->idx())]);
   }
   const Vec3 spread = high - low;
-  const int axis = spread[0] >= spread[1] ? (spread[0] >= spread[2] ? 0 : 2)
-                                          : (spread[1] >= spread[2] ? 1 : 2);
+  const int axis =
+      spread[0] >= spread[1] ? (spread[0] >= spread[2] ? 0 : 2) : (spread[1] >= spread[2] ? 1 : 2);
   const int half = count / 2;
   std::nth_element(begin, begin + half, end, [&](FaceHandle a, FaceHandle b) {
     const double ca = centroids[static_cast<std::size_t>(a.idx())][axis];
@@ -141,7 +141,8 @@ std::optional<FaceLocator::Hit> FaceLocator::nearest_crossing(const Mesh& mesh, 
         const FaceHandle face = faces_[static_cast<std::size_t>(k)];
         const auto crossing = face_crossing(mesh, plane, face);
         if (!crossing) continue;
-        const Vec3 nearest = nearest_on_segment(crossing->positions[0], crossing->positions[1], point);
+        const Vec3 nearest =
+            nearest_on_segment(crossing->positions[0], crossing->positions[1], point);
         const double d2 = (nearest - point).sqrnorm();
         if (d2 < best2 || (d2 == best2 && (!best || face.idx() < best->face.idx()))) {
           best2 = d2;

@@ -55,8 +55,8 @@ class FaceLocator {
   struct Node {
     Vec3 min{0, 0, 0};
     Vec3 max{0, 0, 0};
-    int first = 0;   // leaf: first index into faces_; inner: index of the left child
-    int count = 0;   // leaf: number of faces (> 0); inner: minus the index of the right child
+    int first = 0;  // leaf: first index into faces_; inner: index of the left child
+    int count = 0;  // leaf: number of faces (> 0); inner: minus the index of the right child
   };
   // Fills nodes_[at] with the subtree of faces_[first, first + count).
   void build(const Mesh& mesh, const std::vector<Vec3>& centroids, int at, int first, int count);

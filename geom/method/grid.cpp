@@ -32,21 +32,21 @@ void check_counts(const Ribs& ribs, std::size_t samples, std::size_t min_samples
   const std::size_t n = ribs.ribs.size();
   if (n < 2) throw ArgumentError("ribs", fmt::format("{}: needs at least 2 ribs, got {}", what, n));
   if (samples < min_samples)
-    throw ArgumentError("samples",
-        fmt::format("{}: needs at least {} samples per rib, got {}", what, min_samples, samples));
+    throw ArgumentError("samples", fmt::format("{}: needs at least {} samples per rib, got {}",
+                                               what, min_samples, samples));
 }
 
 void check_trajectory(const Ribs& ribs, std::span<const double> u, const char* name,
                       const char* what) {
   const std::size_t n = ribs.ribs.size();
   if (u.size() != n)
-    throw ArgumentError(name, fmt::format(
-        "{}: trajectory {} has {} values, one per rib is needed ({} ribs)", what, name, u.size(),
-        n));
+    throw ArgumentError(
+        name, fmt::format("{}: trajectory {} has {} values, one per rib is needed ({} ribs)", what,
+                          name, u.size(), n));
   for (std::size_t i = 0; i < n; ++i)
     if (!std::isfinite(u[i]))
       throw ArgumentError(name,
-          fmt::format("{}: trajectory {} is not finite on rib {}", what, name, i));
+                          fmt::format("{}: trajectory {} is not finite on rib {}", what, name, i));
 }
 
 std::string end_reason(const Rib& rib, double u) {
@@ -220,7 +220,8 @@ Grid make_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> a,
   const std::size_t m = options.samples;
   for (std::size_t i = 0; i < grid.rib_count; ++i) {
     const Rib& rib = ribs.ribs[i];
-    for (std::size_t j = 0; j < m; ++j) grid.samples.push_back(sample_at(mesh, rib, column_u(a[i], b[i], j, m)));
+    for (std::size_t j = 0; j < m; ++j)
+      grid.samples.push_back(sample_at(mesh, rib, column_u(a[i], b[i], j, m)));
   }
   grid.flip = against_normals(mesh, ribs, grid);
   return grid;

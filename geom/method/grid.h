@@ -38,9 +38,9 @@
 #include <vector>
 
 #include "geom/mesh/mesh.h"
+#include "geom/mesh/surface_point.h"
 #include "geom/method/plane_cut.h"
 #include "geom/method/ribs.h"
-#include "geom/mesh/surface_point.h"
 
 namespace fishbone::geom {
 
@@ -57,17 +57,17 @@ struct MeshIdentity {
 MeshIdentity identify(const Mesh& mesh);
 
 struct GridSample {
-  double u = 0;               // rib coordinate on rib i
-  Vec3 position{0, 0, 0};     // rib i's point at u (Rib::position_at)
-  SurfacePoint where;         // the same point on the source mesh (surface_point_at)
+  double u = 0;            // rib coordinate on rib i
+  Vec3 position{0, 0, 0};  // rib i's point at u (Rib::position_at)
+  SurfacePoint where;      // the same point on the source mesh (surface_point_at)
 };
 
 struct Grid {
-  std::size_t rib_count = 0;     // n >= 2
-  std::size_t sample_count = 0;  // m >= 2 (ring grids: m >= 4, i.e. at least 3 strips)
-  bool ring = false;             // whole closed ribs: column m - 1 is column 0 one turn later
-  bool loop = false;             // round a closed backbone: rib n - 1 is followed by rib 0
-  bool flip = false;             // see Orientation above
+  std::size_t rib_count = 0;        // n >= 2
+  std::size_t sample_count = 0;     // m >= 2 (ring grids: m >= 4, i.e. at least 3 strips)
+  bool ring = false;                // whole closed ribs: column m - 1 is column 0 one turn later
+  bool loop = false;                // round a closed backbone: rib n - 1 is followed by rib 0
+  bool flip = false;                // see Orientation above
   std::vector<GridSample> samples;  // row-major: sample (i, j) at i * m + j
   std::vector<Plane> planes;        // planes[i]: rib i's cutting plane
   std::vector<Vec3> stations;       // stations[i]: the point rib i's origin is nearest to

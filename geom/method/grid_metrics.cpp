@@ -67,9 +67,15 @@ AlongFeatureVariation along_feature_variation(const Grid& grid, const PatchOptio
     const EdgePlace where = place(a, b, columns, grid.ring, grid.rib_count, grid.loop);
     const double jump = normal_jump(patch, e);
     switch (where.kind) {
-      case EdgeKind::trajectory: by_column[where.index].push_back(jump); break;
-      case EdgeKind::rib: by_rib_edge[where.index].push_back(jump); break;
-      case EdgeKind::diagonal: by_diagonal[where.index].push_back(jump); break;
+      case EdgeKind::trajectory:
+        by_column[where.index].push_back(jump);
+        break;
+      case EdgeKind::rib:
+        by_rib_edge[where.index].push_back(jump);
+        break;
+      case EdgeKind::diagonal:
+        by_diagonal[where.index].push_back(jump);
+        break;
     }
   }
   AlongFeatureVariation result;

@@ -21,8 +21,8 @@
 #include <vector>
 
 #include "geom/method/grid.h"
-#include "geom/metrics/metrics.h"
 #include "geom/method/patch.h"
+#include "geom/metrics/metrics.h"
 
 namespace fishbone::geom {
 

@@ -22,8 +22,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "geom/method/grid.h"
 #include "geom/mesh/mesh.h"
+#include "geom/method/grid.h"
 
 namespace fishbone::geom {
 

@@ -210,7 +210,7 @@ struct Trace {
   RibEnd end = RibEnd::reach;
   std::size_t origin_segment = 0;
   Vec3 origin{0, 0, 0};
-  std::vector<double> u;          // per point, once measured
+  std::vector<double> u;  // per point, once measured
 };
 
 class Tracer {
@@ -243,8 +243,9 @@ class Tracer {
  private:
   void step(Front& front, const Front& other) {
     if (++steps_ > mesh_.n_faces())
-      throw GeometryError("rib tracing: the plane crossings do not form simple curves (the mesh "
-                          "is not a manifold near the rib)");
+      throw GeometryError(
+          "rib tracing: the plane crossings do not form simple curves (the mesh "
+          "is not a manifold near the rib)");
     const HalfedgeHandle across = mesh_.opposite_halfedge_handle(front.exit);
     const FaceHandle next = mesh_.face_handle(across);
     if (!next.is_valid()) {
@@ -397,7 +398,8 @@ Trace merged(const Mesh& mesh, Trace trace) {
 Trace located(Trace trace, const Vec3& station) {
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k + 1 < trace.points.size(); ++k) {
-    const Vec3 q = nearest_on_segment(trace.points[k].position, trace.points[k + 1].position, station);
+    const Vec3 q =
+        nearest_on_segment(trace.points[k].position, trace.points[k + 1].position, station);
     const double d2 = (q - station).sqrnorm();
     if (d2 < best) {
       best = d2;
@@ -469,7 +471,8 @@ Trace trimmed(Trace trace, double reach) {
   const auto first = static_cast<std::ptrdiff_t>(lo);
   const auto last = static_cast<std::ptrdiff_t>(hi) + 1;
   trace.points = std::vector<Crossing>(trace.points.begin() + first, trace.points.begin() + last);
-  trace.faces = std::vector<FaceHandle>(trace.faces.begin() + first, trace.faces.begin() + last - 1);
+  trace.faces =
+      std::vector<FaceHandle>(trace.faces.begin() + first, trace.faces.begin() + last - 1);
   trace.u = std::vector<double>(trace.u.begin() + first, trace.u.begin() + last);
   trace.origin_segment -= lo;
   return trace;
@@ -528,9 +531,10 @@ Rib trace_one(const Mesh& mesh, const RibTrace& request, SeedSource local_source
     if (global.available()) {
       // Only on the way to an error: a scan, whatever the search has built so far.
       const auto hit = nearest_crossing_scan(mesh, plane, station);
-      nearest = hit ? fmt::format(" (the plane meets the surface {:.4g} from the station at the "
-                                  "nearest, at {})",
-                                  hit->distance, format_point(hit->nearest))
+      nearest = hit ? fmt::format(
+                          " (the plane meets the surface {:.4g} from the station at the "
+                          "nearest, at {})",
+                          hit->distance, format_point(hit->nearest))
                     : std::string(" (the plane does not meet the mesh at all)");
     }
     throw GeometryError(fmt::format(
@@ -556,8 +560,9 @@ void check_reach(double reach) {
 void check_face(const Mesh& mesh, FaceHandle face, const char* what) {
   if (!face.is_valid()) return;
   if (face.idx() >= static_cast<int>(mesh.n_faces()) || mesh.status(face).deleted())
-    throw ArgumentError("seed", fmt::format("{}: face {} is not a face of the mesh (it has {} faces)",
-                                            what, face.idx(), mesh.n_faces()));
+    throw ArgumentError("seed",
+                        fmt::format("{}: face {} is not a face of the mesh (it has {} faces)", what,
+                                    face.idx(), mesh.n_faces()));
 }
 
 Ribs cut_with(const Mesh& mesh, GlobalSearch& global, const Backbone& backbone,
@@ -641,8 +646,9 @@ double Rib::normalize(double u) const {
     return result < u_max() ? result : u_min();
   }
   if (!contains(u))
-    throw ArgumentError("u", fmt::format("rib: u = {:.6g} lies outside the rib's range [{:.6g}, {:.6g}]",
-                                        u, u_min(), u_max()));
+    throw ArgumentError(
+        "u", fmt::format("rib: u = {:.6g} lies outside the rib's range [{:.6g}, {:.6g}]", u,
+                         u_min(), u_max()));
   return std::clamp(u, u_min(), u_max());
 }
 

@@ -14,8 +14,8 @@
 //    those coincident crossings are merged into one rib point (the first one's edge point, at
 //    t = 0 or 1 of the shared vertex: crossings that coincide by rounding without being the
 //    vertex, far from the origin, become the vertex too), so consecutive rib points never
-//    coincide. A u within 1e-12 of a segment's end (as a fraction of it) is that rib point. faces[k] is a face holding segment k (the faces
-//    that only touch a merged vertex are dropped).
+//    coincide. A u within 1e-12 of a segment's end (as a fraction of it) is that rib point.
+//    faces[k] is a face holding segment k (the faces that only touch a merged vertex are dropped).
 //  - Origin: u = 0 at the point of the traced polyline nearest the station (ties: the first along
 //    the trace). u is signed arc length along the rib.
 //  - Orientation: u grows along the rib tangent r at the origin with r . hint > 0, where the hint
@@ -51,11 +51,11 @@
 #include <cstddef>
 #include <vector>
 
+#include "geom/mesh/mesh.h"
+#include "geom/mesh/surface_point.h"
 #include "geom/method/backbone.h"
 #include "geom/method/face_locator.h"
-#include "geom/mesh/mesh.h"
 #include "geom/method/plane_cut.h"
-#include "geom/mesh/surface_point.h"
 
 namespace fishbone::geom {
 
@@ -75,9 +75,9 @@ enum class SeedSource { index, previous_rib, hint };
 // Work done for one rib (deterministic counts, for tests and benchmarks).
 struct TraceStats {
   SeedSource seed = SeedSource::previous_rib;
-  std::size_t walk_steps = 0;     // greedy walk moves towards the station
-  std::size_t ring_faces = 0;     // faces examined by the ring search
-  std::size_t traced_faces = 0;   // faces crossed by the tracing (before trimming to the reach)
+  std::size_t walk_steps = 0;    // greedy walk moves towards the station
+  std::size_t ring_faces = 0;    // faces examined by the ring search
+  std::size_t traced_faces = 0;  // faces crossed by the tracing (before trimming to the reach)
 };
 
 struct Rib {
@@ -86,11 +86,11 @@ struct Rib {
   std::vector<RibPoint> points;   // ordered by u (strictly increasing)
   std::vector<FaceHandle> faces;  // faces[k] holds the segment points[k] -> points[k + 1]
   bool closed = false;
-  RibEnd start = RibEnd::reach;   // open ribs: why the rib ends at u_min ...
-  RibEnd end = RibEnd::reach;     // ... and at u_max
-  std::size_t origin_segment = 0; // the segment holding u = 0
-  Vec3 origin{0, 0, 0};           // the rib point at u = 0
-  Vec3 origin_normal{0, 0, 0};    // unit normal of faces[origin_segment]
+  RibEnd start = RibEnd::reach;    // open ribs: why the rib ends at u_min ...
+  RibEnd end = RibEnd::reach;      // ... and at u_max
+  std::size_t origin_segment = 0;  // the segment holding u = 0
+  Vec3 origin{0, 0, 0};            // the rib point at u = 0
+  Vec3 origin_normal{0, 0, 0};     // unit normal of faces[origin_segment]
   TraceStats stats;
 
   double u_min() const { return points.front().u; }

@@ -57,8 +57,8 @@ std::vector<double> step(const Ribs& ribs, const Grid& grid, double weight) {
 
 Grid smooth(const Mesh& mesh, const Ribs& ribs, const Grid& grid, const SmoothOptions& options) {
   if (!(options.weight > 0 && options.weight <= 1))
-    throw ArgumentError("weight",
-        fmt::format("smooth: weight must be in (0, 1], got {:.4g}", options.weight));
+    throw ArgumentError(
+        "weight", fmt::format("smooth: weight must be in (0, 1], got {:.4g}", options.weight));
   check_sources(mesh, ribs, grid);
   Grid result = grid;
   for (std::size_t iteration = 0; iteration < options.iterations; ++iteration) {

@@ -22,8 +22,8 @@
 
 #include <cstddef>
 
-#include "geom/method/grid.h"
 #include "geom/mesh/mesh.h"
+#include "geom/method/grid.h"
 #include "geom/method/ribs.h"
 
 namespace fishbone::geom {

@@ -18,11 +18,12 @@ namespace {
 void check_options(const Ribs& ribs, const SnapOptions& options) {
   if (!(options.tolerance > 0) || !std::isfinite(options.tolerance))
     throw ArgumentError("tolerance",
-        fmt::format("snap: tolerance must be > 0, got {:.4g}", options.tolerance));
-  if (options.max_iterations == 0) throw ArgumentError("max_iterations", "snap: max_iterations must be >= 1");
+                        fmt::format("snap: tolerance must be > 0, got {:.4g}", options.tolerance));
+  if (options.max_iterations == 0)
+    throw ArgumentError("max_iterations", "snap: max_iterations must be >= 1");
   if (ribs.ribs.size() != ribs.stations.size())
-    throw ArgumentError("ribs",
-        fmt::format("snap: {} ribs for {} stations", ribs.ribs.size(), ribs.stations.size()));
+    throw ArgumentError("ribs", fmt::format("snap: {} ribs for {} stations", ribs.ribs.size(),
+                                            ribs.stations.size()));
   if (ribs.ribs.size() < 2)
     throw ArgumentError("ribs", "snap: needs at least 2 ribs to fit a backbone through");
 }

@@ -19,8 +19,8 @@
 #include <utility>
 #include <vector>
 
-#include "geom/method/backbone.h"
 #include "geom/mesh/mesh.h"
+#include "geom/method/backbone.h"
 #include "geom/method/ribs.h"
 #include "geom/method/trajectory.h"
 

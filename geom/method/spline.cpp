@@ -19,7 +19,7 @@ void check_knots(const std::vector<double>& knots, std::size_t values) {
   for (std::size_t i = 0; i + 1 < knots.size(); ++i)
     if (!(knots[i] < knots[i + 1]))
       throw ArgumentError("knots", "cubic spline: knots must increase strictly (knot " +
-                                  std::to_string(i + 1) + ")");
+                                       std::to_string(i + 1) + ")");
 }
 
 using Sparse = Eigen::SparseMatrix<double>;

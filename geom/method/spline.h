@@ -47,10 +47,10 @@ class CubicSpline3 {
 
  private:
   std::vector<double> knots_;
-  std::vector<Vec3> values_;  // a_i
-  std::vector<Vec3> slope_;   // b_i
+  std::vector<Vec3> values_;          // a_i
+  std::vector<Vec3> slope_;           // b_i
   std::vector<Vec3> half_curvature_;  // c_i = S''(x_i) / 2
-  std::vector<Vec3> cubic_;   // d_i
+  std::vector<Vec3> cubic_;           // d_i
 };
 
 // The natural cubic smoothing spline of Reinsch: per coordinate, the minimiser over C2 functions f

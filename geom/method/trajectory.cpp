@@ -9,9 +9,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "geom/method/backbone.h"
 #include "geom/mesh/errors.h"
 #include "geom/mesh/number_format.h"
+#include "geom/method/backbone.h"
 #include "geom/method/plane_cut.h"
 
 namespace fishbone::geom {
@@ -24,8 +24,8 @@ const char* end_reason(RibEnd end) {
 
 void check_rib_count(const Ribs& ribs, const Trajectory& trajectory, const char* what) {
   if (trajectory.u.size() != ribs.ribs.size())
-    throw ArgumentError("trajectory", fmt::format("{}: the trajectory has {} values for {} ribs", what,
-                                            trajectory.u.size(), ribs.ribs.size()));
+    throw ArgumentError("trajectory", fmt::format("{}: the trajectory has {} values for {} ribs",
+                                                  what, trajectory.u.size(), ribs.ribs.size()));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -151,13 +151,16 @@ RibLocation seed_location(const Ribs& ribs, const std::variant<Vec3, RibSeed>& s
   }
   const RibSeed& given = std::get<RibSeed>(seed);
   if (given.rib >= ribs.ribs.size())
-    throw ArgumentError("seed", fmt::format(
-        "orthogonal: seed rib {} does not exist (there are {} ribs)", given.rib, ribs.ribs.size()));
+    throw ArgumentError(
+        "seed", fmt::format("orthogonal: seed rib {} does not exist (there are {} ribs)", given.rib,
+                            ribs.ribs.size()));
   const Rib& rib = ribs.ribs[given.rib];
   if (!std::isfinite(given.u) || !rib.contains(given.u))
-    throw ArgumentError("seed", fmt::format(
-        "orthogonal: seed u = {:.4g} is not on rib {} (its u range is [{:.4g}, {:.4g}])", given.u,
-        given.rib, rib.u_min(), rib.u_max()));
+    throw ArgumentError(
+        "seed",
+        fmt::format(
+            "orthogonal: seed u = {:.4g} is not on rib {} (its u range is [{:.4g}, {:.4g}])",
+            given.u, given.rib, rib.u_min(), rib.u_max()));
   return {given.rib, given.u};
 }
 
@@ -379,10 +382,12 @@ std::vector<CrestWindow> bends_of(const CrestWindow& window, double flat, double
     }
     if (!current.corners.empty()) {
       const Corner& last = current.corners.back();
-      const bool separated = !planar.empty() && (sharp(corner) || sharp(last) ||
-                                                 corner.u - last.u > separation);
-      if (separated) close();
-      else current.corners.insert(current.corners.end(), planar.begin(), planar.end());
+      const bool separated =
+          !planar.empty() && (sharp(corner) || sharp(last) || corner.u - last.u > separation);
+      if (separated)
+        close();
+      else
+        current.corners.insert(current.corners.end(), planar.begin(), planar.end());
     }
     planar.clear();
     current.corners.push_back(corner);
@@ -750,8 +755,9 @@ std::optional<Vec3> plane_crossing(const Backbone& curve, const CurveSamples& sa
 Vec3 trajectory_point(const Ribs& ribs, const Trajectory& trajectory, std::size_t i) {
   check_rib_count(ribs, trajectory, "trajectory_point");
   if (i >= ribs.ribs.size())
-    throw ArgumentError("i", fmt::format(
-        "trajectory_point: rib {} does not exist (there are {} ribs)", i, ribs.ribs.size()));
+    throw ArgumentError(
+        "i", fmt::format("trajectory_point: rib {} does not exist (there are {} ribs)", i,
+                         ribs.ribs.size()));
   return ribs.ribs[i].position_at(trajectory.u[i]);
 }
 
@@ -768,9 +774,9 @@ SurfacePoint trajectory_surface_point(const Mesh& mesh, const Ribs& ribs,
                                       const Trajectory& trajectory, std::size_t i) {
   check_rib_count(ribs, trajectory, "trajectory_surface_point");
   if (i >= ribs.ribs.size())
-    throw ArgumentError("i",
-        fmt::format("trajectory_surface_point: rib {} does not exist (there are {} ribs)", i,
-                    ribs.ribs.size()));
+    throw ArgumentError(
+        "i", fmt::format("trajectory_surface_point: rib {} does not exist (there are {} ribs)", i,
+                         ribs.ribs.size()));
   return surface_point_at(mesh, ribs.ribs[i], trajectory.u[i]);
 }
 
@@ -824,14 +830,16 @@ Trajectory orthogonal_trajectory(const Mesh& mesh, const Ribs& ribs, const Ortho
 
 void check_criterion(const Crest& crest) {
   if (!std::isfinite(crest.window) || crest.window < 0)
-    throw ArgumentError("window",
+    throw ArgumentError(
+        "window",
         fmt::format("crest: the window must be >= 0 (0: the default), got {:.4g}", crest.window));
   if (!std::isfinite(crest.min_turning_degrees) || crest.min_turning_degrees < 0)
-    throw ArgumentError("min_turning", fmt::format("crest: min_turning must be >= 0 degrees, got {:.4g}",
-                                            crest.min_turning_degrees));
+    throw ArgumentError("min_turning",
+                        fmt::format("crest: min_turning must be >= 0 degrees, got {:.4g}",
+                                    crest.min_turning_degrees));
   if (crest.spread && (!std::isfinite(*crest.spread) || *crest.spread < 0))
     throw ArgumentError("spread",
-        fmt::format("crest: spread must be >= 0, got {:.4g}", *crest.spread));
+                        fmt::format("crest: spread must be >= 0, got {:.4g}", *crest.spread));
 }
 
 Trajectory crest_trajectory(const Ribs& ribs, const Crest& crest, Trajectory* partial) {
@@ -859,8 +867,8 @@ Trajectory crest_trajectory(const Ribs& ribs, const Crest& crest, Trajectory* pa
 
 void check_criterion(const Through& through) {
   if (through.points.size() < 2)
-    throw ArgumentError("points",
-        fmt::format("through: needs at least 2 points (got {})", through.points.size()));
+    throw ArgumentError(
+        "points", fmt::format("through: needs at least 2 points (got {})", through.points.size()));
 }
 
 Trajectory through_trajectory(const Ribs& ribs, const Through& through) {

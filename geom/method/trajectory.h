@@ -37,8 +37,8 @@
 #include <vector>
 
 #include "geom/mesh/mesh.h"
-#include "geom/method/ribs.h"
 #include "geom/mesh/surface_point.h"
+#include "geom/method/ribs.h"
 
 namespace fishbone::geom {
 

@@ -135,7 +135,7 @@ std::vector<RibOverlap> overlaps(const Ribs& ribs, std::span<const double> u_low
                                  std::span<const double> u_high) {
   if (u_low.size() != ribs.ribs.size() || u_high.size() != ribs.ribs.size())
     throw ArgumentError("u_low", fmt::format("overlaps: {} and {} u values for {} ribs",
-                                            u_low.size(), u_high.size(), ribs.ribs.size()));
+                                             u_low.size(), u_high.size(), ribs.ribs.size()));
   check_finite(u_low, "u_low");
   check_finite(u_high, "u_high");
   const double tolerance = 1e-12 * ribs.reach;
@@ -164,15 +164,17 @@ std::vector<RibOverlap> overlaps(const Ribs& ribs, double u_min, double u_max) {
 UntangleResult untangle(const Mesh& mesh, const Ribs& ribs, const UntangleOptions& options) {
   if (!(options.width > 0) || !std::isfinite(options.width))
     throw ArgumentError("width",
-        fmt::format("untangle: width must be > 0, got {:.4g}", options.width));
+                        fmt::format("untangle: width must be > 0, got {:.4g}", options.width));
   if (!(options.filter >= 0) || !std::isfinite(options.filter))
-    throw ArgumentError("filter",
+    throw ArgumentError(
+        "filter",
         fmt::format("untangle: filter must be >= 0 (0: the default), got {:.4g}", options.filter));
   const std::size_t n = ribs.ribs.size();
   if (n < 2) throw ArgumentError("ribs", "untangle: needs at least 2 ribs");
   if (options.centre && options.centre->u.size() != n)
-    throw ArgumentError("centre", fmt::format(
-        "untangle: the centre trajectory has {} values for {} ribs", options.centre->u.size(), n));
+    throw ArgumentError("centre",
+                        fmt::format("untangle: the centre trajectory has {} values for {} ribs",
+                                    options.centre->u.size(), n));
   const Trajectory low = side_trajectory(ribs, options.centre, -options.width, options.width);
   const Trajectory high = side_trajectory(ribs, options.centre, options.width, options.width);
 

@@ -22,18 +22,20 @@ constexpr double degrees_per_radian = 180.0 / std::numbers::pi;
 void check_options(const CompareOptions& options) {
   const auto finite_non_negative = [](double value) { return std::isfinite(value) && value >= 0; };
   if (!finite_non_negative(options.sharp_angle_degrees) || options.sharp_angle_degrees > 180)
-    throw ArgumentError("sharp_angle", 
-        fmt::format("compare: sharp_angle must be in [0, 180] degrees, got {:.6g}",
-                    options.sharp_angle_degrees));
+    throw ArgumentError("sharp_angle",
+                        fmt::format("compare: sharp_angle must be in [0, 180] degrees, got {:.6g}",
+                                    options.sharp_angle_degrees));
   if (!finite_non_negative(options.band_width))
-    throw ArgumentError("band", fmt::format(
-        "compare: band_width must be > 0 (0: the default), got {:.6g}", options.band_width));
+    throw ArgumentError("band",
+                        fmt::format("compare: band_width must be > 0 (0: the default), got {:.6g}",
+                                    options.band_width));
   if (!finite_non_negative(options.angle_threshold_degrees))
-    throw ArgumentError("angle_threshold", 
-        fmt::format("compare: angle_threshold must be >= 0 degrees, got {:.6g}",
-                    options.angle_threshold_degrees));
+    throw ArgumentError("angle_threshold",
+                        fmt::format("compare: angle_threshold must be >= 0 degrees, got {:.6g}",
+                                    options.angle_threshold_degrees));
   if (!finite_non_negative(options.near_distance))
-    throw ArgumentError("near_distance", 
+    throw ArgumentError(
+        "near_distance",
         fmt::format("compare: near_distance must be > 0 (0: half the band width), got {:.6g}",
                     options.near_distance));
   if (options.near.size() == 1)
@@ -42,8 +44,9 @@ void check_options(const CompareOptions& options) {
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
       throw ArgumentError("near", "compare: the points of near must be finite");
   if (options.face_subdivision < 1 || options.face_subdivision > 16)
-    throw ArgumentError("face_subdivision", fmt::format("compare: face_subdivision must be in [1, 16], got {}",
-                                            options.face_subdivision));
+    throw ArgumentError("face_subdivision",
+                        fmt::format("compare: face_subdivision must be in [1, 16], got {}",
+                                    options.face_subdivision));
 }
 
 std::vector<FaceHandle> all_faces(const Mesh& mesh) {

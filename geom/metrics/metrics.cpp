@@ -84,8 +84,10 @@ class MeshView {
   MeshView(const Mesh& mesh, std::vector<FaceHandle> faces)
       : mesh_(mesh), handles_(std::move(faces)), members_(handles_.size()) {
     dense_ = mesh.n_faces() <= 8 * members_ + 1024;
-    if (dense_) dense_positions_.assign(mesh.n_faces(), -1);
-    else sparse_positions_.reserve(2 * members_);
+    if (dense_)
+      dense_positions_.assign(mesh.n_faces(), -1);
+    else
+      sparse_positions_.reserve(2 * members_);
     for (std::size_t p = 0; p < members_; ++p) set_position(handles_[p], static_cast<long>(p));
     for (std::size_t p = 0; p < members_; ++p)
       for (HalfedgeHandle h : mesh.fh_range(handles_[p])) {
@@ -118,8 +120,10 @@ class MeshView {
     return it == sparse_positions_.end() ? -1 : it->second;
   }
   void set_position(FaceHandle f, long p) {
-    if (dense_) dense_positions_[static_cast<std::size_t>(f.idx())] = p;
-    else sparse_positions_[f.idx()] = p;
+    if (dense_)
+      dense_positions_[static_cast<std::size_t>(f.idx())] = p;
+    else
+      sparse_positions_[f.idx()] = p;
   }
 
   const Mesh& mesh_;
@@ -367,7 +371,8 @@ QualityMetrics quality_of(const View& view) {
 // Quality reads only F: a view without neighbours.
 class MemberView {
  public:
-  MemberView(const Mesh& mesh, std::vector<FaceHandle> faces) : mesh_(mesh), faces_(std::move(faces)) {}
+  MemberView(const Mesh& mesh, std::vector<FaceHandle> faces)
+      : mesh_(mesh), faces_(std::move(faces)) {}
   std::size_t members() const { return faces_.size(); }
   ViewFace face(std::size_t p) const { return {corners(mesh_, faces_[p]), {-1, -1, -1}}; }
 
@@ -412,8 +417,9 @@ FaceNeighbourhood face_neighbourhood(const Mesh& mesh, std::span<const FaceHandl
   n.faces.reserve(view.size());
   for (std::size_t p = 0; p < view.size(); ++p) {
     const ViewFace f = view.face(p);
-    n.faces.push_back({f.corners, {static_cast<int>(f.across[0]), static_cast<int>(f.across[1]),
-                                   static_cast<int>(f.across[2])}});
+    n.faces.push_back({f.corners,
+                       {static_cast<int>(f.across[0]), static_cast<int>(f.across[1]),
+                        static_cast<int>(f.across[2])}});
   }
   return n;
 }
@@ -447,7 +453,8 @@ ReferenceMetrics reference_metrics(const Mesh& mesh, const ReferenceSurface& ref
   }
   std::vector<double> distances;
   distances.reserve(touched.size());
-  for (const int v : touched) distances.push_back(reference.closest(mesh.point(VertexHandle(v))).distance);
+  for (const int v : touched)
+    distances.push_back(reference.closest(mesh.point(VertexHandle(v))).distance);
 
   ReferenceMetrics result;
   result.normal_deviation_degrees = statistics(deviations);

@@ -45,7 +45,8 @@ RibPlane rib_plane_from_normal(const Vec3& origin, const Vec3& normal, const Vec
   Vec3 u = in_plane_hint - in_plane_hint.dot(n) * n;
   double u_length = u.norm();
   if (!(u_length > 1e-9 * in_plane_hint.norm())) {
-    throw ArgumentError("in_plane_hint", "rib plane: the in-plane hint is (nearly) parallel to the normal");
+    throw ArgumentError("in_plane_hint",
+                        "rib plane: the in-plane hint is (nearly) parallel to the normal");
   }
   u /= u_length;
   return RibPlane{origin, u, OpenMesh::cross(n, u)};
@@ -176,17 +177,20 @@ class LayoutBuilder {
   UnknownLayout finish() {
     std::size_t count = layout_.kinds.size();
     if (count != 3) {
-      throw ArgumentError("elements", fmt::format(
-          "{}: a profile needs exactly 3 free parameters (the Hermite conditions are 3 equations: "
-          "end point x, y and end direction), this one has {}",
-          profile_.name, count));
+      throw ArgumentError("elements",
+                          fmt::format("{}: a profile needs exactly 3 free parameters (the Hermite "
+                                      "conditions are 3 equations: "
+                                      "end point x, y and end direction), this one has {}",
+                                      profile_.name, count));
     }
     bool has_turn = false;
     for (UnknownKind kind : layout_.kinds) has_turn = has_turn || kind == UnknownKind::turn;
     if (!has_turn) {
-      throw ArgumentError("elements", fmt::format(
-          "{}: a profile needs a free turn angle, or it cannot follow the corner's turning",
-          profile_.name));
+      throw ArgumentError(
+          "elements",
+          fmt::format(
+              "{}: a profile needs a free turn angle, or it cannot follow the corner's turning",
+              profile_.name));
     }
     return std::move(layout_);
   }
@@ -203,9 +207,9 @@ class LayoutBuilder {
 
   [[noreturn]] void fail(std::size_t element, const std::string& message) const {
     const ElementSpec& spec = profile_.elements[element];
-    throw ArgumentError("elements", fmt::format("{}: element {} ({}): {}", profile_.name, element + 1,
-                                            spec.kind == ElementKind::line ? "line" : "arc",
-                                            message));
+    throw ArgumentError("elements",
+                        fmt::format("{}: element {} ({}): {}", profile_.name, element + 1,
+                                    spec.kind == ElementKind::line ? "line" : "arc", message));
   }
 
   const Profile& profile_;
@@ -245,8 +249,8 @@ namespace {
 
 void check_non_negative(double value, const char* parameter, const char* what) {
   if (!std::isfinite(value) || value < 0) {
-    throw ArgumentError(parameter,
-        fmt::format("{} must be a finite number >= 0 (got {})", what, number(value)));
+    throw ArgumentError(
+        parameter, fmt::format("{} must be a finite number >= 0 (got {})", what, number(value)));
   }
 }
 
@@ -273,8 +277,9 @@ Profile three_arc(double r1, double r2, double angle_degrees) {
   check_non_negative(r1, "r1", "three_arc r1");
   check_non_negative(r2, "r2", "three_arc r2");
   if (!(angle_degrees >= 0 && angle_degrees < 180)) {
-    throw ArgumentError("angle_degrees", fmt::format(
-        "three_arc opening angle must be in [0, 180) degrees (got {})", number(angle_degrees)));
+    throw ArgumentError("angle_degrees",
+                        fmt::format("three_arc opening angle must be in [0, 180) degrees (got {})",
+                                    number(angle_degrees)));
   }
   Parameter side = Parameter::free("side");
   return make_profile(

@@ -1,5 +1,6 @@
 #pragma once
-// Internals shared by the profile sources (geom/profile/profile*.cpp); not part of the geometry API.
+// Internals shared by the profile sources (geom/profile/profile*.cpp); not part of the geometry
+// API.
 
 #include <cmath>
 #include <string>
@@ -76,7 +77,8 @@ struct UnknownLayout {
 // Throws ArgumentError for an invalid profile (see make_profile).
 UnknownLayout layout_unknowns(const Profile& profile);
 
-// The closed forms (geom/profile/profile_closed_form.cpp). Each throws GeometryError when it does not fit.
+// The closed forms (geom/profile/profile_closed_form.cpp). Each throws GeometryError when it does
+// not fit.
 ProfileSolution solve_fillet(const HermiteProblem& problem, double radius, std::string_view name);
 ProfileSolution solve_chamfer(const HermiteProblem& problem, double width, std::string_view name);
 ProfileSolution solve_three_arc(const HermiteProblem& problem, double r1, double r2,

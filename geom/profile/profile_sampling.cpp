@@ -35,10 +35,10 @@ void check_same_structure(std::span<const ProfileSolution> per_rib) {
   std::size_t count = per_rib.front().elements.size();
   for (std::size_t rib = 0; rib < per_rib.size(); ++rib) {
     if (per_rib[rib].elements.size() != count) {
-      throw ArgumentError("per_rib", fmt::format(
-          "sample allocation: rib {} has {} profile elements, rib 0 has {}; every rib needs the "
-          "same profile structure",
-          rib, per_rib[rib].elements.size(), count));
+      throw ArgumentError("per_rib", fmt::format("sample allocation: rib {} has {} profile "
+                                                 "elements, rib 0 has {}; every rib needs the "
+                                                 "same profile structure",
+                                                 rib, per_rib[rib].elements.size(), count));
     }
   }
 }
@@ -59,15 +59,18 @@ SampleAllocation allocate(const std::vector<double>& typical, const std::vector<
                           int total_samples) {
   int needed = static_cast<int>(std::count(needs.begin(), needs.end(), true));
   if (total_samples < 2) {
-    throw ArgumentError("total_samples", fmt::format(
-        "sample allocation: a profile needs at least 2 samples (got {})", total_samples));
+    throw ArgumentError(
+        "total_samples",
+        fmt::format("sample allocation: a profile needs at least 2 samples (got {})",
+                    total_samples));
   }
   int intervals = total_samples - 1;
   if (intervals < needed) {
-    throw ArgumentError("total_samples", fmt::format(
-        "sample allocation: {} samples are too few: {} profile elements have positive length and "
-        "each needs at least one interval (use at least {} samples)",
-        total_samples, needed, needed + 1));
+    throw ArgumentError("total_samples",
+                        fmt::format("sample allocation: {} samples are too few: {} profile "
+                                    "elements have positive length and "
+                                    "each needs at least one interval (use at least {} samples)",
+                                    total_samples, needed, needed + 1));
   }
   double sum = 0;
   for (std::size_t i = 0; i < typical.size(); ++i) sum += needs[i] ? typical[i] : 0.0;
@@ -140,9 +143,11 @@ SampleAllocation allocate_samples_for_lengths(std::span<const double> typical_le
   std::vector<bool> needs(typical.size(), false);
   for (std::size_t i = 0; i < typical.size(); ++i) {
     if (!std::isfinite(typical[i]) || typical[i] < 0) {
-      throw ArgumentError("typical", fmt::format(
-          "sample allocation: typical element length {} must be finite and >= 0 (got {})", i,
-          number(typical[i])));
+      throw ArgumentError(
+          "typical",
+          fmt::format(
+              "sample allocation: typical element length {} must be finite and >= 0 (got {})", i,
+              number(typical[i])));
     }
     needs[i] = typical[i] > 0;
   }
@@ -158,7 +163,8 @@ std::vector<int> element_columns(const SampleAllocation& allocation) {
 std::vector<Vec2> sample_profile(const ProfileSolution& solution,
                                  const SampleAllocation& allocation) {
   if (allocation.intervals.size() != solution.elements.size()) {
-    throw ArgumentError("allocation",
+    throw ArgumentError(
+        "allocation",
         fmt::format("sampling: the allocation has {} elements, the profile solution {}",
                     allocation.intervals.size(), solution.elements.size()));
   }

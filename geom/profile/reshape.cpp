@@ -47,13 +47,13 @@ void check_sources(const Mesh& mesh, const Ribs& ribs, const Grid& grid) {
 
 void check_trajectory(const Grid& grid, std::span<const double> u, const char* name) {
   if (u.size() != grid.rib_count)
-    throw ArgumentError(name,
-        fmt::format("reshape: trajectory {} has {} values, one per rib is needed ({} ribs)", name,
-                    u.size(), grid.rib_count));
+    throw ArgumentError(
+        name, fmt::format("reshape: trajectory {} has {} values, one per rib is needed ({} ribs)",
+                          name, u.size(), grid.rib_count));
   for (std::size_t i = 0; i < u.size(); ++i)
     if (!std::isfinite(u[i]))
       throw ArgumentError(name,
-          fmt::format("reshape: trajectory {} is not finite on rib {}", name, i));
+                          fmt::format("reshape: trajectory {} is not finite on rib {}", name, i));
 }
 
 // Rib i of the grid as seen from the columns: u0 at column 0, u1 at column m - 1.
@@ -237,8 +237,9 @@ std::string structure_text(const Profile& profile) {
 
 void check_structures(std::span<const Profile> profiles, std::size_t ribs) {
   if (profiles.size() != ribs)
-    throw ArgumentError("profiles", fmt::format(
-        "reshape: {} profiles were given, one per rib is needed ({} ribs)", profiles.size(), ribs));
+    throw ArgumentError(
+        "profiles", fmt::format("reshape: {} profiles were given, one per rib is needed ({} ribs)",
+                                profiles.size(), ribs));
   const Profile& first = profiles.front();
   for (std::size_t i = 1; i < profiles.size(); ++i) {
     const bool same =
@@ -246,11 +247,14 @@ void check_structures(std::span<const Profile> profiles, std::size_t ribs) {
         std::equal(first.elements.begin(), first.elements.end(), profiles[i].elements.begin(),
                    [](const ElementSpec& x, const ElementSpec& y) { return x.kind == y.kind; });
     if (!same)
-      throw ArgumentError("profiles", fmt::format(
-          "reshape: the profile on rib {} ({}) has another element structure than on rib 0 ({}): "
-          "the columns are allocated per element, so only the profile's numbers may vary along "
-          "the feature",
-          i, structure_text(profiles[i]), structure_text(first)));
+      throw ArgumentError(
+          "profiles",
+          fmt::format(
+              "reshape: the profile on rib {} ({}) has another element structure than on rib 0 "
+              "({}): "
+              "the columns are allocated per element, so only the profile's numbers may vary along "
+              "the feature",
+              i, structure_text(profiles[i]), structure_text(first)));
   }
 }
 
@@ -505,7 +509,8 @@ std::vector<RibHermite> reshape_setups(const Mesh& mesh, const Ribs& ribs, const
                                        std::span<const double> a, std::span<const double> b,
                                        const ReshapeOptions& options) {
   if (!(options.tangent_length >= 0) || !std::isfinite(options.tangent_length))
-    throw ArgumentError("tangent_length",
+    throw ArgumentError(
+        "tangent_length",
         fmt::format("reshape: tangent_length must be >= 0 (0 = the whole outer part), got {:.6g}",
                     options.tangent_length));
   check_sources(mesh, ribs, grid);
@@ -520,9 +525,9 @@ std::vector<RibHermite> reshape_setups(const Mesh& mesh, const Ribs& ribs, const
 std::optional<ReshapeLimit> largest_fitting_value(std::span<const RibHermite> setups,
                                                   std::span<const Profile> profiles) {
   if (profiles.size() != setups.size())
-    throw ArgumentError("profiles",
-        fmt::format("reshape: {} profiles were given, one per rib is needed ({} ribs)",
-                    profiles.size(), setups.size()));
+    throw ArgumentError(
+        "profiles", fmt::format("reshape: {} profiles were given, one per rib is needed ({} ribs)",
+                                profiles.size(), setups.size()));
   std::optional<ReshapeLimit> result;
   for (std::size_t i = 0; i < setups.size(); ++i) {
     std::optional<ProfileLimit> limit;

@@ -64,10 +64,10 @@
 #include <string>
 #include <vector>
 
-#include "geom/method/grid.h"
 #include "geom/mesh/mesh.h"
-#include "geom/profile/profile.h"
+#include "geom/method/grid.h"
 #include "geom/method/ribs.h"
+#include "geom/profile/profile.h"
 
 namespace fishbone::geom {
 

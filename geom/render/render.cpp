@@ -355,7 +355,6 @@ SampleBuffer draw_faces(const Mesh& mesh, const Camera& camera, const RenderOpti
   return buffer;
 }
 
-
 // ---- overlays -------------------------------------------------------------------------------
 
 // 5x7 glyphs, one row per byte (bit 4 the leftmost column): digits and a few signs.
@@ -379,7 +378,10 @@ const std::array<std::uint8_t, 7>* glyph(char c) {
 class OverlayPainter {
  public:
   OverlayPainter(SampleBuffer& buffer, const Camera& camera, const RenderOptions& options)
-      : buffer_(buffer), camera_(camera), scale_(options.supersampling), width_(options.line_width) {}
+      : buffer_(buffer),
+        camera_(camera),
+        scale_(options.supersampling),
+        width_(options.line_width) {}
 
   void paint(const Overlay& overlay, std::int32_t index) {
     index_ = index;
@@ -388,7 +390,8 @@ class OverlayPainter {
       for (std::size_t k = 1; k < line.size(); ++k) segment(line[k - 1], line[k], line_radius);
     for (const Vec3& p : overlay.points)
       if (in_front(p)) disc(project(camera_, p), 1.5 * width_ * scale_);
-    if (!overlay.label.empty() && in_front(overlay.label_at)) label(overlay.label, project(camera_, overlay.label_at));
+    if (!overlay.label.empty() && in_front(overlay.label_at))
+      label(overlay.label, project(camera_, overlay.label_at));
   }
 
  private:
@@ -399,16 +402,21 @@ class OverlayPainter {
 
   // Marks the samples within `radius` of a screen point that the surface does not hide.
   void disc(const ScreenPoint& p, double radius) {
-    const int x0 = static_cast<int>(std::floor(std::clamp(p.x - radius, -1.0, double(buffer_.width))));
-    const int x1 = static_cast<int>(std::ceil(std::clamp(p.x + radius, -1.0, double(buffer_.width))));
-    const int y0 = static_cast<int>(std::floor(std::clamp(p.y - radius, -1.0, double(buffer_.height))));
-    const int y1 = static_cast<int>(std::ceil(std::clamp(p.y + radius, -1.0, double(buffer_.height))));
+    const int x0 =
+        static_cast<int>(std::floor(std::clamp(p.x - radius, -1.0, double(buffer_.width))));
+    const int x1 =
+        static_cast<int>(std::ceil(std::clamp(p.x + radius, -1.0, double(buffer_.width))));
+    const int y0 =
+        static_cast<int>(std::floor(std::clamp(p.y - radius, -1.0, double(buffer_.height))));
+    const int y1 =
+        static_cast<int>(std::ceil(std::clamp(p.y + radius, -1.0, double(buffer_.height))));
     for (int y = std::max(0, y0); y <= std::min(buffer_.height - 1, y1); ++y)
       for (int x = std::max(0, x0); x <= std::min(buffer_.width - 1, x1); ++x) {
         const double dx = x + 0.5 - p.x, dy = y + 0.5 - p.y;
         if (dx * dx + dy * dy > radius * radius) continue;
-        const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(buffer_.width) +
-                              static_cast<std::size_t>(x);
+        const std::size_t i =
+            static_cast<std::size_t>(y) * static_cast<std::size_t>(buffer_.width) +
+            static_cast<std::size_t>(x);
         const double surface = buffer_.depth[i];
         // A 1% depth bias: a curve lying on the surface stays in view.
         if (std::isfinite(surface) && p.key < surface - 0.01 * std::abs(surface)) continue;
@@ -437,7 +445,8 @@ class OverlayPainter {
       if (const auto* rows = glyph(c))
         for (int row = 0; row < 7; ++row)
           for (int column = 0; column < 5; ++column)
-            if ((*rows)[static_cast<std::size_t>(row)] & (0x10 >> column)) fill(left + column * cell, top + row * cell, cell);
+            if ((*rows)[static_cast<std::size_t>(row)] & (0x10 >> column))
+              fill(left + column * cell, top + row * cell, cell);
       left += 6 * cell;
     }
   }
@@ -467,7 +476,8 @@ Image resolve(const SampleBuffer& buffer, const std::vector<Rgb>& colors,
                    3);
   const Rgb background = to_linear(background_srgb), wire = to_linear(wire_srgb);
   std::vector<Rgb> overlay_colors;
-  for (const Overlay& overlay : options.overlays) overlay_colors.push_back(to_linear(overlay.color));
+  for (const Overlay& overlay : options.overlays)
+    overlay_colors.push_back(to_linear(overlay.color));
   const double weight = 1.0 / (s * s);
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x) {
@@ -480,8 +490,9 @@ Image resolve(const SampleBuffer& buffer, const std::vector<Rgb>& colors,
           const std::int32_t face = buffer.face[index];
           const std::int32_t overlay = buffer.overlay[index];
           const Rgb& c = overlay >= 0 ? overlay_colors[static_cast<std::size_t>(overlay)]
-                         : face < 0   ? background
-                                      : (buffer.edge[index] ? wire : colors[static_cast<std::size_t>(face)]);
+                         : face < 0
+                             ? background
+                             : (buffer.edge[index] ? wire : colors[static_cast<std::size_t>(face)]);
           for (std::size_t k = 0; k < 3; ++k) sum[k] += c[k];
         }
       const std::size_t out = (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) +
@@ -526,7 +537,8 @@ void check_options(const RenderOptions& options) {
     fail("frame", "a framed region needs a finite centre and a radius > 0");
   for (const Overlay& overlay : options.overlays)
     for (double channel : overlay.color)
-      if (!(channel >= 0 && channel <= 1)) fail("overlays", "overlay colours are sRGB values in [0, 1]");
+      if (!(channel >= 0 && channel <= 1))
+        fail("overlays", "overlay colours are sRGB values in [0, 1]");
 }
 
 void append_bytes(void* context, void* data, int size) {
@@ -585,7 +597,8 @@ Image side_by_side(const std::vector<Image>& images, int gap) {
   for (const Image& image : images) {
     const int top = (out.height - image.height) / 2;
     for (int y = 0; y < image.height; ++y)
-      std::copy_n(image.rgb.begin() + static_cast<std::ptrdiff_t>(y) * image.width * 3, image.width * 3,
+      std::copy_n(image.rgb.begin() + static_cast<std::ptrdiff_t>(y) * image.width * 3,
+                  image.width * 3,
                   out.rgb.begin() + (static_cast<std::ptrdiff_t>(top + y) * out.width + left) * 3);
     left += image.width + gap;
   }

@@ -8,8 +8,8 @@
 // and a dim light from above behind, so a tilted face shows as a brighter or darker facet.
 // Both sides are drawn: a face seen from behind is lit with its flipped normal and tinted warm
 // (orange), so holes and inverted faces show. Light grey background.
-// ColorBy::curvature colours each face by its discrete mean curvature H (geom/metrics/metrics.h) with a
-// diverging map: blue concave, white flat, red convex, symmetric range [-range, range].
+// ColorBy::curvature colours each face by its discrete mean curvature H (geom/metrics/metrics.h)
+// with a diverging map: blue concave, white flat, red convex, symmetric range [-range, range].
 //
 // The camera looks at the centre of the mesh's bounding box from `view_direction`, from where
 // the bounding sphere (radius = largest vertex distance from that centre) just fills the field
@@ -64,8 +64,8 @@ struct Overlay {
 };
 
 struct RenderOptions {
-  int width = 1024;                 // pixels, 1 .. 16384
-  int height = 768;                 // pixels, 1 .. 16384
+  int width = 1024;  // pixels, 1 .. 16384
+  int height = 768;  // pixels, 1 .. 16384
   // From the centre towards the camera (any length > 0). The default, from the +y side, is
   // the one of `fishbone render`, of the `render` statement and of `picture`.
   Vec3 view_direction{1, 1.5, 1};
@@ -79,7 +79,7 @@ struct RenderOptions {
   // Curvature colouring: |H| (radians) shown at full red or blue. 0 = automatic: the 98th
   // percentile of |H| over the faces (1 if that is 0). Must be >= 0.
   double curvature_range = 0;
-  bool wireframe = false;  // dark edges about one pixel wide over the faces
+  bool wireframe = false;         // dark edges about one pixel wide over the faces
   std::optional<Frame> frame;     // frame a region instead of the whole mesh
   std::vector<Overlay> overlays;  // drawn in order, later ones on top
   double line_width = 2;          // overlay lines, pixels, (0, 32]

@@ -127,7 +127,8 @@ class Assembler {
                               VertexHandle(static_cast<int>(from(s))));
       mesh_.set_face_handle(HalfedgeHandle(static_cast<int>(h)), FaceHandle());
       const std::uint32_t b = to(s);
-      if (boundary_out[b] != kNone) fail(b, "a vertex lies on two boundary gaps (two fans meet there)");
+      if (boundary_out[b] != kNone)
+        fail(b, "a vertex lies on two boundary gaps (two fans meet there)");
       boundary_out[b] = h;
     }
     for (std::uint32_t s = 0; s < slots_; ++s) {
@@ -140,7 +141,8 @@ class Assembler {
     // A boundary vertex's outgoing halfedge is its boundary halfedge (OpenMesh's convention).
     for (std::size_t v = 0; v < points_.size(); ++v) {
       const std::uint32_t h = boundary_out[v] != kNone ? boundary_out[v] : any_out[v];
-      mesh_.set_halfedge_handle(VertexHandle(static_cast<int>(v)), HalfedgeHandle(static_cast<int>(h)));
+      mesh_.set_halfedge_handle(VertexHandle(static_cast<int>(v)),
+                                HalfedgeHandle(static_cast<int>(h)));
     }
     out_degree_.assign(points_.size(), 0);
     for (std::uint32_t s = 0; s < slots_; ++s) ++out_degree_[from(s)];

@@ -21,7 +21,6 @@ namespace {
 
 using Kind = SurfacePoint::Kind;
 
-
 // ---------------------------------------------------------------------------------------------
 // Loop points after snapping and merging
 
@@ -76,7 +75,8 @@ class Namer {
  public:
   explicit Namer(const RegionCutOptions& options) : options_(options) {}
   std::string operator()(std::size_t piece) const {
-    return options_.describe_piece ? options_.describe_piece(piece) : fmt::format("piece {}", piece);
+    return options_.describe_piece ? options_.describe_piece(piece)
+                                   : fmt::format("piece {}", piece);
   }
 
  private:
@@ -167,7 +167,8 @@ class LoopMerger {
         }
       }
       if (moved && point.where.kind != Kind::vertex) ++snapped;
-      nodes_.push_back(Node{where[k], moved ? position(mesh, where[k]) : point.position, point.piece, -1});
+      nodes_.push_back(
+          Node{where[k], moved ? position(mesh, where[k]) : point.position, point.piece, -1});
     }
     parent_.resize(nodes_.size());
     for (std::size_t k = 0; k < nodes_.size(); ++k) parent_[k] = k;
@@ -388,7 +389,8 @@ class Cutter {
         loop_edges_.emplace_back(p.vertex, q.vertex);
         if (along_edge(mesh_, p.where, q.where)) continue;
         const FaceHandle face = chord_face(p, q);
-        work_for(face).chords.push_back(FaceWork::Chord{encode(l, k), encode(l, (k + 1) % nodes.size())});
+        work_for(face).chords.push_back(
+            FaceWork::Chord{encode(l, k), encode(l, (k + 1) % nodes.size())});
       }
       for (std::size_t k = 0; k < nodes.size(); ++k) {
         const Node& p = nodes[k];
@@ -512,7 +514,8 @@ class Cutter {
   }
 
   // Loop points on the edge from -> to, as (fraction from `from`, node code), sorted.
-  std::vector<std::pair<double, std::size_t>> side_points(VertexHandle from, VertexHandle to) const {
+  std::vector<std::pair<double, std::size_t>> side_points(VertexHandle from,
+                                                          VertexHandle to) const {
     std::vector<std::pair<double, std::size_t>> result;
     const HalfedgeHandle h = mesh_.find_halfedge(from, to);
     const EdgeHandle e = mesh_.edge_handle(h);
@@ -536,9 +539,9 @@ class Cutter {
         const bool shared = a == c || a == d || b == c || b == d;
         const bool same = (a == c && b == d) || (a == d && b == c);
         if (!same && (shared || !segments_meet(points[static_cast<std::size_t>(a)],
-                                                 points[static_cast<std::size_t>(b)],
-                                                 points[static_cast<std::size_t>(c)],
-                                                 points[static_cast<std::size_t>(d)])))
+                                               points[static_cast<std::size_t>(b)],
+                                               points[static_cast<std::size_t>(c)],
+                                               points[static_cast<std::size_t>(d)])))
           continue;
         const Node& first = node(work.chords[i].a);
         const Node& second = node(work.chords[k].a);
@@ -588,8 +591,8 @@ class Cutter {
           cycle.push_back(u);
           const int v = neighbours[static_cast<std::size_t>(u)][s];
           const auto& around = neighbours[static_cast<std::size_t>(v)];
-          const std::size_t back = static_cast<std::size_t>(
-              std::find(around.begin(), around.end(), u) - around.begin());
+          const std::size_t back =
+              static_cast<std::size_t>(std::find(around.begin(), around.end(), u) - around.begin());
           // Keep the face on the left: the neighbour just clockwise of u around v.
           const std::size_t next = (back + around.size() - 1) % around.size();
           u = v;
@@ -667,9 +670,9 @@ class Cutter {
               "surface",
               format_point(vertex_position(a))));
         if (next < 0)
-          throw GeometryError(fmt::format(
-              "cut_region: inconsistent cut between {} and {} (internal error)",
-              format_point(vertex_position(a)), format_point(vertex_position(b))));
+          throw GeometryError(
+              fmt::format("cut_region: inconsistent cut between {} and {} (internal error)",
+                          format_point(vertex_position(a)), format_point(vertex_position(b))));
         if (inside(next)) continue;
         inside(next) = 1;
         queue.push_back(next);
@@ -779,14 +782,14 @@ class Cutter {
   std::size_t stride_ = std::size_t{1} << 32;
   std::vector<Vec3> new_points_;
   std::vector<FaceWork> work_;
-  std::unordered_map<int, std::size_t> work_index_;                // lookup only
-  std::unordered_map<int, std::vector<std::size_t>> edge_nodes_;   // lookup only
-  std::vector<int> touched_;  // per face: index into work_, or -1
-  std::unordered_set<std::uint64_t> path_edges_;                   // lookup only
+  std::unordered_map<int, std::size_t> work_index_;               // lookup only
+  std::unordered_map<int, std::vector<std::size_t>> edge_nodes_;  // lookup only
+  std::vector<int> touched_;                      // per face: index into work_, or -1
+  std::unordered_set<std::uint64_t> path_edges_;  // lookup only
   std::vector<std::pair<int, int>> loop_edges_;
   std::vector<Triangle> sub_triangles_;
   std::vector<std::size_t> sub_parent_;
-  std::unordered_map<std::uint64_t, int> sub_edge_;                // lookup only
+  std::unordered_map<std::uint64_t, int> sub_edge_;  // lookup only
   std::vector<char> face_inside_, sub_inside_;
   std::vector<long> region_;
 };
@@ -832,8 +835,8 @@ SurfacePoint snap_point(const Mesh& mesh, const SurfacePoint& point, double snap
 RegionCut cut_region(const Mesh& mesh, std::span<const std::vector<CutPoint>> loops,
                      const RegionCutOptions& options) {
   if (!(options.snap >= 0 && options.snap <= 0.1))
-    throw ArgumentError("snap",
-        fmt::format("cut_region: snap must be in [0, 0.1], got {:.4g}", options.snap));
+    throw ArgumentError(
+        "snap", fmt::format("cut_region: snap must be in [0, 0.1], got {:.4g}", options.snap));
   if (loops.empty()) throw ArgumentError("loops", "cut_region: needs at least one loop");
   return Cutter(mesh, options).run(loops);
 }

@@ -5,8 +5,8 @@
 // faces left of the paths are removed; what remains is returned as a triangle list whose hole
 // boundary runs exactly through the path points.
 //
-// Input: loops of surface points (geom/mesh/surface_point.h) on the mesh, each closed (the last point
-// connects to the first), oriented with the region to remove on their LEFT (counterclockwise
+// Input: loops of surface points (geom/mesh/surface_point.h) on the mesh, each closed (the last
+// point connects to the first), oriented with the region to remove on their LEFT (counterclockwise
 // seen from the side the face normals point to). Consecutive points must lie in a common face
 // (a plane cut between them produces exactly that: every crossing is an edge point).
 //
@@ -15,10 +15,11 @@
 //     face point whose barycentric weight of a corner is below `snap` moves onto the opposite
 //     edge (or onto a vertex if two weights are), unless that would carry it half the way or more
 //     to a neighbouring loop point (it could pass it and fold the triangles between them). A
-//     snapped point takes the position of the element it snapped to (existing vertices never move, so the cut pieces are exactly in their
-//     face's plane); a point that did not snap keeps its `position`. Consecutive points on one
-//     element are merged, and so is a short detour that leaves a vertex and comes back to it
-//     through the vertex's own faces (a plane passing close by a vertex).
+//     snapped point takes the position of the element it snapped to (existing vertices never move,
+//     so the cut pieces are exactly in their face's plane); a point that did not snap keeps its
+//     `position`. Consecutive points on one element are merged, and so is a short detour that
+//     leaves a vertex and comes back to it through the vertex's own faces (a plane passing close by
+//     a vertex).
 //  2. Every face the loops touch (holding a loop point inside, on an edge, or a segment) is
 //     re-triangulated on its own: its corners, the points on its edges and inside it, and the
 //     loop segments through it form a planar straight-line graph; each bounded region of that

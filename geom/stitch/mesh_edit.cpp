@@ -19,10 +19,18 @@ namespace {
 // Vertex ids of the edit: a target vertex index, or target.n_vertices() + k for new point k.
 // Slots: slot 3t + e is the directed edge of new triangle t from corner e to corner e + 1.
 
-VertexHandle vertex_at(int index) { return VertexHandle(index); }
-HalfedgeHandle halfedge_at(int index) { return HalfedgeHandle(index); }
-EdgeHandle edge_at(int index) { return EdgeHandle(index); }
-FaceHandle face_at(int index) { return FaceHandle(index); }
+VertexHandle vertex_at(int index) {
+  return VertexHandle(index);
+}
+HalfedgeHandle halfedge_at(int index) {
+  return HalfedgeHandle(index);
+}
+EdgeHandle edge_at(int index) {
+  return EdgeHandle(index);
+}
+FaceHandle face_at(int index) {
+  return FaceHandle(index);
+}
 
 bool contains(const std::vector<int>& sorted, int value) {
   return std::binary_search(sorted.begin(), sorted.end(), value);
@@ -131,13 +139,15 @@ class Editor {
   // --- checks (nothing is written before they pass) ---
 
   [[noreturn]] void fail(int id, const char* what) const {
-    throw GeometryError(fmt::format("replace_faces: the new triangles do not fit the mesh at {}: {}",
-                                    format_point(position(id)), what));
+    throw GeometryError(
+        fmt::format("replace_faces: the new triangles do not fit the mesh at {}: {}",
+                    format_point(position(id)), what));
   }
 
   Vec3 position(int id) const {
-    return id < target_vertices_ ? target_.point(vertex_at(id))
-                                 : edit_.new_points[static_cast<std::size_t>(id - target_vertices_)];
+    return id < target_vertices_
+               ? target_.point(vertex_at(id))
+               : edit_.new_points[static_cast<std::size_t>(id - target_vertices_)];
   }
 
   int slot_from(std::size_t slot) const { return edit_.new_triangles[slot / 3][slot % 3]; }
@@ -150,24 +160,28 @@ class Editor {
   bool removed(FaceHandle f) const { return removed_.count(f.idx()) != 0; }
 
   void check_arguments() {
-    if (!in_place_ && (result_.n_vertices() != 0 || result_.n_edges() != 0 || result_.n_faces() != 0))
+    if (!in_place_ &&
+        (result_.n_vertices() != 0 || result_.n_edges() != 0 || result_.n_faces() != 0))
       throw ArgumentError("result", "replace_faces: the result mesh must be empty");
     for (const FaceHandle f : edit_.removed) {
       if (!f.is_valid() || static_cast<std::size_t>(f.idx()) >= target_.n_faces() ||
           target_.status(f).deleted())
-        throw ArgumentError("edit",
+        throw ArgumentError(
+            "edit",
             fmt::format("replace_faces: removed face {} is not a face of the target", f.idx()));
       if (!removed_.insert(f.idx()).second)
-        throw ArgumentError("edit",
-            fmt::format("replace_faces: face {} is listed twice in `removed`", f.idx()));
+        throw ArgumentError(
+            "edit", fmt::format("replace_faces: face {} is listed twice in `removed`", f.idx()));
     }
     const auto ids = static_cast<std::int64_t>(target_vertices_) +
                      static_cast<std::int64_t>(edit_.new_points.size());
     for (const auto& t : edit_.new_triangles)
       for (const int v : t)
         if (v < 0 || v >= ids)
-          throw ArgumentError("edit", fmt::format(
-              "replace_faces: a new triangle's index {} is out of range [0, {})", v, ids));
+          throw ArgumentError(
+              "edit",
+              fmt::format("replace_faces: a new triangle's index {} is out of range [0, {})", v,
+                          ids));
     for (const auto& t : edit_.new_triangles)
       if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0])
         fail(t[0] == t[1] || t[0] == t[2] ? t[0] : t[1], "a triangle repeats a vertex");
@@ -177,7 +191,8 @@ class Editor {
     claimed_.reserve(slot_count());
     for (std::size_t s = 0; s < slot_count(); ++s)
       if (!claimed_.emplace(directed_edge_key(slot_from(s), slot_to(s)), s).second)
-        fail(slot_from(s), "a directed edge is used twice (a non-manifold edge or a flipped triangle)");
+        fail(slot_from(s),
+             "a directed edge is used twice (a non-manifold edge or a flipped triangle)");
   }
 
   // The vertices whose faces change: the removed faces' corners and the new triangles'.
@@ -217,7 +232,8 @@ class Editor {
     for (const Corner& c : corners) prevs.push_back(c.prev);
     std::sort(prevs.begin(), prevs.end());
     if (std::adjacent_find(prevs.begin(), prevs.end()) != prevs.end()) fail(id, twice);
-    std::sort(corners.begin(), corners.end(), [](const Corner& a, const Corner& b) { return a.next < b.next; });
+    std::sort(corners.begin(), corners.end(),
+              [](const Corner& a, const Corner& b) { return a.next < b.next; });
     for (std::size_t k = 1; k < corners.size(); ++k)
       if (corners[k].next == corners[k - 1].next) fail(id, twice);
     // A chain starts at a corner whose `next` is no corner's `prev` (a boundary gap before it).
@@ -317,9 +333,8 @@ class Editor {
   // --- writing ---
 
   VertexHandle result_vertex(int id) const {
-    return vertex_at(id < target_vertices_
-                         ? id
-                         : new_vertex_[static_cast<std::size_t>(id - target_vertices_)]);
+    return vertex_at(
+        id < target_vertices_ ? id : new_vertex_[static_cast<std::size_t>(id - target_vertices_)]);
   }
 
   HalfedgeHandle slot_halfedge(std::size_t slot) const {
@@ -395,8 +410,10 @@ class Editor {
     HalfedgeHandle boundary_out, boundary_in, any_out;
     const auto visit = [&](HalfedgeHandle out) {
       const HalfedgeHandle in = result_.opposite_halfedge_handle(out);
-      if (result_.face_handle(out).is_valid()) any_out = out;
-      else boundary_out = out;
+      if (result_.face_handle(out).is_valid())
+        any_out = out;
+      else
+        boundary_out = out;
       if (!result_.face_handle(in).is_valid()) boundary_in = in;
     };
     for (const int h : outgoing_[l])
@@ -411,7 +428,8 @@ class Editor {
     if (boundary_out.is_valid() != boundary_in.is_valid())
       throw InternalError("replace_faces: a boundary gap is not closed");
     if (boundary_out.is_valid()) result_.set_next_halfedge_handle(boundary_in, boundary_out);
-    result_.set_halfedge_handle(result_vertex(id), boundary_out.is_valid() ? boundary_out : any_out);
+    result_.set_halfedge_handle(result_vertex(id),
+                                boundary_out.is_valid() ? boundary_out : any_out);
   }
 
   // --- compaction: an element moves into a hole; only the handles naming it change ---
@@ -485,7 +503,8 @@ class Editor {
   ReplacedMesh summary() const {
     ReplacedMesh r;
     for (const int f : faces_.slots) r.new_faces.push_back(face_at(f));
-    for (const int v : new_vertex_) r.new_vertices.push_back(v >= 0 ? vertex_at(v) : VertexHandle());
+    for (const int v : new_vertex_)
+      r.new_vertices.push_back(v >= 0 ? vertex_at(v) : VertexHandle());
     r.vertices = changes(removed_vertices_, vertices_);
     r.edges = changes(deleted_edges_, edges_);
     r.faces = changes(removed_faces_, faces_);
@@ -500,21 +519,21 @@ class Editor {
   Mesh& result_;
   const bool in_place_;
   const int target_vertices_;
-  std::unordered_set<int> removed_;                       // removed face indices (lookup only)
+  std::unordered_set<int> removed_;                         // removed face indices (lookup only)
   std::unordered_map<std::uint64_t, std::size_t> claimed_;  // (from, to) -> slot (lookup only)
-  std::vector<int> ids_;                                  // vertices whose faces change, ascending
-  std::unordered_map<int, std::size_t> local_;            // id -> index into ids_ (lookup only)
-  std::vector<std::vector<std::size_t>> slots_at_;        // slots leaving each of ids_
-  std::vector<int> face_count_;                           // result faces at each of ids_
-  std::vector<std::vector<int>> outgoing_;                // target halfedges leaving each of ids_
-  std::vector<int> slot_target_;    // per slot: its target halfedge, or -1
-  std::vector<int> slot_new_edge_;  // per slot: 2 x new edge + side, or -1
-  std::vector<std::size_t> new_edges_;  // per new edge: the slot of its halfedge 0
-  std::vector<int> changed_edges_;      // target edges whose faces change, ascending
-  std::vector<int> deleted_edges_;      // those left with no face, ascending
-  std::vector<int> freed_;              // halfedges of the others left with no face
+  std::vector<int> ids_;                               // vertices whose faces change, ascending
+  std::unordered_map<int, std::size_t> local_;         // id -> index into ids_ (lookup only)
+  std::vector<std::vector<std::size_t>> slots_at_;     // slots leaving each of ids_
+  std::vector<int> face_count_;                        // result faces at each of ids_
+  std::vector<std::vector<int>> outgoing_;             // target halfedges leaving each of ids_
+  std::vector<int> slot_target_;                       // per slot: its target halfedge, or -1
+  std::vector<int> slot_new_edge_;                     // per slot: 2 x new edge + side, or -1
+  std::vector<std::size_t> new_edges_;                 // per new edge: the slot of its halfedge 0
+  std::vector<int> changed_edges_;                     // target edges whose faces change, ascending
+  std::vector<int> deleted_edges_;                     // those left with no face, ascending
+  std::vector<int> freed_;                             // halfedges of the others left with no face
   std::vector<int> removed_vertices_, removed_faces_;  // ascending
-  std::vector<int> new_vertex_;         // per new point: its result index, or -1
+  std::vector<int> new_vertex_;                        // per new point: its result index, or -1
   Allocation vertices_, edges_, faces_;
 };
 
@@ -562,9 +581,11 @@ FaceNeighbourhood new_faces_neighbourhood(const Mesh& target, const FaceReplacem
                                           const ReplacedMesh& layout, std::size_t first) {
   const std::size_t count = edit.new_triangles.size();
   if (first > count || layout.new_faces.size() != count)
-    throw ArgumentError("layout", fmt::format(
-        "new_faces_neighbourhood: {} new triangles, a layout of {} faces, triangles from {} on",
-        count, layout.new_faces.size(), first));
+    throw ArgumentError(
+        "layout",
+        fmt::format(
+            "new_faces_neighbourhood: {} new triangles, a layout of {} faces, triangles from {} on",
+            count, layout.new_faces.size(), first));
   const int n = static_cast<int>(target.n_vertices());
   const auto point = [&](int id) {
     return id < n ? target.point(vertex_at(id)) : edit.new_points[static_cast<std::size_t>(id - n)];
@@ -597,8 +618,8 @@ FaceNeighbourhood new_faces_neighbourhood(const Mesh& target, const FaceReplacem
   }
   const auto across = [&](int a, int b) -> int {
     if (const auto it = triangle_with.find(directed_edge_key(b, a)); it != triangle_with.end()) {
-      const auto [at, added] = position.emplace(static_cast<long>(it->second),
-                                                static_cast<int>(result.faces.size()));
+      const auto [at, added] =
+          position.emplace(static_cast<long>(it->second), static_cast<int>(result.faces.size()));
       if (added) result.faces.push_back(new_triangle(it->second));
       return at->second;
     }

@@ -1,9 +1,9 @@
 #pragma once
 // Replacing a few faces of a big mesh in time proportional to the change, plus one copy of the
 // mesh's arrays (DESIGN.md, "Stitch": step 4 puts the patch where the region's faces were).
-// geom/stitch/mesh_assembly.h builds a whole mesh from a triangle list in linear time, but it re-pairs
-// and rewrites every face; OpenMesh's delete_face + garbage_collection scans and remaps every
-// element. Here the target's arrays are copied once and then edited locally: only the
+// geom/stitch/mesh_assembly.h builds a whole mesh from a triangle list in linear time, but it
+// re-pairs and rewrites every face; OpenMesh's delete_face + garbage_collection scans and remaps
+// every element. Here the target's arrays are copied once and then edited locally: only the
 // halfedges, vertices and faces around the removed faces and the new triangles are touched.
 //
 // Element order. Untouched elements keep their index wherever possible: new elements first
@@ -43,10 +43,10 @@ struct IndexChanges {
 };
 
 struct ReplacedMesh {
-  std::vector<FaceHandle> new_faces;        // the result's face of each new triangle, in order
-  std::vector<VertexHandle> new_vertices;   // of each new point; invalid for a point that no
-                                            // new triangle uses (it is left out)
-  IndexChanges vertices, edges, faces;      // where the target's elements went
+  std::vector<FaceHandle> new_faces;       // the result's face of each new triangle, in order
+  std::vector<VertexHandle> new_vertices;  // of each new point; invalid for a point that no
+                                           // new triangle uses (it is left out)
+  IndexChanges vertices, edges, faces;     // where the target's elements went
   std::size_t vertex_count = 0, edge_count = 0, face_count = 0;  // the result's
 
   // A target element's handle in the result (invalid if it was removed).
@@ -89,10 +89,10 @@ ReplacedMesh replace_faces_in_place(Mesh& mesh, const FaceReplacement& edit);
 ReplacedMesh plan_replace_faces(const Mesh& target, const FaceReplacement& edit);
 
 // The new triangles edit.new_triangles[first..] as the faces of the result that
-// replace_faces(target, edit, ...) would build, with the faces next to them (geom/metrics/metrics.h):
-// their noise and quality there, without building the result. `layout` is the edit's
-// (plan_replace_faces or replace_faces). The members come in the result's face order, so the
-// figures are the same bits as normal_noise(result, those faces). O(k) in the edit's size.
+// replace_faces(target, edit, ...) would build, with the faces next to them
+// (geom/metrics/metrics.h): their noise and quality there, without building the result. `layout` is
+// the edit's (plan_replace_faces or replace_faces). The members come in the result's face order, so
+// the figures are the same bits as normal_noise(result, those faces). O(k) in the edit's size.
 // Throws ArgumentError for a layout that is not the edit's size or `first` beyond it.
 FaceNeighbourhood new_faces_neighbourhood(const Mesh& target, const FaceReplacement& edit,
                                           const ReplacedMesh& layout, std::size_t first = 0);

@@ -13,9 +13,9 @@
 
 #include "geom/mesh/errors.h"
 #include "geom/mesh/number_format.h"
-#include "geom/stitch/mesh_edit.h"
-#include "geom/stitch/mesh_cut.h"
 #include "geom/method/rib_range.h"
+#include "geom/stitch/mesh_cut.h"
+#include "geom/stitch/mesh_edit.h"
 #include "geom/stitch/stitch_seam.h"
 #include "geom/stitch/surface_path.h"
 
@@ -106,7 +106,8 @@ Vec3 barycentric_of(const Mesh& mesh, FaceHandle f, const Vec3& p) {
   const auto c = face_corners(mesh, f);
   const Vec3 a = mesh.point(c[0]), b = mesh.point(c[1]), d = mesh.point(c[2]);
   const Vec3 e1 = b - a, e2 = d - a, q = p - a;
-  const double m11 = OpenMesh::dot(e1, e1), m12 = OpenMesh::dot(e1, e2), m22 = OpenMesh::dot(e2, e2);
+  const double m11 = OpenMesh::dot(e1, e1), m12 = OpenMesh::dot(e1, e2),
+               m22 = OpenMesh::dot(e2, e2);
   const double r1 = OpenMesh::dot(q, e1), r2 = OpenMesh::dot(q, e2);
   const double det = m11 * m22 - m12 * m12;
   double w1 = det != 0 ? (r1 * m22 - r2 * m12) / det : 1.0 / 3;
@@ -121,9 +122,10 @@ Vec3 barycentric_of(const Mesh& mesh, FaceHandle f, const Vec3& p) {
 [[noreturn]] void not_contained(const Grid& grid, const Sample& sample, double distance,
                                 double limit) {
   const Vec3& p = grid.at(sample.i, sample.j).position;
-  const std::string how = std::isfinite(distance)
-                              ? fmt::format("is {:.4g} from the target in its rib's plane", distance)
-                              : std::string("has no target surface in its rib's plane");
+  const std::string how =
+      std::isfinite(distance)
+          ? fmt::format("is {:.4g} from the target in its rib's plane", distance)
+          : std::string("has no target surface in its rib's plane");
   throw GeometryError(fmt::format(
       "the target mesh does not contain the region: boundary sample ({}) at {} {}; at most "
       "{:.4g} is allowed (max_distance)",
@@ -217,9 +219,8 @@ TargetFrame target_frame(const Mesh& target, const Grid& grid,
                       limit);
       }
       frame.farthest = std::max(frame.farthest, hit->distance);
-      frame.samples[{s.i, s.j}] =
-          TargetSample{SurfacePoint::in_face(hit->face, barycentric_of(target, hit->face, hit->nearest)),
-                       0.0};
+      frame.samples[{s.i, s.j}] = TargetSample{
+          SurfacePoint::in_face(hit->face, barycentric_of(target, hit->face, hit->nearest)), 0.0};
     }
   return frame;
 }
@@ -382,14 +383,15 @@ std::vector<Triangle> welded_patch(const Grid& grid, const PatchOptions& options
   return patch;
 }
 
-// Takes the crossings off the seam where that is safe (geom/stitch/stitch_seam.h); the ones that stay
-// are left in welded.crossings for the fans.
+// Takes the crossings off the seam where that is safe (geom/stitch/stitch_seam.h); the ones that
+// stay are left in welded.crossings for the fans.
 void mend_seam(const Mesh& target, RegionCut& cut, const std::vector<Triangle>& patch,
                Welded& welded) {
   std::vector<std::pair<int, int>> patch_edges;
   for (const Triangle& t : patch)
     for (int e = 0; e < 3; ++e)
-      patch_edges.emplace_back(t[static_cast<std::size_t>(e)], t[static_cast<std::size_t>((e + 1) % 3)]);
+      patch_edges.emplace_back(t[static_cast<std::size_t>(e)],
+                               t[static_cast<std::size_t>((e + 1) % 3)]);
   const auto remaining = seam::remove_crossings(target, cut, welded.steps, patch_edges);
   for (std::size_t k = 0; k < welded.steps.size(); ++k)
     welded.crossings[{welded.steps[k].from, welded.steps[k].to}] = remaining[k];
@@ -398,7 +400,7 @@ void mend_seam(const Mesh& target, RegionCut& cut, const std::vector<Triangle>& 
 void check_options(const Mesh& target, const Grid& grid, const StitchOptions& options) {
   if (!(options.snap >= 0 && options.snap <= 0.1))
     throw ArgumentError("snap",
-        fmt::format("stitch: snap must be in [0, 0.1], got {:.4g}", options.snap));
+                        fmt::format("stitch: snap must be in [0, 0.1], got {:.4g}", options.snap));
   if (!(options.max_distance >= 0))
     throw ArgumentError("max_distance", "stitch: max_distance must be >= 0");
   if (grid.rib_count < 2 || grid.sample_count < 2 || target.n_faces() == 0)
@@ -520,7 +522,8 @@ StitchResult stitch(const Mesh& target, const Grid& grid, const StitchOptions& o
 }
 
 std::vector<FaceHandle> StitchPlan::patch_faces() const {
-  return {layout.new_faces.begin() + static_cast<std::ptrdiff_t>(patch_from), layout.new_faces.end()};
+  return {layout.new_faces.begin() + static_cast<std::ptrdiff_t>(patch_from),
+          layout.new_faces.end()};
 }
 
 }  // namespace fishbone::geom

@@ -46,12 +46,12 @@
 #include <string>
 #include <vector>
 
+#include "geom/mesh/mesh.h"
 #include "geom/method/face_locator.h"
 #include "geom/method/grid.h"
-#include "geom/mesh/mesh.h"
+#include "geom/method/patch.h"
 #include "geom/stitch/mesh_cut.h"
 #include "geom/stitch/mesh_edit.h"
-#include "geom/method/patch.h"
 
 namespace fishbone::geom {
 
@@ -66,8 +66,8 @@ struct StitchOptions {
   // Keep every crossing on the seam and fan the patch at them (DESIGN.md's step 5 as written;
   // raises the patch's normal noise, see docs/method-grid-stitch.md).
   bool fan_crossings = false;
-  // The target's identity (geom/method/grid.h, identify), when the caller knows it: identify hashes the
-  // whole target (O(n)), the rest of a stitch into the same mesh costs O(region).
+  // The target's identity (geom/method/grid.h, identify), when the caller knows it: identify hashes
+  // the whole target (O(n)), the rest of a stitch into the same mesh costs O(region).
   std::optional<MeshIdentity> target_identity;
 };
 

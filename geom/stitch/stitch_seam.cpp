@@ -142,7 +142,8 @@ class Mender {
     for (const int t : triangles) {
       const Triangle& tri = soup_.triangles[static_cast<std::size_t>(t)];
       for (int e = 0; e < 3; ++e) {
-        const int a = tri[static_cast<std::size_t>(e)], b = tri[static_cast<std::size_t>((e + 1) % 3)];
+        const int a = tri[static_cast<std::size_t>(e)],
+                  b = tri[static_cast<std::size_t>((e + 1) % 3)];
         if (directed.count(directed_edge_key(b, a))) {
           stale.insert(undirected_edge_key(a, b));
           continue;
@@ -212,7 +213,8 @@ class Mender {
       if (!alive_[t] || std::binary_search(star.begin(), star.end(), static_cast<int>(t))) continue;
       const Triangle& tri = soup_.triangles[t];
       for (int e = 0; e < 3; ++e)
-        if (tri[static_cast<std::size_t>(e)] == from && tri[static_cast<std::size_t>((e + 1) % 3)] == to)
+        if (tri[static_cast<std::size_t>(e)] == from &&
+            tri[static_cast<std::size_t>((e + 1) % 3)] == to)
           return true;
     }
     if (from >= first_new_ || to >= first_new_) return false;
@@ -225,8 +227,7 @@ class Mender {
 
   Vec3 unit_normal(const Triangle& tri) const {
     const Vec3& p0 = point(tri[0]);
-    const Vec3 n = OpenMesh::cross(point(tri[1]) - p0,
-                                   point(tri[2]) - p0);
+    const Vec3 n = OpenMesh::cross(point(tri[1]) - p0, point(tri[2]) - p0);
     const double length = n.norm();
     return length > 0 ? n / length : Vec3(0, 0, 0);
   }
@@ -279,8 +280,7 @@ class Mender {
     for (const int t : star) {
       const Triangle& tri = soup_.triangles[static_cast<std::size_t>(t)];
       const Vec3& p0 = point(tri[0]);
-      normal += OpenMesh::cross(point(tri[1]) - p0,
-                                point(tri[2]) - p0);
+      normal += OpenMesh::cross(point(tri[1]) - p0, point(tri[2]) - p0);
     }
     if (!(normal.sqrnorm() > 0)) return std::nullopt;
     normal /= normal.norm();

@@ -5,8 +5,8 @@
 //
 // The plane passes through both points and contains the mean of the face normals at them, so
 // it cuts the surface along a short curve from one to the other (on a smooth surface, close to
-// the geodesic). The walk uses the sign rule and the edge crossings of geom/method/plane_cut.h, like
-// rib tracing: it leaves the start point through the crossed edge of a face holding it that
+// the geodesic). The walk uses the sign rule and the edge crossings of geom/method/plane_cut.h,
+// like rib tracing: it leaves the start point through the crossed edge of a face holding it that
 // points most nearly towards the end, crosses face after face, and stops on entering a face that
 // holds the end point. Every crossing is an edge point of the mesh, so consecutive points of
 // (start, crossings..., end) always lie in a common face.
@@ -14,16 +14,16 @@
 #include <vector>
 
 #include "geom/mesh/mesh.h"
-#include "geom/method/plane_cut.h"
 #include "geom/mesh/surface_point.h"
+#include "geom/method/plane_cut.h"
 
 namespace fishbone::geom {
 
 struct PlanePath {
-  bool reached = false;                // the walk entered a face holding the end point
-  std::vector<SurfacePoint> crossings; // edge points between start and end, in order
-  Plane plane;                         // the cutting plane used
-  Vec3 stopped_at{0, 0, 0};            // where the walk gave up, when not reached
+  bool reached = false;                 // the walk entered a face holding the end point
+  std::vector<SurfacePoint> crossings;  // edge points between start and end, in order
+  Plane plane;                          // the cutting plane used
+  Vec3 stopped_at{0, 0, 0};             // where the walk gave up, when not reached
 };
 
 // The plane path from `from` to `to` (surface points of `mesh` at the given positions). Gives up

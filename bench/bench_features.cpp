@@ -10,25 +10,15 @@
 #include <ctime>
 #include <string>
 
+#include "bench/bench_timer.h"
 #include "geom/features/features.h"
 #include "geom/mesh/io.h"
 #include "geom/shapes/shapes.h"
 
 namespace {
 
-struct Timer {
-  std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
-  std::clock_t processor = std::clock();
-};
-
-std::string elapsed(const Timer& start) {
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start.wall).count();
-  const double cpu = static_cast<double>(std::clock() - start.processor) / CLOCKS_PER_SEC;
-  char text[64];
-  std::snprintf(text, sizeof text, "%.3f s wall, %.3f s cpu", wall, cpu);
-  return text;
-}
+using fishbone::bench::elapsed;
+using fishbone::bench::Timer;
 
 void detect(const char* name, const fishbone::geom::Mesh& mesh) {
   const Timer start;

@@ -10,29 +10,13 @@
 #include <ctime>
 #include <string>
 
+#include "bench/bench_timer.h"
 #include "geom/metrics/metrics.h"
 #include "geom/render/render.h"
 #include "geom/shapes/shapes.h"
 
-namespace {
-
-// Wall and processor time of one step: on a shared machine the processor time is the figure
-// to compare.
-struct Timer {
-  std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
-  std::clock_t processor = std::clock();
-};
-
-std::string elapsed(const Timer& start) {
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start.wall).count();
-  const double cpu = static_cast<double>(std::clock() - start.processor) / CLOCKS_PER_SEC;
-  char text[64];
-  std::snprintf(text, sizeof text, "%.3f s wall, %.3f s cpu", wall, cpu);
-  return text;
-}
-
-}  // namespace
+using fishbone::bench::elapsed;
+using fishbone::bench::Timer;
 
 int main(int argc, char** argv) {
   using namespace fishbone::geom;

@@ -89,14 +89,11 @@ Value free_value(std::string link = {}) {
   return Value::object(std::make_shared<const FreeObject>(std::move(link)));
 }
 
-// A fixed parameter must be >= 0 (lengths and radii), checked where it is written.
-void check_parameter(const Arguments& args, std::string_view name, bool non_negative) {
-  const Value& value = args.get(name);
-  if (value.is_number()) {
-    const double number = value.as_number();
-    if (!std::isfinite(number)) args.fail(name, "must be a finite number");
-    if (non_negative && number < 0) args.fail(name, fmt::format("must be >= 0, not {}", lang::format_number(number)));
-  }
+// A number as written in an element, anything else (a function of t, free) as free: the
+// element's fixed numbers are checked where they are written (geom::check_element); a function
+// of t is checked on every rib when reshape makes the profile.
+geom::Parameter as_written(const Value& value) {
+  return value.is_number() ? geom::Parameter::fixed(value.as_number()) : geom::Parameter::free();
 }
 
 // The parameter on the rib at station parameter t.
@@ -137,7 +134,7 @@ void add_elements(lang::BuiltinModule& module) {
         ElementTemplate element;
         element.kind = geom::ElementKind::line;
         element.length = args.has("length") ? args.get("length") : free_value();
-        if (args.has("length")) check_parameter(args, "length", true);
+        geom::check_element(geom::line_element(as_written(element.length)));
         return Value::object(std::make_shared<const ElementObject>(std::move(element)));
       },
       "a straight profile element"});
@@ -149,10 +146,10 @@ void add_elements(lang::BuiltinModule& module) {
       [](CallContext&, const Arguments& args) {
         ElementTemplate element;
         element.kind = geom::ElementKind::arc;
-        check_parameter(args, "radius", true);
         element.radius = args.get("radius");
         element.turn = args.has("turn") ? args.get("turn") : free_value();
-        if (args.has("turn")) check_parameter(args, "turn", false);
+        geom::check_element(
+            geom::arc_element(as_written(element.radius), as_written(element.turn)));
         return Value::object(std::make_shared<const ElementObject>(std::move(element)));
       },
       "a circular-arc profile element"});

@@ -109,3 +109,12 @@ TEST_CASE("stdlib errors: a grid's provenance decides what may follow it") {
         "bad.fish:7:12: error: smooth keeps samples on the mesh's ribs, which would undo a "
         "reshape: smooth the grid before reshaping it");
 }
+
+TEST_CASE("stdlib errors: a profile element's fixed numbers are checked where they are written") {
+  CHECK(error_of("x = arc(-0.5)") ==
+        "bad.fish:6:9: error: arc element: its radius must be >= 0 (got -0.5)");
+  CHECK(error_of("x = line(-1)") ==
+        "bad.fish:6:10: error: line element: its length must be >= 0 (got -1)");
+  CHECK(error_of("x = arc(0.2, turn = -30)") == "(no error)");  // a turn may be negative
+  CHECK(error_of("x = arc(t => 0.1, turn = free())") == "(no error)");
+}

@@ -147,6 +147,14 @@ std::string number(double value) {
 
 namespace {
 
+// What is wrong with a fixed parameter ("its radius must be >= 0 (got -1)"), if anything.
+std::optional<std::string> fixed_problem(double value, const char* what, UnknownKind kind) {
+  if (!std::isfinite(value)) return fmt::format("its {} is not a finite number", what);
+  if (kind == UnknownKind::scale && value < 0)
+    return fmt::format("its {} must be >= 0 (got {})", what, number(value));
+  return std::nullopt;
+}
+
 // Assigns unknown indices to the free parameters of a profile, one parameter at a time.
 class LayoutBuilder {
  public:
@@ -195,10 +203,7 @@ class LayoutBuilder {
 
  private:
   void check_fixed(double value, std::size_t element, const char* what, UnknownKind kind) const {
-    if (!std::isfinite(value)) fail(element, fmt::format("its {} is not a finite number", what));
-    if (kind == UnknownKind::scale && value < 0) {
-      fail(element, fmt::format("its {} must be >= 0 (got {})", what, number(value)));
-    }
+    if (const auto problem = fixed_problem(value, what, kind)) fail(element, *problem);
   }
 
   [[noreturn]] void fail(std::size_t element, const std::string& message) const {
@@ -234,6 +239,23 @@ UnknownLayout layout_unknowns(const Profile& profile) {
 }
 
 }  // namespace profile_detail
+
+void check_element(const ElementSpec& element) {
+  const auto check = [&](const Parameter& parameter, const char* name, const char* what,
+                         UnknownKind kind) {
+    if (parameter.is_free) return;
+    if (const auto problem = fixed_problem(parameter.value, what, kind))
+      throw ArgumentError(
+          name, fmt::format("{} element: {}", element.kind == ElementKind::line ? "line" : "arc",
+                            *problem));
+  };
+  if (element.kind == ElementKind::line) {
+    check(element.length, "length", "length", UnknownKind::scale);
+  } else {
+    check(element.radius, "radius", "radius", UnknownKind::scale);
+    check(element.turn_degrees, "turn", "turn angle", UnknownKind::turn);
+  }
+}
 
 Profile make_profile(std::vector<ElementSpec> elements, std::string name) {
   Profile profile{std::move(name), std::move(elements)};

@@ -127,6 +127,11 @@ struct Profile {
   std::vector<ElementSpec> elements;
 };
 
+// The check make_profile makes of an element's fixed parameters (a length or radius finite and
+// >= 0, a turn angle finite), for a caller that writes elements before the profile is made:
+// throws ArgumentError naming the parameter ("length", "radius", "turn").
+void check_element(const ElementSpec& element);
+
 // Validates the spec; throws ArgumentError naming the element and what is wrong
 // (negative or non-finite fixed value, a link tying a length to an angle, not exactly 3
 // unknowns, no free turn).

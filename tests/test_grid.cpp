@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "geom/mesh/errors.h"
 #include "geom/method/grid.h"
 #include "geom/metrics/metrics.h"
@@ -178,6 +180,12 @@ TEST_CASE("grid: errors name the rib, the trajectory and what would work") {
                   ArgumentError);
   CHECK_THROWS_AS(make_grid(mesh, ribs, std::vector<double>(3, 0.0), constant(ribs, 0.5), {5}),
                   ArgumentError);
+  // check_trajectory_values: the one check of a trajectory given to a grid stage.
+  CHECK_THROWS_WITH(make_grid(mesh, ribs, std::vector<double>(3, 0.0), constant(ribs, 0.5), {5}),
+                    "grid: trajectory a has 3 values, one per rib is needed (20 ribs)");
+  CHECK(bad_parameter_of([&] {
+          make_grid(mesh, ribs, constant(ribs, -0.5), constant_but(ribs, 0.5, 4, NAN), {5});
+        }) == "b");
 }
 
 TEST_CASE("grid: ribs that overlap inside the grid are refused with the untangle advice") {
@@ -383,6 +391,11 @@ TEST_CASE("smooth: samples stay on their ribs, in order, ends and boundary colum
   Ribs fewer = setup.ribs;
   fewer.ribs.pop_back();
   CHECK_THROWS_AS(smooth(mesh, fewer, grid, {}), GeometryError);
+  // check_grid_sources: the one check that a stage got the grid's own mesh and ribs.
+  CHECK(geometry_error_of([&] { smooth(mesh, fewer, grid, {}); }) ==
+        fmt::format("smooth: the grid has {0} ribs but {1} ribs were given: pass the ribs the "
+                    "grid was made from",
+                    grid.rib_count, fewer.ribs.size()));
 }
 
 TEST_CASE("grid: the mesh identity tells meshes apart") {

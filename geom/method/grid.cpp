@@ -36,19 +36,6 @@ void check_counts(const Ribs& ribs, std::size_t samples, std::size_t min_samples
         fmt::format("{}: needs at least {} samples per rib, got {}", what, min_samples, samples));
 }
 
-void check_trajectory(const Ribs& ribs, std::span<const double> u, const char* name,
-                      const char* what) {
-  const std::size_t n = ribs.ribs.size();
-  if (u.size() != n)
-    throw ArgumentError(name, fmt::format(
-        "{}: trajectory {} has {} values, one per rib is needed ({} ribs)", what, name, u.size(),
-        n));
-  for (std::size_t i = 0; i < n; ++i)
-    if (!std::isfinite(u[i]))
-      throw ArgumentError(name,
-          fmt::format("{}: trajectory {} is not finite on rib {}", what, name, i));
-}
-
 std::string end_reason(const Rib& rib, double u) {
   const bool low = u < rib.u_min();
   const RibEnd end = low ? rib.start : rib.end;
@@ -181,8 +168,8 @@ std::vector<double> Grid::column(std::size_t j) const {
 Grid make_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> a,
                std::span<const double> b, const GridOptions& options) {
   check_counts(ribs, options.samples, 2, "grid");
-  check_trajectory(ribs, a, "a", "grid");
-  check_trajectory(ribs, b, "b", "grid");
+  check_trajectory_values(a, ribs.ribs.size(), "a", "grid");
+  check_trajectory_values(b, ribs.ribs.size(), "b", "grid");
   for (std::size_t i = 0; i < ribs.ribs.size(); ++i) {
     check_on_rib(ribs.ribs[i], i, a[i], "a");
     check_on_rib(ribs.ribs[i], i, b[i], "b");
@@ -203,7 +190,7 @@ Grid make_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> a,
 Grid make_ring_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> start,
                     const GridOptions& options) {
   check_counts(ribs, options.samples, 4, "ring grid");
-  check_trajectory(ribs, start, "start", "ring grid");
+  check_trajectory_values(start, ribs.ribs.size(), "start", "ring grid");
   std::vector<double> end(start.begin(), start.end());
   for (std::size_t i = 0; i < ribs.ribs.size(); ++i) {
     const Rib& rib = ribs.ribs[i];
@@ -234,6 +221,37 @@ Grid make_ring_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> 
   }
   grid.flip = against_normals(mesh, ribs, grid);
   return grid;
+}
+
+void check_trajectory_values(std::span<const double> u, std::size_t rib_count, const char* name,
+                             std::string_view stage) {
+  if (u.size() != rib_count)
+    throw ArgumentError(name, fmt::format("{}: trajectory {} has {} values, one per rib is needed "
+                                          "({} ribs)",
+                                          stage, name, u.size(), rib_count));
+  for (std::size_t i = 0; i < rib_count; ++i)
+    if (!std::isfinite(u[i]))
+      throw ArgumentError(name,
+                          fmt::format("{}: trajectory {} is not finite on rib {}", stage, name, i));
+}
+
+void check_grid_sources(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
+                        std::string_view stage) {
+  if (ribs.ribs.size() != grid.rib_count)
+    throw GeometryError(fmt::format(
+        "{}: the grid has {} ribs but {} ribs were given: pass the ribs the grid was made from",
+        stage, grid.rib_count, ribs.ribs.size()));
+  for (std::size_t i = 0; i < grid.rib_count; ++i) {
+    const Plane& given = ribs.ribs[i].plane;
+    if (given.point != grid.planes[i].point || given.normal != grid.planes[i].normal)
+      throw GeometryError(fmt::format(
+          "{}: rib {} is not the rib the grid was made from (another cutting plane): pass the "
+          "ribs the grid was made from",
+          stage, i));
+  }
+  if (identify(mesh) != grid.source)
+    throw GeometryError(
+        fmt::format("{}: the mesh is not the mesh the grid was sampled from", stage));
 }
 
 }  // namespace fishbone::geom

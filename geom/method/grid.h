@@ -30,6 +30,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "geom/mesh/mesh.h"
@@ -105,5 +106,17 @@ Grid make_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> a,
 // as above; ArgumentError as make_grid (m >= 4 here).
 Grid make_ring_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> start,
                     const GridOptions& options);
+
+// Checks a trajectory's values given to a grid stage (make_grid, reshape): one finite u per rib;
+// throws ArgumentError(name, "<stage>: trajectory <name> has 3 values, one per rib is needed
+// (10 ribs)") otherwise.
+void check_trajectory_values(std::span<const double> u, std::size_t rib_count, const char* name,
+                             std::string_view stage);
+
+// Checks that `mesh` and `ribs` are those `grid` was made from (as many ribs, the same cutting
+// planes, identify(mesh) == grid.source), for the stages that take a grid with its sources
+// (smooth, reshape); throws GeometryError "<stage>: ..." saying which differs and what to pass.
+void check_grid_sources(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
+                        std::string_view stage);
 
 }  // namespace fishbone::geom

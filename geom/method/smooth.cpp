@@ -13,23 +13,6 @@ namespace fishbone::geom {
 
 namespace {
 
-void check_sources(const Mesh& mesh, const Ribs& ribs, const Grid& grid) {
-  if (ribs.ribs.size() != grid.rib_count)
-    throw GeometryError(fmt::format(
-        "smooth: the grid has {} ribs but {} ribs were given: pass the ribs the grid was made from",
-        grid.rib_count, ribs.ribs.size()));
-  for (std::size_t i = 0; i < grid.rib_count; ++i) {
-    const Plane& given = ribs.ribs[i].plane;
-    if (given.point != grid.planes[i].point || given.normal != grid.planes[i].normal)
-      throw GeometryError(fmt::format(
-          "smooth: rib {} is not the rib the grid was made from (another cutting plane): pass the "
-          "ribs the grid was made from",
-          i));
-  }
-  if (identify(mesh) != grid.source)
-    throw GeometryError("smooth: the mesh is not the mesh the grid was sampled from");
-}
-
 // One Jacobi step: new u for every free sample from the current positions.
 std::vector<double> step(const Ribs& ribs, const Grid& grid, double weight) {
   const std::size_t n = grid.rib_count, m = grid.sample_count;
@@ -57,7 +40,7 @@ Grid smooth(const Mesh& mesh, const Ribs& ribs, const Grid& grid, const SmoothOp
   if (!(options.weight > 0 && options.weight <= 1))
     throw ArgumentError("weight",
         fmt::format("smooth: weight must be in (0, 1], got {:.4g}", options.weight));
-  check_sources(mesh, ribs, grid);
+  check_grid_sources(mesh, ribs, grid, "smooth");
   Grid result = grid;
   for (std::size_t iteration = 0; iteration < options.iterations; ++iteration) {
     const std::vector<double> u = step(ribs, result, options.weight);

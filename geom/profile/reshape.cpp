@@ -28,32 +28,7 @@ void check_sources(const Mesh& mesh, const Ribs& ribs, const Grid& grid) {
     throw GeometryError(
         "reshape: the grid is a ring grid (whole closed ribs): a profile needs a rib segment with "
         "outer parts on both sides; resample an open grid between two trajectories");
-  if (ribs.ribs.size() != grid.rib_count)
-    throw GeometryError(fmt::format(
-        "reshape: the grid has {} ribs but {} ribs were given: pass the ribs the grid was made "
-        "from",
-        grid.rib_count, ribs.ribs.size()));
-  for (std::size_t i = 0; i < grid.rib_count; ++i) {
-    const Plane& given = ribs.ribs[i].plane;
-    if (given.point != grid.planes[i].point || given.normal != grid.planes[i].normal)
-      throw GeometryError(fmt::format(
-          "reshape: rib {} is not the rib the grid was made from (another cutting plane): pass "
-          "the ribs the grid was made from",
-          i));
-  }
-  if (identify(mesh) != grid.source)
-    throw GeometryError("reshape: the mesh is not the mesh the grid was sampled from");
-}
-
-void check_trajectory(const Grid& grid, std::span<const double> u, const char* name) {
-  if (u.size() != grid.rib_count)
-    throw ArgumentError(name,
-        fmt::format("reshape: trajectory {} has {} values, one per rib is needed ({} ribs)", name,
-                    u.size(), grid.rib_count));
-  for (std::size_t i = 0; i < u.size(); ++i)
-    if (!std::isfinite(u[i]))
-      throw ArgumentError(name,
-          fmt::format("reshape: trajectory {} is not finite on rib {}", name, i));
+  check_grid_sources(mesh, ribs, grid, "reshape");
 }
 
 // Rib i of the grid as seen from the columns: u0 at column 0, u1 at column m - 1.
@@ -95,8 +70,8 @@ void check_outer_on_source(const Grid& grid, std::size_t i, double a, double b) 
 }
 
 void check_trajectories(const Grid& grid, std::span<const double> a, std::span<const double> b) {
-  check_trajectory(grid, a, "a");
-  check_trajectory(grid, b, "b");
+  check_trajectory_values(a, grid.rib_count, "a", "reshape");
+  check_trajectory_values(b, grid.rib_count, "b", "reshape");
   for (std::size_t i = 0; i < grid.rib_count; ++i) {
     check_inner(grid, i, a[i], "a");
     check_inner(grid, i, b[i], "b");

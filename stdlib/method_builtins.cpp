@@ -193,12 +193,7 @@ void add_untangle(lang::BuiltinModule& module) {
         geom::UntangleOptions options;
         options.width = args.number("width");
         options.filter = args.number("filter");
-        if (args.has("centre")) {
-          const auto centre = args.object<TrajectoryObject>("centre");
-          if (centre->ribs().get() != ribs.get())
-            args.fail("centre", "this trajectory was marched on other ribs");
-          options.centre = centre->trajectory();
-        }
+        if (args.has("centre")) options.centre = trajectory_on(args, "centre", *ribs)->trajectory();
         geom::UntangleResult result = geom::untangle(ribs->mesh()->mesh(), ribs->ribs(), options);
         if (!result.remaining.empty())
           context.warn(fmt::format(

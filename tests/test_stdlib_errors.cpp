@@ -118,3 +118,11 @@ TEST_CASE("stdlib errors: a profile element's fixed numbers are checked where th
   CHECK(error_of("x = arc(0.2, turn = -30)") == "(no error)");  // a turn may be negative
   CHECK(error_of("x = arc(t => 0.1, turn = free())") == "(no error)");
 }
+
+TEST_CASE("stdlib errors: a trajectory must have been marched on the ribs it is used with") {
+  const std::string other = "trajectory(cut(part, spine, count = 13, reach = 0.6), crest())";
+  CHECK(error_of("x = untangle(ribs, width = 0.1, centre = " + other + ")") ==
+        "bad.fish:6:42: error: this trajectory was marched on other ribs");
+  CHECK(error_of("x = resample(ribs, " + other + ", side, samples = 9)") ==
+        "bad.fish:6:20: error: this trajectory was marched on other ribs");
+}

@@ -20,7 +20,8 @@ lang::BuiltinModule method_module();
 // stdlib/profiles.fish).
 lang::BuiltinModule profile_module();
 
-// The language's core module plus every stdlib module.
+// The language's core module plus every stdlib module, each through with_argument_errors
+// (stdlib/builtin_support.h): a geom::ArgumentError is an error at the argument it names.
 std::unique_ptr<lang::BuiltinTable> make_builtins();
 
 // The embedded .fish modules ("profiles", ...): `use "profiles"`.

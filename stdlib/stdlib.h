@@ -26,7 +26,8 @@ lang::BuiltinModule feature_module();
 // Pictures with overlays and framing: picture(mesh, show = [...], around = p, radius = r).
 lang::BuiltinModule picture_module();
 
-// The language's core module plus every stdlib module.
+// The language's core module plus every stdlib module, each through with_argument_errors
+// (stdlib/builtin_support.h): a geom::ArgumentError is an error at the argument it names.
 std::unique_ptr<lang::BuiltinTable> make_builtins();
 
 // The embedded .fish modules ("profiles", ...): `use "profiles"`.

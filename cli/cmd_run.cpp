@@ -23,13 +23,7 @@
 namespace fishbone::cli {
 namespace {
 
-struct RunArguments {
-  std::string script;
-  std::vector<std::string> defines;
-  std::string out;
-  bool timings = false;
-  bool quiet = false;
-  std::vector<double> view;
+struct RunArguments : ScriptOptions {
   std::vector<std::string> sweeps;
   std::string parameter_file;
   std::string parameter_set;
@@ -191,16 +185,7 @@ int run_variants(ScriptSession& session, const RunArguments& args,
 Subcommand add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArguments>();
   CLI::App* command = app.add_subcommand("run", "Evaluate a .fish script and run its effects");
-  command->add_option("script", args->script, "The .fish script")->required();
-  command->add_option("-D,--define", args->defines,
-                      "Override a param: -D name=value (the value is a fish expression)");
-  command->add_option("--out", args->out, "Folder for the outputs (default: the script's folder)");
-  command->add_flag("--timings", args->timings, "Print how long each binding took");
-  command->add_flag("-q,--quiet", args->quiet, "Print only reports and errors");
-  command
-      ->add_option("--view", args->view,
-                   "render: direction from the mesh towards the camera, X Y Z (default 1 1.5 1)")
-      ->expected(3);
+  add_script_options(*command, *args, "Print only reports and errors");
   command->add_option("--sweep", args->sweeps,
                       "Design variants: --sweep name=v1,v2,... (several give the product); each "
                       "variant's outputs go to a folder named after its parameters");

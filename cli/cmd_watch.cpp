@@ -28,13 +28,7 @@ extern "C" void on_stop(int) {
   stop_requested.store(true);
 }
 
-struct WatchArguments {
-  std::string script;
-  std::vector<std::string> defines;
-  std::string out;
-  bool timings = false;
-  bool quiet = false;
-  std::vector<double> view;
+struct WatchArguments : ScriptOptions {
   double interval = 0.25;
   int max_runs = 0;
   LimitArguments limits;  // --limit, --allow-path
@@ -141,16 +135,7 @@ Subcommand add_watch_command(CLI::App& app) {
   auto args = std::make_shared<WatchArguments>();
   CLI::App* command = app.add_subcommand(
       "watch", "Run a .fish script again on every save of it, of its modules or of its meshes");
-  command->add_option("script", args->script, "The .fish script")->required();
-  command->add_option("-D,--define", args->defines,
-                      "Override a param: -D name=value (the value is a fish expression)");
-  command->add_option("--out", args->out, "Folder for the outputs (default: the script's folder)");
-  command->add_flag("--timings", args->timings, "Print how long each binding took");
-  command->add_flag("-q,--quiet", args->quiet, "Print only reports, errors and one line per run");
-  command
-      ->add_option("--view", args->view,
-                   "render: direction from the mesh towards the camera, X Y Z (default 1 1.5 1)")
-      ->expected(3);
+  add_script_options(*command, *args, "Print only reports, errors and one line per run");
   command->add_option("--interval", args->interval, "Seconds between two polls of the files")
       ->check(CLI::Range(0.01, 60.0));
   command->add_option("--max-runs", args->max_runs, "Stop after this many runs (0: never)")

@@ -59,6 +59,19 @@ stdlib::FileHostOptions host_options(std::string provenance, bool quiet,
   return options;
 }
 
+void add_script_options(CLI::App& command, ScriptOptions& args, const char* quiet_help) {
+  command.add_option("script", args.script, "The .fish script")->required();
+  command.add_option("-D,--define", args.defines,
+                     "Override a param: -D name=value (the value is a fish expression)");
+  command.add_option("--out", args.out, "Folder for the outputs (default: the script's folder)");
+  command.add_flag("--timings", args.timings, "Print how long each binding took");
+  command.add_flag("-q,--quiet", args.quiet, quiet_help);
+  command
+      .add_option("--view", args.view,
+                  "render: direction from the mesh towards the camera, X Y Z (default 1 1.5 1)")
+      ->expected(3);
+}
+
 void add_limit_options(CLI::App& command, LimitArguments& args) {
   command.add_option(
       "--limit", args.settings,

@@ -32,6 +32,18 @@ std::string computed_summary(const lang::Interpreter& interpreter);
 // "reshape(grid, a, b, profile, taper = 1)" (defined in cmd_builtins.cpp).
 std::string signature(const lang::Builtin& builtin);
 
+// The options run and watch share: the script, -D, --out, --timings, -q and --view.
+struct ScriptOptions {
+  std::string script;
+  std::vector<std::string> defines;  // -D name=value
+  std::string out;
+  bool timings = false;
+  bool quiet = false;
+  std::vector<double> view;  // empty or 3 numbers
+};
+// Adds them to `command`; `quiet_help` says what -q leaves printed.
+void add_script_options(CLI::App& command, ScriptOptions& args, const char* quiet_help);
+
 // --limit name=N and --allow-path DIR, as run, check, watch and repl take them.
 struct LimitArguments {
   std::vector<std::string> settings;  // --limit name=N

@@ -7,7 +7,6 @@
 #include <string_view>
 
 #include <fmt/format.h>
-#include "geom/mesh/errors.h"
 
 #include "geom/mesh/errors.h"
 #include "lang/builtins.h"
@@ -16,6 +15,15 @@
 #include "stdlib/objects.h"
 
 namespace fishbone::stdlib {
+
+// A point as the language writes it (a vector of 3 numbers; the signatures check the size) and
+// as the core does.
+inline geom::Vec3 to_vec3(const lang::Vector& v) {
+  return geom::Vec3(v[0], v[1], v[2]);
+}
+inline lang::Value point_value(const geom::Vec3& p) {
+  return lang::Value::vector({p[0], p[1], p[2]});
+}
 
 inline const lang::Type mesh_type = lang::Type::object("mesh");
 inline const lang::Type backbone_type = lang::Type::object("backbone");

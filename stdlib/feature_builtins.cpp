@@ -16,11 +16,6 @@ using lang::Value;
 
 namespace {
 
-geom::Vec3 to_vec3(const Value& value) {
-  const lang::Vector& v = value.as_vector();
-  return geom::Vec3(v[0], v[1], v[2]);
-}
-
 // The options as written; the geometry core checks them (an ArgumentError names the argument).
 geom::FeatureOptions feature_options(const Arguments& args) {
   geom::FeatureOptions options;
@@ -35,7 +30,7 @@ geom::FeatureOptions feature_options(const Arguments& args) {
     if (box.size() != 2 || !box[0].is_vector() || !box[1].is_vector() ||
         box[0].as_vector().size() != 3 || box[1].as_vector().size() != 3)
       args.fail("region", "the region is a box given by two corners: [(x0, y0, z0), (x1, y1, z1)]");
-    geom::FeatureRegion region{to_vec3(box[0]), to_vec3(box[1])};
+    geom::FeatureRegion region{to_vec3(box[0].as_vector()), to_vec3(box[1].as_vector())};
     for (int axis = 0; axis < 3; ++axis)
       if (region.min[axis] > region.max[axis]) std::swap(region.min[axis], region.max[axis]);
     options.region = region;

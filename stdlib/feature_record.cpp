@@ -1,6 +1,8 @@
 // Detected features as language values, text and an editable repair script (feature_record.h).
 #include "stdlib/feature_record.h"
 
+#include "stdlib/builtin_support.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -10,10 +12,6 @@
 namespace fishbone::stdlib {
 
 namespace {
-
-lang::Value point_value(const geom::Vec3& p) {
-  return lang::Value::vector({p[0], p[1], p[2]});
-}
 
 double finite_or(double value, double cap) {
   return std::isfinite(value) ? value : cap;

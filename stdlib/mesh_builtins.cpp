@@ -54,11 +54,6 @@ Value generate(CallContext& context, const Arguments& args, std::string origin, 
                      std::move(origin));
 }
 
-geom::Vec3 to_vec3(const Arguments& args, std::string_view name) {
-  const lang::Vector& v = args.vector(name);
-  return geom::Vec3(v[0], v[1], v[2]);
-}
-
 void add_generators(lang::BuiltinModule& module) {
   module.add(Builtin{
       "cylinder",
@@ -82,7 +77,7 @@ void add_generators(lang::BuiltinModule& module) {
       mesh_type,
       [](CallContext& context, const Arguments& args) {
         return generate(context, args, "blend_box", [&](const geom::ShapeOptions& options) {
-          return geom::blend_box({to_vec3(args, "size"), args.number("blend")}, options);
+          return geom::blend_box({to_vec3(args.vector("size")), args.number("blend")}, options);
         });
       },
       "axis-aligned box centred at the origin, every edge and corner a rolling-ball blend"});

@@ -42,10 +42,6 @@ class PickObject : public lang::Object {
   std::string text_;
 };
 
-geom::Vec3 to_vec3(const lang::Vector& v) {
-  return geom::Vec3(v[0], v[1], v[2]);
-}
-
 std::vector<geom::Pick> picks(const Arguments& args, std::string_view name) {
   std::vector<geom::Pick> result;
   const lang::List& list = args.list(name);

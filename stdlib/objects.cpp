@@ -1,5 +1,7 @@
 #include "stdlib/objects.h"
 
+#include "stdlib/builtin_support.h"
+
 #include <fmt/format.h>
 
 namespace fishbone::stdlib {
@@ -10,9 +12,6 @@ using lang::Value;
 namespace {
 Value count(std::size_t n) {
   return Value(static_cast<double>(n));
-}
-Value vec3(const geom::Vec3& p) {
-  return Value::vector({p[0], p[1], p[2]});
 }
 }  // namespace
 
@@ -59,9 +58,9 @@ std::string MeshObject::describe() const {
 std::optional<Record> MeshObject::to_record() const {
   const geom::Mesh& m = mesh();
   const geom::Bounds box = geom::bounds(m);
-  return Record{{"vertices", count(m.n_vertices())}, {"faces", count(m.n_faces())},
-                {"edges", count(m.n_edges())},       {"bounds_min", vec3(box.min)},
-                {"bounds_max", vec3(box.max)},       {"origin", origin_}};
+  return Record{{"vertices", count(m.n_vertices())},  {"faces", count(m.n_faces())},
+                {"edges", count(m.n_edges())},        {"bounds_min", point_value(box.min)},
+                {"bounds_max", point_value(box.max)}, {"origin", origin_}};
 }
 
 const Region* MeshObject::region_of(const GridObject& grid) const {
@@ -89,11 +88,11 @@ std::string BackboneObject::describe() const {
 
 std::optional<Record> BackboneObject::to_record() const {
   lang::List points;
-  for (const auto& p : backbone_.points()) points.push_back(vec3(p));
+  for (const auto& p : backbone_.points()) points.push_back(point_value(p));
   // A closed backbone's end is its start (position wraps; the end is the same point).
   return Record{{"length", backbone_.length()},
-                {"start", vec3(backbone_.position(0))},
-                {"end", vec3(backbone_.position(backbone_.length()))},
+                {"start", point_value(backbone_.position(0))},
+                {"end", point_value(backbone_.position(backbone_.length()))},
                 {"points", Value::list(std::move(points))},
                 {"closed", backbone_.closed()}};
 }

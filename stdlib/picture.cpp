@@ -30,10 +30,6 @@ constexpr std::array<std::array<double, 3>, 8> palette{{{0.85, 0.15, 0.10},
                                                         {0.85, 0.10, 0.55},
                                                         {0.55, 0.35, 0.15}}};
 
-geom::Vec3 to_vec3(const lang::Vector& v) {
-  return geom::Vec3(v[0], v[1], v[2]);
-}
-
 bool is_point(const Value& value) {
   return value.is_vector() && value.as_vector().size() == 3;
 }

@@ -1,6 +1,6 @@
 #pragma once
 // What the method's tests share: the samplings and seeds of the property tests, ribs cut along
-// a backbone, a flat square mesh with exact answers, the crease's measures, the message of a
+// a backbone, the meshes of mesh_fixtures.h, the crease's measures, the message of a
 // geometry error and the parameter an argument error names.
 
 #include <algorithm>
@@ -16,6 +16,7 @@
 #include "geom/method/backbone.h"
 #include "geom/method/ribs.h"
 #include "geom/shapes/shapes.h"
+#include "tests/mesh_fixtures.h"
 
 namespace fishbone::test {
 
@@ -35,24 +36,6 @@ inline geom::Ribs cut_along(const geom::Mesh& mesh, const geom::Backbone& backbo
 inline geom::Ribs cut_along(const geom::Mesh& mesh, const std::vector<geom::Vec3>& through,
                             std::size_t count, double reach) {
   return cut_along(mesh, geom::make_backbone(through, {}), count, reach);
-}
-
-// The square [-half, half]^2 in z = 0, n x n quads each split along (i, j) - (i + 1, j + 1),
-// normals +z.
-inline geom::Mesh flat_square(int n, double half) {
-  geom::Mesh mesh;
-  std::vector<geom::VertexHandle> vertices;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i)
-      vertices.push_back(
-          mesh.add_vertex(geom::Vec3(-half + 2 * half * i / n, -half + 2 * half * j / n, 0)));
-  const auto at = [&](int i, int j) { return vertices[static_cast<std::size_t>(j * (n + 1) + i)]; };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
-      mesh.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
-    }
-  return mesh;
 }
 
 // A backbone a bit off a crease's line (the x axis), neither parallel to it nor on the surface.

@@ -15,8 +15,10 @@
 #include "geom/mesh/io.h"
 #include "geom/mesh/number_format.h"
 #include "geom/mesh/output_files.h"
+#include "tests/mesh_fixtures.h"
 
 using namespace fishbone::geom;
+using fishbone::test::cube;
 namespace fs = std::filesystem;
 
 namespace {
@@ -97,21 +99,6 @@ Mesh awkward_strip(std::uint64_t seed, int vertices) {
       mesh.add_face(handles[u], handles[u + 1], handles[u + 2]);
     else
       mesh.add_face(handles[u + 1], handles[u], handles[u + 2]);
-  }
-  return mesh;
-}
-
-Mesh cube(double size = 1.0) {
-  Mesh mesh;
-  std::vector<VertexHandle> v;
-  for (int i = 0; i < 8; ++i)
-    v.push_back(
-        mesh.add_vertex(Vec3(size * (i & 1), size * ((i >> 1) & 1), size * ((i >> 2) & 1))));
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) {
-    mesh.add_face(v[q[0]], v[q[1]], v[q[2]]);
-    mesh.add_face(v[q[0]], v[q[2]], v[q[3]]);
   }
   return mesh;
 }

@@ -13,8 +13,10 @@
 #include "geom/mesh/validate.h"
 #include "geom/metrics/metrics.h"
 #include "geom/shapes/shapes.h"
+#include "tests/mesh_fixtures.h"
 
 using namespace fishbone::geom;
+using fishbone::test::cube;
 
 namespace {
 
@@ -64,20 +66,6 @@ Mesh grid(int cols, int rows, double z = 0) {
       mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
       mesh.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
     }
-  return mesh;
-}
-
-// Unit cube [0,1]^3, outward orientation, each side split into two triangles.
-Mesh cube() {
-  Mesh mesh;
-  std::vector<VertexHandle> v;
-  for (int i = 0; i < 8; ++i) v.push_back(mesh.add_vertex(Vec3(i & 1, (i >> 1) & 1, (i >> 2) & 1)));
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) {
-    mesh.add_face(v[q[0]], v[q[1]], v[q[2]]);
-    mesh.add_face(v[q[0]], v[q[2]], v[q[3]]);
-  }
   return mesh;
 }
 

@@ -11,8 +11,11 @@
 
 #include "geom/mesh/errors.h"
 #include "geom/render/render.h"
+#include "tests/mesh_fixtures.h"
 
 using namespace fishbone::geom;
+using fishbone::test::cube;
+using fishbone::test::flat_square;
 
 namespace {
 
@@ -27,41 +30,6 @@ Pixel pixel(const Image& image, int x, int y) {
 
 Pixel center(const Image& image) {
   return pixel(image, image.width / 2, image.height / 2);
-}
-
-// Unit cube [0,1]^3, outward orientation (or inward with `inverted`).
-Mesh cube(bool inverted = false) {
-  Mesh mesh;
-  std::vector<VertexHandle> v;
-  for (int i = 0; i < 8; ++i) v.push_back(mesh.add_vertex(Vec3(i & 1, (i >> 1) & 1, (i >> 2) & 1)));
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) {
-    if (inverted) {
-      mesh.add_face(v[q[0]], v[q[2]], v[q[1]]);
-      mesh.add_face(v[q[0]], v[q[3]], v[q[2]]);
-    } else {
-      mesh.add_face(v[q[0]], v[q[1]], v[q[2]]);
-      mesh.add_face(v[q[0]], v[q[2]], v[q[3]]);
-    }
-  }
-  return mesh;
-}
-
-// A flat square [-1,1]^2 in z = 0 made of 2 n^2 triangles, normal +z.
-Mesh square(int n) {
-  Mesh mesh;
-  std::vector<VertexHandle> v;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i)
-      v.push_back(mesh.add_vertex(Vec3(-1 + 2.0 * i / n, -1 + 2.0 * j / n, 0)));
-  auto at = [&](int i, int j) { return v[static_cast<std::size_t>(j * (n + 1) + i)]; };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
-      mesh.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
-    }
-  return mesh;
 }
 
 RenderOptions small() {
@@ -142,7 +110,7 @@ TEST_CASE("render: the mesh fills the frame less the margin") {
   options.up = Vec3(0, 1, 0);
   options.projection = Projection::orthographic;
   options.supersampling = 1;
-  const Image image = render(square(4), options);
+  const Image image = render(flat_square(4, 1), options);
   const Pixel background = pixel(image, 0, 0);
   auto drawn = [&](int x, int y) { return pixel(image, x, y) != background; };
   int top = -1, bottom = -1;
@@ -166,11 +134,11 @@ TEST_CASE("render: colour by curvature: convex is red, concave blue, flat white"
   const Pixel convex = center(render(cube(), options));
   CHECK(convex[0] > convex[2] + 60);
   CHECK(convex[0] > convex[1] + 60);
-  const Pixel concave = center(render(cube(true), options));
+  const Pixel concave = center(render(cube(1, true), options));
   CHECK(concave[2] > concave[0] + 60);
   options.view_direction = Vec3(0, 0, 1);
   options.up = Vec3(0, 1, 0);
-  const Pixel flat = center(render(square(3), options));
+  const Pixel flat = center(render(flat_square(3, 1), options));
   CHECK(std::abs(flat[0] - flat[2]) < 8);
   CHECK(std::abs(flat[0] - flat[1]) < 8);
 }
@@ -179,9 +147,9 @@ TEST_CASE("render: back faces are drawn with a warm tint") {
   RenderOptions options = small();
   options.up = Vec3(0, 1, 0);
   options.view_direction = Vec3(0.2, 0.1, 1);
-  const Pixel front = center(render(square(2), options));
+  const Pixel front = center(render(flat_square(2, 1), options));
   options.view_direction = Vec3(0.2, 0.1, -1);
-  const Pixel back = center(render(square(2), options));
+  const Pixel back = center(render(flat_square(2, 1), options));
   CHECK(front[2] > front[0]);     // the blue-grey material
   CHECK(back[0] > back[2] + 40);  // orange
 }
@@ -191,9 +159,9 @@ TEST_CASE("render: the wireframe draws dark edges over the faces") {
   options.view_direction = Vec3(0, 0, 1);
   options.up = Vec3(0, 1, 0);
   options.supersampling = 1;
-  const Image plain = render(square(4), options);
+  const Image plain = render(flat_square(4, 1), options);
   options.wireframe = true;
-  const Image wired = render(square(4), options);
+  const Image wired = render(flat_square(4, 1), options);
   CHECK(plain.rgb != wired.rgb);
   int dark_plain = 0, dark_wired = 0;
   for (std::size_t i = 0; i < plain.rgb.size(); ++i) {
@@ -207,7 +175,7 @@ TEST_CASE("render: the wireframe draws dark edges over the faces") {
 TEST_CASE("render: a noisy surface shows more distinct shades than an aligned one") {
   // A flat square whose vertices are pushed up and down: its faces tilt, so flat shading gives
   // many different colours; the flat one has one.
-  Mesh noisy = square(8);
+  Mesh noisy = flat_square(8, 1);
   std::uint64_t state = 12345;
   for (auto vertex : noisy.vertices()) {
     state = state * 6364136223846793005ULL + 1442695040888963407ULL;
@@ -227,7 +195,8 @@ TEST_CASE("render: a noisy surface shows more distinct shades than an aligned on
     std::sort(colours.begin(), colours.end());
     return std::unique(colours.begin(), colours.end()) - colours.begin();
   };
-  CHECK(distinct(render(square(8), options)) <= 3);  // background, the plane, its edge pixels
+  CHECK(distinct(render(flat_square(8, 1), options)) <=
+        3);  // background, the plane, its edge pixels
   CHECK(distinct(render(noisy, options)) > 50);
 }
 
@@ -295,7 +264,7 @@ constexpr std::array<double, 3> green{0, 1, 0};
 
 TEST_CASE(
     "render: an overlay curve shows where it projects, in its colour, hidden behind the surface") {
-  const Mesh mesh = square(8);
+  const Mesh mesh = flat_square(8, 1);
   RenderOptions options;
   options.width = 200;
   options.height = 200;
@@ -320,7 +289,7 @@ TEST_CASE(
 }
 
 TEST_CASE("render: overlay points are dots, labels are digits beside their point") {
-  const Mesh mesh = square(4);
+  const Mesh mesh = flat_square(4, 1);
   RenderOptions options;
   options.width = 200;
   options.height = 200;
@@ -345,7 +314,7 @@ TEST_CASE("render: overlay points are dots, labels are digits beside their point
 }
 
 TEST_CASE("render: a framed region fills the picture around its centre") {
-  const Mesh mesh = square(16);
+  const Mesh mesh = flat_square(16, 1);
   RenderOptions options;
   options.width = 200;
   options.height = 200;
@@ -374,8 +343,8 @@ TEST_CASE("render: a framed close-up leaves out what lies before the region") {
   // Two parallel squares seen from above; framing a region on the lower one removes the upper,
   // which lies between the camera (1.93 above, for a radius of 0.5) and the region, more than two
   // radii in front of it.
-  Mesh mesh = square(4);
-  const Mesh upper = square(4);
+  Mesh mesh = flat_square(4, 1);
+  const Mesh upper = flat_square(4, 1);
   std::vector<VertexHandle> map;
   for (const auto v : upper.vertices())
     map.push_back(mesh.add_vertex(upper.point(v) + Vec3(0, 0, 1.6)));
@@ -438,9 +407,9 @@ TEST_CASE("render: a frame is a close-up: its region fills the picture") {
   options.up = Vec3(0, 1, 0);
   options.projection = Projection::orthographic;
   options.supersampling = 1;
-  const Image whole = render(square(4), options);
+  const Image whole = render(flat_square(4, 1), options);
   options.frame = Frame{Vec3(0.5, 0.5, 0), 0.5};
-  const Image close = render(square(4), options);
+  const Image close = render(flat_square(4, 1), options);
   CHECK(close.rgb != whole.rgb);
   CHECK_FALSE(is_background(center(close)));
   CHECK_FALSE(is_background(pixel(close, 5, close.height / 2)));
@@ -448,5 +417,5 @@ TEST_CASE("render: a frame is a close-up: its region fills the picture") {
   CHECK(is_background(pixel(close, close.width / 2, 2)));
   CHECK_FALSE(is_background(pixel(close, close.width / 2, 8)));
   options.frame = Frame{Vec3(0.5, 0.5, 0), -1};
-  CHECK_THROWS_AS(render(square(4), options), ArgumentError);
+  CHECK_THROWS_AS(render(flat_square(4, 1), options), ArgumentError);
 }

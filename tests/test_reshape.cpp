@@ -11,7 +11,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -146,15 +145,6 @@ std::vector<FaceHandle> faces_with_column_edge_in(const Mesh& patch, const Grid&
     }
   }
   return faces;
-}
-
-std::string message_of(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const GeometryError& error) {
-    return error.what();
-  }
-  return "(no GeometryError)";
 }
 
 // The alignment invariants every reshaped grid keeps: outer samples on their rib and on the
@@ -405,22 +395,23 @@ TEST_CASE("reshape: the largest radius that fits every rib succeeds, 1% more nam
   CHECK(format_fitting(limit->largest) == "0.25");
   CHECK_NOTHROW(reshape(s.mesh, s.ribs, s.grid, s.a, s.b, fillet(limit->largest)));
   CHECK_NOTHROW(reshape(s.mesh, s.ribs, s.grid, s.a, s.b, fillet(0.25)));
-  CHECK(message_of([&] { reshape(s.mesh, s.ribs, s.grid, s.a, s.b, fillet(0.2525)); }) ==
+  CHECK(geometry_error_of([&] { reshape(s.mesh, s.ribs, s.grid, s.a, s.b, fillet(0.2525)); }) ==
         "fillet radius 0.2525 does not fit on rib 4 (t = 0.2): the largest radius that fits on "
         "every rib is 0.25");
   // A radius varying along the feature is measured against each rib's own value.
   std::vector<Profile> varying;
   for (const double t : s.grid.t) varying.push_back(fillet(0.2 + 0.2 * t));
-  CHECK(message_of([&] { reshape(s.mesh, s.ribs, s.grid, s.a, s.b, varying); }) ==
+  CHECK(geometry_error_of([&] { reshape(s.mesh, s.ribs, s.grid, s.a, s.b, varying); }) ==
         "fillet radius 0.26 does not fit on rib 6 (t = 0.3): the largest radius that fits on "
         "every rib is 0.25");
   // chamfer and three_arc name their own parameter.
-  CHECK(message_of([&] { reshape(s.mesh, s.ribs, s.grid, s.a, s.b, chamfer(0.4)); }) ==
+  CHECK(geometry_error_of([&] { reshape(s.mesh, s.ribs, s.grid, s.a, s.b, chamfer(0.4)); }) ==
         "chamfer width 0.4 does not fit on rib 0 (t = 0): the largest width that fits on "
         "every rib is 0.35355");
-  CHECK(message_of([&] { reshape(s.mesh, s.ribs, s.grid, s.a, s.b, three_arc(0.6, 0.1, 30)); })
-            .starts_with("three_arc r1 0.6 does not fit on rib 0 (t = 0): the largest r1 that fits "
-                         "on every rib is "));
+  CHECK(
+      geometry_error_of([&] { reshape(s.mesh, s.ribs, s.grid, s.a, s.b, three_arc(0.6, 0.1, 30)); })
+          .starts_with("three_arc r1 0.6 does not fit on rib 0 (t = 0): the largest r1 that fits "
+                       "on every rib is "));
 }
 
 TEST_CASE("reshape: format_fitting prints a value that does not exceed the one it shows") {
@@ -535,19 +526,19 @@ TEST_CASE("reshape: trajectories outside the grid or crossing name the rib") {
   Setup s = crease_setup(90, {6000, Sampling::aligned, 1});
   std::vector<double> a = s.a, b = s.b;
   a[3] = s.grid.at(3, 0).u - 0.1;
-  CHECK(message_of([&] { reshape(s.mesh, s.ribs, s.grid, a, b, fillet(0.1)); }) ==
+  CHECK(geometry_error_of([&] { reshape(s.mesh, s.ribs, s.grid, a, b, fillet(0.1)); }) ==
         "reshape: trajectory a lies outside the grid on rib 3 (u = -0.7; the grid covers u in "
         "[-0.6, 0.6] there): a and b must be inner trajectories, strictly between the grid's "
         "boundary columns");
   a = s.a;
   b[2] = s.grid.at(2, s.grid.sample_count - 1).u;
-  CHECK(message_of([&] { reshape(s.mesh, s.ribs, s.grid, a, b, fillet(0.1)); }) ==
+  CHECK(geometry_error_of([&] { reshape(s.mesh, s.ribs, s.grid, a, b, fillet(0.1)); }) ==
         "reshape: trajectory b lies outside the grid on rib 2 (u = 0.6; the grid covers u in "
         "[-0.6, 0.6] there): a and b must be inner trajectories, strictly between the grid's "
         "boundary columns");
   b = s.b;
   std::swap(a[6], b[6]);
-  CHECK(message_of([&] { reshape(s.mesh, s.ribs, s.grid, a, b, fillet(0.1)); }) ==
+  CHECK(geometry_error_of([&] { reshape(s.mesh, s.ribs, s.grid, a, b, fillet(0.1)); }) ==
         "reshape: trajectories a and b cross or coincide on rib 6 (a at u = 0.4, b at u = -0.4; "
         "the grid's columns run from u = -0.6 to 0.6): a must lie between the grid's first "
         "column and b on every rib");
@@ -558,7 +549,7 @@ TEST_CASE("reshape: other errors say what would work") {
   SECTION("too few samples for the profile's elements") {
     const Grid coarse =
         make_grid(s.mesh, s.ribs, shifted(s.crest, -0.6), shifted(s.crest, 0.6), GridOptions{5});
-    CHECK(message_of([&] { reshape(s.mesh, s.ribs, coarse, s.a, s.b, fillet(0.1)); }) ==
+    CHECK(geometry_error_of([&] { reshape(s.mesh, s.ribs, coarse, s.a, s.b, fillet(0.1)); }) ==
           "reshape: the fillet profile needs at least 3 sample intervals between trajectories a "
           "and b and each outer part at least 1, but the grid has 5 samples per rib: resample "
           "with at least 6 samples");
@@ -571,7 +562,7 @@ TEST_CASE("reshape: other errors say what would work") {
   SECTION("an outer part edited by an earlier reshape") {
     const ReshapeResult wide = reshape(s.mesh, s.ribs, s.grid, s.a, s.b, fillet(0.3));
     const std::vector<double> a = shifted(s.crest, -0.2), b = shifted(s.crest, 0.2);
-    CHECK(message_of([&] { reshape(s.mesh, s.ribs, wide.grid, a, b, fillet(0.1)); }) ==
+    CHECK(geometry_error_of([&] { reshape(s.mesh, s.ribs, wide.grid, a, b, fillet(0.1)); }) ==
           "reshape: rib 0: sample 6 lies outside trajectories a and b but was edited by an "
           "earlier reshape (it is not on the source mesh): the outer parts must lie on the "
           "source; reshape the original grid, or choose inner trajectories that contain the "
@@ -581,7 +572,7 @@ TEST_CASE("reshape: other errors say what would work") {
     // A general profile whose fixed last line is longer than the rib segment allows.
     const Profile tail = make_profile(
         {line_element(), arc_element(0.1), line_element(), line_element(5.0)}, "long tail");
-    CHECK(message_of([&] {
+    CHECK(geometry_error_of([&] {
             reshape(s.mesh, s.ribs, s.grid, s.a, s.b, tail);
           }).starts_with("reshape: rib 0 (t = 0): long tail: "));
   }
@@ -600,7 +591,7 @@ TEST_CASE("reshape: other errors say what would work") {
   }
   SECTION("a mesh that is not the grid's source") {
     const Mesh moved = mirrored(s.mesh);
-    CHECK(message_of([&] { reshape(moved, s.ribs, s.grid, s.a, s.b, fillet(0.1)); }) ==
+    CHECK(geometry_error_of([&] { reshape(moved, s.ribs, s.grid, s.a, s.b, fillet(0.1)); }) ==
           "reshape: the mesh is not the mesh the grid was sampled from");
   }
 }

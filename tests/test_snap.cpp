@@ -210,18 +210,7 @@ TEST_CASE("snap: onto a sharp edge with a second sharp edge a narrow face away")
   for (const double y : ys) profile.push_back({y, 0});
   profile.push_back({0, -0.02});
   for (auto it = ys.rbegin(); it != ys.rend(); ++it) profile.push_back({*it, -0.04});
-  Mesh mesh;
-  std::vector<VertexHandle> vertices;
-  const int n = static_cast<int>(profile.size()), nx = 80;
-  for (int i = 0; i <= nx; ++i)
-    for (const auto& [y, z] : profile)
-      vertices.push_back(mesh.add_vertex(Vec3(-1 + 2.0 * i / nx, y, z)));
-  const auto at = [&](int i, int k) { return vertices[static_cast<std::size_t>(i * n + k)]; };
-  for (int i = 0; i < nx; ++i)
-    for (int k = 0; k + 1 < n; ++k) {
-      mesh.add_face(at(i, k), at(i + 1, k), at(i + 1, k + 1));
-      mesh.add_face(at(i, k), at(i + 1, k + 1), at(i, k + 1));
-    }
+  const Mesh mesh = extruded_profile(profile, 80);
   const Backbone backbone =
       make_backbone({{-0.8, 0.03, 0.02}, {0, 0.01, 0.03}, {0.8, 0.02, 0.01}}, {});
   SnapOptions options;

@@ -9,7 +9,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -29,26 +28,6 @@ using namespace fishbone::geom;
 using namespace fishbone::test;
 
 namespace {
-
-// A flat square [-half, half]^2 in z = 0, n x n quads, each split along the same diagonal.
-// A profile in the (y, z) plane extruded along x over [-1, 1] (nx quads along), each quad split
-// along the same diagonal: every profile node is a line of mesh edges, every strip between two
-// nodes is planar, so a rib across it turns only at the node lines, by the profile's angles.
-Mesh extruded_profile(const std::vector<std::array<double, 2>>& profile, int nx) {
-  Mesh mesh;
-  std::vector<VertexHandle> vertices;
-  const int n = static_cast<int>(profile.size());
-  for (int i = 0; i <= nx; ++i)
-    for (const auto& [y, z] : profile)
-      vertices.push_back(mesh.add_vertex(Vec3(-1 + 2.0 * i / nx, y, z)));
-  const auto at = [&](int i, int k) { return vertices[static_cast<std::size_t>(i * n + k)]; };
-  for (int i = 0; i < nx; ++i)
-    for (int k = 0; k + 1 < n; ++k) {
-      mesh.add_face(at(i, k), at(i + 1, k), at(i + 1, k + 1));
-      mesh.add_face(at(i, k), at(i + 1, k + 1), at(i, k + 1));
-    }
-  return mesh;
-}
 
 // Nodes from a to b (excluded) at spacing about h, appended to the profile.
 void append_run(std::vector<std::array<double, 2>>& profile, std::array<double, 2> a,
@@ -71,15 +50,6 @@ Mesh slab_end(double thickness, double h) {
   append_run(profile, {0, -thickness}, {1, -thickness}, h);
   profile.push_back({1, -thickness});
   return extruded_profile(profile, 80);
-}
-
-std::string message_of(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const GeometryError& error) {
-    return error.what();
-  }
-  return "(no GeometryError)";
 }
 
 }  // namespace
@@ -268,7 +238,7 @@ TEST_CASE("trajectory: offsets of a crest stop before another feature beside it"
   CHECK(clamped_message(outer) ==
         "offset(0.05, from = crest()): stopped before another feature beside it on 20 ribs "
         "(0-19), which makes the grid narrower there");
-  const std::string message = message_of([&] { offset_trajectory(ribs, {0.2, crest}); });
+  const std::string message = geometry_error_of([&] { offset_trajectory(ribs, {0.2, crest}); });
   CHECK(message.find("offset(0.2, from = crest()): rib 0: another feature (a bend at u = ") == 0);
   CHECK(message.find("use |d| <= ") != std::string::npos);
   // Offsets from the backbone know no features: unchanged.
@@ -336,7 +306,7 @@ TEST_CASE("trajectory: crest names the rib where no bend is in the window") {
   // A backbone leaving the crease: the crest follows it while the window still sees the crease.
   const Shape shape = crease({}, {20000, Sampling::aligned, 1});
   const Ribs ribs = cut_along(shape.mesh, {{-0.9, 0.02, 0.0}, {0.9, 0.9, -0.9}}, 20, 0.5);
-  const std::string message = message_of([&] { crest_trajectory(ribs, {}); });
+  const std::string message = geometry_error_of([&] { crest_trajectory(ribs, {}); });
   CHECK(message ==
         "crest: rib 6: no bend within the search window u in [0.1714, 0.5022]; the backbone is "
         "not near a feature there (the rib turns by 0 degrees in the window, less than "
@@ -346,7 +316,7 @@ TEST_CASE("trajectory: crest names the rib where no bend is in the window") {
 TEST_CASE("trajectory: crest on a flat square is an error at the first rib") {
   const Mesh mesh = flat_square(20, 1.0);
   const Ribs ribs = cut_along(mesh, {{-0.5, 0, 0.1}, {0.5, 0, 0.1}}, 5, 0.8);
-  CHECK(message_of([&] { crest_trajectory(ribs, {}); }) ==
+  CHECK(geometry_error_of([&] { crest_trajectory(ribs, {}); }) ==
         "crest: rib 0: no bend within the search window u in [-0.4, 0.4]; the backbone is not "
         "near a feature there (the rib turns by 0 degrees in the window, less than min_turning "
         "1)");
@@ -385,14 +355,14 @@ TEST_CASE("trajectory: offset off a rib names the rib, its range and what fits")
   // on a 0.1 grid), rib ends at the boundary y = +-1 with reach 2.
   const Mesh mesh = flat_square(20, 1.0);
   const Ribs ribs = cut_along(mesh, {{-0.5, 0, 0.1}, {0.5, 0, 0.1}}, 5, 0.8);
-  CHECK(message_of([&] {
+  CHECK(geometry_error_of([&] {
           offset_trajectory(ribs, {1.0, std::nullopt});
         }) ==
         "offset(1): rib 0 does not reach u = 1 (its u range is [-0.8, 0.8], ending at the "
         "reach); offsets in [-0.8, 0.8] fit on every rib: use a smaller |d| or a larger reach");
   const Ribs wide = cut_along(mesh, {{-0.5, 0, 0.1}, {0.5, 0, 0.1}}, 5, 2.0);
   const Trajectory shifted = offset_trajectory(wide, {0.5, std::nullopt});
-  CHECK(message_of([&] {
+  CHECK(geometry_error_of([&] {
           offset_trajectory(wide, {-1.6, shifted});
         }) ==
         "offset(-1.6, from = offset(0.5)): rib 0 does not reach u = -1.1 (its u range is [-1, "
@@ -452,7 +422,7 @@ TEST_CASE("trajectory: orthogonal names the rib it leaves") {
   const Vec3 direction(std::cos(M_PI / 6), std::sin(M_PI / 6), 0);
   const Ribs ribs = cut_along(
       mesh, {-0.8 * direction + Vec3(0, 0, 0.1), 0.8 * direction + Vec3(0, 0, 0.1)}, 9, 1.5);
-  const std::string message = message_of([&] {
+  const std::string message = geometry_error_of([&] {
     orthogonal_trajectory(mesh, ribs, {RibSeed{4, 0.9}});
   });
   INFO(message);
@@ -492,12 +462,12 @@ TEST_CASE("trajectory: through points on the crease line gives the crease line")
 TEST_CASE("trajectory: through names the rib whose plane the curve misses") {
   const Shape shape = crease({}, {5000, Sampling::aligned, 1});
   const Ribs ribs = cut_along(shape.mesh, off_crease, 10, 0.5);
-  CHECK(message_of([&] {
+  CHECK(geometry_error_of([&] {
           through_trajectory(ribs, {{{-0.5, 0, 0}, {0.5, 0, 0}}});
         }) ==
         "through: rib 0: the curve through the 2 points (from (-0.5, 0, 0) to (0.5, 0, 0)) "
         "does not meet the rib's plane; add points beyond rib 0");
-  CHECK(message_of([&] {
+  CHECK(geometry_error_of([&] {
           through_trajectory(ribs, {{{-1, 0, 3}, {1, 0, 3}}});
         }).rfind("through: rib 0: the curve meets the rib's plane at (", 0) == 0);
   CHECK_THROWS_AS(through_trajectory(ribs, {{{0, 0, 0}}}), ArgumentError);

@@ -86,6 +86,6 @@ endif()
 if(FISHBONE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
-if(FISHBONE_FUZZ)
-  add_subdirectory(fuzz)
+if(FISHBONE_FUZZ OR FISHBONE_BUILD_TESTS)
+  add_subdirectory(fuzz)  # the libFuzzer targets, or their replay over the seeds as tests
 endif()

@@ -3,6 +3,8 @@
 #   bash .ci/setup.sh example   runs the bundled example (no input files needed)
 #   bash .ci/setup.sh test      builds and runs the whole test suite
 #   bash .ci/setup.sh asan      the same under AddressSanitizer + UndefinedBehaviorSanitizer
+#   bash .ci/setup.sh fuzz [S]  every libFuzzer target of fuzz/ for S seconds (default 60) under
+#                               ASan + UBSan, with Clang (docs/fuzzing.md); fails on a finding
 set -euo pipefail
 mode=${1:-test}
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -10,6 +12,7 @@ cd "$here"
 
 packages=(g++ cmake ninja-build ccache pkg-config libopenmesh-dev libeigen3-dev tao-pegtl-dev
           libfmt-dev catch2 libcli11-dev libstb-dev libedit-dev clang-format tmux vim)
+if [ "$mode" = fuzz ]; then packages+=(clang libclang-rt-14-dev); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -32,7 +35,11 @@ case "$mode" in
       -DFISHBONE_BUILD_BENCH=OFF
     cmake --build build-asan -j "$jobs"
     ;;
-  *) echo "usage: bash .ci/setup.sh example|test|asan" >&2; exit 2 ;;
+  fuzz)
+    cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+      -DFISHBONE_FUZZ=ON -DFISHBONE_BUILD_TESTS=OFF -DFISHBONE_BUILD_BENCH=OFF
+    ;;
+  *) echo "usage: bash .ci/setup.sh example|test|asan|fuzz [seconds]" >&2; exit 2 ;;
 esac
 
 case "$mode" in
@@ -49,5 +56,8 @@ case "$mode" in
   asan)
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       ctest --test-dir build-asan --output-on-failure -j "$jobs"
+    ;;
+  fuzz)
+    bash fuzz/run.sh build-fuzz "${2:-60}"
     ;;
 esac

@@ -8,14 +8,13 @@
 // Prints wall and process CPU time per phase (the machine may be shared: CPU time is the
 // steadier figure) and the resulting figures. Asserts nothing.
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <numbers>
 #include <string>
 #include <vector>
 
+#include "bench/bench_timer.h"
 #include "geom/mesh/validate.h"
 #include "geom/method/face_locator.h"
 #include "geom/method/grid.h"
@@ -29,17 +28,13 @@ using namespace fishbone::geom;
 
 namespace {
 
+// Prints the time of a phase since the last report (or the start) and starts the next one.
 struct Clock {
-  std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
-  std::clock_t cpu = std::clock();
+  fishbone::bench::Timer start;
   void report(const char* what) {
-    const auto now = std::chrono::steady_clock::now();
-    const std::clock_t cpu_now = std::clock();
-    std::printf("  %-34s %8.1f ms wall %8.1f ms cpu\n", what,
-                std::chrono::duration<double, std::milli>(now - wall).count(),
-                1000.0 * static_cast<double>(cpu_now - cpu) / CLOCKS_PER_SEC);
-    wall = std::chrono::steady_clock::now();
-    cpu = std::clock();
+    const fishbone::bench::Elapsed time = fishbone::bench::elapsed_ms(start);
+    std::printf("  %-34s %8.1f ms wall %8.1f ms cpu\n", what, time.wall_ms, time.cpu_ms);
+    start = {};
   }
 };
 

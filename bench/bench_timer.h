@@ -14,13 +14,23 @@ struct Timer {
   std::clock_t processor = std::clock();
 };
 
+// Milliseconds of wall and processor time since `start`.
+struct Elapsed {
+  double wall_ms = 0;
+  double cpu_ms = 0;
+};
+inline Elapsed elapsed_ms(const Timer& start) {
+  return {std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start.wall)
+              .count(),
+          1000.0 * static_cast<double>(std::clock() - start.processor) / CLOCKS_PER_SEC};
+}
+
 // "0.123 s wall, 0.118 s cpu" since `start`.
 inline std::string elapsed(const Timer& start) {
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start.wall).count();
-  const double cpu = static_cast<double>(std::clock() - start.processor) / CLOCKS_PER_SEC;
+  const Elapsed time = elapsed_ms(start);
   char text[64];
-  std::snprintf(text, sizeof text, "%.3f s wall, %.3f s cpu", wall, cpu);
+  std::snprintf(text, sizeof text, "%.3f s wall, %.3f s cpu", time.wall_ms / 1000,
+                time.cpu_ms / 1000);
   return text;
 }
 

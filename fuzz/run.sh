@@ -3,7 +3,8 @@
 # the examples, the test scripts, the bad-input corpus and data/.
 #   bash fuzz/run.sh BUILD_DIR SECONDS [TARGET...]
 # BUILD_DIR is a build configured with -DCMAKE_CXX_COMPILER=clang++ -DFISHBONE_FUZZ=ON (the
-# targets are built here). Findings (crash-*, timeout-*, oom-*) are left in BUILD_DIR/findings/.
+# targets are built here). Findings (crash-*, timeout-*, oom-*) are left in BUILD_DIR/findings/,
+# each target's whole output in BUILD_DIR/TARGET.log; the exit status is 1 when a target found one.
 set -euo pipefail
 build=${1:?usage: fuzz/run.sh BUILD_DIR SECONDS [TARGET...]}
 seconds=${2:?usage: fuzz/run.sh BUILD_DIR SECONDS [TARGET...]}
@@ -32,9 +33,19 @@ done
 seed fuzz_parameter_sets "$root"/tests/bad_inputs/params/*.json
 
 mkdir -p "$build/findings"
+failed=()
 for target in "${targets[@]}"; do
   echo "== $target: $seconds s"
+  status=0
   "$build/fuzz/$target" "$build/corpus/$target" -max_total_time="$seconds" -timeout=10 \
     -rss_limit_mb=2048 -max_len=65536 -artifact_prefix="$build/findings/$target-" \
-    -print_final_stats=1 2>&1 | grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|stat::peak_rss|==[0-9]+==|SUMMARY|Done)|cov:" | tail -4
+    -print_final_stats=1 > "$build/$target.log" 2>&1 || status=$?
+  grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|stat::peak_rss|==[0-9]+==|SUMMARY|Done)|cov:" \
+    "$build/$target.log" | tail -4 || true
+  if [ "$status" -ne 0 ]; then failed+=("$target"); fi
 done
+if ((${#failed[@]})); then
+  echo "fuzz: findings in ${failed[*]} (inputs in $build/findings/, logs in $build/TARGET.log)" >&2
+  exit 1
+fi
+echo "fuzz: no finding"

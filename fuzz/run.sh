@@ -2,6 +2,7 @@
 # Runs the libFuzzer targets of fuzz/ (docs/fuzzing.md), each for SECONDS, on a corpus seeded from
 # the examples, the test scripts, the bad-input corpus and data/.
 #   bash fuzz/run.sh BUILD_DIR SECONDS [TARGET...]
+# FUZZ_OPTIONS adds libFuzzer options to every run (for instance -entropic=0).
 # BUILD_DIR is a build configured with -DCMAKE_CXX_COMPILER=clang++ -DFISHBONE_FUZZ=ON (the
 # targets are built here). Findings (crash-*, timeout-*, oom-*) are left in BUILD_DIR/findings/,
 # each target's whole output in BUILD_DIR/TARGET.log; the exit status is 1 when a target found one.
@@ -39,7 +40,7 @@ for target in "${targets[@]}"; do
   status=0
   "$build/fuzz/$target" "$build/corpus/$target" -max_total_time="$seconds" -timeout=10 \
     -rss_limit_mb=2048 -max_len=65536 -artifact_prefix="$build/findings/$target-" \
-    -print_final_stats=1 > "$build/$target.log" 2>&1 || status=$?
+    -print_final_stats=1 ${FUZZ_OPTIONS:-} > "$build/$target.log" 2>&1 || status=$?
   grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|stat::peak_rss|==[0-9]+==|SUMMARY|Done)|cov:" \
     "$build/$target.log" | tail -4 || true
   if [ "$status" -ne 0 ]; then failed+=("$target"); fi

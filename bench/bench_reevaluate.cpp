@@ -17,7 +17,8 @@
 //     of every binding), three times.
 //
 //   bench_reevaluate [faces = 1000000] [ribs = 60] [samples = 17]
-//   bench_reevaluate repl     (the third pass alone, on 100k and on 1M faces)
+//   bench_reevaluate repl [faces...]  (the third pass alone, on 100k and on 1M faces unless
+//                                      face counts are given)
 //
 // Prints wall and CPU time of the runs, their ratio, per binding what each run evaluated
 // (everything else comes from the cache), and how often the call memo was hit (the stitch's cut
@@ -33,6 +34,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -207,11 +209,13 @@ bool repl_pass(const std::string& faces, const std::string& ribs, const std::str
 int main(int argc, char** argv) {
   using namespace fishbone;
   if (argc > 1 && std::string(argv[1]) == "repl") {  // the REPL's latency alone, at both sizes
-    for (const char* size : {"100000", "1000000"}) {
+    std::vector<std::string> sizes(argv + 2, argv + argc);
+    if (sizes.empty()) sizes = {"100000", "1000000"};
+    for (const std::string& size : sizes) {
       std::printf(
           "bench_reevaluate repl: LANGUAGE.md script, blend box %s faces, 60 ribs x 17 "
           "samples\n",
-          size);
+          size.c_str());
       if (!repl_pass(size, "60", "17")) return 1;
     }
     return 0;

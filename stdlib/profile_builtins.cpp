@@ -248,6 +248,7 @@ void add_reshape(lang::BuiltinModule& module) {
           args.fail("tangent_fit",
                     "tangent_fit must be \"parabola\" or \"line\", not \"" + fit + "\"");
         options.tangent_length = args.number("tangent_length");  // the core checks it
+        options.mesh_identity = ribs->mesh()->identity();        // kept in the mesh value
         geom::ReshapeResult result =
             geom::reshape(ribs->mesh()->mesh(), ribs->ribs(), grid->grid(), a->trajectory().u,
                           b->trajectory().u, profiles, options);

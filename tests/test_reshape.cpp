@@ -602,6 +602,21 @@ TEST_CASE("reshape: other errors say what would work") {
     const Mesh moved = mirrored(s.mesh);
     CHECK(message_of([&] { reshape(moved, s.ribs, s.grid, s.a, s.b, fillet(0.1)); }) ==
           "reshape: the mesh is not the mesh the grid was sampled from");
+    // The identity a caller passes is what is checked: the moved mesh's own fails, the source's
+    // passes (the caller vouches that it is the mesh's).
+    ReshapeOptions known;
+    known.mesh_identity = identify(moved);
+    CHECK(message_of([&] { reshape(s.mesh, s.ribs, s.grid, s.a, s.b, fillet(0.1), known); }) ==
+          "reshape: the mesh is not the mesh the grid was sampled from");
+  }
+  SECTION("the mesh's identity given: the same grid, bit for bit, without hashing the mesh") {
+    ReshapeOptions known;
+    known.mesh_identity = identify(s.mesh);
+    const ReshapeResult given = reshape(s.mesh, s.ribs, s.grid, s.a, s.b, fillet(0.1), known);
+    const ReshapeResult hashed = reshape(s.mesh, s.ribs, s.grid, s.a, s.b, fillet(0.1));
+    REQUIRE(given.grid.samples.size() == hashed.grid.samples.size());
+    for (std::size_t k = 0; k < given.grid.samples.size(); ++k)
+      CHECK(given.grid.samples[k].position == hashed.grid.samples[k].position);
   }
 }
 

@@ -268,7 +268,7 @@ void check_trajectory_values(std::span<const double> u, std::size_t rib_count, c
 }
 
 void check_grid_sources(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
-                        std::string_view stage) {
+                        std::string_view stage, const std::optional<MeshIdentity>& mesh_identity) {
   if (ribs.ribs.size() != grid.rib_count)
     throw GeometryError(fmt::format(
         "{}: the grid has {} ribs but {} ribs were given: pass the ribs the grid was made from",
@@ -281,7 +281,7 @@ void check_grid_sources(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
           "ribs the grid was made from",
           stage, i));
   }
-  if (identify(mesh) != grid.source)
+  if ((mesh_identity ? *mesh_identity : identify(mesh)) != grid.source)
     throw GeometryError(
         fmt::format("{}: the mesh is not the mesh the grid was sampled from", stage));
 }

@@ -34,6 +34,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -126,7 +127,10 @@ void check_trajectory_values(std::span<const double> u, std::size_t rib_count, c
 // Checks that `mesh` and `ribs` are those `grid` was made from (as many ribs, the same cutting
 // planes, identify(mesh) == grid.source), for the stages that take a grid with its sources
 // (smooth, reshape); throws GeometryError "<stage>: ..." saying which differs and what to pass.
+// `mesh_identity`: identify(mesh) when the caller knows it (identify hashes the whole mesh,
+// O(V + F), where the rest of the check is O(ribs)).
 void check_grid_sources(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
-                        std::string_view stage);
+                        std::string_view stage,
+                        const std::optional<MeshIdentity>& mesh_identity = std::nullopt);
 
 }  // namespace fishbone::geom

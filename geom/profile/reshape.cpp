@@ -23,12 +23,13 @@ namespace {
 // ---------------------------------------------------------------------------------------------
 // Inputs
 
-void check_sources(const Mesh& mesh, const Ribs& ribs, const Grid& grid) {
+void check_sources(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
+                   const ReshapeOptions& options) {
   if (grid.ring)
     throw GeometryError(
         "reshape: the grid is a ring grid (whole closed ribs): a profile needs a rib segment with "
         "outer parts on both sides; resample an open grid between two trajectories");
-  check_grid_sources(mesh, ribs, grid, "reshape");
+  check_grid_sources(mesh, ribs, grid, "reshape", options.mesh_identity);
 }
 
 // Rib i of the grid as seen from the columns: u0 at column 0, u1 at column m - 1.
@@ -488,7 +489,7 @@ std::vector<RibHermite> reshape_setups(const Mesh& mesh, const Ribs& ribs, const
         "tangent_length",
         fmt::format("reshape: tangent_length must be >= 0 (0 = the whole outer part), got {:.6g}",
                     options.tangent_length));
-  check_sources(mesh, ribs, grid);
+  check_sources(mesh, ribs, grid, options);
   check_trajectories(grid, a, b);
   std::vector<RibHermite> setups;
   setups.reserve(grid.rib_count);

@@ -88,6 +88,9 @@ struct ReshapeOptions {
   double tangent_length = 0;
   // Ribs at each end over which the edit fades in; 0 = every rib follows its profile fully.
   std::size_t taper = 0;
+  // The mesh's identity (geom/method/grid.h, identify), when the caller knows it: identify hashes
+  // the whole mesh (O(V + F)), the rest of a reshape costs O(grid).
+  std::optional<MeshIdentity> mesh_identity;
 };
 
 // One rib's set-up: the rib plane (origin P1, normal = the rib's cutting plane normal) and the

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "geom/method/face_locator.h"
+#include "geom/method/patch.h"
 
 namespace fishbone::stdlib {
 
@@ -63,6 +64,7 @@ struct Steps {
   geom::StitchOptions options;
   std::optional<lang::Fingerprint> target;  // the target value's fingerprint
   geom::StitchBoundary boundary;
+  std::optional<lang::Fingerprint> cut_key;
   std::shared_ptr<const StepObject<geom::RegionCut>> cut;
 };
 
@@ -82,9 +84,8 @@ Steps boundary_and_cut(lang::CallContext& context, const lang::Value& target_val
   }
   steps.boundary = geom::stitch_boundary(target.mesh(), grid.grid(), steps.options);
   steps.options.locator = nullptr;  // not kept: the steps below do not use it
-  std::optional<lang::Fingerprint> key;
-  if (steps.target) key = cut_key(*steps.target, steps.boundary, steps.options.snap);
-  steps.cut = step<geom::RegionCut>(context, "stitch cut", key, [&] {
+  if (steps.target) steps.cut_key = cut_key(*steps.target, steps.boundary, steps.options.snap);
+  steps.cut = step<geom::RegionCut>(context, "stitch cut", steps.cut_key, [&] {
     return geom::cut_boundary(target.mesh(), grid.grid(), steps.boundary, steps.options);
   });
   return steps;
@@ -105,6 +106,25 @@ lang::Fingerprint cut_key(const lang::Fingerprint& target, const geom::StitchBou
   return hasher.finish();
 }
 
+lang::Fingerprint seam_key(const lang::Fingerprint& cut, const geom::Grid& grid,
+                           const geom::StitchBoundary& boundary,
+                           const geom::StitchOptions& options) {
+  lang::Hasher hasher;
+  hasher.add("stitch seam").add(cut).add(static_cast<std::uint64_t>(options.fan_crossings));
+  hasher.add(grid.rib_count).add(grid.sample_count);
+  hasher.add(static_cast<std::uint64_t>(grid.ring)).add(static_cast<std::uint64_t>(grid.loop));
+  hasher.add(boundary.step_start.size());
+  for (const auto& starts : boundary.step_start) {
+    hasher.add(starts.size());
+    for (const std::size_t k : starts) hasher.add(k);
+  }
+  const std::vector<geom::PatchTriangle> patch = geom::patch_triangles(grid, options.patch);
+  hasher.add(patch.size());
+  for (const geom::PatchTriangle& t : patch)
+    for (const std::size_t k : t) hasher.add(k);
+  return hasher.finish();
+}
+
 lang::Fingerprint layout_key(const lang::Fingerprint& target, const geom::FaceReplacement& edit) {
   lang::Hasher hasher;
   hasher.add("stitch layout").add(target).add(edit.removed.size());
@@ -118,8 +138,14 @@ lang::Fingerprint layout_key(const lang::Fingerprint& target, const geom::FaceRe
 geom::StitchPlan plan_stitch(lang::CallContext& context, const lang::Value& target_value,
                              const MeshObject& target, const GridObject& grid) {
   const Steps steps = boundary_and_cut(context, target_value, target, grid);
+  std::optional<lang::Fingerprint> seam;
+  if (steps.cut_key) seam = seam_key(*steps.cut_key, grid.grid(), steps.boundary, steps.options);
+  const auto mended = step<geom::MendedSeam>(context, "stitch seam", seam, [&] {
+    return geom::mend_seam(target.mesh(), grid.grid(), steps.boundary, steps.cut->value(),
+                           steps.options);
+  });
   geom::StitchPlan plan = geom::plan_stitch(target.mesh(), grid.grid(), steps.boundary,
-                                            steps.cut->value(), steps.options);
+                                            steps.cut->value(), mended->value(), steps.options);
   std::optional<lang::Fingerprint> key;
   if (steps.target) key = layout_key(*steps.target, plan.edit);
   plan.layout = step<geom::ReplacedMesh>(context, "stitch layout", key, [&] {

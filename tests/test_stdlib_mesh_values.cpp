@@ -107,8 +107,23 @@ TEST_CASE("stdlib: a radius change re-stitches along the cut the first stitch ma
   const auto part_fingerprint = s.interpreter.call_memo().fingerprint(*part_value);
   REQUIRE(part_fingerprint.has_value());
   geom::StitchOptions options;
-  const auto key = stdlib::cut_key(*part_fingerprint,
-                                   geom::stitch_boundary(part->mesh(), grid->grid()), options.snap);
+  const geom::StitchBoundary first_boundary = geom::stitch_boundary(part->mesh(), grid->grid());
+  const auto key = stdlib::cut_key(*part_fingerprint, first_boundary, options.snap);
+  // The seam mended round that cut: the same for every radius (the grid's shape and the patch's
+  // triangles do not change), another with another diagonal, fan, cut or step.
+  const auto seam = stdlib::seam_key(key, grid->grid(), first_boundary, options);
+  geom::StitchOptions backward;
+  backward.patch.diagonal = geom::Diagonal::backward;
+  CHECK_FALSE(stdlib::seam_key(key, grid->grid(), first_boundary, backward) == seam);
+  geom::StitchOptions fanned;
+  fanned.fan_crossings = true;
+  CHECK_FALSE(stdlib::seam_key(key, grid->grid(), first_boundary, fanned) == seam);
+  CHECK_FALSE(stdlib::seam_key(lang::Fingerprint{1, 2}, grid->grid(), first_boundary, options) ==
+              seam);
+  geom::StitchBoundary shifted = first_boundary;
+  REQUIRE(shifted.step_start.at(0).size() > 1);
+  shifted.step_start[0][1] += 1;
+  CHECK_FALSE(stdlib::seam_key(key, grid->grid(), shifted, options) == seam);
   const std::size_t hits = s.interpreter.call_memo().hits();
   CHECK(hits >= 1);
   for (const char* radius : {"radius=0.3", "radius=0.2"}) {
@@ -116,13 +131,14 @@ TEST_CASE("stdlib: a radius change re-stitches along the cut the first stitch ma
     REQUIRE(s.interpreter.check(s.diagnostics));
     REQUIRE(s.interpreter.run(s.host, s.diagnostics));
     const auto edited = s.value<stdlib::GridObject>("edited");
-    CHECK(stdlib::cut_key(*part_fingerprint, geom::stitch_boundary(part->mesh(), edited->grid()),
-                          options.snap) == key);
+    const geom::StitchBoundary boundary = geom::stitch_boundary(part->mesh(), edited->grid());
+    CHECK(stdlib::cut_key(*part_fingerprint, boundary, options.snap) == key);
+    CHECK(stdlib::seam_key(key, edited->grid(), boundary, options) == seam);
   }
-  // Each radius: the stitch's cut and its layout came from the memo, and so did the two
-  // `line()` of fillet (profiles.fish), and nothing else (the other bindings are the evaluation
-  // cache's; the calls with the new radius are new).
-  CHECK(s.interpreter.call_memo().hits() == hits + 2 * 4);
+  // Each radius: the stitch's cut, its mended seam and its layout came from the memo, and so did
+  // the two `line()` of fillet (profiles.fish), and nothing else (the other bindings are the
+  // evaluation cache's; the calls with the new radius are new).
+  CHECK(s.interpreter.call_memo().hits() == hits + 2 * 5);
   // The variant's mesh is the mesh a fresh interpreter stitches with the same radius.
   const auto reused = s.value<stdlib::MeshObject>("result");
   Session fresh;

@@ -223,6 +223,7 @@ TEST_CASE("stitch: a plan is the stitch without the build, and its steps reuse a
   const StitchBoundary first_boundary = stitch_boundary(mesh, setup.grid, known);
   const RegionCut first_cut = cut_boundary(mesh, setup.grid, first_boundary, known);
   const StitchPlan first_plan = plan_stitch(mesh, setup.grid);
+  const MendedSeam first_seam = mend_seam(mesh, setup.grid, first_boundary, first_cut, known);
   for (const Grid& grid : variants) {
     const StitchResult plain = stitch(mesh, grid);
     const StitchPlan plan = plan_stitch(mesh, grid);
@@ -252,7 +253,31 @@ TEST_CASE("stitch: a plan is the stitch without the build, and its steps reuse a
     CHECK(reused.edit.new_triangles == first_plan.edit.new_triangles);
     reused.layout = first_plan.layout;
     check_same_plan(reused, plan);
+    // The seam is mended alike (the interior samples are not read), and the plan from the first
+    // grid's mended seam is the plan.
+    const MendedSeam seam = mend_seam(mesh, grid, boundary, first_cut, known);
+    CHECK(seam.outside == first_seam.outside);
+    CHECK(seam.remaining == first_seam.remaining);
+    StitchPlan mended = plan_stitch(mesh, grid, boundary, first_cut, first_seam, known);
+    mended.layout = first_plan.layout;
+    check_same_plan(mended, plan);
   }
+  // Fanned at every crossing, the seam keeps them all: the plan with fan_crossings.
+  StitchOptions fan = known;
+  fan.fan_crossings = true;
+  const MendedSeam kept = mend_seam(mesh, setup.grid, first_boundary, first_cut, fan);
+  std::size_t kept_crossings = 0;
+  for (const auto& list : kept.remaining) kept_crossings += list.size();
+  StitchPlan fanned = plan_stitch(mesh, setup.grid, first_boundary, first_cut, kept, fan);
+  CHECK(fanned.fanned_crossings == kept_crossings);
+  CHECK(fanned.fanned_crossings == fanned.boundary_crossings);
+  fanned.layout = stitch_layout(mesh, fanned);
+  check_same_plan(fanned, plan_stitch(mesh, setup.grid, fan));
+  // A seam of another cut (another count of steps) is refused.
+  MendedSeam short_seam = first_seam;
+  short_seam.remaining.pop_back();
+  CHECK_THROWS_AS(plan_stitch(mesh, setup.grid, first_boundary, first_cut, short_seam, known),
+                  ArgumentError);
 
   // Another boundary is another cut; composed, the steps are the plan.
   const std::vector<double> wide_a(setup.ribs.ribs.size(), -0.55),

@@ -438,8 +438,18 @@ RegionCut cut_boundary(const Mesh& target, const Grid& grid, const StitchBoundar
   return cut_region(target, boundary.loops, cut_options);
 }
 
-StitchPlan plan_stitch(const Mesh& target, const Grid& grid, const StitchBoundary& boundary,
-                       RegionCut cut, const StitchOptions& options) {
+namespace {
+
+// Steps 5-6 up to the seam: the cut checked against the boundary and the grid, the patch welded
+// to the cut's loop vertices, its interior samples appended to cut.outside.points.
+struct Welding {
+  Welded welded;
+  std::vector<Triangle> patch;
+  std::size_t crossings = 0;  // path vertices between boundary samples
+};
+
+Welding weld_patch(const Mesh& target, const Grid& grid, const StitchBoundary& boundary,
+                   RegionCut& cut, const StitchOptions& options) {
   check_options(target, grid, options);
   const std::vector<std::vector<Step>> loops = boundary_steps(grid);
   bool fits = boundary.step_start.size() == loops.size() && boundary.loops.size() == loops.size() &&
@@ -457,17 +467,47 @@ StitchPlan plan_stitch(const Mesh& target, const Grid& grid, const StitchBoundar
           boundary.loops[l][boundary.step_start[l][k]].position == grid.at(from.i, from.j).position;
     }
   if (!fits) throw ArgumentError("cut", "plan_stitch: the boundary or the cut is not this grid's");
-  Welded welded = weld(grid, loops, boundary.step_start, cut);
+  Welding welding;
+  welding.welded = weld(grid, loops, boundary.step_start, cut);
+  welding.patch = welded_patch(grid, options.patch, welding.welded, cut.outside,
+                               static_cast<int>(target.n_vertices()));
+  for (const auto& step : welding.welded.steps) welding.crossings += step.crossings.size();
+  return welding;
+}
+
+}  // namespace
+
+MendedSeam mend_seam(const Mesh& target, const Grid& grid, const StitchBoundary& boundary,
+                     RegionCut cut, const StitchOptions& options) {
+  Welding welding = weld_patch(target, grid, boundary, cut, options);
+  if (!options.fan_crossings) mend_seam(target, cut, welding.patch, welding.welded);
+  MendedSeam seam;
+  for (const auto& step : welding.welded.steps)
+    seam.remaining.push_back(welding.welded.crossings.at({step.from, step.to}));
+  seam.outside = std::move(cut.outside.triangles);
+  return seam;
+}
+
+StitchPlan plan_stitch(const Mesh& target, const Grid& grid, const StitchBoundary& boundary,
+                       RegionCut cut, const StitchOptions& options) {
+  const MendedSeam seam = mend_seam(target, grid, boundary, cut, options);
+  return plan_stitch(target, grid, boundary, std::move(cut), seam, options);
+}
+
+StitchPlan plan_stitch(const Mesh& target, const Grid& grid, const StitchBoundary& boundary,
+                       RegionCut cut, const MendedSeam& seam, const StitchOptions& options) {
+  Welding welding = weld_patch(target, grid, boundary, cut, options);
+  Welded& welded = welding.welded;
+  if (seam.remaining.size() != welded.steps.size())
+    throw ArgumentError("seam", "plan_stitch: the mended seam is not this cut's");
   IndexedTriangles& soup = cut.outside;
-  const std::vector<Triangle> patch =
-      welded_patch(grid, options.patch, welded, soup, static_cast<int>(target.n_vertices()));
-  std::size_t crossings = 0;
-  for (const auto& step : welded.steps) crossings += step.crossings.size();
-  if (!options.fan_crossings) mend_seam(target, cut, patch, welded);
+  soup.triangles = seam.outside;
+  for (std::size_t k = 0; k < welded.steps.size(); ++k)
+    welded.crossings[{welded.steps[k].from, welded.steps[k].to}] = seam.remaining[k];
   std::size_t fanned = 0;
   for (const auto& [edge, list] : welded.crossings) fanned += list.size();
   const std::size_t patch_from = soup.triangles.size();
-  for (const Triangle& t : fan_split(patch, welded.crossings)) soup.triangles.push_back(t);
+  for (const Triangle& t : fan_split(welding.patch, welded.crossings)) soup.triangles.push_back(t);
 
   // The result is the target with the replaced faces swapped for the soup's triangles (the cut
   // pieces, then from `patch_from` on the patch), edited locally (geom/stitch/mesh_edit.h).
@@ -479,7 +519,7 @@ StitchPlan plan_stitch(const Mesh& target, const Grid& grid, const StitchBoundar
   plan.patch_from = patch_from;
   plan.removed_faces = std::move(cut.removed_faces);
   plan.same_mesh = boundary.same_mesh;
-  plan.boundary_crossings = crossings;
+  plan.boundary_crossings = welding.crossings;
   plan.fanned_crossings = fanned;
   plan.snapped_points = cut.snapped_points;
   plan.max_projection_distance = boundary.max_projection_distance;

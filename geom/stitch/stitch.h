@@ -130,6 +130,22 @@ RegionCut cut_boundary(const Mesh& target, const Grid& grid, const StitchBoundar
 // not start at its sample's position) or the cut has not the boundary's loops.
 StitchPlan plan_stitch(const Mesh& target, const Grid& grid, const StitchBoundary& boundary,
                        RegionCut cut, const StitchOptions& options = {});
+// Step 5's mending of the seam (geom/stitch/stitch_seam.h) on its own: the cut's pieces with the
+// path's crossings taken off the seam where that is safe, and per boundary step (in loop order)
+// the crossings that stay (all of them with options.fan_crossings). It reads the target, the cut,
+// boundary.step_start, the grid's shape (ribs, samples, ring, loop) and the patch's triangles
+// (patch_triangles(grid, options.patch)), never the positions of the grid's interior samples:
+// variants that move only those mend their seam alike. Throws as plan_stitch.
+struct MendedSeam {
+  std::vector<Triangle> outside;            // the cut's outside.triangles after mending
+  std::vector<std::vector<int>> remaining;  // per boundary step: the crossings left on the seam
+};
+MendedSeam mend_seam(const Mesh& target, const Grid& grid, const StitchBoundary& boundary,
+                     RegionCut cut, const StitchOptions& options = {});
+// plan_stitch with the seam mended (mend_seam's, or an equal one's): the same plan, bit for bit.
+// Throws ArgumentError as plan_stitch, and when the seam has not one entry per boundary step.
+StitchPlan plan_stitch(const Mesh& target, const Grid& grid, const StitchBoundary& boundary,
+                       RegionCut cut, const MendedSeam& seam, const StitchOptions& options = {});
 ReplacedMesh stitch_layout(const Mesh& target, const StitchPlan& plan);
 // The target edited by the plan (plan made on this target). On the heap: OpenMesh meshes have
 // no move constructor, so a Mesh returned by value may be copied (0.5 s for a million faces).

@@ -150,7 +150,14 @@ void add_cut(lang::BuiltinModule& module) {
        lang::optional_param("step", Type::number(), "arc length between ribs"),
        lang::optional_param("adaptive", Type::number(),
                             "degrees the backbone may turn between ribs"),
-       lang::required_param("reach", Type::number(), "how far each rib extends (arc length)")},
+       lang::required_param("reach", Type::number(), "how far each rib extends (arc length)"),
+       lang::optional_param("start_normal", Type::vector(3),
+                            "a corner at the start: the first rib's plane normal (a mitre plane, "
+                            "docs/corners.md); the ribs within fan of it turn towards it"),
+       lang::optional_param("end_normal", Type::vector(3),
+                            "a corner at the end: the last rib's plane normal"),
+       lang::default_param("fan", Type::number(), 0.0,
+                           "arc length over which the ribs turn to an end's plane (0: the reach)")},
       ribs_type,
       [](CallContext& context, const Arguments& args) {
         const auto mesh = args.object<MeshObject>("mesh");
@@ -158,6 +165,9 @@ void add_cut(lang::BuiltinModule& module) {
         geom::CutOptions options;
         options.stations = station_spec(args, backbone->backbone().length(), context.limits());
         options.reach = args.number("reach");
+        if (args.has("start_normal")) options.start_normal = to_vec3(args.vector("start_normal"));
+        if (args.has("end_normal")) options.end_normal = to_vec3(args.vector("end_normal"));
+        options.fan = args.number("fan");
         return Value::object(std::make_shared<const RibsObject>(
             mesh, geom::cut(mesh->mesh(), backbone->backbone(), options), options.stations));
       },

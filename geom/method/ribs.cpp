@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -565,6 +566,37 @@ void check_face(const Mesh& mesh, FaceHandle face, const char* what) {
                                     face.idx(), mesh.n_faces()));
 }
 
+// The tilt an end's plane adds to the tangent there (m / (m . t) - t, orthogonal to t); zero
+// without a corner end.
+Vec3 end_tilt(const Vec3& normal, const Vec3& tangent, const char* which) {
+  if (normal == Vec3(0, 0, 0)) return Vec3(0, 0, 0);
+  const double length = normal.norm();
+  if (!std::isfinite(length))
+    throw ArgumentError(which, fmt::format("cut: {} must be finite", which));
+  const Vec3 m = normal / length;
+  const double along = OpenMesh::dot(m, tangent);
+  // cos(80 degrees): a plane tilted further hardly crosses the backbone.
+  if (std::abs(along) < 0.1736)
+    throw ArgumentError(
+        which, fmt::format("cut: {} {} is {:.1f} degrees from the backbone's tangent there {}; "
+                           "an end plane must cross the backbone (within 80 degrees of "
+                           "orthogonal to it)",
+                           which, format_point(m),
+                           std::acos(std::clamp(along, -1.0, 1.0)) * 180 / std::numbers::pi,
+                           format_point(tangent)));
+  return m / along - tangent;
+}
+
+// The plane normal of a station's rib: the tangent, turned towards the corner ends' planes
+// within `fan` of them (CutOptions::start_normal).
+Vec3 rib_normal(const Station& station, double length, double fan, const Vec3& start_tilt,
+                const Vec3& end_tilt) {
+  const double f_start = std::max(0.0, 1.0 - station.s / fan);
+  const double f_end = std::max(0.0, 1.0 - (length - station.s) / fan);
+  const Vec3 normal = station.tangent + f_start * start_tilt + f_end * end_tilt;
+  return normal / normal.norm();
+}
+
 Ribs cut_with(const Mesh& mesh, GlobalSearch& global, const Backbone& backbone,
               const CutOptions& options) {
   if (mesh.n_faces() == 0)
@@ -575,11 +607,26 @@ Ribs cut_with(const Mesh& mesh, GlobalSearch& global, const Backbone& backbone,
   ribs.reach = options.reach;
   ribs.loop = backbone.closed();
   ribs.stations = place_stations(backbone, options.stations);
+  const bool corner_ends =
+      options.start_normal != Vec3(0, 0, 0) || options.end_normal != Vec3(0, 0, 0);
+  if (corner_ends && backbone.closed())
+    throw ArgumentError("start_normal",
+                        "cut: a closed backbone has no ends; start_normal and end_normal need an "
+                        "open one");
+  if (!(options.fan >= 0) || !std::isfinite(options.fan))
+    throw ArgumentError("fan", fmt::format("cut: fan must be >= 0, got {:.4g}", options.fan));
+  const double fan = options.fan > 0 ? options.fan : options.reach;
+  const Vec3 start_tilt = end_tilt(options.start_normal, backbone.tangent(0), "start_normal");
+  const Vec3 end_tilt_ =
+      end_tilt(options.end_normal, backbone.tangent(backbone.length()), "end_normal");
   ribs.ribs.reserve(ribs.stations.size());
   for (std::size_t i = 0; i < ribs.stations.size(); ++i) {
     const Station& station = ribs.stations[i];
     RibTrace request;
-    request.plane = make_plane(station.position, station.tangent);
+    request.plane =
+        make_plane(station.position,
+                   corner_ends ? rib_normal(station, backbone.length(), fan, start_tilt, end_tilt_)
+                               : station.tangent);
     request.station = station.position;
     request.seed = i == 0 ? options.seed : ribs.ribs.back().origin_face();
     request.reach = options.reach;

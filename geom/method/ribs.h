@@ -145,17 +145,31 @@ struct CutOptions {
   // Optional: a face near the first station to seed the first rib from (a user's pick); the
   // global search then runs only if the local search fails.
   FaceHandle seed = FaceHandle();
+  // Corner ends (docs/corners.md): a nonzero normal makes the rib at that end of an open
+  // backbone lie in the plane through its station with that normal (the mitre plane between
+  // the features meeting at a corner), and the planes of the ribs within `fan` of that end turn
+  // towards it: normal = t + f (m / (m . t_end) - t_end), t the backbone tangent, m the given
+  // normal, t_end the tangent at that end, f = 1 - d / fan at arc length d from the end (0
+  // beyond), so the tangent of a plane's tilt grows linearly towards the end and consecutive
+  // planes meet fan / tan(tilt at the end) from the backbone (they do not cross nearer).
+  // Zero: the end rib is orthogonal to the backbone like every other.
+  Vec3 start_normal{0, 0, 0};
+  Vec3 end_normal{0, 0, 0};
+  double fan = 0;  // arc length over which the planes turn (> 0; 0: the reach)
 };
 
 // Stations along the backbone and one rib per station, cut by the plane through the station
-// orthogonal to the backbone tangent. Along a closed backbone the ribs go all round (Ribs::loop;
-// the stations do not repeat the first, geom/method/backbone.h), seeded one from the previous
-// as along an open one, and oriented by the same rule, so negative u lies on the same side of
-// the backbone all round, across the join between the last rib and the first too. Throws
-// GeometryError when the mesh has no faces or a rib cannot be found ("station 17 (t = 0.28, at
-// (1.2, 0.9, 0.95)): the cutting plane meets no surface within reach 0.8 of the station; ...");
+// orthogonal to the backbone tangent (turned towards a corner end's plane near that end,
+// CutOptions::start_normal; Rib::plane holds each rib's plane). Along a closed backbone the ribs go
+// all round (Ribs::loop; the stations do not repeat the first, geom/method/backbone.h), seeded one
+// from the previous as along an open one, and oriented by the same rule, so negative u lies on the
+// same side of the backbone all round, across the join between the last rib and the first too.
+// Throws GeometryError when the mesh has no faces or a rib cannot be found ("station 17 (t = 0.28,
+// at (1.2, 0.9, 0.95)): the cutting plane meets no surface within reach 0.8 of the station; ...");
 // ArgumentError for reach <= 0, an invalid seed handle or an invalid StationSpec (see
-// place_stations).
+// place_stations), an end normal on a closed backbone, a non-finite end normal or one more than 80
+// degrees from the backbone's tangent there (the plane would hardly cross the backbone), a
+// negative fan.
 Ribs cut(const Mesh& mesh, const Backbone& backbone, const CutOptions& options);
 // The same with a prebuilt index of `mesh` for the global search (never scans the faces).
 Ribs cut(const Mesh& mesh, const FaceLocator& locator, const Backbone& backbone,

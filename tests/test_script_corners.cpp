@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "geom/mesh/io.h"
 #include "geom/mesh/surface_point.h"
@@ -167,4 +168,58 @@ TEST_CASE("corners: an end plane that does not cross the backbone is an error na
   const auto closed = run_fishbone("run closed.fish --out out", folder.path());
   CHECK(closed.status != 0);
   CHECK_THAT(closed.err, Catch::Contains("closed backbone has no ends"));
+}
+
+namespace {
+
+// The values of "key": in the order they appear.
+std::vector<double> numbers_of(const std::string& json, const std::string& key) {
+  std::vector<double> values;
+  const std::string needle = "\"" + key + "\": ";
+  for (std::size_t at = json.find(needle); at != std::string::npos; at = json.find(needle, at + 1))
+    values.push_back(std::stod(json.substr(at + needle.size())));
+  return values;
+}
+
+}  // namespace
+
+TEST_CASE("corners: fandisk_remeshed's two pairs of edges sharing a corner, sharpened to it") {
+  const ScratchFolder folder("script-fandisk-corners");
+  const std::string script = "'" FISHBONE_SOURCE_DIR "/examples/fandisk_corners.fish'";
+  const auto run = run_fishbone(
+      "run " + script + " --allow-path '" FISHBONE_DATA_DIR "' --out out -q", folder.path());
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  const ValidationReport report =
+      validate(std::move(read_mesh(folder / "out/fandisk_corners.off").mesh));
+  CHECK(report.closed);
+  CHECK(report.manifold);
+  CHECK(report.genus == 0);
+  const std::string json = fishbone::test::read_file(folder / "out/fandisk_corners.json");
+  const auto within = numbers_of(json, "within_1_degree_after");
+  const auto gain = numbers_of(json, "reduction");
+  REQUIRE(within.size() == 8);
+  REQUIRE(gain.size() == 8);
+  // Along each edge (the first four): measured 100% within 1 degree, gains 40, 150, 32, 27.
+  for (std::size_t k = 0; k < 4; ++k) {
+    INFO("edge " << k);
+    CHECK(within[k] >= 0.99);
+    CHECK(gain[k] >= 10);
+  }
+  // Along the last 0.05 before each corner (up to 0.02 from it; the band there also holds the
+  // corner's third, unrepaired edge): measured 100%, 71%, 91%, 94% within 1 degree, gains 71,
+  // 2.4, 4.3, 8.9.
+  for (std::size_t k = 4; k < 8; ++k) {
+    INFO("near the corner, edge " << k - 4);
+    CHECK(within[k] >= 0.7);
+    CHECK(gain[k] >= 2);
+  }
+
+  // With the last ribs orthogonal to the backbone, the first edge's last rib, at the corner,
+  // lies beside the back face and meets no surface within its reach.
+  const auto orthogonal = run_fishbone(
+      "run " + script + " --allow-path '" FISHBONE_DATA_DIR "' --out plain -q -D mitred=false",
+      folder.path());
+  CHECK(orthogonal.status != 0);
+  CHECK_THAT(orthogonal.err, Catch::Contains("station 47") && Catch::Contains("meets no surface"));
 }

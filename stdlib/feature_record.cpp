@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -27,14 +28,68 @@ lang::Record end_record(const geom::FeatureEnd& end) {
           {"meets", lang::Value::list(std::move(meets))}};
 }
 
+// The unit direction in which feature f leaves its end nearest to `corner`: towards its first
+// polyline point at least `away` from that end (or its other end).
+geom::Vec3 leaving(const geom::Feature& f, const geom::Vec3& corner, double away) {
+  const bool from_start = (f.points.front() - corner).norm() <= (f.points.back() - corner).norm();
+  const geom::Vec3 end = from_start ? f.points.front() : f.points.back();
+  geom::Vec3 direction = (from_start ? f.points.back() : f.points.front()) - end;
+  for (std::size_t k = 1; k < f.points.size(); ++k) {
+    const geom::Vec3 p = f.points[from_start ? k : f.points.size() - 1 - k];
+    if ((p - end).norm() >= away) {
+      direction = p - end;
+      break;
+    }
+  }
+  const double length = direction.norm();
+  return length > 0 ? direction / length : direction;
+}
+
+// How far from a corner end the backbone stops: a grid's half-width w, and where another
+// feature leaves the corner at an angle a below 90 degrees to this one, the distance
+// 2 w / tan(a) beyond which a rib of reach 2 w (stdlib/repair.fish) no longer reaches it; at
+// most a third of the feature.
+double corner_trim(const geom::Feature& f, const geom::FeatureEnd& end,
+                   const std::vector<geom::Feature>& all) {
+  double trim = f.width;
+  if (!end.corner) return trim;
+  // A join to the corner that turns off the feature's line (a corner point off it, where the
+  // feature runs into a slanted face) is trimmed whole, and the half-width beyond it.
+  const bool at_start = &end == &f.start;
+  const std::size_t n = f.points.size();
+  if (n >= 3) {
+    const geom::Vec3 a = at_start ? f.points[0] : f.points[n - 1];
+    const geom::Vec3 b = at_start ? f.points[1] : f.points[n - 2];
+    const geom::Vec3 c = at_start ? f.points[2] : f.points[n - 3];
+    const double join = (b - a).norm(), before = (c - b).norm();
+    if (join > 0 && before > 0 &&
+        OpenMesh::dot(b - a, c - b) < std::cos(20 * std::numbers::pi / 180) * join * before)
+      trim += join;
+  }
+  const geom::Vec3 own = leaving(f, end.point, 2 * f.width);
+  for (int other : end.meets) {
+    if (other < 0 || static_cast<std::size_t>(other) >= all.size()) continue;
+    const geom::Vec3 theirs = leaving(all[other], end.point, 2 * f.width);
+    const double cosine = OpenMesh::dot(own, theirs);
+    if (cosine <= 0) continue;
+    const double sine = std::sqrt(std::max(0.0, 1 - cosine * cosine));
+    trim = std::max(trim, sine > 0 ? 2 * f.width * cosine / sine : f.length);
+  }
+  return std::min(trim, f.length / 3);
+}
+
 // The points a backbone should run through: the polyline less a grid's half-width at each end
-// (next to a corner a grid would run into the other feature's faces; at a free end the feature
-// fades out: docs/features.md, "Ends").
-std::vector<geom::Vec3> backbone_points(const geom::Feature& f) {
+// (next to a corner a grid would run into the other feature's faces, and further where another
+// feature leaves the corner at an acute angle: corner_trim; at a free end the feature fades
+// out: docs/features.md, "Ends").
+std::vector<geom::Vec3> backbone_points(const geom::Feature& f,
+                                        const std::vector<geom::Feature>& all) {
   if (f.closed) return f.points;
   std::vector<geom::Vec3> points = f.points;
+  const double start_trim = corner_trim(f, f.start, all);
+  const double end_trim = corner_trim(f, f.end, all);
   const auto trim = [&](bool at_start) {
-    double left = f.width;
+    double left = at_start ? start_trim : end_trim;
     while (points.size() > 2 && left > 0) {
       const geom::Vec3 a = at_start ? points[0] : points[points.size() - 1];
       const geom::Vec3 b = at_start ? points[1] : points[points.size() - 2];
@@ -65,7 +120,7 @@ lang::Value features_value(const std::vector<geom::Feature>& features, double si
     lang::List points;
     for (const geom::Vec3& p : f.points) points.push_back(point_value(p));
     lang::List through;
-    for (const geom::Vec3& p : backbone_points(f)) through.push_back(point_value(p));
+    for (const geom::Vec3& p : backbone_points(f, features)) through.push_back(point_value(p));
     list.push_back(lang::Value::record({{"index", static_cast<double>(i)},
                                         {"kind", geom::feature_kind_name(f.kind)},
                                         {"points", lang::Value::list(std::move(points))},

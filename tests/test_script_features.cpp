@@ -4,7 +4,9 @@
 // 2-manifold of the input's genus.
 #include <catch2/catch.hpp>
 
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "geom/mesh/io.h"
 #include "geom/mesh/validate.h"
@@ -171,4 +173,40 @@ TEST_CASE(
   for (const char* picture :
        {"fandisk_features.png", "fandisk_before_after.png", "fandisk_close_up.png"})
     CHECK(std::filesystem::file_size(folder / "out" / picture) > 10000);
+}
+
+TEST_CASE(
+    "features: through stops further from a corner where another feature leaves it at an acute "
+    "angle") {
+  // anchor_remeshed's plate edge (feature 2, y = -0.2, z = 0.0217) meets the beam's slanted
+  // edge (feature 23) at 45 degrees at x = 0.4978: a rib of reach 2 w orthogonal to the plate
+  // edge reaches the slanted edge within 2 w / tan(45) of the corner, so `through` starts
+  // that far away (it started a half-width w away, and the written script failed in snap
+  // there: the first ribs' crest was the slanted edge's). Across a 90-degree corner the trim
+  // stays w (fandisk_remeshed's end-face edge, feature 1).
+  ScratchFolder folder("features-corner-trim");
+  write_file(folder / "trim.fish",
+             "anchor = features(load(\"" + data +
+                 "/anchor_remeshed.off\"))\n"
+                 "fandisk = features(load(\"" +
+                 data +
+                 "/fandisk_remeshed.off\"), min_angle = 60)\n"
+                 "fn trimmed(f) = length(f.through[0] - f.start.point) / f.width\n"
+                 "report trimmed(anchor[2]), anchor[2].start.meets, trimmed(fandisk[1])\n");
+  const auto result =
+      run_fishbone("run trim.fish --allow-path '" + data + "' --out out", folder.path());
+  INFO(result.err);
+  REQUIRE(result.status == 0);
+  std::istringstream lines(result.out);
+  std::string line;
+  std::vector<double> values;
+  while (std::getline(lines, line)) {
+    const auto at = line.find_last_of(' ');
+    if (line.find("trimmed(") != std::string::npos && at != std::string::npos)
+      values.push_back(std::stod(line.substr(at + 1)));
+  }
+  REQUIRE(values.size() == 2);
+  // 2 w / tan(45 degrees) along the polyline; measured 1.86 w straight from the corner.
+  CHECK(values[0] >= 1.8);
+  CHECK(values[1] == Approx(1).margin(0.05));
 }

@@ -538,3 +538,46 @@ TEST_CASE("trajectory: crest where a concave step and a convex edge cancel in th
           0.0116);
   }
 }
+
+TEST_CASE("trajectory: a grid between offsets never straddles the feature beside the crest") {
+  // Issue 10, part 3: a grid's sides built from the crest, or from offsets of it (trajectories
+  // that are not the crest), stay short of the neighbouring feature on every rib, for any
+  // half-width up to where the stop is an error, and for every reach that holds the neighbour.
+  std::vector<std::array<double, 2>> profile;
+  const double c = 0.004, thickness = 0.06;
+  append_run(profile, {1, 0}, {c, 0}, 0.02);
+  profile.push_back({c, 0});
+  profile.push_back({0, -c});
+  profile.push_back({0, -thickness + c});
+  append_run(profile, {c, -thickness}, {1, -thickness}, 0.02);
+  profile.push_back({1, -thickness});
+  const Mesh mesh = extruded_profile(profile, 80);
+  for (const double reach : {0.1, 0.15, 0.3}) {
+    const Ribs ribs = cut_along(mesh, {{-0.8, 0.01, 0.005}, {0.8, 0.008, -0.002}}, 20, reach);
+    const Trajectory crest = crest_trajectory(ribs, {});
+    REQUIRE(crest.neighbour_below.size() == 20);
+    for (const double w : {0.02, 0.04, 0.08, 0.12}) {
+      // Sides from the crest, and from offsets of it (0.01 and -0.01 first: not the crest).
+      const Trajectory shifted_up = offset_trajectory(ribs, {0.01, crest});
+      const Trajectory shifted_down = offset_trajectory(ribs, {-0.01, crest});
+      const std::array<std::array<Trajectory, 2>, 2> sides{
+          {{offset_trajectory(ribs, {-w, crest}), offset_trajectory(ribs, {w, crest})},
+           {offset_trajectory(ribs, {-w, shifted_down}),
+            offset_trajectory(ribs, {w, shifted_up})}}};
+      for (const auto& [a, b] : sides) {
+        INFO("reach " << reach << ", w " << w << ", sides " << a.criterion << " / " << b.criterion);
+        for (std::size_t i = 0; i < 20; ++i) {
+          CHECK(a.u[i] < b.u[i]);
+          CHECK(a.u[i] > crest.neighbour_below[i]);
+          CHECK(b.u[i] < crest.neighbour_above[i]);
+        }
+      }
+    }
+    // The same sides from the backbone (which knows no features) do straddle it: what the stop
+    // prevents.
+    const Trajectory low = offset_trajectory(ribs, {-0.08, std::nullopt});
+    const Trajectory high = offset_trajectory(ribs, {0.08, std::nullopt});
+    for (std::size_t i = 0; i < 20; ++i)
+      CHECK((low.u[i] < crest.neighbour_below[i] || high.u[i] > crest.neighbour_above[i]));
+  }
+}

@@ -579,8 +579,8 @@ Vec3 end_tilt(const Vec3& normal, const Vec3& tangent, const char* which) {
   if (std::abs(along) < 0.1736)
     throw ArgumentError(
         which, fmt::format("cut: {} {} is {:.1f} degrees from the backbone's tangent there {}; "
-                           "an end plane must cross the backbone (within 80 degrees of "
-                           "orthogonal to it)",
+                           "an end plane must cross the backbone: give a normal within 80 "
+                           "degrees of the tangent (or of its opposite)",
                            which, format_point(m),
                            std::acos(std::clamp(along, -1.0, 1.0)) * 180 / std::numbers::pi,
                            format_point(tangent)));

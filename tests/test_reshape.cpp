@@ -597,8 +597,9 @@ TEST_CASE("reshape: other errors say what would work") {
     // passes (the caller vouches that it is the mesh's).
     ReshapeOptions known;
     known.mesh_identity = identify(moved);
-    CHECK(message_of([&] { reshape(s.mesh, s.ribs, s.grid, s.a, s.b, fillet(0.1), known); }) ==
-          "reshape: the mesh is not the mesh the grid was sampled from");
+    CHECK(geometry_error_of([&] {
+            reshape(s.mesh, s.ribs, s.grid, s.a, s.b, fillet(0.1), known);
+          }) == "reshape: the mesh is not the mesh the grid was sampled from");
   }
   SECTION("the mesh's identity given: the same grid, bit for bit, without hashing the mesh") {
     ReshapeOptions known;

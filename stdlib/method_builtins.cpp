@@ -294,7 +294,9 @@ void add_resample(lang::BuiltinModule& module) {
       "resample",
       {lang::required_param("ribs", ribs_type), lang::required_param("a", trajectory_type),
        lang::optional_param("b", trajectory_type, "absent: the whole closed ribs, starting at a"),
-       lang::required_param("samples", Type::number(), "samples on every rib, both ends included")},
+       lang::required_param("samples", Type::number(), "samples on every rib, both ends included"),
+       lang::default_param("surface", Type::string(), "faces",
+                           "\"faces\": on the input's faces; \"smooth\": on a local smooth fit")},
       grid_type,
       [](CallContext& context, const Arguments& args) {
         const auto ribs = args.object<RibsObject>("ribs");
@@ -308,12 +310,16 @@ void add_resample(lang::BuiltinModule& module) {
                     "grid_points", context.limits());
         geom::GridOptions options;
         options.samples = count_argument(args, "samples");
+        options.surface = geom::parse_grid_surface(args.string("surface"));
         const geom::Mesh& mesh = ribs->mesh()->mesh();
         geom::Grid grid =
             args.has("b")
                 ? geom::make_grid(mesh, ribs->ribs(), a->trajectory().u,
                                   trajectory_on(args, "b", *ribs)->trajectory().u, options)
                 : geom::make_ring_grid(mesh, ribs->ribs(), a->trajectory().u, options);
+        if (const std::string warning = geom::fit_fallback_warning(grid.fit, grid.samples.size());
+            !warning.empty())
+          context.warn(warning);
         return Value::object(
             std::make_shared<const GridObject>(ribs, std::move(grid), GridOrigin::resample));
       },

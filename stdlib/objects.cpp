@@ -147,7 +147,16 @@ std::optional<Record> GridObject::to_record() const {
                 {"samples", count(grid_.sample_count)},
                 {"ring", grid_.ring},
                 {"loop", grid_.loop},
-                {"origin", std::string(origin_name(origin_))}};
+                {"origin", std::string(origin_name(origin_))},
+                {"surface", std::string(geom::grid_surface_name(grid_.surface))}};
+  if (grid_.surface == geom::GridSurface::smooth) {
+    lang::List ribs;
+    for (const std::size_t i : grid_.fit.fallback_ribs()) ribs.push_back(count(i));
+    record.set("fit", Value::record(Record{{"radius", grid_.fit.radius},
+                                           {"fitted", count(grid_.fit.fitted)},
+                                           {"fallbacks", count(grid_.fit.fallback_count())},
+                                           {"fallback_ribs", Value::list(std::move(ribs))}}));
+  }
   if (profile_) {
     lang::List elements;
     for (const ProfileSummary::Element& e : profile_->elements) {

@@ -210,6 +210,7 @@ Grid make_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> a,
     for (std::size_t j = 0; j < m; ++j)
       grid.samples.push_back(sample_at(mesh, rib, column_u(a[i], b[i], j, m)));
   }
+  if (options.surface == GridSurface::smooth) place_on_fit(mesh, ribs, grid, options.fit);
   grid.flip = against_normals(mesh, ribs, grid);
   return grid;
 }
@@ -251,6 +252,7 @@ Grid make_ring_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> 
     wrap.u = end[i];
     grid.samples.push_back(wrap);
   }
+  if (options.surface == GridSurface::smooth) place_on_fit(mesh, ribs, grid, options.fit);
   grid.flip = against_normals(mesh, ribs, grid);
   return grid;
 }

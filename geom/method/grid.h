@@ -42,6 +42,7 @@
 #include "geom/mesh/surface_point.h"
 #include "geom/method/plane_cut.h"
 #include "geom/method/ribs.h"
+#include "geom/method/surface_fit.h"
 
 namespace fishbone::geom {
 
@@ -77,6 +78,11 @@ struct Grid {
   Rib last_rib;                     // patch; handles refer to the source mesh)
   double reach = 0;                 // the ribs' reach (for re-tracing an end rib elsewhere)
   MeshIdentity source;
+  // Where the positions lie (geom/method/surface_fit.h): on the faces (position = the rib's
+  // point at u), or on a local smooth fit (in the rib's plane; `where` and u are the face point
+  // it came from), with what placing them did (fallbacks per rib).
+  GridSurface surface = GridSurface::faces;
+  GridFitRecord fit;
 
   std::size_t index(std::size_t i, std::size_t j) const { return i * sample_count + j; }
   const GridSample& at(std::size_t i, std::size_t j) const { return samples[index(i, j)]; }
@@ -86,6 +92,8 @@ struct Grid {
 
 struct GridOptions {
   std::size_t samples = 2;  // m >= 2 for make_grid, >= 4 for make_ring_grid
+  GridSurface surface = GridSurface::faces;  // smooth: place_on_fit(..., fit) after sampling
+  SurfaceFitOptions fit{};
 };
 
 // The u of sample j of m (m >= 2) on a rib between a and b, as make_grid places it: exactly a

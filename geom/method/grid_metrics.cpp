@@ -1,8 +1,10 @@
 #include "geom/method/grid_metrics.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdlib>
+#include <numbers>
 
 #include "geom/mesh/errors.h"
 
@@ -87,6 +89,32 @@ AlongFeatureVariation along_feature_variation(const Grid& grid, const PatchOptio
   result.rib_edge_spread_max = spread_max(result.rib_edges);
   result.diagonal_spread_max = spread_max(result.diagonals);
   return result;
+}
+
+Statistics along_feature_tilt(const Mesh& mesh, std::span<const FaceHandle> faces,
+                              const Grid& grid) {
+  if (grid.stations.empty() || grid.planes.size() != grid.stations.size())
+    throw GeometryError("along_feature_tilt: needs a grid with its stations and planes");
+  std::vector<double> tilts;
+  tilts.reserve(faces.size());
+  for (const FaceHandle f : faces) {
+    const Vec3 normal = face_normal(mesh, f);
+    if (normal.sqrnorm() == 0) continue;
+    const Vec3 c = face_centroid(mesh, f);
+    std::size_t nearest = 0;
+    for (std::size_t i = 1; i < grid.stations.size(); ++i)
+      if ((grid.stations[i] - c).sqrnorm() < (grid.stations[nearest] - c).sqrnorm()) nearest = i;
+    const double along =
+        std::min(1.0, std::abs(OpenMesh::dot(normal, grid.planes[nearest].normal)));
+    tilts.push_back(std::asin(along) * 180 / std::numbers::pi);
+  }
+  return statistics(tilts);
+}
+
+Statistics along_feature_tilt(const Grid& grid, const PatchOptions& options) {
+  const Mesh patch = patch_mesh(grid, options);
+  std::vector<FaceHandle> faces(patch.faces_begin(), patch.faces_end());
+  return along_feature_tilt(patch, faces, grid);
 }
 
 }  // namespace fishbone::geom

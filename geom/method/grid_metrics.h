@@ -18,6 +18,7 @@
 //  - diagonals of the quads of strip j.
 // Spread = the population standard deviation of the jumps (radians) over the ribs.
 
+#include <span>
 #include <vector>
 
 #include "geom/method/grid.h"
@@ -38,5 +39,16 @@ struct AlongFeatureVariation {
 
 // Throws GeometryError for a grid with fewer than 2 ribs or 2 samples.
 AlongFeatureVariation along_feature_variation(const Grid& grid, const PatchOptions& options = {});
+
+// The along-feature tilt of faces: per face, the angle in degrees between its normal and the
+// plane orthogonal to the feature there, asin(|n . t|), t the normal of the rib plane whose
+// station is nearest the face's centroid (ties: the first). It is the sag of the samples over
+// the rib spacing: zero for the ideal pattern of a straight sweep (its faces contain the sweep
+// direction), and the same figure for an input region and a patch. Degenerate faces are
+// skipped. O(faces x ribs).
+Statistics along_feature_tilt(const Mesh& mesh, std::span<const FaceHandle> faces,
+                              const Grid& grid);
+// The same over the faces of the grid's patch (patch_mesh(grid, options)).
+Statistics along_feature_tilt(const Grid& grid, const PatchOptions& options = {});
 
 }  // namespace fishbone::geom

@@ -58,6 +58,9 @@ Grid smooth(const Mesh& mesh, const Ribs& ribs, const Grid& grid, const SmoothOp
       }
     }
   }
+  // A grid on the smooth fit stays on it: the moved samples are placed again from their u.
+  if (result.surface == GridSurface::smooth && options.iterations > 0)
+    place_on_fit(mesh, ribs, result, result.fit.options);
   return result;
 }
 

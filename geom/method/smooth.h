@@ -17,6 +17,9 @@
 //    round a closed backbone has none, its neighbours are taken modulo n), the boundary
 //    columns j = 0 and m - 1 (the trajectories the patch is stitched along; the user chose
 //    them), and on a ring grid column 0 (its seam; column m - 1 repeats it).
+// A grid on a smooth fit (Grid::surface, geom/method/surface_fit.h) is smoothed the same way
+// (the moves are computed from its positions and projected onto the rib) and then placed on the
+// fit again from the new u, with the options it was made with.
 // Iterations are Jacobi steps (every move computed from the previous iterate), so the result does
 // not depend on the order samples are visited.
 

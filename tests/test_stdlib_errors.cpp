@@ -126,3 +126,11 @@ TEST_CASE("stdlib errors: a trajectory must have been marched on the ribs it is 
   CHECK(error_of("x = resample(ribs, " + other + ", side, samples = 9)") ==
         "bad.fish:6:20: error: this trajectory was marched on other ribs");
 }
+
+TEST_CASE("stdlib errors: resample's surface is \"faces\" or \"smooth\"") {
+  CHECK(error_of("x = resample(ribs, crest, side, samples = 9, surface = \"smooth\")") ==
+        "(no error)");
+  CHECK(error_of("x = resample(ribs, crest, side, samples = 9, surface = \"spline\")") ==
+        "bad.fish:6:56: error: unknown surface 'spline': expected \"faces\" (samples on the "
+        "input's faces) or \"smooth\" (on a local smooth fit of the surface)");
+}

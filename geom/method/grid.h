@@ -91,7 +91,7 @@ struct Grid {
 };
 
 struct GridOptions {
-  std::size_t samples = 2;  // m >= 2 for make_grid, >= 4 for make_ring_grid
+  std::size_t samples = 2;                   // m >= 2 for make_grid, >= 4 for make_ring_grid
   GridSurface surface = GridSurface::faces;  // smooth: place_on_fit(..., fit) after sampling
   SurfaceFitOptions fit{};
 };

@@ -408,8 +408,12 @@ std::vector<Piece> pieces(const Mesh& mesh, const Rib& rib, const Plane& plane, 
     const double chord = (p1 - p0).norm();
     if (chord > 0) {
       const FaceHandle face = rib.faces[rib.segment_at(0.5 * (piece.u0 + piece.u1))];
-      End a = fit_end(mesh, face, p0, p1 - p0, plane, radius, options);
-      if (shared_face.is_valid() && a.fit.fallback == FitFallback::none) {
+      // Faces that meet smoothly share the previous end as it is (one fit per point).
+      const bool smooth_join =
+          shared_face.is_valid() &&
+          angle_between(face_normal(mesh, shared_face), face_normal(mesh, face)) <= crease;
+      End a = smooth_join ? shared : fit_end(mesh, face, p0, p1 - p0, plane, radius, options);
+      if (!smooth_join && shared_face.is_valid() && a.fit.fallback == FitFallback::none) {
         // The previous piece's end: its point always (the pieces join without a gap), and its
         // tangent unless the two differ by more than a crease (then each side keeps its own).
         a.fit.position = shared.fit.position;

@@ -235,3 +235,75 @@ TEST_CASE("validate: random triangle soups always become a valid 2-manifold") {
           0);
   }
 }
+
+namespace {
+
+// The same points and faces (corners in the order build_mesh gave them) added one by one with
+// OpenMesh's add_face: the structure build_mesh promises to make.
+Mesh rebuilt_by_add_face(const Mesh& mesh) {
+  Mesh reference;
+  for (auto vertex : mesh.vertices()) reference.add_vertex(mesh.point(vertex));
+  for (auto face : mesh.faces()) {
+    std::vector<VertexHandle> corners;
+    for (auto vertex : mesh.fv_range(face)) corners.push_back(vertex);
+    REQUIRE(reference.add_face(corners).is_valid());
+  }
+  return reference;
+}
+
+// Every connectivity record of the two meshes, element by element.
+void check_same_structure(const Mesh& built, const Mesh& reference) {
+  REQUIRE(built.n_vertices() == reference.n_vertices());
+  REQUIRE(built.n_edges() == reference.n_edges());
+  REQUIRE(built.n_faces() == reference.n_faces());
+  int differences = 0;
+  for (std::size_t v = 0; v < built.n_vertices(); ++v) {
+    const VertexHandle vertex(static_cast<int>(v));
+    differences += built.halfedge_handle(vertex) != reference.halfedge_handle(vertex);
+    differences += built.point(vertex) != reference.point(vertex);
+  }
+  for (std::size_t h = 0; h < built.n_halfedges(); ++h) {
+    const HalfedgeHandle halfedge(static_cast<int>(h));
+    differences += built.to_vertex_handle(halfedge) != reference.to_vertex_handle(halfedge);
+    differences += built.face_handle(halfedge) != reference.face_handle(halfedge);
+    differences +=
+        built.next_halfedge_handle(halfedge) != reference.next_halfedge_handle(halfedge);
+    differences +=
+        built.prev_halfedge_handle(halfedge) != reference.prev_halfedge_handle(halfedge);
+  }
+  for (std::size_t f = 0; f < built.n_faces(); ++f) {
+    const FaceHandle face(static_cast<int>(f));
+    differences += built.halfedge_handle(face) != reference.halfedge_handle(face);
+  }
+  CHECK(differences == 0);
+}
+
+}  // namespace
+
+TEST_CASE("validate: build_mesh makes the halfedge structure OpenMesh's add_face makes") {
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    INFO("seed " << seed);
+    std::mt19937_64 engine(seed);
+    // Random soups: fins, flipped faces and split vertices, repaired.
+    IndexedTriangles soup;
+    const int vertices = 4 + static_cast<int>(below(engine, 30));
+    for (int v = 0; v < vertices; ++v)
+      soup.points.emplace_back(static_cast<double>(below(engine, 7)),
+                               static_cast<double>(below(engine, 7)),
+                               static_cast<double>(below(engine, 7)));
+    const int faces = 1 + static_cast<int>(below(engine, 120));
+    for (int f = 0; f < faces; ++f)
+      soup.triangles.push_back({static_cast<int>(below(engine, std::uint64_t(vertices))),
+                                static_cast<int>(below(engine, std::uint64_t(vertices))),
+                                static_cast<int>(below(engine, std::uint64_t(vertices)))});
+    const BuiltMesh from_soup = build_mesh(soup);
+    check_same_structure(from_soup.mesh, rebuilt_by_add_face(from_soup.mesh));
+    // A shuffled torus with faces missing: patches that meet late and are re-linked.
+    IndexedTriangles holes = torus(8 + static_cast<int>(seed % 5), 6 + static_cast<int>(seed % 4));
+    for (std::size_t i = holes.triangles.size(); i > 1; --i)
+      std::swap(holes.triangles[i - 1], holes.triangles[below(engine, i)]);
+    holes.triangles.resize(holes.triangles.size() - below(engine, holes.triangles.size() / 3));
+    const BuiltMesh from_holes = build_mesh(holes);
+    check_same_structure(from_holes.mesh, rebuilt_by_add_face(from_holes.mesh));
+  }
+}

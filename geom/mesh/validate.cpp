@@ -1,7 +1,6 @@
 #include "geom/mesh/validate.h"
 
 #include <fmt/format.h>
-#include <OpenMesh/Core/System/omstream.hh>
 #include <algorithm>
 #include <numeric>
 #include <utility>
@@ -44,28 +43,6 @@ class UnionFind {
 std::size_t at(int index) {
   return static_cast<std::size_t>(index);
 }
-
-// OpenMesh reports refused faces on its global console streams; geom never prints, so the
-// streams are muted while a Mesh is built and restored to their previous state afterwards.
-class OpenMeshConsoleMute {
- public:
-  OpenMeshConsoleMute()
-      : err_(omerr().is_enabled()), log_(omlog().is_enabled()), out_(omout().is_enabled()) {
-    omerr().disable();
-    omlog().disable();
-    omout().disable();
-  }
-  ~OpenMeshConsoleMute() {
-    if (err_) omerr().enable();
-    if (log_) omlog().enable();
-    if (out_) omout().enable();
-  }
-  OpenMeshConsoleMute(const OpenMeshConsoleMute&) = delete;
-  OpenMeshConsoleMute& operator=(const OpenMeshConsoleMute&) = delete;
-
- private:
-  bool err_, log_, out_;
-};
 
 bool has_zero_area(const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 n = OpenMesh::cross(b - a, c - a);
@@ -241,40 +218,158 @@ void split_non_manifold_vertices(TriangleAnalysis& analysis) {
   }
 }
 
+// Builds the Mesh's halfedge structure the way OpenMesh's add_face does, face by face in file
+// order, with the same edge, halfedge and outgoing-halfedge choices (so every algorithm sees
+// the same mesh as before, to the last circulation order), but without its per-face costs:
+// the element arrays are sized once, and the halfedge between two corners is found from the
+// analysis's edge numbering instead of by circulating around the vertex.
+class MeshAssembly {
+ public:
+  MeshAssembly(Mesh& mesh, std::size_t analysis_edges)
+      : mesh_(mesh), made_edge_(analysis_edges, -1) {}
+
+  // OpenMesh's PolyConnectivity::add_face for a triangle whose sides (corner k to corner k + 1)
+  // are the analysis edges `sides`; false (and the mesh unchanged) where add_face refuses it.
+  bool add_triangle(const std::array<VertexHandle, 3>& corner, const std::array<int, 3>& sides) {
+    struct Side {
+      HalfedgeHandle halfedge;
+      bool is_new = false;
+      bool needs_adjust = false;
+    };
+    std::array<Side, 3> side;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const std::size_t ii = (i + 1) % 3;
+      if (!mesh_.is_boundary(corner[i])) return false;  // a complex vertex
+      side[i].halfedge = existing_halfedge(corner[i], corner[ii], sides[i]);
+      side[i].is_new = !side[i].halfedge.is_valid();
+      if (!side[i].is_new && !mesh_.is_boundary(side[i].halfedge)) return false;  // complex edge
+    }
+    std::array<std::pair<HalfedgeHandle, HalfedgeHandle>, 18> next_cache;
+    std::size_t cached = 0;
+    // Re-links the patches between two old sides that do not follow each other yet.
+    for (std::size_t i = 0; i < 3; ++i) {
+      const std::size_t ii = (i + 1) % 3;
+      if (side[i].is_new || side[ii].is_new) continue;
+      const HalfedgeHandle inner_prev = side[i].halfedge, inner_next = side[ii].halfedge;
+      if (mesh_.next_halfedge_handle(inner_prev) == inner_next) continue;
+      HalfedgeHandle boundary_prev = mesh_.opposite_halfedge_handle(inner_next);
+      do boundary_prev = mesh_.opposite_halfedge_handle(mesh_.next_halfedge_handle(boundary_prev));
+      while (!mesh_.is_boundary(boundary_prev));
+      const HalfedgeHandle boundary_next = mesh_.next_halfedge_handle(boundary_prev);
+      if (boundary_prev == inner_prev) return false;  // patch re-linking failed
+      next_cache[cached++] = {boundary_prev, mesh_.next_halfedge_handle(inner_prev)};
+      next_cache[cached++] = {mesh_.prev_halfedge_handle(inner_next), boundary_next};
+      next_cache[cached++] = {inner_prev, inner_next};
+    }
+    for (std::size_t i = 0; i < 3; ++i)
+      if (side[i].is_new) side[i].halfedge = new_edge(corner[i], corner[(i + 1) % 3], sides[i]);
+    const FaceHandle face(faces_++);
+    mesh_.set_halfedge_handle(face, side[2].halfedge);
+    for (std::size_t i = 0; i < 3; ++i) {
+      const std::size_t ii = (i + 1) % 3;
+      const VertexHandle vertex = corner[ii];
+      const HalfedgeHandle inner_prev = side[i].halfedge, inner_next = side[ii].halfedge;
+      const int id = (side[i].is_new ? 1 : 0) | (side[ii].is_new ? 2 : 0);
+      if (id != 0) {
+        const HalfedgeHandle outer_prev = mesh_.opposite_halfedge_handle(inner_next);
+        const HalfedgeHandle outer_next = mesh_.opposite_halfedge_handle(inner_prev);
+        if (id == 1) {  // prev is new, next is old
+          next_cache[cached++] = {mesh_.prev_halfedge_handle(inner_next), outer_next};
+          mesh_.set_halfedge_handle(vertex, outer_next);
+        } else if (id == 2) {  // next is new, prev is old
+          const HalfedgeHandle boundary_next = mesh_.next_halfedge_handle(inner_prev);
+          next_cache[cached++] = {outer_prev, boundary_next};
+          mesh_.set_halfedge_handle(vertex, boundary_next);
+        } else if (!mesh_.halfedge_handle(vertex).is_valid()) {  // both new, a new vertex
+          mesh_.set_halfedge_handle(vertex, outer_next);
+          next_cache[cached++] = {outer_prev, outer_next};
+        } else {  // both new, at a vertex that has faces already
+          const HalfedgeHandle boundary_next = mesh_.halfedge_handle(vertex);
+          next_cache[cached++] = {mesh_.prev_halfedge_handle(boundary_next), outer_next};
+          next_cache[cached++] = {outer_prev, boundary_next};
+        }
+        next_cache[cached++] = {inner_prev, inner_next};
+      } else {
+        side[ii].needs_adjust = mesh_.halfedge_handle(vertex) == inner_next;
+      }
+      mesh_.set_face_handle(side[i].halfedge, face);
+    }
+    for (std::size_t i = 0; i < cached; ++i)
+      mesh_.set_next_halfedge_handle(next_cache[i].first, next_cache[i].second);
+    for (std::size_t i = 0; i < 3; ++i)
+      if (side[i].needs_adjust) mesh_.adjust_outgoing_halfedge(corner[i]);
+    return true;
+  }
+
+  int edges() const { return edges_; }
+  int faces() const { return faces_; }
+
+ private:
+  // The halfedge from `from` to `to` if their edge was made already (what add_face's
+  // find_halfedge finds: the analysis numbers one edge per pair of vertices).
+  HalfedgeHandle existing_halfedge(VertexHandle from, VertexHandle to, int side) const {
+    const int edge = made_edge_[at(side)];
+    if (edge < 0) return HalfedgeHandle();
+    const HalfedgeHandle first = mesh_.halfedge_handle(EdgeHandle(edge), 0);
+    const HalfedgeHandle halfedge =
+        mesh_.to_vertex_handle(first) == to ? first : mesh_.opposite_halfedge_handle(first);
+    if (mesh_.to_vertex_handle(halfedge) != to || mesh_.from_vertex_handle(halfedge) != from)
+      throw InternalError("build_mesh: an edge of the analysis joins other vertices");
+    return halfedge;
+  }
+
+  // OpenMesh's new_edge in the array sized beforehand: halfedge 0 runs from `from` to `to`.
+  HalfedgeHandle new_edge(VertexHandle from, VertexHandle to, int side) {
+    const EdgeHandle edge(edges_++);
+    made_edge_[at(side)] = edge.idx();
+    const HalfedgeHandle forward = mesh_.halfedge_handle(edge, 0);
+    mesh_.set_vertex_handle(forward, to);
+    mesh_.set_vertex_handle(mesh_.halfedge_handle(edge, 1), from);
+    return forward;
+  }
+
+  Mesh& mesh_;
+  std::vector<int> made_edge_;  // analysis edge -> Mesh edge (-1: not made yet)
+  int edges_ = 0;
+  int faces_ = 0;
+};
+
 Mesh assemble_mesh(TriangleAnalysis& analysis) {
   const auto& input = analysis.input;
   const int vertices = static_cast<int>(input.points.size());
   std::vector<int> source(at(analysis.vertex_count), -1);  // new vertex -> input vertex
-  std::vector<char> used(at(analysis.vertex_count), 0);
   std::size_t faces = 0;
   for (std::size_t face = 0; face < analysis.live.size(); ++face) {
     if (!analysis.live[face]) continue;
     ++faces;
-    for (std::size_t k = 0; k < 3; ++k) {
-      const int v = analysis.target(3 * face + k);
-      used[at(v)] = 1;
-      source[at(v)] = input.triangles[face][k];
-    }
+    for (std::size_t k = 0; k < 3; ++k)
+      source[at(analysis.target(3 * face + k))] = input.triangles[face][k];
+  }
+  std::vector<VertexHandle> handle(at(analysis.vertex_count));
+  int used = 0;
+  for (int v = 0; v < analysis.vertex_count; ++v) {
+    if (source[at(v)] >= 0)
+      handle[at(v)] = VertexHandle(used++);
+    else if (v < vertices)
+      ++analysis.defects.isolated_vertices;
   }
   Mesh mesh;
-  mesh.reserve(at(analysis.vertex_count), 3 * faces / 2 + 3, faces);
-  std::vector<VertexHandle> handle(at(analysis.vertex_count));
-  for (int v = 0; v < analysis.vertex_count; ++v) {
-    if (!used[at(v)]) {
-      if (v < vertices) ++analysis.defects.isolated_vertices;
-      continue;
-    }
-    handle[at(v)] = mesh.add_vertex(input.points[at(source[at(v)])]);
-  }
-  const OpenMeshConsoleMute mute;
+  // Every element at once (the analysis's edges bound the Mesh's); cut to size at the end.
+  mesh.resize(at(used), analysis.edge_non_manifold.size(), faces);
+  for (int v = 0; v < analysis.vertex_count; ++v)
+    if (source[at(v)] >= 0) mesh.set_point(handle[at(v)], input.points[at(source[at(v)])]);
+  MeshAssembly assembly(mesh, analysis.edge_non_manifold.size());
   for (std::size_t face = 0; face < analysis.live.size(); ++face) {
     if (!analysis.live[face]) continue;
-    const auto added = mesh.add_face(handle[at(analysis.target(3 * face))],
-                                     handle[at(analysis.target(3 * face + 1))],
-                                     handle[at(analysis.target(3 * face + 2))]);
-    // Cannot happen after the repairs above; counted rather than trusted.
-    if (!added.is_valid()) ++analysis.defects.faces_dropped;
+    const std::array<VertexHandle, 3> corner = {handle[at(analysis.target(3 * face))],
+                                                handle[at(analysis.target(3 * face + 1))],
+                                                handle[at(analysis.target(3 * face + 2))]};
+    const std::array<int, 3> sides = {analysis.edge_of[3 * face], analysis.edge_of[3 * face + 1],
+                                      analysis.edge_of[3 * face + 2]};
+    // Cannot fail after the repairs above; counted rather than trusted.
+    if (!assembly.add_triangle(corner, sides)) ++analysis.defects.faces_dropped;
   }
+  mesh.resize(at(used), at(assembly.edges()), at(assembly.faces()));
   return mesh;
 }
 

@@ -266,10 +266,8 @@ void check_same_structure(const Mesh& built, const Mesh& reference) {
     const HalfedgeHandle halfedge(static_cast<int>(h));
     differences += built.to_vertex_handle(halfedge) != reference.to_vertex_handle(halfedge);
     differences += built.face_handle(halfedge) != reference.face_handle(halfedge);
-    differences +=
-        built.next_halfedge_handle(halfedge) != reference.next_halfedge_handle(halfedge);
-    differences +=
-        built.prev_halfedge_handle(halfedge) != reference.prev_halfedge_handle(halfedge);
+    differences += built.next_halfedge_handle(halfedge) != reference.next_halfedge_handle(halfedge);
+    differences += built.prev_halfedge_handle(halfedge) != reference.prev_halfedge_handle(halfedge);
   }
   for (std::size_t f = 0; f < built.n_faces(); ++f) {
     const FaceHandle face(static_cast<int>(f));

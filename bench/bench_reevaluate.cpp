@@ -18,6 +18,7 @@
 //
 //   bench_reevaluate [faces = 1000000] [ribs = 60] [samples = 17]
 //   bench_reevaluate repl     (the third pass alone, on 100k and on 1M faces)
+//   bench_reevaluate writes [faces] [ribs] [samples]   (the second pass alone; goal <= 20%)
 //
 // Prints wall and CPU time of the runs, their ratio, per binding what each run evaluated
 // (everything else comes from the cache), and how often the call memo was hit (the stitch's cut
@@ -151,9 +152,13 @@ bool pass(const char* title, const std::string& text, fishbone::lang::EffectHost
     print_times(("after -D " + assignment).c_str(), again);
     std::printf("  evaluated again (everything else came from the cache):\n");
     print_records(interpreter, true);
-    std::printf("  ratio to the first run: %.1f%% wall, %.1f%% user CPU%s\n",
-                100 * again.wall_ms / first.wall_ms, 100 * again.user_ms / first.user_ms,
-                goal ? "; goal <= 5%" : " (the effects format the whole mesh each run)");
+    std::printf(
+        "  ratio to the first run: %.1f%% wall, %.1f%% user CPU, %.1f%% user + system CPU%s\n",
+        100 * again.wall_ms / first.wall_ms, 100 * again.user_ms / first.user_ms,
+        100 * (again.user_ms + again.system_ms) / (first.user_ms + first.system_ms),
+        goal ? "; goal <= 5%"
+             : "; goal <= 20% (a replay with its effects: the whole mesh formatted and "
+               "written, the picture rendered)");
   }
   // The stitch's cut and layout of an unchanged boundary are among the memo's hits.
   std::printf("  calls and steps reused from the call memo: %zu (%zu remembered)\n",
@@ -216,18 +221,25 @@ int main(int argc, char** argv) {
     }
     return 0;
   }
+  // `bench_reevaluate writes [faces ...]`: the second pass alone (a replay with its effects).
+  const bool writes_only = argc > 1 && std::string(argv[1]) == "writes";
+  if (writes_only) {
+    --argc;
+    ++argv;
+  }
   const std::string faces = argc > 1 ? argv[1] : "1000000";
   const std::string ribs = argc > 2 ? argv[2] : "60";
   const std::string samples = argc > 3 ? argv[3] : "17";
   std::printf("bench_reevaluate: LANGUAGE.md script, blend box %s faces, %s ribs x %s samples\n",
               faces.c_str(), ribs.c_str(), samples.c_str());
 
-  if (!repl_pass(faces, ribs, samples)) return 1;
-
-  lang::NullEffectHost nothing;
-  if (!pass("1. evaluation (the effects write nothing):", script, nothing, faces, ribs, samples,
-            true))
-    return 1;
+  if (!writes_only) {
+    if (!repl_pass(faces, ribs, samples)) return 1;
+    lang::NullEffectHost nothing;
+    if (!pass("1. evaluation (the effects write nothing):", script, nothing, faces, ribs, samples,
+              true))
+      return 1;
+  }
 
   std::string folder_template =
       (std::filesystem::temp_directory_path() / "bench_reevaluate.XXXXXX").string();

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "geom/mesh/io.h"
+#include "geom/mesh/io_detail.h"
 #include "geom/mesh/number_format.h"
 #include "geom/mesh/output_files.h"
 
@@ -696,6 +697,19 @@ TEST_CASE("io: deleted elements are left out when writing") {
   CHECK(loaded.mesh.n_faces() == 11);
   CHECK(loaded.mesh.n_vertices() == 8);
   CHECK(loaded.warnings == std::vector<std::string>{"1 hole (boundary loop of 3 edges)"});
+}
+
+TEST_CASE("io: binary PLY written straight from the Mesh is the bytes of its arrays") {
+  for (int deleted = -1; deleted < 8; ++deleted) {
+    INFO("deleted vertex " << deleted);
+    Mesh mesh = cube();
+    if (deleted >= 0) mesh.delete_vertex(VertexHandle(deleted), false);  // left as garbage
+    const WriteOptions options{"a comment\nover two lines", true};
+    const std::string direct = format_mesh(mesh, MeshFormat::ply, options);
+    CHECK(direct == io_detail::format_ply(io_detail::mesh_arrays(mesh), options));
+    const LoadedMesh loaded = read_mesh_from_string(direct, MeshFormat::ply, "d.ply");
+    CHECK(loaded.mesh.n_vertices() == (deleted >= 0 ? 7U : 8U));
+  }
 }
 
 TEST_CASE("io: the real meshes load with no warning, closed, one component") {

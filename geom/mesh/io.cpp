@@ -174,6 +174,8 @@ LoadedMesh read_mesh(const std::filesystem::path& path, const ReadOptions& optio
 }
 
 std::string format_mesh(const Mesh& mesh, MeshFormat format, const WriteOptions& options) {
+  if (format == MeshFormat::ply && options.binary)
+    return io_detail::format_binary_ply(mesh, options);
   const IndexedTriangles arrays = io_detail::mesh_arrays(mesh);
   switch (format) {
     case MeshFormat::obj:
@@ -216,6 +218,31 @@ void append_int(std::string& out, long long value) {
   char buffer[24];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
   out.append(buffer, result.ptr);
+}
+
+void append_point_line(std::string& out, std::string_view keyword, const Vec3& point) {
+  char line[16 + 3 * 33];  // a short keyword, three numbers of at most 24 characters, blanks
+  char* end =
+      std::copy(keyword.begin(), keyword.begin() + std::min<std::size_t>(keyword.size(), 15), line);
+  for (int axis = 0; axis < 3; ++axis) {
+    if (axis > 0 || !keyword.empty()) *end++ = ' ';
+    end = write_number(end, point[axis]);
+  }
+  *end++ = '\n';
+  out.append(line, end);
+}
+
+void append_triangle_line(std::string& out, std::string_view keyword, const Triangle& triangle,
+                          long long offset) {
+  char line[16 + 3 * 21];
+  char* end =
+      std::copy(keyword.begin(), keyword.begin() + std::min<std::size_t>(keyword.size(), 15), line);
+  for (int index : triangle) {
+    *end++ = ' ';
+    end = std::to_chars(end, line + sizeof line, index + offset).ptr;
+  }
+  *end++ = '\n';
+  out.append(line, end);
 }
 
 std::vector<std::string_view> comment_lines(std::string_view comment) {
@@ -262,12 +289,14 @@ IndexedTriangles mesh_arrays(const Mesh& mesh) {
   }
   arrays.triangles.reserve(mesh.n_faces());
   for (auto face : mesh.faces()) {
-    std::array<int, 3> corners{};
-    int k = 0;
-    for (auto vertex : mesh.fv_range(face))
-      if (k < 3)
-        corners[static_cast<std::size_t>(k++)] = index[static_cast<std::size_t>(vertex.idx())];
-    arrays.triangles.push_back(corners);
+    // The corners in the order of OpenMesh's face-vertex circulator, without its objects.
+    const HalfedgeHandle first = mesh.halfedge_handle(face);
+    const HalfedgeHandle second = mesh.next_halfedge_handle(first);
+    const HalfedgeHandle third = mesh.next_halfedge_handle(second);
+    const auto corner = [&](HalfedgeHandle halfedge) {
+      return index[static_cast<std::size_t>(mesh.to_vertex_handle(halfedge).idx())];
+    };
+    arrays.triangles.push_back({corner(first), corner(second), corner(third)});
   }
   return arrays;
 }

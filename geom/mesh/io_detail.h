@@ -36,6 +36,10 @@ IndexedTriangles mesh_arrays(const Mesh& mesh);
 std::string format_obj(const IndexedTriangles& mesh, const WriteOptions& options);
 std::string format_off(const IndexedTriangles& mesh, const WriteOptions& options);
 std::string format_ply(const IndexedTriangles& mesh, const WriteOptions& options);
+// Binary PLY straight from the Mesh, without the arrays' copy: the same bytes as
+// format_ply(mesh_arrays(mesh), options) with options.binary. Throws GeometryError as
+// mesh_arrays does.
+std::string format_binary_ply(const Mesh& mesh, const WriteOptions& options);
 std::string format_stl(const IndexedTriangles& mesh, const WriteOptions& options);
 
 // The comment split into lines ('\n'; a trailing '\r' is dropped). Empty comment: no lines.
@@ -49,6 +53,14 @@ void add_polygon(ParsedMesh& parsed, std::span<const int> polygon);
 void finish_polygons(ParsedMesh& parsed);
 
 void append_int(std::string& out, long long value);
+
+// Appends one line "<keyword> x y z\n" (keyword empty: "x y z\n"), the coordinates in
+// format_number's text, with one append (the writers' inner loop).
+void append_point_line(std::string& out, std::string_view keyword, const Vec3& point);
+
+// Appends one line "<keyword> a b c\n" with the indices plus `offset`, with one append.
+void append_triangle_line(std::string& out, std::string_view keyword, const Triangle& triangle,
+                          long long offset);
 
 // The first `bytes` bytes of `text` (all of it when shorter) for a message, never cutting a
 // UTF-8 character in two: a cut inside one moves back to its first byte.
@@ -117,6 +129,17 @@ T load_bytes(const char* bytes, bool swap) {
   T value;
   std::memcpy(&value, buffer, sizeof(T));
   return value;
+}
+
+// Writes `value` at `out` (byte order swapped when `swap`); returns the byte after it.
+template <typename T>
+char* put_bytes(char* out, T value, bool swap) {
+  char buffer[sizeof(T)];
+  std::memcpy(buffer, &value, sizeof(T));
+  if (swap)
+    for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(buffer[i], buffer[sizeof(T) - 1 - i]);
+  std::memcpy(out, buffer, sizeof(T));
+  return out + sizeof(T);
 }
 
 template <typename T>

@@ -121,22 +121,8 @@ std::string format_obj(const IndexedTriangles& mesh, const WriteOptions& options
     out += line;
     out += '\n';
   }
-  for (const Vec3& point : mesh.points) {
-    out += 'v';
-    for (int axis = 0; axis < 3; ++axis) {
-      out += ' ';
-      append_number(out, point[axis]);
-    }
-    out += '\n';
-  }
-  for (const auto& triangle : mesh.triangles) {
-    out += 'f';
-    for (int index : triangle) {
-      out += ' ';
-      append_int(out, index + 1LL);
-    }
-    out += '\n';
-  }
+  for (const Vec3& point : mesh.points) append_point_line(out, "v", point);
+  for (const auto& triangle : mesh.triangles) append_triangle_line(out, "f", triangle, 1);
   return out;
 }
 

@@ -144,21 +144,8 @@ std::string format_off(const IndexedTriangles& mesh, const WriteOptions& options
   out += ' ';
   append_int(out, static_cast<long long>(mesh.triangles.size()));
   out += " 0\n";
-  for (const Vec3& point : mesh.points) {
-    for (int axis = 0; axis < 3; ++axis) {
-      if (axis > 0) out += ' ';
-      append_number(out, point[axis]);
-    }
-    out += '\n';
-  }
-  for (const auto& triangle : mesh.triangles) {
-    out += '3';
-    for (int index : triangle) {
-      out += ' ';
-      append_int(out, index);
-    }
-    out += '\n';
-  }
+  for (const Vec3& point : mesh.points) append_point_line(out, "", point);
+  for (const auto& triangle : mesh.triangles) append_triangle_line(out, "3", triangle, 0);
   // The comment goes last: OpenMesh's OFF reader (and others) stop at '#' lines between the
   // header and the data, silently reading an empty mesh; all accept them at the end.
   for (std::string_view line : comment_lines(options.comment)) {

@@ -462,7 +462,8 @@ class BinaryPlyReader {
   std::vector<int> polygon_;
 };
 
-void write_header(std::string& out, const IndexedTriangles& mesh, const WriteOptions& options) {
+void write_header(std::string& out, std::size_t vertices, std::size_t faces,
+                  const WriteOptions& options) {
   out += "ply\nformat ";
   out += options.binary ? "binary_little_endian" : "ascii";
   out += " 1.0\n";
@@ -472,9 +473,9 @@ void write_header(std::string& out, const IndexedTriangles& mesh, const WriteOpt
     out += '\n';
   }
   out += "element vertex ";
-  append_int(out, static_cast<long long>(mesh.points.size()));
+  append_int(out, static_cast<long long>(vertices));
   out += "\nproperty double x\nproperty double y\nproperty double z\nelement face ";
-  append_int(out, static_cast<long long>(mesh.triangles.size()));
+  append_int(out, static_cast<long long>(faces));
   out += "\nproperty list uchar int vertex_indices\nend_header\n";
 }
 
@@ -504,31 +505,66 @@ ParsedMesh parse_ply(std::string_view bytes, const std::string& name) {
 std::string format_ply(const IndexedTriangles& mesh, const WriteOptions& options) {
   std::string out;
   const bool swap = !host_is_little_endian();
-  out.reserve(options.binary ? 400 + mesh.points.size() * 24 + mesh.triangles.size() * 13
-                             : 400 + mesh.points.size() * 64 + mesh.triangles.size() * 24);
-  write_header(out, mesh, options);
-  for (const Vec3& point : mesh.points)
+  if (options.binary) {
+    // The size is known: one buffer of it, filled in place (no append per value).
+    write_header(out, mesh.points.size(), mesh.triangles.size(), options);
+    const std::size_t header = out.size();
+    out.resize(header + mesh.points.size() * 24 + mesh.triangles.size() * 13);
+    char* at = out.data() + header;
+    for (const Vec3& point : mesh.points)
+      for (int axis = 0; axis < 3; ++axis) at = put_bytes(at, point[axis], swap);
+    for (const auto& triangle : mesh.triangles) {
+      *at++ = '\3';
+      for (int index : triangle) at = put_bytes(at, static_cast<std::int32_t>(index), swap);
+    }
+    return out;
+  }
+  out.reserve(400 + mesh.points.size() * 64 + mesh.triangles.size() * 24);
+  write_header(out, mesh.points.size(), mesh.triangles.size(), options);
+  for (const Vec3& point : mesh.points) append_point_line(out, "", point);
+  for (const auto& triangle : mesh.triangles) append_triangle_line(out, "3", triangle, 0);
+  return out;
+}
+
+std::string format_binary_ply(const Mesh& mesh, const WriteOptions& options) {
+  // Vertex numbers in the file: index order with the deleted vertices left out.
+  std::vector<int> number;
+  int vertices = 0;
+  for (auto vertex : mesh.vertices()) {
+    if (number.empty() && vertex.idx() != vertices) {  // the first gap: from here on, a map
+      number.assign(mesh.n_vertices(), -1);
+      for (int v = 0; v < vertices; ++v) number[static_cast<std::size_t>(v)] = v;
+    }
+    if (!number.empty()) number[static_cast<std::size_t>(vertex.idx())] = vertices;
+    ++vertices;
+  }
+  std::size_t faces = 0;
+  for ([[maybe_unused]] auto face : mesh.faces()) ++faces;
+  std::string out;
+  write_header(out, static_cast<std::size_t>(vertices), faces, options);
+  const std::size_t header = out.size();
+  out.resize(header + static_cast<std::size_t>(vertices) * 24 + faces * 13);
+  const bool swap = !host_is_little_endian();
+  char* at = out.data() + header;
+  for (auto vertex : mesh.vertices()) {
+    const Vec3& point = mesh.point(vertex);
     for (int axis = 0; axis < 3; ++axis) {
-      if (options.binary) {
-        store_bytes(out, point[axis], swap);
-        continue;
-      }
-      if (axis > 0) out += ' ';
-      append_number(out, point[axis]);
-      if (axis == 2) out += '\n';
+      if (!std::isfinite(point[axis]))
+        throw GeometryError(fmt::format("vertex {} has a coordinate that is not finite ({})",
+                                        vertex.idx(), format_number(point[axis])));
+      at = put_bytes(at, point[axis], swap);
     }
-  for (const auto& triangle : mesh.triangles) {
-    if (options.binary) {
-      out += '\3';
-      for (int index : triangle) store_bytes(out, static_cast<std::int32_t>(index), swap);
-      continue;
+  }
+  for (auto face : mesh.faces()) {
+    *at++ = '\3';
+    // The corners in the order of OpenMesh's face-vertex circulator, as mesh_arrays takes them.
+    HalfedgeHandle halfedge = mesh.halfedge_handle(face);
+    for (int k = 0; k < 3; ++k, halfedge = mesh.next_halfedge_handle(halfedge)) {
+      const int v = mesh.to_vertex_handle(halfedge).idx();
+      at = put_bytes(
+          at, static_cast<std::int32_t>(number.empty() ? v : number[static_cast<std::size_t>(v)]),
+          swap);
     }
-    out += '3';
-    for (int index : triangle) {
-      out += ' ';
-      append_int(out, index);
-    }
-    out += '\n';
   }
   return out;
 }

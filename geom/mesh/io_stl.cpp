@@ -241,13 +241,15 @@ std::string format_binary(const IndexedTriangles& mesh, const WriteOptions& opti
   // Readers that sniff for ascii STL by a leading "solid" would misread the file.
   if (header.starts_with("solid")) header = ("# " + header).substr(0, header_bytes);
   header.resize(header_bytes, '\0');
+  // The size is known: one buffer of it, filled in place (no append per value).
   std::string out = header;
-  out.reserve(header_bytes + 4 + mesh.triangles.size() * triangle_bytes);
+  out.resize(header_bytes + 4 + mesh.triangles.size() * triangle_bytes);
   const bool swap = !host_is_little_endian();
-  store_bytes(out, static_cast<std::uint32_t>(mesh.triangles.size()), swap);
+  char* at =
+      put_bytes(out.data() + header_bytes, static_cast<std::uint32_t>(mesh.triangles.size()), swap);
   for (const auto& triangle : mesh.triangles) {
-    for (float value : facet_floats(mesh, triangle)) store_bytes(out, value, swap);
-    store_bytes(out, std::uint16_t{0}, swap);
+    for (float value : facet_floats(mesh, triangle)) at = put_bytes(at, value, swap);
+    at = put_bytes(at, std::uint16_t{0}, swap);
   }
   return out;
 }

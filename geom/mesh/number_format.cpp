@@ -26,6 +26,10 @@ std::string format_number(double value) {
   return text;
 }
 
+char* write_number(char* out, double value) {
+  return fmt::format_to(out, FMT_COMPILE("{}"), value);
+}
+
 void append_number(std::string& out, double value) {
   append_shortest(out, value);
 }

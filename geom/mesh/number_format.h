@@ -18,6 +18,10 @@ std::string format_number(double value);
 // Appends `format_number(value)` to `out` without a temporary string (used by the mesh writers).
 void append_number(std::string& out, double value);
 
+// Writes `format_number(value)` at `out`, which must have room for 32 characters (the longest
+// text is 24); returns the character after it. For writers that build a line in a buffer.
+char* write_number(char* out, double value);
+
 // Shortest round-trip text of a float (STL is single precision by format).
 void append_number(std::string& out, float value);
 

@@ -439,6 +439,20 @@ void count_components(const Mesh& mesh, const std::vector<int>& loop_start_verte
   }
 }
 
+// OpenMesh's is_manifold(vertex) without its circulator objects: no outgoing halfedge after
+// the vertex's own is a boundary halfedge (the walk is bounded, should a Mesh be corrupt).
+bool is_manifold_vertex(const Mesh& mesh, VertexHandle vertex) {
+  const HalfedgeHandle first = mesh.halfedge_handle(vertex);
+  if (!first.is_valid()) return true;
+  HalfedgeHandle outgoing = mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(first));
+  const std::size_t steps = mesh.n_halfedges();
+  for (std::size_t step = 0; outgoing != first && step < steps; ++step) {
+    if (mesh.is_boundary(outgoing)) return false;
+    outgoing = mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(outgoing));
+  }
+  return true;
+}
+
 }  // namespace
 
 ValidationReport validate(const Mesh& mesh) {
@@ -447,15 +461,17 @@ ValidationReport validate(const Mesh& mesh) {
     ++report.vertices;
     if (mesh.is_isolated(vertex))
       ++report.isolated_vertices;
-    else if (!mesh.is_manifold(vertex))
+    else if (!is_manifold_vertex(mesh, vertex))
       ++report.non_manifold_vertices;
   }
   for (auto face : mesh.faces()) {
     ++report.faces;
-    auto corner = mesh.cfv_begin(face);
-    const Vec3& a = mesh.point(*corner);
-    const Vec3& b = mesh.point(*++corner);
-    const Vec3& c = mesh.point(*++corner);
+    // The corners in the order of OpenMesh's face-vertex circulator.
+    const HalfedgeHandle first = mesh.halfedge_handle(face);
+    const HalfedgeHandle second = mesh.next_halfedge_handle(first);
+    const Vec3& a = mesh.point(mesh.to_vertex_handle(first));
+    const Vec3& b = mesh.point(mesh.to_vertex_handle(second));
+    const Vec3& c = mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(second)));
     if (has_zero_area(a, b, c)) ++report.degenerate_faces;
   }
   for ([[maybe_unused]] auto edge : mesh.edges()) ++report.edges;

@@ -114,36 +114,43 @@ void build_vertex_corners(TriangleAnalysis& analysis) {
 }
 
 // Gives every halfedge of a live triangle the id of its undirected edge. Each edge is found
-// from its smaller vertex, among that vertex's corners, so the work is local.
+// from its smaller vertex, among that vertex's corners, so the work is local: a per-vertex
+// stamp says which other vertices already have an edge from this one (no sort, no hash). The
+// ids' order is of no consequence: they only index per-edge records.
 void number_edges(TriangleAnalysis& analysis) {
   analysis.edge_of.assign(3 * analysis.input.triangles.size(), -1);
-  std::vector<std::pair<int, int>> around;  // (other vertex, halfedge)
   const int vertices = static_cast<int>(analysis.input.points.size());
+  std::vector<int> stamp(at(vertices), -1);  // other vertex -> the vertex whose edge it holds
+  std::vector<int> edge_to(at(vertices));    // other vertex -> that edge
+  // Per edge of the current vertex: halfedges, and those leaving the vertex (both saturating).
+  std::vector<unsigned char> uses, forward;
   for (int v = 0; v < vertices; ++v) {
-    around.clear();
+    const int first_edge = static_cast<int>(analysis.edge_non_manifold.size());
+    const auto count = [&](int other, int halfedge, bool leaving) {
+      if (other <= v) return;
+      if (stamp[at(other)] != v) {
+        stamp[at(other)] = v;
+        edge_to[at(other)] = static_cast<int>(analysis.edge_non_manifold.size());
+        analysis.edge_non_manifold.push_back(0);
+        uses.push_back(0);
+        forward.push_back(0);
+      }
+      const int edge = edge_to[at(other)];
+      analysis.edge_of[at(halfedge)] = edge;
+      if (uses[at(edge)] < 3) ++uses[at(edge)];
+      if (leaving && forward[at(edge)] < 2) ++forward[at(edge)];
+    };
     for (int i = analysis.corner_offset[at(v)]; i < analysis.corner_offset[at(v) + 1]; ++i) {
       const int corner = analysis.corners[at(i)];
       const int outgoing = corner;
       const int incoming = corner - corner % 3 + (corner % 3 + 2) % 3;
-      if (analysis.next_vertex(outgoing) > v)
-        around.emplace_back(analysis.next_vertex(outgoing), outgoing);
-      if (analysis.vertex(incoming) > v) around.emplace_back(analysis.vertex(incoming), incoming);
+      count(analysis.next_vertex(outgoing), outgoing, true);
+      count(analysis.vertex(incoming), incoming, false);
     }
-    std::sort(around.begin(), around.end());
-    for (std::size_t first = 0; first < around.size();) {
-      std::size_t last = first;
-      int forward = 0;
-      while (last < around.size() && around[last].first == around[first].first) {
-        if (analysis.vertex(around[last].second) == v) ++forward;
-        ++last;
-      }
-      const int edge = static_cast<int>(analysis.edge_non_manifold.size());
-      const std::size_t uses = last - first;
-      const bool bad = uses > 2 || (uses == 2 && forward != 1);
-      analysis.edge_non_manifold.push_back(bad ? 1 : 0);
+    for (int edge = first_edge; edge < static_cast<int>(uses.size()); ++edge) {
+      const bool bad = uses[at(edge)] > 2 || (uses[at(edge)] == 2 && forward[at(edge)] != 1);
+      analysis.edge_non_manifold[at(edge)] = bad ? 1 : 0;
       analysis.defects.non_manifold_edges += bad ? 1 : 0;
-      for (std::size_t i = first; i < last; ++i) analysis.edge_of[at(around[i].second)] = edge;
-      first = last;
     }
   }
 }
@@ -177,25 +184,32 @@ void split_non_manifold_vertices(TriangleAnalysis& analysis) {
   const int vertices = static_cast<int>(analysis.input.points.size());
   analysis.vertex_count = vertices;
   std::vector<int> fan_corners;
-  std::vector<std::pair<int, int>> edges;  // (edge, local corner)
   std::vector<int> vertex_of_root;
+  // Per edge: the vertex whose corners last met it, and the first of those corners (local).
+  std::vector<int> stamp(analysis.edge_non_manifold.size(), -1);
+  std::vector<int> first_corner(analysis.edge_non_manifold.size());
   UnionFind fans(0);
   for (int v = 0; v < vertices; ++v) {
     fan_corners.clear();
-    edges.clear();
     for (int i = analysis.corner_offset[at(v)]; i < analysis.corner_offset[at(v) + 1]; ++i) {
       const int corner = analysis.corners[at(i)];
-      if (!analysis.live[at(corner / 3)]) continue;
-      const int local = static_cast<int>(fan_corners.size());
-      fan_corners.push_back(corner);
-      edges.emplace_back(analysis.edge_of[at(corner)], local);
-      edges.emplace_back(analysis.edge_of[at(corner - corner % 3 + (corner % 3 + 2) % 3)], local);
+      if (analysis.live[at(corner / 3)]) fan_corners.push_back(corner);
     }
     if (fan_corners.size() < 2) continue;
-    std::sort(edges.begin(), edges.end());
+    // Corners sharing an edge are in one fan (the roots do not depend on the order of unions).
     fans.reset(static_cast<int>(fan_corners.size()));
-    for (std::size_t i = 1; i < edges.size(); ++i)
-      if (edges[i].first == edges[i - 1].first) fans.unite(edges[i].second, edges[i - 1].second);
+    for (std::size_t local = 0; local < fan_corners.size(); ++local) {
+      const int corner = fan_corners[local];
+      for (int halfedge : {corner, corner - corner % 3 + (corner % 3 + 2) % 3}) {
+        const int edge = analysis.edge_of[at(halfedge)];
+        if (stamp[at(edge)] == v) {
+          fans.unite(static_cast<int>(local), first_corner[at(edge)]);
+        } else {
+          stamp[at(edge)] = v;
+          first_corner[at(edge)] = static_cast<int>(local);
+        }
+      }
+    }
     // Locals are visited in triangle order, so the fan of the vertex's first face keeps it.
     vertex_of_root.assign(fan_corners.size(), -1);
     int fans_found = 0;

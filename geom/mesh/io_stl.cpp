@@ -26,11 +26,11 @@ bool starts_with_solid(std::string_view bytes) {
          (bytes.size() == start + 5 || is_blank(bytes[start + 5]) || bytes[start + 5] == '\n');
 }
 
-std::vector<Vec3> read_binary_corners(std::string_view bytes, const std::string& name,
-                                      std::uint32_t count) {
+// Calls `corner(point)` for every corner of a binary STL in file order.
+template <typename Corner>
+void for_each_binary_corner(std::string_view bytes, const std::string& name, std::uint32_t count,
+                            Corner&& corner) {
   const bool swap = !host_is_little_endian();
-  std::vector<Vec3> corners;
-  corners.reserve(3 * std::size_t{count});
   const char* triangle = bytes.data() + header_bytes + 4;
   for (std::uint32_t t = 0; t < count; ++t, triangle += triangle_bytes) {
     for (int k = 0; k < 3; ++k) {
@@ -44,9 +44,16 @@ std::vector<Vec3> read_binary_corners(std::string_view bytes, const std::string&
                                           format_number(static_cast<double>(value))));
         xyz[axis] = static_cast<double>(value);
       }
-      corners.emplace_back(xyz[0], xyz[1], xyz[2]);
+      corner(Vec3(xyz[0], xyz[1], xyz[2]));
     }
   }
+}
+
+std::vector<Vec3> read_binary_corners(std::string_view bytes, const std::string& name,
+                                      std::uint32_t count) {
+  std::vector<Vec3> corners;
+  corners.reserve(3 * std::size_t{count});
+  for_each_binary_corner(bytes, name, count, [&](const Vec3& p) { corners.push_back(p); });
   return corners;
 }
 
@@ -142,17 +149,63 @@ std::int64_t cell_of(double value, double size) {
   return static_cast<std::int64_t>(std::clamp(cell, -limit, limit));
 }
 
+// Open addressing over the vertices made so far (linear probing; grown at half full): only
+// looked up, never iterated, so vertex numbers follow the file order.
+class ExactWeld {
+ public:
+  explicit ExactWeld(std::size_t expected) {
+    std::size_t size = 64;
+    while (size < 2 * expected) size *= 2;
+    slots_.assign(size, -1);
+  }
+
+  // The vertex at `point` (exactly; -0 as +0), made (appended to `points`) if new.
+  int vertex(const Vec3& point, std::vector<Vec3>& points) {
+    const CellKey key = exact_key(point);
+    std::size_t slot = first_slot(key);
+    for (;; slot = (slot + 1) & (slots_.size() - 1)) {
+      const int found = slots_[slot];
+      if (found < 0) break;
+      if (exact_key(points[static_cast<std::size_t>(found)]) == key) return found;
+    }
+    const int made = static_cast<int>(points.size());
+    points.push_back(point);
+    slots_[slot] = made;
+    if (2 * points.size() > slots_.size()) grow(points);
+    return made;
+  }
+
+ private:
+  // The key's hash, its high bits mixed into the low ones the mask keeps (whole-number
+  // coordinates have all-zero low mantissa bits).
+  std::size_t first_slot(const CellKey& key) const {
+    std::uint64_t h = CellHash{}(key);
+    h ^= h >> 33;
+    h *= 0xFF51AFD7ED558CCDULL;
+    h ^= h >> 33;
+    return static_cast<std::size_t>(h) & (slots_.size() - 1);
+  }
+
+  void grow(const std::vector<Vec3>& points) {
+    slots_.assign(2 * slots_.size(), -1);
+    for (std::size_t v = 0; v < points.size(); ++v) {
+      std::size_t slot = first_slot(exact_key(points[v]));
+      while (slots_[slot] >= 0) slot = (slot + 1) & (slots_.size() - 1);
+      slots_[slot] = static_cast<int>(v);
+    }
+  }
+
+  std::vector<int> slots_;
+};
+
 IndexedTriangles weld_exact(const std::vector<Vec3>& corners) {
   IndexedTriangles mesh;
-  std::unordered_map<CellKey, int, CellHash> vertex_of;
-  vertex_of.reserve(corners.size() / 2 + 1);
+  // A closed mesh has about one vertex per six corners.
+  ExactWeld weld(corners.size() / 6 + 1);
+  mesh.points.reserve(corners.size() / 6 + 1);
   mesh.triangles.resize(corners.size() / 3);
-  for (std::size_t c = 0; c < corners.size(); ++c) {
-    const auto [entry, added] =
-        vertex_of.try_emplace(exact_key(corners[c]), static_cast<int>(mesh.points.size()));
-    if (added) mesh.points.push_back(corners[c]);
-    mesh.triangles[c / 3][c % 3] = entry->second;
-  }
+  for (std::size_t c = 0; c < corners.size(); ++c)
+    mesh.triangles[c / 3][c % 3] = weld.vertex(corners[c], mesh.points);
   return mesh;
 }
 
@@ -284,6 +337,20 @@ ParsedMesh parse_stl(std::string_view bytes, const std::string& name, double wel
           ? load_bytes<std::uint32_t>(bytes.data() + header_bytes, !host_is_little_endian())
           : 0;
   const std::size_t binary_size = header_bytes + 4 + triangle_bytes * std::size_t{count};
+  if (bytes.size() >= header_bytes + 4 && bytes.size() == binary_size && weld_tolerance == 0) {
+    // Welded as read: no array of every corner (72 bytes a triangle) is made.
+    ParsedMesh parsed;
+    IndexedTriangles& mesh = parsed.triangles;
+    ExactWeld weld(count / 2 + 1);
+    mesh.points.reserve(count / 2 + 1);
+    mesh.triangles.resize(count);
+    std::size_t c = 0;
+    for_each_binary_corner(bytes, name, count, [&](const Vec3& p) {
+      mesh.triangles[c / 3][c % 3] = weld.vertex(p, mesh.points);
+      ++c;
+    });
+    return parsed;
+  }
   if (bytes.size() >= header_bytes + 4 && bytes.size() == binary_size)
     corners = read_binary_corners(bytes, name, count);
   // A binary header may start with "solid" too: text never holds a NUL byte, binary data does.

@@ -177,7 +177,8 @@ int run_variants(ScriptSession& session, const RunArguments& args,
   for (const auto& variant : variants) {
     std::vector<std::string> assignments = args.defines;
     assignments.insert(assignments.end(), variant.assignments.begin(), variant.assignments.end());
-    if (!args.quiet) console.out << "variant " << variant.name << '\n';
+    // Even with --quiet: the label of the variant's report tables.
+    console.out << "variant " << variant.name << '\n';
     outcomes.push_back(run_variant(session, args, assignments, base / variant.name, console));
     ok &= outcomes.back().ok;
   }

@@ -412,7 +412,8 @@ std::string with_article(std::string_view name) {
 }
 
 std::string format_number(double number) {
-  return fmt::format("{}", number);
+  // -0 prints as 0: a coordinate of an edited point that came out as -0 is the same point.
+  return fmt::format("{}", number == 0 ? 0.0 : number);
 }
 
 namespace {

@@ -205,19 +205,29 @@ void add_noise(lang::BuiltinModule& module) {
           const auto grid = args.object<GridObject>("region");
           // A stitched grid's patch: measured from the stitch's plan, without building the
           // stitched mesh (the same bits as measuring the built mesh's patch faces).
+          // The region says which faces it is; the headline figure is measured at the grid's
+          // own points on both (geom/method/sample_normals.h), so before and after compare.
           if (auto patch = mesh->patch_neighbourhood(*grid); patch && !options.reference) {
             geom::MeshMetrics metrics;
             metrics.noise = geom::normal_noise(*patch, options.noise);
             metrics.quality = geom::triangle_quality(*patch);
+            const auto spread = geom::sample_normal_spread(*patch, grid->grid());
             return Value::object(std::make_shared<const MetricsObject>(
-                std::move(metrics), fmt::format("grid region ({} faces)", patch->members),
-                geom::along_feature_variation(grid->grid())));
+                std::move(metrics), fmt::format("the grid's patch ({} faces)", patch->members),
+                geom::along_feature_variation(grid->grid()), spread));
           }
           options.faces = grid_region(context, args.get("mesh"), *mesh, *grid);
           options.counts = false;  // the record shows the region's figures only
-          region = fmt::format("grid region ({} faces)", options.faces->size());
+          const bool stitched = mesh->region_of(*grid) != nullptr;
+          region = stitched
+                       ? fmt::format("the grid's patch ({} faces)", options.faces->size())
+                       : fmt::format("the faces under the grid ({} faces)", options.faces->size());
           // The region is the grid's patch: the jumps along its trajectories are defined.
-          if (mesh->region_of(*grid)) along = geom::along_feature_variation(grid->grid());
+          if (stitched) along = geom::along_feature_variation(grid->grid());
+          const auto spread = geom::sample_normal_spread(
+              geom::face_neighbourhood(mesh->mesh(), *options.faces), grid->grid());
+          return Value::object(std::make_shared<const MetricsObject>(
+              geom::measure(mesh->mesh(), options), region, std::move(along), spread));
         }
         return Value::object(std::make_shared<const MetricsObject>(
             geom::measure(mesh->mesh(), options), region, std::move(along)));

@@ -164,6 +164,64 @@ void add_cut(lang::BuiltinModule& module) {
       "ribs: the mesh cut by planes orthogonal to the backbone at its stations"});
 }
 
+using lang::Record;
+
+Value indices(const std::vector<std::size_t>& values) {
+  lang::List list;
+  for (std::size_t v : values) list.push_back(Value(static_cast<double>(v)));
+  return Value::list(std::move(list));
+}
+
+// What snap did, as the snapped backbone's field `snap`: its rounds, every round's movement
+// (mesh units; the last is under the tolerance when it converged), the last round's outliers
+// and the stations that still moved more than the tolerance.
+Record snap_record(const geom::SnapResult& result) {
+  std::vector<std::size_t> moving;
+  for (const auto& [station, distance] : result.disagreeing) moving.push_back(station);
+  return Record{
+      {"rounds", static_cast<double>(result.iterations)},
+      {"movement", Value::list(lang::List(result.movements.begin(), result.movements.end()))},
+      {"converged", result.converged},
+      {"outliers", indices(result.outliers)},
+      {"still_moving", indices(moving)}};
+}
+
+// "3-7, 12": the first ribs of overlapping pairs, in ranges.
+std::string overlap_ranges(const std::vector<geom::RibOverlap>& overlaps) {
+  std::string text;
+  for (std::size_t k = 0; k < overlaps.size();) {
+    std::size_t end = k;
+    while (end + 1 < overlaps.size() && overlaps[end + 1].first == overlaps[end].first + 1) ++end;
+    if (!text.empty()) text += ", ";
+    text += end == k ? fmt::format("{} and {}", overlaps[k].first, overlaps[k].first + 1)
+                     : fmt::format("{}-{}", overlaps[k].first, overlaps[end].first + 1);
+    k = end + 1;
+  }
+  return text;
+}
+
+// What untangle did, as the ribs' field `untangle`: the overlapping pairs it found (each by its
+// first rib) and those left, the deepest overlap before and after, the filter passes.
+Record untangle_record(const geom::UntangleResult& result) {
+  const auto firsts = [](const std::vector<geom::RibOverlap>& overlaps) {
+    std::vector<std::size_t> list;
+    for (const auto& overlap : overlaps) list.push_back(overlap.first);
+    return list;
+  };
+  const auto deepest = [](const std::vector<geom::RibOverlap>& overlaps) {
+    double depth = 0;
+    for (const auto& overlap : overlaps) depth = std::max(depth, overlap.depth);
+    return depth;
+  };
+  return Record{{"found", static_cast<double>(result.before.size())},
+                {"left", static_cast<double>(result.remaining.size())},
+                {"overlapping", indices(firsts(result.before))},
+                {"still_overlapping", indices(firsts(result.remaining))},
+                {"depth_before", deepest(result.before)},
+                {"depth_after", deepest(result.remaining)},
+                {"filter_passes", static_cast<double>(result.filter_passes)}};
+}
+
 void add_snap(lang::BuiltinModule& module) {
   module.add(Builtin{
       "snap",
@@ -184,7 +242,8 @@ void add_snap(lang::BuiltinModule& module) {
         geom::SnapResult result =
             geom::snap(ribs->mesh()->mesh(), backbone->backbone(), ribs->ribs(), options);
         if (!result.converged) context.warn(geom::snap_warning(result));
-        return Value::object(std::make_shared<const BackboneObject>(std::move(result.backbone)));
+        return Value::object(std::make_shared<const BackboneObject>(std::move(result.backbone),
+                                                                    snap_record(result)));
       },
       "the backbone moved onto the crest line of its ribs (cut again to get its ribs)"});
 }
@@ -208,12 +267,18 @@ void add_untangle(lang::BuiltinModule& module) {
         geom::UntangleResult result = geom::untangle(ribs->mesh()->mesh(), ribs->ribs(), options);
         if (!result.remaining.empty())
           context.warn(fmt::format(
-              "{} pairs of ribs still overlap after untangling (the first: ribs {} and {}); "
-              "a larger filter or a smaller width may help",
-              result.remaining.size(), result.remaining.front().first,
+              "untangle found {} overlapping pairs of ribs (ribs {}) and removed {}; {} still "
+              "overlap after {} filter passes (the first: ribs {} and {}); a larger filter or a "
+              "smaller width may help",
+              result.before.size(), overlap_ranges(result.before),
+              result.before.size() > result.remaining.size()
+                  ? result.before.size() - result.remaining.size()
+                  : 0,
+              result.remaining.size(), result.filter_passes, result.remaining.front().first,
               result.remaining.front().first + 1));
-        return Value::object(
-            std::make_shared<const RibsObject>(ribs->mesh(), std::move(result.ribs), ribs->spec()));
+        Record record = untangle_record(result);
+        return Value::object(std::make_shared<const RibsObject>(
+            ribs->mesh(), std::move(result.ribs), ribs->spec(), std::move(record)));
       },
       "ribs re-cut with tilted planes where they overlap (paper, Figure 6)"});
 }

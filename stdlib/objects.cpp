@@ -14,6 +14,30 @@ Value count(std::size_t n) {
 Value vec3(const geom::Vec3& p) {
   return Value::vector({p[0], p[1], p[2]});
 }
+Value numbers(const std::vector<double>& values) {
+  return Value::list(lang::List(values.begin(), values.end()));
+}
+// Per-rib records of ribs (or of a grid's rows): one record a rib, fields in the same order.
+Value rib_records(const geom::Ribs& ribs) {
+  lang::List list;
+  list.reserve(ribs.ribs.size());
+  for (std::size_t i = 0; i < ribs.ribs.size(); ++i) {
+    const geom::Rib& rib = ribs.ribs[i];
+    lang::List u, points;
+    for (const geom::RibPoint& point : rib.points) {
+      u.push_back(Value(point.u));
+      points.push_back(vec3(point.position));
+    }
+    list.push_back(Value::record(Record{{"t", i < ribs.stations.size() ? ribs.stations[i].t : 0.0},
+                                        {"station", vec3(rib.station)},
+                                        {"normal", vec3(rib.plane.normal)},
+                                        {"closed", rib.closed},
+                                        {"length", rib.length()},
+                                        {"u", Value::list(std::move(u))},
+                                        {"points", Value::list(std::move(points))}}));
+  }
+  return Value::list(std::move(list));
+}
 }  // namespace
 
 MeshObject::MeshObject(std::shared_ptr<const geom::Mesh> mesh, geom::ReferencePtr reference,
@@ -91,11 +115,13 @@ std::optional<Record> BackboneObject::to_record() const {
   lang::List points;
   for (const auto& p : backbone_.points()) points.push_back(vec3(p));
   // A closed backbone's end is its start (position wraps; the end is the same point).
-  return Record{{"length", backbone_.length()},
+  Record record{{"length", backbone_.length()},
                 {"start", vec3(backbone_.position(0))},
                 {"end", vec3(backbone_.position(backbone_.length()))},
                 {"points", Value::list(std::move(points))},
                 {"closed", backbone_.closed()}};
+  if (snapped_) record.set("snap", Value::record(*snapped_));
+  return record;
 }
 
 std::string RibsObject::describe() const {
@@ -109,11 +135,14 @@ std::optional<Record> RibsObject::to_record() const {
     closed += rib.closed ? 1 : 0;
     shortest = std::min(shortest, rib.length());
   }
-  return Record{{"count", count(ribs_.ribs.size())},
+  Record record{{"count", count(ribs_.ribs.size())},
                 {"closed", count(closed)},
                 {"loop", ribs_.loop},
                 {"reach", ribs_.reach},
                 {"shortest", shortest}};
+  if (untangled_) record.set("untangle", Value::record(*untangled_));
+  record.set("rib", rib_records(ribs_));
+  return record;
 }
 
 std::string TrajectoryObject::describe() const {
@@ -121,8 +150,12 @@ std::string TrajectoryObject::describe() const {
 }
 
 std::optional<Record> TrajectoryObject::to_record() const {
-  lang::List u(trajectory_.u.begin(), trajectory_.u.end());
-  return Record{{"criterion", trajectory_.criterion}, {"u", Value::list(std::move(u))}};
+  lang::List points;
+  for (const geom::Vec3& p : geom::trajectory_points(ribs_->ribs(), trajectory_))
+    points.push_back(vec3(p));
+  return Record{{"criterion", trajectory_.criterion},
+                {"u", numbers(trajectory_.u)},
+                {"points", Value::list(std::move(points))}};
 }
 
 std::string_view origin_name(GridOrigin origin) {
@@ -148,6 +181,23 @@ std::optional<Record> GridObject::to_record() const {
                 {"ring", grid_.ring},
                 {"loop", grid_.loop},
                 {"origin", std::string(origin_name(origin_))}};
+  // The samples, one record a rib: its station parameter and station, the samples' u on the
+  // source rib and their points (a reshaped grid's points are the edited ones).
+  lang::List rows;
+  rows.reserve(grid_.rib_count);
+  for (std::size_t i = 0; i < grid_.rib_count; ++i) {
+    lang::List u, points;
+    for (std::size_t j = 0; j < grid_.sample_count; ++j) {
+      u.push_back(Value(grid_.at(i, j).u));
+      points.push_back(vec3(grid_.at(i, j).position));
+    }
+    rows.push_back(Value::record(Record{
+        {"t", i < grid_.t.size() ? grid_.t[i] : 0.0},
+        {"station", vec3(i < grid_.stations.size() ? grid_.stations[i] : geom::Vec3(0, 0, 0))},
+        {"u", Value::list(std::move(u))},
+        {"points", Value::list(std::move(points))}}));
+  }
+  record.set("rib", Value::list(std::move(rows)));
   if (profile_) {
     lang::List elements;
     for (const ProfileSummary::Element& e : profile_->elements) {
@@ -179,17 +229,23 @@ std::string MetricsObject::describe() const {
 // docs/metrics.md that a design variant is compared by. `fishbone metrics --json` gives the rest.
 std::optional<Record> MetricsObject::to_record() const {
   const geom::MeshMetrics& m = metrics_;
-  Record record{{"region", region_},
-                {"faces", count(m.noise.faces)},
-                {"normal_noise", m.noise.normal_noise},
-                {"roughness", m.noise.roughness},
-                {"normal_jump_mean", m.noise.normal_jump.mean},
-                {"normal_jump_std_dev", m.noise.normal_jump.std_dev},
-                {"normal_jump_min", m.noise.normal_jump.min},
-                {"normal_jump_max", m.noise.normal_jump.max},
-                {"mean_curvature_mean", m.noise.mean_curvature.mean},
-                {"min_angle_degrees", m.quality.min_angle_degrees.min},
-                {"aspect_ratio_max", m.quality.aspect_ratio.max}};
+  Record record{{"region", region_}, {"faces", count(m.noise.faces)}};
+  // The headline of a grid's region: measured at the grid's points, before and after alike.
+  if (spread_) {
+    record.set("sample_normal_spread_degrees", spread_->rms_degrees);
+    record.set("sample_normal_spread_max_degrees", spread_->max_degrees);
+    record.set("sample_points", count(spread_->points));
+  }
+  const Record figures{{"normal_noise", m.noise.normal_noise},
+                       {"roughness", m.noise.roughness},
+                       {"normal_jump_mean", m.noise.normal_jump.mean},
+                       {"normal_jump_std_dev", m.noise.normal_jump.std_dev},
+                       {"normal_jump_min", m.noise.normal_jump.min},
+                       {"normal_jump_max", m.noise.normal_jump.max},
+                       {"mean_curvature_mean", m.noise.mean_curvature.mean},
+                       {"min_angle_degrees", m.quality.min_angle_degrees.min},
+                       {"aspect_ratio_max", m.quality.aspect_ratio.max}};
+  for (const auto& [name, value] : figures.fields()) record.set(name, value);
   if (m.reference) {
     record.set("normal_deviation_degrees_mean", m.reference->normal_deviation_degrees.mean);
     record.set("normal_deviation_degrees_max", m.reference->normal_deviation_degrees.max);

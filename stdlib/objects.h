@@ -15,6 +15,7 @@
 #include "geom/method/grid.h"
 #include "geom/method/grid_metrics.h"
 #include "geom/method/ribs.h"
+#include "geom/method/sample_normals.h"
 #include "geom/method/trajectory.h"
 #include "geom/metrics/metrics.h"
 #include "geom/stitch/stitch.h"
@@ -87,7 +88,10 @@ class MeshObject : public lang::Object {
 
 class BackboneObject : public lang::Object {
  public:
-  explicit BackboneObject(geom::Backbone backbone) : backbone_(std::move(backbone)) {}
+  // `snapped`: what snap did to make it (its record's field `snap`), for a snapped backbone.
+  explicit BackboneObject(geom::Backbone backbone,
+                          std::optional<lang::Record> snapped = std::nullopt)
+      : backbone_(std::move(backbone)), snapped_(std::move(snapped)) {}
   std::string_view type_name() const override { return "backbone"; }
   std::string describe() const override;
   std::optional<lang::Record> to_record() const override;
@@ -95,12 +99,18 @@ class BackboneObject : public lang::Object {
 
  private:
   geom::Backbone backbone_;
+  std::optional<lang::Record> snapped_;
 };
 
 class RibsObject : public lang::Object {
  public:
-  RibsObject(std::shared_ptr<const MeshObject> mesh, geom::Ribs ribs, geom::StationSpec spec)
-      : mesh_(std::move(mesh)), ribs_(std::move(ribs)), spec_(spec) {}
+  // `untangled`: what untangle did to make them (their record's field `untangle`).
+  RibsObject(std::shared_ptr<const MeshObject> mesh, geom::Ribs ribs, geom::StationSpec spec,
+             std::optional<lang::Record> untangled = std::nullopt)
+      : mesh_(std::move(mesh)),
+        ribs_(std::move(ribs)),
+        spec_(spec),
+        untangled_(std::move(untangled)) {}
   std::string_view type_name() const override { return "ribs"; }
   std::string describe() const override;
   std::optional<lang::Record> to_record() const override;
@@ -112,6 +122,7 @@ class RibsObject : public lang::Object {
   std::shared_ptr<const MeshObject> mesh_;
   geom::Ribs ribs_;
   geom::StationSpec spec_;
+  std::optional<lang::Record> untangled_;
 };
 
 // A trajectory criterion not yet applied to ribs: `crest()`, `offset(0.5, from = crest)`.
@@ -192,9 +203,14 @@ class GridObject : public lang::Object {
 class MetricsObject : public lang::Object {
  public:
   // `along`: the along-feature variation, when the region is a grid's patch.
+  // `spread`: the normals' spread at the grid's points, when the region is a grid's.
   MetricsObject(geom::MeshMetrics metrics, std::string region,
-                std::optional<geom::AlongFeatureVariation> along = std::nullopt)
-      : metrics_(std::move(metrics)), region_(std::move(region)), along_(std::move(along)) {}
+                std::optional<geom::AlongFeatureVariation> along = std::nullopt,
+                std::optional<geom::SampleNormalSpread> spread = std::nullopt)
+      : metrics_(std::move(metrics)),
+        region_(std::move(region)),
+        along_(std::move(along)),
+        spread_(spread) {}
   std::string_view type_name() const override { return "metrics"; }
   std::string describe() const override;
   std::optional<lang::Record> to_record() const override;
@@ -204,6 +220,7 @@ class MetricsObject : public lang::Object {
   geom::MeshMetrics metrics_;
   std::string region_;  // "whole mesh", "grid region (960 faces)"
   std::optional<geom::AlongFeatureVariation> along_;
+  std::optional<geom::SampleNormalSpread> spread_;
 };
 
 }  // namespace fishbone::stdlib

@@ -186,3 +186,23 @@ TEST_CASE("cli: docs/builtins.md is the current output of `fishbone builtins --m
   // When this fails after a change to a builtin: fishbone builtins --markdown > docs/builtins.md
   CHECK(listing.out == read_file(FISHBONE_SOURCE_DIR "/docs/builtins.md"));
 }
+
+TEST_CASE("cli: metrics --json says repaired only when the reader repaired something") {
+  ScratchFolder folder("cli-repaired");
+  auto clean = run_fishbone("metrics --json '" + data + "/fandisk.off'", folder.path());
+  CHECK(clean.status == 0);
+  CHECK(clean.out.find("\"repaired\": false") != std::string::npos);
+  CHECK(clean.out.find("\"repaired\": true") == std::string::npos);
+  // A tetrahedron with one degenerate face added (a repeated corner): removed, so repaired.
+  write_file(folder / "tet.off",
+             "OFF\n4 5 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 2 0 3\n"
+             "3 0 0 1\n");
+  auto defect = run_fishbone("metrics --json tet.off", folder.path());
+  CHECK(defect.status == 0);
+  CHECK(defect.out.find("\"degenerate_faces\": 1") != std::string::npos);
+  CHECK(defect.out.find("\"repaired\": true") != std::string::npos);
+  write_file(folder / "tet.off",
+             "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 2 0 3\n");
+  CHECK(run_fishbone("metrics --json tet.off", folder.path()).out.find("\"repaired\": false") !=
+        std::string::npos);
+}

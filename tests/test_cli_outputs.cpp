@@ -156,3 +156,12 @@ TEST_CASE("outputs: a script writes and reads only in its folders unless --allow
   CHECK(run_fishbone("run script/l.fish -q", folder.path()).status == 1);
   CHECK(!fs::exists(folder / "elsewhere/b.json"));
 }
+
+TEST_CASE("outputs: --sweep -q labels each variant's report with its name") {
+  ScratchFolder folder("cli-sweep-labels");
+  write_file(folder / "p.fish", "param r = 1\nreport r * 2\n");
+  auto sweep = run_fishbone("run p.fish --sweep r=1,2 --out swept -q", folder.path());
+  INFO(sweep.err);
+  REQUIRE(sweep.status == 0);
+  CHECK(sweep.out == "variant r=1\nr * 2  2\nvariant r=2\nr * 2  4\n");
+}

@@ -217,3 +217,55 @@ TEST_CASE("report: a table of fields for records, rows otherwise") {
         "metrics.faces           12\n"
         "u                   [1, 2]\n");
 }
+
+TEST_CASE("report: long lists get a table of their own, one row per element") {
+  List u;
+  for (int i = 0; i < 60; ++i) u.push_back(Value(i * 0.5 - 10));
+  List v;
+  for (int i = 0; i < 60; ++i) v.push_back(Value(-i * 0.25));
+  const Value left = Value::record(Record{{"criterion", "crest()"}, {"u", Value::list(u)}});
+  const Value right = Value::record(Record{{"criterion", "offset(1)"}, {"u", Value::list(v)}});
+  const std::string text = format_report({{"left", left}, {"right", right}});
+  // The cell summarises; the rows follow, one per element, both columns side by side.
+  CHECK(
+      text.starts_with("                              left                    right\n"
+                       "criterion                  crest()                offset(1)\n"
+                       "u          60 numbers, -10 to 19.5  60 numbers, -14.75 to 0\n"
+                       "\n"
+                       "u   left   right\n"
+                       "0    -10       0\n"
+                       "1   -9.5   -0.25\n"));
+  CHECK(text.ends_with("59  19.5  -14.75\n"));
+  std::size_t longest = 0, lines = 0;
+  for (std::size_t start = 0; start < text.size(); ++lines) {
+    const std::size_t end = text.find('\n', start);
+    longest = std::max(longest, end - start);
+    start = end + 1;
+  }
+  CHECK(lines == 3 + 1 + 61);
+  CHECK(longest < 80);
+  // A list reported on its own: one row per element; lists of records: a column per field.
+  CHECK(format_report({{"xs", Value::list(List(u.begin(), u.begin() + 10))}}) ==
+        "     xs\n0   -10\n1  -9.5\n2    -9\n3  -8.5\n4    -8\n5  -7.5\n6    -7\n7  -6.5\n8    -6\n"
+        "9  -5.5\n");
+  List ribs;
+  for (int i = 0; i < 3; ++i)
+    ribs.push_back(Value::record(Record{
+        {"length", 1.5 + i}, {"points", Value::list(List(10, Value::vector({0.5, -1, 2})))}}));
+  CHECK(format_report({{"ribs", Value::list(ribs)}}) ==
+        "ribs  length     points\n"
+        "0        1.5  10 points\n"
+        "1        2.5  10 points\n"
+        "2        3.5  10 points\n");
+  // A short list stays in its cell, with numbers to 6 digits.
+  CHECK(format_report({{"p", Value::list({Value::vector({1.0 / 3, 2})})}}) ==
+        "p  [(0.333333, 2)]\n");
+}
+
+TEST_CASE("report and JSON: -0 is 0") {
+  CHECK(format_report({{"x", -0.0}, {"v", Value::vector({-0.0, 1})}}) == "x       0\nv  (0, 1)\n");
+  CHECK(to_json(Value::record(Record{{"x", -0.0}, {"v", Value::vector({-0.0, -1})}}), 0) ==
+        "{\"x\": 0, \"v\": [0, -1]}");
+  CHECK(format_number(-0.0) == "0");
+  CHECK(format_number(-1e-300) == "-1e-300");
+}

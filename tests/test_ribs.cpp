@@ -450,8 +450,8 @@ TEST_CASE("ribs: a backbone far from the surface is an error naming the station"
   CHECK_THROWS_WITH(cut(mesh, off, {StationSpec::by_count(11), 0.8}),
                     "station 6 (t = 0.6, at (1.2, 0, 0.05)): the cutting plane meets no surface "
                     "within reach 0.8 of the station (the plane does not meet the mesh at all); "
-                    "the backbone may be too far from the surface: move it closer or increase "
-                    "reach");
+                    "the station is beyond the end of the mesh: keep the backbone on the surface "
+                    "(move its end picks onto the mesh); a larger reach cannot help");
 }
 
 TEST_CASE("ribs: invalid arguments") {

@@ -215,3 +215,27 @@ TEST_CASE(
   }
   CHECK(computed == std::vector<std::string>{"radius", "edited", "result"});
 }
+
+TEST_CASE("script: the report docs/language.md prints is the one the example prints") {
+  ScratchFolder folder("script-language-report");
+  write_file(folder / "box.fish", language_example());
+  auto run = run_fishbone("run box.fish --out a -q", folder.path());
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  // The block that starts with the report's header: every line of it but "..." is a line the
+  // run printed, word for word.
+  const std::string text = read_file(FISHBONE_SOURCE_DIR "/docs/language.md");
+  const auto header = text.find("noise(part, grid)          noise(result, edited)\n");
+  REQUIRE(header != std::string::npos);
+  const auto start = text.rfind('\n', header) + 1;
+  const std::string block = text.substr(start, text.find("```", start) - start);
+  std::istringstream lines(block);
+  std::size_t checked = 0;
+  for (std::string line; std::getline(lines, line);) {
+    if (line == "...") continue;
+    INFO(line);
+    CHECK(run.out.find(line + "\n") != std::string::npos);
+    ++checked;
+  }
+  CHECK(checked >= 9);
+}

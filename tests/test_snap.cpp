@@ -299,7 +299,8 @@ TEST_CASE("snap: the warning names the ribs that disagree and the outliers") {
                     0.003,
                     false,
                     {4, 5, 9},
-                    {{19, 0.001}, {20, 0.003}, {21, 0.002}, {30, 0.0011}}};
+                    {{19, 0.001}, {20, 0.003}, {21, 0.002}, {30, 0.0011}},
+                    {0.003}};
   CHECK(snap_warning(result) ==
         "snap did not converge in 10 rounds (the backbone still moved 0.003): the crest points of "
         "ribs 19-21, 30 disagree with the last backbone by up to 0.003 (rib 20); the crest points "

@@ -391,7 +391,11 @@ BuiltMesh build_mesh(const IndexedTriangles& input) {
   built.report.isolated_vertices = analysis.defects.isolated_vertices;
   built.report.faces_dropped = analysis.defects.faces_dropped;
   built.report.vertex_copies = analysis.defects.vertex_copies;
-  built.report.repaired = true;
+  // Something was repaired: a defect was found in the input and removed or split.
+  const auto& d = analysis.defects;
+  built.report.repaired = d.degenerate_faces > 0 || d.non_manifold_edges > 0 ||
+                          d.non_manifold_vertices > 0 || d.isolated_vertices > 0 ||
+                          d.faces_dropped > 0 || d.vertex_copies > 0;
   built.warnings = validation_warnings(built.report);
   return built;
 }

@@ -22,8 +22,9 @@ namespace fishbone::geom {
 // For a report from `build_mesh`, the size and topology fields (vertices .. closed, manifold)
 // describe the Mesh that was built, and the defect fields (degenerate_faces ..
 // isolated_vertices, faces_dropped, vertex_copies) count what was found in the input and
-// repaired (`repaired` is true). For a report from `validate`, everything describes the Mesh
-// as it is (`repaired` is false).
+// repaired (`repaired` is true exactly when one of them is not zero: something was repaired;
+// a clean file gives false). For a report from `validate`, everything describes the Mesh as it
+// is (`repaired` is false).
 struct ValidationReport {
   int vertices = 0;
   int faces = 0;

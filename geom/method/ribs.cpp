@@ -528,6 +528,7 @@ Rib trace_one(const Mesh& mesh, const RibTrace& request, SeedSource local_source
   const auto seed = find_seed(mesh, plane, station, reach, request.seed, local_source, global);
   if (!seed) {
     std::string nearest;
+    std::string advice = wording.advice;
     if (global.available()) {
       // Only on the way to an error: a scan, whatever the search has built so far.
       const auto hit = nearest_crossing_scan(mesh, plane, station);
@@ -536,10 +537,15 @@ Rib trace_one(const Mesh& mesh, const RibTrace& request, SeedSource local_source
                           "nearest, at {})",
                           hit->distance, format_point(hit->nearest))
                     : std::string(" (the plane does not meet the mesh at all)");
+      // No reach can help there: the station is beyond the end of the surface.
+      if (!hit)
+        advice =
+            "the station is beyond the end of the mesh: keep the backbone on the surface (move "
+            "its end picks onto the mesh); a larger reach cannot help";
     }
     throw GeometryError(fmt::format(
         "{}: the cutting plane meets no surface within reach {:.4g} of the station{}; {}",
-        wording.subject(), reach, nearest, wording.advice));
+        wording.subject(), reach, nearest, advice));
   }
   Tracer tracer(mesh, plane, station);
   auto rib = make_rib(mesh, plane, station, request.u_direction_hint, reach,

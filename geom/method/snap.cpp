@@ -208,13 +208,14 @@ SnapResult snap(const Mesh& mesh, const Backbone& backbone, const Ribs& ribs,
   const StationSpec spec =
       options.stations ? *options.stations : StationSpec::by_count(ribs.stations.size());
   const double tolerance = options.tolerance * ribs.reach;
-  SnapResult result{backbone, std::nullopt, 0, 0, false, {}, {}};
+  SnapResult result{backbone, std::nullopt, 0, 0, false, {}, {}, {}};
   std::optional<Ribs> recut_ribs;  // the ribs of result.backbone once it has moved
   for (std::size_t round = 1; round <= options.max_iterations; ++round) {
     const Ribs& current = recut_ribs ? *recut_ribs : ribs;
     try {
       Backbone next = snapped_backbone(current, options, round, &result.outliers);
       result.movement = movement(result.backbone, next, spec);
+      result.movements.push_back(result.movement);
       result.disagreeing = disagreeing(result.backbone, next, spec, tolerance);
       result.backbone = std::move(next);
       result.iterations = round;

@@ -65,6 +65,8 @@ struct SnapResult {
   // (index, distance) where the backbone still moved more than the tolerance.
   std::vector<std::size_t> outliers;
   std::vector<std::pair<std::size_t, double>> disagreeing;
+  // Every round's movement, in order (the last is `movement`): how the snap settled.
+  std::vector<double> movements;
 };
 
 // What a caller warns of when snap did not converge: the rounds, the movement, which stations

@@ -260,3 +260,21 @@ snapped = snap(spine, ribs)
   CHECK(field(done, "still_moving").as_list().empty());
   CHECK(read_json(session.value("spine")).as_record().find("snap") == nullptr);
 }
+
+TEST_CASE("exports: untangle warns with what it found and removed when pairs are left") {
+  // The rim above with far too weak a filter: nothing is removed (docs/language.md quotes this).
+  Session session(R"(
+r = 0.7 + 0.3 / sqrt(2)
+h = 0.2 + 0.3 / sqrt(2)
+part  = curved_blend(radius = 1, height = 1, blend = 0.3, faces = 20000, sampling = "random", seed = 1)
+rim   = backbone(part, through = map(range(7), k => (r * cos(-90 + 30 * k), r * sin(-90 + 30 * k), h)))
+ribs  = cut(part, rim, count = 60, reach = 1.2)
+weak  = untangle(ribs, width = 0.9, filter = 0.02)
+)");
+  const lang::Value record = read_json(session.value("weak"));
+  CHECK(field(field(record, "untangle"), "left").as_number() == 14);
+  CHECK(session.diagnostics.format().find(
+            "warning: untangle found 14 overlapping pairs of ribs (ribs 8-15, 44-51) and removed "
+            "0; 14 still overlap after 1 filter passes (the first: ribs 8 and 9); a larger filter "
+            "or a smaller width may help") != std::string::npos);
+}

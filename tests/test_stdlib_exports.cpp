@@ -20,6 +20,7 @@
 #include "lang/report.h"
 #include "stdlib/objects.h"
 #include "stdlib/stdlib.h"
+#include "tests/stdlib_session.h"
 
 using namespace fishbone;
 
@@ -35,22 +36,8 @@ right  = trajectory(ribs, offset( 0.5, from = crest))
 grid   = resample(ribs, left, right, samples = 9)
 )";
 
-struct Session {
-  std::unique_ptr<lang::BuiltinTable> builtins = stdlib::make_builtins();
-  lang::MapModuleProvider embedded = stdlib::embedded_modules();
-  lang::FolderModuleProvider modules{&embedded};
-  lang::Interpreter interpreter{*builtins, modules};
-  lang::Diagnostics diagnostics;
-
-  explicit Session(const std::string& text = script) {
-    REQUIRE(interpreter.load("exports.fish", text, ".", diagnostics));
-    REQUIRE(interpreter.check(diagnostics));
-  }
-  lang::Value value(const std::string& expression) {
-    const auto v = interpreter.evaluate(expression, diagnostics);
-    REQUIRE(v.has_value());
-    return *v;
-  }
+struct Session : fishbone::test::StdlibSession {
+  explicit Session(const std::string& text = script) : StdlibSession("exports.fish", text) {}
 };
 
 // A reader of the JSON that lang::to_json writes (enough for the round trip): numbers by strtod,

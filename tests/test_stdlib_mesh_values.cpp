@@ -23,6 +23,7 @@
 #include "stdlib/objects.h"
 #include "stdlib/stdlib.h"
 #include "stdlib/stitch_steps.h"
+#include "tests/stdlib_session.h"
 
 using namespace fishbone;
 
@@ -43,27 +44,8 @@ result = stitch(part, edited)
 report noise(part, grid), noise(result, edited)
 )";
 
-struct Session {
-  std::unique_ptr<lang::BuiltinTable> builtins = stdlib::make_builtins();
-  lang::MapModuleProvider embedded = stdlib::embedded_modules();
-  lang::FolderModuleProvider modules{&embedded};
-  lang::Interpreter interpreter{*builtins, modules};
-  lang::NullEffectHost host;
-  lang::Diagnostics diagnostics;
-
-  explicit Session(const char* text = script) {
-    REQUIRE(interpreter.load("values.fish", text, ".", diagnostics));
-    REQUIRE(interpreter.check(diagnostics));
-  }
-  template <typename T>
-  std::shared_ptr<const T> value(const std::string& expression) {
-    const auto v = interpreter.evaluate(expression, diagnostics);
-    INFO(diagnostics.format());
-    REQUIRE(v.has_value());
-    auto object = v->as<T>();
-    REQUIRE(object != nullptr);
-    return object;
-  }
+struct Session : fishbone::test::StdlibSession {
+  explicit Session(const char* text = script) : StdlibSession("values.fish", text) {}
 };
 
 }  // namespace
@@ -71,15 +53,15 @@ struct Session {
 TEST_CASE("stdlib: a stitched mesh is built only when the whole mesh is needed") {
   Session s;
   REQUIRE(s.interpreter.run(s.host, s.diagnostics));
-  const auto result = s.value<stdlib::MeshObject>("result");
+  const auto result = s.object<stdlib::MeshObject>("result");
   // The run reported the patch's noise without building the result.
   CHECK_FALSE(result->built());
   const std::size_t vertices = result->vertex_count(), faces = result->face_count();
   CHECK(result->describe() == "<mesh stitch: " + std::to_string(vertices) + " vertices, " +
                                   std::to_string(faces) + " faces>");
   CHECK_FALSE(result->built());
-  const auto noise = s.value<stdlib::MetricsObject>("noise(result, edited)");
-  const auto edited = s.value<stdlib::GridObject>("edited");
+  const auto noise = s.object<stdlib::MetricsObject>("noise(result, edited)");
+  const auto edited = s.object<stdlib::GridObject>("edited");
 
   // Built: the sizes it announced, and the patch's figures measured on the built mesh are the
   // figures the plan gave, bit for bit.
@@ -100,7 +82,7 @@ TEST_CASE("stdlib: a radius change re-stitches along the cut the first stitch ma
   const auto part_value = s.interpreter.evaluate("part", s.diagnostics);
   REQUIRE(part_value.has_value());
   const auto part = part_value->as<stdlib::MeshObject>();
-  const auto grid = s.value<stdlib::GridObject>("grid");
+  const auto grid = s.object<stdlib::GridObject>("grid");
   // noise(part, grid) cut the grid's boundary; stitch(part, edited) found the same boundary
   // (the reshape keeps the grid's outer columns and end ribs) in the call memo, and so does
   // every radius: the cut is a value of its own there, keyed by the target and the boundary.
@@ -130,7 +112,7 @@ TEST_CASE("stdlib: a radius change re-stitches along the cut the first stitch ma
     REQUIRE(s.interpreter.set_param(radius, s.diagnostics));
     REQUIRE(s.interpreter.check(s.diagnostics));
     REQUIRE(s.interpreter.run(s.host, s.diagnostics));
-    const auto edited = s.value<stdlib::GridObject>("edited");
+    const auto edited = s.object<stdlib::GridObject>("edited");
     const geom::StitchBoundary boundary = geom::stitch_boundary(part->mesh(), edited->grid());
     CHECK(stdlib::cut_key(*part_fingerprint, boundary, options.snap) == key);
     CHECK(stdlib::seam_key(key, edited->grid(), boundary, options) == seam);
@@ -140,11 +122,11 @@ TEST_CASE("stdlib: a radius change re-stitches along the cut the first stitch ma
   // evaluation cache's; the calls with the new radius are new).
   CHECK(s.interpreter.call_memo().hits() == hits + 2 * 5);
   // The variant's mesh is the mesh a fresh interpreter stitches with the same radius.
-  const auto reused = s.value<stdlib::MeshObject>("result");
+  const auto reused = s.object<stdlib::MeshObject>("result");
   Session fresh;
   REQUIRE(fresh.interpreter.set_param("radius=0.2", fresh.diagnostics));
   REQUIRE(fresh.interpreter.check(fresh.diagnostics));
-  const auto direct = fresh.value<stdlib::MeshObject>("result");
+  const auto direct = fresh.object<stdlib::MeshObject>("result");
   REQUIRE(reused->mesh().n_vertices() == direct->mesh().n_vertices());
   REQUIRE(reused->mesh().n_faces() == direct->mesh().n_faces());
   std::size_t differ = 0;
@@ -271,9 +253,9 @@ report noise(stitch(part, grid), grid)
   REQUIRE(s.interpreter.run(s.host, s.diagnostics));
   INFO(s.diagnostics.format());
   CHECK_FALSE(s.diagnostics.has_errors());
-  const auto grid = s.value<stdlib::GridObject>("grid");
-  CHECK(s.value<stdlib::GridObject>("again") == grid);
+  const auto grid = s.object<stdlib::GridObject>("grid");
+  CHECK(s.object<stdlib::GridObject>("again") == grid);
   CHECK(grid->grid().rib_count == 12);
-  CHECK(s.value<stdlib::RibsObject>("ribs_of(part, spine)") == grid->ribs());
-  CHECK(s.value<stdlib::RibsObject>("other") != grid->ribs());
+  CHECK(s.object<stdlib::RibsObject>("ribs_of(part, spine)") == grid->ribs());
+  CHECK(s.object<stdlib::RibsObject>("other") != grid->ribs());
 }

@@ -14,6 +14,7 @@
 #include "lang/modules.h"
 #include "stdlib/objects.h"
 #include "stdlib/stdlib.h"
+#include "tests/stdlib_session.h"
 
 using namespace fishbone;
 
@@ -32,31 +33,8 @@ curved = [trajectory(ribs, offset(-0.15, from = crest)), trajectory(ribs, offset
 fn edit(inner, fit = "parabola", length = 0) = reshape(grid, inner[0], inner[1], fillet(0.2), tangent_fit = fit, tangent_length = length)
 )";
 
-struct Session {
-  std::unique_ptr<lang::BuiltinTable> builtins = stdlib::make_builtins();
-  lang::MapModuleProvider embedded = stdlib::embedded_modules();
-  lang::FolderModuleProvider modules{&embedded};
-  lang::Interpreter interpreter{*builtins, modules};
-  lang::Diagnostics diagnostics;
-
-  Session() {
-    REQUIRE(interpreter.load("reshape.fish", script, ".", diagnostics));
-    REQUIRE(interpreter.check(diagnostics));
-  }
-  std::shared_ptr<const stdlib::GridObject> grid(const std::string& expression) {
-    const auto v = interpreter.evaluate(expression, diagnostics);
-    INFO(diagnostics.format());
-    REQUIRE(v.has_value());
-    auto object = v->as<stdlib::GridObject>();
-    REQUIRE(object != nullptr);
-    return object;
-  }
-  // The error the expression gives.
-  std::string error(const std::string& expression) {
-    diagnostics.clear();
-    CHECK_FALSE(interpreter.evaluate(expression, diagnostics).has_value());
-    return diagnostics.format();
-  }
+struct Session : fishbone::test::StdlibSession {
+  Session() : StdlibSession("reshape.fish", script) {}
 };
 
 // The largest distance between the samples of two grids of the same shape.
@@ -72,20 +50,24 @@ double largest_difference(const geom::Grid& a, const geom::Grid& b) {
 
 TEST_CASE("stdlib: reshape's tangent fit defaults to the parabola over the whole outer part") {
   Session session;
-  const auto plain = session.grid("reshape(grid, curved[0], curved[1], fillet(0.2))");
-  const auto spelled = session.grid("edit(curved, \"parabola\", 0)");
+  const auto plain =
+      session.object<stdlib::GridObject>("reshape(grid, curved[0], curved[1], fillet(0.2))");
+  const auto spelled = session.object<stdlib::GridObject>("edit(curved, \"parabola\", 0)");
   CHECK(largest_difference(plain->grid(), spelled->grid()) == 0.0);
 }
 
 TEST_CASE(
     "stdlib: reshape's two tangent fits agree on flat outer parts and differ on curved ones") {
   Session session;
-  const double flat = largest_difference(session.grid("edit(flat, \"parabola\")")->grid(),
-                                         session.grid("edit(flat, \"line\")")->grid());
-  const double curved = largest_difference(session.grid("edit(curved, \"parabola\")")->grid(),
-                                           session.grid("edit(curved, \"line\")")->grid());
-  const double shorter = largest_difference(session.grid("edit(curved, \"line\")")->grid(),
-                                            session.grid("edit(curved, \"line\", 0.05)")->grid());
+  const double flat =
+      largest_difference(session.object<stdlib::GridObject>("edit(flat, \"parabola\")")->grid(),
+                         session.object<stdlib::GridObject>("edit(flat, \"line\")")->grid());
+  const double curved =
+      largest_difference(session.object<stdlib::GridObject>("edit(curved, \"parabola\")")->grid(),
+                         session.object<stdlib::GridObject>("edit(curved, \"line\")")->grid());
+  const double shorter = largest_difference(
+      session.object<stdlib::GridObject>("edit(curved, \"line\")")->grid(),
+      session.object<stdlib::GridObject>("edit(curved, \"line\", 0.05)")->grid());
   INFO("flat " << flat << ", curved " << curved << ", shorter " << shorter);
   CHECK(flat < 1e-3);
   CHECK(curved > 10 * flat);

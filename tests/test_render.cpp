@@ -2,6 +2,7 @@
 
 #include <stb/stb_image.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -49,6 +50,30 @@ bool is_background(const Pixel& p) {
 }
 
 }  // namespace
+
+TEST_CASE("srgb_byte: the table gives the bytes of the pow definition, at and between steps") {
+  const auto by_pow = [](double linear) {
+    return static_cast<std::uint8_t>(
+        std::lround(std::pow(std::clamp(linear, 0.0, 1.0), 1.0 / 2.2) * 255.0));
+  };
+  // Random values, and for every step the doubles around the midpoint between two bytes.
+  std::uint64_t state = 12345;
+  for (int i = 0; i < 200000; ++i) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double x = static_cast<double>(state >> 11) * 0x1.0p-53;
+    REQUIRE(static_cast<int>(srgb_byte(x)) == static_cast<int>(by_pow(x)));
+    REQUIRE(static_cast<int>(srgb_byte(x * x * x)) == static_cast<int>(by_pow(x * x * x)));
+  }
+  for (int k = 0; k < 255; ++k) {
+    const double step = std::pow((k + 0.5) / 255.0, 2.2);
+    double x = step;
+    for (int n = 0; n < 64; ++n) x = std::nextafter(x, 0.0);
+    for (int n = 0; n < 128; ++n, x = std::nextafter(x, 1.0))
+      REQUIRE(static_cast<int>(srgb_byte(x)) == static_cast<int>(by_pow(x)));
+  }
+  for (double x : {-1.0, 0.0, 1e-300, 1.0, 2.0, std::nan("")})
+    CHECK(static_cast<int>(srgb_byte(x)) == static_cast<int>(by_pow(x)));
+}
 
 TEST_CASE("render: the same mesh twice gives the same pixels and the same PNG bytes") {
   const Mesh mesh = cube();

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -31,9 +33,50 @@ Rgb to_linear(const Rgb& srgb) {
           to_linear(std::clamp(srgb[2], 0.0, 1.0))};
 }
 
-std::uint8_t to_byte(double linear) {
+// The definition of the 8-bit encoding; srgb_byte gives the same bytes without a pow per call.
+std::uint8_t to_byte_by_pow(double linear) {
   const double encoded = std::pow(std::clamp(linear, 0.0, 1.0), 1.0 / 2.2);
   return static_cast<std::uint8_t>(std::lround(encoded * 255.0));
+}
+
+// The smallest linear value whose byte is k, for k = 1 .. 255 (entry k - 1): the encoding is
+// monotonic, so a value's byte is how many of these it reaches. Found by bisection over the
+// ordered bit patterns of the doubles in [0, 1], with the definition itself as the test.
+std::array<double, 255> byte_thresholds() {
+  std::array<double, 255> thresholds{};
+  const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  for (int k = 1; k <= 255; ++k) {
+    std::uint64_t low = bits(0.0), high = bits(1.0);  // to_byte(low) < k <= to_byte(high)
+    while (high - low > 1) {
+      const std::uint64_t middle = low + (high - low) / 2;
+      (to_byte_by_pow(std::bit_cast<double>(middle)) >= k ? high : low) = middle;
+    }
+    thresholds[static_cast<std::size_t>(k - 1)] = std::bit_cast<double>(high);
+  }
+  return thresholds;
+}
+
+}  // namespace
+
+std::uint8_t srgb_byte(double linear) {
+  static const std::array<double, 255> thresholds = byte_thresholds();
+  if (!(linear > 0)) return to_byte_by_pow(linear);  // 0, negative, NaN: as defined
+  if (linear >= 1) return 255;
+  const auto reached = static_cast<std::size_t>(
+      std::upper_bound(thresholds.begin(), thresholds.end(), linear) - thresholds.begin());
+  // pow is exact to an ulp, not necessarily monotonic across a few neighbouring doubles: within
+  // a hair of a threshold the definition decides.
+  constexpr double hair = 1e-12;
+  if ((reached > 0 && linear - thresholds[reached - 1] < hair * linear) ||
+      (reached < thresholds.size() && thresholds[reached] - linear < hair * linear))
+    return to_byte_by_pow(linear);
+  return static_cast<std::uint8_t>(reached);
+}
+
+namespace {
+
+std::uint8_t to_byte(double linear) {
+  return srgb_byte(linear);
 }
 
 Rgb mix(const Rgb& a, const Rgb& b, double t) {
@@ -222,7 +265,9 @@ Rgb shade(const std::array<WorldLight, lights.size()>& placed, const Vec3& norma
   for (const WorldLight& light : placed) {
     diffuse += light.diffuse * std::max(0.0, OpenMesh::dot(normal, light.direction));
     const double facing = std::max(0.0, OpenMesh::dot(normal, light.half));
-    specular += specular_scale * light.specular * std::pow(facing, shininess);
+    // Where the term is 0 anyway (no highlight, or facing away), no pow: the same sum.
+    if (light.specular != 0 && facing > 0)
+      specular += specular_scale * light.specular * std::pow(facing, shininess);
   }
   return {base[0] * diffuse + specular, base[1] * diffuse + specular, base[2] * diffuse + specular};
 }
@@ -231,8 +276,11 @@ Rgb shade(const std::array<WorldLight, lights.size()>& placed, const Vec3& norma
 // infinity (one view vector for the whole picture, as OpenGL's default light model), so a
 // colour depends on the face normal alone: coplanar faces look the same, and every change of
 // shade is a change of normal. Which side is seen does depend on the real eye position.
-std::vector<Rgb> face_colors(const Mesh& mesh, const Camera& camera, const RenderOptions& options) {
-  std::vector<Rgb> colors(mesh.n_faces(), to_linear(background_srgb));
+// Only the faces marked in `seen` are shaded (the others keep the background's colour): a
+// picture shows a fraction of a large mesh's faces, and a colour no sample shows is never read.
+void face_colors(const Mesh& mesh, const Camera& camera, const RenderOptions& options,
+                 const std::vector<std::uint8_t>& seen, std::vector<Rgb>& colors) {
+  colors.assign(mesh.n_faces(), to_linear(background_srgb));
   std::vector<double> curvature;
   double range = options.curvature_range;
   if (options.color_by == ColorBy::curvature) {
@@ -242,6 +290,7 @@ std::vector<Rgb> face_colors(const Mesh& mesh, const Camera& camera, const Rende
   const Vec3 view = -camera.forward;
   const auto placed = place_lights(camera);
   for (FaceHandle face : mesh.faces()) {
+    if (!seen[static_cast<std::size_t>(face.idx())]) continue;
     Vec3 normal = face_normal(mesh, face);
     const Vec3 to_eye = camera.perspective ? Vec3(camera.eye - face_centroid(mesh, face)) : view;
     const bool backside = OpenMesh::dot(normal, to_eye) < 0;
@@ -253,7 +302,6 @@ std::vector<Rgb> face_colors(const Mesh& mesh, const Camera& camera, const Rende
     else
       colors[index] = to_linear(shade(placed, normal, backside ? back_srgb : front_srgb, 1.0));
   }
-  return colors;
 }
 
 // ---- rasterization --------------------------------------------------------------------------
@@ -321,9 +369,20 @@ void rasterize(SampleBuffer& buffer, const std::array<ScreenPoint, 3>& p, std::i
   }
 }
 
-SampleBuffer draw_faces(const Mesh& mesh, const Camera& camera, const RenderOptions& options,
-                        int samples_x, int samples_y) {
+// What one picture needs besides the mesh. Kept from one picture to the next on the same thread
+// (every element is assigned before it is read): a replay that renders a million faces again
+// does not map and fault in fresh memory for them.
+struct Scratch {
   SampleBuffer buffer;
+  std::vector<ScreenPoint> screen;
+  std::vector<std::uint8_t> hidden;
+  std::vector<std::uint8_t> seen;
+  std::vector<Rgb> colors;
+};
+
+void draw_faces(const Mesh& mesh, const Camera& camera, const RenderOptions& options,
+                int samples_x, int samples_y, Scratch& scratch) {
+  SampleBuffer& buffer = scratch.buffer;
   buffer.width = samples_x;
   buffer.height = samples_y;
   const std::size_t count =
@@ -333,8 +392,10 @@ SampleBuffer draw_faces(const Mesh& mesh, const Camera& camera, const RenderOpti
   buffer.edge.assign(count, 0);
   buffer.overlay.assign(count, -1);
 
-  std::vector<ScreenPoint> screen(mesh.n_vertices(), ScreenPoint{0, 0, 0});
-  std::vector<std::uint8_t> hidden(mesh.n_vertices(), 0);  // before the framed region
+  std::vector<ScreenPoint>& screen = scratch.screen;
+  std::vector<std::uint8_t>& hidden = scratch.hidden;  // before the framed region
+  screen.assign(mesh.n_vertices(), ScreenPoint{0, 0, 0});
+  hidden.assign(mesh.n_vertices(), 0);
   for (VertexHandle vertex : mesh.vertices()) {
     const auto i = static_cast<std::size_t>(vertex.idx());
     screen[i] = project(camera, mesh.point(vertex));
@@ -352,7 +413,6 @@ SampleBuffer draw_faces(const Mesh& mesh, const Camera& camera, const RenderOpti
     }
     if (!skipped) rasterize(buffer, corners, face.idx(), edge_band);
   }
-  return buffer;
 }
 
 // ---- overlays -------------------------------------------------------------------------------
@@ -572,8 +632,14 @@ Image render(const Mesh& mesh, const RenderOptions& options) {
   const int samples_x = options.width * options.supersampling;
   const int samples_y = options.height * options.supersampling;
   const Camera camera = frame_mesh(mesh, options, samples_x, samples_y);
-  const std::vector<Rgb> colors = face_colors(mesh, camera, options);
-  SampleBuffer buffer = draw_faces(mesh, camera, options, samples_x, samples_y);
+  thread_local Scratch scratch;
+  draw_faces(mesh, camera, options, samples_x, samples_y, scratch);
+  SampleBuffer& buffer = scratch.buffer;
+  scratch.seen.assign(mesh.n_faces(), 0);
+  for (const std::int32_t face : buffer.face)
+    if (face >= 0) scratch.seen[static_cast<std::size_t>(face)] = 1;
+  face_colors(mesh, camera, options, scratch.seen, scratch.colors);
+  const std::vector<Rgb>& colors = scratch.colors;
   OverlayPainter painter(buffer, camera, options);
   for (std::size_t i = 0; i < options.overlays.size(); ++i)
     painter.paint(options.overlays[i], static_cast<std::int32_t>(i));

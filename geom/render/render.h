@@ -34,6 +34,10 @@ struct Image {
   std::vector<std::uint8_t> rgb;
 };
 
+// A linear-light channel value's 8-bit display value: round(255 * clamp(linear, 0, 1)^(1/2.2)),
+// the encoding of every rendered pixel, read from a table of the 255 steps (no pow per call).
+std::uint8_t srgb_byte(double linear);
+
 enum class Projection { perspective, orthographic };
 enum class ColorBy { material, curvature };
 

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <array>
 #include <bit>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -56,14 +56,29 @@ std::array<double, 255> byte_thresholds() {
   return thresholds;
 }
 
+// The thresholds, and for each of `bins` equal parts of [0, 1] the thresholds below its start.
+struct ByteTable {
+  static constexpr int bins = 4096;
+  std::array<double, 255> thresholds = byte_thresholds();
+  std::array<std::uint8_t, bins> first{};
+  ByteTable() {
+    for (int bin = 0; bin < bins; ++bin)
+      first[static_cast<std::size_t>(bin)] = static_cast<std::uint8_t>(
+          std::upper_bound(thresholds.begin(), thresholds.end(), static_cast<double>(bin) / bins) -
+          thresholds.begin());
+  }
+};
+
 }  // namespace
 
 std::uint8_t srgb_byte(double linear) {
-  static const std::array<double, 255> thresholds = byte_thresholds();
+  static const ByteTable table;
+  const auto& thresholds = table.thresholds;
   if (!(linear > 0)) return to_byte_by_pow(linear);  // 0, negative, NaN: as defined
   if (linear >= 1) return 255;
-  const auto reached = static_cast<std::size_t>(
-      std::upper_bound(thresholds.begin(), thresholds.end(), linear) - thresholds.begin());
+  // From the bin's first step upwards (a few steps at most, near 0 where the curve is steep).
+  std::size_t reached = table.first[static_cast<std::size_t>(linear * ByteTable::bins)];
+  while (reached < thresholds.size() && thresholds[reached] <= linear) ++reached;
   // pow is exact to an ulp, not necessarily monotonic across a few neighbouring doubles: within
   // a hair of a threshold the definition decides.
   constexpr double hair = 1e-12;
@@ -211,12 +226,16 @@ struct ScreenPoint {
   double x, y, key;
 };
 
-ScreenPoint project(const Camera& camera, const Vec3& p) {
-  const Vec3 c = to_camera(camera, p);
+// A point already in camera coordinates.
+ScreenPoint project_camera(const Camera& camera, const Vec3& c) {
   const auto [u, v] = image_plane(camera, c);
   return {camera.center_x + camera.scale * (u - camera.shift_u),
           camera.center_y - camera.scale * (v - camera.shift_v),
           camera.perspective ? 1 / c[2] : -c[2]};
+}
+
+ScreenPoint project(const Camera& camera, const Vec3& p) {
+  return project_camera(camera, to_camera(camera, p));
 }
 
 // ---- lighting -------------------------------------------------------------------------------
@@ -347,6 +366,12 @@ void rasterize(SampleBuffer& buffer, const std::array<ScreenPoint, 3>& p, std::i
     length = {std::hypot(p[2].x - p[1].x, p[2].y - p[1].y),
               std::hypot(p[0].x - p[2].x, p[0].y - p[2].y),
               std::hypot(p[1].x - p[0].x, p[1].y - p[0].y)};
+  // The arrays through local pointers: a store to `edge` (bytes) could alias anything, so the
+  // compiler would reload the buffer's fields after every sample.
+  double* const depth = buffer.depth.data();
+  std::int32_t* const faces = buffer.face.data();
+  std::uint8_t* const edges = buffer.edge.data();
+  const auto width = static_cast<std::size_t>(buffer.width);
   for (int y = y0; y <= y1; ++y) {
     const double sy = y + 0.5;
     for (int x = x0; x <= x1; ++x) {
@@ -356,15 +381,12 @@ void rasterize(SampleBuffer& buffer, const std::array<ScreenPoint, 3>& p, std::i
       const double w2 = sign * edge_function(p[0], p[1], sx, sy);
       if (w0 < 0 || w1 < 0 || w2 < 0) continue;
       const double key = (w0 * p[0].key + w1 * p[1].key + w2 * p[2].key) / (sign * area);
-      const std::size_t index =
-          static_cast<std::size_t>(y) * static_cast<std::size_t>(buffer.width) +
-          static_cast<std::size_t>(x);
-      if (!(key > buffer.depth[index])) continue;
-      buffer.depth[index] = key;
-      buffer.face[index] = face;
-      buffer.edge[index] =
-          edge_band > 0 &&
-          (w0 < edge_band * length[0] || w1 < edge_band * length[1] || w2 < edge_band * length[2]);
+      const std::size_t index = static_cast<std::size_t>(y) * width + static_cast<std::size_t>(x);
+      if (!(key > depth[index])) continue;
+      depth[index] = key;
+      faces[index] = face;
+      edges[index] = edge_band > 0 && (w0 < edge_band * length[0] || w1 < edge_band * length[1] ||
+                                       w2 < edge_band * length[2]);
     }
   }
 }
@@ -380,8 +402,8 @@ struct Scratch {
   std::vector<Rgb> colors;
 };
 
-void draw_faces(const Mesh& mesh, const Camera& camera, const RenderOptions& options,
-                int samples_x, int samples_y, Scratch& scratch) {
+void draw_faces(const Mesh& mesh, const Camera& camera, const RenderOptions& options, int samples_x,
+                int samples_y, Scratch& scratch) {
   SampleBuffer& buffer = scratch.buffer;
   buffer.width = samples_x;
   buffer.height = samples_y;
@@ -398,18 +420,21 @@ void draw_faces(const Mesh& mesh, const Camera& camera, const RenderOptions& opt
   hidden.assign(mesh.n_vertices(), 0);
   for (VertexHandle vertex : mesh.vertices()) {
     const auto i = static_cast<std::size_t>(vertex.idx());
-    screen[i] = project(camera, mesh.point(vertex));
-    hidden[i] = to_camera(camera, mesh.point(vertex))[2] < camera.near;
+    const Vec3 c = to_camera(camera, mesh.point(vertex));
+    screen[i] = project_camera(camera, c);
+    hidden[i] = c[2] < camera.near;
   }
   // Half the line width on each side of an edge: about one output pixel in all.
   const double edge_band = options.wireframe ? 0.5 * options.supersampling : 0;
   for (FaceHandle face : mesh.faces()) {
     std::array<ScreenPoint, 3> corners{};
-    std::size_t i = 0;
     bool skipped = false;
-    for (VertexHandle vertex : mesh.fv_range(face)) {
-      corners[i++] = screen[static_cast<std::size_t>(vertex.idx())];
-      skipped = skipped || hidden[static_cast<std::size_t>(vertex.idx())];
+    // The corners in the order of the face-vertex circulator, from the halfedges directly.
+    HalfedgeHandle halfedge = mesh.halfedge_handle(face);
+    for (std::size_t i = 0; i < 3; ++i, halfedge = mesh.next_halfedge_handle(halfedge)) {
+      const auto vertex = static_cast<std::size_t>(mesh.to_vertex_handle(halfedge).idx());
+      corners[i] = screen[vertex];
+      skipped = skipped || hidden[vertex];
     }
     if (!skipped) rasterize(buffer, corners, face.idx(), edge_band);
   }

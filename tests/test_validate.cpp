@@ -217,6 +217,16 @@ TEST_CASE("validate: random triangle soups always become a valid 2-manifold") {
     CHECK(check.degenerate_faces == 0);
     CHECK(check.isolated_vertices == 0);
     CHECK(built.report.faces + built.report.faces_dropped + built.report.degenerate_faces == faces);
+    // build_mesh's topology fields (computed from its analysis) are validate's on the Mesh.
+    CHECK(built.report.vertices == check.vertices);
+    CHECK(built.report.edges == check.edges);
+    CHECK(built.report.faces == check.faces);
+    CHECK(built.report.boundary_loop_edges == check.boundary_loop_edges);
+    CHECK(built.report.components == check.components);
+    CHECK(built.report.genus == check.genus);
+    CHECK(built.report.euler_characteristic == check.euler_characteristic);
+    CHECK(built.report.manifold == check.manifold);
+    CHECK(built.report.closed == check.closed);
     // Rebuilding the repaired mesh finds nothing more to repair: every face survives.
     IndexedTriangles again;
     for (auto vertex : built.mesh.vertices()) again.points.push_back(built.mesh.point(vertex));
@@ -228,6 +238,20 @@ TEST_CASE("validate: random triangle soups always become a valid 2-manifold") {
       again.triangles.push_back(corners);
     }
     const BuiltMesh rebuilt = build_mesh(again);
+    // Giving up the arrays (their points become the Mesh's when every vertex stays) builds the
+    // same Mesh.
+    for (const IndexedTriangles* input : {&soup, &again}) {
+      IndexedTriangles copy = *input;
+      const BuiltMesh by_copy = build_mesh(*input);
+      const BuiltMesh by_move = build_mesh(std::move(copy));
+      REQUIRE(by_move.mesh.n_vertices() == by_copy.mesh.n_vertices());
+      REQUIRE(by_move.mesh.n_faces() == by_copy.mesh.n_faces());
+      for (auto vertex : by_copy.mesh.vertices())
+        CHECK(by_move.mesh.point(vertex) == by_copy.mesh.point(vertex));
+      for (auto halfedge : by_copy.mesh.halfedges())
+        CHECK(by_move.mesh.to_vertex_handle(halfedge) == by_copy.mesh.to_vertex_handle(halfedge));
+      CHECK(by_move.warnings == by_copy.warnings);
+    }
     CHECK(rebuilt.report.faces == built.report.faces);
     CHECK(rebuilt.report.vertices == built.report.vertices);
     CHECK(rebuilt.report.non_manifold_edges + rebuilt.report.non_manifold_vertices +

@@ -151,7 +151,7 @@ LoadedMesh read_mesh_from_string(std::string_view bytes, MeshFormat format,
                                     format_number(options.weld_tolerance)));
   const std::string name(display_name);
   io_detail::ParsedMesh parsed = parse(bytes, format, name, options);
-  LoadedMesh loaded = build_mesh(parsed.triangles);
+  LoadedMesh loaded = build_mesh(std::move(parsed.triangles));
   loaded.warnings.insert(loaded.warnings.begin(), parsed.warnings.begin(), parsed.warnings.end());
   if (options.strict && !loaded.warnings.empty()) {
     std::string message = "strict reading refuses the file: ";

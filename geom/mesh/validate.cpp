@@ -348,7 +348,9 @@ class MeshAssembly {
   int faces_ = 0;
 };
 
-Mesh assemble_mesh(TriangleAnalysis& analysis) {
+// `points`: the input's points when the caller gives them up (else null); where every input
+// vertex is kept, unrenumbered and uncopied, they become the Mesh's point array unmoved.
+Mesh assemble_mesh(TriangleAnalysis& analysis, std::vector<Vec3>* points) {
   const auto& input = analysis.input;
   const int vertices = static_cast<int>(input.points.size());
   std::vector<int> source(at(analysis.vertex_count), -1);  // new vertex -> input vertex
@@ -368,10 +370,15 @@ Mesh assemble_mesh(TriangleAnalysis& analysis) {
       ++analysis.defects.isolated_vertices;
   }
   Mesh mesh;
+  const bool same_vertices =
+      points != nullptr && used == vertices && analysis.vertex_count == vertices;
+  // Taken before the resize, which then leaves the (right-sized) point array as it is.
+  if (same_vertices) mesh.property(mesh.points_pph()).data_vector().swap(*points);
   // Every element at once (the analysis's edges bound the Mesh's); cut to size at the end.
   mesh.resize(at(used), analysis.edge_non_manifold.size(), faces);
-  for (int v = 0; v < analysis.vertex_count; ++v)
-    if (source[at(v)] >= 0) mesh.set_point(handle[at(v)], input.points[at(source[at(v)])]);
+  if (!same_vertices)
+    for (int v = 0; v < analysis.vertex_count; ++v)
+      if (source[at(v)] >= 0) mesh.set_point(handle[at(v)], input.points[at(source[at(v)])]);
   MeshAssembly assembly(mesh, analysis.edge_non_manifold.size());
   for (std::size_t face = 0; face < analysis.live.size(); ++face) {
     if (!analysis.live[face]) continue;
@@ -426,10 +433,23 @@ std::vector<int> trace_boundary_loops(const Mesh& mesh, std::vector<int>& loop_s
   return lengths;
 }
 
+// Components and genus; the report's vertices, edges, faces are counted already.
 void count_components(const Mesh& mesh, const std::vector<int>& loop_start_vertex,
                       ValidationReport& report) {
   UnionFind sets(static_cast<int>(mesh.n_vertices()));
   for (auto edge : mesh.edges()) sets.unite(edge.v0().idx(), edge.v1().idx());
+  // One component (the usual case): its sizes are the Mesh's, no per-element lookups.
+  int roots = 0, isolated = 0;
+  for (auto vertex : mesh.vertices()) {
+    roots += sets.find(vertex.idx()) == vertex.idx() ? 1 : 0;
+    isolated += mesh.is_isolated(vertex) ? 1 : 0;
+  }
+  if (roots - isolated == 1) {
+    report.components = 1;
+    const int chi = report.vertices - isolated - report.edges + report.faces;
+    report.genus = (2 - chi - static_cast<int>(loop_start_vertex.size())) / 2;
+    return;
+  }
   // Components numbered by their root in vertex order; sizes kept per component only.
   std::vector<int> component_of(mesh.n_vertices(), -1);
   std::vector<ComponentSizes> sizes;
@@ -467,6 +487,34 @@ bool is_manifold_vertex(const Mesh& mesh, VertexHandle vertex) {
   return true;
 }
 
+// validate()'s size and topology fields for a Mesh that assemble_mesh built (no deleted
+// elements), without the walks whose answers the analysis has: its defect fields are the
+// analysis's (the caller's), and a vertex is non-manifold where more than one boundary
+// halfedge leaves it (what OpenMesh's is_manifold finds by circulating around it).
+ValidationReport assembled_report(const Mesh& mesh) {
+  ValidationReport report;
+  report.vertices = static_cast<int>(mesh.n_vertices());
+  report.edges = static_cast<int>(mesh.n_edges());
+  report.faces = static_cast<int>(mesh.n_faces());
+  std::vector<int> loop_start_vertex;
+  report.boundary_loop_edges = trace_boundary_loops(mesh, loop_start_vertex);
+  report.boundary_loops = static_cast<int>(report.boundary_loop_edges.size());
+  if (report.boundary_loops > 0) {
+    std::vector<unsigned char> leaving(mesh.n_vertices(), 0);  // boundary halfedges, saturating
+    for (auto halfedge : mesh.halfedges()) {
+      if (!halfedge.is_boundary()) continue;
+      unsigned char& count = leaving[at(halfedge.from().idx())];
+      if (count < 2 && ++count == 2) ++report.non_manifold_vertices;
+    }
+  }
+  count_components(mesh, loop_start_vertex, report);
+  std::sort(report.boundary_loop_edges.begin(), report.boundary_loop_edges.end(), std::greater<>());
+  report.euler_characteristic = report.vertices - report.edges + report.faces;
+  report.manifold = report.non_manifold_vertices == 0;
+  report.closed = report.faces > 0 && report.boundary_loops == 0 && report.manifold;
+  return report;
+}
+
 }  // namespace
 
 ValidationReport validate(const Mesh& mesh) {
@@ -500,7 +548,9 @@ ValidationReport validate(const Mesh& mesh) {
   return report;
 }
 
-BuiltMesh build_mesh(const IndexedTriangles& input) {
+namespace {
+
+BuiltMesh build_mesh(const IndexedTriangles& input, std::vector<Vec3>* movable_points) {
   check_indices(input);
   TriangleAnalysis analysis{input, {}, {}, {}, {}, {}, {}, 0, {}};
   remove_degenerate(analysis);
@@ -508,8 +558,8 @@ BuiltMesh build_mesh(const IndexedTriangles& input) {
   number_edges(analysis);
   drop_non_manifold_faces(analysis);
   split_non_manifold_vertices(analysis);
-  BuiltMesh built{assemble_mesh(analysis), {}, {}};
-  built.report = validate(built.mesh);
+  BuiltMesh built{assemble_mesh(analysis, movable_points), {}, {}};
+  built.report = assembled_report(built.mesh);
   built.report.degenerate_faces = analysis.defects.degenerate_faces;
   built.report.non_manifold_edges = analysis.defects.non_manifold_edges;
   built.report.non_manifold_vertices = analysis.defects.non_manifold_vertices;
@@ -523,6 +573,16 @@ BuiltMesh build_mesh(const IndexedTriangles& input) {
                           d.faces_dropped > 0 || d.vertex_copies > 0;
   built.warnings = validation_warnings(built.report);
   return built;
+}
+
+}  // namespace
+
+BuiltMesh build_mesh(const IndexedTriangles& input) {
+  return build_mesh(input, nullptr);
+}
+
+BuiltMesh build_mesh(IndexedTriangles&& input) {
+  return build_mesh(input, &input.points);
 }
 
 namespace {

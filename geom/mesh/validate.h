@@ -69,6 +69,9 @@ struct BuiltMesh {
 // round-trips index for index. OpenMesh's console streams are silenced while the Mesh is built.
 // Precondition: every index is in [0, points.size()); throws GeometryError otherwise.
 BuiltMesh build_mesh(const IndexedTriangles& input);
+// The same, and where the Mesh keeps every input vertex in its place, input.points becomes its
+// point array without a copy (input is left valid but unspecified).
+BuiltMesh build_mesh(IndexedTriangles&& input);
 
 // Sizes, topology and defects of a Mesh (deleted elements are not counted). A Mesh can hold
 // non-manifold vertices (two fans sharing a vertex), zero-area faces and isolated vertices,

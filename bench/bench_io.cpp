@@ -1,7 +1,9 @@
 // Mesh IO speed: fishbone's exact readers/writers against OpenMesh's own IO, per format and
 // direction, on a generated torus of ~N faces (argv[1], default 1000000). Both read the same
 // file (the one fishbone wrote); each writes its own. fishbone's read includes validation and
-// building the Mesh; OpenMesh's read includes building its mesh. Prints figures, asserts nothing.
+// building the Mesh; OpenMesh's read includes building its mesh. fishbone's write_mesh is
+// atomic (a temporary file, fsync, rename); OpenMesh's writer is not, so the "plain" column
+// times fishbone's format_mesh plus one fwrite, like with like. Prints figures, asserts nothing.
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
@@ -99,19 +101,30 @@ int main(int argc, char** argv) {
   const OpenMeshTriMesh om_mesh = to_openmesh(mesh);
   std::printf("torus: %zu vertices, %zu faces; CPU seconds, best of %d\n\n", mesh.n_vertices(),
               mesh.n_faces(), repeats);
-  std::printf("%-11s %-6s %10s %10s %8s %10s\n", "format", "dir", "fishbone", "OpenMesh", "ratio",
-              "size MB");
+  std::printf("%-11s %-6s %10s %10s %8s %10s %8s %10s\n", "format", "dir", "fishbone", "OpenMesh",
+              "ratio", "size MB", "plain", "ratio");
   const Case cases[] = {{"obj", ".obj", false},       {"off", ".off", false},
                         {"ply binary", ".ply", true}, {"ply ascii", ".ply", false},
                         {"stl binary", ".stl", true}, {"stl ascii", ".stl", false}};
   for (const Case& c : cases) {
     const fs::path ours = folder / (std::string("fishbone") + c.extension);
     const fs::path theirs = folder / (std::string("openmesh") + c.extension);
+    const std::string plain = (folder / (std::string("plain") + c.extension)).string();
     OpenMesh::IO::Options options;
     if (c.binary) options += OpenMesh::IO::Options::Binary;
     const double write_ours = seconds(
         [&] {
           fishbone::geom::write_mesh(mesh, ours, {"bench", c.binary});
+        },
+        repeats);
+    const double write_plain = seconds(
+        [&] {
+          const std::string bytes = fishbone::geom::format_mesh(
+              mesh, *fishbone::geom::format_from_extension(ours), {"bench", c.binary});
+          std::FILE* file = std::fopen(plain.c_str(), "wb");
+          if (file == nullptr || std::fwrite(bytes.data(), 1, bytes.size(), file) != bytes.size())
+            std::perror("bench_io: plain write");
+          if (file != nullptr) std::fclose(file);
         },
         repeats);
     const double write_theirs =
@@ -128,8 +141,9 @@ int main(int argc, char** argv) {
         },
         repeats);
     const double megabytes = static_cast<double>(fs::file_size(ours)) / 1e6;
-    std::printf("%-11s %-6s %9.3fs %9.3fs %8.2f %10.1f\n", c.label, "write", write_ours,
-                write_theirs, write_ours / write_theirs, megabytes);
+    std::printf("%-11s %-6s %9.3fs %9.3fs %8.2f %10.1f %7.3fs %10.2f\n", c.label, "write",
+                write_ours, write_theirs, write_ours / write_theirs, megabytes, write_plain,
+                write_plain / write_theirs);
     std::printf("%-11s %-6s %9.3fs %9.3fs %8.2f %10s   (faces read: %zu / %zu)\n", c.label, "read",
                 read_ours, read_theirs, read_ours / read_theirs, "", read_faces, om_faces);
   }

@@ -125,16 +125,17 @@ TEST_CASE("smooth surface: the along-feature tilt on a random cylinder falls as 
 
 namespace {
 
-// A crease of 100 degrees along the x axis (geom/shapes/shapes.h): ribs across it, a grid over
-// s in [-0.5, 0.5] on both squares.
+// A crease (100 degrees unless told) along the x axis (geom/shapes/shapes.h): ribs across it, a
+// grid over s in [-0.5, 0.5] on both squares.
 struct CreaseGrids {
   Shape shape;
   Ribs ribs;
   Grid faces, smooth;
 };
 
-CreaseGrids crease_grids(bool aliased, std::uint64_t seed) {
-  CreaseGrids c{crease({100, 2, aliased}, {8000, Sampling::random, seed}), {}, {}, {}};
+CreaseGrids crease_grids(bool aliased, std::uint64_t seed, double angle = 100,
+                         Sampling sampling = Sampling::random) {
+  CreaseGrids c{crease({angle, 2, aliased}, {8000, sampling, seed}), {}, {}, {}};
   CutOptions options;
   options.stations = StationSpec::by_count(20);
   options.reach = 0.8;
@@ -147,8 +148,8 @@ CreaseGrids crease_grids(bool aliased, std::uint64_t seed) {
 
 // Distance of p to the plane of the square on its side of the crease (y < 0 or y >= 0); a
 // point on the crease line is on both.
-double off_own_plane(const Vec3& p) {
-  const double a = 50 * std::numbers::pi / 180;
+double off_own_plane(const Vec3& p, double angle = 100) {
+  const double a = angle / 2 * std::numbers::pi / 180;
   const Vec3 normal(0, p[1] < 0 ? -std::cos(a) : std::cos(a), std::sin(a));
   return std::abs(OpenMesh::dot(p, normal));
 }
@@ -179,42 +180,71 @@ TEST_CASE("smooth surface: on a crease kept as edges no sample leaves its plane 
   }
 }
 
-TEST_CASE("smooth surface: on an aliased crease every sample stays on its rib plane") {
-  // Staircase triangles straddle the crease: the faces' samples there lie between the planes.
-  // A fitted sample is on its side's plane (its support never reaches across); a sample whose
-  // support is poor stays on the faces and is counted.
-  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    const CreaseGrids c = crease_grids(true, seed);
-    const GridFitRecord& fit = c.smooth.fit;
-    REQUIRE(fit.reasons.size() == c.smooth.samples.size());
-    double fitted_off = 0, faces_off = 0, plane = 0;
-    std::size_t fallbacks = 0;
-    for (std::size_t k = 0; k < c.smooth.samples.size(); ++k) {
-      const Vec3& p = c.smooth.samples[k].position;
-      const std::size_t i = k / c.smooth.sample_count;
-      plane = std::max(plane, std::abs(c.smooth.planes[i].signed_distance(p)));
-      faces_off = std::max(faces_off, off_own_plane(c.faces.samples[k].position));
-      if (fit.reasons[k] == FitFallback::none) {
-        fitted_off = std::max(fitted_off, off_own_plane(p));
-      } else {
-        ++fallbacks;
-        CHECK(p == c.faces.samples[k].position);  // left on the faces
+TEST_CASE("smooth surface: on an aliased crease every sample lies on its own side's plane") {
+  // Staircase triangles straddle the crease: the faces' samples there lie between the planes
+  // (up to 0.009 off). The crease is located on each rib (the sides' fitted lines meet at the
+  // crease point), and each side is fitted from its own support only: every sample lies on its
+  // side's plane and on its rib plane, none falls back.
+  const char* names[] = {"aligned", "random", "decimated"};
+  for (const double angle : {90.0, 100.0, 120.0})
+    for (const Sampling sampling : {Sampling::random, Sampling::decimated}) {
+      double faces_off = 0, fitted_off = 0, plane = 0;
+      std::size_t fallbacks = 0, samples = 0;
+      for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+        const CreaseGrids c = crease_grids(true, seed, angle, sampling);
+        const GridFitRecord& fit = c.smooth.fit;
+        REQUIRE(fit.reasons.size() == c.smooth.samples.size());
+        for (std::size_t k = 0; k < c.smooth.samples.size(); ++k) {
+          const Vec3& p = c.smooth.samples[k].position;
+          const std::size_t i = k / c.smooth.sample_count;
+          plane = std::max(plane, std::abs(c.smooth.planes[i].signed_distance(p)));
+          faces_off = std::max(faces_off, off_own_plane(c.faces.samples[k].position, angle));
+          fitted_off = std::max(fitted_off, off_own_plane(p, angle));
+        }
+        fallbacks += fit.fallback_count();
+        samples += c.smooth.samples.size();
       }
+      std::printf(
+          "aliased crease %g deg %s, seeds 1-3: faces' samples <= %.3g off their side's plane, "
+          "smooth ones <= %.3g, <= %.3g off their rib planes; %zu of %zu fall back\n",
+          angle, names[static_cast<int>(sampling)], faces_off, fitted_off, plane, fallbacks,
+          samples);
+      CHECK(faces_off > 1e-3);  // the case is not trivial
+      CHECK(fitted_off <= 1e-12);
+      CHECK(plane <= 1e-12);
+      CHECK(fallbacks == 0);
     }
-    std::printf(
-        "aliased crease seed %llu: faces samples <= %.3g off their side's plane, fitted "
-        "ones <= %.3g; %zu of %zu fall back (%zu rib(s))\n",
-        static_cast<unsigned long long>(seed), faces_off, fitted_off, fallbacks,
-        c.smooth.samples.size(), fit.fallback_ribs().size());
-    CHECK(plane <= 1e-12);
-    // Not yet one-sided here: a sample on a triangle straddling the crease is fitted across it
-    // (fitted_off about 0.005-0.007, like the faces' own; docs/method-grid-stitch.md).
-    CHECK(fitted_off <= 2 * faces_off);
-    CHECK(faces_off > 1e-3);  // the case is not trivial
-    CHECK(fallbacks == fit.fallback_count());
-    CHECK(fallbacks < c.smooth.samples.size() / 4);
-    const std::string warning = fit_fallback_warning(fit, c.smooth.samples.size());
-    CHECK((warning.empty() == (fallbacks == 0)));
-    if (fallbacks > 0) CHECK(warning.find("on rib") != std::string::npos);
-  }
+}
+
+TEST_CASE("smooth surface: a crease that cannot be located stays on the faces and is counted") {
+  // Short ribs (reach 0.25) and a large support (radius about 0.2): the anchors 1.5 radii from
+  // the turn lie beyond the ribs' ends, so no crease is located; the crease's stretch of every
+  // rib stays on the faces (on the rib polyline), counted as "crease not located".
+  const Shape shape = crease({100, 2, true}, {8000, Sampling::random, 1});
+  CutOptions cut_options;
+  cut_options.stations = StationSpec::by_count(10);
+  cut_options.reach = 0.25;
+  const Ribs ribs =
+      cut(shape.mesh, make_backbone({Vec3(-0.8, 0, 0), Vec3(0.8, 0, 0)}, {}), cut_options);
+  const std::vector<double> a(ribs.ribs.size(), -0.2), b(ribs.ribs.size(), 0.2);
+  Grid grid = make_grid(shape.mesh, ribs, a, b, with_surface(9, GridSurface::faces));
+  SurfaceFitOptions options;
+  options.support = 6;
+  place_on_fit(shape.mesh, ribs, grid, options);
+  const GridFitRecord& fit = grid.fit;
+  std::size_t fallbacks = 0;
+  for (std::size_t k = 0; k < grid.samples.size(); ++k)
+    if (fit.reasons[k] != FitFallback::none) {
+      ++fallbacks;
+      const GridSample& sample = grid.samples[k];  // left on the faces, at its u
+      CHECK((sample.position - ribs.ribs[k / grid.sample_count].position_at(sample.u)).norm() <=
+            1e-12);
+    }
+  const std::size_t crease_count = fit.why[static_cast<std::size_t>(FitFallback::crease)];
+  std::printf("short ribs across an aliased crease: %zu of %zu samples fall back (%zu crease)\n",
+              fallbacks, grid.samples.size(), crease_count);
+  CHECK(crease_count > 0);
+  CHECK(fallbacks == fit.fallback_count());
+  const std::string warning = fit_fallback_warning(fit, grid.samples.size());
+  CHECK(warning.find("crease not located") != std::string::npos);
 }

@@ -108,6 +108,8 @@ std::string_view fit_fallback_name(FitFallback reason) {
       return "residual";
     case FitFallback::no_intersection:
       return "no meeting point";
+    case FitFallback::crease:
+      return "crease not located";
   }
   return "none";
 }
@@ -387,9 +389,10 @@ End fit_end(const Mesh& mesh, FaceHandle face, const Vec3& p, const Vec3& chord,
   return end;
 }
 
-std::vector<Piece> pieces(const Mesh& mesh, const Rib& rib, const Plane& plane, double lo,
-                          double hi, double radius, const SurfaceFitOptions& options) {
-  const std::vector<double> u = knots(rib, lo, hi);
+// The pieces of a run of knots u (increasing) with no crease located between them.
+std::vector<Piece> smooth_run(const Mesh& mesh, const Rib& rib, const Plane& plane,
+                              const std::vector<double>& u, double radius,
+                              const SurfaceFitOptions& options) {
   const double crease = options.crease_degrees * std::numbers::pi / 180;
   std::vector<Piece> list;
   // A knot between two pieces whose faces meet smoothly is fitted once, for both: the pieces
@@ -441,6 +444,216 @@ std::vector<Piece> pieces(const Mesh& mesh, const Rib& rib, const Plane& plane, 
     piece.length = piece.arc(1);
     list.push_back(piece);
   }
+  return list;
+}
+
+// A crease on the rib, located on the rib itself: where the rib turns by more than the crease
+// threshold within the support radius. On an aliased crease the triangles straddling it cut the
+// corner, so the crease point is not a rib point: it is the meeting point of the two sides'
+// lines, each the fitted tangent line at an anchor 1.5 radii from the turn along the rib (whose
+// support lies on its own side only).
+struct Corner {
+  double from = 0, to = 0;  // the turn's extent: [centre - 1.5 R, centre + 1.5 R]
+  bool located = false;
+  Vec3 point{0, 0, 0};                   // the crease point, on the rib plane
+  Vec3 before{0, 0, 0}, after{0, 0, 0};  // unit directions of the sides' lines, growing u
+  double u = 0;                          // u of the knot nearest the crease point
+};
+
+// The hermite piece from q0 (tangent t0) to q1 (tangent t1), tangents of unit length.
+Piece hermite(double u0, double u1, const Vec3& q0, const Vec3& t0, const Vec3& q1,
+              const Vec3& t1) {
+  Piece piece;
+  piece.u0 = u0;
+  piece.u1 = u1;
+  piece.q0 = q0;
+  piece.q1 = q1;
+  const double c = (q1 - q0).norm();
+  const double theta = std::atan2(OpenMesh::cross(t0, t1).norm(), OpenMesh::dot(t0, t1));
+  const double q = std::cos(theta / 4);
+  piece.m0 = c / (q * q) * t0;
+  piece.m1 = c / (q * q) * t1;
+  piece.length = piece.arc(1);
+  return piece;
+}
+
+std::vector<Corner> corners(const Mesh& mesh, const Rib& rib, const Plane& plane,
+                            const std::vector<double>& u, double radius,
+                            const SurfaceFitOptions& options) {
+  const double crease = options.crease_degrees * std::numbers::pi / 180;
+  const std::size_t n = u.size();
+  std::vector<Vec3> p(n);
+  for (std::size_t k = 0; k < n; ++k) p[k] = rib.position_at(u[k]);
+  // The signed turn at every inner knot, about the plane's normal.
+  std::vector<double> turn(n, 0.0);
+  for (std::size_t k = 1; k + 1 < n; ++k) {
+    const Vec3 e0 = p[k] - p[k - 1], e1 = p[k + 1] - p[k];
+    if (e0.sqrnorm() == 0 || e1.sqrnorm() == 0) continue;
+    turn[k] =
+        std::atan2(OpenMesh::dot(OpenMesh::cross(e0, e1), plane.normal), OpenMesh::dot(e0, e1));
+  }
+  // The turn within half the radius of every knot (along the rib): a smooth surface turns the
+  // rib by about the radius over its curvature radius there, a crease by its normal jump.
+  std::vector<double> window(n, 0.0);
+  for (std::size_t k = 0, lo = 0, hi = 0; k < n; ++k) {
+    while (u[lo] < u[k] - 0.5 * radius) ++lo;
+    while (hi < n && u[hi] <= u[k] + 0.5 * radius) ++hi;
+    for (std::size_t j = lo; j < hi; ++j) window[k] += turn[j];
+  }
+  std::vector<Corner> list;
+  for (std::size_t k = 0; k < n;) {
+    if (!(std::abs(window[k]) > crease)) {
+      ++k;
+      continue;
+    }
+    // The run of knots turning so (gaps shorter than the radius joined), its centre the knot
+    // of the largest turn.
+    std::size_t centre = k, last = k;
+    for (; k < n && u[k] < u[last] + radius; ++k)
+      if (std::abs(window[k]) > crease && window[k] * window[centre] > 0) {
+        last = k;
+        if (std::abs(window[k]) > std::abs(window[centre])) centre = k;
+      }
+    k = last + 1;
+    Corner corner;
+    corner.from = u[centre] - 1.5 * radius;
+    corner.to = u[centre] + 1.5 * radius;
+    if (!list.empty() && corner.from < list.back().to) {  // two turns too close to separate
+      list.back().located = false;
+      list.back().to = corner.to;
+      continue;
+    }
+    corner.u = u[centre];
+    if (rib.closed || (rib.contains(corner.from) && rib.contains(corner.to))) {
+      const auto anchor = [&](double at) {
+        const Vec3 q = rib.position_at(at);
+        return fit_end(mesh, rib.faces[rib.segment_at(at)], q, rib.tangent_at(at), plane, radius,
+                       options);
+      };
+      const End a = anchor(corner.from), b = anchor(corner.to);
+      if (a.fit.fallback == FitFallback::none && b.fit.fallback == FitFallback::none) {
+        // a.q + s a.t = b.q + r b.t, least squares in the plane.
+        const Vec3 d = b.fit.position - a.fit.position;
+        const double tt = OpenMesh::dot(a.tangent, b.tangent);
+        const double det = 1 - tt * tt;
+        const double angle = std::acos(std::clamp(tt, -1.0, 1.0));
+        if (angle > 0.5 * crease && det > 0) {
+          const double da = OpenMesh::dot(d, a.tangent), db = OpenMesh::dot(d, b.tangent);
+          const double s = (da - tt * db) / det, r = (tt * da - db) / det;
+          // The crease point ahead of the first anchor and behind the second, near the turn.
+          if (s > 0 && r < 0 && s < 3 * radius && -r < 3 * radius) {
+            Vec3 c = 0.5 * (a.fit.position + s * a.tangent + b.fit.position + r * b.tangent);
+            c -= plane.signed_distance(c) * plane.normal;
+            corner.point = c;
+            corner.before = a.tangent;
+            corner.after = b.tangent;
+            corner.located = true;
+            double best = std::numeric_limits<double>::infinity();
+            for (std::size_t j = 0; j < n; ++j)
+              if (u[j] > corner.from && u[j] < corner.to && (p[j] - c).norm() < best) {
+                best = (p[j] - c).norm();
+                corner.u = u[j];
+              }
+          }
+        }
+      }
+    }
+    list.push_back(corner);
+  }
+  return list;
+}
+
+// The pieces of rib i's fit from lo to hi: smooth runs of knots, and at every crease located on
+// the rib two pieces meeting at the crease point, each from the last knot of its side outside
+// the radius of the crease point (whose support does not reach across) along its side's line.
+// Where a crease cannot be located (an anchor's fit is poor, the sides' lines do not meet near
+// the turn) its stretch of the rib stays on the faces (FitFallback::crease).
+std::vector<Piece> pieces(const Mesh& mesh, const Rib& rib, const Plane& plane, double lo,
+                          double hi, double radius, const SurfaceFitOptions& options) {
+  const std::vector<double> u = knots(rib, lo, hi);
+  const std::vector<Corner> found = corners(mesh, rib, plane, u, radius, options);
+  std::vector<Piece> list;
+  std::size_t k = 0;                                        // the next knot to place
+  const auto run = [&](std::size_t from, std::size_t to) {  // knots from..to (inclusive)
+    if (to <= from) return;
+    const std::vector<double> part(u.begin() + static_cast<std::ptrdiff_t>(from),
+                                   u.begin() + static_cast<std::ptrdiff_t>(to) + 1);
+    const std::vector<Piece> more = smooth_run(mesh, rib, plane, part, radius, options);
+    list.insert(list.end(), more.begin(), more.end());
+  };
+  const auto faces = [&](std::size_t from, std::size_t to, FitFallback why) {
+    for (std::size_t j = from; j < to; ++j) {
+      Piece piece;
+      piece.u0 = u[j];
+      piece.u1 = u[j + 1];
+      piece.q0 = rib.position_at(u[j]);
+      piece.q1 = rib.position_at(u[j + 1]);
+      piece.m0 = piece.m1 = piece.q1 - piece.q0;
+      piece.fallback = why;
+      piece.length = piece.arc(1);
+      list.push_back(piece);
+    }
+  };
+  for (const Corner& corner : found) {
+    if (!corner.located) {
+      // The knots of the turn's stretch stay on the faces.
+      std::size_t first = k, last = k;
+      while (first + 1 < u.size() && u[first + 1] <= corner.from) ++first;
+      last = first;
+      while (last + 1 < u.size() && u[last] < corner.to) ++last;
+      run(k, first);
+      faces(first, last, FitFallback::crease);
+      k = last;
+      continue;
+    }
+    // The last knot before the crease point outside its radius, the first after it.
+    std::size_t a = k, b = u.size() - 1;
+    for (std::size_t j = k; j < u.size() && u[j] < corner.u; ++j)
+      if ((rib.position_at(u[j]) - corner.point).norm() >= radius) a = j;
+    for (std::size_t j = u.size(); j-- > k && u[j] > corner.u;)
+      if ((rib.position_at(u[j]) - corner.point).norm() >= radius) b = j;
+    run(k, a);
+    // The start of the piece before the crease: the run's end as fitted (no gap), or the knot
+    // on its side's line (a grid end near the crease, or a fallback before it).
+    const Vec3 pa = rib.position_at(u[a]), pb = rib.position_at(u[b]);
+    Vec3 qa = corner.point + OpenMesh::dot(pa - corner.point, corner.before) * corner.before;
+    Vec3 ta = corner.before;
+    if (!list.empty() && list.back().fallback == FitFallback::none && list.back().u1 == u[a] &&
+        list.back().m1.norm() > 0) {
+      qa = list.back().q1;
+      ta = list.back().m1.normalized();
+    } else if ((pa - corner.point).norm() >= radius) {
+      const End e =
+          fit_end(mesh, rib.faces[rib.segment_at(u[a])], pa, corner.before, plane, radius, options);
+      if (e.fit.fallback == FitFallback::none) {
+        qa = e.fit.position;
+        ta = e.tangent;
+      }
+    }
+    Vec3 qb = corner.point + OpenMesh::dot(pb - corner.point, corner.after) * corner.after;
+    Vec3 tb = corner.after;
+    if ((pb - corner.point).norm() >= radius) {
+      const FaceHandle face =
+          rib.faces[rib.segment_at(b + 1 < u.size() ? 0.5 * (u[b] + u[b + 1]) : u[b])];
+      const End e = fit_end(mesh, face, pb, corner.after, plane, radius, options);
+      if (e.fit.fallback == FitFallback::none) {
+        qb = e.fit.position;
+        tb = e.tangent;
+      }
+    }
+    const double uc = std::clamp(corner.u, u[a], u[b]);
+    list.push_back(hermite(u[a], uc, qa, ta, corner.point, corner.before));
+    list.push_back(hermite(uc, u[b], corner.point, corner.after, qb, tb));
+    k = b;
+  }
+  run(k, u.size() - 1);
+  if (!found.empty() && list.size() > 1)
+    for (std::size_t j = 1; j < list.size(); ++j)  // the run after a crease starts at its end
+      if (list[j - 1].fallback == FitFallback::none && list[j].fallback == FitFallback::none &&
+          list[j].u0 == list[j - 1].u1 && list[j].q0 != list[j - 1].q1) {
+        list[j].q0 = list[j - 1].q1;
+        list[j].length = list[j].arc(1);
+      }
   return list;
 }
 

@@ -10,6 +10,12 @@
 //    crease. The fitted points are the gathered faces' vertices within the radius whose faces
 //    all lie within the spread (so the far corner of a triangle straddling an aliased crease is
 //    left out too: its other faces are on the far side).
+//  - Creases on the rib: where the rib turns by more than `crease_degrees` within half the radius,
+//    the crease point is located where the fitted tangent lines of two anchors 1.5 radii from the
+//    turn (one per side) meet; the knots within the radius of it are dropped, and each side's
+//    curve runs from its last knot outside the radius to the crease point along its side's line.
+//    An aliased crease (triangles straddling it) is then fitted from one side too. Where it
+//    cannot be located, its stretch stays on the faces (crease).
 //  - Fit: a cubic height field z = f(x, y) over the plane through the sample orthogonal to the
 //    gathered faces' area-weighted normal (x along the rib, y along the feature), weighted
 //    least squares with weight (1 - (d / radius)^2)^2 by distance d, made robust to outliers by
@@ -25,7 +31,8 @@
 //    fewer than `min_points` points with weight (too_few_points), a system whose condition number
 //    exceeds `max_condition` (ill_conditioned), a robust rms residual above `max_residual` x
 //    radius or a point keeping weight off the fit by more than `max_peak` x radius (residual), or
-//    no meeting point of the line with the fit within `max_move` x radius (no_intersection).
+//    no meeting point of the line with the fit within `max_move` x radius (no_intersection), a
+//    crease turn of the rib whose point cannot be located (crease).
 // Deterministic: the support is gathered in a fixed order from the mesh's handles, and every
 // sum runs in that order.
 
@@ -64,8 +71,8 @@ struct SurfaceFitOptions {
   double noise_floor = 1e-3;    // least residual scale of the reweighting, fraction of radius
 };
 
-enum class FitFallback { none, too_few_points, ill_conditioned, residual, no_intersection };
-inline constexpr std::size_t fit_fallback_kinds = 5;
+enum class FitFallback { none, too_few_points, ill_conditioned, residual, no_intersection, crease };
+inline constexpr std::size_t fit_fallback_kinds = 6;
 std::string_view fit_fallback_name(FitFallback reason);  // "too few points", ...
 
 struct FitResult {

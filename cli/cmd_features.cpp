@@ -1,12 +1,15 @@
 // fishbone features MESH [--json] [--fish FILE]: the creases and blends of a mesh, found at the
 // scale of a band (geom/features/features.h; docs/features.md), and an editable repair script.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <filesystem>
+#include <map>
 #include <ostream>
 
 #include <fmt/format.h>
 
 #include "cli/app.h"
+#include "cli/script_session.h"
 #include "geom/features/features.h"
 #include "geom/mesh/io.h"
 #include "geom/mesh/number_format.h"
@@ -26,6 +29,7 @@ struct FeaturesArguments {
   double max_angle = 180;
   double min_length = 0;
   bool no_blends = false;
+  bool no_trial = false;
 };
 
 // The options as `features(...)` arguments, for the script to find the same list.
@@ -36,6 +40,53 @@ std::string call_arguments(const FeaturesArguments& args) {
   if (args.min_length != 0) text += ", min_length = " + geom::format_number(args.min_length);
   if (args.no_blends) text += ", blends = false";
   return text;
+}
+
+// The first error of a failed evaluation, on one line.
+std::string first_error(const lang::Diagnostics& diagnostics) {
+  for (const lang::Diagnostic& entry : diagnostics.entries()) {
+    if (entry.severity != lang::Severity::error) continue;
+    std::string message = entry.message;
+    std::replace(message.begin(), message.end(), '\n', ' ');
+    return message;
+  }
+  return "no message";
+}
+
+// Tries the written script as `fishbone run` would run it, one repair after the other, and
+// returns the features whose repair fails (each with its error), so that the script written
+// runs unchanged: a failing repair is written commented out and passes its input on.
+std::map<std::size_t, std::string> failing_repairs(const std::string& script,
+                                                   const std::string& mesh_in_script,
+                                                   const std::string& mesh_path,
+                                                   const std::string& arguments,
+                                                   const std::vector<geom::Feature>& features) {
+  lang::InterpreterOptions options;
+  options.evaluation.resources.files.allowed.push_back(
+      fs::absolute(mesh_path).parent_path().string());
+  ScriptSession session(options);
+  const fs::path folder = fs::absolute(script).parent_path();
+  std::map<std::size_t, std::string> skipped;
+  const auto load = [&] {
+    lang::Diagnostics diagnostics;
+    if (!session.interpreter().load(
+            script, stdlib::repair_script(mesh_in_script, arguments, features, skipped),
+            folder.string(), diagnostics))
+      throw InputError("--fish: the written script does not parse:\n" +
+                       format_diagnostics(diagnostics));
+  };
+  load();
+  lang::Diagnostics found;
+  if (!session.interpreter().evaluate("found", found))
+    throw InputError("--fish: the written script cannot find the features:\n" +
+                     format_diagnostics(found));
+  for (std::size_t i = 0; i < features.size(); ++i) {
+    lang::Diagnostics diagnostics;
+    if (session.interpreter().evaluate(fmt::format("repaired_{}", i), diagnostics)) continue;
+    skipped[i] = first_error(diagnostics);
+    load();
+  }
+  return skipped;
 }
 
 }  // namespace
@@ -58,6 +109,9 @@ Subcommand add_features_command(CLI::App& app) {
                    "Leave out shorter features (0: 8 mean edge lengths)")
       ->check(CLI::NonNegativeNumber);
   command->add_flag("--no-blends", args->no_blends, "Look for creases only");
+  command->add_flag("--no-trial", args->no_trial,
+                    "Write the --fish script without trying each repair first (a repair that "
+                    "fails then stops the script)");
 
   Action action = [args](Console& console) -> int {
     if (args->min_angle > args->max_angle)
@@ -88,8 +142,17 @@ Subcommand add_features_command(CLI::App& app) {
       // The mesh as the script will name it: relative to the script's folder.
       const fs::path folder = fs::absolute(args->fish).parent_path();
       const std::string mesh = fs::relative(fs::absolute(args->mesh), folder).generic_string();
+      const std::string arguments = call_arguments(*args);
+      std::map<std::size_t, std::string> skipped;
+      if (!args->no_trial)
+        skipped = failing_repairs(args->fish, mesh, args->mesh, arguments, features);
+      for (const auto& [index, why] : skipped)
+        console.err << fmt::format(
+            "fishbone: warning: {}: the repair of feature {} fails ({}); the script skips it "
+            "(commented out, with the reason)\n",
+            args->fish, index, why);
       geom::write_file_atomically(args->fish,
-                                  stdlib::repair_script(mesh, call_arguments(*args), features));
+                                  stdlib::repair_script(mesh, arguments, features, skipped));
       console.err << "wrote " << args->fish << '\n';
     }
     return exit_done;

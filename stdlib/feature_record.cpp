@@ -164,7 +164,8 @@ std::string features_text(const std::vector<geom::Feature>& features) {
 }
 
 std::string repair_script(const std::string& mesh_path, const std::string& arguments,
-                          const std::vector<geom::Feature>& features) {
+                          const std::vector<geom::Feature>& features,
+                          const std::map<std::size_t, std::string>& skipped) {
   std::string text = fmt::format(
       "#!fishbone\n"
       "# Repairs the {} features fishbone found on {} (`fishbone features --fish`).\n"
@@ -187,10 +188,19 @@ std::string repair_script(const std::string& mesh_path, const std::string& argum
     const geom::Feature& f = features[i];
     const std::string name = fmt::format("repaired_{}", i);
     const std::string how = f.kind == geom::FeatureKind::crease ? "sharpen" : "anti_alias";
-    text += fmt::format(
+    const std::string line = fmt::format(
         "{} = {}({}, found[{}])   # {}, length {:.4g}, angle {:.1f}{}\n", name, how, previous, i,
         geom::feature_kind_name(f.kind), f.length, f.angle,
         f.kind == geom::FeatureKind::blend ? fmt::format(", radius {:.3g}", f.radius) : "");
+    const auto failed = skipped.find(i);
+    if (failed == skipped.end())
+      text += line;
+    else
+      text += fmt::format(
+          "# Skipped: the repair of feature {} failed when fishbone wrote this script ({}).\n"
+          "# Give it a width or a different repair and uncomment the line to try it.\n"
+          "# {}{} = {}\n",
+          i, failed->second, line, name, previous);
     previous = name;
   }
   const std::string stem = std::filesystem::path(mesh_path).stem().string();

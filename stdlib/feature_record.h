@@ -3,6 +3,7 @@
 // returns, `save ... to "x.json"` and `fishbone features --json` write, the table people read,
 // and the editable repair script `fishbone features --fish` writes (docs/features.md).
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -21,8 +22,11 @@ std::string features_text(const std::vector<geom::Feature>& features);
 // A .fish script that repairs every feature of the mesh at `mesh_path` (as written in the
 // script, relative to the script's folder), one binding per feature, each stitched into the
 // previous result (stdlib/repair.fish). `arguments` are the options of the `features` call
-// that found them (", min_angle = 60"), so that the script finds the same list.
+// that found them (", min_angle = 60"), so that the script finds the same list. A feature in
+// `skipped` (its index to why its repair failed) is written commented out, with the reason, and
+// its binding passes the previous result on unchanged.
 std::string repair_script(const std::string& mesh_path, const std::string& arguments,
-                          const std::vector<geom::Feature>& features);
+                          const std::vector<geom::Feature>& features,
+                          const std::map<std::size_t, std::string>& skipped = {});
 
 }  // namespace fishbone::stdlib

@@ -210,3 +210,61 @@ TEST_CASE(
   CHECK(values[0] >= 1.8);
   CHECK(values[1] == Approx(1).margin(0.05));
 }
+
+namespace {
+
+// The "angle mean" of a `fishbone metrics --reference` line that starts with `label`.
+double mean_angle(const std::string& metrics, const std::string& label) {
+  const std::size_t line = metrics.find("\n" + label);
+  REQUIRE(line != std::string::npos);
+  const std::size_t at = metrics.find("angle mean ", line);
+  REQUIRE(at != std::string::npos);
+  return std::stod(metrics.substr(at + 11));
+}
+
+}  // namespace
+
+TEST_CASE("features: the written anchor script runs unchanged, skipping the repairs that fail") {
+  // anchor_remeshed's feature 16 (the 45-degree crease at x = 0.5 where the plate edges and the
+  // beam's slanted edges meet it, 0.013 from them) fails in sharp() on rib 39: the writer tries
+  // every repair as `run` would and writes the failing ones commented out, with the reason.
+  ScratchFolder folder("features-anchor");
+  std::filesystem::copy_file(data + "/anchor_remeshed.off", folder / "anchor_remeshed.off");
+  auto result =
+      run_fishbone("features anchor_remeshed.off --fish anchor_repair.fish", folder.path());
+  INFO(result.err);
+  REQUIRE(result.status == 0);
+  CHECK(result.err.find("the repair of feature 16 fails (reshape: rib 39") != std::string::npos);
+  const std::string script = read_file(folder / "anchor_repair.fish");
+  CHECK(script.find("# repaired_16 = sharpen(repaired_15, found[16])") != std::string::npos);
+  CHECK(script.find("\nrepaired_16 = repaired_15\n") != std::string::npos);
+  CHECK(count_of(script, "# Skipped: ") <= 6);
+  CHECK(count_of(script, "\nrepaired_") - count_of(script, "# Skipped: ") >= 18);
+  result = run_fishbone("run anchor_repair.fish --out out -q", folder.path());
+  INFO(result.err);
+  REQUIRE(result.status == 0);
+  const auto repaired = fishbone::geom::read_mesh(folder / "out/anchor_remeshed_repaired.off");
+  const auto report = fishbone::geom::validate(repaired.mesh);
+  CHECK(report.closed);
+  CHECK(report.manifold);
+  CHECK(report.components == 1);
+  CHECK(report.genus == 4);  // anchor_remeshed's
+  CHECK(report.degenerate_faces == 0);
+  // Against the clean original (measured: 1.73 -> 0.85 degrees whole, 7.98 -> 2.43 in the band).
+  const auto before = run_fishbone(
+      "metrics anchor_remeshed.off --reference '" + data + "/anchor_dense.off'", folder.path());
+  const auto after = run_fishbone(
+      "metrics out/anchor_remeshed_repaired.off --reference '" + data + "/anchor_dense.off'",
+      folder.path());
+  REQUIRE(before.status == 0);
+  REQUIRE(after.status == 0);
+  const double whole_before = mean_angle(before.out, "against reference");
+  const double whole_after = mean_angle(after.out, "against reference");
+  const double band_before = mean_angle(before.out, "band ");
+  const double band_after = mean_angle(after.out, "band ");
+  WARN("anchor_remeshed against anchor_dense: whole " << whole_before << " -> " << whole_after
+                                                      << " deg, band " << band_before << " -> "
+                                                      << band_after << " deg");
+  CHECK(whole_after < 0.6 * whole_before);
+  CHECK(band_after < 0.4 * band_before);
+}

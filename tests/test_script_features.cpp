@@ -267,4 +267,11 @@ TEST_CASE("features: the written anchor script runs unchanged, skipping the repa
                                                       << band_after << " deg");
   CHECK(whole_after < 0.6 * whole_before);
   CHECK(band_after < 0.4 * band_before);
+  // Without the trial the script is written as found, and stops at feature 16.
+  result =
+      run_fishbone("features anchor_remeshed.off --no-trial --fish untried.fish", folder.path());
+  REQUIRE(result.status == 0);
+  const std::string untried = read_file(folder / "untried.fish");
+  CHECK(untried.find("# Skipped: ") == std::string::npos);
+  CHECK(untried.find("\nrepaired_16 = sharpen(repaired_15, found[16])") != std::string::npos);
 }

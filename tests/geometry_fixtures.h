@@ -38,6 +38,11 @@ inline geom::Ribs cut_along(const geom::Mesh& mesh, const std::vector<geom::Vec3
   return cut_along(mesh, geom::make_backbone(through, {}), count, reach);
 }
 
+// Ribs across a cylinder of radius 1 round the z axis, planes z = const between -1.5 and 1.5.
+inline geom::Ribs cylinder_ribs(const geom::Mesh& mesh, std::size_t count) {
+  return cut_along(mesh, {geom::Vec3(1, 0, -1.5), geom::Vec3(1, 0, 1.5)}, count, 4);
+}
+
 // A backbone a bit off a crease's line (the x axis), neither parallel to it nor on the surface.
 inline const std::vector<geom::Vec3> off_crease{
     {-0.9, 0.05, 0.02}, {0, -0.03, 0.01}, {0.9, 0.04, -0.03}};

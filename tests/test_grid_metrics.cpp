@@ -16,18 +16,12 @@
 #include "geom/method/ribs.h"
 #include "geom/metrics/metrics.h"
 #include "geom/shapes/shapes.h"
+#include "tests/geometry_fixtures.h"
 
 using namespace fishbone::geom;
+using fishbone::test::cylinder_ribs;
 
 namespace {
-
-// Ribs across a random cylinder (radius 1, axis z), planes z = const between -1.5 and 1.5.
-Ribs cylinder_ribs(const Mesh& mesh, std::size_t count) {
-  CutOptions options;
-  options.stations = StationSpec::by_count(count);
-  options.reach = 4;
-  return cut(mesh, make_backbone({Vec3(1, 0, -1.5), Vec3(1, 0, 1.5)}, {}), options);
-}
 
 // The same grid with every sample moved onto the exact surface.
 Grid on_reference(Grid grid, const ReferenceSurface& reference) {

@@ -52,6 +52,21 @@ Mesh slab_end(double thickness, double h) {
   return extruded_profile(profile, 80);
 }
 
+// The end of a slab 0.06 thick whose two 90 degree edges are each cut by a 0.004 chamfer (as an
+// aliasing remesher leaves them), the end face between them one strip 0.052 high.
+constexpr double slab_chamfer = 0.004, slab_thickness = 0.06;
+Mesh chamfered_slab() {
+  std::vector<std::array<double, 2>> profile;
+  const double c = slab_chamfer, thickness = slab_thickness;
+  append_run(profile, {1, 0}, {c, 0}, 0.02);
+  profile.push_back({c, 0});
+  profile.push_back({0, -c});
+  profile.push_back({0, -thickness + c});
+  append_run(profile, {c, -thickness}, {1, -thickness}, 0.02);
+  profile.push_back({1, -thickness});
+  return extruded_profile(profile, 80);
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -172,15 +187,8 @@ TEST_CASE("trajectory: crest on an aliased edge ignores an aliased edge a narrow
   // between the edges (fandisk_remeshed, ribs 19-25 of the edge x = 0.4603, y = 0.2555 with
   // reach 0.1). The flat gap (longer than three corner spacings, both sides turning by 90
   // degrees) splits the window; the crest is the middle of the nearer chamfer.
-  std::vector<std::array<double, 2>> profile;
-  const double c = 0.004, thickness = 0.06;
-  append_run(profile, {1, 0}, {c, 0}, 0.02);
-  profile.push_back({c, 0});
-  profile.push_back({0, -c});
-  profile.push_back({0, -thickness + c});
-  append_run(profile, {c, -thickness}, {1, -thickness}, 0.02);
-  profile.push_back({1, -thickness});
-  const Mesh mesh = extruded_profile(profile, 80);
+  const Mesh mesh = chamfered_slab();
+  const double c = slab_chamfer, thickness = slab_thickness;
   const Ribs ribs =
       cut_along(mesh, {{-0.8, 0.01, 0.005}, {0, -0.004, 0.006}, {0.8, 0.008, -0.002}}, 30, 0.1);
   const Vec3 middle(0, c / 2, -c / 2);
@@ -197,15 +205,7 @@ TEST_CASE("trajectory: offsets of a crest stop before another feature beside it"
   // edge's chamfer beside it (0.052 down the end face); offsets that would cross it stop
   // before it, symmetric about the crest, in order, and are listed; one that cannot is an
   // error naming the rib and the feature.
-  std::vector<std::array<double, 2>> profile;
-  const double c = 0.004, thickness = 0.06;
-  append_run(profile, {1, 0}, {c, 0}, 0.02);
-  profile.push_back({c, 0});
-  profile.push_back({0, -c});
-  profile.push_back({0, -thickness + c});
-  append_run(profile, {c, -thickness}, {1, -thickness}, 0.02);
-  profile.push_back({1, -thickness});
-  const Mesh mesh = extruded_profile(profile, 80);
+  const Mesh mesh = chamfered_slab();
   const Ribs ribs = cut_along(mesh, {{-0.8, 0.01, 0.005}, {0.8, 0.008, -0.002}}, 20, 0.15);
   const Trajectory crest = crest_trajectory(ribs, {});
   REQUIRE(crest.neighbour_below.size() == 20);
@@ -513,15 +513,7 @@ TEST_CASE("trajectory: a grid between offsets never straddles the feature beside
   // Issue 10, part 3: a grid's sides built from the crest, or from offsets of it (trajectories
   // that are not the crest), stay short of the neighbouring feature on every rib, for any
   // half-width up to where the stop is an error, and for every reach that holds the neighbour.
-  std::vector<std::array<double, 2>> profile;
-  const double c = 0.004, thickness = 0.06;
-  append_run(profile, {1, 0}, {c, 0}, 0.02);
-  profile.push_back({c, 0});
-  profile.push_back({0, -c});
-  profile.push_back({0, -thickness + c});
-  append_run(profile, {c, -thickness}, {1, -thickness}, 0.02);
-  profile.push_back({1, -thickness});
-  const Mesh mesh = extruded_profile(profile, 80);
+  const Mesh mesh = chamfered_slab();
   for (const double reach : {0.1, 0.15, 0.3}) {
     const Ribs ribs = cut_along(mesh, {{-0.8, 0.01, 0.005}, {0.8, 0.008, -0.002}}, 20, reach);
     const Trajectory crest = crest_trajectory(ribs, {});

@@ -26,7 +26,8 @@ Subcommand add_repl_command(CLI::App& app) {
                       "Override a param: -D name=value (the value is a fish expression)");
   command->add_option("--out", args->options.out,
                       "Folder for the outputs of save and render (default: the script's folder)");
-  command->add_flag("-q,--quiet", args->options.quiet, "Print no \"wrote ...\" lines");
+  command->add_flag("-q,--quiet", args->options.quiet,
+                    "Print no \"wrote ...\" lines and no remarks");
   command
       ->add_option("--view", args->options.view,
                    "render: direction from the mesh towards the camera, X Y Z (default 1 1.5 1)")

@@ -114,6 +114,7 @@ VariantOutcome run_variant(ScriptSession& session, const RunArguments& args,
   RecordingHost host(options, console.out);
   outcome.ok = session.interpreter().run(host, diagnostics);
   outcome.status = outcome.ok ? exit_done : exit_error;
+  if (args.quiet) diagnostics = lang::without_remarks(diagnostics);
   if (!diagnostics.empty()) {
     outcome.errors = format_diagnostics(diagnostics);
     console.err << outcome.errors;

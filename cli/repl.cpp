@@ -171,6 +171,8 @@ void Repl::print_diagnostics(const lang::Diagnostics& diagnostics) {
       skipping = !shown_warnings_.insert(lang::diagnostic_header(entry)).second;
     } else if (entry.severity == lang::Severity::error) {
       skipping = false;
+    } else if (entry.severity == lang::Severity::remark) {
+      skipping = options_.quiet;
     }
     if (!skipping) shown.add(entry);
   }

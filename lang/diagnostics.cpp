@@ -55,6 +55,10 @@ void Diagnostics::note(SourceRange range, std::string message) {
   add({Severity::note, std::move(range), std::move(message)});
 }
 
+void Diagnostics::remark(SourceRange range, std::string message) {
+  add({Severity::remark, std::move(range), std::move(message)});
+}
+
 void Diagnostics::add(Diagnostic diagnostic) {
   entries_.push_back(std::move(diagnostic));
 }
@@ -89,8 +93,17 @@ const char* severity_name(Severity severity) {
       return "warning";
     case Severity::note:
       return "note";
+    case Severity::remark:
+      return "remark";
   }
   return "error";
+}
+
+Diagnostics without_remarks(const Diagnostics& diagnostics) {
+  Diagnostics kept;
+  for (const auto& entry : diagnostics.entries())
+    if (entry.severity != Severity::remark) kept.add(entry);
+  return kept;
 }
 
 std::string diagnostic_header(const Diagnostic& diagnostic) {

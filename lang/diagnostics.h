@@ -3,7 +3,9 @@
 // the span (`^~~~`), exactly as GCC and Clang print them. Tests pin the texts.
 //
 // A Diagnostics collector gathers every error, warning and note of one parse, check or run, in the
-// order they were found; a note belongs to the error or warning before it.
+// order they were found; a note belongs to the error or warning before it. A remark stands alone:
+// what a builtin did, when it is worth saying but nothing is wrong (clang's `remark:`; `snap`
+// converged in 3 rounds); `--quiet` leaves remarks out.
 
 #include <cstddef>
 #include <string>
@@ -13,7 +15,7 @@
 
 namespace fishbone::lang {
 
-enum class Severity { error, warning, note };
+enum class Severity { error, warning, note, remark };
 
 struct Diagnostic {
   Severity severity = Severity::error;
@@ -26,6 +28,7 @@ class Diagnostics {
   void error(SourceRange range, std::string message);
   void warning(SourceRange range, std::string message);
   void note(SourceRange range, std::string message);
+  void remark(SourceRange range, std::string message);
   void add(Diagnostic diagnostic);
   void append(const Diagnostics& other);
   void clear() { entries_.clear(); }
@@ -43,8 +46,11 @@ class Diagnostics {
   std::vector<Diagnostic> entries_;
 };
 
-// "error", "warning" or "note".
+// "error", "warning", "note" or "remark".
 const char* severity_name(Severity severity);
+
+// `diagnostics` less its remarks (what `--quiet` prints).
+Diagnostics without_remarks(const Diagnostics& diagnostics);
 
 // The first line of a diagnostic: "file:line:col: error: message" (no newline).
 std::string diagnostic_header(const Diagnostic& diagnostic);

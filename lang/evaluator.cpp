@@ -121,6 +121,9 @@ class Evaluator::Impl {
   void observe_warning(const SourceRange& range, std::string message) {
     observations_.warnings.warning(range, std::move(message));
   }
+  void observe_remark(const SourceRange& range, std::string message) {
+    observations_.warnings.remark(range, std::move(message));
+  }
 
   const std::string& script_folder() const { return program_.script().folder; }
   const ResourceLimits& resource_limits() const { return limits_.resources; }
@@ -511,6 +514,9 @@ class BuiltinCall : public CallContext {
   void add_input_stamp(std::string stamp) override { evaluator_.observe_stamp(std::move(stamp)); }
   void warn(std::string message) override {
     evaluator_.observe_warning(call_range_, std::move(message));
+  }
+  void remark(std::string message) override {
+    evaluator_.observe_remark(call_range_, std::move(message));
   }
 
  private:

@@ -100,7 +100,7 @@ struct Observations {
   bool read_inputs = false;         // a Purity::reads_inputs builtin ran
   std::size_t input_reads = 0;      // how many ran
   std::vector<std::string> stamps;  // what those builtins read (CallContext::add_input_stamp)
-  Diagnostics warnings;             // CallContext::warn
+  Diagnostics warnings;             // CallContext::warn and remark
 };
 
 class CallMemo;

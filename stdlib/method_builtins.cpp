@@ -247,7 +247,10 @@ void add_snap(lang::BuiltinModule& module) {
         options.tolerance = args.number("tolerance");
         geom::SnapResult result =
             geom::snap(ribs->mesh()->mesh(), backbone->backbone(), ribs->ribs(), options);
-        if (!result.converged) context.warn(geom::snap_warning(result));
+        if (result.converged)
+          context.remark(geom::snap_remark(result));
+        else
+          context.warn(geom::snap_warning(result));
         return Value::object(std::make_shared<const BackboneObject>(std::move(result.backbone),
                                                                     snap_record(result)));
       },
@@ -282,6 +285,15 @@ void add_untangle(lang::BuiltinModule& module) {
                   : 0,
               result.remaining.size(), result.filter_passes, result.remaining.front().first,
               result.remaining.front().first + 1));
+        else if (!result.before.empty())
+          context.remark(fmt::format(
+              "untangle found {} overlapping pairs of ribs (ribs {}) and removed them in {} "
+              "filter passes",
+              result.before.size(), overlap_ranges(result.before), result.filter_passes));
+        else
+          context.remark(
+              "untangle found no overlapping ribs (each rib re-cut through its "
+              "filtered side points)");
         Record record = untangle_record(result);
         return Value::object(std::make_shared<const RibsObject>(
             ribs->mesh(), std::move(result.ribs), ribs->spec(), std::move(record)));

@@ -119,6 +119,23 @@ TEST_CASE("cli: a profile that leaves the rib's neighbourhood is an error naming
   CHECK(!std::filesystem::exists(folder / "out" / "spike.off"));
 }
 
+TEST_CASE("cli: run prints a builtin's remarks, --quiet leaves them out") {
+  ScratchFolder folder("cli-remarks");
+  write_file(folder / "snap.fish",
+             "part = blend_box(size = (4, 2, 2), blend = 0.3, faces = 4000, sampling = \"random\", "
+             "seed = 3)\n"
+             "picked = backbone(part, through = [(-1.5, 0.95, 0.95), (1.5, 0.95, 0.95)])\n"
+             "snapped = snap(picked, cut(part, picked, count = 20, reach = 0.8))\n"
+             "report snapped\n");
+  auto loud = run_fishbone("run snap.fish", folder.path());
+  CHECK(loud.status == 0);
+  CHECK(loud.err.find("snap.fish:3:11: remark: snap converged in ") != std::string::npos);
+  auto quiet = run_fishbone("run snap.fish -q", folder.path());
+  CHECK(quiet.status == 0);
+  CHECK(quiet.err.find("remark") == std::string::npos);
+  CHECK(quiet.out == loud.out);
+}
+
 TEST_CASE("cli: a missing or broken mesh is an error naming the file, exit status 1") {
   ScratchFolder folder("cli-broken");
   auto missing = run_fishbone("metrics nowhere.off", folder.path());

@@ -297,6 +297,24 @@ TEST_CASE("snap: the warning names the ribs that disagree and the outliers") {
         "used");
 }
 
+TEST_CASE("snap: the remark of a converged snap gives every round's movement") {
+  SnapResult result{make_backbone({{0, 0, 0}, {1, 0, 0}}, {}),
+                    std::nullopt,
+                    3,
+                    2.5e-6,
+                    true,
+                    {7},
+                    {},
+                    {0.00412, 0.000131, 2.5e-6}};
+  CHECK(snap_remark(result) ==
+        "snap converged in 3 rounds (the backbone moved 0.00412, 0.000131, 2.5e-06); the crest "
+        "points of ribs 7 were outliers (replaced by their neighbours' fit)");
+  result.iterations = 1;
+  result.outliers.clear();
+  result.movements = {1e-9};
+  CHECK(snap_remark(result) == "snap converged in 1 round (the backbone moved 1e-09)");
+}
+
 TEST_CASE("snap: a backbone that strays from the feature between picks is reported as such") {
   // anchor_remeshed's concave edge where the lug meets the plate, picked by three points only
   // (it curves where the cone meets the plate): in round 2 rib 16 finds no bend. The error says

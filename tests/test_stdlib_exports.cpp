@@ -2,6 +2,7 @@
 // ribs, trajectories and grids saved as JSON with their points, u values and per-rib records,
 // read back bit for bit; and the records untangle and snap leave of what they did.
 
+#include <fmt/format.h>
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -246,6 +247,12 @@ snapped = snap(spine, ribs)
   CHECK(movement.front().as_number() > movement.back().as_number());
   CHECK(field(done, "still_moving").as_list().empty());
   CHECK(read_json(session.value("spine")).as_record().find("snap") == nullptr);
+  // And says so in a remark with the same rounds, nothing in a warning.
+  const std::string said = session.diagnostics.format();
+  CHECK(said.find(fmt::format("remark: snap converged in {} round", rounds)) != std::string::npos);
+  CHECK(said.find("warning: snap") == std::string::npos);
+  CHECK(lang::without_remarks(session.diagnostics).format().find("snap converged") ==
+        std::string::npos);
 }
 
 TEST_CASE("exports: untangle warns with what it found and removed when pairs are left") {
@@ -264,4 +271,22 @@ weak  = untangle(ribs, width = 0.9, filter = 0.02)
             "warning: untangle found 14 overlapping pairs of ribs (ribs 8-15, 44-51) and removed "
             "0; 14 still overlap after 1 filter passes (the first: ribs 8 and 9); a larger filter "
             "or a smaller width may help") != std::string::npos);
+}
+
+TEST_CASE("exports: untangle remarks what it found and removed") {
+  // The same rim with the default filter: every overlap removed, said in a remark.
+  Session session(R"(
+r = 0.7 + 0.3 / sqrt(2)
+h = 0.2 + 0.3 / sqrt(2)
+part  = curved_blend(radius = 1, height = 1, blend = 0.3, faces = 20000, sampling = "random", seed = 1)
+rim   = backbone(part, through = map(range(7), k => (r * cos(-90 + 30 * k), r * sin(-90 + 30 * k), h)))
+ribs  = cut(part, rim, count = 60, reach = 1.2)
+fixed = untangle(ribs, width = 0.9)
+)");
+  const lang::Value record = read_json(session.value("fixed"));
+  CHECK(field(field(record, "untangle"), "left").as_number() == 0);
+  const std::string said = session.diagnostics.format();
+  CHECK(said.find("remark: untangle found 14 overlapping pairs of ribs (ribs 8-15, 44-51) and "
+                  "removed them in ") != std::string::npos);
+  CHECK(said.find("warning: untangle") == std::string::npos);
 }

@@ -274,4 +274,18 @@ std::string snap_warning(const SnapResult& result) {
   return text + "; the last backbone is used";
 }
 
+std::string snap_remark(const SnapResult& result) {
+  std::string moved;
+  for (const double movement : result.movements)
+    moved += fmt::format("{}{:.3g}", moved.empty() ? "" : ", ", movement);
+  std::string text = fmt::format("snap converged in {} round{} (the backbone moved {})",
+                                 result.iterations, result.iterations == 1 ? "" : "s", moved);
+  if (!result.outliers.empty())
+    text += fmt::format(
+        "; the crest points of ribs {} were outliers (replaced by their "
+        "neighbours' fit)",
+        index_ranges(result.outliers));
+  return text;
+}
+
 }  // namespace fishbone::geom

@@ -73,6 +73,9 @@ struct SnapResult {
 // still move and by how much, and the outliers replaced ("snap did not converge in 10 rounds:
 // the backbone still moves 0.00283 at stations 19-24 (up to 0.00283 at station 21) ...").
 std::string snap_warning(const SnapResult& result);
+// What a caller remarks when snap converged: the rounds and each round's movement, and the
+// outliers replaced ("snap converged in 3 rounds (the backbone moved 0.0123, 0.00041, 2.1e-06)").
+std::string snap_remark(const SnapResult& result);
 
 // Snaps `backbone` (whose ribs on `mesh` are `ribs`) onto the crest line. Every re-cut is seeded
 // from the previous cut's first origin face. Throws GeometryError from the crest ("snap (round 2):

@@ -178,7 +178,8 @@ class CallContext {
   // A warning at the call, reported with the run's diagnostics (never printed by the builtin).
   virtual void warn(std::string message) = 0;
   // A remark at the call: what the builtin did, when nothing is wrong ("snap converged in 3
-  // rounds ..."); printed unless --quiet, never cached with the value.
+  // rounds ..."); printed unless --quiet, never cached with the value, and only for a call
+  // written in the script itself (not inside a module's function).
   virtual void remark(std::string message) = 0;
   // The run's resource limits (counts, sizes; lang/limits.h).
   virtual const ResourceLimits& limits() const { return default_limits(); }

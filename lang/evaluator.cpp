@@ -121,7 +121,14 @@ class Evaluator::Impl {
   void observe_warning(const SourceRange& range, std::string message) {
     observations_.warnings.warning(range, std::move(message));
   }
+  // A remark of a call written in a module (a library's own snap) is its author's business, not
+  // the user's: only calls of the script itself remark.
   void observe_remark(const SourceRange& range, std::string message) {
+    for (const Unit& unit : program_.units()) {
+      if (unit.is_module && !unit.statements.empty() &&
+          unit.statements.front()->range.file == range.file)
+        return;
+    }
     observations_.warnings.remark(range, std::move(message));
   }
 

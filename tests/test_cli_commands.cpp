@@ -134,6 +134,20 @@ TEST_CASE("cli: run prints a builtin's remarks, --quiet leaves them out") {
   CHECK(quiet.status == 0);
   CHECK(quiet.err.find("remark") == std::string::npos);
   CHECK(quiet.out == loud.out);
+  // The same snap inside a module's function: the module's business, no remark.
+  write_file(
+      folder / "snapping.fish",
+      "fn snapped(part, picked) = snap(picked, cut(part, picked, count = 20, reach = 0.8))\n");
+  write_file(folder / "module.fish",
+             "use \"snapping\"\n"
+             "part = blend_box(size = (4, 2, 2), blend = 0.3, faces = 4000, sampling = \"random\", "
+             "seed = 3)\n"
+             "report snapped(part, backbone(part, through = [(-1.5, 0.95, 0.95), (1.5, 0.95, "
+             "0.95)]))\n");
+  auto inside = run_fishbone("run module.fish", folder.path());
+  CHECK(inside.status == 0);
+  CHECK(inside.err.find("remark") == std::string::npos);
+  CHECK(inside.out.find("snap.rounds") != std::string::npos);
 }
 
 TEST_CASE("cli: a missing or broken mesh is an error naming the file, exit status 1") {

@@ -143,6 +143,30 @@ TEST_CASE("compare: a chamfered crease against the sharp one") {
   }
 }
 
+TEST_CASE("compare: a closed near polyline (a rim) has no ends") {
+  // anchor_dense's lug face meets its hole in a 36-gon of radius 0.0975 about the axis
+  // (1, 0, 1) / sqrt 2 through (0.23484, 0, 0.28687): 36 sharp edges.
+  const Mesh anchor = read_mesh(FISHBONE_DATA_DIR "/anchor_dense.off").mesh;
+  const Vec3 centre(0.2348351666666667, 0, 0.2868721111111112);
+  const Vec3 across(0, 1, 0), along(-std::sqrt(0.5), 0, std::sqrt(0.5));
+  CompareOptions options;
+  options.band_width = 0.02;
+  for (int k = 0; k <= 72; ++k) {
+    const double a = 5.0 * (k % 72) / degrees;
+    options.near.push_back(centre + 0.0975 * (std::cos(a) * across + std::sin(a) * along));
+  }
+  CHECK(compare(anchor, anchor, options).sharp_edges == 36);
+  // Open (the last point left out), the loop's edges lie behind its first point (past the plane
+  // through it across the first segment) or beyond its last: none counts.
+  options.near.pop_back();
+  CHECK(compare(anchor, anchor, options).sharp_edges == 0);
+  // Half the loop, open: the edges between its ends (18 of 36, less those across an end).
+  options.near.resize(37);
+  const int half = compare(anchor, anchor, options).sharp_edges;
+  CHECK(half >= 16);
+  CHECK(half <= 18);
+}
+
 TEST_CASE("compare: the aliased fandisk against its clean original, band worse than whole") {
   const Mesh remeshed = read_mesh(FISHBONE_DATA_DIR "/fandisk_remeshed.off").mesh;
   const Mesh clean = read_mesh(FISHBONE_DATA_DIR "/fandisk.off").mesh;

@@ -60,11 +60,14 @@ Vec3 centroid(const std::array<Vec3, 3>& p) {
   return (p[0] + p[1] + p[2]) / 3.0;
 }
 
-// Whether p lies within `distance` of the polyline and not beyond either end.
+// Whether p lies within `distance` of the polyline and not beyond either end. A closed polyline
+// (its last point the first: a rim) has no ends.
 bool near_polyline(const std::vector<Vec3>& line, const Vec3& p, double distance) {
-  if (OpenMesh::dot(p - line.front(), line[1] - line.front()) < 0) return false;
   const Vec3& last = line.back();
-  if (OpenMesh::dot(p - last, last - line[line.size() - 2]) > 0) return false;
+  if (line.front() != last) {
+    if (OpenMesh::dot(p - line.front(), line[1] - line.front()) < 0) return false;
+    if (OpenMesh::dot(p - last, last - line[line.size() - 2]) > 0) return false;
+  }
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k + 1 < line.size(); ++k)
     best = std::min(best, squared_segment_distance(p, line[k], line[k + 1]));

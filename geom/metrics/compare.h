@@ -23,7 +23,8 @@ struct CompareOptions {
   double angle_threshold_degrees = 1;
   // Optional polyline (2 or more points, or empty): only the sharp edges along it count for the
   // band: both ends within near_distance of it and neither beyond its end points (past the plane
-  // through an end point orthogonal to the end segment). Measures one repaired edge.
+  // through an end point orthogonal to the end segment). Measures one repaired edge. A closed
+  // polyline (its last point equal to the first: a rim) has no ends.
   std::vector<Vec3> near;
   double near_distance = 0;  // > 0; 0: half the band width
   // Distance samples per face: the centroids of its regular k-subdivision, k in [1, 16]

@@ -241,7 +241,7 @@ TEST_CASE("examples: anchor_rims sharpens four hole rims all round, closed, genu
 TEST_CASE("examples: property: anchor_rims, the same quality with reach 1.5, 3 and 4 times w") {
   // The plate's upper rim leaves 2-3 vertices on its plane side 1e-5 to 3.6e-5 off the plane
   // (2.5e-5 x the diagonal), at 83-85 degrees round the hole, where the ground truth's rim is a
-  // chord over 37 degrees that runs 1.1e-3 inside the circle; its faces stay within 1 degree.
+  // chord over 37 degrees (up to 3e-3 inside the circle); its faces stay within 1 degree.
   for (const char* factor : {"1.5", "3", "4"}) check_rims(factor, "(0, 0, 0)", 3e-5);
 }
 

@@ -1,8 +1,9 @@
 // Time per repaired edge on the development meshes (issue 10, docs/real-meshes.md): the example
-// scripts examples/fandisk_edges.fish and examples/anchor_edges.fish loaded into one interpreter
-// each; per edge, the stitched result (backbone -> snap -> ribs -> crest -> grid -> sharp() ->
-// stitch, the whole mesh built) evaluated and timed alone, then fandisk's all-edges part. The
-// ground-truth comparisons (`compare`) are timed apart, per edge.
+// scripts examples/fandisk_edges.fish, examples/anchor_edges.fish and examples/anchor_rims.fish
+// (closed rims) loaded into one interpreter each; per edge, the stitched result (backbone -> snap
+// -> ribs -> crest -> grid -> sharp() -> stitch, the whole mesh built) evaluated and timed alone,
+// then fandisk's all-edges part. The ground-truth comparisons (`compare`) are timed apart, per
+// edge.
 //
 //   bench_real_edges [repository = .]
 //
@@ -46,8 +47,26 @@ Timed timed(F&& f) {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count()};
 }
 
+// The stitched result of an edge and its band's comparison, as expressions of the script.
+struct Repair {
+  std::string (*result)(const std::string& edge);
+  std::string (*band)(const std::string& result, const std::string& edge);
+};
+const Repair edge_repair{[](const std::string& e) {
+                           return "stitch(part, edge_patch(part, " + e + ", width(" + e +
+                                  "), reach_factor))";
+                         },
+                         [](const std::string& r, const std::string& e) {
+                           return "band_of(" + r + ", truth, " + e + ", width(" + e + "))";
+                         }};
+const Repair rim_repair{
+    [](const std::string& e) { return "stitch(part, rim_patch(part, " + e + ", reach_factor))"; },
+    [](const std::string& r, const std::string& e) {
+      return "band_of(" + r + ", truth, {line = rim_line(" + e + ")}, w)";
+    }};
+
 bool bench(const std::string& repository, const std::string& script,
-           const std::vector<std::string>& edges, bool all) {
+           const std::vector<std::string>& edges, bool all, const Repair& how = edge_repair) {
   using namespace fishbone;
   const std::string folder = repository + "/examples";
   std::ifstream in(folder + "/" + script);
@@ -56,7 +75,9 @@ bool bench(const std::string& repository, const std::string& script,
   const auto builtins = stdlib::make_builtins();
   lang::MapModuleProvider embedded = stdlib::embedded_modules();
   lang::FolderModuleProvider modules(&embedded);
-  lang::Interpreter interpreter(*builtins, modules);
+  lang::InterpreterOptions options;  // the scripts load ../data (fishbone run --allow-path data)
+  options.evaluation.resources.files.allowed.push_back(repository + "/data");
+  lang::Interpreter interpreter(*builtins, modules, options);
   lang::Diagnostics diagnostics;
   if (!interpreter.load(script, text.str(), folder, diagnostics) ||
       !interpreter.check(diagnostics)) {
@@ -74,13 +95,9 @@ bool bench(const std::string& repository, const std::string& script,
   std::printf("  %-12s %8.1f ms user %8.1f ms wall (%zu faces)\n", "load", load.user, load.wall,
               faces);
   for (const std::string& edge : edges) {
-    const std::string repair =
-        "stitch(part, edge_patch(part, " + edge + ", width(" + edge + "), reach_factor))";
+    const std::string repair = how.result(edge);
     const Timed t = timed([&] { faces = build(repair); });
-    const Timed c = timed([&] {
-      interpreter.evaluate("band_of(" + repair + ", truth, " + edge + ", width(" + edge + "))",
-                           diagnostics);
-    });
+    const Timed c = timed([&] { interpreter.evaluate(how.band(repair, edge), diagnostics); });
     std::printf("  %-12s %8.1f ms user %8.1f ms wall (%zu faces); compare %8.1f ms user\n",
                 edge.c_str(), t.user, t.wall, faces, c.user);
   }
@@ -104,6 +121,8 @@ int main(int argc, char** argv) {
       bench(repository, "fandisk_edges.fish",
             {"end_side", "front_low", "top_side", "step_top", "back_top", "back_front"}, true) &&
       bench(repository, "anchor_edges.fish",
-            {"plate_step", "beam_inner", "beam_left", "beam_right", "beam_top"}, false);
+            {"plate_step", "beam_inner", "beam_left", "beam_right", "beam_top"}, false) &&
+      bench(repository, "anchor_rims.fish", {"lug_rim", "lug_bottom", "plate_lower", "plate_upper"},
+            false, rim_repair);
   return ok ? 0 : 1;
 }

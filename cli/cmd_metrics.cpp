@@ -21,6 +21,8 @@ struct MetricsArguments {
   std::string reference;
   double band = 0;
   double sharp_angle = 60;
+  std::string normals = "faces";
+  double smooth_angle = 20;
 };
 
 std::string metrics_json(const std::string& path, const geom::LoadedMesh& loaded,
@@ -65,6 +67,17 @@ Subcommand add_metrics_command(CLI::App& app) {
                    "With --reference: a reference edge is sharp from this dihedral angle "
                    "(degrees, default 60)")
       ->check(CLI::Range(0.0, 180.0));
+  command
+      ->add_option("--normals", args->normals,
+                   "With --reference: its normal at a closest point, \"faces\" (its triangle's, "
+                   "default) or \"smooth\" (its corners' interpolated: a tessellated curved "
+                   "face stands for its smooth surface)")
+      ->check(CLI::IsMember({"faces", "smooth"}));
+  command
+      ->add_option("--smooth-angle", args->smooth_angle,
+                   "With --normals smooth: corner normals average the faces up to an edge "
+                   "turning more than this (degrees, default 20)")
+      ->check(CLI::Range(0.0, 179.999));
 
   Action action = [args](Console& console) -> int {
     geom::ReadOptions read_options;
@@ -80,6 +93,8 @@ Subcommand add_metrics_command(CLI::App& app) {
       geom::CompareOptions options;
       options.band_width = args->band;
       options.sharp_angle_degrees = args->sharp_angle;
+      options.reference_normals = *geom::reference_normals_named(args->normals);
+      options.smooth_angle_degrees = args->smooth_angle;
       comparison = geom::compare(loaded.mesh, reference.mesh, options);
     }
     for (const auto& warning : loaded.warnings)

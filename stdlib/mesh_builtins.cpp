@@ -244,7 +244,13 @@ void add_compare(lang::BuiltinModule& module) {
        lang::default_param("sharp_angle", Type::number(), 60.0,
                            "degrees: a reference edge is sharp from this dihedral angle"),
        lang::default_param("angle_threshold", Type::number(), 1.0,
-                           "degrees: within_fraction counts the faces within it")},
+                           "degrees: within_fraction counts the faces within it"),
+       lang::default_param("normals", Type::string(), "faces",
+                           "the reference's normal at a closest point: \"faces\" (its "
+                           "triangle's) or \"smooth\" (its corners' interpolated)"),
+       lang::default_param("smooth_angle", Type::number(), 20.0,
+                           "degrees: with normals = \"smooth\", corner normals average the "
+                           "faces up to an edge turning more than this")},
       Type::record(),
       [](CallContext&, const Arguments& args) {
         const auto mesh = args.object<MeshObject>("mesh");
@@ -257,6 +263,14 @@ void add_compare(lang::BuiltinModule& module) {
         }
         options.sharp_angle_degrees = args.number("sharp_angle");
         options.angle_threshold_degrees = args.number("angle_threshold");
+        const std::string normals = args.string("normals");
+        const auto named = geom::reference_normals_named(normals);
+        if (!named)
+          throw lang::BuiltinError("normals", fmt::format("compare: normals must be \"faces\" or "
+                                                          "\"smooth\", got \"{}\"",
+                                                          normals));
+        options.reference_normals = *named;
+        options.smooth_angle_degrees = args.number("smooth_angle");
         return Value::record(to_record(geom::compare(mesh->mesh(), reference->mesh(), options)));
       },
       "normal and distance errors of a mesh against a reference mesh (its ground truth), whole "

@@ -183,16 +183,24 @@ std::string region_line(std::string_view label, const geom::RegionComparison& r,
 }  // namespace
 
 Record to_record(const geom::Comparison& c) {
-  return Record{{"diagonal", c.diagonal},
-                {"band_width", c.band_width},
-                {"angle_threshold_degrees", c.angle_threshold_degrees},
-                {"sharp_edges", count(c.sharp_edges)},
-                {"whole", Value::record(region_record(c.whole))},
-                {"band", Value::record(region_record(c.band))}};
+  Record record{
+      {"diagonal", c.diagonal},
+      {"band_width", c.band_width},
+      {"angle_threshold_degrees", c.angle_threshold_degrees},
+      {"reference_normals", std::string(geom::reference_normals_name(c.reference_normals))}};
+  if (c.reference_normals == geom::CompareOptions::ReferenceNormals::smooth)
+    record.set("smooth_angle_degrees", c.smooth_angle_degrees);
+  record.set("sharp_edges", count(c.sharp_edges));
+  record.set("whole", Value::record(region_record(c.whole)));
+  record.set("band", Value::record(region_record(c.band)));
+  return record;
 }
 
 std::string comparison_text(const geom::Comparison& c) {
-  return region_line("against reference", c.whole, c.angle_threshold_degrees) +
+  const std::string label = c.reference_normals == geom::CompareOptions::ReferenceNormals::smooth
+                                ? fmt::format("against smooth ref {:.3g}", c.smooth_angle_degrees)
+                                : std::string("against reference");
+  return region_line(label, c.whole, c.angle_threshold_degrees) +
          region_line(fmt::format("band {:.4g}", c.band_width), c.band, c.angle_threshold_degrees) +
          fmt::format("{:<22} {} sharp reference edges\n", "", c.sharp_edges);
 }

@@ -53,7 +53,89 @@ Mesh tent(double h) {
   return mesh;
 }
 
+// A regular arc of `segments` facets over `turn` radians of the unit circle, in the (y, z) plane.
+std::vector<std::array<double, 2>> arc(int segments, double turn, double start = 0) {
+  std::vector<std::array<double, 2>> profile;
+  for (int k = 0; k <= segments; ++k) {
+    const double a = start + turn * k / segments;
+    profile.push_back({std::sin(a), std::cos(a)});
+  }
+  return profile;
+}
+
+CompareOptions smooth_normals(double smooth_angle = 20) {
+  CompareOptions options;
+  options.reference_normals = CompareOptions::ReferenceNormals::smooth;
+  options.smooth_angle_degrees = smooth_angle;
+  return options;
+}
+
 }  // namespace
+
+TEST_CASE("compare: smooth reference normals of a faceted arc are its circle's, interpolated") {
+  // The extruded arc against itself. Each strip's corners turn by a right angle in each strip,
+  // so an inner profile vertex's normal is the bisector of its two strips: the circle's exact
+  // normal there (the walk reaches every face of its fan); an end vertex has its strip's normal.
+  // At a face's centroid the reference's normal is the mean of its three corner normals,
+  // normalised: computed here from those analytic normals, face by face.
+  const int n = 12;
+  const double turn = std::numbers::pi / 2, step = turn / n;
+  const Mesh mesh = extrusion(arc(n, turn));
+  const auto radial = [](double a) { return Vec3(0, std::sin(a), std::cos(a)); };
+  const auto vertex_normal = [&](int k) {
+    if (k == 0) return radial(0.5 * step);
+    if (k == n) return radial(turn - 0.5 * step);
+    return radial(k * step);
+  };
+  double sum = 0, largest = 0;
+  for (int k = 0; k < n; ++k) {
+    const Vec3 facet = radial((k + 0.5) * step);
+    // The strip's two triangles: corners k, k, k + 1 and k, k + 1, k + 1 along the profile.
+    for (const Vec3& m : {2.0 * vertex_normal(k) + vertex_normal(k + 1),
+                          vertex_normal(k) + 2.0 * vertex_normal(k + 1)}) {
+      const double angle =
+          std::atan2(OpenMesh::cross(facet, m).norm(), OpenMesh::dot(facet, m)) * degrees;
+      sum += angle;
+      largest = std::max(largest, angle);
+    }
+  }
+  const Comparison c = compare(mesh, mesh, smooth_normals());
+  CHECK(c.reference_normals == CompareOptions::ReferenceNormals::smooth);
+  CHECK(c.smooth_angle_degrees == 20);
+  CHECK(c.whole.angle.mean == Approx(sum / (2 * n)).epsilon(1e-9));  // every face's area is equal
+  CHECK(c.whole.angle.max == Approx(largest).epsilon(1e-9));
+  CHECK(largest > 0.5);  // about a sixth of the 7.5-degree step
+  // Against its facets the same mesh is exact.
+  CHECK(compare(mesh, mesh).whole.angle.max == 0);
+}
+
+TEST_CASE("compare: against smooth reference normals a mesh on the exact circle is nearly exact") {
+  // A four times finer sampling of the same circle over the coarse arc's inner strips (whose
+  // corners all have the circle's normal; an end vertex of the arc has its strip's): against
+  // the coarse facets the fine faces are off by 1/8 and 3/8 of a coarse step; against the
+  // interpolated normals (a chord point's interpolated normal points from the centre through
+  // it) only by the offset of the chord point from the face's centroid, far less.
+  const int n = 8;
+  const double turn = std::numbers::pi / 2, step = turn / n;
+  const Mesh reference = extrusion(arc(n, turn));
+  const Mesh fine = extrusion(arc(4 * (n - 2), turn - 2 * step, step));
+  const Comparison faces = compare(fine, reference);
+  const Comparison smooth = compare(fine, reference, smooth_normals());
+  CHECK(faces.whole.angle.max == Approx(0.375 * step * degrees).epsilon(1e-6));
+  CHECK(faces.whole.angle.mean == Approx(0.25 * step * degrees).epsilon(1e-6));
+  CHECK(smooth.whole.angle.mean == Approx(step / 4 / 6 * degrees).epsilon(0.01));
+  // The distances do not depend on the normals.
+  CHECK(smooth.whole.distance.max == faces.whole.distance.max);
+}
+
+TEST_CASE("compare: smooth reference normals keep a crease sharp below the smooth angle") {
+  // A 90-degree crease: each side's corners keep its own normal, so the crease against itself is
+  // exact; with a smooth angle past 90 the corners on the crease average both sides.
+  const Mesh crease = extrusion({{-1, 0}, {0, 0}, {0, -1}});
+  CHECK(compare(crease, crease, smooth_normals()).whole.angle.max == 0);
+  CHECK(compare(square(3), square(3), smooth_normals()).whole.angle.max == 0);
+  CHECK(compare(crease, crease, smooth_normals(120)).whole.angle.max > 10);
+}
 
 TEST_CASE("compare: a mesh against itself is zero everywhere") {
   const Mesh fandisk = read_mesh(FISHBONE_DATA_DIR "/fandisk.off").mesh;
@@ -198,4 +280,11 @@ TEST_CASE("compare: errors") {
   options = {};
   options.face_subdivision = 0;
   CHECK_THROWS_AS(compare(plane, plane, options), ArgumentError);
+  options = smooth_normals(180);
+  CHECK_THROWS_AS(compare(plane, plane, options), ArgumentError);
+  options = smooth_normals(-1);
+  CHECK_THROWS_AS(compare(plane, plane, options), ArgumentError);
+  CHECK(reference_normals_named("smooth") == CompareOptions::ReferenceNormals::smooth);
+  CHECK(reference_normals_named("faces") == CompareOptions::ReferenceNormals::faces);
+  CHECK(!reference_normals_named("vertex"));
 }

@@ -33,6 +33,10 @@ void check_options(const CompareOptions& options) {
     throw ArgumentError("angle_threshold",
                         fmt::format("compare: angle_threshold must be >= 0 degrees, got {:.6g}",
                                     options.angle_threshold_degrees));
+  if (!finite_non_negative(options.smooth_angle_degrees) || options.smooth_angle_degrees >= 180)
+    throw ArgumentError("smooth_angle",
+                        fmt::format("compare: smooth_angle must be in [0, 180) degrees, got {:.6g}",
+                                    options.smooth_angle_degrees));
   if (!finite_non_negative(options.near_distance))
     throw ArgumentError(
         "near_distance",
@@ -106,8 +110,120 @@ std::vector<FaceHandle> band_faces(const Mesh& mesh, const TriangleTree& edges, 
   return faces;
 }
 
+// The smooth reference normals: per reference face (in face order, as triangle_tree lists
+// them), the normals of its canonical corners. A corner's normal is the angle-weighted mean of
+// the unit normals of the faces around its vertex reached from this face without crossing an
+// edge whose faces' normals differ by more than `smooth_angle` (radians) or a boundary.
+std::vector<std::array<Vec3, 3>> corner_normals(const Mesh& reference, double smooth_angle) {
+  std::vector<Vec3> normal(reference.n_faces(), Vec3(0, 0, 0));
+  for (FaceHandle face : reference.faces())
+    normal[static_cast<std::size_t>(face.idx())] = unit_normal(corners(reference, face));
+  const auto normal_of = [&](HalfedgeHandle h) {
+    return normal[static_cast<std::size_t>(reference.face_handle(h).idx())];
+  };
+  // The angle at h's from-vertex in h's face, between its two edges there.
+  const auto corner_angle = [&](HalfedgeHandle h) {
+    const Vec3 v = reference.point(reference.from_vertex_handle(h));
+    const Vec3 a = reference.point(reference.to_vertex_handle(h)) - v;
+    const Vec3 b =
+        reference.point(reference.from_vertex_handle(reference.prev_halfedge_handle(h))) - v;
+    return std::atan2(OpenMesh::cross(a, b).norm(), OpenMesh::dot(a, b));
+  };
+  // Whether the edge of h may be crossed: an interior edge whose faces turn by at most the angle.
+  const auto smooth_across = [&](HalfedgeHandle h) {
+    const HalfedgeHandle o = reference.opposite_halfedge_handle(h);
+    if (reference.is_boundary(h) || reference.is_boundary(o)) return false;
+    const Vec3 a = normal_of(h), b = normal_of(o);
+    if (is_zero(a) || is_zero(b)) return false;
+    return angle_between(a, b) <= smooth_angle;
+  };
+  std::vector<std::array<Vec3, 3>> result;
+  result.reserve(reference.n_faces());
+  for (FaceHandle face : reference.faces()) {
+    const MeshFace f = mesh_face(reference, face);
+    std::array<Vec3, 3> at{};
+    for (std::size_t k = 0; k < 3; ++k) {
+      const HalfedgeHandle start = f.halfedges[k];  // leaves corner k's vertex
+      Vec3 sum = corner_angle(start) * normal_of(start);
+      // One way round: across the edge of h into the face where next(opposite(h)) leaves v.
+      bool closed = false;
+      for (HalfedgeHandle h = start; smooth_across(h);) {
+        h = reference.next_halfedge_handle(reference.opposite_halfedge_handle(h));
+        if (h == start) {
+          closed = true;
+          break;
+        }
+        sum += corner_angle(h) * normal_of(h);
+      }
+      // The other way: across the edge of prev(h), into the face where opposite(prev(h)) leaves v.
+      if (!closed) {
+        for (HalfedgeHandle h = start;;) {
+          const HalfedgeHandle in = reference.prev_halfedge_handle(h);
+          if (!smooth_across(in)) break;
+          h = reference.opposite_halfedge_handle(in);
+          if (h == start) break;
+          sum += corner_angle(h) * normal_of(h);
+        }
+      }
+      const double length = sum.norm();
+      at[k] = length > 0 ? Vec3(sum / length) : normal_of(start);
+    }
+    result.push_back(at);
+  }
+  return result;
+}
+
+// The barycentric weights of the point of triangle t nearest p (Ericson, "Real-Time Collision
+// Detection" 5.1.5, the regions of squared_triangle_distance).
+Vec3 closest_weights(const Vec3& p, const Triangle& t) {
+  const Vec3 ab = t.b - t.a, ac = t.c - t.a, ap = p - t.a;
+  const double d1 = OpenMesh::dot(ab, ap), d2 = OpenMesh::dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return {1, 0, 0};
+  const Vec3 bp = p - t.b;
+  const double d3 = OpenMesh::dot(ab, bp), d4 = OpenMesh::dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return {0, 1, 0};
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    const double v = d1 / (d1 - d3);
+    return {1 - v, v, 0};
+  }
+  const Vec3 cp = p - t.c;
+  const double d5 = OpenMesh::dot(ab, cp), d6 = OpenMesh::dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return {0, 0, 1};
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    const double w = d2 / (d2 - d6);
+    return {1 - w, 0, w};
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return {0, 1 - w, w};
+  }
+  const double denominator = 1 / (va + vb + vc);
+  const double v = vb * denominator, w = vc * denominator;
+  return {1 - v - w, v, w};
+}
+
+// The reference's normal on triangle i of the tree at the point nearest c: the triangle's (no
+// corner normals) or its corners' interpolated there.
+Vec3 reference_normal(const TriangleTree& reference,
+                      const std::vector<std::array<Vec3, 3>>* corner_normals, std::size_t i,
+                      const Vec3& c) {
+  const Triangle& t = reference.triangle(i);
+  const Vec3 flat = unit_normal({t.a, t.b, t.c});
+  if (corner_normals == nullptr || is_zero(flat)) return flat;
+  const auto& n = (*corner_normals)[reference.source(i)];
+  const Vec3 w = closest_weights(c, t);
+  const Vec3 m = w[0] * n[0] + w[1] * n[1] + w[2] * n[2];
+  const double length = m.norm();
+  return length > 0 ? Vec3(m / length) : flat;
+}
+
 AngleError angle_error(const Mesh& mesh, const std::vector<FaceHandle>& faces,
-                       const TriangleTree& reference, double tie, double threshold_degrees) {
+                       const TriangleTree& reference,
+                       const std::vector<std::array<Vec3, 3>>* corner_normals, double tie,
+                       double threshold_degrees) {
   AngleError result;
   double weighted = 0, weighted_squares = 0;
   std::size_t within = 0;
@@ -125,8 +241,7 @@ AngleError angle_error(const Mesh& mesh, const std::vector<FaceHandle>& faces,
     double best = std::numeric_limits<double>::infinity();
     std::size_t best_source = 0;
     reference.for_each_within(c, radius * radius, [&](std::size_t i, double) {
-      const Triangle& t = reference.triangle(i);
-      const Vec3 m = unit_normal({t.a, t.b, t.c});
+      const Vec3 m = reference_normal(reference, corner_normals, i, c);
       if (is_zero(m)) return;
       const double angle = angle_between(normal, m);
       const std::size_t source = reference.source(i);
@@ -238,12 +353,13 @@ DistanceError distance_error(SideDistance to, SideDistance from, double diagonal
 RegionComparison region(const Mesh& mesh, const std::vector<FaceHandle>& mesh_faces,
                         const TriangleTree& mesh_tree, const Mesh& reference,
                         const std::vector<FaceHandle>& reference_faces,
-                        const TriangleTree& reference_tree, const CompareOptions& options,
-                        double diagonal) {
+                        const TriangleTree& reference_tree,
+                        const std::vector<std::array<Vec3, 3>>* corner_normals,
+                        const CompareOptions& options, double diagonal) {
   RegionComparison result;
   result.faces = mesh_faces.size();
   result.reference_faces = reference_faces.size();
-  result.angle = angle_error(mesh, mesh_faces, reference_tree, 1e-9 * diagonal,
+  result.angle = angle_error(mesh, mesh_faces, reference_tree, corner_normals, 1e-9 * diagonal,
                              options.angle_threshold_degrees);
   result.distance = distance_error(
       side_distance(mesh, mesh_faces, reference_tree, options.face_subdivision),
@@ -271,12 +387,31 @@ Comparison compare(const Mesh& mesh, const Mesh& reference, const CompareOptions
   const TriangleTree edges(sharp_edges(reference, options, near_distance));
   result.sharp_edges = edges.size();
 
+  result.reference_normals = options.reference_normals;
+  std::vector<std::array<Vec3, 3>> smooth;
+  if (options.reference_normals == CompareOptions::ReferenceNormals::smooth) {
+    result.smooth_angle_degrees = options.smooth_angle_degrees;
+    smooth = corner_normals(reference, options.smooth_angle_degrees / degrees_per_radian);
+  }
+  const auto* normals =
+      options.reference_normals == CompareOptions::ReferenceNormals::smooth ? &smooth : nullptr;
+
   result.whole = region(mesh, all_faces(mesh), mesh_tree, reference, all_faces(reference),
-                        reference_tree, options, result.diagonal);
+                        reference_tree, normals, options, result.diagonal);
   result.band = region(mesh, band_faces(mesh, edges, result.band_width), mesh_tree, reference,
-                       band_faces(reference, edges, result.band_width), reference_tree, options,
-                       result.diagonal);
+                       band_faces(reference, edges, result.band_width), reference_tree, normals,
+                       options, result.diagonal);
   return result;
+}
+
+const char* reference_normals_name(CompareOptions::ReferenceNormals normals) {
+  return normals == CompareOptions::ReferenceNormals::smooth ? "smooth" : "faces";
+}
+
+std::optional<CompareOptions::ReferenceNormals> reference_normals_named(std::string_view name) {
+  if (name == "faces") return CompareOptions::ReferenceNormals::faces;
+  if (name == "smooth") return CompareOptions::ReferenceNormals::smooth;
+  return std::nullopt;
 }
 
 }  // namespace fishbone::geom

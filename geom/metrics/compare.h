@@ -7,6 +7,8 @@
 // contract (definitions, JSON names = the field names below).
 
 #include <cstddef>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include "geom/mesh/mesh.h"
@@ -27,6 +29,15 @@ struct CompareOptions {
   // polyline (its last point equal to the first: a rim) has no ends.
   std::vector<Vec3> near;
   double near_distance = 0;  // > 0; 0: half the band width
+  // The reference's normal at a closest point: its triangle's normal (faces, the default), or
+  // the normals of the triangle's corners interpolated there (smooth: each corner's normal the
+  // angle-weighted mean of the faces around it up to an edge that turns by more than
+  // smooth_angle_degrees, so each side of a crease keeps its own). A tessellated curved face
+  // stands for the smooth surface it was cut from; against its facets even a mesh on the exact
+  // surface is off by up to half a facet's turn (docs/metrics.md, "Reference normals").
+  enum class ReferenceNormals { faces, smooth };
+  ReferenceNormals reference_normals = ReferenceNormals::faces;
+  double smooth_angle_degrees = 20;  // in [0, 180)
   // Distance samples per face: the centroids of its regular k-subdivision, k in [1, 16]
   // (HausdorffOptions::face_subdivision), and every vertex.
   int face_subdivision = 2;
@@ -74,13 +85,19 @@ struct Comparison {
   double diagonal = 0;                 // the reference's bounding-box diagonal
   double band_width = 0;               // the band's width used (model units)
   double angle_threshold_degrees = 0;  // the threshold of AngleError::within_fraction
-  std::size_t sharp_edges = 0;         // sharp reference edges the band is around
-  RegionComparison whole;              // every face of both meshes
-  RegionComparison band;               // the faces within band_width of those sharp edges
+  CompareOptions::ReferenceNormals reference_normals = CompareOptions::ReferenceNormals::faces;
+  double smooth_angle_degrees = 0;  // as used (smooth reference normals only)
+  std::size_t sharp_edges = 0;      // sharp reference edges the band is around
+  RegionComparison whole;           // every face of both meshes
+  RegionComparison band;            // the faces within band_width of those sharp edges
 };
 
 // Throws GeometryError when the reference has no faces (nothing to compare against) or the mesh
 // has none; std::invalid_argument for options out of range (named).
 Comparison compare(const Mesh& mesh, const Mesh& reference, const CompareOptions& options = {});
+
+// "faces" or "smooth"; and the inverse (nullopt for another name).
+const char* reference_normals_name(CompareOptions::ReferenceNormals normals);
+std::optional<CompareOptions::ReferenceNormals> reference_normals_named(std::string_view name);
 
 }  // namespace fishbone::geom

@@ -15,7 +15,13 @@ param min_angle = 60     # creases that turn less are left as they are (degrees)
 part     = load("../data/fandisk_remeshed.off")
 original = load("../data/fandisk.off")      # the clean part it was remeshed from: ground truth
 found    = features(part, min_angle = min_angle)
-repaired = fold(found, part, (m, f) => sharpen(m, f))
+# Each grid runs to its corners, its last ribs turned to the corner's mitre plane
+# (docs/corners.md), except for the creases listed here, whose mitred repair fails on this part
+# (`fishbone features --fish` finds them by trying each): they stop short of their corners.
+short_of_corners = [3, 5, 6, 12, 16, 17, 20, 24, 25, 26]
+fn listed(i, list) = len(filter(list, j => j == i)) > 0
+fn repaired_by(m, f) = sharpen(m, f, mitred = not listed(f.index, short_of_corners))
+repaired = fold(found, part, (m, f) => repaired_by(m, f))
 
 save repaired to "fandisk_repaired.off"
 render picture(part, show = found) to "fandisk_features.png"

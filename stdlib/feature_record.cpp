@@ -23,7 +23,8 @@ lang::Record end_record(const geom::FeatureEnd& end) {
   for (int other : end.meets) meets.emplace_back(other);
   return {{"corner", end.corner},
           {"point", point_value(end.point)},
-          {"meets", lang::Value::list(std::move(meets))}};
+          {"meets", lang::Value::list(std::move(meets))},
+          {"mitre", point_value(end.mitre)}};
 }
 
 // The unit direction in which feature f leaves its end nearest to `corner`: towards its first
@@ -80,12 +81,16 @@ double corner_trim(const geom::Feature& f, const geom::FeatureEnd& end,
 // (next to a corner a grid would run into the other feature's faces, and further where another
 // feature leaves the corner at an acute angle: corner_trim; at a free end the feature fades
 // out: docs/features.md, "Ends").
+// With `to_corners`, the feature's `to_corners` instead, not trimmed at its mitred ends.
 std::vector<geom::Vec3> backbone_points(const geom::Feature& f,
-                                        const std::vector<geom::Feature>& all) {
+                                        const std::vector<geom::Feature>& all,
+                                        bool to_corners = false) {
   if (f.closed) return f.points;
-  std::vector<geom::Vec3> points = f.points;
-  const double start_trim = corner_trim(f, f.start, all);
-  const double end_trim = corner_trim(f, f.end, all);
+  const bool mitred[2] = {to_corners && f.start.mitre != geom::Vec3(0, 0, 0),
+                          to_corners && f.end.mitre != geom::Vec3(0, 0, 0)};
+  std::vector<geom::Vec3> points = to_corners && !f.to_corners.empty() ? f.to_corners : f.points;
+  const double start_trim = mitred[0] ? 0 : corner_trim(f, f.start, all);
+  const double end_trim = mitred[1] ? 0 : corner_trim(f, f.end, all);
   const auto trim = [&](bool at_start) {
     double left = at_start ? start_trim : end_trim;
     while (points.size() > 2 && left > 0) {
@@ -119,10 +124,14 @@ lang::Value features_value(const std::vector<geom::Feature>& features, double si
     for (const geom::Vec3& p : f.points) points.push_back(point_value(p));
     lang::List through;
     for (const geom::Vec3& p : backbone_points(f, features)) through.push_back(point_value(p));
+    lang::List to_corners;
+    for (const geom::Vec3& p : backbone_points(f, features, true))
+      to_corners.push_back(point_value(p));
     list.push_back(lang::Value::record({{"index", static_cast<double>(i)},
                                         {"kind", geom::feature_kind_name(f.kind)},
                                         {"points", lang::Value::list(std::move(points))},
                                         {"through", lang::Value::list(std::move(through))},
+                                        {"to_corners", lang::Value::list(std::move(to_corners))},
                                         {"closed", f.closed},
                                         {"length", f.length},
                                         {"angle", f.angle},
@@ -165,7 +174,8 @@ std::string features_text(const std::vector<geom::Feature>& features) {
 
 std::string repair_script(const std::string& mesh_path, const std::string& arguments,
                           const std::vector<geom::Feature>& features,
-                          const std::map<std::size_t, std::string>& skipped) {
+                          const std::map<std::size_t, std::string>& skipped,
+                          const std::map<std::size_t, std::string>& trimmed) {
   std::string text = fmt::format(
       "#!fishbone\n"
       "# Repairs the {} features fishbone found on {} (`fishbone features --fish`).\n"
@@ -188,11 +198,18 @@ std::string repair_script(const std::string& mesh_path, const std::string& argum
     const geom::Feature& f = features[i];
     const std::string name = fmt::format("repaired_{}", i);
     const std::string how = f.kind == geom::FeatureKind::crease ? "sharpen" : "anti_alias";
+    const auto unmitred = trimmed.find(i);
     const std::string line = fmt::format(
-        "{} = {}({}, found[{}])   # {}, length {:.4g}, angle {:.1f}{}\n", name, how, previous, i,
-        geom::feature_kind_name(f.kind), f.length, f.angle,
+        "{} = {}({}, found[{}]{})   # {}, length {:.4g}, angle {:.1f}{}\n", name, how, previous, i,
+        unmitred == trimmed.end() ? "" : ", mitred = false", geom::feature_kind_name(f.kind),
+        f.length, f.angle,
         f.kind == geom::FeatureKind::blend ? fmt::format(", radius {:.3g}", f.radius) : "");
     const auto failed = skipped.find(i);
+    if (unmitred != trimmed.end())
+      text += fmt::format(
+          "# Repaired short of its corners: with mitred corner ends it failed when fishbone wrote\n"
+          "# this script ({}).\n",
+          unmitred->second);
     if (failed == skipped.end())
       text += line;
     else

@@ -24,9 +24,12 @@ std::string features_text(const std::vector<geom::Feature>& features);
 // previous result (stdlib/repair.fish). `arguments` are the options of the `features` call
 // that found them (", min_angle = 60"), so that the script finds the same list. A feature in
 // `skipped` (its index to why its repair failed) is written commented out, with the reason, and
-// its binding passes the previous result on unchanged.
+// its binding passes the previous result on unchanged. A feature in `trimmed` (its index to why
+// its repair with mitred corner ends failed) is repaired with `mitred = false`: its grid stops
+// short of its corners (stdlib/repair.fish), after a comment with the reason.
 std::string repair_script(const std::string& mesh_path, const std::string& arguments,
                           const std::vector<geom::Feature>& features,
-                          const std::map<std::size_t, std::string>& skipped = {});
+                          const std::map<std::size_t, std::string>& skipped = {},
+                          const std::map<std::size_t, std::string>& trimmed = {});
 
 }  // namespace fishbone::stdlib

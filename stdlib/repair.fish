@@ -10,27 +10,38 @@
 #   repaired = fold(features(part), part, (m, f) => sharpen(m, f))
 use "profiles"
 
-# The ribs of feature f on mesh m, for a grid of half-width w.
-fn feature_ribs(m, f, w) = snapped_ribs(m, backbone(m, through = f.through, closed = f.closed), f, w)
-fn snapped_ribs(m, picked, f, w) = cut(m, snap(picked, cut(m, picked, step = f.spacing, reach = 2 * w)),
-                                       step = f.spacing, reach = 2 * w)
+# The ribs of feature f on mesh m, for a grid of half-width w: mitred, the backbone runs to each
+# corner end that has a mitre plane (f.to_corners) and the last ribs there turn to that plane
+# (docs/corners.md); otherwise it stops a half-width short of the corners (f.through).
+fn feature_ribs(m, f, w, mitred = true) = (if mitred then mitred_ribs(m, f, w)
+                                           else trimmed_ribs(m, f, w))
+fn mitred_ribs(m, f, w) = snapped_ribs(m, backbone(m, through = f.to_corners, closed = f.closed),
+                                       f, w, f.start.mitre, f.end.mitre)
+fn trimmed_ribs(m, f, w) = snapped_ribs(m, backbone(m, through = f.through, closed = f.closed),
+                                        f, w, (0, 0, 0), (0, 0, 0))
+fn snapped_ribs(m, picked, f, w, start, end) = ribs_along(m, snap(picked,
+    ribs_along(m, picked, f, w, start, end)), f, w, start, end)
+fn ribs_along(m, spine, f, w, start, end) = cut(m, spine, step = f.spacing, reach = 2 * w,
+                                                start_normal = start, end_normal = end)
 
 fn grid_across(ribs, crest, w) = resample(ribs, trajectory(ribs, offset(-w, from = crest)),
                                           trajectory(ribs, offset(w, from = crest)), samples = 9)
 fn half_width(f, width) = if width > 0 then width else f.width
 
 # Resampled on a feature-aligned grid and stitched back: the paper's anti-aliasing.
-fn anti_alias(m, f, width = 0) = resampled(m, feature_ribs(m, f, half_width(f, width)), half_width(f, width))
+fn anti_alias(m, f, width = 0, mitred = true) = resampled(m,
+    feature_ribs(m, f, half_width(f, width), mitred), half_width(f, width))
 fn resampled(m, ribs, w) = stitch(m, grid_across(ribs, trajectory(ribs, crest()), w))
 
 # Rebuilt as the sharp corner of its two sides.
-fn sharpen(m, f, width = 0) = profiled(m, f, half_width(f, width), sharp())
+fn sharpen(m, f, width = 0, mitred = true) = profiled(m, f, half_width(f, width), sharp(), mitred)
 
 # Rounded by a rolling-ball blend of the given radius.
-fn blend(m, f, radius, width = 0) = profiled(m, f, half_width(f, width), fillet(radius))
+fn blend(m, f, radius, width = 0, mitred = true) = profiled(m, f, half_width(f, width),
+                                                           fillet(radius), mitred)
 
 # The grid's middle three quarters follow `shape` (a profile of stdlib/profiles.fish).
-fn profiled(m, f, w, shape) = profiled_on(m, feature_ribs(m, f, w), w, shape)
+fn profiled(m, f, w, shape, mitred) = profiled_on(m, feature_ribs(m, f, w, mitred), w, shape)
 fn profiled_on(m, ribs, w, shape) = profiled_crest(m, ribs, trajectory(ribs, crest()), w, shape)
 fn profiled_crest(m, ribs, crest, w, shape) = stitch(m, reshape(grid_across(ribs, crest, w),
     trajectory(ribs, offset(-0.75 * w, from = crest)), trajectory(ribs, offset(0.75 * w, from = crest)), shape))

@@ -346,3 +346,58 @@ TEST_CASE("features: the same mesh gives the same features, bit for bit") {
     CHECK(a[i].score == b[i].score);
   }
 }
+
+TEST_CASE("features: corner ends are mitred, each pair of mitre planes meeting on their bisector") {
+  // fandisk_remeshed: at a corner where three creases end, A's mitre plane and B's meet the face
+  // between A and B along the same line, the bisector of A and B (docs/corners.md), so the
+  // repaired grids tile the corner without crossing each other's lines. The directions here are
+  // chords from the corner to each feature's point 4 half-widths along it (the mitre fits a
+  // line instead: the two differ by up to 6.6 degrees at the step's corner, where a crease
+  // curves).
+  const Mesh mesh = load("fandisk_remeshed.off");
+  const std::vector<Feature> features = find_features(mesh, sharp_only());
+  const auto away = [&](const Feature& f, bool at_start) {
+    const std::vector<Vec3>& p = f.points;
+    const Vec3 corner = at_start ? p.front() : p.back();
+    for (std::size_t k = 1; k < p.size(); ++k) {
+      const Vec3& q = p[at_start ? k : p.size() - 1 - k];
+      if ((q - corner).norm() >= 4 * f.width) return Vec3((q - corner).normalized());
+    }
+    return Vec3((p[at_start ? p.size() - 1 : 0] - corner).normalized());
+  };
+  int corner_ends = 0, mitred = 0, pairs = 0;
+  for (const Feature& f : features)
+    for (const bool at_start : {true, false}) {
+      const FeatureEnd& end = at_start ? f.start : f.end;
+      if (!end.corner) {
+        CHECK(end.mitre == Vec3(0, 0, 0));
+        continue;
+      }
+      ++corner_ends;
+      if (end.mitre == Vec3(0, 0, 0)) continue;
+      ++mitred;
+      CHECK(end.mitre.norm() == Approx(1));
+      // Along the backbone's tangent: into the feature at its start, out of it at its end.
+      const Vec3 d = away(f, at_start);
+      const double along = OpenMesh::dot(end.mitre, d) * (at_start ? 1 : -1);
+      CHECK(along > std::cos(70 * M_PI / 180));
+      CHECK(along < std::cos(20 * M_PI / 180));
+      // The backbone's points run to the corner.
+      CHECK((at_start ? f.to_corners.front() : f.to_corners.back()) == end.point);
+      if (end.meets.size() != 2) continue;
+      for (int other : end.meets) {
+        const Feature& g = features[static_cast<std::size_t>(other)];
+        const bool g_start = (g.start.point - end.point).norm() < 1e-12;
+        const FeatureEnd& g_end = g_start ? g.start : g.end;
+        if (g_end.mitre == Vec3(0, 0, 0)) continue;
+        const Vec3 bisector = (d + away(g, g_start)).normalized();
+        INFO("corner " << end.point);
+        CHECK(std::abs(OpenMesh::dot(end.mitre, bisector)) < std::sin(8 * M_PI / 180));
+        CHECK(std::abs(OpenMesh::dot(g_end.mitre, bisector)) < std::sin(8 * M_PI / 180));
+        ++pairs;
+      }
+    }
+  CHECK(corner_ends >= 40);
+  CHECK(mitred >= corner_ends - 4);
+  CHECK(pairs >= 30);
+}

@@ -114,6 +114,13 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   CHECK(script.find("found = features(part, min_angle = 60)") != std::string::npos);
   const std::size_t found = count_of(script, "= sharpen(");
   CHECK(found >= 25);  // one binding per crease
+  // Every crease is repaired: most with mitred corner ends, the others (whose mitred repair
+  // fails; measured: 10 of 27) short of their corners, none skipped.
+  CHECK(count_of(script, "# Skipped: ") == 0);
+  const std::size_t trimmed = count_of(script, ", mitred = false)");
+  CHECK(trimmed == count_of(script, "# Repaired short of its corners: "));
+  CHECK(trimmed <= 12);
+  CHECK(result.err.find("with mitred corner ends fails") != std::string::npos);
   result = run_fishbone("run fandisk_repair.fish --out out -q", folder.path());
   INFO(result.err);
   REQUIRE(result.status == 0);
@@ -155,7 +162,8 @@ TEST_CASE(
   REQUIRE(result.status == 0);
   CHECK(result.out.find("len(found)") != std::string::npos);
   // The mean angle to the ground truth's normals falls, whole and near the sharp edges
-  // (measured: 1.55 -> 0.61 degrees whole, 8.47 -> 2.17 in the band).
+  // (measured: 1.55 -> 0.52 degrees whole, 8.47 -> 1.66 in the band; with every grid stopped
+  // short of its corners 0.61 and 2.17).
   const auto figure = [&](const std::string& label) {
     const std::size_t at = result.out.find(label);
     REQUIRE(at != std::string::npos);
@@ -163,8 +171,9 @@ TEST_CASE(
     const std::string line = result.out.substr(at, end - at);
     return std::stod(line.substr(line.find_last_of(' ') + 1));
   };
-  CHECK(figure("after.whole.angle_degrees.mean") < 0.5 * figure("before.whole.angle_degrees.mean"));
-  CHECK(figure("after.band.angle_degrees.mean") < 0.3 * figure("before.band.angle_degrees.mean"));
+  CHECK(figure("after.whole.angle_degrees.mean") <
+        0.37 * figure("before.whole.angle_degrees.mean"));
+  CHECK(figure("after.band.angle_degrees.mean") < 0.23 * figure("before.band.angle_degrees.mean"));
   const auto repaired = fishbone::geom::read_mesh(folder / "out/fandisk_repaired.off");
   const auto report = fishbone::geom::validate(repaired.mesh);
   CHECK(report.closed);
@@ -225,21 +234,27 @@ double mean_angle(const std::string& metrics, const std::string& label) {
 }  // namespace
 
 TEST_CASE("features: the written anchor script runs unchanged, skipping the repairs that fail") {
-  // anchor_remeshed's feature 16 (the 45-degree crease at x = 0.5 where the plate edges and the
-  // beam's slanted edges meet it, 0.013 from them) fails in sharp() on rib 39: the writer tries
-  // every repair as `run` would and writes the failing ones commented out, with the reason.
+  // The writer tries every repair as `run` would: a repair with mitred corner ends that fails is
+  // written short of its corners (`mitred = false`; anchor_remeshed's feature 2, the long outer
+  // edge, measured), one that fails that way too commented out, with the reason (feature 18:
+  // its end already flattened by an earlier repair, snap finds no bend on rib 0).
   ScratchFolder folder("features-anchor");
   std::filesystem::copy_file(data + "/anchor_remeshed.off", folder / "anchor_remeshed.off");
   auto result =
       run_fishbone("features anchor_remeshed.off --fish anchor_repair.fish", folder.path());
   INFO(result.err);
   REQUIRE(result.status == 0);
-  CHECK(result.err.find("the repair of feature 16 fails (reshape: rib 39") != std::string::npos);
+  CHECK(result.err.find("the repair of feature 2 with mitred corner ends fails") !=
+        std::string::npos);
+  CHECK(result.err.find("the repair of feature 18 fails (snap (round 1): crest: rib 0") !=
+        std::string::npos);
   const std::string script = read_file(folder / "anchor_repair.fish");
-  CHECK(script.find("# repaired_16 = sharpen(repaired_15, found[16])") != std::string::npos);
-  CHECK(script.find("\nrepaired_16 = repaired_15\n") != std::string::npos);
-  CHECK(count_of(script, "# Skipped: ") <= 6);
-  CHECK(count_of(script, "\nrepaired_") - count_of(script, "# Skipped: ") >= 18);
+  CHECK(script.find("\nrepaired_2 = sharpen(repaired_1, found[2], mitred = false)") !=
+        std::string::npos);
+  CHECK(script.find("# repaired_18 = sharpen(repaired_17, found[18])") != std::string::npos);
+  CHECK(script.find("\nrepaired_18 = repaired_17\n") != std::string::npos);
+  CHECK(count_of(script, "# Skipped: ") <= 5);
+  CHECK(count_of(script, "\nrepaired_") - count_of(script, "# Skipped: ") >= 19);
   result = run_fishbone("run anchor_repair.fish --out out -q", folder.path());
   INFO(result.err);
   REQUIRE(result.status == 0);
@@ -250,7 +265,8 @@ TEST_CASE("features: the written anchor script runs unchanged, skipping the repa
   CHECK(report.components == 1);
   CHECK(report.genus == 4);  // anchor_remeshed's
   CHECK(report.degenerate_faces == 0);
-  // Against the clean original (measured: 1.73 -> 0.85 degrees whole, 7.98 -> 2.43 in the band).
+  // Against the clean original (measured: 1.73 -> 0.83 degrees whole, 7.98 -> 2.35 in the band;
+  // with every grid stopped short of its corners 0.85 and 2.43).
   const auto before = run_fishbone(
       "metrics anchor_remeshed.off --reference '" + data + "/anchor_dense.off'", folder.path());
   const auto after = run_fishbone(
@@ -265,13 +281,14 @@ TEST_CASE("features: the written anchor script runs unchanged, skipping the repa
   WARN("anchor_remeshed against anchor_dense: whole " << whole_before << " -> " << whole_after
                                                       << " deg, band " << band_before << " -> "
                                                       << band_after << " deg");
-  CHECK(whole_after < 0.6 * whole_before);
-  CHECK(band_after < 0.4 * band_before);
-  // Without the trial the script is written as found, and stops at feature 16.
+  CHECK(whole_after < 0.52 * whole_before);
+  CHECK(band_after < 0.32 * band_before);
+  // Without the trial the script is written as found (mitred everywhere), and stops at feature 2.
   result =
       run_fishbone("features anchor_remeshed.off --no-trial --fish untried.fish", folder.path());
   REQUIRE(result.status == 0);
   const std::string untried = read_file(folder / "untried.fish");
   CHECK(untried.find("# Skipped: ") == std::string::npos);
-  CHECK(untried.find("\nrepaired_16 = sharpen(repaired_15, found[16])") != std::string::npos);
+  CHECK(untried.find("mitred = false") == std::string::npos);
+  CHECK(untried.find("\nrepaired_2 = sharpen(repaired_1, found[2])") != std::string::npos);
 }

@@ -474,6 +474,7 @@ std::vector<Feature> find_features(const Mesh& mesh, const FeatureOptions& optio
     }
     ranked.push_back(std::move(feature));
   }
+  mitre_corners(ranked);
   return ranked;
 }
 

@@ -52,6 +52,10 @@ struct FeatureEnd {
   bool corner = false;
   Vec3 point{0, 0, 0};
   std::vector<int> meets;  // indices of the other features meeting at the corner (sorted)
+  // The corner's mitre plane for this feature (mitre_corners): its unit normal, along the
+  // backbone's tangent there (into the feature at its start, out of it at its end); zero where
+  // the end is not mitred (a free end, a T, more than three features, a plane too steep).
+  Vec3 mitre{0, 0, 0};
 };
 
 struct Feature {
@@ -74,12 +78,25 @@ struct Feature {
   // A grid half-width that suits the feature: the blend's arc plus two spacings (a crease:
   // three spacings), at most 40% of the room on its tighter side, at least 1.5 spacings.
   double width = 0;
+  // `points`, but at each mitred end (FeatureEnd::mitre) the stretch nearer to the corner than
+  // 1.5 `width` replaced by a straight run to it (mitre_corners).
+  std::vector<Vec3> to_corners;
 };
 
 // The features of `mesh`, ranked by score (best first). Throws GeometryError for an empty mesh
 // and ArgumentError, naming the option, for options out of range (angles outside [0, 180],
 // min > max, negative lengths, an empty region).
 std::vector<Feature> find_features(const Mesh& mesh, const FeatureOptions& options = {});
+
+// Mitred corner ends (docs/corners.md): at a corner where this feature and one or two others end,
+// each feature's line near it is fitted to its points from 1.5 to 5.5 grid half-widths (`width`)
+// away (past the join to the corner and the stretch where the corner disturbs the detection; at
+// most the middle third of the feature), and the mitre plane halves the angles between the
+// lines: normal d_A - d_B for two features, (d_A + d_B) x (d_A + d_C) for three, d the unit
+// directions away from the corner. Sets each
+// corner end's `mitre` (zero where the plane would be more than 70 degrees from the feature)
+// and each feature's `to_corners`. find_features calls it.
+void mitre_corners(std::vector<Feature>& features);
 
 // "crease" or "blend".
 std::string feature_kind_name(FeatureKind kind);

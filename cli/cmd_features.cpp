@@ -53,37 +53,28 @@ std::string first_error(const lang::Diagnostics& diagnostics) {
   return "no message";
 }
 
-// A feature's repair as the trial found it: the features whose repair with mitred corner ends
-// fails, repaired short of their corners instead (`trimmed`), and those whose repair fails
-// either way (`skipped`), each with the first error.
-struct Trial {
-  std::map<std::size_t, std::string> trimmed;
-  std::map<std::size_t, std::string> skipped;
-};
-
 bool mitred(const geom::Feature& f) {
   return f.start.mitre != geom::Vec3(0, 0, 0) || f.end.mitre != geom::Vec3(0, 0, 0);
 }
 
 // Tries the written script as `fishbone run` would run it, one repair after the other, so that
 // the script written runs unchanged: a repair with mitred corner ends that fails is tried again
-// short of the corners, and one that fails that way too is written commented out and passes its
-// input on.
-Trial try_repairs(const std::string& script, const std::string& mesh_in_script,
-                  const std::string& mesh_path, const std::string& arguments,
-                  const std::vector<geom::Feature>& features) {
+// on a narrower grid, then short of the corners, and one that fails every way is written
+// commented out and passes its input on (stdlib::Fallback).
+std::map<std::size_t, stdlib::FallbackRepair> try_repairs(
+    const std::string& script, const std::string& mesh_in_script, const std::string& mesh_path,
+    const std::string& arguments, const std::vector<geom::Feature>& features) {
   lang::InterpreterOptions options;
   options.evaluation.resources.files.allowed.push_back(
       fs::absolute(mesh_path).parent_path().string());
   ScriptSession session(options);
   const fs::path folder = fs::absolute(script).parent_path();
-  Trial trial;
+  std::map<std::size_t, stdlib::FallbackRepair> fallbacks;
   const auto load = [&] {
     lang::Diagnostics diagnostics;
-    if (!session.interpreter().load(script,
-                                    stdlib::repair_script(mesh_in_script, arguments, features,
-                                                          trial.skipped, trial.trimmed),
-                                    folder.string(), diagnostics))
+    if (!session.interpreter().load(
+            script, stdlib::repair_script(mesh_in_script, arguments, features, fallbacks),
+            folder.string(), diagnostics))
       throw InputError("--fish: the written script does not parse:\n" +
                        format_diagnostics(diagnostics));
   };
@@ -96,19 +87,27 @@ Trial try_repairs(const std::string& script, const std::string& mesh_in_script,
     const std::string name = fmt::format("repaired_{}", i);
     lang::Diagnostics diagnostics;
     if (session.interpreter().evaluate(name, diagnostics)) continue;
+    const std::string why = first_error(diagnostics);
+    std::string last = why;
     if (mitred(features[i])) {
-      trial.trimmed[i] = first_error(diagnostics);
-      load();
-      lang::Diagnostics again;
-      if (session.interpreter().evaluate(name, again)) continue;
-      trial.trimmed.erase(i);
-      trial.skipped[i] = first_error(again);
-    } else {
-      trial.skipped[i] = first_error(diagnostics);
+      bool repaired = false;
+      for (const stdlib::Fallback how :
+           {stdlib::Fallback::narrower, stdlib::Fallback::short_of_corners}) {
+        fallbacks[i] = {how, why};
+        load();
+        lang::Diagnostics again;
+        if (session.interpreter().evaluate(name, again)) {
+          repaired = true;
+          break;
+        }
+        last = first_error(again);
+      }
+      if (repaired) continue;
     }
+    fallbacks[i] = {stdlib::Fallback::skipped, last};
     load();
   }
-  return trial;
+  return fallbacks;
 }
 
 }  // namespace
@@ -165,20 +164,22 @@ Subcommand add_features_command(CLI::App& app) {
       const fs::path folder = fs::absolute(args->fish).parent_path();
       const std::string mesh = fs::relative(fs::absolute(args->mesh), folder).generic_string();
       const std::string arguments = call_arguments(*args);
-      Trial trial;
-      if (!args->no_trial) trial = try_repairs(args->fish, mesh, args->mesh, arguments, features);
-      for (const auto& [index, why] : trial.trimmed)
+      std::map<std::size_t, stdlib::FallbackRepair> fallbacks;
+      if (!args->no_trial)
+        fallbacks = try_repairs(args->fish, mesh, args->mesh, arguments, features);
+      for (const auto& [index, fallback] : fallbacks)
         console.err << fmt::format(
-            "fishbone: warning: {}: the repair of feature {} with mitred corner ends fails ({}); "
-            "the script repairs it short of its corners (mitred = false)\n",
-            args->fish, index, why);
-      for (const auto& [index, why] : trial.skipped)
-        console.err << fmt::format(
-            "fishbone: warning: {}: the repair of feature {} fails ({}); the script skips it "
-            "(commented out, with the reason)\n",
-            args->fish, index, why);
-      geom::write_file_atomically(args->fish, stdlib::repair_script(mesh, arguments, features,
-                                                                    trial.skipped, trial.trimmed));
+            "fishbone: warning: {}: the repair of feature {} {} ({}); {}\n", args->fish, index,
+            fallback.how == stdlib::Fallback::skipped ? "fails" : "with mitred corner ends fails",
+            fallback.why,
+            fallback.how == stdlib::Fallback::narrower
+                ? fmt::format("the script repairs it on a grid of {} x its half-width",
+                              geom::format_number(stdlib::narrower_width))
+            : fallback.how == stdlib::Fallback::short_of_corners
+                ? std::string("the script repairs it short of its corners (mitred = false)")
+                : std::string("the script skips it (commented out, with the reason)"));
+      geom::write_file_atomically(args->fish,
+                                  stdlib::repair_script(mesh, arguments, features, fallbacks));
       console.err << "wrote " << args->fish << '\n';
     }
     return exit_done;

@@ -16,11 +16,15 @@ part     = load("../data/fandisk_remeshed.off")
 original = load("../data/fandisk.off")      # the clean part it was remeshed from: ground truth
 found    = features(part, min_angle = min_angle)
 # Each grid runs to its corners, its last ribs turned to the corner's mitre plane
-# (docs/corners.md), except for the creases listed here, whose mitred repair fails on this part
-# (`fishbone features --fish` finds them by trying each): they stop short of their corners.
-short_of_corners = [3, 5, 6, 12, 16, 17, 20, 24, 25, 26]
+# (docs/corners.md), except where that fails on this part after the earlier repairs (as
+# `fishbone features --fish` finds by trying each): the creases listed in `narrower` are mitred
+# on a grid of 0.7 x their half-width, those in `short_of_corners` stop short of their corners.
+narrower = [3, 20, 24, 25, 26]
+short_of_corners = [5, 6, 12, 16, 17]
 fn listed(i, list) = len(filter(list, j => j == i)) > 0
-fn repaired_by(m, f) = sharpen(m, f, mitred = not listed(f.index, short_of_corners))
+fn width_of(f) = (if listed(f.index, narrower) then 0.7 else 1) * f.width
+fn repaired_by(m, f) = (if listed(f.index, short_of_corners) then sharpen(m, f, mitred = false)
+                        else sharpen(m, f, width = width_of(f)))
 repaired = fold(found, part, (m, f) => repaired_by(m, f))
 
 save repaired to "fandisk_repaired.off"

@@ -1,6 +1,7 @@
 // Detected features as language values, text and an editable repair script (feature_record.h).
 #include "stdlib/feature_record.h"
 
+#include "geom/mesh/number_format.h"
 #include "stdlib/builtin_support.h"
 
 #include <algorithm>
@@ -174,8 +175,7 @@ std::string features_text(const std::vector<geom::Feature>& features) {
 
 std::string repair_script(const std::string& mesh_path, const std::string& arguments,
                           const std::vector<geom::Feature>& features,
-                          const std::map<std::size_t, std::string>& skipped,
-                          const std::map<std::size_t, std::string>& trimmed) {
+                          const std::map<std::size_t, FallbackRepair>& fallbacks) {
   std::string text = fmt::format(
       "#!fishbone\n"
       "# Repairs the {} features fishbone found on {} (`fishbone features --fish`).\n"
@@ -198,26 +198,36 @@ std::string repair_script(const std::string& mesh_path, const std::string& argum
     const geom::Feature& f = features[i];
     const std::string name = fmt::format("repaired_{}", i);
     const std::string how = f.kind == geom::FeatureKind::crease ? "sharpen" : "anti_alias";
-    const auto unmitred = trimmed.find(i);
+    const auto fallback = fallbacks.find(i);
+    const Fallback kind = fallback == fallbacks.end() ? Fallback::skipped : fallback->second.how;
+    std::string options;
+    if (fallback != fallbacks.end() && kind == Fallback::narrower)
+      options =
+          fmt::format(", width = {} * found[{}].width", geom::format_number(narrower_width), i);
+    if (fallback != fallbacks.end() && kind == Fallback::short_of_corners)
+      options = ", mitred = false";
     const std::string line = fmt::format(
         "{} = {}({}, found[{}]{})   # {}, length {:.4g}, angle {:.1f}{}\n", name, how, previous, i,
-        unmitred == trimmed.end() ? "" : ", mitred = false", geom::feature_kind_name(f.kind),
-        f.length, f.angle,
+        options, geom::feature_kind_name(f.kind), f.length, f.angle,
         f.kind == geom::FeatureKind::blend ? fmt::format(", radius {:.3g}", f.radius) : "");
-    const auto failed = skipped.find(i);
-    if (unmitred != trimmed.end())
+    if (fallback == fallbacks.end())
+      text += line;
+    else if (kind == Fallback::narrower)
+      text += fmt::format(
+          "# On a narrower grid: at its own half-width, with mitred corner ends, it failed when\n"
+          "# fishbone wrote this script ({}).\n{}",
+          fallback->second.why, line);
+    else if (kind == Fallback::short_of_corners)
       text += fmt::format(
           "# Repaired short of its corners: with mitred corner ends it failed when fishbone wrote\n"
-          "# this script ({}).\n",
-          unmitred->second);
-    if (failed == skipped.end())
-      text += line;
+          "# this script ({}).\n{}",
+          fallback->second.why, line);
     else
       text += fmt::format(
           "# Skipped: the repair of feature {} failed when fishbone wrote this script ({}).\n"
           "# Give it a width or a different repair and uncomment the line to try it.\n"
           "# {}{} = {}\n",
-          i, failed->second, line, name, previous);
+          i, fallback->second.why, line, name, previous);
     previous = name;
   }
   const std::string stem = std::filesystem::path(mesh_path).stem().string();

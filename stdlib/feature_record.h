@@ -19,17 +19,29 @@ lang::Value features_value(const std::vector<geom::Feature>& features, double si
 // One aligned line per feature: number, kind, length, angle, radius, ends, room.
 std::string features_text(const std::vector<geom::Feature>& features);
 
+// How the written script repairs a feature whose repair with mitred corner ends at its own
+// half-width failed when `fishbone features --fish` tried it (`why`: that repair's error, or for
+// `skipped` the error of the last repair tried):
+//  - narrower: still mitred, on a grid of 0.7 x the feature's half-width (`width = 0.7 *
+//    found[i].width`: the fan's ribs cross farther out);
+//  - short_of_corners: `mitred = false`, the grid stops short of its corners;
+//  - skipped: commented out, its binding passing the previous result on unchanged.
+enum class Fallback { narrower, short_of_corners, skipped };
+struct FallbackRepair {
+  Fallback how = Fallback::skipped;
+  std::string why;
+};
+
+// The half-width factor of Fallback::narrower.
+inline constexpr double narrower_width = 0.7;
+
 // A .fish script that repairs every feature of the mesh at `mesh_path` (as written in the
 // script, relative to the script's folder), one binding per feature, each stitched into the
 // previous result (stdlib/repair.fish). `arguments` are the options of the `features` call
 // that found them (", min_angle = 60"), so that the script finds the same list. A feature in
-// `skipped` (its index to why its repair failed) is written commented out, with the reason, and
-// its binding passes the previous result on unchanged. A feature in `trimmed` (its index to why
-// its repair with mitred corner ends failed) is repaired with `mitred = false`: its grid stops
-// short of its corners (stdlib/repair.fish), after a comment with the reason.
+// `fallbacks` is repaired as its entry says, after a comment with the reason.
 std::string repair_script(const std::string& mesh_path, const std::string& arguments,
                           const std::vector<geom::Feature>& features,
-                          const std::map<std::size_t, std::string>& skipped = {},
-                          const std::map<std::size_t, std::string>& trimmed = {});
+                          const std::map<std::size_t, FallbackRepair>& fallbacks = {});
 
 }  // namespace fishbone::stdlib

@@ -115,12 +115,19 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   const std::size_t found = count_of(script, "= sharpen(");
   CHECK(found >= 25);  // one binding per crease
   // Every crease is repaired: most with mitred corner ends, the others (whose mitred repair
-  // fails; measured: 10 of 27) short of their corners, none skipped.
+  // fails after the earlier ones; measured: 10 of 27) mitred on a narrower grid (5) or short
+  // of their corners (5), none skipped.
   CHECK(count_of(script, "# Skipped: ") == 0);
   const std::size_t trimmed = count_of(script, ", mitred = false)");
+  const std::size_t narrower = count_of(script, ", width = 0.7 * found[");
   CHECK(trimmed == count_of(script, "# Repaired short of its corners: "));
-  CHECK(trimmed <= 12);
+  CHECK(narrower == count_of(script, "# On a narrower grid: "));
+  CHECK(narrower >= 1);
+  CHECK(trimmed + narrower <= 12);
+  CHECK(trimmed <= 7);
   CHECK(result.err.find("with mitred corner ends fails") != std::string::npos);
+  CHECK(result.err.find("the script repairs it on a grid of 0.7 x its half-width") !=
+        std::string::npos);
   result = run_fishbone("run fandisk_repair.fish --out out -q", folder.path());
   INFO(result.err);
   REQUIRE(result.status == 0);
@@ -162,7 +169,7 @@ TEST_CASE(
   REQUIRE(result.status == 0);
   CHECK(result.out.find("len(found)") != std::string::npos);
   // The mean angle to the ground truth's normals falls, whole and near the sharp edges
-  // (measured: 1.55 -> 0.52 degrees whole, 8.47 -> 1.66 in the band; with every grid stopped
+  // (measured: 1.55 -> 0.49 degrees whole, 8.47 -> 1.52 in the band; with every grid stopped
   // short of its corners 0.61 and 2.17).
   const auto figure = [&](const std::string& label) {
     const std::size_t at = result.out.find(label);
@@ -172,8 +179,8 @@ TEST_CASE(
     return std::stod(line.substr(line.find_last_of(' ') + 1));
   };
   CHECK(figure("after.whole.angle_degrees.mean") <
-        0.37 * figure("before.whole.angle_degrees.mean"));
-  CHECK(figure("after.band.angle_degrees.mean") < 0.23 * figure("before.band.angle_degrees.mean"));
+        0.35 * figure("before.whole.angle_degrees.mean"));
+  CHECK(figure("after.band.angle_degrees.mean") < 0.21 * figure("before.band.angle_degrees.mean"));
   const auto repaired = fishbone::geom::read_mesh(folder / "out/fandisk_repaired.off");
   const auto report = fishbone::geom::validate(repaired.mesh);
   CHECK(report.closed);

@@ -53,10 +53,6 @@ std::string first_error(const lang::Diagnostics& diagnostics) {
   return "no message";
 }
 
-bool mitred(const geom::Feature& f) {
-  return f.start.mitre != geom::Vec3(0, 0, 0) || f.end.mitre != geom::Vec3(0, 0, 0);
-}
-
 // Tries the written script as `fishbone run` would run it, one repair after the other, so that
 // the script written runs unchanged: a repair with mitred corner ends that fails is tried again
 // on a narrower grid, then short of the corners, and one that fails every way is written
@@ -89,7 +85,7 @@ std::map<std::size_t, stdlib::FallbackRepair> try_repairs(
     if (session.interpreter().evaluate(name, diagnostics)) continue;
     const std::string why = first_error(diagnostics);
     std::string last = why;
-    if (mitred(features[i])) {
+    if (stdlib::mitred(features[i])) {
       bool repaired = false;
       for (const stdlib::Fallback how :
            {stdlib::Fallback::narrower, stdlib::Fallback::short_of_corners}) {
@@ -176,7 +172,7 @@ Subcommand add_features_command(CLI::App& app) {
                 ? fmt::format("the script repairs it on a grid of {} x its half-width",
                               geom::format_number(stdlib::narrower_width))
             : fallback.how == stdlib::Fallback::short_of_corners
-                ? std::string("the script repairs it short of its corners (mitred = false)")
+                ? std::string("the script repairs it short of its corners (without mitred = true)")
                 : std::string("the script skips it (commented out, with the reason)"));
       geom::write_file_atomically(args->fish,
                                   stdlib::repair_script(mesh, arguments, features, fallbacks));

@@ -23,8 +23,8 @@ narrower = [3, 20, 24, 25, 26]
 short_of_corners = [5, 6, 12, 16, 17]
 fn listed(i, list) = len(filter(list, j => j == i)) > 0
 fn width_of(f) = (if listed(f.index, narrower) then 0.7 else 1) * f.width
-fn repaired_by(m, f) = (if listed(f.index, short_of_corners) then sharpen(m, f, mitred = false)
-                        else sharpen(m, f, width = width_of(f)))
+fn repaired_by(m, f) = (if listed(f.index, short_of_corners) then sharpen(m, f)
+                        else sharpen(m, f, width = width_of(f), mitred = true))
 repaired = fold(found, part, (m, f) => repaired_by(m, f))
 
 save repaired to "fandisk_repaired.off"

@@ -117,6 +117,10 @@ std::vector<geom::Vec3> backbone_points(const geom::Feature& f,
 
 }  // namespace
 
+bool mitred(const geom::Feature& f) {
+  return f.start.mitre != geom::Vec3(0, 0, 0) || f.end.mitre != geom::Vec3(0, 0, 0);
+}
+
 lang::Value features_value(const std::vector<geom::Feature>& features, double size) {
   lang::List list;
   for (std::size_t i = 0; i < features.size(); ++i) {
@@ -200,12 +204,12 @@ std::string repair_script(const std::string& mesh_path, const std::string& argum
     const std::string how = f.kind == geom::FeatureKind::crease ? "sharpen" : "anti_alias";
     const auto fallback = fallbacks.find(i);
     const Fallback kind = fallback == fallbacks.end() ? Fallback::skipped : fallback->second.how;
-    std::string options;
+    // Mitred where the feature has a mitred end, unless that failed (stdlib/repair.fish).
+    std::string options = mitred(f) ? ", mitred = true" : "";
     if (fallback != fallbacks.end() && kind == Fallback::narrower)
-      options =
+      options +=
           fmt::format(", width = {} * found[{}].width", geom::format_number(narrower_width), i);
-    if (fallback != fallbacks.end() && kind == Fallback::short_of_corners)
-      options = ", mitred = false";
+    if (fallback != fallbacks.end() && kind == Fallback::short_of_corners) options = "";
     const std::string line = fmt::format(
         "{} = {}({}, found[{}]{})   # {}, length {:.4g}, angle {:.1f}{}\n", name, how, previous, i,
         options, geom::feature_kind_name(f.kind), f.length, f.angle,

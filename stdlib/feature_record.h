@@ -19,12 +19,15 @@ lang::Value features_value(const std::vector<geom::Feature>& features, double si
 // One aligned line per feature: number, kind, length, angle, radius, ends, room.
 std::string features_text(const std::vector<geom::Feature>& features);
 
+// Whether either end of f has a mitre plane (FeatureEnd::mitre).
+bool mitred(const geom::Feature& f);
+
 // How the written script repairs a feature whose repair with mitred corner ends at its own
 // half-width failed when `fishbone features --fish` tried it (`why`: that repair's error, or for
 // `skipped` the error of the last repair tried):
 //  - narrower: still mitred, on a grid of 0.7 x the feature's half-width (`width = 0.7 *
 //    found[i].width`: the fan's ribs cross farther out);
-//  - short_of_corners: `mitred = false`, the grid stops short of its corners;
+//  - short_of_corners: without `mitred = true`, the grid stops short of its corners;
 //  - skipped: commented out, its binding passing the previous result on unchanged.
 enum class Fallback { narrower, short_of_corners, skipped };
 struct FallbackRepair {
@@ -38,8 +41,9 @@ inline constexpr double narrower_width = 0.7;
 // A .fish script that repairs every feature of the mesh at `mesh_path` (as written in the
 // script, relative to the script's folder), one binding per feature, each stitched into the
 // previous result (stdlib/repair.fish). `arguments` are the options of the `features` call
-// that found them (", min_angle = 60"), so that the script finds the same list. A feature in
-// `fallbacks` is repaired as its entry says, after a comment with the reason.
+// that found them (", min_angle = 60"), so that the script finds the same list. A feature with
+// a mitred end is repaired with `mitred = true`; one in `fallbacks` as its entry says, after a
+// comment with the reason.
 std::string repair_script(const std::string& mesh_path, const std::string& arguments,
                           const std::vector<geom::Feature>& features,
                           const std::map<std::size_t, FallbackRepair>& fallbacks = {});

@@ -12,8 +12,10 @@ use "profiles"
 
 # The ribs of feature f on mesh m, for a grid of half-width w: mitred, the backbone runs to each
 # corner end that has a mitre plane (f.to_corners) and the last ribs there turn to that plane
-# (docs/corners.md); otherwise it stops a half-width short of the corners (f.through).
-fn feature_ribs(m, f, w, mitred = true) = (if mitred then mitred_ribs(m, f, w)
+# (docs/corners.md); otherwise (the default) it stops a half-width short of the corners
+# (f.through). A mitred repair reaches the corners but fails more often where an earlier repair
+# met the same corner; `fishbone features --fish` tries it first for every feature.
+fn feature_ribs(m, f, w, mitred = false) = (if mitred then mitred_ribs(m, f, w)
                                            else trimmed_ribs(m, f, w))
 fn mitred_ribs(m, f, w) = snapped_ribs(m, backbone(m, through = f.to_corners, closed = f.closed),
                                        f, w, f.start.mitre, f.end.mitre)
@@ -29,15 +31,15 @@ fn grid_across(ribs, crest, w) = resample(ribs, trajectory(ribs, offset(-w, from
 fn half_width(f, width) = if width > 0 then width else f.width
 
 # Resampled on a feature-aligned grid and stitched back: the paper's anti-aliasing.
-fn anti_alias(m, f, width = 0, mitred = true) = resampled(m,
+fn anti_alias(m, f, width = 0, mitred = false) = resampled(m,
     feature_ribs(m, f, half_width(f, width), mitred), half_width(f, width))
 fn resampled(m, ribs, w) = stitch(m, grid_across(ribs, trajectory(ribs, crest()), w))
 
 # Rebuilt as the sharp corner of its two sides.
-fn sharpen(m, f, width = 0, mitred = true) = profiled(m, f, half_width(f, width), sharp(), mitred)
+fn sharpen(m, f, width = 0, mitred = false) = profiled(m, f, half_width(f, width), sharp(), mitred)
 
 # Rounded by a rolling-ball blend of the given radius.
-fn blend(m, f, radius, width = 0, mitred = true) = profiled(m, f, half_width(f, width),
+fn blend(m, f, radius, width = 0, mitred = false) = profiled(m, f, half_width(f, width),
                                                            fillet(radius), mitred)
 
 # The grid's middle three quarters follow `shape` (a profile of stdlib/profiles.fish).

@@ -118,12 +118,13 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   // fails after the earlier ones; measured: 10 of 27) mitred on a narrower grid (5) or short
   // of their corners (5), none skipped.
   CHECK(count_of(script, "# Skipped: ") == 0);
-  const std::size_t trimmed = count_of(script, ", mitred = false)");
-  const std::size_t narrower = count_of(script, ", width = 0.7 * found[");
-  CHECK(trimmed == count_of(script, "# Repaired short of its corners: "));
+  const std::size_t mitred = count_of(script, ", mitred = true");
+  const std::size_t narrower = count_of(script, ", mitred = true, width = 0.7 * found[");
+  const std::size_t trimmed = count_of(script, "# Repaired short of its corners: ");
   CHECK(narrower == count_of(script, "# On a narrower grid: "));
   CHECK(narrower >= 1);
-  CHECK(trimmed + narrower <= 12);
+  CHECK(mitred + trimmed == found);
+  CHECK(mitred >= 20);
   CHECK(trimmed <= 7);
   CHECK(result.err.find("with mitred corner ends fails") != std::string::npos);
   CHECK(result.err.find("the script repairs it on a grid of 0.7 x its half-width") !=
@@ -242,8 +243,8 @@ double mean_angle(const std::string& metrics, const std::string& label) {
 
 TEST_CASE("features: the written anchor script runs unchanged, skipping the repairs that fail") {
   // The writer tries every repair as `run` would: a repair with mitred corner ends that fails is
-  // written short of its corners (`mitred = false`; anchor_remeshed's feature 2, the long outer
-  // edge, measured), one that fails that way too commented out, with the reason (feature 18:
+  // written short of its corners (without `mitred = true`; anchor_remeshed's feature 2, the long
+  // outer edge, measured), one that fails every way commented out, with the reason (feature 18:
   // its end already flattened by an earlier repair, snap finds no bend on rib 0).
   ScratchFolder folder("features-anchor");
   std::filesystem::copy_file(data + "/anchor_remeshed.off", folder / "anchor_remeshed.off");
@@ -256,8 +257,9 @@ TEST_CASE("features: the written anchor script runs unchanged, skipping the repa
   CHECK(result.err.find("the repair of feature 18 fails (snap (round 1): crest: rib 0") !=
         std::string::npos);
   const std::string script = read_file(folder / "anchor_repair.fish");
-  CHECK(script.find("\nrepaired_2 = sharpen(repaired_1, found[2], mitred = false)") !=
-        std::string::npos);
+  CHECK(script.find("# this script (") != std::string::npos);
+  CHECK(script.find("\nrepaired_2 = sharpen(repaired_1, found[2])   #") != std::string::npos);
+  CHECK(count_of(script, ", mitred = true") >= 4);
   CHECK(script.find("# repaired_18 = sharpen(repaired_17, found[18])") != std::string::npos);
   CHECK(script.find("\nrepaired_18 = repaired_17\n") != std::string::npos);
   CHECK(count_of(script, "# Skipped: ") <= 5);
@@ -296,6 +298,6 @@ TEST_CASE("features: the written anchor script runs unchanged, skipping the repa
   REQUIRE(result.status == 0);
   const std::string untried = read_file(folder / "untried.fish");
   CHECK(untried.find("# Skipped: ") == std::string::npos);
-  CHECK(untried.find("mitred = false") == std::string::npos);
-  CHECK(untried.find("\nrepaired_2 = sharpen(repaired_1, found[2])") != std::string::npos);
+  CHECK(untried.find("\nrepaired_2 = sharpen(repaired_1, found[2], mitred = true)") !=
+        std::string::npos);
 }

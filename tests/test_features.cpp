@@ -347,6 +347,28 @@ TEST_CASE("features: the same mesh gives the same features, bit for bit") {
   }
 }
 
+TEST_CASE("features: a box's corners are mitred by the planes of its cube diagonals") {
+  // At a box corner the edges run along the axes d_A, d_B, d_C, and the mitre normal
+  // (d_A + d_B) x (d_A + d_C) is a cube diagonal (+-1, +-1, +-1) / sqrt(3), 54.7 degrees from
+  // each edge (docs/corners.md): exact, whatever the sampling.
+  for (const Sampling sampling : {Sampling::aligned, Sampling::random, Sampling::decimated}) {
+    const Shape shape = blend_box({{4, 2, 2}, 0.3}, {30000, sampling, 3});
+    const std::vector<Feature> features = find_features(shape.mesh);
+    INFO(sampling_name(sampling));
+    REQUIRE(features.size() == 12);
+    for (const Feature& f : features)
+      for (const FeatureEnd* end : {&f.start, &f.end}) {
+        REQUIRE(end->corner);
+        REQUIRE(end->meets.size() == 2);
+        for (int axis = 0; axis < 3; ++axis)
+          CHECK(std::abs(end->mitre[axis]) == Approx(1 / std::sqrt(3.0)).margin(0.01));
+        CHECK(
+            ((end == &f.start ? f.to_corners.front() : f.to_corners.back()) - end->point).norm() ==
+            0);
+      }
+  }
+}
+
 TEST_CASE("features: corner ends are mitred, each pair of mitre planes meeting on their bisector") {
   // fandisk_remeshed: at a corner where three creases end, A's mitre plane and B's meet the face
   // between A and B along the same line, the bisector of A and B (docs/corners.md), so the

@@ -53,24 +53,23 @@ std::string first_error(const lang::Diagnostics& diagnostics) {
   return "no message";
 }
 
-// Tries the written script as `fishbone run` would run it, one repair after the other, and
-// returns the features whose repair fails (each with its error), so that the script written
-// runs unchanged: a failing repair is written commented out and passes its input on.
-std::map<std::size_t, std::string> failing_repairs(const std::string& script,
-                                                   const std::string& mesh_in_script,
-                                                   const std::string& mesh_path,
-                                                   const std::string& arguments,
-                                                   const std::vector<geom::Feature>& features) {
+// Tries the written script as `fishbone run` would run it, one repair after the other, so that
+// the script written runs unchanged: a repair with mitred corner ends that fails is tried again
+// on a narrower grid, then short of the corners, and one that fails every way is written
+// commented out and passes its input on (stdlib::Fallback).
+std::map<std::size_t, stdlib::FallbackRepair> try_repairs(
+    const std::string& script, const std::string& mesh_in_script, const std::string& mesh_path,
+    const std::string& arguments, const std::vector<geom::Feature>& features) {
   lang::InterpreterOptions options;
   options.evaluation.resources.files.allowed.push_back(
       fs::absolute(mesh_path).parent_path().string());
   ScriptSession session(options);
   const fs::path folder = fs::absolute(script).parent_path();
-  std::map<std::size_t, std::string> skipped;
+  std::map<std::size_t, stdlib::FallbackRepair> fallbacks;
   const auto load = [&] {
     lang::Diagnostics diagnostics;
     if (!session.interpreter().load(
-            script, stdlib::repair_script(mesh_in_script, arguments, features, skipped),
+            script, stdlib::repair_script(mesh_in_script, arguments, features, fallbacks),
             folder.string(), diagnostics))
       throw InputError("--fish: the written script does not parse:\n" +
                        format_diagnostics(diagnostics));
@@ -81,12 +80,30 @@ std::map<std::size_t, std::string> failing_repairs(const std::string& script,
     throw InputError("--fish: the written script cannot find the features:\n" +
                      format_diagnostics(found));
   for (std::size_t i = 0; i < features.size(); ++i) {
+    const std::string name = fmt::format("repaired_{}", i);
     lang::Diagnostics diagnostics;
-    if (session.interpreter().evaluate(fmt::format("repaired_{}", i), diagnostics)) continue;
-    skipped[i] = first_error(diagnostics);
+    if (session.interpreter().evaluate(name, diagnostics)) continue;
+    const std::string why = first_error(diagnostics);
+    std::string last = why;
+    if (stdlib::mitred(features[i])) {
+      bool repaired = false;
+      for (const stdlib::Fallback how :
+           {stdlib::Fallback::narrower, stdlib::Fallback::short_of_corners}) {
+        fallbacks[i] = {how, why};
+        load();
+        lang::Diagnostics again;
+        if (session.interpreter().evaluate(name, again)) {
+          repaired = true;
+          break;
+        }
+        last = first_error(again);
+      }
+      if (repaired) continue;
+    }
+    fallbacks[i] = {stdlib::Fallback::skipped, last};
     load();
   }
-  return skipped;
+  return fallbacks;
 }
 
 }  // namespace
@@ -143,16 +160,22 @@ Subcommand add_features_command(CLI::App& app) {
       const fs::path folder = fs::absolute(args->fish).parent_path();
       const std::string mesh = fs::relative(fs::absolute(args->mesh), folder).generic_string();
       const std::string arguments = call_arguments(*args);
-      std::map<std::size_t, std::string> skipped;
+      std::map<std::size_t, stdlib::FallbackRepair> fallbacks;
       if (!args->no_trial)
-        skipped = failing_repairs(args->fish, mesh, args->mesh, arguments, features);
-      for (const auto& [index, why] : skipped)
+        fallbacks = try_repairs(args->fish, mesh, args->mesh, arguments, features);
+      for (const auto& [index, fallback] : fallbacks)
         console.err << fmt::format(
-            "fishbone: warning: {}: the repair of feature {} fails ({}); the script skips it "
-            "(commented out, with the reason)\n",
-            args->fish, index, why);
+            "fishbone: warning: {}: the repair of feature {} {} ({}); {}\n", args->fish, index,
+            fallback.how == stdlib::Fallback::skipped ? "fails" : "with mitred corner ends fails",
+            fallback.why,
+            fallback.how == stdlib::Fallback::narrower
+                ? fmt::format("the script repairs it on a grid of {} x its half-width",
+                              geom::format_number(stdlib::narrower_width))
+            : fallback.how == stdlib::Fallback::short_of_corners
+                ? std::string("the script repairs it short of its corners (without mitred = true)")
+                : std::string("the script skips it (commented out, with the reason)"));
       geom::write_file_atomically(args->fish,
-                                  stdlib::repair_script(mesh, arguments, features, skipped));
+                                  stdlib::repair_script(mesh, arguments, features, fallbacks));
       console.err << "wrote " << args->fish << '\n';
     }
     return exit_done;

@@ -15,7 +15,17 @@ param min_angle = 60     # creases that turn less are left as they are (degrees)
 part     = load("../data/fandisk_remeshed.off")
 original = load("../data/fandisk.off")      # the clean part it was remeshed from: ground truth
 found    = features(part, min_angle = min_angle)
-repaired = fold(found, part, (m, f) => sharpen(m, f))
+# Each grid runs to its corners, its last ribs turned to the corner's mitre plane
+# (docs/corners.md), except where that fails on this part after the earlier repairs (as
+# `fishbone features --fish` finds by trying each): the creases listed in `narrower` are mitred
+# on a grid of 0.7 x their half-width, those in `short_of_corners` stop short of their corners.
+narrower = [3, 20, 24, 25, 26]
+short_of_corners = [5, 6, 12, 16, 17]
+fn listed(i, list) = len(filter(list, j => j == i)) > 0
+fn width_of(f) = (if listed(f.index, narrower) then 0.7 else 1) * f.width
+fn repaired_by(m, f) = (if listed(f.index, short_of_corners) then sharpen(m, f)
+                        else sharpen(m, f, width = width_of(f), mitred = true))
+repaired = fold(found, part, (m, f) => repaired_by(m, f))
 
 save repaired to "fandisk_repaired.off"
 render picture(part, show = found) to "fandisk_features.png"

@@ -172,6 +172,69 @@ Mesh jittered_sphere(int levels, std::uint64_t seed) {
   return mesh;
 }
 
+// A height field z = height(x, y) over the square [-1, 1]^2 rotated by 20 degrees (so that the
+// creases along the axes cut the grid's rows: aliased), n x n quads with interior vertices
+// jittered by up to 0.3 of the spacing and diagonals at random; every vertex on the surface.
+template <typename Height>
+Mesh height_field(int n, std::uint64_t seed, Height height) {
+  RandomEngine engine(seed);
+  Mesh mesh;
+  std::vector<VertexHandle> v;
+  const double h = 2.0 / n;
+  const double c = std::cos(20 * M_PI / 180);
+  const double s = std::sin(20 * M_PI / 180);
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const bool interior = i > 0 && i < n && j > 0 && j < n;
+      const double u = -1 + i * h + (interior ? uniform(engine, -0.3, 0.3) * h : 0);
+      const double w = -1 + j * h + (interior ? uniform(engine, -0.3, 0.3) * h : 0);
+      const double x = c * u - s * w;
+      const double y = s * u + c * w;
+      v.push_back(mesh.add_vertex(Vec3(x, y, height(x, y))));
+    }
+  const auto at = [&](int i, int j) { return v[static_cast<std::size_t>(j * (n + 1) + i)]; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      if (coin_flip(engine)) {
+        mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+        mesh.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+      } else {
+        mesh.add_face(at(i, j), at(i + 1, j), at(i, j + 1));
+        mesh.add_face(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+      }
+    }
+  return mesh;
+}
+
+// A ridge along the y axis between the plane z = -x (x > 0) and, for x < 0, the plate z = x
+// (90 degrees across the ridge) but for |y| < w a block on the plate whose top z = t x meets the
+// ridge (90 - atan(t) degrees less across it) and whose side walls z = 2 (w - |y|) end on the
+// ridge at y = -+w (T-junctions). The block is `depth` long in -x (its walls and its end
+// creases no longer than about that), or reaches the edge of the square (depth 0).
+Mesh ridge_with_block(double w, double t, double depth, std::uint64_t seed) {
+  return height_field(100, seed, [=](double x, double y) {
+    if (x >= 0) return -x;
+    double block = std::min(t * x, 2 * (w - std::abs(y)));
+    if (depth > 0) block = std::min(block, 2 * (x + depth));
+    return std::max(x, block);
+  });
+}
+
+// The features lying along the ridge (every point within a band radius of the y axis, z = 0),
+// ordered by y.
+std::vector<Feature> along_ridge(const std::vector<Feature>& features, double band) {
+  std::vector<Feature> found;
+  for (const Feature& f : features) {
+    bool on = true;
+    for (const Vec3& p : f.points) on = on && std::abs(p[0]) <= band && std::abs(p[2]) <= band;
+    if (on) found.push_back(f);
+  }
+  std::sort(found.begin(), found.end(), [](const Feature& a, const Feature& b) {
+    return a.points.front()[1] + a.points.back()[1] < b.points.front()[1] + b.points.back()[1];
+  });
+  return found;
+}
+
 // The real parts are checked against their clean originals' sharp edges (60 degrees or more),
 // so detection is asked for the same angles.
 FeatureOptions sharp_only() {
@@ -273,6 +336,96 @@ TEST_CASE("features: nothing on a jittered flat, cylinder and sphere") {
     CHECK(find_features(jittered_sphere(5, seed)).empty());
     for (const Sampling sampling : {Sampling::aligned, Sampling::random, Sampling::decimated})
       CHECK(find_features(cylinder({1, 4, 0}, {20000, sampling, seed}).mesh).empty());
+  }
+}
+
+TEST_CASE("features: a crease is cut where its angle changes, each piece with its own angle") {
+  // The ridge turns 90 degrees across for |y| > 0.15 and 45 for |y| < 0.15 (the block's flat
+  // top); the block is 0.1 deep, so its creases are shorter than the smallest length asked
+  // and no feature ends on the ridge: only the change of angle cuts it.
+  for (const std::uint64_t seed : {1, 2, 3}) {
+    INFO("seed " << seed);
+    const Mesh mesh = ridge_with_block(0.15, 0, 0.1, seed);
+    FeatureOptions options;
+    options.blends = false;
+    options.min_length = 0.4;
+    const std::vector<Feature> all = find_features(mesh, options);
+    const std::vector<Feature> ridge = along_ridge(all, 0.05);
+    REQUIRE(ridge.size() == 3);
+    CHECK(all.size() == 3);
+    const double expected[3] = {90, 45, 90};
+    for (std::size_t i = 0; i < 3; ++i) {
+      CHECK(ridge[i].angle == Approx(expected[i]).margin(1.0));
+      CHECK(ridge[i].convex);
+    }
+    // The cuts lie where the angle changes (within a band radius: the band there sees three
+    // planes), and the pieces meet there.
+    const double band = 2.5 * mean_edge_length(mesh);
+    for (std::size_t i = 0; i + 1 < 3; ++i) {
+      const FeatureEnd* a = nullptr;
+      const FeatureEnd* b = nullptr;
+      for (const FeatureEnd* x : {&ridge[i].start, &ridge[i].end})
+        for (const FeatureEnd* y : {&ridge[i + 1].start, &ridge[i + 1].end})
+          if (!a || (x->point - y->point).norm() < (a->point - b->point).norm()) {
+            a = x;
+            b = y;
+          }
+      CHECK(a->corner);
+      CHECK(b->corner);
+      CHECK(a->point[1] == Approx(i == 0 ? -0.15 : 0.15).margin(band));
+      CHECK((a->point - b->point).norm() < 1e-9);
+      CHECK(a->meets.size() == 1);
+      CHECK(b->meets.size() == 1);
+    }
+  }
+}
+
+TEST_CASE("features: a crease is cut where others end on its middle (a T), and they meet there") {
+  // The block's walls run to the edge of the square and end on the ridge at y = -+0.3 (two
+  // creases on each side, wall-top and wall-plate, which the band cannot tell apart next to the
+  // ridge: they join each other short of it, and their lines meet it). The ridge is cut at both
+  // T-junctions, and the pieces and the creases ending there meet at one corner.
+  for (const std::uint64_t seed : {1, 2, 3}) {
+    INFO("seed " << seed);
+    const Mesh mesh = ridge_with_block(0.3, 0, 0, seed);
+    FeatureOptions options;
+    options.blends = false;
+    const std::vector<Feature> all = find_features(mesh, options);
+    const std::vector<Feature> ridge = along_ridge(all, 0.05);
+    REQUIRE(ridge.size() == 3);
+    const double expected[3] = {90, 45, 90};
+    for (std::size_t i = 0; i < 3; ++i) CHECK(ridge[i].angle == Approx(expected[i]).margin(1.0));
+    const double band = 2.5 * mean_edge_length(mesh);
+    for (const double y : {-0.3, 0.3}) {
+      std::vector<std::pair<std::size_t, const FeatureEnd*>> at;
+      for (std::size_t i = 0; i < all.size(); ++i)
+        for (const FeatureEnd* end : {&all[i].start, &all[i].end})
+          if (end->corner && (end->point - Vec3(0, y, 0)).norm() < band) at.emplace_back(i, end);
+      INFO("T at y = " << y);
+      CHECK(at.size() >= 3);  // two pieces of the ridge and at least one wall crease
+      int off_ridge = 0;
+      for (const auto& [i, end] : at) {
+        off_ridge += std::abs(all[i].points[all[i].points.size() / 2][0]) > 0.05 ? 1 : 0;
+        CHECK((end->point - at.front().second->point).norm() < 1e-9);
+        for (const auto& [j, other] : at)
+          if (j != i)
+            CHECK(std::find(end->meets.begin(), end->meets.end(), static_cast<int>(j)) !=
+                  end->meets.end());
+      }
+      CHECK(off_ridge >= 1);
+    }
+  }
+  // Where the angle changes too little to cut the ridge (90 to 80 degrees: a block top z = 0.7 x),
+  // the creases ending on it still do (at one T at least: the two creases on a side are 7
+  // degrees apart there, and the band does not always tell them from the ridge).
+  for (const std::uint64_t seed : {1, 2, 3}) {
+    INFO("seed " << seed << ", top z = 0.7 x");
+    FeatureOptions options;
+    options.blends = false;
+    const std::vector<Feature> ridge =
+        along_ridge(find_features(ridge_with_block(0.3, 0.7, 0, seed), options), 0.05);
+    CHECK(ridge.size() >= 2);
+    CHECK(ridge.size() <= 3);
   }
 }
 

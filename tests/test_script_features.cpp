@@ -225,21 +225,24 @@ double mean_angle(const std::string& metrics, const std::string& label) {
 }  // namespace
 
 TEST_CASE("features: the written anchor script runs unchanged, skipping the repairs that fail") {
-  // anchor_remeshed's feature 16 (the 45-degree crease at x = 0.5 where the plate edges and the
-  // beam's slanted edges meet it, 0.013 from them) fails in sharp() on rib 39: the writer tries
-  // every repair as `run` would and writes the failing ones commented out, with the reason.
+  // anchor_remeshed's feature 22 (the beam's slanted edge at y = 0.2, 0.16 long between the
+  // T-junction at x = 0.5 and the beam's top) fails: its ribs overlap within the grid. The
+  // writer tries every repair as `run` would and writes the failing ones commented out, with
+  // the reason. (Before the records were cut at T-junctions and where the angle changes, one
+  // record spanned the 90- and 45-degree creases at x = 0.5 and failed with four others.)
   ScratchFolder folder("features-anchor");
   std::filesystem::copy_file(data + "/anchor_remeshed.off", folder / "anchor_remeshed.off");
   auto result =
       run_fishbone("features anchor_remeshed.off --fish anchor_repair.fish", folder.path());
   INFO(result.err);
   REQUIRE(result.status == 0);
-  CHECK(result.err.find("the repair of feature 16 fails (reshape: rib 39") != std::string::npos);
+  CHECK(result.err.find("the repair of feature 22 fails (ribs 4 and 5 overlap") !=
+        std::string::npos);
   const std::string script = read_file(folder / "anchor_repair.fish");
-  CHECK(script.find("# repaired_16 = sharpen(repaired_15, found[16])") != std::string::npos);
-  CHECK(script.find("\nrepaired_16 = repaired_15\n") != std::string::npos);
-  CHECK(count_of(script, "# Skipped: ") <= 6);
-  CHECK(count_of(script, "\nrepaired_") - count_of(script, "# Skipped: ") >= 18);
+  CHECK(script.find("# repaired_22 = sharpen(repaired_21, found[22])") != std::string::npos);
+  CHECK(script.find("\nrepaired_22 = repaired_21\n") != std::string::npos);
+  CHECK(count_of(script, "# Skipped: ") <= 1);
+  CHECK(count_of(script, "\nrepaired_") - count_of(script, "# Skipped: ") >= 25);
   result = run_fishbone("run anchor_repair.fish --out out -q", folder.path());
   INFO(result.err);
   REQUIRE(result.status == 0);
@@ -250,7 +253,7 @@ TEST_CASE("features: the written anchor script runs unchanged, skipping the repa
   CHECK(report.components == 1);
   CHECK(report.genus == 4);  // anchor_remeshed's
   CHECK(report.degenerate_faces == 0);
-  // Against the clean original (measured: 1.73 -> 0.85 degrees whole, 7.98 -> 2.43 in the band).
+  // Against the clean original (measured: 1.73 -> 0.81 degrees whole, 7.98 -> 2.14 in the band).
   const auto before = run_fishbone(
       "metrics anchor_remeshed.off --reference '" + data + "/anchor_dense.off'", folder.path());
   const auto after = run_fishbone(
@@ -265,13 +268,13 @@ TEST_CASE("features: the written anchor script runs unchanged, skipping the repa
   WARN("anchor_remeshed against anchor_dense: whole " << whole_before << " -> " << whole_after
                                                       << " deg, band " << band_before << " -> "
                                                       << band_after << " deg");
-  CHECK(whole_after < 0.6 * whole_before);
-  CHECK(band_after < 0.4 * band_before);
-  // Without the trial the script is written as found, and stops at feature 16.
+  CHECK(whole_after < 0.5 * whole_before);
+  CHECK(band_after < 0.3 * band_before);
+  // Without the trial the script is written as found, and stops at feature 22.
   result =
       run_fishbone("features anchor_remeshed.off --no-trial --fish untried.fish", folder.path());
   REQUIRE(result.status == 0);
   const std::string untried = read_file(folder / "untried.fish");
   CHECK(untried.find("# Skipped: ") == std::string::npos);
-  CHECK(untried.find("\nrepaired_16 = sharpen(repaired_15, found[16])") != std::string::npos);
+  CHECK(untried.find("\nrepaired_22 = sharpen(repaired_21, found[22])") != std::string::npos);
 }

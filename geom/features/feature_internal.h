@@ -72,12 +72,41 @@ struct Trace {
 // Traces every sample into polylines, best-placed samples first (step: the mean edge length).
 std::vector<Trace> trace_samples(const std::vector<Sample>& samples, double step);
 
-// Ends of different features that meet (within a few band radii, their lines crossing near
-// them) are extended to their common corner, and record it.
-void join_corners(std::vector<Feature>& features, double radius);
+// One end of a trace (or of the feature made from it): the trace's index and which end.
+struct EndRef {
+  int trace = -1;
+  bool at_start = true;
+};
+
+// Two ends that meet by construction: the pieces of a trace cut where its angle changes.
+struct Link {
+  EndRef a;
+  EndRef b;
+};
+
+// The trace's length (closed: including the closing segment).
+double polyline_length(const std::vector<Vec3>& points, bool closed);
+
+// The feature record of a trace (points, angle, residual, score; no ends, room or width yet).
+Feature make_feature(const Trace& trace, const std::vector<Sample>& samples, double edge);
+
+// Cuts open traces where their angle changes markedly (the median angle of the samples over a
+// window on either side differs by more than `min_change` degrees), so that every piece has one
+// angle; no piece is shorter than `min_piece`. Returns the links between the pieces' ends.
+std::vector<Link> split_at_angle_changes(std::vector<Trace>& traces,
+                                         const std::vector<Sample>& samples, double radius,
+                                         double min_piece, double min_change);
+
+// The features of the traces (index for index). Ends of different features that meet (within a
+// few band radii, their lines crossing near them, or linked) are extended to their common
+// corner, and record it; an open feature on whose middle other features end (a T) is cut there,
+// its trace too (no piece shorter than `min_piece`), and its pieces meet them at that corner.
+std::vector<Feature> join_corners(std::vector<Trace>& traces, std::vector<Link> links,
+                                  const std::vector<Sample>& samples, double edge, double radius,
+                                  double min_piece);
 
 // Room beside each feature: the distance to the nearest other feature on each side.
-void measure_room(std::vector<Feature>& features, const std::vector<const Trace*>& traces,
+void measure_room(std::vector<Feature>& features, const std::vector<Trace>& traces,
                   const std::vector<Sample>& samples, double radius);
 
 // Blend samples: cylindrical bands of curvature above 1 / max_radius, bounded by flatter surface,

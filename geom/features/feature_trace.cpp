@@ -138,6 +138,11 @@ class Tracer {
         trace.points.assign(backward.points.rbegin(), backward.points.rend());
         trace.points.push_back(s.point);
         trace.points.insert(trace.points.end(), forward.points.begin(), forward.points.end());
+        // A loop whose march stopped a step or two short of its start (a hole's rim where the
+        // samples thin out) closes: its two ends are that near, far along it.
+        if (trace.points.size() > 8 &&
+            (trace.points.back() - trace.points.front()).norm() <= 2 * step_)
+          trace.closed = true;
       }
       for (std::size_t i = 0; i < owner_.size(); ++i)
         if (owner_[i] == id) trace.members.push_back(static_cast<int>(i));
@@ -236,6 +241,22 @@ End end_of(const Feature& feature, int index, bool at_start) {
   return {index, at_start, last, (last - before).normalized()};
 }
 
+// Whether a feature runs straight into its end: its last three segments turn by less than 15
+// degrees each (a curved feature's tangent at its end says nothing of where it would go on;
+// a hole's rim traced open would be joined across the flat to whatever its tangent meets).
+bool straight_end(const Feature& feature, bool at_start) {
+  const std::vector<Vec3>& p = feature.points;
+  if (p.size() < 4) return true;
+  const auto at = [&](std::size_t k) { return at_start ? p[k] : p[p.size() - 1 - k]; };
+  for (std::size_t k = 0; k + 2 < 4; ++k) {
+    const Vec3 a = at(k) - at(k + 1);
+    const Vec3 b = at(k + 1) - at(k + 2);
+    if (a.norm() == 0 || b.norm() == 0) continue;
+    if (dot(a, b) < std::cos(15 * M_PI / 180) * a.norm() * b.norm()) return false;
+  }
+  return true;
+}
+
 // Parameter along ray (a, da) of its closest approach to line (b, db), and that distance.
 std::pair<double, double> closest_approach(const Vec3& a, const Vec3& da, const Vec3& b,
                                            const Vec3& db) {
@@ -273,90 +294,387 @@ std::vector<Trace> trace_samples(const std::vector<Sample>& samples, double step
   return Tracer(samples, step).run();
 }
 
-void join_corners(std::vector<Feature>& features, double radius) {
-  const double reach = 3 * radius;
-  std::vector<End> ends;
-  for (std::size_t i = 0; i < features.size(); ++i) {
-    if (features[i].closed || features[i].points.size() < 2) continue;
-    ends.push_back(end_of(features[i], static_cast<int>(i), true));
-    ends.push_back(end_of(features[i], static_cast<int>(i), false));
-  }
-  // Ends whose rays meet ahead of both, within reach: union them into corners.
-  std::vector<int> parent(ends.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  const auto find = [&](int i) {
-    while (parent[static_cast<std::size_t>(i)] != i) i = parent[static_cast<std::size_t>(i)];
-    return i;
-  };
-  for (std::size_t i = 0; i < ends.size(); ++i)
-    for (std::size_t j = i + 1; j < ends.size(); ++j) {
-      const End& a = ends[i];
-      const End& b = ends[j];
-      if (a.feature == b.feature || (a.point - b.point).norm() > 2 * reach) continue;
-      const auto [s, gap] = closest_approach(a.point, a.outward, b.point, b.outward);
-      const auto [t, gap_b] = closest_approach(b.point, b.outward, a.point, a.outward);
-      if (gap > 0.5 * radius || s < -radius || s > reach || t < -radius || t > reach) continue;
-      parent[static_cast<std::size_t>(find(static_cast<int>(j)))] = find(static_cast<int>(i));
-    }
-  std::map<int, std::vector<std::size_t>> clusters;
-  for (std::size_t i = 0; i < ends.size(); ++i) clusters[find(static_cast<int>(i))].push_back(i);
-  std::vector<char> joined(ends.size(), 0);
-  for (const auto& [root, members] : clusters) {
-    if (members.size() < 2) continue;
-    std::vector<std::pair<Vec3, Vec3>> lines;
-    for (std::size_t m : members) lines.emplace_back(ends[m].point, ends[m].outward);
-    const std::optional<Vec3> corner = nearest_to_lines(lines);
-    if (!corner) continue;
-    bool near = true;
-    for (std::size_t m : members) near = near && (*corner - ends[m].point).norm() <= reach;
-    if (!near) continue;
-    for (std::size_t m : members) {
-      std::vector<int> meets;
-      for (std::size_t other : members)
-        if (ends[other].feature != ends[m].feature) meets.push_back(ends[other].feature);
-      std::sort(meets.begin(), meets.end());
-      meets.erase(std::unique(meets.begin(), meets.end()), meets.end());
-      extend_to(features[static_cast<std::size_t>(ends[m].feature)], ends[m].at_start, *corner,
-                meets);
-      joined[m] = 1;
-    }
-  }
-  // An end that runs into the middle of another feature: a T, the corner on that feature.
-  for (std::size_t i = 0; i < ends.size(); ++i) {
-    if (joined[i]) continue;
-    const End& e = ends[i];
-    double best = reach;
-    int best_feature = -1;
-    Vec3 best_point;
-    for (std::size_t f = 0; f < features.size(); ++f) {
-      if (static_cast<int>(f) == e.feature) continue;
-      const std::vector<Vec3>& p = features[f].points;
-      for (std::size_t k = 1; k < p.size(); ++k) {
-        const Vec3 along = p[k] - p[k - 1];
-        const double length = along.norm();
-        if (length == 0) continue;
-        const auto [s, gap] = closest_approach(e.point, e.outward, p[k - 1], along / length);
-        if (gap > 0.5 * radius || s < -radius || s > best) continue;
-        const Vec3 hit = e.point + s * e.outward;
-        const double along_segment = dot(hit - p[k - 1], along / length);
-        if (along_segment < -0.5 * radius || along_segment > length + 0.5 * radius) continue;
-        best = s;
-        best_feature = static_cast<int>(f);
-        best_point = hit;
+namespace {
+
+// Arc length along a polyline at each of its points.
+std::vector<double> arc_lengths(const std::vector<Vec3>& points) {
+  std::vector<double> s(points.size(), 0);
+  for (std::size_t i = 1; i < points.size(); ++i)
+    s[i] = s[i - 1] + (points[i] - points[i - 1]).norm();
+  return s;
+}
+
+// Per member of the trace: the index of the trace point nearest to it.
+std::vector<std::size_t> nearest_points(const Trace& trace, const std::vector<Sample>& samples) {
+  std::vector<std::size_t> nearest;
+  nearest.reserve(trace.members.size());
+  for (int m : trace.members) {
+    const Vec3& q = samples[static_cast<std::size_t>(m)].point;
+    std::size_t best = 0;
+    double best_distance = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < trace.points.size(); ++k) {
+      const double d = (trace.points[k] - q).sqrnorm();
+      if (d < best_distance) {
+        best_distance = d;
+        best = k;
       }
     }
-    if (best_feature >= 0)
-      extend_to(features[static_cast<std::size_t>(e.feature)], e.at_start, best_point,
-                {best_feature});
+    nearest.push_back(best);
+  }
+  return nearest;
+}
+
+// The trace cut at its point k (both pieces hold it); a member goes to the piece of its nearest
+// trace point (the first at k).
+std::pair<Trace, Trace> cut_trace(const Trace& trace, std::size_t k,
+                                  const std::vector<Sample>& samples) {
+  const std::vector<std::size_t> nearest = nearest_points(trace, samples);
+  Trace first;
+  Trace second;
+  const auto at = static_cast<std::ptrdiff_t>(k);
+  first.points.assign(trace.points.begin(), trace.points.begin() + at + 1);
+  second.points.assign(trace.points.begin() + at, trace.points.end());
+  for (std::size_t i = 0; i < trace.members.size(); ++i)
+    (nearest[i] <= k ? first : second).members.push_back(trace.members[i]);
+  return {std::move(first), std::move(second)};
+}
+
+double median_of(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t middle = values.size() / 2;
+  return values.size() % 2 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
+}
+
+// The trace points where the angle changes by more than `min_change` degrees: the median angle
+// of the samples within `window` before a point and after it differ that much; per stretch of
+// such points, the one that splits the samples around it best into the two angles.
+std::vector<std::size_t> angle_changes(const Trace& trace, const std::vector<Sample>& samples,
+                                       double window, double min_piece, double min_change) {
+  const std::vector<double> s = arc_lengths(trace.points);
+  const std::vector<std::size_t> nearest = nearest_points(trace, samples);
+  std::vector<std::pair<double, double>> along;  // (arc length, angle), sorted
+  for (std::size_t i = 0; i < trace.members.size(); ++i)
+    along.emplace_back(s[nearest[i]], samples[static_cast<std::size_t>(trace.members[i])].angle);
+  std::sort(along.begin(), along.end());
+  const auto angles_in = [&](double from, double to, bool closed_left) {
+    std::vector<double> angles;
+    for (const auto& [t, angle] : along)
+      if ((closed_left ? t >= from : t > from) && (closed_left ? t < to : t <= to))
+        angles.push_back(angle);
+    return angles;
+  };
+  std::vector<double> change(trace.points.size(), 0);
+  for (std::size_t k = 0; k < trace.points.size(); ++k) {
+    if (s[k] < min_piece || s.back() - s[k] < min_piece) continue;
+    const std::vector<double> before = angles_in(s[k] - window, s[k], true);
+    const std::vector<double> after = angles_in(s[k], s[k] + window, false);
+    if (before.size() < 3 || after.size() < 3) continue;
+    change[k] = std::abs(median_of(before) - median_of(after));
+  }
+  std::vector<std::size_t> cuts;
+  for (std::size_t k = 0; k < change.size();) {
+    if (change[k] <= min_change) {
+      ++k;
+      continue;
+    }
+    std::size_t end = k;
+    while (end < change.size() && change[end] > min_change) ++end;
+    // The cut: where the fewest samples around the stretch lie on the wrong side of it (a
+    // sample belongs to the side whose angle, the median just beyond the stretch, is nearer).
+    std::vector<double> low_side = angles_in(s[k] - window, s[k], true);
+    std::vector<double> high_side = angles_in(s[end - 1], s[end - 1] + window, false);
+    if (low_side.empty() || high_side.empty()) {
+      k = end;
+      continue;
+    }
+    const double low = median_of(low_side);
+    const double high = median_of(high_side);
+    const auto wrong = [&](std::size_t j) {
+      int count = 0;
+      for (const auto& [t, angle] : along) {
+        if (t < s[k] - window || t > s[end - 1] + window) continue;
+        const bool nearer_low = std::abs(angle - low) < std::abs(angle - high);
+        if ((t <= s[j]) != nearer_low) ++count;
+      }
+      return count;
+    };
+    int fewest = std::numeric_limits<int>::max();
+    std::size_t first = k;
+    std::size_t last = k;
+    for (std::size_t j = k; j < end; ++j) {
+      const int count = wrong(j);
+      if (count < fewest) {
+        fewest = count;
+        first = last = j;
+      } else if (count == fewest) {
+        last = j;
+      }
+    }
+    const std::size_t cut = (first + last) / 2;
+    if ((cuts.empty() || s[cut] - s[cuts.back()] >= min_piece) && s.back() - s[cut] >= min_piece)
+      cuts.push_back(cut);
+    k = end;
+  }
+  return cuts;
+}
+
+}  // namespace
+
+std::vector<Link> split_at_angle_changes(std::vector<Trace>& traces,
+                                         const std::vector<Sample>& samples, double radius,
+                                         double min_piece, double min_change) {
+  std::vector<Trace> pieces;
+  std::vector<Link> links;
+  for (Trace& trace : traces) {
+    const std::vector<std::size_t> cuts =
+        trace.closed ? std::vector<std::size_t>{}
+                     : angle_changes(trace, samples, 2 * radius, min_piece, min_change);
+    // From the last cut back, so that the earlier cut indices stay valid.
+    std::vector<Trace> tail;
+    Trace rest = std::move(trace);
+    for (auto it = cuts.rbegin(); it != cuts.rend(); ++it) {
+      auto [first, second] = cut_trace(rest, *it, samples);
+      tail.push_back(std::move(second));
+      rest = std::move(first);
+    }
+    pieces.push_back(std::move(rest));
+    for (auto it = tail.rbegin(); it != tail.rend(); ++it) {
+      const int previous = static_cast<int>(pieces.size()) - 1;
+      links.push_back({{previous, false}, {previous + 1, true}});
+      pieces.push_back(std::move(*it));
+    }
+  }
+  traces = std::move(pieces);
+  return links;
+}
+
+std::vector<Feature> join_corners(std::vector<Trace>& traces, std::vector<Link> links,
+                                  const std::vector<Sample>& samples, double edge, double radius,
+                                  double min_piece) {
+  const double reach = 3 * radius;
+  for (;;) {
+    std::vector<Feature> features;
+    for (const Trace& trace : traces) features.push_back(make_feature(trace, samples, edge));
+    std::vector<End> ends;
+    std::map<std::pair<int, bool>, std::size_t> end_index;
+    for (std::size_t i = 0; i < features.size(); ++i) {
+      if (features[i].closed || features[i].points.size() < 2) continue;
+      for (const bool at_start : {true, false}) {
+        end_index[{static_cast<int>(i), at_start}] = ends.size();
+        ends.push_back(end_of(features[i], static_cast<int>(i), at_start));
+      }
+    }
+    // Ends that are linked, or whose rays meet ahead of both within reach: union them into
+    // corners.
+    std::vector<int> parent(ends.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    const auto find = [&](int i) {
+      while (parent[static_cast<std::size_t>(i)] != i) i = parent[static_cast<std::size_t>(i)];
+      return i;
+    };
+    const auto unite = [&](std::size_t i, std::size_t j) {
+      parent[static_cast<std::size_t>(find(static_cast<int>(j)))] = find(static_cast<int>(i));
+    };
+    std::vector<char> linked(ends.size(), 0);
+    for (const Link& link : links) {
+      const auto a = end_index.find({link.a.trace, link.a.at_start});
+      const auto b = end_index.find({link.b.trace, link.b.at_start});
+      if (a == end_index.end() || b == end_index.end()) continue;
+      unite(a->second, b->second);
+      linked[a->second] = linked[b->second] = 1;
+    }
+    for (std::size_t i = 0; i < ends.size(); ++i)
+      for (std::size_t j = i + 1; j < ends.size(); ++j) {
+        const End& a = ends[i];
+        const End& b = ends[j];
+        if (a.feature == b.feature || (a.point - b.point).norm() > 2 * reach) continue;
+        // Two ends facing each other on one line (a trace broken where the band is confused)
+        // meet halfway.
+        const Vec3 ahead = b.point - a.point;
+        if (dot(a.outward, b.outward) < -0.95 && dot(ahead, a.outward) > 0 &&
+            ahead.norm() <= reach &&
+            (ahead - dot(ahead, a.outward) * a.outward).norm() <= 0.5 * radius) {
+          unite(i, j);
+          continue;
+        }
+        const auto [s, gap] = closest_approach(a.point, a.outward, b.point, b.outward);
+        const auto [t, gap_b] = closest_approach(b.point, b.outward, a.point, a.outward);
+        if (gap > 0.5 * radius || s < -radius || s > reach || t < -radius || t > reach) continue;
+        unite(i, j);
+      }
+    std::map<int, std::vector<std::size_t>> clusters;
+    for (std::size_t i = 0; i < ends.size(); ++i) clusters[find(static_cast<int>(i))].push_back(i);
+    // Each cluster's corner: the point nearest all their lines (the ends' mean where the lines
+    // are parallel: a feature cut where its angle changes).
+    std::vector<std::pair<std::vector<std::size_t>, Vec3>> corners;
+    std::vector<char> joined(ends.size(), 0);
+    const auto corner_of = [&](const std::vector<std::size_t>& members) -> std::optional<Vec3> {
+      std::vector<std::pair<Vec3, Vec3>> lines;
+      Vec3 mean{0, 0, 0};
+      for (std::size_t m : members) {
+        lines.emplace_back(ends[m].point, ends[m].outward);
+        mean += ends[m].point / static_cast<double>(members.size());
+      }
+      std::optional<Vec3> corner = nearest_to_lines(lines);
+      if (!corner) corner = mean;  // parallel lines: ends facing each other
+      for (std::size_t m : members)
+        if ((*corner - ends[m].point).norm() > reach) return std::nullopt;
+      return corner;
+    };
+    for (const auto& [root, all_members] : clusters) {
+      if (all_members.size() < 2) continue;
+      std::vector<std::size_t> members = all_members;
+      std::optional<Vec3> corner = corner_of(members);
+      if (!corner) {
+        // A cut feature's pieces meet even where the ends that joined them do not.
+        members.clear();
+        for (std::size_t m : all_members)
+          if (linked[m]) members.push_back(m);
+        if (members.size() < 2) continue;
+        corner = corner_of(members);
+        if (!corner) continue;
+      }
+      corners.emplace_back(members, *corner);
+      for (std::size_t m : members) joined[m] = 1;
+    }
+    // Where a corner, or an end that is none, runs into the middle of another feature: a T.
+    struct Hit {
+      std::vector<std::size_t> ends;  // the ends meeting there
+      int feature = -1;
+      Vec3 point{0, 0, 0};
+    };
+    std::vector<Hit> hits;
+    // The nearest feature (other than `exclude`) that end i's ray runs into within reach.
+    const auto ray_hit = [&](std::size_t i, const std::vector<int>& exclude) {
+      const End& e = ends[i];
+      double best = reach;
+      Hit hit{{i}, -1, {0, 0, 0}};
+      for (std::size_t f = 0; f < features.size(); ++f) {
+        if (std::find(exclude.begin(), exclude.end(), static_cast<int>(f)) != exclude.end())
+          continue;
+        const std::vector<Vec3>& p = features[f].points;
+        for (std::size_t k = 1; k < p.size(); ++k) {
+          const Vec3 along = p[k] - p[k - 1];
+          const double length = along.norm();
+          if (length == 0) continue;
+          const auto [s, gap] = closest_approach(e.point, e.outward, p[k - 1], along / length);
+          if (gap > 0.5 * radius || s < -radius || s > best) continue;
+          const Vec3 point = e.point + s * e.outward;
+          const double along_segment = dot(point - p[k - 1], along / length);
+          if (along_segment < -0.5 * radius || along_segment > length + 0.5 * radius) continue;
+          best = s;
+          hit.feature = static_cast<int>(f);
+          hit.point = point;
+        }
+      }
+      return std::pair{hit, best};
+    };
+    for (std::size_t i = 0; i < ends.size(); ++i) {
+      if (joined[i] ||
+          !straight_end(features[static_cast<std::size_t>(ends[i].feature)], ends[i].at_start))
+        continue;
+      const Hit hit = ray_hit(i, {ends[i].feature}).first;
+      if (hit.feature >= 0) hits.push_back(hit);
+    }
+    std::vector<Hit> corner_hits;
+    for (const auto& [members, corner] : corners) {
+      double best = 0.5 * radius;
+      Hit hit{members, -1, corner};
+      for (std::size_t f = 0; f < features.size(); ++f) {
+        bool member = false;
+        for (std::size_t m : members) member = member || ends[m].feature == static_cast<int>(f);
+        if (member) continue;
+        const std::vector<Vec3>& p = features[f].points;
+        for (std::size_t k = 1; k < p.size(); ++k) {
+          const Vec3 along = p[k] - p[k - 1];
+          const double length = along.norm();
+          if (length == 0) continue;
+          const double t = std::clamp(dot(corner - p[k - 1], along) / (length * length), 0.0, 1.0);
+          const double d = (corner - (p[k - 1] + t * along)).norm();
+          if (d < best) {
+            best = d;
+            hit.feature = static_cast<int>(f);
+          }
+        }
+      }
+      // A corner just short of the feature it runs into (the creases ending on it join each
+      // other first where the band cannot resolve them, within about a band radius of it):
+      // where their rays meet it, at most 1.5 band radii on.
+      if (hit.feature < 0) {
+        std::vector<int> exclude;
+        for (std::size_t m : members) exclude.push_back(ends[m].feature);
+        double nearest = 1.5 * radius;
+        for (std::size_t m : members) {
+          if (!straight_end(features[static_cast<std::size_t>(ends[m].feature)], ends[m].at_start))
+            continue;
+          const auto [ray, s] = ray_hit(m, exclude);
+          if (ray.feature >= 0 && s < nearest) {
+            nearest = s;
+            hit.feature = ray.feature;
+            hit.point = ray.point;
+          }
+        }
+      }
+      if (hit.feature >= 0) corner_hits.push_back(hit);
+    }
+    // The first T far enough from the hit feature's ends cuts it; then everything is redone.
+    bool cut = false;
+    for (const std::vector<Hit>* list : {&corner_hits, &hits}) {
+      for (const Hit& hit : *list) {
+        const auto f = static_cast<std::size_t>(hit.feature);
+        if (traces[f].closed) continue;
+        const std::vector<Vec3>& p = traces[f].points;
+        std::size_t k = 0;
+        for (std::size_t j = 1; j < p.size(); ++j)
+          if ((p[j] - hit.point).norm() < (p[k] - hit.point).norm()) k = j;
+        const std::vector<double> s = arc_lengths(p);
+        if (s[k] < min_piece || s.back() - s[k] < min_piece) continue;
+        auto [first, second] = cut_trace(traces[f], k, samples);
+        const int added = static_cast<int>(traces.size());
+        traces[f] = std::move(first);
+        traces.push_back(std::move(second));
+        const auto moved = [&](EndRef& ref) {
+          if (ref.trace == hit.feature && !ref.at_start) ref.trace = added;
+        };
+        for (Link& link : links) {
+          moved(link.a);
+          moved(link.b);
+        }
+        links.push_back({{hit.feature, false}, {added, true}});
+        for (std::size_t m : hit.ends) {
+          EndRef ref{ends[m].feature, ends[m].at_start};
+          moved(ref);
+          links.push_back({ref, {added, true}});
+        }
+        cut = true;
+        break;
+      }
+      if (cut) break;
+    }
+    if (cut) continue;
+    for (const auto& [members, corner] : corners)
+      for (std::size_t m : members) {
+        std::vector<int> meets;
+        for (std::size_t other : members)
+          if (ends[other].feature != ends[m].feature) meets.push_back(ends[other].feature);
+        std::sort(meets.begin(), meets.end());
+        meets.erase(std::unique(meets.begin(), meets.end()), meets.end());
+        extend_to(features[static_cast<std::size_t>(ends[m].feature)], ends[m].at_start, corner,
+                  meets);
+      }
+    for (const Hit& hit : hits)
+      extend_to(features[static_cast<std::size_t>(ends[hit.ends.front()].feature)],
+                ends[hit.ends.front()].at_start, hit.point, {hit.feature});
+    return features;
   }
 }
 
-void measure_room(std::vector<Feature>& features, const std::vector<const Trace*>& traces,
+void measure_room(std::vector<Feature>& features, const std::vector<Trace>& traces,
                   const std::vector<Sample>& samples, double radius) {
   const double cone = std::cos(45 * M_PI / 180);
   for (std::size_t i = 0; i < features.size(); ++i) {
     Feature& feature = features[i];
-    const Trace& trace = *traces[i];
+    const Trace& trace = traces[i];
     double room[2] = {std::numeric_limits<double>::infinity(),
                       std::numeric_limits<double>::infinity()};
     const auto near_corner = [&](const Vec3& q) {

@@ -357,6 +357,10 @@ std::vector<Sample> crease_samples(const Mesh& mesh, const FaceTable& table, dou
   return samples;
 }
 
+}  // namespace
+
+namespace feature_detail {
+
 // ---- ranking and records -----------------------------------------------------------------------
 
 double polyline_length(const std::vector<Vec3>& points, bool closed) {
@@ -366,12 +370,16 @@ double polyline_length(const std::vector<Vec3>& points, bool closed) {
   return length;
 }
 
+namespace {
+
 double median(std::vector<double> values) {
   if (values.empty()) return 0;
   std::sort(values.begin(), values.end());
   const std::size_t middle = values.size() / 2;
   return values.size() % 2 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
 }
+
+}  // namespace
 
 Feature make_feature(const Trace& trace, const std::vector<Sample>& samples, double edge) {
   Feature feature;
@@ -405,7 +413,7 @@ Feature make_feature(const Trace& trace, const std::vector<Sample>& samples, dou
   return feature;
 }
 
-}  // namespace
+}  // namespace feature_detail
 
 std::string feature_kind_name(FeatureKind kind) {
   return kind == FeatureKind::crease ? "crease" : "blend";
@@ -437,25 +445,25 @@ std::vector<Feature> find_features(const Mesh& mesh, const FeatureOptions& optio
     std::vector<Sample> blends = blend_samples(mesh, table, samples, radius, max_radius, options);
     samples.insert(samples.end(), blends.begin(), blends.end());
   }
-  const std::vector<Trace> traces = trace_samples(samples, edge);
-
-  std::vector<Feature> features;
-  std::vector<const Trace*> kept;
-  for (const Trace& trace : traces) {
-    Feature feature = make_feature(trace, samples, edge);
-    if (feature.length < min_length) continue;
-    features.push_back(std::move(feature));
-    kept.push_back(&trace);
-  }
-  join_corners(features, radius);
-  measure_room(features, kept, samples, radius);
+  std::vector<Trace> traces;
+  for (Trace& trace : trace_samples(samples, edge))
+    if (make_feature(trace, samples, edge).length >= min_length) traces.push_back(std::move(trace));
+  // Pieces of a feature cut where its angle changes or where others end on its middle (a T):
+  // at least half the smallest length.
+  const double min_piece = 0.5 * min_length;
+  std::vector<Link> links = split_at_angle_changes(traces, samples, radius, min_piece, 15);
+  std::vector<Feature> features =
+      join_corners(traces, std::move(links), samples, edge, radius, min_piece);
+  measure_room(features, traces, samples, radius);
   for (Feature& feature : features) {
     feature.spacing = edge;
     const double arc =
         feature.kind == FeatureKind::blend ? 0.5 * feature.radius * feature.angle * degree : 0;
     const double wanted = arc + (feature.kind == FeatureKind::blend ? 2 : 3) * edge;
     const double room = std::min(feature.room_left, feature.room_right);
-    feature.width = std::max(1.5 * edge, std::min(wanted, 0.4 * room));
+    // At least 1.5 spacings (a grid narrower than that has no samples to speak of), but never
+    // more than half the room: a rib reaching 2 w would cross the next feature.
+    feature.width = std::min(std::max(1.5 * edge, std::min(wanted, 0.4 * room)), 0.5 * room);
   }
   // Rank: best first; ties keep the tracing order (deterministic).
   std::vector<std::size_t> order(features.size());

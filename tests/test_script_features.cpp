@@ -224,25 +224,22 @@ double mean_angle(const std::string& metrics, const std::string& label) {
 
 }  // namespace
 
-TEST_CASE("features: the written anchor script runs unchanged, skipping the repairs that fail") {
-  // anchor_remeshed's feature 22 (the beam's slanted edge at y = 0.2, 0.16 long between the
-  // T-junction at x = 0.5 and the beam's top) fails: its ribs overlap within the grid. The
-  // writer tries every repair as `run` would and writes the failing ones commented out, with
-  // the reason. (Before the records were cut at T-junctions and where the angle changes, one
-  // record spanned the 90- and 45-degree creases at x = 0.5 and failed with four others.)
+TEST_CASE("features: the written anchor script repairs every feature found, in one run") {
+  // anchor_remeshed (default options): 26 features, every repair runs. (Before the records were
+  // cut at T-junctions and where the angle changes, one record spanned the 90- and 45-degree
+  // creases at x = 0.5; two holes' rims were traced open and joined across the plate to its
+  // outline; and two corners of the beam's hole, in line with its slanted edges, were joined
+  // into one: 5 of 24 repairs failed.)
   ScratchFolder folder("features-anchor");
   std::filesystem::copy_file(data + "/anchor_remeshed.off", folder / "anchor_remeshed.off");
   auto result =
       run_fishbone("features anchor_remeshed.off --fish anchor_repair.fish", folder.path());
   INFO(result.err);
   REQUIRE(result.status == 0);
-  CHECK(result.err.find("the repair of feature 22 fails (ribs 4 and 5 overlap") !=
-        std::string::npos);
+  CHECK(result.err.find("fails") == std::string::npos);
   const std::string script = read_file(folder / "anchor_repair.fish");
-  CHECK(script.find("# repaired_22 = sharpen(repaired_21, found[22])") != std::string::npos);
-  CHECK(script.find("\nrepaired_22 = repaired_21\n") != std::string::npos);
-  CHECK(count_of(script, "# Skipped: ") <= 1);
-  CHECK(count_of(script, "\nrepaired_") - count_of(script, "# Skipped: ") >= 25);
+  CHECK(script.find("# Skipped: ") == std::string::npos);
+  CHECK(count_of(script, "= sharpen(") >= 26);
   result = run_fishbone("run anchor_repair.fish --out out -q", folder.path());
   INFO(result.err);
   REQUIRE(result.status == 0);
@@ -253,7 +250,7 @@ TEST_CASE("features: the written anchor script runs unchanged, skipping the repa
   CHECK(report.components == 1);
   CHECK(report.genus == 4);  // anchor_remeshed's
   CHECK(report.degenerate_faces == 0);
-  // Against the clean original (measured: 1.73 -> 0.81 degrees whole, 7.98 -> 2.14 in the band).
+  // Against the clean original (measured: 1.73 -> 0.81 degrees whole, 7.98 -> 2.12 in the band).
   const auto before = run_fishbone(
       "metrics anchor_remeshed.off --reference '" + data + "/anchor_dense.off'", folder.path());
   const auto after = run_fishbone(
@@ -270,11 +267,40 @@ TEST_CASE("features: the written anchor script runs unchanged, skipping the repa
                                                       << band_after << " deg");
   CHECK(whole_after < 0.5 * whole_before);
   CHECK(band_after < 0.3 * band_before);
-  // Without the trial the script is written as found, and stops at feature 22.
+  // Without the trial the script is written as found: the same script.
   result =
       run_fishbone("features anchor_remeshed.off --no-trial --fish untried.fish", folder.path());
   REQUIRE(result.status == 0);
+  CHECK(read_file(folder / "untried.fish") == script);
+}
+
+TEST_CASE("features: the written script runs unchanged, skipping the repairs that fail") {
+  // With min_angle = 60, anchor_remeshed's feature 6 (the plate's valley along the beam, from
+  // the T-junction at x = 0.5) fails in snap, and two holes' rims traced as open spirals fail
+  // in cut: the writer tries every repair as `run` would and writes the failing ones commented
+  // out, with the reason; the script runs.
+  ScratchFolder folder("features-anchor-skips");
+  std::filesystem::copy_file(data + "/anchor_remeshed.off", folder / "anchor_remeshed.off");
+  auto result =
+      run_fishbone("features anchor_remeshed.off --min-angle 60 --fish sixty.fish", folder.path());
+  INFO(result.err);
+  REQUIRE(result.status == 0);
+  CHECK(result.err.find("the repair of feature 6 fails (snap") != std::string::npos);
+  const std::string script = read_file(folder / "sixty.fish");
+  CHECK(script.find("# repaired_6 = sharpen(repaired_5, found[6])") != std::string::npos);
+  CHECK(script.find("\nrepaired_6 = repaired_5\n") != std::string::npos);
+  CHECK(count_of(script, "# Skipped: ") >= 1);
+  CHECK(count_of(script, "# Skipped: ") <= 3);
+  result = run_fishbone("run sixty.fish --out out -q", folder.path());
+  INFO(result.err);
+  CHECK(result.status == 0);
+  // Without the trial the script is written as found, and stops at feature 6.
+  result = run_fishbone(
+      "features anchor_remeshed.off --min-angle 60 --no-trial --fish untried.fish", folder.path());
+  REQUIRE(result.status == 0);
   const std::string untried = read_file(folder / "untried.fish");
   CHECK(untried.find("# Skipped: ") == std::string::npos);
-  CHECK(untried.find("\nrepaired_22 = sharpen(repaired_21, found[22])") != std::string::npos);
+  CHECK(untried.find("\nrepaired_6 = sharpen(repaired_5, found[6])") != std::string::npos);
+  result = run_fishbone("run untried.fish --out out -q", folder.path());
+  CHECK(result.status == 1);
 }

@@ -464,23 +464,21 @@ std::vector<Feature> join_corners(std::vector<Trace>& traces, std::vector<Link> 
         ends.push_back(end_of(features[i], static_cast<int>(i), at_start));
       }
     }
-    // Ends that are linked, or whose rays meet ahead of both within reach: union them into
-    // corners.
-    std::vector<int> parent(ends.size());
-    std::iota(parent.begin(), parent.end(), 0);
-    const auto find = [&](int i) {
-      while (parent[static_cast<std::size_t>(i)] != i) i = parent[static_cast<std::size_t>(i)];
-      return i;
+    // Ends that are linked, or whose rays meet ahead of both within reach, meet: each such pair
+    // with the point where they meet.
+    struct Meeting {
+      std::size_t a;
+      std::size_t b;
+      Vec3 point;
     };
-    const auto unite = [&](std::size_t i, std::size_t j) {
-      parent[static_cast<std::size_t>(find(static_cast<int>(j)))] = find(static_cast<int>(i));
-    };
+    std::vector<Meeting> meetings;
     std::vector<char> linked(ends.size(), 0);
     for (const Link& link : links) {
       const auto a = end_index.find({link.a.trace, link.a.at_start});
       const auto b = end_index.find({link.b.trace, link.b.at_start});
       if (a == end_index.end() || b == end_index.end()) continue;
-      unite(a->second, b->second);
+      meetings.push_back(
+          {a->second, b->second, 0.5 * (ends[a->second].point + ends[b->second].point)});
       linked[a->second] = linked[b->second] = 1;
     }
     for (std::size_t i = 0; i < ends.size(); ++i)
@@ -494,16 +492,40 @@ std::vector<Feature> join_corners(std::vector<Trace>& traces, std::vector<Link> 
         if (dot(a.outward, b.outward) < -0.95 && dot(ahead, a.outward) > 0 &&
             ahead.norm() <= reach &&
             (ahead - dot(ahead, a.outward) * a.outward).norm() <= 0.5 * radius) {
-          unite(i, j);
+          meetings.push_back({i, j, 0.5 * (a.point + b.point)});
           continue;
         }
         const auto [s, gap] = closest_approach(a.point, a.outward, b.point, b.outward);
         const auto [t, gap_b] = closest_approach(b.point, b.outward, a.point, a.outward);
         if (gap > 0.5 * radius || s < -radius || s > reach || t < -radius || t > reach) continue;
-        unite(i, j);
+        meetings.push_back({i, j, 0.5 * ((a.point + s * a.outward) + (b.point + t * b.outward))});
+      }
+    // Meetings within a band radius of each other are one corner; an end that meets others at
+    // more than one corner (its line runs through two, such as a hole's corners in line with
+    // an edge) belongs to the one nearest to it.
+    std::vector<int> parent(meetings.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    const auto find = [&](int i) {
+      while (parent[static_cast<std::size_t>(i)] != i) i = parent[static_cast<std::size_t>(i)];
+      return i;
+    };
+    for (std::size_t i = 0; i < meetings.size(); ++i)
+      for (std::size_t j = i + 1; j < meetings.size(); ++j)
+        if ((meetings[i].point - meetings[j].point).norm() <= radius)
+          parent[static_cast<std::size_t>(find(static_cast<int>(j)))] = find(static_cast<int>(i));
+    std::vector<int> group(ends.size(), -1);
+    std::vector<double> group_distance(ends.size(), std::numeric_limits<double>::infinity());
+    for (std::size_t k = 0; k < meetings.size(); ++k)
+      for (const std::size_t e : {meetings[k].a, meetings[k].b}) {
+        const double d = (meetings[k].point - ends[e].point).norm();
+        if (d < group_distance[e]) {
+          group_distance[e] = d;
+          group[e] = find(static_cast<int>(k));
+        }
       }
     std::map<int, std::vector<std::size_t>> clusters;
-    for (std::size_t i = 0; i < ends.size(); ++i) clusters[find(static_cast<int>(i))].push_back(i);
+    for (std::size_t i = 0; i < ends.size(); ++i)
+      if (group[i] >= 0) clusters[group[i]].push_back(i);
     // Each cluster's corner: the point nearest all their lines (the ends' mean where the lines
     // are parallel: a feature cut where its angle changes).
     std::vector<std::pair<std::vector<std::size_t>, Vec3>> corners;

@@ -306,20 +306,58 @@ std::vector<double> arc_lengths(const std::vector<Vec3>& points) {
 
 // Per member of the trace: the index of the trace point nearest to it.
 std::vector<std::size_t> nearest_points(const Trace& trace, const std::vector<Sample>& samples) {
-  std::vector<std::size_t> nearest;
-  nearest.reserve(trace.members.size());
-  for (int m : trace.members) {
-    const Vec3& q = samples[static_cast<std::size_t>(m)].point;
+  // The trace points bucketed on a grid of cells as large as its longest segment: a member
+  // whose nearest point found in the cells around its own lies within a cell has it exactly
+  // (anything nearer would be in those cells); the others are searched over all points.
+  const std::vector<Vec3>& p = trace.points;
+  double cell = 0;
+  for (std::size_t k = 1; k < p.size(); ++k) cell = std::max(cell, (p[k] - p[k - 1]).norm());
+  const auto all_points = [&](const Vec3& q) {
     std::size_t best = 0;
     double best_distance = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < trace.points.size(); ++k) {
-      const double d = (trace.points[k] - q).sqrnorm();
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const double d = (p[k] - q).sqrnorm();
       if (d < best_distance) {
         best_distance = d;
         best = k;
       }
     }
-    nearest.push_back(best);
+    return best;
+  };
+  std::vector<std::size_t> nearest;
+  nearest.reserve(trace.members.size());
+  if (!(cell > 0)) {
+    for (int m : trace.members)
+      nearest.push_back(all_points(samples[static_cast<std::size_t>(m)].point));
+    return nearest;
+  }
+  using Key = std::array<long, 3>;
+  const auto key = [&](const Vec3& q) {
+    return Key{static_cast<long>(std::floor(q[0] / cell)),
+               static_cast<long>(std::floor(q[1] / cell)),
+               static_cast<long>(std::floor(q[2] / cell))};
+  };
+  std::map<Key, std::vector<std::size_t>> cells;
+  for (std::size_t k = 0; k < p.size(); ++k) cells[key(p[k])].push_back(k);
+  for (int m : trace.members) {
+    const Vec3& q = samples[static_cast<std::size_t>(m)].point;
+    const Key at = key(q);
+    std::size_t best = 0;
+    double best_distance = std::numeric_limits<double>::infinity();
+    for (long i = at[0] - 1; i <= at[0] + 1; ++i)
+      for (long j = at[1] - 1; j <= at[1] + 1; ++j)
+        for (long l = at[2] - 1; l <= at[2] + 1; ++l) {
+          const auto it = cells.find({i, j, l});
+          if (it == cells.end()) continue;
+          for (std::size_t k : it->second) {
+            const double d = (p[k] - q).sqrnorm();
+            if (d < best_distance || (d == best_distance && k < best)) {
+              best_distance = d;
+              best = k;
+            }
+          }
+        }
+    nearest.push_back(best_distance <= cell * cell ? best : all_points(q));
   }
   return nearest;
 }
@@ -356,11 +394,17 @@ std::vector<std::size_t> angle_changes(const Trace& trace, const std::vector<Sam
   for (std::size_t i = 0; i < trace.members.size(); ++i)
     along.emplace_back(s[nearest[i]], samples[static_cast<std::size_t>(trace.members[i])].angle);
   std::sort(along.begin(), along.end());
+  // The angles of the samples in [from, to) (closed_left) or (from, to].
   const auto angles_in = [&](double from, double to, bool closed_left) {
+    const auto bound = [&](double t) {
+      return closed_left ? std::lower_bound(along.begin(), along.end(), t,
+                                            [](const auto& a, double v) { return a.first < v; })
+                         : std::upper_bound(along.begin(), along.end(), t,
+                                            [](double v, const auto& a) { return v < a.first; });
+    };
     std::vector<double> angles;
-    for (const auto& [t, angle] : along)
-      if ((closed_left ? t >= from : t > from) && (closed_left ? t < to : t <= to))
-        angles.push_back(angle);
+    const auto last = bound(to);
+    for (auto it = bound(from); it < last; ++it) angles.push_back(it->second);
     return angles;
   };
   std::vector<double> change(trace.points.size(), 0);

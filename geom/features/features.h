@@ -14,8 +14,10 @@
 //    1 / max_radius) that is bounded by flatter surface on both sides; per cross-section a circle
 //    fit gives the radius and the middle of the blend;
 //  - the samples are traced into ordered polylines (a march along the samples' directions),
-//    ends that meet are joined at their corner, and each feature records the room beside it (how
-//    far the nearest other feature is on each side).
+//    cut where their angle changes markedly and where other features end on their middle (a T),
+//    so that each record has one angle; ends that meet are joined at their corner (the pieces of
+//    a cut meet there), and each feature records the room beside it (how far the nearest other
+//    feature is on each side).
 // The result is deterministic (no hash order, fixed tie-breaks) and independent of the mesh's
 // face order only up to the order of features of equal rank.
 
@@ -72,7 +74,8 @@ struct Feature {
   double score = 0;    // rank: length x sin(angle / 2) / (1 + residual / edge)
   double spacing = 0;  // the mesh's mean edge length
   // A grid half-width that suits the feature: the blend's arc plus two spacings (a crease:
-  // three spacings), at most 40% of the room on its tighter side, at least 1.5 spacings.
+  // three spacings), at most 40% of the room on its tighter side, at least 1.5 spacings, but
+  // never more than half that room.
   double width = 0;
 };
 

@@ -246,10 +246,10 @@ TEST_CASE("script: what cannot be closed is an error that says so, at the call")
 }
 
 TEST_CASE("script: the repair module sharpens the detected closed rims all round") {
-  // features() finds six rims of anchor_remeshed as closed loops (the two ends of the lug's
-  // hole and the rims of the plate's and the end face's smaller holes, three of which the trace
-  // stopped a step short of closing before it closed them); repair.fish gives each a closed
-  // backbone.
+  // features() finds eight rims of anchor_remeshed as closed loops (the two ends of the lug's
+  // hole and the rims of the smaller holes in the plate, the end face and the beam, five of
+  // which were traced open before: stopped a step short of closing, or twice round); repair.fish
+  // gives each a closed backbone.
   const ScratchFolder folder("script-closed-features");
   fishbone::test::write_file(folder / "rims.fish",
                              "use \"repair\"\npart = load(\"" FISHBONE_DATA_DIR
@@ -261,7 +261,7 @@ TEST_CASE("script: the repair module sharpens the detected closed rims all round
       run_fishbone("run rims.fish --allow-path '" FISHBONE_DATA_DIR "' --out out", folder.path());
   INFO(run.err);
   REQUIRE(run.status == 0);
-  CHECK_THAT(run.out, Catch::Contains("len(rims)  6"));
+  CHECK_THAT(run.out, Catch::Contains("len(rims)  8"));
   const Mesh result = read((folder / "out/rims.off").string());
   const ValidationReport report = validate(result);
   CHECK(report.closed);

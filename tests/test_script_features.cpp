@@ -276,9 +276,8 @@ TEST_CASE("features: the written anchor script repairs every feature found, in o
 
 TEST_CASE("features: the written script runs unchanged, skipping the repairs that fail") {
   // With min_angle = 60, anchor_remeshed's feature 6 (the plate's valley along the beam, from
-  // the T-junction at x = 0.5) fails in snap, and two holes' rims traced as open spirals fail
-  // in cut: the writer tries every repair as `run` would and writes the failing ones commented
-  // out, with the reason; the script runs.
+  // the T-junction at x = 0.5) fails in snap: the writer tries every repair as `run` would and
+  // writes the failing ones commented out, with the reason; the script runs.
   ScratchFolder folder("features-anchor-skips");
   std::filesystem::copy_file(data + "/anchor_remeshed.off", folder / "anchor_remeshed.off");
   auto result =

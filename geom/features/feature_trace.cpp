@@ -143,6 +143,18 @@ class Tracer {
         if (trace.points.size() > 8 &&
             (trace.points.back() - trace.points.front()).norm() <= 2 * step_)
           trace.closed = true;
+        // A march that went round a loop more than once without passing close enough to its
+        // start to close it (a hole's rim traced twice round) closes where it first runs over
+        // its beginning: the loop is the points from its beginning to there.
+        const std::vector<Vec3>& p = trace.points;
+        for (std::size_t j = 8; j < p.size() && !trace.closed; ++j)
+          for (std::size_t i = 0; i < 3 && i + 8 <= j; ++i)
+            if ((p[j] - p[i]).norm() < step_) {
+              trace.points = std::vector<Vec3>(p.begin() + static_cast<std::ptrdiff_t>(i),
+                                               p.begin() + static_cast<std::ptrdiff_t>(j));
+              trace.closed = true;
+              break;
+            }
       }
       for (std::size_t i = 0; i < owner_.size(); ++i)
         if (owner_[i] == id) trace.members.push_back(static_cast<int>(i));

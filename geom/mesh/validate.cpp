@@ -60,7 +60,10 @@ struct TriangleAnalysis {
   std::vector<int> edge_of;             // per halfedge: undirected edge id
   std::vector<char> edge_non_manifold;  // per edge
   std::vector<int> corner_vertex;       // per corner: vertex after splitting (empty: no split)
+  std::vector<int> opposite;            // per halfedge of a live triangle: the other halfedge
+                                        // of its edge (-1: none, a boundary edge)
   int vertex_count = 0;                 // input vertices plus copies
+  bool clean = false;  // found by match_clean_halfedges: nothing but degenerate faces removed
   ValidationReport defects;
 
   int vertex(int halfedge) const { return input.triangles[at(halfedge / 3)][at(halfedge % 3)]; }
@@ -111,6 +114,65 @@ void build_vertex_corners(TriangleAnalysis& analysis) {
     if (analysis.live[face])
       for (int k = 0; k < 3; ++k)
         analysis.corners[at(fill[at(triangles[face][at(k)])]++)] = static_cast<int>(3 * face) + k;
+}
+
+// The fast path for what most files are, a clean manifold: pairs every live halfedge with its
+// opposite, vertex by vertex, and says whether the live triangles are clean, i.e. no vertex has
+// two live corners whose outgoing sides end at one vertex (every non-manifold edge shows so at
+// one of its ends: more than one halfedge runs one way) and every vertex has one fan. False:
+// the general path (number_edges .. split_non_manifold_vertices) takes over and counts.
+// Per vertex, its corners' outgoing sides are found by their end vertex through a stamp, and
+// the fan is walked once: the corner across a corner's outgoing side is its successor.
+bool match_clean_halfedges(TriangleAnalysis& analysis) {
+  const auto& triangles = analysis.input.triangles;
+  const int vertices = static_cast<int>(analysis.input.points.size());
+  analysis.opposite.assign(3 * triangles.size(), -1);
+  std::vector<int> stamp(at(vertices), -1);  // end vertex -> the vertex whose side ends there
+  std::vector<int> side_of(at(vertices));    // end vertex -> that side's corner (local index)
+  std::vector<int> successor;                // per local corner: the corner across its side
+  std::vector<char> has_predecessor;
+  for (int v = 0; v < vertices; ++v) {
+    const int begin = analysis.corner_offset[at(v)];
+    const int count = analysis.corner_offset[at(v) + 1] - begin;
+    if (count == 0) continue;
+    const int* corners = analysis.corners.data() + begin;
+    for (int local = 0; local < count; ++local) {
+      const int corner = corners[local];
+      const int end = analysis.next_vertex(corner);
+      if (stamp[at(end)] == v) return false;  // two sides v -> end: a non-manifold edge
+      stamp[at(end)] = v;
+      side_of[at(end)] = local;
+    }
+    successor.assign(at(count), -1);
+    has_predecessor.assign(at(count), 0);
+    for (int local = 0; local < count; ++local) {
+      const int corner = corners[local];
+      const int incoming = corner - corner % 3 + (corner % 3 + 2) % 3;  // from -> v
+      const int from = analysis.vertex(incoming);
+      if (stamp[at(from)] != v) continue;  // no side v -> from: a boundary edge
+      const int across = side_of[at(from)];
+      analysis.opposite[at(corners[across])] = incoming;
+      analysis.opposite[at(incoming)] = corners[across];
+      successor[at(across)] = local;
+      has_predecessor[at(local)] = 1;
+    }
+    // One fan: a path from its one corner without predecessor, or a cycle, through all.
+    int start = 0, starts = 0;
+    for (int local = 0; local < count; ++local)
+      if (!has_predecessor[at(local)]) {
+        start = local;
+        ++starts;
+      }
+    if (starts > 1) return false;
+    int reached = 1;
+    for (int local = successor[at(start)]; local >= 0 && local != start && reached <= count;
+         local = successor[at(local)])
+      ++reached;
+    if (reached != count) return false;
+  }
+  analysis.vertex_count = vertices;
+  analysis.clean = true;
+  return true;
 }
 
 // Gives every halfedge of a live triangle the id of its undirected edge. Each edge is found
@@ -232,165 +294,131 @@ void split_non_manifold_vertices(TriangleAnalysis& analysis) {
   }
 }
 
-// Builds the Mesh's halfedge structure the way OpenMesh's add_face does, face by face in file
-// order, with the same edge, halfedge and outgoing-halfedge choices (so every algorithm sees
-// the same mesh as before, to the last circulation order), but without its per-face costs:
-// the element arrays are sized once, and the halfedge between two corners is found from the
-// analysis's edge numbering instead of by circulating around the vertex.
-class MeshAssembly {
- public:
-  MeshAssembly(Mesh& mesh, std::size_t analysis_edges)
-      : mesh_(mesh), made_edge_(analysis_edges, -1) {}
-
-  // OpenMesh's PolyConnectivity::add_face for a triangle whose sides (corner k to corner k + 1)
-  // are the analysis edges `sides`; false (and the mesh unchanged) where add_face refuses it.
-  bool add_triangle(const std::array<VertexHandle, 3>& corner, const std::array<int, 3>& sides) {
-    struct Side {
-      HalfedgeHandle halfedge;
-      bool is_new = false;
-      bool needs_adjust = false;
-    };
-    std::array<Side, 3> side;
-    for (std::size_t i = 0; i < 3; ++i) {
-      const std::size_t ii = (i + 1) % 3;
-      if (!mesh_.is_boundary(corner[i])) return false;  // a complex vertex
-      side[i].halfedge = existing_halfedge(corner[i], corner[ii], sides[i]);
-      side[i].is_new = !side[i].halfedge.is_valid();
-      if (!side[i].is_new && !mesh_.is_boundary(side[i].halfedge)) return false;  // complex edge
-    }
-    std::array<std::pair<HalfedgeHandle, HalfedgeHandle>, 18> next_cache;
-    std::size_t cached = 0;
-    // Re-links the patches between two old sides that do not follow each other yet.
-    for (std::size_t i = 0; i < 3; ++i) {
-      const std::size_t ii = (i + 1) % 3;
-      if (side[i].is_new || side[ii].is_new) continue;
-      const HalfedgeHandle inner_prev = side[i].halfedge, inner_next = side[ii].halfedge;
-      if (mesh_.next_halfedge_handle(inner_prev) == inner_next) continue;
-      HalfedgeHandle boundary_prev = mesh_.opposite_halfedge_handle(inner_next);
-      do boundary_prev = mesh_.opposite_halfedge_handle(mesh_.next_halfedge_handle(boundary_prev));
-      while (!mesh_.is_boundary(boundary_prev));
-      const HalfedgeHandle boundary_next = mesh_.next_halfedge_handle(boundary_prev);
-      if (boundary_prev == inner_prev) return false;  // patch re-linking failed
-      next_cache[cached++] = {boundary_prev, mesh_.next_halfedge_handle(inner_prev)};
-      next_cache[cached++] = {mesh_.prev_halfedge_handle(inner_next), boundary_next};
-      next_cache[cached++] = {inner_prev, inner_next};
-    }
-    for (std::size_t i = 0; i < 3; ++i)
-      if (side[i].is_new) side[i].halfedge = new_edge(corner[i], corner[(i + 1) % 3], sides[i]);
-    const FaceHandle face(faces_++);
-    mesh_.set_halfedge_handle(face, side[2].halfedge);
-    for (std::size_t i = 0; i < 3; ++i) {
-      const std::size_t ii = (i + 1) % 3;
-      const VertexHandle vertex = corner[ii];
-      const HalfedgeHandle inner_prev = side[i].halfedge, inner_next = side[ii].halfedge;
-      const int id = (side[i].is_new ? 1 : 0) | (side[ii].is_new ? 2 : 0);
-      if (id != 0) {
-        const HalfedgeHandle outer_prev = mesh_.opposite_halfedge_handle(inner_next);
-        const HalfedgeHandle outer_next = mesh_.opposite_halfedge_handle(inner_prev);
-        if (id == 1) {  // prev is new, next is old
-          next_cache[cached++] = {mesh_.prev_halfedge_handle(inner_next), outer_next};
-          mesh_.set_halfedge_handle(vertex, outer_next);
-        } else if (id == 2) {  // next is new, prev is old
-          const HalfedgeHandle boundary_next = mesh_.next_halfedge_handle(inner_prev);
-          next_cache[cached++] = {outer_prev, boundary_next};
-          mesh_.set_halfedge_handle(vertex, boundary_next);
-        } else if (!mesh_.halfedge_handle(vertex).is_valid()) {  // both new, a new vertex
-          mesh_.set_halfedge_handle(vertex, outer_next);
-          next_cache[cached++] = {outer_prev, outer_next};
-        } else {  // both new, at a vertex that has faces already
-          const HalfedgeHandle boundary_next = mesh_.halfedge_handle(vertex);
-          next_cache[cached++] = {mesh_.prev_halfedge_handle(boundary_next), outer_next};
-          next_cache[cached++] = {outer_prev, boundary_next};
-        }
-        next_cache[cached++] = {inner_prev, inner_next};
-      } else {
-        side[ii].needs_adjust = mesh_.halfedge_handle(vertex) == inner_next;
-      }
-      mesh_.set_face_handle(side[i].halfedge, face);
-    }
-    for (std::size_t i = 0; i < cached; ++i)
-      mesh_.set_next_halfedge_handle(next_cache[i].first, next_cache[i].second);
-    for (std::size_t i = 0; i < 3; ++i)
-      if (side[i].needs_adjust) mesh_.adjust_outgoing_halfedge(corner[i]);
-    return true;
-  }
-
-  int edges() const { return edges_; }
-  int faces() const { return faces_; }
-
- private:
-  // The halfedge from `from` to `to` if their edge was made already (what add_face's
-  // find_halfedge finds: the analysis numbers one edge per pair of vertices).
-  HalfedgeHandle existing_halfedge(VertexHandle from, VertexHandle to, int side) const {
-    const int edge = made_edge_[at(side)];
-    if (edge < 0) return HalfedgeHandle();
-    const HalfedgeHandle first = mesh_.halfedge_handle(EdgeHandle(edge), 0);
-    const HalfedgeHandle halfedge =
-        mesh_.to_vertex_handle(first) == to ? first : mesh_.opposite_halfedge_handle(first);
-    if (mesh_.to_vertex_handle(halfedge) != to || mesh_.from_vertex_handle(halfedge) != from)
-      throw InternalError("build_mesh: an edge of the analysis joins other vertices");
-    return halfedge;
-  }
-
-  // OpenMesh's new_edge in the array sized beforehand: halfedge 0 runs from `from` to `to`.
-  HalfedgeHandle new_edge(VertexHandle from, VertexHandle to, int side) {
-    const EdgeHandle edge(edges_++);
-    made_edge_[at(side)] = edge.idx();
-    const HalfedgeHandle forward = mesh_.halfedge_handle(edge, 0);
-    mesh_.set_vertex_handle(forward, to);
-    mesh_.set_vertex_handle(mesh_.halfedge_handle(edge, 1), from);
-    return forward;
-  }
-
-  Mesh& mesh_;
-  std::vector<int> made_edge_;  // analysis edge -> Mesh edge (-1: not made yet)
-  int edges_ = 0;
-  int faces_ = 0;
-};
-
-// `points`: the input's points when the caller gives them up (else null); where every input
-// vertex is kept, unrenumbered and uncopied, they become the Mesh's point array unmoved.
-Mesh assemble_mesh(TriangleAnalysis& analysis, std::vector<Vec3>* points) {
-  const auto& input = analysis.input;
-  const int vertices = static_cast<int>(input.points.size());
-  std::vector<int> source(at(analysis.vertex_count), -1);  // new vertex -> input vertex
-  std::size_t faces = 0;
+// The opposite of every live halfedge from the general analysis (-1 on the boundary): once
+// the non-manifold faces are dropped, an edge has at most two live halfedges, running opposite
+// ways, and the vertex splits keep both on one edge (a fan holds the faces across its edges).
+void pair_halfedges(TriangleAnalysis& analysis) {
+  analysis.opposite.assign(3 * analysis.input.triangles.size(), -1);
+  std::vector<int> first(analysis.edge_non_manifold.size(), -1);  // per edge: its first halfedge
   for (std::size_t face = 0; face < analysis.live.size(); ++face) {
     if (!analysis.live[face]) continue;
-    ++faces;
-    for (std::size_t k = 0; k < 3; ++k)
-      source[at(analysis.target(3 * face + k))] = input.triangles[face][k];
+    for (std::size_t k = 0; k < 3; ++k) {
+      const int halfedge = static_cast<int>(3 * face + k);
+      int& other = first[at(analysis.edge_of[at(halfedge)])];
+      if (other < 0) {
+        other = halfedge;
+      } else {
+        analysis.opposite[at(halfedge)] = other;
+        analysis.opposite[at(other)] = halfedge;
+      }
+    }
   }
-  std::vector<VertexHandle> handle(at(analysis.vertex_count));
+}
+
+// Builds the Mesh's halfedge structure that OpenMesh's add_face makes, face by face in input
+// order, from the analysis (every edge and vertex of the live triangles manifold, so add_face
+// would accept every face). add_face's records then follow from the topology alone:
+//  - edges are numbered in order of first use (face order, then side order); an edge's
+//    halfedge 0 runs the way its first face runs, halfedge 1 the other way;
+//  - a face's halfedge is its last side (corner 2 to corner 0);
+//  - next/prev: around the face, and for a boundary halfedge the one boundary halfedge leaving
+//    its end vertex (a manifold vertex has one);
+//  - a vertex's outgoing halfedge: the boundary halfedge leaving it, or where there is none,
+//    the halfedge leaving it in its last face: add_face keeps a boundary halfedge at every
+//    boundary vertex, and the face that closes the vertex's fan takes that halfedge inside.
+// A test compares the records with add_face's, element by element.
+// `points`: the input's points when the caller gives them up (else null); where every input
+// vertex is kept, unrenumbered and uncopied, they become the Mesh's point array unmoved.
+// `boundary` receives the boundary halfedges.
+Mesh assemble_mesh(TriangleAnalysis& analysis, std::vector<Vec3>* points,
+                   std::vector<HalfedgeHandle>& boundary) {
+  const auto& input = analysis.input;
+  const int vertices = static_cast<int>(input.points.size());
+  std::size_t faces = 0;
+  for (char live : analysis.live) faces += live ? 1 : 0;
+  // The analysis vertices the Mesh keeps, in order, and their input vertices: when clean,
+  // those with a live corner (no copies); else as the live corners say.
+  std::vector<int> source;  // analysis vertex -> input vertex (-1: unused); empty when clean
+  if (!analysis.clean) {
+    source.assign(at(analysis.vertex_count), -1);
+    for (std::size_t face = 0; face < analysis.live.size(); ++face)
+      if (analysis.live[face])
+        for (std::size_t k = 0; k < 3; ++k)
+          source[at(analysis.target(3 * face + k))] = input.triangles[face][k];
+  }
+  const auto source_of = [&](int v) {
+    if (!source.empty()) return source[at(v)];
+    return analysis.corner_offset[at(v) + 1] > analysis.corner_offset[at(v)] ? v : -1;
+  };
   int used = 0;
-  for (int v = 0; v < analysis.vertex_count; ++v) {
-    if (source[at(v)] >= 0)
-      handle[at(v)] = VertexHandle(used++);
-    else if (v < vertices)
-      ++analysis.defects.isolated_vertices;
+  for (int v = 0; v < analysis.vertex_count; ++v) used += source_of(v) >= 0 ? 1 : 0;
+  analysis.defects.isolated_vertices = vertices + analysis.defects.vertex_copies - used;
+  std::vector<int> handle;  // analysis vertex -> Mesh vertex; empty: the same numbers
+  if (used != analysis.vertex_count) {
+    handle.assign(at(analysis.vertex_count), -1);
+    int next = 0;
+    for (int v = 0; v < analysis.vertex_count; ++v)
+      if (source_of(v) >= 0) handle[at(v)] = next++;
+  }
+  const auto mesh_vertex = [&](std::size_t corner) {
+    const int v = analysis.target(corner);
+    return VertexHandle(handle.empty() ? v : handle[at(v)]);
+  };
+  // Mesh halfedge of every live halfedge, in place of its opposite: 2e for the first of edge
+  // e, 2e + 1 for the second; a boundary halfedge (no opposite) is stored as ~2e.
+  std::vector<int>& code = analysis.opposite;
+  int edges = 0;
+  for (std::size_t face = 0; face < analysis.live.size(); ++face) {
+    if (!analysis.live[face]) continue;
+    for (std::size_t h = 3 * face; h < 3 * face + 3; ++h) {
+      const int other = code[h];
+      if (other < 0)
+        code[h] = ~(2 * edges++);
+      else if (at(other) > h)
+        code[h] = 2 * edges++;
+      else
+        code[h] = code[at(other)] + 1;  // already numbered, and not a boundary halfedge
+    }
   }
   Mesh mesh;
   const bool same_vertices =
-      points != nullptr && used == vertices && analysis.vertex_count == vertices;
+      points != nullptr && handle.empty() && analysis.vertex_count == vertices;
   // Taken before the resize, which then leaves the (right-sized) point array as it is.
   if (same_vertices) mesh.property(mesh.points_pph()).data_vector().swap(*points);
-  // Every element at once (the analysis's edges bound the Mesh's); cut to size at the end.
-  mesh.resize(at(used), analysis.edge_non_manifold.size(), faces);
+  mesh.resize(at(used), at(edges), faces);
   if (!same_vertices)
     for (int v = 0; v < analysis.vertex_count; ++v)
-      if (source[at(v)] >= 0) mesh.set_point(handle[at(v)], input.points[at(source[at(v)])]);
-  MeshAssembly assembly(mesh, analysis.edge_non_manifold.size());
+      if (source_of(v) >= 0)
+        mesh.set_point(VertexHandle(handle.empty() ? v : handle[at(v)]),
+                       input.points[at(source_of(v))]);
+  int made = 0;
   for (std::size_t face = 0; face < analysis.live.size(); ++face) {
     if (!analysis.live[face]) continue;
-    const std::array<VertexHandle, 3> corner = {handle[at(analysis.target(3 * face))],
-                                                handle[at(analysis.target(3 * face + 1))],
-                                                handle[at(analysis.target(3 * face + 2))]};
-    const std::array<int, 3> sides = {analysis.edge_of[3 * face], analysis.edge_of[3 * face + 1],
-                                      analysis.edge_of[3 * face + 2]};
-    // Cannot fail after the repairs above; counted rather than trusted.
-    if (!assembly.add_triangle(corner, sides)) ++analysis.defects.faces_dropped;
+    const FaceHandle handle_of_face(made++);
+    const std::array<VertexHandle, 3> corner = {mesh_vertex(3 * face), mesh_vertex(3 * face + 1),
+                                                mesh_vertex(3 * face + 2)};
+    std::array<HalfedgeHandle, 3> side;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const int c = code[3 * face + k];
+      side[k] = HalfedgeHandle(c < 0 ? ~c : c);
+      if (c < 0) {
+        const HalfedgeHandle outside(~c ^ 1);
+        mesh.set_vertex_handle(outside, corner[k]);
+        boundary.push_back(outside);
+      }
+    }
+    for (std::size_t k = 0; k < 3; ++k) {
+      mesh.set_vertex_handle(side[k], corner[(k + 1) % 3]);
+      mesh.set_face_handle(side[k], handle_of_face);
+      mesh.set_next_halfedge_handle(side[k], side[(k + 1) % 3]);
+      mesh.set_halfedge_handle(corner[k], side[k]);  // the last face's, unless on the boundary
+    }
+    mesh.set_halfedge_handle(handle_of_face, side[2]);
   }
-  mesh.resize(at(used), at(assembly.edges()), at(assembly.faces()));
+  for (const HalfedgeHandle outside : boundary)
+    mesh.set_halfedge_handle(mesh.from_vertex_handle(outside), outside);
+  for (const HalfedgeHandle outside : boundary)
+    mesh.set_next_halfedge_handle(outside, mesh.halfedge_handle(mesh.to_vertex_handle(outside)));
   return mesh;
 }
 
@@ -413,13 +441,24 @@ OpenMesh::SmartHalfedgeHandle next_on_boundary(const Mesh& mesh,
   return incoming.next();  // unreachable on a consistent mesh
 }
 
-std::vector<int> trace_boundary_loops(const Mesh& mesh, std::vector<int>& loop_start_vertex) {
+// The boundary halfedges of a Mesh (deleted ones left out).
+std::vector<HalfedgeHandle> boundary_halfedges(const Mesh& mesh) {
+  std::vector<HalfedgeHandle> boundary;
+  for (auto halfedge : mesh.halfedges())
+    if (halfedge.is_boundary()) boundary.push_back(halfedge);
+  return boundary;
+}
+
+// The boundary loops through `boundary` (all the Mesh's boundary halfedges): their lengths, and
+// a vertex of each in `loop_start_vertex`.
+std::vector<int> trace_boundary_loops(const Mesh& mesh, const std::vector<HalfedgeHandle>& boundary,
+                                      std::vector<int>& loop_start_vertex) {
   std::vector<int> lengths;
   std::vector<char> seen;  // allocated at the first boundary halfedge: closed meshes need none
-  for (auto start : mesh.halfedges()) {
-    if (!start.is_boundary()) continue;
+  for (const HalfedgeHandle first : boundary) {
     if (seen.empty()) seen.assign(mesh.n_halfedges(), 0);
-    if (seen[at(start.idx())]) continue;
+    if (seen[at(first.idx())]) continue;
+    const OpenMesh::SmartHalfedgeHandle start = make_smart(first, mesh);
     int length = 0;
     auto halfedge = start;
     do {
@@ -433,17 +472,26 @@ std::vector<int> trace_boundary_loops(const Mesh& mesh, std::vector<int>& loop_s
   return lengths;
 }
 
-// Components and genus; the report's vertices, edges, faces are counted already.
+// Components and genus; the report's vertices, edges, faces are counted already. `assembled`:
+// a Mesh from assemble_mesh (no deleted or isolated elements), walked by index.
 void count_components(const Mesh& mesh, const std::vector<int>& loop_start_vertex,
-                      ValidationReport& report) {
-  UnionFind sets(static_cast<int>(mesh.n_vertices()));
-  for (auto edge : mesh.edges()) sets.unite(edge.v0().idx(), edge.v1().idx());
-  // One component (the usual case): its sizes are the Mesh's, no per-element lookups.
+                      ValidationReport& report, bool assembled) {
+  const int vertices = static_cast<int>(mesh.n_vertices());
+  UnionFind sets(vertices);
   int roots = 0, isolated = 0;
-  for (auto vertex : mesh.vertices()) {
-    roots += sets.find(vertex.idx()) == vertex.idx() ? 1 : 0;
-    isolated += mesh.is_isolated(vertex) ? 1 : 0;
+  if (assembled) {
+    for (int edge = 0; edge < static_cast<int>(mesh.n_edges()); ++edge)
+      sets.unite(mesh.to_vertex_handle(HalfedgeHandle(2 * edge)).idx(),
+                 mesh.to_vertex_handle(HalfedgeHandle(2 * edge + 1)).idx());
+    for (int vertex = 0; vertex < vertices; ++vertex) roots += sets.find(vertex) == vertex ? 1 : 0;
+  } else {
+    for (auto edge : mesh.edges()) sets.unite(edge.v0().idx(), edge.v1().idx());
+    for (auto vertex : mesh.vertices()) {
+      roots += sets.find(vertex.idx()) == vertex.idx() ? 1 : 0;
+      isolated += mesh.is_isolated(vertex) ? 1 : 0;
+    }
   }
+  // One component (the usual case): its sizes are the Mesh's, no per-element lookups.
   if (roots - isolated == 1) {
     report.components = 1;
     const int chi = report.vertices - isolated - report.edges + report.faces;
@@ -491,23 +539,22 @@ bool is_manifold_vertex(const Mesh& mesh, VertexHandle vertex) {
 // elements), without the walks whose answers the analysis has: its defect fields are the
 // analysis's (the caller's), and a vertex is non-manifold where more than one boundary
 // halfedge leaves it (what OpenMesh's is_manifold finds by circulating around it).
-ValidationReport assembled_report(const Mesh& mesh) {
+ValidationReport assembled_report(const Mesh& mesh, const std::vector<HalfedgeHandle>& boundary) {
   ValidationReport report;
   report.vertices = static_cast<int>(mesh.n_vertices());
   report.edges = static_cast<int>(mesh.n_edges());
   report.faces = static_cast<int>(mesh.n_faces());
   std::vector<int> loop_start_vertex;
-  report.boundary_loop_edges = trace_boundary_loops(mesh, loop_start_vertex);
+  report.boundary_loop_edges = trace_boundary_loops(mesh, boundary, loop_start_vertex);
   report.boundary_loops = static_cast<int>(report.boundary_loop_edges.size());
   if (report.boundary_loops > 0) {
     std::vector<unsigned char> leaving(mesh.n_vertices(), 0);  // boundary halfedges, saturating
-    for (auto halfedge : mesh.halfedges()) {
-      if (!halfedge.is_boundary()) continue;
-      unsigned char& count = leaving[at(halfedge.from().idx())];
+    for (const HalfedgeHandle halfedge : boundary) {
+      unsigned char& count = leaving[at(mesh.from_vertex_handle(halfedge).idx())];
       if (count < 2 && ++count == 2) ++report.non_manifold_vertices;
     }
   }
-  count_components(mesh, loop_start_vertex, report);
+  count_components(mesh, loop_start_vertex, report, true);
   std::sort(report.boundary_loop_edges.begin(), report.boundary_loop_edges.end(), std::greater<>());
   report.euler_characteristic = report.vertices - report.edges + report.faces;
   report.manifold = report.non_manifold_vertices == 0;
@@ -538,9 +585,10 @@ ValidationReport validate(const Mesh& mesh) {
   }
   for ([[maybe_unused]] auto edge : mesh.edges()) ++report.edges;
   std::vector<int> loop_start_vertex;
-  report.boundary_loop_edges = trace_boundary_loops(mesh, loop_start_vertex);
+  report.boundary_loop_edges =
+      trace_boundary_loops(mesh, boundary_halfedges(mesh), loop_start_vertex);
   report.boundary_loops = static_cast<int>(report.boundary_loop_edges.size());
-  count_components(mesh, loop_start_vertex, report);
+  count_components(mesh, loop_start_vertex, report, false);
   std::sort(report.boundary_loop_edges.begin(), report.boundary_loop_edges.end(), std::greater<>());
   report.euler_characteristic = report.vertices - report.edges + report.faces;
   report.manifold = report.non_manifold_vertices == 0;
@@ -552,14 +600,18 @@ namespace {
 
 BuiltMesh build_mesh(const IndexedTriangles& input, std::vector<Vec3>* movable_points) {
   check_indices(input);
-  TriangleAnalysis analysis{input, {}, {}, {}, {}, {}, {}, 0, {}};
+  TriangleAnalysis analysis{input, {}, {}, {}, {}, {}, {}, {}, 0, false, {}};
   remove_degenerate(analysis);
   build_vertex_corners(analysis);
-  number_edges(analysis);
-  drop_non_manifold_faces(analysis);
-  split_non_manifold_vertices(analysis);
-  BuiltMesh built{assemble_mesh(analysis, movable_points), {}, {}};
-  built.report = assembled_report(built.mesh);
+  if (!match_clean_halfedges(analysis)) {
+    number_edges(analysis);
+    drop_non_manifold_faces(analysis);
+    split_non_manifold_vertices(analysis);
+    pair_halfedges(analysis);
+  }
+  std::vector<HalfedgeHandle> boundary;
+  BuiltMesh built{assemble_mesh(analysis, movable_points, boundary), {}, {}};
+  built.report = assembled_report(built.mesh, boundary);
   built.report.degenerate_faces = analysis.defects.degenerate_faces;
   built.report.non_manifold_edges = analysis.defects.non_manifold_edges;
   built.report.non_manifold_vertices = analysis.defects.non_manifold_vertices;

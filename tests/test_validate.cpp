@@ -329,3 +329,150 @@ TEST_CASE("validate: build_mesh makes the halfedge structure OpenMesh's add_face
     check_same_structure(from_holes.mesh, rebuilt_by_add_face(from_holes.mesh));
   }
 }
+
+namespace {
+
+void check_same_report(const ValidationReport& fast, const ValidationReport& general) {
+  CHECK(fast.vertices == general.vertices);
+  CHECK(fast.faces == general.faces);
+  CHECK(fast.edges == general.edges);
+  CHECK(fast.boundary_loops == general.boundary_loops);
+  CHECK(fast.boundary_loop_edges == general.boundary_loop_edges);
+  CHECK(fast.components == general.components);
+  CHECK(fast.euler_characteristic == general.euler_characteristic);
+  CHECK(fast.genus == general.genus);
+  CHECK(fast.closed == general.closed);
+  CHECK(fast.manifold == general.manifold);
+  CHECK(fast.degenerate_faces == general.degenerate_faces);
+  CHECK(fast.non_manifold_edges == general.non_manifold_edges);
+  CHECK(fast.non_manifold_vertices == general.non_manifold_vertices);
+  CHECK(fast.isolated_vertices == general.isolated_vertices);
+  CHECK(fast.faces_dropped == general.faces_dropped);
+  CHECK(fast.vertex_copies == general.vertex_copies);
+  CHECK(fast.repaired == general.repaired);
+}
+
+// `extra`'s triangles appended to `base`, its vertex `shared` glued onto base's vertex `onto`
+// (its other points appended): the two meet at one vertex.
+IndexedTriangles glued(IndexedTriangles base, const IndexedTriangles& extra, int shared, int onto) {
+  std::vector<int> index(extra.points.size());
+  for (std::size_t v = 0; v < extra.points.size(); ++v) {
+    if (static_cast<int>(v) == shared) {
+      index[v] = onto;
+      continue;
+    }
+    index[v] = static_cast<int>(base.points.size());
+    base.points.push_back(extra.points[v]);
+  }
+  for (const auto& t : extra.triangles)
+    base.triangles.push_back({index[static_cast<std::size_t>(t[0])],
+                              index[static_cast<std::size_t>(t[1])],
+                              index[static_cast<std::size_t>(t[2])]});
+  return base;
+}
+
+IndexedTriangles tetrahedron(double offset) {
+  IndexedTriangles tetrahedron;
+  tetrahedron.points = {Vec3(offset, 0, 0), Vec3(offset + 1, 0, 0), Vec3(offset, 1, 0),
+                        Vec3(offset, 0, 1)};
+  tetrahedron.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  return tetrahedron;
+}
+
+}  // namespace
+
+TEST_CASE("validate: the clean-mesh fast path builds what the general path builds") {
+  // build_mesh pairs the halfedges of a clean input vertex by vertex and skips the general
+  // analysis (edge numbering, face dropping, fan splitting); an input with a non-manifold edge
+  // or vertex goes the general way. Both must give the same Mesh, record by record, the same
+  // report and warnings, on clean input, input that is clean but for degenerate faces and
+  // isolated vertices, and input with each kind of defect.
+  const auto compare = [](const IndexedTriangles& input, int non_manifold_vertices) {
+    const BuiltMesh fast = build_mesh(input);
+    const BuiltMesh general = detail::build_mesh_general(input);
+    check_same_structure(fast.mesh, general.mesh);
+    check_same_structure(fast.mesh, rebuilt_by_add_face(fast.mesh));
+    check_same_report(fast.report, general.report);
+    CHECK(fast.warnings == general.warnings);
+    CHECK(fast.report.non_manifold_vertices == non_manifold_vertices);
+    IndexedTriangles copy = input;
+    const BuiltMesh moved = build_mesh(std::move(copy));
+    check_same_structure(moved.mesh, general.mesh);
+  };
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    INFO("seed " << seed);
+    std::mt19937_64 engine(seed);
+    IndexedTriangles clean = torus(7 + static_cast<int>(seed % 5), 5 + static_cast<int>(seed % 3));
+    for (std::size_t i = clean.triangles.size(); i > 1; --i)
+      std::swap(clean.triangles[i - 1], clean.triangles[below(engine, i)]);
+    for (auto& triangle : clean.triangles)
+      std::rotate(triangle.begin(), triangle.begin() + below(engine, 3), triangle.end());
+    {
+      INFO("closed torus");
+      compare(clean, 0);
+    }
+    {
+      INFO("a strip of the torus cut away: one boundary loop pair, no defect");
+      IndexedTriangles strip = torus(8, 6);
+      strip.triangles.resize(strip.triangles.size() - 12);  // the last ring of quads
+      compare(strip, 0);
+    }
+    {
+      INFO("degenerate faces and isolated vertices besides a clean torus");
+      IndexedTriangles untidy = clean;
+      untidy.points.push_back(Vec3(9, 9, 9));  // isolated
+      untidy.triangles.insert(untidy.triangles.begin() + static_cast<long>(below(engine, 5)),
+                              {0, 0, 1});  // repeated index
+      untidy.points.push_back(untidy.points[0] * 2);
+      untidy.triangles.push_back({0, 1, 0});
+      compare(untidy, 0);
+    }
+    {
+      INFO("two closed fans at one vertex (a tetrahedron glued on by a vertex)");
+      compare(glued(clean, tetrahedron(10), 0, static_cast<int>(below(engine, 20))), 1);
+    }
+    {
+      INFO("a closed fan and an open one at one vertex");
+      IndexedTriangles open = tetrahedron(10);
+      open.triangles.pop_back();  // the face away from vertex 0: vertex 0 keeps a closed fan
+      IndexedTriangles open_at_glue = tetrahedron(10);
+      open_at_glue.triangles.erase(open_at_glue.triangles.begin());  // vertex 0's fan opens
+      compare(glued(clean, open_at_glue, 0, 3), 1);
+      compare(glued(clean, open, 1, 3), 1);
+    }
+    {
+      INFO("two open fans at one vertex, and one fan with a flipped face");
+      IndexedTriangles a = tetrahedron(0), b = tetrahedron(10);
+      a.triangles.erase(a.triangles.begin());
+      b.triangles.erase(b.triangles.begin() + 1);
+      compare(glued(a, b, 0, 0), 1);
+      IndexedTriangles flipped = clean;
+      std::swap(flipped.triangles[seed][1], flipped.triangles[seed][2]);
+      compare(flipped,
+              static_cast<int>(detail::build_mesh_general(flipped).report.non_manifold_vertices));
+    }
+    {
+      INFO("a fin: a third face on an edge of the torus");
+      IndexedTriangles fin = clean;
+      const Triangle& t = fin.triangles[seed];
+      fin.points.push_back(Vec3(5, 5, 5));
+      fin.triangles.push_back({t[0], t[1], static_cast<int>(fin.points.size()) - 1});
+      compare(fin, static_cast<int>(detail::build_mesh_general(fin).report.non_manifold_vertices));
+    }
+    {
+      INFO("a random soup");
+      IndexedTriangles soup;
+      const int vertices = 4 + static_cast<int>(below(engine, 20));
+      for (int v = 0; v < vertices; ++v)
+        soup.points.emplace_back(static_cast<double>(below(engine, 7)),
+                                 static_cast<double>(below(engine, 7)),
+                                 static_cast<double>(below(engine, 7)));
+      for (int f = 0; f < 1 + static_cast<int>(below(engine, 30)); ++f)
+        soup.triangles.push_back({static_cast<int>(below(engine, std::uint64_t(vertices))),
+                                  static_cast<int>(below(engine, std::uint64_t(vertices))),
+                                  static_cast<int>(below(engine, std::uint64_t(vertices)))});
+      compare(soup,
+              static_cast<int>(detail::build_mesh_general(soup).report.non_manifold_vertices));
+    }
+  }
+}

@@ -76,85 +76,91 @@ struct TriangleAnalysis {
   }
 };
 
-void check_indices(const IndexedTriangles& input) {
-  const auto count = static_cast<long long>(input.points.size());
-  for (std::size_t face = 0; face < input.triangles.size(); ++face)
-    for (int index : input.triangles[face])
-      if (index < 0 || index >= count)
-        throw GeometryError(fmt::format("triangle {} uses vertex {}, but there are {} vertices",
-                                        face, index, count));
-}
-
-void remove_degenerate(TriangleAnalysis& analysis) {
+// One pass over the triangles: checks the indices (GeometryError at the first triangle with one
+// out of range), marks the degenerate triangles dead (a repeated index, or zero area) and counts
+// the live corners of each vertex into corner_offset[v + 2] (for build_vertex_corners).
+void scan_triangles(TriangleAnalysis& analysis) {
   const auto& input = analysis.input;
+  const auto vertices = static_cast<unsigned>(input.points.size());
   analysis.live.assign(input.triangles.size(), 1);
+  analysis.corner_offset.assign(at(static_cast<int>(vertices)) + 2, 0);
   for (std::size_t face = 0; face < input.triangles.size(); ++face) {
     const auto& t = input.triangles[face];
+    for (int index : t)
+      if (static_cast<unsigned>(index) >= vertices)
+        throw GeometryError(fmt::format("triangle {} uses vertex {}, but there are {} vertices",
+                                        face, index, vertices));
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] ||
         has_zero_area(input.points[at(t[0])], input.points[at(t[1])], input.points[at(t[2])])) {
       analysis.live[face] = 0;
       ++analysis.defects.degenerate_faces;
+      continue;
     }
+    for (int v : t) ++analysis.corner_offset[at(v) + 2];
   }
 }
 
-// Vertex -> corners of live triangles, in triangle order (counting sort).
+// Vertex -> corners of live triangles, in triangle order (a counting sort on the counts
+// scan_triangles made): the corners of v are corners[corner_offset[v] .. corner_offset[v + 1]).
 void build_vertex_corners(TriangleAnalysis& analysis) {
   const auto& triangles = analysis.input.triangles;
-  const std::size_t vertices = analysis.input.points.size();
-  analysis.corner_offset.assign(vertices + 1, 0);
-  for (std::size_t face = 0; face < triangles.size(); ++face)
-    if (analysis.live[face])
-      for (int v : triangles[face]) ++analysis.corner_offset[at(v) + 1];
-  std::partial_sum(analysis.corner_offset.begin(), analysis.corner_offset.end(),
-                   analysis.corner_offset.begin());
-  analysis.corners.resize(at(analysis.corner_offset.back()));
-  std::vector<int> fill(analysis.corner_offset.begin(), analysis.corner_offset.end() - 1);
+  auto& offset = analysis.corner_offset;
+  std::partial_sum(offset.begin(), offset.end(), offset.begin());  // [v + 1]: where v starts
+  analysis.corners.resize(at(offset.back()));
   for (std::size_t face = 0; face < triangles.size(); ++face)
     if (analysis.live[face])
       for (int k = 0; k < 3; ++k)
-        analysis.corners[at(fill[at(triangles[face][at(k)])]++)] = static_cast<int>(3 * face) + k;
+        analysis.corners[at(offset[at(triangles[face][at(k)]) + 1]++)] =
+            static_cast<int>(3 * face) + k;
+  offset.pop_back();  // [v + 1]: where v ends
 }
 
 // The fast path for what most files are, a clean manifold: pairs every live halfedge with its
-// opposite, vertex by vertex, and says whether the live triangles are clean, i.e. no vertex has
-// two live corners whose outgoing sides end at one vertex (every non-manifold edge shows so at
-// one of its ends: more than one halfedge runs one way) and every vertex has one fan. False:
-// the general path (number_edges .. split_non_manifold_vertices) takes over and counts.
-// Per vertex, its corners' outgoing sides are found by their end vertex through a stamp, and
-// the fan is walked once: the corner across a corner's outgoing side is its successor.
+// opposite, vertex by vertex, and says whether the live triangles are clean, i.e. no two live
+// halfedges run from one vertex to another (every non-manifold edge has two running one way)
+// and every vertex has one fan. False: the general path (number_edges ..
+// split_non_manifold_vertices) takes over and counts.
+// Per vertex v, the corner whose incoming side starts at w is found through a stamp on w; the
+// corner across a corner's outgoing side v -> w is the one whose incoming side starts at w (its
+// successor around v), and the fan is walked once along the successors.
 bool match_clean_halfedges(TriangleAnalysis& analysis) {
   const auto& triangles = analysis.input.triangles;
   const int vertices = static_cast<int>(analysis.input.points.size());
-  analysis.opposite.assign(3 * triangles.size(), -1);
-  std::vector<int> stamp(at(vertices), -1);  // end vertex -> the vertex whose side ends there
-  std::vector<int> side_of(at(vertices));    // end vertex -> that side's corner (local index)
-  std::vector<int> successor;                // per local corner: the corner across its side
+  analysis.opposite.resize(3 * triangles.size());  // every live halfedge is written below
+  std::vector<int> stamp(at(vertices), -1);  // w -> the vertex v whose corner comes from w
+  std::vector<int> from_slot(at(vertices));  // w -> that corner (local index)
+  std::vector<int> end_of, successor;        // per local corner: next vertex, corner across
   std::vector<char> has_predecessor;
   for (int v = 0; v < vertices; ++v) {
     const int begin = analysis.corner_offset[at(v)];
     const int count = analysis.corner_offset[at(v) + 1] - begin;
     if (count == 0) continue;
     const int* corners = analysis.corners.data() + begin;
+    end_of.resize(at(count));
     for (int local = 0; local < count; ++local) {
       const int corner = corners[local];
-      const int end = analysis.next_vertex(corner);
-      if (stamp[at(end)] == v) return false;  // two sides v -> end: a non-manifold edge
-      stamp[at(end)] = v;
-      side_of[at(end)] = local;
+      const Triangle& t = triangles[at(corner / 3)];
+      const int k = corner % 3;
+      end_of[at(local)] = t[at(k == 2 ? 0 : k + 1)];
+      const int from = t[at(k == 0 ? 2 : k - 1)];
+      if (stamp[at(from)] == v) return false;  // two halfedges from -> v: a non-manifold edge
+      stamp[at(from)] = v;
+      from_slot[at(from)] = local;
     }
     successor.assign(at(count), -1);
     has_predecessor.assign(at(count), 0);
     for (int local = 0; local < count; ++local) {
-      const int corner = corners[local];
-      const int incoming = corner - corner % 3 + (corner % 3 + 2) % 3;  // from -> v
-      const int from = analysis.vertex(incoming);
-      if (stamp[at(from)] != v) continue;  // no side v -> from: a boundary edge
-      const int across = side_of[at(from)];
-      analysis.opposite[at(corners[across])] = incoming;
-      analysis.opposite[at(incoming)] = corners[across];
-      successor[at(across)] = local;
-      has_predecessor[at(local)] = 1;
+      const int end = end_of[at(local)];
+      int& opposite = analysis.opposite[at(corners[local])];  // of the side v -> end
+      if (stamp[at(end)] != v) {
+        opposite = -1;  // no side end -> v: a boundary edge
+        continue;
+      }
+      const int across = from_slot[at(end)];
+      const int corner = corners[across];
+      opposite = corner - corner % 3 + (corner % 3 == 0 ? 2 : corner % 3 - 1);  // end -> v
+      successor[at(local)] = across;
+      has_predecessor[at(across)] = 1;
     }
     // One fan: a path from its one corner without predecessor, or a cycle, through all.
     int start = 0, starts = 0;
@@ -598,12 +604,12 @@ ValidationReport validate(const Mesh& mesh) {
 
 namespace {
 
-BuiltMesh build_mesh(const IndexedTriangles& input, std::vector<Vec3>* movable_points) {
-  check_indices(input);
+BuiltMesh build_mesh(const IndexedTriangles& input, std::vector<Vec3>* movable_points,
+                     bool fast_path) {
   TriangleAnalysis analysis{input, {}, {}, {}, {}, {}, {}, {}, 0, false, {}};
-  remove_degenerate(analysis);
+  scan_triangles(analysis);
   build_vertex_corners(analysis);
-  if (!match_clean_halfedges(analysis)) {
+  if (!fast_path || !match_clean_halfedges(analysis)) {
     number_edges(analysis);
     drop_non_manifold_faces(analysis);
     split_non_manifold_vertices(analysis);
@@ -630,11 +636,15 @@ BuiltMesh build_mesh(const IndexedTriangles& input, std::vector<Vec3>* movable_p
 }  // namespace
 
 BuiltMesh build_mesh(const IndexedTriangles& input) {
-  return build_mesh(input, nullptr);
+  return build_mesh(input, nullptr, true);
 }
 
 BuiltMesh build_mesh(IndexedTriangles&& input) {
-  return build_mesh(input, &input.points);
+  return build_mesh(input, &input.points, true);
+}
+
+BuiltMesh detail::build_mesh_general(const IndexedTriangles& input) {
+  return build_mesh(input, nullptr, false);
 }
 
 namespace {

@@ -73,6 +73,13 @@ BuiltMesh build_mesh(const IndexedTriangles& input);
 // point array without a copy (input is left valid but unspecified).
 BuiltMesh build_mesh(IndexedTriangles&& input);
 
+namespace detail {
+// build_mesh without its fast path for clean input (every edge and vertex manifold already):
+// the general analysis for every input. It builds the same Mesh, report and warnings; the
+// tests compare the two.
+BuiltMesh build_mesh_general(const IndexedTriangles& input);
+}  // namespace detail
+
 // Sizes, topology and defects of a Mesh (deleted elements are not counted). A Mesh can hold
 // non-manifold vertices (two fans sharing a vertex), zero-area faces and isolated vertices,
 // never a non-manifold edge.

@@ -242,6 +242,102 @@ TEST_CASE("io: binary PLY in float, big-endian, with unknown properties and elem
   }
 }
 
+namespace {
+
+// Binary PLY bytes of `points` and `polygons` in a chosen layout: float or double coordinates,
+// int or uint indices, either byte order, and with `extra` an extra property in each element
+// (which takes the reader off its direct loops for the common layouts).
+struct PlyLayoutChoice {
+  bool big = false, floats = false, unsigned_indices = false, extra = false;
+};
+
+std::string binary_ply(const std::vector<Vec3>& points,
+                       const std::vector<std::vector<std::int64_t>>& polygons,
+                       const PlyLayoutChoice& layout) {
+  const char* real = layout.floats ? "float" : "double";
+  std::string bytes = std::string("ply\nformat ") +
+                      (layout.big ? "binary_big_endian" : "binary_little_endian") +
+                      " 1.0\nelement vertex " + std::to_string(points.size()) + "\nproperty " +
+                      real + " x\nproperty " + real + " y\nproperty " + real + " z\n" +
+                      (layout.extra ? "property uchar red\n" : "") + "element face " +
+                      std::to_string(polygons.size()) + "\nproperty list uchar " +
+                      (layout.unsigned_indices ? "uint" : "int") + " vertex_indices\n" +
+                      (layout.extra ? "property short flags\n" : "") + "end_header\n";
+  const bool swap = layout.big == (std::endian::native == std::endian::little);
+  auto put = [&](auto value) {
+    char raw[sizeof value];
+    std::memcpy(raw, &value, sizeof value);
+    if (swap) std::reverse(raw, raw + sizeof value);
+    bytes.append(raw, sizeof value);
+  };
+  for (const Vec3& p : points) {
+    for (int axis = 0; axis < 3; ++axis) {
+      if (layout.floats)
+        put(static_cast<float>(p[axis]));
+      else
+        put(p[axis]);
+    }
+    if (layout.extra) put(std::uint8_t{7});
+  }
+  for (const auto& polygon : polygons) {
+    put(static_cast<std::uint8_t>(polygon.size()));
+    for (std::int64_t index : polygon) {
+      if (layout.unsigned_indices)
+        put(static_cast<std::uint32_t>(index));
+      else
+        put(static_cast<std::int32_t>(index));
+    }
+    if (layout.extra) put(std::int16_t{-3});
+  }
+  return bytes;
+}
+
+}  // namespace
+
+TEST_CASE("io: binary PLY in the common layouts reads as in any other layout") {
+  // The reader takes "double (or float) x y z" vertices and "list uchar int (or uint)" faces
+  // without its per-property dispatch; a quad among the triangles, or any extra property,
+  // goes the general way. Every layout must read the same mesh and fail with the same message.
+  const std::vector<Vec3> points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 1}};
+  const std::vector<std::vector<std::int64_t>> polygons = {
+      {0, 1, 4}, {1, 2, 4}, {0, 3, 2, 1}, {2, 3, 4}, {3, 0, 4}};
+  for (int choice = 0; choice < 16; ++choice) {
+    const PlyLayoutChoice layout{(choice & 1) != 0, (choice & 2) != 0, (choice & 4) != 0,
+                                 (choice & 8) != 0};
+    INFO("layout " << choice);
+    const std::string bytes = binary_ply(points, polygons, layout);
+    const LoadedMesh loaded = read_mesh_from_string(bytes, MeshFormat::ply, "layout.ply");
+    REQUIRE(loaded.mesh.n_vertices() == points.size());
+    for (int v = 0; v < 5; ++v) CHECK(loaded.mesh.point(VertexHandle(v)) == points[std::size_t(v)]);
+    const IndexedTriangles arrays = io_detail::mesh_arrays(loaded.mesh);
+    CHECK(arrays.triangles ==
+          std::vector<Triangle>{{0, 1, 4}, {1, 2, 4}, {0, 3, 2}, {0, 2, 1}, {2, 3, 4}, {3, 0, 4}});
+    CHECK(loaded.warnings ==
+          std::vector<std::string>{
+              "1 polygon with more than 3 vertices fan-triangulated into 2 triangles"});
+    // Errors: the same words whatever the layout.
+    const std::size_t vertex_bytes = (layout.floats ? 12 : 24) + (layout.extra ? 1 : 0);
+    const std::size_t header =
+        bytes.size() - 5 * vertex_bytes - (layout.extra ? 5 * 2 : 0) - 5 - 4 * 4 * 3 - 4 * 4;
+    CHECK(error_of(std::string_view(bytes).substr(0, header + 2 * vertex_bytes + 5),
+                   MeshFormat::ply) == "broken: file ends after 2 of 5 'vertex' elements");
+    CHECK(error_of(std::string_view(bytes).substr(0, bytes.size() - 3), MeshFormat::ply) ==
+          "broken: file ends after 4 of 5 'face' elements");
+    std::vector<Vec3> bad_points = points;
+    bad_points[3][1] = std::numeric_limits<double>::infinity();
+    CHECK(error_of(binary_ply(bad_points, polygons, layout), MeshFormat::ply) ==
+          "broken: vertex 3: y coordinate is not finite (inf)");
+    for (std::int64_t index : {std::int64_t{5}, std::int64_t{-1}}) {
+      auto bad_polygons = polygons;
+      bad_polygons[3][2] = index;
+      const std::string shown =
+          layout.unsigned_indices && index < 0 ? "4294967295" : std::to_string(index);
+      CHECK(error_of(binary_ply(points, bad_polygons, layout), MeshFormat::ply) ==
+            "broken: face 3: vertex index " + shown + " out of range (5 vertices)");
+    }
+  }
+}
+
 TEST_CASE("io: ascii PLY with int coordinates, quads and an unknown element") {
   const std::string text =
       "ply\r\nformat ascii 1.0\r\nobj_info x\r\nelement vertex 4\r\nproperty int x\r\n"

@@ -222,6 +222,8 @@ std::string element_items(long long count, const std::string& name) {
   return fmt::format("{} '{}' {}", count, name, count == 1 ? "element" : "elements");
 }
 
+constexpr std::string_view coordinate_names[] = {"x coordinate", "y coordinate", "z coordinate"};
+
 // ---- ascii data -----------------------------------------------------------------------------
 
 class AsciiPlyReader {
@@ -278,7 +280,7 @@ class AsciiPlyReader {
       if (axis < 0)
         skip(element.properties[p]);
       else
-        xyz[axis] = scanner_.number(fmt::format("{} coordinate", "xyz"[axis]));
+        xyz[axis] = scanner_.number(coordinate_names[axis]);
     }
     parsed.triangles.points.emplace_back(xyz[0], xyz[1], xyz[2]);
   }
@@ -330,6 +332,17 @@ class ByteReader {
   }
 
   std::size_t remaining() const { return bytes_.size() - position_; }
+
+  // The next `count` bytes, or null when fewer remain; nothing is consumed.
+  const char* peek(std::size_t count) const {
+    return bytes_.size() - position_ < count ? nullptr : bytes_.data() + position_;
+  }
+
+  // A value of type T stored at `bytes` in the file's byte order.
+  template <typename T>
+  T value_at(const char* bytes) const {
+    return load_bytes<T>(bytes, swap_);
+  }
 
  private:
   // Loads a value of the C++ type `type` names, converted to R.
@@ -386,14 +399,13 @@ class BinaryPlyReader {
       if (element.properties.empty()) continue;
       long long i = 0;
       try {
-        for (; i < element.count; ++i) {
-          if (static_cast<int>(e) == layout_.vertex_element)
-            read_vertex(element, i, parsed);
-          else if (static_cast<int>(e) == layout_.face_element)
-            read_face(element, i, parsed);
-          else
+        if (static_cast<int>(e) == layout_.vertex_element)
+          read_vertices(element, i, parsed);
+        else if (static_cast<int>(e) == layout_.face_element)
+          read_faces(element, i, parsed);
+        else
+          for (; i < element.count; ++i)
             for (const auto& property : element.properties) skip(property);
-        }
       } catch (const EndOfData&) {
         throw MeshFileError(
             name_, 0,
@@ -412,6 +424,79 @@ class BinaryPlyReader {
     reader_.skip(static_cast<std::size_t>(items) * type_size(property.type));
   }
 
+  // The vertices from item `i` on (advanced as they are read). The layout nearly every file has,
+  // exactly x, y, z as doubles or floats, is read without the per-property dispatch; an item
+  // it cannot take (too few bytes left) goes the general way, which reports it.
+  void read_vertices(const PlyElement& element, long long& i, ParsedMesh& parsed) {
+    const auto& p = element.properties;
+    const bool plain = p.size() == 3 && layout_.coordinate[0] == 0 && layout_.coordinate[1] == 1 &&
+                       layout_.coordinate[2] == 2 && p[0].type == p[1].type &&
+                       p[1].type == p[2].type;
+    if (plain && p[0].type == PlyType::float64)
+      read_plain_vertices<double>(i, element.count, parsed);
+    else if (plain && p[0].type == PlyType::float32)
+      read_plain_vertices<float>(i, element.count, parsed);
+    for (; i < element.count; ++i) read_vertex(element, i, parsed);
+  }
+
+  template <typename T>
+  void read_plain_vertices(long long& i, long long count, ParsedMesh& parsed) {
+    for (; i < count; ++i) {
+      const char* bytes = reader_.peek(3 * sizeof(T));
+      if (bytes == nullptr) return;
+      double xyz[3];
+      for (int axis = 0; axis < 3; ++axis) {
+        xyz[axis] = static_cast<double>(reader_.value_at<T>(bytes + axis * sizeof(T)));
+        if (!std::isfinite(xyz[axis])) not_finite(i, axis, xyz[axis]);
+      }
+      reader_.skip(3 * sizeof(T));
+      parsed.triangles.points.emplace_back(xyz[0], xyz[1], xyz[2]);
+    }
+  }
+
+  [[noreturn]] void not_finite(long long item, int axis, double value) const {
+    throw MeshFileError(name_, 0,
+                        fmt::format("vertex {}: {} coordinate is not finite ({})", item,
+                                    "xyz"[axis], format_number(value)));
+  }
+
+  // The faces from item `i` on (advanced as they are read). The layout nearly every file has,
+  // one list of a uchar count and int or uint indices, is read without the per-property
+  // dispatch while the items are triangles; any other item goes the general way.
+  void read_faces(const PlyElement& element, long long& i, ParsedMesh& parsed) {
+    const auto& p = element.properties;
+    const bool plain = p.size() == 1 && layout_.indices == 0 && p[0].count_type == PlyType::uint8;
+    for (; i < element.count; ++i) {
+      if (plain && p[0].type == PlyType::int32 && read_plain_triangle<std::int32_t>(i, parsed))
+        continue;
+      if (plain && p[0].type == PlyType::uint32 && read_plain_triangle<std::uint32_t>(i, parsed))
+        continue;
+      read_face(element, i, parsed);
+    }
+  }
+
+  // One item "3 a b c" (false, nothing read, when the item is not that or the bytes run out).
+  template <typename T>
+  bool read_plain_triangle(long long item, ParsedMesh& parsed) {
+    const char* bytes = reader_.peek(1 + 3 * sizeof(T));
+    if (bytes == nullptr || *bytes != 3) return false;
+    Triangle triangle;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const auto index = static_cast<long long>(reader_.value_at<T>(bytes + 1 + k * sizeof(T)));
+      if (index < 0 || index >= layout_.vertex_count) out_of_range(item, index);
+      triangle[k] = static_cast<int>(index);
+    }
+    reader_.skip(1 + 3 * sizeof(T));
+    parsed.triangles.triangles.push_back(triangle);
+    return true;
+  }
+
+  [[noreturn]] void out_of_range(long long item, long long index) const {
+    throw MeshFileError(name_, 0,
+                        fmt::format("face {}: vertex index {} out of range ({} vertices)", item,
+                                    index, layout_.vertex_count));
+  }
+
   void read_vertex(const PlyElement& element, long long item, ParsedMesh& parsed) {
     double xyz[3] = {0, 0, 0};
     for (std::size_t p = 0; p < element.properties.size(); ++p) {
@@ -423,10 +508,7 @@ class BinaryPlyReader {
         continue;
       }
       xyz[axis] = reader_.scalar(element.properties[p].type);
-      if (!std::isfinite(xyz[axis]))
-        throw MeshFileError(name_, 0,
-                            fmt::format("vertex {}: {} coordinate is not finite ({})", item,
-                                        "xyz"[axis], format_number(xyz[axis])));
+      if (!std::isfinite(xyz[axis])) not_finite(item, axis, xyz[axis]);
     }
     parsed.triangles.points.emplace_back(xyz[0], xyz[1], xyz[2]);
   }
@@ -445,10 +527,7 @@ class BinaryPlyReader {
       polygon_.clear();
       for (long long k = 0; k < corners; ++k) {
         const long long index = reader_.integer(property.type);
-        if (index < 0 || index >= layout_.vertex_count)
-          throw MeshFileError(name_, 0,
-                              fmt::format("face {}: vertex index {} out of range ({} vertices)",
-                                          item, index, layout_.vertex_count));
+        if (index < 0 || index >= layout_.vertex_count) out_of_range(item, index);
         polygon_.push_back(static_cast<int>(index));
       }
       add_polygon(parsed, polygon_);

@@ -122,36 +122,39 @@ void build_vertex_corners(TriangleAnalysis& analysis) {
 // split_non_manifold_vertices) takes over and counts.
 // Per vertex v, the corner whose incoming side starts at w is found through a stamp on w; the
 // corner across a corner's outgoing side v -> w is the one whose incoming side starts at w (its
-// successor around v), and the fan is walked once along the successors.
+// successor around v), and the fan is walked once from the first corner.
 bool match_clean_halfedges(TriangleAnalysis& analysis) {
   const auto& triangles = analysis.input.triangles;
   const int vertices = static_cast<int>(analysis.input.points.size());
   analysis.opposite.resize(3 * triangles.size());  // every live halfedge is written below
-  std::vector<int> stamp(at(vertices), -1);  // w -> the vertex v whose corner comes from w
-  std::vector<int> from_slot(at(vertices));  // w -> that corner (local index)
-  std::vector<int> end_of, successor;        // per local corner: next vertex, corner across
-  std::vector<char> has_predecessor;
+  std::vector<int> stamp(at(vertices), -1);        // w -> the vertex v whose corner comes from w
+  std::vector<int> from_slot(at(vertices));        // w -> that corner (local index)
+  struct Local {
+    int end;          // the vertex the corner's outgoing side runs to
+    int successor;    // the corner across that side (-1: a boundary side)
+    int predecessor;  // the corner whose successor this one is (-1: none)
+  };
+  std::vector<Local> local_corners;
   for (int v = 0; v < vertices; ++v) {
     const int begin = analysis.corner_offset[at(v)];
     const int count = analysis.corner_offset[at(v) + 1] - begin;
     if (count == 0) continue;
     const int* corners = analysis.corners.data() + begin;
-    end_of.resize(at(count));
-    for (int local = 0; local < count; ++local) {
-      const int corner = corners[local];
+    if (local_corners.size() < at(count)) local_corners.resize(at(count));
+    Local* local = local_corners.data();
+    for (int i = 0; i < count; ++i) {
+      const int corner = corners[i];
       const Triangle& t = triangles[at(corner / 3)];
       const int k = corner % 3;
-      end_of[at(local)] = t[at(k == 2 ? 0 : k + 1)];
+      local[i] = {t[at(k == 2 ? 0 : k + 1)], -1, -1};
       const int from = t[at(k == 0 ? 2 : k - 1)];
       if (stamp[at(from)] == v) return false;  // two halfedges from -> v: a non-manifold edge
       stamp[at(from)] = v;
-      from_slot[at(from)] = local;
+      from_slot[at(from)] = i;
     }
-    successor.assign(at(count), -1);
-    has_predecessor.assign(at(count), 0);
-    for (int local = 0; local < count; ++local) {
-      const int end = end_of[at(local)];
-      int& opposite = analysis.opposite[at(corners[local])];  // of the side v -> end
+    for (int i = 0; i < count; ++i) {
+      const int end = local[i].end;
+      int& opposite = analysis.opposite[at(corners[i])];  // of the side v -> end
       if (stamp[at(end)] != v) {
         opposite = -1;  // no side end -> v: a boundary edge
         continue;
@@ -159,21 +162,17 @@ bool match_clean_halfedges(TriangleAnalysis& analysis) {
       const int across = from_slot[at(end)];
       const int corner = corners[across];
       opposite = corner - corner % 3 + (corner % 3 == 0 ? 2 : corner % 3 - 1);  // end -> v
-      successor[at(local)] = across;
-      has_predecessor[at(across)] = 1;
+      local[i].successor = across;
+      local[across].predecessor = i;
     }
-    // One fan: a path from its one corner without predecessor, or a cycle, through all.
-    int start = 0, starts = 0;
-    for (int local = 0; local < count; ++local)
-      if (!has_predecessor[at(local)]) {
-        start = local;
-        ++starts;
-      }
-    if (starts > 1) return false;
+    // One fan: the corners reached from the first one, forwards and then backwards (unless
+    // the fan closed into a cycle), are all of them.
     int reached = 1;
-    for (int local = successor[at(start)]; local >= 0 && local != start && reached <= count;
-         local = successor[at(local)])
-      ++reached;
+    int i = local[0].successor;
+    for (; i > 0 && reached <= count; i = local[i].successor) ++reached;
+    if (i < 0)
+      for (i = local[0].predecessor; i >= 0 && reached <= count; i = local[i].predecessor)
+        ++reached;
     if (reached != count) return false;
   }
   analysis.vertex_count = vertices;

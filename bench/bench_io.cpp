@@ -93,14 +93,18 @@ struct Case {
 int main(int argc, char** argv) {
   const long faces = argc > 1 ? std::atol(argv[1]) : 1000000;
   const int repeats = faces <= 300000 ? 3 : 1;
+  // Reads are the shorter runs and the more disturbed by the neighbours on a shared machine:
+  // best of 3 at every size (for both readers alike).
+  const int read_repeats = 3;
   omlog().disable();  // OpenMesh's writers log every file they write
   const fs::path folder =
       fs::temp_directory_path() / ("fishbone-bench-io-" + std::to_string(::getpid()));
   fs::create_directories(folder);
   const Mesh mesh = make_torus(faces);
   const OpenMeshTriMesh om_mesh = to_openmesh(mesh);
-  std::printf("torus: %zu vertices, %zu faces; CPU seconds, best of %d\n\n", mesh.n_vertices(),
-              mesh.n_faces(), repeats);
+  std::printf(
+      "torus: %zu vertices, %zu faces; CPU seconds, writes best of %d, reads best of %d\n\n",
+      mesh.n_vertices(), mesh.n_faces(), repeats, read_repeats);
   std::printf("%-11s %-6s %10s %10s %8s %10s %8s %10s\n", "format", "dir", "fishbone", "OpenMesh",
               "ratio", "size MB", "plain", "ratio");
   const Case cases[] = {{"obj", ".obj", false},       {"off", ".off", false},
@@ -131,7 +135,7 @@ int main(int argc, char** argv) {
         seconds([&] { OpenMesh::IO::write_mesh(om_mesh, theirs.string(), options); }, repeats);
     std::size_t read_faces = 0, om_faces = 0;
     const double read_ours =
-        seconds([&] { read_faces = fishbone::geom::read_mesh(ours).mesh.n_faces(); }, repeats);
+        seconds([&] { read_faces = fishbone::geom::read_mesh(ours).mesh.n_faces(); }, read_repeats);
     const double read_theirs = seconds(
         [&] {
           OpenMeshTriMesh loaded;
@@ -139,7 +143,7 @@ int main(int argc, char** argv) {
           OpenMesh::IO::read_mesh(loaded, ours.string(), read_options);
           om_faces = loaded.n_faces();
         },
-        repeats);
+        read_repeats);
     const double megabytes = static_cast<double>(fs::file_size(ours)) / 1e6;
     std::printf("%-11s %-6s %9.3fs %9.3fs %8.2f %10.1f %7.3fs %10.2f\n", c.label, "write",
                 write_ours, write_theirs, write_ours / write_theirs, megabytes, write_plain,

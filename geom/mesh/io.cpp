@@ -143,14 +143,18 @@ std::string_view format_name(MeshFormat format) {
   return "unknown";
 }
 
-LoadedMesh read_mesh_from_string(std::string_view bytes, MeshFormat format,
-                                 std::string_view display_name, const ReadOptions& options) {
+namespace {
+
+void check_read_options(const ReadOptions& options) {
   if (!std::isfinite(options.weld_tolerance) || options.weld_tolerance < 0)
     throw ArgumentError("weld_tolerance",
                         fmt::format("weld_tolerance must be finite and >= 0, not {}",
                                     format_number(options.weld_tolerance)));
-  const std::string name(display_name);
-  io_detail::ParsedMesh parsed = parse(bytes, format, name, options);
+}
+
+// Validates and builds the parsed mesh; the parser's warnings come first.
+LoadedMesh build_parsed(io_detail::ParsedMesh parsed, const std::string& name,
+                        const ReadOptions& options) {
   LoadedMesh loaded = build_mesh(std::move(parsed.triangles));
   loaded.warnings.insert(loaded.warnings.begin(), parsed.warnings.begin(), parsed.warnings.end());
   if (options.strict && !loaded.warnings.empty()) {
@@ -162,6 +166,15 @@ LoadedMesh read_mesh_from_string(std::string_view bytes, MeshFormat format,
   return loaded;
 }
 
+}  // namespace
+
+LoadedMesh read_mesh_from_string(std::string_view bytes, MeshFormat format,
+                                 std::string_view display_name, const ReadOptions& options) {
+  check_read_options(options);
+  const std::string name(display_name);
+  return build_parsed(parse(bytes, format, name, options), name, options);
+}
+
 std::string read_input_file(const std::filesystem::path& path) {
   const FileBytes bytes = read_file_bytes(path);
   return std::string(bytes.view());
@@ -169,8 +182,16 @@ std::string read_input_file(const std::filesystem::path& path) {
 
 LoadedMesh read_mesh(const std::filesystem::path& path, const ReadOptions& options) {
   const MeshFormat format = require_format(path);
-  const FileBytes bytes = read_file_bytes(path);
-  return read_mesh_from_string(bytes.view(), format, path.string(), options);
+  const std::string name = path.string();
+  io_detail::ParsedMesh parsed;
+  {
+    // The file's bytes are released once parsed, before the Mesh is built: the memory can
+    // serve the analysis instead of fresh pages.
+    const FileBytes bytes = read_file_bytes(path);
+    check_read_options(options);
+    parsed = parse(bytes.view(), format, name, options);
+  }
+  return build_parsed(std::move(parsed), name, options);
 }
 
 std::string format_mesh(const Mesh& mesh, MeshFormat format, const WriteOptions& options) {

@@ -614,6 +614,9 @@ BuiltMesh build_mesh(const IndexedTriangles& input, std::vector<Vec3>* movable_p
     split_non_manifold_vertices(analysis);
     pair_halfedges(analysis);
   }
+  // Not needed any more: released before the Mesh's arrays are made, which can reuse them.
+  std::vector<int>().swap(analysis.corners);
+  std::vector<int>().swap(analysis.edge_of);
   std::vector<HalfedgeHandle> boundary;
   BuiltMesh built{assemble_mesh(analysis, movable_points, boundary), {}, {}};
   built.report = assembled_report(built.mesh, boundary);

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -72,18 +73,27 @@ class ElementObject : public lang::Object {
 
 class ProfileObject : public lang::Object {
  public:
-  ProfileObject(std::string name, std::vector<ElementTemplate> elements)
-      : name_(std::move(name)), elements_(std::move(elements)) {}
+  ProfileObject(std::string name, std::vector<ElementTemplate> elements,
+                geom::SideShape first_side = geom::SideShape::straight,
+                geom::SideShape last_side = geom::SideShape::straight)
+      : name_(std::move(name)),
+        elements_(std::move(elements)),
+        first_side_(first_side),
+        last_side_(last_side) {}
   std::string_view type_name() const override { return "profile"; }
   std::string describe() const override {
     return fmt::format("<profile {} of {} elements>", name_, elements_.size());
   }
   const std::string& name() const { return name_; }
   const std::vector<ElementTemplate>& elements() const { return elements_; }
+  geom::SideShape first_side() const { return first_side_; }
+  geom::SideShape last_side() const { return last_side_; }
 
  private:
   std::string name_;
   std::vector<ElementTemplate> elements_;
+  geom::SideShape first_side_;
+  geom::SideShape last_side_;
 };
 
 Value free_value(std::string link = {}) {
@@ -117,7 +127,34 @@ geom::Profile resolve(CallContext& context, const ProfileObject& profile, double
     }
     elements.push_back(spec);
   }
-  return geom::make_profile(std::move(elements), profile.name());
+  return geom::with_sides(geom::make_profile(std::move(elements), profile.name()),
+                          profile.first_side(), profile.last_side());
+}
+
+// `sides` of profile(): which sides follow the rib's curvature (a: before trajectory a, b:
+// after trajectory b).
+struct Sides {
+  geom::SideShape a = geom::SideShape::straight;
+  geom::SideShape b = geom::SideShape::straight;
+};
+
+std::optional<Sides> parse_sides(const std::string& text) {
+  using geom::SideShape;
+  if (text == "straight") return Sides{SideShape::straight, SideShape::straight};
+  if (text == "curved") return Sides{SideShape::curved, SideShape::curved};
+  if (text == "curved a") return Sides{SideShape::curved, SideShape::straight};
+  if (text == "curved b") return Sides{SideShape::straight, SideShape::curved};
+  return std::nullopt;
+}
+
+// Whether the templates have sharp()'s structure (curved sides need it): a free line, a corner
+// arc(0) with a free turn, a free line.
+bool sharp_structure(const std::vector<ElementTemplate>& e) {
+  const auto is_free = [](const Value& v) { return static_cast<bool>(v.as<FreeObject>()); };
+  return e.size() == 3 && e[0].kind == geom::ElementKind::line && is_free(e[0].length) &&
+         e[1].kind == geom::ElementKind::arc && e[1].radius.is_number() &&
+         e[1].radius.as_number() == 0 && is_free(e[1].turn) &&
+         e[2].kind == geom::ElementKind::line && is_free(e[2].length);
 }
 
 void add_elements(lang::BuiltinModule& module) {
@@ -159,15 +196,31 @@ void add_elements(lang::BuiltinModule& module) {
   module.add(Builtin{
       "profile",
       {lang::required_param("elements", Type::list_of(element_type), "line and arc elements"),
-       lang::default_param("name", Type::string(), "profile", "used in messages")},
+       lang::default_param("name", Type::string(), "profile", "used in messages"),
+       lang::default_param("sides", Type::string(), "straight",
+                           "\"straight\" | \"curved\" | \"curved a\" | \"curved b\": the sides "
+                           "(before trajectory a, after b) extended along the rib's curvature "
+                           "there instead of its tangent line; sharp()'s structure only")},
       profile_type,
       [](CallContext&, const Arguments& args) {
         std::vector<ElementTemplate> elements;
         for (const auto& item : args.list("elements"))
           elements.push_back(item.as<ElementObject>()->element());
         if (elements.empty()) args.fail("elements", "a profile needs at least one element");
-        return Value::object(
-            std::make_shared<const ProfileObject>(args.string("name"), std::move(elements)));
+        const std::string& text = args.string("sides");
+        const std::optional<Sides> sides = parse_sides(text);
+        if (!sides)
+          args.fail("sides",
+                    "sides must be \"straight\", \"curved\", \"curved a\" or "
+                    "\"curved b\", not \"" +
+                        text + "\"");
+        if (text != "straight" && !sharp_structure(elements))
+          args.fail("sides",
+                    "curved sides are for sharp()'s structure only ([line(), arc(0), line()]): "
+                    "the side's line becomes the arc of the rib's curvature; use sides = "
+                    "\"straight\" for this profile");
+        return Value::object(std::make_shared<const ProfileObject>(
+            args.string("name"), std::move(elements), sides->a, sides->b));
       },
       "a Hermite profile: elements with exactly 3 free parameters, solved on every rib"});
 }

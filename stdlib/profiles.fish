@@ -10,8 +10,10 @@
 # Line, circular arc of radius r, line. fillet(0) is the sharp corner.
 fn fillet(r) = profile([line(), arc(r), line()], name = "fillet")
 
-# The two tangent lines meeting at their corner: rebuilds a sharp feature exactly.
-fn sharp() = profile([line(), arc(0), line()], name = "sharp")
+# The two tangent lines meeting at their corner: rebuilds a sharp feature exactly. sides =
+# "curved" ("curved a", "curved b": one side) extends a side along the circle of the rib's
+# curvature there instead of its tangent line, for a corner beside a curved face.
+fn sharp(sides = "straight") = profile([line(), arc(0), line()], name = "sharp", sides = sides)
 
 # Line, a straight cut of width w across the corner (its ends equally far from the corner), line.
 fn chamfer(w) = profile([line(), arc(0, turn = free("corner")), line(w),

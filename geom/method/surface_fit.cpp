@@ -305,54 +305,7 @@ namespace {
 // cubic Hermite curve in the rib plane from Q0 to Q1 with the fitted tangents, of tangent length
 // c / cos^2(theta / 4) (c the chord, theta the angle between the tangents: exact for a circular
 // arc), or the straight face segment where either end falls back.
-struct Piece {
-  double u0 = 0, u1 = 0;
-  Vec3 q0{0, 0, 0}, q1{0, 0, 0}, m0{0, 0, 0}, m1{0, 0, 0};  // end points, end derivatives
-  FitFallback fallback = FitFallback::none;
-  double length = 0;
-
-  Vec3 at(double t) const {
-    const double t2 = t * t, t3 = t2 * t;
-    return (2 * t3 - 3 * t2 + 1) * q0 + (t3 - 2 * t2 + t) * m0 + (-2 * t3 + 3 * t2) * q1 +
-           (t3 - t2) * m1;
-  }
-  Vec3 derivative(double t) const {
-    const double t2 = t * t;
-    return (6 * t2 - 6 * t) * q0 + (3 * t2 - 4 * t + 1) * m0 + (-6 * t2 + 6 * t) * q1 +
-           (3 * t2 - 2 * t) * m1;
-  }
-  // Arc length over [0, t]: 5-point Gauss-Legendre (exact enough: the speed is smooth).
-  double arc(double t) const {
-    static constexpr std::array<double, 5> x = {-0.9061798459386640, -0.5384693101056831, 0.0,
-                                                0.5384693101056831, 0.9061798459386640};
-    static constexpr std::array<double, 5> w = {0.2369268850561891, 0.4786286704993665,
-                                                0.5688888888888889, 0.4786286704993665,
-                                                0.2369268850561891};
-    double sum = 0;
-    for (std::size_t k = 0; k < 5; ++k) sum += w[k] * derivative(0.5 * t * (x[k] + 1)).norm();
-    return 0.5 * t * sum;
-  }
-  // The t in [0, 1] at arc length `s` from q0 (Newton, safeguarded by bisection).
-  double parameter(double s) const {
-    if (length <= 0 || s <= 0) return 0;
-    if (s >= length) return 1;
-    double lo = 0, hi = 1, t = s / length;
-    for (int step = 0; step < 60; ++step) {
-      const double error = arc(t) - s;
-      if (error > 0)
-        hi = t;
-      else
-        lo = t;
-      if (std::abs(error) <= 1e-15 * length) break;
-      const double speed = derivative(t).norm();
-      double next = speed > 0 ? t - error / speed : 0.5 * (lo + hi);
-      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-      if (hi - lo <= 1e-16) break;
-      t = next;
-    }
-    return t;
-  }
-};
+using Piece = FitPiece;
 
 // The u values of rib i from lo to hi (lo < hi; a closed rib's u wrap): lo, every rib point
 // strictly between, hi.
@@ -664,6 +617,116 @@ std::vector<Piece> pieces(const Mesh& mesh, const Rib& rib, const Plane& plane, 
 }
 
 }  // namespace
+
+Vec3 FitPiece::at(double t) const {
+  const double t2 = t * t, t3 = t2 * t;
+  return (2 * t3 - 3 * t2 + 1) * q0 + (t3 - 2 * t2 + t) * m0 + (-2 * t3 + 3 * t2) * q1 +
+         (t3 - t2) * m1;
+}
+
+Vec3 FitPiece::derivative(double t) const {
+  const double t2 = t * t;
+  return (6 * t2 - 6 * t) * q0 + (3 * t2 - 4 * t + 1) * m0 + (-6 * t2 + 6 * t) * q1 +
+         (3 * t2 - 2 * t) * m1;
+}
+
+// Arc length over [0, t]: 5-point Gauss-Legendre (exact enough: the speed is smooth).
+double FitPiece::arc(double t) const {
+  static constexpr std::array<double, 5> x = {-0.9061798459386640, -0.5384693101056831, 0.0,
+                                              0.5384693101056831, 0.9061798459386640};
+  static constexpr std::array<double, 5> w = {0.2369268850561891, 0.4786286704993665,
+                                              0.5688888888888889, 0.4786286704993665,
+                                              0.2369268850561891};
+  double sum = 0;
+  for (std::size_t k = 0; k < 5; ++k) sum += w[k] * derivative(0.5 * t * (x[k] + 1)).norm();
+  return 0.5 * t * sum;
+}
+
+// The t in [0, 1] at arc length `s` from q0 (Newton, safeguarded by bisection).
+double FitPiece::parameter(double s) const {
+  if (length <= 0 || s <= 0) return 0;
+  if (s >= length) return 1;
+  double lo = 0, hi = 1, t = s / length;
+  for (int step = 0; step < 60; ++step) {
+    const double error = arc(t) - s;
+    if (error > 0)
+      hi = t;
+    else
+      lo = t;
+    if (std::abs(error) <= 1e-15 * length) break;
+    const double speed = derivative(t).norm();
+    double next = speed > 0 ? t - error / speed : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (hi - lo <= 1e-16) break;
+    t = next;
+  }
+  return t;
+}
+
+RibFitCurve::RibFitCurve(const Mesh& mesh, const Rib& rib, const Plane& plane, double lo, double hi,
+                         double radius, const SurfaceFitOptions& options)
+    : rib_(&rib), plane_(plane), pieces_(pieces(mesh, rib, plane, lo, hi, radius, options)) {}
+
+std::size_t RibFitCurve::piece_of(double u) const {
+  std::size_t k = 0;
+  while (k + 1 < pieces_.size() && pieces_[k].u1 <= u) ++k;
+  return k;
+}
+
+Vec3 RibFitCurve::position_at(double u) const {
+  const FitPiece& piece = pieces_[piece_of(u)];
+  const double span = piece.u1 - piece.u0;
+  const double t = span > 0 ? std::clamp((u - piece.u0) / span, 0.0, 1.0) : 0.0;
+  Vec3 q = piece.fallback == FitFallback::none ? piece.at(t) : rib_->position_at(u);
+  q -= plane_.signed_distance(q) * plane_.normal;
+  return q;
+}
+
+double RibFitCurve::arc_to(double u) const {
+  const std::size_t k = piece_of(u);
+  double before = 0;
+  for (std::size_t j = 0; j < k; ++j) before += pieces_[j].length;
+  const FitPiece& piece = pieces_[k];
+  const double span = piece.u1 - piece.u0;
+  const double t = span > 0 ? std::clamp((u - piece.u0) / span, 0.0, 1.0) : 0.0;
+  return before + piece.arc(t);
+}
+
+std::vector<Vec3> RibFitCurve::points(double u_from, double u_to, std::size_t per_piece) const {
+  const double lo = std::min(u_from, u_to), hi = std::max(u_from, u_to);
+  std::vector<double> u{lo};
+  for (const FitPiece& piece : pieces_)
+    for (std::size_t k = 0; k < std::max<std::size_t>(per_piece, 1); ++k) {
+      const double v = piece.u0 + (piece.u1 - piece.u0) * static_cast<double>(k) /
+                                      static_cast<double>(std::max<std::size_t>(per_piece, 1));
+      if (v > lo && v < hi) u.push_back(v);
+    }
+  u.push_back(hi);
+  if (u_from > u_to) std::reverse(u.begin(), u.end());
+  std::vector<Vec3> result;
+  for (const double v : u) result.push_back(position_at(v));
+  return result;
+}
+
+std::vector<double> RibFitCurve::equal_arc(double u_from, double u_to,
+                                           std::size_t intervals) const {
+  const double s0 = arc_to(u_from), s1 = arc_to(u_to);
+  std::vector<double> result;
+  for (std::size_t k = 1; k <= intervals; ++k) {
+    if (k == intervals) {
+      result.push_back(u_to);
+      break;
+    }
+    const double target = s0 + (s1 - s0) * static_cast<double>(k) / static_cast<double>(intervals);
+    std::size_t j = 0;
+    double before = 0;
+    while (j + 1 < pieces_.size() && before + pieces_[j].length < target)
+      before += pieces_[j++].length;
+    const FitPiece& piece = pieces_[j];
+    result.push_back(piece.u0 + piece.parameter(target - before) * (piece.u1 - piece.u0));
+  }
+  return result;
+}
 
 void place_on_fit(const Mesh& mesh, const Ribs& ribs, Grid& grid,
                   const SurfaceFitOptions& options) {

@@ -48,6 +48,7 @@
 namespace fishbone::geom {
 
 struct Grid;
+struct Rib;
 struct Ribs;
 
 // Where a grid's samples are placed: on the input's faces (the paper's, the default) or on a
@@ -108,6 +109,45 @@ struct GridFitRecord {
 // Sets grid.surface = smooth and grid.fit. O(samples x support).
 void place_on_fit(const Mesh& mesh, const Ribs& ribs, Grid& grid,
                   const SurfaceFitOptions& options = {});
+
+// One piece of the fit's curve along a rib: a cubic Hermite piece from q0 to q1 (derivatives m0,
+// m1) standing for the rib from u0 to u1, or (fallback) the rib's own segment.
+struct FitPiece {
+  double u0 = 0, u1 = 0;
+  Vec3 q0{0, 0, 0}, q1{0, 0, 0}, m0{0, 0, 0}, m1{0, 0, 0};  // end points, end derivatives
+  FitFallback fallback = FitFallback::none;
+  double length = 0;
+
+  Vec3 at(double t) const;
+  Vec3 derivative(double t) const;
+  double arc(double t) const;        // arc length over [0, t]
+  double parameter(double s) const;  // the t at arc length s from q0
+};
+
+// The fit's curve along a rib between u = lo and hi: what place_on_fit samples (the same pieces
+// for the same rib, plane, range, radius and options), so that a caller can place further points
+// on it (reshape's outer parts on a smooth grid).
+class RibFitCurve {
+ public:
+  RibFitCurve(const Mesh& mesh, const Rib& rib, const Plane& plane, double lo, double hi,
+              double radius, const SurfaceFitOptions& options);
+  // The curve's point standing for rib parameter u (in [lo, hi]), on the plane exactly; the
+  // rib's own point on a fallback piece.
+  Vec3 position_at(double u) const;
+  // Points of the curve from u_from to u_to (either order), both included: every knot between
+  // and `per_piece` - 1 more inside every piece (for fitting tangents to the curve).
+  std::vector<Vec3> points(double u_from, double u_to, std::size_t per_piece) const;
+  // The u values at 1/intervals, ..., intervals/intervals of the curve's arc length from u_from
+  // to u_to (either order); the last is u_to exactly.
+  std::vector<double> equal_arc(double u_from, double u_to, std::size_t intervals) const;
+
+ private:
+  double arc_to(double u) const;  // arc length from lo to u
+  std::size_t piece_of(double u) const;
+  const Rib* rib_;
+  Plane plane_;
+  std::vector<FitPiece> pieces_;
+};
 
 // "resample: surface = \"smooth\": 12 of 272 samples stay on the faces (8 residual, 4 too few
 // points) on ribs 3, 4, 17" (ribs listed up to 12, then "and 5 more"); empty without fallbacks.

@@ -287,6 +287,29 @@ Profile sharp() {
   return make_profile({line_element(), arc_element(0.0), line_element()}, "sharp");
 }
 
+Profile with_sides(Profile profile, SideShape first, SideShape last) {
+  if (first == SideShape::curved || last == SideShape::curved) {
+    const std::vector<ElementSpec>& e = profile.elements;
+    const bool sharp_structure =
+        e.size() == 3 && e[0].kind == ElementKind::line && e[0].length.is_free &&
+        e[1].kind == ElementKind::arc && !e[1].radius.is_free && e[1].radius.value == 0 &&
+        e[1].turn_degrees.is_free && e[2].kind == ElementKind::line && e[2].length.is_free;
+    if (!sharp_structure)
+      throw ArgumentError(
+          "sides",
+          fmt::format("{}: curved sides are for sharp()'s structure only (a free line, a corner "
+                      "arc(0) with a free turn, a free line); use straight sides for this profile",
+                      profile.name));
+  }
+  profile.first_side = first;
+  profile.last_side = last;
+  return profile;
+}
+
+bool has_curved_side(const Profile& profile) {
+  return profile.first_side == SideShape::curved || profile.last_side == SideShape::curved;
+}
+
 Profile chamfer(double width) {
   check_non_negative(width, "width", "chamfer width");
   Parameter side = Parameter::free("corner");
@@ -358,6 +381,10 @@ Recognised recognise(const Profile& profile, const UnknownLayout& layout) {
 ProfileSolution solve_profile(const Profile& profile, const HermiteProblem& given) {
   UnknownLayout layout = layout_unknowns(profile);
   HermiteProblem problem = checked_problem(given);
+  if (has_curved_side(profile))
+    return solve_curved_sharp(
+        problem, profile.first_side == SideShape::curved ? problem.start_curvature : 0.0,
+        profile.last_side == SideShape::curved ? problem.end_curvature : 0.0, profile.name);
   Recognised shape = recognise(profile, layout);
   switch (shape.form) {
     case Form::fillet:

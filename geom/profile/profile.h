@@ -78,6 +78,11 @@ struct HermiteProblem {
   Vec2 start_direction{1, 0};
   Vec2 end{1, 0};
   Vec2 end_direction{1, 0};
+  // The signed curvature (+ counter-clockwise, 1 / radius) of the rib just outside each
+  // trajectory, along the rib: arriving at P1 and leaving P2 (reshape fits them with the
+  // tangents). Only a profile with curved sides (Profile::first_side, last_side) reads them.
+  double start_curvature = 0;
+  double end_curvature = 0;
 };
 
 // Projects 3D end points and tangents into the rib plane and normalises the in-plane tangents.
@@ -120,11 +125,21 @@ ElementSpec arc_element(double radius);  // free turn
 ElementSpec arc_element(double radius, double turn_degrees);
 ElementSpec arc_element(Parameter radius, Parameter turn_degrees);
 
+// How a sharp profile extends a side of the rib from its trajectory to the corner: along the
+// tangent line (straight, the paper's) or along the circle of the rib's own curvature there
+// (curved: HermiteProblem::start_curvature / end_curvature), so that a corner between a plane
+// and a cylinder is rebuilt on the cylinder.
+enum class SideShape { straight, curved };
+
 // A profile for one rib. The Hermite conditions are 3 equations (end point x, y and end
 // direction), so a profile has exactly 3 unknowns, at least one of them a turn angle.
 struct Profile {
   std::string name = "profile";  // used in messages
   std::vector<ElementSpec> elements;
+  // The sides before the first element and after the last (see SideShape); curved only on the
+  // structure of sharp() (with_sides).
+  SideShape first_side = SideShape::straight;
+  SideShape last_side = SideShape::straight;
 };
 
 // The check make_profile makes of an element's fixed parameters (a length or radius finite and
@@ -143,6 +158,12 @@ Profile make_profile(std::vector<ElementSpec> elements, std::string name = "prof
 Profile fillet(double radius);
 // fillet(0): the two tangent lines meeting at their corner.
 Profile sharp();
+// The profile with the given side shapes. A curved side is allowed on sharp()'s structure only
+// (free line, corner with a free turn, free line): the side's line becomes the arc of the rib's
+// curvature there (a line where it is 0), and the corner is where the two sides' curves meet.
+// Throws ArgumentError("sides", ...) for another structure.
+Profile with_sides(Profile profile, SideShape first, SideShape last);
+bool has_curved_side(const Profile& profile);
 // line(free), corner(turn s), line(width), corner(turn s), line(free): the cut's end points are
 // at equal distance from the corner, the cut has length `width` (>= 0).
 Profile chamfer(double width);

@@ -74,6 +74,9 @@ HermiteProblem checked_problem(const HermiteProblem& problem) {
   if (problem.start == problem.end) {
     throw ArgumentError("problem", "Hermite problem: the two end points coincide");
   }
+  if (!std::isfinite(problem.start_curvature) || !std::isfinite(problem.end_curvature)) {
+    throw ArgumentError("problem", "Hermite problem: the sides' curvatures must be finite");
+  }
   HermiteProblem result = problem;
   result.start_direction /= problem.start_direction.norm();
   result.end_direction /= problem.end_direction.norm();
@@ -325,6 +328,89 @@ ProfileSolution solve_three_arc(const HermiteProblem& problem, double r1, double
       {points.first_line, arc(points.first, d1, r1, sense * side, first_centre),
        arc(first_joint, first_joint_direction, r2, sense * angle, middle_centre),
        arc(last_joint, last_joint_direction, r1, sense * side, last_centre), points.second_line});
+}
+
+// ---------------------------------------------------------------------------------------------
+// sharp() with curved sides.
+
+namespace {
+
+// A side's curve: from `from` along the unit `direction`, turning with signed curvature k
+// (+ counter-clockwise); a line where k = 0 (then exactly from + s direction).
+struct SideCurve {
+  Vec2 from{0, 0};
+  Vec2 direction{1, 0};
+  double k = 0;
+  Vec2 point(double s) const {
+    if (k == 0) return from + s * direction;
+    // The chord: the direction turned by half the arc's turn, length 2 sin(k s / 2) / k.
+    const double half = 0.5 * k * s;
+    const double sinc = std::abs(half) < 1e-8 ? 1 - half * half / 6 : std::sin(half) / half;
+    return from + (s * sinc) * rotate(direction, half);
+  }
+  Vec2 tangent(double s) const { return k == 0 ? direction : rotate(direction, k * s); }
+};
+
+// The side's element from `start` (direction `direction`) over arc length s: a line where k = 0,
+// else the arc of radius 1 / |k| turning k s.
+SolvedElement side_element(const Vec2& start, const Vec2& direction, double k, double s) {
+  if (k == 0) return line(start, direction, s);
+  return arc(start, direction, 1 / std::abs(k), k * s, start + (1 / k) * perp(direction));
+}
+
+}  // namespace
+
+ProfileSolution solve_curved_sharp(const HermiteProblem& problem, double k1, double k2,
+                                   std::string_view name) {
+  const Vec2 chord = problem.end - problem.start;
+  const double distance = chord.norm();
+  // A curvature that bends the side by less than 1e-9 of the trajectories' distance over it is
+  // a straight side (its arc's centre would lie too far away to sample it accurately).
+  if (std::abs(k1) * distance <= 1e-9) k1 = 0;
+  if (std::abs(k2) * distance <= 1e-9) k2 = 0;
+  if (k1 == 0 && k2 == 0) return solve_fillet(problem, 0, name);
+  const Corner corner = find_corner(problem, name);
+  // The first side from P1 forwards, the second from P2 backwards (its curvature reversed).
+  const SideCurve first{problem.start, problem.start_direction, k1};
+  const SideCurve second{problem.end, -problem.end_direction, -k2};
+  double s = corner.before, t = corner.after;
+  double error = std::numeric_limits<double>::infinity();
+  for (int iteration = 0; iteration < 50; ++iteration) {
+    const Vec2 f = first.point(s) - second.point(t);
+    error = f.norm();
+    if (error <= 1e-14 * distance) break;
+    // f(s + ds, t + dt) = f + ds T1 - dt T2 = 0.
+    const Vec2 a = first.tangent(s), b = -second.tangent(t);
+    const double det = cross(a, b);
+    if (std::abs(det) <= 1e-12) break;
+    double ds = -cross(f, b) / det, dt = -cross(a, f) / det;
+    const double step = std::hypot(ds, dt);
+    if (step > distance) {
+      ds *= distance / step;
+      dt *= distance / step;
+    }
+    s += ds;
+    t += dt;
+  }
+  const double quarter = 0.5 * pi;
+  if (!(error <= 1e-12 * distance) || !(s > 0) || !(t > 0) || std::abs(k1 * s) > quarter ||
+      std::abs(k2 * t) > quarter) {
+    throw GeometryError(fmt::format(
+        "{}: the two sides' curves (radius {} from the first trajectory, {} from the second) do "
+        "not meet near the corner of their tangent lines on this rib (the tangent lines meet {} "
+        "and {} from the trajectories): the sides curve away from each other; use straight "
+        "sides here",
+        name, k1 == 0 ? std::string("infinite") : number(1 / std::abs(k1)),
+        k2 == 0 ? std::string("infinite") : number(1 / std::abs(k2)), number(corner.before),
+        number(corner.after)));
+  }
+  const Vec2 x = first.point(s);
+  const Vec2 arriving = first.tangent(s);
+  const Vec2 leaving = rotate(problem.end_direction, -k2 * t);
+  const double turn = std::atan2(cross(arriving, leaving), dot(arriving, leaving));
+  return solution(name, problem,
+                  {side_element(problem.start, problem.start_direction, k1, s),
+                   arc(x, arriving, 0, turn, {}), side_element(x, leaving, k2, t)});
 }
 
 }  // namespace fishbone::geom::profile_detail

@@ -80,6 +80,11 @@ UnknownLayout layout_unknowns(const Profile& profile);
 // The closed forms (geom/profile/profile_closed_form.cpp). Each throws GeometryError when it does
 // not fit.
 ProfileSolution solve_fillet(const HermiteProblem& problem, double radius, std::string_view name);
+// sharp() with curved sides: each side's curve (its arc of curvature k, a line where k = 0)
+// followed from its trajectory to where the two meet (Newton on the two arc lengths from the
+// tangent lines' corner). k1, k2: HermiteProblem's curvatures, 0 for a straight side.
+ProfileSolution solve_curved_sharp(const HermiteProblem& problem, double k1, double k2,
+                                   std::string_view name);
 ProfileSolution solve_chamfer(const HermiteProblem& problem, double width, std::string_view name);
 ProfileSolution solve_three_arc(const HermiteProblem& problem, double r1, double r2,
                                 double angle_degrees, std::string_view name);

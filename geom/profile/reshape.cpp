@@ -15,6 +15,7 @@
 #include "geom/mesh/errors.h"
 #include "geom/mesh/number_format.h"
 #include "geom/method/rib_range.h"
+#include "geom/method/surface_fit.h"
 
 namespace fishbone::geom {
 
@@ -129,17 +130,25 @@ Vec2 fitted_direction(const std::vector<Vec2>& points) {
   return direction;
 }
 
-// The tangent at `at` of the least-squares parabola y = c0 + c1 x + c2 x^2 through the polyline
-// (continuous, arc-length weighted), in the frame of the fitted line: x along `direction` from
-// `at`, y across. Exact on a straight piece (c2 = 0) and on a circle up to O((kappa L)^2), where
-// the line's direction is off by about kappa L / 2 (it is the chord's, not the end tangent's).
-Vec2 parabola_tangent(const std::vector<Vec2>& points, const Vec2& at, const Vec2& direction) {
+// A side's tangent at the trajectory and the rib's signed curvature there (+ counter-clockwise
+// along the rib's direction of travel, towards P1 before it and away from P2 after it).
+struct SideFit {
+  Vec2 tangent{1, 0};
+  double curvature = 0;
+};
+
+// The least-squares parabola y = c0 + c1 x + c2 x^2 through the polyline (continuous, arc-length
+// weighted), in the frame of the fitted line: x along `direction` from `at`, y across; its
+// tangent and curvature at x = 0. Exact on a straight piece (c2 = 0) and on a circle up to
+// O((kappa L)^2), where the line's direction is off by about kappa L / 2 (it is the chord's, not
+// the end tangent's).
+SideFit parabola_fit(const std::vector<Vec2>& points, const Vec2& at, const Vec2& direction) {
   const Vec2 across(-direction[1], direction[0]);
   // x is scaled by the polyline's extent so the normal equations stay well conditioned.
   double extent = 0;
   for (const Vec2& p : points)
     extent = std::max(extent, std::abs(OpenMesh::dot(p - at, direction)));
-  if (!(extent > 0)) return direction;
+  if (!(extent > 0)) return SideFit{direction, 0};
   // 3-point Gauss-Legendre on each segment: exact for the degree-4 integrands of the normal
   // equations.
   constexpr std::array<double, 3> nodes{0.11270166537925831, 0.5, 0.88729833462074169};
@@ -157,22 +166,66 @@ Vec2 parabola_tangent(const std::vector<Vec2>& points, const Vec2& at, const Vec
     }
   }
   const Eigen::Vector3d c = normal.ldlt().solve(right);
-  if (!c.allFinite()) return direction;
-  return (direction + (c[1] / extent) * across).normalized();
+  if (!c.allFinite()) return SideFit{direction, 0};
+  const double slope = c[1] / extent, second = 2 * c[2] / (extent * extent);
+  return SideFit{(direction + slope * across).normalized(),
+                 second / std::pow(1 + slope * slope, 1.5)};
 }
 
-Vec2 outer_tangent(const RibPlane& plane, const Rib& rib, double u_from, double u_to, std::size_t i,
-                   const char* which, TangentFit fit, bool ends_at_trajectory) {
+// Where the outer parts of a rib are read: the rib on the faces, or for a grid on a smooth fit
+// (resample(..., surface = "smooth")) the fit's curve along the rib, the one its samples lie on.
+struct RibSource {
+  const Mesh* mesh = nullptr;
+  const Rib* rib = nullptr;
+  std::optional<RibFitCurve> fit;
+
+  Vec3 position(double u) const { return fit ? fit->position_at(u) : rib->position_at(u); }
+  GridSample sample(double u) const {
+    return GridSample{u, position(u), surface_point_at(*mesh, *rib, u)};
+  }
+  std::vector<Vec3> polyline(double u_from, double u_to) const {
+    return fit ? fit->points(u_from, u_to, 4) : rib_polyline(*rib, u_from, u_to);
+  }
+  // The u of `intervals` samples at equal arc length after u_from (excluded) up to u_to
+  // (included, exactly).
+  std::vector<double> outer_u(double u_from, double u_to, std::size_t intervals) const {
+    if (fit) return fit->equal_arc(u_from, u_to, intervals);
+    std::vector<double> u;
+    for (std::size_t k = 1; k <= intervals; ++k) {
+      const double s = static_cast<double>(k) / static_cast<double>(intervals);
+      u.push_back(k == intervals ? u_to : (1.0 - s) * u_from + s * u_to);
+    }
+    return u;
+  }
+};
+
+std::vector<RibSource> rib_sources(const Mesh& mesh, const Ribs& ribs, const Grid& grid) {
+  std::vector<RibSource> sources(grid.rib_count);
+  for (std::size_t i = 0; i < grid.rib_count; ++i) {
+    sources[i].mesh = &mesh;
+    sources[i].rib = &ribs.ribs[i];
+    if (grid.surface != GridSurface::smooth) continue;
+    const double a = grid.at(i, 0).u, b = grid.at(i, grid.sample_count - 1).u;
+    sources[i].fit.emplace(mesh, ribs.ribs[i], grid.planes[i], std::min(a, b), std::max(a, b),
+                           grid.fit.radius, grid.fit.options);
+  }
+  return sources;
+}
+
+SideFit outer_fit(const RibPlane& plane, const RibSource& source, double u_from, double u_to,
+                  std::size_t i, const char* which, TangentFit fit, bool ends_at_trajectory) {
   std::vector<Vec2> points;
-  for (const Vec3& p : rib_polyline(rib, u_from, u_to)) points.push_back(to_plane_point(plane, p));
+  for (const Vec3& p : source.polyline(u_from, u_to)) points.push_back(to_plane_point(plane, p));
   const Vec2 direction = fitted_direction(points);
   if (direction.sqrnorm() == 0)
     throw GeometryError(fmt::format(
         "reshape: rib {}: the outer part {} has no length (u from {:.6g} to {:.6g}): no tangent "
         "to fit there; move the inner trajectory away from the grid's boundary",
         i, which, u_from, u_to));
-  if (fit == TangentFit::line) return direction;
-  return parabola_tangent(points, ends_at_trajectory ? points.back() : points.front(), direction);
+  SideFit side =
+      parabola_fit(points, ends_at_trajectory ? points.back() : points.front(), direction);
+  if (fit == TangentFit::line) side.tangent = direction;
+  return side;
 }
 
 // The start of the fitting window: `length` back from `u` towards `end`, at most to `end`.
@@ -181,22 +234,24 @@ double window_start(double u, double end, double length) {
   return u + std::copysign(length, end - u);
 }
 
-RibHermite rib_setup(const Rib& rib, const Grid& grid, std::size_t i, double a, double b,
+RibHermite rib_setup(const RibSource& source, const Grid& grid, std::size_t i, double a, double b,
                      const ReshapeOptions& options) {
   const double tangent_length = options.tangent_length;
   const RowSpan row = row_span(grid, i);
-  const Vec3 p1 = rib.position_at(a), p2 = rib.position_at(b);
+  const Vec3 p1 = source.position(a), p2 = source.position(b);
   const Vec3 across = grid.at(i, grid.sample_count - 1).position - grid.at(i, 0).position;
   RibHermite setup;
   setup.plane = rib_plane_from_normal(p1, grid.planes[i].normal, across);
   setup.problem.start = to_plane_point(setup.plane, p1);
   setup.problem.end = to_plane_point(setup.plane, p2);
-  setup.problem.start_direction =
-      outer_tangent(setup.plane, rib, window_start(a, row.u0, tangent_length), a, i,
-                    "before trajectory a", options.tangent_fit, true);
-  setup.problem.end_direction =
-      outer_tangent(setup.plane, rib, b, window_start(b, row.u1, tangent_length), i,
-                    "after trajectory b", options.tangent_fit, false);
+  const SideFit before = outer_fit(setup.plane, source, window_start(a, row.u0, tangent_length), a,
+                                   i, "before trajectory a", options.tangent_fit, true);
+  const SideFit after = outer_fit(setup.plane, source, b, window_start(b, row.u1, tangent_length),
+                                  i, "after trajectory b", options.tangent_fit, false);
+  setup.problem.start_direction = before.tangent;
+  setup.problem.end_direction = after.tangent;
+  setup.problem.start_curvature = before.curvature;
+  setup.problem.end_curvature = after.curvature;
   return setup;
 }
 
@@ -374,10 +429,6 @@ Columns choose_columns(const Grid& grid, std::span<const double> a, std::span<co
 // ---------------------------------------------------------------------------------------------
 // Samples
 
-GridSample sample_at(const Mesh& mesh, const Rib& rib, double u) {
-  return GridSample{u, rib.position_at(u), surface_point_at(mesh, rib, u)};
-}
-
 // The `where` of an edited sample: a vertex point with an invalid handle (is_valid() is false).
 SurfacePoint off_source() {
   return SurfacePoint::at_vertex(VertexHandle());
@@ -390,15 +441,11 @@ double taper_weight(std::size_t i, std::size_t n, std::size_t taper) {
   return x * x * (3 - 2 * x);
 }
 
-// `intervals` samples at equal arc length on the rib after u_from (excluded) up to u_to
+// `intervals` samples at equal arc length on the rib's source after u_from (excluded) up to u_to
 // (included, exactly).
-void append_outer(std::vector<GridSample>& row, const Mesh& mesh, const Rib& rib, double u_from,
-                  double u_to, std::size_t intervals) {
-  for (std::size_t k = 1; k <= intervals; ++k) {
-    const double s = static_cast<double>(k) / static_cast<double>(intervals);
-    const double u = k == intervals ? u_to : (1.0 - s) * u_from + s * u_to;
-    row.push_back(sample_at(mesh, rib, u));
-  }
+void append_outer(std::vector<GridSample>& row, const RibSource& source, double u_from, double u_to,
+                  std::size_t intervals) {
+  for (const double u : source.outer_u(u_from, u_to, intervals)) row.push_back(source.sample(u));
 }
 
 // The profile's interior samples (between P1 and P2, both excluded), at u = a + (b - a) * (arc
@@ -414,43 +461,49 @@ void append_profile(std::vector<GridSample>& row, double a, double b, const RibP
 }
 
 // The rib's row as resampling gives it (column_u: a resampled grid's row is reproduced bit for
-// bit).
+// bit; a grid on a smooth fit keeps its own row, which lies on the fit).
 std::vector<GridSample> source_row(const Mesh& mesh, const Rib& rib, const Grid& grid,
                                    std::size_t i) {
   const std::size_t m = grid.sample_count;
+  if (grid.surface == GridSurface::smooth)
+    return std::vector<GridSample>(grid.samples.begin() + static_cast<std::ptrdiff_t>(i * m),
+                                   grid.samples.begin() + static_cast<std::ptrdiff_t>((i + 1) * m));
   const double a = grid.at(i, 0).u, b = grid.at(i, m - 1).u;
   std::vector<GridSample> row{grid.at(i, 0)};
-  for (std::size_t j = 1; j + 1 < m; ++j) row.push_back(sample_at(mesh, rib, column_u(a, b, j, m)));
+  for (std::size_t j = 1; j + 1 < m; ++j) {
+    const double u = column_u(a, b, j, m);
+    row.push_back(GridSample{u, rib.position_at(u), surface_point_at(mesh, rib, u)});
+  }
   row.push_back(grid.at(i, m - 1));
   return row;
 }
 
 // The profile's row (weight 1): the outer parts on the rib, the profile between a and b.
-std::vector<GridSample> profile_row(const Mesh& mesh, const Rib& rib, const Grid& grid,
-                                    std::size_t i, double a, double b, const Columns& columns,
+std::vector<GridSample> profile_row(const RibSource& source, const Grid& grid, std::size_t i,
+                                    double a, double b, const Columns& columns,
                                     const RibHermite& setup, const std::vector<Vec2>& points) {
   const std::size_t m = grid.sample_count;
   std::vector<GridSample> row{grid.at(i, 0)};
-  append_outer(row, mesh, rib, grid.at(i, 0).u, a, columns.first);
+  append_outer(row, source, grid.at(i, 0).u, a, columns.first);
   append_profile(row, a, b, setup.plane, points);
-  row.push_back(sample_at(mesh, rib, b));
-  append_outer(row, mesh, rib, b, grid.at(i, m - 1).u, m - 1 - columns.last);
+  row.push_back(source.sample(b));
+  append_outer(row, source, b, grid.at(i, m - 1).u, m - 1 - columns.last);
   row.back() = grid.at(i, m - 1);  // the boundary column, bit for bit
   return row;
 }
 
 // Rib i's row under weight w: the source row (w = 0), else the profile row with each profile
 // sample q moved to o + w (q - o), o the rib's point at the sample's u (w = 1: the profile).
-std::vector<GridSample> reshaped_row(const Mesh& mesh, const Rib& rib, const Grid& grid,
-                                     std::size_t i, double a, double b, const Columns& columns,
+std::vector<GridSample> reshaped_row(const RibSource& source, const Grid& grid, std::size_t i,
+                                     double a, double b, const Columns& columns,
                                      const RibHermite& setup, const std::vector<Vec2>& points,
                                      double w) {
-  if (w == 0) return source_row(mesh, rib, grid, i);
-  std::vector<GridSample> row = profile_row(mesh, rib, grid, i, a, b, columns, setup, points);
+  if (w == 0) return source_row(*source.mesh, *source.rib, grid, i);
+  std::vector<GridSample> row = profile_row(source, grid, i, a, b, columns, setup, points);
   if (w == 1) return row;
   for (GridSample& sample : row) {
     if (is_on_source(sample)) continue;
-    const Vec3 o = rib.position_at(sample.u);
+    const Vec3 o = source.position(sample.u);
     sample.position = o + w * (sample.position - o);
   }
   return row;
@@ -481,9 +534,11 @@ std::string format_fitting(double value) {
   return format_number(value);
 }
 
-std::vector<RibHermite> reshape_setups(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
-                                       std::span<const double> a, std::span<const double> b,
-                                       const ReshapeOptions& options) {
+namespace {
+
+std::vector<RibHermite> setups_of(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
+                                  std::span<const double> a, std::span<const double> b,
+                                  const ReshapeOptions& options, std::vector<RibSource>& sources) {
   if (!(options.tangent_length >= 0) || !std::isfinite(options.tangent_length))
     throw ArgumentError(
         "tangent_length",
@@ -491,11 +546,21 @@ std::vector<RibHermite> reshape_setups(const Mesh& mesh, const Ribs& ribs, const
                     options.tangent_length));
   check_sources(mesh, ribs, grid, options);
   check_trajectories(grid, a, b);
+  sources = rib_sources(mesh, ribs, grid);
   std::vector<RibHermite> setups;
   setups.reserve(grid.rib_count);
   for (std::size_t i = 0; i < grid.rib_count; ++i)
-    setups.push_back(rib_setup(ribs.ribs[i], grid, i, a[i], b[i], options));
+    setups.push_back(rib_setup(sources[i], grid, i, a[i], b[i], options));
   return setups;
+}
+
+}  // namespace
+
+std::vector<RibHermite> reshape_setups(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
+                                       std::span<const double> a, std::span<const double> b,
+                                       const ReshapeOptions& options) {
+  std::vector<RibSource> sources;
+  return setups_of(mesh, ribs, grid, a, b, options, sources);
 }
 
 std::optional<ReshapeLimit> largest_fitting_value(std::span<const RibHermite> setups,
@@ -525,7 +590,8 @@ ReshapeResult reshape(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
                       std::span<const Profile> profiles, const ReshapeOptions& options) {
   check_structures(profiles, grid.rib_count);
   ReshapeResult result;
-  result.setups = reshape_setups(mesh, ribs, grid, a, b, options);
+  std::vector<RibSource> sources;
+  result.setups = setups_of(mesh, ribs, grid, a, b, options, sources);
   result.solutions = solve_all(grid, result.setups, profiles);
   const Columns columns =
       choose_columns(grid, a, b, needed_intervals(result.solutions), profiles.front().name);
@@ -544,7 +610,7 @@ ReshapeResult reshape(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
     result.weights.push_back(w);
     const std::vector<Vec2> points = sample_profile(result.solutions[i], result.allocation);
     const std::vector<GridSample> row =
-        reshaped_row(mesh, ribs.ribs[i], grid, i, a[i], b[i], columns, result.setups[i], points, w);
+        reshaped_row(sources[i], grid, i, a[i], b[i], columns, result.setups[i], points, w);
     result.grid.samples.insert(result.grid.samples.end(), row.begin(), row.end());
   }
   for (const GridSample& sample : result.grid.samples)

@@ -11,7 +11,11 @@
 //    P1 from the outer part (grid column 0 to a), d2 = its direction leaving P2 into the other
 //    outer part (b to column m - 1), each fitted by least squares to the rib polyline over the
 //    outer part (or its `tangent_length` next to the trajectory; TangentFit below), oriented
-//    along the columns. All in the rib plane's 2D coordinates (geom/profile/profile.h), origin P1.
+//    along the columns, and the rib's curvature there (the same parabola's; read by a profile
+//    with curved sides). All in the rib plane's 2D coordinates (geom/profile/profile.h), origin
+//    P1. On a grid on a smooth fit (GridSurface::smooth) the rib is the fit's curve along it
+//    (RibFitCurve, geom/method/surface_fit.h): P1, P2, the tangents and the outer samples are
+//    taken on it, and the end ribs (taper weight 0) keep the grid's own rows.
 //  - Columns: j_a, j_b are the same on every rib: the rounded median over the ribs of a's and
 //    b's fraction of the grid's arc length, times m - 1 (clamped so that each outer part keeps
 //    at least one interval, and moved apart if the profile needs more columns between them).

@@ -100,10 +100,11 @@ bool bench(const std::string& repository, const std::string& script,
 
 int main(int argc, char** argv) {
   const std::string repository = argc > 1 ? argv[1] : ".";
-  const bool ok =
-      bench(repository, "fandisk_edges.fish",
-            {"end_side", "front_low", "top_side", "step_top", "back_top", "back_front"}, true) &&
-      bench(repository, "anchor_edges.fish",
-            {"plate_step", "beam_inner", "beam_left", "beam_right", "beam_top"}, false);
+  const bool ok = bench(repository, "fandisk_edges.fish",
+                        {"end_side", "front_low", "top_side", "step_top", "back_top", "back_front",
+                         "back_curved"},
+                        true) &&
+                  bench(repository, "anchor_edges.fish",
+                        {"plate_step", "beam_inner", "beam_left", "beam_right", "beam_top"}, false);
   return ok ? 0 : 1;
 }

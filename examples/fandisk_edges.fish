@@ -38,14 +38,23 @@ back_front = {name = "back face / front, x = -0.4603, y = -0.24 (short)",
               picks = [(-0.46, -0.23, 0.13), (-0.46, -0.24, 0.08), (-0.46, -0.25, 0.02)],
               line = [(-0.4603, -0.2385, 0.1017), (-0.4603, -0.2477, 0.0495)], ribs = 12, w = 0.025}
 
+# The back face's edge with its curved top face (whose normal turns along the edge, by about 1.5
+# degrees from one of the original's facets to the next): the corner rebuilt nearer the crest
+# (inner trajectories at 0.25 w), so the band's outer faces stay the curved face's own.
+back_curved = {name = "back face / curved face, x = -0.4603, z from 0.10 to 0.14",
+               picks = [(-0.46, 0.23, 0.1), (-0.46, 0.01, 0.11), (-0.46, -0.21, 0.14)],
+               line = [(-0.4603, 0.1896, 0.1046), (-0.4603, 0.1018, 0.1079),
+                       (-0.4603, -0.006534, 0.116), (-0.4603, -0.1145, 0.1282),
+                       (-0.4603, -0.1656, 0.1356)], ribs = 49, inner = 0.25}
+
 fn width(edge) = if has(edge, "w") then edge.w else w
 
-edges = [end_side, front_low, top_side, step_top, back_top, back_front]
+edges = [end_side, front_low, top_side, step_top, back_top, back_front, back_curved]
 patches = map(edges, e => edge_patch(part, e, width(e), reach_factor, shift = pick_shift))
 results = map(patches, p => stitch(part, p))
 table = map(range(len(edges)), k => figures(part, results[k], truth, edges[k], width(edges[k])))
 
-# All six in one part: each patch stitched into the previous result (the patches were sampled
+# All seven in one part: each patch stitched into the previous result (the patches were sampled
 # from the part; their boundaries are cut into the target anew).
 all_edges = fold(patches, part, (mesh, patch) => stitch(mesh, patch))
 whole_before = compare(part, truth).whole
@@ -63,7 +72,8 @@ save results[2] to "fandisk_top_side.off"
 save results[3] to "fandisk_step_top.off"
 save results[4] to "fandisk_back_top.off"
 save results[5] to "fandisk_back_front.off"
+save results[6] to "fandisk_back_curved.off"
 save all_edges to "fandisk_all_edges.off"
 save {edges = table, whole = whole} to "fandisk_edges.json"
-report table[0], table[1], table[2], table[3], table[4], table[5]
+report table[0], table[1], table[2], table[3], table[4], table[5], table[6]
 report whole

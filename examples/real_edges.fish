@@ -14,14 +14,20 @@ fn edge_ribs(part, picks, count, reach) = cut(part, snapped(part, picks, count, 
                                                reach = reach)
 fn crest_of(ribs) = trajectory(ribs, crest())
 fn side(ribs, d) = trajectory(ribs, offset(d, from = crest_of(ribs)))
-fn edge_grid(ribs, w, samples) = resample(ribs, side(ribs, -w), side(ribs, w), samples = samples)
-fn sharpened(ribs, w, samples, inner) = reshape(edge_grid(ribs, w, samples), side(ribs, -inner * w),
-                                                side(ribs, inner * w), sharp())
+fn edge_grid(ribs, w, samples, surface = "faces") = resample(ribs, side(ribs, -w), side(ribs, w),
+                                                             samples = samples, surface = surface)
+fn sharpened(ribs, w, samples, inner, surface = "faces", sides = "straight") = reshape(
+  edge_grid(ribs, w, samples, surface), side(ribs, -inner * w), side(ribs, inner * w),
+  sharp(sides = sides))
 
 # The edge's sharpened grid: edge.ribs ribs of reach reach_factor x w, `samples` across, the
-# picks moved by `shift`.
-fn edge_patch(part, edge, w, reach_factor = 2, samples = 9, inner = 0.35, shift = (0, 0, 0)) = sharpened(
-  edge_ribs(part, map(edge.picks, p => p + shift), edge.ribs, reach_factor * w), w, samples, inner)
+# picks moved by `shift`, the corner rebuilt between inner x w (edge.inner where the edge has
+# one); `surface` as resample's ("faces" or "smooth"), `sides` as sharp()'s ("straight", or
+# "curved", "curved a", "curved b": a side following the rib's curvature).
+fn edge_patch(part, edge, w, reach_factor = 2, samples = 9, inner = 0.35, shift = (0, 0, 0),
+              surface = "faces", sides = "straight") = sharpened(
+  edge_ribs(part, map(edge.picks, p => p + shift), edge.ribs, reach_factor * w), w, samples,
+  if has(edge, "inner") then edge.inner else inner, surface, sides)
 
 # The ground-truth figures within half the grid's width of the edge's true line (edge.line, a
 # polyline inside the grid's ends): compare() of geom/metrics/compare.h, its band.

@@ -31,7 +31,8 @@ const std::vector<Example> examples{
     {"fandisk_edges.fish",
      "fandisk_edges.json",
      {"fandisk_end_side.off", "fandisk_front_low.off", "fandisk_top_side.off",
-      "fandisk_step_top.off", "fandisk_back_top.off", "fandisk_back_front.off"},
+      "fandisk_step_top.off", "fandisk_back_top.off", "fandisk_back_front.off",
+      "fandisk_back_curved.off"},
      0},
     {"anchor_edges.fish",
      "anchor_edges.json",
@@ -87,7 +88,7 @@ TEST_CASE("examples: real parts' aliased edges are sharpened to their ground tru
   for (const Example& example : examples) check_example(example, "2");
 }
 
-TEST_CASE("examples: fandisk_edges repairs its six edges in one part too") {
+TEST_CASE("examples: fandisk_edges repairs its seven edges in one part too") {
   ScratchFolder folder("real-edges-all");
   const auto run = run_fishbone("run '" FISHBONE_SOURCE_DIR
                                 "/examples/fandisk_edges.fish' --allow-path '" FISHBONE_DATA_DIR
@@ -104,8 +105,8 @@ TEST_CASE("examples: fandisk_edges repairs its six edges in one part too") {
   const std::string json = read_file(folder / "out" / "fandisk_edges.json");
   const double before = json_numbers(json, "whole_angle_mean_before").at(0);
   const double after = json_numbers(json, "whole_angle_mean_after").at(0);
-  // The whole part: 6 of its 40-odd sharp edges repaired lower the mean angle by about 13%.
-  CHECK(after < 0.92 * before);
+  // The whole part: 7 of its 40-odd sharp edges repaired lower the mean angle by about 16%.
+  CHECK(after < 0.88 * before);
 }
 
 TEST_CASE("examples: property: the same quality with reach 1.5, 3 and 4 times the half-width") {

@@ -56,7 +56,9 @@ bool bench(const std::string& repository, const std::string& script,
   const auto builtins = stdlib::make_builtins();
   lang::MapModuleProvider embedded = stdlib::embedded_modules();
   lang::FolderModuleProvider modules(&embedded);
-  lang::Interpreter interpreter(*builtins, modules);
+  lang::InterpreterOptions options;
+  options.evaluation.resources.files.allowed = {repository + "/data"};  // --allow-path data
+  lang::Interpreter interpreter(*builtins, modules, options);
   lang::Diagnostics diagnostics;
   if (!interpreter.load(script, text.str(), folder, diagnostics) ||
       !interpreter.check(diagnostics)) {

@@ -2,7 +2,8 @@
 // extended from its trajectory along the circle of the rib's curvature there instead of its
 // tangent line. In 2D the corner is exactly where the two circles meet; on a mesh where a plane
 // meets a cylinder along a straight line the rebuilt corner lies on that line and the rebuilt
-// curved side on the cylinder, far closer than straight tangents put them; with zero curvature
+// curved side on the cylinder to O(h^2) (the faces' chords), where straight tangents put them
+// 0.02 off; with zero curvature
 // (a planar rib) the result is plain sharp()'s, bit for bit.
 #include <catch2/catch.hpp>
 
@@ -187,10 +188,15 @@ TEST_CASE("curved sides: a plane meeting a cylinder is rebuilt on the line and t
     CHECK(straight.corner_off > 0.005);
     CHECK(curved.corner_off < 0.02 * straight.corner_off);
     CHECK(curved.side_off < 0.02 * straight.side_off);
-    // What is left is the parabola's fit to a circular outer part (0.2 long, turning 0.2 rad):
-    // measured 3.0e-4 and 3.1e-4 off the line, 1.9e-4 off the cylinder.
-    CHECK(curved.corner_off < 5e-4);
-    CHECK(curved.side_off < 5e-4);
+    // A curved side's tangent and curvature come from a circle fitted to the outer part, the
+    // faces' chords of the cylinder: what is left falls as h^2 (measured 6.7e-7 and 1.7e-7 off
+    // the line, 3.9e-7 and 9.7e-8 off the cylinder or plane).
+    CHECK(curved.corner_off < 0.005 * h * h);
+    CHECK(curved.side_off < 0.005 * h * h);
+    const Run smooth = sharpen(mesh, r, curved_sharp(), GridSurface::smooth);
+    INFO("smooth: corner " << smooth.corner_off << ", side " << smooth.side_off);
+    CHECK(smooth.corner_off < 0.005 * h * h);
+    CHECK(smooth.side_off < 0.005 * h * h);
   }
 }
 

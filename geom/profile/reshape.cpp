@@ -172,6 +172,51 @@ SideFit parabola_fit(const std::vector<Vec2>& points, const Vec2& at, const Vec2
                  second / std::pow(1 + slope * slope, 1.5)};
 }
 
+double cross_2d(const Vec2& a, const Vec2& b) {
+  return a[0] * b[1] - a[1] * b[0];
+}
+
+// The least-squares circle through the polyline (continuous, arc-length weighted; Kasa's
+// algebraic fit x^2 + y^2 + D x + E y + F = 0 in the frame of the fitted line, scaled by the
+// polyline's extent): its tangent and signed curvature at the circle's point nearest `at`.
+// Exact on a circular outer part (the parabola is not: O((kappa L)^2)); a side of sharp(sides =
+// "curved") is fitted so. Nothing where the fit is degenerate or its radius beyond 1e6 extents
+// (a straight outer part: the parabola's figures stand).
+std::optional<SideFit> circle_fit(const std::vector<Vec2>& points, const Vec2& at,
+                                  const Vec2& direction) {
+  const Vec2 across(-direction[1], direction[0]);
+  double extent = 0;
+  for (const Vec2& p : points) extent = std::max(extent, (p - at).norm());
+  if (!(extent > 0)) return std::nullopt;
+  constexpr std::array<double, 3> nodes{0.11270166537925831, 0.5, 0.88729833462074169};
+  constexpr std::array<double, 3> weights{5.0 / 18, 8.0 / 18, 5.0 / 18};
+  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d right = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+    const double length = (points[k + 1] - points[k]).norm();
+    for (std::size_t g = 0; g < 3; ++g) {
+      const Vec2 p = points[k] + nodes[g] * (points[k + 1] - points[k]) - at;
+      const double x = OpenMesh::dot(p, direction) / extent, y = OpenMesh::dot(p, across) / extent;
+      const Eigen::Vector3d basis(x, y, 1);
+      normal += (length * weights[g]) * (basis * basis.transpose());
+      right -= (length * weights[g] * (x * x + y * y)) * basis;
+    }
+  }
+  const Eigen::Vector3d c = normal.ldlt().solve(right);
+  if (!c.allFinite()) return std::nullopt;
+  const Vec2 centre(-0.5 * c[0], -0.5 * c[1]);
+  const double squared = centre.sqrnorm() - c[2];
+  if (!(squared > 0) || !(squared < 1e12) || !(centre.norm() > 0)) return std::nullopt;
+  const double radius = std::sqrt(squared);
+  const Vec2 out = -centre / centre.norm();  // from the centre towards `at`
+  Vec2 tangent(-out[1], out[0]);
+  if (tangent[0] < 0) tangent = -tangent;
+  // Travelling along the tangent, the centre lies to the left: counter-clockwise, + curvature.
+  const double sense = tangent[0] * (-out[1]) - tangent[1] * (-out[0]) > 0 ? 1.0 : -1.0;
+  return SideFit{(tangent[0] * direction + tangent[1] * across).normalized(),
+                 sense / (radius * extent)};
+}
+
 // Where the outer parts of a rib are read: the rib on the faces, or for a grid on a smooth fit
 // (resample(..., surface = "smooth")) the fit's curve along the rib, the one its samples lie on.
 struct RibSource {
@@ -213,7 +258,8 @@ std::vector<RibSource> rib_sources(const Mesh& mesh, const Ribs& ribs, const Gri
 }
 
 SideFit outer_fit(const RibPlane& plane, const RibSource& source, double u_from, double u_to,
-                  std::size_t i, const char* which, TangentFit fit, bool ends_at_trajectory) {
+                  std::size_t i, const char* which, TangentFit fit, bool ends_at_trajectory,
+                  bool curved) {
   std::vector<Vec2> points;
   for (const Vec3& p : source.polyline(u_from, u_to)) points.push_back(to_plane_point(plane, p));
   const Vec2 direction = fitted_direction(points);
@@ -222,8 +268,23 @@ SideFit outer_fit(const RibPlane& plane, const RibSource& source, double u_from,
         "reshape: rib {}: the outer part {} has no length (u from {:.6g} to {:.6g}): no tangent "
         "to fit there; move the inner trajectory away from the grid's boundary",
         i, which, u_from, u_to));
-  SideFit side =
-      parabola_fit(points, ends_at_trajectory ? points.back() : points.front(), direction);
+  const Vec2& at = ends_at_trajectory ? points.back() : points.front();
+  SideFit side = parabola_fit(points, at, direction);
+  if (curved) {
+    // The circle where it agrees with the parabola: turning at most half a radian over the outer
+    // part, its tangent within a quarter of that turn of the parabola's (on a circular part the
+    // parabola's error is O((kappa L)^2)). On a short, noisy outer part (an aliased staircase's
+    // end) the algebraic circle can be wild; the parabola stands there.
+    double extent = 0;
+    for (const Vec2& p : points) extent = std::max(extent, (p - at).norm());
+    if (const std::optional<SideFit> circle = circle_fit(points, at, direction)) {
+      const double turn = std::abs(circle->curvature) * extent;
+      const double apart = std::atan2(std::abs(cross_2d(circle->tangent, side.tangent)),
+                                      OpenMesh::dot(circle->tangent, side.tangent));
+      if (turn <= 0.5 && apart <= 0.25 * std::max(turn, std::abs(side.curvature) * extent) + 1e-3)
+        return *circle;
+    }
+  }
   if (fit == TangentFit::line) side.tangent = direction;
   return side;
 }
@@ -234,8 +295,15 @@ double window_start(double u, double end, double length) {
   return u + std::copysign(length, end - u);
 }
 
+// A side of a profile with curved sides is fitted by a circle (circle_fit), the others as the
+// options say.
+struct CurvedSides {
+  bool first = false;
+  bool last = false;
+};
+
 RibHermite rib_setup(const RibSource& source, const Grid& grid, std::size_t i, double a, double b,
-                     const ReshapeOptions& options) {
+                     const ReshapeOptions& options, CurvedSides curved) {
   const double tangent_length = options.tangent_length;
   const RowSpan row = row_span(grid, i);
   const Vec3 p1 = source.position(a), p2 = source.position(b);
@@ -244,10 +312,11 @@ RibHermite rib_setup(const RibSource& source, const Grid& grid, std::size_t i, d
   setup.plane = rib_plane_from_normal(p1, grid.planes[i].normal, across);
   setup.problem.start = to_plane_point(setup.plane, p1);
   setup.problem.end = to_plane_point(setup.plane, p2);
-  const SideFit before = outer_fit(setup.plane, source, window_start(a, row.u0, tangent_length), a,
-                                   i, "before trajectory a", options.tangent_fit, true);
+  const SideFit before =
+      outer_fit(setup.plane, source, window_start(a, row.u0, tangent_length), a, i,
+                "before trajectory a", options.tangent_fit, true, curved.first);
   const SideFit after = outer_fit(setup.plane, source, b, window_start(b, row.u1, tangent_length),
-                                  i, "after trajectory b", options.tangent_fit, false);
+                                  i, "after trajectory b", options.tangent_fit, false, curved.last);
   setup.problem.start_direction = before.tangent;
   setup.problem.end_direction = after.tangent;
   setup.problem.start_curvature = before.curvature;
@@ -538,7 +607,8 @@ namespace {
 
 std::vector<RibHermite> setups_of(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
                                   std::span<const double> a, std::span<const double> b,
-                                  const ReshapeOptions& options, std::vector<RibSource>& sources) {
+                                  const ReshapeOptions& options, std::vector<RibSource>& sources,
+                                  CurvedSides curved = {}) {
   if (!(options.tangent_length >= 0) || !std::isfinite(options.tangent_length))
     throw ArgumentError(
         "tangent_length",
@@ -550,7 +620,7 @@ std::vector<RibHermite> setups_of(const Mesh& mesh, const Ribs& ribs, const Grid
   std::vector<RibHermite> setups;
   setups.reserve(grid.rib_count);
   for (std::size_t i = 0; i < grid.rib_count; ++i)
-    setups.push_back(rib_setup(sources[i], grid, i, a[i], b[i], options));
+    setups.push_back(rib_setup(sources[i], grid, i, a[i], b[i], options, curved));
   return setups;
 }
 
@@ -591,7 +661,9 @@ ReshapeResult reshape(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
   check_structures(profiles, grid.rib_count);
   ReshapeResult result;
   std::vector<RibSource> sources;
-  result.setups = setups_of(mesh, ribs, grid, a, b, options, sources);
+  const CurvedSides curved{profiles.front().first_side == SideShape::curved,
+                           profiles.front().last_side == SideShape::curved};
+  result.setups = setups_of(mesh, ribs, grid, a, b, options, sources, curved);
   result.solutions = solve_all(grid, result.setups, profiles);
   const Columns columns =
       choose_columns(grid, a, b, needed_intervals(result.solutions), profiles.front().name);

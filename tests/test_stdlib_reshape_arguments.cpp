@@ -1,7 +1,7 @@
 // reshape's tangent fit and tangent length as named arguments (geom/profile/reshape.h,
 // ReshapeOptions): the defaults are the parabola over the whole outer part; on flat outer parts
 // the two fits agree, on curved ones (inside the box's blend) they differ; bad values are errors
-// at the argument.
+// at the argument. sharp()'s sides (straight by default; curved ones follow the rib's curvature).
 
 #include <catch2/catch.hpp>
 
@@ -82,4 +82,35 @@ TEST_CASE("stdlib: reshape rejects an unknown tangent fit and a negative tangent
         std::string::npos);
   CHECK(session.error("edit(flat, \"line\", -1)").find("tangent_length must be >= 0") !=
         std::string::npos);
+}
+
+TEST_CASE("stdlib: sharp()'s sides: straight by default, curved ones follow the blend") {
+  Session session;
+  const auto plain =
+      session.object<stdlib::GridObject>("reshape(grid, curved[0], curved[1], sharp())");
+  const auto straight = session.object<stdlib::GridObject>(
+      "reshape(grid, curved[0], curved[1], sharp(sides = \"straight\"))");
+  CHECK(largest_difference(plain->grid(), straight->grid()) == 0.0);
+  // The outer parts from 0.15 to 0.5 lie in the blend: curved sides bend the profile away from
+  // the tangent lines; on the flat outer parts the sides stay (nearly) the tangent lines.
+  const auto bent = session.object<stdlib::GridObject>(
+      "reshape(grid, curved[0], curved[1], sharp(sides = \"curved\"))");
+  const auto flat_plain =
+      session.object<stdlib::GridObject>("reshape(grid, flat[0], flat[1], sharp())");
+  const auto flat_curved = session.object<stdlib::GridObject>(
+      "reshape(grid, flat[0], flat[1], sharp(sides = \"curved a\"))");
+  const double curved_change = largest_difference(plain->grid(), bent->grid());
+  const double flat_change = largest_difference(flat_plain->grid(), flat_curved->grid());
+  INFO("curved " << curved_change << ", flat " << flat_change);
+  CHECK(curved_change > 1e-2);
+  CHECK(flat_change < 1e-2 * curved_change);
+}
+
+TEST_CASE("stdlib: profile sides: an unknown name and a structure other than sharp()'s") {
+  Session session;
+  CHECK(session.error("sharp(sides = \"wavy\")")
+            .find("sides must be \"straight\", \"curved\", \"curved a\" or \"curved b\", not "
+                  "\"wavy\"") != std::string::npos);
+  CHECK(session.error("profile([line(), arc(0.1), line()], sides = \"curved\")")
+            .find("curved sides are for sharp()'s structure only") != std::string::npos);
 }

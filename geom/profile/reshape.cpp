@@ -16,6 +16,7 @@
 #include "geom/mesh/number_format.h"
 #include "geom/method/rib_range.h"
 #include "geom/method/surface_fit.h"
+#include "geom/profile/profile_internal.h"
 
 namespace fishbone::geom {
 
@@ -172,10 +173,6 @@ SideFit parabola_fit(const std::vector<Vec2>& points, const Vec2& at, const Vec2
                  second / std::pow(1 + slope * slope, 1.5)};
 }
 
-double cross_2d(const Vec2& a, const Vec2& b) {
-  return a[0] * b[1] - a[1] * b[0];
-}
-
 // The least-squares circle through the polyline (continuous, arc-length weighted; Kasa's
 // algebraic fit x^2 + y^2 + D x + E y + F = 0 in the frame of the fitted line, scaled by the
 // polyline's extent): its tangent and signed curvature at the circle's point nearest `at`.
@@ -279,8 +276,9 @@ SideFit outer_fit(const RibPlane& plane, const RibSource& source, double u_from,
     for (const Vec2& p : points) extent = std::max(extent, (p - at).norm());
     if (const std::optional<SideFit> circle = circle_fit(points, at, direction)) {
       const double turn = std::abs(circle->curvature) * extent;
-      const double apart = std::atan2(std::abs(cross_2d(circle->tangent, side.tangent)),
-                                      OpenMesh::dot(circle->tangent, side.tangent));
+      const double apart =
+          std::atan2(std::abs(profile_detail::cross(circle->tangent, side.tangent)),
+                     OpenMesh::dot(circle->tangent, side.tangent));
       if (turn <= 0.5 && apart <= 0.25 * std::max(turn, std::abs(side.curvature) * extent) + 1e-3)
         return *circle;
     }

@@ -3,7 +3,8 @@
 // file (the one fishbone wrote); each writes its own. fishbone's read includes validation and
 // building the Mesh; OpenMesh's read includes building its mesh. fishbone's write_mesh is
 // atomic (a temporary file, fsync, rename); OpenMesh's writer is not, so the "plain" column
-// times fishbone's format_mesh plus one fwrite, like with like. Prints figures, asserts nothing.
+// times fishbone's format_mesh_to (the bytes write_mesh writes, in the same pieces) into fwrite,
+// like with like. Prints figures, asserts nothing.
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
@@ -119,12 +120,18 @@ int main(int argc, char** argv) {
         repeats);
     const double write_plain = seconds(
         [&] {
-          const std::string bytes = fishbone::geom::format_mesh(
-              mesh, *fishbone::geom::format_from_extension(ours), {"bench", c.binary});
           std::FILE* file = std::fopen(plain.c_str(), "wb");
-          if (file == nullptr || std::fwrite(bytes.data(), 1, bytes.size(), file) != bytes.size())
+          if (file == nullptr) {
             std::perror("bench_io: plain write");
-          if (file != nullptr) std::fclose(file);
+            return;
+          }
+          fishbone::geom::format_mesh_to(
+              mesh, *fishbone::geom::format_from_extension(ours), {"bench", c.binary},
+              [&](std::string_view bytes) {
+                if (std::fwrite(bytes.data(), 1, bytes.size(), file) != bytes.size())
+                  std::perror("bench_io: plain write");
+              });
+          std::fclose(file);
         },
         repeats);
     const double write_theirs =

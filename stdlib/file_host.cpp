@@ -40,10 +40,10 @@ std::filesystem::path FileEffectHost::output_path(const std::string& path,
   return file;
 }
 
-void FileEffectHost::stage(std::filesystem::path path, std::string bytes) {
+void FileEffectHost::stage(StagedFile file) {
   // A later statement writing the same file replaces the earlier one.
-  std::erase_if(staged_, [&](const StagedFile& file) { return file.path == path; });
-  staged_.push_back({std::move(path), std::move(bytes)});
+  std::erase_if(staged_, [&](const StagedFile& staged) { return staged.path == file.path; });
+  staged_.push_back(std::move(file));
 }
 
 void FileEffectHost::save(const lang::Value& value, const std::string& path,
@@ -60,14 +60,19 @@ void FileEffectHost::save(const lang::Value& value, const std::string& path,
                                             file.filename().string()));
     geom::WriteOptions write;
     write.comment = options_.provenance;
-    stage(std::move(file), geom::format_mesh(mesh->mesh(), *format, write));
+    if (*format == geom::MeshFormat::stl) {  // its float range is checked by formatting it
+      stage({std::move(file), geom::format_mesh(mesh->mesh(), *format, write)});
+      return;
+    }
+    geom::check_finite_points(mesh->mesh());  // the one error the others have: found here
+    stage({std::move(file), {}, std::move(mesh), *format, std::move(write)});
     return;
   }
   if (extension != ".json")
     throw geom::ArgumentError(
         "path", fmt::format("{} is saved as .json, not '{}'",
                             lang::with_article(lang::type_name(value)), file.filename().string()));
-  stage(std::move(file), lang::to_json(value, 2, options_.limits.string_bytes) + "\n");
+  stage({std::move(file), lang::to_json(value, 2, options_.limits.string_bytes) + "\n"});
 }
 
 void FileEffectHost::render(const lang::Value& value, const std::string& path,
@@ -84,7 +89,7 @@ void FileEffectHost::render(const lang::Value& value, const std::string& path,
         "path", "render writes a .png picture, not '" + file.filename().string() + "'");
   const std::vector<std::uint8_t> png = geom::encode_png(
       picture ? picture->draw(options_.render) : geom::render(mesh->mesh(), options_.render));
-  stage(std::move(file), std::string(png.begin(), png.end()));
+  stage({std::move(file), std::string(png.begin(), png.end())});
 }
 
 void FileEffectHost::report(const std::vector<lang::ReportItem>& items,
@@ -94,8 +99,24 @@ void FileEffectHost::report(const std::vector<lang::ReportItem>& items,
 
 void FileEffectHost::commit() {
   written_.clear();
+  // The caches of files not written this time are dropped (they would only hold memory).
+  std::erase_if(format_caches_, [&](const auto& entry) {
+    return std::none_of(staged_.begin(), staged_.end(), [&](const StagedFile& file) {
+      return file.mesh && file.path == entry.first;
+    });
+  });
   std::vector<geom::OutputFile> files;
-  for (const auto& file : staged_) files.push_back({file.path, file.bytes});
+  for (const auto& file : staged_) {
+    if (!file.mesh) {
+      files.push_back({file.path, file.bytes});
+      continue;
+    }
+    geom::FormatCache* cache = &format_caches_[file.path];
+    files.push_back({file.path, {}, [&file, cache](const geom::ChunkWriter& write) {
+                       geom::format_mesh_to(file.mesh->mesh(), file.format, file.write, write,
+                                            cache);
+                     }});
+  }
   try {
     geom::write_files_atomically(files);
   } catch (...) {

@@ -4,15 +4,23 @@
 // (geom::write_files_atomically: exclusive temporaries, then renames that a failure undoes), so
 // a failing run leaves no file behind and a failed write leaves every old file as it was.
 //
+// A mesh saved as OBJ, OFF or PLY is checked when it is saved and written straight from the mesh
+// on commit, in pieces, without a copy of the file in memory; the host keeps the text formats'
+// lines per output path (geom::FormatCache) for the next commit, so a replay that saves a mesh
+// sharing most of its elements with the last one formats only the chunks that changed.
+//
 // Output paths: relative paths are relative to the output folder when one is given (--out),
 // otherwise to the script's folder. Mesh files carry the provenance text as a comment where the
 // format allows it; nothing written depends on the clock.
 
 #include <filesystem>
 #include <iosfwd>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "geom/mesh/io.h"
 #include "geom/render/render.h"
 #include "lang/effects.h"
 #include "lang/limits.h"
@@ -50,16 +58,21 @@ class FileEffectHost : public lang::EffectHost {
   struct StagedFile {
     std::filesystem::path path;
     std::string bytes;
+    // Or a mesh written on commit (format_mesh_to), with these options.
+    std::shared_ptr<const class MeshObject> mesh = nullptr;
+    geom::MeshFormat format = geom::MeshFormat::obj;
+    geom::WriteOptions write = {};
   };
   std::filesystem::path output_path(const std::string& path,
                                     const lang::EffectContext& context) const;
-  void stage(std::filesystem::path path, std::string bytes);
+  void stage(StagedFile file);
 
   FileHostOptions options_;
   std::ostream& out_;
   std::vector<StagedFile> staged_;
   std::vector<std::string> reports_;
   std::vector<std::filesystem::path> written_;
+  std::map<std::filesystem::path, geom::FormatCache> format_caches_;  // of the last commit's files
 };
 
 }  // namespace fishbone::stdlib

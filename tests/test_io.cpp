@@ -699,6 +699,98 @@ TEST_CASE("io: binary PLY written straight from the Mesh is the bytes of its arr
   }
 }
 
+TEST_CASE("io: format_mesh_to hands format_mesh's bytes in pieces, write_mesh writes them") {
+  ScratchFolder folder("pieces");
+  Mesh strip = awkward_strip(11, 9000);  // binary PLY over 200 KB: several pieces
+  strip.delete_vertex(VertexHandle(17), false);
+  Mesh in_float_range = strip;  // for STL, single precision by format
+  for (VertexHandle vertex : in_float_range.vertices()) {
+    Vec3 point = in_float_range.point(vertex);
+    point[0] = std::remainder(point[0], 1000.0);
+    in_float_range.set_point(vertex, point);
+  }
+  for (const auto& [format, binary] : {std::pair{MeshFormat::obj, false},
+                                       {MeshFormat::off, false},
+                                       {MeshFormat::ply, false},
+                                       {MeshFormat::ply, true},
+                                       {MeshFormat::stl, false},
+                                       {MeshFormat::stl, true}}) {
+    INFO(format_name(format) << (binary ? " binary" : " ascii"));
+    const Mesh& mesh = format == MeshFormat::stl ? in_float_range : strip;
+    const WriteOptions options{"provenance", binary};
+    std::string joined;
+    std::size_t pieces = 0, largest = 0;
+    format_mesh_to(mesh, format, options, [&](std::string_view piece) {
+      joined += piece;
+      ++pieces;
+      largest = std::max(largest, piece.size());
+    });
+    const std::string whole = format_mesh(mesh, format, options);
+    CHECK(joined == whole);
+    if (binary) {
+      CHECK(pieces > 3);
+      CHECK(largest <= 65536);
+    }
+    const fs::path path = folder.path() / (std::string("out.") + std::string(format_name(format)));
+    write_mesh(mesh, path, options);
+    CHECK(slurp(path) == whole);
+  }
+}
+
+TEST_CASE("io: a format cache reuses the text of unchanged chunks and never changes the bytes") {
+  Mesh mesh = awkward_strip(5, 10000);  // 3 chunks of 4096 points, 3 of triangles
+  const auto written = [](const Mesh& m, MeshFormat format, FormatCache* cache) {
+    std::string out;
+    format_mesh_to(
+        m, format, {"c", false}, [&](std::string_view piece) { out += piece; }, cache);
+    return out;
+  };
+  FormatCache cache;
+  for (MeshFormat format : {MeshFormat::obj, MeshFormat::off, MeshFormat::ply, MeshFormat::obj}) {
+    INFO(format_name(format));
+    CHECK(written(mesh, format, &cache) == format_mesh(mesh, format, {"c", false}));
+    CHECK(cache.points.text.size() == 3);
+    CHECK(cache.triangles.text.size() == 3);
+  }
+  // A kept chunk is written as kept while its input is the same (here a marker shows it)...
+  cache.points.text[1] = "kept\n";
+  const std::string reused = written(mesh, MeshFormat::obj, &cache);
+  CHECK(reused.find("kept\n") != std::string::npos);
+  CHECK(reused.size() < format_mesh(mesh, MeshFormat::obj, {"c", false}).size());
+  // ... and made again once one bit of it differs (-0 for +0 too), the others still reused.
+  cache.points.text[0] = "kept too\n";
+  mesh.set_point(VertexHandle(5000), -mesh.point(VertexHandle(5000)));
+  std::string again = written(mesh, MeshFormat::obj, &cache);
+  CHECK(again.find("kept\n") == std::string::npos);
+  CHECK(again.find("kept too\n") != std::string::npos);
+  cache.points.text[0] = cache.points.text[2];  // wrong text, then the right input: made again
+  mesh.set_point(VertexHandle(0), -mesh.point(VertexHandle(0)));
+  CHECK(written(mesh, MeshFormat::obj, &cache) == format_mesh(mesh, MeshFormat::obj, {"c", false}));
+  // Fewer elements: the cache shrinks with them.
+  const Mesh small = awkward_strip(5, 100);
+  CHECK(written(small, MeshFormat::obj, &cache) ==
+        format_mesh(small, MeshFormat::obj, {"c", false}));
+  CHECK(cache.points.text.size() == 1);
+}
+
+TEST_CASE("io: a file written in pieces that fails part way leaves the old file and no other") {
+  ScratchFolder folder("pieces-fail");
+  const fs::path target = folder.path() / "out.ply";
+  write_file_atomically(target, "old");
+  Mesh bad = awkward_strip(3, 9000);
+  bad.set_point(VertexHandle(8000), Vec3(1, 2, std::numeric_limits<double>::infinity()));
+  CHECK_THROWS_WITH(write_mesh(bad, target),
+                    target.string() + ": vertex 8000 has a coordinate that is not finite (inf)");
+  const OutputFile files[] = {{folder.path() / "a.json", "a"},
+                              {folder.path() / "b.obj", {}, [](const ChunkWriter& write) {
+                                 write("first piece");
+                                 throw MeshFileError("b.obj", 0, "no more");
+                               }}};
+  CHECK_THROWS_WITH(write_files_atomically(files), "b.obj: no more");
+  CHECK(slurp(target) == "old");
+  CHECK(folder.entries() == std::vector<std::string>{"out.ply"});
+}
+
 TEST_CASE("io: the real meshes load with no warning, closed, one component") {
   struct Expected {
     const char* file;

@@ -190,15 +190,40 @@ std::string format_mesh(const Mesh& mesh, MeshFormat format, const WriteOptions&
   throw ArgumentError("format", "unknown mesh format");
 }
 
+void format_mesh_to(const Mesh& mesh, MeshFormat format, const WriteOptions& options,
+                    const ChunkWriter& write, FormatCache* cache) {
+  if (format == MeshFormat::ply && options.binary) {
+    io_detail::write_binary_ply(mesh, options, write);
+    return;
+  }
+  const IndexedTriangles arrays = io_detail::mesh_arrays(mesh);
+  switch (format) {
+    case MeshFormat::obj:
+      return io_detail::write_obj(arrays, options, write, cache);
+    case MeshFormat::off:
+      return io_detail::write_off(arrays, options, write, cache);
+    case MeshFormat::ply:
+      return io_detail::write_ascii_ply(arrays, options, write, cache);
+    case MeshFormat::stl:
+      return io_detail::write_stl(arrays, options, write);
+  }
+  throw ArgumentError("format", "unknown mesh format");
+}
+
+void check_finite_points(const Mesh& mesh) {
+  for (auto vertex : mesh.vertices()) io_detail::check_finite(vertex, mesh.point(vertex));
+}
+
 void write_mesh(const Mesh& mesh, const std::filesystem::path& path, const WriteOptions& options) {
   const MeshFormat format = require_format(path);
-  std::string bytes;
-  try {
-    bytes = format_mesh(mesh, format, options);
-  } catch (const GeometryError& error) {
-    throw MeshFileError(path.string(), 0, error.what());
-  }
-  write_file_atomically(path, bytes);
+  OutputFile file{path, {}, [&](const ChunkWriter& write) {
+                    try {
+                      format_mesh_to(mesh, format, options, write);
+                    } catch (const GeometryError& error) {
+                      throw MeshFileError(path.string(), 0, error.what());
+                    }
+                  }};
+  write_files_atomically(std::span<const OutputFile>(&file, 1));
 }
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
@@ -274,16 +299,69 @@ void finish_polygons(ParsedMesh& parsed) {
       parsed.polygons_split == 1 ? "polygon" : "polygons", parsed.polygon_triangles));
 }
 
+void check_finite(VertexHandle vertex, const Vec3& point) {
+  for (int axis = 0; axis < 3; ++axis)
+    if (!std::isfinite(point[axis]))
+      throw GeometryError(fmt::format("vertex {} has a coordinate that is not finite ({})",
+                                      vertex.idx(), format_number(point[axis])));
+}
+
+namespace {
+
+// write_point_lines and write_triangle_lines: `append_line(text, element)` appends an element's
+// line.
+template <typename Element, typename AppendLine>
+void write_lines(std::span<const Element> elements, const std::string& kind,
+                 FormatCache::Lines* cache, const ChunkWriter& write, AppendLine append_line) {
+  constexpr std::size_t chunk = 4096;
+  const std::size_t chunks = (elements.size() + chunk - 1) / chunk;
+  if (cache != nullptr) {
+    if (cache->kind != kind) *cache = FormatCache::Lines{kind, {}, {}};
+    cache->input.resize(chunks);
+    cache->text.resize(chunks);
+  }
+  std::string scratch;
+  for (std::size_t c = 0; c < chunks; ++c) {
+    const auto part = elements.subspan(c * chunk, std::min(chunk, elements.size() - c * chunk));
+    const std::string_view bytes(reinterpret_cast<const char*>(part.data()), part.size_bytes());
+    std::string& text = cache != nullptr ? cache->text[c] : scratch;
+    if (cache == nullptr || cache->input[c] != bytes) {
+      // The input is set last: a chunk left half made (an exception) matches no elements.
+      if (cache != nullptr) cache->input[c].clear();
+      text.clear();
+      for (const Element& element : part) append_line(text, element);
+      if (cache != nullptr) cache->input[c].assign(bytes);
+    }
+    write(text);
+  }
+}
+
+}  // namespace
+
+void write_point_lines(std::span<const Vec3> points, std::string_view keyword,
+                       FormatCache::Lines* cache, const ChunkWriter& write) {
+  static_assert(sizeof(Vec3) == 3 * sizeof(double), "points compared as their doubles' bytes");
+  write_lines(
+      points, fmt::format("points '{}'", keyword), cache, write,
+      [&](std::string& text, const Vec3& point) { append_point_line(text, keyword, point); });
+}
+
+void write_triangle_lines(std::span<const Triangle> triangles, std::string_view keyword,
+                          long long offset, FormatCache::Lines* cache, const ChunkWriter& write) {
+  static_assert(sizeof(Triangle) == 3 * sizeof(int), "triangles compared as their indices' bytes");
+  write_lines(triangles, fmt::format("triangles '{}' {}", keyword, offset), cache, write,
+              [&](std::string& text, const Triangle& triangle) {
+                append_triangle_line(text, keyword, triangle, offset);
+              });
+}
+
 IndexedTriangles mesh_arrays(const Mesh& mesh) {
   IndexedTriangles arrays;
   std::vector<int> index(mesh.n_vertices(), -1);
   arrays.points.reserve(mesh.n_vertices());
   for (auto vertex : mesh.vertices()) {
     const Vec3& point = mesh.point(vertex);
-    for (int axis = 0; axis < 3; ++axis)
-      if (!std::isfinite(point[axis]))
-        throw GeometryError(fmt::format("vertex {} has a coordinate that is not finite ({})",
-                                        vertex.idx(), format_number(point[axis])));
+    check_finite(vertex, point);
     index[static_cast<std::size_t>(vertex.idx())] = static_cast<int>(arrays.points.size());
     arrays.points.push_back(point);
   }

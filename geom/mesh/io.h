@@ -22,6 +22,7 @@
 
 #include "geom/mesh/errors.h"
 #include "geom/mesh/mesh.h"
+#include "geom/mesh/output_files.h"
 #include "geom/mesh/validate.h"
 
 namespace fishbone::geom {
@@ -79,7 +80,35 @@ struct WriteOptions {
 // others renumbered in index order. Throws GeometryError for a non-finite coordinate.
 std::string format_mesh(const Mesh& mesh, MeshFormat format, const WriteOptions& options = {});
 
-// format_mesh into the file named by `path` (format from its extension), written atomically.
+// The text of a file's vertex and face lines from the last write, kept for the next write of the
+// same output (stdlib's file host keeps one per output path: a replay saves a mesh that shares
+// most of its elements with the last one). The text formats (OBJ, OFF, ascii PLY) format their
+// lines in chunks of 4096 elements; a chunk whose elements (the points' doubles, or the corners'
+// indices) are bit for bit those a kept chunk was made from is written from the kept text. A
+// line's text is a function of its element alone, so the bytes are format_mesh's whatever the
+// cache holds: it never decides what is written, only whether it is formatted again. Binary
+// formats do not use it.
+struct FormatCache {
+  struct Lines {
+    std::string kind;                // the lines' keyword and index offset
+    std::vector<std::string> input;  // per chunk: the bytes of its elements
+    std::vector<std::string> text;   // per chunk: its lines
+  };
+  Lines points, triangles;
+};
+
+// The same bytes as format_mesh, handed to `write` in pieces, in order: binary PLY and binary
+// STL in pieces of at most 64 KiB from one reused buffer, the text formats by chunks of 4096
+// lines (from `cache` where it has them, see FormatCache), ascii STL whole. Throws GeometryError
+// as format_mesh does, possibly after some pieces were written.
+void format_mesh_to(const Mesh& mesh, MeshFormat format, const WriteOptions& options,
+                    const ChunkWriter& write, FormatCache* cache = nullptr);
+
+// Throws the GeometryError format_mesh throws for a non-finite coordinate, without formatting
+// anything. OBJ, OFF and PLY have no other error; STL also refuses coordinates beyond float range.
+void check_finite_points(const Mesh& mesh);
+
+// format_mesh_to into the file named by `path` (format from its extension), written atomically.
 // Throws MeshFileError for an unknown extension, a non-finite coordinate or a failed write.
 void write_mesh(const Mesh& mesh, const std::filesystem::path& path,
                 const WriteOptions& options = {});

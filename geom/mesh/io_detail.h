@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -32,15 +33,50 @@ ParsedMesh parse_stl(std::string_view bytes, const std::string& name, double wel
 // A Mesh as arrays, deleted elements left out, vertices renumbered in index order.
 // Throws GeometryError for a non-finite coordinate.
 IndexedTriangles mesh_arrays(const Mesh& mesh);
+// Throws GeometryError("vertex 3 has a coordinate that is not finite (nan)") unless all three
+// coordinates of the vertex's point are finite.
+void check_finite(VertexHandle vertex, const Vec3& point);
 
 std::string format_obj(const IndexedTriangles& mesh, const WriteOptions& options);
 std::string format_off(const IndexedTriangles& mesh, const WriteOptions& options);
 std::string format_ply(const IndexedTriangles& mesh, const WriteOptions& options);
+// The same bytes in pieces (format_mesh_to), the vertex and face lines by chunks from `cache`
+// where it has them (null: no cache).
+void write_obj(const IndexedTriangles& mesh, const WriteOptions& options, const ChunkWriter& write,
+               FormatCache* cache);
+void write_off(const IndexedTriangles& mesh, const WriteOptions& options, const ChunkWriter& write,
+               FormatCache* cache);
+void write_ascii_ply(const IndexedTriangles& mesh, const WriteOptions& options,
+                     const ChunkWriter& write, FormatCache* cache);
+
+// The lines "<keyword> x y z\n" of `points` (append_point_line) and "<keyword> a b c\n" of
+// `triangles` (append_triangle_line) handed to `write` by chunks of 4096 lines, each chunk
+// from `cache` when its elements are the bytes the kept chunk was made from (the cache is
+// brought up to date as it goes; null: no cache).
+void write_point_lines(std::span<const Vec3> points, std::string_view keyword,
+                       FormatCache::Lines* cache, const ChunkWriter& write);
+void write_triangle_lines(std::span<const Triangle> triangles, std::string_view keyword,
+                          long long offset, FormatCache::Lines* cache, const ChunkWriter& write);
+
+// The bytes of a writer that hands its pieces to `write`, collected into one string of at least
+// `reserve` bytes of capacity.
+template <typename Writer>
+std::string collect(std::size_t reserve, Writer&& writer) {
+  std::string out;
+  out.reserve(reserve);
+  writer([&](std::string_view bytes) { out += bytes; });
+  return out;
+}
 // Binary PLY straight from the Mesh, without the arrays' copy: the same bytes as
 // format_ply(mesh_arrays(mesh), options) with options.binary. Throws GeometryError as
 // mesh_arrays does.
 std::string format_binary_ply(const Mesh& mesh, const WriteOptions& options);
+// The same bytes handed to `write` in pieces (the header, then a ChunkBuffer's pieces). Throws
+// GeometryError as format_binary_ply, possibly after some pieces.
+void write_binary_ply(const Mesh& mesh, const WriteOptions& options, const ChunkWriter& write);
 std::string format_stl(const IndexedTriangles& mesh, const WriteOptions& options);
+// Binary STL (options.binary) in pieces, as write_binary_ply; ascii STL whole.
+void write_stl(const IndexedTriangles& mesh, const WriteOptions& options, const ChunkWriter& write);
 
 // The comment split into lines ('\n'; a trailing '\r' is dropped). Empty comment: no lines.
 std::vector<std::string_view> comment_lines(std::string_view comment);
@@ -130,6 +166,31 @@ T load_bytes(const char* bytes, bool swap) {
   std::memcpy(&value, buffer, sizeof(T));
   return value;
 }
+
+// A binary writer's bytes handed to a ChunkWriter in pieces from one reused buffer of 64 KiB,
+// which stays in the cache: a fresh buffer of the whole file (25 MB for a million faces in
+// binary PLY) costs its page faults and cache misses. Usage: `at = out.room(n)`, write at most
+// n bytes from `at`, `out.done(end)`; `flush()` at the end.
+class ChunkBuffer {
+ public:
+  static constexpr std::size_t capacity = std::size_t{1} << 16;
+  explicit ChunkBuffer(const ChunkWriter& write) : write_(write), data_(new char[capacity]) {}
+  // Where the next `bytes` (<= capacity) go; what was written before may be flushed first.
+  char* room(std::size_t bytes) {
+    if (size_ + bytes > capacity) flush();
+    return data_.get() + size_;
+  }
+  void done(const char* end) { size_ = static_cast<std::size_t>(end - data_.get()); }
+  void flush() {
+    if (size_ > 0) write_(std::string_view(data_.get(), size_));
+    size_ = 0;
+  }
+
+ private:
+  const ChunkWriter& write_;
+  std::unique_ptr<char[]> data_;
+  std::size_t size_ = 0;
+};
 
 // Writes `value` at `out` (byte order swapped when `swap`); returns the byte after it.
 template <typename T>

@@ -113,17 +113,22 @@ ParsedMesh parse_obj(std::string_view bytes, const std::string& name) {
   return ObjReader(bytes, name).read();
 }
 
-std::string format_obj(const IndexedTriangles& mesh, const WriteOptions& options) {
-  std::string out;
-  out.reserve(mesh.points.size() * 64 + mesh.triangles.size() * 24 + options.comment.size() + 64);
+void write_obj(const IndexedTriangles& mesh, const WriteOptions& options, const ChunkWriter& write,
+               FormatCache* cache) {
+  std::string comment;
   for (std::string_view line : comment_lines(options.comment)) {
-    out += line.empty() ? "#" : "# ";
-    out += line;
-    out += '\n';
+    comment += line.empty() ? "#" : "# ";
+    comment += line;
+    comment += '\n';
   }
-  for (const Vec3& point : mesh.points) append_point_line(out, "v", point);
-  for (const auto& triangle : mesh.triangles) append_triangle_line(out, "f", triangle, 1);
-  return out;
+  if (!comment.empty()) write(comment);
+  write_point_lines(mesh.points, "v", cache ? &cache->points : nullptr, write);
+  write_triangle_lines(mesh.triangles, "f", 1, cache ? &cache->triangles : nullptr, write);
+}
+
+std::string format_obj(const IndexedTriangles& mesh, const WriteOptions& options) {
+  return collect(mesh.points.size() * 64 + mesh.triangles.size() * 24 + options.comment.size() + 64,
+                 [&](const ChunkWriter& write) { write_obj(mesh, options, write, nullptr); });
 }
 
 }  // namespace fishbone::geom::io_detail

@@ -136,24 +136,30 @@ ParsedMesh parse_off(std::string_view bytes, const std::string& name) {
   return OffReader(bytes, name).read();
 }
 
-std::string format_off(const IndexedTriangles& mesh, const WriteOptions& options) {
-  std::string out;
-  out.reserve(mesh.points.size() * 64 + mesh.triangles.size() * 24 + options.comment.size() + 64);
-  out += "OFF\n";
-  append_int(out, static_cast<long long>(mesh.points.size()));
-  out += ' ';
-  append_int(out, static_cast<long long>(mesh.triangles.size()));
-  out += " 0\n";
-  for (const Vec3& point : mesh.points) append_point_line(out, "", point);
-  for (const auto& triangle : mesh.triangles) append_triangle_line(out, "3", triangle, 0);
+void write_off(const IndexedTriangles& mesh, const WriteOptions& options, const ChunkWriter& write,
+               FormatCache* cache) {
+  std::string header = "OFF\n";
+  append_int(header, static_cast<long long>(mesh.points.size()));
+  header += ' ';
+  append_int(header, static_cast<long long>(mesh.triangles.size()));
+  header += " 0\n";
+  write(header);
+  write_point_lines(mesh.points, "", cache ? &cache->points : nullptr, write);
+  write_triangle_lines(mesh.triangles, "3", 0, cache ? &cache->triangles : nullptr, write);
   // The comment goes last: OpenMesh's OFF reader (and others) stop at '#' lines between the
   // header and the data, silently reading an empty mesh; all accept them at the end.
+  std::string comment;
   for (std::string_view line : comment_lines(options.comment)) {
-    out += line.empty() ? "#" : "# ";
-    out += line;
-    out += '\n';
+    comment += line.empty() ? "#" : "# ";
+    comment += line;
+    comment += '\n';
   }
-  return out;
+  if (!comment.empty()) write(comment);
+}
+
+std::string format_off(const IndexedTriangles& mesh, const WriteOptions& options) {
+  return collect(mesh.points.size() * 64 + mesh.triangles.size() * 24 + options.comment.size() + 64,
+                 [&](const ChunkWriter& write) { write_off(mesh, options, write, nullptr); });
 }
 
 }  // namespace fishbone::geom::io_detail

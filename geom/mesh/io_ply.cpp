@@ -519,15 +519,23 @@ std::string format_ply(const IndexedTriangles& mesh, const WriteOptions& options
     }
     return out;
   }
-  out.reserve(400 + mesh.points.size() * 64 + mesh.triangles.size() * 24);
-  write_header(out, mesh.points.size(), mesh.triangles.size(), options);
-  for (const Vec3& point : mesh.points) append_point_line(out, "", point);
-  for (const auto& triangle : mesh.triangles) append_triangle_line(out, "3", triangle, 0);
-  return out;
+  return collect(
+      400 + options.comment.size() + mesh.points.size() * 64 + mesh.triangles.size() * 24,
+      [&](const ChunkWriter& write) { write_ascii_ply(mesh, options, write, nullptr); });
 }
 
-std::string format_binary_ply(const Mesh& mesh, const WriteOptions& options) {
-  // Vertex numbers in the file: index order with the deleted vertices left out.
+void write_ascii_ply(const IndexedTriangles& mesh, const WriteOptions& options,
+                     const ChunkWriter& write, FormatCache* cache) {
+  std::string header;
+  write_header(header, mesh.points.size(), mesh.triangles.size(), options);
+  write(header);
+  write_point_lines(mesh.points, "", cache ? &cache->points : nullptr, write);
+  write_triangle_lines(mesh.triangles, "3", 0, cache ? &cache->triangles : nullptr, write);
+}
+
+void write_binary_ply(const Mesh& mesh, const WriteOptions& options, const ChunkWriter& write) {
+  // Vertex numbers in the file: index order with the deleted vertices left out (no map at all
+  // when nothing is deleted, the usual case).
   std::vector<int> number;
   int vertices = 0;
   for (auto vertex : mesh.vertices()) {
@@ -540,22 +548,23 @@ std::string format_binary_ply(const Mesh& mesh, const WriteOptions& options) {
   }
   std::size_t faces = 0;
   for ([[maybe_unused]] auto face : mesh.faces()) ++faces;
-  std::string out;
-  write_header(out, static_cast<std::size_t>(vertices), faces, options);
-  const std::size_t header = out.size();
-  out.resize(header + static_cast<std::size_t>(vertices) * 24 + faces * 13);
+  std::string header;
+  write_header(header, static_cast<std::size_t>(vertices), faces, options);
+  write(header);
+  ChunkBuffer out(write);
   const bool swap = !host_is_little_endian();
-  char* at = out.data() + header;
   for (auto vertex : mesh.vertices()) {
     const Vec3& point = mesh.point(vertex);
-    for (int axis = 0; axis < 3; ++axis) {
+    for (int axis = 0; axis < 3; ++axis)
       if (!std::isfinite(point[axis]))
         throw GeometryError(fmt::format("vertex {} has a coordinate that is not finite ({})",
                                         vertex.idx(), format_number(point[axis])));
-      at = put_bytes(at, point[axis], swap);
-    }
+    char* at = out.room(24);
+    for (int axis = 0; axis < 3; ++axis) at = put_bytes(at, point[axis], swap);
+    out.done(at);
   }
   for (auto face : mesh.faces()) {
+    char* at = out.room(13);
     *at++ = '\3';
     // The corners in the order of OpenMesh's face-vertex circulator, as mesh_arrays takes them.
     HalfedgeHandle halfedge = mesh.halfedge_handle(face);
@@ -565,7 +574,15 @@ std::string format_binary_ply(const Mesh& mesh, const WriteOptions& options) {
           at, static_cast<std::int32_t>(number.empty() ? v : number[static_cast<std::size_t>(v)]),
           swap);
     }
+    out.done(at);
   }
+  out.flush();
+}
+
+std::string format_binary_ply(const Mesh& mesh, const WriteOptions& options) {
+  std::string out;
+  out.reserve(400 + options.comment.size() + mesh.n_vertices() * 24 + mesh.n_faces() * 13);
+  write_binary_ply(mesh, options, [&](std::string_view bytes) { out += bytes; });
   return out;
 }
 

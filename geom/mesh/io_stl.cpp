@@ -289,22 +289,23 @@ std::array<float, 12> facet_floats(const IndexedTriangles& mesh,
   return values;
 }
 
-std::string format_binary(const IndexedTriangles& mesh, const WriteOptions& options) {
+void write_binary(const IndexedTriangles& mesh, const WriteOptions& options,
+                  const ChunkWriter& write) {
   std::string header = solid_name(options);
   // Readers that sniff for ascii STL by a leading "solid" would misread the file.
   if (header.starts_with("solid")) header = ("# " + header).substr(0, header_bytes);
   header.resize(header_bytes, '\0');
-  // The size is known: one buffer of it, filled in place (no append per value).
-  std::string out = header;
-  out.resize(header_bytes + 4 + mesh.triangles.size() * triangle_bytes);
   const bool swap = !host_is_little_endian();
-  char* at =
-      put_bytes(out.data() + header_bytes, static_cast<std::uint32_t>(mesh.triangles.size()), swap);
+  header.resize(header_bytes + 4);
+  put_bytes(header.data() + header_bytes, static_cast<std::uint32_t>(mesh.triangles.size()), swap);
+  write(header);
+  ChunkBuffer out(write);
   for (const auto& triangle : mesh.triangles) {
+    char* at = out.room(triangle_bytes);
     for (float value : facet_floats(mesh, triangle)) at = put_bytes(at, value, swap);
-    at = put_bytes(at, std::uint16_t{0}, swap);
+    out.done(put_bytes(at, std::uint16_t{0}, swap));
   }
-  return out;
+  out.flush();
 }
 
 std::string format_ascii(const IndexedTriangles& mesh, const WriteOptions& options) {
@@ -370,7 +371,19 @@ ParsedMesh parse_stl(std::string_view bytes, const std::string& name, double wel
 }
 
 std::string format_stl(const IndexedTriangles& mesh, const WriteOptions& options) {
-  return options.binary ? format_binary(mesh, options) : format_ascii(mesh, options);
+  if (!options.binary) return format_ascii(mesh, options);
+  std::string out;
+  out.reserve(header_bytes + 4 + mesh.triangles.size() * triangle_bytes);
+  write_binary(mesh, options, [&](std::string_view bytes) { out += bytes; });
+  return out;
+}
+
+void write_stl(const IndexedTriangles& mesh, const WriteOptions& options,
+               const ChunkWriter& write) {
+  if (options.binary)
+    write_binary(mesh, options, write);
+  else
+    write(format_ascii(mesh, options));
 }
 
 }  // namespace fishbone::geom::io_detail

@@ -191,11 +191,25 @@ void write_temporary(const OutputFile& file, Registration& registration) {
     pending->target = file.path.string();
     registration.hold(std::move(pending));
   }
-  int error = write_all(descriptor, file.bytes);
+  const auto fail = [&](int error) {
+    throw MeshFileError(file.path.string(), 0, "cannot write file (" + error_text(error) + ")");
+  };
+  int error = 0;
+  if (file.produce) {
+    try {
+      file.produce([&](std::string_view bytes) {
+        if (const int failed = write_all(descriptor, bytes)) fail(failed);
+      });
+    } catch (...) {
+      ::close(descriptor);  // the caller removes the temporary
+      throw;
+    }
+  } else {
+    error = write_all(descriptor, file.bytes);
+  }
   if (error == 0 && ::fsync(descriptor) != 0 && errno != EINVAL) error = errno;
   if (::close(descriptor) != 0 && error == 0) error = errno;
-  if (error != 0)
-    throw MeshFileError(file.path.string(), 0, "cannot write file (" + error_text(error) + ")");
+  if (error != 0) fail(error);
 }
 
 // Phase 2 for one file: the old file linked aside, the temporary renamed onto the target.

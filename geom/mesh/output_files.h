@@ -19,14 +19,22 @@
 // geom: a signal handler cannot be handed an object.
 
 #include <filesystem>
+#include <functional>
 #include <span>
 #include <string_view>
 
 namespace fishbone::geom {
 
+// Takes the next piece of a file's bytes (a writer that formats in pieces calls it repeatedly).
+using ChunkWriter = std::function<void(std::string_view)>;
+
 struct OutputFile {
   std::filesystem::path path;
   std::string_view bytes;
+  // When set, the bytes instead: called once in phase 1, it hands the file's bytes in order to
+  // the writer it is given (which writes them to the temporary file, so no whole copy of the file
+  // is ever held in memory). An exception out of it fails the call as a failed write does.
+  std::function<void(const ChunkWriter&)> produce = {};
 };
 
 // The longest output file name (one path component, in bytes): what Linux file systems allow.

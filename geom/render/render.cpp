@@ -326,12 +326,17 @@ void face_colors(const Mesh& mesh, const Camera& camera, const RenderOptions& op
 // ---- rasterization --------------------------------------------------------------------------
 
 // Per sample: nearest face (-1 = background), its depth key, and whether the sample lies on the
-// face's edge band (wireframe).
+// face's edge band (wireframe); together, so that the depth test and its writes touch one cache
+// line (the buffer, 50 MB at the default size, is far larger than the cache).
+struct Sample {
+  double depth;
+  std::int32_t face;
+  std::uint8_t edge;
+};
+
 struct SampleBuffer {
   int width = 0, height = 0;
-  std::vector<double> depth;
-  std::vector<std::int32_t> face;
-  std::vector<std::uint8_t> edge;
+  std::vector<Sample> samples;
   std::vector<std::int32_t> overlay;  // index into RenderOptions::overlays, -1 = none
 };
 
@@ -366,27 +371,38 @@ void rasterize(SampleBuffer& buffer, const std::array<ScreenPoint, 3>& p, std::i
     length = {std::hypot(p[2].x - p[1].x, p[2].y - p[1].y),
               std::hypot(p[0].x - p[2].x, p[0].y - p[2].y),
               std::hypot(p[1].x - p[0].x, p[1].y - p[0].y)};
-  // The arrays through local pointers: a store to `edge` (bytes) could alias anything, so the
+  // The array through a local pointer: a store to `edge` (a byte) could alias anything, so the
   // compiler would reload the buffer's fields after every sample.
-  double* const depth = buffer.depth.data();
-  std::int32_t* const faces = buffer.face.data();
-  std::uint8_t* const edges = buffer.edge.data();
+  Sample* const samples = buffer.samples.data();
   const auto width = static_cast<std::size_t>(buffer.width);
+  // edge_function(a, b, x, y) = (b.x - a.x) * (y - a.y) - (b.y - a.y) * (x - a.x), its factors
+  // that do not depend on x taken out of the loop: the same operations on the same values, so
+  // the same bits.
+  const std::array<const ScreenPoint*, 3> from{&p[1], &p[2], &p[0]}, to{&p[2], &p[0], &p[1]};
+  std::array<double, 3> along_x{}, along_y{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    along_x[i] = to[i]->x - from[i]->x;
+    along_y[i] = to[i]->y - from[i]->y;
+  }
+  const double divisor = sign * area;
   for (int y = y0; y <= y1; ++y) {
     const double sy = y + 0.5;
+    std::array<double, 3> row{};
+    for (std::size_t i = 0; i < 3; ++i) row[i] = along_x[i] * (sy - from[i]->y);
+    Sample* const line = samples + static_cast<std::size_t>(y) * width;
     for (int x = x0; x <= x1; ++x) {
       const double sx = x + 0.5;
-      const double w0 = sign * edge_function(p[1], p[2], sx, sy);
-      const double w1 = sign * edge_function(p[2], p[0], sx, sy);
-      const double w2 = sign * edge_function(p[0], p[1], sx, sy);
+      const double w0 = sign * (row[0] - along_y[0] * (sx - from[0]->x));
+      const double w1 = sign * (row[1] - along_y[1] * (sx - from[1]->x));
+      const double w2 = sign * (row[2] - along_y[2] * (sx - from[2]->x));
       if (w0 < 0 || w1 < 0 || w2 < 0) continue;
-      const double key = (w0 * p[0].key + w1 * p[1].key + w2 * p[2].key) / (sign * area);
-      const std::size_t index = static_cast<std::size_t>(y) * width + static_cast<std::size_t>(x);
-      if (!(key > depth[index])) continue;
-      depth[index] = key;
-      faces[index] = face;
-      edges[index] = edge_band > 0 && (w0 < edge_band * length[0] || w1 < edge_band * length[1] ||
-                                       w2 < edge_band * length[2]);
+      const double key = (w0 * p[0].key + w1 * p[1].key + w2 * p[2].key) / divisor;
+      Sample& sample = line[x];
+      if (!(key > sample.depth)) continue;
+      sample.depth = key;
+      sample.face = face;
+      sample.edge = edge_band > 0 && (w0 < edge_band * length[0] || w1 < edge_band * length[1] ||
+                                      w2 < edge_band * length[2]);
     }
   }
 }
@@ -409,9 +425,7 @@ void draw_faces(const Mesh& mesh, const Camera& camera, const RenderOptions& opt
   buffer.height = samples_y;
   const std::size_t count =
       static_cast<std::size_t>(samples_x) * static_cast<std::size_t>(samples_y);
-  buffer.depth.assign(count, -std::numeric_limits<double>::infinity());
-  buffer.face.assign(count, -1);
-  buffer.edge.assign(count, 0);
+  buffer.samples.assign(count, Sample{-std::numeric_limits<double>::infinity(), -1, 0});
   buffer.overlay.assign(count, -1);
 
   std::vector<ScreenPoint>& screen = scratch.screen;
@@ -502,7 +516,7 @@ class OverlayPainter {
         const std::size_t i =
             static_cast<std::size_t>(y) * static_cast<std::size_t>(buffer_.width) +
             static_cast<std::size_t>(x);
-        const double surface = buffer_.depth[i];
+        const double surface = buffer_.samples[i].depth;
         // A 1% depth bias: a curve lying on the surface stays in view.
         if (std::isfinite(surface) && p.key < surface - 0.01 * std::abs(surface)) continue;
         buffer_.overlay[i] = index_;
@@ -572,12 +586,12 @@ Image resolve(const SampleBuffer& buffer, const std::vector<Rgb>& colors,
           const std::size_t index =
               static_cast<std::size_t>(y * s + j) * static_cast<std::size_t>(buffer.width) +
               static_cast<std::size_t>(x * s + i);
-          const std::int32_t face = buffer.face[index];
+          const Sample& sample = buffer.samples[index];
+          const std::int32_t face = sample.face;
           const std::int32_t overlay = buffer.overlay[index];
           const Rgb& c = overlay >= 0 ? overlay_colors[static_cast<std::size_t>(overlay)]
-                         : face < 0
-                             ? background
-                             : (buffer.edge[index] ? wire : colors[static_cast<std::size_t>(face)]);
+                         : face < 0   ? background
+                                    : (sample.edge ? wire : colors[static_cast<std::size_t>(face)]);
           for (std::size_t k = 0; k < 3; ++k) sum[k] += c[k];
         }
       const std::size_t out = (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) +
@@ -661,8 +675,9 @@ Image render(const Mesh& mesh, const RenderOptions& options) {
   draw_faces(mesh, camera, options, samples_x, samples_y, scratch);
   SampleBuffer& buffer = scratch.buffer;
   scratch.seen.assign(mesh.n_faces(), 0);
-  for (const std::int32_t face : buffer.face)
-    if (face >= 0) scratch.seen[static_cast<std::size_t>(face)] = 1;
+  for (const Sample& sample : buffer.samples)
+    if (const std::int32_t face = sample.face; face >= 0)
+      scratch.seen[static_cast<std::size_t>(face)] = 1;
   face_colors(mesh, camera, options, scratch.seen, scratch.colors);
   const std::vector<Rgb>& colors = scratch.colors;
   OverlayPainter painter(buffer, camera, options);

@@ -1,0 +1,75 @@
+// The file host's mesh saves: written straight from the mesh on commit, in pieces, through the
+// per-output format cache, with the bytes format_mesh gives.
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "geom/mesh/io.h"
+#include "stdlib/file_host.h"
+#include "stdlib/objects.h"
+#include "tests/cli_support.h"
+#include "tests/mesh_fixtures.h"
+
+using namespace fishbone;
+
+namespace {
+
+lang::Value mesh_value(const geom::Mesh& mesh) {
+  return lang::Value::object(std::make_shared<stdlib::MeshObject>(
+      std::make_shared<const geom::Mesh>(mesh), nullptr, "test"));
+}
+
+}  // namespace
+
+TEST_CASE("file host: saved meshes are the bytes of format_mesh, commit after commit") {
+  test::ScratchFolder folder("file-host");
+  stdlib::FileHostOptions options;
+  options.output_folder = folder.path();
+  options.provenance = "made by a test";
+  options.quiet = true;
+  std::ostringstream out;
+  stdlib::FileEffectHost host(options, out);
+  const lang::EffectContext context{folder.path().string(), {}};
+  geom::Mesh mesh = test::flat_square(80, 1);  // 6561 vertices: two chunks of lines
+  const geom::WriteOptions write{"made by a test", true};
+  for (int commit = 0; commit < 4; ++commit) {
+    INFO("commit " << commit);
+    // Each time one vertex moves: one chunk changes, the others come from the cache.
+    geom::Vec3 point = mesh.point(geom::VertexHandle(100 * commit));
+    point[2] += 0.125;
+    mesh.set_point(geom::VertexHandle(100 * commit), point);
+    const lang::Value value = mesh_value(mesh);
+    for (const char* name : {"a.obj", "a.off", "a.ply", "a.stl"}) host.save(value, name, context);
+    if (commit == 2) host.save(mesh_value(test::cube()), "a.obj", context);  // the last one wins
+    host.commit();
+    const geom::Mesh& obj = commit == 2 ? test::cube() : mesh;
+    CHECK(test::read_file(folder.path() / "a.obj") ==
+          geom::format_mesh(obj, geom::MeshFormat::obj, write));
+    CHECK(test::read_file(folder.path() / "a.off") ==
+          geom::format_mesh(mesh, geom::MeshFormat::off, write));
+    CHECK(test::read_file(folder.path() / "a.ply") ==
+          geom::format_mesh(mesh, geom::MeshFormat::ply, write));
+    CHECK(test::read_file(folder.path() / "a.stl") ==
+          geom::format_mesh(mesh, geom::MeshFormat::stl, write));
+  }
+}
+
+TEST_CASE("file host: a mesh that cannot be written is an error at its save, not at the commit") {
+  test::ScratchFolder folder("file-host-errors");
+  stdlib::FileHostOptions options;
+  options.output_folder = folder.path();
+  options.quiet = true;
+  std::ostringstream out;
+  stdlib::FileEffectHost host(options, out);
+  const lang::EffectContext context{folder.path().string(), {}};
+  geom::Mesh bad = test::cube();
+  bad.set_point(geom::VertexHandle(2), geom::Vec3(std::nan(""), 0, 0));
+  for (const char* name : {"b.obj", "b.off", "b.ply", "b.stl"})
+    CHECK_THROWS_WITH(host.save(mesh_value(bad), name, context),
+                      "vertex 2 has a coordinate that is not finite (nan)");
+  host.commit();
+  CHECK(std::filesystem::is_empty(folder.path()));
+}

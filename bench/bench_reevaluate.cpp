@@ -8,8 +8,10 @@
 //     evaluation of the bindings and the `report` expressions (the goal's measure);
 //  2. the whole run: the effects as `fishbone run` makes them (the OBJ, the JSON and the PNG
 //     formatted, rendered and written into a temporary folder). A save or a render needs the
-//     whole stitched mesh, so this pass builds it (a copy of the million faces) and formats it,
-//     in the first run and after every change alike.
+//     whole stitched mesh, so this pass builds it (a copy of the million faces), in the first
+//     run and after every change alike, and renders it; the OBJ's lines are formatted again only
+//     in the chunks whose vertices or faces changed (the file host's geom::FormatCache, kept in
+//     the one host of the pass).
 //
 //  3. the REPL's latency (`fishbone repl`, issue 12: goals <= 50 ms and <= 5% of a first
 //     evaluation): a first evaluation of every binding (what the REPL does on loading the

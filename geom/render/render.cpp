@@ -295,11 +295,12 @@ Rgb shade(const std::array<WorldLight, lights.size()>& placed, const Vec3& norma
 // infinity (one view vector for the whole picture, as OpenGL's default light model), so a
 // colour depends on the face normal alone: coplanar faces look the same, and every change of
 // shade is a change of normal. Which side is seen does depend on the real eye position.
-// Only the faces marked in `seen` are shaded (the others keep the background's colour): a
-// picture shows a fraction of a large mesh's faces, and a colour no sample shows is never read.
+// Only the faces marked in `seen` are shaded (the others' entries are left as they were, not even
+// cleared): a picture shows a fraction of a large mesh's faces, and a colour no sample shows is
+// never read.
 void face_colors(const Mesh& mesh, const Camera& camera, const RenderOptions& options,
                  const std::vector<std::uint8_t>& seen, std::vector<Rgb>& colors) {
-  colors.assign(mesh.n_faces(), to_linear(background_srgb));
+  colors.resize(mesh.n_faces());  // only the seen faces' colours are assigned, and read
   std::vector<double> curvature;
   double range = options.curvature_range;
   if (options.color_by == ColorBy::curvature) {
@@ -430,8 +431,8 @@ void draw_faces(const Mesh& mesh, const Camera& camera, const RenderOptions& opt
 
   std::vector<ScreenPoint>& screen = scratch.screen;
   std::vector<std::uint8_t>& hidden = scratch.hidden;  // before the framed region
-  screen.assign(mesh.n_vertices(), ScreenPoint{0, 0, 0});
-  hidden.assign(mesh.n_vertices(), 0);
+  screen.resize(mesh.n_vertices());  // every live vertex's entry is assigned below, and only
+  hidden.resize(mesh.n_vertices());  // those of live vertices (the faces' corners) are read
   for (VertexHandle vertex : mesh.vertices()) {
     const auto i = static_cast<std::size_t>(vertex.idx());
     const Vec3 c = to_camera(camera, mesh.point(vertex));

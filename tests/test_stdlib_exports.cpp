@@ -228,6 +228,11 @@ flat  = untangle(ribs, width = 0.9)
   CHECK(field(done, "depth_before").as_number() > 0);
   CHECK(field(done, "depth_after").as_number() == 0);
   CHECK(field(done, "filter_passes").as_number() > 0);
+  // And says so in a remark, nothing in a warning.
+  const std::string said = session.diagnostics.format();
+  CHECK(said.find("remark: untangle found 14 overlapping pairs of ribs (ribs 8-15, 44-51) and "
+                  "removed them in ") != std::string::npos);
+  CHECK(said.find("warning: untangle") == std::string::npos);
   // Ribs that were only cut have no such field.
   CHECK(read_json(session.value("ribs")).as_record().find("untangle") == nullptr);
 }
@@ -271,22 +276,4 @@ weak  = untangle(ribs, width = 0.9, filter = 0.02)
             "warning: untangle found 14 overlapping pairs of ribs (ribs 8-15, 44-51) and removed "
             "0; 14 still overlap after 1 filter passes (the first: ribs 8 and 9); a larger filter "
             "or a smaller width may help") != std::string::npos);
-}
-
-TEST_CASE("exports: untangle remarks what it found and removed") {
-  // The same rim with the default filter: every overlap removed, said in a remark.
-  Session session(R"(
-r = 0.7 + 0.3 / sqrt(2)
-h = 0.2 + 0.3 / sqrt(2)
-part  = curved_blend(radius = 1, height = 1, blend = 0.3, faces = 20000, sampling = "random", seed = 1)
-rim   = backbone(part, through = map(range(7), k => (r * cos(-90 + 30 * k), r * sin(-90 + 30 * k), h)))
-ribs  = cut(part, rim, count = 60, reach = 1.2)
-fixed = untangle(ribs, width = 0.9)
-)");
-  const lang::Value record = read_json(session.value("fixed"));
-  CHECK(field(field(record, "untangle"), "left").as_number() == 0);
-  const std::string said = session.diagnostics.format();
-  CHECK(said.find("remark: untangle found 14 overlapping pairs of ribs (ribs 8-15, 44-51) and "
-                  "removed them in ") != std::string::npos);
-  CHECK(said.find("warning: untangle") == std::string::npos);
 }

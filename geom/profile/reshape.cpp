@@ -138,6 +138,20 @@ struct SideFit {
   double curvature = 0;
 };
 
+// Visits 3-point Gauss-Legendre points of every segment of the polyline with their weights (the
+// segment's length x the node's weight): exact for the degree-4 integrands of the normal
+// equations below.
+template <typename Visit>
+void gauss_points(const std::vector<Vec2>& points, Visit&& visit) {
+  constexpr std::array<double, 3> nodes{0.11270166537925831, 0.5, 0.88729833462074169};
+  constexpr std::array<double, 3> weights{5.0 / 18, 8.0 / 18, 5.0 / 18};
+  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+    const double length = (points[k + 1] - points[k]).norm();
+    for (std::size_t g = 0; g < 3; ++g)
+      visit(points[k] + nodes[g] * (points[k + 1] - points[k]), length * weights[g]);
+  }
+}
+
 // The least-squares parabola y = c0 + c1 x + c2 x^2 through the polyline (continuous, arc-length
 // weighted), in the frame of the fitted line: x along `direction` from `at`, y across; its
 // tangent and curvature at x = 0. Exact on a straight piece (c2 = 0) and on a circle up to
@@ -150,22 +164,15 @@ SideFit parabola_fit(const std::vector<Vec2>& points, const Vec2& at, const Vec2
   for (const Vec2& p : points)
     extent = std::max(extent, std::abs(OpenMesh::dot(p - at, direction)));
   if (!(extent > 0)) return SideFit{direction, 0};
-  // 3-point Gauss-Legendre on each segment: exact for the degree-4 integrands of the normal
-  // equations.
-  constexpr std::array<double, 3> nodes{0.11270166537925831, 0.5, 0.88729833462074169};
-  constexpr std::array<double, 3> weights{5.0 / 18, 8.0 / 18, 5.0 / 18};
   Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
   Eigen::Vector3d right = Eigen::Vector3d::Zero();
-  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
-    const double length = (points[k + 1] - points[k]).norm();
-    for (std::size_t g = 0; g < 3; ++g) {
-      const Vec2 p = points[k] + nodes[g] * (points[k + 1] - points[k]) - at;
-      const double x = OpenMesh::dot(p, direction) / extent, y = OpenMesh::dot(p, across);
-      const Eigen::Vector3d basis(1, x, x * x);
-      normal += (length * weights[g]) * (basis * basis.transpose());
-      right += (length * weights[g] * y) * basis;
-    }
-  }
+  gauss_points(points, [&](const Vec2& point, double weight) {
+    const Vec2 p = point - at;
+    const double x = OpenMesh::dot(p, direction) / extent, y = OpenMesh::dot(p, across);
+    const Eigen::Vector3d basis(1, x, x * x);
+    normal += weight * (basis * basis.transpose());
+    right += (weight * y) * basis;
+  });
   const Eigen::Vector3d c = normal.ldlt().solve(right);
   if (!c.allFinite()) return SideFit{direction, 0};
   const double slope = c[1] / extent, second = 2 * c[2] / (extent * extent);
@@ -185,20 +192,15 @@ std::optional<SideFit> circle_fit(const std::vector<Vec2>& points, const Vec2& a
   double extent = 0;
   for (const Vec2& p : points) extent = std::max(extent, (p - at).norm());
   if (!(extent > 0)) return std::nullopt;
-  constexpr std::array<double, 3> nodes{0.11270166537925831, 0.5, 0.88729833462074169};
-  constexpr std::array<double, 3> weights{5.0 / 18, 8.0 / 18, 5.0 / 18};
   Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
   Eigen::Vector3d right = Eigen::Vector3d::Zero();
-  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
-    const double length = (points[k + 1] - points[k]).norm();
-    for (std::size_t g = 0; g < 3; ++g) {
-      const Vec2 p = points[k] + nodes[g] * (points[k + 1] - points[k]) - at;
-      const double x = OpenMesh::dot(p, direction) / extent, y = OpenMesh::dot(p, across) / extent;
-      const Eigen::Vector3d basis(x, y, 1);
-      normal += (length * weights[g]) * (basis * basis.transpose());
-      right -= (length * weights[g] * (x * x + y * y)) * basis;
-    }
-  }
+  gauss_points(points, [&](const Vec2& point, double weight) {
+    const Vec2 p = point - at;
+    const double x = OpenMesh::dot(p, direction) / extent, y = OpenMesh::dot(p, across) / extent;
+    const Eigen::Vector3d basis(x, y, 1);
+    normal += weight * (basis * basis.transpose());
+    right -= (weight * (x * x + y * y)) * basis;
+  });
   const Eigen::Vector3d c = normal.ldlt().solve(right);
   if (!c.allFinite()) return std::nullopt;
   const Vec2 centre(-0.5 * c[0], -0.5 * c[1]);

@@ -338,13 +338,17 @@ struct Sample {
 struct SampleBuffer {
   int width = 0, height = 0;
   std::vector<Sample> samples;
-  std::vector<std::int32_t> overlay;  // index into RenderOptions::overlays, -1 = none
+  // Index into RenderOptions::overlays, -1 = none; empty for a picture without overlays.
+  std::vector<std::int32_t> overlay;
 };
 
 double edge_function(const ScreenPoint& a, const ScreenPoint& b, double x, double y) {
   return (b.x - a.x) * (y - a.y) - (b.y - a.y) * (x - a.x);
 }
 
+// Sample centres at (i + 0.5, j + 0.5). A sample on a shared edge belongs to both triangles
+// (inclusive test), so there are no cracks; the depth test keeps the first of equal depths,
+// and faces are drawn in index order, so ties resolve the same way every time.
 // Sample centres at (i + 0.5, j + 0.5). A sample on a shared edge belongs to both triangles
 // (inclusive test), so there are no cracks; the depth test keeps the first of equal depths,
 // and faces are drawn in index order, so ties resolve the same way every time.
@@ -427,7 +431,10 @@ void draw_faces(const Mesh& mesh, const Camera& camera, const RenderOptions& opt
   const std::size_t count =
       static_cast<std::size_t>(samples_x) * static_cast<std::size_t>(samples_y);
   buffer.samples.assign(count, Sample{-std::numeric_limits<double>::infinity(), -1, 0});
-  buffer.overlay.assign(count, -1);
+  if (options.overlays.empty())
+    buffer.overlay.clear();
+  else
+    buffer.overlay.assign(count, -1);
 
   std::vector<ScreenPoint>& screen = scratch.screen;
   std::vector<std::uint8_t>& hidden = scratch.hidden;  // before the framed region
@@ -579,6 +586,11 @@ Image resolve(const SampleBuffer& buffer, const std::vector<Rgb>& colors,
   for (const Overlay& overlay : options.overlays)
     overlay_colors.push_back(to_linear(overlay.color));
   const double weight = 1.0 / (s * s);
+  const bool overlaid = !buffer.overlay.empty();
+  // A pixel whose sums are those of the one before has its bytes (the background, a large face):
+  // the encoding of a sum is a pure function of it.
+  Rgb last_sum{-1, -1, -1};
+  std::array<std::uint8_t, 3> last_bytes{};
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x) {
       Rgb sum{0, 0, 0};
@@ -589,7 +601,7 @@ Image resolve(const SampleBuffer& buffer, const std::vector<Rgb>& colors,
               static_cast<std::size_t>(x * s + i);
           const Sample& sample = buffer.samples[index];
           const std::int32_t face = sample.face;
-          const std::int32_t overlay = buffer.overlay[index];
+          const std::int32_t overlay = overlaid ? buffer.overlay[index] : -1;
           const Rgb& c = overlay >= 0 ? overlay_colors[static_cast<std::size_t>(overlay)]
                          : face < 0   ? background
                                     : (sample.edge ? wire : colors[static_cast<std::size_t>(face)]);
@@ -598,7 +610,11 @@ Image resolve(const SampleBuffer& buffer, const std::vector<Rgb>& colors,
       const std::size_t out = (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) +
                                static_cast<std::size_t>(x)) *
                               3;
-      for (std::size_t k = 0; k < 3; ++k) image.rgb[out + k] = to_byte(sum[k] * weight);
+      if (sum != last_sum) {
+        last_sum = sum;
+        for (std::size_t k = 0; k < 3; ++k) last_bytes[k] = to_byte(sum[k] * weight);
+      }
+      for (std::size_t k = 0; k < 3; ++k) image.rgb[out + k] = last_bytes[k];
     }
   return image;
 }

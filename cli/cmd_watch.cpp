@@ -74,8 +74,10 @@ std::vector<std::string> loaded_files(const lang::Interpreter& interpreter) {
 }
 
 // One run; true when it succeeded. The files it read go to `files`.
+// `caches` holds the last run's formatted chunks, for this run's writes.
 bool run_once(ScriptSession& session, const WatchArguments& args, int number,
-              std::vector<std::string>& files, Console& console) {
+              std::vector<std::string>& files, const std::shared_ptr<stdlib::FormatCaches>& caches,
+              Console& console) {
   auto& interpreter = session.interpreter();
   lang::Diagnostics diagnostics;
   const auto start = std::chrono::steady_clock::now();
@@ -101,6 +103,7 @@ bool run_once(ScriptSession& session, const WatchArguments& args, int number,
       }
       options.output_folder = args.out;
     }
+    options.format_caches = caches;
     stdlib::FileEffectHost host(options, console.out);
     try {
       ok = interpreter.run(host, diagnostics);
@@ -155,12 +158,13 @@ Subcommand add_watch_command(CLI::App& app) {
     options.evaluation.resources = resource_limits(args->limits);
     ScriptSession session(options);
     std::vector<std::string> files{args->script};
+    const auto caches = std::make_shared<stdlib::FormatCaches>();
     bool ok = false;
     const auto interval = std::chrono::duration<double>(args->interval);
     for (int run = 1; !stop_requested.load(); ++run) {
       // Taken before the run: a save while it runs starts the next one.
       Snapshot before = snapshot(files);
-      ok = run_once(session, *args, run, files, console);
+      ok = run_once(session, *args, run, files, caches, console);
       if (args->max_runs > 0 && run >= args->max_runs) break;
       for (const auto& file : files)
         if (!before.count(file)) before[file] = state_of(file);

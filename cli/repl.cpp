@@ -296,6 +296,7 @@ bool Repl::statement(const std::string& text) {
       std::filesystem::create_directories(options_.out, error);
       host.output_folder = options_.out;
     }
+    host.format_caches = format_caches_;
     stdlib::FileEffectHost files(host, console_.out);
     bool ok = false;
     try {

@@ -11,6 +11,7 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <memory>
 #include <set>
 #include <string>
 #include <string_view>
@@ -19,6 +20,7 @@
 #include "cli/app.h"
 #include "cli/line_reader.h"
 #include "cli/script_session.h"
+#include "stdlib/file_host.h"
 
 namespace fishbone::cli {
 
@@ -86,6 +88,8 @@ class Repl {
   std::set<std::string> shown_warnings_;
   std::chrono::nanoseconds last_total_{0};            // of the last evaluation of the state
   std::vector<lang::EvaluationRecord> last_records_;  // its records
+  // The last save's formatted chunks, reused by the next save of the same file.
+  std::shared_ptr<stdlib::FormatCaches> format_caches_ = std::make_shared<stdlib::FormatCaches>();
 };
 
 // The flag a SIGINT sets while a ReplInterrupts lives (the evaluator stops at the next node).

@@ -19,7 +19,10 @@
 namespace fishbone::stdlib {
 
 FileEffectHost::FileEffectHost(FileHostOptions options, std::ostream& out)
-    : options_(std::move(options)), out_(out) {}
+    : options_(std::move(options)),
+      out_(out),
+      format_caches_(options_.format_caches ? options_.format_caches
+                                            : std::make_shared<FormatCaches>()) {}
 
 std::filesystem::path FileEffectHost::output_path(const std::string& path,
                                                   const lang::EffectContext& context) const {
@@ -100,7 +103,7 @@ void FileEffectHost::report(const std::vector<lang::ReportItem>& items,
 void FileEffectHost::commit() {
   written_.clear();
   // The caches of files not written this time are dropped (they would only hold memory).
-  std::erase_if(format_caches_, [&](const auto& entry) {
+  std::erase_if(*format_caches_, [&](const auto& entry) {
     return std::none_of(staged_.begin(), staged_.end(), [&](const StagedFile& file) {
       return file.mesh && file.path == entry.first;
     });
@@ -111,7 +114,7 @@ void FileEffectHost::commit() {
       files.push_back({file.path, file.bytes});
       continue;
     }
-    geom::FormatCache* cache = &format_caches_[file.path];
+    geom::FormatCache* cache = &(*format_caches_)[file.path];
     files.push_back({file.path, {}, [&file, cache](const geom::ChunkWriter& write) {
                        geom::format_mesh_to(file.mesh->mesh(), file.format, file.write, write,
                                             cache);

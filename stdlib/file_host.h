@@ -27,12 +27,18 @@
 
 namespace fishbone::stdlib {
 
+// The text formats' chunks of the last commit's mesh files, by output path (geom::FormatCache). A
+// caller that makes a host per run (watch, the REPL) keeps one and gives it to every host, so each
+// run's writes reuse the last run's; a host without one keeps its own.
+using FormatCaches = std::map<std::filesystem::path, geom::FormatCache>;
+
 struct FileHostOptions {
   std::filesystem::path output_folder;  // empty: outputs are relative to the script's folder
   std::string provenance;               // comment for mesh files (script hash, parameters, version)
   geom::RenderOptions render;           // how `render` draws (the renderer's defaults)
   bool quiet = false;                   // no "wrote ..." lines
   lang::ResourceLimits limits;          // string_bytes bounds a JSON text
+  std::shared_ptr<FormatCaches> format_caches;  // shared across hosts; null: the host's own
 };
 
 class FileEffectHost : public lang::EffectHost {
@@ -72,7 +78,7 @@ class FileEffectHost : public lang::EffectHost {
   std::vector<StagedFile> staged_;
   std::vector<std::string> reports_;
   std::vector<std::filesystem::path> written_;
-  std::map<std::filesystem::path, geom::FormatCache> format_caches_;  // of the last commit's files
+  std::shared_ptr<FormatCaches> format_caches_;  // of the last commit's files
 };
 
 }  // namespace fishbone::stdlib

@@ -57,6 +57,39 @@ TEST_CASE("file host: saved meshes are the bytes of format_mesh, commit after co
   }
 }
 
+TEST_CASE("file host: hosts made one per run share the caches they are given") {
+  // As watch and the REPL make them: a host per run, one FormatCaches for the session. The
+  // second host finds the first one's chunks of the same file, and writes format_mesh's bytes.
+  test::ScratchFolder folder("file-host-shared");
+  stdlib::FileHostOptions options;
+  options.output_folder = folder.path();
+  options.quiet = true;
+  options.format_caches = std::make_shared<stdlib::FormatCaches>();
+  const lang::EffectContext context{folder.path().string(), {}};
+  geom::Mesh mesh = test::flat_square(80, 1);
+  std::ostringstream out;
+  for (int run = 0; run < 2; ++run) {
+    stdlib::FileEffectHost host(options, out);
+    geom::Vec3 point = mesh.point(geom::VertexHandle(7));
+    point[2] += 0.25;
+    mesh.set_point(geom::VertexHandle(7), point);
+    host.save(mesh_value(mesh), "a.obj", context);
+    host.commit();
+    CHECK(test::read_file(folder.path() / "a.obj") ==
+          geom::format_mesh(mesh, geom::MeshFormat::obj, geom::WriteOptions{"", true}));
+    REQUIRE(options.format_caches->count(folder.path() / "a.obj") == 1);
+    CHECK(options.format_caches->at(folder.path() / "a.obj").points.text.size() == 2);
+  }
+  // A host without shared caches keeps its own: the shared ones are not touched.
+  options.format_caches->clear();
+  stdlib::FileHostOptions own = options;
+  own.format_caches = nullptr;
+  stdlib::FileEffectHost host(own, out);
+  host.save(mesh_value(mesh), "b.obj", context);
+  host.commit();
+  CHECK(options.format_caches->empty());
+}
+
 TEST_CASE("file host: a mesh that cannot be written is an error at its save, not at the commit") {
   test::ScratchFolder folder("file-host-errors");
   stdlib::FileHostOptions options;

@@ -207,17 +207,19 @@ TEST_CASE("exports: a report of ribs is a table, one row per rib, no long line")
   CHECK(longest < 160);
 }
 
-TEST_CASE("exports: untangled ribs record the overlaps found and removed") {
-  // The tight rim of tests/test_untangle.cpp: ribs reaching 0.9 inwards cross; untangle finds
-  // the overlapping pairs and removes them, and its ribs' record says so.
-  Session session(R"(
+// The tight rim of tests/test_untangle.cpp: ribs reaching 0.9 inwards cross.
+const char* const tight_rim = R"(
 r = 0.7 + 0.3 / sqrt(2)
 h = 0.2 + 0.3 / sqrt(2)
 part  = curved_blend(radius = 1, height = 1, blend = 0.3, faces = 20000, sampling = "random", seed = 1)
 rim   = backbone(part, through = map(range(7), k => (r * cos(-90 + 30 * k), r * sin(-90 + 30 * k), h)))
 ribs  = cut(part, rim, count = 60, reach = 1.2)
-flat  = untangle(ribs, width = 0.9)
-)");
+)";
+
+TEST_CASE("exports: untangled ribs record the overlaps found and removed") {
+  // The tight rim of tests/test_untangle.cpp: ribs reaching 0.9 inwards cross; untangle finds
+  // the overlapping pairs and removes them, and its ribs' record says so.
+  Session session(std::string(tight_rim) + "flat  = untangle(ribs, width = 0.9)\n");
   const lang::Value untangled = session.value("flat");
   const lang::Value record = read_json(untangled);
   const lang::Value& done = field(record, "untangle");
@@ -262,14 +264,7 @@ snapped = snap(spine, ribs)
 
 TEST_CASE("exports: untangle warns with what it found and removed when pairs are left") {
   // The rim above with far too weak a filter: nothing is removed (docs/language.md quotes this).
-  Session session(R"(
-r = 0.7 + 0.3 / sqrt(2)
-h = 0.2 + 0.3 / sqrt(2)
-part  = curved_blend(radius = 1, height = 1, blend = 0.3, faces = 20000, sampling = "random", seed = 1)
-rim   = backbone(part, through = map(range(7), k => (r * cos(-90 + 30 * k), r * sin(-90 + 30 * k), h)))
-ribs  = cut(part, rim, count = 60, reach = 1.2)
-weak  = untangle(ribs, width = 0.9, filter = 0.02)
-)");
+  Session session(std::string(tight_rim) + "weak  = untangle(ribs, width = 0.9, filter = 0.02)\n");
   const lang::Value record = read_json(session.value("weak"));
   CHECK(field(field(record, "untangle"), "left").as_number() == 14);
   CHECK(session.diagnostics.format().find(

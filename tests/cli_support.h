@@ -1,6 +1,6 @@
 #pragma once
 // Running the fishbone binary from tests: exit status, stdout and stderr of one command, and a
-// fresh scratch folder per test.
+// fresh scratch folder per test; the numbers of a script's JSON output.
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace fishbone::test {
 
@@ -18,6 +19,15 @@ struct CommandResult {
   std::string out;
   std::string err;
 };
+
+// Every number that follows `"key": ` in a JSON text (a script's output), in order.
+inline std::vector<double> json_numbers(const std::string& json, const std::string& key) {
+  std::vector<double> values;
+  const std::string needle = "\"" + key + "\": ";
+  for (std::size_t at = json.find(needle); at != std::string::npos; at = json.find(needle, at + 1))
+    values.push_back(std::stod(json.substr(at + needle.size())));
+  return values;
+}
 
 inline std::string read_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);

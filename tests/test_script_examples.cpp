@@ -13,6 +13,7 @@
 #include "geom/mesh/validate.h"
 #include "tests/cli_support.h"
 
+using fishbone::test::json_numbers;
 using fishbone::test::read_file;
 using fishbone::test::run_fishbone;
 using fishbone::test::ScratchFolder;
@@ -42,15 +43,6 @@ void check_closed_manifold(const Mesh& mesh) {
   CHECK(report.components == 1);
   CHECK(report.genus == 0);
   CHECK(report.degenerate_faces == 0);
-}
-
-// Every number that follows `"key": ` in a JSON text, in order.
-std::vector<double> json_numbers(const std::string& json, const std::string& key) {
-  std::vector<double> values;
-  const std::string needle = "\"" + key + "\": ";
-  for (std::size_t at = json.find(needle); at != std::string::npos; at = json.find(needle, at + 1))
-    values.push_back(std::stod(json.substr(at + needle.size())));
-  return values;
 }
 
 // The box's long edge y = z = 1 (size (4, 2, 2)): its two faces are the planes y = 1 and z = 1.

@@ -14,6 +14,7 @@
 #include "geom/mesh/validate.h"
 #include "tests/cli_support.h"
 
+using fishbone::test::json_numbers;
 using fishbone::test::read_file;
 using fishbone::test::run_fishbone;
 using fishbone::test::ScratchFolder;
@@ -39,14 +40,6 @@ const std::vector<Example> examples{
      {"anchor_plate_step.off", "anchor_beam_inner.off", "anchor_beam_left.off",
       "anchor_beam_right.off", "anchor_beam_top.off"},
      4}};
-
-std::vector<double> json_numbers(const std::string& json, const std::string& key) {
-  std::vector<double> values;
-  const std::string needle = "\"" + key + "\": ";
-  for (std::size_t at = json.find(needle); at != std::string::npos; at = json.find(needle, at + 1))
-    values.push_back(std::stod(json.substr(at + needle.size())));
-  return values;
-}
 
 void check_example(const Example& example, const std::string& reach_factor,
                    const std::string& shift = "(0, 0, 0)", double least_within = 0.99) {

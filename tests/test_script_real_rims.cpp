@@ -24,6 +24,7 @@
 #include "geom/metrics/metrics_detail.h"
 #include "tests/cli_support.h"
 
+using fishbone::test::json_numbers;
 using fishbone::test::read_file;
 using fishbone::test::run_fishbone;
 using fishbone::test::ScratchFolder;
@@ -127,14 +128,6 @@ Sides sides(const std::vector<Face>& faces, const std::vector<Face>& truth, cons
                 count[k] > 0 ? static_cast<double>(good[k]) / count[k] : 0};
   };
   return {side(0), side(1)};
-}
-
-std::vector<double> json_numbers(const std::string& json, const std::string& key) {
-  std::vector<double> values;
-  const std::string needle = "\"" + key + "\": ";
-  for (std::size_t at = json.find(needle); at != std::string::npos; at = json.find(needle, at + 1))
-    values.push_back(std::stod(json.substr(at + needle.size())));
-  return values;
 }
 
 Mesh read(const std::string& path) {

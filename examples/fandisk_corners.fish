@@ -35,13 +35,15 @@ back_front = {name = "back face / front, x = -0.4603, to the same corner (short:
               near = [(-0.4603, -0.2477, 0.0495), (-0.4603, -0.2518, 0.0251)],
               ribs = 14, w = 0.025, normal = mitre((0, 0.17, 0.985), (1, 0, 0), (0, 0.987, -0.159))}
 # Corner 2: the top / side edge (y = 0.2555) meets the concave step (x = 0.0026) and the step's
-# vertical edge at (0.0026, 0.2555, 0.3486).
+# vertical edge at (0.0026, 0.2555, 0.3486). The step's edge stops 0.01 short of it: picked up to
+# c2, its last ribs cross the step's staircase at a grazing angle and its grid folds (resample
+# refuses it).
 c2 = (0.0, 0.26, 0.35)
 top_side   = {name = "top / side, y = 0.256, to the step's corner", picks = [(0.43, 0.26, 0.31), (0.23, 0.26, 0.32), c2],
               line = [(0.3903, 0.2555, 0.309), (0.0717, 0.2555, 0.3374)],
               near = [(0.0717, 0.2555, 0.3374), (0.0226, 0.2555, 0.3458)],
               ribs = 44, w = w, normal = mitre((0.987, 0, -0.16), (0, -1, 0.02), (0, 0, 1))}
-step_top   = {name = "concave step / top, x = 0.003, to the same corner", picks = [(0.0, -0.16, 0.38), (0.0, 0.03, 0.36), c2],
+step_top   = {name = "concave step / top, x = 0.003, to the same corner", picks = [(0.0, -0.16, 0.38), (0.0, 0.03, 0.36), (0.0, 0.25, 0.35)],
               line = [(0.0026, -0.119, 0.3764), (0.0026, 0.1856, 0.3497)],
               near = [(0.0026, 0.1856, 0.3497), (0.0026, 0.2355, 0.3489)],
               ribs = 42, w = w, normal = mitre((0, -1, 0.02), (0.987, 0, -0.16), (0, 0, 1))}

@@ -207,8 +207,9 @@ TEST_CASE("corners: fandisk_remeshed's two pairs of edges sharing a corner, shar
     CHECK(gain[k] >= 10);
   }
   // Along the last 0.05 before each corner (up to 0.02 from it; the band there also holds the
-  // corner's third, unrepaired edge): measured 100%, 71%, 91%, 94% within 1 degree, gains 71,
-  // 2.4, 4.3, 8.9.
+  // corner's third, unrepaired edge): measured 100%, 71%, 100%, 100% within 1 degree, gains 71,
+  // 2.4, 36, 43 (the step's edge stops 0.01 short of its corner: picked up to it, its grid
+  // folds).
   for (std::size_t k = 4; k < 8; ++k) {
     INFO("near the corner, edge " << k - 4);
     CHECK(within[k] >= 0.7);

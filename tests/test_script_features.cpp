@@ -10,6 +10,7 @@
 
 #include "geom/mesh/io.h"
 #include "geom/mesh/validate.h"
+#include "geom/metrics/compare.h"
 #include "tests/cli_support.h"
 
 using fishbone::test::read_file;
@@ -114,6 +115,13 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   CHECK(script.find("found = features(part, min_angle = 60)") != std::string::npos);
   const std::size_t found = count_of(script, "= sharpen(");
   CHECK(found >= 25);  // one binding per crease
+  // Feature 1's mitred end at the narrow end face's corner: its last ribs cross the corner's
+  // staircase at a grazing angle and the resampled grid folds (a face 170 degrees off); resample
+  // refuses it, and the trial falls back to the narrower grid.
+  CHECK(result.err.find("the repair of feature 1 with mitred corner ends fails (resample: the "
+                        "grid folds between ribs") != std::string::npos);
+  CHECK(script.find("\nrepaired_1 = sharpen(repaired_0, found[1], mitred = true, width = 0.7 * "
+                    "found[1].width)") != std::string::npos);
   result = run_fishbone("run fandisk_repair.fish --out out -q", folder.path());
   INFO(result.err);
   REQUIRE(result.status == 0);
@@ -125,6 +133,10 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   CHECK(report.genus == 0);  // fandisk's
   CHECK(report.degenerate_faces == 0);
   CHECK(repaired.mesh.n_faces() != 45322);  // every crease was resampled
+  // No face turned over: the largest angle to fandisk.off's normals (measured 87 degrees, at
+  // the corners; 167 with feature 1's folded grid).
+  const auto reference = fishbone::geom::read_mesh(data + "/fandisk.off");
+  CHECK(fishbone::geom::compare(repaired.mesh, reference.mesh).whole.angle.max < 120);
 }
 
 TEST_CASE("features: fold repairs every blend of a box with the repair module") {

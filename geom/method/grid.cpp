@@ -9,6 +9,7 @@
 #include <string>
 
 #include "geom/mesh/errors.h"
+#include "geom/method/grid_folds.h"
 #include "geom/method/untangle.h"
 
 namespace fishbone::geom {
@@ -212,6 +213,7 @@ Grid make_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> a,
   }
   if (options.surface == GridSurface::smooth) place_on_fit(mesh, ribs, grid, options.fit);
   grid.flip = against_normals(mesh, ribs, grid);
+  check_folds(mesh, ribs, grid, "resample");
   return grid;
 }
 
@@ -254,6 +256,7 @@ Grid make_ring_grid(const Mesh& mesh, const Ribs& ribs, std::span<const double> 
   }
   if (options.surface == GridSurface::smooth) place_on_fit(mesh, ribs, grid, options.fit);
   grid.flip = against_normals(mesh, ribs, grid);
+  check_folds(mesh, ribs, grid, "resample");
   return grid;
 }
 

@@ -14,6 +14,7 @@
 
 #include "geom/mesh/errors.h"
 #include "geom/mesh/number_format.h"
+#include "geom/method/grid_folds.h"
 #include "geom/method/rib_range.h"
 #include "geom/method/surface_fit.h"
 #include "geom/profile/profile_internal.h"
@@ -687,6 +688,7 @@ ReshapeResult reshape(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
   }
   for (const GridSample& sample : result.grid.samples)
     result.on_source.push_back(is_on_source(sample));
+  check_folds(mesh, ribs, result.grid, "reshape");
   return result;
 }
 

@@ -133,8 +133,9 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   CHECK(report.genus == 0);  // fandisk's
   CHECK(report.degenerate_faces == 0);
   CHECK(repaired.mesh.n_faces() != 45322);  // every crease was resampled
-  // No face turned over: the largest angle to fandisk.off's normals (measured 87 degrees, at
-  // the corners; 167 with feature 1's folded grid).
+  // No grid turned over: the largest angle to fandisk.off's normals (measured 114 degrees, a
+  // small face of feature 25's end at its corner, where the source's staircase is 35 to 50
+  // degrees off already; 167 with feature 1's folded grid).
   const auto reference = fishbone::geom::read_mesh(data + "/fandisk.off");
   CHECK(fishbone::geom::compare(repaired.mesh, reference.mesh).whole.angle.max < 120);
 }

@@ -54,9 +54,10 @@ std::string first_error(const lang::Diagnostics& diagnostics) {
 }
 
 // Tries the written script as `fishbone run` would run it, one repair after the other, so that
-// the script written runs unchanged: a repair with mitred corner ends that fails is tried again
-// on a narrower grid, then short of the corners, and one that fails every way is written
-// commented out and passes its input on (stdlib::Fallback).
+// the script written runs unchanged: a crease's repair that fails is tried again with the
+// tangents read farther out (inner = 0.75), then, with mitred corner ends, on a narrower grid,
+// then short of the corners, and one that fails every way is written commented out and passes
+// its input on (stdlib::Fallback).
 std::map<std::size_t, stdlib::FallbackRepair> try_repairs(
     const std::string& script, const std::string& mesh_in_script, const std::string& mesh_path,
     const std::string& arguments, const std::vector<geom::Feature>& features) {
@@ -85,21 +86,25 @@ std::map<std::size_t, stdlib::FallbackRepair> try_repairs(
     if (session.interpreter().evaluate(name, diagnostics)) continue;
     const std::string why = first_error(diagnostics);
     std::string last = why;
+    std::vector<stdlib::Fallback> tries;
+    if (features[i].kind == geom::FeatureKind::crease)
+      tries.push_back(stdlib::Fallback::tangents_outside);
     if (stdlib::mitred(features[i])) {
-      bool repaired = false;
-      for (const stdlib::Fallback how :
-           {stdlib::Fallback::narrower, stdlib::Fallback::short_of_corners}) {
-        fallbacks[i] = {how, why};
-        load();
-        lang::Diagnostics again;
-        if (session.interpreter().evaluate(name, again)) {
-          repaired = true;
-          break;
-        }
-        last = first_error(again);
-      }
-      if (repaired) continue;
+      tries.push_back(stdlib::Fallback::narrower);
+      tries.push_back(stdlib::Fallback::short_of_corners);
     }
+    bool repaired = false;
+    for (const stdlib::Fallback how : tries) {
+      fallbacks[i] = {how, why};
+      load();
+      lang::Diagnostics again;
+      if (session.interpreter().evaluate(name, again)) {
+        repaired = true;
+        break;
+      }
+      last = first_error(again);
+    }
+    if (repaired) continue;
     fallbacks[i] = {stdlib::Fallback::skipped, last};
     load();
   }
@@ -166,9 +171,15 @@ Subcommand add_features_command(CLI::App& app) {
       for (const auto& [index, fallback] : fallbacks)
         console.err << fmt::format(
             "fishbone: warning: {}: the repair of feature {} {} ({}); {}\n", args->fish, index,
-            fallback.how == stdlib::Fallback::skipped ? "fails" : "with mitred corner ends fails",
+            fallback.how == stdlib::Fallback::skipped ? "fails"
+            : fallback.how == stdlib::Fallback::tangents_outside
+                ? "with its default inner fraction fails"
+                : "with mitred corner ends fails",
             fallback.why,
-            fallback.how == stdlib::Fallback::narrower
+            fallback.how == stdlib::Fallback::tangents_outside
+                ? fmt::format("the script repairs it with inner = {}",
+                              geom::format_number(stdlib::outer_inner))
+            : fallback.how == stdlib::Fallback::narrower
                 ? fmt::format("the script repairs it on a grid of {} x its half-width",
                               geom::format_number(stdlib::narrower_width))
             : fallback.how == stdlib::Fallback::short_of_corners

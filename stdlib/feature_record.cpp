@@ -210,12 +210,19 @@ std::string repair_script(const std::string& mesh_path, const std::string& argum
       options +=
           fmt::format(", width = {} * found[{}].width", geom::format_number(narrower_width), i);
     if (fallback != fallbacks.end() && kind == Fallback::short_of_corners) options = "";
+    if (fallback != fallbacks.end() && kind == Fallback::tangents_outside)
+      options += fmt::format(", inner = {}", geom::format_number(outer_inner));
     const std::string line = fmt::format(
         "{} = {}({}, found[{}]{})   # {}, length {:.4g}, angle {:.1f}{}\n", name, how, previous, i,
         options, geom::feature_kind_name(f.kind), f.length, f.angle,
         f.kind == geom::FeatureKind::blend ? fmt::format(", radius {:.3g}", f.radius) : "");
     if (fallback == fallbacks.end())
       text += line;
+    else if (kind == Fallback::tangents_outside)
+      text += fmt::format(
+          "# Its middle rebuilt from tangents read farther out: with the default `inner` it\n"
+          "# failed when fishbone wrote this script ({}).\n{}",
+          fallback->second.why, line);
     else if (kind == Fallback::narrower)
       text += fmt::format(
           "# On a narrower grid: at its own half-width, with mitred corner ends, it failed when\n"

@@ -25,11 +25,14 @@ bool mitred(const geom::Feature& f);
 // How the written script repairs a feature whose repair with mitred corner ends at its own
 // half-width failed when `fishbone features --fish` tried it (`why`: that repair's error, or for
 // `skipped` the error of the last repair tried):
+//  - tangents_outside: a crease as found (mitred where it has a mitred end), its sharpened
+//    middle reaching 0.75 x the half-width from the crest (`inner = 0.75`; outer_inner) instead
+//    of the default sharp_inner of stdlib/repair.fish: the tangents are read farther out;
 //  - narrower: still mitred, on a grid of 0.7 x the feature's half-width (`width = 0.7 *
 //    found[i].width`: the fan's ribs cross farther out);
 //  - short_of_corners: without `mitred = true`, the grid stops short of its corners;
 //  - skipped: commented out, its binding passing the previous result on unchanged.
-enum class Fallback { narrower, short_of_corners, skipped };
+enum class Fallback { tangents_outside, narrower, short_of_corners, skipped };
 struct FallbackRepair {
   Fallback how = Fallback::skipped;
   std::string why;
@@ -37,6 +40,8 @@ struct FallbackRepair {
 
 // The half-width factor of Fallback::narrower.
 inline constexpr double narrower_width = 0.7;
+// The inner fraction of Fallback::tangents_outside (sharpen's `inner`).
+inline constexpr double outer_inner = 0.75;
 
 // A .fish script that repairs every feature of the mesh at `mesh_path` (as written in the
 // script, relative to the script's folder), one binding per feature, each stitched into the

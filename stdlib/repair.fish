@@ -35,15 +35,26 @@ fn anti_alias(m, f, width = 0, mitred = false) = resampled(m,
     feature_ribs(m, f, half_width(f, width), mitred), half_width(f, width))
 fn resampled(m, ribs, w) = stitch(m, grid_across(ribs, trajectory(ribs, crest()), w))
 
-# Rebuilt as the sharp corner of its two sides.
-fn sharpen(m, f, width = 0, mitred = false) = profiled(m, f, half_width(f, width), sharp(), mitred)
+# Rebuilt as the sharp corner of its two sides. Its middle, within `inner` x the half-width of
+# the crest on each side, is rebuilt from the tangents fitted outside it (0: sharp_inner).
+fn sharpen(m, f, width = 0, mitred = false, inner = 0) = profiled(m, f, half_width(f, width),
+    sharp(), mitred, sharp_inner(f, half_width(f, width), inner))
+
+# Where a sharpened middle ends by default: 1.3 mesh spacings from the crest, just past an aliased
+# crease's staircase (about one edge wide), so that a curved side's turn between there and the
+# crease, which the straight sides miss, is small; at most 0.75 of the half-width, the fraction
+# a blend keeps (docs/features.md, "From detection to repair").
+fn sharp_inner(f, w, inner) = if inner > 0 then inner else min(0.75, 1.3 * f.spacing / w)
 
 # Rounded by a rolling-ball blend of the given radius.
 fn blend(m, f, radius, width = 0, mitred = false) = profiled(m, f, half_width(f, width),
-                                                           fillet(radius), mitred)
+                                                           fillet(radius), mitred, 0.75)
 
-# The grid's middle three quarters follow `shape` (a profile of stdlib/profiles.fish).
-fn profiled(m, f, w, shape, mitred) = profiled_on(m, feature_ribs(m, f, w, mitred), w, shape)
-fn profiled_on(m, ribs, w, shape) = profiled_crest(m, ribs, trajectory(ribs, crest()), w, shape)
-fn profiled_crest(m, ribs, crest, w, shape) = stitch(m, reshape(grid_across(ribs, crest, w),
-    trajectory(ribs, offset(-0.75 * w, from = crest)), trajectory(ribs, offset(0.75 * w, from = crest)), shape))
+# The grid's middle, within inner x w of the crest, follows `shape` (a profile of
+# stdlib/profiles.fish).
+fn profiled(m, f, w, shape, mitred, inner) = profiled_on(m, feature_ribs(m, f, w, mitred), w,
+                                                         shape, inner)
+fn profiled_on(m, ribs, w, shape, inner) = profiled_crest(m, ribs, trajectory(ribs, crest()), w,
+                                                          shape, inner)
+fn profiled_crest(m, ribs, crest, w, shape, inner) = stitch(m, reshape(grid_across(ribs, crest, w),
+    trajectory(ribs, offset(-inner * w, from = crest)), trajectory(ribs, offset(inner * w, from = crest)), shape))

@@ -21,6 +21,15 @@ namespace {
 
 const std::string data = FISHBONE_DATA_DIR;
 
+// The "angle mean" of a `fishbone metrics --reference` line that starts with `label`.
+double mean_angle(const std::string& metrics, const std::string& label) {
+  const std::size_t line = metrics.find("\n" + label);
+  REQUIRE(line != std::string::npos);
+  const std::size_t at = metrics.find("angle mean ", line);
+  REQUIRE(at != std::string::npos);
+  return std::stod(metrics.substr(at + 11));
+}
+
 std::size_t count_of(const std::string& text, const std::string& needle) {
   std::size_t count = 0;
   for (std::size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1))
@@ -125,6 +134,24 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   CHECK(report.genus == 0);  // fandisk's
   CHECK(report.degenerate_faces == 0);
   CHECK(repaired.mesh.n_faces() != 45322);  // every crease was resampled
+  // Against the clean original (measured: 1.55 -> 0.47 degrees whole, 8.47 -> 1.47 in the band;
+  // 0.49 and 1.50 with every middle rebuilt from tangents at 0.75 of the half-width).
+  const auto before = run_fishbone(
+      "metrics fandisk_remeshed.off --reference '" + data + "/fandisk.off'", folder.path());
+  const auto after = run_fishbone(
+      "metrics out/fandisk_remeshed_repaired.off --reference '" + data + "/fandisk.off'",
+      folder.path());
+  REQUIRE(before.status == 0);
+  REQUIRE(after.status == 0);
+  const double whole_before = mean_angle(before.out, "against reference");
+  const double whole_after = mean_angle(after.out, "against reference");
+  const double band_before = mean_angle(before.out, "band ");
+  const double band_after = mean_angle(after.out, "band ");
+  WARN("fandisk_remeshed against fandisk: whole " << whole_before << " -> " << whole_after
+                                                  << " deg, band " << band_before << " -> "
+                                                  << band_after << " deg");
+  CHECK(whole_after < 0.32 * whole_before);
+  CHECK(band_after < 0.185 * band_before);
 }
 
 TEST_CASE("features: fold repairs every blend of a box with the repair module") {
@@ -211,19 +238,6 @@ TEST_CASE(
   CHECK(values[1] == Approx(1).margin(0.05));
 }
 
-namespace {
-
-// The "angle mean" of a `fishbone metrics --reference` line that starts with `label`.
-double mean_angle(const std::string& metrics, const std::string& label) {
-  const std::size_t line = metrics.find("\n" + label);
-  REQUIRE(line != std::string::npos);
-  const std::size_t at = metrics.find("angle mean ", line);
-  REQUIRE(at != std::string::npos);
-  return std::stod(metrics.substr(at + 11));
-}
-
-}  // namespace
-
 TEST_CASE("features: the written anchor script repairs every feature found, in one run") {
   // anchor_remeshed (default options): 26 features, every repair runs; those with a mitred
   // corner end are tried up to their corners first, and where that fails (features 4 and 6,
@@ -255,8 +269,9 @@ TEST_CASE("features: the written anchor script repairs every feature found, in o
   CHECK(report.components == 1);
   CHECK(report.genus == 4);  // anchor_remeshed's
   CHECK(report.degenerate_faces == 0);
-  // Against the clean original (measured: 1.73 -> 0.78 degrees whole, 7.98 -> 1.95 in the band;
-  // 0.81 and 2.12 with every grid short of its corners).
+  // Against the clean original (measured: 1.73 -> 0.76 degrees whole, 7.98 -> 1.83 in the band;
+  // 0.78 and 1.95 with every middle rebuilt from tangents at 0.75 of the half-width, 0.81 and
+  // 2.12 with every grid short of its corners).
   const auto before = run_fishbone(
       "metrics anchor_remeshed.off --reference '" + data + "/anchor_dense.off'", folder.path());
   const auto after = run_fishbone(
@@ -271,8 +286,8 @@ TEST_CASE("features: the written anchor script repairs every feature found, in o
   WARN("anchor_remeshed against anchor_dense: whole " << whole_before << " -> " << whole_after
                                                       << " deg, band " << band_before << " -> "
                                                       << band_after << " deg");
-  CHECK(whole_after < 0.48 * whole_before);
-  CHECK(band_after < 0.27 * band_before);
+  CHECK(whole_after < 0.46 * whole_before);
+  CHECK(band_after < 0.245 * band_before);
   // Without the trial the script is written as found: mitred wherever a record says so.
   result =
       run_fishbone("features anchor_remeshed.off --no-trial --fish untried.fish", folder.path());

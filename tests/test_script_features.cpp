@@ -182,7 +182,7 @@ TEST_CASE(
   REQUIRE(result.status == 0);
   CHECK(result.out.find("len(found)") != std::string::npos);
   // The mean angle to the ground truth's normals falls, whole and near the sharp edges
-  // (measured: 1.55 -> 0.61 degrees whole, 8.47 -> 2.17 in the band).
+  // (measured: 1.55 -> 0.47 degrees whole, 8.47 -> 1.47 in the band).
   const auto figure = [&](const std::string& label) {
     const std::size_t at = result.out.find(label);
     REQUIRE(at != std::string::npos);

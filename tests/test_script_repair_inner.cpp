@@ -10,13 +10,16 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <string>
 #include <vector>
 
+#include "geom/features/features.h"
 #include "geom/mesh/io.h"
 #include "geom/mesh/mesh.h"
 #include "geom/mesh/validate.h"
+#include "stdlib/feature_record.h"
 #include "tests/cli_support.h"
 
 using fishbone::geom::Mesh;
@@ -160,4 +163,32 @@ report len(found), found[0].spacing, found[0].width
   // Both exact (measured 1e-13 and 3e-14 degrees against 11.8 before).
   CHECK(far_error < 1e-9 * before);
   CHECK(near_error < 1e-9 * before);
+}
+
+TEST_CASE("repair: the written script falls back to inner = 0.75 where the default failed") {
+  // `fishbone features --fish` tries each repair; a crease whose repair fails with the default
+  // inner fraction is tried again as found with inner = 0.75, and written so after a comment.
+  fishbone::geom::Feature crease;
+  crease.kind = fishbone::geom::FeatureKind::crease;
+  crease.points = {{0, 0, 0}, {1, 0, 0}};
+  crease.to_corners = crease.points;
+  crease.length = 1;
+  crease.angle = 90;
+  crease.width = 0.1;
+  crease.spacing = 0.03;
+  fishbone::geom::Feature mitred = crease;
+  mitred.end.corner = true;
+  mitred.end.mitre = {1, 0, 0};
+  const std::map<std::size_t, fishbone::stdlib::FallbackRepair> fallbacks = {
+      {0, {fishbone::stdlib::Fallback::tangents_outside, "sharp: the tangents do not meet"}},
+      {1, {fishbone::stdlib::Fallback::tangents_outside, "sharp: the tangents do not meet"}}};
+  const std::string script =
+      fishbone::stdlib::repair_script("part.off", "", {crease, mitred}, fallbacks);
+  INFO(script);
+  CHECK(script.find("\nrepaired_0 = sharpen(part, found[0], inner = 0.75)   #") !=
+        std::string::npos);
+  CHECK(script.find("\nrepaired_1 = sharpen(repaired_0, found[1], mitred = true, inner = 0.75)") !=
+        std::string::npos);
+  CHECK(script.find("with the default `inner` it\n# failed when fishbone wrote this script (sharp: "
+                    "the tangents do not meet).\nrepaired_0") != std::string::npos);
 }

@@ -55,9 +55,9 @@ std::string first_error(const lang::Diagnostics& diagnostics) {
 
 // Tries the written script as `fishbone run` would run it, one repair after the other, so that
 // the script written runs unchanged: a crease's repair that fails is tried again with the
-// tangents read farther out (inner = 0.75), then, with mitred corner ends, on a narrower grid,
-// then short of the corners, and one that fails every way is written commented out and passes
-// its input on (stdlib::Fallback).
+// tangents read farther out (inner = 0.75), then, with mitred corner ends, on a narrower grid
+// (0.7, then 0.5 x its half-width), then short of the corners, and one that fails every way is
+// written commented out and passes its input on (stdlib::Fallback).
 std::map<std::size_t, stdlib::FallbackRepair> try_repairs(
     const std::string& script, const std::string& mesh_in_script, const std::string& mesh_path,
     const std::string& arguments, const std::vector<geom::Feature>& features) {
@@ -91,6 +91,9 @@ std::map<std::size_t, stdlib::FallbackRepair> try_repairs(
       tries.push_back(stdlib::Fallback::tangents_outside);
     if (stdlib::mitred(features[i])) {
       tries.push_back(stdlib::Fallback::narrower);
+      // Never narrower than the detector's own least half-width, 1.5 spacings (features.h).
+      if (stdlib::narrowest_width * features[i].width >= 1.5 * features[i].spacing)
+        tries.push_back(stdlib::Fallback::narrowest);
       tries.push_back(stdlib::Fallback::short_of_corners);
     }
     bool repaired = false;
@@ -179,9 +182,12 @@ Subcommand add_features_command(CLI::App& app) {
             fallback.how == stdlib::Fallback::tangents_outside
                 ? fmt::format("the script repairs it with inner = {}",
                               geom::format_number(stdlib::outer_inner))
-            : fallback.how == stdlib::Fallback::narrower
+            : fallback.how == stdlib::Fallback::narrower ||
+                    fallback.how == stdlib::Fallback::narrowest
                 ? fmt::format("the script repairs it on a grid of {} x its half-width",
-                              geom::format_number(stdlib::narrower_width))
+                              geom::format_number(fallback.how == stdlib::Fallback::narrower
+                                                      ? stdlib::narrower_width
+                                                      : stdlib::narrowest_width))
             : fallback.how == stdlib::Fallback::short_of_corners
                 ? std::string("the script repairs it short of its corners (without mitred = true)")
                 : std::string("the script skips it (commented out, with the reason)"));

@@ -18,11 +18,14 @@ found    = features(part, min_angle = min_angle)
 # Each grid runs to its corners, its last ribs turned to the corner's mitre plane
 # (docs/corners.md), except where that fails on this part after the earlier repairs (as
 # `fishbone features --fish` finds by trying each): the creases listed in `narrower` are mitred
-# on a grid of 0.7 x their half-width, those in `short_of_corners` stop short of their corners.
+# on a grid of 0.7 x their half-width, those in `narrowest` on 0.5 x, those in
+# `short_of_corners` stop short of their corners.
 narrower = [3, 17, 24, 26]
-short_of_corners = [5, 6, 12, 16, 19, 25]
+narrowest = [19]
+short_of_corners = [5, 6, 12, 16, 25]
 fn listed(i, list) = len(filter(list, j => j == i)) > 0
-fn width_of(f) = (if listed(f.index, narrower) then 0.7 else 1) * f.width
+fn width_of(f) = (if listed(f.index, narrower) then 0.7
+                  else if listed(f.index, narrowest) then 0.5 else 1) * f.width
 fn repaired_by(m, f) = (if listed(f.index, short_of_corners) then sharpen(m, f)
                         else sharpen(m, f, width = width_of(f), mitred = true))
 repaired = fold(found, part, (m, f) => repaired_by(m, f))

@@ -206,9 +206,10 @@ std::string repair_script(const std::string& mesh_path, const std::string& argum
     const Fallback kind = fallback == fallbacks.end() ? Fallback::skipped : fallback->second.how;
     // Mitred where the feature has a mitred end, unless that failed (stdlib/repair.fish).
     std::string options = mitred(f) ? ", mitred = true" : "";
-    if (fallback != fallbacks.end() && kind == Fallback::narrower)
-      options +=
-          fmt::format(", width = {} * found[{}].width", geom::format_number(narrower_width), i);
+    if (fallback != fallbacks.end() && (kind == Fallback::narrower || kind == Fallback::narrowest))
+      options += fmt::format(
+          ", width = {} * found[{}].width",
+          geom::format_number(kind == Fallback::narrower ? narrower_width : narrowest_width), i);
     if (fallback != fallbacks.end() && kind == Fallback::short_of_corners) options = "";
     if (fallback != fallbacks.end() && kind == Fallback::tangents_outside)
       options += fmt::format(", inner = {}", geom::format_number(outer_inner));
@@ -223,7 +224,7 @@ std::string repair_script(const std::string& mesh_path, const std::string& argum
           "# Its middle rebuilt from tangents read farther out: with the default `inner` it\n"
           "# failed when fishbone wrote this script ({}).\n{}",
           fallback->second.why, line);
-    else if (kind == Fallback::narrower)
+    else if (kind == Fallback::narrower || kind == Fallback::narrowest)
       text += fmt::format(
           "# On a narrower grid: at its own half-width, with mitred corner ends, it failed when\n"
           "# fishbone wrote this script ({}).\n{}",

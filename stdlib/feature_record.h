@@ -30,16 +30,19 @@ bool mitred(const geom::Feature& f);
 //    of the default sharp_inner of stdlib/repair.fish: the tangents are read farther out;
 //  - narrower: still mitred, on a grid of 0.7 x the feature's half-width (`width = 0.7 *
 //    found[i].width`: the fan's ribs cross farther out);
+//  - narrowest: the same on a grid of 0.5 x the half-width, where 0.7 x failed too (tried only
+//    where that half-width is at least 1.5 spacings, the least the detector gives);
 //  - short_of_corners: without `mitred = true`, the grid stops short of its corners;
 //  - skipped: commented out, its binding passing the previous result on unchanged.
-enum class Fallback { tangents_outside, narrower, short_of_corners, skipped };
+enum class Fallback { tangents_outside, narrower, narrowest, short_of_corners, skipped };
 struct FallbackRepair {
   Fallback how = Fallback::skipped;
   std::string why;
 };
 
-// The half-width factor of Fallback::narrower.
+// The half-width factors of Fallback::narrower and Fallback::narrowest.
 inline constexpr double narrower_width = 0.7;
+inline constexpr double narrowest_width = 0.5;
 // The inner fraction of Fallback::tangents_outside (sharpen's `inner`).
 inline constexpr double outer_inner = 0.75;
 

@@ -134,7 +134,7 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   CHECK(report.genus == 0);  // fandisk's
   CHECK(report.degenerate_faces == 0);
   CHECK(repaired.mesh.n_faces() != 45322);  // every crease was resampled
-  // Against the clean original (measured: 1.55 -> 0.47 degrees whole, 8.47 -> 1.47 in the band;
+  // Against the clean original (measured: 1.55 -> 0.46 degrees whole, 8.47 -> 1.42 in the band;
   // 0.49 and 1.50 with every middle rebuilt from tangents at 0.75 of the half-width).
   const auto before = run_fishbone(
       "metrics fandisk_remeshed.off --reference '" + data + "/fandisk.off'", folder.path());
@@ -150,8 +150,8 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   WARN("fandisk_remeshed against fandisk: whole " << whole_before << " -> " << whole_after
                                                   << " deg, band " << band_before << " -> "
                                                   << band_after << " deg");
-  CHECK(whole_after < 0.32 * whole_before);
-  CHECK(band_after < 0.185 * band_before);
+  CHECK(whole_after < 0.31 * whole_before);
+  CHECK(band_after < 0.18 * band_before);
 }
 
 TEST_CASE("features: fold repairs every blend of a box with the repair module") {
@@ -182,7 +182,7 @@ TEST_CASE(
   REQUIRE(result.status == 0);
   CHECK(result.out.find("len(found)") != std::string::npos);
   // The mean angle to the ground truth's normals falls, whole and near the sharp edges
-  // (measured: 1.55 -> 0.47 degrees whole, 8.47 -> 1.47 in the band).
+  // (measured: 1.55 -> 0.46 degrees whole, 8.47 -> 1.42 in the band).
   const auto figure = [&](const std::string& label) {
     const std::size_t at = result.out.find(label);
     REQUIRE(at != std::string::npos);

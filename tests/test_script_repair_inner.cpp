@@ -165,7 +165,7 @@ report len(found), found[0].spacing, found[0].width
   CHECK(near_error < 1e-9 * before);
 }
 
-TEST_CASE("repair: the written script falls back to inner = 0.75 where the default failed") {
+TEST_CASE("repair: the written script falls back to inner = 0.75, and to a grid of 0.5 x") {
   // `fishbone features --fish` tries each repair; a crease whose repair fails with the default
   // inner fraction is tried again as found with inner = 0.75, and written so after a comment.
   fishbone::geom::Feature crease;
@@ -181,9 +181,10 @@ TEST_CASE("repair: the written script falls back to inner = 0.75 where the defau
   mitred.end.mitre = {1, 0, 0};
   const std::map<std::size_t, fishbone::stdlib::FallbackRepair> fallbacks = {
       {0, {fishbone::stdlib::Fallback::tangents_outside, "sharp: the tangents do not meet"}},
-      {1, {fishbone::stdlib::Fallback::tangents_outside, "sharp: the tangents do not meet"}}};
+      {1, {fishbone::stdlib::Fallback::tangents_outside, "sharp: the tangents do not meet"}},
+      {2, {fishbone::stdlib::Fallback::narrowest, "ribs 3 and 4 overlap"}}};
   const std::string script =
-      fishbone::stdlib::repair_script("part.off", "", {crease, mitred}, fallbacks);
+      fishbone::stdlib::repair_script("part.off", "", {crease, mitred, mitred}, fallbacks);
   INFO(script);
   CHECK(script.find("\nrepaired_0 = sharpen(part, found[0], inner = 0.75)   #") !=
         std::string::npos);
@@ -191,4 +192,7 @@ TEST_CASE("repair: the written script falls back to inner = 0.75 where the defau
         std::string::npos);
   CHECK(script.find("with the default `inner` it\n# failed when fishbone wrote this script (sharp: "
                     "the tangents do not meet).\nrepaired_0") != std::string::npos);
+  // The second narrower grid: 0.5 x the half-width, still mitred.
+  CHECK(script.find("\nrepaired_2 = sharpen(repaired_1, found[2], mitred = true, width = 0.5 * "
+                    "found[2].width)") != std::string::npos);
 }

@@ -119,6 +119,52 @@ void print_records(const fishbone::lang::Interpreter& interpreter, bool computed
   }
 }
 
+// The effects of the second pass, forwarded to the file host and timed (user + system CPU) per
+// kind: the save of a mesh (which builds the stitched mesh when it is not built yet), the other
+// saves, the render (with its PNG encoding) and the commit (formatting and writing the files).
+class TimedHost : public fishbone::lang::EffectHost {
+ public:
+  explicit TimedHost(fishbone::lang::EffectHost& host) : host_(host) {}
+  void save(const fishbone::lang::Value& value, const std::string& path,
+            const fishbone::lang::EffectContext& context) override {
+    const bool mesh = value.as<fishbone::stdlib::MeshObject>() != nullptr;
+    (mesh ? save_mesh_ : save_other_) += cpu([&] { host_.save(value, path, context); });
+  }
+  void render(const fishbone::lang::Value& value, const std::string& path,
+              const fishbone::lang::EffectContext& context) override {
+    render_ += cpu([&] { host_.render(value, path, context); });
+  }
+  void report(const std::vector<fishbone::lang::ReportItem>& items,
+              const fishbone::lang::EffectContext& context) override {
+    host_.report(items, context);
+  }
+  void commit() override {
+    commit_ += cpu([&] { host_.commit(); });
+  }
+  void rollback() override { host_.rollback(); }
+  // Prints the figures since the last call and starts again.
+  void print_and_reset() {
+    std::printf(
+        "  effects, user + system CPU: save of the mesh (building it, checking its points) %.1f "
+        "ms, other saves %.1f ms, render with PNG %.1f ms, commit (formatting, writing) %.1f ms\n",
+        save_mesh_, save_other_, render_, commit_);
+    save_mesh_ = save_other_ = render_ = commit_ = 0;
+  }
+
+ private:
+  template <typename F>
+  static double cpu(F&& f) {
+    rusage before{}, after{};
+    getrusage(RUSAGE_SELF, &before);
+    f();
+    getrusage(RUSAGE_SELF, &after);
+    return milliseconds(after.ru_utime) - milliseconds(before.ru_utime) +
+           milliseconds(after.ru_stime) - milliseconds(before.ru_stime);
+  }
+  fishbone::lang::EffectHost& host_;
+  double save_mesh_ = 0, save_other_ = 0, render_ = 0, commit_ = 0;
+};
+
 // One pass: a first run, then three radius changes, each timed; returns false on a failure.
 bool pass(const char* title, const std::string& text, fishbone::lang::EffectHost& host,
           const std::string& faces, const std::string& ribs, const std::string& samples,
@@ -143,6 +189,7 @@ bool pass(const char* title, const std::string& text, fishbone::lang::EffectHost
   const Times first = timed([&] { ok = interpreter.run(host, diagnostics); });
   if (!ok) return fail("first run");
   print_times("first run", first);
+  if (auto* timed_host = dynamic_cast<TimedHost*>(&host)) timed_host->print_and_reset();
   print_records(interpreter, false);
 
   // Three radius changes: the first allocates the new result's memory; later ones may reuse
@@ -154,6 +201,15 @@ bool pass(const char* title, const std::string& text, fishbone::lang::EffectHost
     const Times again = timed([&] { ok = interpreter.run(host, diagnostics); });
     if (!ok) return fail("run after -D radius");
     print_times(("after -D " + assignment).c_str(), again);
+    if (auto* timed_host = dynamic_cast<TimedHost*>(&host)) timed_host->print_and_reset();
+    if (!goal) {  // whether the save and the render reused the last variant's mesh
+      const auto result = interpreter.evaluate("result", diagnostics);
+      const auto mesh = result ? result->as<stdlib::MeshObject>() : nullptr;
+      std::printf("  the stitched mesh: %s\n",
+                  mesh == nullptr || !mesh->built() ? "not built"
+                  : mesh->recycled() ? "the last variant's, its new points moved (no copy)"
+                                     : "built (a copy of the target)");
+    }
     std::printf("  evaluated again (everything else came from the cache):\n");
     print_records(interpreter, true);
     std::printf(
@@ -259,8 +315,9 @@ int main(int argc, char** argv) {
   options.quiet = true;
   std::ostringstream reports;
   stdlib::FileEffectHost files(options, reports);
+  TimedHost timed_files(files);
   const bool ok = pass("2. the whole run (save OBJ and JSON, render PNG, into a temporary folder):",
-                       std::string(script) + effects, files, faces, ribs, samples, false);
+                       std::string(script) + effects, timed_files, faces, ribs, samples, false);
   std::error_code ignored;
   std::filesystem::remove_all(folder, ignored);
   return ok ? 0 : 1;

@@ -54,9 +54,54 @@ MeshObject::MeshObject(std::shared_ptr<const MeshObject> target,
   regions_.push_back(Region{std::move(grid), plan->patch_faces()});
 }
 
+MeshObject::~MeshObject() {
+  // The last holder of a mesh it built: the mesh goes back to the target as a spare. The mesh was
+  // made non-const (build_stitch), so it may be changed once nothing else can see it.
+  if (!built_from_ || mesh_.use_count() != 1) return;
+  const auto target = built_from_->target.lock();
+  if (target == nullptr) return;
+  target->spare_ = std::make_unique<Spare>(
+      Spare{std::const_pointer_cast<geom::Mesh>(std::move(mesh_)), std::move(built_from_->plan)});
+}
+
+namespace {
+// Whether build_stitch(target, a) and build_stitch(target, b) differ in the new points' positions
+// only: the same removed faces, number of new points and triangles give the same layout
+// (geom/stitch/mesh_edit.h: it is a function of those), which is checked too.
+bool same_shape(const geom::StitchPlan& a, const geom::StitchPlan& b) {
+  const geom::ReplacedMesh &x = a.layout, &y = b.layout;
+  return a.edit.removed == b.edit.removed && a.edit.new_points.size() == b.edit.new_points.size() &&
+         a.edit.new_triangles == b.edit.new_triangles && x.new_vertices == y.new_vertices &&
+         x.new_faces == y.new_faces && x.vertex_count == y.vertex_count &&
+         x.edge_count == y.edge_count && x.face_count == y.face_count &&
+         x.vertices.changes == y.vertices.changes && x.edges.changes == y.edges.changes &&
+         x.faces.changes == y.faces.changes;
+}
+}  // namespace
+
+std::shared_ptr<geom::Mesh> MeshObject::take_spare(const geom::StitchPlan& plan) const {
+  if (spare_ == nullptr) return nullptr;
+  std::unique_ptr<Spare> spare = std::move(spare_);
+  if (!same_shape(*spare->plan, plan)) return nullptr;  // another variant's: dropped
+  return std::move(spare->mesh);
+}
+
 const geom::Mesh& MeshObject::mesh() const {
   if (mesh_ == nullptr) {
-    mesh_ = geom::build_stitch(pending_->target->mesh(), *pending_->plan);
+    const MeshObject& target = *pending_->target;
+    const geom::StitchPlan& plan = *pending_->plan;
+    const geom::Mesh& target_mesh = target.mesh();
+    if (std::shared_ptr<geom::Mesh> spare = target.take_spare(plan)) {
+      // The spare is build_stitch(target, an edit of this shape): only the new points differ.
+      for (std::size_t k = 0; k < plan.edit.new_points.size(); ++k)
+        if (const geom::VertexHandle v = plan.layout.new_vertices[k]; v.is_valid())
+          spare->set_point(v, plan.edit.new_points[k]);
+      mesh_ = std::move(spare);
+      recycled_ = true;
+    } else {
+      mesh_ = std::shared_ptr<geom::Mesh>(geom::build_stitch(target_mesh, plan));
+    }
+    built_from_ = Origin{pending_->target, pending_->plan};
     pending_.reset();  // the target and the plan are not needed any more
   }
   return *mesh_;

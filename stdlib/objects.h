@@ -42,6 +42,15 @@ struct Region {
 // unchanged boundary, a face locator) lives in the interpreter's call memo (stdlib/stitch_steps.h),
 // not here; what a value computes of itself on demand (its mesh, its identity) is kept in it.
 // The interpreter runs no threads: nothing here is locked.
+//
+// A replay (a radius change) stitches a new patch into the same target with the same cut and
+// layout: only the patch's new points move. So a built stitched mesh is recycled: when the value
+// that built it dies while nothing else holds its mesh (the last reference, so no binding, REPL
+// history or other value can see it change), it is handed to its target as a spare; the next
+// stitched value built from that target with an edit of the same shape (the same removed faces,
+// number of new points and triangles, hence the same layout) takes the spare and sets its new
+// points' positions, instead of copying the target again (~100 ms for a million faces). The
+// result is element for element the mesh build_stitch makes. A target keeps at most one spare.
 class MeshObject : public lang::Object {
  public:
   MeshObject(std::shared_ptr<const geom::Mesh> mesh, geom::ReferencePtr reference,
@@ -49,6 +58,9 @@ class MeshObject : public lang::Object {
   // `target` with the patch of `grid` stitched in, as `plan` (made on target->mesh()) says.
   MeshObject(std::shared_ptr<const MeshObject> target, std::shared_ptr<const geom::StitchPlan> plan,
              std::shared_ptr<const GridObject> grid);
+  ~MeshObject() override;
+  MeshObject(const MeshObject&) = delete;
+  MeshObject& operator=(const MeshObject&) = delete;
   std::string_view type_name() const override { return "mesh"; }
   std::string describe() const override;
   std::optional<lang::Record> to_record() const override;
@@ -70,6 +82,10 @@ class MeshObject : public lang::Object {
   // The same faces with the faces around them (geom/metrics/metrics.h), without building the mesh
   // (read from the stitch's plan until it is built); nullopt unless `grid` was stitched here.
   std::optional<geom::FaceNeighbourhood> patch_neighbourhood(const GridObject& grid) const;
+  // Whether this mesh's last build reused a dead variant's mesh (see above), and whether this
+  // target holds a spare now: for the tests and the benchmarks.
+  bool recycled() const { return recycled_; }
+  bool has_spare() const { return spare_ != nullptr; }
 
  private:
   // A stitched mesh not built yet.
@@ -77,9 +93,26 @@ class MeshObject : public lang::Object {
     std::shared_ptr<const MeshObject> target;
     std::shared_ptr<const geom::StitchPlan> plan;
   };
+  // A stitched mesh once built: where it came from, to hand its mesh back when this value dies.
+  // The target is held weakly (a chain of stitches still holds one mesh at a time).
+  struct Origin {
+    std::weak_ptr<const MeshObject> target;
+    std::shared_ptr<const geom::StitchPlan> plan;
+  };
+  // A mesh a dead stitched value built from this one by `plan`, which nothing else references.
+  struct Spare {
+    std::shared_ptr<geom::Mesh> mesh;
+    std::shared_ptr<const geom::StitchPlan> plan;
+  };
+  // The spare, when it was built by an edit of the same shape as `plan` (then it is taken);
+  // null otherwise (and a spare that does not fit is dropped).
+  std::shared_ptr<geom::Mesh> take_spare(const geom::StitchPlan& plan) const;
 
   mutable std::shared_ptr<const geom::Mesh> mesh_;  // set once: at construction or when built
   mutable std::shared_ptr<const Pending> pending_;  // until built
+  mutable std::optional<Origin> built_from_;        // a stitched mesh, once built
+  mutable std::unique_ptr<Spare> spare_;            // see take_spare
+  mutable bool recycled_ = false;
   mutable std::optional<geom::MeshIdentity> identity_;
   geom::ReferencePtr reference_;
   std::string origin_;  // "blend_box", "load(\"part.off\")", "stitch"

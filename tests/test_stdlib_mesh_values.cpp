@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -13,6 +14,7 @@
 #include "geom/method/backbone.h"
 #include "geom/method/grid.h"
 #include "geom/method/ribs.h"
+#include "geom/mesh/surface_point.h"
 #include "geom/metrics/metrics.h"
 #include "geom/shapes/shapes.h"
 #include "geom/stitch/stitch.h"
@@ -258,4 +260,142 @@ report noise(stitch(part, grid), grid)
   CHECK(grid->grid().rib_count == 12);
   CHECK(s.object<stdlib::RibsObject>("ribs_of(part, spine)") == grid->ribs());
   CHECK(s.object<stdlib::RibsObject>("other") != grid->ribs());
+}
+
+namespace {
+
+// A mesh's points and faces, to compare a mesh with itself later or with another.
+struct MeshContents {
+  std::vector<geom::Vec3> points;
+  std::vector<std::array<geom::VertexHandle, 3>> faces;  // corners
+  bool operator==(const MeshContents&) const = default;
+};
+
+MeshContents contents(const geom::Mesh& mesh) {
+  MeshContents c;
+  for (const geom::VertexHandle v : mesh.vertices()) c.points.push_back(mesh.point(v));
+  for (const geom::FaceHandle f : mesh.faces()) c.faces.push_back(geom::face_corners(mesh, f));
+  return c;
+}
+
+// The stitched result of a fresh interpreter at this radius (built by build_stitch, no spare).
+MeshContents fresh_result(const std::string& radius) {
+  Session fresh;
+  REQUIRE(fresh.interpreter.set_param("radius=" + radius, fresh.diagnostics));
+  REQUIRE(fresh.interpreter.check(fresh.diagnostics));
+  const auto direct = fresh.object<stdlib::MeshObject>("result");
+  CHECK_FALSE(direct->recycled());
+  return contents(direct->mesh());
+}
+
+}  // namespace
+
+TEST_CASE("stdlib: a radius change reuses a dead variant's mesh, the same mesh a build makes") {
+  Session s;
+  const auto run = [&](const std::string& radius) {
+    REQUIRE(s.interpreter.set_param("radius=" + radius, s.diagnostics));
+    REQUIRE(s.interpreter.check(s.diagnostics));
+    REQUIRE(s.interpreter.run(s.host, s.diagnostics));
+    const auto result = s.object<stdlib::MeshObject>("result");
+    result->mesh();  // as a save or a render does
+    return result;
+  };
+  const auto part = s.object<stdlib::MeshObject>("part");
+  // A run keeps the last variant until it ends (a failed run falls back on it) and then lets it
+  // go. The script saves nothing, so each mesh is built here, after its run: it takes the mesh of
+  // the variant that run let go. (A save builds during the run, while the last variant is held:
+  // it takes the mesh of the variant before, bench_reevaluate's case.)
+  CHECK_FALSE(run("0.25")->recycled());
+  CHECK_FALSE(part->has_spare());
+  for (const std::string radius : {"0.3", "0.2", "0.35", "0.25"}) {
+    const auto result = run(radius);
+    CHECK(result->recycled());
+    CHECK(contents(result->mesh()) == fresh_result(radius));
+  }
+}
+
+TEST_CASE("stdlib: a mesh still referenced elsewhere is never reused, whatever happens next") {
+  Session s;
+  const auto run = [&](const std::string& radius) {
+    REQUIRE(s.interpreter.set_param("radius=" + radius, s.diagnostics));
+    REQUIRE(s.interpreter.check(s.diagnostics));
+    REQUIRE(s.interpreter.run(s.host, s.diagnostics));
+    const auto result = s.object<stdlib::MeshObject>("result");
+    result->mesh();
+    return result;
+  };
+  // As a REPL's history keeps a value: the first variant is held while four others replace it in
+  // the bindings, and so is a second binding of the same mesh (`alias = result`, one value).
+  auto held = run("0.25");
+  const MeshContents before = contents(held->mesh());
+  const geom::Mesh* held_mesh = &held->mesh();
+  std::vector<std::shared_ptr<const stdlib::MeshObject>> later;
+  for (const std::string radius : {"0.3", "0.2", "0.35", "0.4"}) {
+    later.push_back(run(radius));
+    CHECK(&later.back()->mesh() != held_mesh);
+    CHECK(contents(held->mesh()) == before);
+  }
+  // Each later variant was held here too (nothing died): none was reused.
+  for (const auto& variant : later) CHECK_FALSE(variant->recycled());
+  CHECK(contents(held->mesh()) == fresh_result("0.25"));
+  // Let go of them: the next variants reuse them, and the values still held do not change.
+  const MeshContents last = contents(later.back()->mesh());
+  const auto kept = later.back();
+  later.clear();
+  held.reset();
+  // The first takes the spare (radius 0.25's, the last value let go; the run let go of radius
+  // 0.4's value, which `kept` still holds), the next ones the variant before them.
+  for (const std::string radius : {"0.3", "0.2", "0.25"}) {
+    const auto result = run(radius);
+    CHECK(result->recycled());
+    CHECK(&result->mesh() != &kept->mesh());
+    CHECK(contents(result->mesh()) == fresh_result(radius));
+    CHECK(contents(kept->mesh()) == last);
+  }
+}
+
+TEST_CASE("stdlib: a spare of another shape is dropped, and the stitch is built afresh") {
+  geom::ShapeOptions shape_options;
+  shape_options.faces = 6000;
+  shape_options.sampling = geom::Sampling::random;
+  shape_options.seed = 3;
+  auto base = std::make_shared<const stdlib::MeshObject>(
+      std::make_shared<const geom::Mesh>(geom::blend_box({}, shape_options).mesh), nullptr,
+      "blend_box");
+  const double c = 0.7 + 0.3 / std::sqrt(2.0);
+  const auto grid_of = [&](double half_width) {
+    geom::CutOptions cut_options;
+    cut_options.stations = geom::StationSpec::by_count(20);
+    cut_options.reach = 0.8;
+    geom::Ribs ribs = geom::cut(
+        base->mesh(), geom::make_backbone({geom::Vec3(-1.5, c, c), geom::Vec3(1.5, c, c)}, {}),
+        cut_options);
+    const std::vector<double> a(ribs.ribs.size(), -half_width), b(ribs.ribs.size(), half_width);
+    geom::Grid grid = geom::make_grid(base->mesh(), ribs, a, b, {9});
+    auto ribs_object =
+        std::make_shared<const stdlib::RibsObject>(base, std::move(ribs), cut_options.stations);
+    return std::make_shared<const stdlib::GridObject>(ribs_object, std::move(grid),
+                                                      stdlib::GridOrigin::resample);
+  };
+  const auto stitched = [&](const std::shared_ptr<const stdlib::GridObject>& grid) {
+    auto plan = std::make_shared<const geom::StitchPlan>(
+        geom::plan_stitch(base->mesh(), grid->grid()));
+    return std::make_shared<const stdlib::MeshObject>(base, std::move(plan), grid);
+  };
+  const auto narrow = grid_of(0.4), wide = grid_of(0.5);
+  auto first = stitched(narrow);
+  first->mesh();
+  CHECK_FALSE(base->has_spare());
+  first.reset();
+  CHECK(base->has_spare());
+  // Another boundary: another cut, so the spare does not fit; it is dropped.
+  const auto other = stitched(wide);
+  const auto built = geom::build_stitch(base->mesh(), geom::plan_stitch(base->mesh(), wide->grid()));
+  CHECK(contents(other->mesh()) == contents(*built));
+  CHECK_FALSE(other->recycled());
+  CHECK_FALSE(base->has_spare());
+  // A value that is never built leaves nothing.
+  auto unbuilt = stitched(narrow);
+  unbuilt.reset();
+  CHECK_FALSE(base->has_spare());
 }

@@ -187,9 +187,7 @@ bool Interpreter::run(EffectHost& host, Diagnostics& diagnostics) {
   for (const auto& statement : statements_) {
     if (is_effect(*statement)) effects.push_back(statement.get());
   }
-  const bool ok = run_effects(*program_, effects, host, diagnostics);
-  if (ok) evict_unused();  // a failed run keeps what the last good one needs
-  return ok;
+  return run_effects(*program_, effects, host, diagnostics, true);
 }
 
 namespace {
@@ -254,7 +252,7 @@ void perform(const PreparedEffect& effect, EffectHost& host, const EffectContext
 }  // namespace
 
 bool Interpreter::run_effects(const Program& program, const std::vector<const Statement*>& effects,
-                              EffectHost& host, Diagnostics& diagnostics) {
+                              EffectHost& host, Diagnostics& diagnostics, bool evict) {
   records_.clear();
   input_stamps_.clear();
   ++generation_;
@@ -268,7 +266,8 @@ bool Interpreter::run_effects(const Program& program, const std::vector<const St
     ok &= effect.has_value();
     if (effect) prepared.push_back(std::move(*effect));
   }
-  if (!ok) return false;  // all or nothing: no effect runs
+  if (!ok) return false;  // all or nothing: no effect runs (and the cache keeps the last state)
+  if (evict) evict_unused();
   for (const auto& effect : prepared) {
     try {
       perform(effect, host, EffectContext{folder_, effect.statement->range});

@@ -67,7 +67,10 @@ class Interpreter {
   bool check(Diagnostics& diagnostics);
 
   // ---- Evaluation
-  // Evaluates what the effects need and runs the effects through `host`, all or nothing.
+  // Evaluates what the effects need and runs the effects through `host`, all or nothing. Once
+  // every value is evaluated, what the run did not use (the last variant's values) leaves the
+  // cache before the effects run, so a save can reuse a stitched mesh only the cache held
+  // (stdlib/objects.h); a run that fails before that keeps what the last good one needs.
   bool run(EffectHost& host, Diagnostics& diagnostics);
   // Evaluates every binding and param of the script (the REPL after a change).
   bool evaluate_all(Diagnostics& diagnostics);
@@ -124,8 +127,10 @@ class Interpreter {
   void refresh();  // relinks and checks after a change (diagnostics kept for delivery)
   bool ensure_program(Diagnostics& diagnostics);
   void evict_unused();
+  // `evict`: once every effect's values are at hand, what this evaluation did not use is let go
+  // before the effects run (a whole run; a statement's effect uses only part of the script).
   bool run_effects(const Program& program, const std::vector<const Statement*>& effects,
-                   EffectHost& host, Diagnostics& diagnostics);
+                   EffectHost& host, Diagnostics& diagnostics, bool evict = false);
 
   const BuiltinTable& builtins_;
   ModuleProvider& modules_;

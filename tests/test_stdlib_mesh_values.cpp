@@ -290,28 +290,48 @@ MeshContents fresh_result(const std::string& radius) {
 
 }  // namespace
 
+namespace {
+// A host whose save needs the whole mesh, as the file host's does: it builds it during the run.
+struct BuildingHost : lang::NullEffectHost {
+  std::vector<std::shared_ptr<const stdlib::MeshObject>> saved;
+  void save(const lang::Value& value, const std::string&, const lang::EffectContext&) override {
+    auto mesh = value.as<stdlib::MeshObject>();
+    REQUIRE(mesh != nullptr);
+    mesh->mesh();
+    saved.push_back(std::move(mesh));
+  }
+};
+}  // namespace
+
 TEST_CASE("stdlib: a radius change reuses a dead variant's mesh, the same mesh a build makes") {
-  Session s;
+  Session s(std::string(script).append("save result to \"result.obj\"\n").c_str());
+  BuildingHost host;
   const auto run = [&](const std::string& radius) {
     REQUIRE(s.interpreter.set_param("radius=" + radius, s.diagnostics));
     REQUIRE(s.interpreter.check(s.diagnostics));
-    REQUIRE(s.interpreter.run(s.host, s.diagnostics));
-    const auto result = s.object<stdlib::MeshObject>("result");
-    result->mesh();  // as a save or a render does
+    REQUIRE(s.interpreter.run(host, s.diagnostics));
+    REQUIRE(host.saved.size() == 1);
+    auto result = std::move(host.saved.back());
+    host.saved.clear();
     return result;
   };
   const auto part = s.object<stdlib::MeshObject>("part");
-  // A run keeps the last variant until it ends (a failed run falls back on it) and then lets it
-  // go. The script saves nothing, so each mesh is built here, after its run: it takes the mesh of
-  // the variant that run let go. (A save builds during the run, while the last variant is held:
-  // it takes the mesh of the variant before, bench_reevaluate's case.)
+  // A run lets go of the last variant's values once the effects' values are evaluated, before
+  // the effects run: the save builds the new mesh from the last variant's, which died then.
   CHECK_FALSE(run("0.25")->recycled());
-  CHECK_FALSE(part->has_spare());
+  CHECK_FALSE(part->has_spare());  // the run's result holds it (the cache, as a binding)
   for (const std::string radius : {"0.3", "0.2", "0.35", "0.25"}) {
     const auto result = run(radius);
     CHECK(result->recycled());
+    CHECK_FALSE(part->has_spare());  // one mesh at a time
     CHECK(contents(result->mesh()) == fresh_result(radius));
   }
+  // A run whose values fail keeps the last state: no variant dies, nothing is reused.
+  REQUIRE(s.interpreter.set_param("radius=-1", s.diagnostics));
+  REQUIRE(s.interpreter.check(s.diagnostics));
+  CHECK_FALSE(s.interpreter.run(host, s.diagnostics));
+  CHECK(host.saved.empty());
+  CHECK_FALSE(part->has_spare());
 }
 
 TEST_CASE("stdlib: a mesh still referenced elsewhere is never reused, whatever happens next") {

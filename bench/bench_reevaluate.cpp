@@ -8,10 +8,12 @@
 //     evaluation of the bindings and the `report` expressions (the goal's measure);
 //  2. the whole run: the effects as `fishbone run` makes them (the OBJ, the JSON and the PNG
 //     formatted, rendered and written into a temporary folder). A save or a render needs the
-//     whole stitched mesh, so this pass builds it (a copy of the million faces), in the first
-//     run and after every change alike, and renders it; the OBJ's lines are formatted again only
-//     in the chunks whose vertices or faces changed (the file host's geom::FormatCache, kept in
-//     the one host of the pass).
+//     whole stitched mesh: the first run builds it (a copy of the million faces); after a change
+//     the last variant's mesh, which died when the run let go of it, is taken with its new points
+//     moved (stdlib/objects.h; the pass says which it was). It is rendered whole every time; the
+//     OBJ's lines are formatted again only in the chunks whose vertices or faces changed (the
+//     file host's geom::FormatCache, kept in the one host of the pass). The pass prints the
+//     processor time of each kind of effect.
 //
 //  3. the REPL's latency (`fishbone repl`, issue 12: goals <= 50 ms and <= 5% of a first
 //     evaluation): a first evaluation of every binding (what the REPL does on loading the

@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
+#include "geom/mesh/surface_point.h"
 #include "geom/method/backbone.h"
 #include "geom/method/grid.h"
 #include "geom/method/ribs.h"
-#include "geom/mesh/surface_point.h"
 #include "geom/metrics/metrics.h"
 #include "geom/shapes/shapes.h"
 #include "geom/stitch/stitch.h"
@@ -398,8 +398,8 @@ TEST_CASE("stdlib: a spare of another shape is dropped, and the stitch is built 
                                                       stdlib::GridOrigin::resample);
   };
   const auto stitched = [&](const std::shared_ptr<const stdlib::GridObject>& grid) {
-    auto plan = std::make_shared<const geom::StitchPlan>(
-        geom::plan_stitch(base->mesh(), grid->grid()));
+    auto plan =
+        std::make_shared<const geom::StitchPlan>(geom::plan_stitch(base->mesh(), grid->grid()));
     return std::make_shared<const stdlib::MeshObject>(base, std::move(plan), grid);
   };
   const auto narrow = grid_of(0.4), wide = grid_of(0.5);
@@ -410,7 +410,8 @@ TEST_CASE("stdlib: a spare of another shape is dropped, and the stitch is built 
   CHECK(base->has_spare());
   // Another boundary: another cut, so the spare does not fit; it is dropped.
   const auto other = stitched(wide);
-  const auto built = geom::build_stitch(base->mesh(), geom::plan_stitch(base->mesh(), wide->grid()));
+  const auto built =
+      geom::build_stitch(base->mesh(), geom::plan_stitch(base->mesh(), wide->grid()));
   CHECK(contents(other->mesh()) == contents(*built));
   CHECK_FALSE(other->recycled());
   CHECK_FALSE(base->has_spare());

@@ -376,8 +376,38 @@ void write_triangle_lines(std::span<const Triangle> triangles, std::string_view 
               });
 }
 
+namespace {
+// Whether no element of this kind is deleted or hidden (what the mesh's skipping iterators leave
+// out): then the i-th element the iterators give is element i.
+template <typename Handle>
+bool all_visible(const Mesh& mesh, std::size_t count) {
+  constexpr unsigned skipped = OpenMesh::Attributes::DELETED | OpenMesh::Attributes::HIDDEN;
+  for (std::size_t i = 0; i < count; ++i)
+    if (mesh.status(Handle(static_cast<int>(i))).bits() & skipped) return false;
+  return true;
+}
+}  // namespace
+
 IndexedTriangles mesh_arrays(const Mesh& mesh) {
   IndexedTriangles arrays;
+  const std::size_t vertices = mesh.n_vertices(), faces = mesh.n_faces();
+  if (all_visible<VertexHandle>(mesh, vertices) && all_visible<FaceHandle>(mesh, faces)) {
+    // Every mesh fishbone builds: the points as they are, the corners without renumbering. The
+    // same arrays as below, in the same order (and the same error for the same vertex).
+    arrays.points.assign(mesh.points(), mesh.points() + vertices);
+    for (std::size_t i = 0; i < vertices; ++i)
+      check_finite(VertexHandle(static_cast<int>(i)), arrays.points[i]);
+    arrays.triangles.resize(faces);
+    for (std::size_t i = 0; i < faces; ++i) {
+      const HalfedgeHandle first = mesh.halfedge_handle(FaceHandle(static_cast<int>(i)));
+      const HalfedgeHandle second = mesh.next_halfedge_handle(first);
+      const HalfedgeHandle third = mesh.next_halfedge_handle(second);
+      arrays.triangles[i] = {mesh.to_vertex_handle(first).idx(),
+                             mesh.to_vertex_handle(second).idx(),
+                             mesh.to_vertex_handle(third).idx()};
+    }
+    return arrays;
+  }
   std::vector<int> index(mesh.n_vertices(), -1);
   arrays.points.reserve(mesh.n_vertices());
   for (auto vertex : mesh.vertices()) {

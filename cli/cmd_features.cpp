@@ -57,9 +57,11 @@ std::string first_error(const lang::Diagnostics& diagnostics) {
 // the script written runs unchanged: a repair with mitred corner ends that fails is tried again
 // on a narrower grid, then short of the corners, and one that fails every way is written
 // commented out and passes its input on (stdlib::Fallback).
+// Last, the corners' rebuild (`repaired`): where it fails, `corners_error` says why.
 std::map<std::size_t, stdlib::FallbackRepair> try_repairs(
     const std::string& script, const std::string& mesh_in_script, const std::string& mesh_path,
-    const std::string& arguments, const std::vector<geom::Feature>& features) {
+    const std::string& arguments, const std::vector<geom::Feature>& features,
+    std::string& corners_error) {
   lang::InterpreterOptions options;
   options.evaluation.resources.files.allowed.push_back(
       fs::absolute(mesh_path).parent_path().string());
@@ -102,6 +104,12 @@ std::map<std::size_t, stdlib::FallbackRepair> try_repairs(
     }
     fallbacks[i] = {stdlib::Fallback::skipped, last};
     load();
+  }
+  const std::string text = stdlib::repair_script(mesh_in_script, arguments, features, fallbacks);
+  if (text.find("repaired = sharpen_corners(") != std::string::npos) {
+    lang::Diagnostics diagnostics;
+    if (!session.interpreter().evaluate("repaired", diagnostics))
+      corners_error = first_error(diagnostics);
   }
   return fallbacks;
 }
@@ -161,8 +169,9 @@ Subcommand add_features_command(CLI::App& app) {
       const std::string mesh = fs::relative(fs::absolute(args->mesh), folder).generic_string();
       const std::string arguments = call_arguments(*args);
       std::map<std::size_t, stdlib::FallbackRepair> fallbacks;
+      std::string corners_error;
       if (!args->no_trial)
-        fallbacks = try_repairs(args->fish, mesh, args->mesh, arguments, features);
+        fallbacks = try_repairs(args->fish, mesh, args->mesh, arguments, features, corners_error);
       for (const auto& [index, fallback] : fallbacks)
         console.err << fmt::format(
             "fishbone: warning: {}: the repair of feature {} {} ({}); {}\n", args->fish, index,
@@ -174,8 +183,13 @@ Subcommand add_features_command(CLI::App& app) {
             : fallback.how == stdlib::Fallback::short_of_corners
                 ? std::string("the script repairs it short of its corners (without mitred = true)")
                 : std::string("the script skips it (commented out, with the reason)"));
-      geom::write_file_atomically(args->fish,
-                                  stdlib::repair_script(mesh, arguments, features, fallbacks));
+      if (!corners_error.empty())
+        console.err << fmt::format(
+            "fishbone: warning: {}: rebuilding the corner points fails ({}); the script skips it "
+            "(commented out, with the reason)\n",
+            args->fish, corners_error);
+      geom::write_file_atomically(
+          args->fish, stdlib::repair_script(mesh, arguments, features, fallbacks, corners_error));
       console.err << "wrote " << args->fish << '\n';
     }
     return exit_done;

@@ -179,7 +179,8 @@ std::string features_text(const std::vector<geom::Feature>& features) {
 
 std::string repair_script(const std::string& mesh_path, const std::string& arguments,
                           const std::vector<geom::Feature>& features,
-                          const std::map<std::size_t, FallbackRepair>& fallbacks) {
+                          const std::map<std::size_t, FallbackRepair>& fallbacks,
+                          const std::string& corners_error) {
   std::string text = fmt::format(
       "#!fishbone\n"
       "# Repairs the {} features fishbone found on {} (`fishbone features --fish`).\n"
@@ -233,6 +234,21 @@ std::string repair_script(const std::string& mesh_path, const std::string& argum
           "# {}{} = {}\n",
           i, fallback->second.why, line, name, previous);
     previous = name;
+  }
+  // The corner points rebuilt from the sharpened sides, where features meet at corners.
+  const bool corners = std::any_of(features.begin(), features.end(), [](const geom::Feature& f) {
+    return !f.closed && (f.start.corner || f.end.corner);
+  });
+  if (corners) {
+    const std::string line = fmt::format("repaired = sharpen_corners({}, found)\n", previous);
+    text += "\n# The corner points rebuilt from the sharpened sides (docs/corners.md).\n";
+    if (corners_error.empty())
+      text += line;
+    else
+      text += fmt::format(
+          "# Skipped: it failed when fishbone wrote this script ({}).\n# {}repaired = {}\n",
+          corners_error, line, previous);
+    previous = "repaired";
   }
   const std::string stem = std::filesystem::path(mesh_path).stem().string();
   text += fmt::format("\nsave {} to \"{}_repaired.off\"\n", previous, stem);

@@ -43,9 +43,12 @@ inline constexpr double narrower_width = 0.7;
 // previous result (stdlib/repair.fish). `arguments` are the options of the `features` call
 // that found them (", min_angle = 60"), so that the script finds the same list. A feature with
 // a mitred end is repaired with `mitred = true`; one in `fallbacks` as its entry says, after a
-// comment with the reason.
+// comment with the reason. Where features meet at corners, the result's corner points are then
+// rebuilt (`repaired = sharpen_corners(repaired_N, found)`), or, with `corners_error` (why that
+// failed when the script was tried), that line is written commented out after the reason.
 std::string repair_script(const std::string& mesh_path, const std::string& arguments,
                           const std::vector<geom::Feature>& features,
-                          const std::map<std::size_t, FallbackRepair>& fallbacks = {});
+                          const std::map<std::size_t, FallbackRepair>& fallbacks = {},
+                          const std::string& corners_error = "");
 
 }  // namespace fishbone::stdlib

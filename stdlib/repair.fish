@@ -8,6 +8,9 @@
 #
 #   use "repair"
 #   repaired = fold(features(part), part, (m, f) => sharpen(m, f))
+#
+# Once every feature is repaired, `sharpen_corners(repaired, features(part))` (a builtin of the
+# features module) rebuilds the corner points from the sharpened sides (docs/corners.md).
 use "profiles"
 
 # The ribs of feature f on mesh m, for a grid of half-width w: mitred, the backbone runs to each

@@ -576,3 +576,125 @@ TEST_CASE("features: corner ends are mitred, each pair of mitre planes meeting o
   CHECK(mitred >= corner_ends - 4);
   CHECK(pairs >= 30);
 }
+
+namespace {
+
+// The blend box's corner (1, 1, 1) (size 2, blend 0.05, random 40k faces), with its faces'
+// orientation reversed when `inward` (the same surface seen from inside: a concave corner).
+Mesh box_corner_mesh(bool inward) {
+  const Shape shape = blend_box({{2, 2, 2}, 0.05}, {40000, Sampling::random, 3});
+  if (!inward) return shape.mesh;
+  Mesh flipped;
+  for (const VertexHandle v : shape.mesh.vertices()) flipped.add_vertex(shape.mesh.point(v));
+  for (const FaceHandle f : shape.mesh.faces()) {
+    std::vector<VertexHandle> corners;
+    for (const VertexHandle v : shape.mesh.fv_range(f)) corners.push_back(v);
+    flipped.add_face(corners[2], corners[1], corners[0]);
+  }
+  return flipped;
+}
+
+}  // namespace
+
+TEST_CASE("features: a rounded box corner is rebuilt onto its three planes, exactly") {
+  // With the three creases, and with two of them only (the third found as the line where the
+  // sectors' halves disagree).
+  for (const std::size_t creases : {std::size_t{3}, std::size_t{2}}) {
+    INFO("creases " << creases);
+    const Mesh mesh = box_corner_mesh(false);
+    const Vec3 corner(1, 1, 1);
+    CornerSpec spec{corner, {Vec3(-1, 0, 0), Vec3(0, -1, 0), Vec3(0, 0, -1)}, 0.2};
+    spec.rays.resize(creases);
+    const SharpenedCorners result = sharpen_corners(mesh, {spec});
+    REQUIRE(result.corners.size() == 1);
+    INFO(result.corners[0].why);
+    REQUIRE(result.corners[0].rebuilt);
+    CHECK((result.corners[0].point - corner).norm() < 1e-9);
+    CHECK(result.corners[0].moved > 50);
+    CHECK(result.corners[0].kept == 0);
+    // The corner point is a vertex; every vertex within the ball lies on the box (on one of the
+    // three planes, inside the other two); the faces within it lie on one plane but for a few
+    // whose edges cross a crease line too near the corner to be split (under 2% of the area).
+    double nearest = 1;
+    std::size_t inside = 0;
+    for (const VertexHandle v : result.mesh.vertices()) {
+      const Vec3 p = result.mesh.point(v);
+      nearest = std::min(nearest, (p - corner).norm());
+      if ((p - corner).norm() >= 0.2) continue;
+      ++inside;
+      const double off = std::min({std::abs(p[0] - 1), std::abs(p[1] - 1), std::abs(p[2] - 1)});
+      CHECK(off < 1e-9);
+      CHECK(std::max({p[0], p[1], p[2]}) < 1 + 1e-9);
+    }
+    CHECK(nearest < 1e-9);
+    CHECK(inside > 50);
+    double area = 0, off_planes = 0;
+    for (const FaceHandle f : result.mesh.faces()) {
+      bool within = true;
+      for (const VertexHandle v : result.mesh.fv_range(f))
+        within = within && (result.mesh.point(v) - corner).norm() < 0.2;
+      if (!within) continue;
+      const Vec3 n = face_normal(result.mesh, f);
+      area += result.mesh.calc_face_area(f);
+      if (std::max({n[0], n[1], n[2]}) < 1 - 1e-9) off_planes += result.mesh.calc_face_area(f);
+    }
+    CHECK(off_planes < 0.02 * area);
+    const ValidationReport report = validate(result.mesh);
+    CHECK(report.closed);
+    CHECK(report.manifold);
+    CHECK(report.genus == 0);
+    CHECK(report.degenerate_faces == 0);
+    // Far from the corner nothing moved.
+    bool still = true;
+    for (const VertexHandle v : mesh.vertices())
+      if ((mesh.point(v) - corner).norm() > 0.2)
+        still = still && result.mesh.point(v) == mesh.point(v);
+    CHECK(still);
+    // The same input, the same bytes.
+    const SharpenedCorners again = sharpen_corners(mesh, {spec});
+    REQUIRE(again.mesh.n_vertices() == result.mesh.n_vertices());
+    bool same = true;
+    for (const VertexHandle v : again.mesh.vertices())
+      same = same && again.mesh.point(v) == result.mesh.point(v);
+    CHECK(same);
+  }
+  // The same surface seen from inside (a concave corner): today its rounding, moved onto the
+  // planes, folds a face either way (to the nearest points, along the axis), so it is left as
+  // it was, bit for bit, saying so.
+  const Mesh inward = box_corner_mesh(true);
+  const SharpenedCorners concave = sharpen_corners(
+      inward, {CornerSpec{Vec3(1, 1, 1), {Vec3(-1, 0, 0), Vec3(0, -1, 0), Vec3(0, 0, -1)}, 0.2}});
+  CHECK_FALSE(concave.corners[0].rebuilt);
+  CHECK(concave.corners[0].why.find("fold") != std::string::npos);
+  REQUIRE(concave.mesh.n_vertices() == inward.n_vertices());
+  bool unchanged = true;
+  for (const VertexHandle v : concave.mesh.vertices())
+    unchanged = unchanged && concave.mesh.point(v) == inward.point(v);
+  CHECK(unchanged);
+}
+
+TEST_CASE("features: a corner that is no corner of planes is left as it was, saying why") {
+  // A cylinder's side (radius 0.5): no sector is planar. A box corner given creases that are
+  // not its own: the planes fitted do not meet where the creases say.
+  const Shape tube = cylinder({0.5, 4, 0}, {20000, Sampling::random, 3});
+  const CornerSpec side{
+      Vec3(0.5, 0, 0), {Vec3(0, 0, 1), Vec3(0, 0.866, -0.5), Vec3(0, -0.866, -0.5)}, 0.2};
+  const SharpenedCorners round = sharpen_corners(tube.mesh, {side});
+  REQUIRE(round.corners.size() == 1);
+  INFO(round.corners[0].why);
+  CHECK_FALSE(round.corners[0].rebuilt);
+  CHECK(round.corners[0].why.find("not planar") != std::string::npos);
+  REQUIRE(round.mesh.n_vertices() == tube.mesh.n_vertices());
+  bool unchanged = true;
+  for (const VertexHandle v : round.mesh.vertices())
+    unchanged = unchanged && round.mesh.point(v) == tube.mesh.point(v);
+  CHECK(unchanged);
+  const Mesh box = box_corner_mesh(false);
+  const CornerSpec twisted{Vec3(1, 1, 1), {Vec3(-1, 0, 0), Vec3(0, -0.6, -0.8)}, 0.2};
+  const SharpenedCorners wrong = sharpen_corners(box, {twisted});
+  CHECK_FALSE(wrong.corners[0].rebuilt);
+  CHECK_FALSE(wrong.corners[0].why.empty());
+  const SharpenedCorners lone =
+      sharpen_corners(box, {CornerSpec{Vec3(1, 1, 1), {Vec3(-1, 0, 0)}, 0.2}});
+  CHECK(lone.corners[0].why == "1 crease meets there");
+}

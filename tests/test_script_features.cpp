@@ -10,6 +10,8 @@
 
 #include "geom/mesh/io.h"
 #include "geom/mesh/validate.h"
+#include "geom/metrics/compare.h"
+#include "stdlib/feature_record.h"
 #include "tests/cli_support.h"
 
 using fishbone::test::read_file;
@@ -125,6 +127,17 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   CHECK(report.genus == 0);  // fandisk's
   CHECK(report.degenerate_faces == 0);
   CHECK(repaired.mesh.n_faces() != 45322);  // every crease was resampled
+  // Last, the corner points are rebuilt from the sharpened sides (docs/corners.md): against
+  // fandisk.off (measured: 1.545 -> 0.436 degrees whole, 8.47 -> 1.19 in the band; 0.490 and
+  // 1.505 without the corners' rebuild).
+  CHECK(script.find("\nrepaired = sharpen_corners(repaired_26, found)\n") != std::string::npos);
+  CHECK(script.find("save repaired to \"fandisk_remeshed_repaired.off\"") != std::string::npos);
+  const auto truth = fishbone::geom::read_mesh(data + "/fandisk.off");
+  const auto figures = fishbone::geom::compare(repaired.mesh, truth.mesh);
+  WARN("fandisk_remeshed repaired against fandisk: whole "
+       << figures.whole.angle.mean << " deg, band " << figures.band.angle.mean << " deg");
+  CHECK(figures.whole.angle.mean < 0.45);
+  CHECK(figures.band.angle.mean < 1.25);
 }
 
 TEST_CASE("features: fold repairs every blend of a box with the repair module") {
@@ -313,4 +326,43 @@ TEST_CASE("features: the written script runs unchanged, skipping the repairs tha
         std::string::npos);
   result = run_fishbone("run untried.fish --out out -q", folder.path());
   CHECK(result.status == 1);
+}
+
+TEST_CASE("features: the written script rebuilds the corners last, or says why it skips that") {
+  fishbone::geom::Feature f;
+  f.points = {{0, 0, 0}, {1, 0, 0}};
+  f.length = 1;
+  f.angle = 90;
+  f.end.corner = true;
+  f.end.point = {1, 0, 0};
+  std::string script = fishbone::stdlib::repair_script("part.off", "", {f});
+  CHECK(script.find("\nrepaired = sharpen_corners(repaired_0, found)\n\nsave repaired to "
+                    "\"part_repaired.off\"\n") != std::string::npos);
+  script = fishbone::stdlib::repair_script("part.off", "", {f}, {}, "no good");
+  CHECK(script.find("# Skipped: it failed when fishbone wrote this script (no good).\n"
+                    "# repaired = sharpen_corners(repaired_0, found)\nrepaired = repaired_0\n") !=
+        std::string::npos);
+  // Without a corner there is no such step.
+  f.end.corner = false;
+  script = fishbone::stdlib::repair_script("part.off", "", {f});
+  CHECK(script.find("sharpen_corners") == std::string::npos);
+  CHECK(script.find("save repaired_0 to \"part_repaired.off\"") != std::string::npos);
+}
+
+TEST_CASE("features: sharpen_corners refuses what is no feature record and a bad scale") {
+  ScratchFolder folder("features-corners-bad");
+  write_file(folder / "bad.fish",
+             "part = blend_box(faces = 2000)\nx = sharpen_corners(part, [{kind = \"crease\"}])\n"
+             "save x to \"x.off\"\n");
+  auto result = run_fishbone("run bad.fish", folder.path());
+  CHECK(result.status == 1);
+  CHECK(result.err.find("entry 0 is not a feature record of features(...): it has no field "
+                        "`points`") != std::string::npos);
+  write_file(folder / "scale.fish",
+             "part = blend_box(faces = 2000)\nx = sharpen_corners(part, features(part), scale = "
+             "0)\nsave x to \"x.off\"\n");
+  result = run_fishbone("run scale.fish", folder.path());
+  CHECK(result.status == 1);
+  CHECK(result.err.find("scale must be > 0, got 0") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(folder / "x.off"));
 }

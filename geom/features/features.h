@@ -101,6 +101,49 @@ std::vector<Feature> find_features(const Mesh& mesh, const FeatureOptions& optio
 // and each feature's `to_corners`. find_features calls it.
 void mitre_corners(std::vector<Feature>& features);
 
+// A corner of crease features, for sharpen_corners: the corner point as detected, the unit
+// directions of the creases leaving it (one per crease ending there, two for a crease running
+// on through it: a T) and the radius of the ball around it that is rebuilt.
+struct CornerSpec {
+  Vec3 point{0, 0, 0};
+  std::vector<Vec3> rays;
+  double radius = 0;
+};
+
+// The corners of `features` (their corner ends, grouped by point, in the order of the features
+// and their ends): every crease feature ending there or running through it (a T) gives its
+// rays; the radius is `scale` x the smallest half-width (`width`) of those features, at most
+// 0.4 x the distance to the nearest other corner. A corner where a blend ends is left out.
+std::vector<CornerSpec> feature_corners(const std::vector<Feature>& features, double scale = 1);
+
+// What sharpen_corners did at one corner.
+struct CornerRebuild {
+  Vec3 point{0, 0, 0};  // the planes' intersection (rebuilt) or the detected point
+  bool rebuilt = false;
+  std::size_t moved = 0;  // vertices put onto the planes
+  std::size_t kept = 0;   // vertices within the radius left where they were (a move would fold)
+  std::string why;        // why the corner was left as it was (empty when rebuilt)
+};
+
+struct SharpenedCorners {
+  Mesh mesh;
+  std::vector<CornerRebuild> corners;  // one per spec, in order
+};
+
+// Rebuilds each corner from its sharpened sides (docs/corners.md, "Rebuilding the corner
+// point"): the creases' rays split the surface around the corner into sectors (a sector whose
+// two halves fit planes more than 12 degrees apart gets a crease of its own there); each
+// sector's plane is fitted to the faces between radius and 2 x radius from the corner (those
+// nearer to no other corner, away from the rays); the corner point is the planes' intersection,
+// the crease lines the intersections of neighbouring sectors' planes, and every vertex within
+// the radius of the corner point moves onto that piecewise planar model (to its nearest point,
+// or, where that leaves more vertices unmoved, along the corner's axis), the vertex nearest the
+// corner point onto it, the edges across a crease line split there. A corner whose sectors are
+// not planar, whose planes do not meet in one point near the detected one, or whose rebuild
+// would fold or flatten a face, is left as it was (`why`). The mesh stays closed and manifold
+// with its genus (a few vertices added by the splits).
+SharpenedCorners sharpen_corners(const Mesh& mesh, const std::vector<CornerSpec>& corners);
+
 // "crease" or "blend".
 std::string feature_kind_name(FeatureKind kind);
 

@@ -1,0 +1,605 @@
+// Corner points rebuilt from the sharpened sides (features.h, feature_corners and
+// sharpen_corners; docs/corners.md, "Rebuilding the corner point").
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+
+#include <fmt/format.h>
+#include <Eigen/Dense>
+
+#include "geom/features/feature_internal.h"
+#include "geom/features/features.h"
+
+namespace fishbone::geom {
+
+namespace {
+
+using feature_detail::cross;
+using feature_detail::dot;
+
+constexpr double pi = std::numbers::pi;
+
+double degrees(double d) {
+  return d * pi / 180;
+}
+
+// The unit direction in which the polyline `p` (from index `from`, stepping by `step`) leaves
+// `corner`: the mean of the directions to its points between `near` and `far` from the corner
+// (the first point beyond `near` when none lies in between); zero when there is none.
+Vec3 leaving(const std::vector<Vec3>& p, std::ptrdiff_t from, std::ptrdiff_t step,
+             const Vec3& corner, double near, double far) {
+  Vec3 sum(0, 0, 0), first(0, 0, 0);
+  for (std::ptrdiff_t k = from; k >= 0 && k < static_cast<std::ptrdiff_t>(p.size()); k += step) {
+    const Vec3 d = p[static_cast<std::size_t>(k)] - corner;
+    const double r = d.norm();
+    if (r < near) continue;
+    if (first == Vec3(0, 0, 0)) first = d / r;
+    if (r > far) break;
+    sum += d / r;
+  }
+  if (sum == Vec3(0, 0, 0)) sum = first;
+  const double length = sum.norm();
+  return length > 0 ? sum / length : sum;
+}
+
+std::string point_text(const Vec3& p) {
+  return fmt::format("({:.4g}, {:.4g}, {:.4g})", p[0], p[1], p[2]);
+}
+
+// Angle of `x` counter-clockwise about the unit `normal` from the unit `from` (both
+// perpendicular to it), in [0, 2 pi).
+double ccw_angle(const Vec3& normal, const Vec3& from, const Vec3& x) {
+  double a = std::atan2(dot(normal, cross(from, x)), dot(from, x));
+  if (a < 0) a += 2 * pi;
+  return a;
+}
+
+struct Plane {
+  Vec3 normal{0, 0, 0};
+  double offset = 0;  // normal . x = offset on the plane
+  double distance(const Vec3& x) const { return dot(normal, x) - offset; }
+};
+
+struct Near {
+  Vec3 centroid, normal;
+  double area;
+};
+
+struct Fit {
+  Plane plane;
+  double total = 0;   // area of the faces
+  double kept = 0;    // of them within 8 degrees of the plane's normal
+  double spread = 0;  // RMS distance of those faces' centroids from the plane
+  bool planar = false;
+};
+
+// A plane fitted to faces: the mean normal, the faces more than 8 degrees off it left out (three
+// rounds), the offset their mean; planar when the faces kept hold 60% of the area and lie within
+// `tolerance` of it (RMS).
+Fit fit(const std::vector<const Near*>& faces, double tolerance) {
+  Fit result;
+  Vec3 normal(0, 0, 0);
+  for (const Near* face : faces) {
+    normal += face->area * face->normal;
+    result.total += face->area;
+  }
+  const double cosine = std::cos(degrees(8));
+  for (int round = 0; round < 3 && normal.norm() > 0; ++round) {
+    const Vec3 mean = normal.normalized();
+    normal = Vec3(0, 0, 0);
+    for (const Near* face : faces)
+      if (dot(face->normal, mean) >= cosine) normal += face->area * face->normal;
+  }
+  if (!(normal.norm() > 0)) return result;
+  normal.normalize();
+  double offset = 0;
+  for (const Near* face : faces)
+    if (dot(face->normal, normal) >= cosine) {
+      offset += face->area * dot(normal, face->centroid);
+      result.kept += face->area;
+    }
+  offset /= result.kept;
+  for (const Near* face : faces)
+    if (dot(face->normal, normal) >= cosine)
+      result.spread += face->area * std::pow(dot(normal, face->centroid) - offset, 2);
+  result.spread = std::sqrt(result.spread / result.kept);
+  result.plane = {normal, offset};
+  result.planar = result.kept >= 0.6 * result.total && result.spread <= tolerance;
+  return result;
+}
+
+// One corner on `mesh` (changed in place, also when it fails: the caller passes a copy). Moves
+// the vertices along the axis or to their nearest points on the model.
+CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<CornerSpec>& all,
+                      bool along_axis) {
+  CornerRebuild result;
+  result.point = spec.point;
+  const double radius = spec.radius;
+  const Vec3 p0 = spec.point;
+  const auto fail = [&](std::string why) {
+    result.why = std::move(why);
+    return result;
+  };
+  if (spec.rays.size() < 2) return fail(fmt::format("{} crease meets there", spec.rays.size()));
+  if (!(radius > 0)) return fail("no room around it");
+  const double tolerance = 0.05 * radius;  // RMS distance of a planar side's faces
+  // Faces around the corner: the axis (their mean normal) and the ones the sectors are fitted to.
+  Vec3 axis(0, 0, 0);
+  std::vector<Near> ring;
+  for (const FaceHandle f : mesh.faces()) {
+    const Vec3 c = face_centroid(mesh, f);
+    const double r = (c - p0).norm();
+    if (r > 2 * radius) continue;
+    const Vec3 n = face_normal(mesh, f);
+    const double area = mesh.calc_face_area(f);
+    axis += area * n;
+    if (r < radius) continue;
+    bool nearest = true;
+    for (const CornerSpec& other : all)
+      if (&other != &spec && (c - other.point).norm() < r) nearest = false;
+    if (nearest) ring.push_back({c, n, area});
+  }
+  if (!(axis.norm() > 0)) return fail("no faces around it");
+  axis.normalize();
+  const Vec3 seed = std::abs(axis[0]) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+  const Vec3 e1 = cross(axis, seed).normalized();
+  const Vec3 e2 = cross(axis, e1);
+  const auto around = [&](const Vec3& x) {
+    double a = std::atan2(dot(e2, x), dot(e1, x));
+    if (a < 0) a += 2 * pi;
+    return a;
+  };
+  // The rays in order about the axis, and the sectors' widths between them.
+  std::vector<std::pair<double, Vec3>> rays;
+  for (const Vec3& ray : spec.rays) rays.emplace_back(around(ray), ray);
+  std::vector<double> width;
+  const auto order = [&] {
+    std::sort(rays.begin(), rays.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    const std::size_t n = rays.size();
+    width.assign(n, 0);
+    for (std::size_t s = 0; s < n; ++s)
+      width[s] =
+          s + 1 < n ? rays[s + 1].first - rays[s].first : rays[0].first + 2 * pi - rays[s].first;
+  };
+  order();
+  // The ring faces of sector s between the fractions `from` and `to` of its width, leaving a
+  // margin next to its creases.
+  const auto sector = [&](std::size_t s, double from, double to) {
+    const double margin = std::min(0.25 * width[s], degrees(15));
+    std::vector<const Near*> faces;
+    for (const Near& face : ring) {
+      double rel = around(face.centroid - p0) - rays[s].first;
+      if (rel < 0) rel += 2 * pi;
+      if (rel > std::max(margin, from * width[s]) &&
+          rel < std::min(width[s] - margin, to * width[s]))
+        faces.push_back(&face);
+    }
+    return faces;
+  };
+  // A crease the features do not hold (one below their smallest angle, or not found): a sector
+  // whose halves next to its two creases fit planes more than 12 degrees apart gets a crease
+  // along their intersection, where it lies inside the sector.
+  for (std::size_t s = 0, n = rays.size(); s < n; ++s) {
+    const Fit first = fit(sector(s, 0, 0.5), tolerance), second = fit(sector(s, 0.5, 1), tolerance);
+    if (!first.planar || !second.planar ||
+        dot(first.plane.normal, second.plane.normal) > std::cos(degrees(12)))
+      continue;
+    Vec3 hidden = cross(first.plane.normal, second.plane.normal).normalized();
+    for (int sign = 0; sign < 2; ++sign, hidden = -hidden) {
+      double rel = around(hidden) - rays[s].first;
+      if (rel < 0) rel += 2 * pi;
+      if (rel > 0.25 * width[s] && rel < 0.75 * width[s]) {
+        rays.emplace_back(around(hidden), hidden);
+        break;
+      }
+    }
+  }
+  order();
+  const std::size_t k = rays.size();
+  if (k < 3) return fail(fmt::format("only two creases meet there"));
+  for (std::size_t s = 0; s < k; ++s)
+    if (width[s] < degrees(10))
+      return fail("two of its creases leave it less than 10 degrees apart about its normal");
+  // Each sector's plane.
+  std::vector<Plane> planes(k);
+  for (std::size_t s = 0; s < k; ++s) {
+    const Fit plane = fit(sector(s, 0, 1), tolerance);
+    if (!(plane.total > 0))
+      return fail(fmt::format("no faces between its creases {} and {}", s, (s + 1) % k));
+    if (!plane.planar)
+      return fail(fmt::format(
+          "the surface between its creases {} and {} is not planar ({:.0f}% of it within 8 degrees "
+          "of one normal, its faces {:.3g} off one plane)",
+          s, (s + 1) % k, 100 * plane.kept / plane.total, plane.spread));
+    if (dot(plane.plane.normal, axis) < 0.05)
+      return fail(
+          fmt::format("the surface between its creases {} and {} faces away from the "
+                      "corner's normal",
+                      s, (s + 1) % k));
+    planes[s] = plane.plane;
+  }
+  // The corner point: the point nearest to every plane (least squares; the normals must span
+  // space).
+  Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  for (const Plane& plane : planes) {
+    const Eigen::Vector3d n(plane.normal[0], plane.normal[1], plane.normal[2]);
+    a += n * n.transpose();
+    b += plane.offset * n;
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(a);
+  if (!(solver.eigenvalues()[0] > 0.05 * solver.eigenvalues()[2]))
+    return fail("its sides' planes do not meet in one point (two of them nearly parallel)");
+  const Eigen::Vector3d x = a.ldlt().solve(b);
+  const Vec3 corner(x[0], x[1], x[2]);
+  if ((corner - p0).norm() > 0.5 * radius)
+    return fail(
+        fmt::format("its sides' planes meet at {}, {:.3g} from it (more than half the "
+                    "radius {:.3g})",
+                    point_text(corner), (corner - p0).norm(), radius));
+  for (std::size_t s = 0; s < k; ++s)
+    if (std::abs(planes[s].distance(corner)) > 0.02 * radius)
+      return fail(fmt::format("its sides' planes do not meet in one point ({:.3g} apart)",
+                              std::abs(planes[s].distance(corner))));
+  // The crease lines: ray s between sectors s - 1 and s.
+  std::vector<Vec3> line(k), base(k);
+  for (std::size_t s = 0; s < k; ++s) {
+    const Plane& p = planes[(s + k - 1) % k];
+    const Plane& q = planes[s];
+    Vec3 l = cross(p.normal, q.normal);
+    if (l.norm() < std::sin(degrees(10)))
+      return fail(fmt::format("its sides on either side of crease {} are nearly parallel", s));
+    l.normalize();
+    if (dot(l, rays[s].second) < 0) l = -l;
+    if (dot(l, rays[s].second) < std::cos(degrees(20)))
+      return fail(
+          fmt::format("crease {} leaves it {:.1f} degrees off the line where its sides meet", s,
+                      std::acos(std::clamp(dot(l, rays[s].second), -1.0, 1.0)) * 180 / pi));
+    // The point on both planes nearest the corner: corner + alpha n_p + beta n_q.
+    const double c = dot(p.normal, q.normal);
+    const double rp = -p.distance(corner), rq = -q.distance(corner);
+    const double det = 1 - c * c;
+    const double alpha = (rp - c * rq) / det, beta = (rq - c * rp) / det;
+    line[s] = l;
+    base[s] = corner + alpha * p.normal + beta * q.normal;
+  }
+  // Each sector's wedge: from line s counter-clockwise about its normal to line s + 1.
+  std::vector<double> wedge(k);
+  std::vector<Vec3> origin(k);
+  for (std::size_t s = 0; s < k; ++s) {
+    wedge[s] = ccw_angle(planes[s].normal, line[s], line[(s + 1) % k]);
+    origin[s] = corner - planes[s].distance(corner) * planes[s].normal;
+    if (std::abs(wedge[s] - width[s]) > degrees(60))
+      return fail(
+          fmt::format("the surface between its creases {} and {} turns the other way "
+                      "about its sides' normal",
+                      s, (s + 1) % k));
+  }
+  // The vertices within the radius of the corner point, reached from the one nearest to it
+  // (never a surface across a thin wall).
+  VertexHandle nearest;
+  double best = radius;
+  for (const VertexHandle v : mesh.vertices()) {
+    const double r = (mesh.point(v) - corner).norm();
+    if (r < best) {
+      best = r;
+      nearest = v;
+    }
+  }
+  if (!nearest.is_valid()) return fail("no vertex within its radius");
+  std::vector<VertexHandle> ball{nearest};
+  std::vector<char> seen(mesh.n_vertices(), 0);
+  seen[static_cast<std::size_t>(nearest.idx())] = 1;
+  for (std::size_t i = 0; i < ball.size(); ++i)
+    for (const VertexHandle w : mesh.vv_range(ball[i])) {
+      auto& mark = seen[static_cast<std::size_t>(w.idx())];
+      if (mark || (mesh.point(w) - corner).norm() >= radius) continue;
+      mark = 1;
+      ball.push_back(w);
+    }
+  std::sort(ball.begin(), ball.end(),
+            [](VertexHandle u, VertexHandle w) { return u.idx() < w.idx(); });
+  // Old face normals, to refuse a fold.
+  std::vector<FaceHandle> touched;
+  for (const VertexHandle v : ball)
+    for (const FaceHandle f : mesh.vf_range(v)) touched.push_back(f);
+  std::sort(touched.begin(), touched.end(),
+            [](FaceHandle u, FaceHandle w) { return u.idx() < w.idx(); });
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  std::vector<Vec3> before;
+  for (const FaceHandle f : touched) before.push_back(face_normal(mesh, f));
+  std::vector<Vec3> old;
+  for (const VertexHandle v : ball) old.push_back(mesh.point(v));
+  // Each vertex's sectors (a bit per sector: one for a sector's wedge, two for a crease line,
+  // all for the corner point).
+  if (k > 30) return fail(fmt::format("{} creases meet there (at most 30)", k));
+  const std::uint32_t all_sectors = (std::uint32_t{1} << k) - 1;
+  std::vector<std::uint32_t> label(ball.size(), all_sectors);
+  for (std::size_t j = 0; j < ball.size(); ++j) {
+    const VertexHandle v = ball[j];
+    const Vec3 p = mesh.point(v);
+    // Along the axis onto the sector whose wedge it meets (nearest along it when several do).
+    double along = std::numeric_limits<double>::infinity();
+    for (std::size_t s = 0; s < k; ++s) {
+      const double t = -planes[s].distance(p) / dot(planes[s].normal, axis);
+      const Vec3 q = p + t * axis;
+      if (std::abs(t) < std::abs(along) &&
+          ccw_angle(planes[s].normal, line[s], q - origin[s]) <= wedge[s]) {
+        along = t;
+        label[j] = std::uint32_t{1} << s;
+      }
+    }
+    if (along_axis && std::isfinite(along)) {
+      mesh.set_point(v, v == nearest ? corner : p + along * axis);
+      if (v == nearest) label[j] = all_sectors;
+      continue;
+    }
+    // Between the wedges (a rounding gap at a line): its nearest point on the model.
+    Vec3 target = corner;
+    double distance = (p - corner).norm();
+    for (std::size_t s = 0; s < k; ++s) {
+      const double t = dot(line[s], p - base[s]);
+      if (t <= 0) continue;
+      const Vec3 q = base[s] + t * line[s];
+      if ((p - q).norm() < distance) {
+        distance = (p - q).norm();
+        target = q;
+        label[j] = (std::uint32_t{1} << s) | (std::uint32_t{1} << ((s + k - 1) % k));
+      }
+    }
+    for (std::size_t s = 0; s < k; ++s) {
+      const double h = planes[s].distance(p);
+      if (std::abs(h) >= distance) continue;
+      const Vec3 q = p - h * planes[s].normal;
+      if (ccw_angle(planes[s].normal, line[s], q - origin[s]) <= wedge[s]) {
+        distance = std::abs(h);
+        target = q;
+        label[j] = std::uint32_t{1} << s;
+      }
+    }
+    if (v == nearest) label[j] = all_sectors;
+    mesh.set_point(v, v == nearest ? corner : target);
+  }
+  // A face the move would fold or flatten keeps its vertices where they were, until no face
+  // folds; the corner point's own vertex stays on it while another vertex of the face can go back.
+  std::vector<std::ptrdiff_t> slot(mesh.n_vertices(), -1);
+  for (std::size_t j = 0; j < ball.size(); ++j)
+    slot[static_cast<std::size_t>(ball[j].idx())] = static_cast<std::ptrdiff_t>(j);
+  std::vector<char> kept(ball.size(), 0);
+  const auto movable = [&](VertexHandle v) {
+    const std::ptrdiff_t j = slot[static_cast<std::size_t>(v.idx())];
+    return j >= 0 && !kept[static_cast<std::size_t>(j)];
+  };
+  std::size_t moved = ball.size();
+  for (bool again = true; again;) {
+    again = false;
+    for (std::size_t i = 0; i < touched.size(); ++i) {
+      const Vec3 n = face_normal(mesh, touched[i]);
+      if (n != Vec3(0, 0, 0) && dot(n, before[i]) > 0) continue;
+      bool others = false;
+      for (const VertexHandle v : mesh.fv_range(touched[i]))
+        if (v != nearest && movable(v)) others = true;
+      for (const VertexHandle v : mesh.fv_range(touched[i])) {
+        if (!movable(v) || (v == nearest && others)) continue;
+        const auto j = static_cast<std::size_t>(slot[static_cast<std::size_t>(v.idx())]);
+        kept[j] = 1;
+        --moved;
+        mesh.set_point(v, old[j]);
+        again = true;
+      }
+    }
+  }
+  if (!movable(nearest)) {
+    for (std::size_t j = 0; j < ball.size(); ++j) mesh.set_point(ball[j], old[j]);
+    return fail("putting its vertex nearest to the corner point onto it would fold a face");
+  }
+  // The edges between two sectors that no crease line holds are split where they cross the
+  // line between those sectors, so that every face lies in one sector's plane (new vertices on
+  // a line belong to both its sectors).
+  std::vector<std::uint32_t> sectors_of(mesh.n_vertices(), 0);
+  for (std::size_t j = 0; j < ball.size(); ++j)
+    if (!kept[j]) sectors_of[static_cast<std::size_t>(ball[j].idx())] = label[j];
+  const double shortest = 1e-3 * radius;
+  // After a move to the nearest points, an end within a quarter of the edge's length of the
+  // crossing moves onto it instead of a split.
+  const double snap = along_axis ? 0 : 0.25;
+  std::size_t splits = 0;
+  for (bool again = true; again;) {
+    again = false;
+    for (const EdgeHandle e : mesh.edges()) {
+      const HalfedgeHandle h = mesh.halfedge_handle(e, 0);
+      const VertexHandle u = mesh.from_vertex_handle(h), w = mesh.to_vertex_handle(h);
+      const std::uint32_t su = sectors_of[static_cast<std::size_t>(u.idx())];
+      const std::uint32_t sw = sectors_of[static_cast<std::size_t>(w.idx())];
+      if (su == 0 || sw == 0 || (su & sw) != 0) continue;
+      // The first crease line between a sector of u and a sector of w.
+      std::size_t crease = k;
+      for (std::size_t t = 0; t < k && crease == k; ++t) {
+        const std::uint32_t before_line = std::uint32_t{1} << ((t + k - 1) % k);
+        const std::uint32_t after_line = std::uint32_t{1} << t;
+        if (((su & before_line) && (sw & after_line)) || ((su & after_line) && (sw & before_line)))
+          crease = t;
+      }
+      if (crease == k) continue;
+      // Where the edge crosses that line: seen along the axis (the corner's surface as a graph
+      // over the plane orthogonal to it) after a move along it; unfolded about the line into
+      // one plane after a move to the nearest points.
+      const Vec3 from = mesh.point(u), to = mesh.point(w);
+      const Vec3 l = line[crease], o = base[crease];
+      double along_line = 0;
+      if (along_axis) {
+        const auto flat = [&](const Vec3& point) {
+          const Vec3 r = point - o;
+          return std::array<double, 2>{dot(r, e1), dot(r, e2)};
+        };
+        const std::array<double, 2> pu = flat(from), pw = flat(to);
+        const std::array<double, 2> pl = {dot(l, e1), dot(l, e2)};
+        // pu + mu (pw - pu) = lambda pl
+        const double ex = pw[0] - pu[0], ey = pw[1] - pu[1];
+        const double det = ex * (-pl[1]) - ey * (-pl[0]);
+        if (!(std::abs(det) > 1e-300)) continue;
+        const double mu = ((-pu[0]) * (-pl[1]) - (-pu[1]) * (-pl[0])) / det;
+        along_line = (ex * (-pu[1]) - ey * (-pu[0])) / det;
+        if (!(mu > 0 && mu < 1)) continue;
+      } else {
+        const double tu = dot(from - o, l), tw = dot(to - o, l);
+        const double du = (from - o - tu * l).norm(), dw = (to - o - tw * l).norm();
+        if (!(du + dw > 0)) continue;
+        along_line = tu + (tw - tu) * du / (du + dw);
+      }
+      if (!(along_line > 0)) continue;
+      const Vec3 q = o + along_line * l;
+      if ((q - corner).norm() < shortest) continue;
+      if (++splits > 8 * ball.size())
+        return fail("splitting its faces along its crease lines does not end");
+      const std::uint32_t on_line =
+          (std::uint32_t{1} << crease) | (std::uint32_t{1} << ((crease + k - 1) % k));
+      const double length = (to - from).norm();
+      if ((q - from).norm() < snap * length || (q - to).norm() < snap * length) {
+        const VertexHandle end = (q - from).norm() <= (q - to).norm() ? u : w;
+        mesh.set_point(end, q);
+        sectors_of[static_cast<std::size_t>(end.idx())] = on_line;
+        again = true;
+        continue;
+      }
+      const VertexHandle added = mesh.split(e, q);
+      sectors_of.resize(mesh.n_vertices(), 0);
+      sectors_of[static_cast<std::size_t>(added.idx())] = on_line;
+      again = true;
+    }
+  }
+  // No face within the radius may fold or flatten: each one's normal against its sector's plane
+  // (the faces reaching out of it were checked against their normals before the move, above).
+  for (const FaceHandle f : mesh.faces()) {
+    std::uint32_t common = all_sectors;
+    bool inside = true;
+    for (const VertexHandle v : mesh.fv_range(f)) {
+      const std::uint32_t sv = sectors_of[static_cast<std::size_t>(v.idx())];
+      if (sv == 0) inside = false;
+      common &= sv;
+    }
+    if (!inside) continue;
+    const Vec3 n = face_normal(mesh, f);
+    if (n == Vec3(0, 0, 0))
+      return fail("putting its vertices onto its sides' planes would flatten a face");
+    if (std::popcount(common) == 1) {
+      const auto s = static_cast<std::size_t>(std::countr_zero(common));
+      if (dot(n, planes[s].normal) <= 0) {
+        return fail("putting its vertices onto its sides' planes would fold a face");
+      }
+    }
+  }
+  result.point = corner;
+  result.rebuilt = true;
+  result.moved = moved;
+  result.kept = ball.size() - moved;
+  return result;
+}
+
+}  // namespace
+
+std::vector<CornerSpec> feature_corners(const std::vector<Feature>& features, double scale) {
+  std::vector<CornerSpec> corners;
+  std::vector<bool> blended;
+  const auto same = [](const Vec3& a, const Vec3& b) {
+    return (a - b).norm() <= 1e-9 * (1 + a.norm());
+  };
+  for (std::size_t i = 0; i < features.size(); ++i) {
+    const Feature& f = features[i];
+    if (f.closed) continue;
+    for (const bool at_start : {true, false}) {
+      const FeatureEnd& end = at_start ? f.start : f.end;
+      if (!end.corner) continue;
+      const bool known = std::any_of(corners.begin(), corners.end(),
+                                     [&](const CornerSpec& c) { return same(c.point, end.point); });
+      if (known) continue;
+      CornerSpec corner;
+      corner.point = end.point;
+      corner.radius = std::numeric_limits<double>::infinity();
+      bool blend = false;
+      // Every feature at the corner: this one, those it meets, and any other ending here.
+      std::vector<std::size_t> at;
+      for (std::size_t j = 0; j < features.size(); ++j) {
+        const Feature& g = features[j];
+        const bool ends = !g.closed && ((g.start.corner && same(g.start.point, end.point)) ||
+                                        (g.end.corner && same(g.end.point, end.point)));
+        const bool met =
+            std::find(end.meets.begin(), end.meets.end(), static_cast<int>(j)) != end.meets.end();
+        if (j == i || ends || met) at.push_back(j);
+      }
+      for (const std::size_t j : at) {
+        const Feature& g = features[j];
+        if (g.kind != FeatureKind::crease) blend = true;
+        corner.radius = std::min(corner.radius, scale * g.width);
+      }
+      const double r = corner.radius;
+      for (const std::size_t j : at) {
+        const Feature& g = features[j];
+        const auto n = static_cast<std::ptrdiff_t>(g.points.size());
+        if (n < 2) continue;
+        const bool from_start = !g.closed && g.start.corner && same(g.start.point, end.point);
+        const bool from_end = !g.closed && g.end.corner && same(g.end.point, end.point);
+        if (from_start) corner.rays.push_back(leaving(g.points, 0, 1, end.point, r, 3 * r));
+        if (from_end) corner.rays.push_back(leaving(g.points, n - 1, -1, end.point, r, 3 * r));
+        if (!from_start && !from_end) {  // running on through the corner: a T
+          std::ptrdiff_t closest = 0;
+          for (std::ptrdiff_t m = 1; m < n; ++m)
+            if ((g.points[static_cast<std::size_t>(m)] - end.point).norm() <
+                (g.points[static_cast<std::size_t>(closest)] - end.point).norm())
+              closest = m;
+          for (const std::ptrdiff_t step : {std::ptrdiff_t{1}, std::ptrdiff_t{-1}}) {
+            const Vec3 ray = leaving(g.points, closest, step, end.point, r, 3 * r);
+            if (ray != Vec3(0, 0, 0)) corner.rays.push_back(ray);
+          }
+        }
+      }
+      std::erase(corner.rays, Vec3(0, 0, 0));
+      corners.push_back(std::move(corner));
+      blended.push_back(blend);
+    }
+  }
+  // At most 0.4 x the distance to the nearest other corner; corners with a blend left out.
+  std::vector<CornerSpec> kept;
+  for (std::size_t c = 0; c < corners.size(); ++c) {
+    if (blended[c]) continue;
+    CornerSpec corner = corners[c];
+    for (std::size_t d = 0; d < corners.size(); ++d)
+      if (d != c)
+        corner.radius = std::min(corner.radius, 0.4 * (corners[d].point - corner.point).norm());
+    kept.push_back(std::move(corner));
+  }
+  return kept;
+}
+
+SharpenedCorners sharpen_corners(const Mesh& mesh, const std::vector<CornerSpec>& corners) {
+  SharpenedCorners result{mesh, {}};
+  for (const CornerSpec& corner : corners) {
+    // To the nearest points first; along the axis where that keeps vertices off the planes (a
+    // vertex is kept where moving it would fold a face) or fails, and keeps fewer.
+    Mesh nearest = result.mesh;  // a corner left as it was leaves no trace
+    CornerRebuild first = rebuild(nearest, corner, corners, false);
+    if (first.rebuilt && first.kept == 0) {
+      result.corners.push_back(std::move(first));
+      result.mesh = std::move(nearest);
+      continue;
+    }
+    Mesh along = result.mesh;
+    CornerRebuild second = rebuild(along, corner, corners, true);
+    if (second.rebuilt && (!first.rebuilt || second.kept < first.kept)) {
+      result.corners.push_back(std::move(second));
+      result.mesh = std::move(along);
+    } else {
+      if (first.rebuilt) result.mesh = std::move(nearest);
+      result.corners.push_back(std::move(first));
+    }
+  }
+  return result;
+}
+
+}  // namespace fishbone::geom

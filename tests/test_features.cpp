@@ -658,9 +658,9 @@ TEST_CASE("features: a rounded box corner is rebuilt onto its three planes, exac
       same = same && again.mesh.point(v) == result.mesh.point(v);
     CHECK(same);
   }
-  // The same surface seen from inside (a concave corner): today its rounding, moved onto the
-  // planes, folds a face either way (to the nearest points, along the axis), so it is left as
-  // it was, bit for bit, saying so.
+  // The same surface seen from inside (a concave corner): today its rounding, moved to the
+  // nearest points, folds a face, and along the axis the splits do not end (its edges are in
+  // another order), so it is left as it was, bit for bit, saying so.
   const Mesh inward = box_corner_mesh(true);
   const SharpenedCorners concave = sharpen_corners(
       inward, {CornerSpec{Vec3(1, 1, 1), {Vec3(-1, 0, 0), Vec3(0, -1, 0), Vec3(0, 0, -1)}, 0.2}});

@@ -11,6 +11,7 @@
 #include "geom/mesh/io.h"
 #include "geom/mesh/validate.h"
 #include "geom/metrics/compare.h"
+#include "stdlib/feature_record.h"
 #include "tests/cli_support.h"
 
 using fishbone::test::read_file;
@@ -142,30 +143,26 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   CHECK(report.genus == 0);  // fandisk's
   CHECK(report.degenerate_faces == 0);
   CHECK(repaired.mesh.n_faces() != 45322);  // every crease was resampled
-  // No grid turned over: the largest angle to fandisk.off's normals (measured 124 degrees, a
-  // face of 1.4e-5 at feature 16's mitred end on the narrow end face's corner, where the grid
-  // copies the source's staircase, 35 to 50 degrees off already; 167 with feature 1's folded
-  // grid).
-  const auto reference = fishbone::geom::read_mesh(data + "/fandisk.off");
-  CHECK(fishbone::geom::compare(repaired.mesh, reference.mesh).whole.angle.max < 130);
-  // Against the clean original (measured: 1.55 -> 0.46 degrees whole, 8.47 -> 1.42 in the band;
-  // 0.49 and 1.50 with every middle rebuilt from tangents at 0.75 of the half-width).
-  const auto before = run_fishbone(
-      "metrics fandisk_remeshed.off --reference '" + data + "/fandisk.off'", folder.path());
-  const auto after = run_fishbone(
-      "metrics out/fandisk_remeshed_repaired.off --reference '" + data + "/fandisk.off'",
-      folder.path());
-  REQUIRE(before.status == 0);
-  REQUIRE(after.status == 0);
-  const double whole_before = mean_angle(before.out, "against reference");
-  const double whole_after = mean_angle(after.out, "against reference");
-  const double band_before = mean_angle(before.out, "band ");
-  const double band_after = mean_angle(after.out, "band ");
-  WARN("fandisk_remeshed against fandisk: whole " << whole_before << " -> " << whole_after
-                                                  << " deg, band " << band_before << " -> "
-                                                  << band_after << " deg");
-  CHECK(whole_after < 0.31 * whole_before);
-  CHECK(band_after < 0.18 * band_before);
+  // Last, the corner points are rebuilt from the sharpened sides (docs/corners.md).
+  CHECK(script.find("\nrepaired = sharpen_corners(repaired_26, found)\n") != std::string::npos);
+  CHECK(script.find("save repaired to \"fandisk_remeshed_repaired.off\"") != std::string::npos);
+  const auto truth = fishbone::geom::read_mesh(data + "/fandisk.off");
+  const auto input = fishbone::geom::read_mesh(data + "/fandisk_remeshed.off");
+  const auto before = fishbone::geom::compare(input.mesh, truth.mesh);
+  const auto after = fishbone::geom::compare(repaired.mesh, truth.mesh);
+  WARN("fandisk_remeshed against fandisk: whole " << before.whole.angle.mean << " -> "
+                                                  << after.whole.angle.mean << " deg, band "
+                                                  << before.band.angle.mean << " -> "
+                                                  << after.band.angle.mean << " deg");
+  // Against the clean original (measured: 1.545 -> WHOLE degrees whole, 8.47 -> BAND in the band;
+  // 0.46 and 1.44 without the corners' rebuild, 0.49 and 1.53 with every middle rebuilt from
+  // tangents at 0.75 of the half-width).
+  CHECK(after.whole.angle.mean < 0.3 * before.whole.angle.mean);
+  CHECK(after.band.angle.mean < 0.16 * before.band.angle.mean);
+  // No grid turned over: the largest angle to fandisk.off's normals (measured MAX degrees, a
+  // small face at a mitred end on the narrow end face's corner, where the grid copies the
+  // source's staircase, 35 to 50 degrees off already; 167 with feature 1's folded grid).
+  CHECK(after.whole.angle.max < 130);
 }
 
 TEST_CASE("features: fold repairs every blend of a box with the repair module") {
@@ -342,4 +339,43 @@ TEST_CASE("features: the written script runs unchanged, skipping the repairs tha
         std::string::npos);
   result = run_fishbone("run untried.fish --out out -q", folder.path());
   CHECK(result.status == 1);
+}
+
+TEST_CASE("features: the written script rebuilds the corners last, or says why it skips that") {
+  fishbone::geom::Feature f;
+  f.points = {{0, 0, 0}, {1, 0, 0}};
+  f.length = 1;
+  f.angle = 90;
+  f.end.corner = true;
+  f.end.point = {1, 0, 0};
+  std::string script = fishbone::stdlib::repair_script("part.off", "", {f});
+  CHECK(script.find("\nrepaired = sharpen_corners(repaired_0, found)\n\nsave repaired to "
+                    "\"part_repaired.off\"\n") != std::string::npos);
+  script = fishbone::stdlib::repair_script("part.off", "", {f}, {}, "no good");
+  CHECK(script.find("# Skipped: it failed when fishbone wrote this script (no good).\n"
+                    "# repaired = sharpen_corners(repaired_0, found)\nrepaired = repaired_0\n") !=
+        std::string::npos);
+  // Without a corner there is no such step.
+  f.end.corner = false;
+  script = fishbone::stdlib::repair_script("part.off", "", {f});
+  CHECK(script.find("sharpen_corners") == std::string::npos);
+  CHECK(script.find("save repaired_0 to \"part_repaired.off\"") != std::string::npos);
+}
+
+TEST_CASE("features: sharpen_corners refuses what is no feature record and a bad scale") {
+  ScratchFolder folder("features-corners-bad");
+  write_file(folder / "bad.fish",
+             "part = blend_box(faces = 2000)\nx = sharpen_corners(part, [{kind = \"crease\"}])\n"
+             "save x to \"x.off\"\n");
+  auto result = run_fishbone("run bad.fish", folder.path());
+  CHECK(result.status == 1);
+  CHECK(result.err.find("entry 0 is not a feature record of features(...): it has no field "
+                        "`points`") != std::string::npos);
+  write_file(folder / "scale.fish",
+             "part = blend_box(faces = 2000)\nx = sharpen_corners(part, features(part), scale = "
+             "0)\nsave x to \"x.off\"\n");
+  result = run_fishbone("run scale.fish", folder.path());
+  CHECK(result.status == 1);
+  CHECK(result.err.find("scale must be > 0, got 0") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(folder / "x.off"));
 }

@@ -74,10 +74,10 @@ std::vector<std::string> loaded_files(const lang::Interpreter& interpreter) {
 }
 
 // One run; true when it succeeded. The files it read go to `files`.
-// `caches` holds the last run's formatted chunks, for this run's writes.
+// `caches` holds the last run's formatted chunks, for this run's writes, `pictures` its pictures.
 bool run_once(ScriptSession& session, const WatchArguments& args, int number,
               std::vector<std::string>& files, const std::shared_ptr<stdlib::FormatCaches>& caches,
-              Console& console) {
+              const std::shared_ptr<stdlib::RenderCaches>& pictures, Console& console) {
   auto& interpreter = session.interpreter();
   lang::Diagnostics diagnostics;
   const auto start = std::chrono::steady_clock::now();
@@ -104,6 +104,7 @@ bool run_once(ScriptSession& session, const WatchArguments& args, int number,
       options.output_folder = args.out;
     }
     options.format_caches = caches;
+    options.render_caches = pictures;
     stdlib::FileEffectHost host(options, console.out);
     try {
       ok = interpreter.run(host, diagnostics);
@@ -159,12 +160,13 @@ Subcommand add_watch_command(CLI::App& app) {
     ScriptSession session(options);
     std::vector<std::string> files{args->script};
     const auto caches = std::make_shared<stdlib::FormatCaches>();
+    const auto pictures = std::make_shared<stdlib::RenderCaches>();
     bool ok = false;
     const auto interval = std::chrono::duration<double>(args->interval);
     for (int run = 1; !stop_requested.load(); ++run) {
       // Taken before the run: a save while it runs starts the next one.
       Snapshot before = snapshot(files);
-      ok = run_once(session, *args, run, files, caches, console);
+      ok = run_once(session, *args, run, files, caches, pictures, console);
       if (args->max_runs > 0 && run >= args->max_runs) break;
       for (const auto& file : files)
         if (!before.count(file)) before[file] = state_of(file);

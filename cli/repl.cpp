@@ -297,6 +297,7 @@ bool Repl::statement(const std::string& text) {
       host.output_folder = options_.out;
     }
     host.format_caches = format_caches_;
+    host.render_caches = render_caches_;
     stdlib::FileEffectHost files(host, console_.out);
     bool ok = false;
     try {

@@ -90,6 +90,7 @@ class Repl {
   std::vector<lang::EvaluationRecord> last_records_;  // its records
   // The last save's formatted chunks, reused by the next save of the same file.
   std::shared_ptr<stdlib::FormatCaches> format_caches_ = std::make_shared<stdlib::FormatCaches>();
+  std::shared_ptr<stdlib::RenderCaches> render_caches_ = std::make_shared<stdlib::RenderCaches>();
 };
 
 // The flag a SIGINT sets while a ReplInterrupts lives (the evaluator stops at the next node).

@@ -22,7 +22,9 @@ FileEffectHost::FileEffectHost(FileHostOptions options, std::ostream& out)
     : options_(std::move(options)),
       out_(out),
       format_caches_(options_.format_caches ? options_.format_caches
-                                            : std::make_shared<FormatCaches>()) {}
+                                            : std::make_shared<FormatCaches>()),
+      render_caches_(options_.render_caches ? options_.render_caches
+                                            : std::make_shared<RenderCaches>()) {}
 
 std::filesystem::path FileEffectHost::output_path(const std::string& path,
                                                   const lang::EffectContext& context) const {
@@ -90,8 +92,13 @@ void FileEffectHost::render(const lang::Value& value, const std::string& path,
   if (extension != ".png" && extension != ".PNG")
     throw geom::ArgumentError(
         "path", "render writes a .png picture, not '" + file.filename().string() + "'");
-  const std::vector<std::uint8_t> png = geom::encode_png(
-      picture ? picture->draw(options_.render) : geom::render(mesh->mesh(), options_.render));
+  std::vector<std::uint8_t> png;
+  if (picture) {
+    png = geom::encode_png(picture->draw(options_.render));
+  } else {
+    PictureCache& cache = (*render_caches_)[file];
+    png = geom::encode_png(geom::render(mesh->mesh(), options_.render, cache.render), cache.png);
+  }
   stage({std::move(file), std::string(png.begin(), png.end())});
 }
 
@@ -107,6 +114,10 @@ void FileEffectHost::commit() {
     return std::none_of(staged_.begin(), staged_.end(), [&](const StagedFile& file) {
       return file.mesh && file.path == entry.first;
     });
+  });
+  std::erase_if(*render_caches_, [&](const auto& entry) {
+    return std::none_of(staged_.begin(), staged_.end(),
+                        [&](const StagedFile& file) { return file.path == entry.first; });
   });
   std::vector<geom::OutputFile> files;
   for (const auto& file : staged_) {

@@ -32,6 +32,16 @@ namespace fishbone::stdlib {
 // run's writes reuse the last run's; a host without one keeps its own.
 using FormatCaches = std::map<std::filesystem::path, geom::FormatCache>;
 
+// The last pictures of meshes, by output path: the renderer's and the PNG encoder's caches
+// (geom::RenderCache, geom::PngCache: a replay whose mesh changed in a few places draws only the
+// tiles it changed and compresses only around the rows they changed, with the bytes of a full
+// picture). Kept like FormatCaches.
+struct PictureCache {
+  geom::RenderCache render;
+  geom::PngCache png;
+};
+using RenderCaches = std::map<std::filesystem::path, PictureCache>;
+
 struct FileHostOptions {
   std::filesystem::path output_folder;  // empty: outputs are relative to the script's folder
   std::string provenance;               // comment for mesh files (script hash, parameters, version)
@@ -39,6 +49,7 @@ struct FileHostOptions {
   bool quiet = false;                   // no "wrote ..." lines
   lang::ResourceLimits limits;          // string_bytes bounds a JSON text
   std::shared_ptr<FormatCaches> format_caches;  // shared across hosts; null: the host's own
+  std::shared_ptr<RenderCaches> render_caches;  // the same for pictures
 };
 
 class FileEffectHost : public lang::EffectHost {
@@ -79,6 +90,7 @@ class FileEffectHost : public lang::EffectHost {
   std::vector<std::string> reports_;
   std::vector<std::filesystem::path> written_;
   std::shared_ptr<FormatCaches> format_caches_;  // of the last commit's files
+  std::shared_ptr<RenderCaches> render_caches_;  // of the last pictures rendered
 };
 
 }  // namespace fishbone::stdlib

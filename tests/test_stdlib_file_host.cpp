@@ -106,3 +106,39 @@ TEST_CASE("file host: a mesh that cannot be written is an error at its save, not
   host.commit();
   CHECK(std::filesystem::is_empty(folder.path()));
 }
+
+TEST_CASE("file host: rendered meshes are the bytes of a full picture, run after run") {
+  // One RenderCaches for the session, a host per run (as watch and the REPL): after the first
+  // picture, each one is drawn from the cache where the mesh changed, with the same bytes.
+  test::ScratchFolder folder("file-host-render");
+  stdlib::FileHostOptions options;
+  options.output_folder = folder.path();
+  options.quiet = true;
+  options.render.width = 240;
+  options.render.height = 180;
+  options.render.wireframe = true;
+  options.render_caches = std::make_shared<stdlib::RenderCaches>();
+  const lang::EffectContext context{folder.path().string(), {}};
+  geom::Mesh mesh = test::flat_square(40, 1);
+  std::ostringstream out;
+  for (int run = 0; run < 4; ++run) {
+    INFO("run " << run);
+    stdlib::FileEffectHost host(options, out);
+    geom::Vec3 point = mesh.point(geom::VertexHandle(200 + 37 * run));
+    point[2] += 0.05;
+    mesh.set_point(geom::VertexHandle(200 + 37 * run), point);
+    host.render(mesh_value(mesh), "a.png", context);
+    host.commit();
+    const std::vector<std::uint8_t> png = geom::encode_png(geom::render(mesh, options.render));
+    CHECK(test::read_file(folder.path() / "a.png") == std::string(png.begin(), png.end()));
+    REQUIRE(options.render_caches->count(folder.path() / "a.png") == 1);
+    const stdlib::PictureCache& cache = options.render_caches->at(folder.path() / "a.png");
+    CHECK(cache.render.last().incremental == (run > 0));
+    CHECK(cache.png.last().incremental == (run > 0));
+  }
+  // A commit without the picture lets go of its cache.
+  stdlib::FileEffectHost host(options, out);
+  host.save(mesh_value(mesh), "a.obj", context);
+  host.commit();
+  CHECK(options.render_caches->empty());
+}

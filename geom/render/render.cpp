@@ -349,14 +349,21 @@ double edge_function(const ScreenPoint& a, const ScreenPoint& b, double x, doubl
 // Sample centres at (i + 0.5, j + 0.5). A sample on a shared edge belongs to both triangles
 // (inclusive test), so there are no cracks; the depth test keeps the first of equal depths,
 // and faces are drawn in index order, so ties resolve the same way every time.
-// Sample centres at (i + 0.5, j + 0.5). A sample on a shared edge belongs to both triangles
-// (inclusive test), so there are no cracks; the depth test keeps the first of equal depths,
-// and faces are drawn in index order, so ties resolve the same way every time.
-void rasterize(SampleBuffer& buffer, const std::array<ScreenPoint, 3>& p, std::int32_t face,
-               double edge_band) {
+// A rectangle of samples, both ends included; empty when x0 > x1 or y0 > y1.
+struct SampleBox {
+  int x0 = 0, x1 = -1, y0 = 0, y1 = -1;
+  bool empty() const { return x0 > x1 || y0 > y1; }
+};
+
+SampleBox intersection(const SampleBox& a, const SampleBox& b) {
+  return {std::max(a.x0, b.x0), std::min(a.x1, b.x1), std::max(a.y0, b.y0), std::min(a.y1, b.y1)};
+}
+
+// The samples whose test a triangle can pass: its screen bounding box within the buffer; empty
+// for a triangle that draws nothing (zero or non-finite area).
+SampleBox triangle_box(const std::array<ScreenPoint, 3>& p, int width, int height) {
   const double area = edge_function(p[0], p[1], p[2].x, p[2].y);
-  if (area == 0 || !std::isfinite(area)) return;
-  const double sign = area > 0 ? 1 : -1;
+  if (area == 0 || !std::isfinite(area)) return {};
   // Sample range, clamped as doubles first so that the conversion to int is always defined.
   auto first = [](double low, int size) {
     return static_cast<int>(std::ceil(std::clamp(low - 0.5, -1.0, static_cast<double>(size))));
@@ -364,12 +371,22 @@ void rasterize(SampleBuffer& buffer, const std::array<ScreenPoint, 3>& p, std::i
   auto last = [](double high, int size) {
     return static_cast<int>(std::floor(std::clamp(high - 0.5, -1.0, static_cast<double>(size))));
   };
-  const int x0 = std::max(0, first(std::min({p[0].x, p[1].x, p[2].x}), buffer.width));
-  const int x1 = std::min(buffer.width - 1, last(std::max({p[0].x, p[1].x, p[2].x}), buffer.width));
-  const int y0 = std::max(0, first(std::min({p[0].y, p[1].y, p[2].y}), buffer.height));
-  const int y1 =
-      std::min(buffer.height - 1, last(std::max({p[0].y, p[1].y, p[2].y}), buffer.height));
-  if (x0 > x1 || y0 > y1) return;
+  return {std::max(0, first(std::min({p[0].x, p[1].x, p[2].x}), width)),
+          std::min(width - 1, last(std::max({p[0].x, p[1].x, p[2].x}), width)),
+          std::max(0, first(std::min({p[0].y, p[1].y, p[2].y}), height)),
+          std::min(height - 1, last(std::max({p[0].y, p[1].y, p[2].y}), height))};
+}
+
+// Draws the triangle's samples within `clip` (a sample's outcome does not depend on which others
+// are drawn with it, so a picture drawn in pieces has the bits of one drawn whole).
+void rasterize(SampleBuffer& buffer, const std::array<ScreenPoint, 3>& p, std::int32_t face,
+               double edge_band, const SampleBox& clip) {
+  const double area = edge_function(p[0], p[1], p[2].x, p[2].y);
+  if (area == 0 || !std::isfinite(area)) return;
+  const double sign = area > 0 ? 1 : -1;
+  const SampleBox box = intersection(triangle_box(p, buffer.width, buffer.height), clip);
+  if (box.empty()) return;
+  const int x0 = box.x0, x1 = box.x1, y0 = box.y0, y1 = box.y1;
   // Edge i is opposite corner i; its screen length turns the edge function into a distance.
   std::array<double, 3> length{0, 0, 0};
   if (edge_band > 0)
@@ -423,9 +440,126 @@ struct Scratch {
   std::vector<Rgb> colors;
 };
 
-void draw_faces(const Mesh& mesh, const Camera& camera, const RenderOptions& options, int samples_x,
-                int samples_y, Scratch& scratch) {
-  SampleBuffer& buffer = scratch.buffer;
+// ---- what a cache keeps of a face -----------------------------------------------------------
+
+struct Hash128 {
+  std::uint64_t a = 0, b = 0;
+  friend bool operator==(const Hash128&, const Hash128&) = default;
+};
+
+std::uint64_t mix(std::uint64_t x) {  // splitmix64's finalizer
+  x ^= x >> 30;
+  x *= 0xbf58476d1ce4e5b9ULL;
+  x ^= x >> 27;
+  x *= 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+// Two chains with different constants over the coordinates' bit patterns.
+Hash128 hash_point(const Vec3& p) {
+  Hash128 h{0x9e3779b97f4a7c15ULL, 0x6a09e667f3bcc909ULL};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const auto bits = std::bit_cast<std::uint64_t>(p[k]);
+    h.a = mix(h.a ^ bits);
+    h.b = mix(h.b + bits * 0xff51afd7ed558ccdULL + 0xc4ceb9fe1a85ec53ULL);
+  }
+  return h;
+}
+
+// In corner order: the same corners in another order are another face (another edge order).
+Hash128 hash_face(const Hash128& p, const Hash128& q, const Hash128& r) {
+  return {mix(mix(mix(p.a) ^ q.a) ^ r.a) ^ (r.b << 1),
+          mix(mix(mix(p.b + 0x243f6a8885a308d3ULL) + q.b) + r.b) ^ (p.a >> 1)};
+}
+
+// Square tiles of `size` samples (a whole number of pixels), `columns` x `rows` of them.
+struct Tiles {
+  int size = 1;
+  int columns = 0, rows = 0;
+  std::size_t count() const {
+    return static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows);
+  }
+};
+
+constexpr int tile_pixels = 16;
+
+Tiles make_tiles(int samples_x, int samples_y, int supersampling) {
+  Tiles tiles;
+  tiles.size = tile_pixels * supersampling;
+  tiles.columns = (samples_x + tiles.size - 1) / tiles.size;
+  tiles.rows = (samples_y + tiles.size - 1) / tiles.size;
+  return tiles;
+}
+
+// A face of a cached picture: its hash and the tiles its samples can reach (x0 > x1: none).
+struct FaceRecord {
+  Hash128 hash;
+  std::uint16_t x0 = 1, x1 = 0, y0 = 1, y1 = 0;
+};
+
+FaceRecord face_record(const Hash128& hash, const SampleBox& box, const Tiles& tiles) {
+  FaceRecord record{hash};
+  if (box.empty()) return record;
+  record.x0 = static_cast<std::uint16_t>(box.x0 / tiles.size);
+  record.x1 = static_cast<std::uint16_t>(box.x1 / tiles.size);
+  record.y0 = static_cast<std::uint16_t>(box.y0 / tiles.size);
+  record.y1 = static_cast<std::uint16_t>(box.y1 / tiles.size);
+  return record;
+}
+
+SampleBox tile_box(const Tiles& tiles, int column, int row, int samples_x, int samples_y) {
+  return {column * tiles.size, std::min(samples_x, (column + 1) * tiles.size) - 1, row * tiles.size,
+          std::min(samples_y, (row + 1) * tiles.size) - 1};
+}
+
+// ---- drawing the faces ----------------------------------------------------------------------
+
+// The vertices' screen points and whether they lie before the framed region; with `hashes`,
+// each vertex's position hash too.
+void project_vertices(const Mesh& mesh, const Camera& camera, Scratch& scratch,
+                      std::vector<Hash128>* hashes) {
+  std::vector<ScreenPoint>& screen = scratch.screen;
+  std::vector<std::uint8_t>& hidden = scratch.hidden;  // before the framed region
+  screen.resize(mesh.n_vertices());  // every live vertex's entry is assigned below, and only
+  hidden.resize(mesh.n_vertices());  // those of live vertices (the faces' corners) are read
+  if (hashes) hashes->resize(mesh.n_vertices());
+  for (VertexHandle vertex : mesh.vertices()) {
+    const auto i = static_cast<std::size_t>(vertex.idx());
+    const Vec3& point = mesh.point(vertex);
+    const Vec3 c = to_camera(camera, point);
+    screen[i] = project_camera(camera, c);
+    hidden[i] = c[2] < camera.near;
+    if (hashes) (*hashes)[i] = hash_point(point);
+  }
+}
+
+// Calls f(face, corners, drawn, corner vertex indices) for every face in index order; `drawn`:
+// no corner lies before the framed region.
+template <typename F>
+void for_each_face(const Mesh& mesh, const Scratch& scratch, F&& f) {
+  for (FaceHandle face : mesh.faces()) {
+    std::array<ScreenPoint, 3> corners{};
+    std::array<std::size_t, 3> vertices{};
+    bool skipped = false;
+    // The corners in the order of the face-vertex circulator, from the halfedges directly.
+    HalfedgeHandle halfedge = mesh.halfedge_handle(face);
+    for (std::size_t i = 0; i < 3; ++i, halfedge = mesh.next_halfedge_handle(halfedge)) {
+      const auto vertex = static_cast<std::size_t>(mesh.to_vertex_handle(halfedge).idx());
+      vertices[i] = vertex;
+      corners[i] = scratch.screen[vertex];
+      skipped = skipped || scratch.hidden[vertex];
+    }
+    f(face, corners, !skipped, vertices);
+  }
+}
+
+// Half the line width on each side of an edge: about one output pixel in all.
+double wire_band(const RenderOptions& options) {
+  return options.wireframe ? 0.5 * options.supersampling : 0;
+}
+
+void reset_buffer(SampleBuffer& buffer, const RenderOptions& options, int samples_x,
+                  int samples_y) {
   buffer.width = samples_x;
   buffer.height = samples_y;
   const std::size_t count =
@@ -435,31 +569,29 @@ void draw_faces(const Mesh& mesh, const Camera& camera, const RenderOptions& opt
     buffer.overlay.clear();
   else
     buffer.overlay.assign(count, -1);
+}
 
-  std::vector<ScreenPoint>& screen = scratch.screen;
-  std::vector<std::uint8_t>& hidden = scratch.hidden;  // before the framed region
-  screen.resize(mesh.n_vertices());  // every live vertex's entry is assigned below, and only
-  hidden.resize(mesh.n_vertices());  // those of live vertices (the faces' corners) are read
-  for (VertexHandle vertex : mesh.vertices()) {
-    const auto i = static_cast<std::size_t>(vertex.idx());
-    const Vec3 c = to_camera(camera, mesh.point(vertex));
-    screen[i] = project_camera(camera, c);
-    hidden[i] = c[2] < camera.near;
-  }
-  // Half the line width on each side of an edge: about one output pixel in all.
-  const double edge_band = options.wireframe ? 0.5 * options.supersampling : 0;
-  for (FaceHandle face : mesh.faces()) {
-    std::array<ScreenPoint, 3> corners{};
-    bool skipped = false;
-    // The corners in the order of the face-vertex circulator, from the halfedges directly.
-    HalfedgeHandle halfedge = mesh.halfedge_handle(face);
-    for (std::size_t i = 0; i < 3; ++i, halfedge = mesh.next_halfedge_handle(halfedge)) {
-      const auto vertex = static_cast<std::size_t>(mesh.to_vertex_handle(halfedge).idx());
-      corners[i] = screen[vertex];
-      skipped = skipped || hidden[vertex];
-    }
-    if (!skipped) rasterize(buffer, corners, face.idx(), edge_band);
-  }
+// Every face into a cleared buffer; with `records`, the cache's record of every face too.
+void draw_faces(const Mesh& mesh, const Camera& camera, const RenderOptions& options, int samples_x,
+                int samples_y, Scratch& scratch, std::vector<Hash128>* hashes = nullptr,
+                std::vector<FaceRecord>* records = nullptr, const Tiles& tiles = {}) {
+  SampleBuffer& buffer = scratch.buffer;
+  reset_buffer(buffer, options, samples_x, samples_y);
+  project_vertices(mesh, camera, scratch, hashes);
+  const double band = wire_band(options);
+  const SampleBox whole{0, samples_x - 1, 0, samples_y - 1};
+  if (records) records->clear();
+  for_each_face(mesh, scratch,
+                [&](FaceHandle face, const std::array<ScreenPoint, 3>& corners, bool drawn,
+                    const std::array<std::size_t, 3>& vertices) {
+                  if (drawn) rasterize(buffer, corners, face.idx(), band, whole);
+                  if (records) {
+                    const auto& h = *hashes;
+                    records->push_back(face_record(
+                        hash_face(h[vertices[0]], h[vertices[1]], h[vertices[2]]),
+                        drawn ? triangle_box(corners, samples_x, samples_y) : SampleBox{}, tiles));
+                  }
+                });
 }
 
 // ---- overlays -------------------------------------------------------------------------------
@@ -484,11 +616,15 @@ const std::array<std::uint8_t, 7>* glyph(char c) {
 
 class OverlayPainter {
  public:
-  OverlayPainter(SampleBuffer& buffer, const Camera& camera, const RenderOptions& options)
+  // With `dirty` (a flag per tile), only the samples of the flagged tiles are painted.
+  OverlayPainter(SampleBuffer& buffer, const Camera& camera, const RenderOptions& options,
+                 const std::vector<std::uint8_t>* dirty = nullptr, const Tiles& tiles = {})
       : buffer_(buffer),
         camera_(camera),
         scale_(options.supersampling),
-        width_(options.line_width) {}
+        width_(options.line_width),
+        dirty_(dirty),
+        tiles_(tiles) {}
 
   void paint(const Overlay& overlay, std::int32_t index) {
     index_ = index;
@@ -520,7 +656,7 @@ class OverlayPainter {
     for (int y = std::max(0, y0); y <= std::min(buffer_.height - 1, y1); ++y)
       for (int x = std::max(0, x0); x <= std::min(buffer_.width - 1, x1); ++x) {
         const double dx = x + 0.5 - p.x, dy = y + 0.5 - p.y;
-        if (dx * dx + dy * dy > radius * radius) continue;
+        if (dx * dx + dy * dy > radius * radius || !painted(x, y)) continue;
         const std::size_t i =
             static_cast<std::size_t>(y) * static_cast<std::size_t>(buffer_.width) +
             static_cast<std::size_t>(x);
@@ -561,26 +697,31 @@ class OverlayPainter {
   void fill(int x0, int y0, int size) {
     for (int y = std::max(0, y0); y < std::min(buffer_.height, y0 + size); ++y)
       for (int x = std::max(0, x0); x < std::min(buffer_.width, x0 + size); ++x)
-        buffer_.overlay[static_cast<std::size_t>(y) * static_cast<std::size_t>(buffer_.width) +
-                        static_cast<std::size_t>(x)] = index_;
+        if (painted(x, y))
+          buffer_.overlay[static_cast<std::size_t>(y) * static_cast<std::size_t>(buffer_.width) +
+                          static_cast<std::size_t>(x)] = index_;
+  }
+
+  bool painted(int x, int y) const {
+    return dirty_ == nullptr || (*dirty_)[static_cast<std::size_t>(y / tiles_.size) *
+                                              static_cast<std::size_t>(tiles_.columns) +
+                                          static_cast<std::size_t>(x / tiles_.size)] != 0;
   }
 
   SampleBuffer& buffer_;
   const Camera& camera_;
   int scale_;
   double width_;
+  const std::vector<std::uint8_t>* dirty_;
+  Tiles tiles_;
   std::int32_t index_ = -1;
 };
 
-// Box filter over each pixel's samples, in linear light, then sRGB-encoded.
-Image resolve(const SampleBuffer& buffer, const std::vector<Rgb>& colors,
-              const RenderOptions& options) {
+// Box filter over each pixel's samples, in linear light, then sRGB-encoded: the pixels of
+// columns [x0, x1) and rows [y0, y1) of `image` (of the options' size).
+void resolve(const SampleBuffer& buffer, const std::vector<Rgb>& colors,
+             const RenderOptions& options, Image& image, int x0, int x1, int y0, int y1) {
   const int s = options.supersampling;
-  Image image;
-  image.width = options.width;
-  image.height = options.height;
-  image.rgb.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) *
-                   3);
   const Rgb background = to_linear(background_srgb), wire = to_linear(wire_srgb);
   std::vector<Rgb> overlay_colors;
   for (const Overlay& overlay : options.overlays)
@@ -591,8 +732,8 @@ Image resolve(const SampleBuffer& buffer, const std::vector<Rgb>& colors,
   // the encoding of a sum is a pure function of it.
   Rgb last_sum{-1, -1, -1};
   std::array<std::uint8_t, 3> last_bytes{};
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) {
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
       Rgb sum{0, 0, 0};
       for (int j = 0; j < s; ++j)
         for (int i = 0; i < s; ++i) {
@@ -616,6 +757,16 @@ Image resolve(const SampleBuffer& buffer, const std::vector<Rgb>& colors,
       }
       for (std::size_t k = 0; k < 3; ++k) image.rgb[out + k] = last_bytes[k];
     }
+}
+
+Image resolve(const SampleBuffer& buffer, const std::vector<Rgb>& colors,
+              const RenderOptions& options) {
+  Image image;
+  image.width = options.width;
+  image.height = options.height;
+  image.rgb.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) *
+                   3);
+  resolve(buffer, colors, options, image, 0, image.width, 0, image.height);
   return image;
 }
 
@@ -681,26 +832,253 @@ ColorBy parse_color_by(std::string_view name) {
       fmt::format("unknown colouring '{}': expected \"material\" or \"curvature\"", name));
 }
 
-Image render(const Mesh& mesh, const RenderOptions& options) {
+namespace {
+
+// Every bit the same (so -0 and 0 differ, and NaN equals itself): what the camera and the
+// overlays are computed from.
+bool same(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+bool same(const Vec3& a, const Vec3& b) {
+  return same(a[0], b[0]) && same(a[1], b[1]) && same(a[2], b[2]);
+}
+
+bool same_overlay(const Overlay& a, const Overlay& b) {
+  if (a.lines.size() != b.lines.size() || a.points.size() != b.points.size() ||
+      a.label != b.label || !same(a.label_at, b.label_at))
+    return false;
+  for (std::size_t k = 0; k < 3; ++k)
+    if (!same(a.color[k], b.color[k])) return false;
+  for (std::size_t i = 0; i < a.lines.size(); ++i)
+    if (!std::equal(a.lines[i].begin(), a.lines[i].end(), b.lines[i].begin(), b.lines[i].end(),
+                    [](const Vec3& p, const Vec3& q) { return same(p, q); }))
+      return false;
+  return std::equal(a.points.begin(), a.points.end(), b.points.begin(),
+                    [](const Vec3& p, const Vec3& q) { return same(p, q); });
+}
+
+// Every field of RenderOptions (a field added there must be compared here).
+bool same_options(const RenderOptions& a, const RenderOptions& b) {
+  if (a.width != b.width || a.height != b.height || !same(a.view_direction, b.view_direction) ||
+      !same(a.up, b.up) || a.projection != b.projection ||
+      !same(a.field_of_view_degrees, b.field_of_view_degrees) || !same(a.margin, b.margin) ||
+      a.supersampling != b.supersampling || a.color_by != b.color_by ||
+      !same(a.curvature_range, b.curvature_range) || a.wireframe != b.wireframe ||
+      !same(a.line_width, b.line_width) || a.frame.has_value() != b.frame.has_value() ||
+      a.overlays.size() != b.overlays.size())
+    return false;
+  if (a.frame &&
+      (!same(a.frame->center, b.frame->center) || !same(a.frame->radius, b.frame->radius)))
+    return false;
+  for (std::size_t i = 0; i < a.overlays.size(); ++i)
+    if (!same_overlay(a.overlays[i], b.overlays[i])) return false;
+  return true;
+}
+
+bool same_camera(const Camera& a, const Camera& b) {
+  return same(a.eye, b.eye) && same(a.right, b.right) && same(a.up, b.up) &&
+         same(a.forward, b.forward) && a.perspective == b.perspective && same(a.scale, b.scale) &&
+         same(a.shift_u, b.shift_u) && same(a.shift_v, b.shift_v) && same(a.center_x, b.center_x) &&
+         same(a.center_y, b.center_y) && same(a.near, b.near);
+}
+
+Camera checked_camera(const Mesh& mesh, const RenderOptions& options) {
   check_options(options);
   if (mesh.faces().begin() == mesh.faces().end())
     throw GeometryError("cannot render a mesh without faces: there is nothing to look at");
-  const int samples_x = options.width * options.supersampling;
-  const int samples_y = options.height * options.supersampling;
-  const Camera camera = frame_mesh(mesh, options, samples_x, samples_y);
-  thread_local Scratch scratch;
-  draw_faces(mesh, camera, options, samples_x, samples_y, scratch);
-  SampleBuffer& buffer = scratch.buffer;
+  return frame_mesh(mesh, options, options.width * options.supersampling,
+                    options.height * options.supersampling);
+}
+
+// The faces the buffer's samples in `dirty` tiles show (all samples without `dirty`), shaded.
+void shade_seen(const Mesh& mesh, const Camera& camera, const RenderOptions& options,
+                Scratch& scratch, const std::vector<std::uint8_t>* dirty, const Tiles& tiles) {
+  const SampleBuffer& buffer = scratch.buffer;
   scratch.seen.assign(mesh.n_faces(), 0);
-  for (const Sample& sample : buffer.samples)
-    if (const std::int32_t face = sample.face; face >= 0)
-      scratch.seen[static_cast<std::size_t>(face)] = 1;
+  const auto mark = [&](std::size_t from, std::size_t to) {
+    for (std::size_t i = from; i < to; ++i)
+      if (const std::int32_t face = buffer.samples[i].face; face >= 0)
+        scratch.seen[static_cast<std::size_t>(face)] = 1;
+  };
+  if (dirty == nullptr) {
+    mark(0, buffer.samples.size());
+  } else {
+    for (int row = 0; row < tiles.rows; ++row)
+      for (int column = 0; column < tiles.columns; ++column) {
+        if (!(*dirty)[static_cast<std::size_t>(row) * static_cast<std::size_t>(tiles.columns) +
+                      static_cast<std::size_t>(column)])
+          continue;
+        const SampleBox box = tile_box(tiles, column, row, buffer.width, buffer.height);
+        for (int y = box.y0; y <= box.y1; ++y) {
+          const std::size_t line =
+              static_cast<std::size_t>(y) * static_cast<std::size_t>(buffer.width);
+          mark(line + static_cast<std::size_t>(box.x0),
+               line + static_cast<std::size_t>(box.x1) + 1);
+        }
+      }
+  }
   face_colors(mesh, camera, options, scratch.seen, scratch.colors);
-  const std::vector<Rgb>& colors = scratch.colors;
-  OverlayPainter painter(buffer, camera, options);
+}
+
+void paint_overlays(SampleBuffer& buffer, const Camera& camera, const RenderOptions& options,
+                    const std::vector<std::uint8_t>* dirty, const Tiles& tiles) {
+  OverlayPainter painter(buffer, camera, options, dirty, tiles);
   for (std::size_t i = 0; i < options.overlays.size(); ++i)
     painter.paint(options.overlays[i], static_cast<std::int32_t>(i));
-  return resolve(buffer, colors, options);
+}
+
+}  // namespace
+
+Image render(const Mesh& mesh, const RenderOptions& options) {
+  const Camera camera = checked_camera(mesh, options);
+  thread_local Scratch scratch;
+  draw_faces(mesh, camera, options, options.width * options.supersampling,
+             options.height * options.supersampling, scratch);
+  shade_seen(mesh, camera, options, scratch, nullptr, {});
+  paint_overlays(scratch.buffer, camera, options, nullptr, {});
+  return resolve(scratch.buffer, scratch.colors, options);
+}
+
+struct RenderCache::State {
+  bool valid = false;  // the fields below are those of the last picture
+  RenderOptions options;
+  Camera camera;
+  Scratch scratch;
+  std::vector<Hash128> vertex_hashes;
+  std::vector<FaceRecord> faces, new_faces;  // the last picture's, this one's
+  std::vector<std::uint8_t> dirty;           // per tile
+  Image image;
+};
+
+RenderCache::RenderCache() = default;
+RenderCache::~RenderCache() = default;
+RenderCache::RenderCache(RenderCache&&) noexcept = default;
+RenderCache& RenderCache::operator=(RenderCache&&) noexcept = default;
+
+namespace {
+
+// Flags the tiles of the faces that are not in both sequences (in order; see RenderCache) and
+// returns how many faces that is.
+std::size_t mark_changed(const std::vector<FaceRecord>& old_faces,
+                         const std::vector<FaceRecord>& new_faces, const Tiles& tiles,
+                         std::vector<std::uint8_t>& dirty) {
+  const auto flag = [&](const FaceRecord& face) {
+    for (int row = face.y0; row <= face.y1; ++row)
+      for (int column = face.x0; column <= face.x1; ++column)
+        dirty[static_cast<std::size_t>(row) * static_cast<std::size_t>(tiles.columns) +
+              static_cast<std::size_t>(column)] = 1;
+  };
+  const std::size_t n = old_faces.size(), m = new_faces.size(), shorter = std::min(n, m);
+  std::size_t prefix = 0;
+  while (prefix < shorter && old_faces[prefix].hash == new_faces[prefix].hash) ++prefix;
+  std::size_t suffix = 0;
+  while (suffix < shorter - prefix &&
+         old_faces[n - 1 - suffix].hash == new_faces[m - 1 - suffix].hash)
+    ++suffix;
+  std::size_t changed = 0;
+  if (n == m) {  // position by position
+    for (std::size_t i = prefix; i < n - suffix; ++i)
+      if (!(old_faces[i].hash == new_faces[i].hash)) {
+        flag(old_faces[i]);
+        flag(new_faces[i]);
+        changed += 2;
+      }
+    return changed;
+  }
+  for (std::size_t i = prefix; i < n - suffix; ++i) flag(old_faces[i]);
+  for (std::size_t i = prefix; i < m - suffix; ++i) flag(new_faces[i]);
+  return (n - suffix - prefix) + (m - suffix - prefix);
+}
+
+}  // namespace
+
+Image render(const Mesh& mesh, const RenderOptions& options, RenderCache& cache) {
+  const Camera camera = checked_camera(mesh, options);
+  if (!cache.state_) cache.state_ = std::make_unique<RenderCache::State>();
+  RenderCache::State& state = *cache.state_;
+  const int samples_x = options.width * options.supersampling;
+  const int samples_y = options.height * options.supersampling;
+  const Tiles tiles = make_tiles(samples_x, samples_y, options.supersampling);
+  Scratch& scratch = state.scratch;
+  SampleBuffer& buffer = scratch.buffer;
+  cache.stats_ = {false, tiles.count(), tiles.count(), 0};
+
+  // Colours by curvature depend on the neighbours and on every face's curvature: not cached.
+  const bool reuse = state.valid && options.color_by == ColorBy::material &&
+                     same_options(state.options, options) && same_camera(state.camera, camera);
+  state.valid = false;  // until this picture is whole
+  if (!reuse) {
+    draw_faces(mesh, camera, options, samples_x, samples_y, scratch, &state.vertex_hashes,
+               &state.faces, tiles);
+    shade_seen(mesh, camera, options, scratch, nullptr, tiles);
+    paint_overlays(buffer, camera, options, nullptr, tiles);
+    state.image = resolve(buffer, scratch.colors, options);
+  } else {
+    project_vertices(mesh, camera, scratch, &state.vertex_hashes);
+    const auto& h = state.vertex_hashes;
+    state.new_faces.clear();
+    for_each_face(mesh, scratch,
+                  [&](FaceHandle, const std::array<ScreenPoint, 3>& corners, bool drawn,
+                      const std::array<std::size_t, 3>& vertices) {
+                    state.new_faces.push_back(face_record(
+                        hash_face(h[vertices[0]], h[vertices[1]], h[vertices[2]]),
+                        drawn ? triangle_box(corners, samples_x, samples_y) : SampleBox{}, tiles));
+                  });
+    state.dirty.assign(tiles.count(), 0);
+    cache.stats_.incremental = true;
+    cache.stats_.faces_changed = mark_changed(state.faces, state.new_faces, tiles, state.dirty);
+    const auto dirty_at = [&](int column, int row) {
+      return state.dirty[static_cast<std::size_t>(row) * static_cast<std::size_t>(tiles.columns) +
+                         static_cast<std::size_t>(column)] != 0;
+    };
+    // The flagged tiles cleared, then every face that reaches one drawn into it, in index order.
+    std::size_t drawn_tiles = 0;
+    for (int row = 0; row < tiles.rows; ++row)
+      for (int column = 0; column < tiles.columns; ++column) {
+        if (!dirty_at(column, row)) continue;
+        ++drawn_tiles;
+        const SampleBox box = tile_box(tiles, column, row, samples_x, samples_y);
+        for (int y = box.y0; y <= box.y1; ++y) {
+          const std::size_t line =
+              static_cast<std::size_t>(y) * static_cast<std::size_t>(samples_x);
+          std::fill(buffer.samples.begin() + static_cast<std::ptrdiff_t>(line + box.x0),
+                    buffer.samples.begin() + static_cast<std::ptrdiff_t>(line + box.x1 + 1),
+                    Sample{-std::numeric_limits<double>::infinity(), -1, 0});
+          if (!buffer.overlay.empty())
+            std::fill(buffer.overlay.begin() + static_cast<std::ptrdiff_t>(line + box.x0),
+                      buffer.overlay.begin() + static_cast<std::ptrdiff_t>(line + box.x1 + 1), -1);
+        }
+      }
+    cache.stats_.tiles_drawn = drawn_tiles;
+    if (drawn_tiles > 0) {
+      const double band = wire_band(options);
+      std::size_t k = 0;
+      for_each_face(mesh, scratch,
+                    [&](FaceHandle face, const std::array<ScreenPoint, 3>& corners, bool drawn,
+                        const std::array<std::size_t, 3>&) {
+                      const FaceRecord& record = state.new_faces[k++];
+                      if (!drawn) return;
+                      for (int row = record.y0; row <= record.y1; ++row)
+                        for (int column = record.x0; column <= record.x1; ++column)
+                          if (dirty_at(column, row))
+                            rasterize(buffer, corners, face.idx(), band,
+                                      tile_box(tiles, column, row, samples_x, samples_y));
+                    });
+      shade_seen(mesh, camera, options, scratch, &state.dirty, tiles);
+      paint_overlays(buffer, camera, options, &state.dirty, tiles);
+      for (int row = 0; row < tiles.rows; ++row)
+        for (int column = 0; column < tiles.columns; ++column)
+          if (dirty_at(column, row))
+            resolve(buffer, scratch.colors, options, state.image, column * tile_pixels,
+                    std::min(options.width, (column + 1) * tile_pixels), row * tile_pixels,
+                    std::min(options.height, (row + 1) * tile_pixels));
+    }
+    std::swap(state.faces, state.new_faces);
+  }
+  state.options = options;
+  state.camera = camera;
+  state.valid = true;
+  return state.image;
 }
 
 Image side_by_side(const std::vector<Image>& images, int gap) {

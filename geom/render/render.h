@@ -18,6 +18,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -93,6 +94,44 @@ struct RenderOptions {
 // ArgumentError for options outside the ranges above or more than 2^28 samples.
 Image render(const Mesh& mesh, const RenderOptions& options = {});
 
+// What a picture keeps for the next picture of the same view: its samples (depth, face, edge,
+// overlay), its pixels and, per face in the mesh's face order, a 128-bit hash of its three corners
+// (bit patterns, in corner order) with the screen tiles (16 x 16 pixels) its samples can reach.
+// render(mesh, options, cache) gives the bytes render(mesh, options) gives, always; when the
+// camera (every bit of it), the options and the overlays are those of the cache's last picture
+// and the colouring is by material, it draws again only the tiles that a face added or removed
+// since then can reach, and takes the rest from the cache. A face is "the same" when its hash is
+// (a false match among a million faces: odds of about 1e-27). Faces are matched in order: the
+// longest common prefix and suffix of the two face sequences, and between them position by
+// position when both have as many faces (a vertex moved, a patch replaced by one of the same
+// size); every other face counts as changed. In a redrawn tile every face that reaches it is
+// drawn again in index order, so depth ties resolve as in a full picture; outside, every
+// sample's nearest face is the same face with the same colour, so its pixels are the cached ones
+// (docs/metrics.md, "Pictures"). About 75 MB for 1M faces at 1024 x 768 with 2 x 2 samples.
+class RenderCache {
+ public:
+  // How the last render with this cache was made.
+  struct Stats {
+    bool incremental = false;  // from the cache (false: a full picture)
+    std::size_t tiles = 0;     // of the picture
+    std::size_t tiles_drawn = 0;
+    std::size_t faces_changed = 0;  // removed and added (incremental only)
+  };
+  RenderCache();
+  ~RenderCache();
+  RenderCache(RenderCache&&) noexcept;
+  RenderCache& operator=(RenderCache&&) noexcept;
+  const Stats& last() const { return stats_; }
+
+ private:
+  friend Image render(const Mesh& mesh, const RenderOptions& options, RenderCache& cache);
+  struct State;
+  std::unique_ptr<State> state_;
+  Stats stats_;
+};
+
+Image render(const Mesh& mesh, const RenderOptions& options, RenderCache& cache);
+
 // Pictures placed side by side, left to right, `gap` pixels of background between them, each
 // centred vertically in the tallest one's height. Throws ArgumentError for no pictures or a
 // negative gap.
@@ -101,5 +140,36 @@ Image side_by_side(const std::vector<Image>& images, int gap = 8);
 // PNG file bytes of the image (stb_image_write, deterministic). Throws ArgumentError if
 // the image's size and pixel count disagree, InternalError if the encoder fails.
 std::vector<std::uint8_t> encode_png(const Image& image);
+
+// What encode_png keeps of the last image for the next: the image, its filtered rows, the
+// compressed stream and the compressor's state every 64 KiB (geom/render/png.cpp). encode_png(
+// image, cache) gives the bytes of encode_png(image), always (the same rows, filters, matches
+// and codes as stb_image_write's writer); after an image of the same size it filters again only
+// the rows that changed and those below them, and compresses only from just before the first
+// changed byte to where the compressor's state is again the last image's (with 32 KiB of
+// unchanged data behind it), then copies the rest. About 2.4 MB of filtered rows, the image and
+// up to 0.15 MB per kept state at 1024 x 768.
+class PngCache {
+ public:
+  struct Stats {
+    bool incremental = false;          // after an image of the same size
+    std::size_t rows_filtered = 0;     // of the image's rows
+    std::size_t bytes_compressed = 0;  // of the filtered bytes, the rest copied
+    std::size_t bytes = 0;             // filtered bytes (rows and filter bytes)
+  };
+  PngCache();
+  ~PngCache();
+  PngCache(PngCache&&) noexcept;
+  PngCache& operator=(PngCache&&) noexcept;
+  const Stats& last() const { return stats_; }
+
+ private:
+  friend std::vector<std::uint8_t> encode_png(const Image& image, PngCache& cache);
+  struct State;
+  std::unique_ptr<State> state_;
+  Stats stats_;
+};
+
+std::vector<std::uint8_t> encode_png(const Image& image, PngCache& cache);
 
 }  // namespace fishbone::geom

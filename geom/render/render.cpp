@@ -166,7 +166,20 @@ std::array<double, 2> image_plane(const Camera& camera, const Vec3& c) {
 // and shifted (a lens shift, straight lines stay straight) so that the projected vertices'
 // bounding rectangle fills the image less the margin on its tighter side.
 Camera frame_mesh(const Mesh& mesh, const RenderOptions& options, int samples_x, int samples_y) {
-  Vec3 center = bounds(mesh).center();
+  // The box's corners rounded to single precision: a mesh whose extreme coordinates move by a
+  // few ulps (a patch stitched into a face at z = 1 has vertices at 1 + 4e-16 or 1 + 2e-16 from
+  // one variant to the next) keeps its camera, so a RenderCache can reuse the last picture.
+  Bounds box = bounds(mesh);
+  const auto single = [](double x) {
+    return std::abs(x) < static_cast<double>(std::numeric_limits<float>::max())
+               ? static_cast<double>(static_cast<float>(x))
+               : x;
+  };
+  for (std::size_t k = 0; k < 3; ++k) {
+    box.min[k] = single(box.min[k]);
+    box.max[k] = single(box.max[k]);
+  }
+  Vec3 center = box.center();
   double radius = 0;
   if (options.frame) {
     center = options.frame->center;
@@ -378,14 +391,16 @@ SampleBox triangle_box(const std::array<ScreenPoint, 3>& p, int width, int heigh
 }
 
 // Draws the triangle's samples within `clip` (a sample's outcome does not depend on which others
-// are drawn with it, so a picture drawn in pieces has the bits of one drawn whole).
-void rasterize(SampleBuffer& buffer, const std::array<ScreenPoint, 3>& p, std::int32_t face,
-               double edge_band, const SampleBox& clip) {
+// are drawn with it, so a picture drawn in pieces has the bits of one drawn whole); returns its
+// triangle_box.
+SampleBox rasterize(SampleBuffer& buffer, const std::array<ScreenPoint, 3>& p, std::int32_t face,
+                    double edge_band, const SampleBox& clip) {
   const double area = edge_function(p[0], p[1], p[2].x, p[2].y);
-  if (area == 0 || !std::isfinite(area)) return;
+  if (area == 0 || !std::isfinite(area)) return {};
   const double sign = area > 0 ? 1 : -1;
-  const SampleBox box = intersection(triangle_box(p, buffer.width, buffer.height), clip);
-  if (box.empty()) return;
+  const SampleBox whole = triangle_box(p, buffer.width, buffer.height);
+  const SampleBox box = intersection(whole, clip);
+  if (box.empty()) return whole;
   const int x0 = box.x0, x1 = box.x1, y0 = box.y0, y1 = box.y1;
   // Edge i is opposite corner i; its screen length turns the edge function into a distance.
   std::array<double, 3> length{0, 0, 0};
@@ -427,6 +442,7 @@ void rasterize(SampleBuffer& buffer, const std::array<ScreenPoint, 3>& p, std::i
                                       w2 < edge_band * length[2]);
     }
   }
+  return whole;
 }
 
 // What one picture needs besides the mesh. Kept from one picture to the next on the same thread
@@ -584,12 +600,12 @@ void draw_faces(const Mesh& mesh, const Camera& camera, const RenderOptions& opt
   for_each_face(mesh, scratch,
                 [&](FaceHandle face, const std::array<ScreenPoint, 3>& corners, bool drawn,
                     const std::array<std::size_t, 3>& vertices) {
-                  if (drawn) rasterize(buffer, corners, face.idx(), band, whole);
+                  const SampleBox box =
+                      drawn ? rasterize(buffer, corners, face.idx(), band, whole) : SampleBox{};
                   if (records) {
                     const auto& h = *hashes;
                     records->push_back(face_record(
-                        hash_face(h[vertices[0]], h[vertices[1]], h[vertices[2]]),
-                        drawn ? triangle_box(corners, samples_x, samples_y) : SampleBox{}, tiles));
+                        hash_face(h[vertices[0]], h[vertices[1]], h[vertices[2]]), box, tiles));
                   }
                 });
 }
@@ -958,15 +974,22 @@ RenderCache& RenderCache::operator=(RenderCache&&) noexcept = default;
 namespace {
 
 // Flags the tiles of the faces that are not in both sequences (in order; see RenderCache) and
-// returns how many faces that is.
+// returns how many faces that is. A face in both takes the old one's tiles (the same triangle on
+// the same camera); `tiles_of(k)` gives new face k's otherwise.
+template <typename TilesOf>
 std::size_t mark_changed(const std::vector<FaceRecord>& old_faces,
-                         const std::vector<FaceRecord>& new_faces, const Tiles& tiles,
-                         std::vector<std::uint8_t>& dirty) {
+                         std::vector<FaceRecord>& new_faces, const Tiles& tiles,
+                         std::vector<std::uint8_t>& dirty, TilesOf&& tiles_of) {
   const auto flag = [&](const FaceRecord& face) {
     for (int row = face.y0; row <= face.y1; ++row)
       for (int column = face.x0; column <= face.x1; ++column)
         dirty[static_cast<std::size_t>(row) * static_cast<std::size_t>(tiles.columns) +
               static_cast<std::size_t>(column)] = 1;
+  };
+  const auto same_face = [&](std::size_t i, std::size_t k) { new_faces[k] = old_faces[i]; };
+  const auto added = [&](std::size_t k) {
+    new_faces[k] = tiles_of(k);
+    flag(new_faces[k]);
   };
   const std::size_t n = old_faces.size(), m = new_faces.size(), shorter = std::min(n, m);
   std::size_t prefix = 0;
@@ -975,18 +998,22 @@ std::size_t mark_changed(const std::vector<FaceRecord>& old_faces,
   while (suffix < shorter - prefix &&
          old_faces[n - 1 - suffix].hash == new_faces[m - 1 - suffix].hash)
     ++suffix;
+  for (std::size_t k = 0; k < prefix; ++k) same_face(k, k);
+  for (std::size_t q = 0; q < suffix; ++q) same_face(n - 1 - q, m - 1 - q);
   std::size_t changed = 0;
   if (n == m) {  // position by position
     for (std::size_t i = prefix; i < n - suffix; ++i)
-      if (!(old_faces[i].hash == new_faces[i].hash)) {
+      if (old_faces[i].hash == new_faces[i].hash) {
+        same_face(i, i);
+      } else {
         flag(old_faces[i]);
-        flag(new_faces[i]);
+        added(i);
         changed += 2;
       }
     return changed;
   }
   for (std::size_t i = prefix; i < n - suffix; ++i) flag(old_faces[i]);
-  for (std::size_t i = prefix; i < m - suffix; ++i) flag(new_faces[i]);
+  for (std::size_t k = prefix; k < m - suffix; ++k) added(k);
   return (n - suffix - prefix) + (m - suffix - prefix);
 }
 
@@ -1016,17 +1043,51 @@ Image render(const Mesh& mesh, const RenderOptions& options, RenderCache& cache)
   } else {
     project_vertices(mesh, camera, scratch, &state.vertex_hashes);
     const auto& h = state.vertex_hashes;
-    state.new_faces.clear();
-    for_each_face(mesh, scratch,
-                  [&](FaceHandle, const std::array<ScreenPoint, 3>& corners, bool drawn,
-                      const std::array<std::size_t, 3>& vertices) {
-                    state.new_faces.push_back(face_record(
-                        hash_face(h[vertices[0]], h[vertices[1]], h[vertices[2]]),
-                        drawn ? triangle_box(corners, samples_x, samples_y) : SampleBox{}, tiles));
-                  });
+    // The faces' hashes; their tiles once matched (a face in both sequences keeps its tiles).
+    // Face k of the sequence is face k of the mesh unless the mesh holds deleted faces.
+    state.new_faces.resize(mesh.n_faces());
+    std::size_t k = 0;
+    bool compact = true;
+    for (FaceHandle face : mesh.faces()) {
+      HalfedgeHandle halfedge = mesh.halfedge_handle(face);
+      const auto a = static_cast<std::size_t>(mesh.to_vertex_handle(halfedge).idx());
+      halfedge = mesh.next_halfedge_handle(halfedge);
+      const auto b = static_cast<std::size_t>(mesh.to_vertex_handle(halfedge).idx());
+      halfedge = mesh.next_halfedge_handle(halfedge);
+      const auto c = static_cast<std::size_t>(mesh.to_vertex_handle(halfedge).idx());
+      compact = compact && face.idx() == static_cast<int>(k);
+      state.new_faces[k++].hash = hash_face(h[a], h[b], h[c]);
+    }
+    state.new_faces.resize(k);
+    std::vector<FaceHandle> handles;  // of the sequence's faces, for a mesh with deleted faces
+    if (!compact) {
+      handles.reserve(k);
+      for (FaceHandle face : mesh.faces()) handles.push_back(face);
+    }
+    const auto handle = [&](std::size_t i) {
+      return compact ? mesh.face_handle(static_cast<unsigned>(i)) : handles[i];
+    };
+    // Face i's screen corners, and whether it is drawn (no corner before the framed region).
+    const auto corners_of = [&](std::size_t i, std::array<ScreenPoint, 3>& corners) {
+      bool skipped = false;
+      HalfedgeHandle halfedge = mesh.halfedge_handle(handle(i));
+      for (std::size_t j = 0; j < 3; ++j, halfedge = mesh.next_halfedge_handle(halfedge)) {
+        const auto vertex = static_cast<std::size_t>(mesh.to_vertex_handle(halfedge).idx());
+        corners[j] = scratch.screen[vertex];
+        skipped = skipped || scratch.hidden[vertex];
+      }
+      return !skipped;
+    };
     state.dirty.assign(tiles.count(), 0);
     cache.stats_.incremental = true;
-    cache.stats_.faces_changed = mark_changed(state.faces, state.new_faces, tiles, state.dirty);
+    cache.stats_.faces_changed =
+        mark_changed(state.faces, state.new_faces, tiles, state.dirty, [&](std::size_t i) {
+          std::array<ScreenPoint, 3> corners{};
+          const bool drawn = corners_of(i, corners);
+          return face_record(state.new_faces[i].hash,
+                             drawn ? triangle_box(corners, samples_x, samples_y) : SampleBox{},
+                             tiles);
+        });
     const auto dirty_at = [&](int column, int row) {
       return state.dirty[static_cast<std::size_t>(row) * static_cast<std::size_t>(tiles.columns) +
                          static_cast<std::size_t>(column)] != 0;
@@ -1052,18 +1113,22 @@ Image render(const Mesh& mesh, const RenderOptions& options, RenderCache& cache)
     cache.stats_.tiles_drawn = drawn_tiles;
     if (drawn_tiles > 0) {
       const double band = wire_band(options);
-      std::size_t k = 0;
-      for_each_face(mesh, scratch,
-                    [&](FaceHandle face, const std::array<ScreenPoint, 3>& corners, bool drawn,
-                        const std::array<std::size_t, 3>&) {
-                      const FaceRecord& record = state.new_faces[k++];
-                      if (!drawn) return;
-                      for (int row = record.y0; row <= record.y1; ++row)
-                        for (int column = record.x0; column <= record.x1; ++column)
-                          if (dirty_at(column, row))
-                            rasterize(buffer, corners, face.idx(), band,
-                                      tile_box(tiles, column, row, samples_x, samples_y));
-                    });
+      for (std::size_t i = 0; i < state.new_faces.size(); ++i) {
+        const FaceRecord& record = state.new_faces[i];
+        bool reaches = false;
+        for (int row = record.y0; row <= record.y1 && !reaches; ++row)
+          for (int column = record.x0; column <= record.x1 && !reaches; ++column)
+            reaches = dirty_at(column, row);
+        if (!reaches) continue;
+        std::array<ScreenPoint, 3> corners{};
+        if (!corners_of(i, corners)) continue;
+        const int face = handle(i).idx();
+        for (int row = record.y0; row <= record.y1; ++row)
+          for (int column = record.x0; column <= record.x1; ++column)
+            if (dirty_at(column, row))
+              rasterize(buffer, corners, face, band,
+                        tile_box(tiles, column, row, samples_x, samples_y));
+      }
       shade_seen(mesh, camera, options, scratch, &state.dirty, tiles);
       paint_overlays(buffer, camera, options, &state.dirty, tiles);
       for (int row = 0; row < tiles.rows; ++row)

@@ -11,7 +11,8 @@
 //     whole stitched mesh, so this pass builds it (a copy of the million faces), in the first
 //     run and after every change alike, and renders it; the OBJ's lines are formatted again only
 //     in the chunks whose vertices or faces changed (the file host's geom::FormatCache, kept in
-//     the one host of the pass).
+//     the one host of the pass), the picture drawn again only in the tiles whose faces changed
+//     and compressed from its first changed row (RenderCaches, as watch and the REPL keep).
 //
 //  3. the REPL's latency (`fishbone repl`, issue 12: goals <= 50 ms and <= 5% of a first
 //     evaluation): a first evaluation of every binding (what the REPL does on loading the
@@ -257,6 +258,7 @@ int main(int argc, char** argv) {
   stdlib::FileHostOptions options;
   options.output_folder = folder;
   options.quiet = true;
+  options.render_caches = std::make_shared<stdlib::RenderCaches>();  // as watch and the REPL
   std::ostringstream reports;
   stdlib::FileEffectHost files(options, reports);
   const bool ok = pass("2. the whole run (save OBJ and JSON, render PNG, into a temporary folder):",

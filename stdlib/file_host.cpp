@@ -23,8 +23,7 @@ FileEffectHost::FileEffectHost(FileHostOptions options, std::ostream& out)
       out_(out),
       format_caches_(options_.format_caches ? options_.format_caches
                                             : std::make_shared<FormatCaches>()),
-      render_caches_(options_.render_caches ? options_.render_caches
-                                            : std::make_shared<RenderCaches>()) {}
+      render_caches_(options_.render_caches) {}
 
 std::filesystem::path FileEffectHost::output_path(const std::string& path,
                                                   const lang::EffectContext& context) const {
@@ -95,6 +94,8 @@ void FileEffectHost::render(const lang::Value& value, const std::string& path,
   std::vector<std::uint8_t> png;
   if (picture) {
     png = geom::encode_png(picture->draw(options_.render));
+  } else if (!render_caches_) {
+    png = geom::encode_png(geom::render(mesh->mesh(), options_.render));
   } else {
     PictureCache& cache = (*render_caches_)[file];
     png = geom::encode_png(geom::render(mesh->mesh(), options_.render, cache.render), cache.png);
@@ -115,10 +116,11 @@ void FileEffectHost::commit() {
       return file.mesh && file.path == entry.first;
     });
   });
-  std::erase_if(*render_caches_, [&](const auto& entry) {
-    return std::none_of(staged_.begin(), staged_.end(),
-                        [&](const StagedFile& file) { return file.path == entry.first; });
-  });
+  if (render_caches_)
+    std::erase_if(*render_caches_, [&](const auto& entry) {
+      return std::none_of(staged_.begin(), staged_.end(),
+                          [&](const StagedFile& file) { return file.path == entry.first; });
+    });
   std::vector<geom::OutputFile> files;
   for (const auto& file : staged_) {
     if (!file.mesh) {

@@ -35,7 +35,9 @@ using FormatCaches = std::map<std::filesystem::path, geom::FormatCache>;
 // The last pictures of meshes, by output path: the renderer's and the PNG encoder's caches
 // (geom::RenderCache, geom::PngCache: a replay whose mesh changed in a few places draws only the
 // tiles it changed and compresses only around the rows they changed, with the bytes of a full
-// picture). Kept like FormatCaches.
+// picture). Given by the callers that run a script again (watch, the REPL); a host without one
+// renders each picture whole and keeps nothing (a single run draws each path once: keeping the
+// faces' records would only cost it time and memory).
 struct PictureCache {
   geom::RenderCache render;
   geom::PngCache png;
@@ -49,7 +51,7 @@ struct FileHostOptions {
   bool quiet = false;                   // no "wrote ..." lines
   lang::ResourceLimits limits;          // string_bytes bounds a JSON text
   std::shared_ptr<FormatCaches> format_caches;  // shared across hosts; null: the host's own
-  std::shared_ptr<RenderCaches> render_caches;  // the same for pictures
+  std::shared_ptr<RenderCaches> render_caches;  // shared across hosts; null: no picture cache
 };
 
 class FileEffectHost : public lang::EffectHost {
@@ -90,7 +92,7 @@ class FileEffectHost : public lang::EffectHost {
   std::vector<std::string> reports_;
   std::vector<std::filesystem::path> written_;
   std::shared_ptr<FormatCaches> format_caches_;  // of the last commit's files
-  std::shared_ptr<RenderCaches> render_caches_;  // of the last pictures rendered
+  std::shared_ptr<RenderCaches> render_caches_;  // of the last pictures rendered, or null
 };
 
 }  // namespace fishbone::stdlib

@@ -141,4 +141,13 @@ TEST_CASE("file host: rendered meshes are the bytes of a full picture, run after
   host.save(mesh_value(mesh), "a.obj", context);
   host.commit();
   CHECK(options.render_caches->empty());
+  // A host without caches (a single run) draws whole pictures, the same bytes.
+  stdlib::FileHostOptions single = options;
+  single.render_caches = nullptr;
+  stdlib::FileEffectHost once(single, out);
+  once.render(mesh_value(mesh), "b.png", context);
+  once.commit();
+  const std::vector<std::uint8_t> png = geom::encode_png(geom::render(mesh, options.render));
+  CHECK(test::read_file(folder.path() / "b.png") == std::string(png.begin(), png.end()));
+  CHECK(options.render_caches->empty());
 }

@@ -492,6 +492,7 @@ Hash128 hash_face(const Hash128& p, const Hash128& q, const Hash128& r) {
 struct Tiles {
   int size = 1;
   int columns = 0, rows = 0;
+  std::vector<std::uint16_t> tile_of;  // sample column or row -> tile column or row
   std::size_t count() const {
     return static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows);
   }
@@ -504,6 +505,9 @@ Tiles make_tiles(int samples_x, int samples_y, int supersampling) {
   tiles.size = tile_pixels * supersampling;
   tiles.columns = (samples_x + tiles.size - 1) / tiles.size;
   tiles.rows = (samples_y + tiles.size - 1) / tiles.size;
+  tiles.tile_of.resize(static_cast<std::size_t>(std::max(samples_x, samples_y)));
+  for (std::size_t i = 0; i < tiles.tile_of.size(); ++i)
+    tiles.tile_of[i] = static_cast<std::uint16_t>(i / static_cast<std::size_t>(tiles.size));
   return tiles;
 }
 
@@ -516,10 +520,11 @@ struct FaceRecord {
 FaceRecord face_record(const Hash128& hash, const SampleBox& box, const Tiles& tiles) {
   FaceRecord record{hash};
   if (box.empty()) return record;
-  record.x0 = static_cast<std::uint16_t>(box.x0 / tiles.size);
-  record.x1 = static_cast<std::uint16_t>(box.x1 / tiles.size);
-  record.y0 = static_cast<std::uint16_t>(box.y0 / tiles.size);
-  record.y1 = static_cast<std::uint16_t>(box.y1 / tiles.size);
+  const auto tile = [&](int sample) { return tiles.tile_of[static_cast<std::size_t>(sample)]; };
+  record.x0 = tile(box.x0);
+  record.x1 = tile(box.x1);
+  record.y0 = tile(box.y0);
+  record.y1 = tile(box.y1);
   return record;
 }
 
@@ -596,7 +601,10 @@ void draw_faces(const Mesh& mesh, const Camera& camera, const RenderOptions& opt
   project_vertices(mesh, camera, scratch, hashes);
   const double band = wire_band(options);
   const SampleBox whole{0, samples_x - 1, 0, samples_y - 1};
-  if (records) records->clear();
+  if (records) {
+    records->clear();
+    records->reserve(mesh.n_faces());
+  }
   for_each_face(mesh, scratch,
                 [&](FaceHandle face, const std::array<ScreenPoint, 3>& corners, bool drawn,
                     const std::array<std::size_t, 3>& vertices) {

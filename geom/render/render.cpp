@@ -963,6 +963,8 @@ Image render(const Mesh& mesh, const RenderOptions& options) {
   return resolve(scratch.buffer, scratch.colors, options);
 }
 
+// Outside the tiles a picture drew again, a sample's face is its index in the mesh that last
+// drew that tile: only its depth is read there (by the overlays), never its face.
 struct RenderCache::State {
   bool valid = false;  // the fields below are those of the last picture
   RenderOptions options;

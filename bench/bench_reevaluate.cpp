@@ -10,10 +10,11 @@
 //     formatted, rendered and written into a temporary folder). A save or a render needs the
 //     whole stitched mesh: the first run builds it (a copy of the million faces); after a change
 //     the last variant's mesh, which died when the run let go of it, is taken with its new points
-//     moved (stdlib/objects.h; the pass says which it was). It is rendered whole every time; the
-//     OBJ's lines are formatted again only in the chunks whose vertices or faces changed (the
-//     file host's geom::FormatCache, kept in the one host of the pass). The pass prints the
-//     processor time of each kind of effect.
+//     moved (stdlib/objects.h; the pass says which it was). The OBJ's lines are formatted again
+//     only in the chunks whose vertices or faces changed (the file host's geom::FormatCache, kept
+//     in the one host of the pass), the picture drawn again only in the tiles whose faces changed
+//     and compressed from its first changed row (RenderCaches, as watch and the REPL keep). The
+//     pass prints the processor time of each kind of effect.
 //
 //  3. the REPL's latency (`fishbone repl`, issue 12: goals <= 50 ms and <= 5% of a first
 //     evaluation): a first evaluation of every binding (what the REPL does on loading the
@@ -315,6 +316,7 @@ int main(int argc, char** argv) {
   stdlib::FileHostOptions options;
   options.output_folder = folder;
   options.quiet = true;
+  options.render_caches = std::make_shared<stdlib::RenderCaches>();  // as watch and the REPL
   std::ostringstream reports;
   stdlib::FileEffectHost files(options, reports);
   TimedHost timed_files(files);

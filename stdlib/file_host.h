@@ -32,6 +32,18 @@ namespace fishbone::stdlib {
 // run's writes reuse the last run's; a host without one keeps its own.
 using FormatCaches = std::map<std::filesystem::path, geom::FormatCache>;
 
+// The last pictures of meshes, by output path: the renderer's and the PNG encoder's caches
+// (geom::RenderCache, geom::PngCache: a replay whose mesh changed in a few places draws only the
+// tiles it changed and compresses only around the rows they changed, with the bytes of a full
+// picture). Given by the callers that run a script again (watch, the REPL); a host without one
+// renders each picture whole and keeps nothing (a single run draws each path once: keeping the
+// faces' records would only cost it time and memory).
+struct PictureCache {
+  geom::RenderCache render;
+  geom::PngCache png;
+};
+using RenderCaches = std::map<std::filesystem::path, PictureCache>;
+
 struct FileHostOptions {
   std::filesystem::path output_folder;  // empty: outputs are relative to the script's folder
   std::string provenance;               // comment for mesh files (script hash, parameters, version)
@@ -39,6 +51,7 @@ struct FileHostOptions {
   bool quiet = false;                   // no "wrote ..." lines
   lang::ResourceLimits limits;          // string_bytes bounds a JSON text
   std::shared_ptr<FormatCaches> format_caches;  // shared across hosts; null: the host's own
+  std::shared_ptr<RenderCaches> render_caches;  // shared across hosts; null: no picture cache
 };
 
 class FileEffectHost : public lang::EffectHost {
@@ -79,6 +92,7 @@ class FileEffectHost : public lang::EffectHost {
   std::vector<std::string> reports_;
   std::vector<std::filesystem::path> written_;
   std::shared_ptr<FormatCaches> format_caches_;  // of the last commit's files
+  std::shared_ptr<RenderCaches> render_caches_;  // of the last pictures rendered, or null
 };
 
 }  // namespace fishbone::stdlib

@@ -474,6 +474,13 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
       again = true;
     }
   }
+  // A face of less than a millionth of the ball's square is a sliver: flattened.
+  const double sliver_area = 1e-6 * radius * radius;
+  const auto twice_area = [&](FaceHandle f) {
+    auto v = mesh.cfv_begin(f);
+    const Vec3 first = mesh.point(*v++), second = mesh.point(*v++), third = mesh.point(*v);
+    return OpenMesh::cross(second - first, third - first).norm();
+  };
   // No face within the radius may fold or flatten: each one's normal against its sector's plane
   // (the faces reaching out of it were checked against their normals before the move, above).
   for (const FaceHandle f : mesh.faces()) {
@@ -486,14 +493,14 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
     }
     if (!inside) continue;
     const Vec3 n = face_normal(mesh, f);
-    if (n == Vec3(0, 0, 0))
+    if (n == Vec3(0, 0, 0) || twice_area(f) < 2 * sliver_area)
       return fail("putting its vertices onto its sides' planes would flatten a face");
-    if (std::popcount(common) == 1) {
-      const auto s = static_cast<std::size_t>(std::countr_zero(common));
-      if (dot(n, planes[s].normal) <= 0) {
-        return fail("putting its vertices onto its sides' planes would fold a face");
-      }
-    }
+    // A face in one sector faces the way of its plane; one on a crease line (two sectors in
+    // common) the way of one of its two planes at least.
+    bool facing = std::popcount(common) == 0;
+    for (std::size_t s = 0; s < k; ++s)
+      if ((common >> s) & 1u) facing = facing || dot(n, planes[s].normal) > 0;
+    if (!facing) return fail("putting its vertices onto its sides' planes would fold a face");
   }
   result.point = corner;
   result.rebuilt = true;

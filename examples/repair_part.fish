@@ -2,7 +2,8 @@
 # A real aliased part repaired in one run: fandisk remeshed without feature constraints, so every
 # sharp edge is a sawtooth of staircase triangles (data/README.md). Every crease is found
 # (features), then each is sharpened in turn (use "repair"): its backbone snapped onto it, a
-# feature-aligned grid across it rebuilt as the sharp corner of its two sides, stitched back.
+# feature-aligned grid across it rebuilt as the sharp corner of its two sides, stitched back;
+# last, the corner points are rebuilt where the sharpened sides meet.
 #
 #   fishbone run examples/repair_part.fish --allow-path data --out out
 #
@@ -28,7 +29,10 @@ fn width_of(f) = (if listed(f.index, narrower) then 0.7
                   else if listed(f.index, narrowest) then 0.5 else 1) * f.width
 fn repaired_by(m, f) = (if listed(f.index, short_of_corners) then sharpen(m, f)
                         else sharpen(m, f, width = width_of(f), mitred = true))
-repaired = fold(found, part, (m, f) => repaired_by(m, f))
+sharpened = fold(found, part, (m, f) => repaired_by(m, f))
+# Last, the corner points: each rebuilt from the planes of the sides meeting there (docs/corners.md,
+# "Rebuilding the corner point"); a corner that is not one of planes is left as it was, saying why.
+repaired = sharpen_corners(sharpened, found)
 
 save repaired to "fandisk_repaired.off"
 render picture(part, show = found) to "fandisk_features.png"

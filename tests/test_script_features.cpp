@@ -205,7 +205,8 @@ TEST_CASE(
   REQUIRE(result.status == 0);
   CHECK(result.out.find("len(found)") != std::string::npos);
   // The mean angle to the ground truth's normals falls, whole and near the sharp edges
-  // (measured: 1.55 -> 0.46 degrees whole, 8.47 -> 1.42 in the band).
+  // (measured: 1.55 -> 0.427 degrees whole, 8.47 -> 1.21 in the band, the corners rebuilt last:
+  // the figures of the script `fishbone features --fish` writes).
   const auto figure = [&](const std::string& label) {
     const std::size_t at = result.out.find(label);
     REQUIRE(at != std::string::npos);
@@ -213,8 +214,8 @@ TEST_CASE(
     const std::string line = result.out.substr(at, end - at);
     return std::stod(line.substr(line.find_last_of(' ') + 1));
   };
-  CHECK(figure("after.whole.angle_degrees.mean") < 0.5 * figure("before.whole.angle_degrees.mean"));
-  CHECK(figure("after.band.angle_degrees.mean") < 0.3 * figure("before.band.angle_degrees.mean"));
+  CHECK(figure("after.whole.angle_degrees.mean") < 0.3 * figure("before.whole.angle_degrees.mean"));
+  CHECK(figure("after.band.angle_degrees.mean") < 0.16 * figure("before.band.angle_degrees.mean"));
   const auto repaired = fishbone::geom::read_mesh(folder / "out/fandisk_repaired.off");
   const auto report = fishbone::geom::validate(repaired.mesh);
   CHECK(report.closed);

@@ -484,22 +484,25 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
   // No face within the radius may fold or flatten: each one's normal against its sector's plane
   // (the faces reaching out of it were checked against their normals before the move, above).
   for (const FaceHandle f : mesh.faces()) {
-    std::uint32_t common = all_sectors;
+    std::uint32_t common = all_sectors, any = 0;
     bool inside = true;
     for (const VertexHandle v : mesh.fv_range(f)) {
       const std::uint32_t sv = sectors_of[static_cast<std::size_t>(v.idx())];
       if (sv == 0) inside = false;
       common &= sv;
+      any |= sv;
     }
     if (!inside) continue;
     const Vec3 n = face_normal(mesh, f);
     if (n == Vec3(0, 0, 0) || twice_area(f) < 2 * sliver_area)
       return fail("putting its vertices onto its sides' planes would flatten a face");
     // A face in one sector faces the way of its plane; one on a crease line (two sectors in
-    // common) the way of one of its two planes at least.
-    bool facing = std::popcount(common) == 0;
+    // common) the way of one of its two planes at least; one across sectors (no crease line
+    // split it) the way of one of theirs.
+    const std::uint32_t facing_sectors = common != 0 ? common : any;
+    bool facing = false;
     for (std::size_t s = 0; s < k; ++s)
-      if ((common >> s) & 1u) facing = facing || dot(n, planes[s].normal) > 0;
+      if ((facing_sectors >> s) & 1u) facing = facing || dot(n, planes[s].normal) > 0;
     if (!facing) return fail("putting its vertices onto its sides' planes would fold a face");
   }
   result.point = corner;

@@ -20,7 +20,7 @@ found    = features(part, min_angle = min_angle)
 # `fishbone features --fish` finds by trying each): the creases listed in `narrower` are mitred
 # on a grid of 0.7 x their half-width, those in `narrowest` on 0.5 x, those in
 # `short_of_corners` stop short of their corners.
-narrower = [1, 3, 17, 24, 26]
+narrower = [1, 3, 17, 20, 24, 26]
 narrowest = [19]
 short_of_corners = [5, 6, 12, 25]
 fn listed(i, list) = len(filter(list, j => j == i)) > 0

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -773,4 +774,38 @@ TEST_CASE("reshape: on a curved outer part the parabola follows the tangent, the
                         << line_rms * 180 / M_PI << " deg");
   CHECK(parabola_max <= 0.5 * M_PI / 180);    // measured 0.31 degrees
   CHECK(std::abs(line_rms - 0.15) <= 0.005);  // measured 0.1499 rad
+}
+
+// A rib whose side beyond trajectory b reads another surface (its points turned by 40 degrees
+// about the point at b, as where that side runs onto an unrepaired feature beside the crease)
+// turns its profile by 130 degrees instead of 90 and puts the sharp corner far off the source,
+// beyond what the ribs beside it do: reshape names that rib. The untouched crease passes.
+TEST_CASE("reshape: a sharp corner far beyond the ribs beside it names the rib") {
+  for (const Sampling sampling : samplings) {
+    Setup s = crease_setup(90, {6000, sampling, 3});
+    CHECK_NOTHROW(reshape(s.mesh, s.ribs, s.grid, s.a, s.b, sharp()));
+    Rib& rib = s.ribs.ribs[7];
+    const Vec3 pivot = rib.position_at(s.b[7]);
+    const Vec3 axis = s.grid.planes[7].normal.normalized();
+    std::string message;
+    for (const double turn : {40.0, -40.0}) {
+      Setup t = s;
+      Rib& bent = t.ribs.ribs[7];
+      const double c = std::cos(turn * std::numbers::pi / 180),
+                   d = std::sin(turn * std::numbers::pi / 180);
+      for (RibPoint& p : bent.points) {
+        if (p.u <= s.b[7]) continue;
+        const Vec3 r = p.position - pivot;
+        p.position =
+            pivot + c * r + d * OpenMesh::cross(axis, r) + (1 - c) * OpenMesh::dot(axis, r) * axis;
+      }
+      const std::string error =
+          geometry_error_of([&] { reshape(t.mesh, t.ribs, t.grid, t.a, t.b, sharp()); });
+      if (error.find("farther than the ribs beside it") != std::string::npos) message = error;
+    }
+    INFO(sampling_name(sampling) << ": " << message);
+    CHECK(message.find("reshape: rib 7 ") == 0);
+    CHECK(message.find("make the grid narrower there, or stop the backbone short of the "
+                       "corner") != std::string::npos);
+  }
 }

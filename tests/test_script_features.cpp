@@ -133,6 +133,15 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
                         "grid folds between ribs") != std::string::npos);
   CHECK(script.find("\nrepaired_1 = sharpen(repaired_0, found[1], mitred = true, width = 0.7 * "
                     "found[1].width)") != std::string::npos);
+  // Feature 20's mitred start at its corner with feature 12 (repaired short of its corners):
+  // rib 1 reads its tangent on feature 12's unrepaired staircase, turns 130 degrees instead of
+  // 87 and puts its corner 0.0207 off the source, 0.017 outside the end face x = 0.4603;
+  // reshape refuses a rib so far beyond the ribs beside it, and the trial narrows the grid.
+  CHECK(
+      result.err.find("the repair of feature 20 with mitred corner ends fails (reshape: rib 1 ") !=
+      std::string::npos);
+  CHECK(script.find("\nrepaired_20 = sharpen(repaired_19, found[20], mitred = true, width = 0.7 * "
+                    "found[20].width)") != std::string::npos);
   result = run_fishbone("run fandisk_repair.fish --out out -q", folder.path());
   INFO(result.err);
   REQUIRE(result.status == 0);
@@ -154,16 +163,22 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   WARN("fandisk_remeshed against fandisk: whole "
        << before.whole.angle.mean << " -> " << after.whole.angle.mean << " deg, band "
        << before.band.angle.mean << " -> " << after.band.angle.mean << " deg");
-  // Against the clean original (measured: 1.545 -> 0.432 degrees whole, 8.47 -> 1.24 in the
-  // band; 0.463 and 1.44 without the corners' rebuild, 0.49 and 1.53 with every middle rebuilt
-  // from tangents at 0.75 of the half-width).
+  // Against the clean original (measured: 1.545 -> 0.413 degrees whole, 8.47 -> 1.13 in the
+  // band; 0.427 and 1.21 with feature 20 mitred at full width; 0.463 and 1.44 without the
+  // corners' rebuild, 0.49 and 1.53 with every middle rebuilt from tangents at 0.75 of the
+  // half-width).
   CHECK(after.whole.angle.mean < 0.3 * before.whole.angle.mean);
   CHECK(after.band.angle.mean < 0.16 * before.band.angle.mean);
-  // No grid turned over: the largest angle to fandisk.off's normals (measured 131 degrees, a
+  // No bump: the largest distance to fandisk.off (measured 0.0050, the input's own; 0.0170 with
+  // feature 20's mitred start at full width, its rib 1 read on feature 12's staircase).
+  WARN("largest distance to fandisk.off: " << before.whole.distance.max << " -> "
+                                           << after.whole.distance.max);
+  CHECK(after.whole.distance.max < 1.2 * before.whole.distance.max);
+  // No grid turned over: the largest angle to fandisk.off's normals (measured 130.6 degrees, a
   // face of 1.6e-5 at (0.43, 0.18, 0.15) beside a rebuilt corner; 124 before that step, at
   // feature 16's mitred end on the narrow end face's corner, where the grid copies the source's
   // staircase, 35 to 50 degrees off already; 167 with feature 1's folded grid).
-  CHECK(after.whole.angle.max < 140);
+  CHECK(after.whole.angle.max < 135);
   // No sliver: the corners' rebuild refuses a corner whose splits along its crease lines would
   // leave one (measured 1.1e-9; a face of 2.5e-21 before it did).
   double smallest = std::numeric_limits<double>::infinity();

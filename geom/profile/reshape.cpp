@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -656,6 +657,90 @@ std::optional<ReshapeLimit> largest_fitting_value(std::span<const RibHermite> se
   return result;
 }
 
+// A rib whose edited samples lie farther from the surface they replace than those of the ribs
+// within kBesideRibs of it by more than kBeyondAliasing x the mesh's edge length there has not
+// followed its own crease: a staircase's phase moves a rebuilt corner's distance from the source
+// by well under an edge from rib to rib (at most 0.58 edges over the tests' aliased creases,
+// blends and the examples), a blend's depth alike on neighbouring ribs, while a tangent read on
+// another feature beside the rib (fandisk's crease 20 at its corner with crease 12, which stops
+// short of it: rib 1's tangent on 12's staircase) put its corner 1.34 edges farther out.
+constexpr double kBeyondAliasing = 1.0;
+constexpr std::size_t kBesideRibs = 2;
+
+// The mean length of the edges of the faces rib crosses between u_from and u_to.
+double edge_length_along(const Mesh& mesh, const Rib& rib, double u_from, double u_to) {
+  const std::size_t s0 = rib.segment_at(std::min(u_from, u_to));
+  const std::size_t s1 = rib.segment_at(std::max(u_from, u_to));
+  double sum = 0;
+  std::size_t count = 0;
+  for (std::size_t s = s0; s <= s1 && s < rib.faces.size(); ++s)
+    for (const HalfedgeHandle h : mesh.fh_range(rib.faces[s])) {
+      sum += mesh.calc_edge_length(h);
+      ++count;
+    }
+  return count == 0 ? 0 : sum / static_cast<double>(count);
+}
+
+double distance_to_polyline(const Vec3& p, const std::vector<Vec3>& polyline) {
+  double d = polyline.empty() ? 0 : (p - polyline.front()).norm();
+  for (std::size_t k = 0; k + 1 < polyline.size(); ++k) {
+    const Vec3 e = polyline[k + 1] - polyline[k];
+    const double l2 = e.sqrnorm();
+    const double t = l2 > 0 ? std::clamp(OpenMesh::dot(p - polyline[k], e) / l2, 0.0, 1.0) : 0.0;
+    d = std::min(d, (p - (polyline[k] + t * e)).norm());
+  }
+  return d;
+}
+
+// Throws where a reshaped row's edited samples lie farther from the rib's source than those of the
+// ribs beside it by more than the source's aliasing can explain (kBeyondAliasing), naming the rib.
+void check_beyond_aliasing(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
+                           const ReshapeResult& result, std::span<const double> a,
+                           std::span<const double> b, std::span<const RibSource> sources) {
+  if (grid.surface == GridSurface::smooth) return;
+  const std::size_t m = grid.sample_count, n = grid.rib_count;
+  std::vector<double> off(n, 0), edge(n, 0);
+  std::vector<Vec3> where(n, Vec3(0, 0, 0));
+  for (std::size_t i = 0; i < n; ++i) {
+    edge[i] = edge_length_along(mesh, ribs.ribs[i], a[i], b[i]);
+    const std::vector<Vec3> source = sources[i].polyline(grid.at(i, 0).u, grid.at(i, m - 1).u);
+    for (std::size_t j = 0; j < m; ++j) {
+      const GridSample& sample = result.grid.samples[i * m + j];
+      if (is_on_source(sample)) continue;
+      const double d = distance_to_polyline(sample.position, source);
+      if (d > off[i]) {
+        off[i] = d;
+        where[i] = sample.position;
+      }
+    }
+  }
+  if (n < 3) return;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(edge[i] > 0)) continue;
+    double beside = 0;
+    for (std::size_t d = 1; d <= kBesideRibs; ++d) {
+      if (grid.loop || i >= d) beside = std::max(beside, off[(i + n - d) % n]);
+      if (grid.loop || i + d < n) beside = std::max(beside, off[(i + d) % n]);
+    }
+    const double excess = (off[i] - beside) / edge[i];
+    if (!(excess > kBeyondAliasing)) continue;
+    const RibHermite& setup = result.setups[i];
+    const double turn =
+        std::atan2(std::abs(profile_detail::cross(setup.problem.start_direction,
+                                                  setup.problem.end_direction)),
+                   OpenMesh::dot(setup.problem.start_direction, setup.problem.end_direction)) *
+        180 / std::numbers::pi;
+    throw GeometryError(fmt::format(
+        "reshape: {}: the profile puts a point at ({:.4g}, {:.4g}, {:.4g}) {:.3g} from the surface "
+        "it replaces, {:.3g} times the mesh's edge length farther than the ribs beside it do "
+        "(more than {:g}; its tangents turn {:.1f} degrees): a tangent outside the trajectories "
+        "is read on another feature beside this one, as at a corner where the other feature is "
+        "not repaired; make the grid narrower there, or stop the backbone short of the corner",
+        rib_text(grid, i), where[i][0], where[i][1], where[i][2], off[i], excess, kBeyondAliasing,
+        turn));
+  }
+}
+
 ReshapeResult reshape(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
                       std::span<const double> a, std::span<const double> b,
                       std::span<const Profile> profiles, const ReshapeOptions& options) {
@@ -688,6 +773,7 @@ ReshapeResult reshape(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
   }
   for (const GridSample& sample : result.grid.samples)
     result.on_source.push_back(is_on_source(sample));
+  check_beyond_aliasing(mesh, ribs, grid, result, a, b, sources);
   check_folds(mesh, ribs, result.grid, "reshape");
   return result;
 }

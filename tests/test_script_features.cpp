@@ -163,10 +163,10 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   WARN("fandisk_remeshed against fandisk: whole "
        << before.whole.angle.mean << " -> " << after.whole.angle.mean << " deg, band "
        << before.band.angle.mean << " -> " << after.band.angle.mean << " deg");
-  // Against the clean original (measured: 1.545 -> 0.413 degrees whole, 8.47 -> 1.13 in the
-  // band; 0.427 and 1.21 with feature 20 mitred at full width; 0.463 and 1.44 without the
-  // corners' rebuild, 0.49 and 1.53 with every middle rebuilt from tangents at 0.75 of the
-  // half-width).
+  // Against the clean original (measured: 1.545 -> 0.409 degrees whole, 8.47 -> 1.10 in the
+  // band; 0.413 and 1.13 with the corner at (0.460, 0.181, 0.149) rebuilt, 0.427 and 1.21 with
+  // feature 20 mitred at full width too; 0.463 and 1.44 without the corners' rebuild, 0.49
+  // and 1.53 with every middle rebuilt from tangents at 0.75 of the half-width).
   CHECK(after.whole.angle.mean < 0.3 * before.whole.angle.mean);
   CHECK(after.band.angle.mean < 0.16 * before.band.angle.mean);
   // No bump: the largest distance to fandisk.off (measured 0.0050, the input's own; 0.0170 with
@@ -174,11 +174,12 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   WARN("largest distance to fandisk.off: " << before.whole.distance.max << " -> "
                                            << after.whole.distance.max);
   CHECK(after.whole.distance.max < 1.2 * before.whole.distance.max);
-  // No grid turned over: the largest angle to fandisk.off's normals (measured 130.6 degrees, a
-  // face of 1.6e-5 at (0.43, 0.18, 0.15) beside a rebuilt corner; 124 before that step, at
+  // No grid turned over: the largest angle to fandisk.off's normals (measured 123.7 degrees, at
   // feature 16's mitred end on the narrow end face's corner, where the grid copies the source's
-  // staircase, 35 to 50 degrees off already; 167 with feature 1's folded grid).
-  CHECK(after.whole.angle.max < 135);
+  // staircase, 35 to 50 degrees off already; 131 when the corner at (0.460, 0.181, 0.149) was
+  // rebuilt, its splits along crease 6's line turning a face beyond its radius over, which
+  // sharpen_corners now refuses; 167 with feature 1's folded grid).
+  CHECK(after.whole.angle.max < 128);
   // No sliver: the corners' rebuild refuses a corner whose splits along its crease lines would
   // leave one (measured 1.1e-9; a face of 2.5e-21 before it did).
   double smallest = std::numeric_limits<double>::infinity();

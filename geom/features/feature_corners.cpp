@@ -405,6 +405,10 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
   std::vector<std::uint32_t> sectors_of(mesh.n_vertices(), 0);
   for (std::size_t j = 0; j < ball.size(); ++j)
     if (!kept[j]) sectors_of[static_cast<std::size_t>(ball[j].idx())] = label[j];
+  // The faces' normals before the splits, for the faces reaching out of the radius.
+  std::vector<Vec3> unsplit;
+  unsplit.reserve(mesh.n_faces());
+  for (const FaceHandle f : mesh.faces()) unsplit.push_back(face_normal(mesh, f));
   const double shortest = 1e-3 * radius;
   // After a move to the nearest points, an end within a quarter of the edge's length of the
   // crossing moves onto it instead of a split.
@@ -481,17 +485,36 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
     const Vec3 first = mesh.point(*v++), second = mesh.point(*v++), third = mesh.point(*v);
     return OpenMesh::cross(second - first, third - first).norm();
   };
-  // No face within the radius may fold or flatten: each one's normal against its sector's plane
-  // (the faces reaching out of it were checked against their normals before the move, above).
+  // No face within the radius may fold or flatten: each one's normal against its sector's plane.
+  // A face reaching out of it (checked against its normal before the move, above, but perhaps
+  // split along a crease line since) faces the way it did before the splits, a new one the way of
+  // one of its inner vertices' planes at least: fandisk's corner at (0.460, 0.181, 0.149), where
+  // crease 6 stops short, had a split turn a face of the staircase beyond over (131 degrees off
+  // fandisk.off).
   for (const FaceHandle f : mesh.faces()) {
-    std::uint32_t common = all_sectors;
+    std::uint32_t common = all_sectors, any = 0;
     bool inside = true;
     for (const VertexHandle v : mesh.fv_range(f)) {
       const std::uint32_t sv = sectors_of[static_cast<std::size_t>(v.idx())];
       if (sv == 0) inside = false;
       common &= sv;
+      any |= sv;
     }
-    if (!inside) continue;
+    if (any == 0) continue;
+    if (!inside) {
+      const Vec3 n = face_normal(mesh, f);
+      const auto index = static_cast<std::size_t>(f.idx());
+      bool facing = n == Vec3(0, 0, 0);
+      if (index < unsplit.size() && unsplit[index] != Vec3(0, 0, 0))
+        facing = facing || dot(n, unsplit[index]) > 0;
+      else
+        for (std::size_t s = 0; s < k; ++s)
+          if ((any >> s) & 1u) facing = facing || dot(n, planes[s].normal) > 0;
+      if (!facing)
+        return fail("splitting its faces along its crease lines would fold a face beyond its "
+                    "radius");
+      continue;
+    }
     const Vec3 n = face_normal(mesh, f);
     if (n == Vec3(0, 0, 0) || twice_area(f) < 2 * sliver_area)
       return fail("putting its vertices onto its sides' planes would flatten a face");

@@ -594,6 +594,14 @@ Mesh box_corner_mesh(bool inward) {
   return flipped;
 }
 
+// Whether two meshes have the same vertices at the same points, bit for bit.
+bool same_points(const Mesh& a, const Mesh& b) {
+  if (a.n_vertices() != b.n_vertices()) return false;
+  for (const VertexHandle v : a.vertices())
+    if (a.point(v) != b.point(v)) return false;
+  return true;
+}
+
 }  // namespace
 
 TEST_CASE("features: a rounded box corner is rebuilt onto its three planes, exactly") {
@@ -652,11 +660,7 @@ TEST_CASE("features: a rounded box corner is rebuilt onto its three planes, exac
     CHECK(still);
     // The same input, the same bytes.
     const SharpenedCorners again = sharpen_corners(mesh, {spec});
-    REQUIRE(again.mesh.n_vertices() == result.mesh.n_vertices());
-    bool same = true;
-    for (const VertexHandle v : again.mesh.vertices())
-      same = same && again.mesh.point(v) == result.mesh.point(v);
-    CHECK(same);
+    CHECK(same_points(again.mesh, result.mesh));
   }
   // The same surface seen from inside (a concave corner): today its rounding, moved to the
   // nearest points, folds a face, and along the axis the splits do not end (its edges are in
@@ -666,11 +670,7 @@ TEST_CASE("features: a rounded box corner is rebuilt onto its three planes, exac
       inward, {CornerSpec{Vec3(1, 1, 1), {Vec3(-1, 0, 0), Vec3(0, -1, 0), Vec3(0, 0, -1)}, 0.2}});
   CHECK_FALSE(concave.corners[0].rebuilt);
   CHECK(concave.corners[0].why.find("fold") != std::string::npos);
-  REQUIRE(concave.mesh.n_vertices() == inward.n_vertices());
-  bool unchanged = true;
-  for (const VertexHandle v : concave.mesh.vertices())
-    unchanged = unchanged && concave.mesh.point(v) == inward.point(v);
-  CHECK(unchanged);
+  CHECK(same_points(concave.mesh, inward));
 }
 
 TEST_CASE("features: a corner that is no corner of planes is left as it was, saying why") {
@@ -684,11 +684,7 @@ TEST_CASE("features: a corner that is no corner of planes is left as it was, say
   INFO(round.corners[0].why);
   CHECK_FALSE(round.corners[0].rebuilt);
   CHECK(round.corners[0].why.find("not planar") != std::string::npos);
-  REQUIRE(round.mesh.n_vertices() == tube.mesh.n_vertices());
-  bool unchanged = true;
-  for (const VertexHandle v : round.mesh.vertices())
-    unchanged = unchanged && round.mesh.point(v) == tube.mesh.point(v);
-  CHECK(unchanged);
+  CHECK(same_points(round.mesh, tube.mesh));
   const Mesh box = box_corner_mesh(false);
   const CornerSpec twisted{Vec3(1, 1, 1), {Vec3(-1, 0, 0), Vec3(0, -0.6, -0.8)}, 0.2};
   const SharpenedCorners wrong = sharpen_corners(box, {twisted});

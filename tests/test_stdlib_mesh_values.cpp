@@ -50,6 +50,17 @@ struct Session : fishbone::test::StdlibSession {
   explicit Session(const char* text = script) : StdlibSession("values.fish", text) {}
 };
 
+// A random 6000-face blend box as a script's value.
+std::shared_ptr<const stdlib::MeshObject> small_blend_box() {
+  geom::ShapeOptions shape_options;
+  shape_options.faces = 6000;
+  shape_options.sampling = geom::Sampling::random;
+  shape_options.seed = 3;
+  return std::make_shared<const stdlib::MeshObject>(
+      std::make_shared<const geom::Mesh>(geom::blend_box({}, shape_options).mesh), nullptr,
+      "blend_box");
+}
+
 }  // namespace
 
 TEST_CASE("stdlib: a stitched mesh is built only when the whole mesh is needed") {
@@ -140,13 +151,7 @@ TEST_CASE("stdlib: a radius change re-stitches along the cut the first stitch ma
 }
 
 TEST_CASE("stdlib: a built stitched mesh lets go of its target, so a chain holds one mesh") {
-  geom::ShapeOptions shape_options;
-  shape_options.faces = 6000;
-  shape_options.sampling = geom::Sampling::random;
-  shape_options.seed = 3;
-  auto base = std::make_shared<const stdlib::MeshObject>(
-      std::make_shared<const geom::Mesh>(geom::blend_box({}, shape_options).mesh), nullptr,
-      "blend_box");
+  auto base = small_blend_box();
   const double c = 0.7 + 0.3 / std::sqrt(2.0);
   geom::CutOptions cut_options;
   cut_options.stations = geom::StationSpec::by_count(20);
@@ -375,13 +380,7 @@ TEST_CASE("stdlib: a mesh still referenced elsewhere is never reused, whatever h
 }
 
 TEST_CASE("stdlib: a spare of another shape is dropped, and the stitch is built afresh") {
-  geom::ShapeOptions shape_options;
-  shape_options.faces = 6000;
-  shape_options.sampling = geom::Sampling::random;
-  shape_options.seed = 3;
-  auto base = std::make_shared<const stdlib::MeshObject>(
-      std::make_shared<const geom::Mesh>(geom::blend_box({}, shape_options).mesh), nullptr,
-      "blend_box");
+  auto base = small_blend_box();
   const double c = 0.7 + 0.3 / std::sqrt(2.0);
   const auto grid_of = [&](double half_width) {
     geom::CutOptions cut_options;

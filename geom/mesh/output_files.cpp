@@ -219,16 +219,21 @@ void rename_into_place(const OutputFile& file, Pending& pending) {
     if (S_ISDIR(info.st_mode))
       throw MeshFileError(file.path.string(), 0, "cannot write file (it is a folder)");
     const std::string backup = side_name(file.path, ".old").string();
-    bool kept = ::link(pending.target.c_str(), backup.c_str()) == 0;
-    // A file system without hard links: the old file is moved aside instead.
-    if (!kept && errno != ENOENT) kept = ::rename(pending.target.c_str(), backup.c_str()) == 0;
-    if (kept) {
+    int error = 0;
+    {
+      // Linked aside and recorded together, so a signal cannot orphan the `.old` link.
       const SignalBlock block;
-      pending.backup = backup;
-    } else if (errno != ENOENT) {
-      throw MeshFileError(file.path.string(), 0,
-                          "cannot keep the old file aside (" + error_text(errno) + ")");
+      bool kept = ::link(pending.target.c_str(), backup.c_str()) == 0;
+      // A file system without hard links: the old file is moved aside instead.
+      if (!kept && errno != ENOENT) kept = ::rename(pending.target.c_str(), backup.c_str()) == 0;
+      if (kept)
+        pending.backup = backup;
+      else
+        error = errno;
     }
+    if (error != 0 && error != ENOENT)
+      throw MeshFileError(file.path.string(), 0,
+                          "cannot keep the old file aside (" + error_text(error) + ")");
   } else if (errno != ENOENT) {
     throw MeshFileError(file.path.string(), 0, "cannot write file (" + error_text(errno) + ")");
   }

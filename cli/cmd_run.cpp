@@ -1,4 +1,4 @@
-// fishbone run SCRIPT.fish [-D name=value]... [--out DIR] [--timings] [--quiet]
+// fishbone run SCRIPT.fish [-D name=value]... [--out DIR] [--timings] [--quiet] [--all-warnings]
 //              [--sweep name=v1,v2...]... [-p sets.json [-P name]]
 // fishbone check SCRIPT.fish [-D name=value]... [--json]
 #include <fmt/format.h>
@@ -114,7 +114,7 @@ VariantOutcome run_variant(ScriptSession& session, const RunArguments& args,
   RecordingHost host(options, console.out);
   outcome.ok = session.interpreter().run(host, diagnostics);
   outcome.status = outcome.ok ? exit_done : exit_error;
-  if (args.quiet) diagnostics = lang::without_remarks(diagnostics);
+  diagnostics = shown_diagnostics(diagnostics, args);
   if (!diagnostics.empty()) {
     outcome.errors = format_diagnostics(diagnostics);
     console.err << outcome.errors;

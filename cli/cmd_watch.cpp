@@ -115,7 +115,7 @@ bool run_once(ScriptSession& session, const WatchArguments& args, int number,
   }
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  if (args.quiet) diagnostics = lang::without_remarks(diagnostics);
+  diagnostics = shown_diagnostics(diagnostics, args);
   if (!diagnostics.empty()) console.err << format_diagnostics(diagnostics);
   if (args.timings) print_timings(interpreter, console.err);
   if (ok) {

@@ -166,7 +166,8 @@ std::string Repl::provenance() const {
 void Repl::print_diagnostics(const lang::Diagnostics& diagnostics) {
   lang::Diagnostics shown;
   bool skipping = false;
-  for (const auto& entry : diagnostics.entries()) {
+  const lang::Diagnostics summary = lang::summarised(diagnostics);
+  for (const auto& entry : summary.entries()) {
     if (entry.severity == lang::Severity::warning) {
       skipping = !shown_warnings_.insert(lang::diagnostic_header(entry)).second;
     } else if (entry.severity == lang::Severity::error) {

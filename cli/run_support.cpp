@@ -66,10 +66,19 @@ void add_script_options(CLI::App& command, ScriptOptions& args, const char* quie
   command.add_option("--out", args.out, "Folder for the outputs (default: the script's folder)");
   command.add_flag("--timings", args.timings, "Print how long each binding took");
   command.add_flag("-q,--quiet", args.quiet, quiet_help);
+  command.add_flag("--all-warnings", args.all_warnings,
+                   "Print each warning raised inside a module (a library's own calls), not one "
+                   "summary per call of the script");
   command
       .add_option("--view", args.view,
                   "render: direction from the mesh towards the camera, X Y Z (default 1 1.5 1)")
       ->expected(3);
+}
+
+lang::Diagnostics shown_diagnostics(const lang::Diagnostics& diagnostics,
+                                    const ScriptOptions& args) {
+  lang::Diagnostics shown = args.quiet ? lang::without_remarks(diagnostics) : diagnostics;
+  return args.all_warnings ? shown : lang::summarised(shown);
 }
 
 void add_limit_options(CLI::App& command, LimitArguments& args) {

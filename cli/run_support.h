@@ -32,14 +32,16 @@ std::string computed_summary(const lang::Interpreter& interpreter);
 // "reshape(grid, a, b, profile, taper = 1)" (defined in cmd_builtins.cpp).
 std::string signature(const lang::Builtin& builtin);
 
-// The options run and watch share: the script, -D, --out, --timings, -q and --view.
+// The options run and watch share: the script, -D, --out, --timings, -q, --all-warnings and
+// --view.
 struct ScriptOptions {
   std::string script;
   std::vector<std::string> defines;  // -D name=value
   std::string out;
   bool timings = false;
   bool quiet = false;
-  std::vector<double> view;  // empty or 3 numbers
+  bool all_warnings = false;  // each warning raised inside a module, not one per call site
+  std::vector<double> view;   // empty or 3 numbers
 };
 // Adds them to `command`; `quiet_help` says what -q leaves printed.
 void add_script_options(CLI::App& command, ScriptOptions& args, const char* quiet_help);
@@ -54,6 +56,11 @@ void add_limit_options(CLI::App& command, LimitArguments& args);
 lang::ResourceLimits resource_limits(const LimitArguments& args);
 
 // The file host's options from run's --quiet and --view flags (`view` empty or 3 numbers).
+// What run and watch print of a run's diagnostics: without remarks under -q, the warnings raised
+// inside modules summarised per call site unless --all-warnings (lang::summarised).
+lang::Diagnostics shown_diagnostics(const lang::Diagnostics& diagnostics,
+                                    const ScriptOptions& args);
+
 stdlib::FileHostOptions host_options(std::string provenance, bool quiet,
                                      const std::vector<double>& view);
 

@@ -21,6 +21,10 @@ struct Diagnostic {
   Severity severity = Severity::error;
   SourceRange range;  // may be invalid: then the header has no position and no source line
   std::string message;
+  // A warning raised by a call written in a module (a library's own snap inside `sharpen`): the
+  // script's own call that led there, and the name of the function it called. Invalid otherwise.
+  SourceRange call_site;
+  std::string callee;
 };
 
 class Diagnostics {
@@ -51,6 +55,14 @@ const char* severity_name(Severity severity);
 
 // `diagnostics` less its remarks (what `--quiet` prints).
 Diagnostics without_remarks(const Diagnostics& diagnostics);
+
+// `diagnostics` with the warnings raised inside modules summarised: the warnings (and their notes)
+// that share a script call site become one warning there, "N warnings inside 'sharpen'
+// (repair.fish): K from snap, ...; the first: ...", where the first of them stood; a call site
+// with one warning keeps it as it is. As a compiler keeps its system headers' warnings to
+// itself, the user sees what the call they wrote did, once (`fishbone run --all-warnings`
+// prints each).
+Diagnostics summarised(const Diagnostics& diagnostics);
 
 // The first line of a diagnostic: "file:line:col: error: message" (no newline).
 std::string diagnostic_header(const Diagnostic& diagnostic);

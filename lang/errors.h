@@ -52,7 +52,7 @@ class EvaluationError : public std::runtime_error {
   // Call-trace notes, innermost call first ("in fn 'f' called from here").
   const std::vector<Diagnostic>& notes() const { return notes_; }
   void add_note(SourceRange range, std::string message) {
-    notes_.push_back({Severity::note, std::move(range), std::move(message)});
+    notes_.push_back({Severity::note, std::move(range), std::move(message), {}, {}});
   }
   // The error and its notes, appended to `diagnostics`.
   void report(Diagnostics& diagnostics) const {

@@ -1,6 +1,8 @@
 #include "lang/evaluator.h"
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -118,18 +120,41 @@ class Evaluator::Impl {
   Observations take() { return std::exchange(observations_, Observations{}); }
 
   void observe_stamp(std::string stamp) { observations_.stamps.push_back(std::move(stamp)); }
+  // A warning of a call written in a module also names the script's own call that led there
+  // (the innermost call written outside every module), with a note there.
   void observe_warning(const SourceRange& range, std::string message) {
-    observations_.warnings.warning(range, std::move(message));
+    Diagnostic warning{Severity::warning, range, std::move(message), {}, {}};
+    const Frame* site = nullptr;
+    if (in_module(range)) {
+      for (auto frame = frames_.rbegin(); frame != frames_.rend() && site == nullptr; ++frame)
+        if (!in_module(*frame->call_range)) site = &*frame;
+    }
+    if (site == nullptr) {
+      observations_.warnings.add(std::move(warning));
+      return;
+    }
+    warning.call_site = *site->call_range;
+    warning.callee = site->name.empty() ? std::string("a lambda") : site->name;
+    observations_.warnings.add(std::move(warning));
+    observations_.warnings.note(*site->call_range,
+                                site->name.empty()
+                                    ? std::string("in a lambda called from here")
+                                    : fmt::format("in fn '{}' called from here", site->name));
   }
   // A remark of a call written in a module (a library's own snap) is its author's business, not
   // the user's: only calls of the script itself remark.
   void observe_remark(const SourceRange& range, std::string message) {
+    if (in_module(range)) return;
+    observations_.warnings.remark(range, std::move(message));
+  }
+
+  bool in_module(const SourceRange& range) const {
     for (const Unit& unit : program_.units()) {
       if (unit.is_module && !unit.statements.empty() &&
           unit.statements.front()->range.file == range.file)
-        return;
+        return true;
     }
-    observations_.warnings.remark(range, std::move(message));
+    return false;
   }
 
   const std::string& script_folder() const { return program_.script().folder; }
@@ -421,6 +446,7 @@ class Evaluator::Impl {
     }
     const Scope body{std::make_shared<const Environment>(closure.captured(), std::move(variables)),
                      unit, closure.root()};
+    const FrameGuard frame(frames_, {&call_range, closure.name()});
     try {
       return eval(*lambda.body, body);
     } catch (EvaluationError& error) {
@@ -456,6 +482,26 @@ class Evaluator::Impl {
   std::size_t call_depth_ = 0;
   std::uint64_t steps_ = 0;  // expression evaluations so far (ResourceLimits::steps)
   Observations observations_;
+  // The closures being called, outermost first: where each was called from, and its name
+  // (empty: a lambda). The call ranges live in the AST or in a builtin's context, which outlive
+  // the call.
+  struct Frame {
+    const SourceRange* call_range;
+    std::string name;
+  };
+  std::vector<Frame> frames_;
+  class FrameGuard {
+   public:
+    FrameGuard(std::vector<Frame>& frames, Frame frame) : frames_(frames) {
+      frames_.push_back(std::move(frame));
+    }
+    ~FrameGuard() { frames_.pop_back(); }
+    FrameGuard(const FrameGuard&) = delete;
+    FrameGuard& operator=(const FrameGuard&) = delete;
+
+   private:
+    std::vector<Frame>& frames_;
+  };
 
  public:
   void mark_read_inputs() {

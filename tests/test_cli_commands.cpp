@@ -237,3 +237,32 @@ TEST_CASE("cli: metrics --json says repaired only when the reader repaired somet
   CHECK(run_fishbone("metrics --json tet.off", folder.path()).out.find("\"repaired\": false") !=
         std::string::npos);
 }
+
+TEST_CASE("cli: warnings raised inside a module are summed up at the script's call") {
+  ScratchFolder folder("cli-module-warnings");
+  // A mesh with two isolated vertices and a hole: load warns twice per call.
+  write_file(folder / "t.off", "OFF\n5 1 0\n0 0 0\n1 0 0\n0 1 0\n5 5 5\n6 6 6\n3 0 1 2\n");
+  write_file(folder / "lib.fish", "fn get(p) = load(p)\n");
+  write_file(folder / "s.fish",
+             "use \"lib\"\nparts = map([1, 2], i => get(\"t.off\"))\nreport len(parts)\n");
+  const auto summary = run_fishbone("run s.fish -q", folder.path());
+  INFO(summary.err);
+  REQUIRE(summary.status == 0);
+  CHECK(summary.err.find("s.fish:2:26: warning: 4 warnings inside 'get' (lib.fish): 4 from load; "
+                         "the first: t.off: 2 isolated vertices removed\n") == 0);
+  CHECK(summary.err.find("lib.fish:") == std::string::npos);
+  CHECK(summary.err.find("note: `fishbone run --all-warnings` lists each") != std::string::npos);
+  const auto each = run_fishbone("run s.fish -q --all-warnings", folder.path());
+  INFO(each.err);
+  REQUIRE(each.status == 0);
+  std::size_t raised = 0, notes = 0;
+  for (std::size_t at = each.err.find("lib.fish:1:13: warning: t.off: "); at != std::string::npos;
+       at = each.err.find("lib.fish:1:13: warning: t.off: ", at + 1))
+    ++raised;
+  for (std::size_t at = each.err.find("s.fish:2:26: note: in fn 'get' called from here");
+       at != std::string::npos;
+       at = each.err.find("s.fish:2:26: note: in fn 'get' called from here", at + 1))
+    ++notes;
+  CHECK(raised == 4);
+  CHECK(notes == 4);
+}

@@ -488,3 +488,53 @@ TEST_CASE("interpreter: the call memo lets go of what the last run did not use")
   REQUIRE(s.run());
   CHECK(s.world.calls["thing"] == 3);  // size 4 again; size 3 stayed (binding cache and memo)
 }
+
+TEST_CASE("interpreter: warnings raised inside a module name the script's call and sum up there") {
+  Session s;
+  s.modules.add("lib", "fn shout(x) = noisy(x)\nfn twice(x) = shout(x) + noisy(x)\n");
+  s.load("use \"lib\"\nr = map([1, 2, 3], x => twice(x))\nq = noisy(4)\nreport r, q\n");
+  REQUIRE(s.run());
+  // Each warning raised in the module: at the module's call, then a note at the script's call
+  // that led there (the innermost one written in the script: twice, inside the lambda).
+  std::vector<const Diagnostic*> warnings;
+  for (std::size_t i = 0; i < s.diagnostics.entries().size(); ++i) {
+    const Diagnostic& entry = s.diagnostics.entries()[i];
+    if (entry.severity != Severity::warning) continue;
+    warnings.push_back(&entry);
+    if (entry.range.file->name() == "test.fish") {
+      CHECK_FALSE(entry.call_site.valid());  // noisy(4), written in the script
+      continue;
+    }
+    REQUIRE(entry.call_site.valid());
+    CHECK(entry.call_site.text() == "twice(x)");
+    CHECK(entry.callee == "twice");
+    REQUIRE(i + 1 < s.diagnostics.entries().size());
+    const Diagnostic& note = s.diagnostics.entries()[i + 1];
+    CHECK(note.severity == Severity::note);
+    CHECK(note.message == "in fn 'twice' called from here");
+    CHECK(note.range.text() == "twice(x)");
+  }
+  CHECK(warnings.size() == 7);  // two per element in the module, one in the script
+  const Diagnostics summary = summarised(s.diagnostics);
+  REQUIRE(summary.warning_count() == 2);
+  const Diagnostic& first = summary.entries().front();
+  CHECK(first.range.text() == "twice(x)");
+  CHECK(first.message ==
+        "6 warnings inside 'twice' (lib.fish): 6 from noisy; the first: noisy says hello");
+  CHECK(summary.entries()[1].severity == Severity::note);
+  CHECK(summary.entries()[2].message == "noisy says hello");  // q's, as it was
+  CHECK_FALSE(summary.entries()[2].call_site.valid());
+}
+
+TEST_CASE("interpreter: one warning inside a module stays as it was, with its note") {
+  Session s;
+  s.modules.add("lib", "fn shout(x) = noisy(x)\n");
+  s.load("use \"lib\"\nr = shout(1)\nreport r\n");
+  REQUIRE(s.run());
+  const Diagnostics summary = summarised(s.diagnostics);
+  REQUIRE(summary.entries().size() == 2);
+  CHECK(summary.entries()[0].message == "noisy says hello");
+  CHECK(summary.entries()[0].range.text() == "noisy(x)");
+  CHECK(summary.entries()[1].message == "in fn 'shout' called from here");
+  CHECK(summary.format() == s.diagnostics.format());
+}

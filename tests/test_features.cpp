@@ -5,11 +5,13 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <map>
 #include <random>
+#include <set>
 #include <vector>
 
 #include <fmt/format.h>
@@ -652,25 +654,27 @@ TEST_CASE("features: a rounded box corner is rebuilt onto its three planes, exac
     CHECK(report.manifold);
     CHECK(report.genus == 0);
     CHECK(report.degenerate_faces == 0);
-    // Far from the corner nothing moved.
+    // Far from the corner nothing moved (a re-triangulated corner renumbers the vertices).
+    std::set<std::array<double, 3>> points;
+    for (const VertexHandle v : result.mesh.vertices())
+      points.insert({result.mesh.point(v)[0], result.mesh.point(v)[1], result.mesh.point(v)[2]});
     bool still = true;
     for (const VertexHandle v : mesh.vertices())
       if ((mesh.point(v) - corner).norm() > 0.2)
-        still = still && result.mesh.point(v) == mesh.point(v);
+        still = still && points.count({mesh.point(v)[0], mesh.point(v)[1], mesh.point(v)[2]});
     CHECK(still);
     // The same input, the same bytes.
     const SharpenedCorners again = sharpen_corners(mesh, {spec});
     CHECK(same_points(again.mesh, result.mesh));
   }
-  // The same surface seen from inside (a concave corner): today its rounding, moved to the
-  // nearest points, folds a face, and along the axis the splits do not end (its edges are in
-  // another order), so it is left as it was, bit for bit, saying so.
+  // The same surface seen from inside (a concave corner): its rounding, moved to the nearest
+  // points, folds a face, and along the axis the splits do not end (its edges are in another
+  // order), so it is re-triangulated (tests/test_corner_patch.cpp).
   const Mesh inward = box_corner_mesh(true);
   const SharpenedCorners concave = sharpen_corners(
       inward, {CornerSpec{Vec3(1, 1, 1), {Vec3(-1, 0, 0), Vec3(0, -1, 0), Vec3(0, 0, -1)}, 0.2}});
-  CHECK_FALSE(concave.corners[0].rebuilt);
-  CHECK(concave.corners[0].why.find("fold") != std::string::npos);
-  CHECK(same_points(concave.mesh, inward));
+  CHECK(concave.corners[0].rebuilt);
+  CHECK(concave.corners[0].patched);
 }
 
 TEST_CASE("features: a corner that is no corner of planes is left as it was, saying why") {

@@ -163,12 +163,13 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   WARN("fandisk_remeshed against fandisk: whole "
        << before.whole.angle.mean << " -> " << after.whole.angle.mean << " deg, band "
        << before.band.angle.mean << " -> " << after.band.angle.mean << " deg");
-  // Against the clean original (measured: 1.545 -> 0.409 degrees whole, 8.47 -> 1.10 in the
-  // band; 0.413 and 1.13 with the corner at (0.460, 0.181, 0.149) rebuilt, 0.427 and 1.21 with
+  // Against the clean original (measured: 1.545 -> 0.387 degrees whole, 8.47 -> 0.971 in the
+  // band; 0.409 and 1.10 without the corners' re-triangulation, 16 -> 12 corners rebuilt;
+  // 0.413 and 1.13 with the corner at (0.460, 0.181, 0.149) rebuilt, 0.427 and 1.21 with
   // feature 20 mitred at full width too; 0.463 and 1.44 without the corners' rebuild, 0.49
   // and 1.53 with every middle rebuilt from tangents at 0.75 of the half-width).
-  CHECK(after.whole.angle.mean < 0.3 * before.whole.angle.mean);
-  CHECK(after.band.angle.mean < 0.16 * before.band.angle.mean);
+  CHECK(after.whole.angle.mean < 0.26 * before.whole.angle.mean);
+  CHECK(after.band.angle.mean < 0.125 * before.band.angle.mean);
   // No bump: the largest distance to fandisk.off (measured 0.0050, the input's own; 0.0170 with
   // feature 20's mitred start at full width, its rib 1 read on feature 12's staircase).
   WARN("largest distance to fandisk.off: " << before.whole.distance.max << " -> "
@@ -221,7 +222,7 @@ TEST_CASE(
   REQUIRE(result.status == 0);
   CHECK(result.out.find("len(found)") != std::string::npos);
   // The mean angle to the ground truth's normals falls, whole and near the sharp edges
-  // (measured: 1.55 -> 0.409 degrees whole, 8.47 -> 1.10 in the band, the corners rebuilt last:
+  // (measured: 1.55 -> 0.387 degrees whole, 8.47 -> 0.971 in the band, the corners rebuilt last:
   // the figures of the script `fishbone features --fish` writes).
   const auto figure = [&](const std::string& label) {
     const std::size_t at = result.out.find(label);
@@ -230,8 +231,9 @@ TEST_CASE(
     const std::string line = result.out.substr(at, end - at);
     return std::stod(line.substr(line.find_last_of(' ') + 1));
   };
-  CHECK(figure("after.whole.angle_degrees.mean") < 0.3 * figure("before.whole.angle_degrees.mean"));
-  CHECK(figure("after.band.angle_degrees.mean") < 0.16 * figure("before.band.angle_degrees.mean"));
+  CHECK(figure("after.whole.angle_degrees.mean") <
+        0.26 * figure("before.whole.angle_degrees.mean"));
+  CHECK(figure("after.band.angle_degrees.mean") < 0.125 * figure("before.band.angle_degrees.mean"));
   const auto repaired = fishbone::geom::read_mesh(folder / "out/fandisk_repaired.off");
   const auto report = fishbone::geom::validate(repaired.mesh);
   CHECK(report.closed);
@@ -309,9 +311,10 @@ TEST_CASE("features: the written anchor script repairs every feature found, in o
   CHECK(report.components == 1);
   CHECK(report.genus == 4);  // anchor_remeshed's
   CHECK(report.degenerate_faces == 0);
-  // Against the clean original (measured: 1.73 -> 0.76 degrees whole, 7.98 -> 1.83 in the band;
-  // 0.78 and 1.95 with every middle rebuilt from tangents at 0.75 of the half-width, 0.81 and
-  // 2.12 with every grid short of its corners).
+  // Against the clean original (measured: 1.73 -> 0.706 degrees whole, 7.98 -> 1.567 in the
+  // band; 0.725 and 1.67 without the corners' re-triangulation; 0.76 and 1.83 without the
+  // corners' rebuild; 0.78 and 1.95 with every middle rebuilt from tangents at 0.75 of the
+  // half-width, 0.81 and 2.12 with every grid short of its corners).
   const auto before = run_fishbone(
       "metrics anchor_remeshed.off --reference '" + data + "/anchor_dense.off'", folder.path());
   const auto after = run_fishbone(
@@ -326,8 +329,8 @@ TEST_CASE("features: the written anchor script repairs every feature found, in o
   WARN("anchor_remeshed against anchor_dense: whole " << whole_before << " -> " << whole_after
                                                       << " deg, band " << band_before << " -> "
                                                       << band_after << " deg");
-  CHECK(whole_after < 0.46 * whole_before);
-  CHECK(band_after < 0.245 * band_before);
+  CHECK(whole_after < 0.42 * whole_before);
+  CHECK(band_after < 0.205 * band_before);
   // Without the trial the script is written as found: mitred wherever a record says so.
   result =
       run_fishbone("features anchor_remeshed.off --no-trial --fish untried.fish", folder.path());

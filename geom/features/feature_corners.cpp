@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 #include <Eigen/Dense>
 
+#include "geom/features/feature_corner_patch.h"
 #include "geom/features/feature_internal.h"
 #include "geom/features/features.h"
 
@@ -113,10 +114,32 @@ Fit fit(const std::vector<const Near*>& faces, double tolerance) {
   return result;
 }
 
-// One corner on `mesh` (changed in place, also when it fails: the caller passes a copy). Moves
-// the vertices along the axis or to their nearest points on the model.
+// The area-weighted mean angle (degrees) between the faces whose centroid lies within 1.5
+// `radius` of `corner` and the nearest of `planes`.
+double off_planes(const Mesh& mesh, const Vec3& corner, const std::vector<Plane>& planes,
+                  double radius) {
+  double sum = 0, area = 0;
+  for (const FaceHandle f : mesh.faces()) {
+    if ((face_centroid(mesh, f) - corner).norm() > 1.5 * radius) continue;
+    const Vec3 n = face_normal(mesh, f);
+    double best = pi;
+    for (const Plane& plane : planes)
+      best = std::min(best, std::atan2(cross(n, plane.normal).norm(), dot(n, plane.normal)));
+    const double a = mesh.calc_face_area(f);
+    sum += a * best;
+    area += a;
+  }
+  return area > 0 ? sum / area * 180 / pi : 0;
+}
+
+// Step 4's ways: the vertices within the radius moved to their nearest points on the model or
+// along the axis, or the faces around them re-triangulated on the model.
+enum class Way { nearest, along_axis, patch };
+
+// One corner on `mesh` (changed in place, also when it fails: the caller passes a copy).
 CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<CornerSpec>& all,
-                      bool along_axis) {
+                      Way way) {
+  const bool along_axis = way == Way::along_axis;
   CornerRebuild result;
   result.point = spec.point;
   const double radius = spec.radius;
@@ -305,6 +328,21 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
     }
   std::sort(ball.begin(), ball.end(),
             [](VertexHandle u, VertexHandle w) { return u.idx() < w.idx(); });
+  if (way == Way::patch) {
+    feature_detail::CornerModel model{corner, axis, radius, {}, {}, line, base};
+    for (const Plane& plane : planes) {
+      model.normal.push_back(plane.normal);
+      model.offset.push_back(plane.offset);
+    }
+    const feature_detail::CornerPatch patch = feature_detail::patch_corner(mesh, model, ball);
+    if (!patch.why.empty()) return fail(patch.why);
+    result.point = corner;
+    result.rebuilt = true;
+    result.patched = true;
+    result.moved = patch.added;
+    result.off_planes = off_planes(mesh, corner, planes, radius);
+    return result;
+  }
   // Old face normals, to refuse a fold.
   std::vector<FaceHandle> touched;
   for (const VertexHandle v : ball)
@@ -532,6 +570,7 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
   result.rebuilt = true;
   result.moved = moved;
   result.kept = ball.size() - moved;
+  result.off_planes = off_planes(mesh, corner, planes, radius);
   return result;
 }
 
@@ -613,22 +652,36 @@ std::vector<CornerSpec> feature_corners(const std::vector<Feature>& features, do
 SharpenedCorners sharpen_corners(const Mesh& mesh, const std::vector<CornerSpec>& corners) {
   SharpenedCorners result{mesh, {}};
   for (const CornerSpec& corner : corners) {
-    // To the nearest points first; along the axis where that keeps vertices off the planes (a
-    // vertex is kept where moving it would fold a face) or fails, and keeps fewer.
-    Mesh nearest = result.mesh;  // a corner left as it was leaves no trace
-    CornerRebuild first = rebuild(nearest, corner, corners, false);
-    if (first.rebuilt && first.kept == 0) {
-      result.corners.push_back(std::move(first));
-      result.mesh = std::move(nearest);
-      continue;
-    }
+    // Moving the vertices: to the nearest points first; along the axis where that keeps vertices
+    // off the planes (a vertex is kept where moving it would fold a face) or fails, and keeps
+    // fewer. A corner left as it was leaves no trace.
+    Mesh nearest = result.mesh;
+    CornerRebuild first = rebuild(nearest, corner, corners, Way::nearest);
     Mesh along = result.mesh;
-    CornerRebuild second = rebuild(along, corner, corners, true);
-    if (second.rebuilt && (!first.rebuilt || second.kept < first.kept)) {
-      result.corners.push_back(std::move(second));
-      result.mesh = std::move(along);
+    CornerRebuild second;
+    if (!(first.rebuilt && first.kept == 0))
+      second = rebuild(along, corner, corners, Way::along_axis);
+    const Mesh* mesh_moved = nullptr;
+    CornerRebuild* moved = nullptr;
+    if (first.rebuilt && (first.kept == 0 || !second.rebuilt || second.kept >= first.kept)) {
+      mesh_moved = &nearest;
+      moved = &first;
+    } else if (second.rebuilt) {
+      mesh_moved = &along;
+      moved = &second;
+    }
+    // Re-triangulating the faces around it; kept where the vertices could not be moved, or where
+    // its faces near the corner lie nearer the model's planes.
+    Mesh patched = result.mesh;
+    CornerRebuild third = rebuild(patched, corner, corners, Way::patch);
+    if (third.rebuilt && (moved == nullptr || third.off_planes < moved->off_planes)) {
+      result.mesh = patched;
+      result.corners.push_back(std::move(third));
+    } else if (moved != nullptr) {
+      result.mesh = *mesh_moved;
+      result.corners.push_back(std::move(*moved));
     } else {
-      if (first.rebuilt) result.mesh = std::move(nearest);
+      if (third.why != first.why) first.why += "; " + third.why;
       result.corners.push_back(std::move(first));
     }
   }

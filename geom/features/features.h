@@ -122,6 +122,10 @@ struct CornerRebuild {
   bool rebuilt = false;
   std::size_t moved = 0;  // vertices put onto the planes
   std::size_t kept = 0;   // vertices within the radius left where they were (a move would fold)
+  bool patched = false;   // rebuilt by re-triangulating the faces within the radius (`moved`:
+                          // the vertices placed on the model)
+  double off_planes = 0;  // (rebuilt) area-weighted mean angle, degrees, between the faces within
+                          // 1.5 x the radius and the nearest of the sectors' planes
   std::string why;        // why the corner was left as it was (empty when rebuilt)
 };
 
@@ -138,10 +142,13 @@ struct SharpenedCorners {
 // the crease lines the intersections of neighbouring sectors' planes, and every vertex within
 // the radius of the corner point moves onto that piecewise planar model (to its nearest point,
 // or, where that leaves more vertices unmoved, along the corner's axis), the vertex nearest the
-// corner point onto it, the edges across a crease line split there. A corner whose sectors are
-// not planar, whose planes do not meet in one point near the detected one, or whose rebuild
-// would fold or flatten a face, is left as it was (`why`). The mesh stays closed and manifold
-// with its genus (a few vertices added by the splits).
+// corner point onto it, the edges across a crease line split there; or the faces around those
+// vertices are re-triangulated, each sector's polygon (the boundary loop's arc, the crease lines'
+// points, the corner point) in its plane, the way kept whose faces near the corner lie nearer
+// the planes (`off_planes`). A corner whose sectors are not planar, whose planes do not meet in
+// one point near the detected one, or whose rebuilds would fold or flatten a face, is left as it
+// was (`why`). The mesh stays closed and manifold with its genus (a few vertices added by the
+// splits; a re-triangulated corner renumbers the vertices and faces, those kept in their order).
 SharpenedCorners sharpen_corners(const Mesh& mesh, const std::vector<CornerSpec>& corners);
 
 // "crease" or "blend".

@@ -162,3 +162,34 @@ TEST_CASE(
           CHECK(same_mesh(sharpen_corners(box.mesh, {spec}).mesh, out));
         }
 }
+
+TEST_CASE("corner patch: a corner whose faces are no disk is left as it was, saying why") {
+  // The concave corner with a hole: the face nearest the corner left out. Moving its vertices
+  // folds a face, and the faces within the radius reach the mesh's border: left bit for bit.
+  const Corner box = box_corner(Sampling::random, 1, true);
+  FaceHandle nearest;
+  double best = 1;
+  for (const FaceHandle f : box.mesh.faces()) {
+    const double d = (face_centroid(box.mesh, f) - box.point).norm();
+    if (d < best) {
+      best = d;
+      nearest = f;
+    }
+  }
+  Mesh holed;
+  for (const VertexHandle v : box.mesh.vertices()) holed.add_vertex(box.mesh.point(v));
+  for (const FaceHandle f : box.mesh.faces()) {
+    if (f == nearest) continue;
+    std::vector<VertexHandle> c;
+    for (const VertexHandle v : box.mesh.fv_range(f)) c.push_back(v);
+    holed.add_face(c[0], c[1], c[2]);
+  }
+  const CornerSpec spec{box.point, {-box.axes[0], -box.axes[1], -box.axes[2]}, 0.2};
+  const SharpenedCorners result = sharpen_corners(holed, {spec});
+  REQUIRE(result.corners.size() == 1);
+  INFO(result.corners[0].why);
+  CHECK_FALSE(result.corners[0].rebuilt);
+  CHECK(result.corners[0].why.find("re-triangulating it: the faces within its radius reach the "
+                                   "mesh's border") != std::string::npos);
+  CHECK(same_mesh(result.mesh, holed));
+}

@@ -209,7 +209,8 @@ CornerPatch patch_corner(Mesh& mesh, const CornerModel& model,
   // The faces around the ball's vertices: a disk, its boundary one simple loop beyond the radius.
   std::vector<char> inner(mesh.n_vertices(), 0);
   for (const VertexHandle v : ball) {
-    if (mesh.is_boundary(v)) return fail("re-triangulating it: its ball reaches the mesh's border");
+    if (mesh.is_boundary(v))
+      return fail("re-triangulating it: the faces within its radius reach the mesh's border");
     inner[static_cast<std::size_t>(v.idx())] = 1;
   }
   std::vector<char> region(mesh.n_faces(), 0);

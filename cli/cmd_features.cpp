@@ -54,8 +54,9 @@ std::string first_error(const lang::Diagnostics& diagnostics) {
 }
 
 // Tries the written script as `fishbone run` would run it, one repair after the other, so that
-// the script written runs unchanged: a crease's repair that fails is tried again with the
-// tangents read farther out (inner = 0.75), then, with mitred corner ends, on a narrower grid
+// the script written runs unchanged: a repair up to the feature's free ends that fails is tried
+// again stopping a half-width short of them, a crease's repair that fails with the tangents read
+// farther out (inner = 0.75), then, with mitred corner ends, on a narrower grid
 // (0.7, then 0.5 x its half-width), then short of the corners, and one that fails every way is
 // written commented out and passes its input on (stdlib::Fallback).
 // Last, the corners' rebuild (`repaired`): where it fails, `corners_error` says why.
@@ -89,6 +90,7 @@ std::map<std::size_t, stdlib::FallbackRepair> try_repairs(
     const std::string why = first_error(diagnostics);
     std::string last = why;
     std::vector<stdlib::Fallback> tries;
+    if (stdlib::free_ended(features[i])) tries.push_back(stdlib::Fallback::free_ends_trimmed);
     if (features[i].kind == geom::FeatureKind::crease)
       tries.push_back(stdlib::Fallback::tangents_outside);
     if (stdlib::mitred(features[i])) {
@@ -183,12 +185,15 @@ Subcommand add_features_command(CLI::App& app) {
       for (const auto& [index, fallback] : fallbacks)
         console.err << fmt::format(
             "fishbone: warning: {}: the repair of feature {} {} ({}); {}\n", args->fish, index,
-            fallback.how == stdlib::Fallback::skipped ? "fails"
+            fallback.how == stdlib::Fallback::skipped             ? "fails"
+            : fallback.how == stdlib::Fallback::free_ends_trimmed ? "up to its free ends fails"
             : fallback.how == stdlib::Fallback::tangents_outside
                 ? "with its default inner fraction fails"
                 : "with mitred corner ends fails",
             fallback.why,
-            fallback.how == stdlib::Fallback::tangents_outside
+            fallback.how == stdlib::Fallback::free_ends_trimmed
+                ? std::string("the script repairs it stopping a half-width short of them")
+            : fallback.how == stdlib::Fallback::tangents_outside
                 ? fmt::format("the script repairs it with inner = {}",
                               geom::format_number(stdlib::outer_inner))
             : fallback.how == stdlib::Fallback::narrower ||

@@ -20,15 +20,18 @@ found    = features(part, min_angle = min_angle)
 # (docs/corners.md), except where that fails on this part after the earlier repairs (as
 # `fishbone features --fish` finds by trying each): the creases listed in `narrower` are mitred
 # on a grid of 0.7 x their half-width, those in `narrowest` on 0.5 x, those in
-# `short_of_corners` stop short of their corners.
+# `short_of_corners` stop short of their corners; those in `to_free_ends` also run on to their
+# free ends, where the crease fades out (`free_ends = true`).
 narrower = [1, 3, 17, 20, 24, 26]
 narrowest = [19]
-short_of_corners = [5, 6, 12, 25]
+short_of_corners = [5, 6, 12, 16, 25]
+to_free_ends = [4, 7]
 fn listed(i, list) = len(filter(list, j => j == i)) > 0
 fn width_of(f) = (if listed(f.index, narrower) then 0.7
                   else if listed(f.index, narrowest) then 0.5 else 1) * f.width
 fn repaired_by(m, f) = (if listed(f.index, short_of_corners) then sharpen(m, f)
-                        else sharpen(m, f, width = width_of(f), mitred = true))
+                        else sharpen(m, f, width = width_of(f), mitred = true,
+                                     free_ends = listed(f.index, to_free_ends)))
 sharpened = fold(found, part, (m, f) => repaired_by(m, f))
 # Last, the corner points: each rebuilt from the planes of the sides meeting there (docs/corners.md,
 # "Rebuilding the corner point"); a corner that is not one of planes is left as it was, saying why.

@@ -121,6 +121,10 @@ bool mitred(const geom::Feature& f) {
   return f.start.mitre != geom::Vec3(0, 0, 0) || f.end.mitre != geom::Vec3(0, 0, 0);
 }
 
+bool free_ended(const geom::Feature& f) {
+  return !f.closed && (!f.start.corner || !f.end.corner);
+}
+
 lang::Value features_value(const std::vector<geom::Feature>& features, double size) {
   lang::List list;
   for (std::size_t i = 0; i < features.size(); ++i) {
@@ -207,6 +211,8 @@ std::string repair_script(const std::string& mesh_path, const std::string& argum
     const Fallback kind = fallback == fallbacks.end() ? Fallback::skipped : fallback->second.how;
     // Mitred where the feature has a mitred end, unless that failed (stdlib/repair.fish).
     std::string options = mitred(f) ? ", mitred = true" : "";
+    // Up to its free ends, unless that failed (free_ends_trimmed) or another fallback is used.
+    if (free_ended(f) && fallback == fallbacks.end()) options += ", free_ends = true";
     if (fallback != fallbacks.end() && (kind == Fallback::narrower || kind == Fallback::narrowest))
       options += fmt::format(
           ", width = {} * found[{}].width",
@@ -220,6 +226,11 @@ std::string repair_script(const std::string& mesh_path, const std::string& argum
         f.kind == geom::FeatureKind::blend ? fmt::format(", radius {:.3g}", f.radius) : "");
     if (fallback == fallbacks.end())
       text += line;
+    else if (kind == Fallback::free_ends_trimmed)
+      text += fmt::format(
+          "# Stopping a half-width short of its free ends: up to them it failed when fishbone\n"
+          "# wrote this script ({}).\n{}",
+          fallback->second.why, line);
     else if (kind == Fallback::tangents_outside)
       text += fmt::format(
           "# Its middle rebuilt from tangents read farther out: with the default `inner` it\n"

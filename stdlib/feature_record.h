@@ -22,9 +22,15 @@ std::string features_text(const std::vector<geom::Feature>& features);
 // Whether either end of f has a mitre plane (FeatureEnd::mitre).
 bool mitred(const geom::Feature& f);
 
+// Whether f is open with at least one free end (FeatureEnd::corner false).
+bool free_ended(const geom::Feature& f);
+
 // How the written script repairs a feature whose repair with mitred corner ends at its own
-// half-width failed when `fishbone features --fish` tried it (`why`: that repair's error, or for
-// `skipped` the error of the last repair tried):
+// half-width (and up to its free ends: `free_ends = true`, where it has one) failed when
+// `fishbone features --fish` tried it (`why`: that repair's error, or for `skipped` the error of
+// the last repair tried); every fallback stops a half-width short of the free ends:
+//  - free_ends_trimmed: as found (mitred where it has a mitred end), stopping short of its free
+//    ends (tried first, only for a feature with a free end);
 //  - tangents_outside: a crease as found (mitred where it has a mitred end), its sharpened
 //    middle reaching 0.75 x the half-width from the crest (`inner = 0.75`; outer_inner) instead
 //    of the default sharp_inner of stdlib/repair.fish: the tangents are read farther out;
@@ -34,7 +40,14 @@ bool mitred(const geom::Feature& f);
 //    where that half-width is at least 1.5 spacings, the least the detector gives);
 //  - short_of_corners: without `mitred = true`, the grid stops short of its corners;
 //  - skipped: commented out, its binding passing the previous result on unchanged.
-enum class Fallback { tangents_outside, narrower, narrowest, short_of_corners, skipped };
+enum class Fallback {
+  free_ends_trimmed,
+  tangents_outside,
+  narrower,
+  narrowest,
+  short_of_corners,
+  skipped
+};
 struct FallbackRepair {
   Fallback how = Fallback::skipped;
   std::string why;
@@ -50,10 +63,11 @@ inline constexpr double outer_inner = 0.75;
 // script, relative to the script's folder), one binding per feature, each stitched into the
 // previous result (stdlib/repair.fish). `arguments` are the options of the `features` call
 // that found them (", min_angle = 60"), so that the script finds the same list. A feature with
-// a mitred end is repaired with `mitred = true`; one in `fallbacks` as its entry says, after a
-// comment with the reason. Where features meet at corners, the result's corner points are then
-// rebuilt (`repaired = sharpen_corners(repaired_N, found)`), or, with `corners_error` (why that
-// failed when the script was tried), that line is written commented out after the reason.
+// a mitred end is repaired with `mitred = true`, one with a free end with `free_ends = true`; one
+// in `fallbacks` as its entry says, after a comment with the reason. Where features meet at
+// corners, the result's corner points are then rebuilt (`repaired = sharpen_corners(repaired_N,
+// found)`), or, with `corners_error` (why that failed when the script was tried), that line is
+// written commented out after the reason.
 std::string repair_script(const std::string& mesh_path, const std::string& arguments,
                           const std::vector<geom::Feature>& features,
                           const std::map<std::size_t, FallbackRepair>& fallbacks = {},

@@ -163,10 +163,11 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   WARN("fandisk_remeshed against fandisk: whole "
        << before.whole.angle.mean << " -> " << after.whole.angle.mean << " deg, band "
        << before.band.angle.mean << " -> " << after.band.angle.mean << " deg");
-  // Against the clean original (measured: 1.545 -> 0.409 degrees whole, 8.47 -> 1.10 in the
-  // band; 0.413 and 1.13 with the corner at (0.460, 0.181, 0.149) rebuilt, 0.427 and 1.21 with
-  // feature 20 mitred at full width too; 0.463 and 1.44 without the corners' rebuild, 0.49
-  // and 1.53 with every middle rebuilt from tangents at 0.75 of the half-width).
+  // Against the clean original (measured: 1.545 -> 0.406 degrees whole, 8.47 -> 1.086 in the
+  // band; 0.409 and 1.10 before features 4 and 7 ran on to their free ends; 0.413 and 1.13 with the
+  // corner at (0.460, 0.181, 0.149) rebuilt, 0.427 and 1.21 with feature 20 mitred at full width
+  // too; 0.463 and 1.44 without the corners' rebuild, 0.49 and 1.53 with every middle rebuilt from
+  // tangents at 0.75 of the half-width).
   CHECK(after.whole.angle.mean < 0.3 * before.whole.angle.mean);
   CHECK(after.band.angle.mean < 0.16 * before.band.angle.mean);
   // No bump: the largest distance to fandisk.off (measured 0.0050, the input's own; 0.0170 with
@@ -174,12 +175,13 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   WARN("largest distance to fandisk.off: " << before.whole.distance.max << " -> "
                                            << after.whole.distance.max);
   CHECK(after.whole.distance.max < 1.2 * before.whole.distance.max);
-  // No grid turned over: the largest angle to fandisk.off's normals (measured 123.7 degrees, at
-  // feature 16's mitred end on the narrow end face's corner, where the grid copies the source's
-  // staircase, 35 to 50 degrees off already; 131 when the corner at (0.460, 0.181, 0.149) was
-  // rebuilt, its splits along crease 6's line turning a face beyond its radius over, which
-  // sharpen_corners now refuses; 167 with feature 1's folded grid).
-  CHECK(after.whole.angle.max < 128);
+  // No grid turned over: the largest angle to fandisk.off's normals (measured 117.6 degrees, a
+  // small face at the corner (0.460, 0.209, 0.308); 123.7 at feature 16's mitred end on the
+  // narrow end face's corner, where the grid copied the source's staircase, 35 to 50 degrees off
+  // already, before feature 16 stopped short of its corners; 131 when the corner at (0.460, 0.181,
+  // 0.149) was rebuilt, its splits along crease 6's line turning a face beyond its radius over,
+  // which sharpen_corners now refuses; 167 with feature 1's folded grid).
+  CHECK(after.whole.angle.max < 124);
   // No sliver: the corners' rebuild refuses a corner whose splits along its crease lines would
   // leave one (measured 1.1e-9; a face of 2.5e-21 before it did).
   double smallest = std::numeric_limits<double>::infinity();
@@ -221,7 +223,7 @@ TEST_CASE(
   REQUIRE(result.status == 0);
   CHECK(result.out.find("len(found)") != std::string::npos);
   // The mean angle to the ground truth's normals falls, whole and near the sharp edges
-  // (measured: 1.55 -> 0.409 degrees whole, 8.47 -> 1.10 in the band, the corners rebuilt last:
+  // (measured: 1.55 -> 0.406 degrees whole, 8.47 -> 1.086 in the band, the corners rebuilt last:
   // the figures of the script `fishbone features --fish` writes).
   const auto figure = [&](const std::string& label) {
     const std::size_t at = result.out.find(label);
@@ -364,7 +366,9 @@ TEST_CASE("features: the written script runs unchanged, skipping the repairs tha
   REQUIRE(result.status == 0);
   const std::string untried = read_file(folder / "untried.fish");
   CHECK(untried.find("# Skipped: ") == std::string::npos);
-  CHECK(untried.find("\nrepaired_6 = sharpen(repaired_5, found[6], mitred = true)") !=
+  // (feature 6 has a free end: written `mitred = true, free_ends = true`)
+  CHECK(untried.find(
+            "\nrepaired_6 = sharpen(repaired_5, found[6], mitred = true, free_ends = true)") !=
         std::string::npos);
   result = run_fishbone("run untried.fish --out out -q", folder.path());
   CHECK(result.status == 1);

@@ -189,6 +189,8 @@ Subcommand add_features_command(CLI::App& app) {
             : fallback.how == stdlib::Fallback::free_ends_trimmed ? "up to its free ends fails"
             : fallback.how == stdlib::Fallback::tangents_outside
                 ? "with its default inner fraction fails"
+            : stdlib::free_ended(features[index])
+                ? "with mitred corner ends (and up to its free ends) fails"
                 : "with mitred corner ends fails",
             fallback.why,
             fallback.how == stdlib::Fallback::free_ends_trimmed

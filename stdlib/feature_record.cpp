@@ -238,14 +238,14 @@ std::string repair_script(const std::string& mesh_path, const std::string& argum
           fallback->second.why, line);
     else if (kind == Fallback::narrower || kind == Fallback::narrowest)
       text += fmt::format(
-          "# On a narrower grid: at its own half-width, with mitred corner ends, it failed when\n"
+          "# On a narrower grid: at its own half-width, with mitred corner ends{}, it failed when\n"
           "# fishbone wrote this script ({}).\n{}",
-          fallback->second.why, line);
+          free_ended(f) ? " (and up to its free ends)" : "", fallback->second.why, line);
     else if (kind == Fallback::short_of_corners)
       text += fmt::format(
-          "# Repaired short of its corners: with mitred corner ends it failed when fishbone wrote\n"
-          "# this script ({}).\n{}",
-          fallback->second.why, line);
+          "# Repaired short of its corners: with mitred corner ends{} it failed when\n"
+          "# fishbone wrote this script ({}).\n{}",
+          free_ended(f) ? " (and up to its free ends)" : "", fallback->second.why, line);
     else
       text += fmt::format(
           "# Skipped: the repair of feature {} failed when fishbone wrote this script ({}).\n"

@@ -35,9 +35,8 @@ namespace {
 constexpr double pi = std::numbers::pi;
 
 // The ridge z = -a(x) |y| along the x axis: its sides turn by 2 atan(a) across it, 90 degrees
-// (a = 1) at x = 0, less and less to 0 at |x| = 0.8 (the angle linear in |x|: 13.5 degrees
-// over two band radii, a gradual change the detection does not cut), flat beyond: it fades out at
-// both ends, inside the mesh. Its angle, slope a(x) and a'(x).
+// (a = 1) at x = 0, less and less to 0 at |x| = 0.8 (the angle linear in |x|), flat beyond: it
+// fades out at both ends, inside the mesh. Its angle, slope a(x) and a'(x).
 constexpr double full = 0, faded = 0.8;
 double ridge_angle(double x) {
   const double t = std::clamp((std::abs(x) - full) / (faded - full), 0.0, 1.0);
@@ -134,7 +133,17 @@ report len(found), f.angle, f.start.corner, f.end.point, f.width
   // free end). The default grid stops a half-width (three spacings) short of that end; free_ends
   // runs on to it. Compared from a half-width before the default grid's end to just past the
   // record's, within two spacings of the crest.
-  const double band = 2 * h, end = 0.28, w = 3 * 0.0278;
+  // The record's end and half-width, as the script reports them.
+  const auto reported = [&](const std::string& label) {
+    const std::size_t at = result.out.find(label);
+    REQUIRE(at != std::string::npos);
+    const std::size_t line_end = result.out.find('\n', at);
+    std::string value = result.out.substr(at + label.size(), line_end - at - label.size());
+    const std::size_t open = value.find('(');
+    return std::stod(open == std::string::npos ? value : value.substr(open + 1));
+  };
+  const double end = reported("f.end.point"), w = reported("f.width"), band = 2 * h;
+  CHECK(std::abs(end - 0.8 / 3) < 2 * h);  // the angle is 60 degrees at |x| = 0.8 / 3
   const double before = band_error(part, band, end - 2 * w, end + h);
   const double short_of_end = band_error(trimmed.mesh, band, end - 2 * w, end + h);
   const double to_end = band_error(ends.mesh, band, end - 2 * w, end + h);
@@ -170,9 +179,11 @@ TEST_CASE("repair: the written script runs up to free ends, and falls back to st
   CHECK(!fishbone::stdlib::free_ended(closed));
   const std::map<std::size_t, fishbone::stdlib::FallbackRepair> fallbacks = {
       {1, {fishbone::stdlib::Fallback::free_ends_trimmed, "snap: no bend"}},
-      {2, {fishbone::stdlib::Fallback::narrower, "ribs 3 and 4 overlap"}}};
+      {2, {fishbone::stdlib::Fallback::narrower, "ribs 3 and 4 overlap"}},
+      {5, {fishbone::stdlib::Fallback::short_of_corners, "snap: no bend"}}};
   const std::string script = fishbone::stdlib::repair_script(
-      "part.off", "", {free_ended, free_ended, free_ended, cornered, closed}, fallbacks);
+      "part.off", "", {free_ended, free_ended, free_ended, cornered, closed, free_ended},
+      fallbacks);
   INFO(script);
   CHECK(
       script.find("\nrepaired_0 = sharpen(part, found[0], mitred = true, free_ends = true)   #") !=
@@ -185,4 +196,8 @@ TEST_CASE("repair: the written script runs up to free ends, and falls back to st
   CHECK(script.find("\nrepaired_3 = sharpen(repaired_2, found[3], mitred = true)   #") !=
         std::string::npos);
   CHECK(script.find("\nrepaired_4 = sharpen(repaired_3, found[4])   #") != std::string::npos);
+  // The comment says what failed first: mitred and up to the free ends.
+  CHECK(script.find("with mitred corner ends (and up to its free ends) it failed when\n# fishbone "
+                    "wrote this script (snap: no bend).\nrepaired_5 = sharpen(repaired_4, "
+                    "found[5])   #") != std::string::npos);
 }

@@ -435,11 +435,24 @@ void add_resample(lang::BuiltinModule& module) {
 void add_stitch(lang::BuiltinModule& module) {
   module.add(Builtin{
       "stitch",
-      {lang::required_param("mesh", mesh_type), lang::required_param("grid", grid_type)},
+      {lang::required_param("mesh", mesh_type), lang::required_param("grid", grid_type),
+       lang::default_param("edited_only", Type::boolean(), false,
+                           "a reshaped grid: stitch only its columns from trajectory a to b (the "
+                           "mesh keeps its own faces outside them)")},
       mesh_type,
       [](CallContext& context, const Arguments& args) {
         const auto target = args.object<MeshObject>("mesh");
-        const auto grid = args.object<GridObject>("grid");
+        auto grid = args.object<GridObject>("grid");
+        if (args.boolean("edited_only")) {
+          if (grid->origin() != GridOrigin::reshape)
+            args.fail("edited_only",
+                      fmt::format("edited_only = true stitches the columns a reshape edited, but "
+                                  "this grid comes from {}: reshape it first, or leave "
+                                  "edited_only out",
+                                  origin_name(grid->origin())));
+          grid = std::make_shared<const GridObject>(grid->ribs(), geom::edited_part(grid->grid()),
+                                                    grid->origin(), grid->profile());
+        }
         const geom::Grid& g = grid->grid();
         for (std::size_t j = 0; j < g.sample_count && !g.loop; ++j)  // a loop grid has no ends
           if (!geom::is_on_source(g.at(0, j)) || !geom::is_on_source(g.at(g.rib_count - 1, j)))

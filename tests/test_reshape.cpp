@@ -809,3 +809,97 @@ TEST_CASE("reshape: a sharp corner far beyond the ribs beside it names the rib")
                        "corner") != std::string::npos);
   }
 }
+
+namespace {
+// Whether every corner of `tri` lies in the closed triangle (a, b, c): in its plane within
+// `tolerance` and with barycentric weights >= -tolerance.
+bool inside_triangle(const std::array<Vec3, 3>& tri, const Vec3& a, const Vec3& b, const Vec3& c,
+                     double tolerance) {
+  const Vec3 n = OpenMesh::cross(b - a, c - a);
+  const double area2 = n.norm();
+  if (!(area2 > 0)) return false;
+  for (const Vec3& p : tri) {
+    if (std::abs(OpenMesh::dot(p - a, n)) / area2 > tolerance) return false;
+    const double wa = OpenMesh::dot(OpenMesh::cross(c - b, p - b), n) / (area2 * area2);
+    const double wb = OpenMesh::dot(OpenMesh::cross(a - c, p - c), n) / (area2 * area2);
+    if (wa < -tolerance || wb < -tolerance || 1 - wa - wb < -tolerance) return false;
+  }
+  return true;
+}
+// The faces of `result` whose centroid lies more than `from` and less than `to` from the crease
+// line (the x axis) in the cross-section, and how many of them lie inside no face of `source`.
+std::pair<std::size_t, std::size_t> strip_faces_off_the_source(const Mesh& result,
+                                                               const Mesh& source, double from,
+                                                               double to) {
+  std::size_t strip = 0, off = 0;
+  for (const FaceHandle f : result.faces()) {
+    const auto c = face_corners(result, f);
+    const std::array<Vec3, 3> tri{result.point(c[0]), result.point(c[1]), result.point(c[2])};
+    const Vec3 centroid = (tri[0] + tri[1] + tri[2]) / 3.0;
+    const double d = std::hypot(centroid[1], centroid[2]);
+    if (d <= from || d >= to || std::abs(centroid[0]) > 0.8) continue;
+    ++strip;
+    bool inside = false;
+    for (const FaceHandle g : source.faces()) {
+      const auto s = face_corners(source, g);
+      if (inside_triangle(tri, source.point(s[0]), source.point(s[1]), source.point(s[2]), 1e-9)) {
+        inside = true;
+        break;
+      }
+    }
+    if (!inside) ++off;
+  }
+  return {strip, off};
+}
+}  // namespace
+
+TEST_CASE("reshape: stitching only the edited part keeps the source's faces outside a and b") {
+  // A jittered aliased crease (triangles straddle the crease line) with planar sides, sharpened
+  // between trajectories 0.25 from the crest on a grid 0.6 wide. Outside a and b the reshaped
+  // grid resamples the source ribs at equal arc length: stitched whole, its quads join samples on
+  // different source faces, each a chord of them (on a faceted curved side a second chord of
+  // the surface, fandisk's 0.46 -> 0.79 degrees). Stitching edited_part keeps the source there:
+  // every face of the strip between the inner and the outer trajectories is then a source face
+  // or a piece of one (the cut), inside it to rounding. The strip starts two mean edge lengths h
+  // beyond a and b (the seam's pieces are the faces the path crosses, and where the crossings
+  // leave the seam their stars are re-triangulated across the faces beside them: one more edge)
+  // and ends h short of the grid's boundary (its own seam).
+  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+    const Shape shape = crease(CreaseParams{90, 2, true}, {6000, Sampling::random, seed});
+    const Setup s =
+        make_setup(shape.mesh, shape.reference, {-0.9, 0, 0}, {0.9, 0, 0}, 20, 0.8, 0.6, 0.25, 17);
+    ReshapeOptions options;
+    options.taper = 1;
+    const ReshapeResult result = reshape(s.mesh, s.ribs, s.grid, s.a, s.b, sharp(), options);
+    const Grid part = edited_part(result.grid);
+    REQUIRE(part.rib_count == result.grid.rib_count);
+    REQUIRE(part.sample_count == result.last_column - result.first_column + 1);
+    for (std::size_t i = 0; i < part.rib_count; ++i) {
+      CHECK(part.at(i, 0).position == result.grid.at(i, result.first_column).position);
+      CHECK(part.at(i, part.sample_count - 1).position ==
+            result.grid.at(i, result.last_column).position);
+    }
+    const StitchResult kept = stitch(s.mesh, part);
+    const ValidationReport report = validate(kept.mesh);
+    CHECK(report.manifold);
+    CHECK(report.euler_characteristic == 1);
+    CHECK(kept.removed_faces.size() < stitch(s.mesh, result.grid).removed_faces.size());
+    double h = 0;  // the source's mean edge length
+    for (const EdgeHandle e : s.mesh.edges()) h += s.mesh.calc_edge_length(e);
+    h /= static_cast<double>(s.mesh.n_edges());
+    const auto [strip, off] = strip_faces_off_the_source(kept.mesh, s.mesh, 0.25 + 2 * h, 0.6 - h);
+    CHECK(strip > 100);
+    CHECK(off == 0);
+    // The whole grid stitched: its outer quads are no faces of the source.
+    const auto [whole_strip, whole_off] =
+        strip_faces_off_the_source(stitch(s.mesh, result.grid).mesh, s.mesh, 0.25 + 2 * h, 0.6 - h);
+    CHECK(whole_off > whole_strip / 2);
+  }
+}
+
+TEST_CASE("reshape: edited_part of a grid reshape did not edit is the grid itself") {
+  const Setup s = crease_setup(90, {6000, Sampling::random, 1});
+  const Grid part = edited_part(s.grid);
+  CHECK(part.sample_count == s.grid.sample_count);
+  CHECK(part.samples.size() == s.grid.samples.size());
+}

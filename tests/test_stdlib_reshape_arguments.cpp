@@ -114,3 +114,33 @@ TEST_CASE("stdlib: profile sides: an unknown name and a structure other than sha
   CHECK(session.error("profile([line(), arc(0.1), line()], sides = \"curved\")")
             .find("curved sides are for sharp()'s structure only") != std::string::npos);
 }
+
+TEST_CASE("stdlib: stitch(edited_only = true) stitches the reshaped columns only") {
+  // Columns 0 and 1 of the 15 lie outside trajectory a (0.5 -> 0.375 of the half-width 0.5 is
+  // 1.75 of the 14 intervals, rounded to 2): stitched whole, column 1's samples are vertices of
+  // the result; with edited_only the mesh keeps its own faces there.
+  Session session;
+  const auto edited = session.object<stdlib::GridObject>("edit(flat)");
+  const auto whole = session.object<stdlib::MeshObject>("stitch(part, edit(flat))");
+  const auto part =
+      session.object<stdlib::MeshObject>("stitch(part, edit(flat), edited_only = true)");
+  const auto has_vertex = [](const geom::Mesh& mesh, const geom::Vec3& p) {
+    for (const geom::VertexHandle v : mesh.vertices())
+      if (mesh.point(v) == p) return true;
+    return false;
+  };
+  const geom::Grid& g = edited->grid();
+  for (const std::size_t i : {std::size_t{5}, std::size_t{10}}) {
+    CHECK(has_vertex(whole->mesh(), g.at(i, 1).position));
+    CHECK_FALSE(has_vertex(part->mesh(), g.at(i, 1).position));
+    CHECK(has_vertex(part->mesh(), g.at(i, 2).position));  // trajectory a, the seam
+    CHECK(has_vertex(part->mesh(), g.at(i, 7).position));  // the edited middle
+  }
+}
+
+TEST_CASE("stdlib: stitch(edited_only = true) of a grid reshape did not make is an error") {
+  Session session;
+  const std::string message = session.error("stitch(part, grid, edited_only = true)");
+  CHECK(message.find("edited_only = true stitches the columns a reshape edited, but this grid "
+                     "comes from resample") != std::string::npos);
+}

@@ -588,6 +588,33 @@ bool is_on_source(const GridSample& sample) {
   return !(sample.where.kind == SurfacePoint::Kind::vertex && !sample.where.vertex.is_valid());
 }
 
+Grid edited_part(const Grid& grid) {
+  if (grid.ring)
+    throw ArgumentError("grid",
+                        "edited_part: a ring grid's columns wrap round its ribs; only the "
+                        "grids reshape edits (between two trajectories) have an edited part");
+  std::size_t first = grid.sample_count, last = 0;
+  for (std::size_t i = 0; i < grid.rib_count; ++i)
+    for (std::size_t j = 0; j < grid.sample_count; ++j)
+      if (!is_on_source(grid.at(i, j))) {
+        first = std::min(first, j);
+        last = std::max(last, j);
+      }
+  if (first > last || first == 0 || last + 1 >= grid.sample_count) return grid;
+  const std::size_t from = first - 1, to = last + 1;
+  Grid part = grid;
+  part.sample_count = to - from + 1;
+  part.samples.clear();
+  const bool reasons = grid.fit.reasons.size() == grid.samples.size();
+  part.fit.reasons.clear();
+  for (std::size_t i = 0; i < grid.rib_count; ++i)
+    for (std::size_t j = from; j <= to; ++j) {
+      part.samples.push_back(grid.at(i, j));
+      if (reasons) part.fit.reasons.push_back(grid.fit.reasons[grid.index(i, j)]);
+    }
+  return part;
+}
+
 std::string format_fitting(double value) {
   if (!(value > 0) || !std::isfinite(value)) return format_number(value);
   const auto fits = [&](double shown) {

@@ -157,4 +157,17 @@ std::string format_fitting(double value);
 // (their `where` is a vertex point with an invalid handle).
 bool is_on_source(const GridSample& sample);
 
+// The part of a reshaped grid that reshape changed: its columns from the last one before the
+// first edited sample (on every rib) to the first one after the last edited sample, i.e. the
+// columns of trajectories a and b (ReshapeResult::first_column, last_column, on the source), with
+// every row. Outside them a reshaped grid is a resampling of the source ribs at equal arc
+// length, whose quads are chords of the source's faces: stitched, they replace the source's
+// faces by a second chord of the same surface (on fandisk's faceted sides 0.46 -> 0.79 degrees
+// mean against fandisk.off, docs/reshape.md "Stitching only the edited part"). Stitching this
+// part instead keeps the source's faces outside a and b. A grid without edited samples, or one
+// edited up to a boundary column, is returned as it is; the fit record's per-sample reasons
+// (surface = "smooth") are cropped with the samples, its counts stay the whole grid's. Throws
+// ArgumentError for a ring grid (its columns wrap round).
+Grid edited_part(const Grid& grid);
+
 }  // namespace fishbone::geom

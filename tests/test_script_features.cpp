@@ -367,7 +367,9 @@ TEST_CASE("features: the written script runs unchanged, skipping the repairs tha
   REQUIRE(result.status == 0);
   const std::string untried = read_file(folder / "untried.fish");
   CHECK(untried.find("# Skipped: ") == std::string::npos);
-  CHECK(untried.find("\nrepaired_6 = sharpen(repaired_5, found[6], mitred = true)") !=
+  // (feature 6 has a free end: written `mitred = true, free_ends = true`)
+  CHECK(untried.find(
+            "\nrepaired_6 = sharpen(repaired_5, found[6], mitred = true, free_ends = true)") !=
         std::string::npos);
   result = run_fishbone("run untried.fish --out out -q", folder.path());
   CHECK(result.status == 1);

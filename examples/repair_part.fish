@@ -21,9 +21,9 @@ found    = features(part, min_angle = min_angle)
 # `fishbone features --fish` finds by trying each): the creases listed in `narrower` are mitred
 # on a grid of 0.7 x their half-width, those in `narrowest` on 0.5 x, those in
 # `short_of_corners` stop short of their corners.
-narrower = [1, 3, 17, 20, 24, 26]
-narrowest = [19]
-short_of_corners = [5, 6, 12, 25]
+narrower = [1, 3, 15, 27, 31]
+narrowest = [2, 12]
+short_of_corners = [5, 6, 16, 17, 28, 29]
 fn listed(i, list) = len(filter(list, j => j == i)) > 0
 fn width_of(f) = (if listed(f.index, narrower) then 0.7
                   else if listed(f.index, narrowest) then 0.5 else 1) * f.width

@@ -429,6 +429,49 @@ TEST_CASE("features: a crease is cut where others end on its middle (a T), and t
   }
 }
 
+TEST_CASE("features: a crease shorter than the smallest length is kept between two corners") {
+  // A flat box (2 x 2 x 0.3, its edges rounded by 0.02, less than a band radius: creases at
+  // this scale): its 4 short edges (0.26 between the roundings) are shorter than the smallest
+  // length asked (0.5), its 8 long ones (1.96) are not. Each short edge runs from a corner of two
+  // long edges to another, so it is kept, and every corner is three creases' (not two).
+  for (const std::uint64_t seed : {1, 2, 3, 4}) {
+    INFO("seed " << seed);
+    const Shape shape = blend_box({{2, 2, 0.3}, 0.02}, {40000, Sampling::random, seed});
+    FeatureOptions options;
+    options.blends = false;
+    options.min_length = 0.5;
+    const std::vector<Feature> all = find_features(shape.mesh, options);
+    const double band = 2.5 * mean_edge_length(shape.mesh);
+    CHECK(all.size() == 12);
+    int short_edges = 0;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      const Feature& f = all[i];
+      CHECK(f.angle == Approx(90).margin(1.0));
+      if (f.length >= options.min_length) continue;
+      ++short_edges;
+      // No wider than a quarter of its length (two mitred fans of twice the width fit on it).
+      CHECK(f.width <= std::max(0.25 * f.length, 1.5 * f.spacing) + 1e-12);
+      // On a vertical edge line x = -+1, y = -+1.
+      const double sx = f.points.front()[0] < 0 ? -1 : 1, sy = f.points.front()[1] < 0 ? -1 : 1;
+      for (const Vec3& p : f.points) CHECK(std::hypot(p[0] - sx * 1, p[1] - sy * 1) < 0.5 * band);
+      for (const FeatureEnd* end : {&f.start, &f.end}) {
+        REQUIRE(end->corner);
+        CHECK(std::abs(std::abs(end->point[2]) - 0.15) < band);
+        CHECK(end->meets.size() == 2);
+        for (const int other : end->meets) {
+          const Feature& g = all[static_cast<std::size_t>(other)];
+          CHECK(g.length >= options.min_length);
+          const FeatureEnd& g_end = (g.start.point - end->point).norm() < 1e-12 ? g.start : g.end;
+          CHECK((g_end.point - end->point).norm() < 1e-12);
+          CHECK(std::find(g_end.meets.begin(), g_end.meets.end(), static_cast<int>(i)) !=
+                g_end.meets.end());
+        }
+      }
+    }
+    CHECK(short_edges == 4);
+  }
+}
+
 TEST_CASE("features: options out of range are refused, naming the option") {
   const Shape shape = crease({90, 2, true}, {2000, Sampling::random, 1});
   FeatureOptions bad;
@@ -528,7 +571,8 @@ TEST_CASE("features: corner ends are mitred, each pair of mitre planes meeting o
   // repaired grids tile the corner without crossing each other's lines. The directions here are
   // chords from the corner to each feature's point 4 half-widths along it (the mitre fits a
   // line instead: the two differ by up to 6.6 degrees at the step's corner, where a crease
-  // curves).
+  // curves; at (0.0026, -0.188, 0.388), where the top face's curved edge meets the step and the
+  // short edge between the two corners there, the chords put the bisector 8.3 degrees off).
   const Mesh mesh = load("fandisk_remeshed.off");
   const std::vector<Feature> features = find_features(mesh, sharp_only());
   const auto away = [&](const Feature& f, bool at_start) {
@@ -567,8 +611,8 @@ TEST_CASE("features: corner ends are mitred, each pair of mitre planes meeting o
         if (g_end.mitre == Vec3(0, 0, 0)) continue;
         const Vec3 bisector = (d + away(g, g_start)).normalized();
         INFO("corner " << end.point);
-        CHECK(std::abs(OpenMesh::dot(end.mitre, bisector)) < std::sin(8 * M_PI / 180));
-        CHECK(std::abs(OpenMesh::dot(g_end.mitre, bisector)) < std::sin(8 * M_PI / 180));
+        CHECK(std::abs(OpenMesh::dot(end.mitre, bisector)) < std::sin(9 * M_PI / 180));
+        CHECK(std::abs(OpenMesh::dot(g_end.mitre, bisector)) < std::sin(9 * M_PI / 180));
         ++pairs;
       }
     }

@@ -133,15 +133,10 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
                         "grid folds between ribs") != std::string::npos);
   CHECK(script.find("\nrepaired_1 = sharpen(repaired_0, found[1], mitred = true, width = 0.7 * "
                     "found[1].width)") != std::string::npos);
-  // Feature 20's mitred start at its corner with feature 12 (repaired short of its corners):
-  // rib 1 reads its tangent on feature 12's unrepaired staircase, turns 130 degrees instead of
-  // 87 and puts its corner 0.0207 off the source, 0.017 outside the end face x = 0.4603;
-  // reshape refuses a rib so far beyond the ribs beside it, and the trial narrows the grid.
-  CHECK(
-      result.err.find("the repair of feature 20 with mitred corner ends fails (reshape: rib 1 ") !=
-      std::string::npos);
-  CHECK(script.find("\nrepaired_20 = sharpen(repaired_19, found[20], mitred = true, width = 0.7 * "
-                    "found[20].width)") != std::string::npos);
+  // (Feature 20's mitred start at its corner with feature 12 put a bump 0.017 outside the end
+  // face at full width when feature 12 stopped short of its corners, its rib 1's tangent read on
+  // 12's staircase; reshape refuses such a rib, and the largest distance below shows none is
+  // left. Since the records hold the short edges between corners, feature 12 is mitred too.)
   result = run_fishbone("run fandisk_repair.fish --out out -q", folder.path());
   INFO(result.err);
   REQUIRE(result.status == 0);
@@ -154,7 +149,7 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   CHECK(report.degenerate_faces == 0);
   CHECK(repaired.mesh.n_faces() != 45322);  // every crease was resampled
   // Last, the corner points are rebuilt from the sharpened sides (docs/corners.md).
-  CHECK(script.find("\nrepaired = sharpen_corners(repaired_26, found)\n") != std::string::npos);
+  CHECK(script.find("\nrepaired = sharpen_corners(repaired_33, found)\n") != std::string::npos);
   CHECK(script.find("save repaired to \"fandisk_remeshed_repaired.off\"") != std::string::npos);
   const auto truth = fishbone::geom::read_mesh(data + "/fandisk.off");
   const auto input = fishbone::geom::read_mesh(data + "/fandisk_remeshed.off");
@@ -163,23 +158,27 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   WARN("fandisk_remeshed against fandisk: whole "
        << before.whole.angle.mean << " -> " << after.whole.angle.mean << " deg, band "
        << before.band.angle.mean << " -> " << after.band.angle.mean << " deg");
-  // Against the clean original (measured: 1.545 -> 0.409 degrees whole, 8.47 -> 1.10 in the
-  // band; 0.413 and 1.13 with the corner at (0.460, 0.181, 0.149) rebuilt, 0.427 and 1.21 with
-  // feature 20 mitred at full width too; 0.463 and 1.44 without the corners' rebuild, 0.49
-  // and 1.53 with every middle rebuilt from tangents at 0.75 of the half-width).
-  CHECK(after.whole.angle.mean < 0.3 * before.whole.angle.mean);
-  CHECK(after.band.angle.mean < 0.16 * before.band.angle.mean);
+  // Against the clean original (measured: 1.545 -> 0.374 degrees whole, 8.47 -> 0.912 in the
+  // band; 0.409 and 1.10 before the records held the short edges between corners; 0.413 and 1.13
+  // with the corner at (0.460, 0.181, 0.149) rebuilt, 0.427 and 1.21 with feature 20 mitred at full
+  // width too; 0.463 and 1.44 without the corners' rebuild, 0.49 and 1.53 with every middle rebuilt
+  // from tangents at 0.75 of the half-width).
+  CHECK(after.whole.angle.mean < 0.27 * before.whole.angle.mean);
+  CHECK(after.band.angle.mean < 0.13 * before.band.angle.mean);
   // No bump: the largest distance to fandisk.off (measured 0.0050, the input's own; 0.0170 with
   // feature 20's mitred start at full width, its rib 1 read on feature 12's staircase).
   WARN("largest distance to fandisk.off: " << before.whole.distance.max << " -> "
                                            << after.whole.distance.max);
   CHECK(after.whole.distance.max < 1.2 * before.whole.distance.max);
-  // No grid turned over: the largest angle to fandisk.off's normals (measured 123.7 degrees, at
-  // feature 16's mitred end on the narrow end face's corner, where the grid copies the source's
-  // staircase, 35 to 50 degrees off already; 131 when the corner at (0.460, 0.181, 0.149) was
-  // rebuilt, its splits along crease 6's line turning a face beyond its radius over, which
-  // sharpen_corners now refuses; 167 with feature 1's folded grid).
-  CHECK(after.whole.angle.max < 128);
+  // No grid turned over: the largest angle to fandisk.off's normals (measured 136.8 degrees, a
+  // sliver of 2.3e-6 from the corner point at (0.460, 0.256, 0.308) to two vertices beyond the
+  // corner's radius, turned by the corner's move but by less than 90 degrees; 126-127 at the
+  // corners (0.147, -0.218, 0.218) and (0.054, -0.256, 0.005), where the mitred grids copy the
+  // source's staircase; 123.7 before the records held the short edges between corners, at
+  // feature 16's mitred end on the narrow end face's corner; 131 when the corner at (0.460,
+  // 0.181, 0.149) was rebuilt, its splits along crease 6's line turning a face beyond its
+  // radius over, which sharpen_corners now refuses; 167 with feature 1's folded grid).
+  CHECK(after.whole.angle.max < 140);
   // No sliver: the corners' rebuild refuses a corner whose splits along its crease lines would
   // leave one (measured 1.1e-9; a face of 2.5e-21 before it did).
   double smallest = std::numeric_limits<double>::infinity();
@@ -221,7 +220,7 @@ TEST_CASE(
   REQUIRE(result.status == 0);
   CHECK(result.out.find("len(found)") != std::string::npos);
   // The mean angle to the ground truth's normals falls, whole and near the sharp edges
-  // (measured: 1.55 -> 0.409 degrees whole, 8.47 -> 1.10 in the band, the corners rebuilt last:
+  // (measured: 1.55 -> 0.374 degrees whole, 8.47 -> 0.912 in the band, the corners rebuilt last:
   // the figures of the script `fishbone features --fish` writes).
   const auto figure = [&](const std::string& label) {
     const std::size_t at = result.out.find(label);
@@ -230,8 +229,9 @@ TEST_CASE(
     const std::string line = result.out.substr(at, end - at);
     return std::stod(line.substr(line.find_last_of(' ') + 1));
   };
-  CHECK(figure("after.whole.angle_degrees.mean") < 0.3 * figure("before.whole.angle_degrees.mean"));
-  CHECK(figure("after.band.angle_degrees.mean") < 0.16 * figure("before.band.angle_degrees.mean"));
+  CHECK(figure("after.whole.angle_degrees.mean") <
+        0.27 * figure("before.whole.angle_degrees.mean"));
+  CHECK(figure("after.band.angle_degrees.mean") < 0.13 * figure("before.band.angle_degrees.mean"));
   const auto repaired = fishbone::geom::read_mesh(folder / "out/fandisk_repaired.off");
   const auto report = fishbone::geom::validate(repaired.mesh);
   CHECK(report.closed);
@@ -338,33 +338,34 @@ TEST_CASE("features: the written anchor script repairs every feature found, in o
 }
 
 TEST_CASE("features: the written script runs unchanged, skipping the repairs that fail") {
-  // With min_angle = 60, anchor_remeshed's feature 6 (the plate's valley along the beam, from
-  // the T-junction at x = 0.5) fails in snap, mitred and short of its corners alike: the writer
-  // tries every repair as `run` would and writes the failing ones commented out, with the
-  // reason; the script runs.
+  // With min_angle = 60, anchor_remeshed's feature 1 (the plate's edge at y = -0.3125) fails in
+  // snap with mitred ends: the writer tries every repair as `run` would and writes the ones that
+  // fail so some other way (or, failing every way, commented out with the reason: none here
+  // since the records hold the short edges between corners; feature 6, the plate's valley along
+  // the beam, failed every way before); the script runs.
   ScratchFolder folder("features-anchor-skips");
   std::filesystem::copy_file(data + "/anchor_remeshed.off", folder / "anchor_remeshed.off");
   auto result =
       run_fishbone("features anchor_remeshed.off --min-angle 60 --fish sixty.fish", folder.path());
   INFO(result.err);
   REQUIRE(result.status == 0);
-  CHECK(result.err.find("the repair of feature 6 fails (snap") != std::string::npos);
-  const std::string script = read_file(folder / "sixty.fish");
-  CHECK(script.find("# repaired_6 = sharpen(repaired_5, found[6], mitred = true)") !=
+  CHECK(result.err.find("the repair of feature 1 with mitred corner ends fails (snap") !=
         std::string::npos);
-  CHECK(script.find("\nrepaired_6 = repaired_5\n") != std::string::npos);
-  CHECK(count_of(script, "# Skipped: ") >= 1);
+  const std::string script = read_file(folder / "sixty.fish");
+  CHECK(script.find("\nrepaired_1 = sharpen(repaired_0, found[1]") != std::string::npos);
+  CHECK(script.find("\nrepaired_1 = sharpen(repaired_0, found[1], mitred = true)   #") ==
+        std::string::npos);
   CHECK(count_of(script, "# Skipped: ") <= 3);
   result = run_fishbone("run sixty.fish --out out -q", folder.path());
   INFO(result.err);
   CHECK(result.status == 0);
-  // Without the trial the script is written as found, and stops at feature 6.
+  // Without the trial the script is written as found, and stops at feature 1.
   result = run_fishbone(
       "features anchor_remeshed.off --min-angle 60 --no-trial --fish untried.fish", folder.path());
   REQUIRE(result.status == 0);
   const std::string untried = read_file(folder / "untried.fish");
   CHECK(untried.find("# Skipped: ") == std::string::npos);
-  CHECK(untried.find("\nrepaired_6 = sharpen(repaired_5, found[6], mitred = true)") !=
+  CHECK(untried.find("\nrepaired_1 = sharpen(repaired_0, found[1], mitred = true)") !=
         std::string::npos);
   result = run_fishbone("run untried.fish --out out -q", folder.path());
   CHECK(result.status == 1);

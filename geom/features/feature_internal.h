@@ -105,6 +105,17 @@ std::vector<Feature> join_corners(std::vector<Trace>& traces, std::vector<Link> 
                                   const std::vector<Sample>& samples, double edge, double radius,
                                   double min_piece);
 
+// The traces of `short_traces` (shorter than the smallest length) that join two ends of the
+// features `join_corners` makes of `traces` and `links`: a crease between two corners (or a
+// corner and a free end) of longer features, such as a box's short edge between two faces'
+// corners. Each kept trace is at least a band radius long and its line runs, at each of its
+// ends, into a different end of those features (within `join_corners`' reach of it, half a
+// band radius off its line).
+std::vector<Trace> bridging_traces(const std::vector<Trace>& traces, const std::vector<Link>& links,
+                                   const std::vector<Trace>& short_traces,
+                                   const std::vector<Sample>& samples, double edge, double radius,
+                                   double min_piece);
+
 // Room beside each feature: the distance to the nearest other feature on each side.
 void measure_room(std::vector<Feature>& features, const std::vector<Trace>& traces,
                   const std::vector<Sample>& samples, double radius);

@@ -677,8 +677,10 @@ std::vector<Feature> join_corners(std::vector<Trace>& traces, std::vector<Link> 
       }
       // A corner just short of the feature it runs into (the creases ending on it join each
       // other first where the band cannot resolve them, within about a band radius of it):
-      // where their rays meet it, at most 1.5 band radii on.
-      if (hit.feature < 0) {
+      // where their rays meet it, at most 1.5 band radii on. Not where three or more creases end
+      // (a T gives two ends at most, one each side: three ends are a corner of their own, such
+      // as a box's, next to a narrow face's far edge).
+      if (hit.feature < 0 && members.size() <= 2) {
         std::vector<int> exclude;
         for (std::size_t m : members) exclude.push_back(ends[m].feature);
         double nearest = 1.5 * radius;
@@ -745,6 +747,68 @@ std::vector<Feature> join_corners(std::vector<Trace>& traces, std::vector<Link> 
                 ends[hit.ends.front()].at_start, hit.point, {hit.feature});
     return features;
   }
+}
+
+std::vector<Trace> bridging_traces(const std::vector<Trace>& traces, const std::vector<Link>& links,
+                                   const std::vector<Trace>& short_traces,
+                                   const std::vector<Sample>& samples, double edge, double radius,
+                                   double min_piece) {
+  if (short_traces.empty()) return {};
+  const double reach = 3 * radius;  // as join_corners
+  std::vector<Trace> joined_traces = traces;
+  std::vector<Vec3> ends;
+  std::vector<int> owner;  // the feature of each end
+  const std::vector<Feature> joined =
+      join_corners(joined_traces, links, samples, edge, radius, min_piece);
+  for (std::size_t f = 0; f < joined.size(); ++f) {
+    if (joined[f].closed || joined[f].points.empty()) continue;
+    for (const Vec3& point : {joined[f].start.point, joined[f].end.point}) {
+      ends.push_back(point);
+      owner.push_back(static_cast<int>(f));
+    }
+  }
+  // The features ending at end i's point.
+  const auto ending_at = [&](std::size_t i) {
+    std::vector<int> at;
+    for (std::size_t j = 0; j < ends.size(); ++j)
+      if ((ends[j] - ends[i]).norm() <= 1e-9 * (1 + ends[i].norm())) at.push_back(owner[j]);
+    return at;
+  };
+  // The nearest end of the features that the ray of `end` runs into (its index in `ends`).
+  const auto runs_into = [&](const End& end) {
+    std::ptrdiff_t best = -1;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < ends.size(); ++i) {
+      const Vec3 offset = ends[i] - end.point;
+      const double s = dot(offset, end.outward);
+      if (s < -radius || s > reach || (offset - s * end.outward).norm() > 0.5 * radius) continue;
+      if (offset.norm() < nearest) {
+        nearest = offset.norm();
+        best = static_cast<std::ptrdiff_t>(i);
+      }
+    }
+    return best;
+  };
+  std::vector<Trace> kept;
+  for (const Trace& trace : short_traces) {
+    if (trace.closed) continue;
+    const Feature feature = make_feature(trace, samples, edge);
+    if (feature.points.size() < 2 || feature.length < radius) continue;
+    const std::ptrdiff_t a = runs_into(end_of(feature, 0, true));
+    const std::ptrdiff_t b = runs_into(end_of(feature, 0, false));
+    if (a < 0 || b < 0 ||
+        (ends[static_cast<std::size_t>(a)] - ends[static_cast<std::size_t>(b)]).norm() <= radius)
+      continue;
+    // Not between two ends of one feature: a loop traced open (a hole's rim), which the short
+    // trace would close, or a second crease alongside one found.
+    const std::vector<int> at_a = ending_at(static_cast<std::size_t>(a));
+    const std::vector<int> at_b = ending_at(static_cast<std::size_t>(b));
+    if (std::any_of(at_a.begin(), at_a.end(),
+                    [&](int f) { return std::find(at_b.begin(), at_b.end(), f) != at_b.end(); }))
+      continue;
+    kept.push_back(trace);
+  }
+  return kept;
 }
 
 void measure_room(std::vector<Feature>& features, const std::vector<Trace>& traces,

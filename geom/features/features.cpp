@@ -445,13 +445,18 @@ std::vector<Feature> find_features(const Mesh& mesh, const FeatureOptions& optio
     std::vector<Sample> blends = blend_samples(mesh, table, samples, radius, max_radius, options);
     samples.insert(samples.end(), blends.begin(), blends.end());
   }
-  std::vector<Trace> traces;
+  std::vector<Trace> traces, short_traces;
   for (Trace& trace : trace_samples(samples, edge))
-    if (make_feature(trace, samples, edge).length >= min_length) traces.push_back(std::move(trace));
+    (make_feature(trace, samples, edge).length >= min_length ? traces : short_traces)
+        .push_back(std::move(trace));
   // Pieces of a feature cut where its angle changes or where others end on its middle (a T):
   // at least half the smallest length.
   const double min_piece = 0.5 * min_length;
   std::vector<Link> links = split_at_angle_changes(traces, samples, radius, min_piece, 15);
+  // A shorter crease between two ends of those features (a short edge between two corners).
+  for (Trace& trace :
+       bridging_traces(traces, links, short_traces, samples, edge, radius, min_piece))
+    traces.push_back(std::move(trace));
   std::vector<Feature> features =
       join_corners(traces, std::move(links), samples, edge, radius, min_piece);
   measure_room(features, traces, samples, radius);
@@ -464,6 +469,23 @@ std::vector<Feature> find_features(const Mesh& mesh, const FeatureOptions& optio
     // At least 1.5 spacings (a grid narrower than that has no samples to speak of), but never
     // more than half the room: a rib reaching 2 w would cross the next feature.
     feature.width = std::min(std::max(1.5 * edge, std::min(wanted, 0.4 * room)), 0.5 * room);
+  }
+  // A feature with no room measured (all of it next to its corners: a short edge between two
+  // corners) lies between the faces of the features it meets there: no wider than the
+  // narrowest of those that have room measured, and, between two corners, than a quarter of
+  // its length (a mitred repair fans its ribs over twice the width from each end).
+  std::vector<double> measured(features.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < features.size(); ++i)
+    if (std::isfinite(std::min(features[i].room_left, features[i].room_right)))
+      measured[i] = features[i].width;
+  for (Feature& feature : features) {
+    if (std::isfinite(std::min(feature.room_left, feature.room_right))) continue;
+    double width = feature.width;
+    for (const FeatureEnd* end : {&feature.start, &feature.end})
+      for (const int other : end->meets)
+        width = std::min(width, measured[static_cast<std::size_t>(other)]);
+    if (feature.start.corner && feature.end.corner) width = std::min(width, 0.25 * feature.length);
+    feature.width = std::max(1.5 * edge, width);
   }
   // Rank: best first; ties keep the tracing order (deterministic).
   std::vector<std::size_t> order(features.size());

@@ -717,6 +717,64 @@ TEST_CASE("features: a rounded box corner is rebuilt onto its three planes, exac
   CHECK(same_points(concave.mesh, inward));
 }
 
+TEST_CASE("features: a box corner whose third side is curved is rebuilt onto its tangent plane") {
+  // The rounded box corner with its top bent into a parabolic cylinder, z = 1 - c (y - 1)^2
+  // (every point moved along z: the sides x = 1 and y = 1 stay planes, the corner stays at
+  // (1, 1, 1), the top's tangent plane there is z = 1, its curvature 2 c; the crease between the
+  // top and x = 1 is a parabola, its tangent at the corner (0, -1, 0)). The top's plane fitted
+  // between r and 2 r lies 0.02 to 0.05 below the corner (c = 0.2 to 0.3: k r = 0.08 to 0.12,
+  // within the 8 degrees a curved sector may turn), so the planes would not meet there: the
+  // quadric's tangent plane does, and the corner is rebuilt onto it, in every seed.
+  for (const std::uint64_t seed : {3, 4, 5}) {
+    for (const double c : {0.2, 0.3}) {
+      INFO("seed " << seed << ", c " << c);
+      Mesh mesh = blend_box({{2, 2, 2}, 0.05}, {40000, Sampling::random, seed}).mesh;
+      for (const VertexHandle v : mesh.vertices()) {
+        Vec3 p = mesh.point(v);
+        p[2] -= c * (p[1] - 1) * (p[1] - 1);
+        mesh.set_point(v, p);
+      }
+      const Vec3 corner(1, 1, 1);
+      const double r = 0.2;
+      const CornerSpec spec{corner, {Vec3(-1, 0, 0), Vec3(0, -1, 0), Vec3(0, 0, -1)}, r};
+      const SharpenedCorners result = sharpen_corners(mesh, {spec});
+      REQUIRE(result.corners.size() == 1);
+      INFO(result.corners[0].why);
+      REQUIRE(result.corners[0].rebuilt);
+      // The quadric is fitted to the faces' centroids, below the curved top by a chord's sag.
+      CHECK((result.corners[0].point - corner).norm() < 1e-3);
+      CHECK(result.corners[0].kept == 0);
+      // Every vertex within r lies on a side's plane (x = 1, y = 1) or on the top's tangent
+      // plane (z = 1, within the fit), inside the others; those on the tangent plane lie within
+      // k r^2 / 2 of the curved top (its fit: the tangent plane replaces it within r).
+      std::size_t inside = 0, on_top = 0;
+      for (const VertexHandle v : result.mesh.vertices()) {
+        const Vec3 p = result.mesh.point(v);
+        if ((p - corner).norm() >= r) continue;
+        ++inside;
+        const double off = std::min({std::abs(p[0] - 1), std::abs(p[1] - 1), std::abs(p[2] - 1)});
+        CHECK(off < 1e-3);
+        if (std::abs(p[0] - 1) > 1e-9 && std::abs(p[1] - 1) > 1e-9) {
+          ++on_top;
+          CHECK(std::abs(p[2] - (1 - c * (p[1] - 1) * (p[1] - 1))) < c * r * r + 1e-3);
+        }
+        CHECK(std::max({p[0], p[1], p[2]}) < 1 + 1e-3);
+      }
+      CHECK(inside > 50);
+      CHECK(on_top > 10);
+      const ValidationReport report = validate(result.mesh);
+      CHECK(report.closed);
+      CHECK(report.manifold);
+      CHECK(report.genus == 0);
+      bool still = true;
+      for (const VertexHandle v : mesh.vertices())
+        if ((mesh.point(v) - corner).norm() > r)
+          still = still && result.mesh.point(v) == mesh.point(v);
+      CHECK(still);
+    }
+  }
+}
+
 TEST_CASE("features: a corner that is no corner of planes is left as it was, saying why") {
   // A cylinder's side (radius 0.5): no sector is planar. A box corner given creases that are
   // not its own: the planes fitted do not meet where the creases say.

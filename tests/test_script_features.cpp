@@ -158,8 +158,9 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   WARN("fandisk_remeshed against fandisk: whole "
        << before.whole.angle.mean << " -> " << after.whole.angle.mean << " deg, band "
        << before.band.angle.mean << " -> " << after.band.angle.mean << " deg");
-  // Against the clean original (measured: 1.545 -> 0.374 degrees whole, 8.47 -> 0.912 in the
-  // band; 0.409 and 1.10 before the records held the short edges between corners; 0.413 and 1.13
+  // Against the clean original (measured: 1.545 -> 0.375 degrees whole, 8.47 -> 0.919 in the
+  // band; 0.374 and 0.912 with every corner's sectors fitted by planes; 0.409 and 1.10 before
+  // the records held the short edges between corners; 0.413 and 1.13
   // with the corner at (0.460, 0.181, 0.149) rebuilt, 0.427 and 1.21 with feature 20 mitred at full
   // width too; 0.463 and 1.44 without the corners' rebuild, 0.49 and 1.53 with every middle rebuilt
   // from tangents at 0.75 of the half-width).
@@ -170,15 +171,16 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   WARN("largest distance to fandisk.off: " << before.whole.distance.max << " -> "
                                            << after.whole.distance.max);
   CHECK(after.whole.distance.max < 1.2 * before.whole.distance.max);
-  // No grid turned over: the largest angle to fandisk.off's normals (measured 136.8 degrees, a
-  // sliver of 2.3e-6 from the corner point at (0.460, 0.256, 0.308) to two vertices beyond the
-  // corner's radius, turned by the corner's move but by less than 90 degrees; 126-127 at the
-  // corners (0.147, -0.218, 0.218) and (0.054, -0.256, 0.005), where the mitred grids copy the
-  // source's staircase; 123.7 before the records held the short edges between corners, at
-  // feature 16's mitred end on the narrow end face's corner; 131 when the corner at (0.460,
-  // 0.181, 0.149) was rebuilt, its splits along crease 6's line turning a face beyond its
-  // radius over, which sharpen_corners now refuses; 167 with feature 1's folded grid).
-  CHECK(after.whole.angle.max < 140);
+  // No grid turned over: the largest angle to fandisk.off's normals (measured 127.4 degrees,
+  // 126-127 at the corners (0.147, -0.218, 0.218) and (0.054, -0.256, 0.005), where the mitred
+  // grids copy the source's staircase; 136.8 with the corner at (0.460, 0.256, 0.308) rebuilt
+  // onto the plane of a curved sector, not its tangent plane: a sliver of 2.3e-6 from the corner
+  // point to two vertices beyond its radius, turned by less than 90 degrees; 123.7 before the
+  // records held the short edges between corners, at feature 16's mitred end on the narrow end
+  // face's corner; 131 when the corner at (0.460, 0.181, 0.149) was rebuilt, its splits along
+  // crease 6's line turning a face beyond its radius over, which sharpen_corners now refuses; 167
+  // with feature 1's folded grid).
+  CHECK(after.whole.angle.max < 132);
   // No sliver: the corners' rebuild refuses a corner whose splits along its crease lines would
   // leave one (measured 1.1e-9; a face of 2.5e-21 before it did).
   double smallest = std::numeric_limits<double>::infinity();
@@ -220,7 +222,7 @@ TEST_CASE(
   REQUIRE(result.status == 0);
   CHECK(result.out.find("len(found)") != std::string::npos);
   // The mean angle to the ground truth's normals falls, whole and near the sharp edges
-  // (measured: 1.55 -> 0.374 degrees whole, 8.47 -> 0.912 in the band, the corners rebuilt last:
+  // (measured: 1.55 -> 0.375 degrees whole, 8.47 -> 0.919 in the band, the corners rebuilt last:
   // the figures of the script `fishbone features --fish` writes).
   const auto figure = [&](const std::string& label) {
     const std::size_t at = result.out.find(label);

@@ -113,6 +113,81 @@ Fit fit(const std::vector<const Near*>& faces, double tolerance) {
   return result;
 }
 
+// A curved sector (docs/corners.md, "Curved sectors"): the quadric height field over the plane of
+// the faces' mean normal, fitted to their centroids (area weights; three rounds leaving out the
+// faces more than three RMS off it), and its tangent plane above the corner.
+struct Curved {
+  Plane plane;           // the tangent plane above the corner
+  double curvature = 0;  // the largest normal curvature of the quadric (its Hessian's)
+  double kept = 0;       // area of the faces kept
+  double total = 0;
+  double spread = 0;  // RMS distance of the faces kept from the quadric
+  bool fitted = false;
+};
+
+Curved curved_fit(const std::vector<const Near*>& faces, const Vec3& corner, double radius) {
+  Curved result;
+  Vec3 normal(0, 0, 0);
+  for (const Near* face : faces) {
+    normal += face->area * face->normal;
+    result.total += face->area;
+  }
+  if (faces.size() < 12 || !(normal.norm() > 0)) return result;
+  normal.normalize();
+  const Vec3 seed = std::abs(normal[0]) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+  const Vec3 e1 = cross(normal, seed).normalized();
+  const Vec3 e2 = cross(normal, e1);
+  // Coordinates in units of the radius (a well-conditioned fit).
+  const auto terms = [&](const Vec3& x) {
+    const Vec3 d = (x - corner) / radius;
+    const double u = dot(d, e1), v = dot(d, e2);
+    Eigen::Matrix<double, 6, 1> phi;
+    phi << 1, u, v, u * u, u * v, v * v;
+    return std::pair{phi, dot(d, normal)};
+  };
+  std::vector<char> use(faces.size(), 1);
+  Eigen::Matrix<double, 6, 1> c = Eigen::Matrix<double, 6, 1>::Zero();
+  double limit = std::numeric_limits<double>::infinity();
+  for (int round = 0; round < 4; ++round) {
+    Eigen::Matrix<double, 6, 6> m = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> rhs = Eigen::Matrix<double, 6, 1>::Zero();
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      const auto [phi, h] = terms(faces[i]->centroid);
+      if (round > 0) use[i] = std::abs(phi.dot(c) - h) <= limit;
+      if (!use[i]) continue;
+      m += faces[i]->area * phi * phi.transpose();
+      rhs += faces[i]->area * h * phi;
+      ++count;
+    }
+    if (count < 12) return result;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> solver(m);
+    if (!(solver.eigenvalues()[0] > 1e-12 * solver.eigenvalues()[5])) return result;
+    c = m.ldlt().solve(rhs);
+    double squares = 0, kept = 0;
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      if (!use[i]) continue;
+      const auto [phi, h] = terms(faces[i]->centroid);
+      squares += faces[i]->area * std::pow(phi.dot(c) - h, 2);
+      kept += faces[i]->area;
+    }
+    result.kept = kept;
+    result.spread = radius * std::sqrt(squares / kept);
+    limit = 3 * std::sqrt(squares / kept) + 1e-12;
+  }
+  Eigen::Matrix2d hessian;
+  hessian << 2 * c[3], c[4], c[4], 2 * c[5];
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> curvatures(hessian);
+  result.curvature =
+      std::max(std::abs(curvatures.eigenvalues()[0]), std::abs(curvatures.eigenvalues()[1])) /
+      radius;
+  const Vec3 above = corner + radius * c[0] * normal;
+  const Vec3 tangent = (normal - c[1] * e1 - c[2] * e2).normalized();
+  result.plane = {tangent, dot(tangent, above)};
+  result.fitted = true;
+  return result;
+}
+
 // One corner on `mesh` (changed in place, also when it fails: the caller passes a copy). Moves
 // the vertices along the axis or to their nearest points on the model.
 CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<CornerSpec>& all,
@@ -206,12 +281,42 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
   for (std::size_t s = 0; s < k; ++s)
     if (width[s] < degrees(10))
       return fail("two of its creases leave it less than 10 degrees apart about its normal");
-  // Each sector's plane.
+  // Each sector's plane: its tangent plane at the corner where it is curved (docs/corners.md,
+  // "Curved sectors"): a quadric fitted to its faces lies more than 0.02 r off that tangent
+  // plane within r (the tolerance of the planes' meeting, below: the plane of its faces, fitted
+  // between r and 2 r, would miss the corner by more), lies nearer them than half the plane's
+  // RMS distance (the curvature is the faces', not their noise's), holds them as a plane would
+  // (60% of them within 0.05 r, RMS) and turns by at most 8 degrees within r (the cone of a
+  // planar sector's own faces); otherwise the plane of its faces, where they are planar. The
+  // crease lines are then the tangents, at the corner, of the curves where the sides meet.
   std::vector<Plane> planes(k);
   for (std::size_t s = 0; s < k; ++s) {
-    const Fit plane = fit(sector(s, 0, 1), tolerance);
+    const std::vector<const Near*> faces = sector(s, 0, 1);
+    const Fit plane = fit(faces, tolerance);
     if (!(plane.total > 0))
       return fail(fmt::format("no faces between its creases {} and {}", s, (s + 1) % k));
+    const Curved curved = curved_fit(faces, p0, radius);
+    const bool curved_enough = curved.fitted && curved.curvature * radius > 0.04 &&
+                               (!plane.planar || curved.spread < 0.5 * plane.spread);
+    const bool held = curved.kept >= 0.6 * curved.total && curved.spread <= tolerance &&
+                      curved.curvature * radius <= std::tan(degrees(8));
+    if (curved_enough && held) {
+      if (dot(curved.plane.normal, axis) < 0.05)
+        return fail(
+            fmt::format("the surface between its creases {} and {} faces away from the "
+                        "corner's normal",
+                        s, (s + 1) % k));
+      planes[s] = curved.plane;
+      continue;
+    }
+    if (curved_enough && !plane.planar)
+      return fail(fmt::format(
+          "the surface between its creases {} and {} is not planar ({:.0f}% of it within 8 "
+          "degrees of one normal, its faces {:.3g} off one plane), nor curved little enough (its "
+          "curvature {:.3g} x its radius {:.3g}, at most tan(8 degrees); its faces {:.3g} off "
+          "one quadric)",
+          s, (s + 1) % k, 100 * plane.kept / plane.total, plane.spread, curved.curvature * radius,
+          radius, curved.spread));
     if (!plane.planar)
       return fail(fmt::format(
           "the surface between its creases {} and {} is not planar ({:.0f}% of it within 8 degrees "

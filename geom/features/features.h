@@ -134,7 +134,9 @@ struct SharpenedCorners {
 // point"): the creases' rays split the surface around the corner into sectors (a sector whose
 // two halves fit planes more than 12 degrees apart gets a crease of its own there); each
 // sector's plane is fitted to the faces between radius and 2 x radius from the corner (those
-// nearer to no other corner, away from the rays); the corner point is the planes' intersection,
+// nearer to no other corner, away from the rays; a curved sector's plane is the tangent plane at
+// the corner of a quadric fitted to them, where it turns by at most 8 degrees within the radius);
+// the corner point is the planes' intersection,
 // the crease lines the intersections of neighbouring sectors' planes, and every vertex within
 // the radius of the corner point moves onto that piecewise planar model (to its nearest point,
 // or, where that leaves more vertices unmoved, along the corner's axis), the vertex nearest the

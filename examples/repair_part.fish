@@ -22,10 +22,10 @@ found    = features(part, min_angle = min_angle)
 # on a grid of 0.7 x their half-width, those in `narrowest` on 0.5 x, those in
 # `short_of_corners` stop short of their corners; those in `to_free_ends` also run on to their
 # free ends, where the crease fades out (`free_ends = true`).
-narrower = [1, 3, 17, 20, 24, 26]
-narrowest = [19]
-short_of_corners = [5, 6, 12, 16, 25]
-to_free_ends = [4, 7]
+narrower = [1, 3, 15, 27, 31]
+narrowest = [2, 12]
+short_of_corners = [5, 6, 16, 17, 28, 29]
+to_free_ends = [4]
 fn listed(i, list) = len(filter(list, j => j == i)) > 0
 fn width_of(f) = (if listed(f.index, narrower) then 0.7
                   else if listed(f.index, narrowest) then 0.5 else 1) * f.width

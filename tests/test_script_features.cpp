@@ -158,29 +158,27 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   WARN("fandisk_remeshed against fandisk: whole "
        << before.whole.angle.mean << " -> " << after.whole.angle.mean << " deg, band "
        << before.band.angle.mean << " -> " << after.band.angle.mean << " deg");
-  // Against the clean original (measured: 1.545 -> 0.375 degrees whole, 8.47 -> 0.919 in the
-  // band; 0.374 and 0.912 with every corner's sectors fitted by planes; 0.409 and 1.10 before
-  // the records held the short edges between corners; 0.413 and 1.13
-  // with the corner at (0.460, 0.181, 0.149) rebuilt, 0.427 and 1.21 with feature 20 mitred at full
-  // width too; 0.463 and 1.44 without the corners' rebuild, 0.49 and 1.53 with every middle rebuilt
-  // from tangents at 0.75 of the half-width).
-  CHECK(after.whole.angle.mean < 0.27 * before.whole.angle.mean);
-  CHECK(after.band.angle.mean < 0.13 * before.band.angle.mean);
+  // Against the clean original (measured: 1.545 -> 0.316 degrees whole, 8.47 -> 0.652 in the
+  // band, with this session's four branches merged: the short creases between corners recorded,
+  // the corners re-triangulated where moving their vertices would fold a face, free ends reached
+  // where the trial finds it works, only the edited middle stitched; 0.409 and 1.10 before them;
+  // 0.463 and 1.44 without the corners' rebuild, 0.49 and 1.53 with every middle rebuilt from
+  // tangents at 0.75 of the half-width). Issue 11's goals: 0.2x whole, 0.1x in the band.
+  CHECK(after.whole.angle.mean < 0.22 * before.whole.angle.mean);
+  CHECK(after.band.angle.mean < 0.09 * before.band.angle.mean);
   // No bump: the largest distance to fandisk.off (measured 0.0050, the input's own; 0.0170 with
   // feature 20's mitred start at full width, its rib 1 read on feature 12's staircase).
   WARN("largest distance to fandisk.off: " << before.whole.distance.max << " -> "
                                            << after.whole.distance.max);
   CHECK(after.whole.distance.max < 1.2 * before.whole.distance.max);
-  // No grid turned over: the largest angle to fandisk.off's normals (measured 127.4 degrees,
-  // 126-127 at the corners (0.147, -0.218, 0.218) and (0.054, -0.256, 0.005), where the mitred
-  // grids copy the source's staircase; 136.8 with the corner at (0.460, 0.256, 0.308) rebuilt
-  // onto the plane of a curved sector, not its tangent plane: a sliver of 2.3e-6 from the corner
-  // point to two vertices beyond its radius, turned by less than 90 degrees; 123.7 before the
-  // records held the short edges between corners, at feature 16's mitred end on the narrow end
-  // face's corner; 131 when the corner at (0.460, 0.181, 0.149) was rebuilt, its splits along
-  // crease 6's line turning a face beyond its radius over, which sharpen_corners now refuses; 167
-  // with feature 1's folded grid).
-  CHECK(after.whole.angle.max < 132);
+  // No grid turned over: the largest angle to fandisk.off's normals (measured 86.5 degrees;
+  // 127.4 before the corners were re-triangulated where the vertex move folds a face, at the
+  // corners (0.147, -0.218, 0.218) and (0.054, -0.256, 0.005), where the mitred grids copy the
+  // source's staircase; 136.8 with the corner at (0.460, 0.256, 0.308) rebuilt onto the plane of
+  // a curved sector, not its tangent plane; 131 when the corner at (0.460, 0.181, 0.149) was
+  // rebuilt by splits along crease 6's line that turned a face beyond its radius over; 167 with
+  // feature 1's folded grid).
+  CHECK(after.whole.angle.max < 100);
   // No sliver: the corners' rebuild refuses a corner whose splits along its crease lines would
   // leave one (measured 1.1e-9; a face of 2.5e-21 before it did).
   double smallest = std::numeric_limits<double>::infinity();
@@ -222,7 +220,7 @@ TEST_CASE(
   REQUIRE(result.status == 0);
   CHECK(result.out.find("len(found)") != std::string::npos);
   // The mean angle to the ground truth's normals falls, whole and near the sharp edges
-  // (measured: 1.55 -> 0.375 degrees whole, 8.47 -> 0.919 in the band, the corners rebuilt last:
+  // (measured: 1.55 -> 0.316 degrees whole, 8.47 -> 0.652 in the band, the corners rebuilt last:
   // the figures of the script `fishbone features --fish` writes).
   const auto figure = [&](const std::string& label) {
     const std::size_t at = result.out.find(label);
@@ -232,8 +230,8 @@ TEST_CASE(
     return std::stod(line.substr(line.find_last_of(' ') + 1));
   };
   CHECK(figure("after.whole.angle_degrees.mean") <
-        0.27 * figure("before.whole.angle_degrees.mean"));
-  CHECK(figure("after.band.angle_degrees.mean") < 0.13 * figure("before.band.angle_degrees.mean"));
+        0.22 * figure("before.whole.angle_degrees.mean"));
+  CHECK(figure("after.band.angle_degrees.mean") < 0.09 * figure("before.band.angle_degrees.mean"));
   const auto repaired = fishbone::geom::read_mesh(folder / "out/fandisk_repaired.off");
   const auto report = fishbone::geom::validate(repaired.mesh);
   CHECK(report.closed);
@@ -311,9 +309,10 @@ TEST_CASE("features: the written anchor script repairs every feature found, in o
   CHECK(report.components == 1);
   CHECK(report.genus == 4);  // anchor_remeshed's
   CHECK(report.degenerate_faces == 0);
-  // Against the clean original (measured: 1.73 -> 0.76 degrees whole, 7.98 -> 1.83 in the band;
-  // 0.78 and 1.95 with every middle rebuilt from tangents at 0.75 of the half-width, 0.81 and
-  // 2.12 with every grid short of its corners).
+  // Against the clean original (measured: 1.73 -> 0.646 degrees whole, 7.98 -> 1.44 in the band;
+  // 0.725 and 1.67 before this session's four branches; 0.76 and 1.83 without the corners'
+  // rebuild; 0.78 and 1.95 with every middle rebuilt from tangents at 0.75 of the half-width,
+  // 0.81 and 2.12 with every grid short of its corners).
   const auto before = run_fishbone(
       "metrics anchor_remeshed.off --reference '" + data + "/anchor_dense.off'", folder.path());
   const auto after = run_fishbone(
@@ -328,8 +327,8 @@ TEST_CASE("features: the written anchor script repairs every feature found, in o
   WARN("anchor_remeshed against anchor_dense: whole " << whole_before << " -> " << whole_after
                                                       << " deg, band " << band_before << " -> "
                                                       << band_after << " deg");
-  CHECK(whole_after < 0.46 * whole_before);
-  CHECK(band_after < 0.245 * band_before);
+  CHECK(whole_after < 0.41 * whole_before);
+  CHECK(band_after < 0.2 * band_before);
   // Without the trial the script is written as found: mitred wherever a record says so.
   result =
       run_fishbone("features anchor_remeshed.off --no-trial --fish untried.fish", folder.path());

@@ -648,6 +648,19 @@ bool same_points(const Mesh& a, const Mesh& b) {
   return true;
 }
 
+// Whether every vertex of `before` farther than r from `corner` is still a vertex of `after`,
+// bit for bit (a re-triangulated corner renumbers the vertices).
+bool unmoved_beyond(const Mesh& before, const Mesh& after, const Vec3& corner, double r) {
+  std::set<std::array<double, 3>> points;
+  for (const VertexHandle v : after.vertices())
+    points.insert({after.point(v)[0], after.point(v)[1], after.point(v)[2]});
+  for (const VertexHandle v : before.vertices()) {
+    const Vec3& p = before.point(v);
+    if ((p - corner).norm() > r && points.count({p[0], p[1], p[2]}) == 0) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 TEST_CASE("features: a rounded box corner is rebuilt onto its three planes, exactly") {
@@ -698,15 +711,8 @@ TEST_CASE("features: a rounded box corner is rebuilt onto its three planes, exac
     CHECK(report.manifold);
     CHECK(report.genus == 0);
     CHECK(report.degenerate_faces == 0);
-    // Far from the corner nothing moved (a re-triangulated corner renumbers the vertices).
-    std::set<std::array<double, 3>> points;
-    for (const VertexHandle v : result.mesh.vertices())
-      points.insert({result.mesh.point(v)[0], result.mesh.point(v)[1], result.mesh.point(v)[2]});
-    bool still = true;
-    for (const VertexHandle v : mesh.vertices())
-      if ((mesh.point(v) - corner).norm() > 0.2)
-        still = still && points.count({mesh.point(v)[0], mesh.point(v)[1], mesh.point(v)[2]});
-    CHECK(still);
+    // Far from the corner nothing moved.
+    CHECK(unmoved_beyond(mesh, result.mesh, corner, 0.2));
     // The same input, the same bytes.
     const SharpenedCorners again = sharpen_corners(mesh, {spec});
     CHECK(same_points(again.mesh, result.mesh));
@@ -770,11 +776,7 @@ TEST_CASE("features: a box corner whose third side is curved is rebuilt onto its
       CHECK(report.closed);
       CHECK(report.manifold);
       CHECK(report.genus == 0);
-      bool still = true;
-      for (const VertexHandle v : mesh.vertices())
-        if ((mesh.point(v) - corner).norm() > r)
-          still = still && result.mesh.point(v) == mesh.point(v);
-      CHECK(still);
+      CHECK(unmoved_beyond(mesh, result.mesh, corner, r));
     }
   }
 }

@@ -273,7 +273,8 @@ void add_reshape(lang::BuiltinModule& module) {
                            "a closed backbone has no ends"),
        lang::default_param("tangent_fit", Type::string(), "parabola",
                            "\"parabola\" (follows a curved outer part) | \"line\" (the least "
-                           "noisy: for scans with flat outer parts)"),
+                           "noisy: for scans with flat outer parts) | \"automatic\" (the "
+                           "parabola where its quadratic term is significant, else the line)"),
        lang::default_param("tangent_length", Type::number(), 0,
                            "arc length of the outer part, ending at the trajectory, over which "
                            "each tangent is fitted; 0 = the whole outer part")},
@@ -297,9 +298,12 @@ void add_reshape(lang::BuiltinModule& module) {
           options.tangent_fit = geom::TangentFit::parabola;
         else if (fit == "line")
           options.tangent_fit = geom::TangentFit::line;
+        else if (fit == "automatic")
+          options.tangent_fit = geom::TangentFit::automatic;
         else
-          args.fail("tangent_fit",
-                    "tangent_fit must be \"parabola\" or \"line\", not \"" + fit + "\"");
+          args.fail(
+              "tangent_fit",
+              "tangent_fit must be \"parabola\", \"line\" or \"automatic\", not \"" + fit + "\"");
         options.tangent_length = args.number("tangent_length");  // the core checks it
         options.mesh_identity = ribs->mesh()->identity();        // kept in the mesh value
         geom::ReshapeResult result =

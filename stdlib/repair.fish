@@ -66,9 +66,11 @@ fn profiled(m, f, w, shape, mitred, inner, free_ends) = profiled_on(m,
     feature_ribs(m, f, w, mitred, free_ends), w, shape, inner)
 fn profiled_on(m, ribs, w, shape, inner) = profiled_crest(m, ribs, trajectory(ribs, crest()), w,
                                                           shape, inner)
+# Each side's tangent is the parabola's where its curvature is significant, else the line's
+# (tangent_fit = "automatic", docs/reshape.md "Tangents").
 # Only the edited middle, between the trajectories at -+ inner x w, is stitched: outside it the
 # mesh keeps its own faces, which the resampled grid would only re-chord (docs/reshape.md,
 # "Stitching only the edited part").
 fn profiled_crest(m, ribs, crest, w, shape, inner) = stitch(m, reshape(grid_across(ribs, crest, w),
     trajectory(ribs, offset(-inner * w, from = crest)), trajectory(ribs, offset(inner * w, from = crest)),
-    shape), edited_only = true)
+    shape, tangent_fit = "automatic"), edited_only = true)

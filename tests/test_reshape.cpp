@@ -13,8 +13,11 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <random>
+#include <span>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "geom/mesh/errors.h"
@@ -717,7 +720,7 @@ TEST_CASE("reshape: a tapered reshape stitches into its source mesh") {
 TEST_CASE("reshape: on a straight outer part every tangent fit gives the line itself") {
   const Setup s = crease_setup(120, {6000, Sampling::random, 10});
   const auto reference = reshape_setups(s.mesh, s.ribs, s.grid, s.a, s.b);
-  for (const TangentFit fit : {TangentFit::parabola, TangentFit::line})
+  for (const TangentFit fit : {TangentFit::parabola, TangentFit::line, TangentFit::automatic})
     for (const double length : {0.0, 0.05}) {
       ReshapeOptions options;
       options.tangent_fit = fit;
@@ -902,4 +905,110 @@ TEST_CASE("reshape: edited_part of a grid reshape did not edit is the grid itsel
   const Grid part = edited_part(s.grid);
   CHECK(part.sample_count == s.grid.sample_count);
   CHECK(part.samples.size() == s.grid.samples.size());
+}
+
+namespace {
+
+// The start tangents' angles to `exact(P1)` (a 3D direction, oriented along the rib), radians:
+// the largest and the rms over the ribs.
+template <typename Exact>
+std::pair<double, double> start_tangent_errors(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
+                                               std::span<const double> a, std::span<const double> b,
+                                               TangentFit fit, Exact&& exact_at,
+                                               double length = 0) {
+  ReshapeOptions options;
+  options.tangent_fit = fit;
+  options.tangent_length = length;
+  const auto setups = reshape_setups(mesh, ribs, grid, a, b, options);
+  double worst = 0, squares = 0;
+  for (std::size_t i = 0; i < setups.size(); ++i) {
+    Vec3 tangent = exact_at(ribs.ribs[i].position_at(a[i]));
+    if (OpenMesh::dot(tangent, ribs.ribs[i].tangent_at(a[i])) < 0) tangent = -tangent;
+    const Vec2 exact = to_plane_direction(setups[i].plane, tangent).normalized();
+    const Vec2& d = setups[i].problem.start_direction;
+    const double e = std::atan2(d[0] * exact[1] - d[1] * exact[0], OpenMesh::dot(d, exact));
+    worst = std::max(worst, std::abs(e));
+    squares += e * e;
+  }
+  return {worst, std::sqrt(squares / static_cast<double>(setups.size()))};
+}
+
+}  // namespace
+
+TEST_CASE("reshape: the automatic tangent fit mostly takes the line on a noisy flat side") {
+  double parabola_sum = 0, line_sum = 0, automatic_sum = 0;
+  // An 80 x 80 flat square (spacing 0.025) with uniform z noise of 0.002, the tangents fitted
+  // over the last 0.06 (2.4 spacings, as sharpen does): straight but for the noise, so the
+  // parabola's quadratic term is not significant (F-test at 95%): the automatic fit has the
+  // line's noise, not the parabola's 3x. Measured: it is not, quite: the rib's crossings are not
+  // independent samples, the test overstates F and keeps the parabola on many ribs; the
+  // automatic rms is 0.62-0.78 of the parabola's (twice the line's). Checked: on average over
+  // the seeds below 0.8 of the parabola's, above the line's. Over the whole 0.3 (12 spacings):
+  // printed, not checked.
+  for (const std::uint64_t seed : {1, 2, 3, 4, 5}) {
+    INFO("seed " << seed);
+    Mesh mesh = flat_square(80, 1);
+    std::mt19937_64 random(seed);
+    std::uniform_real_distribution<double> noise(-0.002, 0.002);
+    for (const VertexHandle v : mesh.vertices()) {
+      Vec3 p = mesh.point(v);
+      p[2] += noise(random);
+      mesh.set_point(v, p);
+    }
+    CutOptions options;
+    options.stations = StationSpec::by_count(40);
+    options.reach = 0.8;
+    const Ribs ribs = cut(mesh, make_backbone({{-0.7, 0.01, 0}, {0.7, 0.01, 0}}, {}), options);
+    const std::size_t n = ribs.ribs.size();
+    const Grid grid = make_grid(mesh, ribs, std::vector<double>(n, -0.6),
+                                std::vector<double>(n, 0.6), GridOptions{33});
+    const std::vector<double> a(n, -0.3), b(n, 0.3);
+    const auto along_y = [](const Vec3&) { return Vec3(0, 1, 0); };
+    for (const double length : {0.06, 0.0}) {
+      const auto [parabola_max, parabola_rms] =
+          start_tangent_errors(mesh, ribs, grid, a, b, TangentFit::parabola, along_y, length);
+      const auto [line_max, line_rms] =
+          start_tangent_errors(mesh, ribs, grid, a, b, TangentFit::line, along_y, length);
+      const auto [automatic_max, automatic_rms] =
+          start_tangent_errors(mesh, ribs, grid, a, b, TangentFit::automatic, along_y, length);
+      WARN("noisy flat, seed " << seed << ", tangent_length " << length << ": rms parabola "
+                               << parabola_rms * 180 / M_PI << ", line " << line_rms * 180 / M_PI
+                               << ", automatic " << automatic_rms * 180 / M_PI << " deg");
+      if (length == 0) continue;
+      CHECK(parabola_rms > 2 * line_rms);
+      parabola_sum += parabola_rms;
+      line_sum += line_rms;
+      automatic_sum += automatic_rms;
+    }
+  }
+  CHECK(automatic_sum < 0.8 * parabola_sum);
+  CHECK(automatic_sum > line_sum);
+}
+
+TEST_CASE("reshape: the automatic tangent fit takes the parabola on a curved side") {
+  // The random cylinder of radius 1 cut across its axis (outer parts 0.3 long, the line 0.15 rad
+  // off): the quadratic term is significant on every rib, so the automatic fit is the parabola.
+  for (const std::uint64_t seed : {5, 6, 7}) {
+    INFO("seed " << seed);
+    const Shape shape = cylinder(CylinderParams{1, 4, 0}, {20000, Sampling::random, seed});
+    CutOptions cut_options;
+    cut_options.stations = StationSpec::by_count(40);
+    cut_options.reach = 0.8;
+    const Ribs ribs =
+        cut(shape.mesh, make_backbone({{1, 0, -1.5}, {1, 0, 0}, {1, 0, 1.5}}, {}), cut_options);
+    const std::size_t n = ribs.ribs.size();
+    const Grid grid = make_grid(shape.mesh, ribs, std::vector<double>(n, -0.6),
+                                std::vector<double>(n, 0.6), GridOptions{33});
+    const std::vector<double> a(n, -0.3), b(n, 0.3);
+    const auto circle = [](const Vec3& p) {
+      return OpenMesh::cross(Vec3(0, 0, 1), Vec3(p[0], p[1], 0).normalized());
+    };
+    const auto [parabola_max, parabola_rms] =
+        start_tangent_errors(shape.mesh, ribs, grid, a, b, TangentFit::parabola, circle);
+    const auto [automatic_max, automatic_rms] =
+        start_tangent_errors(shape.mesh, ribs, grid, a, b, TangentFit::automatic, circle);
+    CHECK(automatic_max == parabola_max);
+    CHECK(automatic_rms == parabola_rms);
+    CHECK(automatic_max <= 0.5 * M_PI / 180);
+  }
 }

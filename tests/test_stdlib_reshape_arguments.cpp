@@ -78,7 +78,7 @@ TEST_CASE(
 TEST_CASE("stdlib: reshape rejects an unknown tangent fit and a negative tangent length") {
   Session session;
   CHECK(session.error("edit(flat, \"spline\")")
-            .find("tangent_fit must be \"parabola\" or \"line\", not \"spline\"") !=
+            .find("tangent_fit must be \"parabola\", \"line\" or \"automatic\", not \"spline\"") !=
         std::string::npos);
   CHECK(session.error("edit(flat, \"line\", -1)").find("tangent_length must be >= 0") !=
         std::string::npos);

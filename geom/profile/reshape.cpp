@@ -182,6 +182,65 @@ SideFit parabola_fit(const std::vector<Vec2>& points, const Vec2& at, const Vec2
                  second / std::pow(1 + slope * slope, 1.5)};
 }
 
+// The 95% quantile of F(1, d) = t(d)^2 at 97.5%: a table up to 10 degrees of freedom, beyond it
+// the Cornish-Fisher expansion of t about the normal's 1.959964 (within 1e-3 of the table there).
+double f_quantile_95(double d) {
+  constexpr std::array<double, 10> t{12.706, 4.303, 3.182, 2.776, 2.571,
+                                     2.447,  2.365, 2.306, 2.262, 2.228};
+  if (d < 10.5) {
+    const double q = t[static_cast<std::size_t>(std::clamp(std::lround(d), 1L, 10L)) - 1];
+    return q * q;
+  }
+  const double z = 1.959964, z3 = z * z * z, z5 = z3 * z * z;
+  const double q = z + (z3 + z) / (4 * d) + (5 * z5 + 16 * z3 + 3 * z) / (96 * d * d);
+  return q * q;
+}
+
+// Whether the parabola's quadratic term is significant: the F-test of the parabola against the
+// line y = c0 + c1 x (both least squares in the same frame, continuous, arc-length weighted),
+//   F = (RSS_line - RSS_parabola) / (RSS_parabola / (n - 3)),
+// n the polyline's points (the rib's crossings of the mesh's edges), against the F(1, n - 3)
+// quantile at 95%. The crossings are not independent (two or three per mesh spacing interpolate
+// the same vertices), so the test overstates F on noise: on a noisy flat it keeps the parabola on
+// many ribs, its rms error about 0.7 of the parabola's, twice the line's (docs/reshape.md). A
+// curved side, which the parabola fits nearly exactly, keeps it. Continuous residual integrals
+// stand for the sums over the points (their common scale, length / n, cancels in the ratio). A
+// parabola that fits exactly where the line does not (a faceted circle up to its facets) is
+// significant; with no degree of freedom left (n <= 3: two rib segments) the test is taken with one
+// (F > 161).
+bool quadratic_significant(const std::vector<Vec2>& points, const Vec2& at, const Vec2& direction) {
+  const Vec2 across(-direction[1], direction[0]);
+  double extent = 0;
+  for (const Vec2& p : points)
+    extent = std::max(extent, std::abs(OpenMesh::dot(p - at, direction)));
+  if (!(extent > 0)) return false;
+  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d right = Eigen::Vector3d::Zero();
+  std::vector<std::array<double, 3>> residual_points;  // x, y, weight
+  gauss_points(points, [&](const Vec2& point, double weight) {
+    const Vec2 p = point - at;
+    const double x = OpenMesh::dot(p, direction) / extent, y = OpenMesh::dot(p, across);
+    const Eigen::Vector3d basis(1, x, x * x);
+    normal += weight * (basis * basis.transpose());
+    right += (weight * y) * basis;
+    residual_points.push_back({x, y, weight});
+  });
+  const Eigen::Vector3d c = normal.ldlt().solve(right);
+  const Eigen::Vector2d l = normal.topLeftCorner<2, 2>().ldlt().solve(right.head<2>());
+  if (!c.allFinite() || !l.allFinite()) return false;
+  double rss_line = 0, rss_parabola = 0;
+  for (const auto& [x, y, weight] : residual_points) {
+    const double line = y - (l[0] + l[1] * x), parabola = y - (c[0] + c[1] * x + c[2] * x * x);
+    rss_line += weight * line * line;
+    rss_parabola += weight * parabola * parabola;
+  }
+  if (!(rss_line > 0)) return false;  // the line is exact: nothing left to explain
+  const double n = static_cast<double>(points.size());
+  const double explained = std::max(0.0, rss_line - rss_parabola);
+  const double freedom = std::max(1.0, n - 3);
+  return explained * freedom > f_quantile_95(freedom) * rss_parabola;
+}
+
 // The least-squares circle through the polyline (continuous, arc-length weighted; Kasa's
 // algebraic fit x^2 + y^2 + D x + E y + F = 0 in the frame of the fitted line, scaled by the
 // polyline's extent): its tangent and signed curvature at the circle's point nearest `at`.
@@ -287,7 +346,9 @@ SideFit outer_fit(const RibPlane& plane, const RibSource& source, double u_from,
         return *circle;
     }
   }
-  if (fit == TangentFit::line) side.tangent = direction;
+  if (fit == TangentFit::line ||
+      (fit == TangentFit::automatic && !quadratic_significant(points, at, direction)))
+    side.tangent = direction;
   return side;
 }
 

@@ -82,8 +82,11 @@ namespace fishbone::geom {
 //    fitted line's frame: follows a curved outer part (0.1-0.4 degrees rms on a faceted
 //    cylinder) at some cost in noise (3x the line's spread on a noisy flat);
 //  - line: the direction of the least-squares line: the least noisy, but on a curved outer part
-//    it is the chord's direction, off the tangent by about half the part's turning.
-enum class TangentFit { parabola, line };
+//    it is the chord's direction, off the tangent by about half the part's turning;
+//  - automatic: the parabola where its quadratic term is significant (F-test of the parabola
+//    against the line at 95%, n = the polyline's points, at least one degree of freedom), else
+//    the line. stdlib/repair.fish's profiled repairs (sharpen, blend, ...) use it.
+enum class TangentFit { parabola, line, automatic };
 
 struct ReshapeOptions {
   TangentFit tangent_fit = TangentFit::parabola;

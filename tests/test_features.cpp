@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <random>
 #include <set>
 #include <vector>
@@ -772,6 +773,57 @@ TEST_CASE("features: a box corner whose third side is curved is rebuilt onto its
       }
       CHECK(inside > 50);
       CHECK(on_top > 10);
+      const ValidationReport report = validate(result.mesh);
+      CHECK(report.closed);
+      CHECK(report.manifold);
+      CHECK(report.genus == 0);
+      CHECK(unmoved_beyond(mesh, result.mesh, corner, r));
+    }
+  }
+}
+
+TEST_CASE(
+    "features: a corner whose curved side turns too much within r is rebuilt at a smaller r") {
+  // The curved-top box corner above bent further, c = 0.5 and 0.6 (k r = 0.2 and 0.24 at
+  // r = 0.2, beyond tan 8 degrees = 0.14): refused at r, tried again at r' with k r' <= 0.9 tan 8
+  // degrees, where the tangent plane holds; rebuilt there, every vertex within r' on the model,
+  // nothing beyond r' moved.
+  for (const std::uint64_t seed : {3, 4, 5}) {
+    for (const double c : {0.5, 0.6}) {
+      INFO("seed " << seed << ", c " << c);
+      Mesh mesh = blend_box({{2, 2, 2}, 0.05}, {40000, Sampling::random, seed}).mesh;
+      for (const VertexHandle v : mesh.vertices()) {
+        Vec3 p = mesh.point(v);
+        p[2] -= c * (p[1] - 1) * (p[1] - 1);
+        mesh.set_point(v, p);
+      }
+      const Vec3 corner(1, 1, 1);
+      const CornerSpec spec{corner, {Vec3(-1, 0, 0), Vec3(0, -1, 0), Vec3(0, 0, -1)}, 0.2};
+      const SharpenedCorners result = sharpen_corners(mesh, {spec});
+      REQUIRE(result.corners.size() == 1);
+      INFO(result.corners[0].why);
+      REQUIRE(result.corners[0].rebuilt);
+      const double r = result.corners[0].radius;
+      CHECK(r < 0.2);
+      CHECK(2 * c * r <= std::tan(8 * std::numbers::pi / 180));
+      CHECK(r > 0.05);
+      CHECK((result.corners[0].point - corner).norm() < 1e-3);
+      std::size_t inside = 0, on_top = 0;
+      for (const VertexHandle v : result.mesh.vertices()) {
+        const Vec3 p = result.mesh.point(v);
+        if ((p - corner).norm() >= r) continue;
+        ++inside;
+        const double off = std::min({std::abs(p[0] - 1), std::abs(p[1] - 1), std::abs(p[2] - 1)});
+        CHECK(off < 1e-3);
+        // On the top's tangent plane (the nearest of the three), within k r^2 / 2 of the top.
+        if (std::abs(p[2] - 1) == off && std::abs(p[0] - 1) > 1e-3 && std::abs(p[1] - 1) > 1e-3) {
+          ++on_top;
+          CHECK(std::abs(p[2] - (1 - c * (p[1] - 1) * (p[1] - 1))) < c * r * r + 1e-3);
+        }
+        CHECK(std::max({p[0], p[1], p[2]}) < 1 + 1e-3);
+      }
+      CHECK(inside > 20);
+      CHECK(on_top > 5);
       const ValidationReport report = validate(result.mesh);
       CHECK(report.closed);
       CHECK(report.manifold);

@@ -211,10 +211,19 @@ Curved curved_fit(const std::vector<const Near*>& faces, const Vec3& corner, dou
   return result;
 }
 
+// Why a rebuild failed, where a smaller radius may help (docs/corners.md, "A smaller radius"): a
+// curved sector turning by more than 8 degrees within the radius (its curvature), or a move that
+// would fold or flatten a face.
+struct Retry {
+  double curvature = 0;
+  bool folds = false;
+  bool strict = false;  // (given) refuse such a sector also where its faces' plane would do
+};
+
 // One corner on `mesh` (changed in place, also when it fails: the caller passes a copy), rebuilt
 // the given way.
 CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<CornerSpec>& all,
-                      Way way) {
+                      Way way, Retry& retry) {
   const bool along_axis = way == Way::along_axis;
   CornerRebuild result;
   result.point = spec.point;
@@ -240,7 +249,7 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
     if (r < radius) continue;
     bool nearest = true;
     for (const CornerSpec& other : all)
-      if (&other != &spec && (c - other.point).norm() < r) nearest = false;
+      if (other.point != spec.point && (c - other.point).norm() < r) nearest = false;
     if (nearest) ring.push_back({c, n, area});
   }
   if (!(axis.norm() > 0)) return fail("no faces around it");
@@ -332,6 +341,17 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
                         s, (s + 1) % k));
       planes[s] = curved.plane;
       continue;
+    }
+    // Turning by more than 8 degrees within r, the plane of its faces would miss the corner by
+    // about k r^2 too: refused at this radius (a smaller one may hold it, sharpen_corners).
+    if (curved_enough && curved.curvature * radius > std::tan(degrees(8))) {
+      retry.curvature = std::max(retry.curvature, curved.curvature);
+      if (plane.planar && retry.strict)
+        return fail(fmt::format(
+            "the surface between its creases {} and {} is curved (its faces {:.3g} off one "
+            "quadric, {:.3g} off one plane) more than its radius allows (its curvature {:.3g} x "
+            "its radius {:.3g}, at most tan(8 degrees))",
+            s, (s + 1) % k, curved.spread, plane.spread, curved.curvature * radius, radius));
     }
     if (curved_enough && !plane.planar)
       return fail(fmt::format(
@@ -541,6 +561,7 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
   }
   if (!movable(nearest)) {
     for (std::size_t j = 0; j < ball.size(); ++j) mesh.set_point(ball[j], old[j]);
+    retry.folds = true;
     return fail("putting its vertex nearest to the corner point onto it would fold a face");
   }
   // The edges between two sectors that no crease line holds are split where they cross the
@@ -654,15 +675,19 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
       else
         for (std::size_t s = 0; s < k; ++s)
           if ((any >> s) & 1u) facing = facing || dot(n, planes[s].normal) > 0;
-      if (!facing)
+      if (!facing) {
+        retry.folds = true;
         return fail(
             "splitting its faces along its crease lines would fold a face beyond its "
             "radius");
+      }
       continue;
     }
     const Vec3 n = face_normal(mesh, f);
-    if (n == Vec3(0, 0, 0) || twice_area(f) < 2 * sliver_area)
+    if (n == Vec3(0, 0, 0) || twice_area(f) < 2 * sliver_area) {
+      retry.folds = true;
       return fail("putting its vertices onto its sides' planes would flatten a face");
+    }
     // A face in one sector faces the way of its plane; one on a crease line (two sectors in
     // common) the way of one of its two planes at least; one across sectors (no crease line
     // split it) the way of one of theirs.
@@ -670,7 +695,10 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
     bool facing = false;
     for (std::size_t s = 0; s < k; ++s)
       if ((facing_sectors >> s) & 1u) facing = facing || dot(n, planes[s].normal) > 0;
-    if (!facing) return fail("putting its vertices onto its sides' planes would fold a face");
+    if (!facing) {
+      retry.folds = true;
+      return fail("putting its vertices onto its sides' planes would fold a face");
+    }
   }
   result.point = corner;
   result.rebuilt = true;
@@ -758,38 +786,85 @@ std::vector<CornerSpec> feature_corners(const std::vector<Feature>& features, do
 SharpenedCorners sharpen_corners(const Mesh& mesh, const std::vector<CornerSpec>& corners) {
   SharpenedCorners result{mesh, {}};
   for (const CornerSpec& corner : corners) {
-    // Moving the vertices: to the nearest points first; along the axis where that keeps vertices
-    // off the planes (a vertex is kept where moving it would fold a face) or fails, and keeps
-    // fewer. A corner left as it was leaves no trace.
-    Mesh nearest = result.mesh;
-    CornerRebuild first = rebuild(nearest, corner, corners, Way::nearest);
-    Mesh along = result.mesh;
-    CornerRebuild second;
-    if (!(first.rebuilt && first.kept == 0))
-      second = rebuild(along, corner, corners, Way::along_axis);
-    const Mesh* mesh_moved = nullptr;
-    CornerRebuild* moved = nullptr;
-    if (first.rebuilt && (first.kept == 0 || !second.rebuilt || second.kept >= first.kept)) {
-      mesh_moved = &nearest;
-      moved = &first;
-    } else if (second.rebuilt) {
-      mesh_moved = &along;
-      moved = &second;
-    }
-    // Re-triangulating the faces around it; kept where the vertices could not be moved, or where
-    // its faces near the corner lie nearer the model's planes.
-    Mesh patched = result.mesh;
-    CornerRebuild third = rebuild(patched, corner, corners, Way::patch);
-    if (third.rebuilt && (moved == nullptr || third.off_planes < moved->off_planes)) {
-      result.mesh = patched;
-      result.corners.push_back(std::move(third));
-    } else if (moved != nullptr) {
-      result.mesh = *mesh_moved;
-      result.corners.push_back(std::move(*moved));
-    } else {
+    // One try at a radius: moving the vertices to the nearest points first; along the axis where
+    // that keeps vertices off the planes (a vertex is kept where moving it would fold a face) or
+    // fails, and keeps fewer. A corner left as it was leaves no trace.
+    const auto attempt = [&](const CornerSpec& spec, Retry& retry) {
+      Mesh nearest = result.mesh;
+      CornerRebuild first = rebuild(nearest, spec, corners, Way::nearest, retry);
+      Mesh along = result.mesh;
+      CornerRebuild second;
+      if (!(first.rebuilt && first.kept == 0))
+        second = rebuild(along, spec, corners, Way::along_axis, retry);
+      const Mesh* mesh_moved = nullptr;
+      CornerRebuild* moved = nullptr;
+      if (first.rebuilt && (first.kept == 0 || !second.rebuilt || second.kept >= first.kept)) {
+        mesh_moved = &nearest;
+        moved = &first;
+      } else if (second.rebuilt) {
+        mesh_moved = &along;
+        moved = &second;
+      }
+      // Re-triangulating the faces around it; kept where the vertices could not be moved, or
+      // where its faces near the corner lie nearer the model's planes.
+      Mesh patched = result.mesh;
+      CornerRebuild third = rebuild(patched, spec, corners, Way::patch, retry);
+      if (third.rebuilt && (moved == nullptr || third.off_planes < moved->off_planes))
+        return std::pair{std::move(patched), std::move(third)};
+      if (moved != nullptr) return std::pair{*mesh_moved, std::move(*moved)};
       if (third.why != first.why) first.why += "; " + third.why;
-      result.corners.push_back(std::move(first));
+      return std::pair{Mesh(), std::move(first)};
+    };
+    // A smaller radius where the rebuild failed for a curved sector turning too much within it
+    // (r such that k r <= 0.9 tan 8 degrees) or a fold (0.7 r), down to two edge lengths around
+    // the corner; never next to a hole in the mesh, which no corner model mends (docs/corners.md,
+    // "A smaller radius").
+    double sum = 0;
+    std::size_t count = 0;
+    bool border = false;
+    for (const EdgeHandle e : result.mesh.edges()) {
+      const Vec3 a =
+          result.mesh.point(result.mesh.from_vertex_handle(result.mesh.halfedge_handle(e, 0)));
+      const Vec3 b =
+          result.mesh.point(result.mesh.to_vertex_handle(result.mesh.halfedge_handle(e, 0)));
+      if ((a - corner.point).norm() > 2 * corner.radius) continue;
+      border = border || result.mesh.is_boundary(e);
+      sum += (b - a).norm();
+      ++count;
     }
+    const double least = count > 0 ? 2 * sum / static_cast<double>(count) : corner.radius;
+    CornerSpec spec = corner;
+    Retry retry;
+    auto [rebuilt, done] = attempt(spec, retry);
+    const std::string first_why = done.why;
+    // A curved sector turning too much, rebuilt from its faces' plane (below the corner by about
+    // k r^2) or refused: tried again at the smaller radius, where it must be its tangent plane;
+    // the rebuild at r is kept where no smaller one holds.
+    const bool strict = retry.curvature > 0;
+    bool retried = false;
+    while ((!done.rebuilt || (strict && !retried)) && !border && spec.radius > least) {
+      double smaller = spec.radius;
+      if (retry.curvature > 0)
+        smaller = std::min(smaller, 0.9 * std::tan(degrees(8)) / retry.curvature);
+      if (retry.folds) smaller = std::min(smaller, 0.7 * spec.radius);
+      if (!(smaller < spec.radius)) break;
+      spec.radius = std::max(smaller, least);
+      retry = Retry{};
+      retry.strict = strict;
+      retried = true;
+      auto [mesh_now, now] = attempt(spec, retry);
+      if (now.rebuilt) {
+        rebuilt = std::move(mesh_now);
+        done = std::move(now);
+        done.radius = spec.radius;
+        break;
+      }
+      if (!done.rebuilt)
+        done.why = fmt::format("{}; at the radius {:.3g}: {}", first_why, spec.radius, now.why);
+    }
+    if (done.radius == 0) done.radius = corner.radius;
+    if (done.rebuilt) result.mesh = std::move(rebuilt);
+    result.corners.push_back(std::move(done));
   }
   return result;
 }

@@ -127,6 +127,8 @@ struct CornerRebuild {
   double off_planes = 0;  // (rebuilt) area-weighted mean angle, degrees, between the faces within
                           // 1.5 x the radius and the nearest of the sectors' planes
   std::string why;        // why the corner was left as it was (empty when rebuilt)
+  double radius = 0;      // the radius it was rebuilt at (smaller than its spec's where a curved
+                          // sector turned too much or a fold stopped it there), else the spec's
 };
 
 struct SharpenedCorners {
@@ -139,7 +141,9 @@ struct SharpenedCorners {
 // two halves fit planes more than 12 degrees apart gets a crease of its own there); each
 // sector's plane is fitted to the faces between radius and 2 x radius from the corner (those
 // nearer to no other corner, away from the rays; a curved sector's plane is the tangent plane at
-// the corner of a quadric fitted to them, where it turns by at most 8 degrees within the radius);
+// the corner of a quadric fitted to them, where it turns by at most 8 degrees within the radius;
+// where it turns more, or a move folds a face, the corner is tried again at a smaller radius,
+// docs/corners.md, "A smaller radius");
 // the corner point is the planes' intersection,
 // the crease lines the intersections of neighbouring sectors' planes, and every vertex within
 // the radius of the corner point moves onto that piecewise planar model (to its nearest point,

@@ -158,8 +158,9 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   WARN("fandisk_remeshed against fandisk: whole "
        << before.whole.angle.mean << " -> " << after.whole.angle.mean << " deg, band "
        << before.band.angle.mean << " -> " << after.band.angle.mean << " deg");
-  // Against the clean original (measured: 1.545 -> 0.316 degrees whole, 8.47 -> 0.652 in the
-  // band, with this session's four branches merged: the short creases between corners recorded,
+  // Against the clean original (measured: 1.545 -> 0.3125 degrees whole, 8.47 -> 0.634 in the
+  // band, with this session's branches merged (0.316 and 0.652 with the sides' tangents fitted by
+  // parabolas): the short creases between corners recorded,
   // the corners re-triangulated where moving their vertices would fold a face, free ends reached
   // where the trial finds it works, only the edited middle stitched; 0.409 and 1.10 before them;
   // 0.463 and 1.44 without the corners' rebuild, 0.49 and 1.53 with every middle rebuilt from
@@ -171,13 +172,13 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   WARN("largest distance to fandisk.off: " << before.whole.distance.max << " -> "
                                            << after.whole.distance.max);
   CHECK(after.whole.distance.max < 1.2 * before.whole.distance.max);
-  // No grid turned over: the largest angle to fandisk.off's normals (measured 86.5 degrees;
-  // 127.4 before the corners were re-triangulated where the vertex move folds a face, at the
-  // corners (0.147, -0.218, 0.218) and (0.054, -0.256, 0.005), where the mitred grids copy the
-  // source's staircase; 136.8 with the corner at (0.460, 0.256, 0.308) rebuilt onto the plane of
-  // a curved sector, not its tangent plane; 131 when the corner at (0.460, 0.181, 0.149) was
-  // rebuilt by splits along crease 6's line that turned a face beyond its radius over; 167 with
-  // feature 1's folded grid).
+  // No grid turned over: the largest angle to fandisk.off's normals (measured 70.0 degrees;
+  // 86.5 with the sides' tangents fitted by parabolas; 127.4 before the corners were
+  // re-triangulated where the vertex move folds a face, at the corners (0.147, -0.218, 0.218) and
+  // (0.054, -0.256, 0.005), where the mitred grids copy the source's staircase; 136.8 with the
+  // corner at (0.460, 0.256, 0.308) rebuilt onto the plane of a curved sector, not its tangent
+  // plane; 131 when the corner at (0.460, 0.181, 0.149) was rebuilt by splits along crease 6's line
+  // that turned a face beyond its radius over; 167 with feature 1's folded grid).
   CHECK(after.whole.angle.max < 100);
   // No sliver: the corners' rebuild refuses a corner whose splits along its crease lines would
   // leave one (measured 1.1e-9; a face of 2.5e-21 before it did).
@@ -220,7 +221,7 @@ TEST_CASE(
   REQUIRE(result.status == 0);
   CHECK(result.out.find("len(found)") != std::string::npos);
   // The mean angle to the ground truth's normals falls, whole and near the sharp edges
-  // (measured: 1.55 -> 0.316 degrees whole, 8.47 -> 0.652 in the band, the corners rebuilt last:
+  // (measured: 1.55 -> 0.3125 degrees whole, 8.47 -> 0.634 in the band, the corners rebuilt last:
   // the figures of the script `fishbone features --fish` writes).
   const auto figure = [&](const std::string& label) {
     const std::size_t at = result.out.find(label);
@@ -309,7 +310,7 @@ TEST_CASE("features: the written anchor script repairs every feature found, in o
   CHECK(report.components == 1);
   CHECK(report.genus == 4);  // anchor_remeshed's
   CHECK(report.degenerate_faces == 0);
-  // Against the clean original (measured: 1.73 -> 0.646 degrees whole, 7.98 -> 1.44 in the band;
+  // Against the clean original (measured: 1.73 -> 0.623 degrees whole, 7.98 -> 1.33 in the band;
   // 0.725 and 1.67 before this session's four branches; 0.76 and 1.83 without the corners'
   // rebuild; 0.78 and 1.95 with every middle rebuilt from tangents at 0.75 of the half-width,
   // 0.81 and 2.12 with every grid short of its corners).

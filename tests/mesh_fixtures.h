@@ -3,7 +3,9 @@
 // profile extruded along x and a cube.
 
 #include <array>
+#include <cmath>
 #include <cstddef>
+#include <numbers>
 #include <vector>
 
 #include "geom/mesh/mesh.h"
@@ -67,6 +69,33 @@ inline geom::Mesh extruded_profile(const std::vector<std::array<double, 2>>& pro
       mesh.add_face(at(i, k), at(i + 1, k + 1), at(i, k + 1));
     }
   return mesh;
+}
+
+// The area-weighted mean angle (degrees) between the faces whose centroid c passes `within(c)`
+// and the exact normal `exact(c)` there (up to sign), and the area of those faces.
+struct AngleToExact {
+  double mean = 0;
+  double area = 0;
+};
+template <typename Within, typename Exact>
+AngleToExact angle_to_exact(const geom::Mesh& mesh, Within within, Exact exact) {
+  double weighted = 0, area = 0;
+  for (auto face : mesh.faces()) {
+    std::array<geom::Vec3, 3> p;
+    std::size_t k = 0;
+    for (auto v : mesh.fv_range(face))
+      if (k < 3) p[k++] = mesh.point(v);
+    const geom::Vec3 c = (p[0] + p[1] + p[2]) / 3.0;
+    if (!within(c)) continue;
+    const geom::Vec3 n = OpenMesh::cross(p[1] - p[0], p[2] - p[0]);
+    const double a = 0.5 * n.norm();
+    if (a == 0) continue;
+    const geom::Vec3 m = exact(c);
+    const double angle = std::atan2(OpenMesh::cross(n, m).norm(), std::abs(OpenMesh::dot(n, m)));
+    weighted += a * angle * 180 / std::numbers::pi;
+    area += a;
+  }
+  return {area > 0 ? weighted / area : 0, area};
 }
 
 }  // namespace fishbone::test

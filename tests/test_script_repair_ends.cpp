@@ -22,6 +22,7 @@
 #include "geom/mesh/validate.h"
 #include "stdlib/feature_record.h"
 #include "tests/cli_support.h"
+#include "tests/mesh_fixtures.h"
 
 using fishbone::geom::Mesh;
 using fishbone::geom::Vec3;
@@ -87,24 +88,11 @@ Mesh aliased_fading_ridge(double h, double across) {
 // Area-weighted mean angle (degrees) between the faces whose centroid lies within `band` of the
 // crease (|y| <= band) with x in [x0, x1], and the ridge's exact normal there.
 double band_error(const Mesh& mesh, double band, double x0, double x1) {
-  double weighted = 0, area = 0;
-  for (auto face : mesh.faces()) {
-    std::array<Vec3, 3> p;
-    std::size_t k = 0;
-    for (auto v : mesh.fv_range(face))
-      if (k < 3) p[k++] = mesh.point(v);
-    const Vec3 c = (p[0] + p[1] + p[2]) / 3.0;
-    if (std::abs(c[1]) > band || c[0] < x0 || c[0] > x1) continue;
-    const Vec3 n = OpenMesh::cross(p[1] - p[0], p[2] - p[0]);
-    const double a = 0.5 * n.norm();
-    if (a == 0) continue;
-    const Vec3 m = exact_normal(c[0], c[1]);
-    const double angle = std::atan2(OpenMesh::cross(n, m).norm(), std::abs(OpenMesh::dot(n, m)));
-    weighted += a * angle * 180 / pi;
-    area += a;
-  }
-  REQUIRE(area > 0);
-  return weighted / area;
+  const auto error = fishbone::test::angle_to_exact(
+      mesh, [&](const Vec3& c) { return std::abs(c[1]) <= band && c[0] >= x0 && c[0] <= x1; },
+      [](const Vec3& c) { return exact_normal(c[0], c[1]); });
+  REQUIRE(error.area > 0);
+  return error.mean;
 }
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include "geom/mesh/validate.h"
 #include "stdlib/feature_record.h"
 #include "tests/cli_support.h"
+#include "tests/mesh_fixtures.h"
 
 using fishbone::geom::Mesh;
 using fishbone::geom::Vec3;
@@ -82,25 +83,15 @@ Vec3 exact_normal(const Vec3& p, double r) {
 // (up to sign).
 template <typename Exact>
 double band_error(const Mesh& mesh, int along, double band, double half_length, Exact exact) {
-  double weighted = 0, area = 0;
-  for (auto face : mesh.faces()) {
-    std::array<Vec3, 3> p;
-    std::size_t k = 0;
-    for (auto v : mesh.fv_range(face))
-      if (k < 3) p[k++] = mesh.point(v);
-    const Vec3 c = (p[0] + p[1] + p[2]) / 3.0;
-    const Vec3 off = c - c[along] * Vec3(along == 0, along == 1, along == 2);
-    if (off.norm() > band || std::abs(c[along]) > half_length) continue;
-    const Vec3 n = OpenMesh::cross(p[1] - p[0], p[2] - p[0]);
-    const double a = 0.5 * n.norm();
-    if (a == 0) continue;
-    const Vec3 m = exact(c);
-    const double angle = std::atan2(OpenMesh::cross(n, m).norm(), std::abs(OpenMesh::dot(n, m)));
-    weighted += a * angle * 180 / pi;
-    area += a;
-  }
-  REQUIRE(area > 0);
-  return weighted / area;
+  const auto error = fishbone::test::angle_to_exact(
+      mesh,
+      [&](const Vec3& c) {
+        const Vec3 off = c - c[along] * Vec3(along == 0, along == 1, along == 2);
+        return off.norm() <= band && std::abs(c[along]) <= half_length;
+      },
+      exact);
+  REQUIRE(error.area > 0);
+  return error.mean;
 }
 
 }  // namespace

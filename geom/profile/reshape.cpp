@@ -154,30 +154,48 @@ void gauss_points(const std::vector<Vec2>& points, Visit&& visit) {
   }
 }
 
+// The polyline's samples (its Gauss points, arc-length weighted) in the frame of the fitted
+// line: x along `direction` from `at`, scaled by the polyline's extent so the normal equations
+// stay well conditioned, y across; and the normal equations of the least-squares parabola
+// y = c0 + c1 x + c2 x^2 through them. An extent of 0: no extent along `direction`, nothing else
+// filled.
+struct ParabolaSystem {
+  double extent = 0;
+  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d right = Eigen::Vector3d::Zero();
+  std::vector<std::array<double, 3>> samples;  // x, y, weight
+};
+
+ParabolaSystem parabola_system(const std::vector<Vec2>& points, const Vec2& at,
+                               const Vec2& direction) {
+  ParabolaSystem system;
+  const Vec2 across(-direction[1], direction[0]);
+  for (const Vec2& p : points)
+    system.extent = std::max(system.extent, std::abs(OpenMesh::dot(p - at, direction)));
+  if (!(system.extent > 0)) return system;
+  gauss_points(points, [&](const Vec2& point, double weight) {
+    const Vec2 p = point - at;
+    const double x = OpenMesh::dot(p, direction) / system.extent, y = OpenMesh::dot(p, across);
+    const Eigen::Vector3d basis(1, x, x * x);
+    system.normal += weight * (basis * basis.transpose());
+    system.right += (weight * y) * basis;
+    system.samples.push_back({x, y, weight});
+  });
+  return system;
+}
+
 // The least-squares parabola y = c0 + c1 x + c2 x^2 through the polyline (continuous, arc-length
 // weighted), in the frame of the fitted line: x along `direction` from `at`, y across; its
 // tangent and curvature at x = 0. Exact on a straight piece (c2 = 0) and on a circle up to
 // O((kappa L)^2), where the line's direction is off by about kappa L / 2 (it is the chord's, not
 // the end tangent's).
 SideFit parabola_fit(const std::vector<Vec2>& points, const Vec2& at, const Vec2& direction) {
-  const Vec2 across(-direction[1], direction[0]);
-  // x is scaled by the polyline's extent so the normal equations stay well conditioned.
-  double extent = 0;
-  for (const Vec2& p : points)
-    extent = std::max(extent, std::abs(OpenMesh::dot(p - at, direction)));
-  if (!(extent > 0)) return SideFit{direction, 0};
-  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d right = Eigen::Vector3d::Zero();
-  gauss_points(points, [&](const Vec2& point, double weight) {
-    const Vec2 p = point - at;
-    const double x = OpenMesh::dot(p, direction) / extent, y = OpenMesh::dot(p, across);
-    const Eigen::Vector3d basis(1, x, x * x);
-    normal += weight * (basis * basis.transpose());
-    right += (weight * y) * basis;
-  });
-  const Eigen::Vector3d c = normal.ldlt().solve(right);
+  const ParabolaSystem system = parabola_system(points, at, direction);
+  if (!(system.extent > 0)) return SideFit{direction, 0};
+  const Eigen::Vector3d c = system.normal.ldlt().solve(system.right);
   if (!c.allFinite()) return SideFit{direction, 0};
-  const double slope = c[1] / extent, second = 2 * c[2] / (extent * extent);
+  const double slope = c[1] / system.extent, second = 2 * c[2] / (system.extent * system.extent);
+  const Vec2 across(-direction[1], direction[0]);
   return SideFit{(direction + slope * across).normalized(),
                  second / std::pow(1 + slope * slope, 1.5)};
 }
@@ -209,27 +227,14 @@ double f_quantile_95(double d) {
 // significant; with no degree of freedom left (n <= 3: two rib segments) the test is taken with one
 // (F > 161).
 bool quadratic_significant(const std::vector<Vec2>& points, const Vec2& at, const Vec2& direction) {
-  const Vec2 across(-direction[1], direction[0]);
-  double extent = 0;
-  for (const Vec2& p : points)
-    extent = std::max(extent, std::abs(OpenMesh::dot(p - at, direction)));
-  if (!(extent > 0)) return false;
-  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d right = Eigen::Vector3d::Zero();
-  std::vector<std::array<double, 3>> residual_points;  // x, y, weight
-  gauss_points(points, [&](const Vec2& point, double weight) {
-    const Vec2 p = point - at;
-    const double x = OpenMesh::dot(p, direction) / extent, y = OpenMesh::dot(p, across);
-    const Eigen::Vector3d basis(1, x, x * x);
-    normal += weight * (basis * basis.transpose());
-    right += (weight * y) * basis;
-    residual_points.push_back({x, y, weight});
-  });
-  const Eigen::Vector3d c = normal.ldlt().solve(right);
-  const Eigen::Vector2d l = normal.topLeftCorner<2, 2>().ldlt().solve(right.head<2>());
+  const ParabolaSystem system = parabola_system(points, at, direction);
+  if (!(system.extent > 0)) return false;
+  const Eigen::Vector3d c = system.normal.ldlt().solve(system.right);
+  const Eigen::Vector2d l =
+      system.normal.topLeftCorner<2, 2>().ldlt().solve(system.right.head<2>());
   if (!c.allFinite() || !l.allFinite()) return false;
   double rss_line = 0, rss_parabola = 0;
-  for (const auto& [x, y, weight] : residual_points) {
+  for (const auto& [x, y, weight] : system.samples) {
     const double line = y - (l[0] + l[1] * x), parabola = y - (c[0] + c[1] * x + c[2] * x * x);
     rss_line += weight * line * line;
     rss_parabola += weight * parabola * parabola;

@@ -662,6 +662,19 @@ bool unmoved_beyond(const Mesh& before, const Mesh& after, const Vec3& corner, d
   return true;
 }
 
+// The blend box (size 2, blend 0.05, random 40k faces) with its top bent into the parabolic
+// cylinder z = 1 - c (y - 1)^2: every point moved along z, so the sides x = 1 and y = 1 stay
+// planes and the corner (1, 1, 1) stays, the top's tangent plane there z = 1.
+Mesh curved_top_box(std::uint64_t seed, double c) {
+  Mesh mesh = blend_box({{2, 2, 2}, 0.05}, {40000, Sampling::random, seed}).mesh;
+  for (const VertexHandle v : mesh.vertices()) {
+    Vec3 p = mesh.point(v);
+    p[2] -= c * (p[1] - 1) * (p[1] - 1);
+    mesh.set_point(v, p);
+  }
+  return mesh;
+}
+
 }  // namespace
 
 TEST_CASE("features: a rounded box corner is rebuilt onto its three planes, exactly") {
@@ -739,12 +752,7 @@ TEST_CASE("features: a box corner whose third side is curved is rebuilt onto its
   for (const std::uint64_t seed : {3, 4, 5}) {
     for (const double c : {0.2, 0.3}) {
       INFO("seed " << seed << ", c " << c);
-      Mesh mesh = blend_box({{2, 2, 2}, 0.05}, {40000, Sampling::random, seed}).mesh;
-      for (const VertexHandle v : mesh.vertices()) {
-        Vec3 p = mesh.point(v);
-        p[2] -= c * (p[1] - 1) * (p[1] - 1);
-        mesh.set_point(v, p);
-      }
+      const Mesh mesh = curved_top_box(seed, c);
       const Vec3 corner(1, 1, 1);
       const double r = 0.2;
       const CornerSpec spec{corner, {Vec3(-1, 0, 0), Vec3(0, -1, 0), Vec3(0, 0, -1)}, r};
@@ -791,12 +799,7 @@ TEST_CASE(
   for (const std::uint64_t seed : {3, 4, 5}) {
     for (const double c : {0.5, 0.6}) {
       INFO("seed " << seed << ", c " << c);
-      Mesh mesh = blend_box({{2, 2, 2}, 0.05}, {40000, Sampling::random, seed}).mesh;
-      for (const VertexHandle v : mesh.vertices()) {
-        Vec3 p = mesh.point(v);
-        p[2] -= c * (p[1] - 1) * (p[1] - 1);
-        mesh.set_point(v, p);
-      }
+      const Mesh mesh = curved_top_box(seed, c);
       const Vec3 corner(1, 1, 1);
       const CornerSpec spec{corner, {Vec3(-1, 0, 0), Vec3(0, -1, 0), Vec3(0, 0, -1)}, 0.2};
       const SharpenedCorners result = sharpen_corners(mesh, {spec});

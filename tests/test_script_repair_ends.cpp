@@ -22,6 +22,7 @@
 #include "geom/mesh/validate.h"
 #include "stdlib/feature_record.h"
 #include "tests/cli_support.h"
+#include "tests/feature_fixtures.h"
 #include "tests/mesh_fixtures.h"
 
 using fishbone::geom::Mesh;
@@ -147,14 +148,7 @@ TEST_CASE("repair: the written script runs up to free ends, and falls back to st
   // `fishbone features --fish` writes a feature with a free end `free_ends = true`; where that
   // failed when it tried the script, the first fallback stops a half-width short of the free
   // ends (and so does every later one), after a comment with the reason.
-  fishbone::geom::Feature free_ended;
-  free_ended.kind = fishbone::geom::FeatureKind::crease;
-  free_ended.points = {{0, 0, 0}, {1, 0, 0}};
-  free_ended.to_corners = free_ended.points;
-  free_ended.length = 1;
-  free_ended.angle = 90;
-  free_ended.width = 0.1;
-  free_ended.spacing = 0.03;
+  fishbone::geom::Feature free_ended = fishbone::test::straight_crease_record();
   free_ended.end.corner = true;
   free_ended.end.mitre = {1, 0, 0};
   fishbone::geom::Feature cornered = free_ended;

@@ -21,6 +21,7 @@
 #include "geom/mesh/validate.h"
 #include "stdlib/feature_record.h"
 #include "tests/cli_support.h"
+#include "tests/feature_fixtures.h"
 #include "tests/mesh_fixtures.h"
 
 using fishbone::geom::Mesh;
@@ -159,14 +160,7 @@ report len(found), found[0].spacing, found[0].width
 TEST_CASE("repair: the written script falls back to inner = 0.75, and to a grid of 0.5 x") {
   // `fishbone features --fish` tries each repair; a crease whose repair fails with the default
   // inner fraction is tried again as found with inner = 0.75, and written so after a comment.
-  fishbone::geom::Feature crease;
-  crease.kind = fishbone::geom::FeatureKind::crease;
-  crease.points = {{0, 0, 0}, {1, 0, 0}};
-  crease.to_corners = crease.points;
-  crease.length = 1;
-  crease.angle = 90;
-  crease.width = 0.1;
-  crease.spacing = 0.03;
+  const fishbone::geom::Feature crease = fishbone::test::straight_crease_record();
   fishbone::geom::Feature mitred = crease;
   mitred.end.corner = true;
   mitred.end.mitre = {1, 0, 0};

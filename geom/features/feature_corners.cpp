@@ -329,49 +329,45 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
     if (!(plane.total > 0))
       return fail(fmt::format("no faces between its creases {} and {}", s, (s + 1) % k));
     const Curved curved = curved_fit(faces, p0, radius);
-    const bool curved_enough = curved.fitted && curved.curvature * radius > 0.04 &&
-                               (!plane.planar || curved.spread < 0.5 * plane.spread);
-    const bool held = curved.kept >= 0.6 * curved.total && curved.spread <= tolerance &&
-                      curved.curvature * radius <= std::tan(degrees(8));
-    if (curved_enough && held) {
-      if (dot(curved.plane.normal, axis) < 0.05)
-        return fail(
-            fmt::format("the surface between its creases {} and {} faces away from the "
-                        "corner's normal",
-                        s, (s + 1) % k));
-      planes[s] = curved.plane;
-      continue;
-    }
-    // Turning by more than 8 degrees within r, the plane of its faces would miss the corner by
-    // about k r^2 too: refused at this radius (a smaller one may hold it, sharpen_corners).
-    if (curved_enough && curved.curvature * radius > std::tan(degrees(8))) {
-      retry.curvature = std::max(retry.curvature, curved.curvature);
-      if (plane.planar && retry.strict)
+    const double turning = curved.curvature * radius;  // k r
+    const double most = std::tan(degrees(8));
+    const bool curved_enough =
+        curved.fitted && turning > 0.04 && (!plane.planar || curved.spread < 0.5 * plane.spread);
+    const bool held =
+        curved.kept >= 0.6 * curved.total && curved.spread <= tolerance && turning <= most;
+    if (!(curved_enough && held)) {
+      // Turning by more than 8 degrees within r, the plane of its faces would miss the corner by
+      // about k r^2 too: refused at this radius (a smaller one may hold it, sharpen_corners).
+      if (curved_enough && turning > most) {
+        retry.curvature = std::max(retry.curvature, curved.curvature);
+        if (plane.planar && retry.strict)
+          return fail(fmt::format(
+              "the surface between its creases {} and {} is curved (its faces {:.3g} off one "
+              "quadric, {:.3g} off one plane) more than its radius allows (its curvature {:.3g} "
+              "x its radius {:.3g}, at most tan(8 degrees))",
+              s, (s + 1) % k, curved.spread, plane.spread, turning, radius));
+      }
+      if (curved_enough && !plane.planar)
         return fail(fmt::format(
-            "the surface between its creases {} and {} is curved (its faces {:.3g} off one "
-            "quadric, {:.3g} off one plane) more than its radius allows (its curvature {:.3g} x "
-            "its radius {:.3g}, at most tan(8 degrees))",
-            s, (s + 1) % k, curved.spread, plane.spread, curved.curvature * radius, radius));
+            "the surface between its creases {} and {} is not planar ({:.0f}% of it within 8 "
+            "degrees of one normal, its faces {:.3g} off one plane), nor curved little enough "
+            "(its curvature {:.3g} x its radius {:.3g}, at most tan(8 degrees); its faces {:.3g} "
+            "off one quadric)",
+            s, (s + 1) % k, 100 * plane.kept / plane.total, plane.spread, turning, radius,
+            curved.spread));
+      if (!plane.planar)
+        return fail(fmt::format(
+            "the surface between its creases {} and {} is not planar ({:.0f}% of it within 8 "
+            "degrees of one normal, its faces {:.3g} off one plane)",
+            s, (s + 1) % k, 100 * plane.kept / plane.total, plane.spread));
     }
-    if (curved_enough && !plane.planar)
+    // The curved sector's tangent plane above the corner, or the plane of the sector's faces.
+    const Plane& chosen = curved_enough && held ? curved.plane : plane.plane;
+    if (dot(chosen.normal, axis) < 0.05)
       return fail(fmt::format(
-          "the surface between its creases {} and {} is not planar ({:.0f}% of it within 8 "
-          "degrees of one normal, its faces {:.3g} off one plane), nor curved little enough (its "
-          "curvature {:.3g} x its radius {:.3g}, at most tan(8 degrees); its faces {:.3g} off "
-          "one quadric)",
-          s, (s + 1) % k, 100 * plane.kept / plane.total, plane.spread, curved.curvature * radius,
-          radius, curved.spread));
-    if (!plane.planar)
-      return fail(fmt::format(
-          "the surface between its creases {} and {} is not planar ({:.0f}% of it within 8 degrees "
-          "of one normal, its faces {:.3g} off one plane)",
-          s, (s + 1) % k, 100 * plane.kept / plane.total, plane.spread));
-    if (dot(plane.plane.normal, axis) < 0.05)
-      return fail(
-          fmt::format("the surface between its creases {} and {} faces away from the "
-                      "corner's normal",
-                      s, (s + 1) % k));
-    planes[s] = plane.plane;
+          "the surface between its creases {} and {} faces away from the corner's normal", s,
+          (s + 1) % k));
+    planes[s] = chosen;
   }
   // The corner point: the point nearest to every plane (least squares; the normals must span
   // space).

@@ -675,6 +675,15 @@ Mesh curved_top_box(std::uint64_t seed, double c) {
   return mesh;
 }
 
+// sharpen_corners at one corner, which it must rebuild (saying why where it does not).
+SharpenedCorners rebuilt_corner(const Mesh& mesh, const CornerSpec& spec) {
+  SharpenedCorners result = sharpen_corners(mesh, {spec});
+  REQUIRE(result.corners.size() == 1);
+  INFO(result.corners[0].why);
+  REQUIRE(result.corners[0].rebuilt);
+  return result;
+}
+
 }  // namespace
 
 TEST_CASE("features: a rounded box corner is rebuilt onto its three planes, exactly") {
@@ -756,10 +765,7 @@ TEST_CASE("features: a box corner whose third side is curved is rebuilt onto its
       const Vec3 corner(1, 1, 1);
       const double r = 0.2;
       const CornerSpec spec{corner, {Vec3(-1, 0, 0), Vec3(0, -1, 0), Vec3(0, 0, -1)}, r};
-      const SharpenedCorners result = sharpen_corners(mesh, {spec});
-      REQUIRE(result.corners.size() == 1);
-      INFO(result.corners[0].why);
-      REQUIRE(result.corners[0].rebuilt);
+      const SharpenedCorners result = rebuilt_corner(mesh, spec);
       // The quadric is fitted to the faces' centroids, below the curved top by a chord's sag.
       CHECK((result.corners[0].point - corner).norm() < 1e-3);
       CHECK(result.corners[0].kept == 0);
@@ -802,10 +808,7 @@ TEST_CASE(
       const Mesh mesh = curved_top_box(seed, c);
       const Vec3 corner(1, 1, 1);
       const CornerSpec spec{corner, {Vec3(-1, 0, 0), Vec3(0, -1, 0), Vec3(0, 0, -1)}, 0.2};
-      const SharpenedCorners result = sharpen_corners(mesh, {spec});
-      REQUIRE(result.corners.size() == 1);
-      INFO(result.corners[0].why);
-      REQUIRE(result.corners[0].rebuilt);
+      const SharpenedCorners result = rebuilt_corner(mesh, spec);
       const double r = result.corners[0].radius;
       CHECK(r < 0.2);
       CHECK(2 * c * r <= std::tan(8 * std::numbers::pi / 180));
@@ -833,6 +836,61 @@ TEST_CASE(
       CHECK(report.genus == 0);
       CHECK(unmoved_beyond(mesh, result.mesh, corner, r));
     }
+  }
+}
+
+TEST_CASE("features: a detail within a corner's radius is kept, the corner rebuilt inside it") {
+  // The rounded box corner (blend 0.05, random 40k faces, edges about 0.035) with a smooth bump
+  // of height h on its top, centred 0.11 from the corner's two upper creases: its rounding is
+  // the creases' own and goes, the bump is no noise of the top's plane (beyond 0.05 r = 0.01 off
+  // it, and more than two edge lengths from every crease line), so the rebuild at r = 0.2 would
+  // erase it. It is refused there and rebuilt inside the bump's nearest vertex instead: the bump
+  // keeps every vertex, bit for bit. A bump within the tolerance (h = 0.005) is noise at this
+  // scale and goes with the rounding.
+  const Vec3 corner(1, 1, 1), centre(0.89, 0.89, 1);
+  const double width = 0.04;
+  const auto bumped = [&](std::uint64_t seed, double h) {
+    Mesh mesh = blend_box({{2, 2, 2}, 0.05}, {40000, Sampling::random, seed}).mesh;
+    for (const VertexHandle v : mesh.vertices()) {
+      Vec3 p = mesh.point(v);
+      const double d = std::hypot(p[0] - centre[0], p[1] - centre[1]);
+      if (p[2] < 0.99 || d >= width) continue;
+      p[2] += h * std::pow(std::cos(d / width * std::numbers::pi / 2), 2);
+      mesh.set_point(v, p);
+    }
+    return mesh;
+  };
+  const CornerSpec spec{corner, {Vec3(-1, 0, 0), Vec3(0, -1, 0), Vec3(0, 0, -1)}, 0.2};
+  for (const std::uint64_t seed : {3, 4, 5}) {
+    for (const double h : {0.02, 0.04}) {
+      INFO("seed " << seed << ", h " << h);
+      const Mesh mesh = bumped(seed, h);
+      const SharpenedCorners result = rebuilt_corner(mesh, spec);
+      const double r = result.corners[0].radius;
+      CHECK(r < 0.2);
+      // The top's plane is fitted between r and 2 r, where the bump's flatter faces now lie: the
+      // corner point moves by up to 0.001 (the planes must meet within 0.02 r).
+      CHECK((result.corners[0].point - corner).norm() < 1e-3);
+      // Every vertex of the bump that stands off the top by more than the tolerance is kept.
+      std::size_t standing = 0;
+      for (const VertexHandle v : mesh.vertices()) {
+        const Vec3& p = mesh.point(v);
+        if (p[2] - 1 <= 0.01) continue;
+        ++standing;
+        CHECK((p - corner).norm() > r);
+      }
+      CHECK(standing > 0);
+      CHECK(unmoved_beyond(mesh, result.mesh, corner, r + 1e-3));
+      const ValidationReport report = validate(result.mesh);
+      CHECK(report.closed);
+      CHECK(report.manifold);
+      CHECK(report.genus == 0);
+    }
+    // Within the tolerance: rebuilt at the full radius, the bump flattened with the rounding.
+    const SharpenedCorners low = sharpen_corners(bumped(seed, 0.005), {spec});
+    INFO(low.corners[0].why);
+    CHECK(low.corners[0].rebuilt);
+    CHECK(low.corners[0].radius == 0.2);
   }
 }
 

@@ -212,11 +212,12 @@ Curved curved_fit(const std::vector<const Near*>& faces, const Vec3& corner, dou
 }
 
 // Why a rebuild failed, where a smaller radius may help (docs/corners.md, "A smaller radius"): a
-// curved sector turning by more than 8 degrees within the radius (its curvature), or a move that
-// would fold or flatten a face.
+// curved sector turning by more than 8 degrees within the radius (its curvature), a move that
+// would fold or flatten a face, or a detail within the radius (the distance to it).
 struct Retry {
   double curvature = 0;
   bool folds = false;
+  double detail = 0;
   bool strict = false;  // (given) refuse such a sector also where its faces' plane would do
 };
 
@@ -323,6 +324,7 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
   // planar sector's own faces); otherwise the plane of its faces, where they are planar. The
   // crease lines are then the tangents, at the corner, of the curves where the sides meet.
   std::vector<Plane> planes(k);
+  std::vector<double> bend(k, 0);  // a curved sector's curvature (its tangent plane's sag)
   for (std::size_t s = 0; s < k; ++s) {
     const std::vector<const Near*> faces = sector(s, 0, 1);
     const Fit plane = fit(faces, tolerance);
@@ -368,6 +370,7 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
           "the surface between its creases {} and {} faces away from the corner's normal", s,
           (s + 1) % k));
     planes[s] = chosen;
+    if (curved_enough && held) bend[s] = curved.curvature;
   }
   // The corner point: the point nearest to every plane (least squares; the normals must span
   // space).
@@ -450,6 +453,84 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
     }
   std::sort(ball.begin(), ball.end(),
             [](VertexHandle u, VertexHandle w) { return u.idx() < w.idx(); });
+  if (k > 30) return fail(fmt::format("{} creases meet there (at most 30)", k));
+  const std::uint32_t all_sectors = (std::uint32_t{1} << k) - 1;
+  // The nearest point of the model to p: on a sector's plane inside its wedge, on a crease line
+  // (its two sectors) or the corner point (all of them).
+  struct OnModel {
+    Vec3 point;
+    double distance = 0;
+    std::uint32_t sectors = 0;
+  };
+  const auto on_model = [&](const Vec3& p) {
+    OnModel found{corner, (p - corner).norm(), all_sectors};
+    for (std::size_t s = 0; s < k; ++s) {
+      const double t = dot(line[s], p - base[s]);
+      if (t <= 0) continue;
+      const Vec3 q = base[s] + t * line[s];
+      if ((p - q).norm() < found.distance)
+        found = {q, (p - q).norm(),
+                 (std::uint32_t{1} << s) | (std::uint32_t{1} << ((s + k - 1) % k))};
+    }
+    for (std::size_t s = 0; s < k; ++s) {
+      const double h = planes[s].distance(p);
+      if (std::abs(h) >= found.distance) continue;
+      const Vec3 q = p - h * planes[s].normal;
+      if (ccw_angle(planes[s].normal, line[s], q - origin[s]) <= wedge[s])
+        found = {q, std::abs(h), std::uint32_t{1} << s};
+    }
+    return found;
+  };
+  // What the rebuild may erase is its creases' own rounding and noise (docs/corners.md, "A
+  // detail near a corner"): a vertex within the radius farther from the model than the tolerance
+  // of its sides' fit (0.05 r; on a curved sector plus its tangent plane's sag, k d^2 / 2 at the
+  // distance d from the corner), and more than two edge lengths from every crease line (where an
+  // aliased crease's staircase or a rounding lies), is a detail of the surface, a bump or a step
+  // the features did not record: the corner is refused at this radius and tried again inside the
+  // nearest such vertex (sharpen_corners).
+  {
+    double length = 0;
+    std::size_t edges = 0;
+    for (const VertexHandle v : ball)
+      for (const VertexHandle w : mesh.vv_range(v)) {
+        length += (mesh.point(w) - mesh.point(v)).norm();
+        ++edges;
+      }
+    const double spacing = edges > 0 ? length / static_cast<double>(edges) : 0;
+    const auto from_lines = [&](const Vec3& p) {
+      double d = (p - corner).norm();
+      for (std::size_t s = 0; s < k; ++s) {
+        const double t = dot(line[s], p - base[s]);
+        if (t > 0) d = std::min(d, (p - (base[s] + t * line[s])).norm());
+      }
+      return d;
+    };
+    double nearest_detail = std::numeric_limits<double>::infinity();
+    Vec3 where;
+    double off = 0, allowed = 0;
+    for (const VertexHandle v : ball) {
+      const Vec3 p = mesh.point(v);
+      const OnModel to = on_model(p);
+      const double d = (p - corner).norm();
+      double sag = 0;
+      for (std::size_t s = 0; s < k; ++s)
+        if ((to.sectors >> s) & 1u) sag = std::max(sag, 0.5 * bend[s] * d * d);
+      if (to.distance > tolerance + sag && from_lines(p) > 2 * spacing && d < nearest_detail) {
+        nearest_detail = d;
+        where = p;
+        off = to.distance;
+        allowed = tolerance + sag;
+      }
+    }
+    if (std::isfinite(nearest_detail)) {
+      retry.detail = nearest_detail;
+      return fail(fmt::format(
+          "a vertex within its radius, at {}, lies {:.3g} off its sides' planes (more than the "
+          "{:.3g} their fit allows) and more than two edge lengths from its creases: a detail of "
+          "the surface there, which the rebuild would erase",
+          point_text(where), off, allowed));
+    }
+  }
   if (way == Way::patch) {
     feature_detail::CornerModel model{corner, axis, radius, {}, {}, line, base};
     for (const Plane& plane : planes) {
@@ -478,8 +559,6 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
   for (const VertexHandle v : ball) old.push_back(mesh.point(v));
   // Each vertex's sectors (a bit per sector: one for a sector's wedge, two for a crease line,
   // all for the corner point).
-  if (k > 30) return fail(fmt::format("{} creases meet there (at most 30)", k));
-  const std::uint32_t all_sectors = (std::uint32_t{1} << k) - 1;
   std::vector<std::uint32_t> label(ball.size(), all_sectors);
   for (std::size_t j = 0; j < ball.size(); ++j) {
     const VertexHandle v = ball[j];
@@ -501,30 +580,9 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
       continue;
     }
     // Between the wedges (a rounding gap at a line): its nearest point on the model.
-    Vec3 target = corner;
-    double distance = (p - corner).norm();
-    for (std::size_t s = 0; s < k; ++s) {
-      const double t = dot(line[s], p - base[s]);
-      if (t <= 0) continue;
-      const Vec3 q = base[s] + t * line[s];
-      if ((p - q).norm() < distance) {
-        distance = (p - q).norm();
-        target = q;
-        label[j] = (std::uint32_t{1} << s) | (std::uint32_t{1} << ((s + k - 1) % k));
-      }
-    }
-    for (std::size_t s = 0; s < k; ++s) {
-      const double h = planes[s].distance(p);
-      if (std::abs(h) >= distance) continue;
-      const Vec3 q = p - h * planes[s].normal;
-      if (ccw_angle(planes[s].normal, line[s], q - origin[s]) <= wedge[s]) {
-        distance = std::abs(h);
-        target = q;
-        label[j] = std::uint32_t{1} << s;
-      }
-    }
-    if (v == nearest) label[j] = all_sectors;
-    mesh.set_point(v, v == nearest ? corner : target);
+    const OnModel to = on_model(p);
+    label[j] = v == nearest ? all_sectors : to.sectors;
+    mesh.set_point(v, v == nearest ? corner : to.point);
   }
   // A face the move would fold or flatten keeps its vertices where they were, until no face
   // folds; the corner point's own vertex stays on it while another vertex of the face can go back.
@@ -812,7 +870,8 @@ SharpenedCorners sharpen_corners(const Mesh& mesh, const std::vector<CornerSpec>
       return std::pair{Mesh(), std::move(first)};
     };
     // A smaller radius where the rebuild failed for a curved sector turning too much within it
-    // (r such that k r <= 0.9 tan 8 degrees) or a fold (0.7 r), down to two edge lengths around
+    // (r such that k r <= 0.9 tan 8 degrees), a fold (0.7 r) or a detail (0.9 of the distance to
+    // it, so that the ball leaves it out), down to two edge lengths around
     // the corner; never next to a hole in the mesh, which no corner model mends (docs/corners.md,
     // "A smaller radius").
     double sum = 0;
@@ -843,6 +902,7 @@ SharpenedCorners sharpen_corners(const Mesh& mesh, const std::vector<CornerSpec>
       if (retry.curvature > 0)
         smaller = std::min(smaller, 0.9 * std::tan(degrees(8)) / retry.curvature);
       if (retry.folds) smaller = std::min(smaller, 0.7 * spec.radius);
+      if (retry.detail > 0) smaller = std::min(smaller, 0.9 * retry.detail);
       if (!(smaller < spec.radius)) break;
       spec.radius = std::max(smaller, least);
       retry = Retry{};

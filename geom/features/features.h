@@ -128,7 +128,8 @@ struct CornerRebuild {
                           // 1.5 x the radius and the nearest of the sectors' planes
   std::string why;        // why the corner was left as it was (empty when rebuilt)
   double radius = 0;      // the radius it was rebuilt at (smaller than its spec's where a curved
-                          // sector turned too much or a fold stopped it there), else the spec's
+                          // sector turned too much, a fold or a detail stopped it there), else
+                          // the spec's
 };
 
 struct SharpenedCorners {
@@ -142,7 +143,9 @@ struct SharpenedCorners {
 // sector's plane is fitted to the faces between radius and 2 x radius from the corner (those
 // nearer to no other corner, away from the rays; a curved sector's plane is the tangent plane at
 // the corner of a quadric fitted to them, where it turns by at most 8 degrees within the radius;
-// where it turns more, or a move folds a face, the corner is tried again at a smaller radius,
+// where it turns more, a move folds a face, or a vertex within the radius lies off the model by
+// more than the fit's tolerance away from every crease line (a detail the rebuild would erase,
+// docs/corners.md, "A detail near a corner"), the corner is tried again at a smaller radius,
 // docs/corners.md, "A smaller radius");
 // the corner point is the planes' intersection,
 // the crease lines the intersections of neighbouring sectors' planes, and every vertex within

@@ -684,6 +684,45 @@ SharpenedCorners rebuilt_corner(const Mesh& mesh, const CornerSpec& spec) {
   return result;
 }
 
+// What a rebuild of the curved-top box corner within r left: every vertex within r on the
+// model (the sides x = 1 and y = 1, the top z = 1 - c (y - 1)^2, within the quadric's fit) and
+// inside it; how many lie on the top alone, and the area-weighted mean angle (degrees) between
+// the faces there and the top's exact normal (0, 2 c (y - 1), 1) at their centroids.
+struct OnCurvedTop {
+  std::size_t inside = 0, on_top = 0;
+  double mean_angle = 0;
+};
+OnCurvedTop on_curved_top(const Mesh& mesh, const Vec3& corner, double r, double c) {
+  const auto top = [&](const Vec3& p) { return 1 - c * (p[1] - 1) * (p[1] - 1); };
+  const auto on_side = [](const Vec3& p) {
+    return std::abs(p[0] - 1) < 1e-3 || std::abs(p[1] - 1) < 1e-3;
+  };
+  OnCurvedTop result;
+  for (const VertexHandle v : mesh.vertices()) {
+    const Vec3 p = mesh.point(v);
+    if ((p - corner).norm() >= r) continue;
+    ++result.inside;
+    const double off = std::min({std::abs(p[0] - 1), std::abs(p[1] - 1), std::abs(p[2] - top(p))});
+    CHECK(off < 1e-3);
+    CHECK(std::max({p[0] - 1, p[1] - 1, p[2] - top(p)}) < 1e-3);
+    if (!on_side(p)) ++result.on_top;
+  }
+  double area = 0, sum = 0;
+  for (const FaceHandle f : mesh.faces()) {
+    bool within = true;
+    for (const VertexHandle v : mesh.fv_range(f))
+      within = within && (mesh.point(v) - corner).norm() < r && !on_side(mesh.point(v));
+    if (!within) continue;
+    const Vec3 m = face_centroid(mesh, f);
+    const Vec3 exact = Vec3(0, 2 * c * (m[1] - 1), 1).normalized();
+    const double a = mesh.calc_face_area(f);
+    area += a;
+    sum += a * std::acos(std::clamp(dot(face_normal(mesh, f), exact), -1.0, 1.0));
+  }
+  result.mean_angle = area > 0 ? sum / area * 180 / std::numbers::pi : 0;
+  return result;
+}
+
 }  // namespace
 
 TEST_CASE("features: a rounded box corner is rebuilt onto its three planes, exactly") {
@@ -750,14 +789,15 @@ TEST_CASE("features: a rounded box corner is rebuilt onto its three planes, exac
   CHECK(concave.corners[0].patched);
 }
 
-TEST_CASE("features: a box corner whose third side is curved is rebuilt onto its tangent plane") {
+TEST_CASE("features: a box corner whose third side is curved is rebuilt onto its quadric") {
   // The rounded box corner with its top bent into a parabolic cylinder, z = 1 - c (y - 1)^2
   // (every point moved along z: the sides x = 1 and y = 1 stay planes, the corner stays at
   // (1, 1, 1), the top's tangent plane there is z = 1, its curvature 2 c; the crease between the
   // top and x = 1 is a parabola, its tangent at the corner (0, -1, 0)). The top's plane fitted
   // between r and 2 r lies 0.02 to 0.05 below the corner (c = 0.2 to 0.3: k r = 0.08 to 0.12,
   // within the 8 degrees a curved sector may turn), so the planes would not meet there: the
-  // quadric's tangent plane does, and the corner is rebuilt onto it, in every seed.
+  // quadric's tangent plane does, and the corner is rebuilt from it, in every seed, the points
+  // put on the tangent plane then lifted onto the quadric.
   for (const std::uint64_t seed : {3, 4, 5}) {
     for (const double c : {0.2, 0.3}) {
       INFO("seed " << seed << ", c " << c);
@@ -769,24 +809,15 @@ TEST_CASE("features: a box corner whose third side is curved is rebuilt onto its
       // The quadric is fitted to the faces' centroids, below the curved top by a chord's sag.
       CHECK((result.corners[0].point - corner).norm() < 1e-3);
       CHECK(result.corners[0].kept == 0);
-      // Every vertex within r lies on a side's plane (x = 1, y = 1) or on the top's tangent
-      // plane (z = 1, within the fit), inside the others; those on the tangent plane lie within
-      // k r^2 / 2 of the curved top (its fit: the tangent plane replaces it within r).
-      std::size_t inside = 0, on_top = 0;
-      for (const VertexHandle v : result.mesh.vertices()) {
-        const Vec3 p = result.mesh.point(v);
-        if ((p - corner).norm() >= r) continue;
-        ++inside;
-        const double off = std::min({std::abs(p[0] - 1), std::abs(p[1] - 1), std::abs(p[2] - 1)});
-        CHECK(off < 1e-3);
-        if (std::abs(p[0] - 1) > 1e-9 && std::abs(p[1] - 1) > 1e-9) {
-          ++on_top;
-          CHECK(std::abs(p[2] - (1 - c * (p[1] - 1) * (p[1] - 1))) < c * r * r + 1e-3);
-        }
-        CHECK(std::max({p[0], p[1], p[2]}) < 1 + 1e-3);
-      }
-      CHECK(inside > 50);
-      CHECK(on_top > 10);
+      // Every vertex within r lies on a side's plane (x = 1, y = 1) or on the curved top (the
+      // points put on its tangent plane lifted onto its quadric), inside the others; the faces
+      // on the top follow it (on its tangent plane they would be k d off at the distance d).
+      const OnCurvedTop on = on_curved_top(result.mesh, corner, r, c);
+      CHECK(on.inside > 50);
+      CHECK(on.on_top > 10);
+      // 0.15 to 0.58 degrees over these seeds and bends; on the tangent plane, 1.9 to 3.5.
+      INFO("mean angle to the top " << on.mean_angle);
+      CHECK(on.mean_angle < 0.75);
       const ValidationReport report = validate(result.mesh);
       CHECK(report.closed);
       CHECK(report.manifold);
@@ -800,8 +831,8 @@ TEST_CASE(
     "features: a corner whose curved side turns too much within r is rebuilt at a smaller r") {
   // The curved-top box corner above bent further, c = 0.5 and 0.6 (k r = 0.2 and 0.24 at
   // r = 0.2, beyond tan 8 degrees = 0.14): refused at r, tried again at r' with k r' <= 0.9 tan 8
-  // degrees, where the tangent plane holds; rebuilt there, every vertex within r' on the model,
-  // nothing beyond r' moved.
+  // degrees, where the tangent plane holds; rebuilt there, every vertex within r' on the model
+  // (the top's on its quadric), nothing beyond r' moved.
   for (const std::uint64_t seed : {3, 4, 5}) {
     for (const double c : {0.5, 0.6}) {
       INFO("seed " << seed << ", c " << c);
@@ -814,22 +845,12 @@ TEST_CASE(
       CHECK(2 * c * r <= std::tan(8 * std::numbers::pi / 180));
       CHECK(r > 0.05);
       CHECK((result.corners[0].point - corner).norm() < 1e-3);
-      std::size_t inside = 0, on_top = 0;
-      for (const VertexHandle v : result.mesh.vertices()) {
-        const Vec3 p = result.mesh.point(v);
-        if ((p - corner).norm() >= r) continue;
-        ++inside;
-        const double off = std::min({std::abs(p[0] - 1), std::abs(p[1] - 1), std::abs(p[2] - 1)});
-        CHECK(off < 1e-3);
-        // On the top's tangent plane (the nearest of the three), within k r^2 / 2 of the top.
-        if (std::abs(p[2] - 1) == off && std::abs(p[0] - 1) > 1e-3 && std::abs(p[1] - 1) > 1e-3) {
-          ++on_top;
-          CHECK(std::abs(p[2] - (1 - c * (p[1] - 1) * (p[1] - 1))) < c * r * r + 1e-3);
-        }
-        CHECK(std::max({p[0], p[1], p[2]}) < 1 + 1e-3);
-      }
-      CHECK(inside > 20);
-      CHECK(on_top > 5);
+      const OnCurvedTop on = on_curved_top(result.mesh, corner, r, c);
+      CHECK(on.inside > 20);
+      CHECK(on.on_top > 5);
+      // 0.15 to 0.58 degrees over these seeds and bends; on the tangent plane, 1.9 to 3.5.
+      INFO("mean angle to the top " << on.mean_angle);
+      CHECK(on.mean_angle < 0.75);
       const ValidationReport report = validate(result.mesh);
       CHECK(report.closed);
       CHECK(report.manifold);

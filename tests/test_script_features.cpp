@@ -158,22 +158,26 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   WARN("fandisk_remeshed against fandisk: whole "
        << before.whole.angle.mean << " -> " << after.whole.angle.mean << " deg, band "
        << before.band.angle.mean << " -> " << after.band.angle.mean << " deg");
-  // Against the clean original (measured: 1.545 -> 0.3125 degrees whole, 8.47 -> 0.634 in the
-  // band, with this session's branches merged (0.316 and 0.652 with the sides' tangents fitted by
-  // parabolas): the short creases between corners recorded,
+  // Against the clean original (measured: 1.545 -> 0.3063 degrees whole, 8.47 -> 0.594 in the
+  // band; 0.3125 and 0.634 with the corners' balls at their narrowest feature's half-width and
+  // their curved sectors left on the tangent plane, docs/corners.md "The ball's radius"; 0.316
+  // and 0.652 with the sides' tangents fitted by parabolas): the short creases between corners
+  // recorded,
   // the corners re-triangulated where moving their vertices would fold a face, free ends reached
   // where the trial finds it works, only the edited middle stitched; 0.409 and 1.10 before them;
   // 0.463 and 1.44 without the corners' rebuild, 0.49 and 1.53 with every middle rebuilt from
   // tangents at 0.75 of the half-width). Issue 11's goals: 0.2x whole, 0.1x in the band.
-  CHECK(after.whole.angle.mean < 0.22 * before.whole.angle.mean);
-  CHECK(after.band.angle.mean < 0.09 * before.band.angle.mean);
+  CHECK(after.whole.angle.mean < 0.2 * before.whole.angle.mean);
+  CHECK(after.band.angle.mean < 0.08 * before.band.angle.mean);
   // No bump: the largest distance to fandisk.off (measured 0.0050, the input's own; 0.0170 with
   // feature 20's mitred start at full width, its rib 1 read on feature 12's staircase).
   WARN("largest distance to fandisk.off: " << before.whole.distance.max << " -> "
                                            << after.whole.distance.max);
   CHECK(after.whole.distance.max < 1.2 * before.whole.distance.max);
-  // No grid turned over: the largest angle to fandisk.off's normals (measured 70.0 degrees;
-  // 86.5 with the sides' tangents fitted by parabolas; 127.4 before the corners were
+  // No grid turned over: the largest angle to fandisk.off's normals (measured 89.6 degrees, a
+  // crease-line sliver of 4e-7 at a corner, in one of its two planes; 70.0 with the corners'
+  // balls at their narrowest feature's half-width; 86.5 with the sides' tangents fitted by
+  // parabolas; 127.4 before the corners were
   // re-triangulated where the vertex move folds a face, at the corners (0.147, -0.218, 0.218) and
   // (0.054, -0.256, 0.005), where the mitred grids copy the source's staircase; 136.8 with the
   // corner at (0.460, 0.256, 0.308) rebuilt onto the plane of a curved sector, not its tangent
@@ -221,7 +225,7 @@ TEST_CASE(
   REQUIRE(result.status == 0);
   CHECK(result.out.find("len(found)") != std::string::npos);
   // The mean angle to the ground truth's normals falls, whole and near the sharp edges
-  // (measured: 1.55 -> 0.3125 degrees whole, 8.47 -> 0.634 in the band, the corners rebuilt last:
+  // (measured: 1.55 -> 0.3063 degrees whole, 8.47 -> 0.594 in the band, the corners rebuilt last:
   // the figures of the script `fishbone features --fish` writes).
   const auto figure = [&](const std::string& label) {
     const std::size_t at = result.out.find(label);
@@ -230,9 +234,8 @@ TEST_CASE(
     const std::string line = result.out.substr(at, end - at);
     return std::stod(line.substr(line.find_last_of(' ') + 1));
   };
-  CHECK(figure("after.whole.angle_degrees.mean") <
-        0.22 * figure("before.whole.angle_degrees.mean"));
-  CHECK(figure("after.band.angle_degrees.mean") < 0.09 * figure("before.band.angle_degrees.mean"));
+  CHECK(figure("after.whole.angle_degrees.mean") < 0.2 * figure("before.whole.angle_degrees.mean"));
+  CHECK(figure("after.band.angle_degrees.mean") < 0.08 * figure("before.band.angle_degrees.mean"));
   const auto repaired = fishbone::geom::read_mesh(folder / "out/fandisk_repaired.off");
   const auto report = fishbone::geom::validate(repaired.mesh);
   CHECK(report.closed);
@@ -310,7 +313,8 @@ TEST_CASE("features: the written anchor script repairs every feature found, in o
   CHECK(report.components == 1);
   CHECK(report.genus == 4);  // anchor_remeshed's
   CHECK(report.degenerate_faces == 0);
-  // Against the clean original (measured: 1.73 -> 0.623 degrees whole, 7.98 -> 1.33 in the band;
+  // Against the clean original (measured: 1.73 -> 0.614 degrees whole, 7.98 -> 1.285 in the band
+  // (0.623 and 1.33 with the corners' balls at their narrowest feature's half-width);
   // 0.725 and 1.67 before this session's four branches; 0.76 and 1.83 without the corners'
   // rebuild; 0.78 and 1.95 with every middle rebuilt from tangents at 0.75 of the half-width,
   // 0.81 and 2.12 with every grid short of its corners).
@@ -328,8 +332,8 @@ TEST_CASE("features: the written anchor script repairs every feature found, in o
   WARN("anchor_remeshed against anchor_dense: whole " << whole_before << " -> " << whole_after
                                                       << " deg, band " << band_before << " -> "
                                                       << band_after << " deg");
-  CHECK(whole_after < 0.41 * whole_before);
-  CHECK(band_after < 0.2 * band_before);
+  CHECK(whole_after < 0.38 * whole_before);
+  CHECK(band_after < 0.18 * band_before);
   // Without the trial the script is written as found: mitred wherever a record says so.
   result =
       run_fishbone("features anchor_remeshed.off --no-trial --fish untried.fish", folder.path());

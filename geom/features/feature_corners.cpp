@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include <fmt/format.h>
 #include <Eigen/Dense>
@@ -146,6 +147,19 @@ struct Curved {
   double total = 0;
   double spread = 0;  // RMS distance of the faces kept from the quadric
   bool fitted = false;
+  // The height field: h(u, v) = c . (1, u, v, u^2, u v, v^2) above the plane through `origin`
+  // with normal `up`, u and v along e1 and e2, all in units of `scale`.
+  Eigen::Matrix<double, 6, 1> c = Eigen::Matrix<double, 6, 1>::Zero();
+  Vec3 origin{0, 0, 0}, up{0, 0, 0}, e1{0, 0, 0}, e2{0, 0, 0};
+  double scale = 1;
+  // How far the quadric lies above x along `up` (0 at the tangent plane's touching point).
+  double above(const Vec3& x) const {
+    const Vec3 d = (x - origin) / scale;
+    const double u = dot(d, e1), v = dot(d, e2);
+    Eigen::Matrix<double, 6, 1> phi;
+    phi << 1, u, v, u * u, u * v, v * v;
+    return scale * (phi.dot(c) - dot(d, up));
+  }
 };
 
 Curved curved_fit(const std::vector<const Near*>& faces, const Vec3& corner, double radius) {
@@ -208,6 +222,12 @@ Curved curved_fit(const std::vector<const Near*>& faces, const Vec3& corner, dou
   const Vec3 tangent = (normal - c[1] * e1 - c[2] * e2).normalized();
   result.plane = {tangent, dot(tangent, above)};
   result.fitted = true;
+  result.c = c;
+  result.origin = corner;
+  result.up = normal;
+  result.e1 = e1;
+  result.e2 = e2;
+  result.scale = radius;
   return result;
 }
 
@@ -325,6 +345,7 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
   // crease lines are then the tangents, at the corner, of the curves where the sides meet.
   std::vector<Plane> planes(k);
   std::vector<double> bend(k, 0);  // a curved sector's curvature (its tangent plane's sag)
+  std::vector<std::optional<Curved>> quadric(k);  // a curved sector's surface
   for (std::size_t s = 0; s < k; ++s) {
     const std::vector<const Near*> faces = sector(s, 0, 1);
     const Fit plane = fit(faces, tolerance);
@@ -370,7 +391,10 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
           "the surface between its creases {} and {} faces away from the corner's normal", s,
           (s + 1) % k));
     planes[s] = chosen;
-    if (curved_enough && held) bend[s] = curved.curvature;
+    if (curved_enough && held) {
+      bend[s] = curved.curvature;
+      quadric[s] = curved;
+    }
   }
   // The corner point: the point nearest to every plane (least squares; the normals must span
   // space).
@@ -531,6 +555,76 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
           point_text(where), off, allowed));
     }
   }
+  // Where a sector is curved, the points the rebuild put on its tangent plane are lifted onto
+  // its quadric (docs/corners.md, "Curved sectors"): a point on the sector by the quadric's
+  // height above it, one on a crease line beside it across the line, within both sides' surfaces
+  // (the quadrics', or the plane of a planar side), the corner point not at all; so the faces
+  // follow the side's turn within r, where the tangent plane departs from it by about k d at the
+  // distance d, and meet the faces beyond r without a step. Not where it would fold a face.
+  const auto lift = [&](Mesh& m) {
+    if (std::none_of(quadric.begin(), quadric.end(), [](const auto& q) { return q.has_value(); }))
+      return;
+    const auto height = [&](std::size_t s, const Vec3& p) {
+      return quadric[s] ? quadric[s]->above(p) * dot(quadric[s]->up, planes[s].normal) : 0.0;
+    };
+    // Where a point lies on the model: on a crease line (its two sectors) before a plane, none
+    // for the corner point and for a point off the model (a vertex the move kept).
+    const double on = 1e-9 * radius;
+    const auto sectors_at = [&](const Vec3& p) {
+      if ((p - corner).norm() <= on) return std::uint32_t{0};
+      for (std::size_t s = 0; s < k; ++s) {
+        const double t = dot(line[s], p - base[s]);
+        if (t > 0 && (p - (base[s] + t * line[s])).norm() <= on)
+          return (std::uint32_t{1} << s) | (std::uint32_t{1} << ((s + k - 1) % k));
+      }
+      for (std::size_t s = 0; s < k; ++s)
+        if (std::abs(planes[s].distance(p)) <= on &&
+            ccw_angle(planes[s].normal, line[s], p - origin[s]) <= wedge[s] + 1e-9)
+          return std::uint32_t{1} << s;
+      return std::uint32_t{0};
+    };
+    std::vector<std::pair<VertexHandle, Vec3>> moved;
+    for (const VertexHandle v : m.vertices()) {
+      const Vec3 p = m.point(v);
+      if ((p - corner).norm() >= radius) continue;
+      const std::uint32_t sectors = sectors_at(p);
+      if (sectors == 0) continue;
+      Vec3 q = p;
+      if (std::popcount(sectors) == 1) {
+        const auto s = static_cast<std::size_t>(std::countr_zero(sectors));
+        if (!quadric[s]) continue;
+        q = p + quadric[s]->above(p) * quadric[s]->up;
+      } else {
+        const auto sa = static_cast<std::size_t>(std::countr_zero(sectors));
+        const auto sb = static_cast<std::size_t>(31 - std::countl_zero(sectors));
+        const double ha = height(sa, p), hb = height(sb, p);
+        if (ha == 0 && hb == 0) continue;
+        const Vec3& na = planes[sa].normal;
+        const Vec3& nb = planes[sb].normal;
+        const double c = dot(na, nb), det = 1 - c * c;
+        q = p + ((ha - c * hb) / det) * na + ((hb - c * ha) / det) * nb;
+      }
+      moved.emplace_back(v, q);
+    }
+    std::vector<FaceHandle> faces;
+    for (const auto& [v, q] : moved)
+      for (const FaceHandle f : m.vf_range(v)) faces.push_back(f);
+    std::sort(faces.begin(), faces.end(),
+              [](FaceHandle u, FaceHandle w) { return u.idx() < w.idx(); });
+    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+    std::vector<Vec3> before, old;
+    for (const FaceHandle f : faces) before.push_back(face_normal(m, f));
+    for (auto& [v, q] : moved) {
+      old.push_back(m.point(v));
+      m.set_point(v, q);
+    }
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      const Vec3 n = face_normal(m, faces[i]);
+      if (n != Vec3(0, 0, 0) && dot(n, before[i]) > 0) continue;
+      for (std::size_t j = 0; j < moved.size(); ++j) m.set_point(moved[j].first, old[j]);
+      return;
+    }
+  };
   if (way == Way::patch) {
     feature_detail::CornerModel model{corner, axis, radius, {}, {}, line, base};
     for (const Plane& plane : planes) {
@@ -544,6 +638,7 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
     result.patched = true;
     result.moved = patch.added;
     result.off_planes = off_planes(mesh, corner, planes, radius);
+    lift(mesh);
     return result;
   }
   // Old face normals, to refuse a fold.
@@ -759,6 +854,7 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
   result.moved = moved;
   result.kept = ball.size() - moved;
   result.off_planes = off_planes(mesh, corner, planes, radius);
+  lift(mesh);
   return result;
 }
 
@@ -781,7 +877,7 @@ std::vector<CornerSpec> feature_corners(const std::vector<Feature>& features, do
       if (known) continue;
       CornerSpec corner;
       corner.point = end.point;
-      corner.radius = std::numeric_limits<double>::infinity();
+      corner.radius = 0;
       bool blend = false;
       // Every feature at the corner: this one, those it meets, and any other ending here.
       std::vector<std::size_t> at;
@@ -796,7 +892,7 @@ std::vector<CornerSpec> feature_corners(const std::vector<Feature>& features, do
       for (const std::size_t j : at) {
         const Feature& g = features[j];
         if (g.kind != FeatureKind::crease) blend = true;
-        corner.radius = std::min(corner.radius, scale * g.width);
+        corner.radius = std::max(corner.radius, scale * g.width);
       }
       const double r = corner.radius;
       for (const std::size_t j : at) {

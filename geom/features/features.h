@@ -112,8 +112,9 @@ struct CornerSpec {
 
 // The corners of `features` (their corner ends, grouped by point, in the order of the features
 // and their ends): every crease feature ending there or running through it (a T) gives its
-// rays; the radius is `scale` x the smallest half-width (`width`) of those features, at most
-// 0.4 x the distance to the nearest other corner. A corner where a blend ends is left out.
+// rays; the radius is `scale` x the largest half-width (`width`) of those features (a repair
+// that stops short of the corner stops its own half-width away: the ball reaches there), at
+// most 0.4 x the distance to the nearest other corner. A corner where a blend ends is left out.
 std::vector<CornerSpec> feature_corners(const std::vector<Feature>& features, double scale = 1);
 
 // What sharpen_corners did at one corner.
@@ -142,7 +143,8 @@ struct SharpenedCorners {
 // two halves fit planes more than 12 degrees apart gets a crease of its own there); each
 // sector's plane is fitted to the faces between radius and 2 x radius from the corner (those
 // nearer to no other corner, away from the rays; a curved sector's plane is the tangent plane at
-// the corner of a quadric fitted to them, where it turns by at most 8 degrees within the radius;
+// the corner of a quadric fitted to them, where it turns by at most 8 degrees within the radius,
+// and the points the rebuild puts on it are lifted onto the quadric afterwards;
 // where it turns more, a move folds a face, or a vertex within the radius lies off the model by
 // more than the fit's tolerance away from every crease line (a detail the rebuild would erase,
 // docs/corners.md, "A detail near a corner"), the corner is tried again at a smaller radius,

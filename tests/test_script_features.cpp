@@ -158,7 +158,7 @@ TEST_CASE("features: the written script sharpens every crease of the aliased fan
   WARN("fandisk_remeshed against fandisk: whole "
        << before.whole.angle.mean << " -> " << after.whole.angle.mean << " deg, band "
        << before.band.angle.mean << " -> " << after.band.angle.mean << " deg");
-  // Against the clean original (measured: 1.545 -> 0.3063 degrees whole, 8.47 -> 0.594 in the
+  // Against the clean original (measured: 1.545 -> 0.3032 degrees whole, 8.47 -> 0.576 in the
   // band; 0.3125 and 0.634 with the corners' balls at their narrowest feature's half-width and
   // their curved sectors left on the tangent plane, docs/corners.md "The ball's radius"; 0.316
   // and 0.652 with the sides' tangents fitted by parabolas): the short creases between corners
@@ -225,7 +225,7 @@ TEST_CASE(
   REQUIRE(result.status == 0);
   CHECK(result.out.find("len(found)") != std::string::npos);
   // The mean angle to the ground truth's normals falls, whole and near the sharp edges
-  // (measured: 1.55 -> 0.3063 degrees whole, 8.47 -> 0.594 in the band, the corners rebuilt last:
+  // (measured: 1.55 -> 0.3032 degrees whole, 8.47 -> 0.576 in the band, the corners rebuilt last:
   // the figures of the script `fishbone features --fish` writes).
   const auto figure = [&](const std::string& label) {
     const std::size_t at = result.out.find(label);

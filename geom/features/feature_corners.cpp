@@ -508,10 +508,10 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
   // What the rebuild may erase is its creases' own rounding and noise (docs/corners.md, "A
   // detail near a corner"): a vertex within the radius farther from the model than the tolerance
   // of its sides' fit (0.05 r; on a curved sector plus its tangent plane's sag, k d^2 / 2 at the
-  // distance d from the corner), and more than two edge lengths from every crease line (where an
-  // aliased crease's staircase or a rounding lies), is a detail of the surface, a bump or a step
-  // the features did not record: the corner is refused at this radius and tried again inside the
-  // nearest such vertex (sharpen_corners).
+  // distance d from the corner), and farther from every crease line than an aliased crease's
+  // staircase or the creases' rounding reaches (below), is a detail of the surface, a bump or a
+  // step the features did not record: the corner is refused at this radius and tried again
+  // inside the nearest such vertex (sharpen_corners).
   {
     double length = 0;
     std::size_t edges = 0;
@@ -521,6 +521,12 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
         ++edges;
       }
     const double spacing = edges > 0 ? length / static_cast<double>(edges) : 0;
+    // How far the creases' rounding reaches from their lines: its radius, estimated from the gap
+    // between the corner point and the mesh (the nearest vertex; rho (sqrt 3 - 1) where three
+    // square edges are rounded by rho), half as much again; at least two edge lengths (an
+    // aliased crease's staircase).
+    const double rounding = best / (std::sqrt(3.0) - 1);
+    const double margin = std::max(2 * spacing, 1.5 * rounding);
     const auto from_lines = [&](const Vec3& p) {
       double d = (p - corner).norm();
       for (std::size_t s = 0; s < k; ++s) {
@@ -539,7 +545,7 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
       double sag = 0;
       for (std::size_t s = 0; s < k; ++s)
         if ((to.sectors >> s) & 1u) sag = std::max(sag, 0.5 * bend[s] * d * d);
-      if (to.distance > tolerance + sag && from_lines(p) > 2 * spacing && d < nearest_detail) {
+      if (to.distance > tolerance + sag && from_lines(p) > margin && d < nearest_detail) {
         nearest_detail = d;
         where = p;
         off = to.distance;
@@ -550,18 +556,19 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
       retry.detail = nearest_detail;
       return fail(fmt::format(
           "a vertex within its radius, at {}, lies {:.3g} off its sides' planes (more than the "
-          "{:.3g} their fit allows) and more than two edge lengths from its creases: a detail of "
-          "the surface there, which the rebuild would erase",
-          point_text(where), off, allowed));
+          "{:.3g} their fit allows) and farther from its creases than their rounding reaches "
+          "({:.3g}): a detail of the surface there, which the rebuild would erase",
+          point_text(where), off, allowed, margin));
     }
   }
   // Where a sector is curved, the points the rebuild put on its tangent plane are lifted onto
-  // its quadric (docs/corners.md, "Curved sectors"): a point on the sector by the quadric's
-  // height above it, one on a crease line beside it across the line, within both sides' surfaces
-  // (the quadrics', or the plane of a planar side), the corner point not at all; so the faces
-  // follow the side's turn within r, where the tangent plane departs from it by about k d at the
-  // distance d, and meet the faces beyond r without a step. Not where it would fold a face.
-  const auto lift = [&](Mesh& m) {
+  // its quadric (docs/corners.md, "Lifted onto the quadric"): a point on the sector by the
+  // quadric's height above it, one on a crease line beside it across the line, within both sides'
+  // surfaces (the quadrics', or the plane of a planar side), the corner point not at all; so the
+  // faces follow the side's turn within r, where the tangent plane departs from it by about k d at
+  // the distance d, and meet the faces beyond r without a step. Not where it would fold a face.
+  const std::size_t vertices_before = mesh.n_vertices();
+  const auto lift = [&](Mesh& m, std::size_t first_new) {
     if (std::none_of(quadric.begin(), quadric.end(), [](const auto& q) { return q.has_value(); }))
       return;
     const auto height = [&](std::size_t s, const Vec3& p) {
@@ -586,7 +593,9 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
     std::vector<std::pair<VertexHandle, Vec3>> moved;
     for (const VertexHandle v : m.vertices()) {
       const Vec3 p = m.point(v);
-      if ((p - corner).norm() >= radius) continue;
+      // The rebuild's points: within the radius, and the ones it added (the re-triangulation
+      // places crease-line and sector points out to its boundary loop, beyond the radius).
+      if ((p - corner).norm() >= radius && static_cast<std::size_t>(v.idx()) < first_new) continue;
       const std::uint32_t sectors = sectors_at(p);
       if (sectors == 0) continue;
       Vec3 q = p;
@@ -612,15 +621,25 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
     std::sort(faces.begin(), faces.end(),
               [](FaceHandle u, FaceHandle w) { return u.idx() < w.idx(); });
     faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+    // A face turned against its normal on the planar model, or made a sliver (less than the
+    // rebuild's 1e-6 r^2), undoes the whole lift.
+    const auto area_of = [&](FaceHandle f) { return m.calc_face_area(f); };
+    const double sliver = 1e-6 * radius * radius;
     std::vector<Vec3> before, old;
-    for (const FaceHandle f : faces) before.push_back(face_normal(m, f));
+    std::vector<double> area;
+    for (const FaceHandle f : faces) {
+      before.push_back(face_normal(m, f));
+      area.push_back(area_of(f));
+    }
     for (auto& [v, q] : moved) {
       old.push_back(m.point(v));
       m.set_point(v, q);
     }
     for (std::size_t i = 0; i < faces.size(); ++i) {
       const Vec3 n = face_normal(m, faces[i]);
-      if (n != Vec3(0, 0, 0) && dot(n, before[i]) > 0) continue;
+      if (n != Vec3(0, 0, 0) && dot(n, before[i]) > 0 &&
+          (area_of(faces[i]) >= sliver || area[i] < sliver))
+        continue;
       for (std::size_t j = 0; j < moved.size(); ++j) m.set_point(moved[j].first, old[j]);
       return;
     }
@@ -638,7 +657,7 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
     result.patched = true;
     result.moved = patch.added;
     result.off_planes = off_planes(mesh, corner, planes, radius);
-    lift(mesh);
+    lift(mesh, mesh.n_vertices() - patch.added);
     return result;
   }
   // Old face normals, to refuse a fold.
@@ -854,7 +873,7 @@ CornerRebuild rebuild(Mesh& mesh, const CornerSpec& spec, const std::vector<Corn
   result.moved = moved;
   result.kept = ball.size() - moved;
   result.off_planes = off_planes(mesh, corner, planes, radius);
-  lift(mesh);
+  lift(mesh, vertices_before);
   return result;
 }
 

@@ -121,12 +121,14 @@ std::vector<CornerSpec> feature_corners(const std::vector<Feature>& features, do
 struct CornerRebuild {
   Vec3 point{0, 0, 0};  // the planes' intersection (rebuilt) or the detected point
   bool rebuilt = false;
-  std::size_t moved = 0;  // vertices put onto the planes
+  std::size_t moved = 0;  // vertices put onto the planes (counted on the planar model, before a
+                          // curved sector's points are lifted onto its quadric)
   std::size_t kept = 0;   // vertices within the radius left where they were (a move would fold)
   bool patched = false;   // rebuilt by re-triangulating the faces within the radius (`moved`:
                           // the vertices placed on the model)
   double off_planes = 0;  // (rebuilt) area-weighted mean angle, degrees, between the faces within
-                          // 1.5 x the radius and the nearest of the sectors' planes
+                          // 1.5 x the radius and the nearest of the sectors' planes (before the
+                          // lift)
   std::string why;        // why the corner was left as it was (empty when rebuilt)
   double radius = 0;      // the radius it was rebuilt at (smaller than its spec's where a curved
                           // sector turned too much, a fold or a detail stopped it there), else

@@ -731,6 +731,25 @@ OnCurvedTop on_curved_top(const Mesh& mesh, const Mesh& input, const Vec3& corne
   return result;
 }
 
+// The checks of a rebuilt curved-top box corner (radius r, the input `before`): at least
+// `inside` vertices within r and `on_top` of them on the top alone, all on the model, the faces on
+// the top within 0.75 degrees (mean) of its exact normal (0.15 to 0.58 over the tests' seeds and
+// bends; on the tangent plane, before the lift, 1.9 to 3.5), closed, manifold, genus 0, nothing
+// of the input beyond r moved.
+void check_curved_top(const Mesh& after, const Mesh& before, const Vec3& corner, double r, double c,
+                      std::size_t inside, std::size_t on_top) {
+  const OnCurvedTop on = on_curved_top(after, before, corner, r, c);
+  CHECK(on.inside > inside);
+  CHECK(on.on_top > on_top);
+  INFO("mean angle to the top " << on.mean_angle);
+  CHECK(on.mean_angle < 0.75);
+  const ValidationReport report = validate(after);
+  CHECK(report.closed);
+  CHECK(report.manifold);
+  CHECK(report.genus == 0);
+  CHECK(unmoved_beyond(before, after, corner, r));
+}
+
 }  // namespace
 
 TEST_CASE("features: a corner's ball is as wide as its widest feature, within its room") {
@@ -871,17 +890,7 @@ TEST_CASE("features: a box corner whose third side is curved is rebuilt onto its
       // Every vertex within r lies on a side's plane (x = 1, y = 1) or on the curved top (the
       // points put on its tangent plane lifted onto its quadric), inside the others; the faces
       // on the top follow it (on its tangent plane they would be k d off at the distance d).
-      const OnCurvedTop on = on_curved_top(result.mesh, mesh, corner, r, c);
-      CHECK(on.inside > 50);
-      CHECK(on.on_top > 10);
-      // 0.15 to 0.58 degrees over these seeds and bends; on the tangent plane, 1.9 to 3.5.
-      INFO("mean angle to the top " << on.mean_angle);
-      CHECK(on.mean_angle < 0.75);
-      const ValidationReport report = validate(result.mesh);
-      CHECK(report.closed);
-      CHECK(report.manifold);
-      CHECK(report.genus == 0);
-      CHECK(unmoved_beyond(mesh, result.mesh, corner, r));
+      check_curved_top(result.mesh, mesh, corner, r, c, 50, 10);
     }
   }
 }
@@ -904,17 +913,7 @@ TEST_CASE(
       CHECK(2 * c * r <= std::tan(8 * std::numbers::pi / 180));
       CHECK(r > 0.05);
       CHECK((result.corners[0].point - corner).norm() < 1e-3);
-      const OnCurvedTop on = on_curved_top(result.mesh, mesh, corner, r, c);
-      CHECK(on.inside > 20);
-      CHECK(on.on_top > 5);
-      // 0.15 to 0.58 degrees over these seeds and bends; on the tangent plane, 1.9 to 3.5.
-      INFO("mean angle to the top " << on.mean_angle);
-      CHECK(on.mean_angle < 0.75);
-      const ValidationReport report = validate(result.mesh);
-      CHECK(report.closed);
-      CHECK(report.manifold);
-      CHECK(report.genus == 0);
-      CHECK(unmoved_beyond(mesh, result.mesh, corner, r));
+      check_curved_top(result.mesh, mesh, corner, r, c, 20, 5);
     }
   }
 }

@@ -130,8 +130,9 @@ lang::BuiltinModule feature_module() {
       {lang::required_param("mesh", mesh_type),
        lang::required_param("features", Type::list_of(Type::record()),
                             "the records of features(...) on the mesh before its repair"),
-       lang::default_param("scale", Type::number(), 1.0,
-                           "the rebuilt ball's radius, in half-widths of the corner's features")},
+       lang::default_param(
+           "scale", Type::number(), 1.0,
+           "the rebuilt ball's radius, in half-widths of the corner's widest feature")},
       mesh_type,
       [](CallContext& context, const Arguments& args) {
         const auto mesh = args.object<MeshObject>("mesh");

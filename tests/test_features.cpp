@@ -665,11 +665,14 @@ bool unmoved_beyond(const Mesh& before, const Mesh& after, const Vec3& corner, d
 // The blend box (size 2, blend 0.05, random 40k faces) with its top bent into the parabolic
 // cylinder z = 1 - c (y - 1)^2: every point moved along z, so the sides x = 1 and y = 1 stay
 // planes and the corner (1, 1, 1) stays, the top's tangent plane there z = 1.
-Mesh curved_top_box(std::uint64_t seed, double c) {
+// With a shear, x + shear (z - 1) replaces x: the side x = 1 becomes the plane
+// x - shear (z - 1) = 1, meeting the top at 90 + atan(shear) degrees, the top unchanged.
+Mesh curved_top_box(std::uint64_t seed, double c, double shear = 0) {
   Mesh mesh = blend_box({{2, 2, 2}, 0.05}, {40000, Sampling::random, seed}).mesh;
   for (const VertexHandle v : mesh.vertices()) {
     Vec3 p = mesh.point(v);
     p[2] -= c * (p[1] - 1) * (p[1] - 1);
+    p[0] += shear * (p[2] - 1);
     mesh.set_point(v, p);
   }
   return mesh;
@@ -685,22 +688,26 @@ SharpenedCorners rebuilt_corner(const Mesh& mesh, const CornerSpec& spec) {
 }
 
 // What a rebuild of the curved-top box corner within r left: every vertex within r, and every
-// one the rebuild added, on the model (the sides x = 1 and y = 1, the top z = 1 - c (y - 1)^2,
-// within the quadric's fit) and inside it; how many lie on the top alone, and the area-weighted
-// mean angle (degrees) between the faces there and the top's exact normal (0, 2 c (y - 1), 1) at
-// their centroids.
+// one the rebuild added, on the model (the sides x = 1 (sheared) and y = 1, the top z = 1 - c (y -
+// 1)^2, within the quadric's fit) and inside it; how many lie on the top alone, and the
+// area-weighted mean angle (degrees) between the faces there and the top's exact normal (0, 2 c (y
+// - 1), 1) at their centroids.
 struct OnCurvedTop {
   std::size_t inside = 0, on_top = 0;
   double mean_angle = 0;
 };
 OnCurvedTop on_curved_top(const Mesh& mesh, const Mesh& input, const Vec3& corner, double r,
-                          double c) {
+                          double c, double shear) {
   std::set<std::array<double, 3>> kept;
   for (const VertexHandle v : input.vertices())
     kept.insert({input.point(v)[0], input.point(v)[1], input.point(v)[2]});
   const auto top = [&](const Vec3& p) { return 1 - c * (p[1] - 1) * (p[1] - 1); };
-  const auto on_side = [](const Vec3& p) {
-    return std::abs(p[0] - 1) < 1e-3 || std::abs(p[1] - 1) < 1e-3;
+  // Signed distance beyond the (sheared) side x = 1.
+  const auto side = [&](const Vec3& p) {
+    return (p[0] - shear * (p[2] - 1) - 1) / std::sqrt(1 + shear * shear);
+  };
+  const auto on_side = [&](const Vec3& p) {
+    return std::abs(side(p)) < 1e-3 || std::abs(p[1] - 1) < 1e-3;
   };
   OnCurvedTop result;
   for (const VertexHandle v : mesh.vertices()) {
@@ -710,9 +717,9 @@ OnCurvedTop on_curved_top(const Mesh& mesh, const Mesh& input, const Vec3& corne
     const bool added = kept.count({p[0], p[1], p[2]}) == 0;
     if ((p - corner).norm() >= r && !added) continue;
     if ((p - corner).norm() < r) ++result.inside;
-    const double off = std::min({std::abs(p[0] - 1), std::abs(p[1] - 1), std::abs(p[2] - top(p))});
+    const double off = std::min({std::abs(side(p)), std::abs(p[1] - 1), std::abs(p[2] - top(p))});
     CHECK(off < 1e-3);
-    CHECK(std::max({p[0] - 1, p[1] - 1, p[2] - top(p)}) < 1e-3);
+    CHECK(std::max({side(p), p[1] - 1, p[2] - top(p)}) < 1e-3);
     if (!on_side(p)) ++result.on_top;
   }
   double area = 0, sum = 0;
@@ -737,8 +744,8 @@ OnCurvedTop on_curved_top(const Mesh& mesh, const Mesh& input, const Vec3& corne
 // bends; on the tangent plane, before the lift, 1.9 to 3.5), closed, manifold, genus 0, nothing
 // of the input beyond r moved.
 void check_curved_top(const Mesh& after, const Mesh& before, const Vec3& corner, double r, double c,
-                      std::size_t inside, std::size_t on_top) {
-  const OnCurvedTop on = on_curved_top(after, before, corner, r, c);
+                      std::size_t inside, std::size_t on_top, double shear = 0) {
+  const OnCurvedTop on = on_curved_top(after, before, corner, r, c, shear);
   CHECK(on.inside > inside);
   CHECK(on.on_top > on_top);
   INFO("mean angle to the top " << on.mean_angle);
@@ -875,22 +882,27 @@ TEST_CASE("features: a box corner whose third side is curved is rebuilt onto its
   // between r and 2 r lies 0.02 to 0.05 below the corner (c = 0.2 to 0.3: k r = 0.08 to 0.12,
   // within the 8 degrees a curved sector may turn), so the planes would not meet there: the
   // quadric's tangent plane does, and the corner is rebuilt from it, in every seed, the points
-  // put on the tangent plane then lifted onto the quadric.
-  for (const std::uint64_t seed : {3, 4, 5}) {
-    for (const double c : {0.2, 0.3}) {
-      INFO("seed " << seed << ", c " << c);
-      const Mesh mesh = curved_top_box(seed, c);
-      const Vec3 corner(1, 1, 1);
-      const double r = 0.2;
-      const CornerSpec spec{corner, {Vec3(-1, 0, 0), Vec3(0, -1, 0), Vec3(0, 0, -1)}, r};
-      const SharpenedCorners result = rebuilt_corner(mesh, spec);
-      // The quadric is fitted to the faces' centroids, below the curved top by a chord's sag.
-      CHECK((result.corners[0].point - corner).norm() < 1e-3);
-      CHECK(result.corners[0].kept == 0);
-      // Every vertex within r lies on a side's plane (x = 1, y = 1) or on the curved top (the
-      // points put on its tangent plane lifted onto its quadric), inside the others; the faces
-      // on the top follow it (on its tangent plane they would be k d off at the distance d).
-      check_curved_top(result.mesh, mesh, corner, r, c, 50, 10);
+  // put on the tangent plane then lifted onto the quadric. Sheared too (the side x = 1 leaning
+  // by atan 0.4 = 21.8 degrees, so the crease between it and the top is not square: the points
+  // on it are lifted across the line within both sides).
+  for (const double shear : {0.0, 0.4}) {
+    for (const std::uint64_t seed : {3, 4, 5}) {
+      for (const double c : {0.2, 0.3}) {
+        INFO("seed " << seed << ", c " << c << ", shear " << shear);
+        const Mesh mesh = curved_top_box(seed, c, shear);
+        const Vec3 corner(1, 1, 1);
+        const double r = 0.2;
+        const CornerSpec spec{
+            corner, {Vec3(-1, 0, 0), Vec3(0, -1, 0), Vec3(-shear, 0, -1).normalized()}, r};
+        const SharpenedCorners result = rebuilt_corner(mesh, spec);
+        // The quadric is fitted to the faces' centroids, below the curved top by a chord's sag.
+        CHECK((result.corners[0].point - corner).norm() < 1e-3);
+        CHECK(result.corners[0].kept == 0);
+        // Every vertex within r lies on a side's plane (x = 1, y = 1) or on the curved top (the
+        // points put on its tangent plane lifted onto its quadric), inside the others; the faces
+        // on the top follow it (on its tangent plane they would be k d off at the distance d).
+        check_curved_top(result.mesh, mesh, corner, r, c, 50, 10, shear);
+      }
     }
   }
 }

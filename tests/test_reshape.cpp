@@ -739,36 +739,62 @@ TEST_CASE("reshape: on a straight outer part every tangent fit gives the line it
     CHECK(std::abs(corner_turn(setup.problem)) == Approx(M_PI / 3).epsilon(1e-12));
 }
 
-TEST_CASE("reshape: on a curved outer part the parabola follows the tangent, the line the chord") {
-  // A random cylinder of radius 1 cut across its axis: the ribs are arcs, the outer parts 0.3
-  // long, so the least-squares line is the chord's direction, 0.15 rad off the end tangent.
-  const Shape shape = cylinder(CylinderParams{1, 4, 0}, {20000, Sampling::random, 5});
+namespace {
+
+// The start tangents' angles to `exact(P1)` (a 3D direction, oriented along the rib), radians:
+// the largest and the rms over the ribs.
+template <typename Exact>
+std::pair<double, double> start_tangent_errors(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
+                                               std::span<const double> a, std::span<const double> b,
+                                               TangentFit fit, Exact&& exact_at,
+                                               double length = 0) {
+  ReshapeOptions options;
+  options.tangent_fit = fit;
+  options.tangent_length = length;
+  const auto setups = reshape_setups(mesh, ribs, grid, a, b, options);
+  double worst = 0, squares = 0;
+  for (std::size_t i = 0; i < setups.size(); ++i) {
+    Vec3 tangent = exact_at(ribs.ribs[i].position_at(a[i]));
+    if (OpenMesh::dot(tangent, ribs.ribs[i].tangent_at(a[i])) < 0) tangent = -tangent;
+    const Vec2 exact = to_plane_direction(setups[i].plane, tangent).normalized();
+    const Vec2& d = setups[i].problem.start_direction;
+    const double e = std::atan2(d[0] * exact[1] - d[1] * exact[0], OpenMesh::dot(d, exact));
+    worst = std::max(worst, std::abs(e));
+    squares += e * e;
+  }
+  return {worst, std::sqrt(squares / static_cast<double>(setups.size()))};
+}
+
+// A random cylinder of radius 1 (seed) cut across its axis by 40 ribs, reach 0.8: the ribs are
+// arcs; the grid between u = -+0.6, trajectories a and b at u = -+0.3 (outer parts 0.3 long).
+Setup cylinder_setup(std::uint64_t seed) {
+  Setup s;
+  s.mesh = cylinder(CylinderParams{1, 4, 0}, {20000, Sampling::random, seed}).mesh;
   CutOptions cut_options;
   cut_options.stations = StationSpec::by_count(40);
   cut_options.reach = 0.8;
-  const Ribs ribs =
-      cut(shape.mesh, make_backbone({{1, 0, -1.5}, {1, 0, 0}, {1, 0, 1.5}}, {}), cut_options);
-  const std::size_t n = ribs.ribs.size();
-  const Grid grid = make_grid(shape.mesh, ribs, std::vector<double>(n, -0.6),
-                              std::vector<double>(n, 0.6), GridOptions{33});
-  const std::vector<double> a(n, -0.3), b(n, 0.3);
+  s.ribs = cut(s.mesh, make_backbone({{1, 0, -1.5}, {1, 0, 0}, {1, 0, 1.5}}, {}), cut_options);
+  const std::size_t n = s.ribs.ribs.size();
+  s.grid = make_grid(s.mesh, s.ribs, std::vector<double>(n, -0.6), std::vector<double>(n, 0.6),
+                     GridOptions{33});
+  s.a.assign(n, -0.3);
+  s.b.assign(n, 0.3);
+  return s;
+}
+
+// The cylinder's circle tangent at p (about the z axis).
+Vec3 circle_tangent(const Vec3& p) {
+  return OpenMesh::cross(Vec3(0, 0, 1), Vec3(p[0], p[1], 0).normalized());
+}
+
+}  // namespace
+
+TEST_CASE("reshape: on a curved outer part the parabola follows the tangent, the line the chord") {
+  // A random cylinder of radius 1 cut across its axis: the ribs are arcs, the outer parts 0.3
+  // long, so the least-squares line is the chord's direction, 0.15 rad off the end tangent.
+  const Setup s = cylinder_setup(5);
   const auto error_of = [&](TangentFit fit) {
-    ReshapeOptions options;
-    options.tangent_fit = fit;
-    const auto setups = reshape_setups(shape.mesh, ribs, grid, a, b, options);
-    double worst = 0, squares = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      // The circle's tangent at P1, the way the rib runs.
-      const Vec3 p = ribs.ribs[i].position_at(a[i]);
-      Vec3 tangent = OpenMesh::cross(Vec3(0, 0, 1), Vec3(p[0], p[1], 0).normalized());
-      if (OpenMesh::dot(tangent, ribs.ribs[i].tangent_at(a[i])) < 0) tangent = -tangent;
-      const Vec2 exact = to_plane_direction(setups[i].plane, tangent).normalized();
-      const Vec2& d = setups[i].problem.start_direction;
-      const double e = std::atan2(d[0] * exact[1] - d[1] * exact[0], OpenMesh::dot(d, exact));
-      worst = std::max(worst, std::abs(e));
-      squares += e * e;
-    }
-    return std::pair{worst, std::sqrt(squares / static_cast<double>(n))};
+    return start_tangent_errors(s.mesh, s.ribs, s.grid, s.a, s.b, fit, circle_tangent);
   };
   const auto [parabola_max, parabola_rms] = error_of(TangentFit::parabola);
   const auto [line_max, line_rms] = error_of(TangentFit::line);
@@ -907,34 +933,6 @@ TEST_CASE("reshape: edited_part of a grid reshape did not edit is the grid itsel
   CHECK(part.samples.size() == s.grid.samples.size());
 }
 
-namespace {
-
-// The start tangents' angles to `exact(P1)` (a 3D direction, oriented along the rib), radians:
-// the largest and the rms over the ribs.
-template <typename Exact>
-std::pair<double, double> start_tangent_errors(const Mesh& mesh, const Ribs& ribs, const Grid& grid,
-                                               std::span<const double> a, std::span<const double> b,
-                                               TangentFit fit, Exact&& exact_at,
-                                               double length = 0) {
-  ReshapeOptions options;
-  options.tangent_fit = fit;
-  options.tangent_length = length;
-  const auto setups = reshape_setups(mesh, ribs, grid, a, b, options);
-  double worst = 0, squares = 0;
-  for (std::size_t i = 0; i < setups.size(); ++i) {
-    Vec3 tangent = exact_at(ribs.ribs[i].position_at(a[i]));
-    if (OpenMesh::dot(tangent, ribs.ribs[i].tangent_at(a[i])) < 0) tangent = -tangent;
-    const Vec2 exact = to_plane_direction(setups[i].plane, tangent).normalized();
-    const Vec2& d = setups[i].problem.start_direction;
-    const double e = std::atan2(d[0] * exact[1] - d[1] * exact[0], OpenMesh::dot(d, exact));
-    worst = std::max(worst, std::abs(e));
-    squares += e * e;
-  }
-  return {worst, std::sqrt(squares / static_cast<double>(setups.size()))};
-}
-
-}  // namespace
-
 TEST_CASE("reshape: the automatic tangent fit mostly takes the line on a noisy flat side") {
   double parabola_sum = 0, line_sum = 0, automatic_sum = 0;
   // An 80 x 80 flat square (spacing 0.025) with uniform z noise of 0.002, the tangents fitted
@@ -990,23 +988,11 @@ TEST_CASE("reshape: the automatic tangent fit takes the parabola on a curved sid
   // off): the quadratic term is significant on every rib, so the automatic fit is the parabola.
   for (const std::uint64_t seed : {5, 6, 7}) {
     INFO("seed " << seed);
-    const Shape shape = cylinder(CylinderParams{1, 4, 0}, {20000, Sampling::random, seed});
-    CutOptions cut_options;
-    cut_options.stations = StationSpec::by_count(40);
-    cut_options.reach = 0.8;
-    const Ribs ribs =
-        cut(shape.mesh, make_backbone({{1, 0, -1.5}, {1, 0, 0}, {1, 0, 1.5}}, {}), cut_options);
-    const std::size_t n = ribs.ribs.size();
-    const Grid grid = make_grid(shape.mesh, ribs, std::vector<double>(n, -0.6),
-                                std::vector<double>(n, 0.6), GridOptions{33});
-    const std::vector<double> a(n, -0.3), b(n, 0.3);
-    const auto circle = [](const Vec3& p) {
-      return OpenMesh::cross(Vec3(0, 0, 1), Vec3(p[0], p[1], 0).normalized());
-    };
-    const auto [parabola_max, parabola_rms] =
-        start_tangent_errors(shape.mesh, ribs, grid, a, b, TangentFit::parabola, circle);
-    const auto [automatic_max, automatic_rms] =
-        start_tangent_errors(shape.mesh, ribs, grid, a, b, TangentFit::automatic, circle);
+    const Setup s = cylinder_setup(seed);
+    const auto [parabola_max, parabola_rms] = start_tangent_errors(
+        s.mesh, s.ribs, s.grid, s.a, s.b, TangentFit::parabola, circle_tangent);
+    const auto [automatic_max, automatic_rms] = start_tangent_errors(
+        s.mesh, s.ribs, s.grid, s.a, s.b, TangentFit::automatic, circle_tangent);
     CHECK(automatic_max == parabola_max);
     CHECK(automatic_rms == parabola_rms);
     CHECK(automatic_max <= 0.5 * M_PI / 180);
